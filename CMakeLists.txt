@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(ZooWorld VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ZOO_BUILD_UI "Build the Qt6 editor (ui/ and app/editor)" ON)
+option(ZOO_BUILD_TESTS "Build the tests" ON)
+option(ZOO_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
+option(ZOO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(ZOO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency is a Debian package (scripts/setup.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(ZOO_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+
+if(ZOO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

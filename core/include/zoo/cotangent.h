@@ -1,0 +1,42 @@
+#pragma once
+// Cotangent weights and the cotangent Laplacian, with the remedy for bad meshes (see docs/arap.md).
+//
+// Real meshes have obtuse triangles, so some cotangent weights w_ij = ½(cot α_ij + cot β_ij) are negative
+// (the zoo cow: ~14% of its edges). Degenerate (zero-area) triangles make a cotangent infinite.
+// Every function here is finite on any input: a cotangent is computed as cos/sin with sin bounded away
+// from zero relative to the edge lengths (|cot| <= kMaxCot).
+#include <Eigen/SparseCore>
+
+#include "zoo/mesh.h"
+
+namespace zoo {
+
+/// Bound on |cot| of one angle: an angle of ~0.006 degrees; caps the influence of slivers.
+constexpr double kMaxCot = 1e4;
+
+/// #F by 3: C(f, k) = cot of the angle at corner k of triangle f, i.e. the angle opposite the edge
+/// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite, clamped to [-kMaxCot, kMaxCot].
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F);
+
+/// How negative weights are treated.
+enum class WeightPolicy {
+  Raw,      ///< signed cotangent weights as they come (the textbook operator)
+  Clamped,  ///< each weight clamped below at a small positive floor (see clamp_floor)
+};
+
+/// Lower bound used by WeightPolicy::Clamped: `relative_floor` times the mean |w| of all positive weights.
+constexpr double kClampRelativeFloor = 1e-3;
+
+/// Symmetric #V by #V cotangent Laplacian L = D − W in the positive semi-definite convention:
+/// L_ij = −w_ij for edges, L_ii = Σ_j w_ij. Edge weight w_ij = ½ Σ cot of the angles opposite edge ij
+/// over all triangles that contain it (boundary edges: one angle; non-manifold edges: all of them).
+Eigen::SparseMatrix<double> cotangent_laplacian(const Points& V, const Triangles& F,
+                                                WeightPolicy policy = WeightPolicy::Raw);
+
+/// Share of the mesh's undirected edges whose (raw) cotangent weight is negative, in [0, 1].
+double negative_cotangent_share(const Points& V, const Triangles& F);
+
+/// Barycentric vertex areas (one third of each incident triangle's area), #V.
+Eigen::VectorXd barycentric_areas(const Points& V, const Triangles& F);
+
+}  // namespace zoo

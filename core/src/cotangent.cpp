@@ -1,0 +1,101 @@
+#include "zoo/cotangent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace zoo {
+
+namespace {
+double safe_cot(const Vec3& a, const Vec3& b) {
+  // cot of the angle between a and b = (a·b) / |a×b|, with |a×b| kept >= |a||b| / kMaxCot.
+  const double dot = a.dot(b);
+  const double cross = a.cross(b).norm();
+  const double scale = a.norm() * b.norm();
+  if (!(scale > 0) || !std::isfinite(scale)) return 0.0;  // zero-length edge: no angle
+  const double s = std::max(cross, scale / kMaxCot);
+  return std::clamp(dot / s, -kMaxCot, kMaxCot);
+}
+
+struct EdgeWeight {
+  int i, j;
+  double w;
+};
+
+// Undirected edge weights (i < j), merged over all triangles containing the edge.
+std::vector<EdgeWeight> edge_weights(const Points& V, const Triangles& F) {
+  const auto C = corner_cotangents(V, F);
+  std::vector<EdgeWeight> e;
+  e.reserve(static_cast<size_t>(F.rows()) * 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
+      if (i > j) std::swap(i, j);
+      e.push_back({i, j, 0.5 * C(f, k)});
+    }
+  std::sort(e.begin(), e.end(), [](const EdgeWeight& a, const EdgeWeight& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  std::vector<EdgeWeight> merged;
+  merged.reserve(e.size() / 2 + 1);
+  for (const EdgeWeight& x : e) {
+    if (!merged.empty() && merged.back().i == x.i && merged.back().j == x.j)
+      merged.back().w += x.w;
+    else
+      merged.push_back(x);
+  }
+  return merged;
+}
+}  // namespace
+
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F) {
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> C(F.rows(), 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = V.row(F(f, k)), q = V.row(F(f, (k + 1) % 3)), r = V.row(F(f, (k + 2) % 3));
+      C(f, k) = safe_cot(q - p, r - p);
+    }
+  return C;
+}
+
+Eigen::SparseMatrix<double> cotangent_laplacian(const Points& V, const Triangles& F, WeightPolicy policy) {
+  std::vector<EdgeWeight> e = edge_weights(V, F);
+  if (policy == WeightPolicy::Clamped) {
+    double sum = 0;
+    size_t count = 0;
+    for (const auto& x : e)
+      if (x.w > 0) sum += x.w, ++count;
+    const double floor = count ? kClampRelativeFloor * sum / static_cast<double>(count) : 1e-8;
+    for (auto& x : e) x.w = std::max(x.w, floor);
+  }
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(e.size() * 4);
+  for (const auto& x : e) {
+    t.emplace_back(x.i, x.j, -x.w);
+    t.emplace_back(x.j, x.i, -x.w);
+    t.emplace_back(x.i, x.i, x.w);
+    t.emplace_back(x.j, x.j, x.w);
+  }
+  Eigen::SparseMatrix<double> L(V.rows(), V.rows());
+  L.setFromTriplets(t.begin(), t.end());
+  return L;
+}
+
+double negative_cotangent_share(const Points& V, const Triangles& F) {
+  const std::vector<EdgeWeight> e = edge_weights(V, F);
+  if (e.empty()) return 0.0;
+  const auto neg = std::count_if(e.begin(), e.end(), [](const EdgeWeight& x) { return x.w < 0; });
+  return static_cast<double>(neg) / static_cast<double>(e.size());
+}
+
+Eigen::VectorXd barycentric_areas(const Points& V, const Triangles& F) {
+  Eigen::VectorXd A = Eigen::VectorXd::Zero(V.rows());
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Vec3 a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    for (int k = 0; k < 3; ++k) A[F(f, k)] += area / 3.0;
+  }
+  return A;
+}
+
+}  // namespace zoo

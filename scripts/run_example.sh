@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Command (a): install what is missing, build, and run the main job on the bundled example.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+bash scripts/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release
+cli=build/release/app/zooworld-cli
+mkdir -p out
+echo "== zooworld-cli info examples/zoo/meshes/bear.off"
+"$cli" info examples/zoo/meshes/bear.off
+echo "== zooworld-cli deform (whole-surface ARAP: bear's head turned, feet pinned)"
+"$cli" deform examples/zoo/meshes/bear.off --constraints examples/zoo/bear_head_turn.constraints \
+  -o out/bear_deformed.obj --stats
+echo "wrote out/bear_deformed.obj"
