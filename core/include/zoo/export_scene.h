@@ -1,0 +1,58 @@
+#pragma once
+// What every animation exporter (glTF, FBX, mesh sequence) writes: a skinned mesh, its bones with their
+// bind pose, and the baked pose of every bone at every frame. Built once from a rig + clip by the baking
+// code, so a frame's pose is the same in the editor, the CLI and every exporter. Exporters only convert
+// (up axis, units, local TRS, their file layout); they never re-solve anything.
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "zoo/mesh.h"
+
+namespace zoo {
+
+struct ExportBone {
+  std::string name;   ///< unique, from the skeleton (the bone's child joint name)
+  int parent = -1;    ///< index into ExportScene::bones, -1 for a top-level bone
+  /// Bone frame at rest (bind pose) in project coordinates: origin at the bone's head (its parent joint),
+  /// rotation identity unless the rig says otherwise. Its inverse is the inverse bind matrix.
+  Eigen::Isometry3d bind_global = Eigen::Isometry3d::Identity();
+};
+
+struct ExportScene {
+  std::string name = "animal";  ///< mesh / scene name
+  UpAxis up = UpAxis::Y;        ///< up axis of every position and transform below
+  double metres_per_unit = 1.0;  ///< unit scale of the project coordinates
+
+  // The skinned mesh at rest (bind pose), project coordinates.
+  Points V;     ///< #V by 3
+  Triangles F;  ///< #F by 3
+  Points N;     ///< #V by 3 unit normals (may be empty: exporters then compute them)
+
+  /// Skin: #V by K bone indices and weights (K <= 8), padded with bone 0 / weight 0; each row's weights
+  /// are non-negative and sum to 1.
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> influence_bone;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> influence_weight;
+
+  std::vector<ExportBone> bones;
+
+  // The baked clip. frames.size() == frame_count(); frames[k][b] is bone b's global frame (the same
+  // convention as bind_global) at frame first_frame + k; the skinned vertex is then
+  // Σ_b w_b · frames[k][b] · bind_global[b]⁻¹ · v (linear blend skinning).
+  double fps = 24.0;
+  int first_frame = 0;
+  std::vector<std::vector<Eigen::Isometry3d>> frames;
+  /// Optional: the skinned surface at each frame, exactly as the project computes it (for mesh sequences
+  /// and for comparing what a client shows); same size as frames when present.
+  std::vector<Points> baked_vertices;
+
+  int frame_count() const { return static_cast<int>(frames.size()); }
+  int bone_count() const { return static_cast<int>(bones.size()); }
+};
+
+/// Throws InvalidInput naming the first fault: empty or non-finite mesh, bad index, weights that are
+/// negative / not summing to 1 (within 1e-6) / naming a missing bone, a bone with a bad parent or a cycle,
+/// duplicate bone names, a frame with the wrong bone count, a non-finite or non-rigid transform, fps <= 0.
+void validate_export_scene(const ExportScene& scene);
+
+}  // namespace zoo

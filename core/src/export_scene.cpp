@@ -1,0 +1,75 @@
+#include "zoo/export_scene.h"
+
+#include <cmath>
+#include <set>
+
+#include "zoo/error.h"
+
+namespace zoo {
+
+namespace {
+void check_rigid(const Eigen::Isometry3d& T, const std::string& what) {
+  if (!T.matrix().allFinite()) throw InvalidInput(what + " has a non-finite entry");
+  const Eigen::Matrix3d R = T.linear();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0)
+    throw InvalidInput(what + " is not a rotation plus translation");
+}
+}  // namespace
+
+void validate_export_scene(const ExportScene& s) {
+  validate_mesh(Mesh{s.V, s.F}, "export mesh '" + s.name + "'");
+  const Eigen::Index n = s.V.rows();
+  if (s.N.rows() != 0 && (s.N.rows() != n || !s.N.allFinite()))
+    throw InvalidInput("export mesh '" + s.name + "': normals missing, wrong count or non-finite");
+  if (s.bones.empty()) throw InvalidInput("export scene: has no bones");
+  std::set<std::string> names;
+  for (int b = 0; b < s.bone_count(); ++b) {
+    const ExportBone& B = s.bones[b];
+    if (B.name.empty() || !names.insert(B.name).second)
+      throw InvalidInput("export scene: bone " + std::to_string(b) + " has an empty or duplicate name '" + B.name + "'");
+    if (B.parent < -1 || B.parent >= s.bone_count() || B.parent == b)
+      throw InvalidInput("export scene: bone '" + B.name + "' has an invalid parent " + std::to_string(B.parent));
+    check_rigid(B.bind_global, "export scene: bind pose of bone '" + B.name + "'");
+    int steps = 0;  // walking up must reach a root within bone_count steps
+    for (int p = B.parent; p >= 0; p = s.bones[p].parent)
+      if (++steps > s.bone_count()) throw InvalidInput("export scene: bone '" + B.name + "' is on a parent cycle");
+  }
+  if (s.influence_bone.rows() != n || s.influence_weight.rows() != n ||
+      s.influence_bone.cols() != s.influence_weight.cols() || s.influence_bone.cols() < 1 ||
+      s.influence_bone.cols() > 8)
+    throw InvalidInput("export scene: skin weights must be #V by K with 1 <= K <= 8");
+  for (Eigen::Index v = 0; v < n; ++v) {
+    double sum = 0;
+    for (Eigen::Index k = 0; k < s.influence_weight.cols(); ++k) {
+      const double w = s.influence_weight(v, k);
+      const int b = s.influence_bone(v, k);
+      if (!std::isfinite(w) || w < 0)
+        throw InvalidInput("export scene: vertex " + std::to_string(v) + " has a negative or non-finite weight");
+      if (b < 0 || b >= s.bone_count())
+        throw InvalidInput("export scene: vertex " + std::to_string(v) + " names bone " + std::to_string(b) +
+                           ", which does not exist");
+      sum += w;
+    }
+    if (std::abs(sum - 1.0) > 1e-6)
+      throw InvalidInput("export scene: weights of vertex " + std::to_string(v) + " sum to " + std::to_string(sum));
+  }
+  if (!(s.fps > 0) || !std::isfinite(s.fps)) throw InvalidInput("export scene: fps must be positive");
+  if (s.frames.empty()) throw InvalidInput("export scene: the clip has no frames");
+  for (int k = 0; k < s.frame_count(); ++k) {
+    if (static_cast<int>(s.frames[k].size()) != s.bone_count())
+      throw InvalidInput("export scene: frame " + std::to_string(s.first_frame + k) + " has " +
+                         std::to_string(s.frames[k].size()) + " bone transforms for " +
+                         std::to_string(s.bone_count()) + " bones");
+    for (int b = 0; b < s.bone_count(); ++b)
+      check_rigid(s.frames[k][b], "export scene: frame " + std::to_string(s.first_frame + k) + ", bone '" +
+                                      s.bones[b].name + "'");
+  }
+  if (!s.baked_vertices.empty()) {
+    if (static_cast<int>(s.baked_vertices.size()) != s.frame_count())
+      throw InvalidInput("export scene: baked vertices given for some frames only");
+    for (const Points& P : s.baked_vertices)
+      if (P.rows() != n || !P.allFinite()) throw InvalidInput("export scene: a baked frame is non-finite or has the wrong size");
+  }
+}
+
+}  // namespace zoo
