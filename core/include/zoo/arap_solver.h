@@ -1,0 +1,110 @@
+#pragma once
+// As-Rigid-As-Possible deformation (Sorkine & Alexa 2007; spokes-and-rims energy of Chao et al. 2010),
+// in the libigl spirit: precompute once per constrained set, then solve many times, cheaply.
+//
+//   ArapSolver arap;
+//   arap.precompute(V, F, handles);          // weights, adjacency, sparse Cholesky of the free block
+//   Points P = V;                            // initial guess (e.g. the previous pose: warm start)
+//   ArapSolveStats s = arap.solve(targets, P, 10);
+//
+// Energies (p rest, p' deformed, e_ij = p_i − p_j, R_i ∈ SO(3) one per vertex):
+//   spokes:           E = Σ_i Σ_{j∈N(i)} w_ij ‖e'_ij − R_i e_ij‖²,           w_ij = ½(cot α_ij + cot β_ij)
+//   spokes-and-rims:  E = Σ_i Σ_{t∋i} Σ_{(j,k)∈t} c^t_jk ‖e'_jk − R_i e_jk‖², c^t_jk = ½ cot(angle of t opposite jk)
+// Both are minimised by flip-flop: the local step fits every R_i exactly (the rotation maximising ⟨R, M_i⟩,
+// M_i = Σ w e' eᵀ, warm-started from the previous R_i), the global step solves L p' = b for the free
+// vertices with the constrained rows moved to the right-hand side. L is the (clamped) cotangent Laplacian
+// of exactly the weights in the energy, so neither step can raise E: the energy never increases.
+//
+// The remedy for bad meshes (see docs/arap.md): with WeightPolicy::Clamped (the default) every weight is
+// clamped below at a small positive floor (cotangent.h) before anything is built — per edge for spokes,
+// per triangle corner for spokes-and-rims. Negative weights reward stretching an edge; on meshes with
+// many obtuse triangles (zoo cow ~14%, the original's bear 16%) the raw spokes energy then prefers folded,
+// flipped configurations. With positive weights every term penalises deviation from rigidity, L_ff is an
+// M-matrix (positive definite, non-positive off-diagonals) and the flips disappear (tests/core/arap_test).
+//
+// Threads: the local step and the right-hand side run in parallel (OpenMP) on meshes above a few thousand
+// vertices; the three back-substitutions run fused in one pass over the Cholesky factor.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "zoo/cotangent.h"
+#include "zoo/mesh.h"
+
+namespace zoo {
+
+enum class ArapEnergy {
+  Spokes,         ///< Sorkine & Alexa 2007: one rotation per vertex over its one-ring edges
+  SpokesAndRims,  ///< Chao et al. 2010: one rotation per vertex over all edges of its incident triangles
+};
+
+struct ArapOptions {
+  ArapEnergy energy = ArapEnergy::SpokesAndRims;
+  WeightPolicy weights = WeightPolicy::Clamped;  ///< Raw is for comparison only: it can flip triangles
+  /// Meshes with at least this many vertices use both cores for the local step and the right-hand side.
+  int parallel_threshold = 4000;
+};
+
+struct ArapSolveStats {
+  int iterations = 0;           ///< global steps done
+  std::vector<double> energy;   ///< E before the first global step, then after each: iterations + 1 values
+  double ms_total = 0;          ///< wall time of solve()
+  double ms_per_iteration = 0;  ///< ms_total / iterations (0 if no iteration)
+  bool converged = false;       ///< stopped because the relative energy decrease fell below the tolerance
+};
+
+class ArapSolver {
+ public:
+  ArapSolver();
+  ~ArapSolver();
+  ArapSolver(ArapSolver&&) noexcept;
+  ArapSolver& operator=(ArapSolver&&) noexcept;
+
+  /// Builds the weights and adjacency, and factors the free block of L.
+  /// @param[in] V            #V by 3 rest positions (finite)
+  /// @param[in] F            #F by 3 triangles (indices into V; non-manifold edges allowed)
+  /// @param[in] constrained  #C distinct vertex indices whose positions solve() prescribes (#C >= 1)
+  /// @param[in] options      energy and weight policy
+  /// Vertices of a connected component without any constrained vertex are held at their initial-guess
+  /// position (the problem is otherwise singular there); held_vertices() lists them.
+  /// Throws InvalidInput naming the fault (non-finite vertex, bad index, duplicate or no constraint).
+  void precompute(const Points& V, const Triangles& F, const std::vector<int>& constrained,
+                  const ArapOptions& options = {});
+
+  /// Changes the constrained set, keeping weights and adjacency: only the factorisation is redone.
+  void set_constrained(const std::vector<int>& constrained);
+
+  /// Runs flip-flop iterations.
+  /// @param[in]     targets        #C by 3 positions of the constrained vertices, in the order given to precompute
+  /// @param[in,out] P              #V by 3 initial guess on input (constrained rows are overwritten by the
+  ///                               targets), the deformed positions on output
+  /// @param[in]     max_iterations global steps at most (>= 0)
+  /// @param[in]     tolerance      stop when (E_prev − E) <= tolerance · E_prev (0: run all iterations)
+  /// Allocation-free after the first call. Rotations are kept between calls (warm start).
+  /// Throws InvalidInput on a non-finite target or initial guess, or on wrong sizes.
+  ArapSolveStats solve(const Points& targets, Points& P, int max_iterations = 10, double tolerance = 0.0);
+
+  /// Energy of positions P with their best-fitting rotations (does not change the solver's state).
+  double energy(const Points& P) const;
+
+  /// Per-vertex rotations of the last solve (#V, identity before the first).
+  const std::vector<Eigen::Matrix3d>& rotations() const;
+  /// Forget the warm start: rotations back to identity.
+  void reset_rotations();
+
+  int vertex_count() const;
+  const std::vector<int>& constrained() const;
+  const std::vector<int>& held_vertices() const;
+  double precompute_ms() const;  ///< time of the last precompute / set_constrained
+  const ArapOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Fits the rotation R ∈ SO(3) maximising ⟨R, M⟩_F = tr(Rᵀ M) (det R = +1 always), starting from R.
+/// Warm-started iterative ascent (Müller et al. 2016) with an exact SVD fallback; exposed for tests.
+void fit_rotation(const Eigen::Matrix3d& M, Eigen::Matrix3d& R);
+
+}  // namespace zoo

@@ -1,0 +1,580 @@
+#include "zoo/arap_solver.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "zoo/error.h"
+
+namespace zoo {
+
+// ---------------------------------------------------------------------------------------------------------
+// Rotation fit: maximise f(R) = tr(Rᵀ M) over SO(3).
+// With R ← exp([ω]×) R and B = M Rᵀ: gradient g = axial(B − Bᵀ), Hessian H = tr(B) I − sym(B) (exact at any R).
+// Newton steps ω = H⁻¹ g converge quadratically from a warm start; where H is not positive definite (far
+// from the optimum, or a rank-deficient M) we take Müller et al.'s step ω = g / |tr B|, which always ascends.
+// The state is a unit quaternion, so R stays exactly orthonormal (det +1) however many updates it sees.
+// ---------------------------------------------------------------------------------------------------------
+namespace {
+
+inline bool solve_spd3(const Eigen::Matrix3d& H, const Eigen::Vector3d& g, double tol, Eigen::Vector3d& x) {
+  // Cholesky of a 3×3; false if not positive definite (pivot below tol).
+  const double l00s = H(0, 0);
+  if (!(l00s > tol)) return false;
+  const double l00 = std::sqrt(l00s);
+  const double l10 = H(1, 0) / l00, l20 = H(2, 0) / l00;
+  const double l11s = H(1, 1) - l10 * l10;
+  if (!(l11s > tol)) return false;
+  const double l11 = std::sqrt(l11s);
+  const double l21 = (H(2, 1) - l20 * l10) / l11;
+  const double l22s = H(2, 2) - l20 * l20 - l21 * l21;
+  if (!(l22s > tol)) return false;
+  const double l22 = std::sqrt(l22s);
+  const double y0 = g[0] / l00, y1 = (g[1] - l10 * y0) / l11, y2 = (g[2] - l20 * y0 - l21 * y1) / l22;
+  x[2] = y2 / l22;
+  x[1] = (y1 - l21 * x[2]) / l11;
+  x[0] = (y0 - l10 * x[1] - l20 * x[2]) / l00;
+  return true;
+}
+
+inline Eigen::Quaterniond exp_quaternion(const Eigen::Vector3d& w) {
+  const double theta = w.norm();
+  const double half = 0.5 * theta;
+  double s;  // sin(θ/2) / θ
+  double c;
+  if (theta < 1e-4) {
+    s = 0.5 - theta * theta / 48.0;
+    c = 1.0 - theta * theta / 8.0;
+  } else {
+    s = std::sin(half) / theta;
+    c = std::cos(half);
+  }
+  return Eigen::Quaterniond(c, s * w.x(), s * w.y(), s * w.z());
+}
+
+void fit_rotation_svd(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d U = svd.matrixU();
+  const Eigen::Matrix3d V = svd.matrixV();
+  // M = U Σ Vᵀ; argmax tr(Rᵀ M) = U Vᵀ, with the sign of the smallest singular direction flipped if needed.
+  if ((U * V.transpose()).determinant() < 0) U.col(2) *= -1.0;
+  R = U * V.transpose();
+}
+
+}  // namespace
+
+void fit_rotation(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
+  const double scale = M.cwiseAbs().sum();
+  if (!(scale > 1e-300) || !std::isfinite(scale)) return;  // no information: keep the warm start
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  for (int it = 0; it < 24; ++it) {
+    const Eigen::Matrix3d Rq = q.toRotationMatrix();
+    const Eigen::Matrix3d B = M * Rq.transpose();
+    const Eigen::Vector3d g(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
+    const double tr = B.trace();
+    Eigen::Matrix3d H = -0.5 * (B + B.transpose());
+    H.diagonal().array() += tr;
+    Eigen::Vector3d w;
+    if (!(tr > 0) || !solve_spd3(H, g, 1e-10 * scale, w)) w = g / (std::abs(tr) + 1e-12 * scale);
+    const double step = w.norm();
+    if (step > 1.0) w *= 1.0 / step;  // trust region: at most one radian per step
+    q = exp_quaternion(w) * q;
+    q.normalize();
+    if (step < 1e-13) {
+      R = q.toRotationMatrix();
+      return;
+    }
+  }
+  fit_rotation_svd(M, R);  // slow convergence (nearly degenerate M): exact answer instead
+}
+
+// ---------------------------------------------------------------------------------------------------------
+
+using RowPoints = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+struct ArapSolver::Impl {
+  ArapOptions opt;
+  int n = 0;
+  Points rest;
+  Triangles F;
+  bool parallel = false;
+
+  // Spokes: one-ring CSR (i → j), weight and rest edge e_ij = p_i − p_j.
+  std::vector<int> adj_start, adj_j;
+  std::vector<double> adj_w;
+  std::vector<Eigen::Vector3d> adj_e;
+  std::vector<Eigen::Vector3d> spoke_sum;  // Σ_j w_ij e_ij (constant)
+  // Spokes-and-rims: per triangle corner weights c_k (edge opposite corner k) and rest edges e_k.
+  std::vector<Eigen::Vector3d> tri_c;
+  std::vector<Eigen::Matrix3d> tri_e;  // column k = e_k = p_{k+1} − p_{k+2}
+  std::vector<int> vt_start, vt_tri, vt_corner;
+  // Per vertex Σ w |e|² of its cell (constant part of the energy).
+  std::vector<double> rest_sq;
+
+  Eigen::SparseMatrix<double> L;  // n × n, the Laplacian of the weights above
+
+  // Partition: fixed = user constraints then held vertices.
+  std::vector<int> constrained, held, fixed, free_vertices;
+  std::vector<int> free_index, fixed_index;  // per vertex, -1 when not in that set
+  std::vector<int> lfc_start, lfc_col;       // per free row: L(i, fixed) entries
+  std::vector<double> lfc_val;
+
+  // LDLᵀ of P L_ff Pᵀ: strictly lower L in CSC, 1/D, permutation.
+  std::vector<int> Lp, Li, perm;
+  std::vector<double> Lx, Dinv;
+  double precompute_ms = 0;
+
+  // State and scratch (sized once).
+  std::vector<Eigen::Matrix3d> R;
+  std::vector<Eigen::Matrix3d> tri_T;  // per triangle Σ c e' eᵀ (local step) / per-corner rhs parts
+  std::vector<double> tri_s;
+  std::vector<Eigen::Vector3d> tri_g;  // 3 per triangle
+  RowPoints b, y, xfix;
+
+  void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
+  void factor(const std::vector<int>& c);
+  double local_step(const Points& P, std::vector<Eigen::Matrix3d>& Rot);
+  void global_step(Points& P);
+  void check_constraints(const std::vector<int>& c) const;
+};
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double clamp_floor(const std::vector<double>& w) {
+  double sum = 0;
+  size_t count = 0;
+  for (double x : w)
+    if (x > 0) sum += x, ++count;
+  return count ? kClampRelativeFloor * sum / static_cast<double>(count) : 1e-8;
+}
+}  // namespace
+
+void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOptions& o) {
+  opt = o;
+  n = static_cast<int>(V.rows());
+  if (n == 0) throw InvalidInput("ARAP: the mesh has no vertices");
+  if (Fin.rows() == 0) throw InvalidInput("ARAP: the mesh has no triangles");
+  for (int i = 0; i < n; ++i)
+    if (!V.row(i).allFinite()) throw InvalidInput("ARAP: rest vertex " + std::to_string(i) + " is not finite");
+  for (Eigen::Index f = 0; f < Fin.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (Fin(f, k) < 0 || Fin(f, k) >= n)
+        throw InvalidInput("ARAP: triangle " + std::to_string(f) + " refers to vertex " + std::to_string(Fin(f, k)) +
+                           " of " + std::to_string(n));
+  rest = V;
+  F = Fin;
+  parallel = n >= opt.parallel_threshold;
+  const int nf = static_cast<int>(F.rows());
+  const auto C = corner_cotangents(V, F);  // finite, |cot| bounded
+
+  std::vector<Eigen::Triplet<double>> trip;
+  rest_sq.assign(n, 0.0);
+  if (opt.energy == ArapEnergy::SpokesAndRims) {
+    std::vector<double> c(static_cast<size_t>(nf) * 3);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) c[3 * f + k] = 0.5 * C(f, k);
+    if (opt.weights == WeightPolicy::Clamped) {
+      const double fl = clamp_floor(c);
+      for (double& x : c) x = std::max(x, fl);
+    }
+    tri_c.resize(nf);
+    tri_e.resize(nf);
+    for (int f = 0; f < nf; ++f) {
+      double sq = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
+        const double w = c[3 * f + k];
+        tri_c[f][k] = w;
+        tri_e[f].col(k) = (V.row(i) - V.row(j)).transpose();
+        sq += w * tri_e[f].col(k).squaredNorm();
+        trip.emplace_back(i, j, -w);
+        trip.emplace_back(j, i, -w);
+        trip.emplace_back(i, i, w);
+        trip.emplace_back(j, j, w);
+      }
+      for (int k = 0; k < 3; ++k) rest_sq[F(f, k)] += sq;
+    }
+    // vertex → (triangle, corner)
+    vt_start.assign(n + 1, 0);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) ++vt_start[F(f, k) + 1];
+    std::partial_sum(vt_start.begin(), vt_start.end(), vt_start.begin());
+    vt_tri.resize(vt_start[n]);
+    vt_corner.resize(vt_start[n]);
+    std::vector<int> fill(vt_start.begin(), vt_start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int p = fill[F(f, k)]++;
+        vt_tri[p] = f;
+        vt_corner[p] = k;
+      }
+    tri_T.resize(nf);
+    tri_s.resize(nf);
+    tri_g.resize(static_cast<size_t>(nf) * 3);
+  } else {
+    // Undirected edge weights w_ij = Σ_t ½ cot, merged; then clamped.
+    struct E {
+      int i, j;
+      double w;
+    };
+    std::vector<E> e;
+    e.reserve(static_cast<size_t>(nf) * 3);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
+        if (i > j) std::swap(i, j);
+        e.push_back({i, j, 0.5 * C(f, k)});
+      }
+    std::sort(e.begin(), e.end(), [](const E& a, const E& b2) { return a.i != b2.i ? a.i < b2.i : a.j < b2.j; });
+    std::vector<E> m;
+    for (const E& x : e) {
+      if (!m.empty() && m.back().i == x.i && m.back().j == x.j)
+        m.back().w += x.w;
+      else
+        m.push_back(x);
+    }
+    if (opt.weights == WeightPolicy::Clamped) {
+      std::vector<double> ws(m.size());
+      for (size_t k = 0; k < m.size(); ++k) ws[k] = m[k].w;
+      const double fl = clamp_floor(ws);
+      for (E& x : m) x.w = std::max(x.w, fl);
+    }
+    adj_start.assign(n + 1, 0);
+    for (const E& x : m) ++adj_start[x.i + 1], ++adj_start[x.j + 1];
+    std::partial_sum(adj_start.begin(), adj_start.end(), adj_start.begin());
+    adj_j.resize(adj_start[n]);
+    adj_w.resize(adj_start[n]);
+    adj_e.resize(adj_start[n]);
+    std::vector<int> fill(adj_start.begin(), adj_start.end() - 1);
+    for (const E& x : m) {
+      const Eigen::Vector3d eij = (V.row(x.i) - V.row(x.j)).transpose();
+      int p = fill[x.i]++;
+      adj_j[p] = x.j, adj_w[p] = x.w, adj_e[p] = eij;
+      p = fill[x.j]++;
+      adj_j[p] = x.i, adj_w[p] = x.w, adj_e[p] = -eij;
+      trip.emplace_back(x.i, x.j, -x.w);
+      trip.emplace_back(x.j, x.i, -x.w);
+      trip.emplace_back(x.i, x.i, x.w);
+      trip.emplace_back(x.j, x.j, x.w);
+    }
+    spoke_sum.assign(n, Eigen::Vector3d::Zero());
+    for (int i = 0; i < n; ++i)
+      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) {
+        spoke_sum[i] += adj_w[p] * adj_e[p];
+        rest_sq[i] += adj_w[p] * adj_e[p].squaredNorm();
+      }
+  }
+  L.resize(n, n);
+  L.setFromTriplets(trip.begin(), trip.end());
+  R.assign(n, Eigen::Matrix3d::Identity());
+  b.resize(n, 3);
+}
+
+void ArapSolver::Impl::check_constraints(const std::vector<int>& c) const {
+  if (c.empty()) throw InvalidInput("ARAP: needs at least one constrained vertex");
+  std::vector<char> seen(n, 0);
+  for (int v : c) {
+    if (v < 0 || v >= n)
+      throw InvalidInput("ARAP: constrained vertex " + std::to_string(v) + " is out of range (mesh has " +
+                         std::to_string(n) + " vertices)");
+    if (seen[v]) throw InvalidInput("ARAP: vertex " + std::to_string(v) + " is constrained twice");
+    seen[v] = 1;
+  }
+}
+
+void ArapSolver::Impl::factor(const std::vector<int>& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_constraints(c);
+  constrained = c;
+
+  // Connected components (over triangles); those without a constraint are held in place.
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 1; k < 3; ++k) {
+      const int a = find(F(f, 0)), bb = find(F(f, k));
+      if (a != bb) parent[a] = bb;
+    }
+  std::vector<char> anchored(n, 0);
+  for (int v : c) anchored[find(v)] = 1;
+  std::vector<char> is_fixed(n, 0);
+  for (int v : c) is_fixed[v] = 1;
+  held.clear();
+  for (int v = 0; v < n; ++v)
+    if (!anchored[find(v)] && !is_fixed[v]) held.push_back(v), is_fixed[v] = 1;
+
+  fixed = constrained;
+  fixed.insert(fixed.end(), held.begin(), held.end());
+  fixed_index.assign(n, -1);
+  for (size_t k = 0; k < fixed.size(); ++k) fixed_index[fixed[k]] = static_cast<int>(k);
+  free_vertices.clear();
+  free_index.assign(n, -1);
+  for (int v = 0; v < n; ++v)
+    if (!is_fixed[v]) free_index[v] = static_cast<int>(free_vertices.size()), free_vertices.push_back(v);
+  const int nfree = static_cast<int>(free_vertices.size());
+
+  // L_ff and the L_fc rows.
+  std::vector<Eigen::Triplet<double>> trip;
+  lfc_start.assign(nfree + 1, 0);
+  lfc_col.clear();
+  lfc_val.clear();
+  for (int r = 0; r < nfree; ++r) {
+    const int i = free_vertices[r];
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {  // column i == row i (symmetric)
+      const int j = static_cast<int>(it.row());
+      if (free_index[j] >= 0)
+        trip.emplace_back(r, free_index[j], it.value());
+      else
+        lfc_col.push_back(fixed_index[j]), lfc_val.push_back(it.value());
+    }
+    lfc_start[r + 1] = static_cast<int>(lfc_col.size());
+  }
+  Lp.assign(1, 0);
+  Li.clear();
+  Lx.clear();
+  Dinv.clear();
+  perm.clear();
+  if (nfree > 0) {
+    Eigen::SparseMatrix<double> Lff(nfree, nfree);
+    Lff.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(Lff);
+    if (ldlt.info() != Eigen::Success) throw Error("ARAP: the Laplacian could not be factored");
+    const Eigen::VectorXd D = ldlt.vectorD();
+    const double dmax = D.cwiseAbs().maxCoeff();
+    for (int k = 0; k < nfree; ++k)
+      if (!(D[k] > 1e-14 * dmax)) throw Error("ARAP: the Laplacian is singular (a vertex is not connected to any constraint)");
+    Dinv.resize(nfree);
+    for (int k = 0; k < nfree; ++k) Dinv[k] = 1.0 / D[k];
+    const auto& Lm = ldlt.matrixL().nestedExpression();  // unit lower; keep the strictly lower entries
+    Lp.assign(nfree + 1, 0);
+    for (int j = 0; j < nfree; ++j) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(Lm, j); it; ++it)
+        if (it.row() > j) Li.push_back(static_cast<int>(it.row())), Lx.push_back(it.value());
+      Lp[j + 1] = static_cast<int>(Li.size());
+    }
+    perm.resize(nfree);
+    for (int k = 0; k < nfree; ++k) perm[k] = ldlt.permutationP().indices()[k];
+  }
+  y.resize(nfree, 3);
+  xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
+  precompute_ms = ms_since(t0);
+}
+
+double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Matrix3d>& Rot) {
+  double E = 0;
+  if (opt.energy == ArapEnergy::Spokes) {
+#pragma omp parallel for schedule(static) reduction(+ : E) if (parallel)
+    for (int i = 0; i < n; ++i) {
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      double s = 0;
+      const Eigen::Vector3d pi = P.row(i).transpose();
+      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) {
+        const Eigen::Vector3d ed = pi - P.row(adj_j[p]).transpose();
+        const Eigen::Vector3d we = adj_w[p] * ed;
+        M.noalias() += we * adj_e[p].transpose();
+        s += we.dot(ed);
+      }
+      fit_rotation(M, Rot[i]);
+      E += s + rest_sq[i] - 2.0 * (Rot[i].cwiseProduct(M)).sum();
+    }
+  } else {
+    const int nf = static_cast<int>(F.rows());
+#pragma omp parallel if (parallel)
+    {
+#pragma omp for schedule(static)
+      for (int f = 0; f < nf; ++f) {
+        Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
+        double s = 0;
+        for (int k = 0; k < 3; ++k) {
+          const Eigen::Vector3d ed = (P.row(F(f, (k + 1) % 3)) - P.row(F(f, (k + 2) % 3))).transpose();
+          const Eigen::Vector3d we = tri_c[f][k] * ed;
+          T.noalias() += we * tri_e[f].col(k).transpose();
+          s += we.dot(ed);
+        }
+        tri_T[f] = T;
+        tri_s[f] = s;
+      }
+#pragma omp for schedule(static) reduction(+ : E)
+      for (int i = 0; i < n; ++i) {
+        Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+        double s = 0;
+        for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) {
+          M += tri_T[vt_tri[p]];
+          s += tri_s[vt_tri[p]];
+        }
+        fit_rotation(M, Rot[i]);
+        E += s + rest_sq[i] - 2.0 * (Rot[i].cwiseProduct(M)).sum();
+      }
+    }
+  }
+  return std::max(E, 0.0);  // exact arithmetic gives E >= 0; clip rounding noise
+}
+
+void ArapSolver::Impl::global_step(Points& P) {
+  const int nfree = static_cast<int>(free_vertices.size());
+  if (nfree == 0) return;
+  // Right-hand side b (rows of free vertices only are needed).
+  if (opt.energy == ArapEnergy::Spokes) {
+#pragma omp parallel for schedule(static) if (parallel)
+    for (int r = 0; r < nfree; ++r) {
+      const int i = free_vertices[r];
+      Eigen::Vector3d acc = R[i] * spoke_sum[i];
+      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) acc.noalias() += R[adj_j[p]] * (adj_w[p] * adj_e[p]);
+      b.row(i) = 0.5 * acc.transpose();
+    }
+  } else {
+    const int nf = static_cast<int>(F.rows());
+#pragma omp parallel if (parallel)
+    {
+#pragma omp for schedule(static)
+      for (int f = 0; f < nf; ++f) {
+        const Eigen::Matrix3d Rbar = (R[F(f, 0)] + R[F(f, 1)] + R[F(f, 2)]) * (1.0 / 3.0);
+        const Eigen::Matrix3d fk = Rbar * (tri_e[f] * tri_c[f].asDiagonal());  // column k = c_k R̄ e_k
+        for (int m = 0; m < 3; ++m) tri_g[3 * f + m] = fk.col((m + 2) % 3) - fk.col((m + 1) % 3);
+      }
+#pragma omp for schedule(static)
+      for (int r = 0; r < nfree; ++r) {
+        const int i = free_vertices[r];
+        Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+        for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) acc += tri_g[3 * vt_tri[p] + vt_corner[p]];
+        b.row(i) = acc.transpose();
+      }
+    }
+  }
+  // y = P (b_f − L_fc x_fix), permuted into elimination order.
+  for (int r = 0; r < nfree; ++r) {
+    Eigen::RowVector3d acc = b.row(free_vertices[r]);
+    for (int p = lfc_start[r]; p < lfc_start[r + 1]; ++p) acc -= lfc_val[p] * xfix.row(lfc_col[p]);
+    y.row(perm[r]) = acc;
+  }
+  // Fused solve of L D Lᵀ z = y for the three coordinates in one pass over the factor.
+  double* Y = y.data();
+  for (int j = 0; j < nfree; ++j) {
+    const double y0 = Y[3 * j], y1 = Y[3 * j + 1], y2 = Y[3 * j + 2];
+    for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
+      double* yi = Y + 3 * Li[p];
+      const double l = Lx[p];
+      yi[0] -= l * y0;
+      yi[1] -= l * y1;
+      yi[2] -= l * y2;
+    }
+  }
+  for (int j = 0; j < nfree; ++j) {
+    Y[3 * j] *= Dinv[j];
+    Y[3 * j + 1] *= Dinv[j];
+    Y[3 * j + 2] *= Dinv[j];
+  }
+  for (int j = nfree - 1; j >= 0; --j) {
+    double a0 = Y[3 * j], a1 = Y[3 * j + 1], a2 = Y[3 * j + 2];
+    for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
+      const double* yi = Y + 3 * Li[p];
+      const double l = Lx[p];
+      a0 -= l * yi[0];
+      a1 -= l * yi[1];
+      a2 -= l * yi[2];
+    }
+    Y[3 * j] = a0, Y[3 * j + 1] = a1, Y[3 * j + 2] = a2;
+  }
+  for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+
+ArapSolver::ArapSolver() : impl_(std::make_unique<Impl>()) {}
+ArapSolver::~ArapSolver() = default;
+ArapSolver::ArapSolver(ArapSolver&&) noexcept = default;
+ArapSolver& ArapSolver::operator=(ArapSolver&&) noexcept = default;
+
+void ArapSolver::precompute(const Points& V, const Triangles& F, const std::vector<int>& constrained,
+                            const ArapOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto fresh = std::make_unique<Impl>();
+  fresh->build(V, F, options);
+  fresh->factor(constrained);
+  fresh->precompute_ms = ms_since(t0);
+  impl_ = std::move(fresh);  // the old state survives a failed precompute
+}
+
+void ArapSolver::set_constrained(const std::vector<int>& constrained) {
+  if (impl_->n == 0) throw InvalidInput("ARAP: set_constrained before precompute");
+  impl_->check_constraints(constrained);
+  impl_->factor(constrained);
+}
+
+ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_iterations, double tolerance) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  if (m.n == 0) throw InvalidInput("ARAP: solve before precompute");
+  if (P.rows() != m.n)
+    throw InvalidInput("ARAP: initial guess has " + std::to_string(P.rows()) + " rows for " + std::to_string(m.n) +
+                       " vertices");
+  if (targets.rows() != static_cast<Eigen::Index>(m.constrained.size()))
+    throw InvalidInput("ARAP: " + std::to_string(targets.rows()) + " targets for " +
+                       std::to_string(m.constrained.size()) + " constrained vertices");
+  if (max_iterations < 0) throw InvalidInput("ARAP: negative iteration count");
+  if (!(tolerance >= 0)) throw InvalidInput("ARAP: tolerance must be >= 0");
+  for (Eigen::Index k = 0; k < targets.rows(); ++k)
+    if (!targets.row(k).allFinite())
+      throw InvalidInput("ARAP: target of constrained vertex " + std::to_string(m.constrained[k]) + " is not finite");
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    if (!P.row(i).allFinite()) throw InvalidInput("ARAP: initial guess of vertex " + std::to_string(i) + " is not finite");
+
+  const size_t nc = m.constrained.size();
+  for (size_t k = 0; k < nc; ++k) {
+    m.xfix.row(static_cast<Eigen::Index>(k)) = targets.row(static_cast<Eigen::Index>(k));
+    P.row(m.constrained[k]) = targets.row(static_cast<Eigen::Index>(k));
+  }
+  for (size_t k = 0; k < m.held.size(); ++k) m.xfix.row(static_cast<Eigen::Index>(nc + k)) = P.row(m.held[k]);
+
+  ArapSolveStats stats;
+  stats.energy.reserve(static_cast<size_t>(max_iterations) + 1);
+  double E = m.local_step(P, m.R);
+  stats.energy.push_back(E);
+  for (int it = 0; it < max_iterations; ++it) {
+    m.global_step(P);
+    const double E_new = m.local_step(P, m.R);
+    stats.energy.push_back(E_new);
+    ++stats.iterations;
+    const double decrease = E - E_new;
+    E = E_new;
+    if (tolerance > 0 && decrease <= tolerance * (E + decrease)) {  // tolerance 0: all iterations
+      stats.converged = true;
+      break;
+    }
+  }
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    if (!P.row(i).allFinite()) throw Error("ARAP: the solve produced a non-finite position (vertex " + std::to_string(i) + ")");
+  stats.ms_total = ms_since(t0);
+  stats.ms_per_iteration = stats.iterations ? stats.ms_total / stats.iterations : 0.0;
+  return stats;
+}
+
+double ArapSolver::energy(const Points& P) const {
+  if (P.rows() != impl_->n) throw InvalidInput("ARAP: energy of a position set of the wrong size");
+  std::vector<Eigen::Matrix3d> Rot = impl_->R;
+  // local_step is logically const here: it only writes the scratch buffers and the rotations we pass.
+  return const_cast<Impl&>(*impl_).local_step(P, Rot);
+}
+
+const std::vector<Eigen::Matrix3d>& ArapSolver::rotations() const { return impl_->R; }
+void ArapSolver::reset_rotations() { impl_->R.assign(impl_->n, Eigen::Matrix3d::Identity()); }
+int ArapSolver::vertex_count() const { return impl_->n; }
+const std::vector<int>& ArapSolver::constrained() const { return impl_->constrained; }
+const std::vector<int>& ArapSolver::held_vertices() const { return impl_->held; }
+double ArapSolver::precompute_ms() const { return impl_->precompute_ms; }
+const ArapOptions& ArapSolver::options() const { return impl_->opt; }
+
+}  // namespace zoo
