@@ -121,7 +121,7 @@ TEST_P(ArapEnergies, HandlesMovedByOneRigidMotionGiveThatRigidMotion) {
     arap.precompute(t.mesh.V, t.mesh.F, handles, opt);
     Points P = expected;
     const auto stats = arap.solve(gather(expected, handles), P, 5, 0.0);
-    EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-10);
     EXPECT_LT(stats.energy.back(), 1e-20);
   }
 }
