@@ -11,7 +11,7 @@
 namespace zoo::cli {
 namespace {
 
-const char* kUsage = "usage: zooworld-cli info MESH [--json]";
+const char* kUsage = "zooworld-cli info MESH [--json]";
 
 int run_info(const std::vector<std::string>& argv) {
   Args args(argv, {"json"});
@@ -86,7 +86,7 @@ int run_info(const std::vector<std::string>& argv) {
 }
 
 ZOO_COMMAND("info", "print vertex/face counts, bounding box and topology/quality statistics of a mesh",
-            std::string(kUsage) +
+            "usage: " + std::string(kUsage) +
                 "\n\n"
                 "Reads MESH (.off .obj .ply .stl, or anything Assimp reads: .fbx .gltf .glb .dae ...; all meshes\n"
                 "of a scene merged in world space) and prints:\n"

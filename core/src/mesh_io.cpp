@@ -274,18 +274,21 @@ Mesh parse_off(const std::string& path, std::string_view text, MeshReadReport& r
       throw ParseError(path, lines.number(),
                        "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces (truncated?)");
     auto face = [f] { return "face " + std::to_string(f); };
-    long long n = 0;
-    if (!parse_int(tok[0], n)) {
-      std::string hint;
+    // The first "face" line looking like a vertex line means the header's vertex count is too small.
+    auto hint = [&]() -> std::string {
       double x;
-      if (f == 0 && parse_double(tok[0], x))
-        hint = " (a vertex line? the vertex count in the header, " + std::to_string(nv) + ", may be too small)";
-      throw ParseError(path, lines.number(), face() + ": vertex count '" + shown(tok[0]) + "' is not an integer" + hint);
-    }
-    if (n < 3) throw ParseError(path, lines.number(), face() + " has " + std::to_string(n) + " vertices (at least 3 needed)");
+      if (f != 0 || tok.size() != 3 || !std::all_of(tok.begin(), tok.end(), [&](std::string_view t) { return parse_double(t, x); }))
+        return {};
+      return " (a vertex line? the vertex count in the header, " + std::to_string(nv) + ", may be too small)";
+    };
+    long long n = 0;
+    if (!parse_int(tok[0], n))
+      throw ParseError(path, lines.number(), face() + ": vertex count '" + shown(tok[0]) + "' is not an integer" + hint());
+    if (n < 3)
+      throw ParseError(path, lines.number(), face() + " has " + std::to_string(n) + " vertices (at least 3 needed)" + hint());
     if (static_cast<long long>(tok.size()) - 1 < n)
       throw ParseError(path, lines.number(), face() + ": expects " + std::to_string(n) + " vertex indices, found " +
-                                                 std::to_string(tok.size() - 1));
+                                                 std::to_string(tok.size() - 1) + hint());
     idx.resize(static_cast<size_t>(n));
     for (long long k = 0; k < n; ++k) {
       long long v = 0;
