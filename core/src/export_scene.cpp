@@ -72,4 +72,35 @@ void validate_export_scene(const ExportScene& s) {
   }
 }
 
+Points skin_frame_lbs(const ExportScene& s, int frame_index) {
+  if (frame_index < 0 || frame_index >= s.frame_count())
+    throw InvalidInput("skin_frame_lbs: frame index " + std::to_string(frame_index) + " is outside 0.." +
+                       std::to_string(s.frame_count() - 1));
+  const std::vector<Eigen::Isometry3d>& pose = s.frames[static_cast<size_t>(frame_index)];
+  if (static_cast<int>(pose.size()) != s.bone_count())
+    throw InvalidInput("skin_frame_lbs: frame index " + std::to_string(frame_index) + " has " +
+                       std::to_string(pose.size()) + " bone transforms for " + std::to_string(s.bone_count()) +
+                       " bones");
+  if (s.influence_bone.rows() != s.V.rows() || s.influence_weight.rows() != s.V.rows() ||
+      s.influence_bone.cols() != s.influence_weight.cols() ||
+      (s.influence_bone.size() > 0 &&
+       (s.influence_bone.minCoeff() < 0 || s.influence_bone.maxCoeff() >= s.bone_count())))
+    throw InvalidInput("skin_frame_lbs: skin weights do not match the mesh and bones");
+  std::vector<Eigen::Matrix<double, 3, 4>> M(pose.size());
+  for (size_t b = 0; b < pose.size(); ++b) M[b] = (pose[b] * s.bones[b].bind_global.inverse()).matrix().topRows<3>();
+  const Eigen::Index n = s.V.rows(), K = s.influence_weight.cols();
+  Points out(n, 3);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Eigen::Vector4d p(s.V(v, 0), s.V(v, 1), s.V(v, 2), 1.0);
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    for (Eigen::Index k = 0; k < K; ++k) {
+      const double w = s.influence_weight(v, k);
+      if (w != 0.0) q += w * (M[static_cast<size_t>(s.influence_bone(v, k))] * p);
+    }
+    out.row(v) = q.transpose();
+  }
+  return out;
+}
+
 }  // namespace zoo

@@ -55,4 +55,13 @@ struct ExportScene {
 /// duplicate bone names, a frame with the wrong bone count, a non-finite or non-rigid transform, fps <= 0.
 void validate_export_scene(const ExportScene& scene);
 
+/// The skinned surface at one baked frame by linear blend skinning of the rest mesh:
+/// v' = Σ_k w_k · frames[frame_index][b_k] · bind_global[b_k]⁻¹ · v. What an FBX / glTF client computes from
+/// the exported skin, so exporters' interop tests compare against it.
+/// @param[in] scene        a scene that passes validate_export_scene (not re-checked here)
+/// @param[in] frame_index  index into scene.frames, 0 <= frame_index < frame_count() (not a frame number)
+/// @return #V by 3 positions in project coordinates
+/// Throws InvalidInput if frame_index is out of range, the frame has the wrong bone count or a bone index is bad.
+Points skin_frame_lbs(const ExportScene& scene, int frame_index);
+
 }  // namespace zoo
