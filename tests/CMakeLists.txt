@@ -19,6 +19,20 @@ foreach(src ${ZOO_CORE_TESTS})
   gtest_discover_tests(${name} PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# FBX export: fbx_export_test reads the files back with Assimp's importer; the "interop" test has Blender 3.4
+# import them headless and compare the evaluated mesh with the project's own skinning (skipped without Blender).
+if(TARGET fbx_export_test)
+  target_link_libraries(fbx_export_test PRIVATE assimp::assimp)
+endif()
+find_program(ZOO_BLENDER_EXECUTABLE blender)
+add_executable(fbx_blender_interop interop/fbx_blender_interop.cpp)
+target_link_libraries(fbx_blender_interop PRIVATE zoo::core)
+target_include_directories(fbx_blender_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME interop.blender_fbx
+  COMMAND fbx_blender_interop "${ZOO_BLENDER_EXECUTABLE}" ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_fbx_check.py
+          ${CMAKE_CURRENT_BINARY_DIR}/interop_fbx)
+set_tests_properties(interop.blender_fbx PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # CLI end-to-end tests run the real zooworld-cli binary.
 file(GLOB ZOO_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 foreach(src ${ZOO_CLI_TESTS})
