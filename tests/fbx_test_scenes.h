@@ -1,0 +1,102 @@
+#pragma once
+// Synthetic baked skinned animations for the exporter tests, the Blender interop check and the benchmark:
+// a tube along +Z (make_cylinder) with a chain of bones along its axis, weights blended linearly between
+// neighbouring bone centres, and a clip that bends, twists and moves it.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "zoo/export_scene.h"
+#include "zoo/primitives.h"
+
+namespace zoo::test {
+
+struct TubeSceneOptions {
+  int rings = 12;            ///< rings of the tube (rings + 1 vertex rings)
+  int segments = 12;         ///< vertices per ring
+  double radius = 0.2;
+  double length = 3.0;
+  int bones = 3;             ///< chain along the axis, bone i's head at z = i * length / bones
+  int frames = 20;
+  double fps = 24.0;
+  int first_frame = 0;
+  UpAxis up = UpAxis::Y;
+  double metres_per_unit = 1.0;
+  double bend_degrees = 50;  ///< peak local bend of each bone
+  bool multi_root = false;   ///< declare the last chain bone a second root (its globals stay the same)
+  bool unused_bone = false;  ///< add a leaf bone "unused" at the tip that no vertex uses
+  bool rotated_rest = false; ///< bone frames at rest rotated (Blender-like: local Y along the bone) instead of identity
+  bool spin = false;         ///< the root also spins about the tube axis by 90° per frame (Euler unwrapping)
+  int influences = 4;        ///< K columns of the skin (2 used, the rest padding with weight 0)
+};
+
+inline ExportScene make_tube_scene(const TubeSceneOptions& o) {
+  ExportScene s;
+  s.name = "tube";
+  s.up = o.up;
+  s.metres_per_unit = o.metres_per_unit;
+  s.fps = o.fps;
+  s.first_frame = o.first_frame;
+  const Mesh m = make_cylinder(o.radius, o.length, o.rings, o.segments);
+  s.V = m.V;
+  s.F = m.F;
+  const int nb = o.bones + (o.unused_bone ? 1 : 0);
+  const double seg = o.length / o.bones;
+  // Rest frame rotation of every bone (the rig's choice; the skin does not depend on it).
+  Eigen::Matrix3d rest_rot = Eigen::Matrix3d::Identity();
+  if (o.rotated_rest)
+    rest_rot = Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+               Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (int b = 0; b < nb; ++b) {
+    ExportBone bone;
+    bone.name = b < o.bones ? "bone" + std::to_string(b) : std::string("unused");
+    bone.parent = b == 0 ? -1 : b - 1;
+    if (o.multi_root && b == o.bones - 1 && b > 0) bone.parent = -1;
+    bone.bind_global = Eigen::Isometry3d::Identity();
+    bone.bind_global.translation() = Eigen::Vector3d(0, 0, b * seg);
+    bone.bind_global.linear() = rest_rot;
+    s.bones.push_back(bone);
+  }
+  // Weights: linear between the centres of neighbouring bones.
+  const Eigen::Index n = s.V.rows();
+  s.influence_bone.setZero(n, o.influences);
+  s.influence_weight.setZero(n, o.influences);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const double u = std::clamp(s.V(v, 2) / seg - 0.5, 0.0, o.bones - 1.0);
+    const int b0 = std::min(static_cast<int>(std::floor(u)), o.bones - 1);
+    const int b1 = std::min(b0 + 1, o.bones - 1);
+    const double t = u - b0;
+    s.influence_bone(v, 0) = b0;
+    s.influence_weight(v, 0) = b1 == b0 ? 1.0 : 1.0 - t;
+    if (o.influences > 1 && b1 != b0) {
+      s.influence_bone(v, 1) = b1;
+      s.influence_weight(v, 1) = t;
+    }
+  }
+  // Clip: each bone bends about its local X and Y, twists a little, the root moves.
+  const double deg = std::numbers::pi / 180;
+  for (int k = 0; k < o.frames; ++k) {
+    const double ph = 2 * std::numbers::pi * k / std::max(1, o.frames - 1);
+    std::vector<Eigen::Isometry3d> pose(nb);  // bone frames without the rest rotation
+    for (int b = 0; b < nb; ++b) {
+      Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+      local.translation() = b == 0 ? Eigen::Vector3d(0.3 * std::sin(ph), 0.1 * k / std::max(1, o.frames), 0.2 * std::cos(ph))
+                                   : Eigen::Vector3d(0, 0, seg);
+      const double a = o.bend_degrees * deg * std::sin(ph + 0.7 * b);
+      local.linear() = (Eigen::AngleAxisd(b == 0 && o.spin ? 90 * deg * k : 0.25 * a, Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(0.5 * a, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
+                           .toRotationMatrix();
+      pose[b] = b == 0 ? local : pose[b - 1] * local;
+    }
+    std::vector<Eigen::Isometry3d> frame(nb);
+    for (int b = 0; b < nb; ++b) {
+      frame[b] = pose[b];
+      frame[b].linear() = pose[b].linear() * rest_rot;
+    }
+    s.frames.push_back(frame);
+  }
+  return s;
+}
+
+}  // namespace zoo::test
