@@ -1,0 +1,383 @@
+#include "zoo/bone_heat.h"
+
+#include <embree3/rtcore.h>
+#include <omp.h>
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "zoo/cotangent.h"
+#include "zoo/error.h"
+
+namespace zoo {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr int kMaxTies = 8;            // bones sharing one vertex's heat at equal distance
+constexpr double kTieTolerance = 1e-5;  // relative distance within which bones tie
+constexpr double kSegmentEps = 1e-5;    // visibility segment shortened by this times the diagonal at both ends
+constexpr double kMinDistance = 1e-4;   // d_i floor, times the diagonal
+constexpr double kAreaFloor = 1e-10;    // vertex-area floor, times the mean vertex area
+
+// Nearest bones of one vertex: either the nearest visible ones or the nearest by distance.
+struct Nearest {
+  double distance = 0;
+  int count = 0;  // 0: none
+  std::array<int, kMaxTies> bones{};
+};
+
+// ---- Embree visibility -------------------------------------------------------------------------------
+
+struct VisContext {
+  RTCIntersectContext ctx;  // must be first: Embree hands this pointer back to the filter
+  int vertex = -1;
+};
+
+// Ignores hits on the triangles around the ray's own vertex (they contain the ray origin).
+void occluded_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* vc = reinterpret_cast<const VisContext*>(args->context);
+  const int* F = static_cast<const int*>(args->geometryUserPtr);
+  for (unsigned k = 0; k < args->N; ++k) {
+    if (args->valid[k] != -1) continue;
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, k);
+    const int* f = F + 3 * static_cast<size_t>(prim);
+    if (f[0] == vc->vertex || f[1] == vc->vertex || f[2] == vc->vertex) args->valid[k] = 0;
+  }
+}
+
+class Occluder {
+ public:
+  // Builds a scene of the mesh triangles (in float, relative to `origin`). ok() is false if Embree fails.
+  Occluder(const Points& V, const Triangles& F, const Vec3& origin) : origin_(origin) {
+    device_ = rtcNewDevice(nullptr);
+    if (!device_) return;
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                           3 * sizeof(float), static_cast<size_t>(V.rows())));
+    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                              3 * sizeof(unsigned), static_cast<size_t>(F.rows())));
+    if (!vb || !ib) {
+      rtcReleaseGeometry(g);
+      return;
+    }
+    for (Eigen::Index i = 0; i < V.rows(); ++i)
+      for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(V(i, k) - origin_[k]);
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) ib[3 * f + k] = static_cast<unsigned>(F(f, k));
+    rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
+    rtcSetGeometryUserData(g, const_cast<int*>(F.data()));
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(scene_);
+    ok_ = rtcGetDeviceError(device_) == RTC_ERROR_NONE;
+  }
+  ~Occluder() {
+    if (scene_) rtcReleaseScene(scene_);
+    if (device_) rtcReleaseDevice(device_);
+  }
+  Occluder(const Occluder&) = delete;
+  Occluder& operator=(const Occluder&) = delete;
+  bool ok() const { return ok_; }
+
+  // True if the segment from mesh vertex `vertex` at `from` to `to` crosses no triangle (other than those
+  // around the vertex). `eps` is trimmed off both ends.
+  bool visible(int vertex, const Vec3& from, const Vec3& to, double eps) const {
+    const Vec3 d = to - from;
+    const double len = d.norm();
+    if (!(len > 2 * eps)) return true;
+    VisContext vc;
+    rtcInitIntersectContext(&vc.ctx);
+    vc.vertex = vertex;
+    RTCRay ray;
+    ray.org_x = static_cast<float>(from.x() - origin_.x());
+    ray.org_y = static_cast<float>(from.y() - origin_.y());
+    ray.org_z = static_cast<float>(from.z() - origin_.z());
+    ray.dir_x = static_cast<float>(d.x());
+    ray.dir_y = static_cast<float>(d.y());
+    ray.dir_z = static_cast<float>(d.z());
+    ray.tnear = static_cast<float>(eps / len);
+    ray.tfar = static_cast<float>(1.0 - eps / len);
+    ray.time = 0.f;
+    ray.mask = 0xFFFFFFFFu;
+    ray.id = 0;
+    ray.flags = 0;
+    rtcOccluded1(scene_, &vc.ctx, &ray);
+    return ray.tfar >= 0.f;  // set to -inf when occluded
+  }
+
+ private:
+  Vec3 origin_;
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  bool ok_ = false;
+};
+
+// ---- helpers -------------------------------------------------------------------------------------------
+
+struct Segment {
+  Vec3 a, e;   // parent joint, child joint
+  Vec3 dir;    // e - a
+  double len2; // |e - a|²
+};
+
+Vec3 closest_point(const Segment& s, const Vec3& p) {
+  if (!(s.len2 > 0)) return s.a;
+  const double t = std::clamp((p - s.a).dot(s.dir) / s.len2, 0.0, 1.0);
+  return s.a + t * s.dir;
+}
+
+// Connected components over triangles (union-find); returns the component id of each vertex, ids 0..n-1.
+std::vector<int> components(int nv, const Triangles& F, int& count) {
+  std::vector<int> parent(static_cast<size_t>(nv));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const int a = find(F(f, 0)), b = find(F(f, 1)), c = find(F(f, 2));
+    parent[b] = a;
+    parent[c] = a;
+  }
+  std::vector<int> id(static_cast<size_t>(nv), -1), comp(static_cast<size_t>(nv));
+  count = 0;
+  for (int i = 0; i < nv; ++i) {
+    const int r = find(i);
+    if (id[r] < 0) id[r] = count++;
+    comp[i] = id[r];
+  }
+  return comp;
+}
+
+// The triangles whose three corner angles all have |cot| < kMaxCot (sin of each angle >= 1/kMaxCot, roughly):
+// the others are degenerate or slivers thin enough to be clamped, whose element matrix is not PSD.
+Triangles laplacian_triangles(const Points& V, const Triangles& F) {
+  std::vector<Eigen::Index> keep;
+  keep.reserve(static_cast<size_t>(F.rows()));
+  const double min_sin = 1.0 / kMaxCot;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) {
+      const Vec3 p = V.row(F(f, k)), q = V.row(F(f, (k + 1) % 3)), r = V.row(F(f, (k + 2) % 3));
+      const Vec3 a = q - p, b = r - p;
+      const double scale = a.norm() * b.norm();
+      ok = scale > 0 && std::isfinite(scale) && a.cross(b).norm() >= min_sin * scale;
+    }
+    if (ok) keep.push_back(f);
+  }
+  Triangles out(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t k = 0; k < keep.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = F.row(keep[k]);
+  return out;
+}
+
+}  // namespace
+
+SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton, const BoneHeatOptions& options,
+                                      const ProgressCallback& progress, BoneHeatStats* stats_out) {
+  const auto t_start = Clock::now();
+  validate_mesh(mesh, "bone heat: mesh");
+  if (skeleton.bone_count() < 1) throw InvalidInput("bone heat: the skeleton has no bones (needs two joints or more)");
+  if (options.influences < 1 || options.influences > kMaxInfluences)
+    throw InvalidInput("bone heat: influences must be 1.." + std::to_string(kMaxInfluences) + ", got " +
+                       std::to_string(options.influences));
+  if (!(options.min_weight >= 0 && options.min_weight < 1))
+    throw InvalidInput("bone heat: min_weight must be in [0, 1)");
+  if (!(options.heat_constant > 0) || !std::isfinite(options.heat_constant))
+    throw InvalidInput("bone heat: heat_constant must be positive and finite");
+
+  const Points& V = mesh.V;
+  const Triangles& F = mesh.F;
+  const int nv = mesh.vertex_count();
+  const int nb = skeleton.bone_count();
+  BoneHeatStats stats;
+  stats.vertices = nv;
+  stats.bones = nb;
+
+  std::vector<Segment> seg(static_cast<size_t>(nb));
+  for (int b = 0; b < nb; ++b) {
+    const Bone& B = skeleton.bone(b);
+    Segment& s = seg[b];
+    s.a = skeleton.joint(B.parent_joint).position;
+    s.e = skeleton.joint(B.child_joint).position;
+    s.dir = s.e - s.a;
+    s.len2 = s.dir.squaredNorm();
+  }
+
+  // Scale of the scene: mesh and skeleton together.
+  Eigen::Vector3d lo = V.colwise().minCoeff().transpose(), hi = V.colwise().maxCoeff().transpose();
+  for (const Joint& j : skeleton.joints()) lo = lo.cwiseMin(j.position), hi = hi.cwiseMax(j.position);
+  double diag = (hi - lo).norm();
+  if (!(diag > 0)) diag = 1.0;
+  const double eps = kSegmentEps * diag;
+  const double dmin = kMinDistance * diag;
+
+  // ---- 1. nearest bones by distance and nearest visible bones ----
+  report_progress(progress, 0.0, "visibility");
+  const auto t_vis = Clock::now();
+  std::unique_ptr<Occluder> occluder;
+  if (options.visibility) {
+    occluder = std::make_unique<Occluder>(V, F, 0.5 * (lo + hi));
+    if (!occluder->ok()) occluder.reset();
+  }
+  stats.visibility_tested = occluder != nullptr;
+  std::vector<Nearest> near_any(static_cast<size_t>(nv)), near_vis(static_cast<size_t>(nv));
+  long long rays = 0;
+  constexpr int kChunk = 16384;
+  for (int begin = 0; begin < nv; begin += kChunk) {
+    const int end = std::min(nv, begin + kChunk);
+#pragma omp parallel reduction(+ : rays)
+    {
+      std::vector<double> dist(static_cast<size_t>(nb));
+      std::vector<int> order(static_cast<size_t>(nb));
+#pragma omp for schedule(dynamic, 256)
+      for (int i = begin; i < end; ++i) {
+        const Vec3 p = V.row(i).transpose();
+        for (int b = 0; b < nb; ++b) dist[b] = (closest_point(seg[b], p) - p).norm();
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](int x, int y) { return dist[x] < dist[y] || (dist[x] == dist[y] && x < y); });
+        Nearest& na = near_any[i];
+        na.distance = dist[order[0]];
+        for (int r = 0; r < nb && na.count < kMaxTies; ++r) {
+          if (dist[order[r]] > na.distance * (1 + kTieTolerance)) break;
+          na.bones[na.count++] = order[r];
+        }
+        Nearest& nvis = near_vis[i];
+        if (!occluder) {
+          nvis = na;
+          continue;
+        }
+        for (int r = 0; r < nb; ++r) {
+          const int b = order[r];
+          if (nvis.count > 0 && (dist[b] > nvis.distance * (1 + kTieTolerance) || nvis.count == kMaxTies)) break;
+          ++rays;
+          if (!occluder->visible(i, p, closest_point(seg[b], p), eps)) continue;
+          if (nvis.count == 0) nvis.distance = dist[b];
+          nvis.bones[nvis.count++] = b;
+        }
+      }
+    }
+    report_progress(progress, 0.2 * end / nv, "visibility");
+  }
+  occluder.reset();
+  stats.visibility_rays = rays;
+  stats.seconds_visibility = seconds_since(t_vis);
+
+  // ---- 2. heat sources: H and p, with the per-component fallback ----
+  // Triangles so thin that a cotangent would be clamped (cotangent.h) would make the Laplacian indefinite;
+  // they have no area to diffuse over and are left out of it (and of the components).
+  const Triangles FL = laplacian_triangles(V, F);
+  int ncomp = 0;
+  const std::vector<int> comp = components(nv, FL, ncomp);
+  stats.components = ncomp;
+  stats.degenerate_triangles = static_cast<int>(F.rows() - FL.rows());
+  std::vector<char> anchored(static_cast<size_t>(ncomp), 0);
+  for (int i = 0; i < nv; ++i)
+    if (near_vis[i].count > 0) anchored[comp[i]] = 1;
+    else ++stats.vertices_seeing_no_bone;
+  std::vector<int> comp_size(static_cast<size_t>(ncomp), 0);
+  for (int i = 0; i < nv; ++i) ++comp_size[comp[i]];
+  for (int c = 0; c < ncomp; ++c)
+    if (!anchored[c]) ++stats.fallback_components, stats.fallback_component_vertices += comp_size[c];
+
+  // source[i]: the bones vertex i exchanges heat with (empty: none).
+  std::vector<const Nearest*> source(static_cast<size_t>(nv), nullptr);
+  for (int i = 0; i < nv; ++i) {
+    if (!anchored[comp[i]]) source[i] = &near_any[i];
+    else if (near_vis[i].count > 0) source[i] = &near_vis[i];
+  }
+
+  Eigen::VectorXd area = barycentric_areas(V, F);
+  const double mean_area = area.sum() / std::max(nv, 1);
+  const double area_floor = (mean_area > 0 && std::isfinite(mean_area)) ? kAreaFloor * mean_area : 1e-30;
+  Eigen::VectorXd mh = Eigen::VectorXd::Zero(nv);  // (3 M H)_ii
+  for (int i = 0; i < nv; ++i) {
+    if (!source[i]) continue;
+    const double d = std::max(source[i]->distance, dmin);
+    mh[i] = 3.0 * std::max(area[i], area_floor) * options.heat_constant / (d * d);  // 3 M H (see header)
+  }
+  report_progress(progress, 0.2, "factorising");
+
+  // ---- 3. factor (L + M H) once, solve once per bone ----
+  Eigen::MatrixXd W(nv, nb);
+  auto solve_all = [&](WeightPolicy policy) -> bool {
+    const auto t0 = Clock::now();
+    Eigen::SparseMatrix<double> A = cotangent_laplacian(V, FL, policy);
+    Eigen::SparseMatrix<double> D(nv, nv);
+    std::vector<Eigen::Triplet<double>> diag_t;
+    diag_t.reserve(static_cast<size_t>(nv));
+    for (int i = 0; i < nv; ++i) diag_t.emplace_back(i, i, mh[i]);
+    D.setFromTriplets(diag_t.begin(), diag_t.end());
+    A += D;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    ldlt.compute(A);
+    stats.seconds_factor += seconds_since(t0);
+    if (ldlt.info() != Eigen::Success) return false;
+    const auto t1 = Clock::now();
+    const int round = std::max(1, omp_get_max_threads());
+    bool finite = true;
+    for (int b0 = 0; b0 < nb; b0 += round) {
+      const int b1 = std::min(nb, b0 + round);
+#pragma omp parallel for schedule(dynamic, 1) reduction(&& : finite)
+      for (int b = b0; b < b1; ++b) {
+        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
+        for (int i = 0; i < nv; ++i) {
+          const Nearest* s = source[i];
+          if (!s) continue;
+          for (int k = 0; k < s->count; ++k)
+            if (s->bones[k] == b) rhs[i] = mh[i] / s->count;
+        }
+        W.col(b) = ldlt.solve(rhs);
+        finite = finite && W.col(b).allFinite();
+      }
+      report_progress(progress, std::min(1.0, 0.2 + 0.8 * b1 / nb), "bone " + std::to_string(b1) + "/" + std::to_string(nb));
+    }
+    stats.seconds_solve += seconds_since(t1);
+    return finite;
+  };
+  if (!solve_all(WeightPolicy::Raw)) {
+    stats.clamped_laplacian = true;
+    report_progress(progress, 0.2, "factorising (clamped cotangents)");
+    solve_all(WeightPolicy::Clamped);
+  }
+
+  // ---- 4. clip, fall back where nothing is left, keep the K largest ----
+  for (int i = 0; i < nv; ++i) {
+    double best = 0;
+    bool finite = true;
+    for (int b = 0; b < nb; ++b) {
+      double& w = W(i, b);
+      if (!std::isfinite(w)) {
+        finite = false;
+        w = 0;
+      }
+      w = std::clamp(w, 0.0, 1.0);
+      best = std::max(best, w);
+    }
+    if (finite && best >= options.min_weight && best > 0) continue;
+    ++stats.fallback_vertices;
+    const Nearest& n = near_vis[i].count > 0 ? near_vis[i] : near_any[i];
+    W.row(i).setZero();
+    for (int k = 0; k < n.count; ++k) W(i, n.bones[k]) = 1.0 / n.count;
+  }
+  SkinWeights result = skin_weights_from_dense(W, options.influences, options.min_weight);
+  stats.seconds_total = seconds_since(t_start);
+  if (stats_out) *stats_out = stats;
+  report_progress(progress, 1.0, "done");
+  return result;
+}
+
+}  // namespace zoo
