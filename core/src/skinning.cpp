@@ -1,0 +1,246 @@
+#include "zoo/skinning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "zoo/error.h"
+
+namespace zoo {
+
+namespace {
+
+// Parallelising tiny meshes costs more than it saves.
+constexpr int kParallelThreshold = 4096;
+
+// LBS: blend the 3x4 row-major bone matrices M (12 per bone) with K influences per vertex.
+template <typename S, int K>
+void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
+                const S* __restrict W, const S* __restrict M, S* __restrict outP, S* __restrict outN) {
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  for (int i = 0; i < n; ++i) {
+    const int* b = B + static_cast<size_t>(K) * i;
+    const S* w = W + static_cast<size_t>(K) * i;
+    S m[12];
+    {
+      const S* T = M + 12 * b[0];
+      const S w0 = w[0];
+      for (int j = 0; j < 12; ++j) m[j] = w0 * T[j];
+    }
+    for (int k = 1; k < K; ++k) {
+      const S* T = M + 12 * b[k];
+      const S wk = w[k];
+      for (int j = 0; j < 12; ++j) m[j] += wk * T[j];
+    }
+    const S x = P[3 * i], y = P[3 * i + 1], z = P[3 * i + 2];
+    outP[3 * i + 0] = m[0] * x + m[1] * y + m[2] * z + m[3];
+    outP[3 * i + 1] = m[4] * x + m[5] * y + m[6] * z + m[7];
+    outP[3 * i + 2] = m[8] * x + m[9] * y + m[10] * z + m[11];
+    if (outN) {
+      // n' = cof(A) n, cof(A)_ij the cofactor of A_ij of the blended 3x3 part A: cof(A) = det(A) A⁻ᵀ, the
+      // normal transform up to scale, without an inverse (and defined even where det(A) = 0).
+      const S a = m[0], bb = m[1], c = m[2], d = m[4], e = m[5], f = m[6], g = m[8], h = m[9], k = m[10];
+      const S c00 = e * k - f * h, c01 = f * g - d * k, c02 = d * h - e * g;
+      const S c10 = c * h - bb * k, c11 = a * k - c * g, c12 = bb * g - a * h;
+      const S c20 = bb * f - c * e, c21 = c * d - a * f, c22 = a * e - bb * d;
+      const S nx = N[3 * i], ny = N[3 * i + 1], nz = N[3 * i + 2];
+      S ox = c00 * nx + c01 * ny + c02 * nz;
+      S oy = c10 * nx + c11 * ny + c12 * nz;
+      S oz = c20 * nx + c21 * ny + c22 * nz;
+      const S len2 = ox * ox + oy * oy + oz * oz;
+      if (len2 > S(1e-30)) {
+        const S inv = S(1) / std::sqrt(len2);
+        ox *= inv, oy *= inv, oz *= inv;
+      } else {  // degenerate blend: rest normal rotated by the first bone
+        const S* T = M + 12 * b[0];
+        ox = T[0] * nx + T[1] * ny + T[2] * nz;
+        oy = T[4] * nx + T[5] * ny + T[6] * nz;
+        oz = T[8] * nx + T[9] * ny + T[10] * nz;
+      }
+      outN[3 * i + 0] = ox;
+      outN[3 * i + 1] = oy;
+      outN[3 * i + 2] = oz;
+    }
+  }
+}
+
+// DQS: blend unit dual quaternions Q (8 per bone: real w x y z, dual w x y z), antipodality w.r.t. the
+// vertex's first (largest-weight) bone.
+template <typename S, int K>
+void dqs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
+                const S* __restrict W, const S* __restrict Q, S* __restrict outP, S* __restrict outN) {
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  for (int i = 0; i < n; ++i) {
+    const int* b = B + static_cast<size_t>(K) * i;
+    const S* w = W + static_cast<size_t>(K) * i;
+    const S* q0 = Q + 8 * b[0];
+    S q[8];
+    {
+      const S w0 = w[0];
+      for (int j = 0; j < 8; ++j) q[j] = w0 * q0[j];
+    }
+    for (int k = 1; k < K; ++k) {
+      const S* qk = Q + 8 * b[k];
+      const S dot = qk[0] * q0[0] + qk[1] * q0[1] + qk[2] * q0[2] + qk[3] * q0[3];
+      const S wk = dot < S(0) ? -w[k] : w[k];
+      for (int j = 0; j < 8; ++j) q[j] += wk * qk[j];
+    }
+    // |real part| >= w0 * 1 > 0 after the hemisphere fix, so this never divides by zero.
+    const S inv = S(1) / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    const S rw = q[0] * inv, rx = q[1] * inv, ry = q[2] * inv, rz = q[3] * inv;
+    const S ew = q[4] * inv, ex = q[5] * inv, ey = q[6] * inv, ez = q[7] * inv;
+    // Translation t = 2 (rw e − ew r + r × e) (vector parts).
+    const S tx = S(2) * (rw * ex - ew * rx + ry * ez - rz * ey);
+    const S ty = S(2) * (rw * ey - ew * ry + rz * ex - rx * ez);
+    const S tz = S(2) * (rw * ez - ew * rz + rx * ey - ry * ex);
+    // Rotation v' = v + 2 r × (r × v + rw v).
+    auto rotate = [&](S vx, S vy, S vz, S& ox, S& oy, S& oz) {
+      const S cx = ry * vz - rz * vy + rw * vx;
+      const S cy = rz * vx - rx * vz + rw * vy;
+      const S cz = rx * vy - ry * vx + rw * vz;
+      ox = vx + S(2) * (ry * cz - rz * cy);
+      oy = vy + S(2) * (rz * cx - rx * cz);
+      oz = vz + S(2) * (rx * cy - ry * cx);
+    };
+    S px, py, pz;
+    rotate(P[3 * i], P[3 * i + 1], P[3 * i + 2], px, py, pz);
+    outP[3 * i + 0] = px + tx;
+    outP[3 * i + 1] = py + ty;
+    outP[3 * i + 2] = pz + tz;
+    if (outN) rotate(N[3 * i], N[3 * i + 1], N[3 * i + 2], outN[3 * i], outN[3 * i + 1], outN[3 * i + 2]);
+  }
+}
+
+template <typename S>
+void run_kernel(SkinningMethod method, int K, int n, const S* P, const S* N, const int* B, const S* W,
+                const S* M, const S* Q, S* outP, S* outN) {
+#define ZOO_SKIN_CASE(k)                                                  \
+  case k:                                                                 \
+    if (method == SkinningMethod::Linear)                                 \
+      lbs_kernel<S, k>(n, P, N, B, W, M, outP, outN);                     \
+    else                                                                  \
+      dqs_kernel<S, k>(n, P, N, B, W, Q, outP, outN);                     \
+    return;
+  switch (K) {
+    ZOO_SKIN_CASE(1)
+    ZOO_SKIN_CASE(2)
+    ZOO_SKIN_CASE(3)
+    ZOO_SKIN_CASE(4)
+    ZOO_SKIN_CASE(5)
+    ZOO_SKIN_CASE(6)
+    ZOO_SKIN_CASE(7)
+    ZOO_SKIN_CASE(8)
+    default:
+      return;
+  }
+#undef ZOO_SKIN_CASE
+}
+
+}  // namespace
+
+const char* skinning_method_name(SkinningMethod m) { return m == SkinningMethod::Linear ? "lbs" : "dqs"; }
+
+Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const Points* rest_normals,
+                 SkinningMethod method)
+    : method_(method) {
+  n_ = static_cast<int>(rest_positions.rows());
+  if (weights.vertex_count() != n_)
+    throw InvalidInput("skinner: weights are for " + std::to_string(weights.vertex_count()) + " vertices, the mesh has " +
+                       std::to_string(n_));
+  if (rest_normals && rest_normals->rows() != n_)
+    throw InvalidInput("skinner: " + std::to_string(rest_normals->rows()) + " rest normals for " + std::to_string(n_) +
+                       " vertices");
+  for (int i = 0; i < n_; ++i) {
+    if (!rest_positions.row(i).allFinite())
+      throw InvalidInput("skinner: rest position of vertex " + std::to_string(i) + " is not finite");
+    if (rest_normals && !rest_normals->row(i).allFinite())
+      throw InvalidInput("skinner: rest normal of vertex " + std::to_string(i) + " is not finite");
+  }
+  int max_bone = 0, max_count = 1;
+  for (int i = 0; i < n_; ++i) {
+    int count = 0;
+    for (int s = 0; s < weights.weight.cols(); ++s)
+      if (weights.weight(i, s) > 0) {
+        ++count;
+        max_bone = std::max(max_bone, weights.bone(i, s));
+      }
+    max_count = std::max(max_count, count);
+  }
+  bones_ = max_bone + 1;
+  validate_skin_weights(weights, n_, bones_, "skinner: weights");
+  k_ = max_count;
+
+  rest_p_.assign(rest_positions.data(), rest_positions.data() + 3 * static_cast<size_t>(n_));
+  rest_pf_.assign(rest_p_.begin(), rest_p_.end());
+  if (rest_normals) {
+    rest_n_.assign(rest_normals->data(), rest_normals->data() + 3 * static_cast<size_t>(n_));
+    rest_nf_.assign(rest_n_.begin(), rest_n_.end());
+  }
+  bone_.resize(static_cast<size_t>(k_) * n_);
+  weight_.resize(static_cast<size_t>(k_) * n_);
+  weightf_.resize(static_cast<size_t>(k_) * n_);
+  for (int i = 0; i < n_; ++i)
+    for (int s = 0; s < k_; ++s) {
+      const size_t o = static_cast<size_t>(k_) * i + s;
+      bone_[o] = weights.bone(i, s);
+      weight_[o] = weights.weight(i, s);
+      weightf_[o] = static_cast<float>(weight_[o]);
+    }
+  mat_.resize(12 * static_cast<size_t>(bones_));
+  dq_.resize(8 * static_cast<size_t>(bones_));
+  matf_.resize(mat_.size());
+  dqf_.resize(dq_.size());
+}
+
+void Skinner::prepare(const std::vector<Eigen::Isometry3d>& T) {
+  if (static_cast<int>(T.size()) < bones_)
+    throw InvalidInput("skinner: " + std::to_string(T.size()) + " bone transforms given, the weights use " +
+                       std::to_string(bones_) + " bones");
+  for (int b = 0; b < bones_; ++b) {
+    const Eigen::Matrix3d R = T[b].linear();
+    const Eigen::Vector3d t = T[b].translation();
+    if (!R.allFinite() || !t.allFinite())
+      throw InvalidInput("skinner: transform of bone " + std::to_string(b) + " is not finite");
+    double* m = &mat_[12 * static_cast<size_t>(b)];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[4 * r + c] = R(r, c);
+      m[4 * r + 3] = t[r];
+    }
+    if (method_ == SkinningMethod::DualQuaternion) {
+      Eigen::Quaterniond q(R);
+      q.normalize();
+      // Dual part: ½ (0, t) q.
+      const Eigen::Vector3d v = q.vec();
+      double* d = &dq_[8 * static_cast<size_t>(b)];
+      d[0] = q.w(), d[1] = v.x(), d[2] = v.y(), d[3] = v.z();
+      d[4] = -0.5 * t.dot(v);
+      const Eigen::Vector3d e = 0.5 * (q.w() * t + t.cross(v));
+      d[5] = e.x(), d[6] = e.y(), d[7] = e.z();
+    }
+  }
+}
+
+void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, Points& out_positions,
+                    Points* out_normals) {
+  if (out_normals && rest_n_.empty()) throw InvalidInput("skinner: normals asked for, but no rest normals were given");
+  prepare(bone_transforms);
+  if (out_positions.rows() != n_) out_positions.resize(n_, 3);
+  if (out_normals && out_normals->rows() != n_) out_normals->resize(n_, 3);
+  if (n_ == 0) return;
+  run_kernel<double>(method_, k_, n_, rest_p_.data(), out_normals ? rest_n_.data() : nullptr, bone_.data(),
+                     weight_.data(), mat_.data(), dq_.data(), out_positions.data(),
+                     out_normals ? out_normals->data() : nullptr);
+}
+
+void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, float* out_positions, float* out_normals) {
+  if (out_normals && rest_n_.empty()) throw InvalidInput("skinner: normals asked for, but no rest normals were given");
+  if (!out_positions) throw InvalidInput("skinner: no position buffer");
+  prepare(bone_transforms);
+  std::copy(mat_.begin(), mat_.end(), matf_.begin());
+  std::copy(dq_.begin(), dq_.end(), dqf_.begin());
+  if (n_ == 0) return;
+  run_kernel<float>(method_, k_, n_, rest_pf_.data(), out_normals ? rest_nf_.data() : nullptr, bone_.data(),
+                    weightf_.data(), matf_.data(), dqf_.data(), out_positions, out_normals);
+}
+
+}  // namespace zoo
