@@ -95,19 +95,32 @@ MeshStats compute_mesh_stats(const Mesh& mesh) {
   }
   s.isolated_vertices = static_cast<int>(std::count(used.begin(), used.end(), 0));
 
-  // Edges by sorting half-edges.
-  std::vector<HalfEdge> he;
-  he.reserve(3 * static_cast<size_t>(nf));
+  // Edges by sorting half-edges: a counting sort by the smaller vertex index, then an insertion sort of each
+  // (small) bucket by the larger index. Linear in F and cache-friendly.
+  std::vector<int> bucket(static_cast<size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int u = F(f, k), w = F(f, (k + 1) % 3);
-      if (u == w) continue;
-      const uint64_t lo = static_cast<uint32_t>(std::min(u, w)), hi = static_cast<uint32_t>(std::max(u, w));
-      he.push_back({(lo << 32) | hi, f, u < w});
+      if (u != w) ++bucket[static_cast<size_t>(std::min(u, w)) + 1];
     }
-  std::sort(he.begin(), he.end(), [](const HalfEdge& a, const HalfEdge& b) {
-    return a.key != b.key ? a.key < b.key : a.face < b.face;
-  });
+  for (int v = 0; v < nv; ++v) bucket[static_cast<size_t>(v) + 1] += bucket[static_cast<size_t>(v)];
+  std::vector<HalfEdge> he(static_cast<size_t>(bucket[static_cast<size_t>(nv)]));
+  {
+    std::vector<int> fill(bucket.begin(), bucket.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int u = F(f, k), w = F(f, (k + 1) % 3);
+        if (u == w) continue;
+        const uint64_t lo = static_cast<uint32_t>(std::min(u, w)), hi = static_cast<uint32_t>(std::max(u, w));
+        he[static_cast<size_t>(fill[lo]++)] = {(lo << 32) | hi, f, u < w};
+      }
+  }
+  for (int v = 0; v < nv; ++v) {
+    const auto first = he.begin() + bucket[static_cast<size_t>(v)], last = he.begin() + bucket[static_cast<size_t>(v) + 1];
+    for (auto it = first + (first != last); it < last; ++it)  // insertion sort by (key, face)
+      for (auto jt = it; jt > first && (jt->key < (jt - 1)->key || (jt->key == (jt - 1)->key && jt->face < (jt - 1)->face)); --jt)
+        std::iter_swap(jt, jt - 1);
+  }
 
   UnionFind corners(3 * static_cast<size_t>(nf));  // corners connected across edges, per vertex: the fans
   UnionFind boundary(static_cast<size_t>(nv));

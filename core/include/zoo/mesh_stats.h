@@ -18,7 +18,9 @@
 //                          (the mesh is not consistently oriented there).
 //   - negative_cotangent_share: share of edges whose raw cotangent weight ½(cot α + cot β) is negative
 //                          (cotangent.h), the measure of how much a raw-weight ARAP/Laplacian would suffer.
-// Cost: sort-based edge extraction and union-find, O(F log F); ~10 ms for 50k vertices.
+// Cost: edges by a counting sort of the half-edges, union-find for fans and components: O(F); on the 2-core
+// dev machine ~30 ms CPU for the 26k-vertex armadillo, half of it in negative_cotangent_share
+// (tests/bench/bench_mesh_io.cpp).
 #include "zoo/mesh.h"
 
 namespace zoo {
