@@ -222,6 +222,10 @@ TEST(BoneHeat, ComponentThatSeesNoBoneFallsBackToTheNearestBone) {
   EXPECT_EQ(st.fallback_components, 1);
   EXPECT_EQ(st.fallback_component_vertices, ball.vertex_count());
   EXPECT_GE(st.vertices_seeing_no_bone, ball.vertex_count());
+  // Handled by heat from the nearest bones (rule 2), not by the last-resort one-hot fallback (rule 5),
+  // and the system stayed non-singular.
+  EXPECT_EQ(st.fallback_vertices, 0);
+  EXPECT_FALSE(st.clamped_laplacian);
   for (int i = cyl.vertex_count(); i < m.vertex_count(); ++i) EXPECT_EQ(top[i], 2) << "vertex " << i;
 }
 
@@ -336,6 +340,8 @@ TEST(BoneHeat, EveryZooMeshGetsValidWeights) {
     BoneHeatStats st;
     const SkinWeights w = compute_bone_heat_weights(m, s, {}, {}, &st);
     check_valid(w, m.vertex_count(), 3, 4);
+    EXPECT_FALSE(st.clamped_laplacian);
+    EXPECT_EQ(st.fallback_components, 0);
     // Each bone dominates somewhere.
     std::vector<int> dominated(3, 0);
     for (int i = 0; i < m.vertex_count(); ++i) ++dominated[w.bone(i, 0)];
