@@ -28,6 +28,7 @@ find_program(ZOO_BLENDER_EXECUTABLE blender)
 add_executable(fbx_blender_interop interop/fbx_blender_interop.cpp)
 target_link_libraries(fbx_blender_interop PRIVATE zoo::core)
 target_include_directories(fbx_blender_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(fbx_blender_interop PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes")
 add_test(NAME interop.blender_fbx
   COMMAND fbx_blender_interop "${ZOO_BLENDER_EXECUTABLE}" ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_fbx_check.py
           ${CMAKE_CURRENT_BINARY_DIR}/interop_fbx)
