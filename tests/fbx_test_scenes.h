@@ -31,23 +31,16 @@ struct TubeSceneOptions {
   int influences = 4;        ///< K columns of the skin (2 used, the rest padding with weight 0)
 };
 
-inline ExportScene make_tube_scene(const TubeSceneOptions& o) {
-  ExportScene s;
-  s.name = "tube";
-  s.up = o.up;
-  s.metres_per_unit = o.metres_per_unit;
-  s.fps = o.fps;
-  s.first_frame = o.first_frame;
-  const Mesh m = make_cylinder(o.radius, o.length, o.rings, o.segments);
-  s.V = m.V;
-  s.F = m.F;
+/// Fills bones, skin and clip of `s`, whose mesh (s.V) lies along +Z between z = 0 and z = length.
+inline void rig_along_z(ExportScene& s, double length, const TubeSceneOptions& o) {
   const int nb = o.bones + (o.unused_bone ? 1 : 0);
-  const double seg = o.length / o.bones;
+  const double seg = length / o.bones;
   // Rest frame rotation of every bone (the rig's choice; the skin does not depend on it).
   Eigen::Matrix3d rest_rot = Eigen::Matrix3d::Identity();
   if (o.rotated_rest)
     rest_rot = Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix() *
                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  s.bones.clear();
   for (int b = 0; b < nb; ++b) {
     ExportBone bone;
     bone.name = b < o.bones ? "bone" + std::to_string(b) : std::string("unused");
@@ -76,13 +69,16 @@ inline ExportScene make_tube_scene(const TubeSceneOptions& o) {
   }
   // Clip: each bone bends about its local X and Y, twists a little, the root moves.
   const double deg = std::numbers::pi / 180;
+  s.frames.clear();
   for (int k = 0; k < o.frames; ++k) {
     const double ph = 2 * std::numbers::pi * k / std::max(1, o.frames - 1);
     std::vector<Eigen::Isometry3d> pose(nb);  // bone frames without the rest rotation
     for (int b = 0; b < nb; ++b) {
       Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
-      local.translation() = b == 0 ? Eigen::Vector3d(0.3 * std::sin(ph), 0.1 * k / std::max(1, o.frames), 0.2 * std::cos(ph))
-                                   : Eigen::Vector3d(0, 0, seg);
+      local.translation() =
+          b == 0 ? Eigen::Vector3d(0.1 * length * std::sin(ph), 0.03 * length * k / std::max(1, o.frames),
+                                   0.07 * length * std::cos(ph))
+                 : Eigen::Vector3d(0, 0, seg);
       const double a = o.bend_degrees * deg * std::sin(ph + 0.7 * b);
       local.linear() = (Eigen::AngleAxisd(b == 0 && o.spin ? 90 * deg * k : 0.25 * a, Eigen::Vector3d::UnitZ()) *
                         Eigen::AngleAxisd(0.5 * a, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
@@ -96,6 +92,50 @@ inline ExportScene make_tube_scene(const TubeSceneOptions& o) {
     }
     s.frames.push_back(frame);
   }
+}
+
+inline ExportScene make_tube_scene(const TubeSceneOptions& o) {
+  ExportScene s;
+  s.name = "tube";
+  s.up = o.up;
+  s.metres_per_unit = o.metres_per_unit;
+  s.fps = o.fps;
+  s.first_frame = o.first_frame;
+  const Mesh m = make_cylinder(o.radius, o.length, o.rings, o.segments);
+  s.V = m.V;
+  s.F = m.F;
+  rig_along_z(s, o.length, o);
+  return s;
+}
+
+/// Any mesh (e.g. a zoo animal) with the tube's rig laid along the longest side of its bounding box
+/// (o.length, radius, rings and segments are ignored).
+inline ExportScene make_mesh_rig_scene(const Mesh& mesh, const std::string& name, const TubeSceneOptions& o) {
+  ExportScene s;
+  s.name = name;
+  s.up = o.up;
+  s.metres_per_unit = o.metres_per_unit;
+  s.fps = o.fps;
+  s.first_frame = o.first_frame;
+  s.F = mesh.F;
+  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff().transpose(), hi = mesh.V.colwise().maxCoeff().transpose();
+  int a = 0;
+  (hi - lo).maxCoeff(&a);
+  // A: axis space (rig along +Z from 0) -> mesh space (rig along axis a from its minimum, through the centre).
+  Eigen::Isometry3d A = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d R;
+  R.col(2) = Eigen::Vector3d::Unit(a);
+  R.col(0) = Eigen::Vector3d::Unit((a + 1) % 3);
+  R.col(1) = Eigen::Vector3d::Unit((a + 2) % 3);
+  A.linear() = R;
+  A.translation() = 0.5 * (lo + hi);
+  A.translation()[a] = lo[a];
+  s.V = (A.inverse() * mesh.V.transpose()).transpose();
+  rig_along_z(s, hi[a] - lo[a], o);
+  s.V = mesh.V;
+  for (ExportBone& b : s.bones) b.bind_global = A * b.bind_global;
+  for (auto& f : s.frames)
+    for (auto& T : f) T = A * T;
   return s;
 }
 

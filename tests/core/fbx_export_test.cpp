@@ -17,6 +17,7 @@
 #include "test_support.h"
 #include "zoo/error.h"
 #include "zoo/fbx_binary.h"
+#include "zoo/mesh_io.h"
 
 using zoo::ExportScene;
 using zoo::fbx::FbxDocument;
@@ -448,19 +449,22 @@ void check_with_assimp(const std::string& path, const ExportScene& s) {
   const aiMesh& m = *sc.mMeshes[0];
   EXPECT_EQ(m.mNumVertices, static_cast<unsigned>(s.V.rows())) << "same vertex count after joining corners";
   EXPECT_EQ(m.mNumFaces, static_cast<unsigned>(s.F.rows()));
-  // Map Assimp's vertices to ours by position (Assimp reorders by first use).
+  // Map Assimp's vertices to ours by position (Assimp reorders by first use), one to one: meshes may hold
+  // distinct vertices at the same position (the cow does), each then takes the next unclaimed one.
   std::vector<int> ours(m.mNumVertices, -1);
+  std::vector<char> claimed(static_cast<std::size_t>(s.V.rows()), 0);
   for (unsigned i = 0; i < m.mNumVertices; ++i) {
     const Eigen::Vector3d p(m.mVertices[i].x, m.mVertices[i].y, m.mVertices[i].z);
     double best = 1e30;
     for (Eigen::Index v = 0; v < s.V.rows(); ++v) {
-      const double d = (s.V.row(v).transpose() - p).squaredNorm();
+      const double d = (s.V.row(v).transpose() - p).squaredNorm() + (claimed[static_cast<std::size_t>(v)] ? 1.0 : 0.0);
       if (d < best) {
         best = d;
         ours[i] = static_cast<int>(v);
       }
     }
     ASSERT_LT(std::sqrt(best), 1e-6) << "Assimp vertex " << i << " is not one of ours (raw coordinates expected)";
+    claimed[static_cast<std::size_t>(ours[i])] = 1;
   }
   // Bones: every bone is a node; every bone with vertices is a mesh bone with exactly our weights.
   std::set<std::string> nodes;
@@ -526,6 +530,17 @@ TEST(FbxExport, AssimpReadsMultiRootUnusedBoneZUpAnd75) {
   o75.compress_arrays = false;
   zoo::write_fbx(dir.file("b.fbx"), s, o75);
   check_with_assimp(dir.file("b.fbx"), s);
+}
+
+TEST(FbxExport, AssimpReadsAZooAnimal) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  TubeSceneOptions o;
+  o.bones = 5;
+  o.frames = 12;
+  const ExportScene s = zoo::test::make_mesh_rig_scene(zoo::read_mesh(zoo::test::zoo_mesh("cow")), "cow", o);
+  zoo::write_fbx(dir.file("cow.fbx"), s);
+  check_with_assimp(dir.file("cow.fbx"), s);
 }
 
 // ------------------------------------------------------------------------------------------------ bad input

@@ -13,6 +13,7 @@
 #include "fbx_test_scenes.h"
 #include "zoo/export_scene.h"
 #include "zoo/fbx_export.h"
+#include "zoo/mesh_io.h"
 
 namespace {
 
@@ -94,9 +95,42 @@ int main(int argc, char** argv) {
     cases.push_back(c);
   }
 
+  // Zoo animals (examples/fetch_zoo.sh) with the same rig along their longest side: real meshes through
+  // Blender's mesh validation; the bear is the original prototype's Z-up mesh, the armadillo goes in as Y-up mm.
+  {
+    Case c{"zoo_bear", {}};
+    c.o.up = zoo::UpAxis::Z;
+    c.o.bones = 6;
+    c.o.frames = 30;
+    c.o.bend_degrees = 25;
+    cases.push_back(c);
+  }
+  {
+    Case c{"zoo_armadillo", {}};
+    c.o.up = zoo::UpAxis::Y;
+    c.o.metres_per_unit = 0.001;
+    c.o.bones = 7;
+    c.o.frames = 24;
+    c.o.bend_degrees = 20;
+    c.o.multi_root = true;
+    cases.push_back(c);
+  }
+
   int failures = 0;
   for (const Case& c : cases) {
-    const zoo::ExportScene s = zoo::test::make_tube_scene(c.o);
+    zoo::ExportScene s;
+    if (c.name.rfind("zoo_", 0) == 0) {
+      const std::string animal = c.name.substr(4);
+      const std::string mesh = std::string(ZOO_ZOO_MESH_DIR) + "/" + animal + ".off";
+      if (!std::filesystem::exists(mesh)) {
+        std::cout << "=== " << c.name << ": " << mesh << " missing (run scripts/setup.sh): FAILED" << std::endl;
+        ++failures;
+        continue;
+      }
+      s = zoo::test::make_mesh_rig_scene(zoo::read_mesh(mesh), animal, c.o);
+    } else {
+      s = zoo::test::make_tube_scene(c.o);
+    }
     const std::string fbx = (std::filesystem::path(out_dir) / (c.name + ".fbx")).string();
     const std::string json = (std::filesystem::path(out_dir) / (c.name + ".json")).string();
     zoo::write_fbx(fbx, s);
