@@ -7,7 +7,10 @@ EXPECTED.json (written by tests/interop/fbx_blender_interop.cpp):
      "bones": [names], "vertex_count": n,
      "frames": [{"index": k, "vertices": [[x, y, z], ...]}, ...]}   # project coordinates, LBS of the baked clip
 
-Imports FILE.fbx with Blender's own importer (default options, as a user would), then asserts:
+First the file's record tree is parsed with the add-on's parse_fbx and written again with its encode_bin (the
+byte layout Blender, Assimp and the FBX SDK read): the bytes must be identical to FILE.fbx (header, records,
+null records, zlib-level-1 arrays, footer). Then FILE.fbx is imported with Blender's own importer (default
+options, as a user would) and the check asserts:
   * exactly one armature, holding every bone (and no other), one mesh deformed by it;
   * the armature's action covers the whole clip: Blender frames F + 1 .. F + N (the importer's default
     animation offset is 1 frame: FBX time t lands on frame t * fps + 1);
@@ -62,6 +65,38 @@ def max_nearest_distance(src, dst):
     return worst
 
 
+def check_same_bytes_as_blenders_encoder(fbx_path):
+    import os
+    import tempfile
+    from io_scene_fbx import encode_bin, parse_fbx
+
+    root, version = parse_fbx.parse(fbx_path)
+    adders = {"C": "add_bool", "Y": "add_int16", "I": "add_int32", "L": "add_int64", "F": "add_float32",
+              "D": "add_float64", "R": "add_bytes", "S": "add_string", "f": "add_float32_array",
+              "d": "add_float64_array", "i": "add_int32_array", "l": "add_int64_array", "b": "add_bool_array",
+              "c": "add_byte_array"}
+
+    def convert(elem):
+        out = encode_bin.FBXElem(elem.id)
+        for value, code in zip(elem.props, elem.props_type):
+            getattr(out, adders[chr(code)])(value)
+        out.elems.extend(convert(e) for e in elem.elems)
+        return out
+
+    with tempfile.TemporaryDirectory() as tmp:
+        again = os.path.join(tmp, "again.fbx")
+        encode_bin.write(again, convert(root), version)
+        with open(again, "rb") as f:
+            theirs = f.read()
+    with open(fbx_path, "rb") as f:
+        ours = f.read()
+    if ours != theirs:
+        first = next((i for i, (a, b) in enumerate(zip(ours, theirs)) if a != b), min(len(ours), len(theirs)))
+        fail("Blender's encode_bin writes the same records differently: %d vs %d bytes, first difference at byte %d"
+             % (len(ours), len(theirs), first))
+    print("BLENDER_FBX_CHECK re-encoded by Blender's encode_bin: identical (%d bytes, FBX %d)" % (len(ours), version))
+
+
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     if len(argv) != 2:
@@ -69,6 +104,8 @@ def main():
     fbx_path, expected_path = argv
     with open(expected_path) as f:
         exp = json.load(f)
+
+    check_same_bytes_as_blenders_encoder(fbx_path)
 
     # Factory startup scene: remove its cube, camera and light.
     for ob in list(bpy.data.objects):
