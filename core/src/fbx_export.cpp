@@ -337,10 +337,10 @@ void plan_animation(Plan& p, const ProgressCallback& progress) {
 
 // ------------------------------------------------------------------------------------------------ sections
 
-void write_header(FbxBinaryWriter& w, const Plan& p) {
+void write_header(FbxBinaryWriter& w, const Plan& p, std::uint32_t version) {
   w.begin("FBXHeaderExtension");
   rec_i32(w, "FBXHeaderVersion", 1003);
-  rec_i32(w, "FBXVersion", 7400);
+  rec_i32(w, "FBXVersion", static_cast<std::int32_t>(version));
   rec_i32(w, "EncryptionType", 0);
   w.begin("CreationTimeStamp");  // fixed, like CreationTime below: the same scene gives the same bytes
   rec_i32(w, "Version", 1000);
@@ -889,7 +889,7 @@ std::string fbx_bytes(const ExportScene& scene, const FbxExportOptions& options,
   wo.compress_arrays = options.compress_arrays;
   FbxBinaryWriter w(wo);
   report_progress(progress, 0.3, "header");
-  write_header(w, p);
+  write_header(w, p, options.version);
   write_global_settings(w, p);
   write_documents(w, p);
   write_definitions(w, p);

@@ -422,6 +422,7 @@ TEST(FbxExport, DeterministicAndVersion75) {
   o75.version = 7500;
   const FbxDocument doc = zoo::fbx::parse_fbx_binary(zoo::fbx_bytes(s, o75));
   EXPECT_EQ(doc.version, 7500u);
+  EXPECT_EQ(doc.find("FBXHeaderExtension")->find("FBXVersion")->prop(0).as_int(), 7500);
   EXPECT_NE(doc.find("Objects"), nullptr);
 }
 
