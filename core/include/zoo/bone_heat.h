@@ -25,7 +25,8 @@
 //
 //     (L + 3 M H) w_b = 3 M H p_b,      M = diag(A_i),
 //
-// factored once (Eigen SimplicialLDLT) with one back-substitution per bone (OpenMP-parallel over bones).
+// factored once (Eigen SimplicialLDLT, AMD ordering); then one back-substitution per bone, done four bones
+// per pass over the factor, the passes OpenMP-parallel.
 // In terms of the continuous operator (−Δ_LB = M⁻¹L) this is −Δ_LB w + 3H w = 3H p: Pinocchio's c = 1 is a
 // heat constant of 3 for the Laplace–Beltrami operator.
 //
