@@ -851,7 +851,14 @@ PositionKey key_of(double x, double y, double z) {
 Mesh read_assimp(const std::string& path, MeshReadReport& report) {
   Assimp::Importer importer;
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(path, flags);
+  } catch (const std::bad_alloc&) {
+    throw ParseError(path, 0, "Assimp ran out of memory reading it (corrupt counts?)");
+  } catch (const std::exception& e) {
+    throw ParseError(path, 0, std::string("Assimp failed: ") + e.what());
+  }
   if (!scene) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "unreadable";

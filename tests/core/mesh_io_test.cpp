@@ -622,6 +622,69 @@ TEST(MeshIo, UnsupportedExtensions) {
   EXPECT_EQ(mesh_file_extension("/a/b.c/cow"), "");
 }
 
+// ------------------------------------------------------------------------------------------------ robustness
+
+// Random damage (truncation, flipped/inserted/deleted bytes) to small valid files: every outcome is either a
+// valid mesh or a zoo::Error — never another exception, a crash or a NaN (the ASan/UBSan CI job runs this too).
+TEST(MeshIoRobustness, DamagedFilesNeverCrash) {
+  TempDir dir;
+  std::string stl_binary(80, ' ');
+  {
+    const uint32_t n = 2;
+    stl_binary.append(reinterpret_cast<const char*>(&n), 4);
+    const float tris[2][9] = {{0, 0, 0, 1, 0, 0, 1, 1, 0}, {0, 0, 0, 1, 1, 0, 0, 1, 0}};
+    for (const auto& t : tris) {
+      for (int k = 0; k < 3; ++k) put_f32(stl_binary, 0.f);
+      for (float x : t) put_f32(stl_binary, x);
+      stl_binary.append(2, '\0');
+    }
+  }
+  const std::vector<std::pair<std::string, std::string>> seeds = {
+      {"off", "OFF\n# c\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0 1 1 1\n0.5 0.5 1\n4 0 1 2 3\n3 0 1 4\n3 1 2 4 255 0 0\n3 2 3 4\n"},
+      {"obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1 4/1\nf -1 -2 -3\nl 1 2\n"},
+      {"ply",
+       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\n"
+       "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 3\n"},
+      {"ply", binary_ply(true, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, {{0, 1, 2, 3}, {0, 1, 3}})},
+      {"stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+              "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"},
+      {"stl", stl_binary}};
+  const std::string alphabet("0123456789-+.e nNaAiI#\n\r\t/\xff\0", 28);
+  std::mt19937 rng(2024);
+  int read_ok = 0, rejected = 0;
+  for (const auto& [ext, base] : seeds) {
+    for (int it = 0; it < 400; ++it) {
+      // A new name each time: rewriting one file in place makes ext4 flush it (auto_da_alloc), ~5 ms a time.
+      const std::string p = dir.file("damaged" + std::to_string(it) + "." + ext);
+      std::string s = base;
+      for (int m = 0, n = 1 + static_cast<int>(rng() % 4); m < n && !s.empty(); ++m) {
+        const size_t pos = rng() % s.size();
+        switch (rng() % 5) {
+          case 0: s.resize(pos); break;
+          case 1: s[pos] = alphabet[rng() % alphabet.size()]; break;
+          case 2: s.insert(pos, 1, alphabet[rng() % alphabet.size()]); break;
+          case 3: s.erase(pos, 1 + rng() % 8); break;
+          default: s[pos] = static_cast<char>(rng()); break;
+        }
+      }
+      write_file(p, s);
+      try {
+        const Mesh m = read_mesh(p);
+        ASSERT_TRUE(m.V.allFinite());
+        ASSERT_NO_THROW(validate_mesh(m));
+        ++read_ok;
+      } catch (const Error&) {
+        ++rejected;
+      } catch (const std::exception& e) {
+        FAIL() << ext << " iteration " << it << ": not a zoo::Error: " << e.what();
+      }
+      std::filesystem::remove(p);
+    }
+  }
+  EXPECT_GT(read_ok, 0);
+  EXPECT_GT(rejected, 0);
+}
+
 // ------------------------------------------------------------------------------------------------ atomic writes
 
 std::vector<std::string> files_in(const std::filesystem::path& dir) {
