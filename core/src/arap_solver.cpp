@@ -11,6 +11,10 @@
 
 #include "zoo/error.h"
 
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
+
 namespace zoo {
 
 // ---------------------------------------------------------------------------------------------------------
@@ -68,30 +72,45 @@ void fit_rotation_svd(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
 
 }  // namespace
 
-void fit_rotation(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
+namespace {
+// The work horse: q is the warm start and the result (unit quaternion), R its matrix on return.
+void fit_rotation_q(const Eigen::Matrix3d& M, Eigen::Quaterniond& q, Eigen::Matrix3d& R) {
   const double scale = M.cwiseAbs().sum();
-  if (!(scale > 1e-300) || !std::isfinite(scale)) return;  // no information: keep the warm start
-  Eigen::Quaterniond q(R);
-  q.normalize();
+  if (!(scale > 1e-300) || !std::isfinite(scale)) {  // no information: keep the warm start
+    R = q.toRotationMatrix();
+    return;
+  }
   for (int it = 0; it < 24; ++it) {
-    const Eigen::Matrix3d Rq = q.toRotationMatrix();
-    const Eigen::Matrix3d B = M * Rq.transpose();
+    R = q.toRotationMatrix();
+    const Eigen::Matrix3d B = M * R.transpose();
     const Eigen::Vector3d g(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
     const double tr = B.trace();
+    if (g.squaredNorm() <= 1e-32 * tr * tr) return;  // stationary: converged (R is current)
     Eigen::Matrix3d H = -0.5 * (B + B.transpose());
     H.diagonal().array() += tr;
     Eigen::Vector3d w;
-    if (!(tr > 0) || !solve_spd3(H, g, 1e-10 * scale, w)) w = g / (std::abs(tr) + 1e-12 * scale);
+    const bool newton = tr > 0 && solve_spd3(H, g, 1e-10 * scale, w);
+    if (!newton) w = g / (std::abs(tr) + 1e-12 * scale);
     const double step = w.norm();
     if (step > 1.0) w *= 1.0 / step;  // trust region: at most one radian per step
     q = exp_quaternion(w) * q;
     q.normalize();
-    if (step < 1e-13) {
+    // A Newton step of size s leaves an error of order s²: below 1e-5 the rotation is exact to ~1e-10,
+    // and the next solve starts from it, so errors do not accumulate.
+    if (step < (newton ? 1e-5 : 1e-13)) {
       R = q.toRotationMatrix();
       return;
     }
   }
   fit_rotation_svd(M, R);  // slow convergence (nearly degenerate M): exact answer instead
+  q = Eigen::Quaterniond(R);
+}
+}  // namespace
+
+void fit_rotation(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  fit_rotation_q(M, q, R);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -130,16 +149,18 @@ struct ArapSolver::Impl {
   std::vector<double> Lx, Dinv;
   double precompute_ms = 0;
 
-  // State and scratch (sized once).
+  // State and scratch (sized once). Q is the rotation state (unit quaternions), R its matrices.
   std::vector<Eigen::Matrix3d> R;
+  std::vector<Eigen::Quaterniond> Q;
   std::vector<Eigen::Matrix3d> tri_T;  // per triangle Σ c e' eᵀ (local step) / per-corner rhs parts
   std::vector<double> tri_s;
   std::vector<Eigen::Vector3d> tri_g;  // 3 per triangle
-  RowPoints b, y, xfix;
+  RowPoints b, xfix;
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> y;  // padded to 4: one AVX register per row
 
   void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
   void factor(const std::vector<int>& c);
-  double local_step(const Points& P, std::vector<Eigen::Matrix3d>& Rot);
+  double local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs, std::vector<Eigen::Matrix3d>& Rot);
   void global_step(Points& P);
   void check_constraints(const std::vector<int>& c) const;
 };
@@ -276,6 +297,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
   L.resize(n, n);
   L.setFromTriplets(trip.begin(), trip.end());
   R.assign(n, Eigen::Matrix3d::Identity());
+  Q.assign(n, Eigen::Quaterniond::Identity());
   b.resize(n, 3);
 }
 
@@ -355,7 +377,11 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
     const Eigen::VectorXd D = ldlt.vectorD();
     const double dmax = D.cwiseAbs().maxCoeff();
     for (int k = 0; k < nfree; ++k)
-      if (!(D[k] > 1e-14 * dmax)) throw Error("ARAP: the Laplacian is singular (a vertex is not connected to any constraint)");
+      if (!(D[k] > 1e-14 * dmax))
+        throw InvalidInput(opt.weights == WeightPolicy::Raw
+                               ? "ARAP: with raw cotangent weights the Laplacian of this mesh is not positive definite "
+                                 "(too many negative weights); use clamped weights"
+                               : "ARAP: the Laplacian is singular (degenerate mesh)");
     Dinv.resize(nfree);
     for (int k = 0; k < nfree; ++k) Dinv[k] = 1.0 / D[k];
     const auto& Lm = ldlt.matrixL().nestedExpression();  // unit lower; keep the strictly lower entries
@@ -368,12 +394,13 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
     perm.resize(nfree);
     for (int k = 0; k < nfree; ++k) perm[k] = ldlt.permutationP().indices()[k];
   }
-  y.resize(nfree, 3);
+  y.setZero(nfree, 4);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
   precompute_ms = ms_since(t0);
 }
 
-double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Matrix3d>& Rot) {
+double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs,
+                                    std::vector<Eigen::Matrix3d>& Rot) {
   double E = 0;
   if (opt.energy == ArapEnergy::Spokes) {
 #pragma omp parallel for schedule(static) reduction(+ : E) if (parallel)
@@ -387,7 +414,7 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Matrix3d
         M.noalias() += we * adj_e[p].transpose();
         s += we.dot(ed);
       }
-      fit_rotation(M, Rot[i]);
+      fit_rotation_q(M, Qs[i], Rot[i]);
       E += s + rest_sq[i] - 2.0 * (Rot[i].cwiseProduct(M)).sum();
     }
   } else {
@@ -415,7 +442,7 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Matrix3d
           M += tri_T[vt_tri[p]];
           s += tri_s[vt_tri[p]];
         }
-        fit_rotation(M, Rot[i]);
+        fit_rotation_q(M, Qs[i], Rot[i]);
         E += s + rest_sq[i] - 2.0 * (Rot[i].cwiseProduct(M)).sum();
       }
     }
@@ -458,37 +485,49 @@ void ArapSolver::Impl::global_step(Points& P) {
   for (int r = 0; r < nfree; ++r) {
     Eigen::RowVector3d acc = b.row(free_vertices[r]);
     for (int p = lfc_start[r]; p < lfc_start[r + 1]; ++p) acc -= lfc_val[p] * xfix.row(lfc_col[p]);
-    y.row(perm[r]) = acc;
+    y.row(perm[r]).head<3>() = acc;
   }
-  // Fused solve of L D Lᵀ z = y for the three coordinates in one pass over the factor.
-  double* Y = y.data();
-  for (int j = 0; j < nfree; ++j) {
-    const double y0 = Y[3 * j], y1 = Y[3 * j + 1], y2 = Y[3 * j + 2];
-    for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
-      double* yi = Y + 3 * Li[p];
-      const double l = Lx[p];
-      yi[0] -= l * y0;
-      yi[1] -= l * y1;
-      yi[2] -= l * y2;
+  // Fused solve of L D Lᵀ z = y for the three coordinates in one pass over the factor (rows padded to 4).
+  double* __restrict Y = y.data();
+  const int* __restrict Lpp = Lp.data();
+  const int* __restrict Lip = Li.data();
+  const double* __restrict Lxp = Lx.data();
+#ifdef __AVX2__
+  for (int j = 0; j < nfree; ++j) {  // forward: L u = y (column-oriented scatter)
+    const __m256d yj = _mm256_loadu_pd(Y + 4 * j);
+    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p) {
+      double* yi = Y + 4 * Lip[p];
+      _mm256_storeu_pd(yi, _mm256_fnmadd_pd(_mm256_set1_pd(Lxp[p]), yj, _mm256_loadu_pd(yi)));
     }
   }
-  for (int j = 0; j < nfree; ++j) {
-    Y[3 * j] *= Dinv[j];
-    Y[3 * j + 1] *= Dinv[j];
-    Y[3 * j + 2] *= Dinv[j];
+  for (int j = 0; j < nfree; ++j) _mm256_storeu_pd(Y + 4 * j, _mm256_mul_pd(_mm256_loadu_pd(Y + 4 * j), _mm256_set1_pd(Dinv[j])));
+  for (int j = nfree - 1; j >= 0; --j) {  // backward: Lᵀ z = u (column-oriented gather)
+    __m256d acc = _mm256_loadu_pd(Y + 4 * j);
+    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p)
+      acc = _mm256_fnmadd_pd(_mm256_set1_pd(Lxp[p]), _mm256_loadu_pd(Y + 4 * Lip[p]), acc);
+    _mm256_storeu_pd(Y + 4 * j, acc);
   }
+#else
+  for (int j = 0; j < nfree; ++j) {
+    const double* yj = Y + 4 * j;
+    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p) {
+      double* yi = Y + 4 * Lip[p];
+      const double l = Lxp[p];
+      for (int k = 0; k < 4; ++k) yi[k] -= l * yj[k];
+    }
+  }
+  for (int j = 0; j < nfree; ++j)
+    for (int k = 0; k < 4; ++k) Y[4 * j + k] *= Dinv[j];
   for (int j = nfree - 1; j >= 0; --j) {
-    double a0 = Y[3 * j], a1 = Y[3 * j + 1], a2 = Y[3 * j + 2];
-    for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
-      const double* yi = Y + 3 * Li[p];
-      const double l = Lx[p];
-      a0 -= l * yi[0];
-      a1 -= l * yi[1];
-      a2 -= l * yi[2];
+    double* yj = Y + 4 * j;
+    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p) {
+      const double* yi = Y + 4 * Lip[p];
+      const double l = Lxp[p];
+      for (int k = 0; k < 4; ++k) yj[k] -= l * yi[k];
     }
-    Y[3 * j] = a0, Y[3 * j + 1] = a1, Y[3 * j + 2] = a2;
   }
-  for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]);
+#endif
+  for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]).head<3>();
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -541,11 +580,11 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
 
   ArapSolveStats stats;
   stats.energy.reserve(static_cast<size_t>(max_iterations) + 1);
-  double E = m.local_step(P, m.R);
+  double E = m.local_step(P, m.Q, m.R);
   stats.energy.push_back(E);
   for (int it = 0; it < max_iterations; ++it) {
     m.global_step(P);
-    const double E_new = m.local_step(P, m.R);
+    const double E_new = m.local_step(P, m.Q, m.R);
     stats.energy.push_back(E_new);
     ++stats.iterations;
     const double decrease = E - E_new;
@@ -565,16 +604,21 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
 double ArapSolver::energy(const Points& P) const {
   if (P.rows() != impl_->n) throw InvalidInput("ARAP: energy of a position set of the wrong size");
   std::vector<Eigen::Matrix3d> Rot = impl_->R;
+  std::vector<Eigen::Quaterniond> Qs = impl_->Q;
   // local_step is logically const here: it only writes the scratch buffers and the rotations we pass.
-  return const_cast<Impl&>(*impl_).local_step(P, Rot);
+  return const_cast<Impl&>(*impl_).local_step(P, Qs, Rot);
 }
 
 const std::vector<Eigen::Matrix3d>& ArapSolver::rotations() const { return impl_->R; }
-void ArapSolver::reset_rotations() { impl_->R.assign(impl_->n, Eigen::Matrix3d::Identity()); }
+void ArapSolver::reset_rotations() {
+  impl_->R.assign(impl_->n, Eigen::Matrix3d::Identity());
+  impl_->Q.assign(impl_->n, Eigen::Quaterniond::Identity());
+}
 int ArapSolver::vertex_count() const { return impl_->n; }
 const std::vector<int>& ArapSolver::constrained() const { return impl_->constrained; }
 const std::vector<int>& ArapSolver::held_vertices() const { return impl_->held; }
 double ArapSolver::precompute_ms() const { return impl_->precompute_ms; }
+long ArapSolver::factor_nonzeros() const { return static_cast<long>(impl_->Lx.size()); }
 const ArapOptions& ArapSolver::options() const { return impl_->opt; }
 
 }  // namespace zoo

@@ -96,6 +96,7 @@ class ArapSolver {
   const std::vector<int>& constrained() const;
   const std::vector<int>& held_vertices() const;
   double precompute_ms() const;  ///< time of the last precompute / set_constrained
+  long factor_nonzeros() const;  ///< strictly-lower non-zeros of the Cholesky factor (fill-in diagnostic)
   const ArapOptions& options() const;
 
  private:

@@ -23,12 +23,17 @@ class IoError : public Error {
 class ParseError : public Error {
  public:
   ParseError(const std::string& file, int line, const std::string& what)
-      : Error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what),
-        file_(file), line_(line) {}
+      : Error(format(file, line, what)), file_(file), line_(line) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
 
  private:
+  static std::string format(const std::string& file, int line, const std::string& what) {
+    std::string m = file;
+    if (line > 0) m.append(":").append(std::to_string(line));
+    m.append(": ").append(what);
+    return m;
+  }
   std::string file_;
   int line_ = 0;
 };

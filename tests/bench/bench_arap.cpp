@@ -1,0 +1,222 @@
+// ARAP benchmarks: pseudo-mesh ARAP (interactive posing) and whole-surface ARAP (precompute, one iteration)
+// on zoo meshes and a ~55k-vertex bear, beside CGAL's Surface_mesh_deformation on the same input when CGAL is
+// installed. The deformation is deform_scenarios.h's bend (lowest slab fixed, highest slab turned + lifted).
+//
+//   build/release/tests/bench/zoo_bench --benchmark_filter=Arap
+//
+// Counters: vertices, factor_nnz (non-zeros of the Cholesky factor), flipped (triangles folded after
+// 30 iterations from rest), edge_distortion (mean |l'/l − 1|), energy (after 30 iterations).
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "bench_meshes.h"
+#include "deform_scenarios.h"
+#include "zoo/arap_solver.h"
+#include "zoo/deformation_metrics.h"
+#include "zoo/primitives.h"
+#include "zoo/pseudo_mesh.h"
+#include "zoo/skeleton.h"
+
+#ifdef ZOO_HAVE_CGAL
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_deformation.h>
+#endif
+
+namespace {
+
+using zoo::ArapEnergy;
+using zoo::ArapOptions;
+using zoo::ArapSolver;
+using zoo::Mesh;
+using zoo::Points;
+
+const char* kSurfaces[] = {"cow", "triceratops", "camel", "bear", "bear_50k"};
+
+const Mesh& surface(int i) {
+  const std::string name = kSurfaces[i];
+  return name == "bear_50k" ? zoo::bench::bear_50k() : zoo::bench::zoo_mesh(name);
+}
+
+// A quadruped-like skeleton (pelvis, spine, neck, head, tail, four 3-bone legs) of 28 bones: the size of the
+// original's bear (29 joints, 28 bones), whose pseudo mesh had 149 vertices.
+zoo::Skeleton quadruped() {
+  std::vector<zoo::Joint> j;
+  auto add = [&](const std::string& name, zoo::Vec3 p, const std::string& parent) {
+    int pi = -1;
+    for (size_t k = 0; k < j.size(); ++k)
+      if (j[k].name == parent) pi = static_cast<int>(k);
+    j.push_back({name, p, pi});
+  };
+  add("pelvis", {0, 0, 1}, "");
+  add("spine.1", {0.4, 0, 1.05}, "pelvis");
+  add("spine.2", {0.8, 0, 1.1}, "spine.1");
+  add("chest", {1.2, 0, 1.1}, "spine.2");
+  add("neck", {1.5, 0, 1.35}, "chest");
+  add("head", {1.8, 0, 1.5}, "neck");
+  add("snout", {2.1, 0, 1.4}, "head");
+  add("tail.1", {-0.3, 0, 1.05}, "pelvis");
+  add("tail.2", {-0.6, 0, 0.95}, "tail.1");
+  add("tail.3", {-0.9, 0, 0.8}, "tail.2");
+  for (const char* side : {"L", "R"}) {
+    const double y = side[0] == 'L' ? 0.3 : -0.3;
+    const std::string s = std::string(".") + side;
+    add("hip" + s, {0, y, 0.9}, "pelvis");
+    add("thigh" + s, {0, y, 0.55}, "hip" + s);
+    add("shin" + s, {0.02, y, 0.2}, "thigh" + s);
+    add("foot" + s, {0.1, y, 0}, "shin" + s);
+    add("shoulder" + s, {1.2, y, 0.9}, "chest");
+    add("upperarm" + s, {1.2, y, 0.55}, "shoulder" + s);
+    add("forearm" + s, {1.22, y, 0.2}, "upperarm" + s);
+    add("hand" + s, {1.3, y, 0}, "forearm" + s);
+  }
+  return zoo::Skeleton(j);
+}
+
+// Pseudo-mesh ARAP as in live posing: joint handles (feet pinned, head moved), 10 iterations per frame,
+// warm-started from the previous frame.
+void BM_ArapPseudoMesh(benchmark::State& state) {
+  const zoo::Skeleton sk = quadruped();
+  const zoo::PseudoMesh pm = zoo::build_pseudo_mesh(sk);
+  std::vector<int> handles;
+  for (const char* name : {"foot.L", "foot.R", "hand.L", "hand.R", "head", "pelvis"})
+    handles.push_back(pm.joint_vertex[sk.find(name)]);
+  ArapSolver arap;
+  ArapOptions opt;
+  opt.energy = static_cast<ArapEnergy>(state.range(0));
+  arap.precompute(pm.mesh.V, pm.mesh.F, handles, opt);
+  Points targets(static_cast<Eigen::Index>(handles.size()), 3);
+  for (size_t k = 0; k < handles.size(); ++k) targets.row(static_cast<Eigen::Index>(k)) = pm.mesh.V.row(handles[k]);
+  Points P = pm.mesh.V;
+  int frame = 0;
+  for (auto _ : state) {
+    targets.row(4) = pm.mesh.V.row(handles[4]) + Eigen::RowVector3d(0, 0.3 * std::sin(0.05 * frame), 0.2);
+    ++frame;
+    auto s = arap.solve(targets, P, 10);
+    benchmark::DoNotOptimize(s.energy.back());
+  }
+  state.counters["vertices"] = static_cast<double>(pm.mesh.V.rows());
+  state.counters["faces"] = static_cast<double>(pm.mesh.F.rows());
+}
+BENCHMARK(BM_ArapPseudoMesh)->ArgName("energy")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_ArapSurfacePrecompute(benchmark::State& state) {
+  const Mesh& m = surface(static_cast<int>(state.range(0)));
+  const auto sc = zoo::test::bend_scenario(m.V);
+  ArapOptions opt;
+  opt.energy = static_cast<ArapEnergy>(state.range(1));
+  for (auto _ : state) {
+    ArapSolver arap;
+    arap.precompute(m.V, m.F, sc.handles, opt);
+    benchmark::DoNotOptimize(arap.vertex_count());
+  }
+  state.SetLabel(kSurfaces[state.range(0)]);
+  state.counters["vertices"] = static_cast<double>(m.V.rows());
+}
+
+// One flip-flop iteration (global step + local step), continuing from the previous iteration.
+void BM_ArapSurfaceIteration(benchmark::State& state) {
+  const Mesh& m = surface(static_cast<int>(state.range(0)));
+  const auto sc = zoo::test::bend_scenario(m.V);
+  ArapOptions opt;
+  opt.energy = static_cast<ArapEnergy>(state.range(1));
+  ArapSolver arap;
+  arap.precompute(m.V, m.F, sc.handles, opt);
+  Points P = m.V;
+  arap.solve(sc.targets, P, 29);
+  double energy = 0;
+  for (auto _ : state) {
+    auto s = arap.solve(sc.targets, P, 1);
+    energy = s.energy.back();
+  }
+  const auto q = zoo::measure_deformation(m.V, P, m.F);
+  state.SetLabel(kSurfaces[state.range(0)]);
+  state.counters["vertices"] = static_cast<double>(m.V.rows());
+  state.counters["factor_nnz"] = static_cast<double>(arap.factor_nonzeros());
+  state.counters["flipped"] = q.flipped_triangles;
+  state.counters["edge_distortion"] = q.edge_distortion_mean;
+  state.counters["energy"] = energy;
+}
+
+void surface_args(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"mesh", "energy"});
+  for (int i = 0; i < 5; ++i)
+    for (int e : {0, 1}) b->Args({i, e});
+  b->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+}
+BENCHMARK(BM_ArapSurfacePrecompute)->Apply(surface_args);
+BENCHMARK(BM_ArapSurfaceIteration)->Apply(surface_args);
+
+#ifdef ZOO_HAVE_CGAL
+// CGAL 5.5 Surface_mesh_deformation on the same mesh and constraints (its default: spokes and rims,
+// cotangent weights, Eigen SparseLU). Per-iteration time = deform(30) / 30 after preprocess.
+using Kernel = CGAL::Simple_cartesian<double>;
+using SM = CGAL::Surface_mesh<Kernel::Point_3>;
+
+template <CGAL::Deformation_algorithm_tag Tag>
+void cgal_iteration(benchmark::State& state) {
+  const Mesh& m = surface(static_cast<int>(state.range(0)));
+  const auto sc = zoo::test::bend_scenario(m.V);
+  SM sm;
+  std::vector<SM::Vertex_index> vh;
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
+  int skipped = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    if (sm.add_face(vh[m.F(f, 0)], vh[m.F(f, 1)], vh[m.F(f, 2)]) == SM::null_face()) ++skipped;
+  using Deform = CGAL::Surface_mesh_deformation<SM, CGAL::Default, CGAL::Default, Tag>;
+  Deform d(sm);
+  d.insert_roi_vertices(sm.vertices().begin(), sm.vertices().end());
+  for (int h : sc.handles) d.insert_control_vertex(vh[h]);
+  d.preprocess();
+  for (size_t k = 0; k < sc.handles.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    d.set_target_position(vh[sc.handles[k]], Kernel::Point_3(sc.targets(r, 0), sc.targets(r, 1), sc.targets(r, 2)));
+  }
+  d.deform(29, 0.0);
+  for (auto _ : state) d.deform(1, 0.0);
+  Points P(m.V.rows(), 3);
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+    const auto& p = sm.point(vh[i]);
+    P.row(i) << p.x(), p.y(), p.z();
+  }
+  const auto q = zoo::measure_deformation(m.V, P, m.F);
+  state.SetLabel(std::string(kSurfaces[state.range(0)]) + (skipped ? " (" + std::to_string(skipped) + " faces skipped)" : ""));
+  state.counters["vertices"] = static_cast<double>(m.V.rows());
+  state.counters["flipped"] = q.flipped_triangles;
+  state.counters["edge_distortion"] = q.edge_distortion_mean;
+}
+
+void BM_CgalArapIteration_SpokesAndRims(benchmark::State& state) { cgal_iteration<CGAL::SPOKES_AND_RIMS>(state); }
+void BM_CgalArapIteration_Spokes(benchmark::State& state) { cgal_iteration<CGAL::ORIGINAL_ARAP>(state); }
+void cgal_args(benchmark::internal::Benchmark* b) {
+  b->ArgName("mesh");
+  for (int i = 0; i < 5; ++i) b->Arg(i);
+  b->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+}
+BENCHMARK(BM_CgalArapIteration_SpokesAndRims)->Apply(cgal_args);
+BENCHMARK(BM_CgalArapIteration_Spokes)->Apply(cgal_args);
+
+void BM_CgalArapPreprocess(benchmark::State& state) {
+  const Mesh& m = surface(static_cast<int>(state.range(0)));
+  const auto sc = zoo::test::bend_scenario(m.V);
+  for (auto _ : state) {
+    state.PauseTiming();
+    SM sm;
+    std::vector<SM::Vertex_index> vh;
+    for (Eigen::Index i = 0; i < m.V.rows(); ++i) vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) sm.add_face(vh[m.F(f, 0)], vh[m.F(f, 1)], vh[m.F(f, 2)]);
+    state.ResumeTiming();
+    CGAL::Surface_mesh_deformation<SM> d(sm);
+    d.insert_roi_vertices(sm.vertices().begin(), sm.vertices().end());
+    for (int h : sc.handles) d.insert_control_vertex(vh[h]);
+    benchmark::DoNotOptimize(d.preprocess());
+  }
+  state.SetLabel(kSurfaces[state.range(0)]);
+}
+BENCHMARK(BM_CgalArapPreprocess)->Apply(cgal_args);
+#endif
+
+}  // namespace
