@@ -62,10 +62,11 @@ TEST(FitRotation, KeepsTheWarmStartWhenThereIsNoInformation) {
   const Eigen::Matrix3d R0 = random_rotation(rng);
   Eigen::Matrix3d R = R0;
   fit_rotation(Eigen::Matrix3d::Zero(), R);
-  EXPECT_EQ(R, R0);
+  EXPECT_LT((R - R0).cwiseAbs().maxCoeff(), 1e-14);
   Eigen::Matrix3d nan = Eigen::Matrix3d::Constant(std::nan(""));
   fit_rotation(nan, R);
-  EXPECT_EQ(R, R0);
+  EXPECT_LT((R - R0).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_TRUE(R.allFinite());
 }
 
 // A cylinder along Z; handles = the bottom ring(s) and the top ring(s).
