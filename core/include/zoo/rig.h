@@ -1,0 +1,126 @@
+#pragma once
+// The rig: surface mesh + skeleton + pseudo mesh + skin weights + handles, and posing.
+//
+// One pose, as in the original (report §6, Figure 3), only robust and fast:
+//   handle targets ──► ARAP on the pseudo mesh (prefactored, warm-started from the previous pose)
+//                  ──► one rigid transform per bone, Kabsch-fitted to the bone's pseudo-mesh vertices
+//                      (rest → posed; twist included)
+//                  ──► posed joints (the joints' centre vertices) and the surface by skinning (LBS or DQS)
+//
+// Handles are pseudo-mesh vertices (usually joint centres, any pseudo vertex may be one). Changing the
+// handle set refactors the pseudo-mesh Laplacian and nothing else; weights are computed once per rig
+// (bone heat, the slow part) and only again when the surface or the skeleton changes.
+//
+// Bone frames for exporters: bone b's frame at rest is the identity rotation at its head (parent joint);
+// posed it is bone_transforms()[b] · rest frame. ExportScene takes exactly these (export_scene.h).
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "zoo/arap_solver.h"
+#include "zoo/bone_heat.h"
+#include "zoo/export_scene.h"
+#include "zoo/mesh.h"
+#include "zoo/progress.h"
+#include "zoo/pseudo_mesh.h"
+#include "zoo/skeleton.h"
+#include "zoo/skin_weights.h"
+#include "zoo/skinning.h"
+
+namespace zoo {
+
+struct RigOptions {
+  PseudoMeshOptions pseudo;   ///< δ and per-bone δ
+  BoneHeatOptions weights;    ///< influences per vertex (K), ...
+  SkinningMethod skinning = SkinningMethod::Linear;
+  ArapOptions arap;           ///< energy and weight policy of the pseudo-mesh ARAP
+  int iterations = 10;        ///< ARAP iterations per pose (interactive default; warm-started)
+};
+
+/// Timings of one pose() call, in milliseconds.
+struct PoseStats {
+  double arap_ms = 0, fit_ms = 0, skin_ms = 0, total_ms = 0;
+  int iterations = 0;
+  double energy = 0;  ///< pseudo-mesh ARAP energy after the solve
+};
+
+class Rig {
+ public:
+  Rig();
+  ~Rig();
+  Rig(Rig&&) noexcept;
+  Rig& operator=(Rig&&) noexcept;
+
+  /// Builds a rig from scratch: pseudo mesh, bone-heat weights (progress reported, cancellable), skinner.
+  /// @param[in] surface   the animal (validated)
+  /// @param[in] skeleton  its skeleton (at least one bone), in the surface's coordinates
+  /// Throws InvalidInput / Cancelled.
+  static Rig build(Mesh surface, Skeleton skeleton, const RigOptions& options = {}, const ProgressCallback& progress = {});
+
+  /// Assembles a rig from parts already computed (a loaded project): no weights are computed.
+  /// Throws InvalidInput if the parts do not fit together (sizes, bone counts, invalid weights).
+  static Rig assemble(Mesh surface, Skeleton skeleton, PseudoMesh pseudo, SkinWeights weights,
+                      const RigOptions& options = {});
+
+  // --- parts -------------------------------------------------------------------------------------------
+  const Mesh& surface() const;
+  const Skeleton& skeleton() const;
+  const PseudoMesh& pseudo_mesh() const;
+  const SkinWeights& weights() const;
+  const RigOptions& options() const;
+  /// Replaces the weights (e.g. imported attachment.out). Validated against the surface and the bones.
+  void set_weights(SkinWeights weights);
+  void set_skinning(SkinningMethod method);
+  void set_iterations(int iterations);
+
+  // --- handles -----------------------------------------------------------------------------------------
+  /// Pseudo-mesh vertex indices that are handles, in target order.
+  const std::vector<int>& handles() const;
+  /// Replaces the handle set (distinct pseudo-mesh vertices). Refactors the pseudo-mesh ARAP only.
+  /// The current pose is kept: handles keep their current posed position as target.
+  void set_handles(std::vector<int> pseudo_vertices);
+  /// The handle index of joint j's centre vertex, or -1.
+  int handle_of_joint(int joint) const;
+  /// Current target of every handle (#handles by 3): where pose() last put them (rest initially).
+  Points handle_positions() const;
+
+  // --- posing ------------------------------------------------------------------------------------------
+  /// Poses the rig: ARAP on the pseudo mesh (warm start from the current pose), bone fit, skinning.
+  /// @param[in] targets     #handles by 3 target positions, in handles() order
+  /// @param[in] iterations  ARAP iterations (-1: options().iterations)
+  /// With no handle, the pose is the rest pose. Throws InvalidInput on a wrong size or a non-finite target
+  /// (the pose is then unchanged).
+  PoseStats pose(const Points& targets, int iterations = -1);
+  /// Back to the rest pose (and ARAP's warm start forgotten).
+  void reset_pose();
+
+  const Points& posed_pseudo() const;    ///< #pseudo V by 3
+  const Points& posed_joints() const;    ///< #joints by 3 (the joints' centre vertices)
+  const Points& posed_surface() const;   ///< #V by 3
+  const Points& posed_normals() const;   ///< #V by 3 unit normals
+  /// One rigid transform per bone, rest → posed.
+  const std::vector<Eigen::Isometry3d>& bone_transforms() const;
+
+  /// Bone b's frame at rest (identity rotation at its head joint) — the bind pose of exporters.
+  Eigen::Isometry3d bone_rest_frame(int bone) const;
+  /// The bone whose frame parents bone b's frame in an exported hierarchy: the bone ending at b's head
+  /// joint, or -1 when b starts at the root.
+  int bone_parent(int bone) const;
+
+  /// Skinned vertices for arbitrary bone transforms (no state change).
+  Points skin(const std::vector<Eigen::Isometry3d>& bone_transforms) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  void init();
+};
+
+/// The ExportScene of a rig with the given per-frame bone transforms (rest → posed, one vector per frame):
+/// bones named after their child joints, bind frames, global frames per frame, baked vertices (skinned
+/// exactly as the rig skins). The rig's up axis and unit are given by the caller (project settings).
+ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eigen::Isometry3d>>& frames, double fps,
+                              int first_frame, UpAxis up, double metres_per_unit, const std::string& name);
+
+}  // namespace zoo

@@ -1,0 +1,267 @@
+#include "zoo/rig.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "zoo/error.h"
+#include "zoo/rigid_fit.h"
+
+namespace zoo {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+struct Rig::Impl {
+  Mesh surface;
+  Skeleton skeleton;
+  PseudoMesh pseudo;
+  SkinWeights weights;
+  RigOptions options;
+  Skinner skinner;
+  Points rest_normals;
+
+  std::vector<int> handles;
+  std::optional<ArapSolver> arap;  // only with at least one handle
+
+  Points posed_pseudo, posed_joints, posed_surface, posed_normals;
+  std::vector<Eigen::Isometry3d> transforms;
+  // Per-bone Kabsch inputs (rest positions gathered once).
+  std::vector<Points> bone_rest, bone_posed;
+  std::vector<int> bone_parent;
+
+  void fit_bones() {
+    for (int b = 0; b < skeleton.bone_count(); ++b) {
+      const auto& vs = pseudo.bone_vertices[b];
+      Points& B = bone_posed[b];
+      for (size_t k = 0; k < vs.size(); ++k) B.row(static_cast<Eigen::Index>(k)) = posed_pseudo.row(vs[k]);
+      transforms[b] = fit_rigid_transform(bone_rest[b], B);
+    }
+    for (int j = 0; j < skeleton.joint_count(); ++j) posed_joints.row(j) = posed_pseudo.row(pseudo.joint_vertex[j]);
+  }
+  void skin() { skinner.apply(transforms, posed_surface, &posed_normals); }
+};
+
+Rig::Rig() : impl_(std::make_unique<Impl>()) {}
+Rig::~Rig() = default;
+Rig::Rig(Rig&&) noexcept = default;
+Rig& Rig::operator=(Rig&&) noexcept = default;
+
+Rig Rig::build(Mesh surface, Skeleton skeleton, const RigOptions& options, const ProgressCallback& progress) {
+  validate_mesh(surface, "surface mesh");
+  if (skeleton.bone_count() < 1) throw InvalidInput("rig: the skeleton has no bone");
+  report_progress(progress, 0.0, "pseudo mesh");
+  PseudoMesh pm = build_pseudo_mesh(skeleton, options.pseudo);
+  ProgressCallback weights_progress;
+  if (progress)
+    weights_progress = [&](double f, std::string_view stage) { return progress(0.02 + 0.96 * f, stage); };
+  SkinWeights w = compute_bone_heat_weights(surface, skeleton, options.weights, weights_progress);
+  Rig rig = assemble(std::move(surface), std::move(skeleton), std::move(pm), std::move(w), options);
+  report_progress(progress, 1.0, "done");
+  return rig;
+}
+
+Rig Rig::assemble(Mesh surface, Skeleton skeleton, PseudoMesh pseudo, SkinWeights weights, const RigOptions& options) {
+  validate_mesh(surface, "surface mesh");
+  if (skeleton.bone_count() < 1) throw InvalidInput("rig: the skeleton has no bone");
+  if (static_cast<int>(pseudo.joint_vertex.size()) != skeleton.joint_count() ||
+      static_cast<int>(pseudo.bone_vertices.size()) != skeleton.bone_count())
+    throw InvalidInput("rig: the pseudo mesh does not belong to this skeleton (" +
+                       std::to_string(pseudo.joint_vertex.size()) + " joints, " +
+                       std::to_string(pseudo.bone_vertices.size()) + " bones; the skeleton has " +
+                       std::to_string(skeleton.joint_count()) + " and " + std::to_string(skeleton.bone_count()) + ")");
+  for (int b = 0; b < skeleton.bone_count(); ++b)
+    if (pseudo.bone_vertices[b].empty())
+      throw InvalidInput("rig: bone '" + skeleton.joint(skeleton.bone(b).child_joint).name + "' has no pseudo-mesh vertex");
+  if (options.iterations < 0) throw InvalidInput("rig: negative iteration count");
+  validate_skin_weights(weights, surface.vertex_count(), skeleton.bone_count());
+  Rig rig;
+  Impl& m = *rig.impl_;
+  m.surface = std::move(surface);
+  m.skeleton = std::move(skeleton);
+  m.pseudo = std::move(pseudo);
+  m.weights = std::move(weights);
+  m.options = options;
+  rig.init();
+  return rig;
+}
+
+void Rig::init() {
+  Impl& m = *impl_;
+  m.rest_normals = vertex_normals(m.surface.V, m.surface.F);
+  m.skinner = Skinner(m.surface.V, m.weights, &m.rest_normals, m.options.skinning);
+  const int nb = m.skeleton.bone_count();
+  m.bone_rest.resize(nb);
+  m.bone_posed.resize(nb);
+  m.bone_parent.assign(nb, -1);
+  for (int b = 0; b < nb; ++b) {
+    const auto& vs = m.pseudo.bone_vertices[b];
+    m.bone_rest[b].resize(static_cast<Eigen::Index>(vs.size()), 3);
+    m.bone_posed[b].resize(static_cast<Eigen::Index>(vs.size()), 3);
+    for (size_t k = 0; k < vs.size(); ++k) m.bone_rest[b].row(static_cast<Eigen::Index>(k)) = m.pseudo.mesh.V.row(vs[k]);
+    m.bone_parent[b] = m.skeleton.bone_of_joint(m.skeleton.bone(b).parent_joint);
+  }
+  m.posed_joints.resize(m.skeleton.joint_count(), 3);
+  m.handles.clear();
+  m.arap.reset();
+  reset_pose();
+}
+
+const Mesh& Rig::surface() const { return impl_->surface; }
+const Skeleton& Rig::skeleton() const { return impl_->skeleton; }
+const PseudoMesh& Rig::pseudo_mesh() const { return impl_->pseudo; }
+const SkinWeights& Rig::weights() const { return impl_->weights; }
+const RigOptions& Rig::options() const { return impl_->options; }
+
+void Rig::set_weights(SkinWeights weights) {
+  Impl& m = *impl_;
+  validate_skin_weights(weights, m.surface.vertex_count(), m.skeleton.bone_count());
+  Skinner s(m.surface.V, weights, &m.rest_normals, m.options.skinning);
+  m.weights = std::move(weights);
+  m.skinner = std::move(s);
+  m.skin();
+}
+
+void Rig::set_skinning(SkinningMethod method) {
+  impl_->options.skinning = method;
+  impl_->skinner.set_method(method);
+  impl_->skin();
+}
+
+void Rig::set_iterations(int iterations) {
+  if (iterations < 0) throw InvalidInput("rig: negative iteration count");
+  impl_->options.iterations = iterations;
+}
+
+const std::vector<int>& Rig::handles() const { return impl_->handles; }
+
+void Rig::set_handles(std::vector<int> pseudo_vertices) {
+  Impl& m = *impl_;
+  const int n = static_cast<int>(m.pseudo.mesh.V.rows());
+  std::vector<char> seen(n, 0);
+  for (int v : pseudo_vertices) {
+    if (v < 0 || v >= n)
+      throw InvalidInput("rig: handle vertex " + std::to_string(v) + " is not a pseudo-mesh vertex (0.." +
+                         std::to_string(n - 1) + ")");
+    if (seen[v]) throw InvalidInput("rig: pseudo-mesh vertex " + std::to_string(v) + " is a handle twice");
+    seen[v] = 1;
+  }
+  if (pseudo_vertices.empty()) {
+    m.arap.reset();
+  } else if (m.arap) {
+    m.arap->set_constrained(pseudo_vertices);
+  } else {
+    ArapSolver s;
+    s.precompute(m.pseudo.mesh.V, m.pseudo.mesh.F, pseudo_vertices, m.options.arap);
+    m.arap = std::move(s);
+  }
+  m.handles = std::move(pseudo_vertices);
+}
+
+int Rig::handle_of_joint(int joint) const {
+  const int v = impl_->pseudo.joint_vertex.at(static_cast<size_t>(joint));
+  const auto& h = impl_->handles;
+  const auto it = std::find(h.begin(), h.end(), v);
+  return it == h.end() ? -1 : static_cast<int>(it - h.begin());
+}
+
+Points Rig::handle_positions() const {
+  const Impl& m = *impl_;
+  Points P(static_cast<Eigen::Index>(m.handles.size()), 3);
+  for (size_t k = 0; k < m.handles.size(); ++k) P.row(static_cast<Eigen::Index>(k)) = m.posed_pseudo.row(m.handles[k]);
+  return P;
+}
+
+PoseStats Rig::pose(const Points& targets, int iterations) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  if (targets.rows() != static_cast<Eigen::Index>(m.handles.size()))
+    throw InvalidInput("rig: " + std::to_string(targets.rows()) + " targets for " + std::to_string(m.handles.size()) +
+                       " handles");
+  if (!targets.allFinite()) throw InvalidInput("rig: a handle target is not finite");
+  PoseStats st;
+  if (!m.arap) {
+    reset_pose();
+    st.total_ms = ms_since(t0);
+    return st;
+  }
+  Points P = m.posed_pseudo;  // warm start; solve() fails before touching it on bad input
+  const ArapSolveStats as = m.arap->solve(targets, P, iterations < 0 ? m.options.iterations : iterations);
+  m.posed_pseudo = std::move(P);
+  st.arap_ms = ms_since(t0);
+  st.iterations = as.iterations;
+  st.energy = as.energy.back();
+  const auto t1 = std::chrono::steady_clock::now();
+  m.fit_bones();
+  st.fit_ms = ms_since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  m.skin();
+  st.skin_ms = ms_since(t2);
+  st.total_ms = ms_since(t0);
+  return st;
+}
+
+void Rig::reset_pose() {
+  Impl& m = *impl_;
+  m.posed_pseudo = m.pseudo.mesh.V;
+  m.transforms.assign(m.skeleton.bone_count(), Eigen::Isometry3d::Identity());
+  for (int j = 0; j < m.skeleton.joint_count(); ++j) m.posed_joints.row(j) = m.posed_pseudo.row(m.pseudo.joint_vertex[j]);
+  if (m.arap) m.arap->reset_rotations();
+  m.skin();
+}
+
+const Points& Rig::posed_pseudo() const { return impl_->posed_pseudo; }
+const Points& Rig::posed_joints() const { return impl_->posed_joints; }
+const Points& Rig::posed_surface() const { return impl_->posed_surface; }
+const Points& Rig::posed_normals() const { return impl_->posed_normals; }
+const std::vector<Eigen::Isometry3d>& Rig::bone_transforms() const { return impl_->transforms; }
+
+Eigen::Isometry3d Rig::bone_rest_frame(int bone) const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = impl_->skeleton.joint(impl_->skeleton.bone(bone).parent_joint).position;
+  return T;
+}
+
+int Rig::bone_parent(int bone) const { return impl_->bone_parent.at(static_cast<size_t>(bone)); }
+
+Points Rig::skin(const std::vector<Eigen::Isometry3d>& bone_transforms) const {
+  Points out;
+  impl_->skinner.apply(bone_transforms, out, nullptr);
+  return out;
+}
+
+ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eigen::Isometry3d>>& frames, double fps,
+                              int first_frame, UpAxis up, double metres_per_unit, const std::string& name) {
+  ExportScene s;
+  s.name = name;
+  s.up = up;
+  s.metres_per_unit = metres_per_unit;
+  s.V = rig.surface().V;
+  s.F = rig.surface().F;
+  s.N = vertex_normals(s.V, s.F);
+  s.influence_bone = rig.weights().bone;
+  s.influence_weight = rig.weights().weight;
+  const Skeleton& sk = rig.skeleton();
+  for (int b = 0; b < sk.bone_count(); ++b)
+    s.bones.push_back(ExportBone{sk.joint(sk.bone(b).child_joint).name, rig.bone_parent(b), rig.bone_rest_frame(b)});
+  s.fps = fps;
+  s.first_frame = first_frame;
+  s.frames.reserve(frames.size());
+  s.baked_vertices.reserve(frames.size());
+  for (const auto& T : frames) {
+    if (static_cast<int>(T.size()) != sk.bone_count())
+      throw InvalidInput("export: a frame has " + std::to_string(T.size()) + " bone transforms for " +
+                         std::to_string(sk.bone_count()) + " bones");
+    std::vector<Eigen::Isometry3d> global(T.size());
+    for (size_t b = 0; b < T.size(); ++b) global[b] = T[b] * s.bones[b].bind_global;
+    s.frames.push_back(std::move(global));
+    s.baked_vertices.push_back(rig.skin(T));
+  }
+  return s;
+}
+
+}  // namespace zoo
