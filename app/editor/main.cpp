@@ -1,0 +1,108 @@
+// zooworld: the ZooWorld editor. A thin front end: everything lives in the zoo_ui library (ui/).
+//
+//   zooworld [FILE] [--skeleton SKELETON]
+//   zooworld --screenshot OUT.png [--size WxH] [--skeleton SKELETON] [--wireframe] [--transparent]
+//            [--no-surface] FILE
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
+
+#include "zoo/error.h"
+#include "zoo/ui/app_icon.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/main_window.h"
+#include "zoo/ui/viewport.h"
+
+namespace {
+
+int fail(const QString& msg) {
+  std::fprintf(stderr, "zooworld: error: %s\n", qPrintable(msg));
+  return 1;
+}
+
+int screenshot(const QCommandLineParser& args, const QString& out, const QString& file) {
+  int w = 1280, h = 800;
+  if (args.isSet("size")) {
+    const QStringList wh = args.value("size").toLower().split('x');
+    bool ok1 = false, ok2 = false;
+    if (wh.size() == 2) {
+      w = wh[0].toInt(&ok1);
+      h = wh[1].toInt(&ok2);
+    }
+    if (!ok1 || !ok2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+      return fail(QStringLiteral("--size '%1': expected WxH with 16 <= W, H <= 8192, e.g. 1280x800").arg(args.value("size")));
+  }
+  zoo::ui::Document doc;
+  try {
+    doc.open_mesh_file(file);
+    if (args.isSet("skeleton")) doc.import_skeleton_file(args.value("skeleton"));
+  } catch (const zoo::Error& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
+  zoo::ui::DisplaySettings d = doc.display();
+  d.wireframe = args.isSet("wireframe");
+  d.transparent = args.isSet("transparent");
+  d.show_surface = !args.isSet("no-surface");
+  doc.set_display(d);
+
+  zoo::ui::Viewport view(&doc);
+  view.setWindowTitle(QStringLiteral("zooworld screenshot"));
+  view.resize(w, h);
+  view.show();
+  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+  view.frame_all(true);
+  const QImage img = view.grabFramebuffer();
+  if (!view.gl_ready()) return fail(QStringLiteral("no usable OpenGL: %1").arg(view.gl_info()));
+  if (img.isNull()) return fail(QStringLiteral("rendering produced no image"));
+  if (!img.save(out, "PNG")) return fail(QStringLiteral("cannot write '%1'").arg(out));
+  std::printf("%s: %dx%d, %d vertices, %d joints (%s)\n", qPrintable(out), img.width(), img.height(),
+              doc.mesh().vertex_count(), doc.joint_count(), qPrintable(view.gl_info()));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(zoo::ui::editor_surface_format());
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("ZooWorld"));
+  QApplication::setOrganizationName(QStringLiteral("ZooWorld"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setDesktopFileName(QStringLiteral("zooworld"));
+
+  QCommandLineParser args;
+  args.setApplicationDescription(QStringLiteral("ZooWorld: pose animal meshes with skeleton-based ARAP."));
+  args.addHelpOption();
+  args.addVersionOption();
+  args.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Mesh to open (OFF, OBJ, PLY, STL, glTF, FBX, ...)."));
+  args.addOptions({
+      {QStringLiteral("screenshot"), QStringLiteral("Render FILE once into the PNG <out> and exit."), QStringLiteral("out")},
+      {QStringLiteral("size"), QStringLiteral("Screenshot size (default 1280x800)."), QStringLiteral("WxH")},
+      {QStringLiteral("skeleton"), QStringLiteral("Skeleton file to import after opening FILE."), QStringLiteral("skeleton")},
+      {QStringLiteral("wireframe"), QStringLiteral("Screenshot: wireframe overlay.")},
+      {QStringLiteral("transparent"), QStringLiteral("Screenshot: transparent surface.")},
+      {QStringLiteral("no-surface"), QStringLiteral("Screenshot: skeleton only.")},
+  });
+  args.process(app);
+  const QStringList pos = args.positionalArguments();
+  if (pos.size() > 1) return fail(QStringLiteral("expected at most one FILE, got %1").arg(pos.size()));
+
+  if (args.isSet("screenshot")) {
+    if (pos.isEmpty()) return fail(QStringLiteral("--screenshot needs a FILE to open"));
+    return screenshot(args, args.value("screenshot"), pos.front());
+  }
+
+  QApplication::setWindowIcon(zoo::ui::app_icon());
+  zoo::ui::MainWindow window;
+  window.show();
+  if (!pos.isEmpty()) {
+    const QString file = pos.front(), skeleton = args.value("skeleton");
+    QTimer::singleShot(0, &window, [&window, file, skeleton] {
+      if (window.open_file(file) && !skeleton.isEmpty()) window.import_skeleton(skeleton);
+    });
+  }
+  return app.exec();
+}

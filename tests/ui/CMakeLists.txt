@@ -1,0 +1,38 @@
+# Editor tests (label "ui"). GoogleTest with a QApplication (ui_test_main.cpp) and QtTest's input helpers.
+#   ui_document_test, ui_main_window_test: no display needed (QT_QPA_PLATFORM=offscreen).
+#   ui_viewport_test: a real window with OpenGL 3.3 core; run under Xvfb when there is no DISPLAY
+#   (run_with_display.sh); Mesa's llvmpipe gives OpenGL 4.5 core there.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets OpenGLWidgets)
+
+set(ZOO_UI_TEST_DEFS ${ZOO_TEST_DEFS} ZOO_EDITOR_PATH="$<TARGET_FILE:zooworld>")
+
+function(zoo_ui_test name offscreen)
+  add_executable(${name} ${name}.cpp ui_test_main.cpp)
+  target_link_libraries(${name} PRIVATE zoo::ui Qt6::Test GTest::gtest)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${ZOO_UI_TEST_DEFS} ZOO_UI_TEST_OFFSCREEN=${offscreen})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  if(TARGET zooworld)
+    add_dependencies(${name} zooworld)
+  endif()
+endfunction()
+
+zoo_ui_test(ui_document_test 1)
+gtest_discover_tests(ui_document_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+
+zoo_ui_test(ui_main_window_test 1)
+gtest_discover_tests(ui_main_window_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+
+# One ctest entry for the whole binary: a single X server for all its tests.
+zoo_ui_test(ui_viewport_test 0)
+add_test(NAME ui_viewport_test
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_viewport_test>)
+set_tests_properties(ui_viewport_test PROPERTIES LABELS ui TIMEOUT 300)
+
+# Benchmark of the live upload's CPU part (not a test): build-*/tests/ui/zoo_ui_bench
+if(ZOO_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(zoo_ui_bench bench_ui.cpp)
+  target_link_libraries(zoo_ui_bench PRIVATE zoo::ui benchmark::benchmark)
+  target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes")
+endif()

@@ -1,0 +1,224 @@
+// The main window without a display (offscreen): title and modified mark, menus, errors as dialogs that
+// leave the document unchanged, the unsaved-changes question, recent files, settings.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStandardItemModel>
+#include <QTreeView>
+#include <QUndoStack>
+
+#include "ui_test_support.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/joint_tree.h"
+#include "zoo/ui/main_window.h"
+
+namespace zoo::ui {
+namespace {
+
+struct Recorder {
+  QStringList titles, texts;
+  void install(MainWindow& w) {
+    w.set_error_handler([this](const QString& t, const QString& m) {
+      titles << t;
+      texts << m;
+    });
+    w.set_unsaved_changes_handler([this](const QString&) {
+      ++asked;
+      return QMessageBox::Discard;
+    });
+  }
+  int asked = 0;
+};
+
+TEST(MainWindow, MenusHaveEveryEntryTheIssueAsksFor) {
+  MainWindow w;
+  QStringList menus;
+  for (QAction* a : w.menuBar()->actions()) menus << a->text().remove('&');
+  EXPECT_EQ(menus, QStringList({"File", "Edit", "View", "Help"}));
+  for (const char* name : {"actionNewFromMesh", "actionOpen", "actionSave", "actionSaveAs", "actionImportSkeleton",
+                           "actionExport", "actionQuit", "actionUndo", "actionRedo", "actionShowSurface",
+                           "actionTransparent", "actionWireframe", "actionFrameAll", "actionShortcuts", "actionAbout"})
+    EXPECT_NE(w.action(name), nullptr) << name;
+  EXPECT_NE(w.findChild<QMenu*>("menuRecent"), nullptr);
+  QAction* exp = w.action("actionExport");
+  EXPECT_FALSE(exp->isEnabled());
+  EXPECT_TRUE(exp->toolTip().contains("export issue")) << exp->toolTip().toStdString();
+  EXPECT_EQ(w.action("actionShowSurface")->shortcut(), QKeySequence(Qt::Key_B));
+  EXPECT_EQ(w.action("actionTransparent")->shortcut(), QKeySequence(Qt::Key_T));
+  EXPECT_EQ(w.action("actionAddHandle")->shortcut(), QKeySequence(Qt::Key_C));
+  EXPECT_EQ(w.action("actionRemoveHandle")->shortcut(), QKeySequence(Qt::Key_R));
+  EXPECT_EQ(w.action("actionToggleMode")->shortcut(), QKeySequence(Qt::Key_M));
+  EXPECT_EQ(w.action("actionAxisX")->shortcut(), QKeySequence(Qt::Key_X));
+}
+
+TEST(MainWindow, TitleShowsTheNameAndAStarWhenModified) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  MainWindow w;
+  Recorder r;
+  r.install(w);
+  ASSERT_TRUE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+  EXPECT_EQ(w.windowTitle(), "cow.off[*] — ZooWorld");
+  EXPECT_FALSE(w.isWindowModified());
+  w.document()->set_up_axis(UpAxis::Z);
+  EXPECT_TRUE(w.isWindowModified());
+  w.document()->undo_stack()->undo();
+  EXPECT_FALSE(w.isWindowModified());
+  EXPECT_TRUE(r.texts.isEmpty());
+  EXPECT_TRUE(w.findChild<QLabel*>("infoLabel")->text().contains("2,904 vertices"))
+      << w.findChild<QLabel*>("infoLabel")->text().toStdString();
+}
+
+TEST(MainWindow, ABrokenFileShowsADialogNamingTheProblemAndChangesNothing) {
+  zoo::test::TempDir dir;
+  MainWindow w;
+  Recorder r;
+  r.install(w);
+  test::load_pillar(*w.document());
+  w.document()->add_handle(3);
+  const int steps = w.document()->undo_stack()->count();
+  const std::string bad_mesh = dir.file("bad.off");
+  zoo::test::write_file(bad_mesh, "OFF\n2 1 0\n0 0 0\n1 1 1\n3 0 1 5\n");
+  EXPECT_FALSE(w.open_mesh(QString::fromStdString(bad_mesh)));
+  ASSERT_EQ(r.texts.size(), 1);
+  EXPECT_EQ(r.titles[0], "Cannot open mesh");
+  EXPECT_TRUE(r.texts[0].contains("bad.off")) << r.texts[0].toStdString();
+  const std::string bad_skel = dir.file("bad.txt");
+  zoo::test::write_file(bad_skel, "0 root 0 0 0\n1 root 0 0 1 root\n");
+  EXPECT_FALSE(w.open_file(QString::fromStdString(bad_skel)));
+  ASSERT_EQ(r.texts.size(), 2);
+  EXPECT_EQ(r.titles[1], "Cannot import skeleton");
+  EXPECT_TRUE(r.texts[1].contains("bad.txt:2")) << r.texts[1].toStdString();
+  EXPECT_EQ(r.asked, 1);  // the mesh would have replaced the document: asked first
+  EXPECT_EQ(w.document()->joint_count(), 5);
+  EXPECT_TRUE(w.document()->is_handle(3));
+  EXPECT_EQ(w.document()->undo_stack()->count(), steps);
+}
+
+TEST(MainWindow, ImportSkeletonFillsTheJointTreeAndIsOneUndoStep) {
+  zoo::test::TempDir dir;
+  MainWindow w;
+  Recorder r;
+  r.install(w);
+  test::load_pillar(*w.document(), false);
+  const std::string skel = dir.file("pillar.txt");
+  zoo::test::write_file(skel, test::pillar_skeleton_text());
+  ASSERT_TRUE(w.import_skeleton(QString::fromStdString(skel))) << r.texts.join("\n").toStdString();
+  JointTreePanel* tree = w.joint_panel();
+  ASSERT_EQ(tree->model()->rowCount(), 1);  // the root
+  EXPECT_EQ(tree->item_of_joint(0)->text(), "root");
+  EXPECT_EQ(tree->item_of_joint(3)->parent(), tree->item_of_joint(2));
+  EXPECT_EQ(tree->item_of_joint(4)->parent(), tree->item_of_joint(2));
+  EXPECT_TRUE(w.isWindowModified());
+  w.document()->undo_stack()->undo();
+  EXPECT_EQ(tree->model()->rowCount(), 0);
+}
+
+TEST(MainWindow, JointTreeAndDocumentSelectionStayInSync) {
+  MainWindow w;
+  test::load_pillar(*w.document());
+  JointTreePanel* tree = w.joint_panel();
+  w.document()->set_selected_joint(3);
+  EXPECT_EQ(tree->current_joint(), 3);
+  tree->view()->selectionModel()->select(tree->item_of_joint(1)->index(),
+                                         QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  EXPECT_EQ(w.document()->selected_joint(), 1);
+  w.document()->set_selected_joint(-1);
+  EXPECT_EQ(tree->current_joint(), -1);
+  w.document()->set_selected_joint(4);
+  w.document()->add_handle(4);
+  EXPECT_EQ(tree->model()->itemFromIndex(tree->item_of_joint(4)->index().siblingAtColumn(1))->text(), "●");
+  w.document()->undo_stack()->undo();
+  EXPECT_EQ(tree->model()->itemFromIndex(tree->item_of_joint(4)->index().siblingAtColumn(1))->text(), "");
+}
+
+TEST(MainWindow, ClosingWithUnsavedChangesAsks) {
+  MainWindow w;
+  test::load_pillar(*w.document());
+  int asked = 0;
+  w.set_unsaved_changes_handler([&](const QString& text) {
+    ++asked;
+    EXPECT_TRUE(text.contains("unsaved"));
+    return QMessageBox::Cancel;
+  });
+  QCloseEvent clean;
+  QApplication::sendEvent(&w, &clean);
+  EXPECT_TRUE(clean.isAccepted());  // nothing to lose: no question
+  EXPECT_EQ(asked, 0);
+  w.document()->add_handle(2);
+  QCloseEvent dirty;
+  QApplication::sendEvent(&w, &dirty);
+  EXPECT_FALSE(dirty.isAccepted());
+  EXPECT_EQ(asked, 1);
+  w.set_unsaved_changes_handler([&](const QString&) {
+    ++asked;
+    return QMessageBox::Discard;
+  });
+  QCloseEvent discard;
+  QApplication::sendEvent(&w, &discard);
+  EXPECT_TRUE(discard.isAccepted());
+  EXPECT_EQ(asked, 2);
+}
+
+TEST(MainWindow, OpeningAnotherMeshOverUnsavedChangesAsksAndCancelKeepsTheDocument) {
+  ZOO_REQUIRE_ZOO_MESH("pig");
+  MainWindow w;
+  test::load_pillar(*w.document());
+  w.document()->add_handle(1);
+  w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Cancel; });
+  EXPECT_FALSE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("pig"))));
+  EXPECT_TRUE(w.document()->is_handle(1));
+  w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+  EXPECT_TRUE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("pig"))));
+  EXPECT_EQ(w.document()->mesh().vertex_count(), 468);
+  EXPECT_FALSE(w.document()->has_skeleton());
+}
+
+TEST(MainWindow, RecentFilesAndSettingsPersist) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  ZOO_REQUIRE_ZOO_MESH("pig");
+  QSettings(QStringLiteral("ZooWorld"), QStringLiteral("ZooWorld")).clear();
+  {
+    MainWindow w;
+    ASSERT_TRUE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+    ASSERT_TRUE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("pig"))));
+    ASSERT_TRUE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+    const QStringList recent = w.recent_files();
+    ASSERT_EQ(recent.size(), 2);
+    EXPECT_TRUE(recent[0].endsWith("cow.off"));
+    EXPECT_TRUE(recent[1].endsWith("pig.off"));
+    QMenu* menu = w.findChild<QMenu*>("menuRecent");
+    EXPECT_TRUE(menu->isEnabled());
+    EXPECT_TRUE(menu->actions().at(0)->text().contains("cow.off"));
+    w.document()->toggle_wireframe();
+    w.resize(900, 700);
+    w.close();
+  }
+  MainWindow again;
+  EXPECT_EQ(again.recent_files().size(), 2);
+  EXPECT_TRUE(again.document()->display().wireframe);  // a preference, restored
+  EXPECT_EQ(again.size(), QSize(900, 700));
+}
+
+TEST(MainWindow, StatusBarShowsModeAndAxis) {
+  MainWindow w;
+  test::load_pillar(*w.document());
+  QLabel* mode = w.findChild<QLabel*>("modeLabel");
+  QLabel* axis = w.findChild<QLabel*>("axisLabel");
+  EXPECT_TRUE(mode->text().contains("Camera"));
+  EXPECT_TRUE(axis->text().contains("Free"));
+  w.document()->toggle_mouse_mode();
+  w.document()->toggle_axis(Axis::Y);
+  EXPECT_TRUE(mode->text().contains("Point"));
+  EXPECT_TRUE(axis->text().contains("<b>Y</b>"));
+  EXPECT_TRUE(w.action("actionModePoint")->isChecked());
+  EXPECT_TRUE(w.action("actionAxisY")->isChecked());
+}
+
+}  // namespace
+}  // namespace zoo::ui

@@ -1,0 +1,347 @@
+// The viewport in a real window (X display or Xvfb; OpenGL 3.3 core): the picture shows the mesh, a click
+// on a projected joint selects it, the original's keys do what Table 1 says, a mouse drag moves the handle
+// (and, with a deforming engine, the surface) as ONE undo step, and undo restores it. Also the
+// `zooworld --screenshot` command end to end, and what one live frame costs on a ~50k-vertex surface.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QTest>
+#include <QUndoStack>
+#include <cstdio>
+
+#include "ui_test_support.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/joint_tree.h"
+#include "zoo/ui/main_window.h"
+#include "zoo/ui/viewport.h"
+
+namespace zoo::ui {
+namespace {
+
+// Mouse events sent straight to the widget (deterministic under any window manager).
+void send_mouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
+                Qt::KeyboardModifiers mods = Qt::NoModifier) {
+  QMouseEvent e(type, pos, w->mapToGlobal(pos), button, buttons, mods);
+  QApplication::sendEvent(w, &e);
+}
+
+void drag(QWidget* w, QPointF from, QPointF to, int steps = 12) {
+  send_mouse(w, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= steps; ++i) {
+    send_mouse(w, QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::NoButton, Qt::LeftButton);
+    QApplication::processEvents();
+  }
+  send_mouse(w, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+}
+
+/// Share of pixels that differ from `background` by more than 24 (sum of channel differences).
+double coverage(const QImage& img, const QImage& background) {
+  if (img.size() != background.size()) return -1;
+  long long n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb a = img.pixel(x, y), b = background.pixel(x, y);
+      if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 24) ++n;
+    }
+  return double(n) / (double(img.width()) * img.height());
+}
+
+class ViewportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<MainWindow>();
+    window_->set_error_handler([this](const QString&, const QString& m) { errors_ << m; });
+    window_->set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+    window_->resize(1100, 760);
+    test::load_pillar(*doc());
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    view()->frame_all(true);
+    view()->activateWindow();
+    view()->setFocus();
+    QApplication::processEvents();
+    render();
+    ASSERT_TRUE(view()->gl_ready()) << view()->gl_info().toStdString();
+  }
+  void TearDown() override { EXPECT_TRUE(errors_.isEmpty()) << errors_.join("\n").toStdString(); }
+
+  Document* doc() { return window_->document(); }
+  Viewport* view() { return window_->viewport(); }
+  QImage render() { return view()->grabFramebuffer(); }
+  QPointF joint_px(int j) {
+    auto p = view()->joint_screen_position(j);
+    EXPECT_TRUE(p.has_value());
+    return p.value_or(QPointF());
+  }
+  void key(int k) {
+    QTest::keyClick(view(), static_cast<Qt::Key>(k));
+    QApplication::processEvents();
+  }
+
+  std::unique_ptr<MainWindow> window_;
+  QStringList errors_;
+};
+
+TEST_F(ViewportTest, TheScreenshotShowsTheMesh) {
+  std::printf("[ viewport ] %s\n", qPrintable(view()->gl_info()));
+  const QImage with = render();
+  ASSERT_FALSE(with.isNull());
+  DisplaySettings d = doc()->display();
+  d.show_surface = d.show_skeleton = d.show_grid = false;
+  doc()->set_display(d);
+  const QImage empty = render();
+  const double c = coverage(with, empty);
+  std::printf("[ viewport ] pillar covers %.1f%% of the view\n", 100 * c);
+  EXPECT_GT(c, 0.04);
+  EXPECT_LT(c, 0.9);
+  // The pixel where the middle of the pillar projects is lit clay: bright and nearly grey.
+  const auto mid = view()->joint_screen_position(1);
+  ASSERT_TRUE(mid);
+  const double s = with.width() / double(view()->width());
+  const QRgb px = with.pixel(int(mid->x() * s) + 6, int(mid->y() * s));
+  EXPECT_GT(qGray(px), 90) << qRed(px) << " " << qGreen(px) << " " << qBlue(px);
+  EXPECT_LT(std::abs(qRed(px) - qBlue(px)), 60);
+}
+
+TEST_F(ViewportTest, ClickingAProjectedJointSelectsItAndTheTreeFollows) {
+  for (int j : {3, 0, 4}) {
+    const QPointF p = joint_px(j) + QPointF(2, -2);
+    QTest::mouseClick(view(), Qt::LeftButton, Qt::NoModifier, p.toPoint());
+    EXPECT_EQ(doc()->selected_joint(), j);
+    EXPECT_EQ(window_->joint_panel()->current_joint(), j);
+  }
+  QTest::mouseClick(view(), Qt::LeftButton, Qt::NoModifier, QPoint(5, 5));  // empty space
+  EXPECT_EQ(doc()->selected_joint(), -1);
+  EXPECT_EQ(window_->joint_panel()->current_joint(), -1);
+}
+
+TEST_F(ViewportTest, TheOriginalsKeysToggleWhatTheyShould) {
+  key(Qt::Key_B);
+  EXPECT_FALSE(doc()->display().show_surface);
+  key(Qt::Key_B);
+  EXPECT_TRUE(doc()->display().show_surface);
+  key(Qt::Key_T);
+  EXPECT_TRUE(doc()->display().transparent);
+  const QImage transparent = render();
+  key(Qt::Key_T);
+  EXPECT_FALSE(doc()->display().transparent);
+  EXPECT_NE(transparent, render());
+
+  doc()->set_selected_joint(3);
+  key(Qt::Key_C);
+  EXPECT_TRUE(doc()->is_handle(3));
+  EXPECT_EQ(doc()->undo_stack()->count(), 1);
+  key(Qt::Key_R);
+  EXPECT_FALSE(doc()->is_handle(3));
+  EXPECT_EQ(doc()->undo_stack()->count(), 2);
+  doc()->undo_stack()->undo();
+  EXPECT_TRUE(doc()->is_handle(3));
+
+  key(Qt::Key_M);
+  EXPECT_EQ(doc()->mouse_mode(), MouseMode::Point);
+  key(Qt::Key_M);
+  EXPECT_EQ(doc()->mouse_mode(), MouseMode::Camera);
+  key(Qt::Key_X);
+  EXPECT_EQ(doc()->axis(), Axis::X);
+  key(Qt::Key_Z);
+  EXPECT_EQ(doc()->axis(), Axis::Z);
+  key(Qt::Key_Z);
+  EXPECT_EQ(doc()->axis(), Axis::None);
+  key(Qt::Key_Y);
+  EXPECT_EQ(doc()->axis(), Axis::Y);
+  key(Qt::Key_Y);
+  EXPECT_EQ(doc()->axis(), Axis::None);
+}
+
+// Without a main window (no menu shortcuts) the viewport handles the keys itself.
+TEST(StandaloneViewport, HandlesTheKeysItself) {
+  Document d;
+  test::load_pillar(d);
+  Viewport v(&d);
+  v.resize(400, 300);
+  v.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&v));
+  QTest::keyClick(&v, Qt::Key_B);
+  EXPECT_FALSE(d.display().show_surface);
+  d.set_selected_joint(2);
+  QTest::keyClick(&v, Qt::Key_C);
+  EXPECT_TRUE(d.is_handle(2));
+  QTest::keyClick(&v, Qt::Key_M);
+  EXPECT_EQ(d.mouse_mode(), MouseMode::Point);
+  QTest::keyClick(&v, Qt::Key_X);
+  EXPECT_EQ(d.axis(), Axis::X);
+}
+
+TEST_F(ViewportTest, ADragMovesTheHandleAsOneUndoStepAndUndoRestoresIt) {
+  doc()->set_selected_joint(3);
+  key(Qt::Key_C);
+  key(Qt::Key_M);
+  ASSERT_EQ(doc()->mouse_mode(), MouseMode::Point);
+  const int steps = doc()->undo_stack()->count();
+  const Vec3 rest = doc()->posed_joints().row(3).transpose();
+  const QPointF from = joint_px(3);
+  drag(view(), from, from + QPointF(80, 30));
+  EXPECT_FALSE(view()->dragging_point());
+  const Vec3 moved = doc()->posed_joints().row(3).transpose();
+  EXPECT_GT((moved - rest).norm(), 0.1);
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
+  // The joint follows the cursor on screen (free drag in the view plane).
+  EXPECT_LT(QLineF(joint_px(3), from + QPointF(80, 30)).length(), 1.5);
+  EXPECT_NEAR((moved - rest).dot(view()->camera().forward()), 0.0, 1e-9);
+  EXPECT_TRUE(doc()->posed_joints().row(2).isApprox(test::pillar_skeleton().positions().row(2)));
+
+  doc()->undo_stack()->undo();
+  EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(rest));
+  doc()->undo_stack()->redo();
+  EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(moved));
+}
+
+TEST_F(ViewportTest, AnAxisConstrainedDragMovesAlongThatAxisOnly) {
+  doc()->set_selected_joint(4);
+  key(Qt::Key_C);
+  key(Qt::Key_M);
+  key(Qt::Key_X);
+  const Vec3 rest = doc()->posed_joints().row(4).transpose();
+  drag(view(), joint_px(4), joint_px(4) + QPointF(60, 40));
+  const Vec3 moved = doc()->posed_joints().row(4).transpose();
+  EXPECT_GT(std::abs(moved.x() - rest.x()), 0.05);
+  EXPECT_NEAR(moved.y(), rest.y(), 1e-9);
+  EXPECT_NEAR(moved.z(), rest.z(), 1e-9);
+}
+
+TEST_F(ViewportTest, InCameraModeADragOrbitsAndMovesNoPoint) {
+  doc()->set_selected_joint(3);
+  key(Qt::Key_C);
+  const int steps = doc()->undo_stack()->count();
+  const double yaw = view()->camera().yaw_degrees();
+  const Vec3 rest = doc()->posed_joints().row(3).transpose();
+  drag(view(), joint_px(3), joint_px(3) + QPointF(100, 0));
+  EXPECT_NE(view()->camera().yaw_degrees(), yaw);
+  EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(rest));
+  EXPECT_EQ(doc()->undo_stack()->count(), steps);
+  // Shift+drag pans; the wheel zooms; F frames again.
+  const Vec3 target = view()->camera().target();
+  send_mouse(view(), QEvent::MouseButtonPress, QPointF(300, 300), Qt::LeftButton, Qt::LeftButton, Qt::ShiftModifier);
+  send_mouse(view(), QEvent::MouseMove, QPointF(340, 320), Qt::NoButton, Qt::LeftButton, Qt::ShiftModifier);
+  send_mouse(view(), QEvent::MouseButtonRelease, QPointF(340, 320), Qt::LeftButton, Qt::NoButton, Qt::ShiftModifier);
+  EXPECT_GT((view()->camera().target() - target).norm(), 1e-3);
+  const double dist = view()->camera().distance();
+  QWheelEvent wheel(QPointF(300, 300), view()->mapToGlobal(QPointF(300, 300)), QPoint(), QPoint(0, 240),
+                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view(), &wheel);
+  EXPECT_LT(view()->camera().distance(), dist);
+  key(Qt::Key_F);
+  EXPECT_LT((view()->camera().target() - Vec3(0, 0, 1.5)).norm(), 1e-6);
+}
+
+TEST_F(ViewportTest, EscapeCancelsADragInProgress) {
+  doc()->set_selected_joint(3);
+  key(Qt::Key_C);
+  key(Qt::Key_M);
+  const int steps = doc()->undo_stack()->count();
+  const Vec3 rest = doc()->posed_joints().row(3).transpose();
+  const QPointF from = joint_px(3);
+  send_mouse(view(), QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  send_mouse(view(), QEvent::MouseMove, from + QPointF(50, 10), Qt::NoButton, Qt::LeftButton);
+  EXPECT_TRUE(view()->dragging_point());
+  EXPECT_FALSE(doc()->posed_joints().row(3).transpose().isApprox(rest));
+  view()->handle_key(Qt::Key_Escape);
+  send_mouse(view(), QEvent::MouseButtonRelease, from + QPointF(50, 10), Qt::LeftButton, Qt::NoButton);
+  EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(rest));
+  EXPECT_EQ(doc()->undo_stack()->count(), steps);
+}
+
+TEST_F(ViewportTest, WithADeformingEngineTheDragMovesTheSurfaceAndUndoRestoresIt) {
+  doc()->set_pose_engine(std::make_unique<test::ShearEngine>());
+  doc()->set_selected_joint(3);
+  key(Qt::Key_C);
+  key(Qt::Key_M);
+  render();
+  const QImage before = render();
+  const long long uploads = view()->frame_stats().surface_uploads;
+  drag(view(), joint_px(3), joint_px(3) + QPointF(120, 0));
+  render();
+  EXPECT_GT(view()->frame_stats().surface_uploads, uploads);
+  EXPECT_FALSE(doc()->posed_vertices().isApprox(doc()->mesh().V));
+  const QImage after = render();
+  EXPECT_GT(coverage(after, before), 0.01);  // the pillar visibly leans
+  doc()->undo_stack()->undo();
+  EXPECT_TRUE(doc()->posed_vertices().isApprox(doc()->mesh().V));
+  const QImage undone = render();
+  EXPECT_LT(coverage(undone, before), 0.002);
+}
+
+TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
+  // ~51k vertices, a deforming engine, 40 drag frames, each repainted synchronously. Reported, not asserted:
+  // Xvfb uses Mesa's software rasteriser, so the draw part says little about a real GPU.
+  Mesh sphere = make_sphere(1.0, 160, 320);
+  for (int v = 0; v < sphere.vertex_count(); ++v) sphere.V(v, 2) = 1.5 * (sphere.V(v, 2) + 1.0);
+  doc()->reset_to_mesh(sphere, QString(), UpAxis::Z);
+  doc()->set_skeleton(test::pillar_skeleton());
+  doc()->set_pose_engine(std::make_unique<test::ShearEngine>());
+  doc()->add_handle(3);
+  view()->frame_all(true);
+  render();
+  const int frames = 40;
+  const long long uploads = view()->frame_stats().surface_uploads;
+  double prepare = 0, upload = 0, draw = 0;
+  QElapsedTimer t;
+  t.start();
+  const int k = doc()->begin_drag();
+  for (int i = 1; i <= frames; ++i) {
+    doc()->drag_handle(k, 3, Vec3(0.01 * i, 0, 2.9));
+    view()->repaint();
+    prepare += view()->frame_stats().prepare_ms;
+    upload += view()->frame_stats().upload_ms;
+    draw += view()->frame_stats().draw_ms;
+  }
+  view()->makeCurrent();
+  view()->context()->functions()->glFinish();
+  view()->doneCurrent();
+  const double wall = t.nsecsElapsed() * 1e-6 / frames;
+  doc()->end_drag();
+  EXPECT_EQ(view()->frame_stats().surface_uploads - uploads, frames);
+  std::printf("[ viewport ] %d vertices: normals+convert %.2f ms, upload total %.2f ms, paintGL CPU %.2f ms, "
+              "wall %.2f ms per frame (%s)\n",
+              sphere.vertex_count(), prepare / frames, upload / frames, draw / frames, wall,
+              qPrintable(view()->gl_info()));
+}
+
+TEST(Screenshot, TheCommandWritesAPictureOfAZooMesh) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  const std::string out = dir.file("cow.png");
+  const auto r = zoo::test::run_command(std::string(ZOO_EDITOR_PATH) + " --screenshot " + out + " --size 640x400 " +
+                                        zoo::test::zoo_mesh("cow"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  QImage img(QString::fromStdString(out));
+  ASSERT_FALSE(img.isNull());
+  EXPECT_EQ(img.size(), QSize(640, 400));
+  // Not blank: the cow's clay pixels (bright, nearly grey) cover a real part of the picture.
+  long long clay = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      if (qGray(p) > 110 && std::abs(qRed(p) - qBlue(p)) < 50) ++clay;
+    }
+  const double share = double(clay) / (640.0 * 400.0);
+  std::printf("[ screenshot ] cow covers %.1f%% of the picture\n", 100 * share);
+  EXPECT_GT(share, 0.03);
+
+  const auto bad = zoo::test::run_command(std::string(ZOO_EDITOR_PATH) + " --screenshot " + dir.file("x.png") + " " +
+                                          dir.file("missing.off"));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("missing.off"), std::string::npos) << bad.err;
+  const auto size = zoo::test::run_command(std::string(ZOO_EDITOR_PATH) + " --screenshot " + dir.file("x.png") +
+                                           " --size 12 " + zoo::test::zoo_mesh("cow"));
+  EXPECT_NE(size.exit_code, 0);
+  EXPECT_NE(size.err.find("--size"), std::string::npos) << size.err;
+}
+
+}  // namespace
+}  // namespace zoo::ui

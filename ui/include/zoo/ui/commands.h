@@ -1,0 +1,107 @@
+#pragma once
+// Undo commands: the only writers of the document's data (Tiled's changevalue.h pattern).
+//
+// ChangeValue<T> is the one generic value-change command: it remembers the value before its first redo()
+// and the new value; commands with the same id() and the same non-zero merge key merge, so the hundreds of
+// mouse moves of one drag become ONE undo step (Document::begin_drag hands out the key). A merge that lands
+// back on the old value makes the command obsolete and QUndoStack drops it.
+#include <QUndoCommand>
+#include <optional>
+
+#include "zoo/skeleton.h"
+#include "zoo/ui/pose_engine.h"
+
+namespace zoo::ui {
+
+class Document;
+
+/// QUndoCommand::id() of each command kind (commands merge only with their own kind).
+enum CommandId : int {
+  kChangeHandleTargetsId = 1001,
+  kChangeUpAxisId = 1002,
+};
+
+template <typename T>
+class ChangeValue : public QUndoCommand {
+ public:
+  /// @param[in] doc        document the value lives in (outlives the command: it owns the stack)
+  /// @param[in] id         command kind (CommandId)
+  /// @param[in] text       undo text ("Move control point 'head'")
+  /// @param[in] new_value  value redo() sets
+  /// @param[in] merge_key  0: never merges; otherwise merges with the previous command of the same kind and key
+  ChangeValue(Document* doc, int id, const QString& text, T new_value, int merge_key = 0,
+              QUndoCommand* parent = nullptr)
+      : QUndoCommand(text, parent), doc_(doc), id_(id), merge_key_(merge_key), new_(std::move(new_value)) {}
+
+  void redo() override {
+    if (!captured_) {
+      old_ = get_value();
+      captured_ = true;
+    }
+    set_value(new_);
+  }
+  void undo() override { set_value(old_); }
+  int id() const override { return merge_key_ != 0 ? id_ : -1; }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = dynamic_cast<const ChangeValue<T>*>(other);
+    if (!o || o->id_ != id_ || merge_key_ == 0 || o->merge_key_ != merge_key_) return false;
+    new_ = o->new_;
+    setText(o->text());
+    if (new_ == old_) setObsolete(true);
+    return true;
+  }
+
+  int merge_key() const { return merge_key_; }
+  const T& old_value() const { return old_; }
+  const T& new_value() const { return new_; }
+
+ protected:
+  virtual T get_value() const = 0;
+  virtual void set_value(const T& value) = 0;
+  Document* doc_;
+
+ private:
+  int id_;
+  int merge_key_;
+  bool captured_ = false;
+  T old_{};
+  T new_;
+};
+
+/// Changes the handle set and/or targets: C (add), R (remove) and every move of a drag (merged).
+class ChangeHandleTargets final : public ChangeValue<HandleTargets> {
+ public:
+  ChangeHandleTargets(Document* doc, const QString& text, HandleTargets targets, int merge_key = 0)
+      : ChangeValue(doc, kChangeHandleTargetsId, text, std::move(targets), merge_key) {}
+
+ protected:
+  HandleTargets get_value() const override;
+  void set_value(const HandleTargets& value) override;
+};
+
+/// Changes the project's up axis (grid plane, camera orbit axis, exporters' conversion).
+class ChangeUpAxis final : public ChangeValue<UpAxis> {
+ public:
+  ChangeUpAxis(Document* doc, UpAxis up);
+
+ protected:
+  UpAxis get_value() const override;
+  void set_value(const UpAxis& value) override;
+};
+
+/// Sets or removes the skeleton (Import skeleton…); the handles are cleared with it and come back on undo.
+class SetSkeleton final : public QUndoCommand {
+ public:
+  SetSkeleton(Document* doc, std::optional<Skeleton> skeleton, const QString& source_path);
+  void redo() override;
+  void undo() override;
+
+ private:
+  Document* doc_;
+  std::optional<Skeleton> new_, old_;
+  QString new_path_, old_path_;
+  HandleTargets old_targets_;
+  bool captured_ = false;
+};
+
+}  // namespace zoo::ui

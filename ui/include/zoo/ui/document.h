@@ -1,0 +1,189 @@
+#pragma once
+// The editor's document (the Tiled pattern, see shared/DESIGN.md): it owns the data and a QUndoStack; every
+// mutation of the data is a QUndoCommand (ui/commands.h) pushed on that stack; it emits typed change signals
+// that the viewport and the panels observe. Panels never call each other: they read the document and call
+// its edit functions.
+//
+// Two kinds of state live here:
+//  - data (undoable, marks the document modified): the skeleton, the handle set and the handle targets
+//    (that is, the pose). The rest mesh is the document's identity: a new mesh is a new document.
+//  - view state (not undoable, never marks it modified): selection, display settings, mouse mode, axis
+//    constraint.
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <optional>
+
+#include "zoo/mesh.h"
+#include "zoo/skeleton.h"
+#include "zoo/ui/pose_engine.h"
+
+class QUndoStack;
+
+namespace zoo::ui {
+
+/// What the left mouse button moves (the original's M key toggles).
+enum class MouseMode { Camera, Point };
+
+/// Constraint of a point drag (the original's X / Y / Z keys; None = free drag in the view plane).
+enum class Axis { None, X, Y, Z };
+
+/// How the scene is drawn (B, T and the View menu). View state: not undoable, not saved with a project.
+struct DisplaySettings {
+  bool show_surface = true;       ///< B: surface mesh shown (false: skeleton-only view)
+  bool transparent = false;       ///< T: surface drawn see-through
+  bool wireframe = false;         ///< W: triangle edges drawn over the surface
+  bool show_skeleton = true;      ///< K: bones and joints
+  bool show_grid = true;          ///< G: ground grid
+  bool skeleton_in_front = true;  ///< parts of the skeleton hidden by the surface are drawn faded on top
+  bool operator==(const DisplaySettings&) const = default;
+};
+
+QString to_string(MouseMode m);
+QString to_string(Axis a);
+
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Document(QObject* parent = nullptr);
+  ~Document() override;
+
+  // ---- data --------------------------------------------------------------------------------------------
+  bool has_mesh() const { return mesh_.vertex_count() > 0; }
+  /// Rest surface: #V by 3 positions, #F by 3 triangles.
+  const Mesh& mesh() const { return mesh_; }
+  /// File the mesh was read from (empty for a generated mesh).
+  const QString& mesh_path() const { return mesh_path_; }
+  /// Name shown in the title bar ("bear.off", "untitled").
+  QString display_name() const;
+  UpAxis up_axis() const { return up_; }
+
+  bool has_skeleton() const { return skeleton_.has_value(); }
+  /// Rest skeleton; only valid when has_skeleton().
+  const Skeleton& skeleton() const { return *skeleton_; }
+  const std::optional<Skeleton>& skeleton_opt() const { return skeleton_; }
+  /// Where the skeleton was imported from (empty if none or generated).
+  const QString& skeleton_path() const { return skeleton_path_; }
+  int joint_count() const { return skeleton_ ? skeleton_->joint_count() : 0; }
+
+  /// Handle joint → target (mesh coordinates). The keys are the handles ("control points").
+  const HandleTargets& handle_targets() const { return targets_; }
+  bool is_handle(int joint) const { return targets_.count(joint) > 0; }
+
+  /// #J by 3 posed joint positions (the rest positions when nothing is posed); empty without a skeleton.
+  const Points& posed_joints() const { return posed_joints_; }
+  /// #V by 3 posed surface (the rest surface until an engine deforms it).
+  const Points& posed_vertices() const { return posed_vertices_; }
+  /// Cost of the last solve (the status bar shows it during a drag).
+  const PoseStats& last_pose_stats() const { return last_stats_; }
+  PoseEngine& pose_engine() { return *engine_; }
+  /// Replaces the engine (the rig plugs in here) and rebuilds it for the current data.
+  void set_pose_engine(std::unique_ptr<PoseEngine> engine);
+
+  // ---- loading: a new document (clears the undo stack, leaves it unmodified) ---------------------------
+  /// Replaces everything with `mesh` (validated first: throws zoo::InvalidInput and changes nothing when it
+  /// is unusable). `path` is remembered for the title and the project; may be empty.
+  void reset_to_mesh(Mesh mesh, const QString& path, UpAxis up = UpAxis::Y);
+  /// Reads a mesh file through the core and resets to it. Throws zoo::Error naming the problem; on a throw
+  /// the document is unchanged.
+  void open_mesh_file(const QString& path);
+  /// Empty document.
+  void clear();
+
+  // ---- edits: each pushes exactly one undo command -----------------------------------------------------
+  /// Sets (or with nullopt removes) the skeleton; clears the handles and the pose. Throws InvalidInput if a
+  /// joint lies far outside the mesh's bounding box (a skeleton for another mesh or unit), changing nothing.
+  void set_skeleton(std::optional<Skeleton> skeleton, const QString& source_path = {});
+  /// Reads a skeleton file through the core and sets it. Throws zoo::Error; then nothing changes.
+  void import_skeleton_file(const QString& path);
+  /// C: makes `joint` a handle held at its current posed position. Returns false (and pushes nothing) if it
+  /// is out of range or already a handle.
+  bool add_handle(int joint);
+  /// R: frees `joint`. Returns false (pushes nothing) if it is not a handle.
+  bool remove_handle(int joint);
+  /// Starts a drag; the returned key ties every move of this drag into one undo step.
+  int begin_drag();
+  /// Moves handle `joint` to `target` during drag `drag_key` (pushes a command that merges into the
+  /// previous one of the same drag). Returns false if `joint` is not a handle or `target` is not finite.
+  bool drag_handle(int drag_key, int joint, const Vec3& target);
+  /// Ends the drag: the next drag is a new undo step.
+  void end_drag();
+  /// Generic: replaces all handle targets (one undo step, merged with the previous one if `merge_key` != 0
+  /// equals its key).
+  void change_handle_targets(HandleTargets targets, const QString& text, int merge_key = 0);
+
+  // ---- view state --------------------------------------------------------------------------------------
+  /// Selected joint, -1 for none.
+  int selected_joint() const { return selected_; }
+  void set_selected_joint(int joint);
+  const DisplaySettings& display() const { return display_; }
+  void set_display(const DisplaySettings& d);
+  void toggle_surface();      // B
+  void toggle_transparent();  // T
+  void toggle_wireframe();
+  void toggle_skeleton();
+  void toggle_grid();
+  MouseMode mouse_mode() const { return mouse_mode_; }
+  void set_mouse_mode(MouseMode m);
+  void toggle_mouse_mode();   // M
+  Axis axis() const { return axis_; }
+  void set_axis(Axis a);
+  /// X / Y / Z: constrain to `a`; pressing the active axis again returns to the free view-plane drag.
+  void toggle_axis(Axis a);
+
+  /// Project data, undoable: the up axis (grid plane, camera orbit axis, exporters' conversion).
+  void set_up_axis(UpAxis up);
+
+  QUndoStack* undo_stack() const { return undo_; }
+  bool is_modified() const;
+
+  // ---- used by the undo commands only (they are the only writers of the data) --------------------------
+  void apply_handle_targets(const HandleTargets& targets);
+  void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
+                      const HandleTargets& targets);
+  void apply_up_axis(UpAxis up);
+
+ Q_SIGNALS:
+  /// Everything changed (new mesh / cleared): views rebuild all their state and frame the scene.
+  void documentReset();
+  void meshChanged();
+  void skeletonChanged();
+  /// The set of handles (keys of the targets) changed.
+  void handlesChanged();
+  /// Posed joints and/or surface changed; `surface_changed` false = only the joints moved.
+  void poseChanged(bool surface_changed);
+  void selectionChanged(int joint);
+  void displayChanged();
+  void mouseModeChanged(zoo::ui::MouseMode mode);
+  void axisChanged(zoo::ui::Axis axis);
+  void upAxisChanged();
+  void modifiedChanged(bool modified);
+  /// Text for the status bar ("joint 'head' is not a control point: press C first").
+  void message(const QString& text);
+
+ private:
+  void rebuild_engine();
+  void solve_pose();
+
+  QUndoStack* undo_ = nullptr;
+  std::unique_ptr<PoseEngine> engine_;
+  Mesh mesh_;
+  QString mesh_path_;
+  UpAxis up_ = UpAxis::Y;
+  std::optional<Skeleton> skeleton_;
+  QString skeleton_path_;
+  HandleTargets targets_;
+  Points posed_joints_;
+  Points posed_vertices_;
+  PoseStats last_stats_;
+
+  int selected_ = -1;
+  DisplaySettings display_;
+  MouseMode mouse_mode_ = MouseMode::Camera;
+  Axis axis_ = Axis::None;
+  int next_drag_key_ = 1;
+  int current_drag_ = 0;
+};
+
+}  // namespace zoo::ui

@@ -1,0 +1,66 @@
+#pragma once
+// The editor's seam to the posing pipeline. The document owns one PoseEngine; every change of the handle
+// targets (a drag, C, R, undo) calls solve(), and the viewport draws what it wrote.
+//
+// The real engine (ARAP on the pseudo mesh → rigid fit per bone → skinning, from the rig issue) plugs in here
+// by subclassing PoseEngine; until then FollowHandlesEngine moves only the handle joints to their targets and
+// leaves the surface at rest, so the whole drag pipeline (pick → drag → command → solve → upload → draw →
+// undo) runs end to end.
+#include <map>
+#include <memory>
+
+#include "zoo/mesh.h"
+#include "zoo/progress.h"
+#include "zoo/skeleton.h"
+
+namespace zoo::ui {
+
+/// Handle targets: joint index → where that joint is held (mesh coordinates). The keys are the handle set
+/// (the original's "control points").
+using HandleTargets = std::map<int, Vec3>;
+
+/// What one solve cost and did.
+struct PoseStats {
+  double solve_ms = 0.0;          ///< wall time of solve()
+  int iterations = 0;             ///< solver iterations (0 for engines that do not iterate)
+  bool surface_changed = false;   ///< false: the posed surface is the same as before (no re-upload needed)
+};
+
+class PoseEngine {
+ public:
+  virtual ~PoseEngine() = default;
+
+  /// Short name shown in the status bar and the About box, e.g. "follow handles", "ARAP (pseudo mesh)".
+  virtual const char* name() const = 0;
+
+  /// Expensive part, once per rest state: called when the mesh or the skeleton changes.
+  /// @param[in] mesh      rest surface (#V by 3 positions, #F by 3 triangles); may be empty
+  /// @param[in] skeleton  rest skeleton, or nullptr when the document has none
+  /// @param[in] progress  optional progress / cancel callback (throws zoo::Cancelled when it returns false)
+  virtual void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) = 0;
+
+  /// Cheap part, once per frame of a drag. Must not allocate when the sizes did not change.
+  /// @param[in]  targets  handle joint → target position; every key is a valid joint index
+  /// @param[out] joints   #J by 3 posed joint positions (already sized #J by 3 by the caller)
+  /// @param[out] surface  #V by 3 posed surface (already sized #V by 3 by the caller); left untouched and
+  ///                      stats.surface_changed = false when the engine does not deform it
+  virtual PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) = 0;
+};
+
+/// The stand-in engine: handles sit at their targets, every other joint at rest, the surface at rest.
+class FollowHandlesEngine final : public PoseEngine {
+ public:
+  const char* name() const override { return "follow handles (no surface deformation)"; }
+  void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
+  PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
+
+ private:
+  Points rest_joints_;  // #J by 3
+  Points rest_surface_; // #V by 3
+  bool surface_dirty_ = true;
+};
+
+/// Creates the engine a new document uses (FollowHandlesEngine until the rig lands).
+std::unique_ptr<PoseEngine> make_default_pose_engine();
+
+}  // namespace zoo::ui

@@ -1,0 +1,297 @@
+#include "zoo/ui/document.h"
+
+#include <QFileInfo>
+#include <QUndoStack>
+#include <cmath>
+
+#include "zoo/error.h"
+#include "zoo/mesh_io.h"
+#include "zoo/skeleton_io.h"
+#include "zoo/ui/commands.h"
+
+namespace zoo::ui {
+
+QString to_string(MouseMode m) { return m == MouseMode::Camera ? QStringLiteral("Camera") : QStringLiteral("Point"); }
+
+QString to_string(Axis a) {
+  switch (a) {
+    case Axis::X: return QStringLiteral("X");
+    case Axis::Y: return QStringLiteral("Y");
+    case Axis::Z: return QStringLiteral("Z");
+    case Axis::None: break;
+  }
+  return QStringLiteral("Free");
+}
+
+Document::Document(QObject* parent)
+    : QObject(parent), undo_(new QUndoStack(this)), engine_(make_default_pose_engine()) {
+  connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+}
+
+Document::~Document() = default;
+
+QString Document::display_name() const {
+  if (!mesh_path_.isEmpty()) return QFileInfo(mesh_path_).fileName();
+  return has_mesh() ? QStringLiteral("untitled") : QString();
+}
+
+bool Document::is_modified() const { return !undo_->isClean(); }
+
+void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
+  if (!engine) engine = make_default_pose_engine();
+  engine_ = std::move(engine);
+  rebuild_engine();
+  solve_pose();
+  Q_EMIT poseChanged(true);
+}
+
+// ---- loading ---------------------------------------------------------------------------------------------
+
+void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
+  validate_mesh(mesh, path.isEmpty() ? std::string("mesh") : QFileInfo(path).fileName().toStdString());
+  undo_->clear();
+  mesh_ = std::move(mesh);
+  mesh_path_ = path;
+  up_ = up;
+  skeleton_.reset();
+  skeleton_path_.clear();
+  targets_.clear();
+  selected_ = -1;
+  current_drag_ = 0;
+  rebuild_engine();
+  solve_pose();
+  undo_->setClean();
+  Q_EMIT documentReset();
+  Q_EMIT meshChanged();
+  Q_EMIT skeletonChanged();
+  Q_EMIT handlesChanged();
+  Q_EMIT poseChanged(true);
+  Q_EMIT selectionChanged(-1);
+  Q_EMIT upAxisChanged();
+  Q_EMIT modifiedChanged(false);
+}
+
+void Document::open_mesh_file(const QString& path) {
+  Mesh m = read_mesh(path.toStdString());  // throws zoo::Error naming the file; nothing changed yet
+  reset_to_mesh(std::move(m), QFileInfo(path).absoluteFilePath(), up_);
+}
+
+void Document::clear() {
+  undo_->clear();
+  mesh_ = Mesh{};
+  mesh_path_.clear();
+  skeleton_.reset();
+  skeleton_path_.clear();
+  targets_.clear();
+  selected_ = -1;
+  current_drag_ = 0;
+  rebuild_engine();
+  solve_pose();
+  undo_->setClean();
+  Q_EMIT documentReset();
+  Q_EMIT meshChanged();
+  Q_EMIT skeletonChanged();
+  Q_EMIT handlesChanged();
+  Q_EMIT poseChanged(true);
+  Q_EMIT selectionChanged(-1);
+  Q_EMIT modifiedChanged(false);
+}
+
+// ---- edits -----------------------------------------------------------------------------------------------
+
+void Document::set_skeleton(std::optional<Skeleton> skeleton, const QString& source_path) {
+  if (skeleton && has_mesh()) {
+    // A skeleton made for another mesh or in other units lands far away; say so instead of showing nonsense.
+    const Eigen::RowVector3d lo = mesh_.V.colwise().minCoeff(), hi = mesh_.V.colwise().maxCoeff();
+    const double diag = (hi - lo).norm();
+    for (const Joint& j : skeleton->joints()) {
+      const Eigen::RowVector3d p = j.position.transpose();
+      const double outside = (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+      if (outside > diag)
+        throw InvalidInput("skeleton" + (source_path.isEmpty() ? std::string() : " " + source_path.toStdString()) +
+                           ": joint '" + j.name + "' lies " + std::to_string(outside) +
+                           " units outside the mesh's bounding box (diagonal " + std::to_string(diag) +
+                           "): is it the skeleton of another mesh or in other units?");
+    }
+  }
+  undo_->push(new SetSkeleton(this, std::move(skeleton), source_path));
+}
+
+void Document::import_skeleton_file(const QString& path) {
+  Skeleton s = read_skeleton(path.toStdString());  // throws zoo::Error naming file and line
+  set_skeleton(std::move(s), QFileInfo(path).absoluteFilePath());
+}
+
+bool Document::add_handle(int joint) {
+  if (joint < 0 || joint >= joint_count()) {
+    Q_EMIT message(tr("Select a joint first (click it), then press C to make it a control point."));
+    return false;
+  }
+  if (is_handle(joint)) {
+    Q_EMIT message(tr("Joint '%1' is already a control point.").arg(QString::fromStdString(skeleton_->joint(joint).name)));
+    return false;
+  }
+  HandleTargets t = targets_;
+  t[joint] = posed_joints_.row(joint).transpose();
+  change_handle_targets(std::move(t),
+                        tr("Add control point '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)));
+  return true;
+}
+
+bool Document::remove_handle(int joint) {
+  if (!is_handle(joint)) {
+    if (joint >= 0 && joint < joint_count())
+      Q_EMIT message(tr("Joint '%1' is not a control point.").arg(QString::fromStdString(skeleton_->joint(joint).name)));
+    else
+      Q_EMIT message(tr("Select a control point first, then press R to remove it."));
+    return false;
+  }
+  HandleTargets t = targets_;
+  t.erase(joint);
+  change_handle_targets(std::move(t),
+                        tr("Remove control point '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)));
+  return true;
+}
+
+int Document::begin_drag() {
+  current_drag_ = next_drag_key_++;
+  return current_drag_;
+}
+
+bool Document::drag_handle(int drag_key, int joint, const Vec3& target) {
+  if (!is_handle(joint) || !target.allFinite()) return false;
+  HandleTargets t = targets_;
+  t[joint] = target;
+  change_handle_targets(std::move(t),
+                        tr("Move control point '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)),
+                        drag_key);
+  return true;
+}
+
+void Document::end_drag() { current_drag_ = 0; }
+
+void Document::change_handle_targets(HandleTargets targets, const QString& text, int merge_key) {
+  undo_->push(new ChangeHandleTargets(this, text, std::move(targets), merge_key));
+}
+
+void Document::set_up_axis(UpAxis up) {
+  if (up == up_) return;
+  undo_->push(new ChangeUpAxis(this, up));
+}
+
+// ---- view state ------------------------------------------------------------------------------------------
+
+void Document::set_selected_joint(int joint) {
+  if (joint < -1 || joint >= joint_count()) joint = -1;
+  if (joint == selected_) return;
+  selected_ = joint;
+  Q_EMIT selectionChanged(selected_);
+}
+
+void Document::set_display(const DisplaySettings& d) {
+  if (d == display_) return;
+  display_ = d;
+  Q_EMIT displayChanged();
+}
+
+void Document::toggle_surface() {
+  DisplaySettings d = display_;
+  d.show_surface = !d.show_surface;
+  set_display(d);
+}
+void Document::toggle_transparent() {
+  DisplaySettings d = display_;
+  d.transparent = !d.transparent;
+  if (d.transparent) d.show_surface = true;  // T on a hidden surface shows it, see-through
+  set_display(d);
+}
+void Document::toggle_wireframe() {
+  DisplaySettings d = display_;
+  d.wireframe = !d.wireframe;
+  set_display(d);
+}
+void Document::toggle_skeleton() {
+  DisplaySettings d = display_;
+  d.show_skeleton = !d.show_skeleton;
+  set_display(d);
+}
+void Document::toggle_grid() {
+  DisplaySettings d = display_;
+  d.show_grid = !d.show_grid;
+  set_display(d);
+}
+
+void Document::set_mouse_mode(MouseMode m) {
+  if (m == mouse_mode_) return;
+  mouse_mode_ = m;
+  Q_EMIT mouseModeChanged(m);
+}
+
+void Document::toggle_mouse_mode() {
+  set_mouse_mode(mouse_mode_ == MouseMode::Camera ? MouseMode::Point : MouseMode::Camera);
+}
+
+void Document::set_axis(Axis a) {
+  if (a == axis_) return;
+  axis_ = a;
+  Q_EMIT axisChanged(a);
+}
+
+void Document::toggle_axis(Axis a) { set_axis(axis_ == a ? Axis::None : a); }
+
+// ---- raw writers (undo commands only) --------------------------------------------------------------------
+
+void Document::apply_handle_targets(const HandleTargets& targets) {
+  bool keys_changed = targets.size() != targets_.size();
+  if (!keys_changed) {
+    for (auto a = targets.cbegin(), b = targets_.cbegin(); a != targets.cend(); ++a, ++b)
+      if (a->first != b->first) {
+        keys_changed = true;
+        break;
+      }
+  }
+  targets_.clear();
+  for (const auto& [j, p] : targets)
+    if (j >= 0 && j < joint_count() && p.allFinite()) targets_.emplace(j, p);
+  solve_pose();
+  if (keys_changed) Q_EMIT handlesChanged();
+  Q_EMIT poseChanged(last_stats_.surface_changed);
+}
+
+void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
+                              const HandleTargets& targets) {
+  skeleton_ = skeleton;
+  skeleton_path_ = source_path;
+  targets_.clear();
+  for (const auto& [j, p] : targets)
+    if (j >= 0 && j < joint_count()) targets_.emplace(j, p);
+  if (selected_ >= joint_count()) selected_ = -1;
+  rebuild_engine();
+  solve_pose();
+  Q_EMIT skeletonChanged();
+  Q_EMIT handlesChanged();
+  Q_EMIT poseChanged(true);
+  Q_EMIT selectionChanged(selected_);
+}
+
+void Document::apply_up_axis(UpAxis up) {
+  up_ = up;
+  Q_EMIT upAxisChanged();
+}
+
+void Document::rebuild_engine() {
+  posed_vertices_ = mesh_.V;
+  posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
+  engine_->rebuild(mesh_, skeleton_ ? &*skeleton_ : nullptr);
+}
+
+void Document::solve_pose() {
+  if (posed_joints_.rows() != joint_count()) posed_joints_.resize(joint_count(), 3);
+  if (posed_vertices_.rows() != mesh_.vertex_count()) posed_vertices_ = mesh_.V;
+  last_stats_ = engine_->solve(targets_, posed_joints_, posed_vertices_);
+  // No NaN reaches the screen: an engine that produced one is reset to rest for that part.
+  if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
+  if (last_stats_.surface_changed && !posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
+}
+
+}  // namespace zoo::ui

@@ -1,0 +1,132 @@
+#include "zoo/ui/joint_tree.h"
+
+#include <QHeaderView>
+#include <QMenu>
+#include <QStandardItemModel>
+#include <QTreeView>
+
+#include "zoo/ui/document.h"
+
+namespace zoo::ui {
+namespace {
+constexpr int kJointRole = Qt::UserRole + 1;
+}
+
+JointTreePanel::JointTreePanel(Document* doc, QWidget* parent)
+    : QDockWidget(tr("Skeleton"), parent), doc_(doc), view_(new QTreeView(this)), model_(new QStandardItemModel(this)) {
+  setObjectName(QStringLiteral("JointTreePanel"));
+  model_->setHorizontalHeaderLabels({tr("Joint"), tr("Control point")});
+  view_->setModel(model_);
+  view_->setSelectionMode(QAbstractItemView::SingleSelection);
+  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  view_->setUniformRowHeights(true);
+  view_->setAlternatingRowColors(true);
+  view_->setContextMenuPolicy(Qt::CustomContextMenu);
+  view_->header()->setStretchLastSection(false);
+  view_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  view_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  view_->setFocusPolicy(Qt::ClickFocus);  // letters stay the viewport's keys unless the tree is clicked
+  setWidget(view_);
+
+  connect(view_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] { on_view_selection(); });
+  connect(view_, &QWidget::customContextMenuRequested, this, &JointTreePanel::show_context_menu);
+  connect(doc_, &Document::skeletonChanged, this, &JointTreePanel::rebuild);
+  connect(doc_, &Document::documentReset, this, &JointTreePanel::rebuild);
+  connect(doc_, &Document::handlesChanged, this, &JointTreePanel::refresh_handles);
+  connect(doc_, &Document::selectionChanged, this, &JointTreePanel::on_document_selection);
+  rebuild();
+}
+
+QStandardItem* JointTreePanel::item_of_joint(int j) const {
+  return (j >= 0 && j < static_cast<int>(items_.size())) ? items_[j] : nullptr;
+}
+
+int JointTreePanel::current_joint() const {
+  const QModelIndexList rows = view_->selectionModel()->selectedRows(0);
+  if (rows.isEmpty()) return -1;
+  return rows.front().data(kJointRole).toInt();
+}
+
+void JointTreePanel::rebuild() {
+  syncing_ = true;
+  model_->removeRows(0, model_->rowCount());
+  items_.clear();
+  handle_items_.clear();
+  if (doc_->has_skeleton()) {
+    const Skeleton& s = doc_->skeleton();
+    items_.assign(s.joint_count(), nullptr);
+    handle_items_.assign(s.joint_count(), nullptr);
+    for (int j : s.topological_order()) {  // parents first, so each parent item exists
+      auto* name = new QStandardItem(QString::fromStdString(s.joint(j).name));
+      name->setData(j, kJointRole);
+      const Vec3& p = s.joint(j).position;
+      name->setToolTip(tr("joint %1 '%2' at (%3, %4, %5)")
+                           .arg(j)
+                           .arg(name->text())
+                           .arg(p.x(), 0, 'g', 4)
+                           .arg(p.y(), 0, 'g', 4)
+                           .arg(p.z(), 0, 'g', 4));
+      auto* handle = new QStandardItem();
+      handle->setData(j, kJointRole);
+      items_[j] = name;
+      handle_items_[j] = handle;
+      const int parent = s.joint(j).parent;
+      if (parent < 0)
+        model_->appendRow({name, handle});
+      else
+        items_[parent]->appendRow({name, handle});
+    }
+    view_->expandAll();
+    setWindowTitle(tr("Skeleton — %n joint(s)", nullptr, s.joint_count()));
+  } else {
+    setWindowTitle(tr("Skeleton"));
+  }
+  syncing_ = false;
+  refresh_handles();
+  on_document_selection(doc_->selected_joint());
+}
+
+void JointTreePanel::refresh_handles() {
+  for (int j = 0; j < static_cast<int>(handle_items_.size()); ++j) {
+    const bool h = doc_->is_handle(j);
+    handle_items_[j]->setText(h ? QStringLiteral("●") : QString());
+    handle_items_[j]->setForeground(QColor(255, 120, 30));
+    QFont f = items_[j]->font();
+    f.setBold(h);
+    items_[j]->setFont(f);
+  }
+}
+
+void JointTreePanel::on_document_selection(int joint) {
+  if (current_joint() == joint) return;
+  syncing_ = true;
+  if (QStandardItem* it = item_of_joint(joint)) {
+    const QModelIndex idx = it->index();
+    view_->selectionModel()->setCurrentIndex(idx, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    view_->scrollTo(idx);
+  } else {
+    view_->selectionModel()->clearSelection();
+  }
+  syncing_ = false;
+}
+
+void JointTreePanel::on_view_selection() {
+  if (syncing_) return;
+  doc_->set_selected_joint(current_joint());
+}
+
+void JointTreePanel::show_context_menu(const QPoint& pos) {
+  const QModelIndex idx = view_->indexAt(pos);
+  if (!idx.isValid()) return;
+  const int j = idx.data(kJointRole).toInt();
+  doc_->set_selected_joint(j);
+  QMenu menu(this);
+  QAction* add = menu.addAction(tr("Make control point\tC"), this, [this, j] { doc_->add_handle(j); });
+  QAction* remove = menu.addAction(tr("Remove control point\tR"), this, [this, j] { doc_->remove_handle(j); });
+  add->setEnabled(!doc_->is_handle(j));
+  remove->setEnabled(doc_->is_handle(j));
+  menu.exec(view_->viewport()->mapToGlobal(pos));
+}
+
+}  // namespace zoo::ui

@@ -1,0 +1,40 @@
+#include "zoo/ui/key_bindings.h"
+
+#include <QCoreApplication>
+
+namespace zoo::ui {
+
+const std::vector<KeyBinding>& key_bindings() {
+  static const std::vector<KeyBinding> table = [] {
+    auto tr = [](const char* s) { return QCoreApplication::translate("zoo::ui::keys", s); };
+    return std::vector<KeyBinding>{
+        {tr("Mouse click"), tr("Select a skeleton point (nearest joint within 8 px; empty space clears)"), true},
+        {tr("Mouse move (left drag)"), tr("Camera mode: orbit the camera. Point mode: move the control point under the cursor"), true},
+        {tr("B"), tr("Show / hide the surface mesh (skeleton-only view)"), true},
+        {tr("C"), tr("Make the selected point a control point (handle)"), true},
+        {tr("M"), tr("Switch the mouse between camera and point movement"), true},
+        {tr("R"), tr("Remove the selected control point"), true},
+        {tr("T"), tr("Make the surface mesh transparent (again: opaque)"), true},
+        {tr("X / Y / Z"), tr("Constrain point movement to that axis; press again for a free view-plane drag"), true},
+        {tr("Middle drag, Shift+left drag"), tr("Pan the camera"), false},
+        {tr("Wheel"), tr("Zoom"), false},
+        {tr("F"), tr("Frame all"), false},
+        {tr("W"), tr("Wireframe overlay"), false},
+        {tr("K"), tr("Show / hide the skeleton"), false},
+        {tr("G"), tr("Show / hide the ground grid"), false},
+        {tr("Esc"), tr("Clear the selection / cancel the drag in progress"), false},
+        {tr("Ctrl+Z"), tr("Undo (a whole drag is one step)"), false},
+        {tr("Ctrl+Shift+Z, Ctrl+Y"), tr("Redo"), false},
+        {tr("Ctrl+N"), tr("New from mesh…"), false},
+        {tr("Ctrl+O"), tr("Open…"), false},
+        {tr("Ctrl+S"), tr("Save"), false},
+        {tr("Ctrl+Shift+S"), tr("Save As…"), false},
+        {tr("Ctrl+I"), tr("Import skeleton…"), false},
+        {tr("Ctrl+Q"), tr("Quit"), false},
+        {tr("F1"), tr("This list of keys"), false},
+    };
+  }();
+  return table;
+}
+
+}  // namespace zoo::ui

@@ -1,0 +1,663 @@
+#include "zoo/ui/main_window.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QImageReader>
+#include <QLabel>
+#include <QLocale>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QPainter>
+#include <QPainterPath>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTableWidget>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include "zoo/error.h"
+#include "zoo/mesh_io.h"
+#include "zoo/ui/app_icon.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/joint_tree.h"
+#include "zoo/ui/key_bindings.h"
+#include "zoo/ui/viewport.h"
+
+namespace zoo::ui {
+namespace {
+
+constexpr int kMaxRecent = 10;
+
+QSettings settings() { return QSettings(QStringLiteral("ZooWorld"), QStringLiteral("ZooWorld")); }
+
+bool is_skeleton_file(const QString& path) {
+  const QString ext = QFileInfo(path).suffix().toLower();
+  return ext == QLatin1String("txt") || ext == QLatin1String("out") || ext == QLatin1String("skel");
+}
+
+bool is_mesh_file(const QString& path) {
+  return can_read_mesh_extension(QFileInfo(path).suffix().toLower().toStdString());
+}
+
+QString mesh_filter() {
+  return QObject::tr("Meshes (*.off *.obj *.ply *.stl *.om *.fbx *.gltf *.glb *.dae *.3ds *.blend *.x);;All files (*)");
+}
+
+QString skeleton_filter() {
+  return QObject::tr("Skeletons (*.txt *.out *.skel);;All files (*)");
+}
+
+const char* kSaveUnavailable =
+    "Saving a project (.zoo) needs the project file format, which the rig issue is adding; until then the "
+    "pose cannot be saved.";
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), doc_(new Document(this)), viewport_(new Viewport(doc_, this)),
+      joints_(new JointTreePanel(doc_, this)) {
+  init_resources();
+  setObjectName(QStringLiteral("MainWindow"));
+  setWindowIcon(app_icon());
+  setCentralWidget(viewport_);
+  addDockWidget(Qt::RightDockWidgetArea, joints_);
+  setAcceptDrops(true);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+
+  create_actions();
+  create_menus();
+  create_toolbar();
+  create_status_bar();
+
+  connect(doc_, &Document::modifiedChanged, this, [this] { update_title(); });
+  connect(doc_, &Document::documentReset, this, [this] {
+    update_title();
+    update_mesh_info();
+  });
+  connect(doc_, &Document::skeletonChanged, this, [this] { update_mesh_info(); });
+  connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
+  connect(doc_, &Document::displayChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::mouseModeChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::axisChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::upAxisChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::selectionChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::handlesChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
+  connect(viewport_, &Viewport::dragStats, this, [this](double solve_ms, double fps) {
+    const FrameStats& s = viewport_->frame_stats();
+    stats_label_->setText(tr("solve %1 ms · upload %2 ms · %3 fps")
+                              .arg(solve_ms, 0, 'f', 2)
+                              .arg(s.upload_ms, 0, 'f', 2)
+                              .arg(fps, 0, 'f', 0));
+  });
+  connect(viewport_, &Viewport::dragFinished, this, [this] {
+    if (!stats_label_->text().isEmpty() && !stats_label_->text().startsWith(tr("last drag")))
+      stats_label_->setText(tr("last drag: %1").arg(stats_label_->text()));
+  });
+  connect(viewport_, &Viewport::hoveredJointChanged, this, [this](int j) {
+    if (j < 0 || !doc_->has_skeleton()) return;
+    statusBar()->showMessage(tr("joint '%1'%2")
+                                 .arg(QString::fromStdString(doc_->skeleton().joint(j).name),
+                                      doc_->is_handle(j) ? tr(" (control point)") : QString()),
+                             3000);
+  });
+
+  read_settings();
+  sync_from_document();
+  update_title();
+  update_mesh_info();
+}
+
+MainWindow::~MainWindow() = default;
+
+QAction* MainWindow::action(const QString& object_name) const { return findChild<QAction*>(object_name); }
+
+void MainWindow::set_error_handler(std::function<void(const QString&, const QString&)> handler) {
+  error_handler_ = std::move(handler);
+}
+
+void MainWindow::set_unsaved_changes_handler(std::function<QMessageBox::StandardButton(const QString&)> handler) {
+  unsaved_handler_ = std::move(handler);
+}
+
+void MainWindow::show_error(const QString& title, const QString& text) {
+  if (error_handler_) {
+    error_handler_(title, text);
+    return;
+  }
+  QMessageBox::critical(this, title, text);
+}
+
+// ---- actions ---------------------------------------------------------------------------------------------
+
+void MainWindow::create_actions() {
+  auto make = [this](const char* name, const QString& text, const QKeySequence& key = {}) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(QLatin1String(name));
+    if (!key.isEmpty()) a->setShortcut(key);
+    addAction(a);  // window-wide shortcuts even when the menu bar is hidden
+    return a;
+  };
+  auto key = [this](int k) { return [this, k] { viewport_->handle_key(k); }; };
+
+  QAction* a = make("actionNewFromMesh", tr("&New from Mesh…"), QKeySequence::New);
+  a->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
+  a->setStatusTip(tr("Start a new document from a mesh file (OFF, OBJ, PLY, STL, glTF, FBX, …)"));
+  connect(a, &QAction::triggered, this, &MainWindow::new_from_mesh_dialog);
+
+  a = make("actionOpen", tr("&Open…"), QKeySequence::Open);
+  a->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+  a->setStatusTip(tr("Open a mesh (projects arrive with the .zoo project file)"));
+  connect(a, &QAction::triggered, this, &MainWindow::open_dialog);
+
+  a = make("actionSave", tr("&Save"), QKeySequence::Save);
+  a->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
+  a->setEnabled(false);
+  a->setToolTip(tr(kSaveUnavailable));
+  a->setStatusTip(tr(kSaveUnavailable));
+
+  a = make("actionSaveAs", tr("Save &As…"), QKeySequence::SaveAs);
+  a->setEnabled(false);
+  a->setToolTip(tr(kSaveUnavailable));
+  a->setStatusTip(tr(kSaveUnavailable));
+
+  a = make("actionImportSkeleton", tr("&Import Skeleton…"), QKeySequence(Qt::CTRL | Qt::Key_I));
+  a->setStatusTip(tr("Import a skeleton in the original's text format or Pinocchio's skeleton.out"));
+  connect(a, &QAction::triggered, this, &MainWindow::import_skeleton_dialog);
+
+  a = make("actionExport", tr("&Export…"));
+  a->setEnabled(false);
+  a->setToolTip(tr("Export (glTF 2.0, FBX) arrives with the animation and export issue"));
+  a->setStatusTip(a->toolTip());
+
+  a = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
+  a->setMenuRole(QAction::QuitRole);
+  connect(a, &QAction::triggered, this, &QWidget::close);
+
+  QAction* undo = doc_->undo_stack()->createUndoAction(this, tr("&Undo"));
+  undo->setObjectName(QStringLiteral("actionUndo"));
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
+  addAction(undo);
+  QAction* redo = doc_->undo_stack()->createRedoAction(this, tr("&Redo"));
+  redo->setObjectName(QStringLiteral("actionRedo"));
+  redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  redo->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
+  addAction(redo);
+
+  a = make("actionAddHandle", tr("Make &Control Point"), QKeySequence(Qt::Key_C));
+  a->setStatusTip(tr("Make the selected joint a control point (C)"));
+  connect(a, &QAction::triggered, this, key(Qt::Key_C));
+  a = make("actionRemoveHandle", tr("&Remove Control Point"), QKeySequence(Qt::Key_R));
+  a->setStatusTip(tr("Remove the selected control point (R)"));
+  connect(a, &QAction::triggered, this, key(Qt::Key_R));
+  a = make("actionClearSelection", tr("Clear Selection / Cancel Drag"), QKeySequence(Qt::Key_Escape));
+  connect(a, &QAction::triggered, this, key(Qt::Key_Escape));
+
+  up_group_ = new QActionGroup(this);
+  a = make("actionUpY", tr("Y Up"));
+  a->setCheckable(true);
+  up_group_->addAction(a);
+  connect(a, &QAction::triggered, this, [this] { doc_->set_up_axis(UpAxis::Y); });
+  a = make("actionUpZ", tr("Z Up"));
+  a->setCheckable(true);
+  up_group_->addAction(a);
+  connect(a, &QAction::triggered, this, [this] { doc_->set_up_axis(UpAxis::Z); });
+
+  auto toggle = [&](const char* name, const QString& text, int k, const QString& tip) {
+    QAction* t = make(name, text, k ? QKeySequence(k) : QKeySequence());
+    t->setCheckable(true);
+    t->setStatusTip(tip);
+    t->setToolTip(k ? QStringLiteral("%1 (%2)").arg(tip, QKeySequence(k).toString()) : tip);
+    if (k) connect(t, &QAction::triggered, this, key(k));
+    return t;
+  };
+  toggle("actionShowSurface", tr("Show &Surface"), Qt::Key_B, tr("Show / hide the surface mesh"));
+  toggle("actionTransparent", tr("&Transparent Surface"), Qt::Key_T, tr("See-through surface"));
+  toggle("actionWireframe", tr("&Wireframe"), Qt::Key_W, tr("Triangle edges over the surface"));
+  toggle("actionShowSkeleton", tr("S&keleton"), Qt::Key_K, tr("Show / hide the skeleton"));
+  toggle("actionShowGrid", tr("&Ground Grid"), Qt::Key_G, tr("Show / hide the ground grid"));
+  a = toggle("actionSkeletonInFront", tr("Skeleton &in Front"), 0,
+             tr("Draw the parts of the skeleton hidden by the surface faded on top"));
+  connect(a, &QAction::triggered, this, [this](bool on) {
+    DisplaySettings d = doc_->display();
+    d.skeleton_in_front = on;
+    doc_->set_display(d);
+  });
+
+  mode_group_ = new QActionGroup(this);
+  a = make("actionModeCamera", tr("Camera"));
+  a->setCheckable(true);
+  a->setToolTip(tr("Mouse moves the camera (M switches)"));
+  mode_group_->addAction(a);
+  connect(a, &QAction::triggered, this, [this] { doc_->set_mouse_mode(MouseMode::Camera); });
+  a = make("actionModePoint", tr("Point"));
+  a->setCheckable(true);
+  a->setToolTip(tr("Mouse moves the control point under the cursor (M switches)"));
+  mode_group_->addAction(a);
+  connect(a, &QAction::triggered, this, [this] { doc_->set_mouse_mode(MouseMode::Point); });
+  a = make("actionToggleMode", tr("Switch &Mouse Mode"), QKeySequence(Qt::Key_M));
+  connect(a, &QAction::triggered, this, key(Qt::Key_M));
+
+  axis_group_ = new QActionGroup(this);
+  a = make("actionAxisFree", tr("Free"));
+  a->setCheckable(true);
+  a->setToolTip(tr("Free drag in the view plane (press the active axis key again)"));
+  axis_group_->addAction(a);
+  connect(a, &QAction::triggered, this, [this] { doc_->set_axis(Axis::None); });
+  for (auto [name, text, k] : {std::tuple{"actionAxisX", "X", Qt::Key_X}, std::tuple{"actionAxisY", "Y", Qt::Key_Y},
+                               std::tuple{"actionAxisZ", "Z", Qt::Key_Z}}) {
+    a = make(name, QString::fromLatin1(text), QKeySequence(k));
+    a->setCheckable(true);
+    a->setToolTip(tr("Constrain point movement to the %1 axis (%1; again: free)").arg(QLatin1String(text)));
+    axis_group_->addAction(a);
+    connect(a, &QAction::triggered, this, key(k));
+  }
+
+  a = make("actionFrameAll", tr("&Frame All"), QKeySequence(Qt::Key_F));
+  a->setStatusTip(tr("Fit the whole model in the view (F)"));
+  connect(a, &QAction::triggered, this, key(Qt::Key_F));
+
+  a = make("actionShortcuts", tr("&Keyboard Shortcuts"), QKeySequence::HelpContents);
+  connect(a, &QAction::triggered, this, &MainWindow::show_shortcuts);
+  a = make("actionAbout", tr("&About ZooWorld"));
+  a->setMenuRole(QAction::AboutRole);
+  connect(a, &QAction::triggered, this, &MainWindow::show_about);
+}
+
+void MainWindow::create_menus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->setToolTipsVisible(true);
+  file->addAction(action("actionNewFromMesh"));
+  file->addAction(action("actionOpen"));
+  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  recent_menu_->setObjectName(QStringLiteral("menuRecent"));
+  file->addSeparator();
+  file->addAction(action("actionSave"));
+  file->addAction(action("actionSaveAs"));
+  file->addSeparator();
+  file->addAction(action("actionImportSkeleton"));
+  file->addAction(action("actionExport"));
+  file->addSeparator();
+  file->addAction(action("actionQuit"));
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(action("actionUndo"));
+  edit->addAction(action("actionRedo"));
+  edit->addSeparator();
+  edit->addAction(action("actionAddHandle"));
+  edit->addAction(action("actionRemoveHandle"));
+  edit->addAction(action("actionClearSelection"));
+  edit->addSeparator();
+  QMenu* up = edit->addMenu(tr("&Up Axis"));
+  up->addAction(action("actionUpY"));
+  up->addAction(action("actionUpZ"));
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->setToolTipsVisible(true);
+  for (const char* n : {"actionShowSurface", "actionTransparent", "actionWireframe", "actionShowSkeleton",
+                        "actionShowGrid", "actionSkeletonInFront"})
+    view->addAction(action(QLatin1String(n)));
+  view->addSeparator();
+  QMenu* mode = view->addMenu(tr("&Mouse Mode"));
+  mode->addAction(action("actionModeCamera"));
+  mode->addAction(action("actionModePoint"));
+  mode->addSeparator();
+  mode->addAction(action("actionToggleMode"));
+  QMenu* axis = view->addMenu(tr("Movement &Axis"));
+  for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"})
+    axis->addAction(action(QLatin1String(n)));
+  view->addSeparator();
+  view->addAction(action("actionFrameAll"));
+  view->addSeparator();
+  QAction* dock = joints_->toggleViewAction();
+  dock->setText(tr("Skeleton &Panel"));
+  view->addAction(dock);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(action("actionShortcuts"));
+  help->addAction(action("actionAbout"));
+}
+
+void MainWindow::create_toolbar() {
+  QToolBar* tb = addToolBar(tr("Main"));
+  tb->setObjectName(QStringLiteral("MainToolBar"));
+  tb->setMovable(false);
+  tb->setToolButtonStyle(Qt::ToolButtonFollowStyle);
+  tb->addAction(action("actionNewFromMesh"));
+  tb->addAction(action("actionOpen"));
+  tb->addAction(action("actionSave"));
+  tb->addSeparator();
+  tb->addAction(action("actionUndo"));
+  tb->addAction(action("actionRedo"));
+  tb->addSeparator();
+  auto* mode = new QLabel(tr(" Mouse: "), tb);
+  tb->addWidget(mode);
+  tb->addAction(action("actionModeCamera"));
+  tb->addAction(action("actionModePoint"));
+  tb->addSeparator();
+  tb->addWidget(new QLabel(tr(" Axis: "), tb));
+  for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"}) tb->addAction(action(QLatin1String(n)));
+  tb->addSeparator();
+  QAction* s = action("actionShowSurface");
+  s->setIconText(tr("Surface"));
+  tb->addAction(s);
+  action("actionTransparent")->setIconText(tr("Transparent"));
+  tb->addAction(action("actionTransparent"));
+  action("actionWireframe")->setIconText(tr("Wire"));
+  tb->addAction(action("actionWireframe"));
+  action("actionShowSkeleton")->setIconText(tr("Skeleton"));
+  tb->addAction(action("actionShowSkeleton"));
+  tb->addSeparator();
+  action("actionFrameAll")->setIconText(tr("Frame"));
+  tb->addAction(action("actionFrameAll"));
+}
+
+void MainWindow::create_status_bar() {
+  stats_label_ = new QLabel(this);
+  stats_label_->setObjectName(QStringLiteral("statsLabel"));
+  info_label_ = new QLabel(this);
+  info_label_->setObjectName(QStringLiteral("infoLabel"));
+  mode_label_ = new QLabel(this);
+  mode_label_->setObjectName(QStringLiteral("modeLabel"));
+  axis_label_ = new QLabel(this);
+  axis_label_->setObjectName(QStringLiteral("axisLabel"));
+  for (QLabel* l : {stats_label_, info_label_, mode_label_, axis_label_}) {
+    l->setContentsMargins(6, 0, 6, 0);
+    statusBar()->addPermanentWidget(l);
+  }
+  statusBar()->showMessage(tr("Open a mesh (Ctrl+O) or drop one on the window. F1 lists the keys."));
+}
+
+// ---- document → widgets ----------------------------------------------------------------------------------
+
+void MainWindow::sync_from_document() {
+  const DisplaySettings& d = doc_->display();
+  action("actionShowSurface")->setChecked(d.show_surface);
+  action("actionTransparent")->setChecked(d.transparent);
+  action("actionWireframe")->setChecked(d.wireframe);
+  action("actionShowSkeleton")->setChecked(d.show_skeleton);
+  action("actionShowGrid")->setChecked(d.show_grid);
+  action("actionSkeletonInFront")->setChecked(d.skeleton_in_front);
+  const bool camera = doc_->mouse_mode() == MouseMode::Camera;
+  action(camera ? "actionModeCamera" : "actionModePoint")->setChecked(true);
+  const char* axis_names[] = {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"};
+  action(QLatin1String(axis_names[static_cast<int>(doc_->axis())]))->setChecked(true);
+  action(doc_->up_axis() == UpAxis::Y ? "actionUpY" : "actionUpZ")->setChecked(true);
+
+  mode_label_->setText(camera ? tr("Mouse: <b>Camera</b>") : tr("Mouse: <b style='color:#ff8a1e'>Point</b>"));
+  mode_label_->setToolTip(tr("M switches between moving the camera and moving a control point"));
+  axis_label_->setText(doc_->axis() == Axis::None ? tr("Axis: <b>Free</b> (view plane)")
+                                                  : tr("Axis: <b>%1</b>").arg(to_string(doc_->axis())));
+  axis_label_->setToolTip(tr("X / Y / Z constrain point movement; the active key again frees it"));
+
+  const int sel = doc_->selected_joint();
+  action("actionAddHandle")->setEnabled(sel >= 0 && !doc_->is_handle(sel));
+  action("actionRemoveHandle")->setEnabled(sel >= 0 && doc_->is_handle(sel));
+  action("actionImportSkeleton")->setEnabled(doc_->has_mesh());
+}
+
+void MainWindow::update_title() {
+  const QString name = doc_->display_name();
+  setWindowTitle(name.isEmpty() ? QStringLiteral("ZooWorld") : tr("%1[*] — ZooWorld").arg(name));
+  setWindowModified(doc_->is_modified());
+}
+
+void MainWindow::update_mesh_info() {
+  if (!doc_->has_mesh()) {
+    info_label_->clear();
+    return;
+  }
+  const QLocale loc;
+  QString t = tr("%1 vertices · %2 triangles")
+                  .arg(loc.toString(doc_->mesh().vertex_count()), loc.toString(doc_->mesh().face_count()));
+  if (doc_->has_skeleton())
+    t += tr(" · %1 joints · %2 control points")
+             .arg(doc_->joint_count())
+             .arg(static_cast<int>(doc_->handle_targets().size()));
+  info_label_->setText(t);
+  sync_from_document();
+}
+
+// ---- files -----------------------------------------------------------------------------------------------
+
+bool MainWindow::confirm_discard() {
+  if (!doc_->is_modified()) return true;
+  const QString text = tr("'%1' has unsaved changes (skeleton, control points, pose).\n\n%2\n\nDiscard them?")
+                           .arg(doc_->display_name(), tr(kSaveUnavailable));
+  QMessageBox::StandardButton answer;
+  if (unsaved_handler_) {
+    answer = unsaved_handler_(text);
+  } else {
+    answer = QMessageBox::warning(this, tr("Unsaved changes"), text, QMessageBox::Discard | QMessageBox::Cancel,
+                                  QMessageBox::Cancel);
+  }
+  return answer == QMessageBox::Discard;
+}
+
+bool MainWindow::open_file(const QString& path) {
+  if (is_skeleton_file(path)) return import_skeleton(path);
+  return open_mesh(path);
+}
+
+bool MainWindow::open_mesh(const QString& path) {
+  if (!confirm_discard()) return false;
+  QElapsedTimer t;
+  t.start();
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    doc_->open_mesh_file(path);
+  } catch (const zoo::Error& e) {
+    QApplication::restoreOverrideCursor();
+    show_error(tr("Cannot open mesh"), QString::fromStdString(e.what()));
+    return false;
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    show_error(tr("Cannot open mesh"), tr("%1: %2").arg(path, QString::fromStdString(e.what())));
+    return false;
+  }
+  QApplication::restoreOverrideCursor();
+  last_dir_ = QFileInfo(path).absolutePath();
+  add_recent(QFileInfo(path).absoluteFilePath());
+  statusBar()->showMessage(tr("Opened %1 (%2 vertices) in %3 s — import a skeleton with Ctrl+I")
+                               .arg(QFileInfo(path).fileName(), QLocale().toString(doc_->mesh().vertex_count()))
+                               .arg(t.elapsed() / 1000.0, 0, 'f', 2),
+                           8000);
+  return true;
+}
+
+bool MainWindow::import_skeleton(const QString& path) {
+  if (!doc_->has_mesh()) {
+    show_error(tr("Cannot import skeleton"), tr("Open a mesh first: a skeleton is placed inside a mesh."));
+    return false;
+  }
+  try {
+    doc_->import_skeleton_file(path);
+  } catch (const zoo::Error& e) {
+    show_error(tr("Cannot import skeleton"), QString::fromStdString(e.what()));
+    return false;
+  } catch (const std::exception& e) {
+    show_error(tr("Cannot import skeleton"), tr("%1: %2").arg(path, QString::fromStdString(e.what())));
+    return false;
+  }
+  last_dir_ = QFileInfo(path).absolutePath();
+  statusBar()->showMessage(tr("Imported %1 joints from %2 — click a joint, C makes it a control point, M to move it")
+                               .arg(doc_->joint_count())
+                               .arg(QFileInfo(path).fileName()),
+                           8000);
+  return true;
+}
+
+void MainWindow::new_from_mesh_dialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("New from Mesh"), last_dir_, mesh_filter());
+  if (!path.isEmpty()) open_mesh(path);
+}
+
+void MainWindow::open_dialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open"), last_dir_, mesh_filter());
+  if (!path.isEmpty()) open_file(path);
+}
+
+void MainWindow::import_skeleton_dialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import Skeleton"), last_dir_, skeleton_filter());
+  if (!path.isEmpty()) import_skeleton(path);
+}
+
+QStringList MainWindow::recent_files() const { return settings().value(QStringLiteral("recentFiles")).toStringList(); }
+
+void MainWindow::add_recent(const QString& path) {
+  QSettings s = settings();
+  QStringList list = s.value(QStringLiteral("recentFiles")).toStringList();
+  list.removeAll(path);
+  list.prepend(path);
+  while (list.size() > kMaxRecent) list.removeLast();
+  s.setValue(QStringLiteral("recentFiles"), list);
+  rebuild_recent_menu();
+}
+
+void MainWindow::rebuild_recent_menu() {
+  recent_menu_->clear();
+  const QStringList list = recent_files();
+  for (int i = 0; i < list.size(); ++i) {
+    const QString& path = list[i];
+    QAction* a = recent_menu_->addAction(QStringLiteral("&%1 %2").arg((i + 1) % 10).arg(QFileInfo(path).fileName()));
+    a->setToolTip(path);
+    a->setStatusTip(path);
+    connect(a, &QAction::triggered, this, [this, path] {
+      if (!open_file(path) && !QFileInfo::exists(path)) {
+        QSettings s = settings();
+        QStringList l = s.value(QStringLiteral("recentFiles")).toStringList();
+        l.removeAll(path);
+        s.setValue(QStringLiteral("recentFiles"), l);
+        rebuild_recent_menu();
+      }
+    });
+  }
+  if (!list.isEmpty()) {
+    recent_menu_->addSeparator();
+    recent_menu_->addAction(tr("Clear List"), this, [this] {
+      settings().remove(QStringLiteral("recentFiles"));
+      rebuild_recent_menu();
+    });
+  }
+  recent_menu_->setEnabled(!list.isEmpty());
+}
+
+void MainWindow::read_settings() {
+  QSettings s = settings();
+  if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 800);
+  restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+  last_dir_ = s.value(QStringLiteral("lastDirectory")).toString();
+  DisplaySettings d = doc_->display();
+  d.wireframe = s.value(QStringLiteral("display/wireframe"), d.wireframe).toBool();
+  d.show_grid = s.value(QStringLiteral("display/grid"), d.show_grid).toBool();
+  d.skeleton_in_front = s.value(QStringLiteral("display/skeletonInFront"), d.skeleton_in_front).toBool();
+  doc_->set_display(d);
+  rebuild_recent_menu();
+}
+
+void MainWindow::write_settings() const {
+  QSettings s = settings();
+  s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  s.setValue(QStringLiteral("window/state"), saveState());
+  s.setValue(QStringLiteral("lastDirectory"), last_dir_);
+  const DisplaySettings& d = doc_->display();
+  s.setValue(QStringLiteral("display/wireframe"), d.wireframe);
+  s.setValue(QStringLiteral("display/grid"), d.show_grid);
+  s.setValue(QStringLiteral("display/skeletonInFront"), d.skeleton_in_front);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!confirm_discard()) {
+    e->ignore();
+    return;
+  }
+  write_settings();
+  e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls())
+    for (const QUrl& u : e->mimeData()->urls())
+      if (u.isLocalFile() && (is_mesh_file(u.toLocalFile()) || is_skeleton_file(u.toLocalFile()))) {
+        e->acceptProposedAction();
+        return;
+      }
+  e->ignore();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  QStringList meshes, skeletons;
+  for (const QUrl& u : e->mimeData()->urls()) {
+    if (!u.isLocalFile()) continue;
+    const QString p = u.toLocalFile();
+    if (is_skeleton_file(p))
+      skeletons << p;
+    else if (is_mesh_file(p))
+      meshes << p;
+  }
+  e->acceptProposedAction();
+  if (!meshes.isEmpty() && !open_mesh(meshes.front())) return;
+  if (!skeletons.isEmpty()) import_skeleton(skeletons.front());
+}
+
+// ---- help ------------------------------------------------------------------------------------------------
+
+void MainWindow::show_shortcuts() {
+  auto* dlg = new QDialog(this);
+  dlg->setObjectName(QStringLiteral("ShortcutsDialog"));
+  dlg->setAttribute(Qt::WA_DeleteOnClose);
+  dlg->setWindowTitle(tr("Keyboard Shortcuts — ZooWorld"));
+  auto* table = new QTableWidget(dlg);
+  table->setObjectName(QStringLiteral("ShortcutsTable"));
+  const auto& keys = key_bindings();
+  table->setColumnCount(3);
+  table->setRowCount(static_cast<int>(keys.size()));
+  table->setHorizontalHeaderLabels({tr("Input"), tr("Action"), tr("From")});
+  for (int r = 0; r < static_cast<int>(keys.size()); ++r) {
+    auto* in = new QTableWidgetItem(keys[r].input);
+    QFont f = in->font();
+    f.setBold(true);
+    in->setFont(f);
+    table->setItem(r, 0, in);
+    table->setItem(r, 1, new QTableWidgetItem(keys[r].action));
+    table->setItem(r, 2, new QTableWidgetItem(keys[r].original ? tr("original (Table 1)") : tr("ZooWorld")));
+  }
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table->verticalHeader()->hide();
+  table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+  table->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+  table->setWordWrap(true);
+  table->resizeRowsToContents();
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dlg);
+  connect(buttons, &QDialogButtonBox::rejected, dlg, &QDialog::close);
+  auto* layout = new QVBoxLayout(dlg);
+  layout->addWidget(new QLabel(tr("The first eight rows are the original prototype's controls (report, Table 1)."), dlg));
+  layout->addWidget(table);
+  layout->addWidget(buttons);
+  dlg->resize(760, 620);
+  dlg->show();
+}
+
+void MainWindow::show_about() {
+  QMessageBox::about(
+      this, tr("About ZooWorld"),
+      tr("<h3>ZooWorld %1</h3>"
+         "<p>Pose and animate animal meshes with skeleton-based As-Rigid-As-Possible deformation.</p>"
+         "<p>Pose engine: %2<br>%3<br>Qt %4</p>")
+          .arg(QCoreApplication::applicationVersion().isEmpty() ? QStringLiteral("0.1.0")
+                                                                : QCoreApplication::applicationVersion(),
+               QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info(), QString::fromLatin1(qVersion())));
+}
+
+}  // namespace zoo::ui
