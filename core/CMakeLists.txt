@@ -8,6 +8,6 @@ target_compile_features(zoo_core PUBLIC cxx_std_20)
 target_compile_options(zoo_core PRIVATE -Wall -Wextra -Wno-unused-parameter -Wno-restrict)
 # OpenMesh's CMake config exports OpenMeshCore; Assimp exports assimp::assimp.
 target_link_libraries(zoo_core
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE OpenMeshCore assimp::assimp nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ZLIB::ZLIB embree Threads::Threads)
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+  PRIVATE OpenMeshCore assimp::assimp TinyGLTF::TinyGLTF ZLIB::ZLIB embree Threads::Threads)
 target_compile_definitions(zoo_core PRIVATE _USE_MATH_DEFINES)
