@@ -13,6 +13,7 @@
 
 #include "bench_meshes.h"
 #include "deform_scenarios.h"
+#include "test_skeletons.h"
 #include "zoo/arap_solver.h"
 #include "zoo/deformation_metrics.h"
 #include "zoo/primitives.h"
@@ -40,45 +41,10 @@ const Mesh& surface(int i) {
   return name == "bear_50k" ? zoo::bench::bear_50k() : zoo::bench::zoo_mesh(name);
 }
 
-// A quadruped-like skeleton (pelvis, spine, neck, head, tail, four 3-bone legs) of 28 bones: the size of the
-// original's bear (29 joints, 28 bones), whose pseudo mesh had 149 vertices.
-zoo::Skeleton quadruped() {
-  std::vector<zoo::Joint> j;
-  auto add = [&](const std::string& name, zoo::Vec3 p, const std::string& parent) {
-    int pi = -1;
-    for (size_t k = 0; k < j.size(); ++k)
-      if (j[k].name == parent) pi = static_cast<int>(k);
-    j.push_back({name, p, pi});
-  };
-  add("pelvis", {0, 0, 1}, "");
-  add("spine.1", {0.4, 0, 1.05}, "pelvis");
-  add("spine.2", {0.8, 0, 1.1}, "spine.1");
-  add("chest", {1.2, 0, 1.1}, "spine.2");
-  add("neck", {1.5, 0, 1.35}, "chest");
-  add("head", {1.8, 0, 1.5}, "neck");
-  add("snout", {2.1, 0, 1.4}, "head");
-  add("tail.1", {-0.3, 0, 1.05}, "pelvis");
-  add("tail.2", {-0.6, 0, 0.95}, "tail.1");
-  add("tail.3", {-0.9, 0, 0.8}, "tail.2");
-  for (const char* side : {"L", "R"}) {
-    const double y = side[0] == 'L' ? 0.3 : -0.3;
-    const std::string s = std::string(".") + side;
-    add("hip" + s, {0, y, 0.9}, "pelvis");
-    add("thigh" + s, {0, y, 0.55}, "hip" + s);
-    add("shin" + s, {0.02, y, 0.2}, "thigh" + s);
-    add("foot" + s, {0.1, y, 0}, "shin" + s);
-    add("shoulder" + s, {1.2, y, 0.9}, "chest");
-    add("upperarm" + s, {1.2, y, 0.55}, "shoulder" + s);
-    add("forearm" + s, {1.22, y, 0.2}, "upperarm" + s);
-    add("hand" + s, {1.3, y, 0}, "forearm" + s);
-  }
-  return zoo::Skeleton(j);
-}
-
 // Pseudo-mesh ARAP as in live posing: joint handles (feet pinned, head moved), 10 iterations per frame,
 // warm-started from the previous frame.
 void BM_ArapPseudoMesh(benchmark::State& state) {
-  const zoo::Skeleton sk = quadruped();
+  const zoo::Skeleton sk = zoo::test::quadruped();
   const zoo::PseudoMesh pm = zoo::build_pseudo_mesh(sk);
   std::vector<int> handles;
   for (const char* name : {"foot.L", "foot.R", "hand.L", "hand.R", "head", "pelvis"})
