@@ -265,8 +265,15 @@ PseudoMesh build_pseudo_mesh(const Skeleton& s, const PseudoMeshOptions& options
       const int s0 = ring_vertex(S, k), s1 = ring_vertex(S, k + 1), e0 = ring_vertex(E, k), e1 = ring_vertex(E, k + 1);
       const Vec3 mid = 0.25 * (pm.mesh.V.row(s0) + pm.mesh.V.row(s1) + pm.mesh.V.row(e0) + pm.mesh.V.row(e1)).transpose();
       const Vec3 out = mid - (p + dir[b] * (mid - p).dot(dir[b]));
-      add_triangle(tris, pm.mesh.V, s0, s1, e1, out);
-      add_triangle(tris, pm.mesh.V, s0, e1, e0, out);
+      // Diagonals alternate from side to side (a zigzag, mirror-symmetric): with every side split the same
+      // way the box is chiral, bending couples into twist, and ARAP lets joint-handle chains roll freely.
+      if (k % 2 == 0) {
+        add_triangle(tris, pm.mesh.V, s0, s1, e1, out);
+        add_triangle(tris, pm.mesh.V, s0, e1, e0, out);
+      } else {
+        add_triangle(tris, pm.mesh.V, s0, s1, e0, out);
+        add_triangle(tris, pm.mesh.V, s1, e1, e0, out);
+      }
     }
   }
   pm.mesh.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
