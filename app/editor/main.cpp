@@ -1,14 +1,18 @@
 // zooworld: the ZooWorld editor. A thin front end: everything lives in the zoo_ui library (ui/).
 //
 //   zooworld [FILE] [--skeleton SKELETON]
-//   zooworld --screenshot OUT.png [--size WxH] [--skeleton SKELETON] [--wireframe] [--transparent]
-//            [--no-surface] FILE
+//   zooworld --screenshot OUT.png [--size WxH] [--skeleton SKELETON] [--handles NAME,NAME...]
+//            [--select NAME] [--wireframe] [--transparent] [--no-surface] [--window] FILE
+//
+// --screenshot renders one frame of the 3D view (or, with --window, the whole main window) into a PNG and
+// exits: for tests and for the README's pictures.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
 
 #include "zoo/error.h"
 #include "zoo/ui/app_icon.h"
@@ -23,6 +27,14 @@ int fail(const QString& msg) {
   return 1;
 }
 
+// Joint index by name, or an error naming it.
+int joint_by_name(const zoo::ui::Document& doc, const QString& name) {
+  if (!doc.has_skeleton()) throw zoo::InvalidInput("'" + name.toStdString() + "': the document has no skeleton (use --skeleton)");
+  const int j = doc.skeleton().find(name.toStdString());
+  if (j < 0) throw zoo::InvalidInput("skeleton has no joint '" + name.toStdString() + "'");
+  return j;
+}
+
 int screenshot(const QCommandLineParser& args, const QString& out, const QString& file) {
   int w = 1280, h = 800;
   if (args.isSet("size")) {
@@ -35,10 +47,24 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
     if (!ok1 || !ok2 || w < 16 || h < 16 || w > 8192 || h > 8192)
       return fail(QStringLiteral("--size '%1': expected WxH with 16 <= W, H <= 8192, e.g. 1280x800").arg(args.value("size")));
   }
-  zoo::ui::Document doc;
+  std::unique_ptr<zoo::ui::MainWindow> window;
+  std::unique_ptr<zoo::ui::Document> own_doc;
+  zoo::ui::Document* doc_ptr = nullptr;
+  if (args.isSet("window")) {
+    window = std::make_unique<zoo::ui::MainWindow>();
+    window->set_error_handler([](const QString&, const QString& text) { fail(text); });
+    doc_ptr = window->document();
+  } else {
+    own_doc = std::make_unique<zoo::ui::Document>();
+    doc_ptr = own_doc.get();
+  }
+  zoo::ui::Document& doc = *doc_ptr;
   try {
     doc.open_mesh_file(file);
     if (args.isSet("skeleton")) doc.import_skeleton_file(args.value("skeleton"));
+    if (args.isSet("handles"))
+      for (const QString& name : args.value("handles").split(',', Qt::SkipEmptyParts)) doc.add_handle(joint_by_name(doc, name));
+    if (args.isSet("select")) doc.set_selected_joint(joint_by_name(doc, args.value("select")));
   } catch (const zoo::Error& e) {
     return fail(QString::fromStdString(e.what()));
   }
@@ -48,18 +74,27 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
   d.show_surface = !args.isSet("no-surface");
   doc.set_display(d);
 
-  zoo::ui::Viewport view(&doc);
-  view.setWindowTitle(QStringLiteral("zooworld screenshot"));
-  view.resize(w, h);
-  view.show();
+  std::unique_ptr<zoo::ui::Viewport> own_view;
+  zoo::ui::Viewport* view = nullptr;
+  if (window) {
+    window->resize(w, h);
+    window->show();
+    view = window->viewport();
+  } else {
+    own_view = std::make_unique<zoo::ui::Viewport>(&doc);
+    view = own_view.get();
+    view->setWindowTitle(QStringLiteral("zooworld screenshot"));
+    view->resize(w, h);
+    view->show();
+  }
   for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
-  view.frame_all(true);
-  const QImage img = view.grabFramebuffer();
-  if (!view.gl_ready()) return fail(QStringLiteral("no usable OpenGL: %1").arg(view.gl_info()));
+  view->frame_all(true);
+  const QImage img = window ? window->grab().toImage() : view->grabFramebuffer();
+  if (!view->gl_ready()) return fail(QStringLiteral("no usable OpenGL: %1").arg(view->gl_info()));
   if (img.isNull()) return fail(QStringLiteral("rendering produced no image"));
   if (!img.save(out, "PNG")) return fail(QStringLiteral("cannot write '%1'").arg(out));
   std::printf("%s: %dx%d, %d vertices, %d joints (%s)\n", qPrintable(out), img.width(), img.height(),
-              doc.mesh().vertex_count(), doc.joint_count(), qPrintable(view.gl_info()));
+              doc.mesh().vertex_count(), doc.joint_count(), qPrintable(view->gl_info()));
   return 0;
 }
 
@@ -85,6 +120,9 @@ int main(int argc, char** argv) {
       {QStringLiteral("wireframe"), QStringLiteral("Screenshot: wireframe overlay.")},
       {QStringLiteral("transparent"), QStringLiteral("Screenshot: transparent surface.")},
       {QStringLiteral("no-surface"), QStringLiteral("Screenshot: skeleton only.")},
+      {QStringLiteral("handles"), QStringLiteral("Screenshot: make these joints control points."), QStringLiteral("names")},
+      {QStringLiteral("select"), QStringLiteral("Screenshot: select this joint."), QStringLiteral("name")},
+      {QStringLiteral("window"), QStringLiteral("Screenshot: the whole main window instead of the 3D view.")},
   });
   args.process(app);
   const QStringList pos = args.positionalArguments();

@@ -8,6 +8,9 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMimeData>
+#include <QTableWidget>
+#include <QUrl>
 #include <QSettings>
 #include <QStandardItemModel>
 #include <QTreeView>
@@ -16,6 +19,7 @@
 #include "ui_test_support.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
+#include "zoo/ui/key_bindings.h"
 #include "zoo/ui/main_window.h"
 
 namespace zoo::ui {
@@ -203,6 +207,45 @@ TEST(MainWindow, RecentFilesAndSettingsPersist) {
   EXPECT_EQ(again.recent_files().size(), 2);
   EXPECT_TRUE(again.document()->display().wireframe);  // a preference, restored
   EXPECT_EQ(again.size(), QSize(900, 700));
+}
+
+TEST(MainWindow, DroppingAMeshAndASkeletonOpensBoth) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  const std::string skel = dir.file("cow_skeleton.txt");
+  // A tiny skeleton inside the cow's bounding box (the cow is about 1 unit long).
+  zoo::test::write_file(skel, "0 hips 0 0.2 0\n1 head 0.3 0.3 0 hips\n");
+  MainWindow w;
+  Recorder r;
+  r.install(w);
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(zoo::test::zoo_mesh("cow"))),
+                QUrl::fromLocalFile(QString::fromStdString(skel)), QUrl(QStringLiteral("https://example.com/x.off"))});
+  QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w, &drop);
+  EXPECT_TRUE(r.texts.isEmpty()) << r.texts.join("\n").toStdString();
+  EXPECT_EQ(w.document()->mesh().vertex_count(), 2904);
+  EXPECT_EQ(w.document()->joint_count(), 2);
+  QMimeData text;
+  text.setUrls({QUrl::fromLocalFile(QStringLiteral("/tmp/notes.docx"))});
+  QDragEnterEvent reject(QPoint(10, 10), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+  reject.setAccepted(false);
+  QApplication::sendEvent(&w, &reject);
+  EXPECT_FALSE(reject.isAccepted());
+}
+
+TEST(MainWindow, TheShortcutsDialogListsEveryKey) {
+  MainWindow w;
+  w.action("actionShortcuts")->trigger();
+  auto* table = w.findChild<QTableWidget*>("ShortcutsTable");
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(table->rowCount(), static_cast<int>(key_bindings().size()));
+  QStringList inputs;
+  for (int r = 0; r < table->rowCount(); ++r) inputs << table->item(r, 0)->text();
+  for (const char* k : {"B", "C", "M", "R", "T", "X / Y / Z", "F", "Ctrl+Z"}) EXPECT_TRUE(inputs.contains(k)) << k;
 }
 
 TEST(MainWindow, StatusBarShowsModeAndAxis) {

@@ -614,7 +614,7 @@ void Viewport::draw_ground(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P) {
   const bool surface = doc_->display().show_surface && doc_->has_mesh();
   ground_prog_->setUniformValue("uShadow", surface ? (doc_->display().transparent ? 0.4f : 1.0f) : 0.0f);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
   QOpenGLVertexArrayObject::Binder bind(&ground_vao_);
@@ -649,7 +649,7 @@ void Viewport::draw_surface(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P, 
   surface_prog_->setUniformValue("uColor", QVector4D(kClayTransparent.x(), kClayTransparent.y(), kClayTransparent.z(), 0.22f));
   surface_prog_->setUniformValue("uSpecular", 0.35f);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
   glDepthMask(GL_FALSE);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_FRONT);
@@ -672,7 +672,7 @@ void Viewport::draw_wireframe(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P
                                                        : QVector4D(0.05f, 0.06f, 0.08f, 0.45f));
   context()->functions()->glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
   glDepthMask(GL_FALSE);
   glDepthFunc(GL_LEQUAL);
   glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
@@ -685,9 +685,9 @@ void Viewport::draw_wireframe(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P
 }
 
 void Viewport::draw_skeleton(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P, bool hidden_pass) {
-  const float alpha = hidden_pass ? 0.42f : 1.0f;
+  const float alpha = hidden_pass ? 0.55f : 1.0f;
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
   glDepthFunc(hidden_pass ? GL_GREATER : GL_LEQUAL);
   glDepthMask(hidden_pass ? GL_FALSE : GL_TRUE);
   if (bones_vertex_count_ > 0) {
@@ -746,7 +746,7 @@ void Viewport::draw_axis_guide(const Eigen::Matrix4f& V, const Eigen::Matrix4f& 
   flat_prog_->setUniformValue("uAlpha", 1.0f);
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
   QOpenGLVertexArrayObject::Binder bind(&lines_vao_);
   glDrawArrays(GL_LINES, 0, 2);
   glDisable(GL_BLEND);
