@@ -10,7 +10,7 @@ cli=build/release/app/zooworld-cli
 mkdir -p out
 echo "== zooworld-cli info examples/zoo/meshes/bear.off"
 "$cli" info examples/zoo/meshes/bear.off
-echo "== zooworld-cli deform (whole-surface ARAP: bear's head turned, feet pinned)"
-"$cli" deform examples/zoo/meshes/bear.off --constraints examples/zoo/bear_head_turn.constraints \
+echo "== zooworld-cli deform (whole-surface ARAP: one end of the bear pinned, the other turned and lifted)"
+"$cli" deform examples/zoo/meshes/bear.off --constraints examples/zoo/bear_bend.constraints \
   -o out/bear_deformed.obj --stats
 echo "wrote out/bear_deformed.obj"
