@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -194,6 +195,9 @@ TEST_F(ViewportTest, ADragMovesTheHandleAsOneUndoStepAndUndoRestoresIt) {
   EXPECT_LT(QLineF(joint_px(3), from + QPointF(80, 30)).length(), 1.5);
   EXPECT_NEAR((moved - rest).dot(view()->camera().forward()), 0.0, 1e-9);
   EXPECT_TRUE(doc()->posed_joints().row(2).isApprox(test::pillar_skeleton().positions().row(2)));
+  // The status bar showed the solve time and the frame rate of the drag.
+  const QString stats = window_->findChild<QLabel*>("statsLabel")->text();
+  EXPECT_TRUE(stats.contains("solve") && stats.contains("fps")) << stats.toStdString();
 
   doc()->undo_stack()->undo();
   EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(rest));
