@@ -13,33 +13,35 @@ namespace {
 // Parallelising tiny meshes costs more than it saves.
 constexpr int kParallelThreshold = 4096;
 
-// LBS: blend the 3x4 row-major bone matrices M (12 per bone) with K influences per vertex.
+template <typename S>
+using A4 = Eigen::Array<S, 4, 1>;
+
+// LBS: blend the bones' 3x4 matrices (3 rows of 4 per bone: R(r, 0..2), t(r)) with K influences per vertex:
+// three 4-wide multiply-adds per influence.
 template <typename S, int K>
 void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
-                const S* __restrict W, const S* __restrict M, S* __restrict outP, S* __restrict outN) {
+                const S* __restrict W, const A4<S>* __restrict M, S* __restrict outP, S* __restrict outN) {
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
   for (int i = 0; i < n; ++i) {
     const int* b = B + static_cast<size_t>(K) * i;
     const S* w = W + static_cast<size_t>(K) * i;
-    S m[12];
-    {
-      const S* T = M + 12 * b[0];
-      const S w0 = w[0];
-      for (int j = 0; j < 12; ++j) m[j] = w0 * T[j];
-    }
+    const A4<S>* T = M + 3 * b[0];
+    A4<S> r0 = w[0] * T[0], r1 = w[0] * T[1], r2 = w[0] * T[2];
     for (int k = 1; k < K; ++k) {
-      const S* T = M + 12 * b[k];
+      const A4<S>* Tk = M + 3 * b[k];
       const S wk = w[k];
-      for (int j = 0; j < 12; ++j) m[j] += wk * T[j];
+      r0 += wk * Tk[0];
+      r1 += wk * Tk[1];
+      r2 += wk * Tk[2];
     }
     const S x = P[3 * i], y = P[3 * i + 1], z = P[3 * i + 2];
-    outP[3 * i + 0] = m[0] * x + m[1] * y + m[2] * z + m[3];
-    outP[3 * i + 1] = m[4] * x + m[5] * y + m[6] * z + m[7];
-    outP[3 * i + 2] = m[8] * x + m[9] * y + m[10] * z + m[11];
+    outP[3 * i + 0] = r0[0] * x + r0[1] * y + r0[2] * z + r0[3];
+    outP[3 * i + 1] = r1[0] * x + r1[1] * y + r1[2] * z + r1[3];
+    outP[3 * i + 2] = r2[0] * x + r2[1] * y + r2[2] * z + r2[3];
     if (outN) {
       // n' = cof(A) n, cof(A)_ij the cofactor of A_ij of the blended 3x3 part A: cof(A) = det(A) A⁻ᵀ, the
       // normal transform up to scale, without an inverse (and defined even where det(A) = 0).
-      const S a = m[0], bb = m[1], c = m[2], d = m[4], e = m[5], f = m[6], g = m[8], h = m[9], k = m[10];
+      const S a = r0[0], bb = r0[1], c = r0[2], d = r1[0], e = r1[1], f = r1[2], g = r2[0], h = r2[1], k = r2[2];
       const S c00 = e * k - f * h, c01 = f * g - d * k, c02 = d * h - e * g;
       const S c10 = c * h - bb * k, c11 = a * k - c * g, c12 = bb * g - a * h;
       const S c20 = bb * f - c * e, c21 = c * d - a * f, c22 = a * e - bb * d;
@@ -52,10 +54,9 @@ void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* 
         const S inv = S(1) / std::sqrt(len2);
         ox *= inv, oy *= inv, oz *= inv;
       } else {  // degenerate blend: rest normal rotated by the first bone
-        const S* T = M + 12 * b[0];
-        ox = T[0] * nx + T[1] * ny + T[2] * nz;
-        oy = T[4] * nx + T[5] * ny + T[6] * nz;
-        oz = T[8] * nx + T[9] * ny + T[10] * nz;
+        ox = T[0][0] * nx + T[0][1] * ny + T[0][2] * nz;
+        oy = T[1][0] * nx + T[1][1] * ny + T[1][2] * nz;
+        oz = T[2][0] * nx + T[2][1] * ny + T[2][2] * nz;
       }
       outN[3 * i + 0] = ox;
       outN[3 * i + 1] = oy;
@@ -66,29 +67,29 @@ void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* 
 
 // DQS: blend unit dual quaternions Q (8 per bone: real w x y z, dual w x y z), antipodality w.r.t. the
 // vertex's first (largest-weight) bone.
+// `sign`: bones by bones table of ±1, the sign of the dot product of two bones' rotation quaternions
+// (precomputed per pose: a lookup instead of a 4-wide dot product and horizontal sum per influence).
 template <typename S, int K>
 void dqs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
-                const S* __restrict W, const S* __restrict Q, S* __restrict outP, S* __restrict outN) {
+                const S* __restrict W, const A4<S>* __restrict Q, const S* __restrict sign, int bones,
+                S* __restrict outP, S* __restrict outN) {
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
   for (int i = 0; i < n; ++i) {
     const int* b = B + static_cast<size_t>(K) * i;
     const S* w = W + static_cast<size_t>(K) * i;
-    const S* q0 = Q + 8 * b[0];
-    S q[8];
-    {
-      const S w0 = w[0];
-      for (int j = 0; j < 8; ++j) q[j] = w0 * q0[j];
-    }
+    const A4<S>* q0 = Q + 2 * b[0];
+    const S* sign0 = sign + static_cast<size_t>(bones) * b[0];
+    A4<S> qr = w[0] * q0[0], qd = w[0] * q0[1];
     for (int k = 1; k < K; ++k) {
-      const S* qk = Q + 8 * b[k];
-      const S dot = qk[0] * q0[0] + qk[1] * q0[1] + qk[2] * q0[2] + qk[3] * q0[3];
-      const S wk = dot < S(0) ? -w[k] : w[k];
-      for (int j = 0; j < 8; ++j) q[j] += wk * qk[j];
+      const A4<S>* qk = Q + 2 * b[k];
+      const S wk = w[k] * sign0[b[k]];
+      qr += wk * qk[0];
+      qd += wk * qk[1];
     }
-    // |real part| >= w0 * 1 > 0 after the hemisphere fix, so this never divides by zero.
-    const S inv = S(1) / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    const S rw = q[0] * inv, rx = q[1] * inv, ry = q[2] * inv, rz = q[3] * inv;
-    const S ew = q[4] * inv, ex = q[5] * inv, ey = q[6] * inv, ez = q[7] * inv;
+    // |real part| >= w0 > 0 after the hemisphere fix, so this never divides by zero.
+    const S inv = S(1) / std::sqrt((qr * qr).sum());
+    const S rw = qr[0] * inv, rx = qr[1] * inv, ry = qr[2] * inv, rz = qr[3] * inv;
+    const S ew = qd[0] * inv, ex = qd[1] * inv, ey = qd[2] * inv, ez = qd[3] * inv;
     // Translation t = 2 (rw e − ew r + r × e) (vector parts).
     const S tx = S(2) * (rw * ex - ew * rx + ry * ez - rz * ey);
     const S ty = S(2) * (rw * ey - ew * ry + rz * ex - rx * ez);
@@ -113,13 +114,13 @@ void dqs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* 
 
 template <typename S>
 void run_kernel(SkinningMethod method, int K, int n, const S* P, const S* N, const int* B, const S* W,
-                const S* M, const S* Q, S* outP, S* outN) {
+                const A4<S>* M, const A4<S>* Q, const S* sign, int bones, S* outP, S* outN) {
 #define ZOO_SKIN_CASE(k)                                                  \
   case k:                                                                 \
     if (method == SkinningMethod::Linear)                                 \
       lbs_kernel<S, k>(n, P, N, B, W, M, outP, outN);                     \
     else                                                                  \
-      dqs_kernel<S, k>(n, P, N, B, W, Q, outP, outN);                     \
+      dqs_kernel<S, k>(n, P, N, B, W, Q, sign, bones, outP, outN);        \
     return;
   switch (K) {
     ZOO_SKIN_CASE(1)
@@ -186,10 +187,12 @@ Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const
       weight_[o] = weights.weight(i, s);
       weightf_[o] = static_cast<float>(weight_[o]);
     }
-  mat_.resize(12 * static_cast<size_t>(bones_));
-  dq_.resize(8 * static_cast<size_t>(bones_));
+  mat_.resize(3 * static_cast<size_t>(bones_));
+  dq_.resize(2 * static_cast<size_t>(bones_));
   matf_.resize(mat_.size());
   dqf_.resize(dq_.size());
+  sign_.resize(static_cast<size_t>(bones_) * bones_);
+  signf_.resize(sign_.size());
 }
 
 void Skinner::prepare(const std::vector<Eigen::Isometry3d>& T) {
@@ -201,23 +204,23 @@ void Skinner::prepare(const std::vector<Eigen::Isometry3d>& T) {
     const Eigen::Vector3d t = T[b].translation();
     if (!R.allFinite() || !t.allFinite())
       throw InvalidInput("skinner: transform of bone " + std::to_string(b) + " is not finite");
-    double* m = &mat_[12 * static_cast<size_t>(b)];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) m[4 * r + c] = R(r, c);
-      m[4 * r + 3] = t[r];
-    }
-    if (method_ == SkinningMethod::DualQuaternion) {
+    if (method_ == SkinningMethod::Linear) {
+      for (int r = 0; r < 3; ++r) mat_[3 * static_cast<size_t>(b) + r] << R(r, 0), R(r, 1), R(r, 2), t[r];
+    } else {
       Eigen::Quaterniond q(R);
       q.normalize();
       // Dual part: ½ (0, t) q.
       const Eigen::Vector3d v = q.vec();
-      double* d = &dq_[8 * static_cast<size_t>(b)];
-      d[0] = q.w(), d[1] = v.x(), d[2] = v.y(), d[3] = v.z();
-      d[4] = -0.5 * t.dot(v);
       const Eigen::Vector3d e = 0.5 * (q.w() * t + t.cross(v));
-      d[5] = e.x(), d[6] = e.y(), d[7] = e.z();
+      dq_[2 * static_cast<size_t>(b)] << q.w(), v.x(), v.y(), v.z();
+      dq_[2 * static_cast<size_t>(b) + 1] << -0.5 * t.dot(v), e.x(), e.y(), e.z();
     }
   }
+  if (method_ == SkinningMethod::DualQuaternion)
+    for (int a = 0; a < bones_; ++a)
+      for (int b = 0; b < bones_; ++b)
+        sign_[static_cast<size_t>(a) * bones_ + b] =
+            (dq_[2 * static_cast<size_t>(a)] * dq_[2 * static_cast<size_t>(b)]).sum() < 0 ? -1.0 : 1.0;
 }
 
 void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, Points& out_positions,
@@ -228,7 +231,7 @@ void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, Point
   if (out_normals && out_normals->rows() != n_) out_normals->resize(n_, 3);
   if (n_ == 0) return;
   run_kernel<double>(method_, k_, n_, rest_p_.data(), out_normals ? rest_n_.data() : nullptr, bone_.data(),
-                     weight_.data(), mat_.data(), dq_.data(), out_positions.data(),
+                     weight_.data(), mat_.data(), dq_.data(), sign_.data(), bones_, out_positions.data(),
                      out_normals ? out_normals->data() : nullptr);
 }
 
@@ -236,11 +239,15 @@ void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, float
   if (out_normals && rest_n_.empty()) throw InvalidInput("skinner: normals asked for, but no rest normals were given");
   if (!out_positions) throw InvalidInput("skinner: no position buffer");
   prepare(bone_transforms);
-  std::copy(mat_.begin(), mat_.end(), matf_.begin());
-  std::copy(dq_.begin(), dq_.end(), dqf_.begin());
+  if (method_ == SkinningMethod::Linear)
+    for (size_t k = 0; k < mat_.size(); ++k) matf_[k] = mat_[k].cast<float>();
+  else {
+    for (size_t k = 0; k < dq_.size(); ++k) dqf_[k] = dq_[k].cast<float>();
+    for (size_t k = 0; k < sign_.size(); ++k) signf_[k] = static_cast<float>(sign_[k]);
+  }
   if (n_ == 0) return;
   run_kernel<float>(method_, k_, n_, rest_pf_.data(), out_normals ? rest_nf_.data() : nullptr, bone_.data(),
-                    weightf_.data(), matf_.data(), dqf_.data(), out_positions, out_normals);
+                    weightf_.data(), matf_.data(), dqf_.data(), signf_.data(), bones_, out_positions, out_normals);
 }
 
 }  // namespace zoo

@@ -81,9 +81,14 @@ class Skinner {
   std::vector<int> bone_;                  // K·#V
   std::vector<double> weight_;             // K·#V
   std::vector<float> weightf_;             // K·#V
-  // Per-bone scratch filled by prepare(): 3x4 row-major matrices and dual quaternions (w x y z, w x y z).
-  std::vector<double> mat_, dq_;
-  std::vector<float> matf_, dqf_;
+  // Per-bone scratch filled by prepare(): 3x4 matrices as 3 rows of 4 (R(r, 0..2), t(r)) for LBS, or dual
+  // quaternions as 2 x 4 (real w x y z, dual w x y z) for DQS.
+  template <typename S>
+  using Vec4s = std::vector<Eigen::Array<S, 4, 1>, Eigen::aligned_allocator<Eigen::Array<S, 4, 1>>>;
+  Vec4s<double> mat_, dq_;
+  Vec4s<float> matf_, dqf_;
+  std::vector<double> sign_;  // DQS: bones by bones, sign of the dot product of two bones' quaternions
+  std::vector<float> signf_;
 };
 
 }  // namespace zoo
