@@ -41,7 +41,7 @@ void OrbitCamera::fit(const Vec3& center, double radius) {
 }
 
 void OrbitCamera::orbit(double dx_px, double dy_px) {
-  yaw_ -= 0.35 * dx_px;
+  yaw_ += 0.35 * dx_px;  // drag right: the camera goes left around the model, which turns to the right
   yaw_ = std::remainder(yaw_, 360.0);
   pitch_ = std::clamp(pitch_ + 0.35 * dy_px, -89.0, 89.0);
 }

@@ -265,7 +265,7 @@ void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QSt
   targets_.clear();
   for (const auto& [j, p] : targets)
     if (j >= 0 && j < joint_count()) targets_.emplace(j, p);
-  if (selected_ >= joint_count()) selected_ = -1;
+  selected_ = -1;  // joint indices of another skeleton mean other joints
   rebuild_engine();
   solve_pose();
   Q_EMIT skeletonChanged();
