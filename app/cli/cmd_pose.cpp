@@ -1,0 +1,241 @@
+// zooworld-cli pose PROJECT --target "JOINT=x,y,z" ... [--fix JOINT ...] -o OUT: poses a rigged project
+// by moving joints (ARAP on the pseudo mesh, bone fit, skinning) and writes the posed surface.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "command.h"
+#include "zoo/error.h"
+#include "zoo/mesh_io.h"
+#include "zoo/project.h"
+#include "zoo/rig.h"
+
+namespace zoo::cli {
+namespace {
+
+const char* kUsage =
+    "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] [--fix JOINT ...] "
+    "[--iterations N] -o OUT.(obj|off|ply) [--stats]";
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+/// Joint index by name; InvalidInput listing the closest names otherwise.
+int find_joint(const Skeleton& sk, const std::string& name, const std::string& option, const std::string& project) {
+  const int j = sk.find(name);
+  if (j >= 0) return j;
+  const std::string ln = lower(name);
+  std::vector<std::pair<size_t, std::string>> scored;
+  for (const Joint& jt : sk.joints()) {
+    const std::string lj = lower(jt.name);
+    size_t d = edit_distance(ln, lj);
+    if (!ln.empty() && (lj.find(ln) != std::string::npos || ln.find(lj) != std::string::npos)) d = std::min<size_t>(d, 1);
+    scored.emplace_back(d, jt.name);
+  }
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const size_t limit = std::max<size_t>(2, name.size() / 3);
+  std::string close;
+  int shown = 0;
+  for (const auto& [d, n] : scored) {
+    if (d > limit || shown == 5) break;
+    close += (shown++ ? ", '" : "'") + n + "'";
+  }
+  std::string msg = "option --" + option + ": " + project + " has no joint '" + name + "'";
+  if (!close.empty()) {
+    msg += "; did you mean " + close + "?";
+  } else if (sk.joint_count() <= 40) {
+    msg += "; its joints are ";
+    for (int k = 0; k < sk.joint_count(); ++k) msg += (k ? ", '" : "'") + sk.joint(k).name + "'";
+  } else {
+    msg += " (it has " + std::to_string(sk.joint_count()) + " joints)";
+  }
+  throw InvalidInput(msg);
+}
+
+/// "JOINT=x,y,z" -> (JOINT, xyz). The name is everything before the last '='.
+std::pair<std::string, Vec3> parse_joint_vector(const std::string& spec, const std::string& option) {
+  const std::string form = option == "offset" ? "JOINT=dx,dy,dz" : "JOINT=x,y,z";
+  const auto eq = spec.rfind('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InvalidInput("option --" + option + ": expected " + form + ", got '" + spec + "'");
+  const std::string name = spec.substr(0, eq), rest = spec.substr(eq + 1);
+  std::vector<std::string> toks(1);
+  for (char c : rest) {
+    if (c == ',')
+      toks.emplace_back();
+    else
+      toks.back() += c;
+  }
+  if (toks.size() != 3)
+    throw InvalidInput("option --" + option + ": expected three comma-separated numbers after '" + name + "=', got '" +
+                       rest + "' (in '" + spec + "')");
+  Vec3 v;
+  for (int c = 0; c < 3; ++c) {
+    std::string tok = toks[c];
+    tok.erase(0, tok.find_first_not_of(" \t"));
+    tok.erase(tok.find_last_not_of(" \t") + 1);
+    try {
+      size_t used = 0;
+      v[c] = std::stod(tok, &used);
+      if (used != tok.size() || !std::isfinite(v[c])) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw InvalidInput("option --" + option + ": '" + tok + "' is not a finite number (in '" + spec + "')");
+    }
+  }
+  return {name, v};
+}
+
+int run_pose(const std::vector<std::string>& argv) {
+  Args args(argv, {"stats", "progress"});
+  args.allow_only({"target", "offset", "fix", "iterations", "output", "frame", "stats", "progress"});
+  args.expect_positionals(1, kUsage);
+  const auto out = args.get("output");
+  if (!out) throw InvalidInput("missing -o OUT.(obj|off|ply); usage: " + std::string(kUsage));
+  if (args.has("frame"))
+    throw InvalidInput("option --frame: posing a frame of the project's animation is not available in this version "
+                       "(pose with --target / --offset / --fix)");
+  const int iterations = args.integer("iterations", 100, 0);
+  const std::string project_path = args.positional()[0];
+  {
+    const std::string ext = mesh_file_extension(*out);
+    if (ext != "obj" && ext != "off" && ext != "ply")
+      throw InvalidInput("-o " + *out + ": the posed mesh must be .obj, .off or .ply");
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  ProjectLoadReport load_report;
+  Project project = load_project(project_path, {}, &load_report);
+  for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli pose: warning: %s\n", w.c_str());
+
+  // Handles: the joints named by --target / --offset / --fix, in that order. Without any, the project's own
+  // handles and saved targets (its saved pose).
+  const Skeleton& sk = project.skeleton;
+  struct Handle {
+    int joint;
+    Vec3 target;
+    std::string spec;
+  };
+  std::vector<Handle> hs;
+  auto add = [&](int j, const Vec3& target, const std::string& spec) {
+    for (const Handle& h : hs)
+      if (h.joint == j)
+        throw InvalidInput("joint '" + sk.joint(j).name + "' is given twice ('" + h.spec + "' and '" + spec + "')");
+    hs.push_back({j, target, spec});
+  };
+  for (const std::string& spec : args.all("target")) {
+    const auto [name, p] = parse_joint_vector(spec, "target");
+    add(find_joint(sk, name, "target", project_path), p, "--target " + spec);
+  }
+  for (const std::string& spec : args.all("offset")) {
+    const auto [name, d] = parse_joint_vector(spec, "offset");
+    const int j = find_joint(sk, name, "offset", project_path);
+    add(j, sk.joint(j).position + d, "--offset " + spec);
+  }
+  for (const std::string& name : args.all("fix")) {
+    const int j = find_joint(sk, name, "fix", project_path);
+    add(j, sk.joint(j).position, "--fix " + name);
+  }
+  const bool own_handles = hs.empty();
+  if (!own_handles) project.handles.clear();  // no need to restore the saved pose
+
+  ProgressCallback progress;
+  if (args.has("progress")) progress = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };
+  RigFromProjectReport rr;
+  RigFromProjectOptions ro;
+  ro.restore_iterations = iterations;
+  Rig rig = rig_from_project(project, progress, ro, &rr);
+  if (rr.weights_recomputed)
+    std::fprintf(stderr, "zooworld-cli pose: note: %s; bone-heat weights recomputed (%.0f ms; `zooworld-cli rig` "
+                 "again to cache them)\n", rr.stale_reason.c_str(), rr.weights_ms);
+  const double load_ms = ms_since(t0) - rr.pose_ms;
+
+  PoseStats ps;
+  if (!own_handles) {
+    std::vector<int> hv;
+    Points targets(static_cast<Eigen::Index>(hs.size()), 3);
+    for (size_t k = 0; k < hs.size(); ++k) {
+      hv.push_back(rig.pseudo_mesh().joint_vertex[hs[k].joint]);
+      targets.row(static_cast<Eigen::Index>(k)) = hs[k].target.transpose();
+    }
+    rig.set_handles(hv);
+    ps = rig.pose(targets, iterations);
+  } else if (rr.pose_ms > 0) {
+    ps.arap_ms = rr.pose_ms;  // the saved pose, restored by rig_from_project
+    ps.iterations = iterations;
+  }
+
+  auto t = std::chrono::steady_clock::now();
+  const Points& P = rig.posed_surface();
+  if (!P.allFinite()) throw InvalidInput("pose: the posed surface is not finite (no file written)");
+  write_mesh(*out, Mesh{P, rig.surface().F});
+  const double write_ms = ms_since(t);
+
+  if (args.has("stats")) {
+    nlohmann::ordered_json j;
+    j["project"] = project_path;
+    j["output"] = *out;
+    j["vertices"] = rig.surface().vertex_count();
+    j["bones"] = sk.bone_count();
+    j["handles"] = rig.handles().size();
+    j["weights_recomputed"] = rr.weights_recomputed;
+    j["load_ms"] = load_ms;
+    j["arap_ms"] = ps.arap_ms;
+    j["fit_ms"] = ps.fit_ms;
+    j["skin_ms"] = ps.skin_ms;
+    j["write_ms"] = write_ms;
+    j["iterations"] = ps.iterations;
+    j["energy"] = ps.energy;
+    std::cout << j.dump() << "\n";
+  }
+  return 0;
+}
+
+ZOO_COMMAND("pose", "pose a rigged .zoo project by moving joints; write the posed surface",
+            "usage: " + std::string(kUsage) +
+                "\n\n"
+                "Loads PROJECT (from `zooworld-cli rig`), makes the named joints handles of the pseudo mesh, moves\n"
+                "them to their targets and lets every other joint follow as rigidly as possible (ARAP on the\n"
+                "pseudo mesh from the rest pose), fits one rigid transform per bone and skins the surface. Writes\n"
+                "the posed surface in the input mesh's vertex order.\n"
+                "With no --target / --offset / --fix, the project's own handles and saved targets are used (its\n"
+                "saved pose; the rest pose if it has none).\n"
+                "\noptions:\n"
+                "  --target \"JOINT=x,y,z\"     move JOINT (named as in the skeleton) to x,y,z (repeatable)\n"
+                "  --offset \"JOINT=dx,dy,dz\"  move JOINT by dx,dy,dz from its rest position (repeatable)\n"
+                "  --fix JOINT                keep JOINT at its rest position (repeatable)\n"
+                "  --iterations N             ARAP iterations (default 100: converged from rest)\n"
+                "  -o OUT                     posed surface (.obj, .off or .ply)\n"
+                "  --progress                 progress bar on stderr if the weights must be recomputed\n"
+                "  --stats                    print one JSON line: load_ms, arap_ms, fit_ms, skin_ms, write_ms,\n"
+                "                             iterations, energy, ...\n"
+                "\nExample: zooworld-cli pose bear.zoo --offset \"foot.L=0,0.1,0\" --fix foot.R --fix hand.L \\\n"
+                "           --fix hand.R -o bear_posed.obj\n"
+                "\nExit status: 0 on success, 1 on bad input (unknown joint: the closest names are listed).\n",
+            run_pose);
+
+}  // namespace
+}  // namespace zoo::cli
