@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "zoo/atomic_file.h"
 #include "zoo/error.h"
 
 namespace zoo::fbx {
@@ -559,30 +560,7 @@ std::string dump_fbx(const FbxDocument& doc, std::size_t max_array_items) {
 // ------------------------------------------------------------------------------------------------ atomic file
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  static std::atomic<unsigned> counter{0};
-  std::random_device rd;
-  const std::string tag = std::to_string(rd()) + "-" + std::to_string(counter++);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp-" + tag);
-  try {
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      if (!out) throw IoError(path + ": cannot create a temporary file in its folder");
-      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-      out.flush();
-      if (!out) throw IoError(path + ": write failed (disk full?)");
-      out.close();
-      if (!out) throw IoError(path + ": write failed on close");
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) throw IoError(path + ": cannot replace the file: " + ec.message());
-  } catch (...) {
-    std::error_code ignore;
-    fs::remove(tmp, ignore);
-    throw;
-  }
+  zoo::write_file_atomically(path, bytes);  // shared with the other exporters (atomic_file.h)
 }
 
 }  // namespace zoo::fbx
