@@ -103,4 +103,31 @@ Points skin_frame_lbs(const ExportScene& s, int frame_index) {
   return out;
 }
 
+Eigen::Isometry3d bone_local(const ExportScene& s, const std::vector<Eigen::Isometry3d>& global, int b) {
+  const int parent = s.bones[static_cast<std::size_t>(b)].parent;
+  if (parent < 0) return global[static_cast<std::size_t>(b)];
+  return global[static_cast<std::size_t>(parent)].inverse() * global[static_cast<std::size_t>(b)];
+}
+
+int root_bone_count(const ExportScene& s) {
+  int roots = 0;
+  for (const ExportBone& b : s.bones) roots += b.parent < 0 ? 1 : 0;
+  return roots;
+}
+
+std::string unique_armature_name(const ExportScene& s, const std::string& mesh_name) {
+  std::set<std::string> used{mesh_name};
+  for (const ExportBone& b : s.bones) used.insert(b.name);
+  std::string name = "Armature";
+  for (int i = 1; used.count(name); ++i) name = "Armature." + std::to_string(i);
+  return name;
+}
+
+YUpMetres y_up_metres(const ExportScene& s) {
+  YUpMetres c;
+  c.scale = s.metres_per_unit;
+  if (s.up == UpAxis::Z) c.axes << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // (x, y, z) -> (x, z, -y)
+  return c;
+}
+
 }  // namespace zoo

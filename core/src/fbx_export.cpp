@@ -225,13 +225,8 @@ void check_fbx_limits(const ExportScene& s) {
 void plan_names(Plan& p) {
   const ExportScene& s = p.s;
   p.mesh_name = s.name.empty() ? std::string("mesh") : s.name;
-  int roots = 0;
-  for (const ExportBone& b : s.bones) roots += b.parent < 0 ? 1 : 0;
-  p.has_armature_null = roots > 1;
-  std::set<std::string> used{p.mesh_name};
-  for (const ExportBone& b : s.bones) used.insert(b.name);
-  p.armature_name = "Armature";
-  for (int i = 1; used.count(p.armature_name); ++i) p.armature_name = "Armature." + std::to_string(i);
+  p.has_armature_null = root_bone_count(s) > 1;
+  p.armature_name = unique_armature_name(s, p.mesh_name);
 }
 
 void plan_ids(Plan& p) {
@@ -263,10 +258,7 @@ void plan_ids(Plan& p) {
 
 // Local transform of bone b given every bone's global frame (the armature sits at the origin).
 Eigen::Isometry3d local_of(const ExportScene& s, const std::vector<Eigen::Isometry3d>& global, int b) {
-  const int parent = s.bones[b].parent;
-  if (parent < 0) return global[b];
-  Eigen::Isometry3d L = global[parent].inverse() * global[b];
-  return L;
+  return bone_local(s, global, b);  // shared with the glTF exporter (export_scene.h)
 }
 
 void plan_skin(Plan& p) {

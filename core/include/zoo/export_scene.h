@@ -64,4 +64,42 @@ void validate_export_scene(const ExportScene& scene);
 /// Throws InvalidInput if frame_index is out of range, the frame has the wrong bone count or a bone index is bad.
 Points skin_frame_lbs(const ExportScene& scene, int frame_index);
 
+// ---- Helpers every exporter shares (so that glTF and FBX write the same bone hierarchy).
+
+/// Bone b's transform relative to its parent: parent⁻¹ · child, or the global frame itself for a top-level bone
+/// (relative to the armature, which sits at the origin).
+/// @param[in] scene   gives the parents
+/// @param[in] global  #bones global frames (bind_global of every bone, or one baked frame)
+/// @param[in] b       bone index
+Eigen::Isometry3d bone_local(const ExportScene& scene, const std::vector<Eigen::Isometry3d>& global, int b);
+
+/// Number of top-level bones (parent -1). Exporters add an armature node above them when there are several.
+int root_bone_count(const ExportScene& scene);
+
+/// "Armature", or "Armature.1", "Armature.2", ... : the first that is neither a bone name nor `mesh_name`.
+std::string unique_armature_name(const ExportScene& scene, const std::string& mesh_name);
+
+/// The change of coordinates from the scene's (up axis, unit) to Y-up metres (glTF's frame; also offered by the
+/// mesh-sequence writer): p' = scale · axes · p, where axes is the identity for a Y-up scene and the rotation of
+/// −90° about X for a Z-up one, (x, y, z) → (x, z, −y), and scale = metres_per_unit.
+struct YUpMetres {
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  double scale = 1.0;
+  /// A position.
+  Eigen::Vector3d point(const Eigen::Vector3d& p) const { return scale * (axes * p); }
+  /// A direction (normal): rotated only.
+  Eigen::Vector3d direction(const Eigen::Vector3d& d) const { return axes * d; }
+  /// A rigid frame in the new coordinates, C · T · C⁻¹: rotation axes · R · axesᵀ, translation scale · axes · t.
+  /// Skinning commutes with it: C (T B⁻¹ v) = (C T C⁻¹)(C B C⁻¹)⁻¹ (C v).
+  Eigen::Isometry3d rigid(const Eigen::Isometry3d& T) const {
+    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+    out.linear() = axes * T.linear() * axes.transpose();
+    out.translation() = point(T.translation());
+    return out;
+  }
+};
+
+/// The conversion of `scene` (its up axis and metres_per_unit) to Y-up metres.
+YUpMetres y_up_metres(const ExportScene& scene);
+
 }  // namespace zoo
