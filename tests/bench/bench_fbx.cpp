@@ -6,26 +6,12 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "fbx_test_scenes.h"
+#include "bench_export_rig.h"
 #include "zoo/fbx_export.h"
 
 namespace {
 
-const zoo::ExportScene& big_rig() {
-  static const zoo::ExportScene s = [] {
-    zoo::test::TubeSceneOptions o;
-    o.rings = 390;     // 391 rings x 128 + 2 caps = 50 050 vertices, 100 096 triangles
-    o.segments = 128;
-    o.length = 10;
-    o.radius = 0.5;
-    o.bones = 28;
-    o.frames = 120;
-    o.bend_degrees = 20;
-    o.rotated_rest = true;
-    return zoo::test::make_tube_scene(o);
-  }();
-  return s;
-}
+const zoo::ExportScene& big_rig() { return zoo::bench::big_export_rig(); }  // shared with bench_gltf.cpp
 
 void set_counters(benchmark::State& state, std::size_t bytes) {
   const zoo::ExportScene& s = big_rig();

@@ -13,7 +13,7 @@
 #include <random>
 #include <set>
 
-#include "fbx_test_scenes.h"
+#include "export_test_scenes.h"
 #include "test_support.h"
 #include "zoo/error.h"
 #include "zoo/fbx_binary.h"

@@ -1,11 +1,14 @@
 #pragma once
-// Synthetic baked skinned animations for the exporter tests, the Blender interop check and the benchmark:
-// a tube along +Z (make_cylinder) with a chain of bones along its axis, weights blended linearly between
-// neighbouring bone centres, and a clip that bends, twists and moves it.
+// Synthetic baked skinned animations for the exporter tests (FBX, glTF, mesh sequences), the interop checks
+// (Blender, glTF-Validator) and the benchmarks: a tube along +Z (make_cylinder) with a chain of bones along its
+// axis, weights blended linearly between neighbouring bone centres (or spread over several bones), and a clip
+// that bends, twists and moves it.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "zoo/export_scene.h"
 #include "zoo/primitives.h"
@@ -29,6 +32,9 @@ struct TubeSceneOptions {
   bool rotated_rest = false; ///< bone frames at rest rotated (Blender-like: local Y along the bone) instead of identity
   bool spin = false;         ///< the root also spins about the tube axis by 90° per frame (Euler unwrapping)
   int influences = 4;        ///< K columns of the skin (2 used, the rest padding with weight 0)
+  /// > 2: each vertex is weighted to the `spread` bones nearest to it along the axis (smooth falloff, at most
+  /// `influences`), e.g. 8 with influences = 8 for files that need a second JOINTS/WEIGHTS set.
+  int spread = 0;
 };
 
 /// Fills bones, skin and clip of `s`, whose mesh (s.V) lies along +Z between z = 0 and z = length.
@@ -60,6 +66,20 @@ inline void rig_along_z(ExportScene& s, double length, const TubeSceneOptions& o
     const int b0 = std::min(static_cast<int>(std::floor(u)), o.bones - 1);
     const int b1 = std::min(b0 + 1, o.bones - 1);
     const double t = u - b0;
+    if (o.spread > 2) {
+      // The `spread` bones whose centres (u = b) are nearest, weights falling off smoothly with the distance.
+      const int m = std::min({o.spread, o.influences, o.bones});
+      std::vector<std::pair<double, int>> near;
+      for (int b = 0; b < o.bones; ++b) near.emplace_back(std::abs(u - b), b);
+      std::sort(near.begin(), near.end());
+      double sum = 0;
+      for (int k = 0; k < m; ++k) sum += std::exp(-near[k].first * near[k].first / 2.0);
+      for (int k = 0; k < m; ++k) {
+        s.influence_bone(v, k) = near[k].second;
+        s.influence_weight(v, k) = std::exp(-near[k].first * near[k].first / 2.0) / sum;
+      }
+      continue;
+    }
     s.influence_bone(v, 0) = b0;
     s.influence_weight(v, 0) = b1 == b0 ? 1.0 : 1.0 - t;
     if (o.influences > 1 && b1 != b0) {
