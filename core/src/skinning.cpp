@@ -191,8 +191,19 @@ Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const
   dq_.resize(2 * static_cast<size_t>(bones_));
   matf_.resize(mat_.size());
   dqf_.resize(dq_.size());
-  sign_.resize(static_cast<size_t>(bones_) * bones_);
-  signf_.resize(sign_.size());
+  // The (first bone, other bone) pairs some vertex blends: the only entries of the sign table DQS reads.
+  sign_.assign(static_cast<size_t>(bones_) * bones_, 1.0);
+  signf_.assign(sign_.size(), 1.0f);
+  std::vector<char> used(sign_.size(), 0);
+  for (int i = 0; i < n_; ++i)
+    for (int s = 1; s < k_; ++s) {
+      const size_t o = static_cast<size_t>(k_) * i;
+      const int a = bone_[o], b = bone_[o + s];
+      if (!used[static_cast<size_t>(a) * bones_ + b]) {
+        used[static_cast<size_t>(a) * bones_ + b] = 1;
+        sign_pairs_.emplace_back(a, b);
+      }
+    }
 }
 
 void Skinner::prepare(const std::vector<Eigen::Isometry3d>& T) {
@@ -217,10 +228,9 @@ void Skinner::prepare(const std::vector<Eigen::Isometry3d>& T) {
     }
   }
   if (method_ == SkinningMethod::DualQuaternion)
-    for (int a = 0; a < bones_; ++a)
-      for (int b = 0; b < bones_; ++b)
-        sign_[static_cast<size_t>(a) * bones_ + b] =
-            (dq_[2 * static_cast<size_t>(a)] * dq_[2 * static_cast<size_t>(b)]).sum() < 0 ? -1.0 : 1.0;
+    for (const auto& [a, b] : sign_pairs_)
+      sign_[static_cast<size_t>(a) * bones_ + b] =
+          (dq_[2 * static_cast<size_t>(a)] * dq_[2 * static_cast<size_t>(b)]).sum() < 0 ? -1.0 : 1.0;
 }
 
 void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, Points& out_positions,
@@ -243,7 +253,8 @@ void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, float
     for (size_t k = 0; k < mat_.size(); ++k) matf_[k] = mat_[k].cast<float>();
   else {
     for (size_t k = 0; k < dq_.size(); ++k) dqf_[k] = dq_[k].cast<float>();
-    for (size_t k = 0; k < sign_.size(); ++k) signf_[k] = static_cast<float>(sign_[k]);
+    for (const auto& [a, b] : sign_pairs_)
+      signf_[static_cast<size_t>(a) * bones_ + b] = static_cast<float>(sign_[static_cast<size_t>(a) * bones_ + b]);
   }
   if (n_ == 0) return;
   run_kernel<float>(method_, k_, n_, rest_pf_.data(), out_normals ? rest_nf_.data() : nullptr, bone_.data(),

@@ -18,6 +18,7 @@
 // over vertices and is written so the compiler can vectorise the per-influence blend. A Skinner is not
 // thread-safe: apply() uses per-bone scratch inside the object; use one Skinner per thread.
 #include <Eigen/Geometry>
+#include <utility>
 #include <vector>
 
 #include "zoo/mesh.h"
@@ -89,6 +90,7 @@ class Skinner {
   Vec4s<float> matf_, dqf_;
   std::vector<double> sign_;  // DQS: bones by bones, sign of the dot product of two bones' quaternions
   std::vector<float> signf_;
+  std::vector<std::pair<int, int>> sign_pairs_;  // the entries of sign_ that apply() reads and refreshes
 };
 
 }  // namespace zoo
