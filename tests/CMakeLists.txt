@@ -34,6 +34,25 @@ add_test(NAME interop.blender_fbx
           ${CMAKE_CURRENT_BINARY_DIR}/interop_fbx)
 set_tests_properties(interop.blender_fbx PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# glTF export: gltf_export_test reads the files back with tinygltf; the "interop" tests run the Khronos
+# glTF-Validator (npm gltf-validator in tools/node_modules, via node) on every export variant and have Blender
+# 3.4 import the .glb files (each skipped when its tool is missing).
+if(TARGET gltf_export_test)
+  target_link_libraries(gltf_export_test PRIVATE TinyGLTF::TinyGLTF)
+endif()
+find_program(ZOO_NODE_EXECUTABLE node)
+add_executable(gltf_interop interop/gltf_interop.cpp)
+target_link_libraries(gltf_interop PRIVATE zoo::core)
+target_include_directories(gltf_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gltf_interop PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes")
+add_test(NAME interop.gltf_validator
+  COMMAND gltf_interop validate "${ZOO_NODE_EXECUTABLE}" ${CMAKE_CURRENT_SOURCE_DIR}/interop/validate_gltf.mjs
+          ${CMAKE_CURRENT_BINARY_DIR}/interop_gltf_validator)
+add_test(NAME interop.blender_gltf
+  COMMAND gltf_interop blender "${ZOO_BLENDER_EXECUTABLE}" ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_gltf_check.py
+          ${CMAKE_CURRENT_BINARY_DIR}/interop_gltf_blender)
+set_tests_properties(interop.gltf_validator interop.blender_gltf PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # CLI end-to-end tests run the real zooworld-cli binary.
 file(GLOB ZOO_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 foreach(src ${ZOO_CLI_TESTS})
