@@ -2,17 +2,15 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
+#include "zoo/atomic_file.h"
 #include "zoo/error.h"
 
 namespace zoo {
@@ -65,32 +63,6 @@ void store_row(const TopK& top, SkinWeights& out, Eigen::Index i) {
       out.bone(i, s) = 0;
       out.weight(i, s) = 0.0;
     }
-  }
-}
-
-// Writes `text` to `path` atomically: temporary file in the same directory, then rename over the target.
-void write_atomically(const std::string& path, const std::string& text) {
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path + ": cannot write (" + std::strerror(errno) + ")");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      const std::string why = std::strerror(errno);
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw IoError(path + ": write failed (" + why + ")");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ec2;
-    std::filesystem::remove(tmp, ec2);
-    throw IoError(path + ": cannot replace file (" + ec.message() + ")");
   }
 }
 
@@ -280,7 +252,7 @@ void write_attachment(const std::string& path, const SkinWeights& weights, int b
     }
     text += '\n';
   }
-  write_atomically(path, text);
+  write_file_atomically(path, text);
 }
 
 }  // namespace zoo

@@ -75,8 +75,8 @@ SkinWeights read_attachment(const std::string& path, int vertex_count, int bone_
                             double min_weight = 0.0);
 
 /// Writes Pinocchio's attachment.out: one line per vertex, bone_count weights in bone order (shortest
-/// round-trip decimal form, so reading back gives the same doubles). Atomic: the text goes to a temporary
-/// file beside `path` that is renamed over it, so a failed write leaves any previous file untouched.
+/// round-trip decimal form, so reading back gives the same doubles). Atomic (zoo/atomic_file.h): a failed
+/// write leaves any previous file untouched.
 /// @param[in] path        file to write
 /// @param[in] weights     #V by K weights (validated first with validate_skin_weights)
 /// @param[in] bone_count  number of columns written
