@@ -2,10 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <set>
 
+#include "test_support.h"
 #include "zoo/error.h"
+#include "zoo/mesh_io.h"
 #include "zoo/primitives.h"
+#include "zoo/skeleton_io.h"
 
 namespace zoo {
 namespace {
@@ -147,6 +153,200 @@ TEST(Rig, ExportSceneMatchesTheRigsOwnSkinning) {
   EXPECT_EQ(s.bones[0].parent, -1);
   EXPECT_EQ(s.bones[2].parent, 1);
   for (int f = 0; f < 4; ++f) EXPECT_LT((s.baked_vertices[f] - surfaces[f]).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// On a real quadruped: the zoo cow (Y-up, head towards +X, 1.0 long, ".L" legs at z < 0) with the project's
+// example skeleton examples/zoo/cow.txt (hind legs pelvis.L > thigh.L > shin.L > foot.L > toe.L, front legs
+// shoulder.L > upperarm.L > forearm.L > hand.L > finger.L).
+
+std::string cow_skeleton_path() { return std::string(ZOO_SOURCE_DIR) + "/examples/zoo/cow.txt"; }
+
+struct CowRig {
+  Rig rig;
+  CowRig() { rig = Rig::build(read_mesh(test::zoo_mesh("cow")), read_skeleton(cow_skeleton_path())); }
+  int joint(const char* name) const {
+    const int j = rig.skeleton().find(name);
+    EXPECT_GE(j, 0) << name;
+    return j;
+  }
+  int bone(const char* name) const { return rig.skeleton().bone_of_joint(joint(name)); }
+  int vertex(const char* name) const { return rig.pseudo_mesh().joint_vertex[joint(name)]; }
+};
+
+// One leg of the cow: its foot joints (the two lowest, moved or pinned together) and its bones.
+struct Leg {
+  const char* foot;
+  const char* tip;
+  std::vector<const char*> bones;
+  bool front, left;
+};
+const std::vector<Leg>& cow_legs() {
+  static const std::vector<Leg> legs = {
+      {"hand.L", "finger.L", {"upperarm.L", "forearm.L", "hand.L", "finger.L"}, true, true},
+      {"hand.R", "finger.R", {"upperarm.R", "forearm.R", "hand.R", "finger.R"}, true, false},
+      {"foot.L", "toe.L", {"thigh.L", "shin.L", "foot.L", "toe.L"}, false, true},
+      {"foot.R", "toe.R", {"thigh.R", "shin.R", "foot.R", "toe.R"}, false, false}};
+  return legs;
+}
+
+// Vertices of a hoof: the lowest 0.05 of the mesh, in the leg's quadrant.
+std::vector<int> hoof_vertices(const Mesh& m, const Leg& leg) {
+  const double floor_y = m.V.col(1).minCoeff();
+  std::vector<int> v;
+  for (int i = 0; i < m.vertex_count(); ++i)
+    if (m.V(i, 1) < floor_y + 0.05 && (m.V(i, 0) > -0.1) == leg.front && (m.V(i, 2) < 0) == leg.left) v.push_back(i);
+  return v;
+}
+
+TEST(RigCow, AllHandlesMovedRigidlyMoveTheSurfaceRigidly) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  CowRig c;
+  // Every joint plus one ring vertex of every bone: the roll of nearly straight chains (the tail) about
+  // themselves is pinned too, which joints alone leave as a slowly converging soft mode.
+  std::vector<int> h;
+  for (int j = 0; j < c.rig.skeleton().joint_count(); ++j) h.push_back(c.rig.pseudo_mesh().joint_vertex[j]);
+  for (const auto& vs : c.rig.pseudo_mesh().bone_vertices)
+    if (std::find(h.begin(), h.end(), vs.back()) == h.end()) h.push_back(vs.back());
+  c.rig.set_handles(h);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(1.1, Vec3(0.2, 1, -0.4).normalized()));
+  T.pretranslate(Vec3(0.3, -0.2, 0.5));
+  Points targets = c.rig.handle_positions();
+  for (Eigen::Index k = 0; k < targets.rows(); ++k) targets.row(k) = (T * Vec3(targets.row(k).transpose())).transpose();
+  c.rig.pose(targets, 200);
+  for (int b = 0; b < c.rig.skeleton().bone_count(); ++b)
+    EXPECT_LT((c.rig.bone_transforms()[b].matrix() - T.matrix()).cwiseAbs().maxCoeff(), 1e-6) << "bone " << b;
+  const Points& V = c.rig.surface().V;
+  double worst = 0;
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    worst = std::max(worst, (Vec3(c.rig.posed_surface().row(i).transpose()) - T * Vec3(V.row(i).transpose())).norm());
+  EXPECT_LT(worst, 1e-6);
+  // Dual-quaternion skinning too.
+  c.rig.set_skinning(SkinningMethod::DualQuaternion);
+  worst = 0;
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    worst = std::max(worst, (Vec3(c.rig.posed_surface().row(i).transpose()) - T * Vec3(V.row(i).transpose())).norm());
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(RigCow, LiftingOneFootLeavesTheOthersPlantedAndKeepsLegLengths) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  CowRig c;
+  const Skeleton& sk = c.rig.skeleton();
+  const Mesh& m = c.rig.surface();
+  // Handles: the two lowest joints of every foot. The left front foot is lifted by 0.08 (a quarter of the
+  // leg's length); the others are pinned where they are.
+  std::vector<int> h;
+  for (const Leg& leg : cow_legs()) {
+    h.push_back(c.vertex(leg.foot));
+    h.push_back(c.vertex(leg.tip));
+  }
+  c.rig.set_handles(h);
+  Points targets = c.rig.handle_positions();
+  const Eigen::RowVector3d lift(0.0, 0.08, 0);
+  targets.row(0) += lift;
+  targets.row(1) += lift;
+  const PoseStats st = c.rig.pose(targets, 100);
+  EXPECT_TRUE(c.rig.posed_surface().allFinite());
+  EXPECT_GT(st.energy, 0);
+
+  const Points& P = c.rig.posed_surface();
+  for (const Leg& leg : cow_legs()) {
+    SCOPED_TRACE(leg.foot);
+    const std::vector<int> hoof = hoof_vertices(m, leg);
+    ASSERT_GT(hoof.size(), 20u);
+    double mean = 0, worst = 0;
+    Vec3 mean_move = Vec3::Zero();
+    for (int i : hoof) {
+      const Vec3 d = (P.row(i) - m.V.row(i)).transpose();
+      mean += d.norm();
+      worst = std::max(worst, d.norm());
+      mean_move += d;
+    }
+    mean /= static_cast<double>(hoof.size());
+    mean_move /= static_cast<double>(hoof.size());
+    if (leg.front && leg.left) {
+      // The lifted hoof moved with its handles.
+      EXPECT_NEAR(mean_move.y(), 0.08, 0.005);
+      EXPECT_NEAR(mean_move.x(), 0.0, 0.005);
+      EXPECT_NEAR(mean_move.z(), 0.0, 0.005);
+    } else {
+      // Planted: a few millimetres at most on a cow 1.0 long (the hoof is 0.05 high). Measured: the other
+      // front hoof 3.0 mm mean / 5.3 mm worst, the hind hoofs 1.1 / 1.6 mm.
+      EXPECT_LT(mean, 0.005);
+      EXPECT_LT(worst, 0.01);
+    }
+    // Every bone of every leg keeps its length within a few % (posed joints are the joints' pseudo-mesh
+    // centres). Measured: the front legs' bones change by 2-4.5% (the short hand bones most: the lifted leg
+    // is compressed a little rather than bent, the other front leg stretched), the hind legs' by under 1%.
+    const double tolerance = leg.front ? 0.05 : 0.015;
+    for (const char* b : leg.bones) {
+      const Bone& bone = sk.bone(c.bone(b));
+      const double rest = sk.bone_length(c.bone(b));
+      const double posed = (c.rig.posed_joints().row(bone.child_joint) - c.rig.posed_joints().row(bone.parent_joint)).norm();
+      EXPECT_NEAR(posed, rest, tolerance * rest) << "bone " << b;
+    }
+  }
+  // The lifted leg's upper joints came along; the pelvis, far away, moved much less than the foot (1.3 cm
+  // measured, for the foot's 8).
+  EXPECT_LT((c.rig.posed_joints().row(c.joint("pelvis")) - sk.positions().row(c.joint("pelvis"))).norm(), 0.02);
+  EXPECT_GT((c.rig.posed_joints().row(c.joint("forearm.L")) - sk.positions().row(c.joint("forearm.L"))).norm(), 0.02);
+}
+
+TEST(RigCow, WeightsAreNonNegativeNormalisedSparseAndLocal) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  for (int k : {4, 2}) {
+    SCOPED_TRACE(k);
+    RigOptions o;
+    o.weights.influences = k;
+    const Rig rig = Rig::build(read_mesh(test::zoo_mesh("cow")), read_skeleton(cow_skeleton_path()), o);
+    const SkinWeights& w = rig.weights();
+    const Skeleton& sk = rig.skeleton();
+    ASSERT_EQ(w.influences, k);
+    ASSERT_EQ(w.vertex_count(), rig.surface().vertex_count());
+    ASSERT_EQ(w.weight.cols(), k);
+    for (int i = 0; i < w.vertex_count(); ++i) {
+      double sum = 0;
+      std::set<int> used;
+      for (int s = 0; s < k; ++s) {
+        ASSERT_GE(w.weight(i, s), 0) << "vertex " << i;
+        ASSERT_TRUE(std::isfinite(w.weight(i, s)));
+        sum += w.weight(i, s);
+        if (w.weight(i, s) > 0) {
+          ASSERT_GE(w.bone(i, s), 0);
+          ASSERT_LT(w.bone(i, s), sk.bone_count());
+          used.insert(w.bone(i, s));
+        }
+      }
+      ASSERT_NEAR(sum, 1.0, 1e-12) << "vertex " << i;
+      ASSERT_LE(static_cast<int>(used.size()), k);
+      ASSERT_GE(used.size(), 1u);
+    }
+    // Local: every hoof vertex is dominated by a bone of its own leg; the lowest vertex of the left front
+    // foot heavily so.
+    for (const Leg& leg : cow_legs()) {
+      std::set<int> bones;
+      for (const char* b : leg.bones) bones.insert(sk.bone_of_joint(sk.find(b)));
+      for (int i : hoof_vertices(rig.surface(), leg))
+        EXPECT_TRUE(bones.count(w.bone(i, 0))) << leg.foot << ": vertex " << i << " dominated by bone '"
+                                                << sk.joint(sk.bone(w.bone(i, 0)).child_joint).name << "'";
+    }
+    const Mesh& m = rig.surface();
+    int lowest = -1;
+    for (int i = 0; i < m.vertex_count(); ++i)
+      if (m.V(i, 0) > -0.1 && m.V(i, 2) < 0 && (lowest < 0 || m.V(i, 1) < m.V(lowest, 1))) lowest = i;
+    ASSERT_GE(lowest, 0);
+    const std::set<int> front_left = {sk.bone_of_joint(sk.find("hand.L")), sk.bone_of_joint(sk.find("finger.L"))};
+    EXPECT_TRUE(front_left.count(w.bone(lowest, 0)));
+    EXPECT_GT(w.weight(lowest, 0), 0.8);
+    // Far from the leg (the snout tip), the left front leg has no say at all.
+    int nose = 0;
+    for (int i = 0; i < m.vertex_count(); ++i)
+      if (m.V(i, 0) > m.V(nose, 0)) nose = i;
+    for (int s = 0; s < k; ++s)
+      if (w.weight(nose, s) > 0) EXPECT_FALSE(front_left.count(w.bone(nose, s)));
+  }
 }
 
 }  // namespace
