@@ -450,6 +450,27 @@ TEST(GltfExport, ZUpMillimetresBecomeYUpMetres) {
   EXPECT_LT(max_client_deviation(m, s), 1e-6);
 }
 
+TEST(GltfExport, GivenNormalsAreRotatedAndZeroOnesComputed) {
+  zoo::test::TempDir dir;
+  TubeSceneOptions o;
+  o.up = zoo::UpAxis::Z;
+  ExportScene s = make_tube_scene(o);
+  const zoo::Points computed = zoo::vertex_normals(s.V, s.F);
+  s.N = zoo::Points::Zero(s.V.rows(), 3);
+  s.N.col(0).setConstant(2.0);  // not unit: normalised on export
+  s.N.row(4).setZero();         // unusable: the computed normal instead
+  zoo::write_gltf(dir.file("n.glb"), s);
+  const tinygltf::Model m = load(dir.file("n.glb"));
+  const auto nrm = data_of<float>(m, m.meshes[0].primitives[0].attributes.at("NORMAL"), 3);
+  EXPECT_EQ(nrm[0], 1.0f);
+  EXPECT_EQ(nrm[1], 0.0f);
+  EXPECT_EQ(nrm[2], 0.0f);
+  // Z-up (x, y, z) -> Y-up (x, z, -y).
+  EXPECT_NEAR(nrm[12], computed(4, 0), 1e-6);
+  EXPECT_NEAR(nrm[13], computed(4, 2), 1e-6);
+  EXPECT_NEAR(nrm[14], -computed(4, 1), 1e-6);
+}
+
 TEST(GltfExport, SeveralRootsGetAnArmatureNodeAndUnusedBonesStay) {
   zoo::test::TempDir dir;
   TubeSceneOptions o;

@@ -50,7 +50,9 @@ struct GltfOptions {
 /// @param[in] path      output path ending in .glb or .gltf (any case)
 /// @param[in] scene     baked skinned animation; checked with validate_export_scene plus glTF's limits
 ///                      (metres_per_unit > 0, names valid UTF-8, at most 65536 bones, key times that stay strictly
-///                      increasing in float32, no negative time unless options.times_from_zero, data under 4 GiB)
+///                      increasing in float32, no negative time unless options.times_from_zero, buffer data under
+///                      2 GiB). Missing normals (scene.N empty) and zero-length given ones are computed
+///                      from the mesh (vertex_normals).
 /// @param[in] options   see GltfOptions
 /// @param[in] progress  optional; reports stages, returning false cancels (throws zoo::Cancelled)
 /// Throws InvalidInput naming the fault (also for another extension), IoError if a file cannot be written, Cancelled.
