@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "zoo/ui/rig_pose_engine.h"
+
 namespace zoo::ui {
 
 void FollowHandlesEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress) {
@@ -29,6 +31,6 @@ PoseStats FollowHandlesEngine::solve(const HandleTargets& targets, Points& joint
   return st;
 }
 
-std::unique_ptr<PoseEngine> make_default_pose_engine() { return std::make_unique<FollowHandlesEngine>(); }
+std::unique_ptr<PoseEngine> make_default_pose_engine() { return std::make_unique<RigPoseEngine>(); }
 
 }  // namespace zoo::ui

@@ -45,6 +45,11 @@ class PoseEngine {
   /// @param[out] surface  #V by 3 posed surface (already sized #V by 3 by the caller); left untouched and
   ///                      stats.surface_changed = false when the engine does not deform it
   virtual PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) = 0;
+
+  /// True while a drag runs (the document sets it before each solve): an engine may then start from the
+  /// previous pose (warm start); false (undo, redo, new handles) asks for a pose that depends on the targets
+  /// only, not on what was solved before.
+  virtual void set_interactive(bool interactive) {}
 };
 
 /// The stand-in engine: handles sit at their targets, every other joint at rest, the surface at rest.
@@ -60,7 +65,8 @@ class FollowHandlesEngine final : public PoseEngine {
   bool surface_dirty_ = true;
 };
 
-/// Creates the engine a new document uses (FollowHandlesEngine until the rig lands).
+/// Creates the engine a new document uses: a RigPoseEngine without a rig (rig_pose_engine.h); the editor
+/// builds the rig in the background and installs it.
 std::unique_ptr<PoseEngine> make_default_pose_engine();
 
 }  // namespace zoo::ui

@@ -1,0 +1,275 @@
+// The real pose engine without a display (offscreen): RigPoseEngine on the zoo cow with its example skeleton
+// (a drag moves the surface, one undo step, undo gives back the rest surface exactly, redo is repeatable),
+// RigBuilder off the GUI thread (finished / cancelled, the event loop keeps running), and the main window
+// building the rig after a skeleton import and swapping it in, with the status-bar progress and Cancel.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QProgressBar>
+#include <QSignalSpy>
+#include <QTimer>
+#include <QToolButton>
+#include <QUndoStack>
+#include <filesystem>
+
+#include "ui_test_support.h"
+#include "zoo/mesh_io.h"
+#include "zoo/skeleton_io.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/main_window.h"
+#include "zoo/ui/rig_builder.h"
+#include "zoo/ui/rig_pose_engine.h"
+
+namespace zoo::ui {
+namespace {
+
+const QString kCowSkeleton = QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt");
+const QString kBearSkeleton = QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/bear.txt");
+
+double diagonal(const Points& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
+
+/// Largest per-vertex distance between two #V by 3 surfaces.
+double max_distance(const Points& a, const Points& b) { return (a - b).rowwise().norm().maxCoeff(); }
+
+/// A document with the cow, a synchronously built rig and its example skeleton.
+void load_rigged_cow(Document& doc) {
+  doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("cow")));
+  doc.set_pose_engine(std::make_unique<RigPoseEngine>(nullptr, /*build_in_rebuild=*/true));
+  doc.import_skeleton_file(kCowSkeleton);
+  doc.undo_stack()->clear();
+}
+
+TEST(RigPoseEngine, ADragOnTheCowMovesTheSurfaceAsOneUndoStepAndUndoRestoresIt) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  ASSERT_TRUE(std::filesystem::exists(kCowSkeleton.toStdString()));
+  Document doc;
+  load_rigged_cow(doc);
+  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
+  ASSERT_NE(engine, nullptr);
+  ASSERT_TRUE(engine->has_rig());
+  EXPECT_STREQ(engine->name(), "ARAP (pseudo mesh) + skinning");
+
+  const Skeleton& sk = doc.skeleton();
+  const int pelvis = sk.find("pelvis"), head = sk.find("head");
+  ASSERT_GE(pelvis, 0);
+  ASSERT_GE(head, 0);
+  const Points rest = doc.mesh().V;
+  const double diag = diagonal(rest);
+  EXPECT_LT(max_distance(doc.posed_vertices(), rest), 1e-9 * diag);
+
+  ASSERT_TRUE(doc.add_handle(pelvis));
+  ASSERT_TRUE(doc.add_handle(head));
+  EXPECT_LT(max_distance(doc.posed_vertices(), rest), 1e-6 * diag);  // handles at rest: the rest pose
+  const int steps_before = doc.undo_stack()->count();
+
+  // Lift the head by a fifth of the cow's size in 20 frames, as a drag does.
+  const Vec3 head_rest = sk.joint(head).position;
+  const Vec3 lift(0, 0.2 * diag, 0);
+  const int k = doc.begin_drag();
+  for (int i = 1; i <= 20; ++i) ASSERT_TRUE(doc.drag_handle(k, head, head_rest + lift * (i / 20.0)));
+  doc.end_drag();
+  EXPECT_EQ(doc.undo_stack()->count(), steps_before + 1);  // the whole drag is one step
+
+  const Points posed = doc.posed_vertices();
+  ASSERT_TRUE(posed.allFinite());
+  // The head joint is where it was dragged, the pelvis where it was held.
+  EXPECT_LT((doc.posed_joints().row(head).transpose() - (head_rest + lift)).norm(), 0.02 * diag);
+  EXPECT_LT((doc.posed_joints().row(pelvis).transpose() - sk.joint(pelvis).position).norm(), 0.02 * diag);
+  // The surface moved: the snout's skin by about the lift, the hind feet hardly.
+  const double moved = max_distance(posed, rest);
+  EXPECT_GT(moved, 0.5 * lift.norm());
+  EXPECT_LT(moved, 3.0 * lift.norm());
+  const Vec3 toe = sk.joint(sk.find("toe.L")).position;
+  double near_toe = 0;
+  for (int v = 0; v < rest.rows(); ++v)
+    if ((rest.row(v).transpose() - toe).norm() < 0.05 * diag)
+      near_toe = std::max(near_toe, (posed.row(v) - rest.row(v)).norm());
+  EXPECT_LT(near_toe, 0.25 * lift.norm());
+  std::printf("[ rig ] cow drag: max skin displacement %.4f (lift %.4f), near the hind toe %.4f; last solve %.2f ms\n",
+              moved, lift.norm(), near_toe, doc.last_pose_stats().solve_ms);
+
+  // Undo: the exact rest surface again; redo twice gives the same pose twice (no history dependence).
+  doc.undo_stack()->undo();
+  EXPECT_LT(max_distance(doc.posed_vertices(), rest), 1e-6 * diag);
+  doc.undo_stack()->redo();
+  const Points redone = doc.posed_vertices();
+  EXPECT_GT(max_distance(redone, rest), 0.5 * lift.norm());
+  EXPECT_LT(max_distance(redone, posed), 0.05 * diag);  // cold and warm solves agree closely
+  doc.undo_stack()->undo();
+  doc.undo_stack()->redo();
+  EXPECT_LT(max_distance(doc.posed_vertices(), redone), 1e-9 * diag);
+
+  // Removing both handles: back at rest.
+  ASSERT_TRUE(doc.remove_handle(head));
+  ASSERT_TRUE(doc.remove_handle(pelvis));
+  EXPECT_LT(max_distance(doc.posed_vertices(), rest), 1e-6 * diag);
+}
+
+TEST(RigPoseEngine, WithoutARigItFollowsTheHandlesAndAStaleRigIsDropped) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  Document doc;
+  load_rigged_cow(doc);
+  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
+  ASSERT_TRUE(engine && engine->has_rig());
+  std::shared_ptr<Rig> rig = engine->shared_rig();
+  // Another skeleton (a moved joint): the rig no longer fits and is not used.
+  Skeleton other = doc.skeleton().with_positions(doc.skeleton().positions() * 0.99);
+  EXPECT_TRUE(rig_matches(*rig, doc.mesh(), doc.skeleton()));
+  EXPECT_FALSE(rig_matches(*rig, doc.mesh(), other));
+
+  Document plain;  // default engine: no rig until one is installed
+  plain.reset_to_mesh(test::pillar_mesh(), QString(), UpAxis::Z);
+  plain.set_skeleton(test::pillar_skeleton());
+  auto* e2 = dynamic_cast<RigPoseEngine*>(&plain.pose_engine());
+  ASSERT_NE(e2, nullptr);
+  EXPECT_FALSE(e2->has_rig());
+  plain.add_handle(3);
+  const int k = plain.begin_drag();
+  plain.drag_handle(k, 3, Vec3(0.5, 0, 2.9));
+  plain.end_drag();
+  EXPECT_TRUE(plain.posed_joints().row(3).transpose().isApprox(Vec3(0.5, 0, 2.9)));
+  EXPECT_TRUE(plain.posed_joints().row(2).transpose().isApprox(test::pillar_skeleton().joint(2).position));
+  EXPECT_TRUE(plain.posed_vertices().isApprox(plain.mesh().V));
+
+  // Installing a rig built for exactly this mesh and skeleton: the next solve deforms the surface.
+  auto pillar_rig = std::make_shared<Rig>(Rig::build(plain.mesh(), plain.skeleton()));
+  plain.set_pose_engine(std::make_unique<RigPoseEngine>(pillar_rig));
+  auto* e3 = dynamic_cast<RigPoseEngine*>(&plain.pose_engine());
+  ASSERT_TRUE(e3 && e3->has_rig());
+  EXPECT_FALSE(plain.posed_vertices().isApprox(plain.mesh().V));  // the surface follows the held head now
+  EXPECT_TRUE(plain.posed_vertices().allFinite());
+}
+
+TEST(RigBuilder, BuildsOffTheGuiThreadWhileTheEventLoopRuns) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  const Mesh cow = read_mesh(zoo::test::zoo_mesh("cow"));
+  const Skeleton sk = read_skeleton(kCowSkeleton.toStdString());
+  RigBuilder b;
+  QSignalSpy finished(&b, &RigBuilder::finished), failed(&b, &RigBuilder::failed),
+      cancelled(&b, &RigBuilder::cancelled), progress(&b, &RigBuilder::progress);
+  int ticks = 0;
+  QTimer timer;
+  QObject::connect(&timer, &QTimer::timeout, [&] { ++ticks; });
+  timer.start(1);
+  b.start(cow, sk);
+  EXPECT_TRUE(b.running());
+  ASSERT_TRUE(finished.wait(120000)) << (failed.isEmpty() ? "" : failed.front().front().toString().toStdString());
+  EXPECT_FALSE(b.running());
+  EXPECT_EQ(failed.count(), 0);
+  EXPECT_EQ(cancelled.count(), 0);
+  EXPECT_GT(progress.count(), 0);
+  EXPECT_GT(ticks, 0);  // the GUI thread's timer kept firing during the build
+  auto rig = finished.front().front().value<std::shared_ptr<Rig>>();
+  ASSERT_NE(rig, nullptr);
+  EXPECT_TRUE(rig_matches(*rig, cow, sk));
+  std::printf("[ rig ] cow rig built in %.2f s off the GUI thread; %d timer ticks meanwhile, %lld progress reports\n",
+              finished.front().at(1).toDouble(), ticks, static_cast<long long>(progress.count()));
+}
+
+TEST(RigBuilder, CancelStopsTheBuildAndANewerStartWins) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  const Mesh cow = read_mesh(zoo::test::zoo_mesh("cow"));
+  const Skeleton sk = read_skeleton(kCowSkeleton.toStdString());
+  RigBuilder b;
+  QSignalSpy finished(&b, &RigBuilder::finished), cancelled(&b, &RigBuilder::cancelled);
+  b.start(cow, sk);
+  b.cancel();
+  ASSERT_TRUE(cancelled.wait(60000));
+  EXPECT_EQ(finished.count(), 0);
+  EXPECT_FALSE(b.running());
+
+  // Two starts in a row: only the second one reports.
+  b.start(cow, sk);
+  const Skeleton smaller = sk.with_positions(sk.positions() * 0.98);
+  b.start(cow, smaller);
+  ASSERT_TRUE(finished.wait(120000));
+  b.wait_for_workers();
+  QApplication::processEvents();
+  ASSERT_EQ(finished.count(), 1);
+  EXPECT_EQ(cancelled.count(), 1);  // only the explicit cancel: the superseded build stays silent
+  EXPECT_TRUE(rig_matches(*finished.front().front().value<std::shared_ptr<Rig>>(), cow, smaller));
+
+  // A skeleton the core refuses (no bone) fails with a message instead of crashing.
+  QSignalSpy failed(&b, &RigBuilder::failed);
+  b.start(cow, Skeleton({Joint{"lonely", Vec3(0, 0, 0), -1}}));
+  ASSERT_TRUE(failed.wait(60000));
+  EXPECT_FALSE(failed.front().front().toString().isEmpty());
+}
+
+TEST(MainWindowRig, ImportingASkeletonBuildsTheRigInTheBackgroundAndSwapsItIn) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  MainWindow w;
+  QStringList errors;
+  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
+  w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+  ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+  QSignalSpy finished(w.rig_builder(), &RigBuilder::finished);
+  ASSERT_TRUE(w.import_skeleton(kCowSkeleton)) << errors.join("\n").toStdString();
+  EXPECT_TRUE(w.rig_builder()->running());
+  EXPECT_FALSE(w.has_rig());
+  auto* bar = w.findChild<QProgressBar*>("rigProgress");
+  ASSERT_NE(bar, nullptr);
+  EXPECT_FALSE(bar->isHidden());
+  ASSERT_TRUE(finished.wait(120000));
+  QApplication::processEvents();
+  EXPECT_TRUE(w.has_rig());
+  EXPECT_TRUE(bar->isHidden());
+  EXPECT_EQ(w.document()->undo_stack()->count(), 1);  // only the import: installing the rig is no edit
+
+  // Posing now deforms the surface; undo restores it.
+  Document* doc = w.document();
+  const int head = doc->skeleton().find("head"), pelvis = doc->skeleton().find("pelvis");
+  doc->add_handle(pelvis);
+  doc->add_handle(head);
+  const Points rest = doc->mesh().V;
+  const int k = doc->begin_drag();
+  doc->drag_handle(k, head, doc->skeleton().joint(head).position + Vec3(0, 0.1, 0.05));
+  doc->end_drag();
+  EXPECT_GT(max_distance(doc->posed_vertices(), rest), 0.05);
+  doc->undo_stack()->undo();
+  EXPECT_LT(max_distance(doc->posed_vertices(), rest), 1e-6);
+
+  // Undoing the import drops the rig (no skeleton); redoing builds it again.
+  doc->undo_stack()->undo();
+  doc->undo_stack()->undo();
+  doc->undo_stack()->undo();
+  EXPECT_FALSE(doc->has_skeleton());
+  EXPECT_FALSE(w.has_rig());
+  doc->undo_stack()->redo();
+  EXPECT_TRUE(w.rig_builder()->running());
+  ASSERT_TRUE(finished.wait(120000));
+  EXPECT_TRUE(w.has_rig());
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("\n").toStdString();
+}
+
+TEST(MainWindowRig, TheCancelButtonStopsABigBuildAndTheWindowStaysUsable) {
+  ZOO_REQUIRE_ZOO_MESH("bear");
+  MainWindow w;
+  QStringList errors;
+  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
+  ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("bear"))));
+  QSignalSpy cancelled(w.rig_builder(), &RigBuilder::cancelled);
+  ASSERT_TRUE(w.import_skeleton(kBearSkeleton)) << errors.join("\n").toStdString();
+  ASSERT_TRUE(w.rig_builder()->running());
+  // The GUI thread keeps working meanwhile: selection, display toggles.
+  QElapsedTimer t;
+  t.start();
+  w.document()->set_selected_joint(1);
+  w.document()->toggle_wireframe();
+  QApplication::processEvents();
+  EXPECT_LT(t.elapsed(), 1000);
+  EXPECT_EQ(w.document()->selected_joint(), 1);
+  auto* cancel = w.findChild<QToolButton*>("rigCancel");
+  ASSERT_NE(cancel, nullptr);
+  EXPECT_FALSE(cancel->isHidden());
+  cancel->click();
+  ASSERT_TRUE(cancelled.wait(60000));
+  EXPECT_FALSE(w.has_rig());
+  EXPECT_TRUE(cancel->isHidden());
+  EXPECT_TRUE(w.findChild<QProgressBar*>("rigProgress")->isHidden());
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("\n").toStdString();
+}
+
+}  // namespace
+}  // namespace zoo::ui

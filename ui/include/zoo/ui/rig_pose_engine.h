@@ -1,0 +1,64 @@
+#pragma once
+// The real pose engine: zoo::Rig (core/include/zoo/rig.h) behind the editor's PoseEngine seam.
+//
+//   handle targets (joint → position) ──► Rig::set_handles (joint centre vertices of the pseudo mesh, only
+//   when the handle set changed: a refactorisation) ──► Rig::pose (ARAP on the pseudo mesh, per-bone fit,
+//   skinning) ──► posed joints and surface.
+//
+// Building a rig (bone-heat weights) takes seconds on a big mesh, so by default rebuild() does NOT build
+// one: the editor builds it off the GUI thread (RigBuilder, rig_builder.h) and installs the finished rig
+// with Document::set_pose_engine(std::make_unique<RigPoseEngine>(rig)). rebuild() keeps an installed rig
+// when it was built for exactly the document's mesh and skeleton and drops it otherwise; without a rig the
+// engine behaves like FollowHandlesEngine (handles at their targets, the surface at rest).
+//
+// Warm start: during a drag (set_interactive(true)) each solve starts from the previous pose, the fast
+// path. Otherwise (undo, redo, adding a handle) the solve starts from the rest pose with more iterations,
+// so the same targets always give the same pose, whatever came before.
+#include <memory>
+#include <vector>
+
+#include "zoo/rig.h"
+#include "zoo/ui/pose_engine.h"
+
+namespace zoo::ui {
+
+class RigPoseEngine final : public PoseEngine {
+ public:
+  /// @param[in] rig               a finished rig to use, or nullptr (follow-handles until one is installed)
+  /// @param[in] build_in_rebuild  true: rebuild() builds a missing rig synchronously (tests, command line);
+  ///                              false (the editor): the caller builds it in the background
+  explicit RigPoseEngine(std::shared_ptr<Rig> rig = nullptr, bool build_in_rebuild = false,
+                         RigOptions options = {});
+
+  const char* name() const override;
+  void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
+  PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
+  void set_interactive(bool interactive) override { interactive_ = interactive; }
+
+  bool has_rig() const { return rig_ != nullptr; }
+  /// The rig in use, or nullptr.
+  const Rig* rig() const { return rig_.get(); }
+  std::shared_ptr<Rig> shared_rig() const { return rig_; }
+  /// Timings of the last Rig::pose (zeros without a rig).
+  const zoo::PoseStats& last_rig_stats() const { return rig_stats_; }
+  /// ARAP iterations of a cold (non-interactive) solve: options().iterations times this factor.
+  static constexpr int kColdIterationFactor = 4;
+
+ private:
+  std::shared_ptr<Rig> rig_;
+  bool build_in_rebuild_ = false;
+  RigOptions options_;
+  bool interactive_ = false;
+  Points rest_joints_;   // #J by 3
+  Points rest_surface_;  // #V by 3
+  bool surface_dirty_ = true;
+  std::vector<int> handle_joints_;  // joints of rig_->handles(), same order
+  Points targets_;                  // #handles by 3, reused between frames
+  zoo::PoseStats rig_stats_;
+};
+
+/// True if `rig` was built for exactly this mesh (positions and triangles) and skeleton (names, parents,
+/// positions).
+bool rig_matches(const Rig& rig, const Mesh& mesh, const Skeleton& skeleton);
+
+}  // namespace zoo::ui

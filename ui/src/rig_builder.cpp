@@ -1,0 +1,112 @@
+#include "zoo/ui/rig_builder.h"
+
+#include <QPointer>
+#include <QThread>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+
+#include "zoo/error.h"
+
+namespace zoo::ui {
+
+struct RigBuilder::Job {
+  std::atomic<bool> cancel{false};
+  int generation = 0;
+};
+
+RigBuilder::RigBuilder(QObject* parent) : QObject(parent) { qRegisterMetaType<std::shared_ptr<zoo::Rig>>(); }
+
+RigBuilder::~RigBuilder() {
+  if (job_) job_->cancel = true;
+  wait_for_workers();
+}
+
+void RigBuilder::wait_for_workers() {
+  for (QThread* t : threads_) {
+    t->wait();
+    delete t;
+  }
+  threads_.clear();
+}
+
+void RigBuilder::cancel() {
+  if (job_) job_->cancel = true;
+}
+
+void RigBuilder::start(const Mesh& mesh, const Skeleton& skeleton, const RigOptions& options) {
+  start_job([mesh, skeleton, options](const ProgressCallback& cb) mutable {
+    return Rig::build(std::move(mesh), std::move(skeleton), options, cb);
+  });
+}
+
+void RigBuilder::start_job(std::function<Rig(const ProgressCallback&)> make_rig) {
+  if (job_) job_->cancel = true;  // the previous build stops at its next progress check
+  // Reap workers that already ended.
+  for (auto it = threads_.begin(); it != threads_.end();) {
+    if ((*it)->isFinished()) {
+      delete *it;
+      it = threads_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  auto job = std::make_shared<Job>();
+  job->generation = ++generation_;
+  job_ = job;
+  running_ = true;
+
+  QPointer<RigBuilder> self(this);
+  // Runs on the GUI thread: only the newest job reports.
+  auto deliver = [self, job](auto fn) {
+    if (!self) return;
+    QMetaObject::invokeMethod(
+        self.data(),
+        [self, job, fn = std::move(fn)]() mutable {
+          if (!self || self->job_ != job) return;
+          fn(*self);
+        },
+        Qt::QueuedConnection);
+  };
+
+  QThread* t = QThread::create([make_rig = std::move(make_rig), job, deliver]() mutable {
+    const auto t0 = std::chrono::steady_clock::now();
+    int last_percent = -1;
+    ProgressCallback cb = [&](double f, std::string_view stage) {
+      if (job->cancel) return false;
+      const int percent = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, 1.0) * 100.0) : 0;
+      if (percent != last_percent) {
+        last_percent = percent;
+        deliver([percent, s = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()))](RigBuilder& b) {
+          Q_EMIT b.progress(percent / 100.0, s);
+        });
+      }
+      return true;
+    };
+    try {
+      auto rig = std::make_shared<Rig>(make_rig(cb));
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (job->cancel) throw Cancelled();
+      deliver([rig, seconds](RigBuilder& b) {
+        b.running_ = false;
+        Q_EMIT b.finished(rig, seconds);
+      });
+    } catch (const Cancelled&) {
+      deliver([](RigBuilder& b) {
+        b.running_ = false;
+        Q_EMIT b.cancelled();
+      });
+    } catch (const std::exception& e) {
+      deliver([msg = QString::fromStdString(e.what())](RigBuilder& b) {
+        b.running_ = false;
+        Q_EMIT b.failed(msg);
+      });
+    }
+  });
+  t->setObjectName(QStringLiteral("zoo rig builder"));
+  threads_.push_back(t);
+  t->start(QThread::LowPriority);
+}
+
+}  // namespace zoo::ui

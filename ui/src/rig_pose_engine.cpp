@@ -1,0 +1,110 @@
+#include "zoo/ui/rig_pose_engine.h"
+
+#include <chrono>
+
+#include "zoo/error.h"
+
+namespace zoo::ui {
+
+bool rig_matches(const Rig& rig, const Mesh& mesh, const Skeleton& skeleton) {
+  const Mesh& s = rig.surface();
+  if (s.V.rows() != mesh.V.rows() || s.F.rows() != mesh.F.rows()) return false;
+  if (s.V != mesh.V || s.F != mesh.F) return false;
+  const Skeleton& k = rig.skeleton();
+  if (k.joint_count() != skeleton.joint_count()) return false;
+  for (int j = 0; j < k.joint_count(); ++j) {
+    const Joint &a = k.joint(j), &b = skeleton.joint(j);
+    if (a.name != b.name || a.parent != b.parent || a.position != b.position) return false;
+  }
+  return true;
+}
+
+RigPoseEngine::RigPoseEngine(std::shared_ptr<Rig> rig, bool build_in_rebuild, RigOptions options)
+    : rig_(std::move(rig)), build_in_rebuild_(build_in_rebuild), options_(std::move(options)) {}
+
+const char* RigPoseEngine::name() const {
+  return rig_ ? "ARAP (pseudo mesh) + skinning" : "ARAP (pseudo mesh) + skinning — rig not built yet";
+}
+
+void RigPoseEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress) {
+  rest_joints_ = skeleton ? skeleton->positions() : Points(0, 3);
+  rest_surface_ = mesh.V;
+  surface_dirty_ = true;
+  handle_joints_.clear();
+  rig_stats_ = {};
+  if (rig_ && (!skeleton || !rig_matches(*rig_, mesh, *skeleton))) rig_.reset();
+  if (!rig_ && build_in_rebuild_ && skeleton && skeleton->bone_count() > 0 && mesh.vertex_count() > 0)
+    rig_ = std::make_shared<Rig>(Rig::build(mesh, *skeleton, options_, progress));
+  if (rig_) {
+    rig_->set_handles({});
+    rig_->reset_pose();
+  }
+}
+
+PoseStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PoseStats st;
+  if (!rig_) {  // follow handles until the rig is there
+    if (joints.rows() == rest_joints_.rows()) {
+      joints = rest_joints_;
+      for (const auto& [j, p] : targets)
+        if (j >= 0 && j < joints.rows()) joints.row(j) = p.transpose();
+    }
+    if (surface_dirty_ && surface.rows() == rest_surface_.rows()) {
+      surface = rest_surface_;
+      surface_dirty_ = false;
+      st.surface_changed = true;
+    }
+    st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return st;
+  }
+
+  // The handle set: a refactorisation only when it changed.
+  const std::vector<int>& jv = rig_->pseudo_mesh().joint_vertex;
+  bool same = handle_joints_.size() == targets.size();
+  if (same) {
+    size_t i = 0;
+    for (const auto& kv : targets)
+      if (handle_joints_[i++] != kv.first) {
+        same = false;
+        break;
+      }
+  }
+  if (!same) {
+    handle_joints_.clear();
+    std::vector<int> verts;
+    for (const auto& kv : targets) {
+      if (kv.first < 0 || kv.first >= static_cast<int>(jv.size())) continue;
+      handle_joints_.push_back(kv.first);
+      verts.push_back(jv[static_cast<size_t>(kv.first)]);
+    }
+    rig_->set_handles(std::move(verts));
+    targets_.resize(static_cast<Eigen::Index>(handle_joints_.size()), 3);
+  }
+  {
+    Eigen::Index i = 0;
+    for (const auto& [j, p] : targets)
+      if (j >= 0 && j < static_cast<int>(jv.size())) targets_.row(i++) = p.transpose();
+  }
+
+  int iterations = -1;
+  if (!interactive_) {
+    rig_->reset_pose();  // the pose depends on the targets only (undo / redo give back exactly what was)
+    iterations = rig_->options().iterations * kColdIterationFactor;
+  }
+  try {
+    rig_stats_ = rig_->pose(targets_, iterations);
+  } catch (const InvalidInput&) {
+    // A non-finite target: the pose is unchanged (the document filters those; belt and braces).
+  }
+  st.iterations = rig_stats_.iterations;
+  if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
+  if (surface.rows() == rig_->posed_surface().rows()) {
+    surface = rig_->posed_surface();
+    st.surface_changed = true;
+  }
+  st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+}  // namespace zoo::ui
