@@ -18,6 +18,8 @@
 #include "zoo/ui/app_icon.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
+#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/project.h"
 #include "zoo/ui/viewport.h"
 
 namespace {
@@ -60,7 +62,14 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
   }
   zoo::ui::Document& doc = *doc_ptr;
   try {
-    doc.open_mesh_file(file);
+    if (file.endsWith(QStringLiteral(".zoo"), Qt::CaseInsensitive)) {
+      doc.open_project_file(file);
+      if (doc.base_project() && doc.has_skeleton() && doc.skeleton().bone_count() > 0)  // the posed rig, now
+        doc.set_pose_engine(std::make_unique<zoo::ui::RigPoseEngine>(
+            std::make_shared<zoo::Rig>(zoo::rig_from_project(*doc.base_project()))));
+    } else {
+      doc.open_mesh_file(file);
+    }
     if (args.isSet("skeleton")) doc.import_skeleton_file(args.value("skeleton"));
     if (args.isSet("handles"))
       for (const QString& name : args.value("handles").split(',', Qt::SkipEmptyParts)) doc.add_handle(joint_by_name(doc, name));
@@ -136,7 +145,10 @@ int main(int argc, char** argv) {
   QApplication::setWindowIcon(zoo::ui::app_icon());
   zoo::ui::MainWindow window;
   window.show();
-  if (!pos.isEmpty()) {
+  if (pos.isEmpty()) {
+    // The last session did not close cleanly: offer its autosave.
+    QTimer::singleShot(0, &window, [&window] { window.offer_recovery(); });
+  } else {
     const QString file = pos.front(), skeleton = args.value("skeleton");
     QTimer::singleShot(0, &window, [&window, file, skeleton] {
       if (window.open_file(file) && !skeleton.isEmpty()) window.import_skeleton(skeleton);

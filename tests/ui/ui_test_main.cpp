@@ -1,5 +1,5 @@
 // Entry point of the editor tests: GoogleTest inside a QApplication.
-// QSettings are redirected to a private temporary XDG_CONFIG_HOME so tests never touch the user's settings.
+// QSettings and the autosave's recovery file are redirected to a private temporary XDG_CONFIG_HOME so tests never touch the user's settings.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
 #endif
   QTemporaryDir config;
   qputenv("XDG_CONFIG_HOME", QDir(config.path()).absolutePath().toLocal8Bit());
+  qputenv("XDG_DATA_HOME", QDir(config.path()).absolutePath().toLocal8Bit());  // the autosave's recovery file
   QSurfaceFormat::setDefaultFormat(zoo::ui::editor_surface_format());
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("ZooWorldTest"));

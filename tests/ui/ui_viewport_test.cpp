@@ -11,6 +11,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
 #include <cstdio>
@@ -19,6 +20,8 @@
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/main_window.h"
+#include "zoo/ui/rig_builder.h"
+#include "zoo/ui/rig_pose_engine.h"
 #include "zoo/ui/viewport.h"
 
 namespace zoo::ui {
@@ -59,7 +62,11 @@ class ViewportTest : public ::testing::Test {
     window_->set_error_handler([this](const QString&, const QString& m) { errors_ << m; });
     window_->set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
     window_->resize(1100, 760);
+    QSignalSpy rig_ready(window_->rig_builder(), &RigBuilder::finished);
     test::load_pillar(*doc());
+    // The skeleton starts the background rig build; the tests pose with the real rig.
+    if (window_->rig_builder()->running()) ASSERT_TRUE(rig_ready.wait(60000));
+    ASSERT_TRUE(window_->has_rig());
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
     view()->frame_all(true);
@@ -278,6 +285,44 @@ TEST_F(ViewportTest, WithADeformingEngineTheDragMovesTheSurfaceAndUndoRestoresIt
   EXPECT_TRUE(doc()->posed_vertices().isApprox(doc()->mesh().V));
   const QImage undone = render();
   EXPECT_LT(coverage(undone, before), 0.002);
+}
+
+TEST_F(ViewportTest, WithTheRigADragBendsThePillarAndUndoRestoresIt) {
+  ASSERT_NE(dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine()), nullptr);
+  doc()->set_selected_joint(0);
+  key(Qt::Key_C);  // the root holds
+  doc()->set_selected_joint(3);
+  key(Qt::Key_C);  // the head is dragged
+  key(Qt::Key_M);
+  render();
+  const QImage before = render();
+  const Points rest = doc()->mesh().V;
+  const int steps = doc()->undo_stack()->count();
+  drag(view(), joint_px(3), joint_px(3) + QPointF(150, 20), 20);
+  render();
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
+  const Points posed = doc()->posed_vertices();
+  ASSERT_TRUE(posed.allFinite());
+  // The top of the pillar follows the head, the bottom stays: a bend, not a translation.
+  double top = 0, bottom = 0;
+  for (int v = 0; v < rest.rows(); ++v) {
+    const double d = (posed.row(v) - rest.row(v)).norm();
+    if (rest(v, 2) > 2.7) top = std::max(top, d);
+    if (rest(v, 2) < 0.3) bottom = std::max(bottom, d);
+  }
+  EXPECT_GT(top, 0.3);
+  EXPECT_LT(bottom, 0.25 * top);
+  // The spine joint (not a handle) moved too: the skeleton is posed by the rig, not only the handles.
+  EXPECT_GT((doc()->posed_joints().row(2) - test::pillar_skeleton().positions().row(2)).norm(), 0.05);
+  const QImage after = render();
+  after.save(QStringLiteral("/tmp/zoo_ui_rig_drag.png"));
+  EXPECT_GT(coverage(after, before), 0.01);
+  std::printf("[ viewport ] rig drag: top of the pillar moved %.3f, bottom %.3f; status: %s\n", top, bottom,
+              qPrintable(window_->findChild<QLabel*>("statsLabel")->text()));
+  EXPECT_TRUE(window_->findChild<QLabel*>("statsLabel")->text().contains("ARAP"));
+  doc()->undo_stack()->undo();
+  EXPECT_LT((doc()->posed_vertices() - rest).rowwise().norm().maxCoeff(), 1e-6);
+  EXPECT_LT(coverage(render(), before), 0.002);
 }
 
 TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {

@@ -6,6 +6,7 @@
 
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
+#include "zoo/project.h"
 #include "zoo/skeleton_io.h"
 #include "zoo/ui/commands.h"
 
@@ -31,6 +32,7 @@ Document::Document(QObject* parent)
 Document::~Document() = default;
 
 QString Document::display_name() const {
+  if (!project_path_.isEmpty()) return QFileInfo(project_path_).fileName();
   if (!mesh_path_.isEmpty()) return QFileInfo(mesh_path_).fileName();
   return has_mesh() ? QStringLiteral("untitled") : QString();
 }
@@ -52,6 +54,8 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   undo_->clear();
   mesh_ = std::move(mesh);
   mesh_path_ = path;
+  project_path_.clear();
+  project_.reset();
   up_ = up;
   skeleton_.reset();
   skeleton_path_.clear();
@@ -80,6 +84,8 @@ void Document::clear() {
   undo_->clear();
   mesh_ = Mesh{};
   mesh_path_.clear();
+  project_path_.clear();
+  project_.reset();
   skeleton_.reset();
   skeleton_path_.clear();
   targets_.clear();
@@ -95,6 +101,119 @@ void Document::clear() {
   Q_EMIT poseChanged(true);
   Q_EMIT selectionChanged(-1);
   Q_EMIT modifiedChanged(false);
+}
+
+// ---- projects --------------------------------------------------------------------------------------------
+
+void Document::open_project_file(const QString& path, std::vector<std::string>* warnings) {
+  // Everything is read and checked before anything changes.
+  ProjectLoadReport report;
+  Project p = load_project(path.toStdString(), {}, &report);
+  Mesh m = read_mesh(p.mesh_path);
+  validate_mesh(m, p.mesh_path);
+  if (p.skeleton.joint_count() > 0) {
+    // The project's skeleton must fit its mesh (a rig cannot be built otherwise).
+    const Eigen::RowVector3d lo = m.V.colwise().minCoeff(), hi = m.V.colwise().maxCoeff();
+    const double diag = (hi - lo).norm();
+    for (const Joint& j : p.skeleton.joints()) {
+      const Eigen::RowVector3d q = j.position.transpose();
+      if ((q - q.cwiseMax(lo).cwiseMin(hi)).norm() > diag)
+        throw InvalidInput(path.toStdString() + ": /skeleton: joint '" + j.name + "' lies far outside the mesh " +
+                           p.mesh_path + " (is it the skeleton of another mesh?)");
+    }
+  }
+  HandleTargets targets;
+  for (const ProjectHandle& h : p.handles) {
+    if (h.joint.empty()) {
+      report.warnings.push_back(path.toStdString() + ": a handle on pseudo-mesh vertex " +
+                                std::to_string(h.pseudo_vertex) + " is not shown by the editor yet (ignored)");
+      continue;
+    }
+    const int j = p.skeleton.find(h.joint);
+    if (j < 0) continue;  // load_project already refused unknown joints
+    targets[j] = h.target ? *h.target : p.skeleton.joint(j).position;
+  }
+  if (warnings) *warnings = report.warnings;
+
+  reset_to_mesh(std::move(m), QString::fromStdString(p.mesh_path), p.up);
+  project_path_ = QFileInfo(path).absoluteFilePath();
+  if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
+  targets_ = std::move(targets);
+  project_ = std::move(p);
+  rebuild_engine();
+  solve_pose();
+  undo_->setClean();
+  Q_EMIT documentReset();
+  Q_EMIT skeletonChanged();
+  Q_EMIT handlesChanged();
+  Q_EMIT poseChanged(true);
+  Q_EMIT projectPathChanged(project_path_);
+  Q_EMIT modifiedChanged(false);
+}
+
+Project Document::to_project(const Rig* rig) const {
+  if (!has_mesh()) throw InvalidInput("project: there is no mesh to save");
+  if (mesh_path_.isEmpty())
+    throw InvalidInput("project: the mesh was not read from a file (a project refers to its mesh file)");
+  if (!skeleton_) throw InvalidInput("project: import a skeleton first (a project is a rigged mesh)");
+  Project p = project_ ? *project_ : Project{};
+  p.mesh_path = mesh_path_.toStdString();
+  p.up = up_;
+  if (rig && rig_matches_document(*rig)) {
+    update_project_from_rig(p, *rig);
+  } else {
+    if (p.skeleton.joint_count() != skeleton_->joint_count() ||
+        skeleton_fingerprint_hash(p.skeleton) != skeleton_fingerprint_hash(*skeleton_)) {
+      p.bone_delta.clear();  // per-bone settings and hand edits belonged to the other skeleton
+      p.pseudo_offsets.clear();
+    }
+    p.skeleton = *skeleton_;
+    if (!stale_weights_reason(p, mesh_).empty()) p.weights.reset();
+  }
+  p.handles.clear();
+  for (const auto& [j, target] : targets_) {
+    ProjectHandle h;
+    h.joint = skeleton_->joint(j).name;
+    if ((target - skeleton_->joint(j).position).norm() > 0) h.target = target;
+    p.handles.push_back(std::move(h));
+  }
+  return p;
+}
+
+bool Document::rig_matches_document(const Rig& rig) const {
+  if (!skeleton_) return false;
+  const Skeleton& k = rig.skeleton();
+  if (rig.surface().V.rows() != mesh_.V.rows() || rig.surface().V != mesh_.V || rig.surface().F != mesh_.F) return false;
+  if (k.joint_count() != skeleton_->joint_count()) return false;
+  for (int j = 0; j < k.joint_count(); ++j)
+    if (k.joint(j).name != skeleton_->joint(j).name || k.joint(j).parent != skeleton_->joint(j).parent ||
+        k.joint(j).position != skeleton_->joint(j).position)
+      return false;
+  return true;
+}
+
+void Document::write_project_copy(const QString& path, const Rig* rig) const {
+  save_project(path.toStdString(), to_project(rig));
+}
+
+void Document::save_project_file(const QString& path, const Rig* rig) {
+  Project p = to_project(rig);
+  save_project(path.toStdString(), p);  // atomic; throws before anything here changes
+  project_ = std::move(p);
+  set_project_path(QFileInfo(path).absoluteFilePath());
+  undo_->setClean();
+  Q_EMIT modifiedChanged(false);
+}
+
+void Document::set_project_path(const QString& path) {
+  if (path == project_path_) return;
+  project_path_ = path;
+  Q_EMIT projectPathChanged(project_path_);
+}
+
+void Document::mark_modified() {
+  // An empty macro makes the stack unclean without a visible change; undoing it does nothing.
+  undo_->push(new QUndoCommand(tr("Recovered work")));
 }
 
 // ---- edits -----------------------------------------------------------------------------------------------
@@ -288,6 +407,7 @@ void Document::rebuild_engine() {
 void Document::solve_pose() {
   if (posed_joints_.rows() != joint_count()) posed_joints_.resize(joint_count(), 3);
   if (posed_vertices_.rows() != mesh_.vertex_count()) posed_vertices_ = mesh_.V;
+  engine_->set_interactive(current_drag_ != 0);  // warm start only inside a drag
   last_stats_ = engine_->solve(targets_, posed_joints_, posed_vertices_);
   // No NaN reaches the screen: an engine that produced one is reset to rest for that part.
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);

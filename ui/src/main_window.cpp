@@ -7,6 +7,7 @@
 #include <QDialogButtonBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QFile>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QImageReader>
@@ -16,11 +17,16 @@
 #include <QMimeData>
 #include <QPainter>
 #include <QPainterPath>
+#include <QProgressBar>
 #include <QSettings>
+#include <QStandardPaths>
+#include <QTimer>
+#include <QDir>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableWidget>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -30,6 +36,8 @@
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/key_bindings.h"
+#include "zoo/ui/rig_builder.h"
+#include "zoo/ui/rig_pose_engine.h"
 #include "zoo/ui/viewport.h"
 
 namespace zoo::ui {
@@ -56,15 +64,25 @@ QString skeleton_filter() {
   return QObject::tr("Skeletons (*.txt *.out *.skel);;All files (*)");
 }
 
-const char* kSaveUnavailable =
-    "Saving a project (.zoo) needs the project file format, which the rig issue is adding; until then the "
-    "pose cannot be saved.";
+bool is_project_file(const QString& path) { return QFileInfo(path).suffix().toLower() == QLatin1String("zoo"); }
+
+QString open_filter() {
+  return QObject::tr("Projects and meshes (*.zoo *.off *.obj *.ply *.stl *.om *.fbx *.gltf *.glb *.dae *.3ds *.blend *.x);;"
+                     "ZooWorld projects (*.zoo);;All files (*)");
+}
+
+/// The autosave file (one per user; the editor offers it back at start-up if it was not closed cleanly).
+QString recovery_path() {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  QDir().mkpath(dir);
+  return dir + QStringLiteral("/recovery.zoo");
+}
 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), doc_(new Document(this)), viewport_(new Viewport(doc_, this)),
-      joints_(new JointTreePanel(doc_, this)) {
+      joints_(new JointTreePanel(doc_, this)), rig_builder_(new RigBuilder(this)) {
   init_resources();
   setObjectName(QStringLiteral("MainWindow"));
   setWindowIcon(app_icon());
@@ -83,7 +101,28 @@ MainWindow::MainWindow(QWidget* parent)
     update_title();
     update_mesh_info();
   });
-  connect(doc_, &Document::skeletonChanged, this, [this] { update_mesh_info(); });
+  connect(doc_, &Document::skeletonChanged, this, [this] {
+    update_mesh_info();
+    build_rig();
+  });
+  connect(rig_builder_, &RigBuilder::progress, this, &MainWindow::on_rig_progress);
+  connect(rig_builder_, &RigBuilder::finished, this, [this](std::shared_ptr<Rig> rig, double seconds) {
+    // Installed only if it still fits the document (a newer edit starts a newer build anyway).
+    // A custom engine somebody installed (a test, a plug-in) is left alone.
+    if (!rig || !doc_->has_skeleton() || !rig_matches(*rig, doc_->mesh(), doc_->skeleton()) ||
+        !dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) {
+      on_rig_stopped(QString());
+      return;
+    }
+    doc_->set_pose_engine(std::make_unique<RigPoseEngine>(std::move(rig)));
+    on_rig_finished(seconds);
+  });
+  connect(rig_builder_, &RigBuilder::failed, this, [this](const QString& text) {
+    on_rig_stopped(tr("Rig not built: %1 — dragging moves only the control points").arg(text));
+  });
+  connect(rig_builder_, &RigBuilder::cancelled, this, [this] {
+    on_rig_stopped(tr("Rig building cancelled — dragging moves only the control points (Edit ▸ Rebuild Rig)"));
+  });
   connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
   connect(doc_, &Document::displayChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::mouseModeChanged, this, [this] { sync_from_document(); });
@@ -94,10 +133,15 @@ MainWindow::MainWindow(QWidget* parent)
   connect(doc_, &Document::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
   connect(viewport_, &Viewport::dragStats, this, [this](double solve_ms, double fps) {
     const FrameStats& s = viewport_->frame_stats();
-    stats_label_->setText(tr("solve %1 ms · upload %2 ms · %3 fps")
-                              .arg(solve_ms, 0, 'f', 2)
-                              .arg(s.upload_ms, 0, 'f', 2)
-                              .arg(fps, 0, 'f', 0));
+    QString text = tr("solve %1 ms · upload %2 ms · %3 fps")
+                       .arg(solve_ms, 0, 'f', 2)
+                       .arg(s.upload_ms, 0, 'f', 2)
+                       .arg(fps, 0, 'f', 0);
+    if (const auto* rig = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine()); rig && rig->has_rig()) {
+      const zoo::PoseStats& r = rig->last_rig_stats();
+      text += tr(" (ARAP %1 · fit %2 · skin %3 ms)").arg(r.arap_ms, 0, 'f', 2).arg(r.fit_ms, 0, 'f', 2).arg(r.skin_ms, 0, 'f', 2);
+    }
+    stats_label_->setText(text);
   });
   connect(viewport_, &Viewport::dragFinished, this, [this] {
     if (!stats_label_->text().isEmpty() && !stats_label_->text().startsWith(tr("last drag")))
@@ -110,6 +154,13 @@ MainWindow::MainWindow(QWidget* parent)
                                       doc_->is_handle(j) ? tr(" (control point)") : QString()),
                              3000);
   });
+
+  connect(doc_, &Document::projectPathChanged, this, [this] { update_title(); });
+  autosave_timer_ = new QTimer(this);
+  autosave_timer_->setObjectName(QStringLiteral("autosaveTimer"));
+  autosave_timer_->setInterval(60 * 1000);
+  connect(autosave_timer_, &QTimer::timeout, this, [this] { autosave(); });
+  autosave_timer_->start();
 
   read_settings();
   sync_from_document();
@@ -156,19 +207,17 @@ void MainWindow::create_actions() {
 
   a = make("actionOpen", tr("&Open…"), QKeySequence::Open);
   a->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
-  a->setStatusTip(tr("Open a mesh (projects arrive with the .zoo project file)"));
+  a->setStatusTip(tr("Open a project (.zoo) or a mesh"));
   connect(a, &QAction::triggered, this, &MainWindow::open_dialog);
 
   a = make("actionSave", tr("&Save"), QKeySequence::Save);
   a->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
-  a->setEnabled(false);
-  a->setToolTip(tr(kSaveUnavailable));
-  a->setStatusTip(tr(kSaveUnavailable));
+  a->setStatusTip(tr("Save the project (.zoo: mesh reference, skeleton, pose, cached skin weights)"));
+  connect(a, &QAction::triggered, this, [this] { save(); });
 
   a = make("actionSaveAs", tr("Save &As…"), QKeySequence::SaveAs);
-  a->setEnabled(false);
-  a->setToolTip(tr(kSaveUnavailable));
-  a->setStatusTip(tr(kSaveUnavailable));
+  a->setStatusTip(tr("Save the project under a new name"));
+  connect(a, &QAction::triggered, this, [this] { save_as(); });
 
   a = make("actionImportSkeleton", tr("&Import Skeleton…"), QKeySequence(Qt::CTRL | Qt::Key_I));
   a->setStatusTip(tr("Import a skeleton in the original's text format or Pinocchio's skeleton.out"));
@@ -267,6 +316,10 @@ void MainWindow::create_actions() {
   a->setStatusTip(tr("Fit the whole model in the view (F)"));
   connect(a, &QAction::triggered, this, key(Qt::Key_F));
 
+  a = make("actionRebuildRig", tr("Re&build Rig"));
+  a->setStatusTip(tr("Build the pseudo mesh and the skin weights again, in the background"));
+  connect(a, &QAction::triggered, this, [this] { build_rig(true); });
+
   a = make("actionShortcuts", tr("&Keyboard Shortcuts"), QKeySequence::HelpContents);
   connect(a, &QAction::triggered, this, &MainWindow::show_shortcuts);
   a = make("actionAbout", tr("&About ZooWorld"));
@@ -297,6 +350,8 @@ void MainWindow::create_menus() {
   edit->addAction(action("actionAddHandle"));
   edit->addAction(action("actionRemoveHandle"));
   edit->addAction(action("actionClearSelection"));
+  edit->addSeparator();
+  edit->addAction(action("actionRebuildRig"));
   edit->addSeparator();
   QMenu* up = edit->addMenu(tr("&Up Axis"));
   up->addAction(action("actionUpY"));
@@ -371,6 +426,21 @@ void MainWindow::create_status_bar() {
   mode_label_->setObjectName(QStringLiteral("modeLabel"));
   axis_label_ = new QLabel(this);
   axis_label_->setObjectName(QStringLiteral("axisLabel"));
+  rig_progress_ = new QProgressBar(this);
+  rig_progress_->setObjectName(QStringLiteral("rigProgress"));
+  rig_progress_->setRange(0, 100);
+  rig_progress_->setMaximumWidth(220);
+  rig_progress_->setFormat(tr("rig %p%"));
+  rig_progress_->setToolTip(tr("Building the rig (pseudo mesh and bone-heat skin weights) in the background"));
+  rig_progress_->hide();
+  rig_cancel_ = new QToolButton(this);
+  rig_cancel_->setObjectName(QStringLiteral("rigCancel"));
+  rig_cancel_->setText(tr("Cancel"));
+  rig_cancel_->setToolTip(tr("Stop building the rig"));
+  rig_cancel_->hide();
+  connect(rig_cancel_, &QToolButton::clicked, rig_builder_, &RigBuilder::cancel);
+  statusBar()->addPermanentWidget(rig_progress_);
+  statusBar()->addPermanentWidget(rig_cancel_);
   for (QLabel* l : {stats_label_, info_label_, mode_label_, axis_label_}) {
     l->setContentsMargins(6, 0, 6, 0);
     statusBar()->addPermanentWidget(l);
@@ -432,8 +502,8 @@ void MainWindow::update_mesh_info() {
 
 bool MainWindow::confirm_discard() {
   if (!doc_->is_modified()) return true;
-  const QString text = tr("'%1' has unsaved changes (skeleton, control points, pose).\n\n%2\n\nDiscard them?")
-                           .arg(doc_->display_name(), tr(kSaveUnavailable));
+  const QString text = tr("'%1' has unsaved changes (skeleton, control points, pose).\n\nDiscard them?")
+                           .arg(doc_->display_name());
   QMessageBox::StandardButton answer;
   if (unsaved_handler_) {
     answer = unsaved_handler_(text);
@@ -445,6 +515,7 @@ bool MainWindow::confirm_discard() {
 }
 
 bool MainWindow::open_file(const QString& path) {
+  if (is_project_file(path)) return open_project(path);
   if (is_skeleton_file(path)) return import_skeleton(path);
   return open_mesh(path);
 }
@@ -503,7 +574,7 @@ void MainWindow::new_from_mesh_dialog() {
 }
 
 void MainWindow::open_dialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open"), last_dir_, mesh_filter());
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open"), last_dir_, open_filter());
   if (!path.isEmpty()) open_file(path);
 }
 
@@ -582,13 +653,15 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     return;
   }
   write_settings();
+  discard_recovery();  // a clean exit: nothing to recover next time
   e->accept();
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
   if (e->mimeData()->hasUrls())
     for (const QUrl& u : e->mimeData()->urls())
-      if (u.isLocalFile() && (is_mesh_file(u.toLocalFile()) || is_skeleton_file(u.toLocalFile()))) {
+      if (u.isLocalFile() && (is_mesh_file(u.toLocalFile()) || is_skeleton_file(u.toLocalFile()) ||
+                              is_project_file(u.toLocalFile()))) {
         e->acceptProposedAction();
         return;
       }
@@ -600,6 +673,11 @@ void MainWindow::dropEvent(QDropEvent* e) {
   for (const QUrl& u : e->mimeData()->urls()) {
     if (!u.isLocalFile()) continue;
     const QString p = u.toLocalFile();
+    if (is_project_file(p)) {
+      e->acceptProposedAction();
+      open_project(p);
+      return;
+    }
     if (is_skeleton_file(p))
       skeletons << p;
     else if (is_mesh_file(p))
@@ -608,6 +686,182 @@ void MainWindow::dropEvent(QDropEvent* e) {
   e->acceptProposedAction();
   if (!meshes.isEmpty() && !open_mesh(meshes.front())) return;
   if (!skeletons.isEmpty()) import_skeleton(skeletons.front());
+}
+
+// ---- projects --------------------------------------------------------------------------------------------
+
+bool MainWindow::open_project(const QString& path) {
+  if (!confirm_discard()) return false;
+  QElapsedTimer t;
+  t.start();
+  std::vector<std::string> warnings;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    doc_->open_project_file(path, &warnings);
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    show_error(tr("Cannot open project"), QString::fromStdString(e.what()));
+    return false;
+  }
+  QApplication::restoreOverrideCursor();
+  last_dir_ = QFileInfo(path).absolutePath();
+  add_recent(QFileInfo(path).absoluteFilePath());
+  build_project_rig();
+  QString text = tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(t.elapsed() / 1000.0, 0, 'f', 2);
+  if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
+  statusBar()->showMessage(text, 10000);
+  return true;
+}
+
+void MainWindow::build_project_rig() {
+  if (!doc_->base_project() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) return;
+  if (!dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) return;
+  Project p = *doc_->base_project();
+  // The rig with the project's pseudo-mesh settings and cached weights (bone heat only if they are stale).
+  rig_builder_->start_job([p = std::move(p)](const ProgressCallback& cb) { return rig_from_project(p, cb); });
+  rig_progress_->setValue(0);
+  rig_progress_->show();
+  rig_cancel_->show();
+}
+
+const Rig* MainWindow::current_rig() const {
+  const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
+  return e && e->has_rig() && doc_->rig_matches_document(*e->rig()) ? e->rig() : nullptr;
+}
+
+bool MainWindow::save() {
+  if (doc_->project_path().isEmpty()) return save_as();
+  return save_to(doc_->project_path());
+}
+
+bool MainWindow::save_as() {
+  QString suggestion = doc_->project_path();
+  if (suggestion.isEmpty() && !doc_->mesh_path().isEmpty())
+    suggestion = QFileInfo(doc_->mesh_path()).absolutePath() + QLatin1Char('/') +
+                 QFileInfo(doc_->mesh_path()).completeBaseName() + QStringLiteral(".zoo");
+  QString path = save_path_handler_ ? save_path_handler_(suggestion)
+                                    : QFileDialog::getSaveFileName(this, tr("Save Project"), suggestion,
+                                                                   tr("ZooWorld projects (*.zoo)"));
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".zoo");
+  return save_to(path);
+}
+
+bool MainWindow::save_to(const QString& path) {
+  try {
+    doc_->save_project_file(path, current_rig());
+  } catch (const std::exception& e) {
+    show_error(tr("Cannot save project"), QString::fromStdString(e.what()));
+    return false;
+  }
+  add_recent(QFileInfo(path).absoluteFilePath());
+  discard_recovery();
+  update_title();
+  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
+  return true;
+}
+
+void MainWindow::set_save_path_handler(std::function<QString(const QString&)> handler) {
+  save_path_handler_ = std::move(handler);
+}
+
+QString MainWindow::recovery_file() const { return recovery_path_.isEmpty() ? recovery_path() : recovery_path_; }
+
+void MainWindow::set_recovery_file(const QString& path) { recovery_path_ = path; }
+
+bool MainWindow::autosave() {
+  if (!doc_->is_modified() || !doc_->has_skeleton() || doc_->mesh_path().isEmpty()) return false;
+  try {
+    doc_->write_project_copy(recovery_file(), current_rig());
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 8000);
+    return false;
+  }
+  QSettings s = settings();
+  s.setValue(QStringLiteral("recovery/project"), doc_->project_path());
+  return true;
+}
+
+void MainWindow::discard_recovery() {
+  const QString f = recovery_file();
+  QFile::remove(f);
+  QFile::remove(QString::fromStdString(weights_sidecar_path(f.toStdString())));
+}
+
+bool MainWindow::has_recovery() const { return QFileInfo::exists(recovery_file()); }
+
+bool MainWindow::offer_recovery() {
+  if (!has_recovery()) return false;
+  const QString original = settings().value(QStringLiteral("recovery/project")).toString();
+  const QString text = tr("ZooWorld did not close cleanly last time. Recover the autosaved work%1?")
+                           .arg(original.isEmpty() ? QString() : tr(" on %1").arg(QFileInfo(original).fileName()));
+  const bool yes = recovery_handler_ ? recovery_handler_(text)
+                                     : QMessageBox::question(this, tr("Recover work"), text,
+                                                             QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
+  if (!yes) {
+    discard_recovery();
+    return false;
+  }
+  try {
+    doc_->open_project_file(recovery_file());
+  } catch (const std::exception& e) {
+    show_error(tr("Cannot recover"), QString::fromStdString(e.what()));
+    discard_recovery();
+    return false;
+  }
+  doc_->set_project_path(original);  // Save writes where the work came from (or asks for a name)
+  doc_->mark_modified();
+  build_project_rig();
+  update_title();
+  statusBar()->showMessage(tr("Recovered the autosaved work — save it to keep it"), 8000);
+  return true;
+}
+
+void MainWindow::set_recovery_handler(std::function<bool(const QString& text)> handler) {
+  recovery_handler_ = std::move(handler);
+}
+
+// ---- rig -------------------------------------------------------------------------------------------------
+
+bool MainWindow::has_rig() const {
+  const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
+  return e && e->has_rig() && doc_->has_skeleton() && rig_matches(*e->rig(), doc_->mesh(), doc_->skeleton());
+}
+
+void MainWindow::build_rig(bool force) {
+  if (!doc_->has_mesh() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) {
+    if (rig_builder_->running()) rig_builder_->cancel();
+    return;
+  }
+  if (!dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) return;  // a custom engine: nothing to build
+  if (!force && has_rig()) return;
+  rig_builder_->start(doc_->mesh(), doc_->skeleton());
+  rig_progress_->setValue(0);
+  rig_progress_->show();
+  rig_cancel_->show();
+  statusBar()->showMessage(tr("Building the rig (pseudo mesh, skin weights)… the window stays usable"), 5000);
+}
+
+void MainWindow::on_rig_progress(double fraction, const QString& stage) {
+  rig_progress_->setValue(static_cast<int>(fraction * 100.0 + 0.5));
+  rig_progress_->setFormat(stage.isEmpty() ? tr("rig %p%") : tr("%1 %p%").arg(stage));
+}
+
+void MainWindow::on_rig_finished(double seconds) {
+  rig_progress_->hide();
+  rig_cancel_->hide();
+  statusBar()->showMessage(tr("Rig ready in %1 s (%2 skin weights per vertex) — drag a control point to pose")
+                               .arg(seconds, 0, 'f', 2)
+                               .arg(has_rig() ? dynamic_cast<const RigPoseEngine&>(doc_->pose_engine())
+                                                    .rig()->options().weights.influences
+                                              : 0),
+                           8000);
+}
+
+void MainWindow::on_rig_stopped(const QString& text) {
+  rig_progress_->hide();
+  rig_cancel_->hide();
+  if (!text.isEmpty()) statusBar()->showMessage(text, 10000);
 }
 
 // ---- help ------------------------------------------------------------------------------------------------

@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "zoo/mesh.h"
+#include "zoo/project.h"
 #include "zoo/skeleton.h"
 #include "zoo/ui/pose_engine.h"
 
@@ -91,6 +92,34 @@ class Document : public QObject {
   /// Empty document.
   void clear();
 
+  // ---- projects (.zoo through zoo/project.h) -----------------------------------------------------------
+  /// Opens a project: reads and validates the .zoo file and its mesh, then resets to them (skeleton and
+  /// saved handle targets included; nothing to undo, unmodified). Throws zoo::Error naming the file and the
+  /// fault; on a throw the document is unchanged. `warnings` receives what the loader tolerated.
+  /// The rig is not built here: rig_project() is what to build it from (with the project's settings and
+  /// cached weights).
+  void open_project_file(const QString& path, std::vector<std::string>* warnings = nullptr);
+  /// Saves the document as a project at `path` (atomic; the previous file stays intact on an error) and
+  /// marks it unmodified, remembering `path` for Save. `rig`: the rig in use for the current mesh and
+  /// skeleton, whose weights and pseudo mesh are cached in the project (nullptr: saved without weights,
+  /// computed when opened). Throws zoo::Error (no mesh file, no skeleton, I/O) and changes nothing then.
+  void save_project_file(const QString& path, const Rig* rig = nullptr);
+  /// Writes the project to `path` without touching the document's state (autosave / recovery).
+  void write_project_copy(const QString& path, const Rig* rig = nullptr) const;
+  /// The project as it would be saved now (throws InvalidInput when the document cannot be a project).
+  Project to_project(const Rig* rig = nullptr) const;
+  /// The project file this document was opened from / saved to (empty for none).
+  const QString& project_path() const { return project_path_; }
+  /// Forgets the project path (a recovered document must be saved under a chosen name).
+  void set_project_path(const QString& path);
+  /// The project last opened or saved (its settings, cached weights, animation and unknown keys are kept
+  /// when saving again); nullopt for a document started from a mesh.
+  const std::optional<Project>& base_project() const { return project_; }
+  /// Marks the document modified (a recovered autosave is unsaved work).
+  void mark_modified();
+  /// True if `rig` was built for exactly the current mesh and skeleton.
+  bool rig_matches_document(const Rig& rig) const;
+
   // ---- edits: each pushes exactly one undo command -----------------------------------------------------
   /// Sets (or with nullopt removes) the skeleton; clears the handles and the pose. Throws InvalidInput if a
   /// joint lies far outside the mesh's bounding box (a skeleton for another mesh or unit), changing nothing.
@@ -159,6 +188,8 @@ class Document : public QObject {
   void axisChanged(zoo::ui::Axis axis);
   void upAxisChanged();
   void modifiedChanged(bool modified);
+  /// The project path changed (title bar, recent files).
+  void projectPathChanged(const QString& path);
   /// Text for the status bar ("joint 'head' is not a control point: press C first").
   void message(const QString& text);
 
@@ -170,6 +201,8 @@ class Document : public QObject {
   std::unique_ptr<PoseEngine> engine_;
   Mesh mesh_;
   QString mesh_path_;
+  QString project_path_;
+  std::optional<Project> project_;
   UpAxis up_ = UpAxis::Y;
   std::optional<Skeleton> skeleton_;
   QString skeleton_path_;

@@ -3,6 +3,10 @@
 // solve time / fps during a drag, mesh statistics), the viewport in the centre and the joint tree dock.
 // It owns the Document; the viewport and the panels observe the document only.
 //
+// The rig (pseudo mesh + bone-heat weights) is built off the GUI thread by a RigBuilder after every
+// skeleton change, with a progress bar and a Cancel button in the status bar; until it is installed, a
+// drag moves only the control points.
+//
 // Persistence (QSettings "ZooWorld/ZooWorld"): window geometry and dock/toolbar state, the recent files,
 // the display preferences. Errors from the core (zoo::Error) become a dialog naming the problem; the
 // document is left as it was.
@@ -14,12 +18,20 @@ class QAction;
 class QActionGroup;
 class QLabel;
 class QMenu;
+class QProgressBar;
+class QToolButton;
+class QTimer;
+
+namespace zoo {
+class Rig;
+}
 
 namespace zoo::ui {
 
 class Document;
 class Viewport;
 class JointTreePanel;
+class RigBuilder;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -39,6 +51,39 @@ class MainWindow : public QMainWindow {
   bool open_mesh(const QString& path);
   /// Imports a skeleton into the current document (one undo step).
   bool import_skeleton(const QString& path);
+
+  /// The background rig builder (tests wait on its signals).
+  RigBuilder* rig_builder() const { return rig_builder_; }
+  /// True when the document's engine poses with a rig built for its current mesh and skeleton.
+  bool has_rig() const;
+  /// Starts building the rig for the document's mesh and skeleton in the background if it has none
+  /// (called after every skeleton change); `force` rebuilds even when there is one.
+  void build_rig(bool force = false);
+
+  /// Opens a .zoo project (a new document; asks first about unsaved changes) and builds its rig in the
+  /// background from the project's settings and cached weights. A broken file shows a dialog naming the
+  /// problem and leaves the document unchanged.
+  bool open_project(const QString& path);
+  /// File ▸ Save: to the project's file, or Save As when it has none. Errors → dialog, nothing changes.
+  bool save();
+  /// File ▸ Save As: asks for a path (see set_save_path_handler), then saves there.
+  bool save_as();
+  bool save_to(const QString& path);
+  /// Tests: answers Save As's file dialog (given the suggested path; empty = cancel).
+  void set_save_path_handler(std::function<QString(const QString& suggestion)> handler);
+
+  /// Autosave (every minute while modified): the document as a project in the recovery file. Returns
+  /// whether it wrote one.
+  bool autosave();
+  /// At start-up: if a recovery file is there (the last session did not close cleanly), asks whether to
+  /// recover it (see set_recovery_handler) and opens it as modified work. Returns true if recovered.
+  bool offer_recovery();
+  bool has_recovery() const;
+  void discard_recovery();
+  /// The recovery file (default: AppDataLocation/recovery.zoo); tests point it elsewhere.
+  QString recovery_file() const;
+  void set_recovery_file(const QString& path);
+  void set_recovery_handler(std::function<bool(const QString& text)> handler);
 
   QStringList recent_files() const;
   /// Action by object name ("actionShowSurface", ...), for tests and scripting.
@@ -75,6 +120,11 @@ class MainWindow : public QMainWindow {
   void new_from_mesh_dialog();
   void open_dialog();
   void import_skeleton_dialog();
+  void build_project_rig();
+  const Rig* current_rig() const;
+  void on_rig_progress(double fraction, const QString& stage);
+  void on_rig_finished(double seconds);
+  void on_rig_stopped(const QString& text);
 
   Document* doc_;
   Viewport* viewport_;
@@ -87,8 +137,15 @@ class MainWindow : public QMainWindow {
   QLabel* axis_label_ = nullptr;
   QLabel* stats_label_ = nullptr;
   QLabel* info_label_ = nullptr;
+  RigBuilder* rig_builder_ = nullptr;
+  QProgressBar* rig_progress_ = nullptr;
+  QToolButton* rig_cancel_ = nullptr;
   std::function<void(const QString&, const QString&)> error_handler_;
   std::function<QMessageBox::StandardButton(const QString&)> unsaved_handler_;
+  std::function<QString(const QString&)> save_path_handler_;
+  std::function<bool(const QString&)> recovery_handler_;
+  QString recovery_path_;
+  QTimer* autosave_timer_ = nullptr;
   QString last_dir_;
 };
 

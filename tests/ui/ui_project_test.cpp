@@ -1,0 +1,198 @@
+// Projects in the editor without a display (offscreen): Save As / Open of a .zoo round trip (skeleton,
+// control points, pose, cached weights: the reopened rig poses the same), a broken project shows a dialog
+// naming the problem and changes nothing, saving what cannot be a project says why, and the autosave to a
+// recovery file with the offer to recover it at the next start.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QFile>
+#include <QSignalSpy>
+#include <QUndoStack>
+#include <filesystem>
+
+#include "ui_test_support.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/main_window.h"
+#include "zoo/ui/rig_builder.h"
+#include "zoo/ui/rig_pose_engine.h"
+
+namespace zoo::ui {
+namespace {
+
+const QString kCowSkeleton = QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt");
+
+struct Window {
+  MainWindow w;
+  QStringList titles, errors;
+  Window() {
+    w.set_error_handler([this](const QString& t, const QString& m) {
+      titles << t;
+      errors << m;
+    });
+    w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+  }
+  Document* doc() { return w.document(); }
+  void wait_rig() {
+    if (w.has_rig()) return;
+    QSignalSpy done(w.rig_builder(), &RigBuilder::finished);
+    ASSERT_TRUE(w.rig_builder()->running());
+    ASSERT_TRUE(done.wait(120000));
+    ASSERT_TRUE(w.has_rig());
+  }
+};
+
+double max_distance(const Points& a, const Points& b) { return (a - b).rowwise().norm().maxCoeff(); }
+
+/// The cow with its skeleton, the rig built, pelvis held and the head lifted.
+void posed_cow(Window& win) {
+  ASSERT_TRUE(win.w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+  ASSERT_TRUE(win.w.import_skeleton(kCowSkeleton)) << win.errors.join("\n").toStdString();
+  win.wait_rig();
+  Document* d = win.doc();
+  const int pelvis = d->skeleton().find("pelvis"), head = d->skeleton().find("head");
+  d->add_handle(pelvis);
+  d->add_handle(head);
+  const int k = d->begin_drag();
+  d->drag_handle(k, head, d->skeleton().joint(head).position + Vec3(0, 0.12, 0.04));
+  d->end_drag();
+  // The cold solve of these targets (what any reopening computes).
+  d->undo_stack()->undo();
+  d->undo_stack()->redo();
+}
+
+TEST(Project, SaveAsThenOpenGivesBackSkeletonHandlesAndPose) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  const QString path = QString::fromStdString(dir.file("cow.zoo"));
+  Points posed;
+  HandleTargets targets;
+  {
+    Window win;
+    posed_cow(win);
+    ASSERT_TRUE(win.doc()->is_modified());
+    QString suggested;
+    win.w.set_save_path_handler([&](const QString& s) {
+      suggested = s;
+      return QString::fromStdString(dir.file("cow"));  // no extension: .zoo is added
+    });
+    ASSERT_TRUE(win.w.save()) << win.errors.join("\n").toStdString();  // no project path yet: Save As
+    EXPECT_TRUE(suggested.endsWith("cow.zoo")) << suggested.toStdString();
+    EXPECT_TRUE(QFile::exists(path));
+    EXPECT_TRUE(QFile::exists(path + ".weights"));  // the rig's weights are cached beside it
+    EXPECT_FALSE(win.doc()->is_modified());
+    EXPECT_EQ(win.doc()->project_path(), path);
+    EXPECT_TRUE(win.w.windowTitle().contains("cow.zoo")) << win.w.windowTitle().toStdString();
+    EXPECT_TRUE(win.w.recent_files().front().endsWith("cow.zoo"));
+    posed = win.doc()->posed_vertices();
+    targets = win.doc()->handle_targets();
+    // Save again (Ctrl+S): same file, no question asked.
+    win.w.set_save_path_handler([](const QString&) -> QString {
+      ADD_FAILURE() << "Save asked for a path although the project has one";
+      return {};
+    });
+    win.doc()->toggle_axis(Axis::X);  // view state: not a modification
+    win.doc()->remove_handle(win.doc()->skeleton().find("pelvis"));
+    win.doc()->undo_stack()->undo();
+    ASSERT_TRUE(win.w.save());
+    EXPECT_TRUE(win.errors.isEmpty()) << win.errors.join("\n").toStdString();
+  }
+  Window again;
+  ASSERT_TRUE(again.w.open_file(path)) << again.errors.join("\n").toStdString();
+  EXPECT_FALSE(again.doc()->is_modified());
+  EXPECT_EQ(again.doc()->undo_stack()->count(), 0);
+  ASSERT_TRUE(again.doc()->has_skeleton());
+  EXPECT_EQ(again.doc()->joint_count(), 32);
+  ASSERT_EQ(again.doc()->handle_targets().size(), targets.size());
+  for (const auto& [j, p] : targets) EXPECT_LT((again.doc()->handle_targets().at(j) - p).norm(), 1e-9);
+  again.wait_rig();
+  EXPECT_LT(max_distance(again.doc()->posed_vertices(), posed), 1e-6);
+  EXPECT_GT(max_distance(again.doc()->posed_vertices(), again.doc()->mesh().V), 0.05);
+  EXPECT_TRUE(again.errors.isEmpty()) << again.errors.join("\n").toStdString();
+}
+
+TEST(Project, ABrokenProjectShowsTheProblemAndChangesNothing) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  Window win;
+  ASSERT_TRUE(win.w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+  ASSERT_TRUE(win.w.import_skeleton(kCowSkeleton));
+  const int steps = win.doc()->undo_stack()->count();
+  const std::string broken = dir.file("broken.zoo");
+  zoo::test::write_file(broken, "{\"format\": \"zooworld-project\", \"version\": 1, \"mesh\": ");
+  EXPECT_FALSE(win.w.open_file(QString::fromStdString(broken)));
+  ASSERT_EQ(win.errors.size(), 1);
+  EXPECT_EQ(win.titles.front(), "Cannot open project");
+  EXPECT_TRUE(win.errors.front().contains("broken.zoo")) << win.errors.front().toStdString();
+  EXPECT_TRUE(win.doc()->has_skeleton());
+  EXPECT_EQ(win.doc()->undo_stack()->count(), steps);
+  EXPECT_TRUE(win.doc()->mesh_path().endsWith("cow.off"));
+
+  const std::string missing_mesh = dir.file("missing.zoo");
+  zoo::test::write_file(missing_mesh, "{\"format\": \"zooworld-project\", \"version\": 1, \"mesh\": \"nowhere.off\"}");
+  EXPECT_FALSE(win.w.open_file(QString::fromStdString(missing_mesh)));
+  ASSERT_EQ(win.errors.size(), 2);
+  EXPECT_TRUE(win.errors.back().contains("missing.zoo") || win.errors.back().contains("nowhere.off"))
+      << win.errors.back().toStdString();
+  EXPECT_TRUE(win.doc()->mesh_path().endsWith("cow.off"));
+}
+
+TEST(Project, SavingWithoutASkeletonSaysWhyAndWritesNothing) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  Window win;
+  ASSERT_TRUE(win.w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+  const QString path = QString::fromStdString(dir.file("noskel.zoo"));
+  EXPECT_FALSE(win.w.save_to(path));
+  ASSERT_EQ(win.errors.size(), 1);
+  EXPECT_TRUE(win.errors.front().contains("skeleton")) << win.errors.front().toStdString();
+  EXPECT_FALSE(QFile::exists(path));
+}
+
+TEST(Project, AutosaveWritesARecoveryFileThatTheNextStartOffers) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  const QString recovery = QString::fromStdString(dir.file("recovery.zoo"));
+  HandleTargets targets;
+  {
+    Window win;
+    win.w.set_recovery_file(recovery);
+    ASSERT_TRUE(win.w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+    EXPECT_FALSE(win.w.autosave());  // nothing to save yet (unmodified)
+    posed_cow(win);
+    ASSERT_TRUE(win.w.autosave());
+    EXPECT_TRUE(QFile::exists(recovery));
+    EXPECT_TRUE(win.doc()->is_modified());  // an autosave is not a save
+    EXPECT_TRUE(win.doc()->project_path().isEmpty());
+    targets = win.doc()->handle_targets();
+    // The window is destroyed without closeEvent: as after a crash, the recovery file stays.
+  }
+  ASSERT_TRUE(QFile::exists(recovery));
+  {
+    Window next;
+    next.w.set_recovery_file(recovery);
+    QString asked;
+    next.w.set_recovery_handler([&](const QString& text) {
+      asked = text;
+      return true;
+    });
+    ASSERT_TRUE(next.w.offer_recovery());
+    EXPECT_TRUE(asked.contains("Recover")) << asked.toStdString();
+    EXPECT_TRUE(next.doc()->is_modified());
+    EXPECT_TRUE(next.doc()->has_skeleton());
+    EXPECT_EQ(next.doc()->handle_targets().size(), targets.size());
+    EXPECT_TRUE(next.doc()->project_path().isEmpty());  // saving asks for a name
+    // A clean close removes the recovery file.
+    next.w.close();
+    EXPECT_FALSE(QFile::exists(recovery));
+  }
+  Window third;
+  third.w.set_recovery_file(recovery);
+  third.w.set_recovery_handler([](const QString&) -> bool {
+    ADD_FAILURE() << "asked although nothing is to be recovered";
+    return false;
+  });
+  EXPECT_FALSE(third.w.offer_recovery());
+}
+
+}  // namespace
+}  // namespace zoo::ui
