@@ -14,3 +14,13 @@ echo "== zooworld-cli deform (whole-surface ARAP: one end of the bear pinned, th
 "$cli" deform examples/zoo/meshes/bear.off --constraints examples/zoo/bear_bend.constraints \
   -o out/bear_deformed.obj --stats
 echo "wrote out/bear_deformed.obj"
+echo "== zooworld-cli export examples/zoo/bear_walk.zoo (the bear's 24-frame walk cycle, baked)"
+"$cli" export examples/zoo/bear_walk.zoo -o out/bear_walk.glb --progress
+"$cli" export examples/zoo/bear_walk.zoo -o out/bear_walk.fbx
+editor=build/release/app/zooworld
+if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && -x "$editor" ]]; then
+  echo "== opening the editor on examples/zoo/bear_walk.zoo"
+  "$editor" examples/zoo/bear_walk.zoo &
+else
+  echo "no display: the walk is exported headless to $here/out/bear_walk.glb (glTF 2.0) and $here/out/bear_walk.fbx"
+fi

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "command.h"
+#include "zoo/animation.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
@@ -21,7 +22,8 @@ namespace {
 
 const char* kUsage =
     "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] [--fix JOINT ...] "
-    "[--iterations N] -o OUT.(obj|off|ply) [--stats]";
+    "[--iterations N] -o OUT.(obj|off|ply) [--stats]\n"
+    "       zooworld-cli pose PROJECT --frame N -o OUT.(obj|off|ply) [--stats]";
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -115,9 +117,11 @@ int run_pose(const std::vector<std::string>& argv) {
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(obj|off|ply); usage: " + std::string(kUsage));
-  if (args.has("frame"))
-    throw InvalidInput("option --frame: posing a frame of the project's animation is not available in this version "
-                       "(pose with --target / --offset / --fix)");
+  const bool by_frame = args.has("frame");
+  if (by_frame && (args.has("target") || args.has("offset") || args.has("fix") || args.has("iterations")))
+    throw InvalidInput("option --frame: poses the project's animation; it cannot be combined with --target, "
+                       "--offset, --fix or --iterations");
+  const int frame = by_frame ? args.integer("frame", 0, -1000000000) : 0;
   const int iterations = args.integer("iterations", 100, 0);
   const std::string project_path = args.positional()[0];
   {
@@ -174,7 +178,13 @@ int run_pose(const std::vector<std::string>& argv) {
   const double load_ms = ms_since(t0) - rr.pose_ms;
 
   PoseStats ps;
-  if (!own_handles) {
+  if (by_frame) {  // the frame exactly as every export bakes it (zoo/animation.h)
+    const std::optional<AnimationClip> clip = project_animation(project, project_path);
+    if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
+    const auto tb = std::chrono::steady_clock::now();
+    bake(rig, *clip, frame, frame);
+    ps.arap_ms = ms_since(tb);
+  } else if (!own_handles) {
     std::vector<int> hv;
     Points targets(static_cast<Eigen::Index>(hs.size()), 3);
     for (size_t k = 0; k < hs.size(); ++k) {
@@ -228,6 +238,7 @@ ZOO_COMMAND("pose", "pose a rigged .zoo project by moving joints; write the pose
                 "  --offset \"JOINT=dx,dy,dz\"  move JOINT by dx,dy,dz from its rest position (repeatable)\n"
                 "  --fix JOINT                keep JOINT at its rest position (repeatable)\n"
                 "  --iterations N             ARAP iterations (default 100: converged from rest)\n"
+                "  --frame N                  pose frame N of the project's animation, baked as `export` bakes it\n"
                 "  -o OUT                     posed surface (.obj, .off or .ply)\n"
                 "  --progress                 progress bar on stderr if the weights must be recomputed\n"
                 "  --stats                    print one JSON line: load_ms, arap_ms, fit_ms, skin_ms, write_ms,\n"
