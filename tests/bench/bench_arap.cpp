@@ -5,7 +5,7 @@
 //   build/release/tests/bench/zoo_bench --benchmark_filter=Arap
 //
 // Counters: vertices, factor_nnz (non-zeros of the Cholesky factor), flipped (triangles folded after
-// 30 iterations from rest), edge_distortion (mean |l'/l − 1|), energy (after 30 iterations).
+// the iterations from rest), edge_distortion (mean |l'/l − 1|), energy (after 30 iterations).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -83,7 +83,8 @@ void BM_ArapSurfacePrecompute(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(m.V.rows());
 }
 
-// One flip-flop iteration (global step + local step), continuing from the previous iteration.
+// Per-iteration time of a 10-iteration solve (what `deform --stats` reports as ms_per_iteration: the
+// solve's extra local step for the initial guess is included), continuing from 20 iterations from rest.
 void BM_ArapSurfaceIteration(benchmark::State& state) {
   const Mesh& m = surface(static_cast<int>(state.range(0)));
   const auto sc = zoo::test::bend_scenario(m.V);
@@ -92,11 +93,12 @@ void BM_ArapSurfaceIteration(benchmark::State& state) {
   ArapSolver arap;
   arap.precompute(m.V, m.F, sc.handles, opt);
   Points P = m.V;
-  arap.solve(sc.targets, P, 29);
+  arap.solve(sc.targets, P, 20);
   double energy = 0;
   for (auto _ : state) {
-    auto s = arap.solve(sc.targets, P, 1);
+    auto s = arap.solve(sc.targets, P, 10);
     energy = s.energy.back();
+    state.SetIterationTime(s.ms_total / 10.0 / 1000.0);
   }
   const auto q = zoo::measure_deformation(m.V, P, m.F);
   state.SetLabel(kSurfaces[state.range(0)]);
@@ -114,7 +116,7 @@ void surface_args(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 }
 BENCHMARK(BM_ArapSurfacePrecompute)->Apply(surface_args);
-BENCHMARK(BM_ArapSurfaceIteration)->Apply(surface_args);
+BENCHMARK(BM_ArapSurfaceIteration)->Apply(surface_args)->UseManualTime();
 
 #ifdef ZOO_HAVE_CGAL
 // CGAL 5.5 Surface_mesh_deformation on the same mesh and constraints (its default: spokes and rims,
