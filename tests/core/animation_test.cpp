@@ -1,0 +1,221 @@
+#include "zoo/animation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.h"
+#include "zoo/error.h"
+#include "zoo/primitives.h"
+#include "zoo/project.h"
+
+namespace zoo {
+namespace {
+
+AnimationTrack track(std::vector<AnimationKey> keys) {
+  AnimationTrack t;
+  t.joint = "tip";
+  t.keys = std::move(keys);
+  return t;
+}
+
+TEST(AnimationTrack, ValuesAtKeysAreExactForEveryInterpolation) {
+  for (Interpolation i : {Interpolation::Constant, Interpolation::Linear, Interpolation::Smooth}) {
+    const AnimationTrack t = track({{0, Vec3(1, 2, 3), i}, {4, Vec3(-1, 0.5, 7), i}, {10, Vec3(0.3, -2, 1), i}});
+    for (const AnimationKey& k : t.keys) EXPECT_EQ(*t.evaluate(k.frame), k.position) << interpolation_name(i);
+  }
+}
+
+TEST(AnimationTrack, LinearMidpointsAndConstantSteps) {
+  const AnimationTrack lin = track({{0, Vec3(0, 0, 0), Interpolation::Linear}, {4, Vec3(4, -8, 2), Interpolation::Linear}});
+  EXPECT_LT((*lin.evaluate(2) - Vec3(2, -4, 1)).norm(), 1e-15);
+  EXPECT_LT((*lin.evaluate(1) - Vec3(1, -2, 0.5)).norm(), 1e-15);
+  const AnimationTrack con =
+      track({{0, Vec3(1, 1, 1), Interpolation::Constant}, {4, Vec3(5, 5, 5), Interpolation::Constant}});
+  EXPECT_EQ(*con.evaluate(3.999), Vec3(1, 1, 1));
+  EXPECT_EQ(*con.evaluate(2), Vec3(1, 1, 1));
+  EXPECT_EQ(*con.evaluate(4), Vec3(5, 5, 5));
+}
+
+TEST(AnimationTrack, SmoothIsC1AtInnerKeysAndFlatAtTheEnds) {
+  // Uneven spacing on purpose.
+  const AnimationTrack t = track({{0, Vec3(0, 0, 0), Interpolation::Smooth},
+                                  {3, Vec3(1, 2, -1), Interpolation::Smooth},
+                                  {10, Vec3(-2, 1, 0.5), Interpolation::Smooth},
+                                  {12, Vec3(0, 0, 3), Interpolation::Smooth}});
+  const double h = 1e-6;
+  for (double f : {3.0, 10.0}) {
+    const Vec3 left = (*t.evaluate(f) - *t.evaluate(f - h)) / h;
+    const Vec3 right = (*t.evaluate(f + h) - *t.evaluate(f)) / h;
+    EXPECT_LT((left - right).norm(), 1e-4) << "frame " << f;
+    EXPECT_GT(left.norm(), 0.1);  // a real slope, not a flat join
+  }
+  // Catmull-Rom tangent at frame 3: (p(10) - p(0)) / 10.
+  const Vec3 d3 = (*t.evaluate(3 + h) - *t.evaluate(3 - h)) / (2 * h);
+  EXPECT_LT((d3 - Vec3(-0.2, 0.1, 0.05)).norm(), 1e-5);
+  // Clamped ends: zero slope at the first and last key.
+  EXPECT_LT(((*t.evaluate(h) - *t.evaluate(0)) / h).norm(), 1e-4);
+  EXPECT_LT(((*t.evaluate(12) - *t.evaluate(12 - h)) / h).norm(), 1e-4);
+  // Not linear in between.
+  EXPECT_GT((*t.evaluate(1.5) - Vec3(0.5, 1, -0.5)).norm(), 1e-3);
+}
+
+TEST(AnimationTrack, OutsideTheKeysHoldsTheEndValuesAndNoKeyIsNothing) {
+  const AnimationTrack t = track({{2, Vec3(1, 0, 0), Interpolation::Smooth}, {5, Vec3(0, 1, 0), Interpolation::Linear}});
+  EXPECT_EQ(*t.evaluate(-100), Vec3(1, 0, 0));
+  EXPECT_EQ(*t.evaluate(1.5), Vec3(1, 0, 0));
+  EXPECT_EQ(*t.evaluate(5.5), Vec3(0, 1, 0));
+  EXPECT_EQ(*t.evaluate(1e9), Vec3(0, 1, 0));
+  EXPECT_FALSE(track({}).evaluate(3).has_value());
+}
+
+TEST(AnimationTrack, SetKeyKeepsOrderAndReplaces) {
+  AnimationTrack t = track({});
+  t.set_key({5, Vec3(5, 0, 0)});
+  t.set_key({1, Vec3(1, 0, 0)});
+  t.set_key({3, Vec3(3, 0, 0)});
+  t.set_key({3, Vec3(3, 3, 0), Interpolation::Constant});
+  ASSERT_EQ(t.keys.size(), 3u);
+  EXPECT_EQ(t.keys[0].frame, 1);
+  EXPECT_EQ(t.keys[1].position, Vec3(3, 3, 0));
+  EXPECT_EQ(t.keys[2].frame, 5);
+  EXPECT_THROW(t.set_key({NAN, Vec3::Zero()}), InvalidInput);
+}
+
+AnimationClip sample_clip() {
+  AnimationClip c;
+  c.fps = 30;
+  c.first_frame = 0;
+  c.last_frame = 12;
+  AnimationTrack tip;
+  tip.joint = "tip";
+  tip.keys = {{0, Vec3(0, 0, 3), Interpolation::Smooth},
+              {6, Vec3(0.8, 0.2, 2.8), Interpolation::Linear},
+              {12, Vec3(0, 0.6, 2.9), Interpolation::Constant}};
+  AnimationTrack root;
+  root.joint = "root";
+  root.keys = {{0, Vec3(0, 0, 0), Interpolation::Smooth}, {12, Vec3(0, 0.05, 0.05), Interpolation::Smooth}};
+  c.tracks = {tip, root};
+  return c;
+}
+
+TEST(AnimationJson, RoundTripIsExact) {
+  AnimationClip c = sample_clip();
+  c.tracks.push_back(AnimationTrack{"", 7, {{2.5, Vec3(0.1, 1.0 / 3.0, -1e-17), Interpolation::Linear}}});
+  const std::string text = animation_to_json(c).dump();
+  const AnimationClip back = animation_from_json(nlohmann::json::parse(text));
+  EXPECT_EQ(back, c);
+  Project p;
+  set_project_animation(p, c);
+  EXPECT_EQ(*project_animation(p), c);
+  EXPECT_FALSE(project_animation(Project{}).has_value());
+}
+
+std::string json_error(const std::string& text) {
+  try {
+    animation_from_json(nlohmann::json::parse(text), "bear.zoo");
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(AnimationJson, ErrorsNameTheJsonPointer) {
+  const std::string head = R"({"fps": 24, "first_frame": 0, "last_frame": 23, "tracks": )";
+  EXPECT_EQ(json_error(R"({"fps": "x", "first_frame": 0, "last_frame": 1})"),
+            "bear.zoo: /animation/fps: expected a number, found \"x\"");
+  EXPECT_EQ(json_error(R"({"fps": 24, "last_frame": 1})"), "bear.zoo: /animation: missing \"first_frame\"");
+  EXPECT_EQ(json_error(R"({"fps": -1, "first_frame": 0, "last_frame": 1})").rfind("bear.zoo: /animation/fps:", 0), 0u);
+  EXPECT_EQ(json_error(R"({"fps": 24, "first_frame": 5, "last_frame": 1})").rfind("bear.zoo: /animation/last_frame:", 0),
+            0u);
+  EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [{"frame": 0, "position": [1, 2]}]}]})"),
+            "bear.zoo: /animation/tracks/0/keys/0/position: expected an array of 3 numbers, found [1,2]");
+  EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [{"frame": 0, "position": [1, 2, 3], "interpolation": "cubic"}]}]})"),
+            "bear.zoo: /animation/tracks/0/keys/0/interpolation: expected \"constant\", \"linear\" or \"smooth\", found "
+            "\"cubic\"");
+  EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [{"frame": 3, "position": [1, 2, 3]},
+                                                          {"frame": 3, "position": [1, 2, 3]}]}]})")
+                .rfind("bear.zoo: /animation/tracks/0/keys/1/frame: frame 3", 0),
+            0u);
+  EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": []}, {"joint": "a", "keys": []}]})"),
+            "bear.zoo: /animation/tracks/1: a second track for joint 'a'");
+  EXPECT_EQ(json_error(head + R"([{"keys": []}]})").rfind("bear.zoo: /animation/tracks/0: a track names no handle", 0), 0u);
+  EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [], "extra": 1}]})"),
+            "bear.zoo: /animation/tracks/0/extra: unknown key (expected joint, pseudo_vertex, keys)");
+  EXPECT_EQ(json_error("[1]"), "bear.zoo: /animation: expected an object, found [1]");
+}
+
+// A tube along Z with a kinked 3-bone chain (joints root, a, b, tip).
+Rig tube_rig() {
+  Mesh tube = make_cylinder(0.25, 3.0, 30, 16);
+  std::vector<Joint> j = {{"root", Vec3(0, 0, 0), -1}, {"a", Vec3(0, 0, 1), 0}, {"b", Vec3(0.1, 0, 2), 1}, {"tip", Vec3(0, 0.1, 3), 2}};
+  return Rig::build(tube, Skeleton(j));
+}
+
+bool same_bits(const std::vector<Eigen::Isometry3d>& a, const std::vector<Eigen::Isometry3d>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t k = 0; k < a.size(); ++k)
+    if (a[k].matrix() != b[k].matrix()) return false;
+  return true;
+}
+
+TEST(AnimationBake, DeterministicAndIndependentOfTheRange) {
+  const AnimationClip c = sample_clip();
+  Rig r1 = tube_rig(), r2 = tube_rig();
+  const BakedClip a = bake(r1, c);
+  const BakedClip b = bake(r2, c);
+  const BakedClip again = bake(r1, c);  // the same rig, baked a second time
+  ASSERT_EQ(a.frame_count(), 13);
+  for (int f = 0; f < 13; ++f) {
+    EXPECT_TRUE(same_bits(a.frames[f], b.frames[f])) << "frame " << f;
+    EXPECT_TRUE(same_bits(a.frames[f], again.frames[f])) << "frame " << f;
+  }
+  // A later range poses the earlier frames first: frame 8 is the same bits.
+  const BakedClip part = bake(r2, c, 7, 9, {.keep_surfaces = true});
+  ASSERT_EQ(part.frame_count(), 3);
+  EXPECT_EQ(part.first_frame, 7);
+  EXPECT_TRUE(same_bits(part.frames[1], a.frames[8]));
+  EXPECT_EQ(part.surfaces.size(), 3u);
+  // The rig is left at the last frame (9): the tip handle sits on its track there.
+  const int tip = r2.skeleton().find("tip");
+  EXPECT_LT((r2.posed_joints().row(tip).transpose() - Vec3(0.4, 0.4, 2.85)).norm(), 1e-9);  // linear, halfway
+  // The pose actually moves: frame 6 bends the chain.
+  const Eigen::Isometry3d& T = a.frames[6].back();
+  EXPECT_GT(Eigen::AngleAxisd(T.linear()).angle(), 0.05);
+}
+
+TEST(AnimationBake, KeyedHandlesReachTheirTargetsAndUnkeyedOnesStay) {
+  Rig rig = tube_rig();
+  // 'a' is a handle of the rig without a track: it must stay at its rest position.
+  rig.set_handles({rig.pseudo_mesh().joint_vertex[rig.skeleton().find("a")]});
+  AnimationClip c = sample_clip();
+  c.tracks.pop_back();  // only the tip is keyed
+  const BakedClip baked = bake(rig, c, 6, 6, {.iterations = 20, .first_iterations = 200, .keep_surfaces = false});
+  ASSERT_EQ(rig.handles().size(), 2u);
+  const Points& J = rig.posed_joints();
+  EXPECT_LT((J.row(rig.skeleton().find("a")).transpose() - Vec3(0, 0, 1)).norm(), 1e-9);
+  EXPECT_LT((J.row(rig.skeleton().find("tip")).transpose() - Vec3(0.8, 0.2, 2.8)).norm(), 1e-9);
+  EXPECT_EQ(baked.frame_count(), 1);
+}
+
+TEST(AnimationBake, BadInputIsAClearError) {
+  Rig rig = tube_rig();
+  AnimationClip c = sample_clip();
+  c.tracks[0].joint = "tail";
+  try {
+    bake(rig, c);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "animation: track 0: joint 'tail' is not in the rig's skeleton");
+  }
+  c = sample_clip();
+  EXPECT_THROW(bake(rig, c, 5, 4), InvalidInput);
+  c.fps = 0;
+  EXPECT_THROW(bake(rig, c), InvalidInput);
+  c = sample_clip();
+  int calls = 0;
+  EXPECT_THROW(bake(rig, c, {}, [&](double, std::string_view) { return ++calls < 3; }), Cancelled);
+}
+
+}  // namespace
+}  // namespace zoo
