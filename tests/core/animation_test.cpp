@@ -6,6 +6,8 @@
 
 #include "test_support.h"
 #include "zoo/error.h"
+#include "zoo/fbx_export.h"
+#include "zoo/gltf_export.h"
 #include "zoo/primitives.h"
 #include "zoo/project.h"
 
@@ -215,6 +217,28 @@ TEST(AnimationBake, BadInputIsAClearError) {
   c = sample_clip();
   int calls = 0;
   EXPECT_THROW(bake(rig, c, {}, [&](double, std::string_view) { return ++calls < 3; }), Cancelled);
+}
+
+TEST(AnimationBake, CancelledExportsLeaveNoFile) {
+  test::TempDir dir;
+  Rig rig = tube_rig();
+  const AnimationClip c = sample_clip();
+  const BakedClip baked = bake(rig, c);
+  const ExportScene scene = make_export_scene(rig, baked.frames, c.fps, baked.first_frame, UpAxis::Z, 0.01, "tube");
+  ASSERT_EQ(scene.frame_count(), 13);
+  for (const char* name : {"tube.glb", "tube.gltf", "tube.fbx"}) {
+    const std::string path = dir.file(name);
+    int calls = 0;
+    auto cancel_late = [&](double f, std::string_view) { return ++calls < 2 || f < 0.5; };
+    if (std::string(name).ends_with(".fbx"))
+      EXPECT_THROW(write_fbx(path, scene, cancel_late), Cancelled) << name;
+    else
+      EXPECT_THROW(write_gltf(path, scene, cancel_late), Cancelled) << name;
+    EXPECT_GT(calls, 1) << name;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << name << " left a file";
+  }
+  write_gltf(dir.file("tube.glb"), scene);  // and without Cancel it is written
+  EXPECT_TRUE(std::filesystem::exists(dir.file("tube.glb")));
 }
 
 }  // namespace
