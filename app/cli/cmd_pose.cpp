@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -134,6 +135,12 @@ int run_pose(const std::vector<std::string>& argv) {
   ProjectLoadReport load_report;
   Project project = load_project(project_path, {}, &load_report);
   for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli pose: warning: %s\n", w.c_str());
+  {
+    std::error_code ec;
+    if (std::filesystem::exists(*out, ec) && std::filesystem::equivalent(*out, project.mesh_path, ec))
+      throw InvalidInput("-o " + *out + " is the project's own mesh; writing the posed surface there would change the "
+                         "rest pose (and make the cached weights stale)");
+  }
 
   // Handles: the joints named by --target / --offset / --fix, in that order. Without any, the project's own
   // handles and saved targets (its saved pose).

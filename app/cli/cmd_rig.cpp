@@ -25,6 +25,13 @@ const char* kUsage =
     "zooworld-cli rig MESH --skeleton SKELETON [--delta D] [--influences K] [--skinning lbs|dqs] [--up y|z] "
     "-o PROJECT.zoo [--progress] [--stats]";
 
+/// True if a and b name the same file (existing or not).
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) return std::filesystem::equivalent(a, b, ec);
+  return std::filesystem::absolute(a).lexically_normal() == std::filesystem::absolute(b).lexically_normal();
+}
+
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -38,6 +45,11 @@ int run_rig(const std::vector<std::string>& argv) {
   if (!skeleton_path) throw InvalidInput("missing --skeleton SKELETON; usage: " + std::string(kUsage));
   if (!out) throw InvalidInput("missing -o PROJECT.zoo; usage: " + std::string(kUsage));
   const std::string mesh_path = args.positional()[0];
+  for (const std::string& input : {mesh_path, *skeleton_path})
+    for (const std::string& written : {*out, weights_sidecar_path(*out)})
+      if (same_file(input, written))
+        throw InvalidInput("-o " + *out + " would overwrite the input " + input + " (a project is written as " + *out +
+                           " and " + weights_sidecar_path(*out) + ")");
 
   RigOptions opt;
   opt.pseudo.delta = args.number("delta", 0.0);

@@ -1,6 +1,7 @@
 // zooworld-cli weights PROJECT --export attachment.out | --import attachment.out: the project's skin weights
 // in Pinocchio's attachment.out format.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "command.h"
@@ -35,6 +36,10 @@ int run_weights(const std::vector<std::string>& argv) {
   const int bones = project.skeleton.bone_count();
 
   if (exp) {
+    std::error_code ec;
+    for (const std::string& own : {project_path, weights_sidecar_path(project_path), project.mesh_path})
+      if (std::filesystem::exists(*exp, ec) && std::filesystem::equivalent(*exp, own, ec))
+        throw InvalidInput("--export " + *exp + " would overwrite " + own);
     // The weights a rig of this project uses: the cached ones, or recomputed if they are stale.
     ProgressCallback progress;
     if (args.has("progress")) progress = [](double f, std::string_view s) { return print_progress(f, std::string(s)); };

@@ -252,6 +252,15 @@ TEST_F(RigCliTube, RigBadInput) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no_such_folder"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("a.zoo")));
+  // Never over an input.
+  const std::string mesh_bytes = read_file(mesh);
+  r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " -o " + q(mesh));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("would overwrite the input"), std::string::npos) << r.err;
+  r = run_cli("pose " + q(project) + " -o " + q(mesh));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the project's own mesh"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(mesh), mesh_bytes);
 }
 
 TEST_F(RigCliTube, UnknownJointListsCloseNames) {
