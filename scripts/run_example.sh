@@ -14,6 +14,12 @@ echo "== zooworld-cli deform (whole-surface ARAP: one end of the bear pinned, th
 "$cli" deform examples/zoo/meshes/bear.off --constraints examples/zoo/bear_bend.constraints \
   -o out/bear_deformed.obj --stats
 echo "wrote out/bear_deformed.obj"
+echo "== zooworld-cli rig (pseudo mesh + bone-heat weights for the zoo bear and its skeleton examples/zoo/bear.txt)"
+"$cli" rig examples/zoo/meshes/bear.off --skeleton examples/zoo/bear.txt -o out/bear.zoo --stats
+echo "== zooworld-cli pose (head turned to its left, left foot lifted; pelvis, other feet and hands pinned)"
+"$cli" pose out/bear.zoo --target "head.top=0.15,0.74,0.08" --target "foot.L=0.62,-0.38,0.15" \
+  --fix pelvis --fix foot.R --fix hand.L --fix hand.R -o out/bear_posed.obj --stats
+echo "wrote out/bear_posed.obj"
 echo "== zooworld-cli export examples/zoo/bear_walk.zoo (the bear's 24-frame walk cycle, baked)"
 "$cli" export examples/zoo/bear_walk.zoo -o out/bear_walk.glb --progress
 "$cli" export examples/zoo/bear_walk.zoo -o out/bear_walk.fbx
