@@ -16,7 +16,7 @@ packages=(
   # headless GUI tests, screenshots
   xvfb xauth
   # interop tests: Blender imports what we export, Khronos validator via npm
-  blender python3-numpy nodejs npm
+  blender python3-numpy
 )
 
 SUDO=""
@@ -28,6 +28,11 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# Node.js + npm for the glTF validator: any node/npm on PATH will do (some machines ship NodeSource's nodejs,
+# which bundles npm and conflicts with Debian's npm package).
+if ! command -v npm >/dev/null 2>&1 || ! command -v node >/dev/null 2>&1; then
+  missing+=(nodejs npm)
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   $SUDO apt-get update -qq
