@@ -201,7 +201,9 @@ TEST_F(ViewportTest, ADragMovesTheHandleAsOneUndoStepAndUndoRestoresIt) {
   // The joint follows the cursor on screen (free drag in the view plane).
   EXPECT_LT(QLineF(joint_px(3), from + QPointF(80, 30)).length(), 1.5);
   EXPECT_NEAR((moved - rest).dot(view()->camera().forward()), 0.0, 1e-9);
-  EXPECT_TRUE(doc()->posed_joints().row(2).isApprox(test::pillar_skeleton().positions().row(2)));
+  // One control point: the rig moves the whole skeleton rigidly with it (ARAP with a single constraint).
+  EXPECT_LT((doc()->posed_joints().row(2) - test::pillar_skeleton().positions().row(2) - (moved - rest).transpose()).norm(),
+            1e-3 * (moved - rest).norm());
   // The status bar showed the solve time and the frame rate of the drag.
   const QString stats = window_->findChild<QLabel*>("statsLabel")->text();
   EXPECT_TRUE(stats.contains("solve") && stats.contains("fps")) << stats.toStdString();
@@ -325,6 +327,57 @@ TEST_F(ViewportTest, WithTheRigADragBendsThePillarAndUndoRestoresIt) {
   EXPECT_LT(coverage(render(), before), 0.002);
 }
 
+TEST_F(ViewportTest, HeatMapColoursTheSelectedBonesWeightsAndPShowsThePseudoMesh) {
+  DisplaySettings d = doc()->display();
+  d.show_skeleton = d.show_grid = false;
+  doc()->set_display(d);
+  doc()->set_selected_joint(3);  // head: the bone chest → head
+  const QImage clay = render();
+  key(Qt::Key_H);
+  EXPECT_TRUE(doc()->display().heat_map);
+  EXPECT_TRUE(window_->action("actionHeatMap")->isChecked());
+  EXPECT_EQ(doc()->heat_bone(), test::pillar_skeleton().bone_of_joint(3));
+  const QImage heat = render();
+  heat.save(QStringLiteral("/tmp/zoo_ui_heat.png"));
+  // Red (weight near 1) at the top of the pillar, blue (near 0) elsewhere; the clay picture has neither.
+  auto count = [](const QImage& img, auto pred) {
+    long long n = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) n += pred(img.pixel(x, y)) ? 1 : 0;
+    return n;
+  };
+  auto red = [](QRgb p) { return qRed(p) > 150 && qGreen(p) < 110 && qBlue(p) < 90; };
+  auto blue = [](QRgb p) { return qBlue(p) > 120 && qRed(p) < 70; };
+  const long long red_px = count(heat, red), blue_px = count(heat, blue);
+  std::printf("[ viewport ] heat map of the head bone: %lld red, %lld blue pixels (clay: %lld, %lld)\n", red_px, blue_px,
+              count(clay, red), count(clay, blue));
+  EXPECT_GT(red_px, 500);
+  EXPECT_GT(blue_px, 500);
+  EXPECT_LT(count(clay, red), 50);
+  // The red part is above the blue part (the head bone's weights are at the top of the pillar).
+  double red_y = 0, blue_y = 0;
+  for (int y = 0; y < heat.height(); ++y)
+    for (int x = 0; x < heat.width(); ++x) {
+      if (red(heat.pixel(x, y))) red_y += y;
+      if (blue(heat.pixel(x, y))) blue_y += y;
+    }
+  EXPECT_LT(red_y / std::max<long long>(red_px, 1), blue_y / std::max<long long>(blue_px, 1));
+  // Another bone: another picture.
+  doc()->set_selected_joint(1);
+  EXPECT_GT(coverage(render(), heat), 0.005);
+  key(Qt::Key_H);
+  EXPECT_FALSE(doc()->display().heat_map);
+  EXPECT_LT(coverage(render(), clay), 0.002);
+
+  key(Qt::Key_P);
+  EXPECT_TRUE(doc()->display().show_pseudo_mesh);
+  const QImage pseudo = render();
+  pseudo.save(QStringLiteral("/tmp/zoo_ui_pseudo.png"));
+  EXPECT_GT(coverage(pseudo, clay), 0.003);  // the box wireframe is drawn over the surface
+  key(Qt::Key_P);
+  EXPECT_LT(coverage(render(), clay), 0.002);
+}
+
 TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
   // ~51k vertices, a deforming engine, 40 drag frames, each repainted synchronously. Reported, not asserted:
   // Xvfb uses Mesa's software rasteriser, so the draw part says little about a real GPU.
@@ -333,6 +386,7 @@ TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
   doc()->reset_to_mesh(sphere, QString(), UpAxis::Z);
   doc()->set_skeleton(test::pillar_skeleton());
   doc()->set_pose_engine(std::make_unique<test::ShearEngine>());
+  window_->rig_builder()->cancel();  // the sphere's rig is not wanted here: no bone heat beside the timing
   doc()->add_handle(3);
   view()->frame_all(true);
   render();

@@ -340,6 +340,25 @@ void Document::toggle_grid() {
   set_display(d);
 }
 
+void Document::toggle_heat_map() {
+  DisplaySettings d = display_;
+  d.heat_map = !d.heat_map;
+  if (d.heat_map) d.show_surface = true;
+  set_display(d);
+}
+void Document::toggle_pseudo_mesh() {
+  DisplaySettings d = display_;
+  d.show_pseudo_mesh = !d.show_pseudo_mesh;
+  set_display(d);
+}
+
+int Document::heat_bone() const {
+  if (!skeleton_ || selected_ < 0 || selected_ >= skeleton_->joint_count()) return -1;
+  int b = skeleton_->bone_of_joint(selected_);
+  if (b < 0 && !skeleton_->children(selected_).empty()) b = skeleton_->bone_of_joint(skeleton_->children(selected_).front());
+  return b;
+}
+
 void Document::set_mouse_mode(MouseMode m) {
   if (m == mouse_mode_) return;
   mouse_mode_ = m;

@@ -22,6 +22,8 @@ const std::vector<KeyBinding>& key_bindings() {
         {tr("W"), tr("Wireframe overlay"), false},
         {tr("K"), tr("Show / hide the skeleton"), false},
         {tr("G"), tr("Show / hide the ground grid"), false},
+        {tr("H"), tr("Heat map: colour the surface by the selected bone's skin weights (blue 0 → red 1)"), false},
+        {tr("P"), tr("Show / hide the rig's pseudo mesh (wireframe, joint centres in orange)"), false},
         {tr("Esc"), tr("Clear the selection / cancel the drag in progress"), false},
         {tr("Ctrl+Z"), tr("Undo (a whole drag is one step)"), false},
         {tr("Ctrl+Shift+Z, Ctrl+Y"), tr("Redo"), false},
@@ -30,6 +32,7 @@ const std::vector<KeyBinding>& key_bindings() {
         {tr("Ctrl+S"), tr("Save"), false},
         {tr("Ctrl+Shift+S"), tr("Save As…"), false},
         {tr("Ctrl+I"), tr("Import skeleton…"), false},
+        {tr("Cancel (status bar)"), tr("Stop building the rig (it is built in the background after a skeleton change)"), false},
         {tr("Ctrl+Q"), tr("Quit"), false},
         {tr("F1"), tr("This list of keys"), false},
     };

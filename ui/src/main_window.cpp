@@ -275,6 +275,10 @@ void MainWindow::create_actions() {
   toggle("actionWireframe", tr("&Wireframe"), Qt::Key_W, tr("Triangle edges over the surface"));
   toggle("actionShowSkeleton", tr("S&keleton"), Qt::Key_K, tr("Show / hide the skeleton"));
   toggle("actionShowGrid", tr("&Ground Grid"), Qt::Key_G, tr("Show / hide the ground grid"));
+  toggle("actionHeatMap", tr("&Heat Map of the Selected Bone"), Qt::Key_H,
+         tr("Colour the surface by the skin weights of the selected joint's bone (blue 0 → red 1)"));
+  toggle("actionShowPseudoMesh", tr("&Pseudo Mesh"), Qt::Key_P,
+         tr("Show the rig's posed pseudo mesh (the boxes ARAP deforms) as a wireframe"));
   a = toggle("actionSkeletonInFront", tr("Skeleton &in Front"), 0,
              tr("Draw the parts of the skeleton hidden by the surface faded on top"));
   connect(a, &QAction::triggered, this, [this](bool on) {
@@ -360,7 +364,7 @@ void MainWindow::create_menus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setToolTipsVisible(true);
   for (const char* n : {"actionShowSurface", "actionTransparent", "actionWireframe", "actionShowSkeleton",
-                        "actionShowGrid", "actionSkeletonInFront"})
+                        "actionShowGrid", "actionSkeletonInFront", "actionHeatMap", "actionShowPseudoMesh"})
     view->addAction(action(QLatin1String(n)));
   view->addSeparator();
   QMenu* mode = view->addMenu(tr("&Mouse Mode"));
@@ -457,6 +461,8 @@ void MainWindow::sync_from_document() {
   action("actionWireframe")->setChecked(d.wireframe);
   action("actionShowSkeleton")->setChecked(d.show_skeleton);
   action("actionShowGrid")->setChecked(d.show_grid);
+  action("actionHeatMap")->setChecked(d.heat_map);
+  action("actionShowPseudoMesh")->setChecked(d.show_pseudo_mesh);
   action("actionSkeletonInFront")->setChecked(d.skeleton_in_front);
   const bool camera = doc_->mouse_mode() == MouseMode::Camera;
   action(camera ? "actionModeCamera" : "actionModePoint")->setChecked(true);

@@ -1,5 +1,9 @@
 #include "zoo/ui/viewport.h"
 
+#include <algorithm>
+
+#include "zoo/ui/rig_pose_engine.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -192,6 +196,8 @@ bool Viewport::handle_key(int key, Qt::KeyboardModifiers modifiers) {
     case Qt::Key_W: doc_->toggle_wireframe(); return true;
     case Qt::Key_K: doc_->toggle_skeleton(); return true;
     case Qt::Key_G: doc_->toggle_grid(); return true;
+    case Qt::Key_H: doc_->toggle_heat_map(); return true;
+    case Qt::Key_P: doc_->toggle_pseudo_mesh(); return true;
     case Qt::Key_Escape:
       if (drag_joint_ >= 0)
         cancel_drag();
@@ -359,9 +365,12 @@ void Viewport::initializeGL() {
   joints_vao_.create();
   ground_vao_.create();
   lines_vao_.create();
+  pseudo_vao_.create();
   empty_vao_.create();
+  heat_rig_ = pseudo_rig_ = nullptr;
+  heat_bone_ = -2;
   for (QOpenGLBuffer* b : {&surface_pos_, &surface_nrm_, &surface_idx_, &bones_vbo_, &joints_vbo_, &ground_vbo_,
-                           &lines_vbo_}) {
+                           &lines_vbo_, &surface_wgt_, &pseudo_vbo_}) {
     b->create();
     b->setUsagePattern(QOpenGLBuffer::DynamicDraw);
   }
@@ -389,6 +398,16 @@ void Viewport::initializeGL() {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float), reinterpret_cast<void*>(0));
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
     glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 8 * sizeof(float), reinterpret_cast<void*>(7 * sizeof(float)));
+  }
+  {
+    QOpenGLVertexArrayObject::Binder bind(&pseudo_vao_);
+    pseudo_vbo_.bind();
+    pseudo_vbo_.allocate(7 * sizeof(float));
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(0));
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    pseudo_vbo_.release();
   }
   {
     QOpenGLVertexArrayObject::Binder bind(&lines_vao_);
@@ -436,10 +455,11 @@ void Viewport::on_context_destroyed() {
 
 void Viewport::cleanup_gl() {
   if (!surface_vao_.isCreated() && !surface_prog_) return;
-  for (QOpenGLVertexArrayObject* v : {&surface_vao_, &bones_vao_, &joints_vao_, &ground_vao_, &lines_vao_, &empty_vao_})
+  for (QOpenGLVertexArrayObject* v :
+       {&surface_vao_, &bones_vao_, &joints_vao_, &ground_vao_, &lines_vao_, &pseudo_vao_, &empty_vao_})
     v->destroy();
   for (QOpenGLBuffer* b : {&surface_pos_, &surface_nrm_, &surface_idx_, &bones_vbo_, &joints_vbo_, &ground_vbo_,
-                           &lines_vbo_})
+                           &lines_vbo_, &surface_wgt_, &pseudo_vbo_})
     b->destroy();
   surface_prog_.reset();
   flat_prog_.reset();
@@ -468,6 +488,11 @@ void Viewport::upload_surface_topology() {
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
   glDisableVertexAttribArray(2);
+  surface_wgt_.bind();
+  surface_wgt_.allocate(std::max(m.vertex_count() * static_cast<int>(sizeof(float)), 4));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+  heat_bone_ = -2;  // re-upload the weights into the new buffer
   surface_vertex_capacity_ = m.vertex_count();
   topology_dirty_ = false;
   positions_dirty_ = true;
@@ -632,9 +657,12 @@ void Viewport::draw_surface(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P, 
   surface_prog_->setUniformValue("uUpView", QVector3D(up.x(), up.y(), up.z()));
   surface_prog_->setUniformValue("uLit", 1.0f);
   context()->functions()->glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);  // no colour array on the mesh: white
+  const bool heat = doc_->display().heat_map;
+  surface_prog_->setUniformValue("uHeat", heat ? 1.0f : 0.0f);
   QOpenGLVertexArrayObject::Binder bind(&surface_vao_);
   if (!transparent) {
-    surface_prog_->setUniformValue("uColor", QVector4D(kClay.x(), kClay.y(), kClay.z(), 1.f));
+    surface_prog_->setUniformValue("uColor", heat ? QVector4D(1.f, 1.f, 1.f, 1.f)
+                                                  : QVector4D(kClay.x(), kClay.y(), kClay.z(), 1.f));
     surface_prog_->setUniformValue("uSpecular", 0.18f);
     if (doc_->display().wireframe) {
       glEnable(GL_POLYGON_OFFSET_FILL);
@@ -646,7 +674,8 @@ void Viewport::draw_surface(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P, 
     return;
   }
   // See-through: back faces, then front faces, blended, without depth writes (what is inside stays visible).
-  surface_prog_->setUniformValue("uColor", QVector4D(kClayTransparent.x(), kClayTransparent.y(), kClayTransparent.z(), 0.22f));
+  surface_prog_->setUniformValue("uColor", heat ? QVector4D(1.f, 1.f, 1.f, 0.35f)
+                                                : QVector4D(kClayTransparent.x(), kClayTransparent.y(), kClayTransparent.z(), 0.22f));
   surface_prog_->setUniformValue("uSpecular", 0.35f);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
@@ -667,6 +696,7 @@ void Viewport::draw_wireframe(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P
   set_matrix(*surface_prog_, this, "uView", V);
   set_matrix(*surface_prog_, this, "uProjection", P);
   surface_prog_->setUniformValue("uLit", 0.0f);
+  surface_prog_->setUniformValue("uHeat", 0.0f);
   const bool transparent = doc_->display().transparent;
   surface_prog_->setUniformValue("uColor", transparent ? QVector4D(0.55f, 0.65f, 0.8f, 0.25f)
                                                        : QVector4D(0.05f, 0.06f, 0.08f, 0.45f));
@@ -699,6 +729,7 @@ void Viewport::draw_skeleton(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P,
     surface_prog_->setUniformValue("uLit", 1.0f);
     surface_prog_->setUniformValue("uColor", QVector4D(1.f, 1.f, 1.f, alpha));
     surface_prog_->setUniformValue("uSpecular", 0.25f);
+    surface_prog_->setUniformValue("uHeat", 0.0f);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     QOpenGLVertexArrayObject::Binder bind(&bones_vao_);
@@ -753,6 +784,84 @@ void Viewport::draw_axis_guide(const Eigen::Matrix4f& V, const Eigen::Matrix4f& 
   glEnable(GL_DEPTH_TEST);
 }
 
+const Rig* Viewport::current_rig() const {
+  const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
+  const Rig* rig = e ? e->rig() : nullptr;
+  if (!rig || rig->surface().vertex_count() != doc_->mesh().vertex_count() ||
+      rig->skeleton().joint_count() != doc_->joint_count())
+    return nullptr;
+  return rig;
+}
+
+void Viewport::upload_heat_weights() {
+  const Rig* rig = current_rig();
+  const int bone = doc_->heat_bone();
+  if (rig == heat_rig_ && bone == heat_bone_) return;
+  heat_rig_ = rig;
+  heat_bone_ = bone;
+  const int n = surface_vertex_capacity_;
+  if (n <= 0) return;
+  heat_data_.assign(static_cast<size_t>(n), 0.f);
+  if (rig && bone >= 0) {
+    const SkinWeights& w = rig->weights();
+    if (w.vertex_count() == n)
+      for (int v = 0; v < n; ++v)
+        for (int k = 0; k < w.influences; ++k)
+          if (w.bone(v, k) == bone) heat_data_[static_cast<size_t>(v)] += static_cast<float>(w.weight(v, k));
+  }
+  surface_wgt_.bind();
+  surface_wgt_.write(0, heat_data_.data(), n * static_cast<int>(sizeof(float)));
+  surface_wgt_.release();
+}
+
+void Viewport::draw_pseudo_mesh(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P) {
+  const Rig* rig = current_rig();
+  if (!rig) return;
+  if (rig != pseudo_rig_) {  // unique edges, once per rig
+    pseudo_rig_ = rig;
+    pseudo_edges_.clear();
+    const Triangles& F = rig->pseudo_mesh().mesh.F;
+    for (int f = 0; f < F.rows(); ++f)
+      for (int c = 0; c < 3; ++c) {
+        int a = F(f, c), b = F(f, (c + 1) % 3);
+        if (a > b) std::swap(a, b);
+        pseudo_edges_.emplace_back(a, b);
+      }
+    std::sort(pseudo_edges_.begin(), pseudo_edges_.end());
+    pseudo_edges_.erase(std::unique(pseudo_edges_.begin(), pseudo_edges_.end()), pseudo_edges_.end());
+  }
+  const Points& X = rig->posed_pseudo();
+  const int joints = doc_->joint_count();
+  pseudo_data_.resize(pseudo_edges_.size() * 14);
+  float* out = pseudo_data_.data();
+  for (const auto& [a, b] : pseudo_edges_) {
+    for (const int v : {a, b}) {
+      const bool centre = v < joints;  // joint centre vertices (the handles' candidates) in orange
+      *out++ = float(X(v, 0));
+      *out++ = float(X(v, 1));
+      *out++ = float(X(v, 2));
+      *out++ = centre ? 1.0f : 0.35f;
+      *out++ = centre ? 0.55f : 0.85f;
+      *out++ = centre ? 0.12f : 1.0f;
+      *out++ = 0.85f;
+    }
+  }
+  pseudo_vbo_.bind();
+  pseudo_vbo_.allocate(pseudo_data_.data(), static_cast<int>(pseudo_data_.size() * sizeof(float)));
+  pseudo_vbo_.release();
+  flat_prog_->bind();
+  set_matrix(*flat_prog_, this, "uView", V);
+  set_matrix(*flat_prog_, this, "uProjection", P);
+  flat_prog_->setUniformValue("uAlpha", 1.0f);
+  glDisable(GL_DEPTH_TEST);  // the pseudo mesh lies inside the surface: drawn over it
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
+  QOpenGLVertexArrayObject::Binder bind(&pseudo_vao_);
+  glDrawArrays(GL_LINES, 0, static_cast<int>(2 * pseudo_edges_.size()));
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+}
+
 void Viewport::paintGL() {
   QElapsedTimer t;
   t.start();
@@ -772,6 +881,7 @@ void Viewport::paintGL() {
   if (positions_dirty_) upload_surface_positions();
   if (skeleton_dirty_) rebuild_skeleton_geometry();
   if (ground_dirty_) rebuild_ground();
+  if (doc_->display().heat_map) upload_heat_weights();
 
   glClearColor(0.f, 0.f, 0.f, 1.f);
   glClearDepth(1.0);
@@ -798,6 +908,7 @@ void Viewport::paintGL() {
     draw_skeleton(V, P, false);
     if (surface && d.skeleton_in_front) draw_skeleton(V, P, true);
   }
+  if (d.show_pseudo_mesh) draw_pseudo_mesh(V, P);
   draw_axis_guide(V, P);
 
   stats_.draw_ms = t.nsecsElapsed() * 1e-6;

@@ -37,6 +37,8 @@ struct DisplaySettings {
   bool show_skeleton = true;      ///< K: bones and joints
   bool show_grid = true;          ///< G: ground grid
   bool skeleton_in_front = true;  ///< parts of the skeleton hidden by the surface are drawn faded on top
+  bool heat_map = false;          ///< H: surface coloured by the selected bone's skin weights (needs the rig)
+  bool show_pseudo_mesh = false;  ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
   bool operator==(const DisplaySettings&) const = default;
 };
 
@@ -153,6 +155,11 @@ class Document : public QObject {
   void toggle_wireframe();
   void toggle_skeleton();
   void toggle_grid();
+  void toggle_heat_map();     // H
+  void toggle_pseudo_mesh();  // P
+  /// The bone whose weights the heat map shows: the bone ending at the selected joint, for the root the
+  /// bone to its first child; -1 without a selection or skeleton.
+  int heat_bone() const;
   MouseMode mouse_mode() const { return mouse_mode_; }
   void set_mouse_mode(MouseMode m);
   void toggle_mouse_mode();   // M

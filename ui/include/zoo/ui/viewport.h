@@ -25,6 +25,10 @@
 #include "zoo/ui/picking.h"
 #include "zoo/ui/surface_buffers.h"
 
+namespace zoo {
+class Rig;
+}
+
 namespace zoo::ui {
 
 /// Loads the library's compiled-in resources (shaders, icon). Idempotent; Viewport and MainWindow call it.
@@ -113,6 +117,10 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void draw_wireframe(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
   void draw_skeleton(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P, bool hidden_pass);
   void draw_axis_guide(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
+  void draw_pseudo_mesh(const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
+  void upload_heat_weights();
+  /// The rig the document poses with, if it fits the current mesh and skeleton; nullptr otherwise.
+  const Rig* current_rig() const;
   void cancel_drag();
   void finish_drag();
   Vec3 scene_center(double* radius) const;
@@ -130,7 +138,9 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   QOpenGLBuffer surface_pos_{QOpenGLBuffer::VertexBuffer}, surface_nrm_{QOpenGLBuffer::VertexBuffer},
       surface_idx_{QOpenGLBuffer::IndexBuffer}, bones_vbo_{QOpenGLBuffer::VertexBuffer},
       joints_vbo_{QOpenGLBuffer::VertexBuffer}, ground_vbo_{QOpenGLBuffer::VertexBuffer},
-      lines_vbo_{QOpenGLBuffer::VertexBuffer};
+      lines_vbo_{QOpenGLBuffer::VertexBuffer}, surface_wgt_{QOpenGLBuffer::VertexBuffer},
+      pseudo_vbo_{QOpenGLBuffer::VertexBuffer};
+  QOpenGLVertexArrayObject pseudo_vao_;
   int surface_index_count_ = 0;
   int surface_vertex_capacity_ = 0;
   int bones_vertex_count_ = 0;
@@ -141,6 +151,14 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   SurfaceBuffers surface_cpu_;
   bool topology_dirty_ = true, positions_dirty_ = true, skeleton_dirty_ = true, ground_dirty_ = true;
   std::vector<float> bones_data_, joints_data_, lines_data_;
+  // heat map: the weights uploaded are those of (rig, bone); recomputed when either changes
+  std::vector<float> heat_data_;
+  const void* heat_rig_ = nullptr;
+  int heat_bone_ = -2;
+  // pseudo mesh wireframe: unique edges of the rig's pseudo mesh, (pos, colour) per line end
+  std::vector<std::pair<int, int>> pseudo_edges_;
+  const void* pseudo_rig_ = nullptr;
+  std::vector<float> pseudo_data_;
   // ground parameters
   float ground_spacing_ = 0.1f, ground_extent_ = 1.f;
   Eigen::Vector2f ground_center_{0, 0}, shadow_radius_{1, 1};
