@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
 
+#include "zoo/atomic_file.h"
 #include "zoo/error.h"
 
 namespace zoo {
@@ -66,29 +66,14 @@ VertexConstraints read_constraints(const std::string& path, int vertex_count) {
 void write_constraints(const std::string& path, const VertexConstraints& c) {
   if (c.target.rows() != static_cast<Eigen::Index>(c.index.size()) || !c.target.allFinite())
     throw InvalidInput(path + ": constraints to write are inconsistent or non-finite");
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw IoError(path + ": cannot write (" + tmp + ")");
-    out << "# vertex-index x y z (target position), one constrained vertex per line\n";
-    char buf[160];
-    for (size_t k = 0; k < c.index.size(); ++k) {
-      const auto r = static_cast<Eigen::Index>(k);
-      std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", c.index[k], c.target(r, 0), c.target(r, 1), c.target(r, 2));
-      out << buf;
-    }
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw IoError(path + ": write failed");
-    }
+  std::string text = "# vertex-index x y z (target position), one constrained vertex per line\n";
+  char buf[160];
+  for (size_t k = 0; k < c.index.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", c.index[k], c.target(r, 0), c.target(r, 1), c.target(r, 2));
+    text += buf;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw IoError(path + ": cannot replace the file: " + ec.message());
-  }
+  write_file_atomically(path, text);
 }
 
 }  // namespace zoo

@@ -1,5 +1,7 @@
 #include "zoo/mesh_io.h"
 
+#include "zoo/atomic_file.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -1043,7 +1045,7 @@ std::string format_ply(const Mesh& m, bool binary) {
   return s;
 }
 
-/// Writes `data` to a fresh temporary file beside `path`, then renames it onto `path`.
+/// Writes `data` to `path` atomically (zoo/atomic_file.h), with the messages the mesh writers promise.
 void write_atomically(const std::string& path, const std::string& data) {
   const fs::path target(path);
   fs::path dir = target.parent_path();
@@ -1051,39 +1053,7 @@ void write_atomically(const std::string& path, const std::string& data) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot write: directory '" + dir.string() + "' does not exist");
   if (fs::is_directory(target, ec)) throw IoError(path + ": cannot write: it is a directory");
-  static std::atomic<unsigned> counter{0};
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                  std::to_string(counter.fetch_add(1)))).string();
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);  // umask applies
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) throw IoError(path + ": cannot create a file in '" + dir.string() + "': " + std::strerror(errno));
-  auto fail = [&](const std::string& what, int err) {
-    if (fd >= 0) ::close(fd);
-    ::unlink(tmp.c_str());
-    throw IoError(path + ": " + what + ": " + std::strerror(err));
-  };
-  size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("write failed", errno);
-    }
-    if (n == 0) fail("write failed", EIO);
-    done += static_cast<size_t>(n);
-  }
-  // Keep the mode of a file being replaced (umask default for a new one).
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0) ::fchmod(fd, st.st_mode & 07777);
-  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) fail("sync failed", errno);
-  const int closed = ::close(fd);
-  fd = -1;
-  if (closed != 0) fail("close failed", errno);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot replace the file", errno);
+  write_file_atomically(path, data);
 }
 
 }  // namespace

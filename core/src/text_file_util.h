@@ -10,6 +10,7 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "zoo/atomic_file.h"
 #include "zoo/error.h"
 
 namespace zoo::detail {
@@ -27,30 +28,7 @@ inline std::string read_text_file(const std::string& path, const std::string& wh
 /// Writes `content` to a temporary file beside `path` and renames it onto `path` once complete, so a failed
 /// write never leaves a half-written file and an existing file stays intact. IoError on failure.
 inline void write_text_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  static std::atomic<unsigned> counter{0};
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" +
-                                                std::to_string(::getpid()) + "_" + std::to_string(++counter));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path + ": cannot create file (" + std::strerror(errno) + ")");
-    out << content;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw IoError(path + ": cannot write file");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ec2;
-    fs::remove(tmp, ec2);
-    throw IoError(path + ": cannot replace file (" + ec.message() + ")");
-  }
+  write_file_atomically(path, content);
 }
 
 }  // namespace zoo::detail
