@@ -98,8 +98,9 @@ struct BoneHeatStats {
 /// @param[in]  mesh      #V by 3 positions, #F by 3 triangles (validated with validate_mesh)
 /// @param[in]  skeleton  at least one bone, in mesh coordinates; bones numbered as in skeleton.h
 /// @param[in]  options   see BoneHeatOptions
-/// @param[in]  progress  called with stages "visibility", "factorising", "bone b/B"; returning false
-///                       cancels (throws Cancelled)
+/// @param[in]  progress  called on the calling thread with stages "visibility" (every 16k vertices),
+///                       "factorising", "bone b/B" (after each round of solves: 4 bones per thread) and
+///                       "done"; returning false cancels (throws Cancelled at that point)
 /// @param[out] stats     optional: counts and timings
 /// @return #V by K weights satisfying validate_skin_weights(w, #V, skeleton.bone_count())
 /// Throws InvalidInput for an invalid mesh, a skeleton without bones or options out of range;
