@@ -273,3 +273,70 @@ TEST(MainWindowRig, TheCancelButtonStopsABigBuildAndTheWindowStaysUsable) {
 
 }  // namespace
 }  // namespace zoo::ui
+
+namespace zoo::ui {
+namespace {
+
+TEST(SkeletonEditing, ExtrudeDeleteRenameAreUndoableAndRebuildTheRig) {
+  MainWindow w;
+  QStringList errors;
+  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
+  Document* doc = w.document();
+  QSignalSpy built(w.rig_builder(), &RigBuilder::finished);
+  test::load_pillar(*doc);
+  ASSERT_TRUE(built.wait(60000));
+  ASSERT_TRUE(w.has_rig());
+  const Skeleton rest = test::pillar_skeleton();
+
+  // E on the head: a child along spine → head, selected; one undo step; the rig is rebuilt for it.
+  doc->set_selected_joint(3);
+  doc->add_handle(3);
+  w.action("actionExtrudeJoint")->trigger();
+  ASSERT_EQ(doc->joint_count(), 6);
+  EXPECT_EQ(doc->selected_joint(), 5);
+  EXPECT_EQ(doc->skeleton().joint(5).name, "head.child");
+  EXPECT_EQ(doc->skeleton().joint(5).parent, 3);
+  EXPECT_TRUE(doc->skeleton().joint(5).position.isApprox(Vec3(0, 0, 2.9 + 0.45)));
+  EXPECT_TRUE(doc->handle_targets().empty());  // handles are cleared with a skeleton edit
+  EXPECT_FALSE(w.has_rig());
+  ASSERT_TRUE(built.wait(60000));
+  EXPECT_TRUE(w.has_rig());
+  EXPECT_EQ(doc->undo_stack()->undoText(), "Add joint 'head.child'");
+
+  // Delete the chest: head and arm go to the spine, indices shift down.
+  ASSERT_TRUE(doc->delete_joint(2));
+  ASSERT_EQ(doc->joint_count(), 5);
+  EXPECT_EQ(doc->skeleton().find("chest"), -1);
+  const int head = doc->skeleton().find("head"), arm = doc->skeleton().find("arm"), spine = doc->skeleton().find("spine");
+  EXPECT_EQ(doc->skeleton().joint(head).parent, spine);
+  EXPECT_EQ(doc->skeleton().joint(arm).parent, spine);
+  EXPECT_EQ(doc->skeleton().joint(doc->skeleton().find("head.child")).parent, head);
+  EXPECT_EQ(doc->selected_joint(), spine);
+
+  // Rename; a used or empty name is refused without an undo step.
+  const int steps = doc->undo_stack()->count();
+  EXPECT_FALSE(doc->rename_joint(head, "spine"));
+  EXPECT_FALSE(doc->rename_joint(head, "  "));
+  EXPECT_EQ(doc->undo_stack()->count(), steps);
+  ASSERT_TRUE(doc->rename_joint(head, "skull"));
+  EXPECT_EQ(doc->skeleton().joint(head).name, "skull");
+  // Delete without a selected joint does nothing.
+  EXPECT_FALSE(doc->delete_joint(-1));
+
+  // Undo everything: the pillar's skeleton and the handle come back.
+  doc->undo_stack()->undo();
+  doc->undo_stack()->undo();
+  doc->undo_stack()->undo();
+  ASSERT_EQ(doc->joint_count(), 5);
+  for (int j = 0; j < 5; ++j) {
+    EXPECT_EQ(doc->skeleton().joint(j).name, rest.joint(j).name);
+    EXPECT_EQ(doc->skeleton().joint(j).parent, rest.joint(j).parent);
+  }
+  EXPECT_TRUE(doc->is_handle(3));
+  ASSERT_TRUE(built.wait(60000));  // rebuilt for the restored skeleton
+  EXPECT_TRUE(w.has_rig());
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("\n").toStdString();
+}
+
+}  // namespace
+}  // namespace zoo::ui

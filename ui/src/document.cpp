@@ -241,6 +241,88 @@ void Document::import_skeleton_file(const QString& path) {
   set_skeleton(std::move(s), QFileInfo(path).absoluteFilePath());
 }
 
+void Document::push_skeleton_edit(Skeleton skeleton, const QString& text, int select) {
+  auto* cmd = new SetSkeleton(this, std::move(skeleton), skeleton_path_);
+  cmd->setText(text);
+  undo_->push(cmd);
+  set_selected_joint(select);
+}
+
+int Document::extrude_joint(int joint) {
+  if (!skeleton_ || joint < 0 || joint >= joint_count()) {
+    Q_EMIT message(tr("Select a joint first, then press E to add a child joint to it."));
+    return -1;
+  }
+  std::vector<Joint> joints = skeleton_->joints();
+  const Joint& from = joints[static_cast<size_t>(joint)];
+  Vec3 dir;
+  if (from.parent >= 0) {
+    dir = 0.5 * (from.position - joints[static_cast<size_t>(from.parent)].position);
+  } else {
+    const double size = has_mesh() ? (mesh_.V.colwise().maxCoeff() - mesh_.V.colwise().minCoeff()).norm() : 1.0;
+    dir = 0.1 * size * (up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY());
+  }
+  if (!dir.allFinite() || dir.norm() == 0) dir = Vec3(0, 0.1, 0);
+  std::string name = from.name + ".child";
+  for (int k = 2; skeleton_->find(name) >= 0; ++k) name = from.name + ".child" + std::to_string(k);
+  joints.push_back(Joint{name, from.position + dir, joint});
+  const int added = static_cast<int>(joints.size()) - 1;
+  push_skeleton_edit(Skeleton(std::move(joints)),
+                     tr("Add joint '%1'").arg(QString::fromStdString(name)), added);
+  return added;
+}
+
+bool Document::delete_joint(int joint) {
+  if (!skeleton_ || joint < 0 || joint >= joint_count()) {
+    Q_EMIT message(tr("Select a joint first, then press Delete to remove it."));
+    return false;
+  }
+  const std::vector<Joint>& old = skeleton_->joints();
+  const int parent = old[static_cast<size_t>(joint)].parent;
+  if (parent < 0 && skeleton_->children(joint).size() > 1) {
+    Q_EMIT message(tr("The root '%1' has several children: delete or reparent them first.")
+                       .arg(QString::fromStdString(old[static_cast<size_t>(joint)].name)));
+    return false;
+  }
+  if (old.size() <= 2) {
+    Q_EMIT message(tr("A skeleton needs at least one bone (two joints)."));
+    return false;
+  }
+  std::vector<Joint> joints;
+  for (int j = 0; j < static_cast<int>(old.size()); ++j) {
+    if (j == joint) continue;
+    Joint x = old[static_cast<size_t>(j)];
+    if (x.parent == joint) x.parent = parent;        // children go to the deleted joint's parent
+    if (x.parent > joint) --x.parent;                 // indices after the removed one shift down
+    joints.push_back(std::move(x));
+  }
+  const QString name = QString::fromStdString(old[static_cast<size_t>(joint)].name);
+  push_skeleton_edit(Skeleton(std::move(joints)), tr("Delete joint '%1'").arg(name),
+                     parent > joint ? parent - 1 : parent);
+  return true;
+}
+
+bool Document::rename_joint(int joint, const QString& name) {
+  if (!skeleton_ || joint < 0 || joint >= joint_count()) return false;
+  const std::string n = name.trimmed().toStdString();
+  if (n.empty() || n.find_first_of(" \t\r\n") != std::string::npos) {
+    Q_EMIT message(tr("A joint name must be non-empty and without spaces."));
+    return false;
+  }
+  const int other = skeleton_->find(n);
+  if (other == joint) return false;
+  if (other >= 0) {
+    Q_EMIT message(tr("There is already a joint named '%1'.").arg(QString::fromStdString(n)));
+    return false;
+  }
+  std::vector<Joint> joints = skeleton_->joints();
+  const QString old_name = QString::fromStdString(joints[static_cast<size_t>(joint)].name);
+  joints[static_cast<size_t>(joint)].name = n;
+  push_skeleton_edit(Skeleton(std::move(joints)), tr("Rename joint '%1' to '%2'").arg(old_name, QString::fromStdString(n)),
+                     joint);
+  return true;
+}
+
 bool Document::add_handle(int joint) {
   if (joint < 0 || joint >= joint_count()) {
     Q_EMIT message(tr("Select a joint first (click it), then press C to make it a control point."));

@@ -11,6 +11,8 @@
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QImageReader>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
@@ -320,6 +322,23 @@ void MainWindow::create_actions() {
   a->setStatusTip(tr("Fit the whole model in the view (F)"));
   connect(a, &QAction::triggered, this, key(Qt::Key_F));
 
+  a = make("actionExtrudeJoint", tr("Add &Child Joint"), QKeySequence(Qt::Key_E));
+  a->setStatusTip(tr("Extrude a child joint from the selected joint (the rig is rebuilt in the background)"));
+  connect(a, &QAction::triggered, this, key(Qt::Key_E));
+  a = make("actionDeleteJoint", tr("&Delete Joint"), QKeySequence(Qt::Key_Delete));
+  a->setStatusTip(tr("Delete the selected joint; its children go to its parent"));
+  connect(a, &QAction::triggered, this, key(Qt::Key_Delete));
+  a = make("actionRenameJoint", tr("Re&name Joint…"), QKeySequence(Qt::Key_F2));
+  a->setStatusTip(tr("Rename the selected joint"));
+  connect(a, &QAction::triggered, this, [this] {
+    const int j = doc_->selected_joint();
+    if (j < 0 || !doc_->has_skeleton()) return;
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Rename Joint"), tr("New name:"), QLineEdit::Normal,
+                                               QString::fromStdString(doc_->skeleton().joint(j).name), &ok);
+    if (ok) doc_->rename_joint(j, name);
+  });
+
   a = make("actionRebuildRig", tr("Re&build Rig"));
   a->setStatusTip(tr("Build the pseudo mesh and the skin weights again, in the background"));
   connect(a, &QAction::triggered, this, [this] { build_rig(true); });
@@ -355,6 +374,9 @@ void MainWindow::create_menus() {
   edit->addAction(action("actionRemoveHandle"));
   edit->addAction(action("actionClearSelection"));
   edit->addSeparator();
+  edit->addAction(action("actionExtrudeJoint"));
+  edit->addAction(action("actionDeleteJoint"));
+  edit->addAction(action("actionRenameJoint"));
   edit->addAction(action("actionRebuildRig"));
   edit->addSeparator();
   QMenu* up = edit->addMenu(tr("&Up Axis"));
@@ -480,6 +502,8 @@ void MainWindow::sync_from_document() {
   action("actionAddHandle")->setEnabled(sel >= 0 && !doc_->is_handle(sel));
   action("actionRemoveHandle")->setEnabled(sel >= 0 && doc_->is_handle(sel));
   action("actionImportSkeleton")->setEnabled(doc_->has_mesh());
+  for (const char* n : {"actionExtrudeJoint", "actionDeleteJoint", "actionRenameJoint"})
+    action(QLatin1String(n))->setEnabled(sel >= 0);
 }
 
 void MainWindow::update_title() {

@@ -187,6 +187,8 @@ bool Viewport::handle_key(int key, Qt::KeyboardModifiers modifiers) {
     case Qt::Key_B: doc_->toggle_surface(); return true;
     case Qt::Key_T: doc_->toggle_transparent(); return true;
     case Qt::Key_C: doc_->add_handle(doc_->selected_joint()); return true;
+    case Qt::Key_E: doc_->extrude_joint(doc_->selected_joint()); return true;
+    case Qt::Key_Delete: doc_->delete_joint(doc_->selected_joint()); return true;
     case Qt::Key_R: doc_->remove_handle(doc_->selected_joint()); return true;
     case Qt::Key_M: doc_->toggle_mouse_mode(); return true;
     case Qt::Key_X: doc_->toggle_axis(Axis::X); return true;

@@ -128,6 +128,18 @@ class Document : public QObject {
   void set_skeleton(std::optional<Skeleton> skeleton, const QString& source_path = {});
   /// Reads a skeleton file through the core and sets it. Throws zoo::Error; then nothing changes.
   void import_skeleton_file(const QString& path);
+  // Skeleton edits by hand: each is one undo step (the handles are cleared with it and come back on undo),
+  // and the editor rebuilds the rig in the background after it (skeletonChanged).
+  /// E: adds a child joint to `joint`, placed along the parent → joint direction (half the bone's length; a
+  /// tenth of the mesh's size from the root), named "<joint>.child" (made unique), and selects it. Returns
+  /// the new joint's index, or -1 (nothing pushed) without a valid joint.
+  int extrude_joint(int joint);
+  /// Delete: removes `joint`; its children go to its parent. The root can be deleted only when it has at
+  /// most one child (which becomes the root). Returns false (nothing pushed, message emitted) otherwise.
+  bool delete_joint(int joint);
+  /// Renames `joint`. Returns false (nothing pushed, message emitted) for an empty or already used name.
+  bool rename_joint(int joint, const QString& name);
+
   /// C: makes `joint` a handle held at its current posed position. Returns false (and pushes nothing) if it
   /// is out of range or already a handle.
   bool add_handle(int joint);
@@ -201,6 +213,7 @@ class Document : public QObject {
   void message(const QString& text);
 
  private:
+  void push_skeleton_edit(Skeleton skeleton, const QString& text, int select);
   void rebuild_engine();
   void solve_pose();
 
