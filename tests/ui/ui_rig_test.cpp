@@ -340,3 +340,49 @@ TEST(SkeletonEditing, ExtrudeDeleteRenameAreUndoableAndRebuildTheRig) {
 
 }  // namespace
 }  // namespace zoo::ui
+
+namespace zoo::ui {
+namespace {
+
+TEST(RigPoseEngine, DragFramesOnTheZooBear) {
+  // The zoo bear (~14k vertices): what one drag frame's solve costs (ARAP + fit + skinning), printed, not asserted.
+  ZOO_REQUIRE_ZOO_MESH("bear");
+  Document doc;
+  doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("bear")));
+  doc.set_pose_engine(std::make_unique<RigPoseEngine>(nullptr, true));
+  QElapsedTimer build;
+  build.start();
+  doc.import_skeleton_file(kBearSkeleton);
+  const double build_s = build.elapsed() / 1000.0;
+  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
+  ASSERT_TRUE(engine && engine->has_rig());
+  const int root = doc.skeleton().root();
+  int leaf = -1;
+  for (int j = 0; j < doc.joint_count(); ++j)
+    if (doc.skeleton().children(j).empty()) leaf = j;
+  ASSERT_GE(leaf, 0);
+  doc.add_handle(root);
+  doc.add_handle(leaf);
+  const Vec3 p = doc.skeleton().joint(leaf).position;
+  const double diag = (doc.mesh().V.colwise().maxCoeff() - doc.mesh().V.colwise().minCoeff()).norm();
+  const int frames = 30;
+  double solve = 0, arap = 0, fit = 0, skin = 0;
+  const int k = doc.begin_drag();
+  for (int i = 1; i <= frames; ++i) {
+    ASSERT_TRUE(doc.drag_handle(k, leaf, p + Vec3(0.1 * diag * i / frames, 0, 0)));
+    solve += doc.last_pose_stats().solve_ms;
+    arap += engine->last_rig_stats().arap_ms;
+    fit += engine->last_rig_stats().fit_ms;
+    skin += engine->last_rig_stats().skin_ms;
+  }
+  doc.end_drag();
+  ASSERT_TRUE(doc.posed_vertices().allFinite());
+  EXPECT_GT((doc.posed_vertices() - doc.mesh().V).rowwise().norm().maxCoeff(), 0.02 * diag);
+  std::printf("[ rig ] bear %d vertices, %d joints: rig built in %.2f s; drag frame solve %.2f ms "
+              "(ARAP %.2f, fit %.2f, skin %.2f) over %d frames\n",
+              doc.mesh().vertex_count(), doc.joint_count(), build_s, solve / frames, arap / frames, fit / frames,
+              skin / frames, frames);
+}
+
+}  // namespace
+}  // namespace zoo::ui
