@@ -170,13 +170,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double clamp_floor(const std::vector<double>& w) {
-  double sum = 0;
-  size_t count = 0;
-  for (double x : w)
-    if (x > 0) sum += x, ++count;
-  return count ? kClampRelativeFloor * sum / static_cast<double>(count) : 1e-8;
-}
 }  // namespace
 
 void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOptions& o) {
@@ -204,7 +197,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < 3; ++k) c[3 * f + k] = 0.5 * C(f, k);
     if (opt.weights == WeightPolicy::Clamped) {
-      const double fl = clamp_floor(c);
+      const double fl = clamped_weight_floor(c);
       for (double& x : c) x = std::max(x, fl);
     }
     tri_c.resize(nf);
@@ -266,7 +259,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
     if (opt.weights == WeightPolicy::Clamped) {
       std::vector<double> ws(m.size());
       for (size_t k = 0; k < m.size(); ++k) ws[k] = m[k].w;
-      const double fl = clamp_floor(ws);
+      const double fl = clamped_weight_floor(ws);
       for (E& x : m) x.w = std::max(x.w, fl);
     }
     adj_start.assign(n + 1, 0);

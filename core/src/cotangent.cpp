@@ -61,11 +61,9 @@ Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(cons
 Eigen::SparseMatrix<double> cotangent_laplacian(const Points& V, const Triangles& F, WeightPolicy policy) {
   std::vector<EdgeWeight> e = edge_weights(V, F);
   if (policy == WeightPolicy::Clamped) {
-    double sum = 0;
-    size_t count = 0;
-    for (const auto& x : e)
-      if (x.w > 0) sum += x.w, ++count;
-    const double floor = count ? kClampRelativeFloor * sum / static_cast<double>(count) : 1e-8;
+    std::vector<double> w(e.size());
+    for (size_t k = 0; k < e.size(); ++k) w[k] = e[k].w;
+    const double floor = clamped_weight_floor(w);
     for (auto& x : e) x.w = std::max(x.w, floor);
   }
   std::vector<Eigen::Triplet<double>> t;
@@ -79,6 +77,14 @@ Eigen::SparseMatrix<double> cotangent_laplacian(const Points& V, const Triangles
   Eigen::SparseMatrix<double> L(V.rows(), V.rows());
   L.setFromTriplets(t.begin(), t.end());
   return L;
+}
+
+double clamped_weight_floor(const std::vector<double>& weights) {
+  double sum = 0;
+  size_t count = 0;
+  for (double x : weights)
+    if (x > 0) sum += x, ++count;
+  return count ? kClampRelativeFloor * sum / static_cast<double>(count) : 1e-8;
 }
 
 double negative_cotangent_share(const Points& V, const Triangles& F) {

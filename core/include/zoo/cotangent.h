@@ -6,6 +6,7 @@
 // Every function here is finite on any input: a cotangent is computed as cos/sin with sin bounded away
 // from zero relative to the edge lengths (|cot| <= kMaxCot).
 #include <Eigen/SparseCore>
+#include <vector>
 
 #include "zoo/mesh.h"
 
@@ -21,11 +22,15 @@ Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(cons
 /// How negative weights are treated.
 enum class WeightPolicy {
   Raw,      ///< signed cotangent weights as they come (the textbook operator)
-  Clamped,  ///< each weight clamped below at a small positive floor (see clamp_floor)
+  Clamped,  ///< each weight clamped below at a small positive floor (see clamped_weight_floor)
 };
 
 /// Lower bound used by WeightPolicy::Clamped: `relative_floor` times the mean |w| of all positive weights.
 constexpr double kClampRelativeFloor = 1e-3;
+
+/// The floor of WeightPolicy::Clamped for a set of weights: kClampRelativeFloor times the mean of the
+/// positive ones (1e-8 if none is positive).
+double clamped_weight_floor(const std::vector<double>& weights);
 
 /// Symmetric #V by #V cotangent Laplacian L = D − W in the positive semi-definite convention:
 /// L_ij = −w_ij for edges, L_ii = Σ_j w_ij. Edge weight w_ij = ½ Σ cot of the angles opposite edge ij
