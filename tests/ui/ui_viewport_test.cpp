@@ -379,8 +379,10 @@ TEST_F(ViewportTest, HeatMapColoursTheSelectedBonesWeightsAndPShowsThePseudoMesh
 }
 
 TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
-  // ~51k vertices, a deforming engine, 40 drag frames, each repainted synchronously. Reported, not asserted:
-  // Xvfb uses Mesa's software rasteriser, so the draw part says little about a real GPU.
+  // ~51k vertices, a deforming engine, 40 drag frames, each rendered synchronously. Reported, not asserted:
+  // Xvfb uses Mesa's software rasteriser, so the draw part says little about a real GPU. Each frame is
+  // rendered with grabFramebuffer(), which always calls paintGL(); repaint() does not promise that (on the
+  // CI machine it painted only 11 of 40 frames).
   Mesh sphere = make_sphere(1.0, 160, 320);
   for (int v = 0; v < sphere.vertex_count(); ++v) sphere.V(v, 2) = 1.5 * (sphere.V(v, 2) + 1.0);
   doc()->reset_to_mesh(sphere, QString(), UpAxis::Z);
@@ -398,7 +400,7 @@ TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
   const int k = doc()->begin_drag();
   for (int i = 1; i <= frames; ++i) {
     doc()->drag_handle(k, 3, Vec3(0.01 * i, 0, 2.9));
-    view()->repaint();
+    (void)render();
     prepare += view()->frame_stats().prepare_ms;
     upload += view()->frame_stats().upload_ms;
     draw += view()->frame_stats().draw_ms;
