@@ -11,7 +11,7 @@
 
 #include "zoo/error.h"
 
-#ifdef __AVX2__
+#if defined(__AVX2__) && defined(__FMA__)
 #include <immintrin.h>
 #endif
 
@@ -157,6 +157,7 @@ struct ArapSolver::Impl {
   std::vector<Eigen::Vector3d> tri_g;  // 3 per triangle
   RowPoints b, xfix;
   Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> y;  // padded to 4: one AVX register per row
+  std::vector<double> y2, y1;  // large meshes: x, y interleaved and z alone, one core each (global_step)
 
   void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
   void factor(const std::vector<int>& c);
@@ -388,6 +389,8 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
     for (int k = 0; k < nfree; ++k) perm[k] = ldlt.permutationP().indices()[k];
   }
   y.setZero(nfree, 4);
+  y2.assign(parallel ? 2 * static_cast<size_t>(nfree) : 0, 0.0);
+  y1.assign(parallel ? static_cast<size_t>(nfree) : 0, 0.0);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
   precompute_ms = ms_since(t0);
 }
@@ -443,6 +446,113 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterni
   return std::max(E, 0.0);  // exact arithmetic gives E >= 0; clip rounding noise
 }
 
+namespace {
+// ---------------------------------------------------------------------------------------------------------
+// Back-substitution kernels of the LDLᵀ factor (strictly lower L in CSC, 1/D), on rows of W interleaved lanes
+// (W right-hand sides solved at once). Every lane computes exactly the same fused multiply-adds in the same
+// order whatever W is, so a coordinate gets identical bits from the 4-, 2- and 1-lane kernels.
+// The backward pass (a dot product per column) keeps two partial sums, even and odd entries, so that the
+// FMA latency chain is half as long.
+// ---------------------------------------------------------------------------------------------------------
+#if defined(__AVX2__) && defined(__FMA__)
+struct Lanes4 {
+  static constexpr int W = 4;
+  using T = __m256d;
+  static T load(const double* p) { return _mm256_loadu_pd(p); }
+  static void store(double* p, T v) { _mm256_storeu_pd(p, v); }
+  static T set1(double a) { return _mm256_set1_pd(a); }
+  static T zero() { return _mm256_setzero_pd(); }
+  static T fnmadd(T a, T b, T c) { return _mm256_fnmadd_pd(a, b, c); }  // c − a b, one rounding
+  static T add(T a, T b) { return _mm256_add_pd(a, b); }
+  static T mul(T a, T b) { return _mm256_mul_pd(a, b); }
+};
+struct Lanes2 {
+  static constexpr int W = 2;
+  using T = __m128d;
+  static T load(const double* p) { return _mm_loadu_pd(p); }
+  static void store(double* p, T v) { _mm_storeu_pd(p, v); }
+  static T set1(double a) { return _mm_set1_pd(a); }
+  static T zero() { return _mm_setzero_pd(); }
+  static T fnmadd(T a, T b, T c) { return _mm_fnmadd_pd(a, b, c); }
+  static T add(T a, T b) { return _mm_add_pd(a, b); }
+  static T mul(T a, T b) { return _mm_mul_pd(a, b); }
+};
+#else
+template <int N>
+struct LanesN {
+  static constexpr int W = N;
+  struct T {
+    double v[N];
+  };
+  static T load(const double* p) {
+    T t;
+    for (int k = 0; k < N; ++k) t.v[k] = p[k];
+    return t;
+  }
+  static void store(double* p, T t) {
+    for (int k = 0; k < N; ++k) p[k] = t.v[k];
+  }
+  static T set1(double a) {
+    T t;
+    for (int k = 0; k < N; ++k) t.v[k] = a;
+    return t;
+  }
+  static T zero() { return set1(0.0); }
+  static T fnmadd(T a, T b, T c) {
+    for (int k = 0; k < N; ++k) c.v[k] = std::fma(-a.v[k], b.v[k], c.v[k]);
+    return c;
+  }
+  static T add(T a, T b) {
+    for (int k = 0; k < N; ++k) a.v[k] += b.v[k];
+    return a;
+  }
+  static T mul(T a, T b) {
+    for (int k = 0; k < N; ++k) a.v[k] *= b.v[k];
+    return a;
+  }
+};
+using Lanes4 = LanesN<4>;
+using Lanes2 = LanesN<2>;
+#endif
+struct Lanes1 {
+  static constexpr int W = 1;
+  using T = double;
+  static T load(const double* p) { return *p; }
+  static void store(double* p, T v) { *p = v; }
+  static T set1(double a) { return a; }
+  static T zero() { return 0.0; }
+  static T fnmadd(T a, T b, T c) { return std::fma(-a, b, c); }
+  static T add(T a, T b) { return a + b; }
+  static T mul(T a, T b) { return a * b; }
+};
+
+template <class V>
+void ldlt_solve(double* __restrict Y, int n, const int* __restrict Lp, const int* __restrict Li,
+                const double* __restrict Lx, const double* __restrict Dinv) {
+  constexpr int W = V::W;
+  for (int j = 0; j < n; ++j) {  // forward: L u = y (column-oriented scatter)
+    const typename V::T yj = V::load(Y + W * j);
+    for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
+      double* yi = Y + W * Li[p];
+      V::store(yi, V::fnmadd(V::set1(Lx[p]), yj, V::load(yi)));
+    }
+  }
+  for (int j = 0; j < n; ++j) V::store(Y + W * j, V::mul(V::load(Y + W * j), V::set1(Dinv[j])));
+  for (int j = n - 1; j >= 0; --j) {  // backward: Lᵀ z = u (column-oriented gather)
+    typename V::T even = V::load(Y + W * j), odd = V::zero();
+    int p = Lp[j];
+    const int end = Lp[j + 1];
+    for (; p + 1 < end; p += 2) {
+      even = V::fnmadd(V::set1(Lx[p]), V::load(Y + W * Li[p]), even);
+      odd = V::fnmadd(V::set1(Lx[p + 1]), V::load(Y + W * Li[p + 1]), odd);
+    }
+    if (p < end) even = V::fnmadd(V::set1(Lx[p]), V::load(Y + W * Li[p]), even);
+    V::store(Y + W * j, V::add(even, odd));
+  }
+}
+
+}  // namespace
+
 void ArapSolver::Impl::global_step(Points& P) {
   const int nfree = static_cast<int>(free_vertices.size());
   if (nfree == 0) return;
@@ -480,46 +590,32 @@ void ArapSolver::Impl::global_step(Points& P) {
     for (int p = lfc_start[r]; p < lfc_start[r + 1]; ++p) acc -= lfc_val[p] * xfix.row(lfc_col[p]);
     y.row(perm[r]).head<3>() = acc;
   }
-  // Fused solve of L D Lᵀ z = y for the three coordinates in one pass over the factor (rows padded to 4).
-  double* __restrict Y = y.data();
-  const int* __restrict Lpp = Lp.data();
-  const int* __restrict Lip = Li.data();
-  const double* __restrict Lxp = Lx.data();
-#ifdef __AVX2__
-  for (int j = 0; j < nfree; ++j) {  // forward: L u = y (column-oriented scatter)
-    const __m256d yj = _mm256_loadu_pd(Y + 4 * j);
-    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p) {
-      double* yi = Y + 4 * Lip[p];
-      _mm256_storeu_pd(yi, _mm256_fnmadd_pd(_mm256_set1_pd(Lxp[p]), yj, _mm256_loadu_pd(yi)));
+  // Solve L D Lᵀ z = y for the three coordinates. Small meshes: one fused pass over the factor, 4 lanes
+  // (x, y, z, padding). Large meshes: the pass is bound by the per-entry loads and stores, not by their width,
+  // so the two cores each make a pass of their own: one solves x and y (2 lanes), the other z (1 lane), in
+  // separate arrays (no shared cache lines). Every lane does the same fused multiply-adds in the same order
+  // (ldlt_solve below), so both paths give the same bits whatever the thread count.
+  if (!parallel) {
+    ldlt_solve<Lanes4>(y.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
+  } else {
+    for (int j = 0; j < nfree; ++j) {
+      y2[2 * j] = y(j, 0);
+      y2[2 * j + 1] = y(j, 1);
+      y1[j] = y(j, 2);
+    }
+#pragma omp parallel sections
+    {
+#pragma omp section
+      ldlt_solve<Lanes2>(y2.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
+#pragma omp section
+      ldlt_solve<Lanes1>(y1.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
+    }
+    for (int j = 0; j < nfree; ++j) {
+      y(j, 0) = y2[2 * j];
+      y(j, 1) = y2[2 * j + 1];
+      y(j, 2) = y1[j];
     }
   }
-  for (int j = 0; j < nfree; ++j) _mm256_storeu_pd(Y + 4 * j, _mm256_mul_pd(_mm256_loadu_pd(Y + 4 * j), _mm256_set1_pd(Dinv[j])));
-  for (int j = nfree - 1; j >= 0; --j) {  // backward: Lᵀ z = u (column-oriented gather)
-    __m256d acc = _mm256_loadu_pd(Y + 4 * j);
-    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p)
-      acc = _mm256_fnmadd_pd(_mm256_set1_pd(Lxp[p]), _mm256_loadu_pd(Y + 4 * Lip[p]), acc);
-    _mm256_storeu_pd(Y + 4 * j, acc);
-  }
-#else
-  for (int j = 0; j < nfree; ++j) {
-    const double* yj = Y + 4 * j;
-    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p) {
-      double* yi = Y + 4 * Lip[p];
-      const double l = Lxp[p];
-      for (int k = 0; k < 4; ++k) yi[k] -= l * yj[k];
-    }
-  }
-  for (int j = 0; j < nfree; ++j)
-    for (int k = 0; k < 4; ++k) Y[4 * j + k] *= Dinv[j];
-  for (int j = nfree - 1; j >= 0; --j) {
-    double* yj = Y + 4 * j;
-    for (int p = Lpp[j]; p < Lpp[j + 1]; ++p) {
-      const double* yi = Y + 4 * Lip[p];
-      const double l = Lxp[p];
-      for (int k = 0; k < 4; ++k) yj[k] -= l * yi[k];
-    }
-  }
-#endif
   for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]).head<3>();
 }
 

@@ -193,6 +193,29 @@ TEST_P(ArapEnergies, WarmStartAndRefactoringAgreeWithAFreshSolve) {
   EXPECT_LE(more.energy.back(), more.energy.front());
 }
 
+TEST_P(ArapEnergies, TheTwoCoreBackSubstitutionGivesTheSameBitsAsTheFusedOne) {
+  // Large meshes solve x, y on one core and z on the other (2- and 1-lane kernels), small ones all three in
+  // one 4-lane pass; parallel_threshold picks the path. Same fused multiply-adds in the same order: same bits.
+  Tube t;
+  std::vector<int> handles = t.ring(0);
+  const std::vector<int> top = t.ring(t.rings);
+  handles.insert(handles.end(), top.begin(), top.end());
+  Points targets = gather(t.mesh.V, handles);
+  for (size_t k = t.segments; k < handles.size(); ++k) targets.row(static_cast<Eigen::Index>(k)) += Eigen::RowVector3d(1.0, 0.5, -0.3);
+  ArapOptions serial, split;
+  serial.energy = split.energy = GetParam();
+  serial.parallel_threshold = 1 << 30;
+  split.parallel_threshold = 0;
+  ArapSolver a, b;
+  a.precompute(t.mesh.V, t.mesh.F, handles, serial);
+  b.precompute(t.mesh.V, t.mesh.F, handles, split);
+  Points Pa = t.mesh.V, Pb = t.mesh.V;
+  a.solve(targets, Pa, 15, 0.0);
+  b.solve(targets, Pb, 15, 0.0);
+  EXPECT_GT((Pa - t.mesh.V).cwiseAbs().maxCoeff(), 0.1);  // it did deform
+  EXPECT_EQ((Pa - Pb).cwiseAbs().maxCoeff(), 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothEnergies, ArapEnergies, ::testing::Values(ArapEnergy::Spokes, ArapEnergy::SpokesAndRims),
                          [](const auto& info) { return info.param == ArapEnergy::Spokes ? "Spokes" : "SpokesAndRims"; });
 

@@ -88,9 +88,14 @@ void RigBuilder::start_job(std::function<Rig(const ProgressCallback&)> make_rig)
       auto rig = std::make_shared<Rig>(make_rig(cb));
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (job->cancel) throw Cancelled();
-      deliver([rig, seconds](RigBuilder& b) {
+      // cancel() runs on the GUI thread, as this delivery does: a build cancelled after it ended (its
+      // result already queued) still reports cancelled, never a rig the caller no longer wants.
+      deliver([rig, seconds, job](RigBuilder& b) {
         b.running_ = false;
-        Q_EMIT b.finished(rig, seconds);
+        if (job->cancel)
+          Q_EMIT b.cancelled();
+        else
+          Q_EMIT b.finished(rig, seconds);
       });
     } catch (const Cancelled&) {
       deliver([](RigBuilder& b) {
