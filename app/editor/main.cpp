@@ -2,7 +2,7 @@
 //
 //   zooworld [FILE] [--skeleton SKELETON]
 //   zooworld --screenshot OUT.png [--size WxH] [--skeleton SKELETON] [--handles NAME,NAME...]
-//            [--select NAME] [--wireframe] [--transparent] [--no-surface] [--window] FILE
+//            [--select NAME] [--wireframe] [--transparent] [--no-surface] [--view YAW,PITCH] [--window] FILE
 //
 // --screenshot renders one frame of the 3D view (or, with --window, the whole main window) into a PNG and
 // exits: for tests and for the README's pictures.
@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -98,6 +99,15 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
   }
   for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
   view->frame_all(true);
+  if (args.isSet("view")) {  // orbit angles in degrees about the up axis / above the horizon, then refit
+    const QStringList yp = args.value("view").split(',');
+    bool ok1 = false, ok2 = false;
+    const double yaw = yp.size() == 2 ? yp[0].toDouble(&ok1) : 0, pitch = yp.size() == 2 ? yp[1].toDouble(&ok2) : 0;
+    if (!ok1 || !ok2 || !std::isfinite(yaw) || !(std::abs(pitch) < 90))
+      return fail(QStringLiteral("--view '%1': expected YAW,PITCH in degrees with |PITCH| < 90, e.g. 90,15").arg(args.value("view")));
+    view->camera().set_orbit(yaw, pitch);
+    view->frame_all(false);
+  }
   const QImage img = window ? window->grab().toImage() : view->grabFramebuffer();
   if (!view->gl_ready()) return fail(QStringLiteral("no usable OpenGL: %1").arg(view->gl_info()));
   if (img.isNull()) return fail(QStringLiteral("rendering produced no image"));
@@ -132,6 +142,7 @@ int main(int argc, char** argv) {
       {QStringLiteral("handles"), QStringLiteral("Screenshot: make these joints control points."), QStringLiteral("names")},
       {QStringLiteral("select"), QStringLiteral("Screenshot: select this joint."), QStringLiteral("name")},
       {QStringLiteral("window"), QStringLiteral("Screenshot: the whole main window instead of the 3D view.")},
+      {QStringLiteral("view"), QStringLiteral("Screenshot: camera orbit angles in degrees (yaw about the up axis, pitch)."), QStringLiteral("yaw,pitch")},
   });
   args.process(app);
   const QStringList pos = args.positionalArguments();
