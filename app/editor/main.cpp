@@ -2,7 +2,7 @@
 //
 //   zooworld [FILE] [--skeleton SKELETON]
 //   zooworld --screenshot OUT.png [--size WxH] [--skeleton SKELETON] [--handles NAME,NAME...]
-//            [--select NAME] [--wireframe] [--transparent] [--no-surface] [--window] FILE
+//            [--select NAME] [--frame N] [--wireframe] [--transparent] [--no-surface] [--window] FILE
 //
 // --screenshot renders one frame of the 3D view (or, with --window, the whole main window) into a PNG and
 // exits: for tests and for the README's pictures.
@@ -74,6 +74,12 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
     if (args.isSet("handles"))
       for (const QString& name : args.value("handles").split(',', Qt::SkipEmptyParts)) doc.add_handle(joint_by_name(doc, name));
     if (args.isSet("select")) doc.set_selected_joint(joint_by_name(doc, args.value("select")));
+    if (args.isSet("frame")) {  // the animation's frame N, posed as bake() does (the playhead at rest)
+      bool ok = false;
+      const int f = args.value("frame").toInt(&ok);
+      if (!ok) return fail(QStringLiteral("--frame '%1': expected a frame number").arg(args.value("frame")));
+      doc.set_current_frame(f, /*exact=*/true);
+    }
   } catch (const zoo::Error& e) {
     return fail(QString::fromStdString(e.what()));
   }
@@ -132,6 +138,7 @@ int main(int argc, char** argv) {
       {QStringLiteral("handles"), QStringLiteral("Screenshot: make these joints control points."), QStringLiteral("names")},
       {QStringLiteral("select"), QStringLiteral("Screenshot: select this joint."), QStringLiteral("name")},
       {QStringLiteral("window"), QStringLiteral("Screenshot: the whole main window instead of the 3D view.")},
+      {QStringLiteral("frame"), QStringLiteral("Screenshot: show this frame of the project's animation."), QStringLiteral("N")},
   });
   args.process(app);
   const QStringList pos = args.positionalArguments();

@@ -9,6 +9,9 @@ namespace zoo::ui {
 HandleTargets ChangeHandleTargets::get_value() const { return doc_->handle_targets(); }
 void ChangeHandleTargets::set_value(const HandleTargets& value) { doc_->apply_handle_targets(value); }
 
+AnimationClip ChangeClip::get_value() const { return doc_->clip(); }
+void ChangeClip::set_value(const AnimationClip& value) { doc_->apply_clip(value); }
+
 ChangeUpAxis::ChangeUpAxis(Document* doc, UpAxis up)
     : ChangeValue(doc, kChangeUpAxisId,
                   QCoreApplication::translate("zoo::ui", "Set up axis to %1").arg(up == UpAxis::Y ? "Y" : "Z"), up) {}

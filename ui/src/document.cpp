@@ -43,7 +43,8 @@ void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
   if (!engine) engine = make_default_pose_engine();
   engine_ = std::move(engine);
   rebuild_engine();
-  solve_pose();
+  // An animated document shows its current frame as bake() poses it; otherwise the targets' pose.
+  solve_current(!clip_.tracks.empty());
   Q_EMIT poseChanged(true);
 }
 
@@ -62,6 +63,7 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   targets_.clear();
   selected_ = -1;
   current_drag_ = 0;
+  reset_animation(std::nullopt);
   rebuild_engine();
   solve_pose();
   undo_->setClean();
@@ -72,6 +74,9 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   Q_EMIT poseChanged(true);
   Q_EMIT selectionChanged(-1);
   Q_EMIT upAxisChanged();
+  Q_EMIT clipChanged();
+  Q_EMIT currentFrameChanged(frame_);
+  Q_EMIT keySelectionChanged();
   Q_EMIT modifiedChanged(false);
 }
 
@@ -91,6 +96,7 @@ void Document::clear() {
   targets_.clear();
   selected_ = -1;
   current_drag_ = 0;
+  reset_animation(std::nullopt);
   rebuild_engine();
   solve_pose();
   undo_->setClean();
@@ -100,6 +106,9 @@ void Document::clear() {
   Q_EMIT handlesChanged();
   Q_EMIT poseChanged(true);
   Q_EMIT selectionChanged(-1);
+  Q_EMIT clipChanged();
+  Q_EMIT currentFrameChanged(frame_);
+  Q_EMIT keySelectionChanged();
   Q_EMIT modifiedChanged(false);
 }
 
@@ -133,6 +142,8 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
     if (j < 0) continue;  // load_project already refused unknown joints
     targets[j] = h.target ? *h.target : p.skeleton.joint(j).position;
   }
+  // The animation (ParseError naming the JSON pointer; nothing changed yet).
+  std::optional<AnimationClip> clip = project_animation(p, path.toStdString());
   if (warnings) *warnings = report.warnings;
 
   reset_to_mesh(std::move(m), QString::fromStdString(p.mesh_path), p.up);
@@ -140,10 +151,15 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
   targets_ = std::move(targets);
   project_ = std::move(p);
+  reset_animation(std::move(clip));
+  evaluate_tracked_targets();
   rebuild_engine();
   solve_pose();
   undo_->setClean();
   Q_EMIT documentReset();
+  Q_EMIT clipChanged();
+  Q_EMIT currentFrameChanged(frame_);
+  Q_EMIT keySelectionChanged();
   Q_EMIT skeletonChanged();
   Q_EMIT handlesChanged();
   Q_EMIT poseChanged(true);
@@ -177,6 +193,7 @@ Project Document::to_project(const Rig* rig) const {
     if ((target - skeleton_->joint(j).position).norm() > 0) h.target = target;
     p.handles.push_back(std::move(h));
   }
+  set_project_animation(p, clip_);
   return p;
 }
 
@@ -509,7 +526,7 @@ void Document::solve_pose() {
   if (posed_joints_.rows() != joint_count()) posed_joints_.resize(joint_count(), 3);
   if (posed_vertices_.rows() != mesh_.vertex_count()) posed_vertices_ = mesh_.V;
   engine_->set_interactive(current_drag_ != 0);  // warm start only inside a drag
-  last_stats_ = engine_->solve(targets_, posed_joints_, posed_vertices_);
+  last_stats_ = engine_->solve(clip_.tracks.empty() ? targets_ : posing_targets(), posed_joints_, posed_vertices_);
   // No NaN reaches the screen: an engine that produced one is reset to rest for that part.
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   if (last_stats_.surface_changed && !posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;

@@ -5,6 +5,7 @@
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFile>
@@ -37,6 +38,7 @@
 #include "zoo/ui/app_icon.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
+#include "zoo/ui/timeline.h"
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_pose_engine.h"
@@ -90,6 +92,15 @@ MainWindow::MainWindow(QWidget* parent)
   setWindowIcon(app_icon());
   setCentralWidget(viewport_);
   addDockWidget(Qt::RightDockWidgetArea, joints_);
+  // The timeline in a bottom dock (object names: the dock layout persists in window/state).
+  timeline_ = new TimelinePanel(doc_, this);
+  timeline_dock_ = new QDockWidget(tr("Timeline"), this);
+  timeline_dock_->setObjectName(QStringLiteral("TimelineDock"));
+  timeline_dock_->setWidget(timeline_);
+  addDockWidget(Qt::BottomDockWidgetArea, timeline_dock_);
+  connect(timeline_, &TimelinePanel::statusText, this, [this](const QString& text) {
+    if (timeline_->is_playing() || timeline_->dropped_frames() > 0) statusBar()->showMessage(text, 3000);
+  });
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
@@ -402,6 +413,9 @@ void MainWindow::create_menus() {
   view->addSeparator();
   QAction* dock = joints_->toggleViewAction();
   dock->setText(tr("Skeleton &Panel"));
+  view->addAction(dock);
+  dock = timeline_dock_->toggleViewAction();
+  dock->setText(tr("&Timeline"));
   view->addAction(dock);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));

@@ -41,24 +41,7 @@ void RigPoseEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, const Pr
   }
 }
 
-PoseStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PoseStats st;
-  if (!rig_) {  // follow handles until the rig is there
-    if (joints.rows() == rest_joints_.rows()) {
-      joints = rest_joints_;
-      for (const auto& [j, p] : targets)
-        if (j >= 0 && j < joints.rows()) joints.row(j) = p.transpose();
-    }
-    if (surface_dirty_ && surface.rows() == rest_surface_.rows()) {
-      surface = rest_surface_;
-      surface_dirty_ = false;
-      st.surface_changed = true;
-    }
-    st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return st;
-  }
-
+void RigPoseEngine::sync_handles(const HandleTargets& targets) {
   // The handle set: a refactorisation only when it changed.
   const std::vector<int>& jv = rig_->pseudo_mesh().joint_vertex;
   bool same = handle_joints_.size() == targets.size();
@@ -86,6 +69,62 @@ PoseStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Poi
     for (const auto& [j, p] : targets)
       if (j >= 0 && j < static_cast<int>(jv.size())) targets_.row(i++) = p.transpose();
   }
+}
+
+PoseStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+                                          const HandleTargets& targets, Points& joints, Points& surface) {
+  if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
+  const auto t0 = std::chrono::steady_clock::now();
+  // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their
+  // current target"): a 0-iteration pose puts the handles exactly at the targets without solving.
+  sync_handles(handles);
+  // Only tracks the rig can place (a renamed or deleted joint's track stays in the clip, unused).
+  AnimationClip usable = clip;
+  usable.tracks.clear();
+  const int pseudo_n = static_cast<int>(rig_->pseudo_mesh().mesh.V.rows());
+  for (const AnimationTrack& t : clip.tracks) {
+    const bool ok = t.joint.empty() ? (t.pseudo_vertex >= 0 && t.pseudo_vertex < pseudo_n)
+                                    : rig_->skeleton().find(t.joint) >= 0;
+    if (ok) usable.tracks.push_back(t);
+  }
+  PoseStats st;
+  try {
+    rig_->pose(targets_, 0);
+    bake(*rig_, usable, frame, frame);
+  } catch (const Error&) {
+    // An invalid clip or target (the document validates its edits; belt and braces): the rest pose.
+    rig_->reset_pose();
+  }
+  // bake() may have added tracked joints to the rig's handles: the next solve() sets them again.
+  if (rig_->handles().size() != handle_joints_.size()) handle_joints_.assign(1, -2);
+  if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
+  if (surface.rows() == rig_->posed_surface().rows()) {
+    surface = rig_->posed_surface();
+    st.surface_changed = true;
+  }
+  st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+PoseStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PoseStats st;
+  if (!rig_) {  // follow handles until the rig is there
+    if (joints.rows() == rest_joints_.rows()) {
+      joints = rest_joints_;
+      for (const auto& [j, p] : targets)
+        if (j >= 0 && j < joints.rows()) joints.row(j) = p.transpose();
+    }
+    if (surface_dirty_ && surface.rows() == rest_surface_.rows()) {
+      surface = rest_surface_;
+      surface_dirty_ = false;
+      st.surface_changed = true;
+    }
+    st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return st;
+  }
+
+  sync_handles(targets);
 
   int iterations = -1;
   if (!interactive_) {

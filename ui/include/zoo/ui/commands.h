@@ -8,6 +8,7 @@
 #include <QUndoCommand>
 #include <optional>
 
+#include "zoo/animation.h"
 #include "zoo/skeleton.h"
 #include "zoo/ui/pose_engine.h"
 
@@ -19,6 +20,7 @@ class Document;
 enum CommandId : int {
   kChangeHandleTargetsId = 1001,
   kChangeUpAxisId = 1002,
+  kChangeClipId = 1003,
 };
 
 template <typename T>
@@ -87,6 +89,17 @@ class ChangeUpAxis final : public ChangeValue<UpAxis> {
  protected:
   UpAxis get_value() const override;
   void set_value(const UpAxis& value) override;
+};
+
+/// Changes the animation clip: every key / track / timing edit of the timeline (a key drag merged).
+class ChangeClip final : public ChangeValue<AnimationClip> {
+ public:
+  ChangeClip(Document* doc, const QString& text, AnimationClip clip, int merge_key = 0)
+      : ChangeValue(doc, kChangeClipId, text, std::move(clip), merge_key) {}
+
+ protected:
+  AnimationClip get_value() const override;
+  void set_value(const AnimationClip& value) override;
 };
 
 /// Sets or removes the skeleton (Import skeleton…); the handles are cleared with it and come back on undo.

@@ -8,12 +8,21 @@
 //  - data (undoable, marks the document modified): the skeleton, the handle set and the handle targets
 //    (that is, the pose). The rest mesh is the document's identity: a new mesh is a new document.
 //  - view state (not undoable, never marks it modified): selection, display settings, mouse mode, axis
-//    constraint.
+//    constraint, the timeline's current frame and its key selection.
+//
+// Animation: the document owns one AnimationClip (zoo/animation.h; saved in the project's "animation"
+// object). Setting the current frame poses the document at that frame: every tracked handle takes the clip's
+// value there, untracked handles stay (no undo command, not modified). Posing "exactly" goes through
+// PoseEngine::solve_clip_frame (zoo::bake(), the CLI's and the exporters' pose); scrubbing and playback pose
+// with the interactive (warm-started) solve and ask for the exact pose when the playhead comes to rest.
 #include <QObject>
 #include <QString>
 #include <memory>
 #include <optional>
+#include <set>
+#include <vector>
 
+#include "zoo/animation.h"
 #include "zoo/mesh.h"
 #include "zoo/project.h"
 #include "zoo/skeleton.h"
@@ -41,6 +50,17 @@ struct DisplaySettings {
   bool show_pseudo_mesh = false;  ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
   bool operator==(const DisplaySettings&) const = default;
 };
+
+/// One key of the clip: track index (AnimationClip::tracks) and the key's frame. Key selections are sets of these.
+struct KeyRef {
+  int track = -1;
+  double frame = 0;
+  auto operator<=>(const KeyRef&) const = default;
+};
+using KeySelection = std::set<KeyRef>;
+
+/// The clip of a new document: 24 fps, frames 0..47, no tracks.
+AnimationClip default_clip();
 
 QString to_string(MouseMode m);
 QString to_string(Axis a);
@@ -70,7 +90,9 @@ class Document : public QObject {
   const QString& skeleton_path() const { return skeleton_path_; }
   int joint_count() const { return skeleton_ ? skeleton_->joint_count() : 0; }
 
-  /// Handle joint → target (mesh coordinates). The keys are the handles ("control points").
+  /// Handle joint → target (mesh coordinates). The keys are the handles ("control points"). A joint the clip
+  /// tracks but that is not a handle is posed at the clip's value all the same (as bake() does), but is not
+  /// in this map: make it a handle (C) to key it.
   const HandleTargets& handle_targets() const { return targets_; }
   bool is_handle(int joint) const { return targets_.count(joint) > 0; }
 
@@ -183,6 +205,51 @@ class Document : public QObject {
   /// Project data, undoable: the up axis (grid plane, camera orbit axis, exporters' conversion).
   void set_up_axis(UpAxis up);
 
+  // ---- animation (clip data: undoable; current frame and key selection: view state) ------------------
+  const AnimationClip& clip() const { return clip_; }
+  /// Index of the track of `joint` (by name), or -1.
+  int track_of_joint(int joint) const;
+  /// The joint a track animates, or -1 (a pseudo-vertex track, or a joint this skeleton lacks).
+  int joint_of_track(int track) const;
+  int current_frame() const { return frame_; }
+  /// Moves the playhead (clamped to the clip's range) and poses that frame: `exact` through
+  /// PoseEngine::solve_clip_frame (as bake() does; the playhead at rest), otherwise the interactive solve
+  /// (scrubbing, playback). Not undoable, does not mark the document modified.
+  void set_current_frame(int frame, bool exact = true);
+  /// Poses the current frame again, exactly (scrub released, playback paused).
+  void pose_current_frame_exactly() { pose_frame(true); }
+  /// The nearest key frame (any track; the selected handle's track when it has one) after / before the
+  /// current frame, or nullopt.
+  std::optional<int> adjacent_key_frame(bool next) const;
+
+  /// Sets fps and frame range (one undo step). False (message, nothing pushed) for fps <= 0 or first > last.
+  bool set_clip_timing(double fps, int first_frame, int last_frame);
+  /// I / Shift+I: keys the selected handle (all handles) at the current frame with its current target,
+  /// creating its track. False (message) when there is no such handle.
+  bool insert_key(bool all_handles);
+  /// Delete: removes the selected keys (one undo step). Returns how many.
+  int delete_selected_keys();
+  /// A key drag: begin_key_drag() hands out a merge key; every move_selected_keys of the drag merges into one
+  /// undo step; end_key_drag() poses the frame exactly.
+  int begin_key_drag();
+  void end_key_drag();
+  /// Moves the selected keys by `delta` frames (the selection follows). False (message, nothing pushed) when
+  /// a key would land on an unselected key of its track.
+  bool move_selected_keys(int delta, int merge_key = 0);
+  /// Ctrl+C: remembers the selected keys (joint names, frames relative to the earliest one).
+  int copy_selected_keys();
+  bool has_copied_keys() const { return !clipboard_.empty(); }
+  /// Ctrl+V: the copied keys at the current frame (replacing keys there; tracks created), selected. One step.
+  bool paste_keys();
+  /// Sets the interpolation of the selected keys (one undo step). False when none is selected.
+  bool set_selected_keys_interpolation(Interpolation interpolation);
+  /// Generic: replaces the clip (one undo step, merged with the previous one if `merge_key` != 0 equals its
+  /// key). Throws InvalidInput (nothing pushed) for an invalid clip.
+  void change_clip(AnimationClip clip, const QString& text, int merge_key = 0);
+
+  const KeySelection& selected_keys() const { return key_selection_; }
+  void set_selected_keys(KeySelection keys);
+
   QUndoStack* undo_stack() const { return undo_; }
   bool is_modified() const;
 
@@ -191,6 +258,7 @@ class Document : public QObject {
   void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
                       const HandleTargets& targets);
   void apply_up_axis(UpAxis up);
+  void apply_clip(const AnimationClip& clip);
 
  Q_SIGNALS:
   /// Everything changed (new mesh / cleared): views rebuild all their state and frame the scene.
@@ -211,8 +279,22 @@ class Document : public QObject {
   void projectPathChanged(const QString& path);
   /// Text for the status bar ("joint 'head' is not a control point: press C first").
   void message(const QString& text);
+  /// The clip's data changed (keys, tracks, fps, range).
+  void clipChanged();
+  void currentFrameChanged(int frame);
+  void keySelectionChanged();
 
  private:
+  /// Tracked handles take the clip's values at the current frame; then a solve (see set_current_frame).
+  void pose_frame(bool exact);
+  /// Tracked handles' targets := the clip's values at the current frame (no signal).
+  void evaluate_tracked_targets();
+  /// solve_pose(), or with `exact` PoseEngine::solve_clip_frame at the current frame (no signal).
+  void solve_current(bool exact);
+  /// The targets the engine poses: the handles plus the joints the clip tracks that are not handles (at the
+  /// clip's values at the current frame; bake() poses them too).
+  HandleTargets posing_targets() const;
+  void reset_animation(std::optional<AnimationClip> clip);
   void push_skeleton_edit(Skeleton skeleton, const QString& text, int select);
   void rebuild_engine();
   void solve_pose();
@@ -237,6 +319,17 @@ class Document : public QObject {
   Axis axis_ = Axis::None;
   int next_drag_key_ = 1;
   int current_drag_ = 0;
+
+  AnimationClip clip_ = default_clip();
+  int frame_ = 0;
+  KeySelection key_selection_;
+  int current_key_drag_ = 0;
+  struct CopiedKey {
+    std::string joint;
+    double offset = 0;
+    AnimationKey key;
+  };
+  std::vector<CopiedKey> clipboard_;
 };
 
 }  // namespace zoo::ui

@@ -26,12 +26,15 @@ namespace zoo {
 class Rig;
 }
 
+class QDockWidget;
+
 namespace zoo::ui {
 
 class Document;
 class Viewport;
 class JointTreePanel;
 class RigBuilder;
+class TimelinePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -43,6 +46,8 @@ class MainWindow : public QMainWindow {
   Document* document() const { return doc_; }
   Viewport* viewport() const { return viewport_; }
   JointTreePanel* joint_panel() const { return joints_; }
+  /// The timeline / dope sheet in the bottom dock ("TimelineDock").
+  TimelinePanel* timeline() const { return timeline_; }
 
   /// Opens a mesh (a new document) or imports a skeleton file (.txt, .out), by extension. On an error
   /// shows it (see set_error_handler) and returns false; the document is unchanged.
@@ -129,6 +134,8 @@ class MainWindow : public QMainWindow {
   Document* doc_;
   Viewport* viewport_;
   JointTreePanel* joints_;
+  TimelinePanel* timeline_ = nullptr;
+  QDockWidget* timeline_dock_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QActionGroup* mode_group_ = nullptr;
   QActionGroup* axis_group_ = nullptr;

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 
+#include "zoo/animation.h"
 #include "zoo/mesh.h"
 #include "zoo/progress.h"
 #include "zoo/skeleton.h"
@@ -50,6 +51,23 @@ class PoseEngine {
   /// previous pose (warm start); false (undo, redo, new handles) asks for a pose that depends on the targets
   /// only, not on what was solved before.
   virtual void set_interactive(bool interactive) {}
+
+  /// Poses frame `frame` of `clip` exactly as zoo::bake() does (the same pose as `zooworld-cli pose --frame`
+  /// and every exporter): called when the timeline's playhead comes to rest, never during a drag (it may
+  /// pose every frame from the clip's first one).
+  /// @param[in]  clip     the document's clip (tracks naming joints the engine does not know are ignored)
+  /// @param[in]  frame    the frame to pose
+  /// @param[in]  handles  the document's handles and their targets at that frame (tracked ones evaluated):
+  ///                      the project's handle set, where the untracked handles are held
+  /// @param[in]  targets  `handles` plus the tracked joints that are not handles, at the clip's values:
+  ///                      what solve() gets for this frame
+  /// @param[out] joints, surface  as solve()
+  /// The default (engines without a baking pipeline) solves `targets` from scratch (non-interactive).
+  virtual PoseStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+                                     const HandleTargets& targets, Points& joints, Points& surface) {
+    set_interactive(false);
+    return solve(targets, joints, surface);
+  }
 };
 
 /// The stand-in engine: handles sit at their targets, every other joint at rest, the surface at rest.

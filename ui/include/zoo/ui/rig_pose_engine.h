@@ -34,6 +34,12 @@ class RigPoseEngine final : public PoseEngine {
   void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
   PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
   void set_interactive(bool interactive) override { interactive_ = interactive; }
+  /// zoo::bake(rig, clip, frame, frame) on the installed rig (its handle set: the `handles`' joints, held
+  /// at their targets, then every other tracked joint in track order, as rig_from_project + bake), so the frame is bit-for-bit the one the CLI and the exporters
+  /// bake; without a rig, the default (a cold solve of `targets`). The clip's tracks naming joints this
+  /// skeleton lacks, and pseudo-vertex tracks outside the pseudo mesh, are left out.
+  PoseStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+                             const HandleTargets& targets, Points& joints, Points& surface) override;
 
   bool has_rig() const { return rig_ != nullptr; }
   /// The rig in use, or nullptr.
@@ -55,6 +61,9 @@ class RigPoseEngine final : public PoseEngine {
   std::vector<int> handle_joints_;  // joints of rig_->handles(), same order
   Points targets_;                  // #handles by 3, reused between frames
   zoo::PoseStats rig_stats_;
+
+  /// Makes the rig's handles the joints of `targets` (only when they changed) and fills targets_.
+  void sync_handles(const HandleTargets& targets);
 };
 
 /// True if `rig` was built for exactly this mesh (positions and triangles) and skeleton (names, parents,
