@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
@@ -407,6 +408,10 @@ TEST(Timeline, TheMainWindowDocksTheTimelineAndItsKeysDoNotClash) {
   ASSERT_NE(dock, nullptr);
   EXPECT_EQ(w.dockWidgetArea(dock), Qt::BottomDockWidgetArea);
   EXPECT_EQ(dock->widget(), w.timeline());
+  auto* menu = w.findChild<QMenu*>("menuAnimation");  // Edit ▸ Animation: the keys work with the dock hidden
+  ASSERT_NE(menu, nullptr);
+  EXPECT_EQ(menu->actions().size(), 5);
+  EXPECT_TRUE(w.actions().contains(w.timeline()->findChild<QAction*>("actionPlayPause")));
   // No two window-wide actions share a shortcut.
   std::map<QString, QString> seen;
   for (QAction* a : w.findChildren<QAction*>()) {

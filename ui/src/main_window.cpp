@@ -418,6 +418,15 @@ void MainWindow::create_menus() {
   dock->setText(tr("&Timeline"));
   view->addAction(dock);
 
+  // The timeline's window-wide keys, also here so they work while its dock is hidden (Edit ▸ Animation).
+  QMenu* anim = edit->addMenu(tr("&Animation"));
+  anim->setObjectName(QStringLiteral("menuAnimation"));
+  for (const char* n : {"actionPlayPause", "actionInsertKey", "actionInsertKeyAll", "actionPreviousKey", "actionNextKey"})
+    if (auto* a = timeline_->findChild<QAction*>(QLatin1String(n))) {
+      anim->addAction(a);
+      addAction(a);
+    }
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(action("actionShortcuts"));
   help->addAction(action("actionAbout"));
