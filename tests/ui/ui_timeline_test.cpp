@@ -13,6 +13,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 #include <cmath>
 #include <map>
@@ -369,6 +370,32 @@ TEST(Timeline, ClickingADiamondSelectsItAndDraggingMovesItAsOneStep) {
   QTest::mousePress(view, Qt::LeftButton, {}, QPoint(static_cast<int>(view->frame_to_x(30)), 5));
   QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(static_cast<int>(view->frame_to_x(30)), 5));
   EXPECT_EQ(s.doc.current_frame(), 30);
+}
+
+TEST(Timeline, TheRightClickMenuSetsTheInterpolationOfTheKeyUnderTheMouse) {
+  Scene s;
+  s.key_head(10, s.head_rest() + Vec3(0.1, 0, 0));
+  s.doc.set_selected_keys({});
+  TimelinePanel panel(&s.doc);
+  panel.resize(900, 220);
+  panel.show();
+  TimelineView* view = panel.view();
+  const QPoint at10 = view->key_position(0, 10);
+  QStringList entries;
+  QTimer::singleShot(50, [&] {  // the menu is modal: pick "Constant" from inside its event loop
+    auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+    if (!menu) return;
+    for (QAction* a : menu->actions()) {
+      entries << a->text();
+      if (a->text().contains("Constant")) a->trigger();
+    }
+    menu->close();
+  });
+  QContextMenuEvent ev(QContextMenuEvent::Mouse, at10, view->mapToGlobal(at10));
+  QApplication::sendEvent(view, &ev);
+  ASSERT_FALSE(entries.isEmpty()) << "no context menu";
+  EXPECT_EQ(s.doc.selected_keys(), KeySelection({{0, 10.0}}));  // the key under the mouse got selected
+  EXPECT_EQ(s.head_track()->keys[0].interpolation, Interpolation::Constant);
 }
 
 TEST(Timeline, PanelControlsEditTheClipAndTheShortcutsExist) {

@@ -139,6 +139,7 @@ std::optional<KeyRef> TimelineView::key_at(const QPoint& pos) const {
     if (r.track < 0) continue;
     for (const AnimationKey& k : c.tracks[static_cast<size_t>(r.track)].keys) {
       const QPoint p = key_position(r.track, k.frame);
+      if (p.x() <= kLabelWidth || p.x() >= width()) continue;  // outside the shown range: not drawn, not hit
       const int d = std::max(std::abs(p.x() - pos.x()), std::abs(p.y() - pos.y()));
       if (d <= best_d) {
         best_d = d;
@@ -207,7 +208,9 @@ void TimelineView::paintEvent(QPaintEvent*) {
     }
   }
 
-  // Keys.
+  // Keys (those outside the clip's range are clipped: they stay in the clip, evaluated before / after it).
+  p.save();
+  p.setClipRect(QRect(kLabelWidth + 1, kRulerHeight, width() - kLabelWidth - 1, height() - kRulerHeight));
   const KeySelection& sel = doc_->selected_keys();
   for (const Row& r : rows_) {
     if (r.track < 0) continue;
@@ -219,6 +222,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
       p.drawPath(key_shape(k.interpolation, pos));
     }
   }
+  p.restore();
 
   // Current-frame cursor, with its number in the ruler.
   const double cx = frame_to_x(doc_->current_frame());
