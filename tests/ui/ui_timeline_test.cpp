@@ -513,5 +513,34 @@ TEST(Animation, AFrameAtRestIsThePoseBakeGivesOnTheSameRig) {
   EXPECT_LT((J.row(head).transpose() - *doc.clip().find_joint("head")->evaluate(9)).norm(), 1e-12);
 }
 
+TEST(Animation, BearWalkAtRestInTheEditorIsTheFrameTheCliBakes) {
+  // bear_walk.zoo has no control points: its six tracked joints are posed by the clip alone (bake() adds
+  // them to the handles in track order), in the editor as in `zooworld-cli pose --frame`.
+  ZOO_REQUIRE_ZOO_MESH("bear");
+  const QString path = QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/bear_walk.zoo");
+  Document doc;
+  doc.open_project_file(path);
+  ASSERT_TRUE(doc.base_project().has_value());
+  ASSERT_EQ(doc.clip().tracks.size(), 6u);
+  EXPECT_TRUE(doc.handle_targets().empty());
+  doc.set_pose_engine(std::make_unique<RigPoseEngine>(std::make_shared<Rig>(rig_from_project(*doc.base_project()))));
+  TimelinePanel panel(&doc);
+  panel.resize(900, 260);
+  EXPECT_EQ(static_cast<int>(panel.view()->rows().size()), 6);  // one row per tracked joint
+  for (int f = 0; f <= 14; ++f) doc.set_current_frame(f, /*exact=*/false);  // scrub ...
+  doc.pose_current_frame_exactly();                                          // ... and let go at 14
+  Rig rig = rig_from_project(*doc.base_project());
+  BakeOptions bo;
+  bo.keep_surfaces = true;
+  const BakedClip baked = bake(rig, doc.clip(), 14, 14, bo);
+  const double d = (doc.posed_vertices() - baked.surfaces.at(0)).cwiseAbs().maxCoeff();
+  std::printf("bear_walk frame 14: editor vs bake max |d| = %.3g\n", d);
+  EXPECT_LE(d, 1e-12);
+  // A tracked joint that is not a control point follows the clip while scrubbing too.
+  const int foot = doc.skeleton().find("foot.L");
+  doc.set_current_frame(6, /*exact=*/false);
+  EXPECT_LT((doc.posed_joints().row(foot).transpose() - *doc.clip().find_joint("foot.L")->evaluate(6)).norm(), 1e-6);
+}
+
 }  // namespace
 }  // namespace zoo::ui
