@@ -2,7 +2,8 @@
 //
 //   zooworld [FILE] [--skeleton SKELETON]
 //   zooworld --screenshot OUT.png [--size WxH] [--skeleton SKELETON] [--handles NAME,NAME...]
-//            [--select NAME] [--wireframe] [--transparent] [--no-surface] [--view YAW,PITCH] [--window] FILE
+//            [--select NAME] [--frame N] [--wireframe] [--transparent] [--no-surface] [--view YAW,PITCH]
+//            [--window] FILE
 //
 // --screenshot renders one frame of the 3D view (or, with --window, the whole main window) into a PNG and
 // exits: for tests and for the README's pictures.
@@ -75,6 +76,12 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
     if (args.isSet("handles"))
       for (const QString& name : args.value("handles").split(',', Qt::SkipEmptyParts)) doc.add_handle(joint_by_name(doc, name));
     if (args.isSet("select")) doc.set_selected_joint(joint_by_name(doc, args.value("select")));
+    if (args.isSet("frame")) {  // the animation's frame N, posed as bake() does (the playhead at rest)
+      bool ok = false;
+      const int f = args.value("frame").toInt(&ok);
+      if (!ok) return fail(QStringLiteral("--frame '%1': expected a frame number").arg(args.value("frame")));
+      doc.set_current_frame(f, /*exact=*/true);
+    }
   } catch (const zoo::Error& e) {
     return fail(QString::fromStdString(e.what()));
   }
@@ -143,6 +150,7 @@ int main(int argc, char** argv) {
       {QStringLiteral("select"), QStringLiteral("Screenshot: select this joint."), QStringLiteral("name")},
       {QStringLiteral("window"), QStringLiteral("Screenshot: the whole main window instead of the 3D view.")},
       {QStringLiteral("view"), QStringLiteral("Screenshot: camera orbit angles in degrees (yaw about the up axis, pitch)."), QStringLiteral("yaw,pitch")},
+      {QStringLiteral("frame"), QStringLiteral("Screenshot: show this frame of the project's animation."), QStringLiteral("N")},
   });
   args.process(app);
   const QStringList pos = args.positionalArguments();
