@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "embree_scene.h"
 #include "zoo/cotangent.h"
 #include "zoo/error.h"
 
@@ -57,41 +58,15 @@ void occluded_filter(const RTCFilterFunctionNArguments* args) {
 
 class Occluder {
  public:
-  // Builds a scene of the mesh triangles (in float, relative to `origin`). ok() is false if Embree fails.
-  Occluder(const Points& V, const Triangles& F, const Vec3& origin) : origin_(origin) {
-    device_ = rtcNewDevice(nullptr);
-    if (!device_) return;
-    scene_ = rtcNewScene(device_);
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
-    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                           3 * sizeof(float), static_cast<size_t>(V.rows())));
-    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                              3 * sizeof(unsigned), static_cast<size_t>(F.rows())));
-    if (!vb || !ib) {
-      rtcReleaseGeometry(g);
-      return;
-    }
-    for (Eigen::Index i = 0; i < V.rows(); ++i)
-      for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(V(i, k) - origin_[k]);
-    for (Eigen::Index f = 0; f < F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) ib[3 * f + k] = static_cast<unsigned>(F(f, k));
-    rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
-    rtcSetGeometryUserData(g, const_cast<int*>(F.data()));
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene_, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(scene_);
-    ok_ = rtcGetDeviceError(device_) == RTC_ERROR_NONE;
-  }
-  ~Occluder() {
-    if (scene_) rtcReleaseScene(scene_);
-    if (device_) rtcReleaseDevice(device_);
-  }
-  Occluder(const Occluder&) = delete;
-  Occluder& operator=(const Occluder&) = delete;
-  bool ok() const { return ok_; }
+  // Builds a scene of the mesh triangles (embree_scene.h, shared with the ray caster) with the filter that
+  // ignores a ray's own vertex. ok() is false if Embree fails.
+  Occluder(const Points& V, const Triangles& F, const Vec3& origin)
+      : scene_(V, F, origin, [&F](RTCGeometry g) {
+          rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
+          rtcSetGeometryUserData(g, const_cast<int*>(F.data()));
+        }),
+        origin_(origin) {}
+  bool ok() const { return scene_.ok(); }
 
   // True if the segment from mesh vertex `vertex` at `from` to `to` crosses no triangle (other than those
   // around the vertex). `eps` is trimmed off both ends.
@@ -115,15 +90,13 @@ class Occluder {
     ray.mask = 0xFFFFFFFFu;
     ray.id = 0;
     ray.flags = 0;
-    rtcOccluded1(scene_, &vc.ctx, &ray);
+    rtcOccluded1(scene_.scene(), &vc.ctx, &ray);
     return ray.tfar >= 0.f;  // set to -inf when occluded
   }
 
  private:
+  detail::EmbreeScene scene_;
   Vec3 origin_;
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
-  bool ok_ = false;
 };
 
 // ---- the factor, packed for multi-right-hand-side solves ------------------------------------------------
