@@ -29,6 +29,9 @@ gtest_discover_tests(ui_rig_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFOR
 zoo_ui_test(ui_project_test 1)
 gtest_discover_tests(ui_project_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 
+zoo_ui_test(ui_skeleton_edit_test 1)
+gtest_discover_tests(ui_skeleton_edit_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+
 # One ctest entry for the whole binary: a single X server for all its tests.
 zoo_ui_test(ui_viewport_test 0)
 add_test(NAME ui_viewport_test

@@ -60,12 +60,15 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   skeleton_.reset();
   skeleton_path_.clear();
   targets_.clear();
+  pseudo_ = {};
+  skeleton_drag_moved_ = false;
   selected_ = -1;
   current_drag_ = 0;
   rebuild_engine();
   solve_pose();
   undo_->setClean();
   Q_EMIT documentReset();
+  Q_EMIT pseudoEditsChanged();
   Q_EMIT meshChanged();
   Q_EMIT skeletonChanged();
   Q_EMIT handlesChanged();
@@ -89,12 +92,15 @@ void Document::clear() {
   skeleton_.reset();
   skeleton_path_.clear();
   targets_.clear();
+  pseudo_ = {};
+  skeleton_drag_moved_ = false;
   selected_ = -1;
   current_drag_ = 0;
   rebuild_engine();
   solve_pose();
   undo_->setClean();
   Q_EMIT documentReset();
+  Q_EMIT pseudoEditsChanged();
   Q_EMIT meshChanged();
   Q_EMIT skeletonChanged();
   Q_EMIT handlesChanged();
@@ -139,11 +145,15 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   project_path_ = QFileInfo(path).absoluteFilePath();
   if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
   targets_ = std::move(targets);
+  pseudo_.delta = p.pseudo_delta;
+  pseudo_.bone_delta = p.bone_delta;
+  pseudo_.offsets = p.pseudo_offsets;
   project_ = std::move(p);
   rebuild_engine();
   solve_pose();
   undo_->setClean();
   Q_EMIT documentReset();
+  Q_EMIT pseudoEditsChanged();
   Q_EMIT skeletonChanged();
   Q_EMIT handlesChanged();
   Q_EMIT poseChanged(true);
@@ -169,6 +179,13 @@ Project Document::to_project(const Rig* rig) const {
     }
     p.skeleton = *skeleton_;
     if (!stale_weights_reason(p, mesh_).empty()) p.weights.reset();
+  }
+  // The document's pseudo edits win over what a (possibly older) rig says: they are what the user sees.
+  {
+    const Project r = rig_project();
+    p.pseudo_delta = r.pseudo_delta;
+    p.bone_delta = r.bone_delta;
+    p.pseudo_offsets = r.pseudo_offsets;
   }
   p.handles.clear();
   for (const auto& [j, target] : targets_) {
@@ -369,7 +386,13 @@ bool Document::drag_handle(int drag_key, int joint, const Vec3& target) {
   return true;
 }
 
-void Document::end_drag() { current_drag_ = 0; }
+void Document::end_drag() {
+  current_drag_ = 0;
+  if (skeleton_drag_moved_) {
+    skeleton_drag_moved_ = false;
+    Q_EMIT skeletonDragFinished();
+  }
+}
 
 void Document::change_handle_targets(HandleTargets targets, const QString& text, int merge_key) {
   undo_->push(new ChangeHandleTargets(this, text, std::move(targets), merge_key));
@@ -458,6 +481,149 @@ void Document::set_axis(Axis a) {
 }
 
 void Document::toggle_axis(Axis a) { set_axis(axis_ == a ? Axis::None : a); }
+
+// ==== skeleton edit mode and pseudo-mesh editing (issue 4, deliverables 5 and 6) =========================
+
+void Document::set_edit_mode(bool on) {
+  if (on == edit_mode_) return;
+  edit_mode_ = on;
+  Q_EMIT editModeChanged(on);
+}
+
+void Document::toggle_edit_mode() { set_edit_mode(!edit_mode_); }
+
+void Document::set_snap_to_volume(bool on) {
+  if (on == snap_) return;
+  snap_ = on;
+  Q_EMIT snapToVolumeChanged(on);
+}
+
+bool Document::move_joint(int drag_key, int joint, const Vec3& position) {
+  if (!skeleton_ || joint < 0 || joint >= joint_count() || !position.allFinite()) return false;
+  std::vector<Joint> joints = skeleton_->joints();
+  if (joints[static_cast<size_t>(joint)].position == position) return true;
+  joints[static_cast<size_t>(joint)].position = position;
+  // Set before the push: skeletonChanged handlers see that a drag is running and wait for its end.
+  if (drag_key != 0 && drag_key == current_drag_) skeleton_drag_moved_ = true;
+  auto* cmd = new SetSkeleton(this, Skeleton(std::move(joints)), skeleton_path_, drag_key);
+  cmd->setText(tr("Move joint '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)));
+  undo_->push(cmd);
+  set_selected_joint(joint);
+  return true;
+}
+
+bool Document::set_joint_parent(int joint, int parent) {
+  if (!skeleton_ || joint < 0 || joint >= joint_count()) {
+    Q_EMIT message(tr("Select a joint first, then choose its new parent."));
+    return false;
+  }
+  const QString name = QString::fromStdString(skeleton_->joint(joint).name);
+  if (parent < 0 || parent >= joint_count()) {
+    Q_EMIT message(tr("Joint '%1' cannot become a second root: a skeleton has exactly one root.").arg(name));
+    return false;
+  }
+  const QString pname = QString::fromStdString(skeleton_->joint(parent).name);
+  if (skeleton_->joint(joint).parent < 0) {
+    Q_EMIT message(tr("'%1' is the root: it has no parent to change (reparent its children instead).").arg(name));
+    return false;
+  }
+  if (skeleton_->joint(joint).parent == parent) return false;
+  for (int a = parent; a >= 0; a = skeleton_->joint(a).parent)
+    if (a == joint) {
+      Q_EMIT message(parent == joint ? tr("Joint '%1' cannot be its own parent.").arg(name)
+                                     : tr("'%1' is below '%2' in the tree: making it the parent would be a cycle.")
+                                           .arg(pname, name));
+      return false;
+    }
+  std::vector<Joint> joints = skeleton_->joints();
+  joints[static_cast<size_t>(joint)].parent = parent;
+  push_skeleton_edit(Skeleton(std::move(joints)), tr("Set parent of '%1' to '%2'").arg(name, pname), joint);
+  return true;
+}
+
+void Document::export_skeleton_file(const QString& path) const {
+  if (!skeleton_) throw InvalidInput("export skeleton: the document has no skeleton");
+  write_skeleton(path.toStdString(), *skeleton_);  // atomic: temporary file + rename
+}
+
+bool Document::set_pseudo_delta(double delta) {
+  if (!(delta >= 0) || !std::isfinite(delta)) {
+    Q_EMIT message(tr("The pseudo-mesh δ must be a finite number ≥ 0 (0: automatic)."));
+    return false;
+  }
+  if (delta == pseudo_.delta) return false;
+  PseudoEdits e = pseudo_;
+  e.delta = delta;
+  change_pseudo_edits(std::move(e), delta == 0 ? tr("Set pseudo-mesh δ to auto")
+                                               : tr("Set pseudo-mesh δ to %1").arg(delta));
+  return true;
+}
+
+bool Document::set_bone_delta(int bone, std::optional<double> delta) {
+  if (!skeleton_ || bone < 0 || bone >= skeleton_->bone_count()) {
+    Q_EMIT message(tr("Select a joint that ends a bone to set the bone's δ."));
+    return false;
+  }
+  if (delta && (!(*delta > 0) || !std::isfinite(*delta))) {
+    Q_EMIT message(tr("A bone's δ must be a finite number > 0."));
+    return false;
+  }
+  const std::string name = skeleton_->joint(skeleton_->bone(bone).child_joint).name;
+  PseudoEdits e = pseudo_;
+  if (delta)
+    e.bone_delta[name] = *delta;
+  else
+    e.bone_delta.erase(name);
+  if (e == pseudo_) return false;
+  change_pseudo_edits(std::move(e), delta ? tr("Set δ of bone '%1' to %2").arg(QString::fromStdString(name)).arg(*delta)
+                                          : tr("Reset δ of bone '%1'").arg(QString::fromStdString(name)));
+  return true;
+}
+
+bool Document::drag_pseudo_vertex(int drag_key, int vertex, const Vec3& offset) {
+  if (vertex < 0 || !offset.allFinite()) return false;
+  PseudoEdits e = pseudo_;
+  if (offset.isZero())
+    e.offsets.erase(vertex);
+  else
+    e.offsets[vertex] = offset;
+  change_pseudo_edits(std::move(e), tr("Move pseudo-mesh vertex %1").arg(vertex), drag_key);
+  return true;
+}
+
+bool Document::reset_pseudo_offsets() {
+  if (pseudo_.offsets.empty()) return false;
+  PseudoEdits e = pseudo_;
+  e.offsets.clear();
+  change_pseudo_edits(std::move(e), tr("Reset pseudo-mesh vertex offsets"));
+  return true;
+}
+
+void Document::change_pseudo_edits(PseudoEdits edits, const QString& text, int merge_key) {
+  undo_->push(new ChangePseudoEdits(this, text, std::move(edits), merge_key));
+}
+
+void Document::apply_pseudo_edits(const PseudoEdits& edits, bool notify) {
+  pseudo_ = edits;
+  if (notify) Q_EMIT pseudoEditsChanged();
+}
+
+Project Document::rig_project() const {
+  Project p = project_ ? *project_ : Project{};
+  p.mesh_path = mesh_path_.toStdString();
+  p.up = up_;
+  p.handles.clear();
+  p.skeleton = skeleton_ ? *skeleton_ : Skeleton{};
+  p.pseudo_delta = pseudo_.delta;
+  p.bone_delta.clear();
+  for (const auto& [name, d] : pseudo_.bone_delta) {
+    const int j = skeleton_ ? skeleton_->find(name) : -1;
+    if (j >= 0 && skeleton_->bone_of_joint(j) >= 0) p.bone_delta[name] = d;
+  }
+  p.pseudo_offsets = pseudo_.offsets;
+  if (p.weights && (!skeleton_ || !stale_weights_reason(p, mesh_).empty())) p.weights.reset();
+  return p;
+}
 
 // ---- raw writers (undo commands only) --------------------------------------------------------------------
 

@@ -1,5 +1,6 @@
 #include "zoo/ui/joint_tree.h"
 
+#include <QDropEvent>
 #include <QHeaderView>
 #include <QMenu>
 #include <QStandardItemModel>
@@ -28,6 +29,13 @@ JointTreePanel::JointTreePanel(Document* doc, QWidget* parent)
   view_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   view_->setFocusPolicy(Qt::ClickFocus);  // letters stay the viewport's keys unless the tree is clicked
   setWidget(view_);
+  // Drag a joint's row onto another row to reparent it (the drop is handled in eventFilter).
+  view_->setDragEnabled(true);
+  view_->setAcceptDrops(true);
+  view_->setDropIndicatorShown(true);
+  view_->setDragDropMode(QAbstractItemView::DragDrop);
+  view_->setDefaultDropAction(Qt::MoveAction);
+  view_->viewport()->installEventFilter(this);
 
   connect(view_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] { on_view_selection(); });
   connect(view_, &QWidget::customContextMenuRequested, this, &JointTreePanel::show_context_menu);
@@ -36,6 +44,28 @@ JointTreePanel::JointTreePanel(Document* doc, QWidget* parent)
   connect(doc_, &Document::handlesChanged, this, &JointTreePanel::refresh_handles);
   connect(doc_, &Document::selectionChanged, this, &JointTreePanel::on_document_selection);
   rebuild();
+}
+
+bool JointTreePanel::drop_joint_on(int joint, int new_parent) { return doc_->set_joint_parent(joint, new_parent); }
+
+bool JointTreePanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == view_->viewport()) {
+    if (event->type() == QEvent::MouseButtonPress) drag_joint_ = -1;
+    if (event->type() == QEvent::DragEnter) drag_joint_ = current_joint();
+    if (event->type() == QEvent::Drop) {
+      auto* e = static_cast<QDropEvent*>(event);
+      const QModelIndex at = view_->indexAt(e->position().toPoint());
+      const int target = at.isValid() ? at.siblingAtColumn(0).data(kJointRole).toInt() : -1;
+      const int dragged = drag_joint_ >= 0 ? drag_joint_ : current_joint();
+      drag_joint_ = -1;
+      // Never let the model move rows itself: the document decides, the tree is rebuilt from it.
+      e->setDropAction(Qt::IgnoreAction);
+      e->accept();
+      if (dragged >= 0 && target != dragged) drop_joint_on(dragged, target);
+      return true;
+    }
+  }
+  return QDockWidget::eventFilter(watched, event);
 }
 
 QStandardItem* JointTreePanel::item_of_joint(int j) const {

@@ -27,6 +27,11 @@ const std::vector<KeyBinding>& key_bindings() {
         {tr("E"), tr("Add a child joint to the selected joint (extrude); the rig is rebuilt in the background"), false},
         {tr("Delete"), tr("Delete the selected joint (its children go to its parent)"), false},
         {tr("F2"), tr("Rename the selected joint"), false},
+        {tr("Tab"), tr("Skeleton edit mode on / off: dragging a joint moves its rest position (snapped midway "
+                       "between the front and back surface under the cursor); with P, dragging a pseudo vertex "
+                       "moves it by hand"), false},
+        {tr("Shift (while dragging a joint)"), tr("Edit mode: no snap to volume, the joint stays in the view plane"), false},
+        {tr("Drag in the joint tree"), tr("Reparent: drop a joint onto its new parent (also Edit ▸ Set Parent…)"), false},
         {tr("Esc"), tr("Clear the selection / cancel the drag in progress"), false},
         {tr("Ctrl+Z"), tr("Undo (a whole drag is one step)"), false},
         {tr("Ctrl+Shift+Z, Ctrl+Y"), tr("Redo"), false},

@@ -38,6 +38,7 @@
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/key_bindings.h"
+#include "zoo/ui/pseudo_mesh_panel.h"
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_pose_engine.h"
 #include "zoo/ui/viewport.h"
@@ -90,6 +91,8 @@ MainWindow::MainWindow(QWidget* parent)
   setWindowIcon(app_icon());
   setCentralWidget(viewport_);
   addDockWidget(Qt::RightDockWidgetArea, joints_);
+  pseudo_panel_ = new PseudoMeshPanel(doc_, this);
+  addDockWidget(Qt::RightDockWidgetArea, pseudo_panel_);
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
@@ -105,8 +108,13 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(doc_, &Document::skeletonChanged, this, [this] {
     update_mesh_info();
-    build_rig();
+    // While a joint is dragged in edit mode the rig waits for the end of the drag (skeletonDragFinished).
+    if (!doc_->skeleton_drag_active()) build_rig();
   });
+  connect(doc_, &Document::skeletonDragFinished, this, [this] { build_rig(); });
+  connect(doc_, &Document::pseudoEditsChanged, this, [this] { refresh_pseudo_mesh(); });
+  connect(doc_, &Document::editModeChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::snapToVolumeChanged, this, [this] { sync_from_document(); });
   connect(rig_builder_, &RigBuilder::progress, this, &MainWindow::on_rig_progress);
   connect(rig_builder_, &RigBuilder::finished, this, [this](std::shared_ptr<Rig> rig, double seconds) {
     // Installed only if it still fits the document (a newer edit starts a newer build anyway).
@@ -339,6 +347,28 @@ void MainWindow::create_actions() {
     if (ok) doc_->rename_joint(j, name);
   });
 
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  a = make("actionEditMode", tr("Skeleton &Edit Mode"), QKeySequence(Qt::Key_Tab));
+  a->setCheckable(true);
+  a->setIconText(tr("Edit"));
+  a->setToolTip(tr("Edit mode (Tab): dragging a joint moves its rest position (snap to volume); with the pseudo "
+                   "mesh shown (P), dragging a pseudo vertex moves it by hand"));
+  a->setStatusTip(a->toolTip());
+  connect(a, &QAction::triggered, this, [this](bool on) { doc_->set_edit_mode(on); });
+  a = make("actionSnapToVolume", tr("S&nap Joints to Volume"));
+  a->setCheckable(true);
+  a->setIconText(tr("Snap"));
+  a->setToolTip(tr("A moved joint lands midway between the front and back surface under the cursor (hold Shift "
+                   "while dragging to place it freely in the view plane)"));
+  a->setStatusTip(a->toolTip());
+  connect(a, &QAction::triggered, this, [this](bool on) { doc_->set_snap_to_volume(on); });
+  a = make("actionSetParent", tr("Set &Parent…"));
+  a->setStatusTip(tr("Choose a new parent for the selected joint (or drag it onto another joint in the joint tree)"));
+  connect(a, &QAction::triggered, this, &MainWindow::set_parent_dialog);
+  a = make("actionExportSkeleton", tr("E&xport Skeleton…"));
+  a->setStatusTip(tr("Write the skeleton in the original's text format"));
+  connect(a, &QAction::triggered, this, &MainWindow::export_skeleton_dialog);
+
   a = make("actionRebuildRig", tr("Re&build Rig"));
   a->setStatusTip(tr("Build the pseudo mesh and the skin weights again, in the background"));
   connect(a, &QAction::triggered, this, [this] { build_rig(true); });
@@ -362,6 +392,7 @@ void MainWindow::create_menus() {
   file->addAction(action("actionSaveAs"));
   file->addSeparator();
   file->addAction(action("actionImportSkeleton"));
+  file->addAction(action("actionExportSkeleton"));
   file->addAction(action("actionExport"));
   file->addSeparator();
   file->addAction(action("actionQuit"));
@@ -377,7 +408,11 @@ void MainWindow::create_menus() {
   edit->addAction(action("actionExtrudeJoint"));
   edit->addAction(action("actionDeleteJoint"));
   edit->addAction(action("actionRenameJoint"));
+  edit->addAction(action("actionSetParent"));
   edit->addAction(action("actionRebuildRig"));
+  edit->addSeparator();
+  edit->addAction(action("actionEditMode"));
+  edit->addAction(action("actionSnapToVolume"));
   edit->addSeparator();
   QMenu* up = edit->addMenu(tr("&Up Axis"));
   up->addAction(action("actionUpY"));
@@ -403,6 +438,7 @@ void MainWindow::create_menus() {
   QAction* dock = joints_->toggleViewAction();
   dock->setText(tr("Skeleton &Panel"));
   view->addAction(dock);
+  view->addAction(pseudo_panel_->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(action("actionShortcuts"));
@@ -428,6 +464,9 @@ void MainWindow::create_toolbar() {
   tb->addSeparator();
   tb->addWidget(new QLabel(tr(" Axis: "), tb));
   for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"}) tb->addAction(action(QLatin1String(n)));
+  tb->addSeparator();
+  tb->addAction(action("actionEditMode"));
+  tb->addAction(action("actionSnapToVolume"));
   tb->addSeparator();
   QAction* s = action("actionShowSurface");
   s->setIconText(tr("Surface"));
@@ -467,7 +506,9 @@ void MainWindow::create_status_bar() {
   connect(rig_cancel_, &QToolButton::clicked, rig_builder_, &RigBuilder::cancel);
   statusBar()->addPermanentWidget(rig_progress_);
   statusBar()->addPermanentWidget(rig_cancel_);
-  for (QLabel* l : {stats_label_, info_label_, mode_label_, axis_label_}) {
+  edit_label_ = new QLabel(this);
+  edit_label_->setObjectName(QStringLiteral("editLabel"));
+  for (QLabel* l : {stats_label_, info_label_, edit_label_, mode_label_, axis_label_}) {
     l->setContentsMargins(6, 0, 6, 0);
     statusBar()->addPermanentWidget(l);
   }
@@ -498,7 +539,16 @@ void MainWindow::sync_from_document() {
                                                   : tr("Axis: <b>%1</b>").arg(to_string(doc_->axis())));
   axis_label_->setToolTip(tr("X / Y / Z constrain point movement; the active key again frees it"));
 
+  action("actionEditMode")->setChecked(doc_->edit_mode());
+  action("actionSnapToVolume")->setChecked(doc_->snap_to_volume());
+  edit_label_->setText(doc_->edit_mode() ? tr("<b style='color:#2a9d8f'>EDIT</b> skeleton%1")
+                                               .arg(doc_->snap_to_volume() ? tr(" · snap") : QString())
+                                         : tr("Pose"));
+  edit_label_->setToolTip(tr("Tab switches between posing and editing the skeleton / pseudo mesh"));
+
   const int sel = doc_->selected_joint();
+  action("actionSetParent")->setEnabled(sel >= 0);
+  action("actionExportSkeleton")->setEnabled(doc_->has_skeleton());
   action("actionAddHandle")->setEnabled(sel >= 0 && !doc_->is_handle(sel));
   action("actionRemoveHandle")->setEnabled(sel >= 0 && doc_->is_handle(sel));
   action("actionImportSkeleton")->setEnabled(doc_->has_mesh());
@@ -865,7 +915,13 @@ void MainWindow::build_rig(bool force) {
   }
   if (!dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) return;  // a custom engine: nothing to build
   if (!force && has_rig()) return;
-  rig_builder_->start(doc_->mesh(), doc_->skeleton());
+  // With the document's settings: δ, per-bone δ, pseudo-vertex offsets, influences, skinning, ARAP (and the
+  // project's cached weights while they still fit); Rebuild Rig (force) computes the weights again.
+  Project p = doc_->rig_project();
+  if (force) p.weights.reset();
+  rig_builder_->start_job([p = std::move(p), mesh = doc_->mesh()](const ProgressCallback& cb) {
+    return build_rig_for_project(p, mesh, nullptr, cb);
+  });
   rig_progress_->setValue(0);
   rig_progress_->show();
   rig_cancel_->show();
@@ -892,6 +948,72 @@ void MainWindow::on_rig_stopped(const QString& text) {
   rig_progress_->hide();
   rig_cancel_->hide();
   if (!text.isEmpty()) statusBar()->showMessage(text, 10000);
+}
+
+// ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ------------------------------
+
+void MainWindow::refresh_pseudo_mesh() {
+  if (!doc_->has_mesh() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) return;
+  const auto* engine = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
+  if (!engine) return;
+  if (!has_rig()) {  // no rig yet (or one being built for other settings): build it with these
+    build_rig();
+    return;
+  }
+  try {
+    // The skin weights do not depend on the pseudo mesh: keep the rig's, rebuild only the pseudo mesh and
+    // the ARAP factor (milliseconds), so the P wireframe follows a drag live.
+    auto rig = std::make_shared<Rig>(
+        build_rig_for_project(doc_->rig_project(), doc_->mesh(), &engine->rig()->weights()));
+    doc_->set_pose_engine(std::make_unique<RigPoseEngine>(std::move(rig)));
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Pseudo mesh not rebuilt: %1").arg(QString::fromStdString(e.what())), 8000);
+  }
+}
+
+bool MainWindow::export_skeleton(const QString& path) {
+  try {
+    doc_->export_skeleton_file(path);
+  } catch (const std::exception& e) {
+    show_error(tr("Cannot export skeleton"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1 joints to %2").arg(doc_->joint_count()).arg(QFileInfo(path).fileName()), 5000);
+  return true;
+}
+
+void MainWindow::set_export_skeleton_path_handler(std::function<QString(const QString&)> handler) {
+  export_skeleton_path_handler_ = std::move(handler);
+}
+
+void MainWindow::export_skeleton_dialog() {
+  if (!doc_->has_skeleton()) return;
+  QString suggestion = doc_->skeleton_path();
+  if (suggestion.isEmpty() || !suggestion.endsWith(QStringLiteral(".txt")))
+    suggestion = (last_dir_.isEmpty() ? QDir::homePath() : last_dir_) + QStringLiteral("/skeleton.txt");
+  QString path = export_skeleton_path_handler_
+                     ? export_skeleton_path_handler_(suggestion)
+                     : QFileDialog::getSaveFileName(this, tr("Export Skeleton"), suggestion,
+                                                    tr("Skeleton, the original's text format (*.txt)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".txt");
+  export_skeleton(path);
+}
+
+void MainWindow::set_parent_dialog() {
+  const int j = doc_->selected_joint();
+  if (j < 0 || !doc_->has_skeleton()) return;
+  const Skeleton& k = doc_->skeleton();
+  QStringList names;
+  for (int i = 0; i < k.joint_count(); ++i)
+    if (i != j) names << QString::fromStdString(k.joint(i).name);
+  const int parent = k.joint(j).parent;
+  const int current = parent >= 0 ? static_cast<int>(names.indexOf(QString::fromStdString(k.joint(parent).name))) : 0;
+  bool ok = false;
+  const QString name = QInputDialog::getItem(this, tr("Set Parent"),
+                                             tr("New parent of '%1':").arg(QString::fromStdString(k.joint(j).name)),
+                                             names, std::max(current, 0), false, &ok);
+  if (ok && !name.isEmpty()) doc_->set_joint_parent(j, k.find(name.toStdString()));
 }
 
 // ---- help ------------------------------------------------------------------------------------------------

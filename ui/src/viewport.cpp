@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "zoo/mesh_raycast.h"
 #include "zoo/ui/rig_pose_engine.h"
 
 #include <QKeyEvent>
@@ -113,6 +114,9 @@ Viewport::~Viewport() {
 
 void Viewport::on_reset() {
   cancel_drag();
+  edit_joint_ = edit_vertex_ = -1;  // the drag's document is gone: nothing to push
+  edit_drag_.reset();
+  caster_.reset();
   gesture_ = Gesture::None;
   hovered_joint_ = -1;
   camera_.set_up_axis(doc_->up_axis());
@@ -121,6 +125,7 @@ void Viewport::on_reset() {
 }
 
 void Viewport::on_mesh_changed() {
+  caster_.reset();
   topology_dirty_ = positions_dirty_ = ground_dirty_ = true;
   update();
 }
@@ -200,8 +205,11 @@ bool Viewport::handle_key(int key, Qt::KeyboardModifiers modifiers) {
     case Qt::Key_G: doc_->toggle_grid(); return true;
     case Qt::Key_H: doc_->toggle_heat_map(); return true;
     case Qt::Key_P: doc_->toggle_pseudo_mesh(); return true;
+    case Qt::Key_Tab: doc_->toggle_edit_mode(); return true;
     case Qt::Key_Escape:
-      if (drag_joint_ >= 0)
+      if (dragging_edit())
+        finish_edit_drag(true);
+      else if (drag_joint_ >= 0)
         cancel_drag();
       else
         doc_->set_selected_joint(-1);
@@ -228,7 +236,30 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
   const bool shift = e->modifiers() & Qt::ShiftModifier;
   if (e->button() == Qt::LeftButton && !shift) {
     press_joint_ = joint_at(press_pos_);
-    if (doc_->mouse_mode() == MouseMode::Point && press_joint_ >= 0 && doc_->is_handle(press_joint_)) {
+    const int press_vertex = doc_->edit_mode() && press_joint_ < 0 && doc_->display().show_pseudo_mesh
+                                 ? pseudo_vertex_at(press_pos_)
+                                 : -1;
+    if (doc_->edit_mode() && (press_joint_ >= 0 || press_vertex >= 0)) {
+      // Edit mode: the joint's rest position (or the pseudo vertex) follows the cursor; one undo step.
+      const Eigen::Vector2d px(press_pos_.x(), press_pos_.y());
+      if (press_joint_ >= 0) {
+        doc_->set_selected_joint(press_joint_);
+        edit_joint_ = press_joint_;
+        edit_start_ = doc_->skeleton().joint(edit_joint_).position;
+        edit_drag_.emplace(doc_->posed_joints().row(edit_joint_).transpose(), doc_->axis(), camera_, width(),
+                           height(), px);
+      } else {
+        const Rig* rig = current_rig();
+        edit_vertex_ = press_vertex;
+        auto it = doc_->pseudo_edits().offsets.find(press_vertex);
+        edit_start_ = it != doc_->pseudo_edits().offsets.end() ? it->second : Vec3::Zero();
+        edit_drag_.emplace(rig->posed_pseudo().row(press_vertex).transpose(), doc_->axis(), camera_, width(),
+                           height(), px);
+      }
+      drag_key_ = doc_->begin_drag();
+      gesture_ = Gesture::DragEdit;
+      setCursor(Qt::ClosedHandCursor);
+    } else if (doc_->mouse_mode() == MouseMode::Point && press_joint_ >= 0 && doc_->is_handle(press_joint_)) {
       doc_->set_selected_joint(press_joint_);
       drag_joint_ = press_joint_;
       drag_.emplace(doc_->posed_joints().row(drag_joint_).transpose(), doc_->axis(), camera_, width(), height(),
@@ -282,6 +313,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
       camera_.pan(d.x(), d.y(), height());
       update();
       break;
+    case Gesture::DragEdit: edit_drag_to(pos, e->modifiers() & Qt::ShiftModifier); break;
     case Gesture::DragPoint:
       if (drag_) {
         if (auto t = drag_->target(camera_, width(), height(), Eigen::Vector2d(pos.x(), pos.y())))
@@ -298,6 +330,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
   switch (gesture_) {
     case Gesture::PendingClick: doc_->set_selected_joint(press_joint_); break;
     case Gesture::DragPoint: finish_drag(); break;
+    case Gesture::DragEdit: finish_edit_drag(false); break;
     default: break;
   }
   gesture_ = Gesture::None;
@@ -323,6 +356,64 @@ void Viewport::cancel_drag() {
     doc_->drag_handle(drag_key_, drag_joint_, drag_->anchor());
   gesture_ = Gesture::None;
   finish_drag();
+}
+
+// ---- edit mode (issue 4, deliverables 5 and 6) ----
+
+bool Viewport::focusNextPrevChild(bool next) {
+  return false;  // Tab reaches keyPressEvent (edit mode); the focus stays in the viewport
+}
+
+std::optional<Vec3> Viewport::snap_point(const QPointF& px) const {
+  if (!doc_->has_mesh()) return std::nullopt;
+  if (!caster_) {
+    try {
+      caster_ = std::make_unique<MeshRayCaster>(doc_->mesh());
+    } catch (const std::exception& e) {
+      qWarning("zooworld: snap to volume unavailable: %s", e.what());
+      return std::nullopt;
+    }
+  }
+  const Ray r = camera_.ray(px.x(), px.y(), width(), height());
+  return caster_->volume_midpoint(r.origin, r.direction);
+}
+
+int Viewport::pseudo_vertex_at(const QPointF& p) const {
+  const Rig* rig = current_rig();
+  if (!rig) return -1;
+  return pick_joint(rig->posed_pseudo(), camera_, width(), height(), Eigen::Vector2d(p.x(), p.y()));
+}
+
+void Viewport::edit_drag_to(const QPointF& pos, bool shift) {
+  if (!edit_drag_) return;
+  const Eigen::Vector2d px(pos.x(), pos.y());
+  std::optional<Vec3> t = edit_drag_->target(camera_, width(), height(), px);
+  if (edit_joint_ >= 0) {
+    // Snap applies to the free drag only (an axis constraint wins) and not while Shift is held.
+    if (doc_->snap_to_volume() && !shift && doc_->axis() == Axis::None)
+      if (auto s = snap_point(pos)) t = s;
+    if (t && edit_joint_ < doc_->joint_count()) doc_->move_joint(drag_key_, edit_joint_, *t);
+  } else if (edit_vertex_ >= 0 && t) {
+    doc_->drag_pseudo_vertex(drag_key_, edit_vertex_, edit_start_ + (*t - edit_drag_->anchor()));
+  }
+  update();
+}
+
+void Viewport::finish_edit_drag(bool cancel) {
+  if (!dragging_edit()) return;
+  if (cancel) {  // back to where it started (the merged command becomes a no-op)
+    if (edit_joint_ >= 0 && edit_joint_ < doc_->joint_count())
+      doc_->move_joint(drag_key_, edit_joint_, edit_start_);
+    else if (edit_vertex_ >= 0)
+      doc_->drag_pseudo_vertex(drag_key_, edit_vertex_, edit_start_);
+    gesture_ = Gesture::None;
+  }
+  edit_joint_ = edit_vertex_ = -1;
+  edit_drag_.reset();
+  doc_->end_drag();  // the rig is rebuilt now (skeletonDragFinished)
+  drag_key_ = 0;
+  Q_EMIT dragFinished();
+  update();
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "zoo/skeleton.h"
+#include "zoo/ui/document.h"
 #include "zoo/ui/pose_engine.h"
 
 namespace zoo::ui {
@@ -19,6 +20,9 @@ class Document;
 enum CommandId : int {
   kChangeHandleTargetsId = 1001,
   kChangeUpAxisId = 1002,
+  // skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6)
+  kSetSkeletonId = 1101,
+  kChangePseudoEditsId = 1102,
 };
 
 template <typename T>
@@ -89,19 +93,38 @@ class ChangeUpAxis final : public ChangeValue<UpAxis> {
   void set_value(const UpAxis& value) override;
 };
 
-/// Sets or removes the skeleton (Import skeleton…); the handles are cleared with it and come back on undo.
+/// Sets or removes the skeleton (Import skeleton…, every skeleton edit); the handles are cleared with it and
+/// come back on undo. The pseudo edits follow the skeleton: with the same joint count and parents (a move, a
+/// rename) the pseudo-vertex offsets are kept and per-bone δ follow their joint; otherwise the offsets are
+/// dropped (another pseudo-mesh layout) and per-bone δ are kept for joints of that name. Undo restores them.
+/// A non-zero `merge_key` merges the commands of one joint drag into one step.
 class SetSkeleton final : public QUndoCommand {
  public:
-  SetSkeleton(Document* doc, std::optional<Skeleton> skeleton, const QString& source_path);
+  SetSkeleton(Document* doc, std::optional<Skeleton> skeleton, const QString& source_path, int merge_key = 0);
   void redo() override;
   void undo() override;
+  int id() const override { return merge_key_ != 0 ? kSetSkeletonId : -1; }
+  bool mergeWith(const QUndoCommand* other) override;
 
  private:
   Document* doc_;
   std::optional<Skeleton> new_, old_;
   QString new_path_, old_path_;
   HandleTargets old_targets_;
+  PseudoEdits old_pseudo_;
+  int merge_key_ = 0;
   bool captured_ = false;
+};
+
+/// Changes the pseudo edits (δ, per-bone δ, pseudo-vertex offsets; a vertex drag merges by its key).
+class ChangePseudoEdits final : public ChangeValue<PseudoEdits> {
+ public:
+  ChangePseudoEdits(Document* doc, const QString& text, PseudoEdits edits, int merge_key = 0)
+      : ChangeValue(doc, kChangePseudoEditsId, text, std::move(edits), merge_key) {}
+
+ protected:
+  PseudoEdits get_value() const override;
+  void set_value(const PseudoEdits& value) override;
 };
 
 }  // namespace zoo::ui

@@ -11,8 +11,10 @@
 //    constraint.
 #include <QObject>
 #include <QString>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "zoo/mesh.h"
 #include "zoo/project.h"
@@ -40,6 +42,15 @@ struct DisplaySettings {
   bool heat_map = false;          ///< H: surface coloured by the selected bone's skin weights (needs the rig)
   bool show_pseudo_mesh = false;  ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
   bool operator==(const DisplaySettings&) const = default;
+};
+
+/// Hand edits of the pseudo mesh (issue 4, deliverable 6): data, undoable, saved in the project as
+/// pseudo_delta / bone_delta / pseudo_offsets (zoo/project.h).
+struct PseudoEdits {
+  double delta = 0;                          ///< global δ; 0 = auto (default_pseudo_delta)
+  std::map<std::string, double> bone_delta;  ///< per-bone δ by bone name (the bone's child joint), > 0
+  std::map<int, Vec3> offsets;               ///< pseudo vertex -> offset from build_pseudo_mesh's position
+  bool operator==(const PseudoEdits&) const = default;
 };
 
 QString to_string(MouseMode m);
@@ -186,6 +197,50 @@ class Document : public QObject {
   QUndoStack* undo_stack() const { return undo_; }
   bool is_modified() const;
 
+  // ==== Skeleton edit mode and pseudo-mesh editing (issue 4, deliverables 5 and 6) ========================
+  // Edit mode (Tab, view state): dragging a joint moves its REST position (not the pose), with snap to
+  // volume; with the pseudo mesh shown, dragging a pseudo vertex stores a hand-edit offset. Each drag is one
+  // undo step (the begin_drag / end_drag keys above); the rig is rebuilt once the drag ended.
+  bool edit_mode() const { return edit_mode_; }
+  void set_edit_mode(bool on);
+  void toggle_edit_mode();  // Tab
+  /// Snap to volume while moving a joint (the viewport applies it; Shift held during the drag disables it).
+  bool snap_to_volume() const { return snap_; }
+  void set_snap_to_volume(bool on);
+
+  /// Moves joint `joint`'s rest position to `position` during drag `drag_key` (all moves of one drag merge
+  /// into ONE undo step; 0: a step of its own). Like every skeleton edit it clears the handles (back on
+  /// undo). Returns false (nothing pushed) for no skeleton, a bad joint or a non-finite position.
+  bool move_joint(int drag_key, int joint, const Vec3& position);
+  /// True while a move_joint drag runs: the editor waits for skeletonDragFinished before rebuilding the rig.
+  bool skeleton_drag_active() const { return current_drag_ != 0 && skeleton_drag_moved_; }
+  /// Reparents `joint` under `parent` (one undo step). Refused with a message (returns false, nothing pushed)
+  /// for the root (a skeleton has exactly one root), for a parent of -1 (a second root), for a parent that is
+  /// the joint itself or one of its descendants (a cycle), and when `parent` already is its parent.
+  bool set_joint_parent(int joint, int parent);
+  /// Writes the skeleton in the original's text format (skeleton_io.h), atomically. Throws zoo::Error
+  /// (no skeleton: InvalidInput; I/O: IoError naming the file); the file is untouched then.
+  void export_skeleton_file(const QString& path) const;
+
+  const PseudoEdits& pseudo_edits() const { return pseudo_; }
+  /// Global δ (0 = auto). One undo step; false (nothing pushed) when negative / not finite or unchanged.
+  bool set_pseudo_delta(double delta);
+  /// Per-bone δ of bone `bone` (skeleton.h numbering); nullopt resets it to the global δ. One undo step.
+  bool set_bone_delta(int bone, std::optional<double> delta);
+  /// Sets the hand-edit offset of pseudo vertex `vertex` during drag `drag_key` (merged into one step).
+  bool drag_pseudo_vertex(int drag_key, int vertex, const Vec3& offset);
+  /// Removes every pseudo-vertex offset (one undo step; false if there is none).
+  bool reset_pseudo_offsets();
+  /// Generic: replaces the pseudo edits (one undo step, merged like change_handle_targets).
+  void change_pseudo_edits(PseudoEdits edits, const QString& text, int merge_key = 0);
+  /// What the rig is built from now: the base project's settings (weights settings, skinning, ARAP, cached
+  /// weights if still valid) with the current skeleton and pseudo edits (per-bone δ of joints that are no
+  /// bone ends dropped). mesh_path may be empty (a generated mesh). Handles are not included.
+  Project rig_project() const;
+  /// Raw writer (ChangePseudoEdits and SetSkeleton only). `notify` false: no pseudoEditsChanged (a skeleton
+  /// command changes both and announces it with skeletonChanged).
+  void apply_pseudo_edits(const PseudoEdits& edits, bool notify = true);
+
   // ---- used by the undo commands only (they are the only writers of the data) --------------------------
   void apply_handle_targets(const HandleTargets& targets);
   void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
@@ -211,6 +266,13 @@ class Document : public QObject {
   void projectPathChanged(const QString& path);
   /// Text for the status bar ("joint 'head' is not a control point: press C first").
   void message(const QString& text);
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  void editModeChanged(bool on);
+  void snapToVolumeChanged(bool on);
+  /// δ, per-bone δ or pseudo-vertex offsets changed (not emitted by skeleton commands: skeletonChanged).
+  void pseudoEditsChanged();
+  /// A drag that moved joints ended: the rig can be rebuilt now.
+  void skeletonDragFinished();
 
  private:
   void push_skeleton_edit(Skeleton skeleton, const QString& text, int select);
@@ -237,6 +299,12 @@ class Document : public QObject {
   Axis axis_ = Axis::None;
   int next_drag_key_ = 1;
   int current_drag_ = 0;
+
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  PseudoEdits pseudo_;
+  bool edit_mode_ = false;
+  bool snap_ = true;
+  bool skeleton_drag_moved_ = false;  // the current drag moved joints (rebuild after end_drag)
 };
 
 }  // namespace zoo::ui

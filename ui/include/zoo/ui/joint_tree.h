@@ -26,6 +26,13 @@ class JointTreePanel : public QDockWidget {
   QStandardItem* item_of_joint(int j) const;
   /// Joint of the current row, -1 if none.
   int current_joint() const;
+  /// Reparenting by drag & drop (issue 4): dropping the row of joint `joint` onto the row of `new_parent`
+  /// asks the document to reparent it (one undo step; a cycle or a second root is refused with a message).
+  /// The tree itself is never rearranged by the drop: it is rebuilt from the document.
+  bool drop_joint_on(int joint, int new_parent);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void rebuild();
@@ -40,6 +47,7 @@ class JointTreePanel : public QDockWidget {
   std::vector<QStandardItem*> items_;         // joint → name item
   std::vector<QStandardItem*> handle_items_;  // joint → "control point" item
   bool syncing_ = false;
+  int drag_joint_ = -1;  // row being dragged
 };
 
 }  // namespace zoo::ui

@@ -31,6 +31,7 @@ namespace zoo::ui {
 class Document;
 class Viewport;
 class JointTreePanel;
+class PseudoMeshPanel;
 class RigBuilder;
 
 class MainWindow : public QMainWindow {
@@ -97,6 +98,16 @@ class MainWindow : public QMainWindow {
   /// True if the document may be replaced / the window closed (asks when there are unsaved changes).
   bool confirm_discard();
 
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  PseudoMeshPanel* pseudo_panel() const { return pseudo_panel_; }
+  /// File ▸ Export Skeleton…: writes the skeleton in the original's text format (atomic). Errors → dialog.
+  bool export_skeleton(const QString& path);
+  /// Tests: answers Export Skeleton's file dialog (given the suggestion; empty = cancel).
+  void set_export_skeleton_path_handler(std::function<QString(const QString& suggestion)> handler);
+  /// After a pseudo edit (δ, per-bone δ, vertex offset): rebuilds the rig's pseudo mesh at once with the
+  /// current rig's weights (milliseconds: shown live), or the whole rig in the background if there is none.
+  void refresh_pseudo_mesh();
+
  protected:
   void closeEvent(QCloseEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
@@ -129,6 +140,11 @@ class MainWindow : public QMainWindow {
   Document* doc_;
   Viewport* viewport_;
   JointTreePanel* joints_;
+  PseudoMeshPanel* pseudo_panel_ = nullptr;
+  QLabel* edit_label_ = nullptr;
+  std::function<QString(const QString&)> export_skeleton_path_handler_;
+  void export_skeleton_dialog();
+  void set_parent_dialog();
   QMenu* recent_menu_ = nullptr;
   QActionGroup* mode_group_ = nullptr;
   QActionGroup* axis_group_ = nullptr;

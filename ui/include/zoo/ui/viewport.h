@@ -27,6 +27,7 @@
 
 namespace zoo {
 class Rig;
+class MeshRayCaster;
 }
 
 namespace zoo::ui {
@@ -69,6 +70,19 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   /// Joint under pixel `p` (nearest within 8 px), -1 if none.
   int joint_at(const QPointF& p) const;
 
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  // In edit mode (Document::edit_mode, Tab) a left drag on a joint moves its rest position: in the view
+  // plane through the joint (or along the X / Y / Z axis), and with snap to volume on (and no axis, and Shift
+  // not held) to the midpoint of the first entry and the next exit of the view ray through the rest surface
+  // (zoo/mesh_raycast.h). A left drag on a pseudo-mesh vertex (P shown, no joint under the cursor) stores a
+  // hand-edit offset. Each drag is one undo step; Esc cancels it.
+  /// Where joint `j` would be placed for the cursor at `px` if snapped: nullopt when the ray misses the
+  /// mesh (then the joint keeps its depth in the view plane).
+  std::optional<Vec3> snap_point(const QPointF& px) const;
+  /// The rig's pseudo vertex under pixel `p` (nearest within 8 px), -1 if none or no rig.
+  int pseudo_vertex_at(const QPointF& p) const;
+  bool dragging_edit() const { return edit_joint_ >= 0 || edit_vertex_ >= 0; }
+
   const FrameStats& frame_stats() const { return stats_; }
   bool dragging_point() const { return drag_joint_ >= 0; }
   /// True once initializeGL succeeded with OpenGL ≥ 3.3 core and every shader compiled.
@@ -94,13 +108,15 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
+  /// Tab toggles the edit mode instead of moving the keyboard focus.
+  bool focusNextPrevChild(bool next) override;
   void leaveEvent(QEvent* e) override;
 
  private Q_SLOTS:
   void on_context_destroyed();
 
  private:
-  enum class Gesture { None, PendingClick, Orbit, Pan, DragPoint };
+  enum class Gesture { None, PendingClick, Orbit, Pan, DragPoint, DragEdit };
 
   void on_reset();
   void on_mesh_changed();
@@ -173,6 +189,14 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   int drag_joint_ = -1;
   int drag_key_ = 0;
   std::optional<DragConstraint> drag_;
+  // edit-mode drags (a joint's rest position or a pseudo vertex's offset)
+  void edit_drag_to(const QPointF& pos, bool shift);
+  void finish_edit_drag(bool cancel);
+  int edit_joint_ = -1;
+  int edit_vertex_ = -1;
+  Vec3 edit_start_ = Vec3::Zero();         // joint: rest position at the press; vertex: its offset then
+  std::optional<DragConstraint> edit_drag_;
+  mutable std::unique_ptr<MeshRayCaster> caster_;  // of the rest mesh, built on the first snap
 
   // timing
   FrameStats stats_;
