@@ -17,6 +17,7 @@
 #include <cstdio>
 
 #include "ui_test_support.h"
+#include "zoo/mesh_raycast.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/main_window.h"
@@ -415,6 +416,144 @@ TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
               "wall %.2f ms per frame (%s)\n",
               sphere.vertex_count(), prepare / frames, upload / frames, draw / frames, wall,
               qPrintable(view()->gl_info()));
+}
+
+// ---- skeleton edit mode (issue 4, deliverables 5 and 6) ----------------------------------------------------
+
+TEST_F(ViewportTest, InEditModeADragMovesTheRestJointSnappedMidwayIntoTheVolume) {
+  key(Qt::Key_Tab);
+  ASSERT_TRUE(doc()->edit_mode());
+  ASSERT_TRUE(doc()->snap_to_volume());
+  const int steps = doc()->undo_stack()->count();
+  const Vec3 start = doc()->skeleton().joint(4).position;  // arm, at (0.2, 0, 2.3)
+  // To a pixel over the pillar's body, below the spine joint and a bit to the side.
+  const QPointF from = joint_px(4), to = joint_px(1) + QPointF(12, 25);
+  drag(view(), from, to);
+  EXPECT_FALSE(view()->dragging_edit());
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);  // the whole drag: one step
+  const Vec3 moved = doc()->skeleton().joint(4).position;
+  // Where it landed: midway between the first entry and the next exit of the view ray under the cursor.
+  const MeshRayCaster caster(doc()->mesh());
+  const Ray r = view()->camera().ray(to.x(), to.y(), view()->width(), view()->height());
+  const auto hits = caster.all_hits(r.origin, r.direction);
+  ASSERT_GE(hits.size(), 2u);
+  ASSERT_TRUE(hits[0].entry);
+  EXPECT_LT((moved - (r.origin + 0.5 * (hits[0].t + hits[1].t) * r.direction)).norm(), 1e-9);
+  EXPECT_LT(std::hypot(moved.x(), moved.y()), 0.3);  // inside the pillar
+  EXPECT_LT(QLineF(joint_px(4), to).length(), 1.5);  // and under the cursor
+  std::printf("[ viewport ] edit-mode drag: arm (%.3f %.3f %.3f) -> (%.3f %.3f %.3f), hits at %.3f and %.3f\n",
+              start.x(), start.y(), start.z(), moved.x(), moved.y(), moved.z(), hits[0].t, hits[1].t);
+  // The rig is rebuilt in the background after the drag, for the moved joint.
+  EXPECT_TRUE(window_->rig_builder()->running());
+  QSignalSpy rig_ready(window_->rig_builder(), &RigBuilder::finished);
+  ASSERT_TRUE(rig_ready.wait(60000));
+  ASSERT_TRUE(window_->has_rig());
+  doc()->undo_stack()->undo();
+  EXPECT_EQ(doc()->skeleton().joint(4).position, start);
+  doc()->undo_stack()->redo();
+  EXPECT_EQ(doc()->skeleton().joint(4).position, moved);
+}
+
+TEST_F(ViewportTest, InEditModeShiftOrAMissKeepsTheJointInTheViewPlane) {
+  key(Qt::Key_Tab);
+  const Vec3 start = doc()->skeleton().joint(3).position;  // head
+  const QPointF from = joint_px(3), to = joint_px(2) + QPointF(10, 0);
+  send_mouse(view(), QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 8; ++i)
+    send_mouse(view(), QEvent::MouseMove, from + (to - from) * (i / 8.0), Qt::NoButton, Qt::LeftButton,
+               Qt::ShiftModifier);
+  send_mouse(view(), QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  Vec3 moved = doc()->skeleton().joint(3).position;
+  EXPECT_GT((moved - start).norm(), 0.3);
+  EXPECT_NEAR((moved - start).dot(view()->camera().forward()), 0.0, 1e-9);  // Shift: no snap
+  // Snap on but the ray misses the mesh (empty space to the side): the joint also stays at its depth.
+  const Vec3 before = moved;
+  drag(view(), joint_px(3), QPointF(view()->width() - 20, 40));
+  moved = doc()->skeleton().joint(3).position;
+  EXPECT_GT((moved - before).norm(), 0.3);
+  EXPECT_NEAR((moved - before).dot(view()->camera().forward()), 0.0, 1e-9);
+  // Esc during a drag puts the joint back and leaves no step.
+  const int steps = doc()->undo_stack()->count();
+  send_mouse(view(), QEvent::MouseButtonPress, joint_px(3), Qt::LeftButton, Qt::LeftButton);
+  send_mouse(view(), QEvent::MouseMove, joint_px(3) + QPointF(40, 0), Qt::NoButton, Qt::LeftButton);
+  EXPECT_TRUE(view()->dragging_edit());
+  view()->handle_key(Qt::Key_Escape);
+  send_mouse(view(), QEvent::MouseButtonRelease, QPointF(300, 300), Qt::LeftButton, Qt::NoButton);
+  EXPECT_EQ(doc()->skeleton().joint(3).position, moved);
+  EXPECT_EQ(doc()->undo_stack()->count(), steps);
+}
+
+TEST_F(ViewportTest, InEditModeWithThePseudoMeshShownADragMovesAPseudoVertex) {
+  key(Qt::Key_Tab);
+  key(Qt::Key_P);
+  const auto* engine = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
+  ASSERT_TRUE(engine && engine->rig());
+  // A pseudo vertex well away (on screen) from every joint, which the mouse picks.
+  const Points X = engine->rig()->posed_pseudo();
+  int v = -1;
+  QPointF at;
+  for (int i = 0; i < X.rows() && v < 0; ++i) {
+    Eigen::Vector2d px;
+    if (!view()->camera().project(X.row(i).transpose(), view()->width(), view()->height(), &px)) continue;
+    const QPointF q(px.x(), px.y());
+    bool far = true;
+    for (int j = 0; j < doc()->joint_count(); ++j) far = far && QLineF(q, joint_px(j)).length() > 20;
+    if (far && view()->pseudo_vertex_at(q) == i) {
+      v = i;
+      at = q;
+    }
+  }
+  ASSERT_GE(v, 0) << "no pickable pseudo vertex away from the joints";
+  const QImage before = render();
+  const int steps = doc()->undo_stack()->count();
+  drag(view(), at, at + QPointF(30, -20));
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
+  ASSERT_EQ(doc()->pseudo_edits().offsets.count(v), 1u);
+  const Vec3 off = doc()->pseudo_edits().offsets.at(v);
+  EXPECT_GT(off.norm(), 0.02);
+  EXPECT_NEAR(off.dot(view()->camera().forward()), 0.0, 1e-9);  // in the view plane
+  // The rig's pseudo mesh has it at once (the wireframe is drawn from it) and the vertex is under the cursor.
+  engine = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
+  ASSERT_TRUE(engine && engine->rig());
+  EXPECT_TRUE((engine->rig()->posed_pseudo().row(v) - X.row(v)).transpose().isApprox(off));
+  EXPECT_GT(coverage(render(), before), 0.0005);
+  doc()->undo_stack()->undo();
+  EXPECT_TRUE(doc()->pseudo_edits().offsets.empty());
+  engine = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
+  EXPECT_TRUE(engine->rig()->posed_pseudo().row(v).isApprox(X.row(v)));
+}
+
+TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {
+  ZOO_REQUIRE_ZOO_MESH("bear");
+  MainWindow w;
+  QStringList errors;
+  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
+  w.resize(1280, 800);
+  ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("bear"))));
+  ASSERT_TRUE(w.import_skeleton(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/bear.txt"))) << errors.join("\n").toStdString();
+  if (!w.has_rig()) {
+    QSignalSpy done(w.rig_builder(), &RigBuilder::finished);
+    ASSERT_TRUE(done.wait(120000));
+  }
+  ASSERT_TRUE(w.has_rig());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  w.viewport()->frame_all(true);
+  w.viewport()->setFocus();
+  Document* d = w.document();
+  d->set_edit_mode(true);
+  d->toggle_pseudo_mesh();
+  DisplaySettings s = d->display();
+  s.transparent = true;
+  d->set_display(s);
+  d->set_selected_joint(d->skeleton().find("head") >= 0 ? d->skeleton().find("head") : 1);
+  QApplication::processEvents();
+  w.viewport()->grabFramebuffer();
+  const QImage shot = w.grab().toImage();
+  ASSERT_FALSE(shot.isNull());
+  shot.save(QStringLiteral("/tmp/zoo_ui_edit_mode_bear.png"));
+  std::printf("[ screenshot ] /tmp/zoo_ui_edit_mode_bear.png %dx%d\n", shot.width(), shot.height());
+  EXPECT_TRUE(errors.isEmpty()) << errors.join("\n").toStdString();
 }
 
 TEST(Screenshot, TheCommandWritesAPictureOfAZooMesh) {
