@@ -290,8 +290,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
         update();
         Q_EMIT hoveredJointChanged(j);
       }
-      if (doc_->mouse_mode() == MouseMode::Point && j >= 0 && doc_->is_handle(j))
-        setCursor(Qt::OpenHandCursor);
+      if (j >= 0 && (doc_->edit_mode() || (doc_->mouse_mode() == MouseMode::Point && doc_->is_handle(j))))
+        setCursor(Qt::OpenHandCursor);  // this joint can be dragged (edit mode: any joint)
       else if (j >= 0)
         setCursor(Qt::PointingHandCursor);
       else

@@ -75,7 +75,8 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   // plane through the joint (or along the X / Y / Z axis), and with snap to volume on (and no axis, and Shift
   // not held) to the midpoint of the first entry and the next exit of the view ray through the rest surface
   // (zoo/mesh_raycast.h). A left drag on a pseudo-mesh vertex (P shown, no joint under the cursor) stores a
-  // hand-edit offset. Each drag is one undo step; Esc cancels it.
+  // hand-edit offset: the vertex's on-screen displacement in the view plane, added to its rest position
+  // (exact at the rest pose, which every skeleton edit returns to). Each drag is one undo step; Esc cancels.
   /// Where joint `j` would be placed for the cursor at `px` if snapped: nullopt when the ray misses the
   /// mesh (then the joint keeps its depth in the view plane).
   std::optional<Vec3> snap_point(const QPointF& px) const;
