@@ -18,6 +18,7 @@
 
 #include "ui_test_support.h"
 #include "zoo/mesh_raycast.h"
+#include "zoo/pseudo_mesh.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/main_window.h"
@@ -553,6 +554,14 @@ TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {
   ASSERT_FALSE(shot.isNull());
   shot.save(QStringLiteral("/tmp/zoo_ui_edit_mode_bear.png"));
   std::printf("[ screenshot ] /tmp/zoo_ui_edit_mode_bear.png %dx%d\n", shot.width(), shot.height());
+  // A wider global δ: the pseudo-mesh wireframe follows at once (no background rebuild).
+  const QImage view_before = w.viewport()->grabFramebuffer();
+  ASSERT_TRUE(d->set_pseudo_delta(2.5 * default_pseudo_delta(d->skeleton())));
+  ASSERT_TRUE(w.has_rig());
+  EXPECT_FALSE(w.rig_builder()->running());
+  const QImage view_after = w.viewport()->grabFramebuffer();
+  EXPECT_GT(coverage(view_after, view_before), 0.003);
+  w.grab().toImage().save(QStringLiteral("/tmp/zoo_ui_edit_mode_bear_delta.png"));
   EXPECT_TRUE(errors.isEmpty()) << errors.join("\n").toStdString();
 }
 
