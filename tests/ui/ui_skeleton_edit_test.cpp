@@ -10,7 +10,10 @@
 #include <QAction>
 #include <QApplication>
 #include <QDoubleSpinBox>
+#include <QDropEvent>
 #include <QLabel>
+#include <QMimeData>
+#include <QTreeView>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardItem>
@@ -180,6 +183,36 @@ TEST(SkeletonEdit, DroppingARowOnAnotherInTheJointTreeReparents) {
   win.doc()->undo_stack()->undo();
   EXPECT_EQ(tree->item_of_joint(kArm)->parent(), tree->item_of_joint(kChest));
   EXPECT_NE(win.w.action("actionSetParent"), nullptr);
+}
+
+TEST(SkeletonEdit, ARealDropEventOnTheTreeReparentsAndLeavesTheModelToTheDocument) {
+  Window win;
+  test::load_pillar(*win.doc());
+  JointTreePanel* tree = win.w.joint_panel();
+  QTreeView* view = tree->view();
+  view->resize(320, 400);
+  view->expandAll();
+  win.doc()->set_selected_joint(kArm);  // the row being dragged is the selected one
+  ASSERT_EQ(tree->current_joint(), kArm);
+  const QModelIndex arm = tree->item_of_joint(kArm)->index(), spine = tree->item_of_joint(kSpine)->index();
+  std::unique_ptr<QMimeData> mime(tree->model()->mimeData({arm}));
+  const QPoint at = view->visualRect(spine).center();
+  ASSERT_TRUE(view->visualRect(spine).isValid());
+  // As a real drag: enter (Qt delivers the drop to the widget that accepted the enter), move, drop.
+  QDragEnterEvent enter(at, Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view->viewport(), &enter);
+  ASSERT_TRUE(enter.isAccepted());
+  QDragMoveEvent move(at, Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view->viewport(), &move);
+  QDropEvent drop(QPointF(at), Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+  QStringList messages;
+  QObject::connect(win.doc(), &Document::message, [&](const QString& m) { messages << m; });
+  QApplication::sendEvent(view->viewport(), &drop);
+  EXPECT_TRUE(messages.isEmpty()) << messages.join("\n").toStdString();
+  EXPECT_EQ(win.doc()->skeleton().joint(kArm).parent, kSpine);
+  EXPECT_EQ(win.doc()->undo_stack()->count(), 1);
+  EXPECT_EQ(tree->item_of_joint(kArm)->parent(), tree->item_of_joint(kSpine));
+  EXPECT_EQ(tree->model()->rowCount(), 1);  // still one root row: the model did not move rows itself
 }
 
 // ---- import / export ---------------------------------------------------------------------------------------
