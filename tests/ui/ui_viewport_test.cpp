@@ -556,7 +556,11 @@ TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {
   std::printf("[ screenshot ] /tmp/zoo_ui_edit_mode_bear.png %dx%d\n", shot.width(), shot.height());
   // A wider global δ: the pseudo-mesh wireframe follows at once (no background rebuild).
   const QImage view_before = w.viewport()->grabFramebuffer();
+  QElapsedTimer t;
+  t.start();
   ASSERT_TRUE(d->set_pseudo_delta(2.5 * default_pseudo_delta(d->skeleton())));
+  std::printf("[ viewport ] delta edit on the bear (%d vertices): pseudo mesh + rig reassembled in %.1f ms\n",
+              d->mesh().vertex_count(), t.nsecsElapsed() / 1e6);
   ASSERT_TRUE(w.has_rig());
   EXPECT_FALSE(w.rig_builder()->running());
   const QImage view_after = w.viewport()->grabFramebuffer();
