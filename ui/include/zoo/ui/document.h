@@ -17,10 +17,12 @@
 // with the interactive (warm-started) solve and ask for the exact pose when the playhead comes to rest.
 #include <QObject>
 #include <QString>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <vector>
+#include <string>
 
 #include "zoo/animation.h"
 #include "zoo/mesh.h"
@@ -61,6 +63,14 @@ using KeySelection = std::set<KeyRef>;
 
 /// The clip of a new document: 24 fps, frames 0..47, no tracks.
 AnimationClip default_clip();
+/// Hand edits of the pseudo mesh (issue 4, deliverable 6): data, undoable, saved in the project as
+/// pseudo_delta / bone_delta / pseudo_offsets (zoo/project.h).
+struct PseudoEdits {
+  double delta = 0;                          ///< global δ; 0 = auto (default_pseudo_delta)
+  std::map<std::string, double> bone_delta;  ///< per-bone δ by bone name (the bone's child joint), > 0
+  std::map<int, Vec3> offsets;               ///< pseudo vertex -> offset from build_pseudo_mesh's position
+  bool operator==(const PseudoEdits&) const = default;
+};
 
 QString to_string(MouseMode m);
 QString to_string(Axis a);
@@ -253,6 +263,50 @@ class Document : public QObject {
   QUndoStack* undo_stack() const { return undo_; }
   bool is_modified() const;
 
+  // ==== Skeleton edit mode and pseudo-mesh editing (issue 4, deliverables 5 and 6) ========================
+  // Edit mode (Tab, view state): dragging a joint moves its REST position (not the pose), with snap to
+  // volume; with the pseudo mesh shown, dragging a pseudo vertex stores a hand-edit offset. Each drag is one
+  // undo step (the begin_drag / end_drag keys above); the rig is rebuilt once the drag ended.
+  bool edit_mode() const { return edit_mode_; }
+  void set_edit_mode(bool on);
+  void toggle_edit_mode();  // Tab
+  /// Snap to volume while moving a joint (the viewport applies it; Shift held during the drag disables it).
+  bool snap_to_volume() const { return snap_; }
+  void set_snap_to_volume(bool on);
+
+  /// Moves joint `joint`'s rest position to `position` during drag `drag_key` (all moves of one drag merge
+  /// into ONE undo step; 0: a step of its own). Like every skeleton edit it clears the handles (back on
+  /// undo). Returns false (nothing pushed) for no skeleton, a bad joint or a non-finite position.
+  bool move_joint(int drag_key, int joint, const Vec3& position);
+  /// True while a move_joint drag runs: the editor waits for skeletonDragFinished before rebuilding the rig.
+  bool skeleton_drag_active() const { return current_drag_ != 0 && skeleton_drag_moved_; }
+  /// Reparents `joint` under `parent` (one undo step). Refused with a message (returns false, nothing pushed)
+  /// for the root (a skeleton has exactly one root), for a parent of -1 (a second root), for a parent that is
+  /// the joint itself or one of its descendants (a cycle), and when `parent` already is its parent.
+  bool set_joint_parent(int joint, int parent);
+  /// Writes the skeleton in the original's text format (skeleton_io.h), atomically. Throws zoo::Error
+  /// (no skeleton: InvalidInput; I/O: IoError naming the file); the file is untouched then.
+  void export_skeleton_file(const QString& path) const;
+
+  const PseudoEdits& pseudo_edits() const { return pseudo_; }
+  /// Global δ (0 = auto). One undo step; false (nothing pushed) when negative / not finite or unchanged.
+  bool set_pseudo_delta(double delta);
+  /// Per-bone δ of bone `bone` (skeleton.h numbering); nullopt resets it to the global δ. One undo step.
+  bool set_bone_delta(int bone, std::optional<double> delta);
+  /// Sets the hand-edit offset of pseudo vertex `vertex` during drag `drag_key` (merged into one step).
+  bool drag_pseudo_vertex(int drag_key, int vertex, const Vec3& offset);
+  /// Removes every pseudo-vertex offset (one undo step; false if there is none).
+  bool reset_pseudo_offsets();
+  /// Generic: replaces the pseudo edits (one undo step, merged like change_handle_targets).
+  void change_pseudo_edits(PseudoEdits edits, const QString& text, int merge_key = 0);
+  /// What the rig is built from now: the base project's settings (weights settings, skinning, ARAP, cached
+  /// weights if still valid) with the current skeleton and pseudo edits (per-bone δ of joints that are no
+  /// bone ends dropped). mesh_path may be empty (a generated mesh). Handles are not included.
+  Project rig_project() const;
+  /// Raw writer (ChangePseudoEdits and SetSkeleton only). `notify` false: no pseudoEditsChanged (a skeleton
+  /// command changes both and announces it with skeletonChanged).
+  void apply_pseudo_edits(const PseudoEdits& edits, bool notify = true);
+
   // ---- used by the undo commands only (they are the only writers of the data) --------------------------
   void apply_handle_targets(const HandleTargets& targets);
   void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
@@ -283,6 +337,13 @@ class Document : public QObject {
   void clipChanged();
   void currentFrameChanged(int frame);
   void keySelectionChanged();
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  void editModeChanged(bool on);
+  void snapToVolumeChanged(bool on);
+  /// δ, per-bone δ or pseudo-vertex offsets changed (not emitted by skeleton commands: skeletonChanged).
+  void pseudoEditsChanged();
+  /// A drag that moved joints ended: the rig can be rebuilt now.
+  void skeletonDragFinished();
 
  private:
   /// Tracked handles take the clip's values at the current frame; then a solve (see set_current_frame).
@@ -330,6 +391,11 @@ class Document : public QObject {
     AnimationKey key;
   };
   std::vector<CopiedKey> clipboard_;
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  PseudoEdits pseudo_;
+  bool edit_mode_ = false;
+  bool snap_ = true;
+  bool skeleton_drag_moved_ = false;  // the current drag moved joints (rebuild after end_drag)
 };
 
 }  // namespace zoo::ui
