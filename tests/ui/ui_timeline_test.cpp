@@ -65,6 +65,32 @@ std::vector<double> frames_of(const AnimationTrack* t) {
   return f;
 }
 
+TEST(TimelineTracks, RenamingAJointRenamesItsTrackAndDeletingItDropsItOneUndoStepEach) {
+  Scene s;
+  s.key_head(0, s.head_rest());
+  s.key_head(10, s.head_rest() + Vec3(0.3, 0, 0));
+  const AnimationClip keyed = s.doc.clip();
+  const int steps = s.doc.undo_stack()->count();
+
+  ASSERT_TRUE(s.doc.rename_joint(s.head, QStringLiteral("skull")));
+  EXPECT_EQ(s.doc.undo_stack()->count(), steps + 1);  // skeleton and clip in one step
+  EXPECT_EQ(s.doc.clip().find_joint("head"), nullptr);
+  ASSERT_NE(s.doc.clip().find_joint("skull"), nullptr);
+  EXPECT_EQ(s.doc.clip().find_joint("skull")->keys, keyed.find_joint("head")->keys);
+  s.doc.undo_stack()->undo();
+  EXPECT_EQ(s.doc.clip(), keyed);
+  EXPECT_GE(s.doc.skeleton().find("head"), 0);
+
+  const int head = s.doc.skeleton().find("head");
+  ASSERT_TRUE(s.doc.delete_joint(head));
+  EXPECT_EQ(s.doc.undo_stack()->count(), steps + 1);
+  EXPECT_EQ(s.doc.clip().find_joint("head"), nullptr);
+  s.doc.undo_stack()->undo();
+  EXPECT_EQ(s.doc.clip(), keyed);
+  s.doc.undo_stack()->redo();
+  EXPECT_EQ(s.doc.clip().find_joint("head"), nullptr);
+}
+
 TEST(Animation, ANewDocumentHasTheDefaultClipAtFrameZero) {
   Document doc;
   load_pillar(doc);

@@ -275,10 +275,17 @@ void Document::import_skeleton_file(const QString& path) {
   set_skeleton(std::move(s), QFileInfo(path).absoluteFilePath());
 }
 
-void Document::push_skeleton_edit(Skeleton skeleton, const QString& text, int select) {
+void Document::push_skeleton_edit(Skeleton skeleton, const QString& text, int select,
+                                  std::optional<AnimationClip> clip) {
+  // With a clip (tracks renamed or dropped with their joint): skeleton and clip change in one undo step.
+  if (clip) undo_->beginMacro(text);
   auto* cmd = new SetSkeleton(this, std::move(skeleton), skeleton_path_);
   cmd->setText(text);
   undo_->push(cmd);
+  if (clip) {
+    undo_->push(new ChangeClip(this, text, std::move(*clip)));
+    undo_->endMacro();
+  }
   set_selected_joint(select);
 }
 
@@ -331,8 +338,14 @@ bool Document::delete_joint(int joint) {
     joints.push_back(std::move(x));
   }
   const QString name = QString::fromStdString(old[static_cast<size_t>(joint)].name);
+  // The joint's animation track goes with it (undo brings both back).
+  std::optional<AnimationClip> clip;
+  if (clip_.find_joint(name.toStdString())) {
+    clip = clip_;
+    std::erase_if(clip->tracks, [&](const AnimationTrack& t) { return t.joint == name.toStdString(); });
+  }
   push_skeleton_edit(Skeleton(std::move(joints)), tr("Delete joint '%1'").arg(name),
-                     parent > joint ? parent - 1 : parent);
+                     parent > joint ? parent - 1 : parent, std::move(clip));
   return true;
 }
 
@@ -352,8 +365,14 @@ bool Document::rename_joint(int joint, const QString& name) {
   std::vector<Joint> joints = skeleton_->joints();
   const QString old_name = QString::fromStdString(joints[static_cast<size_t>(joint)].name);
   joints[static_cast<size_t>(joint)].name = n;
+  // Tracks name their joint: the track follows the rename.
+  std::optional<AnimationClip> clip;
+  if (clip_.find_joint(old_name.toStdString())) {
+    clip = clip_;
+    clip->find_joint(old_name.toStdString())->joint = n;
+  }
   push_skeleton_edit(Skeleton(std::move(joints)), tr("Rename joint '%1' to '%2'").arg(old_name, QString::fromStdString(n)),
-                     joint);
+                     joint, std::move(clip));
   return true;
 }
 

@@ -356,7 +356,8 @@ class Document : public QObject {
   /// clip's values at the current frame; bake() poses them too).
   HandleTargets posing_targets() const;
   void reset_animation(std::optional<AnimationClip> clip);
-  void push_skeleton_edit(Skeleton skeleton, const QString& text, int select);
+  void push_skeleton_edit(Skeleton skeleton, const QString& text, int select,
+                          std::optional<AnimationClip> clip = std::nullopt);
   void rebuild_engine();
   void solve_pose();
 
