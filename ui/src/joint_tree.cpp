@@ -24,8 +24,11 @@ JointTreePanel::JointTreePanel(Document* doc, QWidget* parent)
   view_->setUniformRowHeights(true);
   view_->setAlternatingRowColors(true);
   view_->setContextMenuPolicy(Qt::CustomContextMenu);
-  view_->header()->setStretchLastSection(false);
-  view_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  // Animal skeletons are deep (pelvis → spine → chest → neck → head → ear: ten levels and more): a narrow
+  // indent, and the name column as wide as its longest name (a horizontal scroll bar rather than "…").
+  view_->setIndentation(12);
+  view_->header()->setStretchLastSection(true);
+  view_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   view_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   view_->setFocusPolicy(Qt::ClickFocus);  // letters stay the viewport's keys unless the tree is clicked
   setWidget(view_);
