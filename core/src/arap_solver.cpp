@@ -27,38 +27,27 @@ namespace zoo {
 namespace {
 
 inline bool solve_spd3(const Eigen::Matrix3d& H, const Eigen::Vector3d& g, double tol, Eigen::Vector3d& x) {
-  // Cholesky of a 3×3; false if not positive definite (pivot below tol).
-  const double l00s = H(0, 0);
-  if (!(l00s > tol)) return false;
-  const double l00 = std::sqrt(l00s);
-  const double l10 = H(1, 0) / l00, l20 = H(2, 0) / l00;
-  const double l11s = H(1, 1) - l10 * l10;
-  if (!(l11s > tol)) return false;
-  const double l11 = std::sqrt(l11s);
-  const double l21 = (H(2, 1) - l20 * l10) / l11;
-  const double l22s = H(2, 2) - l20 * l20 - l21 * l21;
-  if (!(l22s > tol)) return false;
-  const double l22 = std::sqrt(l22s);
-  const double y0 = g[0] / l00, y1 = (g[1] - l10 * y0) / l11, y2 = (g[2] - l20 * y0 - l21 * y1) / l22;
-  x[2] = y2 / l22;
-  x[1] = (y1 - l21 * x[2]) / l11;
-  x[0] = (y0 - l10 * x[1] - l20 * x[2]) / l00;
+  // H x = g for a symmetric 3×3 by its adjugate (no square root, one division); false unless H is positive
+  // definite with every Cholesky pivot above tol (pivots: a, m2 / a, det / m2, from the leading minors).
+  const double a = H(0, 0), b = H(0, 1), c = H(0, 2), d = H(1, 1), e = H(1, 2), f = H(2, 2);
+  const double m2 = a * d - b * b;
+  const double A00 = d * f - e * e, A01 = c * e - b * f, A02 = b * e - c * d;
+  const double det = a * A00 + b * A01 + c * A02;
+  if (!(a > tol) || !(m2 > tol * a) || !(det > tol * m2)) return false;
+  const double A11 = a * f - c * c, A12 = b * c - a * e, A22 = m2;
+  const double inv = 1.0 / det;
+  x[0] = (A00 * g[0] + A01 * g[1] + A02 * g[2]) * inv;
+  x[1] = (A01 * g[0] + A11 * g[1] + A12 * g[2]) * inv;
+  x[2] = (A02 * g[0] + A12 * g[1] + A22 * g[2]) * inv;
   return true;
 }
 
-inline Eigen::Quaterniond exp_quaternion(const Eigen::Vector3d& w) {
-  const double theta = w.norm();
-  const double half = 0.5 * theta;
-  double s;  // sin(θ/2) / θ
-  double c;
-  if (theta < 1e-4) {
-    s = 0.5 - theta * theta / 48.0;
-    c = 1.0 - theta * theta / 8.0;
-  } else {
-    s = std::sin(half) / theta;
-    c = std::cos(half);
-  }
-  return Eigen::Quaterniond(c, s * w.x(), s * w.y(), s * w.z());
+/// The rotation step of the Newton iteration as a unit quaternion: (1, ω/2) normalised, the Cayley
+/// retraction (angle 2·atan(|ω|/2) = |ω| + O(|ω|³) about ω). It agrees with exp(ω) to second order, which is
+/// all Newton's quadratic convergence needs, and costs no sine or cosine.
+inline Eigen::Quaterniond step_quaternion(const Eigen::Vector3d& w) {
+  const double inv = 1.0 / std::sqrt(1.0 + 0.25 * w.squaredNorm());
+  return Eigen::Quaterniond(inv, 0.5 * inv * w.x(), 0.5 * inv * w.y(), 0.5 * inv * w.z());
 }
 
 void fit_rotation_svd(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
@@ -93,7 +82,7 @@ void fit_rotation_q(const Eigen::Matrix3d& M, Eigen::Quaterniond& q, Eigen::Matr
     if (!newton) w = g / (std::abs(tr) + 1e-12 * scale);
     const double step = w.norm();
     if (step > 1.0) w *= 1.0 / step;  // trust region: at most one radian per step
-    q = exp_quaternion(w) * q;
+    q = step_quaternion(w) * q;
     q.normalize();
     // A Newton step of size s leaves an error of order s²: below 1e-5 the rotation is exact to ~1e-10,
     // and the next solve starts from it, so errors do not accumulate.
