@@ -74,7 +74,9 @@ void fit_rotation_q(const Eigen::Matrix3d& M, Eigen::Quaterniond& q, Eigen::Matr
     const Eigen::Matrix3d B = M * R.transpose();
     const Eigen::Vector3d g(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
     const double tr = B.trace();
-    if (g.squaredNorm() <= 1e-32 * tr * tr) return;  // stationary: converged (R is current)
+    // Stationary: the Newton step would be about |g| / tr < 1e-10 rad, below what the caller can see (R is
+    // current). Late in a solve most vertices stop here, after one gradient.
+    if (tr > 0 && g.squaredNorm() <= 1e-20 * tr * tr) return;
     Eigen::Matrix3d H = -0.5 * (B + B.transpose());
     H.diagonal().array() += tr;
     Eigen::Vector3d w;
