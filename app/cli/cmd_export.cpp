@@ -1,20 +1,14 @@
 // zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply) [--fps F] [--frames A:B] [--progress]: bakes the
-// project's animation (zoo/animation.h) and writes it as glTF 2.0, FBX or a baked mesh sequence.
+// project's animation and writes it as glTF 2.0, FBX or a baked mesh sequence: a thin caller of
+// zoo::export_project_animation (zoo/export_project.h), the same export as the editor's File > Export.
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
-#include <tuple>
 
 #include "command.h"
-#include "zoo/animation.h"
 #include "zoo/error.h"
-#include "zoo/fbx_export.h"
-#include "zoo/gltf_export.h"
-#include "zoo/mesh_io.h"
-#include "zoo/mesh_sequence_export.h"
+#include "zoo/export_project.h"
 #include "zoo/project.h"
-#include "zoo/rig.h"
 
 namespace zoo::cli {
 namespace {
@@ -47,55 +41,40 @@ int run_export(const std::vector<std::string>& argv) {
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(glb|gltf|fbx|obj|ply); usage: " + std::string(kUsage));
-  const std::string ext = mesh_file_extension(*out);
-  if (ext != "glb" && ext != "gltf" && ext != "fbx" && ext != "obj" && ext != "ply")
-    throw InvalidInput("-o " + *out + ": expected a .glb, .gltf, .fbx, .obj or .ply file");
+  const std::optional<ExportFormat> format = export_format_from_path(*out);
+  if (!format) throw InvalidInput("-o " + *out + ": expected a .glb, .gltf, .fbx, .obj or .ply file");
   const std::string project_path = args.positional()[0];
 
-  ProjectLoadReport load_report;
-  Project project = load_project(project_path, {}, &load_report);
-  for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli export: warning: %s\n", w.c_str());
-  std::optional<AnimationClip> clip = project_animation(project, project_path);
-  if (!clip) throw InvalidInput(project_path + ": the project has no animation to export");
+  ExportOptions options;
+  options.format = *format;
+  options.path = *out;
   if (args.has("fps")) {
-    clip->fps = args.number("fps", clip->fps);
-    if (!(clip->fps > 0)) throw InvalidInput("option --fps: expected a positive number");
+    options.fps = args.number("fps", 0);
+    if (!(*options.fps > 0)) throw InvalidInput("option --fps: expected a positive number");
   }
-  int first = clip->first_frame, last = clip->last_frame;
-  if (auto f = args.get("frames")) std::tie(first, last) = parse_frames(*f);
+  if (auto f = args.get("frames")) {
+    const auto [a, b] = parse_frames(*f);
+    options.first_frame = a;
+    options.last_frame = b;
+  }
 
+  ProjectLoadReport load_report;
+  const Project project = load_project(project_path, {}, &load_report);
+  for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli export: warning: %s\n", w.c_str());
+
+  // The same export as the editor's File > Export (zoo/export_project.h): rig 0-10 %, bake, write.
   const bool show = args.has("progress");
-  // Stages: rig 0-10 %, bake 10-80 %, write 80-100 %.
-  auto stage = [show](double lo, double hi) -> ProgressCallback {
-    if (!show) return {};
-    return [lo, hi](double f, std::string_view s) { return print_progress(lo + (hi - lo) * f, std::string(s)); };
-  };
-  RigFromProjectReport rr;
-  Rig rig = rig_from_project(project, stage(0.0, 0.1), {}, &rr);
-  if (rr.weights_recomputed)
-    std::fprintf(stderr, "zooworld-cli export: note: %s; bone-heat weights recomputed (%.0f ms)\n",
-                 rr.stale_reason.c_str(), rr.weights_ms);
-  const BakedClip baked = bake(rig, *clip, first, last, {}, stage(0.1, 0.8));
-  const std::string name = std::filesystem::path(project_path).stem().string();
-  const ExportScene scene =
-      make_export_scene(rig, baked.frames, clip->fps, baked.first_frame, project.up, project.metres_per_unit, name);
-
-  const ProgressCallback wp = stage(0.8, 1.0);
-  if (ext == "glb" || ext == "gltf") {
-    GltfOptions go;
-    go.times_from_zero = first < 0;
-    write_gltf(*out, scene, go, wp);
-    std::printf("wrote %s (%d frames %d..%d at %g fps, %d bones)\n", out->c_str(), scene.frame_count(), first, last,
-                clip->fps, scene.bone_count());
-  } else if (ext == "fbx") {
-    write_fbx(*out, scene, wp);
-    std::printf("wrote %s (%d frames %d..%d at %g fps, %d bones)\n", out->c_str(), scene.frame_count(), first, last,
-                clip->fps, scene.bone_count());
-  } else {
-    const std::vector<std::string> files = write_mesh_sequence(*out, scene, {}, wp);
-    std::printf("wrote %zu files %s .. %s\n", files.size(), files.front().c_str(), files.back().c_str());
-  }
+  ProgressCallback progress;
+  if (show) progress = [](double f, std::string_view s) { return print_progress(f, std::string(s)); };
+  const ExportReport rep = export_project_animation(project, project_path, options, progress);
   if (show) std::fprintf(stderr, "\n");
+  if (rep.weights_recomputed)
+    std::fprintf(stderr, "zooworld-cli export: note: %s; bone-heat weights recomputed\n", rep.stale_reason.c_str());
+  if (is_mesh_sequence(options.format))
+    std::printf("wrote %zu files %s .. %s\n", rep.files.size(), rep.files.front().c_str(), rep.files.back().c_str());
+  else
+    std::printf("wrote %s (%d frames %d..%d at %g fps, %d bones)\n", out->c_str(), rep.frame_count, rep.first_frame,
+                rep.last_frame, rep.fps, rep.bone_count);
   return 0;
 }
 

@@ -323,12 +323,24 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       if (auto v = clip.tracks[static_cast<size_t>(track_of[h])].evaluate(f))
         targets.row(static_cast<Eigen::Index>(h)) = v->transpose();
     }
-    rig.pose(targets, f == start ? options.first_iterations : options.iterations);
+    // Bones only: the ARAP solve on the pseudo mesh and the per-bone Kabsch fit give the bone transforms,
+    // which is all an exporter needs. The surface is skinned only when it is kept (or when somebody asks the
+    // rig for it afterwards: Rig skins lazily). Skinning a 50k surface used to be most of a frame's time.
+    rig.pose_bones(targets, f == start ? options.first_iterations : options.iterations);
     if (f >= first) {
-      if (!rig.posed_surface().allFinite())
-        throw InvalidInput("bake: frame " + std::to_string(f) + ": the posed surface is not finite");
-      out.frames.push_back(rig.bone_transforms());
-      if (options.keep_surfaces) out.surfaces.push_back(rig.posed_surface());
+      // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this
+      // is the check the surface test was, without skinning.
+      const std::vector<Eigen::Isometry3d>& T = rig.bone_transforms();
+      for (size_t b = 0; b < T.size(); ++b)
+        if (!T[b].matrix().allFinite())
+          throw InvalidInput("bake: frame " + std::to_string(f) + ": the transform of bone " + std::to_string(b) +
+                             " is not finite (the pose did not converge)");
+      out.frames.push_back(T);
+      if (options.keep_surfaces) {
+        const Points& P = rig.posed_surface();
+        if (!P.allFinite()) throw InvalidInput("bake: frame " + std::to_string(f) + ": the posed surface is not finite");
+        out.surfaces.push_back(P);
+      }
     }
   }
   report_progress(progress, 1.0, "posed");

@@ -43,7 +43,15 @@ struct Rig::Impl {
     }
     for (int j = 0; j < skeleton.joint_count(); ++j) posed_joints.row(j) = posed_pseudo.row(pseudo.joint_vertex[j]);
   }
-  void skin() { skinner.apply(transforms, posed_surface, &posed_normals); }
+  // posed_surface / posed_normals lag behind `transforms` after pose_bones() / reset_pose() until asked for.
+  bool surface_stale = false;
+  void skin() {
+    skinner.apply(transforms, posed_surface, &posed_normals);
+    surface_stale = false;
+  }
+  void ensure_surface() {
+    if (surface_stale) skin();
+  }
 };
 
 Rig::Rig() : impl_(std::make_unique<Impl>()) {}
@@ -176,7 +184,11 @@ Points Rig::handle_positions() const {
   return P;
 }
 
-PoseStats Rig::pose(const Points& targets, int iterations) {
+PoseStats Rig::pose(const Points& targets, int iterations) { return pose_impl(targets, iterations, true); }
+
+PoseStats Rig::pose_bones(const Points& targets, int iterations) { return pose_impl(targets, iterations, false); }
+
+PoseStats Rig::pose_impl(const Points& targets, int iterations, bool skin_surface) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
   if (targets.rows() != static_cast<Eigen::Index>(m.handles.size()))
@@ -198,9 +210,13 @@ PoseStats Rig::pose(const Points& targets, int iterations) {
   const auto t1 = std::chrono::steady_clock::now();
   m.fit_bones();
   st.fit_ms = ms_since(t1);
-  const auto t2 = std::chrono::steady_clock::now();
-  m.skin();
-  st.skin_ms = ms_since(t2);
+  if (skin_surface) {
+    const auto t2 = std::chrono::steady_clock::now();
+    m.skin();
+    st.skin_ms = ms_since(t2);
+  } else {
+    m.surface_stale = true;  // skinned by posed_surface() / posed_normals() when somebody asks
+  }
   st.total_ms = ms_since(t0);
   return st;
 }
@@ -211,13 +227,19 @@ void Rig::reset_pose() {
   m.transforms.assign(m.skeleton.bone_count(), Eigen::Isometry3d::Identity());
   for (int j = 0; j < m.skeleton.joint_count(); ++j) m.posed_joints.row(j) = m.posed_pseudo.row(m.pseudo.joint_vertex[j]);
   if (m.arap) m.arap->reset_rotations();
-  m.skin();
+  m.surface_stale = true;  // the rest surface is skinned on demand (bake resets, then poses bones only)
 }
 
 const Points& Rig::posed_pseudo() const { return impl_->posed_pseudo; }
 const Points& Rig::posed_joints() const { return impl_->posed_joints; }
-const Points& Rig::posed_surface() const { return impl_->posed_surface; }
-const Points& Rig::posed_normals() const { return impl_->posed_normals; }
+const Points& Rig::posed_surface() const {
+  impl_->ensure_surface();
+  return impl_->posed_surface;
+}
+const Points& Rig::posed_normals() const {
+  impl_->ensure_surface();
+  return impl_->posed_normals;
+}
 const std::vector<Eigen::Isometry3d>& Rig::bone_transforms() const { return impl_->transforms; }
 
 Eigen::Isometry3d Rig::bone_rest_frame(int bone) const {
@@ -235,7 +257,8 @@ Points Rig::skin(const std::vector<Eigen::Isometry3d>& bone_transforms) const {
 }
 
 ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eigen::Isometry3d>>& frames, double fps,
-                              int first_frame, UpAxis up, double metres_per_unit, const std::string& name) {
+                              int first_frame, UpAxis up, double metres_per_unit, const std::string& name,
+                              bool baked_vertices) {
   ExportScene s;
   s.name = name;
   s.up = up;
@@ -251,7 +274,7 @@ ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eige
   s.fps = fps;
   s.first_frame = first_frame;
   s.frames.reserve(frames.size());
-  s.baked_vertices.reserve(frames.size());
+  if (baked_vertices) s.baked_vertices.reserve(frames.size());
   for (const auto& T : frames) {
     if (static_cast<int>(T.size()) != sk.bone_count())
       throw InvalidInput("export: a frame has " + std::to_string(T.size()) + " bone transforms for " +
@@ -259,7 +282,7 @@ ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eige
     std::vector<Eigen::Isometry3d> global(T.size());
     for (size_t b = 0; b < T.size(); ++b) global[b] = T[b] * s.bones[b].bind_global;
     s.frames.push_back(std::move(global));
-    s.baked_vertices.push_back(rig.skin(T));
+    if (baked_vertices) s.baked_vertices.push_back(rig.skin(T));
   }
   return s;
 }

@@ -8,7 +8,11 @@
 
 #include "bench_meshes.h"
 #include "bench_rigs.h"
+#include <filesystem>
+#include <unistd.h>
+
 #include "zoo/animation.h"
+#include "zoo/export_project.h"
 #include "zoo/gltf_export.h"
 
 namespace {
@@ -47,7 +51,8 @@ void BM_BakeAndGlb(benchmark::State& state) {
     const zoo::BakedClip baked = zoo::bake(rig, clip);
     if (state.range(0)) {
       const zoo::ExportScene scene =
-          zoo::make_export_scene(rig, baked.frames, clip.fps, baked.first_frame, zoo::UpAxis::Y, 1.0, "bear");
+          zoo::make_export_scene(rig, baked.frames, clip.fps, baked.first_frame, zoo::UpAxis::Y, 1.0, "bear",
+                                 /*baked_vertices=*/false);
       bytes = zoo::glb_bytes(scene).size();
     }
     benchmark::DoNotOptimize(baked.frames.data());
@@ -58,5 +63,31 @@ void BM_BakeAndGlb(benchmark::State& state) {
   state.counters["MB"] = static_cast<double>(bytes) / 1e6;
 }
 BENCHMARK(BM_BakeAndGlb)->Arg(0)->Arg(1)->ArgName("glb")->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The whole export as File > Export and `zooworld-cli export` run it after the rig exists
+// (zoo::export_animation): bake 120 frames (bones only), build the scene, write the file atomically to the temp
+// folder. Arg 0: .glb, 1: .fbx. Counters: the stages of the last iteration, in ms. The issue 5 / 6 target is
+// <= 1 s for the whole iteration (CPU time is the fairer number on a shared machine).
+//   zoo_bench --benchmark_filter=ExportAnimation --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+void BM_ExportAnimation(benchmark::State& state) {
+  zoo::Rig& rig = bench_rig();
+  const zoo::AnimationClip clip = bench_clip(rig.skeleton());
+  zoo::ExportOptions o;
+  o.format = state.range(0) == 0 ? zoo::ExportFormat::Glb : zoo::ExportFormat::Fbx;
+  o.path = (std::filesystem::temp_directory_path() /
+            ("zoo_bench_export_" + std::to_string(::getpid()) + "." + zoo::export_format_extension(o.format)))
+               .string();
+  o.name = "bear";
+  zoo::ExportReport rep;
+  for (auto _ : state) rep = zoo::export_animation(rig, clip, zoo::UpAxis::Y, 1.0, o);
+  state.counters["vertices"] = rep.vertex_count;
+  state.counters["frames"] = rep.frame_count;
+  state.counters["bake_ms"] = rep.bake_ms;
+  state.counters["scene_ms"] = rep.scene_ms;
+  state.counters["write_ms"] = rep.write_ms;
+  state.counters["MB"] = static_cast<double>(std::filesystem::file_size(o.path)) / 1e6;
+  std::filesystem::remove(o.path);
+}
+BENCHMARK(BM_ExportAnimation)->Arg(0)->Arg(1)->ArgName("fbx")->Unit(benchmark::kMillisecond);
 
 }  // namespace

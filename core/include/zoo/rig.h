@@ -92,13 +92,21 @@ class Rig {
   /// With no handle, the pose is the rest pose. Throws InvalidInput on a wrong size or a non-finite target
   /// (the pose is then unchanged).
   PoseStats pose(const Points& targets, int iterations = -1);
+  /// Like pose() but stops after the bone fit: the surface is not skinned now (PoseStats::skin_ms is 0).
+  /// bone_transforms(), posed_pseudo() and posed_joints() are current; posed_surface() / posed_normals() skin
+  /// on their first call afterwards, so every accessor still returns what pose() would have given. For
+  /// baking, which needs only the bone transforms of every frame (skinning a 50k surface is most of a
+  /// pose's time). Throws as pose().
+  PoseStats pose_bones(const Points& targets, int iterations = -1);
   /// Back to the rest pose (and ARAP's warm start forgotten).
   void reset_pose();
 
   const Points& posed_pseudo() const;    ///< #pseudo V by 3
   const Points& posed_joints() const;    ///< #joints by 3 (the joints' centre vertices)
-  const Points& posed_surface() const;   ///< #V by 3
-  const Points& posed_normals() const;   ///< #V by 3 unit normals
+  /// #V by 3. After pose_bones() / reset_pose() the surface is skinned lazily on the first call (so the
+  /// first call after one of them is not thread-safe against other calls on the same rig).
+  const Points& posed_surface() const;
+  const Points& posed_normals() const;   ///< #V by 3 unit normals (skinned lazily like posed_surface())
   /// One rigid transform per bone, rest → posed.
   const std::vector<Eigen::Isometry3d>& bone_transforms() const;
 
@@ -115,12 +123,17 @@ class Rig {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   void init();
+  PoseStats pose_impl(const Points& targets, int iterations, bool skin_surface);
 };
 
 /// The ExportScene of a rig with the given per-frame bone transforms (rest → posed, one vector per frame):
 /// bones named after their child joints, bind frames, global frames per frame, baked vertices (skinned
 /// exactly as the rig skins). The rig's up axis and unit are given by the caller (project settings).
+/// `baked_vertices`: false leaves ExportScene::baked_vertices empty (glTF and FBX do not use them; skinning
+/// every frame of a big mesh costs more than writing the file); mesh sequences want them (the rig's own
+/// skinning, DQS included).
 ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eigen::Isometry3d>>& frames, double fps,
-                              int first_frame, UpAxis up, double metres_per_unit, const std::string& name);
+                              int first_frame, UpAxis up, double metres_per_unit, const std::string& name,
+                              bool baked_vertices = true);
 
 }  // namespace zoo
