@@ -26,6 +26,10 @@ gtest_discover_tests(ui_main_window_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA
 zoo_ui_test(ui_rig_test 1)
 gtest_discover_tests(ui_rig_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 
+zoo_ui_test(ui_export_test 1)
+target_link_libraries(ui_export_test PRIVATE assimp::assimp)  # reads the exported .glb / .fbx back
+gtest_discover_tests(ui_export_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+
 zoo_ui_test(ui_project_test 1)
 gtest_discover_tests(ui_project_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 

@@ -51,8 +51,9 @@ TEST(MainWindow, MenusHaveEveryEntryTheIssueAsksFor) {
     EXPECT_NE(w.action(name), nullptr) << name;
   EXPECT_NE(w.findChild<QMenu*>("menuRecent"), nullptr);
   QAction* exp = w.action("actionExport");
-  EXPECT_FALSE(exp->isEnabled());
-  EXPECT_TRUE(exp->toolTip().contains("export issue")) << exp->toolTip().toStdString();
+  EXPECT_TRUE(exp->isEnabled());  // File > Export… (ui_export_test.cpp tests what it does)
+  EXPECT_EQ(exp->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_E));
+  EXPECT_TRUE(exp->toolTip().contains("glTF")) << exp->toolTip().toStdString();
   EXPECT_EQ(w.action("actionShowSurface")->shortcut(), QKeySequence(Qt::Key_B));
   EXPECT_EQ(w.action("actionTransparent")->shortcut(), QKeySequence(Qt::Key_T));
   EXPECT_EQ(w.action("actionAddHandle")->shortcut(), QKeySequence(Qt::Key_C));

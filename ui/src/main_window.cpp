@@ -20,6 +20,7 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTimer>
@@ -33,9 +34,11 @@
 #include <QVBoxLayout>
 
 #include "zoo/error.h"
+#include "zoo/export_project.h"
 #include "zoo/mesh_io.h"
 #include "zoo/ui/app_icon.h"
 #include "zoo/ui/document.h"
+#include "zoo/ui/export_dialog.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/rig_builder.h"
@@ -84,7 +87,8 @@ QString recovery_path() {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), doc_(new Document(this)), viewport_(new Viewport(doc_, this)),
-      joints_(new JointTreePanel(doc_, this)), rig_builder_(new RigBuilder(this)) {
+      joints_(new JointTreePanel(doc_, this)), rig_builder_(new RigBuilder(this)),
+      export_runner_(new ExportRunner(this)) {
   init_resources();
   setObjectName(QStringLiteral("MainWindow"));
   setWindowIcon(app_icon());
@@ -126,6 +130,31 @@ MainWindow::MainWindow(QWidget* parent)
     on_rig_stopped(tr("Rig building cancelled — dragging moves only the control points (Edit ▸ Rebuild Rig)"));
   });
   connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
+  connect(export_runner_, &ExportRunner::progress, this, [this](double f, const QString& stage) {
+    if (!export_progress_) return;
+    export_progress_->setValue(static_cast<int>(f * 100));
+    export_progress_->setLabelText(tr("Exporting: %1").arg(stage));
+  });
+  connect(export_runner_, &ExportRunner::finished, this, [this] {
+    on_export_ended();
+    const ExportReport& r = export_runner_->last_report();
+    const QString first = QString::fromStdString(r.files.empty() ? std::string() : r.files.front());
+    QString where = QDir::toNativeSeparators(first);
+    if (r.files.size() > 2)  // a sequence
+      where = tr("%1 … %2").arg(where, QFileInfo(QString::fromStdString(r.files.back())).fileName());
+    const QString frames = r.frame_count == 1 ? tr("1 frame") : tr("%1 frames").arg(r.frame_count);
+    QString text = tr("Exported %1 (%2 to %3) to %4").arg(frames).arg(r.first_frame).arg(r.last_frame).arg(where);
+    if (r.weights_recomputed) text += tr(" — skin weights recomputed: %1").arg(QString::fromStdString(r.stale_reason));
+    statusBar()->showMessage(text, 15000);
+  });
+  connect(export_runner_, &ExportRunner::failed, this, [this](const QString& text) {
+    on_export_ended();
+    show_error(tr("Export failed"), tr("The animation was not exported (no file was written):\n%1").arg(text));
+  });
+  connect(export_runner_, &ExportRunner::cancelled, this, [this] {
+    on_export_ended();
+    statusBar()->showMessage(tr("Export cancelled — no file was written"), 8000);
+  });
   connect(doc_, &Document::displayChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::mouseModeChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::axisChanged, this, [this] { sync_from_document(); });
@@ -225,10 +254,10 @@ void MainWindow::create_actions() {
   a->setStatusTip(tr("Import a skeleton in the original's text format or Pinocchio's skeleton.out"));
   connect(a, &QAction::triggered, this, &MainWindow::import_skeleton_dialog);
 
-  a = make("actionExport", tr("&Export…"));
-  a->setEnabled(false);
-  a->setToolTip(tr("Export (glTF 2.0, FBX) arrives with the animation and export issue"));
+  a = make("actionExport", tr("&Export…"), QKeySequence(Qt::CTRL | Qt::Key_E));
+  a->setToolTip(tr("Export the animation: glTF 2.0 (.glb, .gltf), FBX, or an OBJ / PLY sequence"));
   a->setStatusTip(a->toolTip());
+  connect(a, &QAction::triggered, this, [this] { export_animation_dialog(); });
 
   a = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
   a->setMenuRole(QAction::QuitRole);
@@ -757,6 +786,102 @@ void MainWindow::build_project_rig() {
 const Rig* MainWindow::current_rig() const {
   const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
   return e && e->has_rig() && doc_->rig_matches_document(*e->rig()) ? e->rig() : nullptr;
+}
+
+// ---- export ----------------------------------------------------------------------------------------------
+
+namespace {
+const QString kExportFormatKey = QStringLiteral("export/format");
+const QString kExportDirKey = QStringLiteral("export/lastDir");
+}  // namespace
+
+void MainWindow::set_export_dialog_handler(std::function<bool(ExportDialog&)> handler) {
+  export_dialog_handler_ = std::move(handler);
+}
+
+bool MainWindow::export_animation_dialog() {
+  if (export_runner_->running()) {
+    show_error(tr("Export"), tr("An export is already running; wait for it or cancel it first."));
+    return false;
+  }
+  // The clip for the dialog's defaults; start_export takes its own snapshot (the same project).
+  std::optional<AnimationClip> clip;
+  try {
+    const Project p = doc_->to_project(current_rig());
+    clip = project_animation(p, doc_->project_path().toStdString());
+  } catch (const std::exception& e) {
+    show_error(tr("Cannot export"), QString::fromStdString(e.what()));
+    return false;
+  }
+  if (!clip) {
+    show_error(tr("Nothing to export"),
+               tr("The document has no animation to export.\nKey poses on the timeline first, or open a project "
+                  "that has an animation."));
+    return false;
+  }
+  // Suggested file: the last export folder (else the project's or the mesh's), the document's name, the last
+  // format's extension.
+  QSettings s = settings();
+  const QString source = !doc_->project_path().isEmpty() ? doc_->project_path() : doc_->mesh_path();
+  const QString dir = s.value(kExportDirKey, QFileInfo(source).absolutePath()).toString();
+  const QString ext = s.value(kExportFormatKey, QStringLiteral("glb")).toString();
+  const QString name = QFileInfo(source).completeBaseName().isEmpty() ? QStringLiteral("animation")
+                                                                      : QFileInfo(source).completeBaseName();
+  ExportDialog dialog(*clip, dir + QLatin1Char('/') + name + QLatin1Char('.') + ext, this);
+  const bool go = export_dialog_handler_ ? export_dialog_handler_(dialog) : dialog.exec() == QDialog::Accepted;
+  if (!go) return false;
+  const ExportOptions o = dialog.options();
+  s.setValue(kExportFormatKey, QString::fromLatin1(export_format_extension(o.format)));
+  s.setValue(kExportDirKey, QFileInfo(QString::fromStdString(o.path)).absolutePath());
+  return start_export(o);
+}
+
+bool MainWindow::start_export(const ExportOptions& options) {
+  if (export_runner_->running()) {
+    show_error(tr("Export"), tr("An export is already running; wait for it or cancel it first."));
+    return false;
+  }
+  Project p;
+  try {
+    // The project as it would be saved now: skeleton, handles, the animation, and the rig in use's weights
+    // (so the worker rebuilds the rig from them without bone heat).
+    p = doc_->to_project(current_rig());
+    if (p.animation.is_null()) {
+      show_error(tr("Nothing to export"),
+                 tr("The document has no animation to export.\nKey poses on the timeline first, or open a project "
+                    "that has an animation."));
+      return false;
+    }
+  } catch (const std::exception& e) {
+    show_error(tr("Cannot export"), QString::fromStdString(e.what()));
+    return false;
+  }
+  if (!export_runner_->start(p, doc_->project_path(), options)) return false;
+  action(QStringLiteral("actionExport"))->setEnabled(false);
+  // Not modal: the window stays usable while the export runs (it works on a snapshot of the document).
+  export_progress_ = new QProgressDialog(tr("Exporting %1…").arg(QFileInfo(QString::fromStdString(options.path)).fileName()),
+                                         tr("Cancel"), 0, 100, this);
+  export_progress_->setObjectName(QStringLiteral("exportProgress"));
+  export_progress_->setWindowTitle(tr("Export"));
+  export_progress_->setWindowModality(Qt::NonModal);
+  export_progress_->setAutoClose(false);
+  export_progress_->setAutoReset(false);
+  export_progress_->setMinimumDuration(300);  // quick exports never show it
+  export_progress_->setValue(0);
+  connect(export_progress_, &QProgressDialog::canceled, export_runner_, &ExportRunner::cancel);
+  statusBar()->showMessage(tr("Exporting to %1…").arg(QDir::toNativeSeparators(QString::fromStdString(options.path))));
+  return true;
+}
+
+void MainWindow::on_export_ended() {
+  action(QStringLiteral("actionExport"))->setEnabled(true);
+  if (export_progress_) {
+    export_progress_->disconnect(this);
+    disconnect(export_progress_, nullptr, export_runner_, nullptr);
+    export_progress_->hide();
+    export_progress_->deleteLater();
+    export_progress_ = nullptr;
+  }
 }
 
 bool MainWindow::save() {

@@ -7,6 +7,11 @@
 // skeleton change, with a progress bar and a Cancel button in the status bar; until it is installed, a
 // drag moves only the control points.
 //
+// File ▸ Export… (Ctrl+E) exports the document's animation (Document::to_project with the rig in use, whose
+// cached weights the export reuses) through an ExportDialog (export_dialog.h) and an ExportRunner off the GUI
+// thread, with a progress dialog and Cancel; errors become a dialog naming the problem, success a status-bar
+// message with the file and the frame count.
+//
 // Persistence (QSettings "ZooWorld/ZooWorld"): window geometry and dock/toolbar state, the recent files,
 // the display preferences. Errors from the core (zoo::Error) become a dialog naming the problem; the
 // document is left as it was.
@@ -21,9 +26,11 @@ class QMenu;
 class QProgressBar;
 class QToolButton;
 class QTimer;
+class QProgressDialog;
 
 namespace zoo {
 class Rig;
+struct ExportOptions;
 }
 
 namespace zoo::ui {
@@ -32,6 +39,8 @@ class Document;
 class Viewport;
 class JointTreePanel;
 class RigBuilder;
+class ExportDialog;
+class ExportRunner;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -71,6 +80,18 @@ class MainWindow : public QMainWindow {
   bool save_to(const QString& path);
   /// Tests: answers Save As's file dialog (given the suggested path; empty = cancel).
   void set_save_path_handler(std::function<QString(const QString& suggestion)> handler);
+
+  /// File ▸ Export…: checks there is an animation (else a dialog says so), asks with an ExportDialog (see
+  /// set_export_dialog_handler) and starts the export in the background. Returns true if an export started.
+  bool export_animation_dialog();
+  /// Starts exporting the document's animation with `options` (no dialog). Shows a dialog naming the problem
+  /// and returns false when there is nothing to export (no mesh file, no skeleton, no animation) or an export
+  /// is already running.
+  bool start_export(const ExportOptions& options);
+  /// The background exporter (tests wait on its signals).
+  ExportRunner* export_runner() const { return export_runner_; }
+  /// Tests: fills in / answers the export dialog instead of exec() (true = Export, false = Cancel).
+  void set_export_dialog_handler(std::function<bool(ExportDialog& dialog)> handler);
 
   /// Autosave (every minute while modified): the document as a project in the recovery file. Returns
   /// whether it wrote one.
@@ -125,6 +146,7 @@ class MainWindow : public QMainWindow {
   void on_rig_progress(double fraction, const QString& stage);
   void on_rig_finished(double seconds);
   void on_rig_stopped(const QString& text);
+  void on_export_ended();
 
   Document* doc_;
   Viewport* viewport_;
@@ -147,6 +169,9 @@ class MainWindow : public QMainWindow {
   QString recovery_path_;
   QTimer* autosave_timer_ = nullptr;
   QString last_dir_;
+  ExportRunner* export_runner_ = nullptr;
+  QProgressDialog* export_progress_ = nullptr;
+  std::function<bool(ExportDialog&)> export_dialog_handler_;
 };
 
 }  // namespace zoo::ui
