@@ -14,6 +14,8 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -221,6 +223,26 @@ TEST(EditorExport, BearWalkExampleTimings) {
   std::printf("[export] bear_walk (%d vertices, %d frames): GUI thread %.1f ms (to_project + start); worker: rig from "
               "cached weights %.1f ms, bake %.1f ms, scene %.1f ms, write %.1f ms; copying the live rig instead: %.1f ms\n",
               r.vertex_count, r.frame_count, gui_ms, r.rig_ms, r.bake_ms, r.scene_ms, r.write_ms, copy_ms);
+
+  // The progress dialog's Cancel stops the export (pressed right after the start, long before the worker has
+  // rebuilt the rig and baked 24 frames of the bear): cancelled, and the earlier file is untouched.
+  const std::string before = zoo::test::read_file(o.path);
+  QSignalSpy canc(win.w.export_runner(), &ExportRunner::cancelled);
+  ASSERT_TRUE(win.w.start_export(o));
+  auto* progress = win.w.findChild<QProgressDialog*>("exportProgress");
+  ASSERT_NE(progress, nullptr);
+  auto* cancel_button = progress->findChild<QPushButton*>();
+  ASSERT_NE(cancel_button, nullptr);
+  cancel_button->click();  // what pressing Cancel does (QProgressDialog::cancel() alone does not tell the runner)
+  QElapsedTimer wait;
+  wait.start();
+  while (canc.isEmpty() && fin.size() < 2 && wait.elapsed() < 120000) QTest::qWait(5);
+  EXPECT_EQ(fin.size(), 1) << "the export finished despite Cancel";
+  ASSERT_EQ(canc.size(), 1);
+  EXPECT_TRUE(zoo::test::read_file(o.path) == before);
+  EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"bear_walk.glb"});
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+  EXPECT_EQ(win.w.findChild<QProgressDialog*>("exportProgress"), nullptr);  // gone once the export ended
 }
 
 TEST(EditorExport, FrameRangeAndFpsFromTheDialogAndASequence) {

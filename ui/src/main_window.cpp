@@ -879,6 +879,7 @@ void MainWindow::on_export_ended() {
     export_progress_->disconnect(this);
     disconnect(export_progress_, nullptr, export_runner_, nullptr);
     export_progress_->hide();
+    export_progress_->setObjectName(QString());  // findChild("exportProgress") finds only a live one
     export_progress_->deleteLater();
     export_progress_ = nullptr;
   }
