@@ -11,6 +11,21 @@
 
 namespace zoo::ui {
 
+// ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+Rig build_rig_for_project(const Project& project, const Mesh& mesh, const SkinWeights* reuse_weights,
+                          const ProgressCallback& progress) {
+  const RigOptions options = rig_options_from_project(project);
+  PseudoMesh pseudo = pseudo_mesh_from_project(project);
+  SkinWeights weights;
+  if (reuse_weights)
+    weights = *reuse_weights;
+  else if (project.weights && stale_weights_reason(project, mesh).empty())
+    weights = project.weights->weights;
+  else
+    weights = compute_bone_heat_weights(mesh, project.skeleton, options.weights, progress);
+  return Rig::assemble(mesh, project.skeleton, std::move(pseudo), std::move(weights), options);
+}
+
 struct RigBuilder::Job {
   std::atomic<bool> cancel{false};
   int generation = 0;
@@ -88,9 +103,14 @@ void RigBuilder::start_job(std::function<Rig(const ProgressCallback&)> make_rig)
       auto rig = std::make_shared<Rig>(make_rig(cb));
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (job->cancel) throw Cancelled();
-      deliver([rig, seconds](RigBuilder& b) {
+      // cancel() runs on the GUI thread, as this delivery does: a build cancelled after it ended (its
+      // result already queued) still reports cancelled, never a rig the caller no longer wants.
+      deliver([rig, seconds, job](RigBuilder& b) {
         b.running_ = false;
-        Q_EMIT b.finished(rig, seconds);
+        if (job->cancel)
+          Q_EMIT b.cancelled();
+        else
+          Q_EMIT b.finished(rig, seconds);
       });
     } catch (const Cancelled&) {
       deliver([](RigBuilder& b) {

@@ -8,12 +8,23 @@
 //  - data (undoable, marks the document modified): the skeleton, the handle set and the handle targets
 //    (that is, the pose). The rest mesh is the document's identity: a new mesh is a new document.
 //  - view state (not undoable, never marks it modified): selection, display settings, mouse mode, axis
-//    constraint.
+//    constraint, the timeline's current frame and its key selection.
+//
+// Animation: the document owns one AnimationClip (zoo/animation.h; saved in the project's "animation"
+// object). Setting the current frame poses the document at that frame: every tracked handle takes the clip's
+// value there, untracked handles stay (no undo command, not modified). Posing "exactly" goes through
+// PoseEngine::solve_clip_frame (zoo::bake(), the CLI's and the exporters' pose); scrubbing and playback pose
+// with the interactive (warm-started) solve and ask for the exact pose when the playhead comes to rest.
 #include <QObject>
 #include <QString>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
+#include <vector>
+#include <string>
 
+#include "zoo/animation.h"
 #include "zoo/mesh.h"
 #include "zoo/project.h"
 #include "zoo/skeleton.h"
@@ -40,6 +51,25 @@ struct DisplaySettings {
   bool heat_map = false;          ///< H: surface coloured by the selected bone's skin weights (needs the rig)
   bool show_pseudo_mesh = false;  ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
   bool operator==(const DisplaySettings&) const = default;
+};
+
+/// One key of the clip: track index (AnimationClip::tracks) and the key's frame. Key selections are sets of these.
+struct KeyRef {
+  int track = -1;
+  double frame = 0;
+  auto operator<=>(const KeyRef&) const = default;
+};
+using KeySelection = std::set<KeyRef>;
+
+/// The clip of a new document: 24 fps, frames 0..47, no tracks.
+AnimationClip default_clip();
+/// Hand edits of the pseudo mesh (issue 4, deliverable 6): data, undoable, saved in the project as
+/// pseudo_delta / bone_delta / pseudo_offsets (zoo/project.h).
+struct PseudoEdits {
+  double delta = 0;                          ///< global δ; 0 = auto (default_pseudo_delta)
+  std::map<std::string, double> bone_delta;  ///< per-bone δ by bone name (the bone's child joint), > 0
+  std::map<int, Vec3> offsets;               ///< pseudo vertex -> offset from build_pseudo_mesh's position
+  bool operator==(const PseudoEdits&) const = default;
 };
 
 QString to_string(MouseMode m);
@@ -70,7 +100,9 @@ class Document : public QObject {
   const QString& skeleton_path() const { return skeleton_path_; }
   int joint_count() const { return skeleton_ ? skeleton_->joint_count() : 0; }
 
-  /// Handle joint → target (mesh coordinates). The keys are the handles ("control points").
+  /// Handle joint → target (mesh coordinates). The keys are the handles ("control points"). A joint the clip
+  /// tracks but that is not a handle is posed at the clip's value all the same (as bake() does), but is not
+  /// in this map: make it a handle (C) to key it.
   const HandleTargets& handle_targets() const { return targets_; }
   bool is_handle(int joint) const { return targets_.count(joint) > 0; }
 
@@ -183,14 +215,104 @@ class Document : public QObject {
   /// Project data, undoable: the up axis (grid plane, camera orbit axis, exporters' conversion).
   void set_up_axis(UpAxis up);
 
+  // ---- animation (clip data: undoable; current frame and key selection: view state) ------------------
+  const AnimationClip& clip() const { return clip_; }
+  /// Index of the track of `joint` (by name), or -1.
+  int track_of_joint(int joint) const;
+  /// The joint a track animates, or -1 (a pseudo-vertex track, or a joint this skeleton lacks).
+  int joint_of_track(int track) const;
+  int current_frame() const { return frame_; }
+  /// Moves the playhead (clamped to the clip's range) and poses that frame: `exact` through
+  /// PoseEngine::solve_clip_frame (as bake() does; the playhead at rest), otherwise the interactive solve
+  /// (scrubbing, playback). Not undoable, does not mark the document modified.
+  void set_current_frame(int frame, bool exact = true);
+  /// Poses the current frame again, exactly (scrub released, playback paused).
+  void pose_current_frame_exactly() { pose_frame(true); }
+  /// The nearest key frame (any track; the selected handle's track when it has one) after / before the
+  /// current frame, or nullopt.
+  std::optional<int> adjacent_key_frame(bool next) const;
+
+  /// Sets fps and frame range (one undo step). False (message, nothing pushed) for fps <= 0 or first > last.
+  bool set_clip_timing(double fps, int first_frame, int last_frame);
+  /// I / Shift+I: keys the selected handle (all handles) at the current frame with its current target,
+  /// creating its track. False (message) when there is no such handle.
+  bool insert_key(bool all_handles);
+  /// Delete: removes the selected keys (one undo step). Returns how many.
+  int delete_selected_keys();
+  /// A key drag: begin_key_drag() hands out a merge key; every move_selected_keys of the drag merges into one
+  /// undo step; end_key_drag() poses the frame exactly.
+  int begin_key_drag();
+  void end_key_drag();
+  /// Moves the selected keys by `delta` frames (the selection follows). False (message, nothing pushed) when
+  /// a key would land on an unselected key of its track.
+  bool move_selected_keys(int delta, int merge_key = 0);
+  /// Ctrl+C: remembers the selected keys (joint names, frames relative to the earliest one).
+  int copy_selected_keys();
+  bool has_copied_keys() const { return !clipboard_.empty(); }
+  /// Ctrl+V: the copied keys at the current frame (replacing keys there; tracks created), selected. One step.
+  bool paste_keys();
+  /// Sets the interpolation of the selected keys (one undo step). False when none is selected.
+  bool set_selected_keys_interpolation(Interpolation interpolation);
+  /// Generic: replaces the clip (one undo step, merged with the previous one if `merge_key` != 0 equals its
+  /// key). Throws InvalidInput (nothing pushed) for an invalid clip.
+  void change_clip(AnimationClip clip, const QString& text, int merge_key = 0);
+
+  const KeySelection& selected_keys() const { return key_selection_; }
+  void set_selected_keys(KeySelection keys);
+
   QUndoStack* undo_stack() const { return undo_; }
   bool is_modified() const;
+
+  // ==== Skeleton edit mode and pseudo-mesh editing (issue 4, deliverables 5 and 6) ========================
+  // Edit mode (Tab, view state): dragging a joint moves its REST position (not the pose), with snap to
+  // volume; with the pseudo mesh shown, dragging a pseudo vertex stores a hand-edit offset. Each drag is one
+  // undo step (the begin_drag / end_drag keys above); the rig is rebuilt once the drag ended.
+  bool edit_mode() const { return edit_mode_; }
+  void set_edit_mode(bool on);
+  void toggle_edit_mode();  // Tab
+  /// Snap to volume while moving a joint (the viewport applies it; Shift held during the drag disables it).
+  bool snap_to_volume() const { return snap_; }
+  void set_snap_to_volume(bool on);
+
+  /// Moves joint `joint`'s rest position to `position` during drag `drag_key` (all moves of one drag merge
+  /// into ONE undo step; 0: a step of its own). Like every skeleton edit it clears the handles (back on
+  /// undo). Returns false (nothing pushed) for no skeleton, a bad joint or a non-finite position.
+  bool move_joint(int drag_key, int joint, const Vec3& position);
+  /// True while a move_joint drag runs: the editor waits for skeletonDragFinished before rebuilding the rig.
+  bool skeleton_drag_active() const { return current_drag_ != 0 && skeleton_drag_moved_; }
+  /// Reparents `joint` under `parent` (one undo step). Refused with a message (returns false, nothing pushed)
+  /// for the root (a skeleton has exactly one root), for a parent of -1 (a second root), for a parent that is
+  /// the joint itself or one of its descendants (a cycle), and when `parent` already is its parent.
+  bool set_joint_parent(int joint, int parent);
+  /// Writes the skeleton in the original's text format (skeleton_io.h), atomically. Throws zoo::Error
+  /// (no skeleton: InvalidInput; I/O: IoError naming the file); the file is untouched then.
+  void export_skeleton_file(const QString& path) const;
+
+  const PseudoEdits& pseudo_edits() const { return pseudo_; }
+  /// Global δ (0 = auto). One undo step; false (nothing pushed) when negative / not finite or unchanged.
+  bool set_pseudo_delta(double delta);
+  /// Per-bone δ of bone `bone` (skeleton.h numbering); nullopt resets it to the global δ. One undo step.
+  bool set_bone_delta(int bone, std::optional<double> delta);
+  /// Sets the hand-edit offset of pseudo vertex `vertex` during drag `drag_key` (merged into one step).
+  bool drag_pseudo_vertex(int drag_key, int vertex, const Vec3& offset);
+  /// Removes every pseudo-vertex offset (one undo step; false if there is none).
+  bool reset_pseudo_offsets();
+  /// Generic: replaces the pseudo edits (one undo step, merged like change_handle_targets).
+  void change_pseudo_edits(PseudoEdits edits, const QString& text, int merge_key = 0);
+  /// What the rig is built from now: the base project's settings (weights settings, skinning, ARAP, cached
+  /// weights if still valid) with the current skeleton and pseudo edits (per-bone δ of joints that are no
+  /// bone ends dropped). mesh_path may be empty (a generated mesh). Handles are not included.
+  Project rig_project() const;
+  /// Raw writer (ChangePseudoEdits and SetSkeleton only). `notify` false: no pseudoEditsChanged (a skeleton
+  /// command changes both and announces it with skeletonChanged).
+  void apply_pseudo_edits(const PseudoEdits& edits, bool notify = true);
 
   // ---- used by the undo commands only (they are the only writers of the data) --------------------------
   void apply_handle_targets(const HandleTargets& targets);
   void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
                       const HandleTargets& targets);
   void apply_up_axis(UpAxis up);
+  void apply_clip(const AnimationClip& clip);
 
  Q_SIGNALS:
   /// Everything changed (new mesh / cleared): views rebuild all their state and frame the scene.
@@ -211,9 +333,31 @@ class Document : public QObject {
   void projectPathChanged(const QString& path);
   /// Text for the status bar ("joint 'head' is not a control point: press C first").
   void message(const QString& text);
+  /// The clip's data changed (keys, tracks, fps, range).
+  void clipChanged();
+  void currentFrameChanged(int frame);
+  void keySelectionChanged();
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  void editModeChanged(bool on);
+  void snapToVolumeChanged(bool on);
+  /// δ, per-bone δ or pseudo-vertex offsets changed (not emitted by skeleton commands: skeletonChanged).
+  void pseudoEditsChanged();
+  /// A drag that moved joints ended: the rig can be rebuilt now.
+  void skeletonDragFinished();
 
  private:
-  void push_skeleton_edit(Skeleton skeleton, const QString& text, int select);
+  /// Tracked handles take the clip's values at the current frame; then a solve (see set_current_frame).
+  void pose_frame(bool exact);
+  /// Tracked handles' targets := the clip's values at the current frame (no signal).
+  void evaluate_tracked_targets();
+  /// solve_pose(), or with `exact` PoseEngine::solve_clip_frame at the current frame (no signal).
+  void solve_current(bool exact);
+  /// The targets the engine poses: the handles plus the joints the clip tracks that are not handles (at the
+  /// clip's values at the current frame; bake() poses them too).
+  HandleTargets posing_targets() const;
+  void reset_animation(std::optional<AnimationClip> clip);
+  void push_skeleton_edit(Skeleton skeleton, const QString& text, int select,
+                          std::optional<AnimationClip> clip = std::nullopt);
   void rebuild_engine();
   void solve_pose();
 
@@ -237,6 +381,22 @@ class Document : public QObject {
   Axis axis_ = Axis::None;
   int next_drag_key_ = 1;
   int current_drag_ = 0;
+
+  AnimationClip clip_ = default_clip();
+  int frame_ = 0;
+  KeySelection key_selection_;
+  int current_key_drag_ = 0;
+  struct CopiedKey {
+    std::string joint;
+    double offset = 0;
+    AnimationKey key;
+  };
+  std::vector<CopiedKey> clipboard_;
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  PseudoEdits pseudo_;
+  bool edit_mode_ = false;
+  bool snap_ = true;
+  bool skeleton_drag_moved_ = false;  // the current drag moved joints (rebuild after end_drag)
 };
 
 }  // namespace zoo::ui

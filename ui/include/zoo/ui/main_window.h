@@ -33,14 +33,18 @@ class Rig;
 struct ExportOptions;
 }
 
+class QDockWidget;
+
 namespace zoo::ui {
 
 class Document;
 class Viewport;
 class JointTreePanel;
+class PseudoMeshPanel;
 class RigBuilder;
 class ExportDialog;
 class ExportRunner;
+class TimelinePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -52,6 +56,8 @@ class MainWindow : public QMainWindow {
   Document* document() const { return doc_; }
   Viewport* viewport() const { return viewport_; }
   JointTreePanel* joint_panel() const { return joints_; }
+  /// The timeline / dope sheet in the bottom dock ("TimelineDock").
+  TimelinePanel* timeline() const { return timeline_; }
 
   /// Opens a mesh (a new document) or imports a skeleton file (.txt, .out), by extension. On an error
   /// shows it (see set_error_handler) and returns false; the document is unchanged.
@@ -118,6 +124,16 @@ class MainWindow : public QMainWindow {
   /// True if the document may be replaced / the window closed (asks when there are unsaved changes).
   bool confirm_discard();
 
+  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  PseudoMeshPanel* pseudo_panel() const { return pseudo_panel_; }
+  /// File ▸ Export Skeleton…: writes the skeleton in the original's text format (atomic). Errors → dialog.
+  bool export_skeleton(const QString& path);
+  /// Tests: answers Export Skeleton's file dialog (given the suggestion; empty = cancel).
+  void set_export_skeleton_path_handler(std::function<QString(const QString& suggestion)> handler);
+  /// After a pseudo edit (δ, per-bone δ, vertex offset): rebuilds the rig's pseudo mesh at once with the
+  /// current rig's weights (milliseconds: shown live), or the whole rig in the background if there is none.
+  void refresh_pseudo_mesh();
+
  protected:
   void closeEvent(QCloseEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
@@ -151,6 +167,13 @@ class MainWindow : public QMainWindow {
   Document* doc_;
   Viewport* viewport_;
   JointTreePanel* joints_;
+  TimelinePanel* timeline_ = nullptr;
+  QDockWidget* timeline_dock_ = nullptr;
+  PseudoMeshPanel* pseudo_panel_ = nullptr;
+  QLabel* edit_label_ = nullptr;
+  std::function<QString(const QString&)> export_skeleton_path_handler_;
+  void export_skeleton_dialog();
+  void set_parent_dialog();
   QMenu* recent_menu_ = nullptr;
   QActionGroup* mode_group_ = nullptr;
   QActionGroup* axis_group_ = nullptr;
