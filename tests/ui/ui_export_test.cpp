@@ -245,6 +245,38 @@ TEST(EditorExport, BearWalkExampleTimings) {
   EXPECT_EQ(win.w.findChild<QProgressDialog*>("exportProgress"), nullptr);  // gone once the export ended
 }
 
+// Keys set on the timeline (Document's clip, written by to_project) are what gets exported.
+TEST(EditorExport, KeysFromTheTimelineAreExported) {
+  PillarProject pp(/*with_animation=*/false);
+  Window win;
+  win.open(pp.project);
+  Document* d = win.w.document();
+  const int head = d->skeleton().find("head"), root = d->skeleton().find("root");
+  ASSERT_TRUE(d->add_handle(root));
+  ASSERT_TRUE(d->add_handle(head));
+  d->set_current_frame(0);
+  ASSERT_TRUE(d->insert_key(/*all_handles=*/true));
+  d->set_current_frame(10);
+  const int k = d->begin_drag();
+  ASSERT_TRUE(d->drag_handle(k, head, d->skeleton().joint(head).position + Vec3(0.5, 0, -0.1)));
+  d->end_drag();
+  ASSERT_TRUE(d->insert_key(true));
+  ASSERT_TRUE(d->set_clip_timing(24, 0, 10));
+  ASSERT_EQ(win.export_via_dialog(ExportFormat::Glb, pp.dir.file("keyed.glb")), "finished")
+      << win.errors.join("\n").toStdString();
+  EXPECT_EQ(win.w.export_runner()->last_report().frame_count, 11);
+  EXPECT_EQ(read_back(pp.dir.file("keyed.glb")).second, 11);
+  // Frame 10 of the export is the pose the editor shows there: the bake's frame 10 from the same project.
+  ExportOptions o;
+  o.format = ExportFormat::ObjSequence;
+  o.path = pp.dir.file("f.obj");
+  o.first_frame = 10;
+  o.last_frame = 10;
+  const ExportReport r = export_project_animation(d->to_project(), "", o);
+  const Points exported = read_mesh(r.files.front()).V;
+  EXPECT_GT((exported - d->mesh().V).cwiseAbs().maxCoeff(), 0.05) << "frame 10 is not the rest pose";
+}
+
 TEST(EditorExport, FrameRangeAndFpsFromTheDialogAndASequence) {
   PillarProject pp;
   Window win;
