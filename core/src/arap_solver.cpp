@@ -379,7 +379,7 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
     perm.resize(nfree);
     for (int k = 0; k < nfree; ++k) perm[k] = ldlt.permutationP().indices()[k];
   }
-  y.setZero(nfree, 4);
+  y.setZero(parallel ? 0 : nfree, 4);  // the small-mesh path only
   y2.assign(parallel ? 2 * static_cast<size_t>(nfree) : 0, 0.0);
   y1.assign(parallel ? static_cast<size_t>(nfree) : 0, 0.0);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
@@ -575,39 +575,45 @@ void ArapSolver::Impl::global_step(Points& P) {
       }
     }
   }
-  // y = P (b_f − L_fc x_fix), permuted into elimination order.
-  for (int r = 0; r < nfree; ++r) {
+  // y = P (b_f − L_fc x_fix), permuted into elimination order; then L D Lᵀ z = y for the three coordinates.
+  // Small meshes: one fused pass over the factor, 4 lanes (x, y, z, padding). Large meshes: the pass is bound
+  // by the per-entry loads and stores, not by their width, so the two cores each make a pass of their own:
+  // one solves x and y (2 lanes), the other z (1 lane), in separate arrays (no shared cache lines); the
+  // gathers before and after run on both cores too. Every lane does the same fused multiply-adds in the same
+  // order (ldlt_solve above), so both paths give the same bits whatever the thread count.
+  auto rhs = [&](int r) {
     Eigen::RowVector3d acc = b.row(free_vertices[r]);
     for (int p = lfc_start[r]; p < lfc_start[r + 1]; ++p) acc -= lfc_val[p] * xfix.row(lfc_col[p]);
-    y.row(perm[r]).head<3>() = acc;
-  }
-  // Solve L D Lᵀ z = y for the three coordinates. Small meshes: one fused pass over the factor, 4 lanes
-  // (x, y, z, padding). Large meshes: the pass is bound by the per-entry loads and stores, not by their width,
-  // so the two cores each make a pass of their own: one solves x and y (2 lanes), the other z (1 lane), in
-  // separate arrays (no shared cache lines). Every lane does the same fused multiply-adds in the same order
-  // (ldlt_solve below), so both paths give the same bits whatever the thread count.
+    return acc;
+  };
   if (!parallel) {
+    for (int r = 0; r < nfree; ++r) y.row(perm[r]).head<3>() = rhs(r);
     ldlt_solve<Lanes4>(y.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
-  } else {
-    for (int j = 0; j < nfree; ++j) {
-      y2[2 * j] = y(j, 0);
-      y2[2 * j + 1] = y(j, 1);
-      y1[j] = y(j, 2);
-    }
-#pragma omp parallel sections
-    {
-#pragma omp section
-      ldlt_solve<Lanes2>(y2.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
-#pragma omp section
-      ldlt_solve<Lanes1>(y1.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
-    }
-    for (int j = 0; j < nfree; ++j) {
-      y(j, 0) = y2[2 * j];
-      y(j, 1) = y2[2 * j + 1];
-      y(j, 2) = y1[j];
-    }
+    for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]).head<3>();
+    return;
   }
-  for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]).head<3>();
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < nfree; ++r) {
+    const Eigen::RowVector3d acc = rhs(r);
+    const int j = perm[r];
+    y2[2 * j] = acc[0];
+    y2[2 * j + 1] = acc[1];
+    y1[j] = acc[2];
+  }
+#pragma omp parallel sections
+  {
+#pragma omp section
+    ldlt_solve<Lanes2>(y2.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
+#pragma omp section
+    ldlt_solve<Lanes1>(y1.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
+  }
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < nfree; ++r) {
+    const int j = perm[r], i = free_vertices[r];
+    P(i, 0) = y2[2 * j];
+    P(i, 1) = y2[2 * j + 1];
+    P(i, 2) = y1[j];
+  }
 }
 
 // ---------------------------------------------------------------------------------------------------------
