@@ -20,6 +20,7 @@
 #include <cmath>
 
 #include "zoo/error.h"
+#include "zoo/ui/worker.h"
 
 namespace zoo::ui {
 
@@ -210,32 +211,15 @@ bool ExportRunner::start(const Project& project, const QString& project_path, co
   job_ = job;
   running_ = true;
 
-  QPointer<ExportRunner> self(this);
-  // Runs `fn` on the GUI thread, only for this job.
-  auto deliver = [self, job](auto fn) {
-    if (!self) return;
-    QMetaObject::invokeMethod(
-        self.data(),
-        [self, job, fn = std::move(fn)]() mutable {
-          if (!self || self->job_ != job) return;
-          fn(*self);
-        },
-        Qt::QueuedConnection);
-  };
+  // Reports run on the GUI thread, and only this job's.
+  auto deliver = queued_delivery(QPointer<ExportRunner>(this), job, &ExportRunner::job_);
   const double cancel_at = cancel_at_;
   thread_ = QThread::create([project, path = project_path.toStdString(), options, job, deliver, cancel_at]() mutable {
-    int last_percent = -1;
-    ProgressCallback cb = [&](double f, std::string_view stage) {
-      if (job->cancel || (cancel_at >= 0 && f >= cancel_at)) return false;
-      const int percent = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, 1.0) * 100.0) : 0;
-      if (percent != last_percent) {
-        last_percent = percent;
-        deliver([percent, s = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()))](ExportRunner& r) {
-          Q_EMIT r.progress(percent / 100.0, s);
+    const ProgressCallback cb = throttled_progress(
+        [job, cancel_at](double f) { return job->cancel.load() || (cancel_at >= 0 && f >= cancel_at); },
+        [&deliver](double f, const QString& stage) {
+          deliver([f, stage](ExportRunner& r) { Q_EMIT r.progress(f, stage); });
         });
-      }
-      return true;
-    };
     try {
       ExportReport rep = export_project_animation(project, path, options, cb);
       // A cancel that comes after the files were renamed into place is too late: they are there, say so.

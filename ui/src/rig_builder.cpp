@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "zoo/error.h"
+#include "zoo/ui/worker.h"
 
 namespace zoo::ui {
 
@@ -72,33 +73,15 @@ void RigBuilder::start_job(std::function<Rig(const ProgressCallback&)> make_rig)
   job_ = job;
   running_ = true;
 
-  QPointer<RigBuilder> self(this);
-  // Runs on the GUI thread: only the newest job reports.
-  auto deliver = [self, job](auto fn) {
-    if (!self) return;
-    QMetaObject::invokeMethod(
-        self.data(),
-        [self, job, fn = std::move(fn)]() mutable {
-          if (!self || self->job_ != job) return;
-          fn(*self);
-        },
-        Qt::QueuedConnection);
-  };
+  // Reports run on the GUI thread, and only the newest job's.
+  auto deliver = queued_delivery(QPointer<RigBuilder>(this), job, &RigBuilder::job_);
 
   QThread* t = QThread::create([make_rig = std::move(make_rig), job, deliver]() mutable {
     const auto t0 = std::chrono::steady_clock::now();
-    int last_percent = -1;
-    ProgressCallback cb = [&](double f, std::string_view stage) {
-      if (job->cancel) return false;
-      const int percent = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, 1.0) * 100.0) : 0;
-      if (percent != last_percent) {
-        last_percent = percent;
-        deliver([percent, s = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()))](RigBuilder& b) {
-          Q_EMIT b.progress(percent / 100.0, s);
-        });
-      }
-      return true;
-    };
+    const ProgressCallback cb = throttled_progress([job](double) { return job->cancel.load(); },
+                                                   [&deliver](double f, const QString& stage) {
+                                                     deliver([f, stage](RigBuilder& b) { Q_EMIT b.progress(f, stage); });
+                                                   });
     try {
       auto rig = std::make_shared<Rig>(make_rig(cb));
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

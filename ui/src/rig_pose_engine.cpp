@@ -27,9 +27,7 @@ const char* RigPoseEngine::name() const {
 }
 
 void RigPoseEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress) {
-  rest_joints_ = skeleton ? skeleton->positions() : Points(0, 3);
-  rest_surface_ = mesh.V;
-  surface_dirty_ = true;
+  no_rig_.rebuild(mesh, skeleton);
   handle_joints_.clear();
   rig_stats_ = {};
   if (rig_ && (!skeleton || !rig_matches(*rig_, mesh, *skeleton))) rig_.reset();
@@ -71,6 +69,17 @@ void RigPoseEngine::sync_handles(const HandleTargets& targets) {
   }
 }
 
+PoseStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, PoseStats st, Points& joints,
+                                Points& surface) const {
+  if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
+  if (surface.rows() == rig_->posed_surface().rows()) {
+    surface = rig_->posed_surface();
+    st.surface_changed = true;
+  }
+  st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
 PoseStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
                                           const HandleTargets& targets, Points& joints, Points& surface) {
   if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
@@ -97,32 +106,13 @@ PoseStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, 
   }
   // bake() may have added tracked joints to the rig's handles: the next solve() sets them again.
   if (rig_->handles().size() != handle_joints_.size()) handle_joints_.assign(1, -2);
-  if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
-  if (surface.rows() == rig_->posed_surface().rows()) {
-    surface = rig_->posed_surface();
-    st.surface_changed = true;
-  }
-  st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return st;
+  return finish(t0, st, joints, surface);
 }
 
 PoseStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
   const auto t0 = std::chrono::steady_clock::now();
   PoseStats st;
-  if (!rig_) {  // follow handles until the rig is there
-    if (joints.rows() == rest_joints_.rows()) {
-      joints = rest_joints_;
-      for (const auto& [j, p] : targets)
-        if (j >= 0 && j < joints.rows()) joints.row(j) = p.transpose();
-    }
-    if (surface_dirty_ && surface.rows() == rest_surface_.rows()) {
-      surface = rest_surface_;
-      surface_dirty_ = false;
-      st.surface_changed = true;
-    }
-    st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return st;
-  }
+  if (!rig_) return no_rig_.solve(targets, joints, surface);  // follow handles until the rig is there
 
   sync_handles(targets);
 
@@ -137,13 +127,7 @@ PoseStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Poi
     // A non-finite target: the pose is unchanged (the document filters those; belt and braces).
   }
   st.iterations = rig_stats_.iterations;
-  if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
-  if (surface.rows() == rig_->posed_surface().rows()) {
-    surface = rig_->posed_surface();
-    st.surface_changed = true;
-  }
-  st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return st;
+  return finish(t0, st, joints, surface);
 }
 
 }  // namespace zoo::ui

@@ -14,6 +14,7 @@
 // Warm start: during a drag (set_interactive(true)) each solve starts from the previous pose, the fast
 // path. Otherwise (undo, redo, adding a handle) the solve starts from the rest pose with more iterations,
 // so the same targets always give the same pose, whatever came before.
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -55,12 +56,12 @@ class RigPoseEngine final : public PoseEngine {
   bool build_in_rebuild_ = false;
   RigOptions options_;
   bool interactive_ = false;
-  Points rest_joints_;   // #J by 3
-  Points rest_surface_;  // #V by 3
-  bool surface_dirty_ = true;
+  FollowHandlesEngine no_rig_;  // what posing does until the rig is there
   std::vector<int> handle_joints_;  // joints of rig_->handles(), same order
   Points targets_;                  // #handles by 3, reused between frames
   zoo::PoseStats rig_stats_;
+  /// Copies the rig's posed joints and surface out (sizes permitting) and stamps the solve time.
+  PoseStats finish(std::chrono::steady_clock::time_point t0, PoseStats st, Points& joints, Points& surface) const;
 
   /// Makes the rig's handles the joints of `targets` (only when they changed) and fills targets_.
   void sync_handles(const HandleTargets& targets);
