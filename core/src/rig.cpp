@@ -73,9 +73,9 @@ Rig Rig::build(Mesh surface, Skeleton skeleton, const RigOptions& options, const
   return rig;
 }
 
-Rig Rig::assemble(Mesh surface, Skeleton skeleton, PseudoMesh pseudo, SkinWeights weights, const RigOptions& options) {
-  validate_mesh(surface, "surface mesh");
-  if (skeleton.bone_count() < 1) throw InvalidInput("rig: the skeleton has no bone");
+namespace {
+/// The pseudo mesh belongs to `skeleton`: a vertex per joint, vertices for every bone, finite positions.
+void check_pseudo_mesh(const PseudoMesh& pseudo, const Skeleton& skeleton) {
   if (static_cast<int>(pseudo.joint_vertex.size()) != skeleton.joint_count() ||
       static_cast<int>(pseudo.bone_vertices.size()) != skeleton.bone_count())
     throw InvalidInput("rig: the pseudo mesh does not belong to this skeleton (" +
@@ -85,6 +85,14 @@ Rig Rig::assemble(Mesh surface, Skeleton skeleton, PseudoMesh pseudo, SkinWeight
   for (int b = 0; b < skeleton.bone_count(); ++b)
     if (pseudo.bone_vertices[b].empty())
       throw InvalidInput("rig: bone '" + skeleton.joint(skeleton.bone(b).child_joint).name + "' has no pseudo-mesh vertex");
+  if (!pseudo.mesh.V.allFinite()) throw InvalidInput("rig: a pseudo-mesh vertex is not finite");
+}
+}  // namespace
+
+Rig Rig::assemble(Mesh surface, Skeleton skeleton, PseudoMesh pseudo, SkinWeights weights, const RigOptions& options) {
+  validate_mesh(surface, "surface mesh");
+  if (skeleton.bone_count() < 1) throw InvalidInput("rig: the skeleton has no bone");
+  check_pseudo_mesh(pseudo, skeleton);
   if (options.iterations < 0) throw InvalidInput("rig: negative iteration count");
   validate_skin_weights(weights, surface.vertex_count(), skeleton.bone_count());
   Rig rig;
@@ -102,6 +110,18 @@ void Rig::init() {
   Impl& m = *impl_;
   m.rest_normals = vertex_normals(m.surface.V, m.surface.F);
   m.skinner = Skinner(m.surface.V, m.weights, &m.rest_normals, m.options.skinning);
+  init_pseudo();
+}
+
+void Rig::set_pseudo_mesh(PseudoMesh pseudo, const PseudoMeshOptions& options) {
+  check_pseudo_mesh(pseudo, impl_->skeleton);
+  impl_->pseudo = std::move(pseudo);
+  impl_->options.pseudo = options;
+  init_pseudo();
+}
+
+void Rig::init_pseudo() {
+  Impl& m = *impl_;
   const int nb = m.skeleton.bone_count();
   m.bone_rest.resize(nb);
   m.bone_posed.resize(nb);

@@ -11,6 +11,7 @@
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"
+#include "zoo/pseudo_mesh.h"
 #include "zoo/skeleton_io.h"
 
 namespace zoo {
@@ -118,6 +119,38 @@ TEST(Rig, BadInputLeavesThePoseUnchanged) {
   EXPECT_EQ(t.rig.posed_surface(), before);
   EXPECT_EQ(t.rig.handle_of_joint(t.rig.skeleton().find("tip")), 1);
   EXPECT_EQ(t.rig.handle_of_joint(t.rig.skeleton().find("a")), -1);
+}
+
+TEST(Rig, ANewPseudoMeshKeepsTheWeightsAndPosesWithIt) {
+  TubeRig t;
+  const SkinWeights weights = t.rig.weights();
+  PseudoMeshOptions wide;
+  wide.delta = 0.2;
+  const PseudoMesh pm = build_pseudo_mesh(t.rig.skeleton(), wide);
+  ASSERT_NE(pm.mesh.V, t.rig.pseudo_mesh().mesh.V);
+  t.rig.set_handles(t.joint_handles({"root", "tip"}));
+  t.rig.set_pseudo_mesh(pm, wide);
+  EXPECT_EQ(t.rig.pseudo_mesh().mesh.V, pm.mesh.V);
+  EXPECT_EQ(t.rig.options().pseudo.delta, 0.2);
+  EXPECT_EQ(t.rig.weights().weight, weights.weight);
+  EXPECT_TRUE(t.rig.handles().empty());                          // cleared with the old pseudo mesh
+  EXPECT_LT((t.rig.posed_surface() - t.rig.surface().V).cwiseAbs().maxCoeff(), 1e-12);  // at rest
+  t.rig.set_handles(t.joint_handles({"root", "tip"}));
+  Points targets = t.rig.handle_positions();
+  targets.row(1) += Eigen::RowVector3d(0.5, 0, 0);
+  t.rig.pose(targets);
+  EXPECT_GT((t.rig.posed_surface() - t.rig.surface().V).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_TRUE(t.rig.posed_surface().allFinite());
+
+  // A pseudo mesh of another skeleton, or with a NaN, is refused and changes nothing.
+  const Points posed = t.rig.posed_surface();
+  const PseudoMesh other = build_pseudo_mesh(Skeleton({{"r", Vec3(0, 0, 0), -1}, {"c", Vec3(0, 0, 1), 0}}));
+  EXPECT_THROW(t.rig.set_pseudo_mesh(other, {}), InvalidInput);
+  PseudoMesh nan = pm;
+  nan.mesh.V(3, 1) = std::nan("");
+  EXPECT_THROW(t.rig.set_pseudo_mesh(nan, wide), InvalidInput);
+  EXPECT_EQ(t.rig.pseudo_mesh().mesh.V, pm.mesh.V);
+  EXPECT_EQ(t.rig.posed_surface(), posed);
 }
 
 TEST(Rig, ChangingHandlesKeepsThePose) {

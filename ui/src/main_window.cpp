@@ -1078,7 +1078,7 @@ void MainWindow::build_rig(bool force) {
   Project p = doc_->rig_project();
   if (force) p.weights.reset();
   rig_builder_->start_job([p = std::move(p), mesh = doc_->mesh()](const ProgressCallback& cb) {
-    return build_rig_for_project(p, mesh, nullptr, cb);
+    return build_rig_for_project(p, mesh, cb);
   });
   rig_progress_->setValue(0);
   rig_progress_->show();
@@ -1119,10 +1119,12 @@ void MainWindow::refresh_pseudo_mesh() {
     return;
   }
   try {
-    // The skin weights do not depend on the pseudo mesh: keep the rig's, rebuild only the pseudo mesh and
-    // the ARAP factor (milliseconds), so the P wireframe follows a drag live.
-    auto rig = std::make_shared<Rig>(
-        build_rig_for_project(doc_->rig_project(), doc_->mesh(), &engine->rig()->weights()));
+    // The skin weights do not depend on the pseudo mesh: the rig keeps its surface, weights and skinner and
+    // takes the new pseudo mesh (its ARAP factor follows at the next pose: milliseconds), so the P
+    // wireframe follows a drag live. The rig lives on the GUI thread only (exports and rebuilds copy).
+    const Project p = doc_->rig_project();
+    std::shared_ptr<Rig> rig = engine->shared_rig();
+    rig->set_pseudo_mesh(pseudo_mesh_from_project(p), rig_options_from_project(p).pseudo);
     doc_->set_pose_engine(std::make_unique<RigPoseEngine>(std::move(rig)));
   } catch (const std::exception& e) {
     statusBar()->showMessage(tr("Pseudo mesh not rebuilt: %1").arg(QString::fromStdString(e.what())), 8000);

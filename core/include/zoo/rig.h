@@ -71,6 +71,12 @@ class Rig {
   const RigOptions& options() const;
   /// Replaces the weights (e.g. imported attachment.out). Validated against the surface and the bones.
   void set_weights(SkinWeights weights);
+  /// Replaces the pseudo mesh by another one of the same skeleton (a new δ, per-bone δ or hand-moved
+  /// vertices: the editor's live pseudo-mesh edits), keeping the surface, the weights and the skinner;
+  /// `options` (what it was built with) become options().pseudo. The handles are cleared and the pose is
+  /// reset to rest. Throws InvalidInput (rig unchanged) if the pseudo mesh does not belong to the skeleton,
+  /// a bone has no vertex or a position is not finite.
+  void set_pseudo_mesh(PseudoMesh pseudo, const PseudoMeshOptions& options);
   void set_skinning(SkinningMethod method);
   void set_iterations(int iterations);
 
@@ -122,7 +128,8 @@ class Rig {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  void init();
+  void init();         // everything from the surface, weights and pseudo mesh
+  void init_pseudo();  // the pseudo-mesh part: bone rest points, parents, ARAP (rebuilt lazily), rest pose
   PoseStats pose_impl(const Points& targets, int iterations, bool skin_surface);
 };
 
