@@ -52,6 +52,21 @@ void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
 
 void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   validate_mesh(mesh, path.isEmpty() ? std::string("mesh") : QFileInfo(path).fileName().toStdString());
+  reset_data(std::move(mesh), path, up);
+  finish_reset();
+}
+
+void Document::open_mesh_file(const QString& path) {
+  Mesh m = read_mesh(path.toStdString());  // throws zoo::Error naming the file; nothing changed yet
+  reset_to_mesh(std::move(m), QFileInfo(path).absoluteFilePath(), up_);
+}
+
+void Document::clear() {
+  reset_data(Mesh{}, QString(), up_);
+  finish_reset();
+}
+
+void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   undo_->clear();
   mesh_ = std::move(mesh);
   mesh_path_ = path;
@@ -66,6 +81,9 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   selected_ = -1;
   current_drag_ = 0;
   reset_animation(std::nullopt);
+}
+
+void Document::finish_reset() {
   rebuild_engine();
   solve_pose();
   undo_->setClean();
@@ -75,46 +93,12 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   Q_EMIT skeletonChanged();
   Q_EMIT handlesChanged();
   Q_EMIT poseChanged(true);
-  Q_EMIT selectionChanged(-1);
+  Q_EMIT selectionChanged(selected_);
   Q_EMIT upAxisChanged();
   Q_EMIT clipChanged();
   Q_EMIT currentFrameChanged(frame_);
   Q_EMIT keySelectionChanged();
-  Q_EMIT modifiedChanged(false);
-}
-
-void Document::open_mesh_file(const QString& path) {
-  Mesh m = read_mesh(path.toStdString());  // throws zoo::Error naming the file; nothing changed yet
-  reset_to_mesh(std::move(m), QFileInfo(path).absoluteFilePath(), up_);
-}
-
-void Document::clear() {
-  undo_->clear();
-  mesh_ = Mesh{};
-  mesh_path_.clear();
-  project_path_.clear();
-  project_.reset();
-  skeleton_.reset();
-  skeleton_path_.clear();
-  targets_.clear();
-  pseudo_ = {};
-  skeleton_drag_moved_ = false;
-  selected_ = -1;
-  current_drag_ = 0;
-  reset_animation(std::nullopt);
-  rebuild_engine();
-  solve_pose();
-  undo_->setClean();
-  Q_EMIT documentReset();
-  Q_EMIT pseudoEditsChanged();
-  Q_EMIT meshChanged();
-  Q_EMIT skeletonChanged();
-  Q_EMIT handlesChanged();
-  Q_EMIT poseChanged(true);
-  Q_EMIT selectionChanged(-1);
-  Q_EMIT clipChanged();
-  Q_EMIT currentFrameChanged(frame_);
-  Q_EMIT keySelectionChanged();
+  Q_EMIT projectPathChanged(project_path_);
   Q_EMIT modifiedChanged(false);
 }
 
@@ -152,7 +136,8 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   std::optional<AnimationClip> clip = project_animation(p, path.toStdString());
   if (warnings) *warnings = report.warnings;
 
-  reset_to_mesh(std::move(m), QString::fromStdString(p.mesh_path), p.up);
+  // One reset: the engine is rebuilt and the views told once, with the project's data in place.
+  reset_data(std::move(m), QString::fromStdString(p.mesh_path), p.up);
   project_path_ = QFileInfo(path).absoluteFilePath();
   if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
   targets_ = std::move(targets);
@@ -162,19 +147,7 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   project_ = std::move(p);
   reset_animation(std::move(clip));
   evaluate_tracked_targets();
-  rebuild_engine();
-  solve_pose();
-  undo_->setClean();
-  Q_EMIT documentReset();
-  Q_EMIT clipChanged();
-  Q_EMIT currentFrameChanged(frame_);
-  Q_EMIT keySelectionChanged();
-  Q_EMIT pseudoEditsChanged();
-  Q_EMIT skeletonChanged();
-  Q_EMIT handlesChanged();
-  Q_EMIT poseChanged(true);
-  Q_EMIT projectPathChanged(project_path_);
-  Q_EMIT modifiedChanged(false);
+  finish_reset();
 }
 
 Project Document::to_project(const Rig* rig) const {

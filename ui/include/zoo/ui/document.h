@@ -358,6 +358,12 @@ class Document : public QObject {
   void reset_animation(std::optional<AnimationClip> clip);
   void push_skeleton_edit(Skeleton skeleton, const QString& text, int select,
                           std::optional<AnimationClip> clip = std::nullopt);
+  /// The start of every reset (new mesh, clear, open project): data, view state and clip to defaults, undo
+  /// history gone; no signal yet.
+  void reset_data(Mesh mesh, const QString& path, UpAxis up);
+  /// The end of every reset: engine rebuilt, pose solved, unmodified, and every view told (documentReset and
+  /// each data signal).
+  void finish_reset();
   void rebuild_engine();
   void solve_pose();
 
