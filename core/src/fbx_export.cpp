@@ -636,6 +636,27 @@ void write_model_tail(FbxBinaryWriter& w) {
   rec_str(w, "Culling", "CullingOff");
 }
 
+/// One Model object (mesh, armature null or limb node): id, name, type, Version, Properties70 with what
+/// `props` adds first and then DefaultAttributeIndex 0 and InheritType 1, then the common tail.
+template <class AddProps>
+void write_model(FbxBinaryWriter& w, std::int64_t id, const std::string& name, const char* type, AddProps&& props) {
+  w.begin("Model");
+  w.prop_int64(id);
+  w.prop_string(name_class(name, "Model"));
+  w.prop_string(type);
+  rec_i32(w, "Version", kModelVersion);
+  w.begin("Properties70");
+  {
+    Props P{w};
+    props(P);
+    P.integer("DefaultAttributeIndex", 0);
+    P.enumeration("InheritType", 1);
+  }
+  w.end();
+  write_model_tail(w);
+  w.end();
+}
+
 void write_models(FbxBinaryWriter& w, const Plan& p) {
   const ExportScene& s = p.s;
   if (p.has_armature_null) {
@@ -653,51 +674,14 @@ void write_models(FbxBinaryWriter& w, const Plan& p) {
     w.end();
   }
   // Mesh model (at the origin, not parented: skinned meshes are not children of their armature in FBX).
-  w.begin("Model");
-  w.prop_int64(p.mesh_model_id);
-  w.prop_string(name_class(p.mesh_name, "Model"));
-  w.prop_string("Mesh");
-  rec_i32(w, "Version", kModelVersion);
-  w.begin("Properties70");
-  {
-    Props P{w};
-    P.integer("DefaultAttributeIndex", 0);
-    P.enumeration("InheritType", 1);
-  }
-  w.end();
-  write_model_tail(w);
-  w.end();
-  if (p.has_armature_null) {
-    w.begin("Model");
-    w.prop_int64(p.null_model_id);
-    w.prop_string(name_class(p.armature_name, "Model"));
-    w.prop_string("Null");
-    rec_i32(w, "Version", kModelVersion);
-    w.begin("Properties70");
-    Props P{w};
-    P.integer("DefaultAttributeIndex", 0);
-    P.enumeration("InheritType", 1);
-    w.end();
-    write_model_tail(w);
-    w.end();
-  }
-  for (int b = 0; b < s.bone_count(); ++b) {
-    w.begin("Model");
-    w.prop_int64(p.bone_model_id[b]);
-    w.prop_string(name_class(s.bones[b].name, "Model"));
-    w.prop_string("LimbNode");
-    rec_i32(w, "Version", kModelVersion);
-    w.begin("Properties70");
-    Props P{w};
-    P.lcl("Lcl Translation", p.bind_local[b].translation(), "A+");
-    P.lcl("Lcl Rotation", p.bind_euler[b], "A+");
-    P.lcl("Lcl Scaling", Eigen::Vector3d::Ones(), "A+");
-    P.integer("DefaultAttributeIndex", 0);
-    P.enumeration("InheritType", 1);
-    w.end();
-    write_model_tail(w);
-    w.end();
-  }
+  write_model(w, p.mesh_model_id, p.mesh_name, "Mesh", [](Props&) {});
+  if (p.has_armature_null) write_model(w, p.null_model_id, p.armature_name, "Null", [](Props&) {});
+  for (int b = 0; b < s.bone_count(); ++b)
+    write_model(w, p.bone_model_id[b], s.bones[b].name, "LimbNode", [&](Props& P) {
+      P.lcl("Lcl Translation", p.bind_local[b].translation(), "A+");
+      P.lcl("Lcl Rotation", p.bind_euler[b], "A+");
+      P.lcl("Lcl Scaling", Eigen::Vector3d::Ones(), "A+");
+    });
   for (int b = 0; b < s.bone_count(); ++b) {
     w.begin("NodeAttribute");
     w.prop_int64(p.bone_attr_id[b]);
