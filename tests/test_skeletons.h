@@ -7,17 +7,25 @@
 
 namespace zoo::test {
 
+/// Builds a skeleton joint by joint, parents named (each parent added before its children).
+struct SkeletonBuilder {
+  std::vector<Joint> joints;
+  /// Adds `name` at `p` under the joint named `parent` ("" for the root).
+  void add(const std::string& name, const Vec3& p, const std::string& parent) {
+    int pi = -1;
+    for (size_t k = 0; k < joints.size(); ++k)
+      if (joints[k].name == parent) pi = static_cast<int>(k);
+    joints.push_back({name, p, pi});
+  }
+  Skeleton build() const { return Skeleton(joints); }
+};
+
 /// A quadruped in Z-up metres: pelvis at (0,0,1), spine along +X to the chest, neck and head, a 3-bone tail
 /// towards −X, four 4-joint legs (hip/shoulder, thigh/upperarm, shin/forearm, foot/hand) down to z = 0;
 /// ".L" legs at +Y. 29 joints, 28 bones: the size of the original's bear skeleton.
 inline Skeleton quadruped() {
-  std::vector<Joint> j;
-  auto add = [&](const std::string& name, Vec3 p, const std::string& parent) {
-    int pi = -1;
-    for (size_t k = 0; k < j.size(); ++k)
-      if (j[k].name == parent) pi = static_cast<int>(k);
-    j.push_back({name, p, pi});
-  };
+  SkeletonBuilder b;
+  auto add = [&](const std::string& name, Vec3 p, const std::string& parent) { b.add(name, p, parent); };
   add("pelvis", {0, 0, 1}, "");
   add("spine.1", {0.4, 0, 1.05}, "pelvis");
   add("spine.2", {0.8, 0, 1.1}, "spine.1");
@@ -40,7 +48,7 @@ inline Skeleton quadruped() {
     add("forearm" + s, {1.22, y, 0.2}, "upperarm" + s);
     add("hand" + s, {1.3, y, 0}, "forearm" + s);
   }
-  return Skeleton(j);
+  return b.build();
 }
 
 }  // namespace zoo::test

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <set>
 
+#include "test_skeletons.h"
 #include "test_support.h"
 #include "zoo/error.h"
 #include "zoo/skeleton_io.h"
@@ -23,13 +24,8 @@ using zoo::Vec3;
 // A quadruped in Z-up, X forward (head at +X), Y = the animal's left: pelvis (root), spine x3, neck, head,
 // tail x2, four legs of three bones each.
 Skeleton quadruped() {
-  std::vector<Joint> j;
-  auto add = [&](const std::string& name, Vec3 p, const std::string& parent) {
-    int pi = -1;
-    for (size_t k = 0; k < j.size(); ++k)
-      if (j[k].name == parent) pi = static_cast<int>(k);
-    j.push_back({name, p, pi});
-  };
+  zoo::test::SkeletonBuilder b;
+  auto add = [&](const std::string& name, Vec3 p, const std::string& parent) { b.add(name, p, parent); };
   add("pelvis", {0, 0, 1}, "");
   add("spine.1", {0.3, 0, 1.02}, "pelvis");
   add("spine.2", {0.6, 0, 1.05}, "spine.1");
@@ -48,7 +44,7 @@ Skeleton quadruped() {
     add("hand" + s, {0.9, y, 0.15}, "forearm" + s);
     add("finger" + s, {1.0, y, 0.0}, "hand" + s);
   }
-  return Skeleton(j);
+  return b.build();
 }
 
 Skeleton chain(const std::vector<Vec3>& points) {
