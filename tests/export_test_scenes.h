@@ -5,6 +5,7 @@
 // that bends, twists and moves it.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -157,6 +158,38 @@ inline ExportScene make_mesh_rig_scene(const Mesh& mesh, const std::string& name
   for (auto& f : s.frames)
     for (auto& T : f) T = A * T;
   return s;
+}
+
+/// A malformed scene and a piece of the message an exporter must refuse it with.
+struct MalformedScene {
+  std::string needle;
+  ExportScene scene;
+};
+
+/// The faults every exporter refuses (validate_export_scene), each made from `good` (a tube scene with at
+/// least 4 frames and 3 bones): a NaN position, no vertices, a frame missing a bone, a non-finite pose, no
+/// frames, a zero unit scale, weights that do not sum to one.
+inline std::vector<MalformedScene> malformed_scenes(const ExportScene& good) {
+  std::vector<MalformedScene> out;
+  auto add = [&](std::string needle, auto&& spoil) {
+    ExportScene bad = good;
+    spoil(bad);
+    out.push_back({std::move(needle), std::move(bad)});
+  };
+  add("non-finite", [](ExportScene& s) { s.V(5, 1) = std::nan(""); });
+  add("no vertices", [](ExportScene& s) {
+    s.V.resize(0, 3);
+    s.F.resize(0, 3);
+    s.influence_bone.resize(0, 4);
+    s.influence_weight.resize(0, 4);
+  });
+  add("frame 3 has 2 bone transforms for 3 bones", [](ExportScene& s) { s.frames[3].pop_back(); });
+  add("frame 2, bone 'bone1'",
+      [](ExportScene& s) { s.frames[2][1].translation().x() = std::numeric_limits<double>::infinity(); });
+  add("no frames", [](ExportScene& s) { s.frames.clear(); });
+  add("metres_per_unit", [](ExportScene& s) { s.metres_per_unit = 0; });
+  add("vertex 0", [](ExportScene& s) { s.influence_weight(0, 0) = 0.5; });
+  return out;
 }
 
 }  // namespace zoo::test

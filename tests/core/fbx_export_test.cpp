@@ -562,33 +562,10 @@ TEST(FbxExport, BadInputIsAClearErrorAndLeavesTheFileUntouched) {
     EXPECT_EQ(zoo::test::read_file(path), "previous export");
     EXPECT_EQ(files_in(dir.path()), 1u) << "no temporary file left";
   };
-  ExportScene nan = good;
-  nan.V(5, 1) = std::nan("");
-  expect_rejected(nan, "non-finite");
-  ExportScene empty = good;
-  empty.V.resize(0, 3);
-  empty.F.resize(0, 3);
-  empty.influence_bone.resize(0, 4);
-  empty.influence_weight.resize(0, 4);
-  expect_rejected(empty, "no vertices");
-  ExportScene missing = good;
-  missing.frames[3].pop_back();
-  expect_rejected(missing, "frame 3 has 2 bone transforms for 3 bones");
-  ExportScene nan_pose = good;
-  nan_pose.frames[2][1].translation().x() = std::numeric_limits<double>::infinity();
-  expect_rejected(nan_pose, "frame 2, bone 'bone1'");
-  ExportScene nul = good;
+  for (const auto& [needle, bad] : zoo::test::malformed_scenes(good)) expect_rejected(bad, needle);
+  ExportScene nul = good;  // FBX strings cannot hold a NUL (it separates name and class)
   nul.bones[1].name = std::string("bo\0ne", 5);
   expect_rejected(nul, "NUL");
-  ExportScene no_frames = good;
-  no_frames.frames.clear();
-  expect_rejected(no_frames, "no frames");
-  ExportScene scale = good;
-  scale.metres_per_unit = 0;
-  expect_rejected(scale, "metres_per_unit");
-  ExportScene weights = good;
-  weights.influence_weight(0, 0) = 0.5;
-  expect_rejected(weights, "vertex 0");
 }
 
 TEST(FbxExport, CancelLeavesNoFile) {
