@@ -80,6 +80,29 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   }
 }
 
+void write_file_durably(const std::string& path, std::string_view bytes, const std::function<void()>& before_rename) {
+  const Temporary t = write_temporary(path, bytes);
+  if (before_rename) {
+    try {
+      before_rename();
+    } catch (...) {
+      remove_quietly(t.tmp);
+      throw;
+    }
+  }
+  if (::rename(t.tmp.c_str(), t.target.c_str()) != 0) {
+    const int err = errno;
+    remove_quietly(t.tmp);
+    throw IoError(path + ": cannot replace the file: " + std::strerror(err));
+  }
+  const fs::path dir = fs::path(path).parent_path();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);  // best effort: some file systems do not sync folders
+    ::close(fd);
+  }
+}
+
 void write_files_atomically(const std::vector<AtomicFile>& files) {
   std::vector<Temporary> done;
   done.reserve(files.size());

@@ -1,22 +1,16 @@
 #include "zoo/project.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <bit>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
+#include "text_file_util.h"
+#include "zoo/atomic_file.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 
@@ -72,74 +66,17 @@ std::string hex64(std::uint64_t v) {
 }
 
 // --------------------------------------------------------------------------------------- durable writes
-void fsync_dir(const fs::path& dir) {
-  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);  // best effort: some file systems do not sync directories
-  ::close(fd);
-}
-
-/// Temporary file beside `path`, fsync, hook(step), rename over `path`, fsync the folder.
-void write_file_durably(const std::string& path, std::string_view data, std::string_view step) {
-  const fs::path target(path);
-  fs::path dir = target.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir.empty() ? fs::path(".") : dir, ec))
-    throw IoError(path + ": cannot write: folder '" + dir.string() + "' does not exist");
-  if (fs::is_directory(target, ec)) throw IoError(path + ": cannot write: it is a folder");
-  static std::atomic<unsigned> counter{0};
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                  std::to_string(counter.fetch_add(1))))
-              .string();
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) throw IoError(path + ": cannot create a file in '" + dir.string() + "': " + std::strerror(errno));
-  auto fail = [&](const std::string& what, int err) {
-    if (fd >= 0) ::close(fd);
-    ::unlink(tmp.c_str());
-    throw IoError(path + ": " + what + ": " + std::strerror(err));
-  };
-  size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("write failed", errno);
-    }
-    if (n == 0) fail("write failed", EIO);
-    done += static_cast<size_t>(n);
-  }
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0) ::fchmod(fd, st.st_mode & 07777);
-  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) fail("sync failed", errno);
-  const int closed = ::close(fd);
-  fd = -1;
-  if (closed != 0) fail("close failed", errno);
-  if (save_hook()) {
-    try {
-      save_hook()(step);
-    } catch (...) {
-      ::unlink(tmp.c_str());
-      throw;
-    }
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot replace the file", errno);
-  fsync_dir(dir);
+/// The project's durable write (zoo/atomic_file.h), with the test hook called as `step` before the rename.
+void write_with_save_hook(const std::string& path, std::string_view data, std::string_view step) {
+  write_file_durably(path, data, [step] {
+    if (save_hook()) save_hook()(step);
+  });
 }
 
 std::string read_whole_file(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw IoError(path + ": cannot read " + what + ": it is a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": cannot read " + what);
-  return ss.str();
+  return detail::read_text_file(path, what);  // binary-safe: the weights sidecar is read with it too
 }
 
 // ------------------------------------------------------------------------------------------------ sidecar
@@ -543,7 +480,7 @@ WeightsFingerprint weights_fingerprint(const Mesh& surface, const Skeleton& skel
 
 std::uint64_t write_weights_sidecar(const std::string& path, const CachedWeights& weights) {
   const std::string bytes = sidecar_bytes(weights);
-  write_file_durably(path, bytes, "weights");
+  write_with_save_hook(path, bytes, "weights");
   return get_u64(bytes, bytes.size() - 8);
 }
 
@@ -760,11 +697,11 @@ void save_project(const std::string& path, const Project& p) {
       }
     }
     if (!same) {
-      write_file_durably(sp, sidecar, "weights");
+      write_with_save_hook(sp, sidecar, "weights");
       if (save_hook()) save_hook()("weights renamed");
     }
   }
-  write_file_durably(path, text, "project");
+  write_with_save_hook(path, text, "project");
 }
 
 // ------------------------------------------------------------------------------------------------- load

@@ -1,5 +1,5 @@
 #pragma once
-// Internal helpers of skeleton_io.cpp and pseudo_mesh.cpp: whole-file read and atomic write of text files.
+// Internal helpers of skeleton_io.cpp, pseudo_mesh.cpp and project.cpp: whole-file read and atomic write.
 #include <atomic>
 #include <cerrno>
 #include <cstring>

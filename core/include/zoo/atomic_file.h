@@ -3,6 +3,7 @@
 // file beside the target (same folder, so the rename cannot cross file systems), are flushed to disk, and the
 // temporary is renamed onto the target only once it is complete. A failed or interrupted write therefore never
 // leaves a half-written target, and an existing file there stays intact until it is replaced whole.
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +16,13 @@ namespace zoo {
 /// Throws IoError naming `path` (folder missing, target is a folder, disk full, permissions, rename failed);
 /// the temporary is removed in every case.
 void write_file_atomically(const std::string& path, std::string_view bytes);
+
+/// write_file_atomically for files that must survive a crash (projects and their weights): after the rename
+/// the folder is synced too (best effort), so the new name is on disk. `before_rename` runs once the
+/// temporary is complete and synced, just before the rename (tests simulate a crash there); if it throws,
+/// the temporary is removed, the target is untouched and the exception propagates.
+void write_file_durably(const std::string& path, std::string_view bytes,
+                        const std::function<void()>& before_rename = {});
 
 /// One file of a group written by write_files_atomically.
 struct AtomicFile {
