@@ -79,16 +79,7 @@ struct PillarProject {
 };
 
 /// The main window with the project opened and its rig built (from the cached weights, in the background).
-struct Window {
-  MainWindow w;
-  QStringList titles, errors;
-  Window() {
-    w.set_error_handler([this](const QString& t, const QString& m) {
-      titles << t;
-      errors << m;
-    });
-    w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
-  }
+struct Window : test::QuietWindow {
   void open(const std::string& project) {
     ASSERT_TRUE(w.open_project(QString::fromStdString(project))) << errors.join("\n").toStdString();
     if (!w.has_rig()) {

@@ -21,17 +21,7 @@ namespace {
 
 const QString kCowSkeleton = QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt");
 
-struct Window {
-  MainWindow w;
-  QStringList titles, errors;
-  Window() {
-    w.set_error_handler([this](const QString& t, const QString& m) {
-      titles << t;
-      errors << m;
-    });
-    w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
-  }
-  Document* doc() { return w.document(); }
+struct Window : test::QuietWindow {
   void wait_rig() {
     if (w.has_rig()) return;
     QSignalSpy done(w.rig_builder(), &RigBuilder::finished);

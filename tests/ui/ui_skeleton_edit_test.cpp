@@ -38,14 +38,7 @@ namespace {
 
 enum { kRoot = 0, kSpine = 1, kChest = 2, kHead = 3, kArm = 4 };
 
-struct Window {
-  MainWindow w;
-  QStringList errors;
-  Window() {
-    w.set_error_handler([this](const QString&, const QString& m) { errors << m; });
-    w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
-  }
-  Document* doc() { return w.document(); }
+struct Window : test::QuietWindow {
   const Rig* rig() {
     const auto* e = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
     return e ? e->rig() : nullptr;

@@ -1,6 +1,8 @@
 #pragma once
 // Scenes and helpers shared by the editor tests.
+#include <QMessageBox>
 #include <QString>
+#include <QStringList>
 #include <QUndoStack>
 #include <cmath>
 
@@ -8,6 +10,7 @@
 #include "zoo/primitives.h"
 #include "zoo/skeleton.h"
 #include "zoo/ui/document.h"
+#include "zoo/ui/main_window.h"
 #include "zoo/ui/pose_engine.h"
 
 namespace zoo::ui::test {
@@ -76,6 +79,21 @@ class ShearEngine final : public PoseEngine {
 
  private:
   Points rest_, joints_;
+};
+
+/// A main window whose dialogs never block a test: error dialogs are collected (title, message) and
+/// unsaved changes are discarded. Tests derive their own window fixtures from it.
+struct QuietWindow {
+  MainWindow w;
+  QStringList titles, errors;
+  QuietWindow() {
+    w.set_error_handler([this](const QString& t, const QString& m) {
+      titles << t;
+      errors << m;
+    });
+    w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+  }
+  Document* doc() { return w.document(); }
 };
 
 }  // namespace zoo::ui::test
