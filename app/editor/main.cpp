@@ -109,7 +109,11 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
   if (args.isSet("view")) {  // orbit angles in degrees about the up axis / above the horizon, then refit
     const QStringList yp = args.value("view").split(',');
     bool ok1 = false, ok2 = false;
-    const double yaw = yp.size() == 2 ? yp[0].toDouble(&ok1) : 0, pitch = yp.size() == 2 ? yp[1].toDouble(&ok2) : 0;
+    double yaw = 0, pitch = 0;
+    if (yp.size() == 2) {
+      yaw = yp[0].toDouble(&ok1);
+      pitch = yp[1].toDouble(&ok2);
+    }
     if (!ok1 || !ok2 || !std::isfinite(yaw) || !(std::abs(pitch) < 90))
       return fail(QStringLiteral("--view '%1': expected YAW,PITCH in degrees with |PITCH| < 90, e.g. 90,15").arg(args.value("view")));
     view->camera().set_orbit(yaw, pitch);
