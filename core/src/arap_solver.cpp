@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,10 +9,8 @@
 #include <string>
 
 #include "zoo/error.h"
+#include "zoo/supernodal_ldlt.h"
 
-#if defined(__AVX2__) && defined(__FMA__)
-#include <immintrin.h>
-#endif
 
 namespace zoo {
 
@@ -135,9 +132,7 @@ struct ArapSolver::Impl {
   std::vector<int> lfc_start, lfc_col;       // per free row: L(i, fixed) entries
   std::vector<double> lfc_val;
 
-  // LDLᵀ of P L_ff Pᵀ: strictly lower L in CSC, 1/D, permutation.
-  std::vector<int> Lp, Li, perm;
-  std::vector<double> Lx, Dinv;
+  SupernodalLdlt ldlt;  // of L_ff
   double precompute_ms = 0;
 
   // State and scratch (sized once). Q is the rotation state (unit quaternions), R its matrices.
@@ -147,8 +142,7 @@ struct ArapSolver::Impl {
   std::vector<double> tri_s;
   std::vector<Eigen::Vector3d> tri_g;  // 3 per triangle
   RowPoints b, xfix;
-  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> y;  // padded to 4: one AVX register per row
-  std::vector<double> y2, y1;  // large meshes: x, y interleaved and z alone, one core each (global_step)
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> y;  // x, y, z padded to 4: one AVX register per row
 
   void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
   void factor(const std::vector<int>& c);
@@ -349,17 +343,12 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
     }
     lfc_start[r + 1] = static_cast<int>(lfc_col.size());
   }
-  Lp.assign(1, 0);
-  Li.clear();
-  Lx.clear();
-  Dinv.clear();
-  perm.clear();
+  ldlt = SupernodalLdlt();
   if (nfree > 0) {
     Eigen::SparseMatrix<double> Lff(nfree, nfree);
     Lff.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(Lff);
-    if (ldlt.info() != Eigen::Success) throw Error("ARAP: the Laplacian could not be factored");
-    const Eigen::VectorXd D = ldlt.vectorD();
+    if (!ldlt.compute(Lff)) throw Error("ARAP: the Laplacian could not be factored");
+    const Eigen::VectorXd& D = ldlt.pivots();
     const double dmax = D.cwiseAbs().maxCoeff();
     for (int k = 0; k < nfree; ++k)
       if (!(D[k] > 1e-14 * dmax))
@@ -367,21 +356,8 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
                                ? "ARAP: with raw cotangent weights the Laplacian of this mesh is not positive definite "
                                  "(too many negative weights); use clamped weights"
                                : "ARAP: the Laplacian is singular (degenerate mesh)");
-    Dinv.resize(nfree);
-    for (int k = 0; k < nfree; ++k) Dinv[k] = 1.0 / D[k];
-    const auto& Lm = ldlt.matrixL().nestedExpression();  // unit lower; keep the strictly lower entries
-    Lp.assign(nfree + 1, 0);
-    for (int j = 0; j < nfree; ++j) {
-      for (Eigen::SparseMatrix<double>::InnerIterator it(Lm, j); it; ++it)
-        if (it.row() > j) Li.push_back(static_cast<int>(it.row())), Lx.push_back(it.value());
-      Lp[j + 1] = static_cast<int>(Li.size());
-    }
-    perm.resize(nfree);
-    for (int k = 0; k < nfree; ++k) perm[k] = ldlt.permutationP().indices()[k];
   }
-  y.setZero(parallel ? 0 : nfree, 4);  // the small-mesh path only
-  y2.assign(parallel ? 2 * static_cast<size_t>(nfree) : 0, 0.0);
-  y1.assign(parallel ? static_cast<size_t>(nfree) : 0, 0.0);
+  y.setZero(nfree, 4);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
   precompute_ms = ms_since(t0);
 }
@@ -437,113 +413,6 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterni
   return std::max(E, 0.0);  // exact arithmetic gives E >= 0; clip rounding noise
 }
 
-namespace {
-// ---------------------------------------------------------------------------------------------------------
-// Back-substitution kernels of the LDLᵀ factor (strictly lower L in CSC, 1/D), on rows of W interleaved lanes
-// (W right-hand sides solved at once). Every lane computes exactly the same fused multiply-adds in the same
-// order whatever W is, so a coordinate gets identical bits from the 4-, 2- and 1-lane kernels.
-// The backward pass (a dot product per column) keeps two partial sums, even and odd entries, so that the
-// FMA latency chain is half as long.
-// ---------------------------------------------------------------------------------------------------------
-#if defined(__AVX2__) && defined(__FMA__)
-struct Lanes4 {
-  static constexpr int W = 4;
-  using T = __m256d;
-  static T load(const double* p) { return _mm256_loadu_pd(p); }
-  static void store(double* p, T v) { _mm256_storeu_pd(p, v); }
-  static T set1(double a) { return _mm256_set1_pd(a); }
-  static T zero() { return _mm256_setzero_pd(); }
-  static T fnmadd(T a, T b, T c) { return _mm256_fnmadd_pd(a, b, c); }  // c − a b, one rounding
-  static T add(T a, T b) { return _mm256_add_pd(a, b); }
-  static T mul(T a, T b) { return _mm256_mul_pd(a, b); }
-};
-struct Lanes2 {
-  static constexpr int W = 2;
-  using T = __m128d;
-  static T load(const double* p) { return _mm_loadu_pd(p); }
-  static void store(double* p, T v) { _mm_storeu_pd(p, v); }
-  static T set1(double a) { return _mm_set1_pd(a); }
-  static T zero() { return _mm_setzero_pd(); }
-  static T fnmadd(T a, T b, T c) { return _mm_fnmadd_pd(a, b, c); }
-  static T add(T a, T b) { return _mm_add_pd(a, b); }
-  static T mul(T a, T b) { return _mm_mul_pd(a, b); }
-};
-#else
-template <int N>
-struct LanesN {
-  static constexpr int W = N;
-  struct T {
-    double v[N];
-  };
-  static T load(const double* p) {
-    T t;
-    for (int k = 0; k < N; ++k) t.v[k] = p[k];
-    return t;
-  }
-  static void store(double* p, T t) {
-    for (int k = 0; k < N; ++k) p[k] = t.v[k];
-  }
-  static T set1(double a) {
-    T t;
-    for (int k = 0; k < N; ++k) t.v[k] = a;
-    return t;
-  }
-  static T zero() { return set1(0.0); }
-  static T fnmadd(T a, T b, T c) {
-    for (int k = 0; k < N; ++k) c.v[k] = std::fma(-a.v[k], b.v[k], c.v[k]);
-    return c;
-  }
-  static T add(T a, T b) {
-    for (int k = 0; k < N; ++k) a.v[k] += b.v[k];
-    return a;
-  }
-  static T mul(T a, T b) {
-    for (int k = 0; k < N; ++k) a.v[k] *= b.v[k];
-    return a;
-  }
-};
-using Lanes4 = LanesN<4>;
-using Lanes2 = LanesN<2>;
-#endif
-struct Lanes1 {
-  static constexpr int W = 1;
-  using T = double;
-  static T load(const double* p) { return *p; }
-  static void store(double* p, T v) { *p = v; }
-  static T set1(double a) { return a; }
-  static T zero() { return 0.0; }
-  static T fnmadd(T a, T b, T c) { return std::fma(-a, b, c); }
-  static T add(T a, T b) { return a + b; }
-  static T mul(T a, T b) { return a * b; }
-};
-
-template <class V>
-void ldlt_solve(double* __restrict Y, int n, const int* __restrict Lp, const int* __restrict Li,
-                const double* __restrict Lx, const double* __restrict Dinv) {
-  constexpr int W = V::W;
-  for (int j = 0; j < n; ++j) {  // forward: L u = y (column-oriented scatter)
-    const typename V::T yj = V::load(Y + W * j);
-    for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
-      double* yi = Y + W * Li[p];
-      V::store(yi, V::fnmadd(V::set1(Lx[p]), yj, V::load(yi)));
-    }
-  }
-  for (int j = 0; j < n; ++j) V::store(Y + W * j, V::mul(V::load(Y + W * j), V::set1(Dinv[j])));
-  for (int j = n - 1; j >= 0; --j) {  // backward: Lᵀ z = u (column-oriented gather)
-    typename V::T even = V::load(Y + W * j), odd = V::zero();
-    int p = Lp[j];
-    const int end = Lp[j + 1];
-    for (; p + 1 < end; p += 2) {
-      even = V::fnmadd(V::set1(Lx[p]), V::load(Y + W * Li[p]), even);
-      odd = V::fnmadd(V::set1(Lx[p + 1]), V::load(Y + W * Li[p + 1]), odd);
-    }
-    if (p < end) even = V::fnmadd(V::set1(Lx[p]), V::load(Y + W * Li[p]), even);
-    V::store(Y + W * j, V::add(even, odd));
-  }
-}
-
-}  // namespace
-
 void ArapSolver::Impl::global_step(Points& P) {
   const int nfree = static_cast<int>(free_vertices.size());
   if (nfree == 0) return;
@@ -575,45 +444,17 @@ void ArapSolver::Impl::global_step(Points& P) {
       }
     }
   }
-  // y = P (b_f − L_fc x_fix), permuted into elimination order; then L D Lᵀ z = y for the three coordinates.
-  // Small meshes: one fused pass over the factor, 4 lanes (x, y, z, padding). Large meshes: the pass is bound
-  // by the per-entry loads and stores, not by their width, so the two cores each make a pass of their own:
-  // one solves x and y (2 lanes), the other z (1 lane), in separate arrays (no shared cache lines); the
-  // gathers before and after run on both cores too. Every lane does the same fused multiply-adds in the same
-  // order (ldlt_solve above), so both paths give the same bits whatever the thread count.
-  auto rhs = [&](int r) {
+  // y = P (b_f − L_fc x_fix), permuted into elimination order; then L D Lᵀ z = y for x, y, z at once.
+  const std::vector<int>& perm = ldlt.permutation();
+#pragma omp parallel for schedule(static) if (parallel)
+  for (int r = 0; r < nfree; ++r) {
     Eigen::RowVector3d acc = b.row(free_vertices[r]);
     for (int p = lfc_start[r]; p < lfc_start[r + 1]; ++p) acc -= lfc_val[p] * xfix.row(lfc_col[p]);
-    return acc;
-  };
-  if (!parallel) {
-    for (int r = 0; r < nfree; ++r) y.row(perm[r]).head<3>() = rhs(r);
-    ldlt_solve<Lanes4>(y.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
-    for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]).head<3>();
-    return;
+    y.row(perm[r]).head<3>() = acc;
   }
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r < nfree; ++r) {
-    const Eigen::RowVector3d acc = rhs(r);
-    const int j = perm[r];
-    y2[2 * j] = acc[0];
-    y2[2 * j + 1] = acc[1];
-    y1[j] = acc[2];
-  }
-#pragma omp parallel sections
-  {
-#pragma omp section
-    ldlt_solve<Lanes2>(y2.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
-#pragma omp section
-    ldlt_solve<Lanes1>(y1.data(), nfree, Lp.data(), Li.data(), Lx.data(), Dinv.data());
-  }
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r < nfree; ++r) {
-    const int j = perm[r], i = free_vertices[r];
-    P(i, 0) = y2[2 * j];
-    P(i, 1) = y2[2 * j + 1];
-    P(i, 2) = y1[j];
-  }
+  ldlt.solve(y.data(), parallel);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (int r = 0; r < nfree; ++r) P.row(free_vertices[r]) = y.row(perm[r]).head<3>();
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -704,7 +545,7 @@ int ArapSolver::vertex_count() const { return impl_->n; }
 const std::vector<int>& ArapSolver::constrained() const { return impl_->constrained; }
 const std::vector<int>& ArapSolver::held_vertices() const { return impl_->held; }
 double ArapSolver::precompute_ms() const { return impl_->precompute_ms; }
-long ArapSolver::factor_nonzeros() const { return static_cast<long>(impl_->Lx.size()); }
+long ArapSolver::factor_nonzeros() const { return impl_->ldlt.nonzeros(); }
 const ArapOptions& ArapSolver::options() const { return impl_->opt; }
 
 }  // namespace zoo

@@ -193,9 +193,9 @@ TEST_P(ArapEnergies, WarmStartAndRefactoringAgreeWithAFreshSolve) {
   EXPECT_LE(more.energy.back(), more.energy.front());
 }
 
-TEST_P(ArapEnergies, TheTwoCoreBackSubstitutionGivesTheSameBitsAsTheFusedOne) {
-  // Large meshes solve x, y on one core and z on the other (2- and 1-lane kernels), small ones all three in
-  // one 4-lane pass; parallel_threshold picks the path. Same fused multiply-adds in the same order: same bits.
+TEST_P(ArapEnergies, OneCoreAndTwoCoresGiveTheSameBits) {
+  // Large meshes use both cores (parallel_threshold picks), small ones one. Every row of the back-substitution
+  // sees the same operations in the same order either way (SupernodalLdlt), so the result has the same bits.
   Tube t;
   std::vector<int> handles = t.ring(0);
   const std::vector<int> top = t.ring(t.rings);

@@ -1,0 +1,363 @@
+#include "zoo/supernodal_ldlt.h"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace zoo {
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------
+// Rows of 4 lanes (x, y, z, padding): one AVX register each.
+// ---------------------------------------------------------------------------------------------------------
+#if defined(__AVX2__) && defined(__FMA__)
+struct Lanes4 {
+  using T = __m256d;
+  static T load(const double* p) { return _mm256_loadu_pd(p); }
+  static void store(double* p, T v) { _mm256_storeu_pd(p, v); }
+  static T set1(double a) { return _mm256_set1_pd(a); }
+  static T zero() { return _mm256_setzero_pd(); }
+  static T fnmadd(T a, T b, T c) { return _mm256_fnmadd_pd(a, b, c); }  // c − a b, one rounding
+  static T add(T a, T b) { return _mm256_add_pd(a, b); }
+  static T mul(T a, T b) { return _mm256_mul_pd(a, b); }
+};
+#else
+struct Lanes4 {
+  struct T {
+    double v[4];
+  };
+  static T load(const double* p) { return {{p[0], p[1], p[2], p[3]}}; }
+  static void store(double* p, T t) {
+    for (int k = 0; k < 4; ++k) p[k] = t.v[k];
+  }
+  static T set1(double a) { return {{a, a, a, a}}; }
+  static T zero() { return set1(0.0); }
+  static T fnmadd(T a, T b, T c) {
+    for (int k = 0; k < 4; ++k) c.v[k] = std::fma(-a.v[k], b.v[k], c.v[k]);
+    return c;
+  }
+  static T add(T a, T b) {
+    for (int k = 0; k < 4; ++k) a.v[k] += b.v[k];
+    return a;
+  }
+  static T mul(T a, T b) {
+    for (int k = 0; k < 4; ++k) a.v[k] *= b.v[k];
+    return a;
+  }
+};
+#endif
+using V = Lanes4;
+
+/// Σ_t a[t] · x[t] over w rows x of 4 lanes, as two partial sums (even and odd t: half the FMA latency chain).
+inline V::T dot_rows(const double* __restrict a, const double* __restrict x, int w) {
+  V::T even = V::zero(), odd = V::zero();
+  int t = 0;
+  for (; t + 1 < w; t += 2) {
+    even = V::fnmadd(V::set1(a[t]), V::load(x + 4 * t), even);
+    odd = V::fnmadd(V::set1(a[t + 1]), V::load(x + 4 * t + 4), odd);
+  }
+  if (t < w) even = V::fnmadd(V::set1(a[t]), V::load(x + 4 * t), even);
+  return V::add(even, odd);  // −Σ
+}
+
+/// Columns t0 … t0 + K − 1 of a supernode's backward pass: z_t = D⁻¹_t u_t − Σ_q B[q][t] z_rows[q], with B
+/// the r × w block below the diagonal (row-major), two partial sums per column (even and odd q).
+template <int K>
+inline void backward_columns(double* __restrict ys, const double* __restrict dinv, const double* __restrict B,
+                             int w, int t0, const int* __restrict rows, int r, const double* __restrict Y) {
+  V::T even[K], odd[K];
+  for (int k = 0; k < K; ++k) even[k] = V::mul(V::load(ys + 4 * (t0 + k)), V::set1(dinv[t0 + k])), odd[k] = V::zero();
+  int q = 0;
+  for (; q + 1 < r; q += 2) {
+    const V::T y0 = V::load(Y + 4 * rows[q]), y1 = V::load(Y + 4 * rows[q + 1]);
+    const double* b0 = B + static_cast<long>(q) * w + t0;
+    const double* b1 = b0 + w;
+    for (int k = 0; k < K; ++k) {
+      even[k] = V::fnmadd(V::set1(b0[k]), y0, even[k]);
+      odd[k] = V::fnmadd(V::set1(b1[k]), y1, odd[k]);
+    }
+  }
+  if (q < r) {
+    const V::T y0 = V::load(Y + 4 * rows[q]);
+    const double* b0 = B + static_cast<long>(q) * w + t0;
+    for (int k = 0; k < K; ++k) even[k] = V::fnmadd(V::set1(b0[k]), y0, even[k]);
+  }
+  for (int k = 0; k < K; ++k) V::store(ys + 4 * (t0 + k), V::add(even[k], odd[k]));
+}
+
+// Rows [first, last] of each chosen subtree for the two cores, and the ancestor-closed rest (`in_top`), from
+// the elimination tree (parent, −1 at a root; in postorder) and each row's cost. Subtrees are opened from the
+// roots down, heaviest first, and dealt out largest first to the lighter core; the split kept is the one
+// with the shortest critical path max(core 0, core 1) + top.
+void split_elimination_tree(const std::vector<int>& parent, const std::vector<double>& cost,
+                            std::vector<std::array<int, 2>> (&subtrees)[2], std::vector<char>& in_top,
+                            double& top_share) {
+  const int n = static_cast<int>(parent.size());
+  std::vector<double> sub(cost);
+  std::vector<int> first(n), child_start(n + 1, 0), child(n);
+  std::iota(first.begin(), first.end(), 0);
+  for (int v = 0; v < n; ++v)
+    if (parent[v] >= 0) {
+      sub[parent[v]] += sub[v];
+      first[parent[v]] = std::min(first[parent[v]], first[v]);
+      ++child_start[parent[v] + 1];
+    }
+  std::partial_sum(child_start.begin(), child_start.end(), child_start.begin());
+  std::vector<int> fill(child_start.begin(), child_start.end() - 1);
+  std::vector<int> cand;
+  for (int v = 0; v < n; ++v)
+    if (parent[v] >= 0)
+      child[fill[parent[v]]++] = v;
+    else
+      cand.push_back(v);
+  auto heavier = [&](int a, int b) { return sub[a] != sub[b] ? sub[a] > sub[b] : a < b; };
+  std::vector<int> opened;  // nodes moved to the top, in order
+  double top_cost = 0, best = std::numeric_limits<double>::infinity();
+  size_t best_opened = 0;
+  for (int step = 0; step < 4096 && !cand.empty() && cand.size() <= 512; ++step) {
+    std::sort(cand.begin(), cand.end(), heavier);
+    double load[2] = {0, 0};
+    for (int c : cand) load[load[1] < load[0]] += sub[c];
+    const double critical = std::max(load[0], load[1]) + top_cost;
+    if (critical < best) best = critical, best_opened = opened.size();
+    const int h = cand.front();  // open the heaviest subtree: its root joins the top, its children compete
+    if (top_cost + cost[h] >= best) break;  // the top alone would cost more than the best split
+    cand.erase(cand.begin());
+    opened.push_back(h);
+    top_cost += cost[h];
+    cand.insert(cand.end(), child.begin() + child_start[h], child.begin() + child_start[h + 1]);
+  }
+  in_top.assign(n, 0);
+  double total = 0, top = 0;
+  for (size_t k = 0; k < best_opened; ++k) in_top[opened[k]] = 1, top += cost[opened[k]];
+  cand.clear();
+  for (int v = 0; v < n; ++v) {
+    total += cost[v];
+    if (!in_top[v] && (parent[v] < 0 || in_top[parent[v]])) cand.push_back(v);
+  }
+  std::sort(cand.begin(), cand.end(), heavier);
+  double load[2] = {0, 0};
+  for (int c : cand) {
+    const int core = load[1] < load[0];
+    load[core] += sub[c];
+    subtrees[core].push_back({first[c], c});
+  }
+  for (auto& s : subtrees) std::sort(s.begin(), s.end());
+  top_share = total > 0 ? top / total : 0.0;
+}
+
+}  // namespace
+
+bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
+  *this = SupernodalLdlt();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(A);
+  if (ldlt.info() != Eigen::Success) return false;
+  const auto& L = ldlt.matrixL().nestedExpression();  // unit lower; the strictly lower entries are used
+  const int n = n_ = static_cast<int>(L.cols());
+
+  // Postorder of the elimination tree (parent of column j: its first row below the diagonal).
+  std::vector<int> parent(n, -1);
+  for (int j = 0; j < n; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
+      if (it.row() > j && (parent[j] < 0 || it.row() < parent[j])) parent[j] = static_cast<int>(it.row());
+  std::vector<int> child_start(n + 1, 0), child(n), post, stack;
+  for (int j = 0; j < n; ++j)
+    if (parent[j] >= 0) ++child_start[parent[j] + 1];
+  std::partial_sum(child_start.begin(), child_start.end(), child_start.begin());
+  std::vector<int> fill(child_start.begin(), child_start.end() - 1);
+  for (int j = 0; j < n; ++j)
+    if (parent[j] >= 0) child[fill[parent[j]]++] = j;
+  post.reserve(n);
+  std::vector<int> next(child_start.begin(), child_start.end() - 1);
+  for (int root = 0; root < n; ++root) {
+    if (parent[root] >= 0) continue;
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const int v = stack.back();
+      if (next[v] < child_start[v + 1]) {
+        stack.push_back(child[next[v]++]);
+      } else {
+        post.push_back(v);
+        stack.pop_back();
+      }
+    }
+  }
+  std::vector<int> label(n);  // old column → new
+  for (int k = 0; k < n; ++k) label[post[k]] = k;
+
+  // The relabelled strictly lower L by rows, then by columns; each pass walks its outer index in order, so
+  // the inner indices come out sorted.
+  std::vector<int> row_ptr(n + 1, 0), row_col, col_ptr(n + 1, 0), col_row;
+  std::vector<double> row_val, col_val;
+  for (int j = 0; j < n; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
+      if (it.row() > j) ++row_ptr[label[it.row()] + 1];
+  std::partial_sum(row_ptr.begin(), row_ptr.end(), row_ptr.begin());
+  row_col.resize(row_ptr[n]);
+  row_val.resize(row_ptr[n]);
+  fill.assign(row_ptr.begin(), row_ptr.end() - 1);
+  for (int jn = 0; jn < n; ++jn)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, post[jn]); it; ++it)
+      if (it.row() > post[jn]) {
+        const int p = fill[label[it.row()]]++;
+        row_col[p] = jn;
+        row_val[p] = it.value();
+      }
+  for (int c : row_col) ++col_ptr[c + 1];
+  std::partial_sum(col_ptr.begin(), col_ptr.end(), col_ptr.begin());
+  col_row.resize(col_ptr[n]);
+  col_val.resize(col_ptr[n]);
+  fill.assign(col_ptr.begin(), col_ptr.end() - 1);
+  for (int i = 0; i < n; ++i)
+    for (int p = row_ptr[i]; p < row_ptr[i + 1]; ++p) {
+      const int q = fill[row_col[p]]++;
+      col_row[q] = i;
+      col_val[q] = row_val[p];
+    }
+  D_.resize(n);
+  Dinv_.resize(n);
+  for (int j = 0; j < n; ++j) D_[label[j]] = ldlt.vectorD()[j], Dinv_[label[j]] = 1.0 / ldlt.vectorD()[j];
+  perm_.resize(n);
+  for (int k = 0; k < n; ++k) perm_[k] = label[ldlt.permutationP().indices()[k]];
+
+  // The two cores' subtrees. A row costs its entries in both passes.
+  auto count = [&](int j) { return col_ptr[j + 1] - col_ptr[j]; };
+  std::vector<double> cost(n);
+  for (int j = 0; j < n; ++j) {
+    parent[j] = count(j) ? col_row[col_ptr[j]] : -1;
+    cost[j] = 1.0 + count(j) + (row_ptr[j + 1] - row_ptr[j]);
+  }
+  std::vector<std::array<int, 2>> subtrees[2];
+  std::vector<char> in_top;
+  split_elimination_tree(parent, cost, subtrees, in_top, top_share_);
+
+  // Fundamental supernodes: column j + 1 continues column j's supernode if it is j's parent and j's pattern is
+  // {j + 1} ∪ its pattern (equal counts then suffice); never across the top's boundary.
+  std::vector<int> supernode_of(n);
+  values_.reserve(col_val.size());
+  for (int j = 0; j < n;) {
+    int last = j;
+    while (last + 1 < n && parent[last] == last + 1 && count(last) == count(last + 1) + 1 &&
+           in_top[last] == in_top[last + 1])
+      ++last;
+    Supernode s;
+    s.first = j;
+    s.width = last - j + 1;
+    s.values = static_cast<long>(values_.size());
+    s.rows_begin = static_cast<int>(rows_.size());
+    for (int p = col_ptr[last]; p < col_ptr[last + 1]; ++p) rows_.push_back(col_row[p]);
+    s.rows_end = static_cast<int>(rows_.size());
+    s.rows_split = s.rows_end;
+    if (!in_top[j])
+      for (int q = s.rows_begin; q < s.rows_end; ++q)
+        if (in_top[rows_[q]]) {
+          s.rows_split = q;  // a subtree's ancestors: its own rows first, then the top's (higher labels)
+          break;
+        }
+    // Column t holds rows first + t + 1 … last (the diagonal block), then the rows below, in order.
+    const int w = s.width, r = s.rows_end - s.rows_begin;
+    for (int v = 1; v < w; ++v)
+      for (int t = 0; t < v; ++t) values_.push_back(col_val[col_ptr[j + t] + (v - t - 1)]);
+    for (int q = 0; q < r; ++q)
+      for (int t = 0; t < w; ++t) values_.push_back(col_val[col_ptr[j + t] + (w - 1 - t) + q]);
+    for (int c = j; c <= last; ++c) supernode_of[c] = static_cast<int>(supernodes_.size());
+    supernodes_.push_back(s);
+    j = last + 1;
+  }
+  for (int core = 0; core < 2; ++core)
+    for (const auto& [lo, hi] : subtrees[core]) {
+      const int a = supernode_of[lo], b = supernode_of[hi] + 1;
+      if (!core_supernodes_[core].empty() && core_supernodes_[core].back()[1] == a)
+        core_supernodes_[core].back()[1] = b;
+      else
+        core_supernodes_[core].push_back({a, b});
+    }
+  for (size_t k = 0; k < supernodes_.size(); ++k)
+    if (in_top[supernodes_[k].first]) top_supernodes_.push_back(static_cast<int>(k));
+  for (int j = 0; j < n; ++j)
+    if (in_top[j]) top_rows_.push_back(j);
+  for (auto& b : buffer_) b.assign(4 * static_cast<size_t>(n), 0.0);
+  return true;
+}
+
+void SupernodalLdlt::forward(const Supernode& s, double* Y, double* buffer) const {
+  // L u = y: the diagonal block by rows (gathers within the block), then the rows below get the block's
+  // contribution (a dot product each); those in the top go to the core's buffer.
+  const int w = s.width;
+  double* ys = Y + 4 * static_cast<long>(s.first);
+  const double* d = values_.data() + s.values;
+  for (int v = 1; v < w; ++v) {
+    V::store(ys + 4 * v, V::add(V::load(ys + 4 * v), dot_rows(d, ys, v)));
+    d += v;
+  }
+  const double* B = d;
+  for (int q = s.rows_begin; q < s.rows_end; ++q, B += w) {
+    double* target = (q < s.rows_split ? Y : buffer) + 4 * static_cast<long>(rows_[q]);
+    V::store(target, V::add(V::load(target), dot_rows(B, ys, w)));
+  }
+}
+
+void SupernodalLdlt::backward(const Supernode& s, double* Y) const {
+  // Lᵀ z = D⁻¹ u: the rows below first (already solved: they are ancestors), four columns at a time, then
+  // the diagonal block from its last row up, each solved row scattered into the rows above it in the block.
+  const int w = s.width, r = s.rows_end - s.rows_begin;
+  double* ys = Y + 4 * static_cast<long>(s.first);
+  const double* dinv = Dinv_.data() + s.first;
+  const double* diag = values_.data() + s.values;
+  const double* B = diag + static_cast<long>(w) * (w - 1) / 2;
+  const int* rows = rows_.data() + s.rows_begin;
+  int t0 = 0;
+  for (; t0 + 4 <= w; t0 += 4) backward_columns<4>(ys, dinv, B, w, t0, rows, r, Y);
+  switch (w - t0) {
+    case 3: backward_columns<3>(ys, dinv, B, w, t0, rows, r, Y); break;
+    case 2: backward_columns<2>(ys, dinv, B, w, t0, rows, r, Y); break;
+    case 1: backward_columns<1>(ys, dinv, B, w, t0, rows, r, Y); break;
+    default: break;
+  }
+  for (int v = w - 1; v >= 1; --v) {
+    const double* row = diag + static_cast<long>(v) * (v - 1) / 2;
+    const V::T zv = V::load(ys + 4 * v);
+    for (int t = 0; t < v; ++t) V::store(ys + 4 * t, V::fnmadd(V::set1(row[t]), zv, V::load(ys + 4 * t)));
+  }
+}
+
+void SupernodalLdlt::solve(double* Y, bool parallel) {
+  // Forward: the cores' subtrees side by side, then the top on one core (first folding in what the cores
+  // left in their buffers, the negated sums of their updates: core 0's, then core 1's); backward: the top, then the subtrees side by side.
+#pragma omp parallel num_threads(2) if (parallel)
+  {
+#ifdef _OPENMP
+    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+#else
+    const int threads = 1, me = 0;
+#endif
+    for (int core = me; core < 2; core += threads)
+      for (const auto& [a, b] : core_supernodes_[core])
+        for (int k = a; k < b; ++k) forward(supernodes_[k], Y, buffer_[core].data());
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int i : top_rows_)
+        for (double* b : {buffer_[0].data() + 4 * static_cast<long>(i), buffer_[1].data() + 4 * static_cast<long>(i)}) {
+          V::store(Y + 4 * static_cast<long>(i), V::add(V::load(Y + 4 * static_cast<long>(i)), V::load(b)));
+          V::store(b, V::zero());
+        }
+      for (int k : top_supernodes_) forward(supernodes_[k], Y, nullptr);
+      for (auto k = top_supernodes_.rbegin(); k != top_supernodes_.rend(); ++k) backward(supernodes_[*k], Y);
+    }
+    for (int core = me; core < 2; core += threads)
+      for (auto range = core_supernodes_[core].rbegin(); range != core_supernodes_[core].rend(); ++range)
+        for (int k = (*range)[1] - 1; k >= (*range)[0]; --k) backward(supernodes_[k], Y);
+  }
+}
+
+}  // namespace zoo
