@@ -64,6 +64,8 @@ int run_deform(const std::vector<std::string>& argv) {
     j["iterations"] = s.iterations;
     j["converged"] = s.converged;
     j["ms_per_iteration"] = s.ms_per_iteration;
+    j["ms_global_per_iteration"] = s.iterations ? s.ms_global / s.iterations : 0.0;  // right-hand side + solve
+    j["ms_local_per_iteration"] = s.iterations ? s.ms_local / s.iterations : 0.0;    // rotation fits + energy
     j["solve_ms"] = s.ms_total;
     j["energy_first"] = s.energy.front();
     j["energy_last"] = s.energy.back();
@@ -93,7 +95,8 @@ ZOO_COMMAND("deform", "whole-surface ARAP deformation with vertex constraints",
             "  --weights W          clamped | raw cotangent weights (default clamped; raw may flip triangles\n"
             "                       on meshes with obtuse triangles, see docs/arap.md)\n"
             "  --stats              print one JSON line: vertices, faces, constraints, precompute_ms,\n"
-            "                       ms_per_iteration, iterations, energy_first, energy_last, ...\n"
+            "                       ms_per_iteration (and its global/local split), iterations,\n"
+            "                       energy_first, energy_last, ...\n"
             "  --quality            with --stats: also flipped_triangles and edge/area distortion\n",
             run_deform);
 

@@ -116,13 +116,15 @@ struct ArapSolver::Impl {
   std::vector<int> adj_start, adj_j;
   std::vector<double> adj_w;
   std::vector<Eigen::Vector3d> adj_e;
-  std::vector<Eigen::Vector3d> spoke_sum;  // Σ_j w_ij e_ij (constant)
   // Spokes-and-rims: per triangle corner weights c_k (edge opposite corner k) and rest edges e_k.
   std::vector<Eigen::Vector3d> tri_c;
   std::vector<Eigen::Matrix3d> tri_e;  // column k = e_k = p_{k+1} − p_{k+2}
-  std::vector<int> vt_start, vt_tri, vt_corner;
+  std::vector<int> vt_start, vt_tri;  // vertex → its triangles
   // Per vertex Σ w |e|² of its cell (constant part of the energy).
   std::vector<double> rest_sq;
+  // Right-hand side, either energy: b_i = Σ_v R_v d_iv over v in {i} ∪ one-ring(i), d_iv constant (star CSR).
+  std::vector<int> star_start, star_v;
+  std::vector<Eigen::Vector3d> star_d;
 
   Eigen::SparseMatrix<double> L;  // n × n, the Laplacian of the weights above
 
@@ -138,10 +140,9 @@ struct ArapSolver::Impl {
   // State and scratch (sized once). Q is the rotation state (unit quaternions), R its matrices.
   std::vector<Eigen::Matrix3d> R;
   std::vector<Eigen::Quaterniond> Q;
-  std::vector<Eigen::Matrix3d> tri_T;  // per triangle Σ c e' eᵀ (local step) / per-corner rhs parts
+  std::vector<Eigen::Matrix3d> tri_T;  // per triangle Σ c e' eᵀ (local step)
   std::vector<double> tri_s;
-  std::vector<Eigen::Vector3d> tri_g;  // 3 per triangle
-  RowPoints b, xfix;
+  RowPoints xfix;
   Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> y;  // x, y, z padded to 4: one AVX register per row
 
   void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
@@ -209,7 +210,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       for (int k = 0; k < 3; ++k) ++vt_start[F(f, k) + 1];
     std::partial_sum(vt_start.begin(), vt_start.end(), vt_start.begin());
     vt_tri.resize(vt_start[n]);
-    vt_corner.resize(vt_start[n]);
+    std::vector<int> vt_corner(vt_start[n]);
     std::vector<int> fill(vt_start.begin(), vt_start.end() - 1);
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < 3; ++k) {
@@ -219,7 +220,27 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       }
     tri_T.resize(nf);
     tri_s.resize(nf);
-    tri_g.resize(static_cast<size_t>(nf) * 3);
+    // Right-hand side (Chao et al.): b_i = Σ over the triangles t at i (corner m) of R̄_t h_tm, with R̄_t the
+    // mean of t's three rotations and h_tm = c_{m+2} e_{m+2} − c_{m+1} e_{m+1} (indices mod 3); so
+    // d_iv = ⅓ Σ h_tm over the triangles at i that contain v.
+    star_start.assign(n + 1, 0);
+    std::vector<std::pair<int, Eigen::Vector3d>> star;
+    for (int i = 0; i < n; ++i) {
+      star.assign(1, {i, Eigen::Vector3d::Zero()});
+      for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) {
+        const int f = vt_tri[p], m = vt_corner[p];
+        const Eigen::Vector3d h =
+            (tri_c[f][(m + 2) % 3] * tri_e[f].col((m + 2) % 3) - tri_c[f][(m + 1) % 3] * tri_e[f].col((m + 1) % 3)) / 3.0;
+        for (int k = 0; k < 3; ++k) {
+          const int v = F(f, k);
+          auto at = std::find_if(star.begin(), star.end(), [v](const auto& e) { return e.first == v; });
+          if (at == star.end()) at = star.insert(star.end(), {v, Eigen::Vector3d::Zero()});
+          at->second += h;
+        }
+      }
+      for (const auto& [v, d] : star) star_v.push_back(v), star_d.push_back(d);
+      star_start[i + 1] = static_cast<int>(star_v.size());
+    }
   } else {
     // Undirected edge weights w_ij = Σ_t ½ cot, merged; then clamped.
     struct E {
@@ -266,18 +287,23 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       trip.emplace_back(x.i, x.i, x.w);
       trip.emplace_back(x.j, x.j, x.w);
     }
-    spoke_sum.assign(n, Eigen::Vector3d::Zero());
-    for (int i = 0; i < n; ++i)
+    // Right-hand side (Sorkine & Alexa): b_i = ½ Σ_j w_ij (R_i + R_j) e_ij.
+    star_start.assign(n + 1, 0);
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector3d self = Eigen::Vector3d::Zero();
       for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) {
-        spoke_sum[i] += adj_w[p] * adj_e[p];
+        self += 0.5 * adj_w[p] * adj_e[p];
         rest_sq[i] += adj_w[p] * adj_e[p].squaredNorm();
       }
+      star_v.push_back(i), star_d.push_back(self);
+      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) star_v.push_back(adj_j[p]), star_d.push_back(0.5 * adj_w[p] * adj_e[p]);
+      star_start[i + 1] = static_cast<int>(star_v.size());
+    }
   }
   L.resize(n, n);
   L.setFromTriplets(trip.begin(), trip.end());
   R.assign(n, Eigen::Matrix3d::Identity());
   Q.assign(n, Eigen::Quaterniond::Identity());
-  b.resize(n, 3);
 }
 
 void ArapSolver::Impl::check_constraints(const std::vector<int>& c) const {
@@ -416,41 +442,16 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterni
 void ArapSolver::Impl::global_step(Points& P) {
   const int nfree = static_cast<int>(free_vertices.size());
   if (nfree == 0) return;
-  // Right-hand side b (rows of free vertices only are needed).
-  if (opt.energy == ArapEnergy::Spokes) {
-#pragma omp parallel for schedule(static) if (parallel)
-    for (int r = 0; r < nfree; ++r) {
-      const int i = free_vertices[r];
-      Eigen::Vector3d acc = R[i] * spoke_sum[i];
-      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) acc.noalias() += R[adj_j[p]] * (adj_w[p] * adj_e[p]);
-      b.row(i) = 0.5 * acc.transpose();
-    }
-  } else {
-    const int nf = static_cast<int>(F.rows());
-#pragma omp parallel if (parallel)
-    {
-#pragma omp for schedule(static)
-      for (int f = 0; f < nf; ++f) {
-        const Eigen::Matrix3d Rbar = (R[F(f, 0)] + R[F(f, 1)] + R[F(f, 2)]) * (1.0 / 3.0);
-        const Eigen::Matrix3d fk = Rbar * (tri_e[f] * tri_c[f].asDiagonal());  // column k = c_k R̄ e_k
-        for (int m = 0; m < 3; ++m) tri_g[3 * f + m] = fk.col((m + 2) % 3) - fk.col((m + 1) % 3);
-      }
-#pragma omp for schedule(static)
-      for (int r = 0; r < nfree; ++r) {
-        const int i = free_vertices[r];
-        Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-        for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) acc += tri_g[3 * vt_tri[p] + vt_corner[p]];
-        b.row(i) = acc.transpose();
-      }
-    }
-  }
-  // y = P (b_f − L_fc x_fix), permuted into elimination order; then L D Lᵀ z = y for x, y, z at once.
+  // y = P (b_f − L_fc x_fix), permuted into elimination order (only free rows of b are needed); then
+  // L D Lᵀ z = y for x, y, z at once.
   const std::vector<int>& perm = ldlt.permutation();
 #pragma omp parallel for schedule(static) if (parallel)
   for (int r = 0; r < nfree; ++r) {
-    Eigen::RowVector3d acc = b.row(free_vertices[r]);
-    for (int p = lfc_start[r]; p < lfc_start[r + 1]; ++p) acc -= lfc_val[p] * xfix.row(lfc_col[p]);
-    y.row(perm[r]).head<3>() = acc;
+    const int i = free_vertices[r];
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+    for (int p = star_start[i]; p < star_start[i + 1]; ++p) acc.noalias() += R[star_v[p]] * star_d[p];
+    for (int p = lfc_start[r]; p < lfc_start[r + 1]; ++p) acc -= lfc_val[p] * xfix.row(lfc_col[p]).transpose();
+    y.row(perm[r]).head<3>() = acc.transpose();
   }
   ldlt.solve(y.data(), parallel);
 #pragma omp parallel for schedule(static) if (parallel)
@@ -510,8 +511,12 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
   double E = m.local_step(P, m.Q, m.R);
   stats.energy.push_back(E);
   for (int it = 0; it < max_iterations; ++it) {
+    const auto t_global = std::chrono::steady_clock::now();
     m.global_step(P);
+    const auto t_local = std::chrono::steady_clock::now();
     const double E_new = m.local_step(P, m.Q, m.R);
+    stats.ms_global += std::chrono::duration<double, std::milli>(t_local - t_global).count();
+    stats.ms_local += ms_since(t_local);
     stats.energy.push_back(E_new);
     ++stats.iterations;
     const double decrease = E - E_new;

@@ -1,14 +1,13 @@
 #include "zoo/supernodal_ldlt.h"
 
+#include "simd4.h"
+
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
-#if defined(__AVX2__) && defined(__FMA__)
-#include <immintrin.h>
-#endif
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -16,57 +15,19 @@
 namespace zoo {
 namespace {
 
-// ---------------------------------------------------------------------------------------------------------
-// Rows of 4 lanes (x, y, z, padding): one AVX register each.
-// ---------------------------------------------------------------------------------------------------------
-#if defined(__AVX2__) && defined(__FMA__)
-struct Lanes4 {
-  using T = __m256d;
-  static T load(const double* p) { return _mm256_loadu_pd(p); }
-  static void store(double* p, T v) { _mm256_storeu_pd(p, v); }
-  static T set1(double a) { return _mm256_set1_pd(a); }
-  static T zero() { return _mm256_setzero_pd(); }
-  static T fnmadd(T a, T b, T c) { return _mm256_fnmadd_pd(a, b, c); }  // c − a b, one rounding
-  static T add(T a, T b) { return _mm256_add_pd(a, b); }
-  static T mul(T a, T b) { return _mm256_mul_pd(a, b); }
-};
-#else
-struct Lanes4 {
-  struct T {
-    double v[4];
-  };
-  static T load(const double* p) { return {{p[0], p[1], p[2], p[3]}}; }
-  static void store(double* p, T t) {
-    for (int k = 0; k < 4; ++k) p[k] = t.v[k];
-  }
-  static T set1(double a) { return {{a, a, a, a}}; }
-  static T zero() { return set1(0.0); }
-  static T fnmadd(T a, T b, T c) {
-    for (int k = 0; k < 4; ++k) c.v[k] = std::fma(-a.v[k], b.v[k], c.v[k]);
-    return c;
-  }
-  static T add(T a, T b) {
-    for (int k = 0; k < 4; ++k) a.v[k] += b.v[k];
-    return a;
-  }
-  static T mul(T a, T b) {
-    for (int k = 0; k < 4; ++k) a.v[k] *= b.v[k];
-    return a;
-  }
-};
-#endif
-using V = Lanes4;
+// The solve works on rows of 4 lanes (x, y, z, padding): one AVX register each.
+using namespace simd;
 
-/// Σ_t a[t] · x[t] over w rows x of 4 lanes, as two partial sums (even and odd t: half the FMA latency chain).
-inline V::T dot_rows(const double* __restrict a, const double* __restrict x, int w) {
-  V::T even = V::zero(), odd = V::zero();
+/// −Σ_t a[t] · x[t] over w rows x of 4 lanes, as two partial sums (even and odd t: half the FMA latency chain).
+inline D4 dot_rows(const double* __restrict a, const double* __restrict x, int w) {
+  D4 even = zero(), odd = zero();
   int t = 0;
   for (; t + 1 < w; t += 2) {
-    even = V::fnmadd(V::set1(a[t]), V::load(x + 4 * t), even);
-    odd = V::fnmadd(V::set1(a[t + 1]), V::load(x + 4 * t + 4), odd);
+    even = fnmadd(set1(a[t]), load(x + 4 * t), even);
+    odd = fnmadd(set1(a[t + 1]), load(x + 4 * t + 4), odd);
   }
-  if (t < w) even = V::fnmadd(V::set1(a[t]), V::load(x + 4 * t), even);
-  return V::add(even, odd);  // −Σ
+  if (t < w) even = fnmadd(set1(a[t]), load(x + 4 * t), even);
+  return even + odd;  // −Σ
 }
 
 /// Columns t0 … t0 + K − 1 of a supernode's backward pass: z_t = D⁻¹_t u_t − Σ_q B[q][t] z_rows[q], with B
@@ -74,24 +35,24 @@ inline V::T dot_rows(const double* __restrict a, const double* __restrict x, int
 template <int K>
 inline void backward_columns(double* __restrict ys, const double* __restrict dinv, const double* __restrict B,
                              int w, int t0, const int* __restrict rows, int r, const double* __restrict Y) {
-  V::T even[K], odd[K];
-  for (int k = 0; k < K; ++k) even[k] = V::mul(V::load(ys + 4 * (t0 + k)), V::set1(dinv[t0 + k])), odd[k] = V::zero();
+  D4 even[K], odd[K];
+  for (int k = 0; k < K; ++k) even[k] = load(ys + 4 * (t0 + k)) * set1(dinv[t0 + k]), odd[k] = zero();
   int q = 0;
   for (; q + 1 < r; q += 2) {
-    const V::T y0 = V::load(Y + 4 * rows[q]), y1 = V::load(Y + 4 * rows[q + 1]);
+    const D4 y0 = load(Y + 4 * rows[q]), y1 = load(Y + 4 * rows[q + 1]);
     const double* b0 = B + static_cast<long>(q) * w + t0;
     const double* b1 = b0 + w;
     for (int k = 0; k < K; ++k) {
-      even[k] = V::fnmadd(V::set1(b0[k]), y0, even[k]);
-      odd[k] = V::fnmadd(V::set1(b1[k]), y1, odd[k]);
+      even[k] = fnmadd(set1(b0[k]), y0, even[k]);
+      odd[k] = fnmadd(set1(b1[k]), y1, odd[k]);
     }
   }
   if (q < r) {
-    const V::T y0 = V::load(Y + 4 * rows[q]);
+    const D4 y0 = load(Y + 4 * rows[q]);
     const double* b0 = B + static_cast<long>(q) * w + t0;
-    for (int k = 0; k < K; ++k) even[k] = V::fnmadd(V::set1(b0[k]), y0, even[k]);
+    for (int k = 0; k < K; ++k) even[k] = fnmadd(set1(b0[k]), y0, even[k]);
   }
-  for (int k = 0; k < K; ++k) V::store(ys + 4 * (t0 + k), V::add(even[k], odd[k]));
+  for (int k = 0; k < K; ++k) store(ys + 4 * (t0 + k), even[k] + odd[k]);
 }
 
 // Rows [first, last] of each chosen subtree for the two cores, and the ancestor-closed rest (`in_top`), from
@@ -223,11 +184,13 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
       col_row[q] = i;
       col_val[q] = row_val[p];
     }
+  const Eigen::VectorXd D = ldlt.vectorD();  // a copy each call
   D_.resize(n);
   Dinv_.resize(n);
-  for (int j = 0; j < n; ++j) D_[label[j]] = ldlt.vectorD()[j], Dinv_[label[j]] = 1.0 / ldlt.vectorD()[j];
+  for (int j = 0; j < n; ++j) D_[label[j]] = D[j], Dinv_[label[j]] = 1.0 / D[j];
+  const auto& P = ldlt.permutationP().indices();
   perm_.resize(n);
-  for (int k = 0; k < n; ++k) perm_[k] = label[ldlt.permutationP().indices()[k]];
+  for (int k = 0; k < n; ++k) perm_[k] = label[P[k]];
 
   // The two cores' subtrees. A row costs its entries in both passes.
   auto count = [&](int j) { return col_ptr[j + 1] - col_ptr[j]; };
@@ -296,13 +259,13 @@ void SupernodalLdlt::forward(const Supernode& s, double* Y, double* buffer) cons
   double* ys = Y + 4 * static_cast<long>(s.first);
   const double* d = values_.data() + s.values;
   for (int v = 1; v < w; ++v) {
-    V::store(ys + 4 * v, V::add(V::load(ys + 4 * v), dot_rows(d, ys, v)));
+    store(ys + 4 * v, load(ys + 4 * v) + dot_rows(d, ys, v));
     d += v;
   }
   const double* B = d;
   for (int q = s.rows_begin; q < s.rows_end; ++q, B += w) {
     double* target = (q < s.rows_split ? Y : buffer) + 4 * static_cast<long>(rows_[q]);
-    V::store(target, V::add(V::load(target), dot_rows(B, ys, w)));
+    store(target, load(target) + dot_rows(B, ys, w));
   }
 }
 
@@ -325,8 +288,8 @@ void SupernodalLdlt::backward(const Supernode& s, double* Y) const {
   }
   for (int v = w - 1; v >= 1; --v) {
     const double* row = diag + static_cast<long>(v) * (v - 1) / 2;
-    const V::T zv = V::load(ys + 4 * v);
-    for (int t = 0; t < v; ++t) V::store(ys + 4 * t, V::fnmadd(V::set1(row[t]), zv, V::load(ys + 4 * t)));
+    const D4 zv = load(ys + 4 * v);
+    for (int t = 0; t < v; ++t) store(ys + 4 * t, fnmadd(set1(row[t]), zv, load(ys + 4 * t)));
   }
 }
 
@@ -348,8 +311,8 @@ void SupernodalLdlt::solve(double* Y, bool parallel) {
     {
       for (int i : top_rows_)
         for (double* b : {buffer_[0].data() + 4 * static_cast<long>(i), buffer_[1].data() + 4 * static_cast<long>(i)}) {
-          V::store(Y + 4 * static_cast<long>(i), V::add(V::load(Y + 4 * static_cast<long>(i)), V::load(b)));
-          V::store(b, V::zero());
+          store(Y + 4 * static_cast<long>(i), load(Y + 4 * static_cast<long>(i)) + load(b));
+          store(b, zero());
         }
       for (int k : top_supernodes_) forward(supernodes_[k], Y, nullptr);
       for (auto k = top_supernodes_.rbegin(); k != top_supernodes_.rend(); ++k) backward(supernodes_[*k], Y);

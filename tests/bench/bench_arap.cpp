@@ -94,12 +94,15 @@ void BM_ArapSurfaceIteration(benchmark::State& state) {
   arap.precompute(m.V, m.F, sc.handles, opt);
   Points P = m.V;
   arap.solve(sc.targets, P, 20);
-  double energy = 0;
+  double energy = 0, ms_global = 0, ms_local = 0;
   for (auto _ : state) {
     auto s = arap.solve(sc.targets, P, 10);
     energy = s.energy.back();
+    ms_global += s.ms_global / 10.0, ms_local += s.ms_local / 10.0;
     state.SetIterationTime(s.ms_total / 10.0 / 1000.0);
   }
+  state.counters["global_ms"] = ms_global / static_cast<double>(state.iterations());  // per iteration
+  state.counters["local_ms"] = ms_local / static_cast<double>(state.iterations());
   const auto q = zoo::measure_deformation(m.V, P, m.F);
   state.SetLabel(kSurfaces[state.range(0)]);
   state.counters["vertices"] = static_cast<double>(m.V.rows());

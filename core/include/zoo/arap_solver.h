@@ -50,6 +50,8 @@ struct ArapSolveStats {
   std::vector<double> energy;   ///< E before the first global step, then after each: iterations + 1 values
   double ms_total = 0;          ///< wall time of solve()
   double ms_per_iteration = 0;  ///< ms_total / iterations (0 if no iteration)
+  double ms_global = 0;         ///< of ms_total: the global steps (right-hand side and back-substitution)
+  double ms_local = 0;          ///< of ms_total: the local steps after them (rotation fits and energy)
   bool converged = false;       ///< stopped because the relative energy decrease fell below the tolerance
 };
 
