@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
 #include "zoo/error.h"
 #include "zoo/supernodal_ldlt.h"
-
+#include "simd4.h"
 
 namespace zoo {
 
@@ -20,32 +21,10 @@ namespace zoo {
 // Newton steps ω = H⁻¹ g converge quadratically from a warm start; where H is not positive definite (far
 // from the optimum, or a rank-deficient M) we take Müller et al.'s step ω = g / |tr B|, which always ascends.
 // The state is a unit quaternion, so R stays exactly orthonormal (det +1) however many updates it sees.
+// Four vertices are fitted at once, one per SIMD lane; a lane that has converged keeps its rotation while
+// the others go on.
 // ---------------------------------------------------------------------------------------------------------
 namespace {
-
-inline bool solve_spd3(const Eigen::Matrix3d& H, const Eigen::Vector3d& g, double tol, Eigen::Vector3d& x) {
-  // H x = g for a symmetric 3×3 by its adjugate (no square root, one division); false unless H is positive
-  // definite with every Cholesky pivot above tol (pivots: a, m2 / a, det / m2, from the leading minors).
-  const double a = H(0, 0), b = H(0, 1), c = H(0, 2), d = H(1, 1), e = H(1, 2), f = H(2, 2);
-  const double m2 = a * d - b * b;
-  const double A00 = d * f - e * e, A01 = c * e - b * f, A02 = b * e - c * d;
-  const double det = a * A00 + b * A01 + c * A02;
-  if (!(a > tol) || !(m2 > tol * a) || !(det > tol * m2)) return false;
-  const double A11 = a * f - c * c, A12 = b * c - a * e, A22 = m2;
-  const double inv = 1.0 / det;
-  x[0] = (A00 * g[0] + A01 * g[1] + A02 * g[2]) * inv;
-  x[1] = (A01 * g[0] + A11 * g[1] + A12 * g[2]) * inv;
-  x[2] = (A02 * g[0] + A12 * g[1] + A22 * g[2]) * inv;
-  return true;
-}
-
-/// The rotation step of the Newton iteration as a unit quaternion: (1, ω/2) normalised, the Cayley
-/// retraction (angle 2·atan(|ω|/2) = |ω| + O(|ω|³) about ω). It agrees with exp(ω) to second order, which is
-/// all Newton's quadratic convergence needs, and costs no sine or cosine.
-inline Eigen::Quaterniond step_quaternion(const Eigen::Vector3d& w) {
-  const double inv = 1.0 / std::sqrt(1.0 + 0.25 * w.squaredNorm());
-  return Eigen::Quaterniond(inv, 0.5 * inv * w.x(), 0.5 * inv * w.y(), 0.5 * inv * w.z());
-}
 
 void fit_rotation_svd(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -56,49 +35,114 @@ void fit_rotation_svd(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
   R = U * V.transpose();
 }
 
-}  // namespace
+using simd::D4;
+using simd::M4;
 
-namespace {
-// The work horse: q is the warm start and the result (unit quaternion), R its matrix on return.
-void fit_rotation_q(const Eigen::Matrix3d& M, Eigen::Quaterniond& q, Eigen::Matrix3d& R) {
-  const double scale = M.cwiseAbs().sum();
-  if (!(scale > 1e-300) || !std::isfinite(scale)) {  // no information: keep the warm start
-    R = q.toRotationMatrix();
-    return;
-  }
-  for (int it = 0; it < 24; ++it) {
-    R = q.toRotationMatrix();
-    const Eigen::Matrix3d B = M * R.transpose();
-    const Eigen::Vector3d g(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
-    const double tr = B.trace();
+struct Quat4 {
+  D4 w, x, y, z;
+};
+
+/// The rotation matrix of unit quaternions, column-major (r[3 c + r]), as Eigen's toRotationMatrix.
+void rotation_matrix(const Quat4& q, D4 (&r)[9]) {
+  const D4 two = simd::set1(2.0), one = simd::set1(1.0);
+  const D4 tx = two * q.x, ty = two * q.y, tz = two * q.z;
+  const D4 twx = tx * q.w, twy = ty * q.w, twz = tz * q.w;
+  const D4 txx = tx * q.x, txy = ty * q.x, txz = tz * q.x;
+  const D4 tyy = ty * q.y, tyz = tz * q.y, tzz = tz * q.z;
+  r[0] = one - (tyy + tzz), r[1] = txy + twz, r[2] = txz - twy;
+  r[3] = txy - twz, r[4] = one - (txx + tzz), r[5] = tyz + twx;
+  r[6] = txz + twy, r[7] = tyz - twx, r[8] = one - (txx + tyy);
+}
+
+/// Fits four rotations: M (column-major lanes), q the warm starts and results; R their matrices.
+void fit_rotations4(const Eigen::Matrix3d* M, Eigen::Quaterniond* q, Eigen::Matrix3d* R) {
+  using namespace simd;
+  D4 m[9];
+  for (int k = 0; k < 9; ++k) m[k] = set(M[0].data()[k], M[1].data()[k], M[2].data()[k], M[3].data()[k]);
+  Quat4 Q{set(q[0].w(), q[1].w(), q[2].w(), q[3].w()), set(q[0].x(), q[1].x(), q[2].x(), q[3].x()),
+          set(q[0].y(), q[1].y(), q[2].y(), q[3].y()), set(q[0].z(), q[1].z(), q[2].z(), q[3].z())};
+  D4 scale = zero();
+  for (const D4& v : m) scale = scale + simd::abs(v);
+  // No information (zero or non-finite M): keep the warm start.
+  M4 active = (scale > set1(1e-300)) & (scale < set1(std::numeric_limits<double>::infinity()));
+  const D4 tol = set1(1e-10) * scale, tiny = set1(1e-12) * scale, half = set1(0.5), one = set1(1.0);
+  D4 r[9];
+  for (int it = 0; it < 24 && bits(active); ++it) {
+    rotation_matrix(Q, r);
+    D4 B[9];  // B = M Rᵀ: B(i, j) = Σ_k M(i, k) R(j, k)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) B[3 * j + i] = fmadd(m[6 + i], r[6 + j], fmadd(m[3 + i], r[3 + j], m[i] * r[j]));
+    const D4 gx = B[5] - B[7], gy = B[6] - B[2], gz = B[1] - B[3];  // axial(B − Bᵀ)
+    const D4 tr = B[0] + B[4] + B[8];
+    const D4 gg = fmadd(gz, gz, fmadd(gy, gy, gx * gx));
     // Stationary: the Newton step would be about |g| / tr < 1e-10 rad, below what the caller can see (R is
     // current). Late in a solve most vertices stop here, after one gradient.
-    if (tr > 0 && g.squaredNorm() <= 1e-20 * tr * tr) return;
-    Eigen::Matrix3d H = -0.5 * (B + B.transpose());
-    H.diagonal().array() += tr;
-    Eigen::Vector3d w;
-    const bool newton = tr > 0 && solve_spd3(H, g, 1e-10 * scale, w);
-    if (!newton) w = g / (std::abs(tr) + 1e-12 * scale);
-    const double step = w.norm();
-    if (step > 1.0) w *= 1.0 / step;  // trust region: at most one radian per step
-    q = step_quaternion(w) * q;
-    q.normalize();
-    // A Newton step of size s leaves an error of order s²: below 1e-5 the rotation is exact to ~1e-10,
-    // and the next solve starts from it, so errors do not accumulate.
-    if (step < (newton ? 1e-5 : 1e-13)) {
-      R = q.toRotationMatrix();
-      return;
-    }
+    const M4 positive = tr > zero();
+    active = andnot(active, positive & (gg <= set1(1e-20) * tr * tr));
+    if (!bits(active)) break;
+    // H ω = g by the adjugate of H = tr I − sym(B) (no square root, one division); Newton only where H is
+    // positive definite with every Cholesky pivot above tol (pivots a, m2 / a, det / m2).
+    const D4 a = tr - B[0], d = tr - B[4], f = tr - B[8];
+    const D4 b = set1(-0.5) * (B[3] + B[1]), c = set1(-0.5) * (B[6] + B[2]), e = set1(-0.5) * (B[7] + B[5]);
+    const D4 m2 = a * d - b * b;
+    const D4 A00 = d * f - e * e, A01 = c * e - b * f, A02 = b * e - c * d;
+    const D4 det = a * A00 + b * A01 + c * A02;
+    const M4 newton = positive & (a > tol) & (m2 > tol * a) & (det > tol * m2);
+    const D4 A11 = a * f - c * c, A12 = b * c - a * e, A22 = m2;
+    const D4 inv = one / det, ginv = one / (simd::abs(tr) + tiny);
+    D4 wx = select(newton, (A00 * gx + A01 * gy + A02 * gz) * inv, gx * ginv);
+    D4 wy = select(newton, (A01 * gx + A11 * gy + A12 * gz) * inv, gy * ginv);
+    D4 wz = select(newton, (A02 * gx + A12 * gy + A22 * gz) * inv, gz * ginv);
+    const D4 step = simd::sqrt(fmadd(wz, wz, fmadd(wy, wy, wx * wx)));
+    const D4 clamp = select(step > one, one / step, one);  // trust region: at most one radian per step
+    wx = wx * clamp, wy = wy * clamp, wz = wz * clamp;
+    // The Cayley retraction (1, ω/2) normalised: exp(ω) to second order, all Newton needs, no sine.
+    const D4 sw = one / simd::sqrt(fmadd(set1(0.25), fmadd(wz, wz, fmadd(wy, wy, wx * wx)), one));
+    const D4 sx = half * sw * wx, sy = half * sw * wy, sz = half * sw * wz;
+    Quat4 n{sw * Q.w - sx * Q.x - sy * Q.y - sz * Q.z, sw * Q.x + sx * Q.w + sy * Q.z - sz * Q.y,
+            sw * Q.y + sy * Q.w + sz * Q.x - sx * Q.z, sw * Q.z + sz * Q.w + sx * Q.y - sy * Q.x};
+    const D4 norm = simd::sqrt(n.w * n.w + n.x * n.x + n.y * n.y + n.z * n.z);
+    Q.w = select(active, n.w / norm, Q.w), Q.x = select(active, n.x / norm, Q.x);
+    Q.y = select(active, n.y / norm, Q.y), Q.z = select(active, n.z / norm, Q.z);
+    // A Newton step of size s leaves an error of order s²: below 1e-5 the rotation is exact to ~1e-10, and
+    // the next solve starts from it, so errors do not accumulate.
+    active = andnot(active, step < select(newton, set1(1e-5), set1(1e-13)));
   }
-  fit_rotation_svd(M, R);  // slow convergence (nearly degenerate M): exact answer instead
-  q = Eigen::Quaterniond(R);
+  rotation_matrix(Q, r);
+  alignas(32) double lanes[13][4];
+  for (int k = 0; k < 9; ++k) store(lanes[k], r[k]);
+  store(lanes[9], Q.w), store(lanes[10], Q.x), store(lanes[11], Q.y), store(lanes[12], Q.z);
+  const int slow = bits(active);
+  for (int l = 0; l < 4; ++l) {
+    if (slow >> l & 1) {  // slow convergence (nearly degenerate M): the exact answer instead
+      fit_rotation_svd(M[l], R[l]);
+      q[l] = Eigen::Quaterniond(R[l]);
+      continue;
+    }
+    for (int k = 0; k < 9; ++k) R[l].data()[k] = lanes[k][l];
+    q[l] = Eigen::Quaterniond(lanes[9][l], lanes[10][l], lanes[11][l], lanes[12][l]);
+  }
 }
 }  // namespace
+
+void fit_rotations(int count, const Eigen::Matrix3d* M, Eigen::Quaterniond* q, Eigen::Matrix3d* R) {
+  int i = 0;
+  for (; i + 4 <= count; i += 4) fit_rotations4(M + i, q + i, R + i);
+  if (i == count) return;
+  Eigen::Matrix3d m[4] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(),
+                          Eigen::Matrix3d::Zero()};  // padding lanes: no information
+  Eigen::Quaterniond qs[4] = {Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(),
+                              Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()};
+  Eigen::Matrix3d rs[4];
+  for (int l = 0; i + l < count; ++l) m[l] = M[i + l], qs[l] = q[i + l];
+  fit_rotations4(m, qs, rs);
+  for (int l = 0; i + l < count; ++l) q[i + l] = qs[l], R[i + l] = rs[l];
+}
 
 void fit_rotation(const Eigen::Matrix3d& M, Eigen::Matrix3d& R) {
   Eigen::Quaterniond q(R);
   q.normalize();
-  fit_rotation_q(M, q, R);
+  fit_rotations(1, &M, &q, &R);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -390,26 +434,14 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
 
 double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs,
                                     std::vector<Eigen::Matrix3d>& Rot) {
+  // Per vertex the covariance M_i = Σ w ẽ eᵀ over its cell's edges (deformed ẽ, rest e) and Σ w |ẽ|², then
+  // the rotation fits four vertices at a time, and the energy Σ w |ẽ − R e|² = Σ w|ẽ|² + Σ w|e|² − 2⟨R, M⟩.
+  const bool spokes = opt.energy == ArapEnergy::Spokes;
+  const int nf = static_cast<int>(F.rows());
   double E = 0;
-  if (opt.energy == ArapEnergy::Spokes) {
-#pragma omp parallel for schedule(static) reduction(+ : E) if (parallel)
-    for (int i = 0; i < n; ++i) {
-      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-      double s = 0;
-      const Eigen::Vector3d pi = P.row(i).transpose();
-      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) {
-        const Eigen::Vector3d ed = pi - P.row(adj_j[p]).transpose();
-        const Eigen::Vector3d we = adj_w[p] * ed;
-        M.noalias() += we * adj_e[p].transpose();
-        s += we.dot(ed);
-      }
-      fit_rotation_q(M, Qs[i], Rot[i]);
-      E += s + rest_sq[i] - 2.0 * (Rot[i].cwiseProduct(M)).sum();
-    }
-  } else {
-    const int nf = static_cast<int>(F.rows());
 #pragma omp parallel if (parallel)
-    {
+  {
+    if (!spokes) {  // spokes and rims: a cell is the vertex's triangles, so sum per triangle first
 #pragma omp for schedule(static)
       for (int f = 0; f < nf; ++f) {
         Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
@@ -423,17 +455,33 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterni
         tri_T[f] = T;
         tri_s[f] = s;
       }
+    }
 #pragma omp for schedule(static) reduction(+ : E)
-      for (int i = 0; i < n; ++i) {
-        Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-        double s = 0;
-        for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) {
-          M += tri_T[vt_tri[p]];
-          s += tri_s[vt_tri[p]];
+    for (int i0 = 0; i0 < n; i0 += 4) {
+      const int count = std::min(4, n - i0);
+      Eigen::Matrix3d M[4];
+      double s[4];
+      for (int l = 0; l < count; ++l) {
+        const int i = i0 + l;
+        M[l].setZero();
+        s[l] = 0;
+        if (spokes) {
+          const Eigen::Vector3d pi = P.row(i).transpose();
+          for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) {
+            const Eigen::Vector3d ed = pi - P.row(adj_j[p]).transpose();
+            const Eigen::Vector3d we = adj_w[p] * ed;
+            M[l].noalias() += we * adj_e[p].transpose();
+            s[l] += we.dot(ed);
+          }
+        } else {
+          for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) {
+            M[l] += tri_T[vt_tri[p]];
+            s[l] += tri_s[vt_tri[p]];
+          }
         }
-        fit_rotation_q(M, Qs[i], Rot[i]);
-        E += s + rest_sq[i] - 2.0 * (Rot[i].cwiseProduct(M)).sum();
       }
+      fit_rotations(count, M, &Qs[i0], &Rot[i0]);
+      for (int l = 0; l < count; ++l) E += s[l] + rest_sq[i0 + l] - 2.0 * (Rot[i0 + l].cwiseProduct(M[l])).sum();
     }
   }
   return std::max(E, 0.0);  // exact arithmetic gives E >= 0; clip rounding noise

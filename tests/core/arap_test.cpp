@@ -69,6 +69,43 @@ TEST(FitRotation, KeepsTheWarmStartWhenThereIsNoInformation) {
   EXPECT_TRUE(R.allFinite());
 }
 
+TEST(FitRotation, EveryLaneOfABatchGetsTheAnswerItGetsAlone) {
+  // The solver fits four vertices per SIMD pass; lanes that converge at once, need many steps, carry no
+  // information or need the SVD fallback sit side by side and must not disturb one another.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.05, 3.0);
+  std::vector<Eigen::Matrix3d> M, R;
+  std::vector<Eigen::Quaterniond> q;
+  for (int k = 0; k < 103; ++k) {  // not a multiple of four: the tail is padded
+    const Eigen::Matrix3d Rtrue = random_rotation(rng);
+    Eigen::Matrix3d m;
+    switch (k % 6) {
+      case 0: m = Rtrue * Eigen::Vector3d(u(rng), u(rng), u(rng)).asDiagonal(); break;  // far from the start
+      case 1: m = Eigen::Matrix3d::Zero(); break;                                        // no information
+      case 2: m = Eigen::Matrix3d::Random(); break;                                      // any, maybe det < 0
+      case 3: m = Rtrue * Eigen::Vector3d(1.0, 1e-9, 0.0).asDiagonal(); break;           // rank one
+      case 4: m = Eigen::Matrix3d::Constant(std::nan("")); break;                        // garbage
+      default: m = Rtrue * Eigen::Vector3d(2.0, 1.0, 1e-6).asDiagonal(); break;          // nearly flat
+    }
+    M.push_back(m);
+    q.push_back(Eigen::Quaterniond(random_rotation(rng)));
+  }
+  std::vector<Eigen::Quaterniond> q_batch = q;
+  R.resize(M.size());
+  fit_rotations(static_cast<int>(M.size()), M.data(), q_batch.data(), R.data());
+  for (size_t k = 0; k < M.size(); ++k) {
+    Eigen::Quaterniond qk = q[k];
+    Eigen::Matrix3d Rk;
+    fit_rotations(1, &M[k], &qk, &Rk);
+    EXPECT_EQ(R[k], Rk) << "matrix " << k;
+    EXPECT_EQ(q_batch[k].coeffs(), qk.coeffs()) << "matrix " << k;
+    EXPECT_NEAR(R[k].determinant(), 1.0, 1e-12) << "matrix " << k;
+    if (k % 6 == 1 || k % 6 == 4) EXPECT_LT((R[k] - q[k].toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
+    if (k % 6 == 0 || k % 6 == 2 || k % 6 == 5)
+      EXPECT_LT((R[k] - svd_rotation(M[k])).cwiseAbs().maxCoeff(), 1e-7) << "matrix " << k;
+  }
+}
+
 // A cylinder along Z; handles = the bottom ring(s) and the top ring(s).
 struct Tube {
   Mesh mesh = make_cylinder(0.15, 4.0, 40, 16);

@@ -25,6 +25,7 @@
 // Threads: the local step and the right-hand side run in parallel (OpenMP) on meshes above a few thousand
 // vertices; the three back-substitutions run fused in one pass over the Cholesky factor.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <vector>
 
@@ -107,7 +108,12 @@ class ArapSolver {
 };
 
 /// Fits the rotation R ∈ SO(3) maximising ⟨R, M⟩_F = tr(Rᵀ M) (det R = +1 always), starting from R.
-/// Warm-started iterative ascent (Müller et al. 2016) with an exact SVD fallback; exposed for tests.
+/// Warm-started Newton ascent on SO(3) (Müller et al. 2016's step where the Hessian is indefinite) with an
+/// exact SVD fallback; exposed for tests.
 void fit_rotation(const Eigen::Matrix3d& M, Eigen::Matrix3d& R);
+
+/// The same for `count` matrices at once, four per SIMD pass (what the solver's local step uses): q[k] is
+/// the warm start of M[k] and its result, R[k] the result's matrix. Zero or non-finite M keep their q.
+void fit_rotations(int count, const Eigen::Matrix3d* M, Eigen::Quaterniond* q, Eigen::Matrix3d* R);
 
 }  // namespace zoo
