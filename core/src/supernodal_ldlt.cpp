@@ -155,35 +155,20 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   std::vector<int> label(n);  // old column → new
   for (int k = 0; k < n; ++k) label[post[k]] = k;
 
-  // The relabelled strictly lower L by rows, then by columns; each pass walks its outer index in order, so
-  // the inner indices come out sorted.
-  std::vector<int> row_ptr(n + 1, 0), row_col, col_ptr(n + 1, 0), col_row;
-  std::vector<double> row_val, col_val;
-  for (int j = 0; j < n; ++j)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
-      if (it.row() > j) ++row_ptr[label[it.row()] + 1];
-  std::partial_sum(row_ptr.begin(), row_ptr.end(), row_ptr.begin());
-  row_col.resize(row_ptr[n]);
-  row_val.resize(row_ptr[n]);
-  fill.assign(row_ptr.begin(), row_ptr.end() - 1);
-  for (int jn = 0; jn < n; ++jn)
+  // The relabelled strictly lower L by columns, rows ascending in each; and the row counts.
+  std::vector<int> col_ptr(n + 1, 0), col_row, row_count(n, 0);
+  std::vector<double> col_val;
+  std::vector<std::pair<int, double>> column;
+  col_row.reserve(L.nonZeros());
+  col_val.reserve(L.nonZeros());
+  for (int jn = 0; jn < n; ++jn) {
+    column.clear();
     for (Eigen::SparseMatrix<double>::InnerIterator it(L, post[jn]); it; ++it)
-      if (it.row() > post[jn]) {
-        const int p = fill[label[it.row()]]++;
-        row_col[p] = jn;
-        row_val[p] = it.value();
-      }
-  for (int c : row_col) ++col_ptr[c + 1];
-  std::partial_sum(col_ptr.begin(), col_ptr.end(), col_ptr.begin());
-  col_row.resize(col_ptr[n]);
-  col_val.resize(col_ptr[n]);
-  fill.assign(col_ptr.begin(), col_ptr.end() - 1);
-  for (int i = 0; i < n; ++i)
-    for (int p = row_ptr[i]; p < row_ptr[i + 1]; ++p) {
-      const int q = fill[row_col[p]]++;
-      col_row[q] = i;
-      col_val[q] = row_val[p];
-    }
+      if (it.row() > post[jn]) column.emplace_back(label[it.row()], it.value());
+    std::sort(column.begin(), column.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [i, v] : column) col_row.push_back(i), col_val.push_back(v), ++row_count[i];
+    col_ptr[jn + 1] = static_cast<int>(col_row.size());
+  }
   const Eigen::VectorXd D = ldlt.vectorD();  // a copy each call
   D_.resize(n);
   Dinv_.resize(n);
@@ -197,7 +182,7 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   std::vector<double> cost(n);
   for (int j = 0; j < n; ++j) {
     parent[j] = count(j) ? col_row[col_ptr[j]] : -1;
-    cost[j] = 1.0 + count(j) + (row_ptr[j + 1] - row_ptr[j]);
+    cost[j] = 1.0 + count(j) + row_count[j];
   }
   std::vector<std::array<int, 2>> subtrees[2];
   std::vector<char> in_top;
