@@ -281,7 +281,12 @@ void SupernodalLdlt::backward(const Supernode& s, double* Y) const {
 void SupernodalLdlt::solve(double* Y, bool parallel) {
   // Forward: the cores' subtrees side by side, then the top on one core (first folding in what the cores
   // left in their buffers, the negated sums of their updates: core 0's, then core 1's); backward: the top, then the subtrees side by side.
-#pragma omp parallel num_threads(2) if (parallel)
+#ifdef _OPENMP
+  const int team = std::min(2, omp_get_max_threads());  // two shares of work: more threads would idle
+#else
+  const int team = 1;
+#endif
+#pragma omp parallel num_threads(team) if (parallel && team > 1)
   {
 #ifdef _OPENMP
     const int threads = omp_get_num_threads(), me = omp_get_thread_num();
