@@ -273,8 +273,8 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       star.assign(1, {i, Eigen::Vector3d::Zero()});
       for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) {
         const int f = vt_tri[p], m = vt_corner[p];
-        const Eigen::Vector3d h =
-            (tri_c[f][(m + 2) % 3] * tri_e[f].col((m + 2) % 3) - tri_c[f][(m + 1) % 3] * tri_e[f].col((m + 1) % 3)) / 3.0;
+        const int k2 = (m + 2) % 3, k1 = (m + 1) % 3;
+        const Eigen::Vector3d h = (tri_c[f][k2] * tri_e[f].col(k2) - tri_c[f][k1] * tri_e[f].col(k1)) / 3.0;
         for (int k = 0; k < 3; ++k) {
           const int v = F(f, k);
           auto at = std::find_if(star.begin(), star.end(), [v](const auto& e) { return e.first == v; });
@@ -340,7 +340,10 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
         rest_sq[i] += adj_w[p] * adj_e[p].squaredNorm();
       }
       star_v.push_back(i), star_d.push_back(self);
-      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) star_v.push_back(adj_j[p]), star_d.push_back(0.5 * adj_w[p] * adj_e[p]);
+      for (int p = adj_start[i]; p < adj_start[i + 1]; ++p) {
+        star_v.push_back(adj_j[p]);
+        star_d.push_back(0.5 * adj_w[p] * adj_e[p]);
+      }
       star_start[i + 1] = static_cast<int>(star_v.size());
     }
   }

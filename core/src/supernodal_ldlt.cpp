@@ -279,8 +279,9 @@ void SupernodalLdlt::backward(const Supernode& s, double* Y) const {
 }
 
 void SupernodalLdlt::solve(double* Y, bool parallel) {
-  // Forward: the cores' subtrees side by side, then the top on one core (first folding in what the cores
-  // left in their buffers, the negated sums of their updates: core 0's, then core 1's); backward: the top, then the subtrees side by side.
+  // Forward: the cores' subtrees side by side, then the top on one core, first folding in what the cores
+  // left in their buffers (the negated sums of their updates of top rows: core 0's, then core 1's).
+  // Backward: the top on one core, then the subtrees side by side.
 #ifdef _OPENMP
   const int team = std::min(2, omp_get_max_threads());  // two shares of work: more threads would idle
 #else
@@ -299,11 +300,14 @@ void SupernodalLdlt::solve(double* Y, bool parallel) {
 #pragma omp barrier
 #pragma omp single
     {
-      for (int i : top_rows_)
-        for (double* b : {buffer_[0].data() + 4 * static_cast<long>(i), buffer_[1].data() + 4 * static_cast<long>(i)}) {
-          store(Y + 4 * static_cast<long>(i), load(Y + 4 * static_cast<long>(i)) + load(b));
+      for (int i : top_rows_) {
+        double* yi = Y + 4 * static_cast<long>(i);
+        for (auto& buffer : buffer_) {
+          double* b = buffer.data() + 4 * static_cast<long>(i);
+          store(yi, load(yi) + load(b));
           store(b, zero());
         }
+      }
       for (int k : top_supernodes_) forward(supernodes_[k], Y, nullptr);
       for (auto k = top_supernodes_.rbegin(); k != top_supernodes_.rend(); ++k) backward(supernodes_[*k], Y);
     }
