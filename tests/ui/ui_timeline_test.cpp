@@ -398,6 +398,38 @@ TEST(Timeline, ClickingADiamondSelectsItAndDraggingMovesItAsOneStep) {
   EXPECT_EQ(s.doc.current_frame(), 30);
 }
 
+TEST(Timeline, KeysOutsideTheClipsRangeShowAsAnArrowAtThatEndOfTheRow) {
+  Scene s;
+  s.key_head(2, s.head_rest() + Vec3(0.1, 0, 0));
+  s.key_head(30, s.head_rest() + Vec3(0.2, 0, 0));
+  s.key_head(40, s.head_rest() + Vec3(0.3, 0, 0));
+  ASSERT_TRUE(s.doc.set_clip_timing(24, 5, 25));  // keys 2 before, 30 and 40 after
+  TimelinePanel panel(&s.doc);
+  panel.resize(900, 220);
+  panel.show();
+  TimelineView* view = panel.view();
+  const int row = view->row_of_track(0);
+  ASSERT_GE(row, 0);
+  const TimelineView::OutOfRange out = view->keys_outside_range(0);
+  EXPECT_EQ(out.before, 1);
+  EXPECT_EQ(out.after, 2);
+  EXPECT_EQ(view->outside_marker_tooltip(view->outside_marker_position(row, true)),
+            QStringLiteral("2 key(s) after frame 25, outside the clip's range"));
+  EXPECT_EQ(view->outside_marker_tooltip(view->outside_marker_position(row, false)),
+            QStringLiteral("1 key(s) before frame 5, outside the clip's range"));
+  EXPECT_TRUE(view->outside_marker_tooltip(view->outside_marker_position(0, true)).isEmpty());  // root: no track
+  const QImage with_arrows = view->grab().toImage();
+  // Back in range (the clip grows): no arrows, and those spots are plain row again.
+  ASSERT_TRUE(s.doc.set_clip_timing(24, 0, 48));
+  EXPECT_EQ(view->keys_outside_range(0).before + view->keys_outside_range(0).after, 0);
+  EXPECT_TRUE(view->outside_marker_tooltip(view->outside_marker_position(row, true)).isEmpty());
+  const QImage without = view->grab().toImage();
+  for (const bool after : {false, true}) {
+    const QPoint m = view->outside_marker_position(row, after);
+    EXPECT_NE(with_arrows.pixelColor(m), without.pixelColor(m)) << (after ? "after" : "before");
+  }
+}
+
 TEST(Timeline, TheRightClickMenuSetsTheInterpolationOfTheKeyUnderTheMouse) {
   Scene s;
   s.key_head(10, s.head_rest() + Vec3(0.1, 0, 0));

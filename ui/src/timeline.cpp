@@ -5,6 +5,7 @@
 #include <QContextMenuEvent>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QHelpEvent>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMenu>
@@ -16,6 +17,7 @@
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -110,6 +112,33 @@ int TimelineView::row_of_track(int track) const {
   for (size_t r = 0; r < rows_.size(); ++r)
     if (rows_[r].track == track && track >= 0) return static_cast<int>(r);
   return -1;
+}
+
+TimelineView::OutOfRange TimelineView::keys_outside_range(int track) const {
+  const AnimationClip& c = doc_->clip();
+  OutOfRange r;
+  if (track < 0 || track >= static_cast<int>(c.tracks.size())) return r;
+  for (const AnimationKey& k : c.tracks[static_cast<size_t>(track)].keys) {
+    r.before += k.frame < c.first_frame;
+    r.after += k.frame > c.last_frame;
+  }
+  return r;
+}
+
+QPoint TimelineView::outside_marker_position(int row, bool after) const {
+  return QPoint(after ? width() - 6 : kLabelWidth + 5, row_center_y(row));
+}
+
+QString TimelineView::outside_marker_tooltip(const QPoint& pos) const {
+  const AnimationClip& c = doc_->clip();
+  for (int row = 0; row < static_cast<int>(rows_.size()); ++row) {
+    const OutOfRange out = keys_outside_range(rows_[static_cast<size_t>(row)].track);
+    if (out.before && (pos - outside_marker_position(row, false)).manhattanLength() <= 8)
+      return tr("%n key(s) before frame %1, outside the clip's range", nullptr, out.before).arg(c.first_frame);
+    if (out.after && (pos - outside_marker_position(row, true)).manhattanLength() <= 8)
+      return tr("%n key(s) after frame %1, outside the clip's range", nullptr, out.after).arg(c.last_frame);
+  }
+  return {};
 }
 
 double TimelineView::frame_to_x(double frame) const {
@@ -208,7 +237,8 @@ void TimelineView::paintEvent(QPaintEvent*) {
     }
   }
 
-  // Keys (those outside the clip's range are clipped: they stay in the clip, evaluated before / after it).
+  // Keys (those outside the clip's range are clipped: they stay in the clip, evaluated before / after it,
+  // and an arrow at the row's end says they are there).
   p.save();
   p.setClipRect(QRect(kLabelWidth + 1, kRulerHeight, width() - kLabelWidth - 1, height() - kRulerHeight));
   const KeySelection& sel = doc_->selected_keys();
@@ -220,6 +250,22 @@ void TimelineView::paintEvent(QPaintEvent*) {
       p.setPen(QPen(selected ? QColor(255, 255, 255) : QColor(20, 20, 20), selected ? 2.0 : 1.0));
       p.setBrush(selected ? QColor(255, 190, 40) : key_colour(k.interpolation));
       p.drawPath(key_shape(k.interpolation, pos));
+    }
+    // Keys beyond the range: an arrow pointing off the row's end.
+    const OutOfRange out = keys_outside_range(r.track);
+    const int row = static_cast<int>(&r - rows_.data());
+    for (const bool after : {false, true}) {
+      if (!(after ? out.after : out.before)) continue;
+      const QPoint m = outside_marker_position(row, after);
+      const double d = after ? 4.0 : -4.0;
+      QPainterPath arrow;
+      arrow.moveTo(m.x() + d, m.y());
+      arrow.lineTo(m.x() - d, m.y() - 5.0);
+      arrow.lineTo(m.x() - d, m.y() + 5.0);
+      arrow.closeSubpath();
+      p.setPen(Qt::NoPen);
+      p.setBrush(QColor(200, 200, 200));
+      p.drawPath(arrow);
     }
   }
   p.restore();
@@ -343,6 +389,14 @@ void TimelineView::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 bool TimelineView::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip) {  // the arrows for keys outside the range say what they stand for
+    auto* h = static_cast<QHelpEvent*>(e);
+    const QString tip = outside_marker_tooltip(h->pos());
+    if (!tip.isEmpty()) {
+      QToolTip::showText(h->globalPos(), tip, this);
+      return true;
+    }
+  }
   // The dope sheet's own keys win over the window's shortcuts (Delete deletes a joint in the viewport).
   if (e->type() == QEvent::ShortcutOverride) {
     auto* k = static_cast<QKeyEvent*>(e);

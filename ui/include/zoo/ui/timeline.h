@@ -67,6 +67,16 @@ class TimelineView : public QWidget {
   QPoint key_position(int track, double frame) const;
   /// The key under `pos` (within a few pixels), or nullopt.
   std::optional<KeyRef> key_at(const QPoint& pos) const;
+  /// Keys of a track before the clip's first frame and after its last: kept and evaluated (they shape the
+  /// curve at the ends), drawn as an arrow at that end of the row, with a tooltip.
+  struct OutOfRange {
+    int before = 0, after = 0;
+  };
+  OutOfRange keys_outside_range(int track) const;
+  /// Centre of a row's arrow for keys outside the range, at the left (before) or right (after) end.
+  QPoint outside_marker_position(int row, bool after) const;
+  /// The tooltip of the arrow at `pos` ("3 keys after frame 23, …"), or empty where there is none.
+  QString outside_marker_tooltip(const QPoint& pos) const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
