@@ -425,10 +425,10 @@ class NanEngine final : public PoseEngine {
  public:
   const char* name() const override { return "nan"; }
   void rebuild(const Mesh&, const Skeleton*, const ProgressCallback&) override {}
-  PoseStats solve(const HandleTargets&, Points& joints, Points& surface) override {
+  EngineStats solve(const HandleTargets&, Points& joints, Points& surface) override {
     joints.setConstant(std::numeric_limits<double>::quiet_NaN());
     surface.setConstant(std::numeric_limits<double>::quiet_NaN());
-    PoseStats s;
+    EngineStats s;
     s.surface_changed = true;
     return s;
   }

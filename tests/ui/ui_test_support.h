@@ -58,7 +58,7 @@ class ShearEngine final : public PoseEngine {
     joints_ = skeleton ? skeleton->positions() : Points(0, 3);
     ++rebuilds;
   }
-  PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) override {
+  EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) override {
     ++solves;
     Vec3 d = Vec3::Zero();
     if (joints.rows() == joints_.rows()) {
@@ -71,7 +71,7 @@ class ShearEngine final : public PoseEngine {
     }
     if (surface.rows() == rest_.rows())
       for (int v = 0; v < rest_.rows(); ++v) surface.row(v) = rest_.row(v) + (rest_(v, 2) / 3.0) * d.transpose();
-    PoseStats s;
+    EngineStats s;
     s.surface_changed = true;
     return s;
   }

@@ -14,9 +14,9 @@ void FollowHandlesEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, co
   report_progress(progress, 1.0, "rest pose");
 }
 
-PoseStats FollowHandlesEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
+EngineStats FollowHandlesEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
   const auto t0 = std::chrono::steady_clock::now();
-  PoseStats st;
+  EngineStats st;
   if (joints.rows() == rest_joints_.rows()) {
     joints = rest_joints_;  // same size: a copy into the existing storage, no allocation
     for (const auto& [j, p] : targets)

@@ -69,7 +69,7 @@ void RigPoseEngine::sync_handles(const HandleTargets& targets) {
   }
 }
 
-PoseStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, PoseStats st, Points& joints,
+EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints,
                                 Points& surface) const {
   if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
   if (surface.rows() == rig_->posed_surface().rows()) {
@@ -80,7 +80,7 @@ PoseStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, PoseSt
   return st;
 }
 
-PoseStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
                                           const HandleTargets& targets, Points& joints, Points& surface) {
   if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
   const auto t0 = std::chrono::steady_clock::now();
@@ -96,7 +96,7 @@ PoseStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, 
                                     : rig_->skeleton().find(t.joint) >= 0;
     if (ok) usable.tracks.push_back(t);
   }
-  PoseStats st;
+  EngineStats st;
   try {
     rig_->pose(targets_, 0);
     bake(*rig_, usable, frame, frame);
@@ -109,9 +109,9 @@ PoseStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, 
   return finish(t0, st, joints, surface);
 }
 
-PoseStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
+EngineStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
   const auto t0 = std::chrono::steady_clock::now();
-  PoseStats st;
+  EngineStats st;
   if (!rig_) return no_rig_.solve(targets, joints, surface);  // follow handles until the rig is there
 
   sync_handles(targets);

@@ -111,7 +111,7 @@ class Document : public QObject {
   /// #V by 3 posed surface (the rest surface until an engine deforms it).
   const Points& posed_vertices() const { return posed_vertices_; }
   /// Cost of the last solve (the status bar shows it during a drag).
-  const PoseStats& last_pose_stats() const { return last_stats_; }
+  const EngineStats& last_pose_stats() const { return last_stats_; }
   PoseEngine& pose_engine() { return *engine_; }
   /// Replaces the engine (the rig plugs in here) and rebuilds it for the current data.
   void set_pose_engine(std::unique_ptr<PoseEngine> engine);
@@ -379,7 +379,7 @@ class Document : public QObject {
   HandleTargets targets_;
   Points posed_joints_;
   Points posed_vertices_;
-  PoseStats last_stats_;
+  EngineStats last_stats_;
 
   int selected_ = -1;
   DisplaySettings display_;

@@ -20,8 +20,8 @@ namespace zoo::ui {
 /// (the original's "control points").
 using HandleTargets = std::map<int, Vec3>;
 
-/// What one solve cost and did.
-struct PoseStats {
+/// What one engine solve cost and did (the rig's own breakdown of a pose is zoo::PoseStats).
+struct EngineStats {
   double solve_ms = 0.0;          ///< wall time of solve()
   int iterations = 0;             ///< solver iterations (0 for engines that do not iterate)
   bool surface_changed = false;   ///< false: the posed surface is the same as before (no re-upload needed)
@@ -45,7 +45,7 @@ class PoseEngine {
   /// @param[out] joints   #J by 3 posed joint positions (already sized #J by 3 by the caller)
   /// @param[out] surface  #V by 3 posed surface (already sized #V by 3 by the caller); left untouched and
   ///                      stats.surface_changed = false when the engine does not deform it
-  virtual PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) = 0;
+  virtual EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) = 0;
 
   /// True while a drag runs (the document sets it before each solve): an engine may then start from the
   /// previous pose (warm start); false (undo, redo, new handles) asks for a pose that depends on the targets
@@ -63,7 +63,7 @@ class PoseEngine {
   ///                      what solve() gets for this frame
   /// @param[out] joints, surface  as solve()
   /// The default (engines without a baking pipeline) solves `targets` from scratch (non-interactive).
-  virtual PoseStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+  virtual EngineStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
                                      const HandleTargets& targets, Points& joints, Points& surface) {
     set_interactive(false);
     return solve(targets, joints, surface);
@@ -75,7 +75,7 @@ class FollowHandlesEngine final : public PoseEngine {
  public:
   const char* name() const override { return "follow handles (no surface deformation)"; }
   void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
-  PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
+  EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
 
  private:
   Points rest_joints_;  // #J by 3

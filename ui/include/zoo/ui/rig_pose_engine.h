@@ -33,13 +33,13 @@ class RigPoseEngine final : public PoseEngine {
 
   const char* name() const override;
   void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
-  PoseStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
+  EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
   void set_interactive(bool interactive) override { interactive_ = interactive; }
   /// zoo::bake(rig, clip, frame, frame) on the installed rig (its handle set: the `handles`' joints, held
   /// at their targets, then every other tracked joint in track order, as rig_from_project + bake), so the frame is bit-for-bit the one the CLI and the exporters
   /// bake; without a rig, the default (a cold solve of `targets`). The clip's tracks naming joints this
   /// skeleton lacks, and pseudo-vertex tracks outside the pseudo mesh, are left out.
-  PoseStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+  EngineStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
                              const HandleTargets& targets, Points& joints, Points& surface) override;
 
   bool has_rig() const { return rig_ != nullptr; }
@@ -61,7 +61,7 @@ class RigPoseEngine final : public PoseEngine {
   Points targets_;                  // #handles by 3, reused between frames
   zoo::PoseStats rig_stats_;
   /// Copies the rig's posed joints and surface out (sizes permitting) and stamps the solve time.
-  PoseStats finish(std::chrono::steady_clock::time_point t0, PoseStats st, Points& joints, Points& surface) const;
+  EngineStats finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints, Points& surface) const;
 
   /// Makes the rig's handles the joints of `targets` (only when they changed) and fills targets_.
   void sync_handles(const HandleTargets& targets);
