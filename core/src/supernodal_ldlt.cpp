@@ -123,13 +123,17 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(A);
   if (ldlt.info() != Eigen::Success) return false;
   const auto& L = ldlt.matrixL().nestedExpression();  // unit lower; the strictly lower entries are used
+  using Entry = Eigen::SparseMatrix<double>::InnerIterator;
   const int n = n_ = static_cast<int>(L.cols());
 
   // Postorder of the elimination tree (parent of column j: its first row below the diagonal).
-  std::vector<int> parent(n, -1);
+  std::vector<int> parent(n, -1), count(n, 0);
   for (int j = 0; j < n; ++j)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
-      if (it.row() > j && (parent[j] < 0 || it.row() < parent[j])) parent[j] = static_cast<int>(it.row());
+    for (Entry it(L, j); it; ++it)
+      if (it.row() > j) {
+        ++count[j];
+        if (parent[j] < 0 || it.row() < parent[j]) parent[j] = static_cast<int>(it.row());
+      }
   std::vector<int> child_start(n + 1, 0), child(n), post, stack;
   for (int j = 0; j < n; ++j)
     if (parent[j] >= 0) ++child_start[parent[j] + 1];
@@ -154,47 +158,36 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   }
   std::vector<int> label(n);  // old column → new
   for (int k = 0; k < n; ++k) label[post[k]] = k;
-
-  // The relabelled strictly lower L by columns, rows ascending in each; and the row counts.
-  std::vector<int> col_ptr(n + 1, 0), col_row, row_count(n, 0);
-  std::vector<double> col_val;
-  std::vector<std::pair<int, double>> column;
-  col_row.reserve(L.nonZeros());
-  col_val.reserve(L.nonZeros());
-  for (int jn = 0; jn < n; ++jn) {
-    column.clear();
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, post[jn]); it; ++it)
-      if (it.row() > post[jn]) column.emplace_back(label[it.row()], it.value());
-    std::sort(column.begin(), column.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [i, v] : column) col_row.push_back(i), col_val.push_back(v), ++row_count[i];
-    col_ptr[jn + 1] = static_cast<int>(col_row.size());
-  }
+  // New column j is old column post[j] with its rows relabelled. Those rows are ancestors of the column in
+  // the tree, and both labellings increase along every path to the root: the rows stay in order.
   const Eigen::VectorXd D = ldlt.vectorD();  // a copy each call
+  const auto& P = ldlt.permutationP().indices();
   D_.resize(n);
   Dinv_.resize(n);
-  for (int j = 0; j < n; ++j) D_[label[j]] = D[j], Dinv_[label[j]] = 1.0 / D[j];
-  const auto& P = ldlt.permutationP().indices();
   perm_.resize(n);
-  for (int k = 0; k < n; ++k) perm_[k] = label[P[k]];
+  for (int j = 0; j < n; ++j) D_[label[j]] = D[j], Dinv_[label[j]] = 1.0 / D[j], perm_[j] = label[P[j]];
 
   // The two cores' subtrees. A row costs its entries in both passes.
-  auto count = [&](int j) { return col_ptr[j + 1] - col_ptr[j]; };
-  std::vector<double> cost(n);
+  std::vector<int> new_parent(n), new_count(n), row_count(n, 0);
   for (int j = 0; j < n; ++j) {
-    parent[j] = count(j) ? col_row[col_ptr[j]] : -1;
-    cost[j] = 1.0 + count(j) + row_count[j];
+    new_parent[label[j]] = parent[j] < 0 ? -1 : label[parent[j]];
+    new_count[label[j]] = count[j];
+    for (Entry it(L, j); it; ++it)
+      if (it.row() > j) ++row_count[label[it.row()]];
   }
+  std::vector<double> cost(n);
+  for (int j = 0; j < n; ++j) cost[j] = 1.0 + new_count[j] + row_count[j];
   std::vector<std::array<int, 2>> subtrees[2];
   std::vector<char> in_top;
-  split_elimination_tree(parent, cost, subtrees, in_top, top_share_);
+  split_elimination_tree(new_parent, cost, subtrees, in_top, top_share_);
 
   // Fundamental supernodes: column j + 1 continues column j's supernode if it is j's parent and j's pattern is
   // {j + 1} ∪ its pattern (equal counts then suffice); never across the top's boundary.
   std::vector<int> supernode_of(n);
-  values_.reserve(col_val.size());
+  values_.reserve(L.nonZeros());
   for (int j = 0; j < n;) {
     int last = j;
-    while (last + 1 < n && parent[last] == last + 1 && count(last) == count(last + 1) + 1 &&
+    while (last + 1 < n && new_parent[last] == last + 1 && new_count[last] == new_count[last + 1] + 1 &&
            in_top[last] == in_top[last + 1])
       ++last;
     Supernode s;
@@ -202,7 +195,8 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
     s.width = last - j + 1;
     s.values = static_cast<long>(values_.size());
     s.rows_begin = static_cast<int>(rows_.size());
-    for (int p = col_ptr[last]; p < col_ptr[last + 1]; ++p) rows_.push_back(col_row[p]);
+    for (Entry it(L, post[last]); it; ++it)
+      if (it.row() > post[last]) rows_.push_back(label[it.row()]);
     s.rows_end = static_cast<int>(rows_.size());
     s.rows_split = s.rows_end;
     if (!in_top[j])
@@ -211,12 +205,26 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
           s.rows_split = q;  // a subtree's ancestors: its own rows first, then the top's (higher labels)
           break;
         }
-    // Column t holds rows first + t + 1 … last (the diagonal block), then the rows below, in order.
-    const int w = s.width, r = s.rows_end - s.rows_begin;
-    for (int v = 1; v < w; ++v)
-      for (int t = 0; t < v; ++t) values_.push_back(col_val[col_ptr[j + t] + (v - t - 1)]);
-    for (int q = 0; q < r; ++q)
-      for (int t = 0; t < w; ++t) values_.push_back(col_val[col_ptr[j + t] + (w - 1 - t) + q]);
+    // Column t holds rows first + t + 1 … last (the diagonal block), then the rows below, in order; stored
+    // as the strictly lower diagonal block packed by rows, then the rows below row-major.
+    const int w = s.width;
+    const long r = s.rows_end - s.rows_begin, diag = static_cast<long>(w) * (w - 1) / 2;
+    values_.resize(values_.size() + diag + r * w);
+    double* d = values_.data() + s.values;
+    for (int t = 0; t < w; ++t) {
+      const int old = post[j + t];
+      long k = 0;  // entry k of the column's strictly lower part
+      for (Entry it(L, old); it; ++it) {
+        if (it.row() <= old) continue;
+        if (k < w - 1 - t) {
+          const long v = t + 1 + k;  // diagonal-block row
+          d[v * (v - 1) / 2 + t] = it.value();
+        } else {
+          d[diag + (k - (w - 1 - t)) * w + t] = it.value();
+        }
+        ++k;
+      }
+    }
     for (int c = j; c <= last; ++c) supernode_of[c] = static_cast<int>(supernodes_.size());
     supernodes_.push_back(s);
     j = last + 1;
