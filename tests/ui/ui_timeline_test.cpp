@@ -470,6 +470,23 @@ TEST(Timeline, PanelControlsEditTheClipAndTheShortcutsExist) {
   EXPECT_EQ(s.doc.undo_stack()->count(), steps + 1);
   s.doc.undo_stack()->undo();
   EXPECT_EQ(last->value(), 47);  // the box follows the document
+  // Arrow steps of one box are one undo step until it finishes editing; then the next steps are another.
+  last->stepBy(1), last->stepBy(1), last->stepBy(1);
+  EXPECT_EQ(s.doc.clip().last_frame, 50);
+  EXPECT_EQ(s.doc.undo_stack()->count(), steps + 1);
+  Q_EMIT last->editingFinished();
+  last->stepBy(-5);
+  EXPECT_EQ(s.doc.clip().last_frame, 45);
+  EXPECT_EQ(s.doc.undo_stack()->count(), steps + 2);
+  fps->stepBy(1);  // another box: its own step
+  EXPECT_EQ(s.doc.clip().fps, 25);
+  EXPECT_EQ(s.doc.undo_stack()->count(), steps + 3);
+  s.doc.undo_stack()->undo();
+  s.doc.undo_stack()->undo();
+  EXPECT_EQ(s.doc.clip().last_frame, 50);
+  s.doc.undo_stack()->undo();
+  EXPECT_EQ(s.doc.clip().last_frame, 47);
+  EXPECT_EQ(last->value(), 47);
   for (const char* name : {"actionPlayPause", "actionInsertKey", "actionInsertKeyAll", "actionPreviousKey", "actionNextKey"})
     EXPECT_NE(panel.findChild<QAction*>(name), nullptr) << name;
   EXPECT_EQ(panel.findChild<QAction*>("actionInsertKey")->shortcut(), QKeySequence(Qt::Key_I));

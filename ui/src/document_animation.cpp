@@ -111,7 +111,7 @@ void Document::change_clip(AnimationClip clip, const QString& text, int merge_ke
   undo_->push(new ChangeClip(this, text, std::move(clip), merge_key));
 }
 
-bool Document::set_clip_timing(double fps, int first_frame, int last_frame) {
+bool Document::set_clip_timing(double fps, int first_frame, int last_frame, int merge_key) {
   if (!(fps > 0) || !std::isfinite(fps)) {
     Q_EMIT message(tr("The frame rate must be a positive number (got %1).").arg(fps));
     return false;
@@ -127,7 +127,7 @@ bool Document::set_clip_timing(double fps, int first_frame, int last_frame) {
   c.last_frame = last_frame;
   const QString text = fps != clip_.fps ? tr("Set frame rate to %1 fps").arg(fps)
                                         : tr("Set frame range to %1–%2").arg(first_frame).arg(last_frame);
-  change_clip(std::move(c), text);
+  change_clip(std::move(c), text, merge_key);
   return true;
 }
 

@@ -499,13 +499,18 @@ TimelinePanel::TimelinePanel(Document* doc, QWidget* parent)
   lay->addLayout(bar);
   lay->addWidget(view_, 1);
 
-  // Timing edits are undoable document edits; a refused one (first > last) puts the boxes back.
-  auto timing = [this] {
-    if (!doc_->set_clip_timing(fps_->value(), first_->value(), last_->value())) sync_from_document();
+  // Timing edits are undoable document edits; a refused one (first > last) puts the boxes back. Arrow steps
+  // of one box merge into one undo step until it finishes editing (Enter, focus out).
+  auto timing = [this](int field) {
+    int& key = timing_merge_key_[field];
+    if (key == 0) key = doc_->new_merge_key();
+    if (!doc_->set_clip_timing(fps_->value(), first_->value(), last_->value(), key)) sync_from_document();
   };
-  connect(fps_, &QDoubleSpinBox::valueChanged, this, timing);
-  connect(first_, &QSpinBox::valueChanged, this, timing);
-  connect(last_, &QSpinBox::valueChanged, this, timing);
+  connect(fps_, &QDoubleSpinBox::valueChanged, this, [timing] { timing(0); });
+  connect(first_, &QSpinBox::valueChanged, this, [timing] { timing(1); });
+  connect(last_, &QSpinBox::valueChanged, this, [timing] { timing(2); });
+  for (QAbstractSpinBox* box : std::initializer_list<QAbstractSpinBox*>{fps_, first_, last_})
+    connect(box, &QAbstractSpinBox::editingFinished, this, [this] { std::fill_n(timing_merge_key_, 3, 0); });
   connect(frame_, &QSpinBox::valueChanged, this, [this](int f) {
     if (f != doc_->current_frame()) doc_->set_current_frame(f, /*exact=*/!playing_);  // a typed frame: exact
   });

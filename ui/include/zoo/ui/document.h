@@ -232,8 +232,11 @@ class Document : public QObject {
   /// current frame, or nullopt.
   std::optional<int> adjacent_key_frame(bool next) const;
 
-  /// Sets fps and frame range (one undo step). False (message, nothing pushed) for fps <= 0 or first > last.
-  bool set_clip_timing(double fps, int first_frame, int last_frame);
+  /// Sets fps and frame range (one undo step; merged with the previous timing edit of the same non-zero
+  /// `merge_key`, from new_merge_key()). False (message, nothing pushed) for fps <= 0 or first > last.
+  bool set_clip_timing(double fps, int first_frame, int last_frame, int merge_key = 0);
+  /// A merge key no other edit has (drags and key drags draw theirs from the same counter).
+  int new_merge_key() { return next_drag_key_++; }
   /// I / Shift+I: keys the selected handle (all handles) at the current frame with its current target,
   /// creating its track. False (message) when there is no such handle.
   bool insert_key(bool all_handles);

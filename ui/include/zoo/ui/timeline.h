@@ -155,6 +155,7 @@ class TimelinePanel : public QWidget {
   int start_frame_ = 0;  // frame shown when the clock started
   int dropped_ = 0;
   int shown_ = 0;
+  int timing_merge_key_[3] = {0, 0, 0};  // fps, first, last: steps until the box finishes editing merge
 };
 
 }  // namespace zoo::ui
