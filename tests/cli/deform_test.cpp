@@ -29,6 +29,11 @@ TEST(CliDeform, BendsTheCowWithoutFlipsAndKeepsVertexOrder) {
   EXPECT_EQ(j["constraints"], sc.handles.size());
   EXPECT_LT(j["energy_last"].get<double>(), j["energy_first"].get<double>());
   EXPECT_EQ(j["flipped_triangles"], 0);
+  // The split of an iteration's time: its two parts are within the whole.
+  const double global = j["ms_global_per_iteration"].get<double>(), local = j["ms_local_per_iteration"].get<double>();
+  EXPECT_GT(global, 0.0);
+  EXPECT_GT(local, 0.0);
+  EXPECT_LE(global + local, j["ms_per_iteration"].get<double>() * 1.0001);
   const Mesh out = read_mesh(dir.file("out.obj"));
   ASSERT_EQ(out.vertex_count(), m.vertex_count());
   EXPECT_EQ(out.F, m.F);
