@@ -55,6 +55,20 @@ inline void backward_columns(double* __restrict ys, const double* __restrict din
   for (int k = 0; k < K; ++k) store(ys + 4 * (t0 + k), even[k] + odd[k]);
 }
 
+/// The children of every node of a forest given by its parents (−1 at a root), as CSR: the children of v are
+/// list[start[v] … start[v + 1]), ascending.
+struct Children {
+  std::vector<int> start, list;
+  explicit Children(const std::vector<int>& parent) : start(parent.size() + 1, 0), list(parent.size()) {
+    for (int p : parent)
+      if (p >= 0) ++start[p + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int v = 0; v < static_cast<int>(parent.size()); ++v)
+      if (parent[v] >= 0) list[fill[parent[v]]++] = v;
+  }
+};
+
 // Rows [first, last] of each chosen subtree for the two cores, and the ancestor-closed rest (`in_top`), from
 // the elimination tree (parent, −1 at a root; in postorder) and each row's cost. Subtrees are opened from the
 // roots down, heaviest first, and dealt out largest first to the lighter core; the split kept is the one
@@ -64,22 +78,16 @@ void split_elimination_tree(const std::vector<int>& parent, const std::vector<do
                             double& top_share) {
   const int n = static_cast<int>(parent.size());
   std::vector<double> sub(cost);
-  std::vector<int> first(n), child_start(n + 1, 0), child(n);
+  std::vector<int> first(n), cand;
   std::iota(first.begin(), first.end(), 0);
   for (int v = 0; v < n; ++v)
     if (parent[v] >= 0) {
       sub[parent[v]] += sub[v];
       first[parent[v]] = std::min(first[parent[v]], first[v]);
-      ++child_start[parent[v] + 1];
-    }
-  std::partial_sum(child_start.begin(), child_start.end(), child_start.begin());
-  std::vector<int> fill(child_start.begin(), child_start.end() - 1);
-  std::vector<int> cand;
-  for (int v = 0; v < n; ++v)
-    if (parent[v] >= 0)
-      child[fill[parent[v]]++] = v;
-    else
+    } else {
       cand.push_back(v);
+    }
+  const Children children(parent);
   auto heavier = [&](int a, int b) { return sub[a] != sub[b] ? sub[a] > sub[b] : a < b; };
   std::vector<int> opened;  // nodes moved to the top, in order
   double top_cost = 0, best = std::numeric_limits<double>::infinity();
@@ -95,7 +103,8 @@ void split_elimination_tree(const std::vector<int>& parent, const std::vector<do
     cand.erase(cand.begin());
     opened.push_back(h);
     top_cost += cost[h];
-    cand.insert(cand.end(), child.begin() + child_start[h], child.begin() + child_start[h + 1]);
+    const auto kids = children.list.begin();
+    cand.insert(cand.end(), kids + children.start[h], kids + children.start[h + 1]);
   }
   in_top.assign(n, 0);
   double total = 0, top = 0;
@@ -126,30 +135,27 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   using Entry = Eigen::SparseMatrix<double>::InnerIterator;
   const int n = n_ = static_cast<int>(L.cols());
 
-  // Postorder of the elimination tree (parent of column j: its first row below the diagonal).
-  std::vector<int> parent(n, -1), count(n, 0);
+  // Postorder of the elimination tree (parent of column j: its first row below the diagonal); entries per
+  // column and per row on the way.
+  std::vector<int> parent(n, -1), count(n, 0), row_count_old(n, 0);
   for (int j = 0; j < n; ++j)
     for (Entry it(L, j); it; ++it)
       if (it.row() > j) {
         ++count[j];
+        ++row_count_old[it.row()];
         if (parent[j] < 0 || it.row() < parent[j]) parent[j] = static_cast<int>(it.row());
       }
-  std::vector<int> child_start(n + 1, 0), child(n), post, stack;
-  for (int j = 0; j < n; ++j)
-    if (parent[j] >= 0) ++child_start[parent[j] + 1];
-  std::partial_sum(child_start.begin(), child_start.end(), child_start.begin());
-  std::vector<int> fill(child_start.begin(), child_start.end() - 1);
-  for (int j = 0; j < n; ++j)
-    if (parent[j] >= 0) child[fill[parent[j]]++] = j;
+  const Children children(parent);
+  std::vector<int> post, stack;
   post.reserve(n);
-  std::vector<int> next(child_start.begin(), child_start.end() - 1);
+  std::vector<int> next(children.start.begin(), children.start.end() - 1);
   for (int root = 0; root < n; ++root) {
     if (parent[root] >= 0) continue;
     stack.push_back(root);
     while (!stack.empty()) {
       const int v = stack.back();
-      if (next[v] < child_start[v + 1]) {
-        stack.push_back(child[next[v]++]);
+      if (next[v] < children.start[v + 1]) {
+        stack.push_back(children.list[next[v]++]);
       } else {
         post.push_back(v);
         stack.pop_back();
@@ -168,15 +174,13 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   for (int j = 0; j < n; ++j) D_[label[j]] = D[j], Dinv_[label[j]] = 1.0 / D[j], perm_[j] = label[P[j]];
 
   // The two cores' subtrees. A row costs its entries in both passes.
-  std::vector<int> new_parent(n), new_count(n), row_count(n, 0);
+  std::vector<int> new_parent(n), new_count(n);
+  std::vector<double> cost(n);
   for (int j = 0; j < n; ++j) {
     new_parent[label[j]] = parent[j] < 0 ? -1 : label[parent[j]];
     new_count[label[j]] = count[j];
-    for (Entry it(L, j); it; ++it)
-      if (it.row() > j) ++row_count[label[it.row()]];
+    cost[label[j]] = 1.0 + count[j] + row_count_old[j];
   }
-  std::vector<double> cost(n);
-  for (int j = 0; j < n; ++j) cost[j] = 1.0 + new_count[j] + row_count[j];
   std::vector<std::array<int, 2>> subtrees[2];
   std::vector<char> in_top;
   split_elimination_tree(new_parent, cost, subtrees, in_top, top_share_);
