@@ -14,6 +14,17 @@ option(ZOO_BUILD_TESTS "Build the tests" ON)
 option(ZOO_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
 option(ZOO_NATIVE "Use AVX2 + FMA (-march=x86-64-v3; every x86-64 CPU since 2015) for Eigen" ON)
 option(ZOO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(ZOO_CCACHE "Compile through ccache when it is installed (scripts/setup.sh installs it)" ON)
+
+# ccache: paths are rewritten relative to the source folder, so clones in other folders (CI's fresh clone,
+# git worktrees) hit the same cache.
+if(ZOO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(ZOO_CCACHE_PROGRAM ccache)
+  if(ZOO_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+        CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros ${ZOO_CCACHE_PROGRAM})
+  endif()
+endif()
 
 if(ZOO_NATIVE)
   add_compile_options(-march=x86-64-v3)
