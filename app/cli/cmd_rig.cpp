@@ -25,13 +25,6 @@ const char* kUsage =
     "zooworld-cli rig MESH --skeleton SKELETON [--delta D] [--influences K] [--skinning lbs|dqs] [--up y|z] "
     "-o PROJECT.zoo [--progress] [--stats]";
 
-/// True if a and b name the same file (existing or not).
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) return std::filesystem::equivalent(a, b, ec);
-  return std::filesystem::absolute(a).lexically_normal() == std::filesystem::absolute(b).lexically_normal();
-}
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -52,6 +52,9 @@ struct Registrar {
 #define ZOO_CLI_CONCAT(a, b) ZOO_CLI_CONCAT2(a, b)
 #define ZOO_COMMAND(...) static ::zoo::cli::Registrar ZOO_CLI_CONCAT(zoo_cli_registrar_, __LINE__){::zoo::cli::Command{__VA_ARGS__}}
 
+/// True if a and b name the same file (existing or not).
+bool same_file(const std::string& a, const std::string& b);
+
 /// Prints a progress bar on stderr ("\r[#####     ] 50% stage"), used by --progress.
 bool print_progress(double fraction, const std::string& stage);
 
