@@ -155,6 +155,7 @@ nlohmann::ordered_json animation_to_json(const AnimationClip& clip) {
   j["fps"] = clip.fps;
   j["first_frame"] = clip.first_frame;
   j["last_frame"] = clip.last_frame;
+  if (clip.loop) j["loop"] = true;
   j["tracks"] = nlohmann::ordered_json::array();
   for (const AnimationTrack& t : clip.tracks) {
     nlohmann::ordered_json jt;
@@ -180,8 +181,13 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
   if (!j.is_object()) r.fail(pointer, "expected an object, found " + type_of(j));
   AnimationClip c;
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "fps" && it.key() != "first_frame" && it.key() != "last_frame" && it.key() != "tracks")
-      r.fail(pointer + "/" + it.key(), "unknown key (expected fps, first_frame, last_frame, tracks)");
+    if (it.key() != "fps" && it.key() != "first_frame" && it.key() != "last_frame" && it.key() != "tracks" &&
+        it.key() != "loop")
+      r.fail(pointer + "/" + it.key(), "unknown key (expected fps, first_frame, last_frame, loop, tracks)");
+  if (auto it = j.find("loop"); it != j.end()) {
+    if (!it->is_boolean()) r.fail(pointer + "/loop", "expected true or false, found " + type_of(*it));
+    c.loop = it->get<bool>();
+  }
   c.fps = r.number(r.member(j, pointer, "fps"), pointer + "/fps");
   c.first_frame = r.integer(r.member(j, pointer, "first_frame"), pointer + "/first_frame");
   c.last_frame = r.integer(r.member(j, pointer, "last_frame"), pointer + "/last_frame");
@@ -316,17 +322,53 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
   const int start = std::min(first, clip.first_frame);
   const double total = static_cast<double>(last - start + 1);
   Points targets = still;
-  for (int f = start; f <= last; ++f) {
-    report_progress(progress, (f - start) / total, "posing frame " + std::to_string(f));
+  auto set_targets = [&](int f) {
     for (size_t h = 0; h < handles.size(); ++h) {
       if (track_of[h] < 0) continue;
       if (auto v = clip.tracks[static_cast<size_t>(track_of[h])].evaluate(f))
         targets.row(static_cast<Eigen::Index>(h)) = v->transpose();
     }
+  };
+  // A looping clip: settle into the periodic steady state first (see the header), so that frame first_frame is
+  // posed from the pose of last_frame as frame last_frame + 1 would be.
+  bool settled = false;
+  Vec3 shift = Vec3::Zero();  // frame last_frame + 1 = frame first_frame + shift (root motion), if every handle agrees
+  if (clip.loop && start == clip.first_frame) {
+    const Points& rest = rig.pseudo_mesh().mesh.V;
+    const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+    bool uniform = true;
+    for (size_t h = 0; h < handles.size(); ++h) {
+      const AnimationTrack* tr = track_of[h] >= 0 ? &clip.tracks[static_cast<size_t>(track_of[h])] : nullptr;
+      const auto a = tr ? tr->evaluate(clip.first_frame) : std::nullopt;
+      const auto b = tr ? tr->evaluate(clip.last_frame + 1) : std::nullopt;
+      const Vec3 d = a && b ? Vec3(*b - *a) : Vec3::Zero();
+      if (h == 0) shift = d;
+      uniform = uniform && (d - shift).norm() <= 1e-9 * diagonal;
+    }
+    if (!uniform) shift.setZero();
+    Points previous;
+    for (int pass = 0; pass < std::max(options.loop_passes, 1); ++pass) {
+      report_progress(progress, 0.0, "settling the loop (pass " + std::to_string(pass + 1) + ")");
+      if (pass > 0) rig.translate_pose(-shift);
+      for (int f = clip.first_frame; f <= clip.last_frame; ++f) {
+        set_targets(f);
+        rig.pose_bones(targets, pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
+      }
+      const Points& P = rig.posed_pseudo();
+      if (!P.allFinite()) throw InvalidInput("bake: the looping clip's pose is not finite (the pose did not converge)");
+      if (pass > 0 && (P - previous).cwiseAbs().maxCoeff() <= options.loop_tolerance * diagonal) break;
+      previous = P;
+    }
+    settled = true;
+    rig.translate_pose(-shift);  // frame first_frame continues from last_frame as frame last_frame + 1 would
+  }
+  for (int f = start; f <= last; ++f) {
+    report_progress(progress, (f - start) / total, "posing frame " + std::to_string(f));
+    set_targets(f);
     // Bones only: the ARAP solve on the pseudo mesh and the per-bone Kabsch fit give the bone transforms,
     // which is all an exporter needs. The surface is skinned only when it is kept (or when somebody asks the
     // rig for it afterwards: Rig skins lazily). Skinning a 50k surface used to be most of a frame's time.
-    rig.pose_bones(targets, f == start ? options.first_iterations : options.iterations);
+    rig.pose_bones(targets, f == start && !settled ? options.first_iterations : options.iterations);
     if (f >= first) {
       // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this
       // is the check the surface test was, without skinning.

@@ -165,6 +165,7 @@ AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitO
   clip.fps = o.fps;
   clip.first_frame = o.first_frame;
   clip.last_frame = o.first_frame + o.cycles * N - 1;
+  clip.loop = true;
   const double lo = -Nd, hi = (o.cycles + 1) * Nd;  // keys kept within (cycle-extended range)
   auto add_key = [&](AnimationTrack& tr, double f, const Vec3& p, Interpolation i) {
     if (f < lo || f > hi) return;

@@ -250,6 +250,15 @@ void Rig::reset_pose() {
   m.surface_stale = true;  // the rest surface is skinned on demand (bake resets, then poses bones only)
 }
 
+void Rig::translate_pose(const Vec3& t) {
+  if (!t.allFinite()) throw InvalidInput("rig: translation is not finite");
+  Impl& m = *impl_;
+  m.posed_pseudo.rowwise() += t.transpose();
+  m.posed_joints.rowwise() += t.transpose();
+  for (Eigen::Isometry3d& T : m.transforms) T.pretranslate(t);
+  m.surface_stale = true;
+}
+
 const Points& Rig::posed_pseudo() const { return impl_->posed_pseudo; }
 const Points& Rig::posed_joints() const { return impl_->posed_joints; }
 const Points& Rig::posed_surface() const {

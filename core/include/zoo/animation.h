@@ -75,6 +75,9 @@ struct AnimationClip {
   int first_frame = 0;
   int last_frame = 23;  ///< >= first_frame
   std::vector<AnimationTrack> tracks;  ///< at most one per handle
+  /// A cycle: frame last_frame + 1 continues into first_frame (baked in its periodic steady state; JSON
+  /// "loop": true, written only when set).
+  bool loop = false;
 
   int frame_count() const { return last_frame - first_frame + 1; }
   /// The track of a joint / pseudo vertex, or nullptr.
@@ -109,6 +112,10 @@ struct BakeOptions {
   int iterations = 20;         ///< ARAP iterations per frame after the first (warm-started)
   int first_iterations = 100;  ///< ARAP iterations of the first posed frame (from rest)
   bool keep_surfaces = false;  ///< also return the skinned surface of every frame
+  /// Looping clips: settle passes over the loop until the pose after the last frame moves less than
+  /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
+  int loop_passes = 100;
+  double loop_tolerance = 1e-9;
 };
 
 struct BakedClip {

@@ -106,6 +106,10 @@ class Rig {
   PoseStats pose_bones(const Points& targets, int iterations = -1);
   /// Back to the rest pose (and ARAP's warm start forgotten).
   void reset_pose();
+  /// Translates the current pose by t (pseudo mesh, joints, bone transforms; the surface is skinned again
+  /// lazily). ARAP's energy is translation-invariant, so the next pose() continues exactly as if every earlier
+  /// target had been t further: how a looping clip with root motion wraps from its last frame to its first.
+  void translate_pose(const Vec3& t);
 
   const Points& posed_pseudo() const;    ///< #pseudo V by 3
   const Points& posed_joints() const;    ///< #joints by 3 (the joints' centre vertices)

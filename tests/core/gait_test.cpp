@@ -1,0 +1,312 @@
+// Generated gaits, checked on the BAKED frames (ARAP on the pseudo mesh with the keyed joints as handles, then
+// the per-bone fit: exactly what the editor shows and the exporters write):
+//   footfall order and timing (walk: lateral sequence LH, LF, RH, RF a quarter stride apart; trot: diagonal
+//   pairs together), planted feet (with root motion a stance foot moves <= 5% of the stride in world space),
+//   lift (>= 3% of the leg length once per stride), root advance (stride x cycles), seamless loop (frame 0 vs
+//   one cycle later: equal in place, equal up to the forward shift with root motion; within 1e-6 of the
+//   diagonal).
+// On the zoo cow, camel, elephant and bear with their example skeletons, a cow whose side labels are swapped,
+// one without any names, and a Z-up cow. More animals: ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..." (up y|z).
+#include <Eigen/Geometry>
+#include <cstdlib>
+#include <sstream>
+
+#include "test_skeletons.h"
+#include "test_support.h"
+#include "zoo/animation.h"
+#include "zoo/error.h"
+#include "zoo/gait.h"
+#include "zoo/mesh_io.h"
+#include "zoo/rig.h"
+#include "zoo/skeleton_io.h"
+
+namespace {
+
+using zoo::BodyPlan;
+using zoo::Gait;
+using zoo::LegId;
+using zoo::Rig;
+using zoo::Skeleton;
+using zoo::Vec3;
+
+constexpr LegId kLegs[] = {LegId::LeftHind, LegId::LeftFore, LegId::RightHind, LegId::RightFore};
+
+struct Animal {
+  std::string label, mesh, skeleton;
+  Vec3 up = Vec3::UnitY();
+  enum Variant { AsIs, SwappedSides, NoNames, ZUp } variant = AsIs;
+};
+
+std::vector<Animal> animals() {
+  const std::string ex = std::string(ZOO_SOURCE_DIR) + "/examples/zoo/";
+  std::vector<Animal> a;
+  for (const char* n : {"cow", "camel", "elephant", "bear"})
+    a.push_back({n, zoo::test::zoo_mesh(n), ex + n + ".txt", Vec3::UnitY(), Animal::AsIs});
+  a.push_back({"cow (sides swapped)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::SwappedSides});
+  a.push_back({"cow (no names)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::NoNames});
+  a.push_back({"cow (Z-up)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitZ(), Animal::ZUp});
+  if (const char* extra = std::getenv("ZOO_GAIT_EXTRA")) {
+    std::stringstream ss(extra);
+    std::string item;
+    while (std::getline(ss, item, ';')) {
+      const auto c1 = item.find(':'), c2 = item.rfind(':');
+      if (c1 == std::string::npos || c2 == c1) continue;
+      const std::string up = item.substr(c2 + 1);
+      a.push_back({item, item.substr(0, c1), item.substr(c1 + 1, c2 - c1 - 1), up == "z" ? Vec3::UnitZ() : Vec3::UnitY(),
+                   Animal::AsIs});
+    }
+  }
+  return a;
+}
+
+struct Built {
+  Rig rig;
+  Vec3 up;
+};
+
+Built build(const Animal& a) {
+  zoo::Mesh mesh = zoo::read_mesh(a.mesh);
+  Skeleton s = zoo::read_skeleton(a.skeleton);
+  std::vector<zoo::Joint> j = s.joints();
+  if (a.variant == Animal::ZUp) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix();  // +Y -> +Z
+    for (auto& joint : j) joint.position = R * joint.position;
+    for (int v = 0; v < mesh.vertex_count(); ++v) mesh.V.row(v) = (R * Vec3(mesh.V.row(v).transpose())).transpose();
+  }
+  for (size_t k = 0; k < j.size(); ++k) {
+    std::string& n = j[k].name;
+    if (a.variant == Animal::NoNames) n = "joint" + std::to_string(k);
+    if (a.variant == Animal::SwappedSides && n.size() > 2 && n[n.size() - 2] == '.')
+      n.back() = n.back() == 'L' ? 'R' : n.back() == 'R' ? 'L' : n.back();
+  }
+  return {Rig::build(std::move(mesh), Skeleton(j)), a.up};
+}
+
+/// Posed joint positions of a baked frame: bone transforms applied to the rest joints (the root through its
+/// first child's bone).
+std::vector<Vec3> posed_joints(const Rig& rig, const std::vector<Eigen::Isometry3d>& T) {
+  const Skeleton& s = rig.skeleton();
+  std::vector<Vec3> p(static_cast<size_t>(s.joint_count()));
+  for (int j = 0; j < s.joint_count(); ++j) {
+    int b = s.bone_of_joint(j);
+    if (b < 0) b = s.bone_of_joint(s.children(j).front());
+    p[static_cast<size_t>(j)] = T[static_cast<size_t>(b)] * s.joint(j).position;
+  }
+  return p;
+}
+
+struct BakedGait {
+  zoo::GaitReport report;
+  zoo::AnimationClip clip;
+  std::vector<std::vector<Vec3>> joints;  // frames 0 .. (cycles + 1) * N (past the clip: the loop's continuation)
+  int N = 0, cycles = 0;
+  double diagonal = 0;
+};
+
+/// Generates and bakes a gait; the fps is raised (never the animal's parameters) until a cycle has >= 24 frames
+/// so that phases can be read from whole frames.
+BakedGait generate_and_bake(Built& b, Gait gait, int cycles, bool in_place) {
+  BakedGait r;
+  const BodyPlan plan = zoo::identify_body_plan(b.rig.skeleton(), b.up);
+  zoo::GaitOptions o;
+  o.gait = gait;
+  o.cycles = cycles;
+  o.in_place = in_place;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    r.clip = zoo::generate_gait(b.rig.skeleton(), plan, o, &r.report);
+    if (r.report.cycle_frames >= 24) break;
+    o.fps *= std::ceil(24.0 / r.report.cycle_frames);
+  }
+  r.N = r.report.cycle_frames;
+  r.cycles = cycles;
+  // One cycle more than the clip: the loop's continuation (the seam) and lift-offs near the clip's end.
+  const zoo::BakedClip baked = zoo::bake(b.rig, r.clip, 0, (cycles + 1) * r.N);
+  for (const auto& T : baked.frames) r.joints.push_back(posed_joints(b.rig, T));
+  const zoo::Points& V = b.rig.surface().V;
+  r.diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  return r;
+}
+
+struct FootTrack {
+  std::vector<bool> stance;  // per frame
+  std::vector<int> lift_offs;
+  double max_lift = 0;
+};
+
+/// Stance / swing of a foot from its height above its lowest baked height, with hysteresis: stance at most
+/// 0.5% of the leg length up, swing above 1.5%; a lift-off is the last stance frame before a swing.
+FootTrack foot_track(const BakedGait& r, int joint, const Vec3& up, double leg_length) {
+  FootTrack f;
+  double ground = 1e300;
+  for (const auto& P : r.joints) ground = std::min(ground, P[static_cast<size_t>(joint)].dot(up));
+  const double low = 0.005 * leg_length, high = 0.015 * leg_length;
+  bool in_stance = true;
+  int last_low = -1;
+  for (size_t k = 0; k < r.joints.size(); ++k) {
+    const double h = r.joints[k][static_cast<size_t>(joint)].dot(up) - ground;
+    f.max_lift = std::max(f.max_lift, h);
+    if (h <= low) last_low = static_cast<int>(k);
+    if (in_stance && h > high) {
+      in_stance = false;
+      if (last_low >= 0 && k > 0 && last_low < r.N * r.cycles) f.lift_offs.push_back(last_low);
+    } else if (!in_stance && h <= low) {
+      in_stance = true;
+    }
+    f.stance.push_back(h <= low);
+  }
+  return f;
+}
+
+double phase_diff(double a, double b) {  // a - b in [0, 1)
+  double d = a - b;
+  return d - std::floor(d);
+}
+
+class GaitOnAnimal : public ::testing::TestWithParam<Animal> {};
+
+TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
+  const Animal a = GetParam();
+  ASSERT_TRUE(std::filesystem::exists(a.mesh)) << a.mesh << " missing: run scripts/setup.sh";
+  Built b = build(a);
+  const int cycles = 2;
+  const BakedGait r = generate_and_bake(b, Gait::Walk, cycles, false);
+  const BodyPlan& plan = r.report.plan;
+  const double stride = r.report.stride;
+  ASSERT_GT(stride, 0);
+
+  // Footfalls: one lift-off per stride per foot, in lateral sequence a quarter stride apart.
+  std::array<double, 4> lift_phase{};
+  for (LegId id : kLegs) {
+    const auto& leg = plan.leg(id);
+    const FootTrack f = foot_track(r, leg.foot(), plan.up, leg.length);
+    ASSERT_EQ(f.lift_offs.size(), static_cast<size_t>(cycles)) << zoo::leg_long_name(id);
+    EXPECT_EQ(f.lift_offs[1] - f.lift_offs[0], r.N) << zoo::leg_long_name(id);
+    EXPECT_GE(f.max_lift, 0.03 * leg.length) << zoo::leg_long_name(id);
+    lift_phase[static_cast<size_t>(id)] = static_cast<double>(f.lift_offs[0]) / r.N;
+
+    // Planted: every stance frame within 5% of the stride of where the stance began (world space).
+    size_t start = 0;
+    double worst = 0;
+    for (size_t k = 0; k < f.stance.size(); ++k) {
+      if (!f.stance[k]) continue;
+      if (k == 0 || !f.stance[k - 1]) start = k;
+      worst = std::max(worst, (r.joints[k][static_cast<size_t>(leg.foot())] -
+                               r.joints[start][static_cast<size_t>(leg.foot())]).norm());
+    }
+    EXPECT_LE(worst, 0.05 * stride) << zoo::leg_long_name(id);
+  }
+  const double tol = std::max(0.05, 1.0 / r.N);
+  const double lh = lift_phase[0];
+  EXPECT_NEAR(phase_diff(lift_phase[1], lh), 0.25, tol) << "LF after LH";
+  EXPECT_NEAR(phase_diff(lift_phase[2], lh), 0.50, tol) << "RH after LH";
+  EXPECT_NEAR(phase_diff(lift_phase[3], lh), 0.75, tol) << "RF after LH";
+
+  // Root advance and seamless loop (frame 0 vs frame N, and frame N vs 2N).
+  const Skeleton& s = b.rig.skeleton();
+  const int root = s.root();
+  const Vec3 advance = r.joints[static_cast<size_t>(cycles * r.N)][static_cast<size_t>(root)] - r.joints[0][static_cast<size_t>(root)];
+  EXPECT_NEAR(advance.dot(plan.forward), stride * cycles, 0.01 * stride);
+  double worst = 0;
+  for (int j = 0; j < s.joint_count(); ++j)
+    for (int c = 0; c + 1 <= cycles; ++c) {
+      const Vec3 d = r.joints[static_cast<size_t>((c + 1) * r.N)][static_cast<size_t>(j)] -
+                     r.joints[static_cast<size_t>(c * r.N)][static_cast<size_t>(j)] - plan.forward * stride;
+      worst = std::max(worst, d.norm());
+    }
+  EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
+}
+
+TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
+  const Animal a = GetParam();
+  ASSERT_TRUE(std::filesystem::exists(a.mesh)) << a.mesh << " missing: run scripts/setup.sh";
+  Built b = build(a);
+  const BakedGait r = generate_and_bake(b, Gait::Trot, 2, true);
+  const BodyPlan& plan = r.report.plan;
+  std::array<double, 4> lift_phase{};
+  for (LegId id : kLegs) {
+    const auto& leg = plan.leg(id);
+    const FootTrack f = foot_track(r, leg.foot(), plan.up, leg.length);
+    ASSERT_EQ(f.lift_offs.size(), 2u) << zoo::leg_long_name(id);
+    EXPECT_GE(f.max_lift, 0.03 * leg.length) << zoo::leg_long_name(id);
+    lift_phase[static_cast<size_t>(id)] = static_cast<double>(f.lift_offs[0]) / r.N;
+  }
+  auto circ = [](double d) { return std::min(d, 1 - d); };
+  EXPECT_LE(circ(phase_diff(lift_phase[0], lift_phase[3])), 0.05) << "LH with RF";
+  EXPECT_LE(circ(phase_diff(lift_phase[1], lift_phase[2])), 0.05) << "LF with RH";
+  EXPECT_NEAR(phase_diff(lift_phase[1], lift_phase[0]), 0.5, std::max(0.05, 1.0 / r.N)) << "pairs half a stride apart";
+
+  // In place: the body stays (root back where it was), frame N equals frame 0.
+  const Skeleton& s = b.rig.skeleton();
+  double worst = 0;
+  for (int j = 0; j < s.joint_count(); ++j)
+    worst = std::max(worst, (r.joints[static_cast<size_t>(r.N)][static_cast<size_t>(j)] - r.joints[0][static_cast<size_t>(j)]).norm());
+  EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
+  // Stance feet slide back at body speed: the foot's forward speed is -stride / N per frame in stance.
+  const auto& lh = plan.leg(LegId::LeftHind);
+  const FootTrack f = foot_track(r, lh.foot(), plan.up, lh.length);
+  for (size_t k = 2; k + 1 < f.stance.size(); ++k)
+    if (f.stance[k + 1] && f.stance[k] && f.stance[k - 1] && f.stance[k - 2]) {  // well inside a stance
+      const double v = (r.joints[k][static_cast<size_t>(lh.foot())] - r.joints[k - 1][static_cast<size_t>(lh.foot())]).dot(plan.forward);
+      EXPECT_NEAR(v, -r.report.stride / r.N, 0.05 * r.report.stride / r.N) << "frame " << k;
+    }
+}
+
+std::string param_name(const ::testing::TestParamInfo<Animal>& info) {
+  std::string n;
+  for (char c : info.param.label) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return n + "_" + std::to_string(info.index);
+}
+INSTANTIATE_TEST_SUITE_P(Zoo, GaitOnAnimal, ::testing::ValuesIn(animals()), param_name);
+
+TEST(Gait, EveryGaitBakesOnTheTestQuadruped) {
+  const Animal cow{"cow", zoo::test::zoo_mesh("cow"), std::string(ZOO_SOURCE_DIR) + "/examples/zoo/cow.txt"};
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  Built b = build(cow);
+  for (Gait g : zoo::all_gaits()) {
+    SCOPED_TRACE(zoo::gait_pattern(g).name);
+    const BakedGait r = generate_and_bake(b, g, 1, false);
+    for (LegId id : kLegs) {
+      const auto& leg = r.report.plan.leg(id);
+      const FootTrack f = foot_track(r, leg.foot(), r.report.plan.up, leg.length);
+      EXPECT_EQ(f.lift_offs.size(), 1u) << zoo::leg_long_name(id);
+      EXPECT_GE(f.max_lift, 0.03 * leg.length);
+    }
+  }
+}
+
+TEST(Gait, ParseAndOptionErrors) {
+  EXPECT_EQ(zoo::parse_gait("Gallop"), Gait::Gallop);
+  try {
+    zoo::parse_gait("moonwalk");
+    FAIL();
+  } catch (const zoo::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("walk, amble, trot, pace, canter, gallop, bound"), std::string::npos);
+  }
+  const Skeleton q = zoo::test::quadruped();
+  const BodyPlan p = zoo::identify_body_plan(q, Vec3::UnitZ());
+  zoo::GaitOptions o;
+  o.cycles = 0;
+  EXPECT_THROW(zoo::generate_gait(q, p, o), zoo::InvalidInput);
+  o.cycles = 1;
+  o.speed = 1e6;  // a cycle of less than one frame
+  EXPECT_THROW(zoo::generate_gait(q, p, o), zoo::InvalidInput);
+  o.speed = 0;
+  o.fps = -1;
+  EXPECT_THROW(zoo::generate_gait(q, p, o), zoo::InvalidInput);
+  o.fps = 24;
+  o.stride = NAN;
+  EXPECT_THROW(zoo::generate_gait(q, p, o), zoo::InvalidInput);
+  o.stride = 0.9;
+  zoo::GaitReport rep;
+  const zoo::AnimationClip clip = zoo::generate_gait(q, p, o, &rep);
+  EXPECT_DOUBLE_EQ(rep.stride, 0.9);
+  EXPECT_EQ(clip.last_frame - clip.first_frame + 1, rep.cycle_frames);
+  // A generated clip loops; the flag survives the project's JSON.
+  EXPECT_TRUE(clip.loop);
+  EXPECT_EQ(zoo::animation_from_json(nlohmann::json::parse(zoo::animation_to_json(clip).dump())), clip);
+  auto j = zoo::animation_to_json(clip);
+  j["loop"] = "yes";
+  EXPECT_THROW(zoo::animation_from_json(nlohmann::json::parse(j.dump())), zoo::ParseError);
+}
+
+}  // namespace
