@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Regenerates the animated zoo under examples/zoo/gaits/: every zoo quadruped that has a skeleton
+# (examples/zoo/NAME.txt) is rigged (`zooworld-cli rig`, bone-heat weights) and gets a generated walk
+# (`zooworld-cli gait`, 2 cycles, root motion); the big ones (cow, camel, elephant, bull) also a trot and a gallop.
+# Every project is exported to glTF (examples/zoo/gaits/exports/, not committed), checked by the Khronos
+# glTF-Validator (tools/node_modules) and imported in Blender headless (scripts/blender_import_check.py) when
+# node / blender are installed. The projects' .weights sidecars are not committed (they are recomputed on load,
+# or rebuilt here); the JSON projects are.
+#
+# The mesh unit is set so that the animal has its real height (the default speed of a gait follows from the
+# leg length in metres: docs/gaits.md).
+#
+# usage: scripts/make_zoo.sh [BUILD_DIR]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$here/build/release}"
+cli="$build/app/zooworld-cli"
+zoo="$here/examples/zoo"
+out="$zoo/gaits"
+exports="$out/exports"
+mkdir -p "$out" "$exports"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# name  up  real height in metres (ground to the top of the mesh)  gaits
+animals=(
+  "cow y 1.5 walk,trot,gallop"
+  "camel y 2.1 walk,trot,gallop"
+  "elephant y 3.2 walk,trot,gallop"
+  "bull y 1.7 walk,trot,gallop"
+  "bear y 0.45 walk"
+  "pig y 0.9 walk"
+  "elk y 2.3 walk"
+  "diplodocus y 6.0 walk"
+  "triceratops y 3.0 walk"
+)
+
+failures=0
+for entry in "${animals[@]}"; do
+  read -r name up height gaits <<<"$entry"
+  mesh="$zoo/meshes/$name.off"
+  skeleton="$zoo/$name.txt"
+  if [[ ! -f "$skeleton" ]]; then echo "skip      $name: no skeleton ($skeleton)"; continue; fi
+  if [[ ! -f "$mesh" ]]; then echo "skip      $name: no mesh ($mesh; run scripts/setup.sh)"; continue; fi
+  # Height of the mesh along its up axis, from `zooworld-cli info`'s bounding box.
+  axis=$([[ "$up" == z ]] && echo 3 || echo 2)
+  units=$("$cli" info "$mesh" | sed -n 's/^bounding box *\[\(.*\)\] \.\. \[\(.*\)\]/\1,\2/p' |
+          awk -F, -v a="$axis" '{ print $(a + 3) - $a }')
+  mpu=$(awk -v h="$height" -v u="$units" 'BEGIN { printf "%.6g", h / u }')
+  "$cli" rig "$mesh" --skeleton "$skeleton" --up "$up" --metres-per-unit "$mpu" -o "$tmp/$name.zoo" >/dev/null
+  bones=$(( $(grep -c . "$skeleton") - 2 ))
+  for g in ${gaits//,/ }; do
+    project="$out/${name}_$g.zoo"
+    "$cli" gait "$tmp/$name.zoo" --gait "$g" --cycles 2 -o "$project" | sed -n 's/^gait  */gait      '"$name"': /p;s/^note  */note      '"$name"': /p'
+    glb="$exports/${name}_$g.glb"
+    report=$("$cli" export "$project" -o "$glb")
+    frames=$(sed -n 's/.*(\([0-9]*\) frames.*/\1/p' <<<"$report")
+    fps=$(sed -n 's/.* at \([0-9.]*\) fps.*/\1/p' <<<"$report")
+    if command -v node >/dev/null && [[ -d "$here/tools/node_modules/gltf-validator" ]]; then
+      if node "$here/tests/interop/validate_gltf.mjs" "$glb" >"$tmp/validate.txt" 2>&1; then
+        echo "valid     $glb"
+      else
+        echo "INVALID   $glb"; cat "$tmp/validate.txt"; failures=$((failures + 1))
+      fi
+    fi
+    if command -v blender >/dev/null; then
+      if blender -b --factory-startup --python "$here/scripts/blender_import_check.py" -- "$glb" "$bones" "$frames" "$fps" \
+           >"$tmp/blender.txt" 2>&1 && grep -q "BLENDER_IMPORT_CHECK OK" "$tmp/blender.txt"; then
+        grep "BLENDER_IMPORT_CHECK OK" "$tmp/blender.txt" | sed 's/^BLENDER_IMPORT_CHECK OK /blender   /'
+      else
+        echo "BLENDER FAILED $glb"; grep -E "BLENDER_IMPORT_CHECK|Error" "$tmp/blender.txt" | tail -5; failures=$((failures + 1))
+      fi
+    fi
+  done
+done
+if (( failures > 0 )); then echo "$failures check(s) failed"; exit 1; fi
+echo "wrote the zoo's gait projects under examples/zoo/gaits/"
