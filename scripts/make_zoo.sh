@@ -10,7 +10,7 @@
 # The mesh unit is set so that the animal has its real height (the default speed of a gait follows from the
 # leg length in metres: docs/gaits.md).
 #
-# usage: scripts/make_zoo.sh [BUILD_DIR]
+# usage: scripts/make_zoo.sh [BUILD_DIR]      (ZOO_ANIMALS="cow bear" limits it to some animals)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build/release}"
@@ -28,7 +28,7 @@ animals=(
   "camel y 2.1 walk,trot,gallop"
   "elephant y 3.2 walk,trot,gallop"
   "bull y 1.7 walk,trot,gallop"
-  "bear y 0.45 walk"
+  "bear y 1.5 walk"
   "pig y 0.9 walk"
   "elk y 2.3 walk"
   "diplodocus y 6.0 walk"
@@ -38,6 +38,7 @@ animals=(
 failures=0
 for entry in "${animals[@]}"; do
   read -r name up height gaits <<<"$entry"
+  if [[ -n "${ZOO_ANIMALS:-}" && " $ZOO_ANIMALS " != *" $name "* ]]; then continue; fi
   mesh="$zoo/meshes/$name.off"
   skeleton="$zoo/$name.txt"
   if [[ ! -f "$skeleton" ]]; then echo "skip      $name: no skeleton ($skeleton)"; continue; fi

@@ -15,11 +15,17 @@
 
 namespace {
 
-/// The test quadruped (29 joints) with a snout tip: 30 joints.
+/// The test quadruped (26 joints) with a snout tip, two ears and a fourth tail joint: 30 joints.
 zoo::Skeleton skeleton30() {
   std::vector<zoo::Joint> j = zoo::test::quadruped().joints();
-  const int head = static_cast<int>(std::find_if(j.begin(), j.end(), [](const zoo::Joint& x) { return x.name == "snout"; }) - j.begin());
-  j.push_back({"snout.tip", j[static_cast<size_t>(head)].position + zoo::Vec3(0.15, 0, -0.05), head});
+  auto find = [&](const char* n) {
+    return static_cast<int>(std::find_if(j.begin(), j.end(), [&](const zoo::Joint& x) { return x.name == n; }) - j.begin());
+  };
+  const int snout = find("snout"), head = find("head"), tail = find("tail.3");
+  j.push_back({"snout.tip", j[static_cast<size_t>(snout)].position + zoo::Vec3(0.15, 0, -0.05), snout});
+  j.push_back({"ear.L", j[static_cast<size_t>(head)].position + zoo::Vec3(-0.05, 0.12, 0.1), head});
+  j.push_back({"ear.R", j[static_cast<size_t>(head)].position + zoo::Vec3(-0.05, -0.12, 0.1), head});
+  j.push_back({"tail.4", j[static_cast<size_t>(tail)].position + zoo::Vec3(-0.3, 0, -0.15), tail});
   return zoo::Skeleton(j);
 }
 

@@ -115,7 +115,7 @@ struct BakeOptions {
   /// Looping clips: settle passes over the loop until the pose after the last frame moves less than
   /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
   int loop_passes = 100;
-  double loop_tolerance = 1e-9;
+  double loop_tolerance = 1e-8;
 };
 
 struct BakedClip {
