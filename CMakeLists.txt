@@ -26,6 +26,12 @@ if(ZOO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   endif()
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ZooWarnings)
+
+# The version: project(VERSION) above, for C++ through a generated header (#include "zoo/version.h").
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/zoo/version.h @ONLY)
+
 if(ZOO_NATIVE)
   add_compile_options(-march=x86-64-v3)
 endif()
@@ -55,3 +61,6 @@ if(ZOO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+zoo_apply_warnings_everywhere()
+include(ZooInstall)

@@ -3,9 +3,8 @@ file(GLOB ZOO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c
 file(GLOB ZOO_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/zoo/*.h)
 add_library(zoo_core STATIC ${ZOO_CORE_SOURCES} ${ZOO_CORE_HEADERS})
 add_library(zoo::core ALIAS zoo_core)
-target_include_directories(zoo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(zoo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
 target_compile_features(zoo_core PUBLIC cxx_std_20)
-target_compile_options(zoo_core PRIVATE -Wall -Wextra -Wno-unused-parameter -Wno-restrict)
 # OpenMesh's CMake config exports OpenMeshCore; Assimp exports assimp::assimp.
 target_link_libraries(zoo_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json

@@ -72,3 +72,10 @@ endif()
 if(ZOO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Install and package: cmake --install into a temporary prefix and cpack -G DEB, then run what they installed.
+if(ZOO_BUILD_UI AND TARGET zooworld)
+  add_test(NAME install.prefix_and_deb
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+  set_tests_properties(install.prefix_and_deb PROPERTIES LABELS install TIMEOUT 600)
+endif()

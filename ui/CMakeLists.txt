@@ -14,13 +14,6 @@ add_library(zoo::ui ALIAS zoo_ui)
 set_target_properties(zoo_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(zoo_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(zoo_ui PUBLIC cxx_std_20)
-target_compile_options(zoo_ui PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_link_libraries(zoo_ui
   PUBLIC zoo::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_compile_definitions(zoo_ui PUBLIC QT_NO_KEYWORDS)
-
-# Desktop integration: the launcher entry and the scalable icon (`cmake --install`).
-include(GNUInstallDirs)
-install(FILES ${PROJECT_SOURCE_DIR}/resources/zooworld.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/zooworld.svg
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)

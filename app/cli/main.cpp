@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "zoo/error.h"
+#include "zoo/version.h"
 
 namespace zoo::cli {
 
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   if (args[0] == "--version") {
-    std::cout << "zooworld-cli 0.1.0\n";
+    std::cout << "zooworld-cli " ZOO_VERSION_STRING "\n";
     return 0;
   }
   auto& reg = zoo::cli::registry();

@@ -22,6 +22,7 @@
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_pose_engine.h"
 #include "zoo/project.h"
+#include "zoo/version.h"
 #include "zoo/ui/viewport.h"
 
 namespace {
@@ -135,7 +136,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("ZooWorld"));
   QApplication::setOrganizationName(QStringLiteral("ZooWorld"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QStringLiteral(ZOO_VERSION_STRING));
   QApplication::setDesktopFileName(QStringLiteral("zooworld"));
 
   QCommandLineParser args;

@@ -705,7 +705,7 @@ class CollectingImporter : public OpenMesh::IO::BaseImporter {
   }
   FH add_face(const VHandles& vs) override {
     for (const VH& v : vs) corners.push_back(v.idx());
-    start.push_back(corners.size());
+    start.push_back(static_cast<int>(corners.size()));
     return FH(static_cast<int>(start.size()) - 2);
   }
   size_t n_vertices() const override { return xyz.size() / 3; }

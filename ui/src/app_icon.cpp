@@ -26,7 +26,7 @@ QPixmap paint_icon(int size) {
   p.setBrush(tile);
   p.drawRoundedRect(QRectF(8, 8, 240, 240), 52, 52);
   QColor shadow("#0d2b4d");
-  shadow.setAlphaF(0.45);
+  shadow.setAlphaF(0.45f);
   p.setBrush(shadow);
   p.drawEllipse(QPointF(128, 206), 86, 10);
 
@@ -68,7 +68,7 @@ QPixmap paint_icon(int size) {
   p.setBrush(ink);
   p.drawEllipse(QPointF(194, 70), 4.5, 4.5);
   QColor bone = ink;
-  bone.setAlphaF(0.9);
+  bone.setAlphaF(0.9f);
   p.setPen(QPen(bone, 5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
   p.drawPolyline(QPolygonF({QPointF(72, 112), QPointF(104, 104), QPointF(136, 104), QPointF(166, 94), QPointF(190, 72)}));
   p.drawLine(QPointF(84, 118), QPointF(84, 196));

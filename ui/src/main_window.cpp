@@ -36,6 +36,7 @@
 
 #include "zoo/error.h"
 #include "zoo/export_project.h"
+#include "zoo/version.h"
 #include "zoo/mesh_io.h"
 #include "zoo/ui/app_icon.h"
 #include "zoo/ui/document.h"
@@ -673,7 +674,7 @@ bool MainWindow::open_mesh(const QString& path) {
   add_recent(QFileInfo(path).absoluteFilePath());
   statusBar()->showMessage(tr("Opened %1 (%2 vertices) in %3 s — import a skeleton with Ctrl+I")
                                .arg(QFileInfo(path).fileName(), QLocale().toString(doc_->mesh().vertex_count()))
-                               .arg(t.elapsed() / 1000.0, 0, 'f', 2),
+                               .arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2),
                            8000);
   return true;
 }
@@ -839,7 +840,7 @@ bool MainWindow::open_project(const QString& path) {
   last_dir_ = QFileInfo(path).absolutePath();
   add_recent(QFileInfo(path).absoluteFilePath());
   build_project_rig();
-  QString text = tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(t.elapsed() / 1000.0, 0, 'f', 2);
+  QString text = tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2);
   if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
   statusBar()->showMessage(text, 10000);
   return true;
@@ -1221,8 +1222,7 @@ void MainWindow::show_about() {
       tr("<h3>ZooWorld %1</h3>"
          "<p>Pose and animate animal meshes with skeleton-based As-Rigid-As-Possible deformation.</p>"
          "<p>Pose engine: %2<br>%3<br>Qt %4</p>")
-          .arg(QCoreApplication::applicationVersion().isEmpty() ? QStringLiteral("0.1.0")
-                                                                : QCoreApplication::applicationVersion(),
+          .arg(QStringLiteral(ZOO_VERSION_STRING),
                QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info(), QString::fromLatin1(qVersion())));
 }
 
