@@ -1,5 +1,6 @@
 #pragma once
-// Internal helpers of skeleton_io.cpp, pseudo_mesh.cpp and project.cpp: whole-file read and atomic write.
+// Internal helpers of the readers and writers (skeleton_io, pseudo_mesh, the project files): whole-file read
+// and atomic write.
 #include <atomic>
 #include <cerrno>
 #include <cstring>
