@@ -264,21 +264,43 @@ void fill_joints(const std::vector<std::array<int, 8>>& bone, const std::vector<
     }
 }
 
-tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const ProgressCallback& progress) {
-  const YUpMetres C = y_up_metres(s);
-  const std::size_t n = static_cast<std::size_t>(s.V.rows());
-  const int nb = s.bone_count(), nf = s.frame_count();
-  const std::string mesh_name = s.name.empty() ? std::string("mesh") : s.name;
-  const bool armature_node = root_bone_count(s) > 1;
-  const std::string armature_name = unique_armature_name(s, mesh_name);
-
+/// What the stages of build_model share: the scene in glTF's frame (Y-up, metres), the model being built and
+/// its one buffer, and the node layout (mesh node, [armature node], bone nodes).
+struct ModelBuild {
+  ModelBuild(const ExportScene& scene, const GltfOptions& options)
+      : s(scene),
+        o(options),
+        C(y_up_metres(scene)),
+        n(static_cast<std::size_t>(scene.V.rows())),
+        nb(scene.bone_count()),
+        nf(scene.frame_count()),
+        mesh_name(scene.name.empty() ? std::string("mesh") : scene.name),
+        armature_name(unique_armature_name(scene, mesh_name)),
+        armature_node(root_bone_count(scene) > 1),
+        B(m, n * 72 + static_cast<std::size_t>(scene.F.rows()) * 12 +
+                 static_cast<std::size_t>(nb) * (64 + static_cast<std::size_t>(nf) * 28) + 4 * nf + 64) {}
+  const ExportScene& s;
+  const GltfOptions& o;
+  const YUpMetres C;
+  const std::size_t n;  ///< vertices
+  const int nb, nf;     ///< bones, frames
+  const std::string mesh_name;
+  const std::string armature_name;
+  const bool armature_node;  ///< more than one root bone: a node above them
   tinygltf::Model m;
-  m.asset.version = "2.0";
-  m.asset.generator = "ZooWorld glTF exporter (tinygltf)";
-  BufferBuilder B(m, n * 72 + static_cast<std::size_t>(s.F.rows()) * 12 +
-                         static_cast<std::size_t>(nb) * (64 + static_cast<std::size_t>(nf) * 28) + 4 * nf + 64);
+  BufferBuilder B;
+  // add_nodes:
+  int mesh_node = 0, arm_node = -1, first_bone = 1, root_bone = -1;
+  std::vector<Eigen::Isometry3d> bind;  ///< per bone: the bind pose in glTF's frame
+  std::vector<Eigen::Vector4d> rest_q;  ///< per bone: the rest rotation (x, y, z, w), w >= 0
+};
 
-  // ---- vertices
+/// POSITION and NORMAL (given normals of zero length replaced by computed ones).
+void add_vertices(ModelBuild& mb, tinygltf::Primitive& prim, const ProgressCallback& progress) {
+  const ExportScene& s = mb.s;
+  const YUpMetres& C = mb.C;
+  BufferBuilder& B = mb.B;
+  const std::size_t n = mb.n;
   report_progress(progress, 0.05, "vertices");
   std::vector<float> pos(3 * n), nrm(3 * n);
   const Points computed = s.N.rows() == 0 ? vertex_normals(s.V, s.F) : Points();
@@ -300,16 +322,17 @@ tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const Pr
   }
   std::vector<double> lo, hi;
   float_bounds(pos.data(), n, 3, lo, hi);
-  tinygltf::Primitive prim;
-  prim.mode = TINYGLTF_MODE_TRIANGLES;
   prim.attributes["POSITION"] = B.accessor(B.view(pos, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
                                            TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, lo, hi);
   prim.attributes["NORMAL"] = B.accessor(B.view(nrm, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
                                          TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  pos = {};
-  nrm = {};
+}
 
-  // ---- indices: uint16 only while the primitive-restart value 65535 cannot occur
+/// The indices: uint16 only while the primitive-restart value 65535 cannot occur.
+void add_indices(ModelBuild& mb, tinygltf::Primitive& prim) {
+  const ExportScene& s = mb.s;
+  BufferBuilder& B = mb.B;
+  const std::size_t n = mb.n;
   const std::size_t ni = 3 * static_cast<std::size_t>(s.F.rows());
   if (n <= 65535) {
     std::vector<std::uint16_t> idx(ni);
@@ -322,8 +345,14 @@ tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const Pr
     prim.indices = B.accessor(B.view(idx, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER), 0,
                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, ni);
   }
+}
 
-  // ---- skin weights
+/// JOINTS_k / WEIGHTS_k sets of four (one or two), weights summing to 1 in float32 as the validator checks.
+void add_skin_weights(ModelBuild& mb, tinygltf::Primitive& prim, const ProgressCallback& progress) {
+  const ExportScene& s = mb.s;
+  BufferBuilder& B = mb.B;
+  const std::size_t n = mb.n;
+  const int nb = mb.nb;
   report_progress(progress, 0.25, "skin weights");
   int max_used = 1;
   for (Eigen::Index v = 0; v < s.V.rows(); ++v) {
@@ -367,26 +396,31 @@ tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const Pr
     prim.attributes["WEIGHTS_" + k] = B.accessor(B.view(w, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
                                                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n);
   }
-  bone = {};
-  weight = {};
-  tinygltf::Mesh mesh;
-  mesh.name = mesh_name;
-  mesh.primitives.push_back(std::move(prim));
-  m.meshes.push_back(std::move(mesh));
+}
 
-  // ---- nodes: mesh (no transform), [armature], bones
-  std::vector<Eigen::Isometry3d> bind(static_cast<std::size_t>(nb));
+/// The nodes (mesh without transform, [armature], bones with their rest locals) and the scene.
+void add_nodes(ModelBuild& mb) {
+  const ExportScene& s = mb.s;
+  const YUpMetres& C = mb.C;
+  tinygltf::Model& m = mb.m;
+  const int nb = mb.nb;
+  const bool armature_node = mb.armature_node;
+  const std::string& mesh_name = mb.mesh_name;
+  const std::string& armature_name = mb.armature_name;
+  std::vector<Eigen::Isometry3d>& bind = mb.bind;
+  bind.resize(static_cast<std::size_t>(nb));
   for (int b = 0; b < nb; ++b) bind[static_cast<std::size_t>(b)] = C.rigid(s.bones[static_cast<std::size_t>(b)].bind_global);
-  const int mesh_node = 0;
-  const int arm_node = armature_node ? 1 : -1;
-  const int first_bone = armature_node ? 2 : 1;
+  const int mesh_node = mb.mesh_node;
+  const int arm_node = mb.arm_node = armature_node ? 1 : -1;
+  const int first_bone = mb.first_bone = armature_node ? 2 : 1;
   m.nodes.resize(static_cast<std::size_t>(first_bone + nb));
   m.nodes[mesh_node].name = mesh_name;
   m.nodes[mesh_node].mesh = 0;
   m.nodes[mesh_node].skin = 0;
   if (armature_node) m.nodes[static_cast<std::size_t>(arm_node)].name = armature_name;
-  std::vector<Eigen::Vector4d> rest_q(static_cast<std::size_t>(nb));
-  int root_bone = -1;
+  std::vector<Eigen::Vector4d>& rest_q = mb.rest_q;
+  rest_q.resize(static_cast<std::size_t>(nb));
+  int& root_bone = mb.root_bone;
   for (int b = 0; b < nb; ++b) {
     tinygltf::Node& node = m.nodes[static_cast<std::size_t>(first_bone + b)];
     node.name = s.bones[static_cast<std::size_t>(b)].name;
@@ -408,8 +442,17 @@ tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const Pr
   scene.nodes = {mesh_node, armature_node ? arm_node : root_bone};
   m.scenes.push_back(std::move(scene));
   m.defaultScene = 0;
+}
 
-  // ---- skin: inverse bind matrices
+/// The skin: inverse bind matrices and the joints.
+void add_skin(ModelBuild& mb) {
+  tinygltf::Model& m = mb.m;
+  BufferBuilder& B = mb.B;
+  const int nb = mb.nb, first_bone = mb.first_bone;
+  const std::vector<Eigen::Isometry3d>& bind = mb.bind;
+  const std::string& armature_name = mb.armature_name;
+  const int arm_node = mb.arm_node, root_bone = mb.root_bone;
+  const bool armature_node = mb.armature_node;
   std::vector<float> ibm(16 * static_cast<std::size_t>(nb));
   for (int b = 0; b < nb; ++b) {
     Eigen::Matrix4d M = bind[static_cast<std::size_t>(b)].inverse().matrix();
@@ -423,14 +466,23 @@ tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const Pr
   for (int b = 0; b < nb; ++b) skin.joints.push_back(first_bone + b);
   skin.skeleton = armature_node ? arm_node : root_bone;
   m.skins.push_back(std::move(skin));
+}
 
-  // ---- animation: one key per frame, LINEAR
+/// The animation: one key per frame, LINEAR; translation and rotation (sign-continuous quaternions) per bone,
+/// and constant scale channels if asked.
+void add_animation(ModelBuild& mb, const ProgressCallback& progress) {
+  const ExportScene& s = mb.s;
+  const GltfOptions& o = mb.o;
+  const YUpMetres& C = mb.C;
+  BufferBuilder& B = mb.B;
+  const int nb = mb.nb, nf = mb.nf, first_bone = mb.first_bone;
+  std::vector<double> lo, hi;
   report_progress(progress, 0.45, "animation");
   std::vector<float> times(static_cast<std::size_t>(nf));
   for (int k = 0; k < nf; ++k) times[static_cast<std::size_t>(k)] = static_cast<float>(key_frame(s, o, k) / s.fps);
   const std::size_t nbf = static_cast<std::size_t>(nb) * static_cast<std::size_t>(nf);
   std::vector<float> trans(3 * nbf), rot(4 * nbf);
-  std::vector<Eigen::Vector4d> prev = rest_q;
+  std::vector<Eigen::Vector4d> prev = mb.rest_q;
   std::vector<Eigen::Isometry3d> g(static_cast<std::size_t>(nb));
   for (int k = 0; k < nf; ++k) {
     if (k % 32 == 0) report_progress(progress, 0.45 + 0.3 * k / nf, "animation");
@@ -478,10 +530,29 @@ tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const Pr
             B.accessor(rot_view, 16 * off, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, static_cast<std::size_t>(nf)));
     if (o.scale_channels) channel(first_bone + b, "scale", scale_acc);
   }
-  m.animations.push_back(std::move(anim));
+  mb.m.animations.push_back(std::move(anim));
+}
+
+tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const ProgressCallback& progress) {
+  ModelBuild mb(s, o);
+  tinygltf::Model& m = mb.m;
+  m.asset.version = "2.0";
+  m.asset.generator = "ZooWorld glTF exporter (tinygltf)";
+  tinygltf::Primitive prim;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  add_vertices(mb, prim, progress);
+  add_indices(mb, prim);
+  add_skin_weights(mb, prim, progress);
+  tinygltf::Mesh mesh;
+  mesh.name = mb.mesh_name;
+  mesh.primitives.push_back(std::move(prim));
+  m.meshes.push_back(std::move(mesh));
+  add_nodes(mb);
+  add_skin(mb);
+  add_animation(mb, progress);
   if (m.buffers[0].data.size() > kMaxBufferBytes)
     throw InvalidInput("glTF export: the buffer data exceeds 2 GiB");
-  return m;
+  return std::move(mb.m);
 }
 
 // tinygltf serialises with nlohmann::json, which throws on bad input; every failure becomes a zoo::Error.
