@@ -1,0 +1,71 @@
+#pragma once
+// Baking an animation clip (zoo/animation_clip.h): posing the rig frame after frame into per-frame bone
+// transforms (and, if asked, skinned surfaces), what the editor's playback, `zooworld-cli pose --frame N` and
+// every exporter use.
+//
+// bake(): the rig's handle set becomes its own handles plus every tracked handle, the pose is reset to rest
+// (the warm start forgotten) and the frames are posed one after the other from the clip's first frame (or
+// `first` if earlier): the first posed frame with BakeOptions::first_iterations ARAP iterations (from rest),
+// every later one with BakeOptions::iterations (20), warm-started from the previous frame. Frames before
+// `first` are posed but not returned, so frame N has the same pose whatever range is exported, and the same
+// inputs give the same bits.
+//
+// A looping clip (AnimationClip::loop, e.g. a generated walk cycle: frame last_frame + 1 continues into
+// first_frame, up to a translation with root motion) is baked in its periodic steady state: before the frames
+// are posed, the loop first_frame..last_frame is posed over and over (warm-started, BakeOptions::iterations per
+// frame) until the pose after last_frame repeats from one pass to the next (BakeOptions::loop_tolerance, at most
+// BakeOptions::loop_passes passes); then frame first_frame is posed from last_frame's pose, translated back by
+// the loop's shift when every track moves by the same vector from first_frame to last_frame + 1 (root motion:
+// Rig::translate_pose, exact since ARAP is translation-invariant). Without this, the iterative solve's memory
+// of the rest pose makes frame first_frame differ from frame last_frame + 1 (a seam).
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "zoo/animation_clip.h"
+#include "zoo/mesh.h"
+#include "zoo/progress.h"
+#include "zoo/rig.h"
+
+namespace zoo {
+
+/// The rig handle (pseudo-mesh vertex) of each track, in track order. InvalidInput naming the track when its
+/// joint is not in the rig's skeleton or its vertex is not in the pseudo mesh.
+std::vector<int> track_handle_vertices(const Rig& rig, const AnimationClip& clip);
+
+struct BakeOptions {
+  int iterations = 20;         ///< ARAP iterations per frame after the first (warm-started)
+  int first_iterations = 100;  ///< ARAP iterations of the first posed frame (from rest)
+  bool keep_surfaces = false;  ///< also return the skinned surface of every frame
+  /// Looping clips: settle passes over the loop until the pose after the last frame moves less than
+  /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
+  int loop_passes = 100;
+  double loop_tolerance = 1e-8;
+};
+
+struct BakedClip {
+  int first_frame = 0;  ///< frame number of frames[0]
+  double fps = 24.0;
+  /// frames[k][b]: bone b's rigid transform rest -> posed at frame first_frame + k (Rig::bone_transforms()).
+  std::vector<std::vector<Eigen::Isometry3d>> frames;
+  /// With keep_surfaces: #V by 3 skinned surface per frame (Rig::posed_surface()).
+  std::vector<Points> surfaces;
+  int frame_count() const { return static_cast<int>(frames.size()); }
+};
+
+/// Poses frames `first`..`last` of the clip (see the header comment). The rig is left at frame `last`, with
+/// the union handle set.
+/// @param[in,out] rig       posed; handles extended by the tracked ones
+/// @param[in]     clip      validated
+/// @param[in]     first     first frame returned (first <= last)
+/// @param[in]     last      last frame returned
+/// @param[in]     progress  once per posed frame; false cancels (Cancelled)
+/// Throws InvalidInput (invalid clip, unknown handle, first > last), Cancelled.
+BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const BakeOptions& options = {},
+               const ProgressCallback& progress = {});
+inline BakedClip bake(Rig& rig, const AnimationClip& clip, const BakeOptions& options = {},
+                      const ProgressCallback& progress = {}) {
+  return bake(rig, clip, clip.first_frame, clip.last_frame, options, progress);
+}
+
+}  // namespace zoo
