@@ -186,7 +186,7 @@ int run_pose(const std::vector<std::string>& argv) {
 
   PoseStats ps;
   if (by_frame) {  // the frame exactly as every export bakes it (zoo/animation.h)
-    const std::optional<AnimationClip> clip = project_animation(project, project_path);
+    const std::optional<AnimationClip>& clip = project.animation;
     if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
     const auto tb = std::chrono::steady_clock::now();
     bake(rig, *clip, frame, frame);

@@ -5,7 +5,6 @@
 
 #include "animation_clip_fault.h"
 #include "zoo/error.h"
-#include "zoo/project.h"
 
 namespace zoo {
 
@@ -131,16 +130,6 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
   const auto [ptr, msg] = detail::clip_fault(c);
   if (!msg.empty()) r.fail(pointer + ptr, msg);
   return c;
-}
-
-std::optional<AnimationClip> project_animation(const Project& project, const std::string& project_path) {
-  if (project.animation.is_null()) return std::nullopt;
-  return animation_from_json(project.animation, project_path, "/animation");
-}
-
-void set_project_animation(Project& project, const AnimationClip& clip) {
-  clip.validate();
-  project.animation = nlohmann::json::parse(animation_to_json(clip).dump());
 }
 
 }  // namespace zoo

@@ -131,7 +131,7 @@ ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up,
 ExportReport export_project_animation(const Project& project, const std::string& project_path,
                                       const ExportOptions& options, const ProgressCallback& progress) {
   const std::string where = project_path.empty() ? std::string("the project") : project_path;
-  std::optional<AnimationClip> clip = project_animation(project, project_path.empty() ? "project" : project_path);
+  const std::optional<AnimationClip>& clip = project.animation;
   if (!clip) throw InvalidInput(where + ": the project has no animation to export");
   check_export_options(options, *clip);  // before the rig: a wrong file name fails at once
 

@@ -8,6 +8,7 @@
 #include "json_reader.h"
 #include "project_files.h"
 #include "project_json.h"
+#include "zoo/animation_json.h"
 #include "zoo/error.h"
 
 namespace zoo::detail {
@@ -246,9 +247,10 @@ void read_handles(const Reader& r, const json& root, int pseudo_vertices, Projec
   }
 }
 
-/// The animation (kept verbatim) and the top-level keys this version does not know (kept for the next save).
+/// The animation clip (null: none) and the top-level keys this version does not know (kept for the next save).
 void read_animation_and_extra(const Reader& r, const json& root, Project& p) {
-  if (const json* a = r.optional(root, "animation")) p.animation = *a;
+  if (const json* a = r.optional(root, "animation"); a && !a->is_null())
+    p.animation = animation_from_json(*a, r.file(), "/animation");
   static const std::set<std::string> known = {"format", "version",  "mesh",      "up",   "metres_per_unit",
                                               "skeleton", "pseudo_mesh", "weights", "skinning", "arap",
                                               "handles", "animation"};

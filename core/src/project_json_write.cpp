@@ -7,6 +7,7 @@
 #include "json_writer.h"
 #include "project_files.h"
 #include "project_json.h"
+#include "zoo/animation_json.h"
 #include "zoo/error.h"
 
 namespace zoo {
@@ -85,6 +86,13 @@ void validate_for_save(const std::string& path, const Project& p) {
     if (hd.target && !hd.target->allFinite())
       throw InvalidInput(where + "handle " + std::to_string(k) + " has a non-finite target");
   }
+  if (p.animation) {
+    try {
+      p.animation->validate();
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(where + e.what());
+    }
+  }
   if (!p.extra.is_null() && !p.extra.is_object()) throw InvalidInput(where + "extra must be an object or null");
 }
 
@@ -145,7 +153,7 @@ std::string format_project_json(const std::string& path, const Project& p, std::
     handles.push_back(std::move(o));
   }
   j["handles"] = std::move(handles);
-  j["animation"] = ojson(p.animation);
+  j["animation"] = p.animation ? animation_to_json(*p.animation) : ojson(nullptr);
   if (p.extra.is_object())
     for (auto it = p.extra.begin(); it != p.extra.end(); ++it)
       if (!j.contains(it.key())) j[it.key()] = ojson(it.value());

@@ -51,14 +51,20 @@ PseudoMesh pseudo_mesh_from_project(const Project& p) {
 
 Rig rig_from_project(const Project& p, const ProgressCallback& progress, const RigFromProjectOptions& options,
                      RigFromProjectReport* report) {
+  const auto t = std::chrono::steady_clock::now();
+  Mesh surface = read_mesh(p.mesh_path);
+  const double read_ms = ms_since(t);
+  Rig rig = rig_from_project(p, std::move(surface), progress, options, report);
+  if (report) report->read_ms = read_ms;
+  return rig;
+}
+
+Rig rig_from_project(const Project& p, Mesh surface, const ProgressCallback& progress,
+                     const RigFromProjectOptions& options, RigFromProjectReport* report) {
   RigFromProjectReport local;
   RigFromProjectReport& rep = report ? *report : local;
   rep = RigFromProjectReport{};
   auto t = std::chrono::steady_clock::now();
-  Mesh surface = read_mesh(p.mesh_path);
-  rep.read_ms = ms_since(t);
-
-  t = std::chrono::steady_clock::now();
   const RigOptions ro = rig_options_from_project(p);
   PseudoMesh pm = pseudo_mesh_from_project(p);
   rep.pseudo_ms = ms_since(t);

@@ -307,4 +307,10 @@ ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eige
   return s;
 }
 
+bool rig_fits(const Rig& rig, const Mesh& surface, const Skeleton& skeleton) {
+  const Mesh& s = rig.surface();
+  return s.V.rows() == surface.V.rows() && s.F.rows() == surface.F.rows() && s.V == surface.V && s.F == surface.F &&
+         rig.skeleton() == skeleton;
+}
+
 }  // namespace zoo

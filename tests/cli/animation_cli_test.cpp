@@ -48,7 +48,7 @@ struct CowProject {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     Project p = load_project(project);
     clip = cow_clip(p.skeleton);
-    set_project_animation(p, clip);
+    p.animation = clip;
     save_project(project, p);
   }
 };
@@ -72,7 +72,7 @@ TEST(ExportCli, PoseFrameEqualsTheBakedFrameAndTheSequence) {
   // The core's bake of the same project, in process.
   const Project p = load_project(c.project);
   Rig rig = rig_from_project(p);
-  const BakedClip baked = bake(rig, *project_animation(p), {.keep_surfaces = true});
+  const BakedClip baked = bake(rig, *p.animation, {.keep_surfaces = true});
   ASSERT_EQ(baked.frame_count(), 12);
   const double tol = 1e-5 * diagonal(baked.surfaces[6]);
   EXPECT_LT((posed.V - baked.surfaces[6]).cwiseAbs().maxCoeff(), tol);
@@ -117,13 +117,13 @@ TEST(ExportCli, BadInputIsAMessageAndNoFile) {
   EXPECT_NE(r.err.find("--frame"), std::string::npos) << r.err;
   // A track naming a joint the skeleton lacks.
   Project p = load_project(c.project);
-  p.animation["tracks"][0]["joint"] = "hoof.L";
+  p.animation->tracks[0].joint = "hoof.L";
   save_project(c.project, p);
   r = run_cli("export " + c.project + " -o " + c.dir.file("x.glb"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("joint 'hoof.L' is not in the rig's skeleton"), std::string::npos) << r.err;
   // No animation at all.
-  p.animation = nullptr;
+  p.animation.reset();
   save_project(c.project, p);
   r = run_cli("export " + c.project + " -o " + c.dir.file("x.glb"));
   EXPECT_EQ(r.exit_code, 1);
@@ -137,7 +137,7 @@ TEST(ExportCli, BearWalkExampleExportsToValidGlbAndFbx) {
   test::TempDir dir;
   const std::string project = source("examples/zoo/bear_walk.zoo");
   ASSERT_TRUE(fs::exists(project));
-  const AnimationClip clip = *project_animation(load_project(project), project);
+  const AnimationClip clip = *load_project(project).animation;
   EXPECT_EQ(clip.fps, 24);
   EXPECT_EQ(clip.frame_count(), 24);
   for (const char* j : {"foot.L", "foot.R", "hand.L", "hand.R", "pelvis", "head"}) EXPECT_NE(clip.find_joint(j), nullptr) << j;

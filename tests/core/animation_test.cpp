@@ -107,10 +107,7 @@ TEST(AnimationJson, RoundTripIsExact) {
   const std::string text = animation_to_json(c).dump();
   const AnimationClip back = animation_from_json(nlohmann::json::parse(text));
   EXPECT_EQ(back, c);
-  Project p;
-  set_project_animation(p, c);
-  EXPECT_EQ(*project_animation(p), c);
-  EXPECT_FALSE(project_animation(Project{}).has_value());
+  EXPECT_FALSE(Project{}.animation.has_value());  // a project has no clip until one is set (or loaded)
 }
 
 std::string json_error(const std::string& text) {

@@ -54,7 +54,7 @@ struct TubeProject {
     write_mesh(mesh, m);
     Rig rig = Rig::build(read_mesh(mesh), tube_skeleton());
     Project p = project_from_rig(rig, mesh, UpAxis::Z, 0.01);
-    if (animation) set_project_animation(p, tube_clip());
+    if (animation) p.animation = tube_clip();
     save_project(path, p);
     project = load_project(path);
   }
@@ -119,7 +119,7 @@ TEST(ExportProject, IsTheBakeOfTheProjectsRig) {
   export_project_animation(tp.project, tp.path, o);
   // By hand: the project's rig, baked, as a scene, as glb bytes.
   Rig rig = rig_from_project(tp.project);
-  const AnimationClip clip = *project_animation(tp.project);
+  const AnimationClip clip = *tp.project.animation;
   const BakedClip baked = bake(rig, clip);
   const ExportScene scene = make_export_scene(rig, baked.frames, clip.fps, 0, UpAxis::Z, 0.01, "tube", false);
   EXPECT_TRUE(test::read_file(o.path) == glb_bytes(scene)) << "export_project_animation differs from bake + write";

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "test_support.h"
+#include "zoo/animation_clip.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"
@@ -66,11 +67,18 @@ Project full_project(const Fixture& f) {
   p.handles.push_back({"kopf-ü", -1, Vec3(0.3, 0.1, 1.8)});
   p.handles.push_back({"starting point", -1, std::nullopt});
   p.handles.push_back({"", 9, Vec3(0.1, 0.2, 0.3)});
-  p.animation = nlohmann::json::parse(R"({"fps": 24, "range": [0, 48], "tracks": [
-      {"handle": 0, "keys": [{"frame": 0, "target": [0, 0, 1.9], "interpolation": "smooth"},
-                             {"frame": 24, "target": [0.3, 0.1, 1.8], "interpolation": "linear"}]}],
+  AnimationClip clip;
+  clip.fps = 30;
+  clip.first_frame = -2;
+  clip.last_frame = 48;
+  clip.tracks.push_back({"kopf-ü", -1, {{0, Vec3(0, 0, 1.9), Interpolation::Smooth},
+                                        {24, Vec3(0.3, 0.1, 1.8), Interpolation::Linear},
+                                        {36.5, Vec3(0.1, 1.0 / 3.0, -1e-17), Interpolation::Constant}}});
+  clip.tracks.push_back({"", 9, {{2.5, Vec3(0.1, 0.2, 0.3), Interpolation::Linear}}});
+  clip.tracks.push_back({"side", -1, {}});
+  p.animation = clip;
+  p.extra = nlohmann::json::parse(R"({"editor": {"camera": [1, 2, 3], "selected": "side"},
       "note": "grüße \u2603", "nothing": null, "flag": true, "big": 12345678901234, "tiny": 1e-300})");
-  p.extra = nlohmann::json::parse(R"({"editor": {"camera": [1, 2, 3], "selected": "side"}})");
   return p;
 }
 
@@ -138,10 +146,11 @@ TEST(Project, RoundTripKeepsEveryField) {
   const Project q = load_project(f.project_path, {}, &rep);
   EXPECT_TRUE(rep.warnings.empty()) << rep.warnings.front();
   expect_same_project(p, q);
-  // The animation blob survives load -> save -> load unchanged (numbers, unicode, null, nesting).
-  EXPECT_EQ(q.animation["note"], "grüße \u2603");
-  EXPECT_EQ(q.animation["big"].get<long long>(), 12345678901234);
-  EXPECT_EQ(q.animation["tiny"].get<double>(), 1e-300);
+  // Unknown keys survive load -> save -> load unchanged (numbers, unicode, null, nesting).
+  EXPECT_EQ(q.extra["note"], "grüße \u2603");
+  EXPECT_EQ(q.extra["big"].get<long long>(), 12345678901234);
+  EXPECT_EQ(q.extra["tiny"].get<double>(), 1e-300);
+  EXPECT_TRUE(q.extra.contains("nothing") && q.extra["nothing"].is_null());
   // Stable: saving what was loaded writes the identical bytes.
   const std::string first = read_file(f.project_path);
   save_project(f.project_path, q);
@@ -164,6 +173,10 @@ TEST(Project, FileIsVersionedReadableJson) {
   EXPECT_EQ(j["weights"]["cache"], "tube.zoo.weights");
   EXPECT_EQ(j["handles"][2]["pseudo_vertex"], 9);
   EXPECT_EQ(j["editor"]["selected"], "side");  // unknown keys kept
+  EXPECT_EQ(j["animation"]["fps"], 30);         // the clip in its JSON form (zoo/animation_json.h)
+  EXPECT_EQ(j["animation"]["tracks"][0]["joint"], "kopf-ü");
+  EXPECT_EQ(j["animation"]["tracks"][1]["pseudo_vertex"], 9);
+  EXPECT_EQ(j["animation"]["tracks"][0]["keys"][1]["interpolation"], "linear");
   // One joint per line: human-readable.
   EXPECT_NE(text.find("{\"name\": \"spine.001\", \"position\": [0.0, 0.0, 0.7], \"parent\": \"starting point\"}"),
             std::string::npos)
@@ -177,7 +190,8 @@ TEST(Project, DefaultsRoundTrip) {
   const Project q = load_project(f.project_path);
   expect_same_project(p, q);
   EXPECT_EQ(nlohmann::json::parse(read_file(f.project_path))["pseudo_mesh"]["delta"], "auto");
-  EXPECT_TRUE(q.animation.is_null());
+  EXPECT_FALSE(q.animation.has_value());
+  EXPECT_TRUE(nlohmann::json::parse(read_file(f.project_path))["animation"].is_null());
 }
 
 TEST(Project, MeshPathIsStoredRelativeToTheProjectFolder) {
@@ -270,7 +284,7 @@ Project second_project(const Fixture& f) {
   P(4, 0) = 0.15;  // the side joint moved
   Rig r = Rig::build(read_mesh(f.mesh_path), f.rig.skeleton().with_positions(P));
   Project p = project_from_rig(r, f.mesh_path);
-  p.animation = {{"second", true}};
+  p.animation = AnimationClip{};
   return p;
 }
 
@@ -288,7 +302,7 @@ TEST(ProjectAtomicSave, CrashBeforeAnyRenameChangesNothing) {
     } else {
       // Same weights as on disk: the sidecar is not rewritten, the JSON rename "crashes".
       Project a2 = a;
-      a2.animation = {{"changed", 1}};
+      a2.animation->fps = 25;
       EXPECT_THROW(save_project(f.project_path, a2), IoError);
     }
     set_project_save_hook_for_testing({});
@@ -353,6 +367,20 @@ TEST(ProjectAtomicSave, UnwritableSidecarLeavesThePreviousProject) {
   EXPECT_THROW(save_project((f.dir.path() / "nope" / "x.zoo").string(), full_project(f)), IoError);
 }
 
+TEST(ProjectAtomicSave, InvalidClipIsRefusedBeforeWriting) {
+  Fixture f;
+  Project p = full_project(f);
+  p.animation->tracks[0].keys[1].frame = 0;  // two keys at frame 0
+  try {
+    save_project(f.project_path, p);
+    ADD_FAILURE() << "saved an invalid clip";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("/tracks/0/keys/1/frame"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(f.project_path));
+  EXPECT_FALSE(fs::exists(weights_sidecar_path(f.project_path)));
+}
+
 TEST(ProjectAtomicSave, NonUtf8NameIsRefusedBeforeWriting) {
   Fixture f;
   Project p = full_project(f);
@@ -401,6 +429,16 @@ TEST_F(BadFiles, WrongTypeNamesTheJsonPath) {
             path + ": /handles/0/target: expected an array of 3 numbers, found [0,\"x\",0]");
   EXPECT_EQ(error_after([](auto& j) { j["pseudo_mesh"]["delta"] = "big"; }),
             path + ": /pseudo_mesh/delta: expected a positive number or \"auto\", found \"big\"");
+}
+
+TEST_F(BadFiles, BadAnimationNamesTheJsonPath) {
+  EXPECT_EQ(error_after([](auto& j) { j["animation"]["fps"] = "x"; }),
+            path + ": /animation/fps: expected a number, found \"x\"");
+  EXPECT_EQ(error_after([](auto& j) { j["animation"]["tracks"][0]["keys"][1]["position"] = {1, 2}; }),
+            path + ": /animation/tracks/0/keys/1/position: expected an array of 3 numbers, found [1,2]");
+  EXPECT_EQ(error_after([](auto& j) { j["animation"]["tracks"][2]["joint"] = "kopf-ü"; }),
+            path + ": /animation/tracks/2: a second track for joint 'kopf-ü'");
+  EXPECT_EQ(error_after([](auto& j) { j["animation"] = {1}; }), path + ": /animation: expected an object, found [1]");
 }
 
 TEST_F(BadFiles, MissingFieldsAndBadReferences) {

@@ -73,7 +73,7 @@ struct PillarProject {
     write_mesh(mesh, m);
     Rig rig = Rig::build(read_mesh(mesh), test::pillar_skeleton());
     Project p = project_from_rig(rig, mesh, UpAxis::Z, 0.01);
-    if (with_animation) set_project_animation(p, pillar_clip(p.skeleton));
+    if (with_animation) p.animation = pillar_clip(p.skeleton);
     save_project(project, p);
   }
 };

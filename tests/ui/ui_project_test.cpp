@@ -8,12 +8,15 @@
 #include <QFile>
 #include <QSignalSpy>
 #include <QUndoStack>
+#include <algorithm>
 #include <filesystem>
 
 #include "ui_test_support.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
+#include "zoo/mesh_io.h"
+#include "zoo/project.h"
 #include "zoo/ui/rig_pose_engine.h"
 
 namespace zoo::ui {
@@ -98,6 +101,42 @@ TEST(Project, SaveAsThenOpenGivesBackSkeletonHandlesAndPose) {
   EXPECT_LT(max_distance(again.doc()->posed_vertices(), posed), 1e-6);
   EXPECT_GT(max_distance(again.doc()->posed_vertices(), again.doc()->mesh().V), 0.05);
   EXPECT_TRUE(again.errors.isEmpty()) << again.errors.join("\n").toStdString();
+}
+
+// A handle on a pseudo vertex that is no joint centre (the CLI and other tools write them; the editor does
+// not show them yet) survives opening and saving the project in the editor.
+TEST(Project, PseudoVertexHandlesSurviveOpenAndSave) {
+  zoo::test::TempDir dir;
+  const std::string mesh = dir.file("pillar.off");
+  write_mesh(mesh, test::pillar_mesh());
+  const Rig rig = Rig::build(read_mesh(mesh), test::pillar_skeleton());
+  Project p = project_from_rig(rig, mesh, UpAxis::Z);
+  const int pv = p.skeleton.joint_count() + 3;
+  p.handles.push_back({p.skeleton.joint(0).name, -1, std::nullopt});
+  p.handles.push_back({"", pv, Vec3(0.05, -0.02, 1.4)});
+  const std::string path = dir.file("pillar.zoo"), again = dir.file("again.zoo");
+  save_project(path, p);
+
+  Document doc;
+  std::vector<std::string> warnings;
+  doc.open_project_file(QString::fromStdString(path), &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings.front().find("pseudo-mesh vertex " + std::to_string(pv)), std::string::npos) << warnings.front();
+  doc.save_project_file(QString::fromStdString(again));
+  const Project q = load_project(again);
+  const auto it = std::find_if(q.handles.begin(), q.handles.end(), [&](const ProjectHandle& h) { return h.joint.empty(); });
+  ASSERT_NE(it, q.handles.end()) << "the pseudo-vertex handle was dropped on save";
+  EXPECT_EQ(*it, p.handles[1]);
+  EXPECT_EQ(q.handles.size(), 2u);
+  EXPECT_EQ(q.handles.front().joint, p.skeleton.joint(0).name);
+
+  // With another skeleton the vertex numbering is another one: the handle goes with the old skeleton.
+  Points P = doc.skeleton().positions();
+  P(1, 0) += 0.05;
+  doc.set_skeleton(doc.skeleton().with_positions(P));
+  doc.save_project_file(QString::fromStdString(again));
+  const Project r = load_project(again);
+  EXPECT_TRUE(std::none_of(r.handles.begin(), r.handles.end(), [](const ProjectHandle& h) { return h.joint.empty(); }));
 }
 
 TEST(Project, ABrokenProjectShowsTheProblemAndChangesNothing) {

@@ -115,8 +115,8 @@ TEST(RigPoseEngine, WithoutARigItFollowsTheHandlesAndAStaleRigIsDropped) {
   std::shared_ptr<Rig> rig = engine->shared_rig();
   // Another skeleton (a moved joint): the rig no longer fits and is not used.
   Skeleton other = doc.skeleton().with_positions(doc.skeleton().positions() * 0.99);
-  EXPECT_TRUE(rig_matches(*rig, doc.mesh(), doc.skeleton()));
-  EXPECT_FALSE(rig_matches(*rig, doc.mesh(), other));
+  EXPECT_TRUE(rig_fits(*rig, doc.mesh(), doc.skeleton()));
+  EXPECT_FALSE(rig_fits(*rig, doc.mesh(), other));
 
   Document plain;  // default engine: no rig until one is installed
   plain.reset_to_mesh(test::pillar_mesh(), QString(), UpAxis::Z);
@@ -162,7 +162,7 @@ TEST(RigBuilder, BuildsOffTheGuiThreadWhileTheEventLoopRuns) {
   EXPECT_GT(ticks, 0);  // the GUI thread's timer kept firing during the build
   auto rig = finished.front().front().value<std::shared_ptr<Rig>>();
   ASSERT_NE(rig, nullptr);
-  EXPECT_TRUE(rig_matches(*rig, cow, sk));
+  EXPECT_TRUE(rig_fits(*rig, cow, sk));
   std::printf("[ rig ] cow rig built in %.2f s off the GUI thread; %d timer ticks meanwhile, %lld progress reports\n",
               finished.front().at(1).toDouble(), ticks, static_cast<long long>(progress.count()));
 }
@@ -188,7 +188,7 @@ TEST(RigBuilder, CancelStopsTheBuildAndANewerStartWins) {
   QApplication::processEvents();
   ASSERT_EQ(finished.count(), 1);
   EXPECT_EQ(cancelled.count(), 1);  // only the explicit cancel: the superseded build stays silent
-  EXPECT_TRUE(rig_matches(*finished.front().front().value<std::shared_ptr<Rig>>(), cow, smaller));
+  EXPECT_TRUE(rig_fits(*finished.front().front().value<std::shared_ptr<Rig>>(), cow, smaller));
 
   // A skeleton the core refuses (no bone) fails with a message instead of crashing.
   QSignalSpy failed(&b, &RigBuilder::failed);

@@ -302,7 +302,7 @@ TEST(Animation, TheClipIsSavedInTheProjectAndReadBack) {
   doc.save_project_file(path);
   EXPECT_FALSE(doc.is_modified());
   // The core reads the same clip from the file (what the CLI and the exporters use).
-  const std::optional<AnimationClip> core_clip = project_animation(load_project(path.toStdString()));
+  const std::optional<AnimationClip> core_clip = load_project(path.toStdString()).animation;
   ASSERT_TRUE(core_clip.has_value());
   EXPECT_EQ(*core_clip, clip);
 
@@ -568,7 +568,7 @@ TEST(Animation, AFrameAtRestIsThePoseBakeGivesOnTheSameRig) {
   // What the CLI does: the saved project's rig (its cached weights), bake() of that frame.
   Project p = doc.to_project(engine->rig());
   Rig rig = rig_from_project(p);
-  const std::optional<AnimationClip> clip = project_animation(p);
+  const std::optional<AnimationClip> clip = p.animation;
   ASSERT_TRUE(clip.has_value());
   BakeOptions bo;
   bo.keep_surfaces = true;

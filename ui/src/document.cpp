@@ -125,15 +125,14 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   for (const ProjectHandle& h : p.handles) {
     if (h.joint.empty()) {
       report.warnings.push_back(path.toStdString() + ": a handle on pseudo-mesh vertex " +
-                                std::to_string(h.pseudo_vertex) + " is not shown by the editor yet (ignored)");
+                                std::to_string(h.pseudo_vertex) + " is not shown by the editor yet (kept as saved)");
       continue;
     }
     const int j = p.skeleton.find(h.joint);
     if (j < 0) continue;  // load_project already refused unknown joints
     targets[j] = h.target ? *h.target : p.skeleton.joint(j).position;
   }
-  // The animation (ParseError naming the JSON pointer; nothing changed yet).
-  std::optional<AnimationClip> clip = project_animation(p, path.toStdString());
+  std::optional<AnimationClip> clip = p.animation;  // load_project validated it
   if (warnings) *warnings = report.warnings;
 
   // One reset: the engine is rebuilt and the views told once, with the project's data in place.
@@ -161,8 +160,7 @@ Project Document::to_project(const Rig* rig) const {
   if (rig && rig_matches_document(*rig)) {
     update_project_from_rig(p, *rig);
   } else {
-    if (p.skeleton.joint_count() != skeleton_->joint_count() ||
-        skeleton_fingerprint_hash(p.skeleton) != skeleton_fingerprint_hash(*skeleton_)) {
+    if (p.skeleton != *skeleton_) {
       p.bone_delta.clear();  // per-bone settings and hand edits belonged to the other skeleton
       p.pseudo_offsets.clear();
     }
@@ -183,21 +181,13 @@ Project Document::to_project(const Rig* rig) const {
     if ((target - skeleton_->joint(j).position).norm() > 0) h.target = target;
     p.handles.push_back(std::move(h));
   }
-  set_project_animation(p, clip_);
+  keep_pseudo_vertex_handles(p);
+  clip_.validate();
+  p.animation = clip_;
   return p;
 }
 
-bool Document::rig_matches_document(const Rig& rig) const {
-  if (!skeleton_) return false;
-  const Skeleton& k = rig.skeleton();
-  if (rig.surface().V.rows() != mesh_.V.rows() || rig.surface().V != mesh_.V || rig.surface().F != mesh_.F) return false;
-  if (k.joint_count() != skeleton_->joint_count()) return false;
-  for (int j = 0; j < k.joint_count(); ++j)
-    if (k.joint(j).name != skeleton_->joint(j).name || k.joint(j).parent != skeleton_->joint(j).parent ||
-        k.joint(j).position != skeleton_->joint(j).position)
-      return false;
-  return true;
-}
+bool Document::rig_matches_document(const Rig& rig) const { return skeleton_ && rig_fits(rig, mesh_, *skeleton_); }
 
 void Document::write_project_copy(const QString& path, const Rig* rig) const {
   save_project(path.toStdString(), to_project(rig));
@@ -615,6 +605,24 @@ void Document::change_pseudo_edits(PseudoEdits edits, const QString& text, int m
 void Document::apply_pseudo_edits(const PseudoEdits& edits, bool notify) {
   pseudo_ = edits;
   if (notify) Q_EMIT pseudoEditsChanged();
+}
+
+void Document::keep_pseudo_vertex_handles(Project& p) const {
+  // Handles on pseudo-mesh vertices other than joint centres are not shown by the editor yet; they stay as the
+  // opened project has them while the pseudo mesh they number has the same layout (same skeleton, same
+  // vertex and triangle numbering), else they are dropped with the other pseudo-mesh data of that skeleton.
+  if (!project_ || !skeleton_ || project_->skeleton != *skeleton_) return;
+  bool any = false;
+  for (const ProjectHandle& h : project_->handles) any = any || h.joint.empty();
+  if (!any) return;
+  try {
+    const Triangles saved = pseudo_mesh_from_project(*project_).mesh.F, now = pseudo_mesh_from_project(p).mesh.F;
+    if (saved.rows() != now.rows() || saved != now) return;
+  } catch (const InvalidInput&) {
+    return;
+  }
+  for (const ProjectHandle& h : project_->handles)
+    if (h.joint.empty()) p.handles.push_back(h);
 }
 
 Project Document::rig_project() const {

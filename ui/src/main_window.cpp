@@ -134,7 +134,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(rig_builder_, &RigBuilder::finished, this, [this](std::shared_ptr<Rig> rig, double seconds) {
     // Installed only if it still fits the document (a newer edit starts a newer build anyway).
     // A custom engine somebody installed (a test, a plug-in) is left alone.
-    if (!rig || !doc_->has_skeleton() || !rig_matches(*rig, doc_->mesh(), doc_->skeleton()) ||
+    if (!rig || !doc_->has_skeleton() || !rig_fits(*rig, doc_->mesh(), doc_->skeleton()) ||
         !dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) {
       on_rig_stopped(QString());
       return;
@@ -889,7 +889,7 @@ bool MainWindow::export_animation_dialog() {
   std::optional<AnimationClip> clip;
   try {
     const Project p = doc_->to_project(current_rig());
-    clip = project_animation(p, doc_->project_path().toStdString());
+    clip = p.animation;
   } catch (const std::exception& e) {
     show_error(tr("Cannot export"), QString::fromStdString(e.what()));
     return false;
@@ -927,7 +927,7 @@ bool MainWindow::start_export(const ExportOptions& options) {
     // The project as it would be saved now: skeleton, handles, the animation, and the rig in use's weights
     // (so the worker rebuilds the rig from them without bone heat).
     p = doc_->to_project(current_rig());
-    const std::optional<AnimationClip> clip = project_animation(p, doc_->project_path().toStdString());
+    const std::optional<AnimationClip>& clip = p.animation;
     if (!clip || !has_keys(*clip)) {
       show_error(tr("Nothing to export"),
                  tr("The document has no animation to export: no key on the timeline.\nKey a pose first (I keys "
@@ -1063,7 +1063,7 @@ void MainWindow::set_recovery_handler(std::function<bool(const QString& text)> h
 
 bool MainWindow::has_rig() const {
   const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
-  return e && e->has_rig() && doc_->has_skeleton() && rig_matches(*e->rig(), doc_->mesh(), doc_->skeleton());
+  return e && e->has_rig() && doc_->has_skeleton() && rig_fits(*e->rig(), doc_->mesh(), doc_->skeleton());
 }
 
 void MainWindow::build_rig(bool force) {
@@ -1077,8 +1077,10 @@ void MainWindow::build_rig(bool force) {
   // project's cached weights while they still fit); Rebuild Rig (force) computes the weights again.
   Project p = doc_->rig_project();
   if (force) p.weights.reset();
+  // zoo::rig_from_project with the document's mesh in memory (no file read; a pseudo-mesh edit keeps the
+  // rig and its weights instead: Rig::set_pseudo_mesh).
   rig_builder_->start_job([p = std::move(p), mesh = doc_->mesh()](const ProgressCallback& cb) {
-    return build_rig_for_project(p, mesh, cb);
+    return rig_from_project(p, mesh, cb);
   });
   rig_progress_->setValue(0);
   rig_progress_->show();

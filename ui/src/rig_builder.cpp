@@ -12,18 +12,6 @@
 
 namespace zoo::ui {
 
-// ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
-Rig build_rig_for_project(const Project& project, const Mesh& mesh, const ProgressCallback& progress) {
-  const RigOptions options = rig_options_from_project(project);
-  PseudoMesh pseudo = pseudo_mesh_from_project(project);
-  SkinWeights weights;
-  if (project.weights && stale_weights_reason(project, mesh).empty())
-    weights = project.weights->weights;
-  else
-    weights = compute_bone_heat_weights(mesh, project.skeleton, options.weights, progress);
-  return Rig::assemble(mesh, project.skeleton, std::move(pseudo), std::move(weights), options);
-}
-
 struct RigBuilder::Job {
   std::atomic<bool> cancel{false};
   int generation = 0;

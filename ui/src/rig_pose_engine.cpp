@@ -6,19 +6,6 @@
 
 namespace zoo::ui {
 
-bool rig_matches(const Rig& rig, const Mesh& mesh, const Skeleton& skeleton) {
-  const Mesh& s = rig.surface();
-  if (s.V.rows() != mesh.V.rows() || s.F.rows() != mesh.F.rows()) return false;
-  if (s.V != mesh.V || s.F != mesh.F) return false;
-  const Skeleton& k = rig.skeleton();
-  if (k.joint_count() != skeleton.joint_count()) return false;
-  for (int j = 0; j < k.joint_count(); ++j) {
-    const Joint &a = k.joint(j), &b = skeleton.joint(j);
-    if (a.name != b.name || a.parent != b.parent || a.position != b.position) return false;
-  }
-  return true;
-}
-
 RigPoseEngine::RigPoseEngine(std::shared_ptr<Rig> rig, bool build_in_rebuild, RigOptions options)
     : rig_(std::move(rig)), build_in_rebuild_(build_in_rebuild), options_(std::move(options)) {}
 
@@ -30,7 +17,7 @@ void RigPoseEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, const Pr
   no_rig_.rebuild(mesh, skeleton);
   handle_joints_.clear();
   rig_stats_ = {};
-  if (rig_ && (!skeleton || !rig_matches(*rig_, mesh, *skeleton))) rig_.reset();
+  if (rig_ && (!skeleton || !rig_fits(*rig_, mesh, *skeleton))) rig_.reset();
   if (!rig_ && build_in_rebuild_ && skeleton && skeleton->bone_count() > 0 && mesh.vertex_count() > 0)
     rig_ = std::make_shared<Rig>(Rig::build(mesh, *skeleton, options_, progress));
   if (rig_) {

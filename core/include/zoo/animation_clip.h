@@ -14,7 +14,18 @@
 // no track (or a track with no key) stays where it is: its position when baking starts (the rig's current
 // handle target: the saved pose, or rest).
 //
-// Its JSON form is zoo/animation_json.h; posing it frame by frame is zoo/animation_bake.h.
+// The clip is a field of zoo::Project (Project::animation), read and written with the project file; its JSON
+// form is zoo/animation_json.h; posing it frame by frame is zoo/animation_bake.h. AnimationTrack::evaluate is
+// the one place a value between keys is computed (the editor, bake() and so every exporter call it).
+//
+// Extending the model (new data must round-trip and be validated in one place each):
+//   a per-key field (e.g. Bézier handles, a rotation value)  AnimationKey, its JSON in animation_json.cpp
+//                                                             (reader and writer), its checks in clip_fault
+//   a per-track setting (e.g. extrapolation), a channel      AnimationTrack, the same three places, and
+//     (e.g. rotation keys beside position keys)              evaluate() (or a sibling for the new channel)
+//   a new interpolation                                      Interpolation, interpolation_name, the JSON
+//                                                             names, and evaluate()'s switch
+// Generated keys (a gait, an import) are ordinary keys written with AnimationTrack::set_key.
 #include <optional>
 #include <string>
 #include <vector>

@@ -8,14 +8,11 @@
 // "interpolation" is "constant" | "linear" | "smooth" (default "smooth"); frames are numbers (fractional allowed).
 #include <nlohmann/json.hpp>
 
-#include <optional>
 #include <string>
 
 #include "zoo/animation_clip.h"
 
 namespace zoo {
-
-struct Project;
 
 /// The clip as the project's "animation" JSON object (fixed key order).
 nlohmann::ordered_json animation_to_json(const AnimationClip& clip);
@@ -26,10 +23,5 @@ nlohmann::ordered_json animation_to_json(const AnimationClip& clip);
 /// @param[in] pointer  JSON pointer of `j` in its file ("/animation")
 AnimationClip animation_from_json(const nlohmann::json& j, const std::string& source = "animation",
                                   const std::string& pointer = "/animation");
-
-/// The project's clip, or nullopt when it has none (animation null). ParseError as animation_from_json.
-std::optional<AnimationClip> project_animation(const Project& project, const std::string& project_path = "project");
-/// Stores the clip in project.animation (validated first).
-void set_project_animation(Project& project, const AnimationClip& clip);
 
 }  // namespace zoo

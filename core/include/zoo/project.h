@@ -6,7 +6,7 @@
 //                      printed with a fixed key order: mesh path (relative to the project's folder), up axis,
 //                      metres per unit, skeleton (joints by name with parent names), pseudo-mesh parameters
 //                      (δ, per-bone δ by bone name) and hand edits (per pseudo-vertex offsets), how the weights
-//                      were made, skinning method, ARAP settings, handles, the animation (kept verbatim).
+//                      were made, skinning method, ARAP settings, handles, the animation clip.
 //   bear.zoo.weights   binary cache of the skin weights: magic, version, #V, #bones, K, a fingerprint of what
 //                      they were computed for (hash of the surface's positions and triangles, hash of the
 //                      skeleton, hash of the weight settings), then bone indices and weights, then a checksum.
@@ -30,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "zoo/animation_clip.h"
 #include "zoo/arap_solver.h"
 #include "zoo/bone_heat.h"
 #include "zoo/mesh.h"
@@ -104,8 +105,9 @@ struct Project {
   ArapEnergy arap_energy = ArapEnergy::SpokesAndRims;
   std::vector<ProjectHandle> handles;                    ///< in the rig's handle order
 
-  /// The animation (the timeline issue defines it), kept verbatim; null when there is none.
-  nlohmann::json animation;
+  /// The animation (zoo/animation_clip.h; "animation" in the file, zoo/animation_json.h); absent when there is
+  /// none (null in the file).
+  std::optional<AnimationClip> animation;
   /// Top-level keys this version does not know, kept verbatim so that load -> save loses nothing (an object
   /// or null).
   nlohmann::json extra;
@@ -205,13 +207,18 @@ struct RigFromProjectReport {
 
 /// The rig of a project: reads the mesh, builds the pseudo mesh with the stored parameters and hand edits,
 /// uses the cached weights if their fingerprint matches (else bone heat, see options), assembles the rig,
-/// sets the handles and, if targets are saved, poses it there.
+/// sets the handles and, if targets are saved, poses it there. The one way from a project to a rig (the CLI,
+/// the exporters and the editor's rig builder).
 /// @param[in]  project   a loaded (or built) project
 /// @param[in]  progress  reported while weights are computed; returning false cancels (Cancelled)
 /// @param[out] report    optional: whether weights were recomputed, timings
 /// @throws errors of read_mesh, InvalidInput (stale weights with recompute_stale_weights false, parts that do
 ///         not fit), Cancelled
 Rig rig_from_project(const Project& project, const ProgressCallback& progress = {},
+                     const RigFromProjectOptions& options = {}, RigFromProjectReport* report = nullptr);
+/// Same, for the project's surface already in memory (project.mesh_path is not read; report->read_ms = 0).
+/// @param[in] surface  the mesh the project is about (the cached weights are used only if they fit it)
+Rig rig_from_project(const Project& project, Mesh surface, const ProgressCallback& progress = {},
                      const RigFromProjectOptions& options = {}, RigFromProjectReport* report = nullptr);
 
 /// A project holding a rig: mesh_path (made absolute), up axis, unit, then update_project_from_rig.

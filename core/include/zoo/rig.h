@@ -133,6 +133,10 @@ class Rig {
   PoseStats pose_impl(const Points& targets, int iterations, bool skin_surface);
 };
 
+/// True if `rig` was built for exactly this surface (positions bit for bit, triangles) and skeleton
+/// (Skeleton::operator==): the one "does this rig still fit" check of the CLI and the editor.
+bool rig_fits(const Rig& rig, const Mesh& surface, const Skeleton& skeleton);
+
 /// The ExportScene of a rig with the given per-frame bone transforms (rest → posed, one vector per frame):
 /// bones named after their child joints, bind frames, global frames per frame, baked vertices (skinned
 /// exactly as the rig skins). The rig's up axis and unit are given by the caller (project settings).

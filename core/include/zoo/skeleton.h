@@ -15,6 +15,7 @@ struct Joint {
   std::string name;
   Vec3 position = Vec3::Zero();  ///< rest position, in mesh coordinates
   int parent = -1;               ///< index into Skeleton::joints(), -1 for the root
+  bool operator==(const Joint&) const = default;  ///< name, position (bit for bit) and parent
 };
 
 struct Bone {
@@ -55,6 +56,9 @@ class Skeleton {
   double scale() const;
   /// Length of bone b at rest.
   double bone_length(int b) const;
+
+  /// The same joints in the same order (names, positions bit for bit, parents); bones and the rest follow.
+  bool operator==(const Skeleton& other) const { return joints_ == other.joints_; }
 
  private:
   std::vector<Joint> joints_;

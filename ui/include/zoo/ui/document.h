@@ -349,6 +349,8 @@ class Document : public QObject {
   void skeletonDragFinished();
 
  private:
+  /// to_project's part for the opened project's handles on non-joint pseudo vertices: appended to p.handles.
+  void keep_pseudo_vertex_handles(Project& p) const;
   /// Tracked handles take the clip's values at the current frame; then a solve (see set_current_frame).
   void pose_frame(bool exact);
   /// Tracked handles' targets := the clip's values at the current frame (no signal).

@@ -19,14 +19,6 @@ class QThread;
 
 namespace zoo::ui {
 
-// ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
-/// The rig of `project` (Document::rig_project(): settings, skeleton, pseudo edits) for `mesh`, without
-/// reading any file: pseudo mesh from the project's δ, per-bone δ and hand edits (pseudo_mesh_from_project),
-/// options from rig_options_from_project, and the project's cached weights if they are still valid for
-/// `mesh`, else bone heat (progress reported, cancellable). Throws InvalidInput / Cancelled. (A pseudo-mesh
-/// edit keeps the rig and its weights: Rig::set_pseudo_mesh.)
-Rig build_rig_for_project(const Project& project, const Mesh& mesh, const ProgressCallback& progress = {});
-
 class RigBuilder : public QObject {
   Q_OBJECT
 

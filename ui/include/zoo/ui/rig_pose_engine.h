@@ -67,8 +67,4 @@ class RigPoseEngine final : public PoseEngine {
   void sync_handles(const HandleTargets& targets);
 };
 
-/// True if `rig` was built for exactly this mesh (positions and triangles) and skeleton (names, parents,
-/// positions).
-bool rig_matches(const Rig& rig, const Mesh& mesh, const Skeleton& skeleton);
-
 }  // namespace zoo::ui
