@@ -17,6 +17,7 @@
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
+#include "zoo/util.h"
 
 namespace zoo::cli {
 namespace {
@@ -25,15 +26,6 @@ const char* kUsage =
     "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] [--fix JOINT ...] "
     "[--iterations N] -o OUT.(obj|off|ply) [--stats]\n"
     "       zooworld-cli pose PROJECT --frame N -o OUT.(obj|off|ply) [--stats]";
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -51,10 +43,10 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 int find_joint(const Skeleton& sk, const std::string& name, const std::string& option, const std::string& project) {
   const int j = sk.find(name);
   if (j >= 0) return j;
-  const std::string ln = lower(name);
+  const std::string ln = ascii_lower(name);
   std::vector<std::pair<size_t, std::string>> scored;
   for (const Joint& jt : sk.joints()) {
-    const std::string lj = lower(jt.name);
+    const std::string lj = ascii_lower(jt.name);
     size_t d = edit_distance(ln, lj);
     if (!ln.empty() && (lj.find(ln) != std::string::npos || ln.find(lj) != std::string::npos)) d = std::min<size_t>(d, 1);
     scored.emplace_back(d, jt.name);

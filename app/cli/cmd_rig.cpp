@@ -17,6 +17,7 @@
 #include "zoo/pseudo_mesh.h"
 #include "zoo/rig.h"
 #include "zoo/skeleton_io.h"
+#include "zoo/util.h"
 
 namespace zoo::cli {
 namespace {
@@ -30,10 +31,6 @@ bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) return std::filesystem::equivalent(a, b, ec);
   return std::filesystem::absolute(a).lexically_normal() == std::filesystem::absolute(b).lexically_normal();
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 int run_rig(const std::vector<std::string>& argv) {
@@ -60,8 +57,7 @@ int run_rig(const std::vector<std::string>& argv) {
     throw InvalidInput("option --influences: " + std::to_string(opt.weights.influences) + " is out of range (1.." +
                        std::to_string(kMaxInfluences) + ")");
   opt.skinning = parse_skinning_method(args.get_or("skinning", "lbs"));
-  std::string up_name = args.get_or("up", "y");
-  std::transform(up_name.begin(), up_name.end(), up_name.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string up_name = ascii_lower(args.get_or("up", "y"));
   if (up_name != "y" && up_name != "z") throw InvalidInput("option --up: '" + *args.get("up") + "' is not one of y, z");
   const UpAxis up = up_name == "y" ? UpAxis::Y : UpAxis::Z;
   const double metres = args.number("metres-per-unit", 1.0);

@@ -6,18 +6,12 @@
 #include <string>
 
 #include "animation_clip_fault.h"
+#include "enum_names.h"
 #include "zoo/error.h"
 
 namespace zoo {
 
-const char* interpolation_name(Interpolation i) {
-  switch (i) {
-    case Interpolation::Constant: return "constant";
-    case Interpolation::Linear: return "linear";
-    case Interpolation::Smooth: return "smooth";
-  }
-  return "smooth";
-}
+const char* interpolation_name(Interpolation i) { return detail::enum_name(detail::kInterpolationNames, i); }
 
 // ---- tracks ---------------------------------------------------------------------------------------------
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "animation_clip_fault.h"
+#include "enum_names.h"
 #include "zoo/error.h"
 
 namespace zoo {
@@ -110,14 +111,11 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
         for (int c3 = 0; c3 < 3; ++c3) key.position[c3] = r.number(p[c3], kp + "/position/" + std::to_string(c3));
         if (auto ji = jk.find("interpolation"); ji != jk.end()) {
           const std::string name = ji->is_string() ? ji->get<std::string>() : "";
-          if (name == "constant")
-            key.interpolation = Interpolation::Constant;
-          else if (name == "linear")
-            key.interpolation = Interpolation::Linear;
-          else if (name == "smooth")
-            key.interpolation = Interpolation::Smooth;
-          else
-            r.fail(kp + "/interpolation", "expected \"constant\", \"linear\" or \"smooth\", found " + type_of(*ji));
+          const std::optional<Interpolation> i = detail::enum_value(detail::kInterpolationNames, name);
+          if (!i)
+            r.fail(kp + "/interpolation",
+                   "expected " + detail::enum_names(detail::kInterpolationNames) + ", found " + type_of(*ji));
+          key.interpolation = *i;
         }
         for (auto m = jk.begin(); m != jk.end(); ++m)
           if (m.key() != "frame" && m.key() != "position" && m.key() != "interpolation")

@@ -11,6 +11,7 @@
 
 #include "zoo/error.h"
 #include "zoo/supernodal_ldlt.h"
+#include "zoo/util.h"
 #include "simd4.h"
 
 namespace zoo {
@@ -195,13 +196,6 @@ struct ArapSolver::Impl {
   void global_step(Points& P);
   void check_constraints(const std::vector<int>& c) const;
 };
-
-namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOptions& o) {
   opt = o;

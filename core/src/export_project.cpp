@@ -12,14 +12,11 @@
 #include "zoo/mesh_sequence_export.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Progress of a stage mapped into [lo, hi] of the whole (empty stays empty, so no work is done for it).
 ProgressCallback sub_progress(const ProgressCallback& cb, double lo, double hi) {

@@ -16,6 +16,7 @@
 
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
+#include "zoo/util.h"
 
 namespace zoo::fbx {
 
@@ -485,13 +486,7 @@ FbxDocument parse_fbx_binary(std::string_view bytes, const std::string& source) 
 }
 
 FbxDocument read_fbx_binary(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": read error");
-  const std::string bytes = ss.str();
-  return parse_fbx_binary(bytes, path);
+  return parse_fbx_binary(read_file_bytes(path, "FBX file"), path);
 }
 
 // ------------------------------------------------------------------------------------------------ dump

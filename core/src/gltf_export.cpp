@@ -16,6 +16,7 @@
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
 #include "zoo/mesh.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
@@ -25,11 +26,6 @@ namespace {
 // in turn) and must be 1 within 2e-7 per non-zero weight.
 constexpr double kValidatorWeightTolerance = 2e-7;
 constexpr std::size_t kMaxBufferBytes = static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool valid_utf8(const std::string& s) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
@@ -608,7 +604,7 @@ std::string glb_bytes(const ExportScene& scene, const GltfOptions& options, cons
 void write_gltf(const std::string& path, const ExportScene& scene, const GltfOptions& options,
                 const ProgressCallback& progress) {
   const std::filesystem::path p(path);
-  const std::string ext = lower(p.extension().string());
+  const std::string ext = ascii_lower(p.extension().string());
   if (ext == ".glb") {
     const std::string bytes = glb_bytes(scene, options, progress);
     report_progress(progress, 0.95, "writing");

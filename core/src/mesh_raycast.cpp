@@ -47,7 +47,7 @@ MeshRayCaster::MeshRayCaster(const Mesh& mesh) : impl_(std::make_unique<Impl>())
   validate_mesh(mesh, "ray caster mesh");
   impl_->mesh = mesh;
   const Vec3 lo = mesh.V.colwise().minCoeff().transpose(), hi = mesh.V.colwise().maxCoeff().transpose();
-  impl_->diag = std::max((hi - lo).norm(), 1e-12);
+  impl_->diag = std::max(bounding_box_diagonal(mesh.V), 1e-12);
   impl_->scene = std::make_unique<detail::EmbreeScene>(impl_->mesh.V, impl_->mesh.F, 0.5 * (lo + hi));
   if (!impl_->scene->ok()) impl_->scene.reset();
 }

@@ -8,6 +8,7 @@
 
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
@@ -45,8 +46,7 @@ Target target_of(const std::string& pattern_or_dir, const std::string& scene_nam
   std::error_code ec;
   if (folder_syntax || fs::is_directory(p, ec)) {
     const std::string ext = o.extension;
-    std::string e = ext;
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::string e = ascii_lower(ext);
     if (!e.empty() && e[0] == '.') e.erase(0, 1);
     if (!supported(e))
       throw InvalidInput("mesh sequence: format '" + ext + "' is not one of obj, ply, off");

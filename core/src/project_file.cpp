@@ -9,6 +9,7 @@
 #include "weights_sidecar.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
@@ -56,7 +57,7 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
 }  // namespace
 
 Project load_project(const std::string& path, const ProjectLoadOptions& options, ProjectLoadReport* report) {
-  const std::string text = detail::read_whole_file(path, "project");
+  const std::string text = read_file_bytes(path, "project");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(path, 0, "empty file, not a ZooWorld project");
   const nlohmann::json root = detail::parse_json_file_text(path, text);
   detail::ProjectJson pj = detail::project_from_json(root, path, options);
@@ -84,7 +85,7 @@ void save_project(const std::string& path, const Project& p) {
     std::error_code ec;
     if (fs::is_regular_file(sp, ec) && fs::file_size(sp, ec) == sidecar.size()) {
       try {
-        same = detail::read_whole_file(sp, "weights cache") == sidecar;
+        same = read_file_bytes(sp, "weights cache") == sidecar;
       } catch (const Error&) {
         same = false;
       }

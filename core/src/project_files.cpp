@@ -1,6 +1,5 @@
 #include "project_files.h"
 
-#include "text_file_util.h"
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
@@ -22,12 +21,6 @@ void call_project_save_hook(std::string_view step) {
 
 void write_with_save_hook(const std::string& path, std::string_view data, std::string_view step) {
   write_file_durably(path, data, [step] { call_project_save_hook(step); });
-}
-
-std::string read_whole_file(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw IoError(path + ": cannot read " + what + ": it is a folder");
-  return read_text_file(path, what);  // binary-safe: the weights sidecar is read with it too
 }
 
 std::string relative_to(const fs::path& file, const fs::path& dir) {

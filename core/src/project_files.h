@@ -1,6 +1,6 @@
 #pragma once
 // Internal: the file side shared by the project's JSON and its weights sidecar: the save hook for tests, the
-// durable write through it, whole-file reads, and paths relative to the project's folder.
+// durable write through it, and paths relative to the project's folder.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -14,8 +14,6 @@ std::function<void(std::string_view)>& project_save_hook();
 void call_project_save_hook(std::string_view step);
 /// The project's durable write (zoo/atomic_file.h), with the test hook called as `step` before the rename.
 void write_with_save_hook(const std::string& path, std::string_view data, std::string_view step);
-/// The whole file (binary-safe); IoError naming the file, also when it is a folder.
-std::string read_whole_file(const std::string& path, const std::string& what);
 /// Relative path of `file` seen from `dir` (both made absolute lexically), generic separators.
 std::string relative_to(const std::filesystem::path& file, const std::filesystem::path& dir);
 /// The folder of a project file, absolute.

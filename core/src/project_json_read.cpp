@@ -5,6 +5,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "enum_names.h"
 #include "json_reader.h"
 #include "project_files.h"
 #include "project_json.h"
@@ -18,6 +19,15 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 using Reader = JsonReader;
+
+/// A string naming a value of an enum's table (docs/project_format.md), else "expected \"a\" or \"b\"".
+template <class E, std::size_t N>
+E read_enum(const Reader& r, const json& v, const std::string& ptr, const EnumName<E> (&table)[N]) {
+  const std::string expected = enum_names(table);
+  const std::optional<E> e = enum_value(table, r.string(v, ptr, expected.c_str()));
+  if (!e) r.fail(ptr, "expected " + expected + ", found " + found(v));
+  return *e;
+}
 
 void read_format(const Reader& r, const json& root) {
   if (!root.is_object()) r.fail("", "expected a ZooWorld project (a JSON object), found " + found(root));
@@ -49,14 +59,9 @@ void read_mesh_path(const Reader& r, const json& root, const std::string& path, 
 }
 
 void read_units(const Reader& r, const json& root, Project& p) {
-  const json& up_json = r.field(root, "", "up");
-  const std::string up = r.string(up_json, "/up", "\"Y\" or \"Z\"");
-  if (up == "Y" || up == "y")
-    p.up = UpAxis::Y;
-  else if (up == "Z" || up == "z")
-    p.up = UpAxis::Z;
-  else
-    r.fail("/up", "expected \"Y\" or \"Z\", found " + found(up_json));
+  const json& up = r.field(root, "", "up");
+  const bool lower = up.is_string() && (up == "y" || up == "z");  // accepted too (hand-written files)
+  p.up = read_enum(r, lower ? json(up == "y" ? "Y" : "Z") : up, "/up", kUpAxisNames);
   p.metres_per_unit = r.positive(r.field(root, "", "metres_per_unit"), "/metres_per_unit");
 }
 
@@ -156,14 +161,7 @@ int check_pseudo_mesh(const Reader& r, const json& root, const Project& p) {
 void read_weight_settings(const Reader& r, const json& root, ProjectJson& out) {
   Project& p = out.project;
   const json& w = r.object(r.field(root, "", "weights"), "/weights");
-  const json& src_json = r.field(w, "/weights", "source");
-  const std::string src = r.string(src_json, "/weights/source", "\"bone-heat\" or \"imported\"");
-  if (src == "bone-heat")
-    p.weights_source = WeightsSource::BoneHeat;
-  else if (src == "imported")
-    p.weights_source = WeightsSource::Imported;
-  else
-    r.fail("/weights/source", "expected \"bone-heat\" or \"imported\", found " + found(src_json));
+  p.weights_source = read_enum(r, r.field(w, "/weights", "source"), "/weights/source", kWeightsSourceNames);
   p.bone_heat.influences =
       static_cast<int>(r.integer(r.field(w, "/weights", "influences"), "/weights/influences", 1, kMaxInfluences));
   if (const json* x = r.optional(w, "min_weight")) {
@@ -187,27 +185,12 @@ void read_weight_settings(const Reader& r, const json& root, ProjectJson& out) {
 }
 
 void read_posing_settings(const Reader& r, const json& root, Project& p) {
-  const json& s = r.field(root, "", "skinning");
-  const std::string m = r.string(s, "/skinning", "\"lbs\" or \"dqs\"");
-  if (m == "lbs")
-    p.skinning = SkinningMethod::Linear;
-  else if (m == "dqs")
-    p.skinning = SkinningMethod::DualQuaternion;
-  else
-    r.fail("/skinning", "expected \"lbs\" or \"dqs\", found " + found(s));
+  p.skinning = read_enum(r, r.field(root, "", "skinning"), "/skinning", kSkinningMethodNames);
   if (const json* a = r.optional(root, "arap")) {
     r.object(*a, "/arap");
     if (const json* it = r.optional(*a, "iterations"))
       p.iterations = static_cast<int>(r.integer(*it, "/arap/iterations", 0, 1000000));
-    if (const json* e = r.optional(*a, "energy")) {
-      const std::string en = r.string(*e, "/arap/energy", "\"spokes\" or \"spokes-and-rims\"");
-      if (en == "spokes")
-        p.arap_energy = ArapEnergy::Spokes;
-      else if (en == "spokes-and-rims")
-        p.arap_energy = ArapEnergy::SpokesAndRims;
-      else
-        r.fail("/arap/energy", "expected \"spokes\" or \"spokes-and-rims\", found " + found(*e));
-    }
+    if (const json* e = r.optional(*a, "energy")) p.arap_energy = read_enum(r, *e, "/arap/energy", kArapEnergyNames);
   }
 }
 

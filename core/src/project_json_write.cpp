@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "enum_names.h"
 #include "fnv_hash.h"
 #include "json_writer.h"
 #include "project_files.h"
@@ -21,17 +22,17 @@ using detail::vec3_json;
 
 namespace detail {
 
-const char* weights_source_name(WeightsSource s) { return s == WeightsSource::BoneHeat ? "bone-heat" : "imported"; }
-const char* arap_energy_name(ArapEnergy e) { return e == ArapEnergy::Spokes ? "spokes" : "spokes-and-rims"; }
+const char* weights_source_name(WeightsSource s) { return enum_name(kWeightsSourceNames, s); }
+const char* arap_energy_name(ArapEnergy e) { return enum_name(kArapEnergyNames, e); }
 
 }  // namespace detail
 
-const char* up_axis_name(UpAxis up) { return up == UpAxis::Y ? "Y" : "Z"; }
+const char* up_axis_name(UpAxis up) { return detail::enum_name(detail::kUpAxisNames, up); }
 
 SkinningMethod parse_skinning_method(std::string_view name) {
-  if (name == "lbs") return SkinningMethod::Linear;
-  if (name == "dqs") return SkinningMethod::DualQuaternion;
-  throw InvalidInput("skinning method '" + std::string(name) + "' is not one of lbs, dqs");
+  if (const auto m = detail::enum_value(detail::kSkinningMethodNames, name)) return *m;
+  throw InvalidInput("skinning method '" + std::string(name) + "' is not one of " +
+                     detail::enum_names(detail::kSkinningMethodNames, false));
 }
 
 namespace {

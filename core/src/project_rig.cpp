@@ -6,16 +6,13 @@
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 

@@ -7,14 +7,9 @@
 
 #include "zoo/error.h"
 #include "zoo/rigid_fit.h"
+#include "zoo/util.h"
 
 namespace zoo {
-
-namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 struct Rig::Impl {
   Mesh surface;

@@ -82,4 +82,20 @@ double Skeleton::bone_length(int b) const {
   return (joints_[B.child_joint].position - joints_[B.parent_joint].position).norm();
 }
 
+int joint_far_outside(const Skeleton& skeleton, const Points& V, double* distance, double* diagonal) {
+  if (V.rows() == 0) return -1;
+  const Eigen::RowVector3d lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff();
+  const double diag = bounding_box_diagonal(V);
+  if (diagonal) *diagonal = diag;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Eigen::RowVector3d p = skeleton.joint(j).position.transpose();
+    const double outside = (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+    if (outside > diag) {
+      if (distance) *distance = outside;
+      return j;
+    }
+  }
+  return -1;
+}
+
 }  // namespace zoo

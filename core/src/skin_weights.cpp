@@ -12,6 +12,7 @@
 
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
@@ -156,12 +157,7 @@ SkinWeights read_attachment(const std::string& path, int vertex_count, int bone_
                             double min_weight) {
   check_influences(influences, path);
   if (vertex_count < 0) throw InvalidInput(path + ": negative vertex count");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": read failed");
-  const std::string text = ss.str();
+  const std::string text = read_file_bytes(path, "weights file");
 
   SkinWeights out;
   out.influences = influences;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "enum_names.h"
 #include "zoo/error.h"
 
 namespace zoo {
@@ -139,7 +140,7 @@ void run_kernel(SkinningMethod method, int K, int n, const S* P, const S* N, con
 
 }  // namespace
 
-const char* skinning_method_name(SkinningMethod m) { return m == SkinningMethod::Linear ? "lbs" : "dqs"; }
+const char* skinning_method_name(SkinningMethod m) { return detail::enum_name(detail::kSkinningMethodNames, m); }
 
 Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const Points* rest_normals,
                  SkinningMethod method)

@@ -13,18 +13,12 @@
 
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
+#include "zoo/util.h"
 
 namespace zoo::detail {
 
-/// Whole content of a file; IoError "PATH: cannot open WHAT (reason)".
-inline std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": cannot read " + what);
-  return ss.str();
-}
+/// Whole content of a file (zoo::read_file_bytes); IoError "PATH: cannot open WHAT (reason)".
+inline std::string read_text_file(const std::string& path, const std::string& what) { return read_file_bytes(path, what); }
 
 /// Writes `content` to a temporary file beside `path` and renames it onto `path` once complete, so a failed
 /// write never leaves a half-written file and an existing file stays intact. IoError on failure.

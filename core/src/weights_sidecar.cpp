@@ -9,6 +9,7 @@
 #include "weights_sidecar.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
@@ -130,7 +131,7 @@ std::uint64_t write_weights_sidecar(const std::string& path, const CachedWeights
 }
 
 CachedWeights read_weights_sidecar(const std::string& path, std::uint64_t* checksum) {
-  return parse_sidecar(path, detail::read_whole_file(path, "weights cache"), checksum);
+  return parse_sidecar(path, read_file_bytes(path, "weights cache"), checksum);
 }
 
 }  // namespace zoo

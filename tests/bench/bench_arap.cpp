@@ -12,8 +12,8 @@
 #include <memory>
 
 #include "bench_meshes.h"
-#include "deform_scenarios.h"
-#include "test_skeletons.h"
+#include "support/deform_scenarios.h"
+#include "support/test_skeletons.h"
 #include "zoo/arap_solver.h"
 #include "zoo/deformation_metrics.h"
 #include "zoo/primitives.h"

@@ -1,7 +1,7 @@
 #pragma once
 // The scene the exporter benchmarks write (issue 5 / 6 targets: 120 frames of a ~50k-vertex, ~28-bone rig in
 // <= 1 s): a 50 050-vertex, 100 096-triangle tube with a 28-bone chain and a 120-frame clip, built once per process.
-#include "export_test_scenes.h"
+#include "support/export_test_scenes.h"
 
 namespace zoo::bench {
 

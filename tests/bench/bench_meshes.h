@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "support/zoo_meshes.h"
 #include "zoo/mesh.h"
 #include "zoo/mesh_io.h"
 
@@ -15,7 +16,7 @@ namespace zoo::bench {
 inline const Mesh& zoo_mesh(const std::string& name) {
   static std::map<std::string, Mesh> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, read_mesh(std::string(ZOO_ZOO_MESH_DIR) + "/" + name + ".off")).first;
+  if (it == cache.end()) it = cache.emplace(name, read_mesh(test::zoo_mesh(name))).first;
   return it->second;
 }
 

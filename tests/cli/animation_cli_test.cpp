@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/animation.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"

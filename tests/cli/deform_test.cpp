@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "deform_scenarios.h"
-#include "test_support.h"
+#include "support/deform_scenarios.h"
+#include "support/test_support.h"
 #include "zoo/constraints_io.h"
 #include "zoo/mesh_io.h"
 

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/mesh_io.h"
 #include "zoo/pseudo_mesh.h"
 #include "zoo/skeleton_io.h"

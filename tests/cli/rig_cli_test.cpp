@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"
 #include "zoo/skeleton_io.h"

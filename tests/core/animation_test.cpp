@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "test_support.h"
+#include "support/test_support.h"
+#include "support/tube_rig.h"
 #include "zoo/error.h"
 #include "zoo/fbx_export.h"
 #include "zoo/gltf_export.h"
@@ -144,12 +145,8 @@ TEST(AnimationJson, ErrorsNameTheJsonPointer) {
   EXPECT_EQ(json_error("[1]"), "bear.zoo: /animation: expected an object, found [1]");
 }
 
-// A tube along Z with a kinked 3-bone chain (joints root, a, b, tip).
-Rig tube_rig() {
-  Mesh tube = make_cylinder(0.25, 3.0, 30, 16);
-  std::vector<Joint> j = {{"root", Vec3(0, 0, 0), -1}, {"a", Vec3(0, 0, 1), 0}, {"b", Vec3(0.1, 0, 2), 1}, {"tip", Vec3(0, 0.1, 3), 2}};
-  return Rig::build(tube, Skeleton(j));
-}
+// The kinked tube (support/tube_rig.h) rigged.
+Rig tube_rig() { return Rig::build(test::kinked_tube_mesh(), test::kinked_tube_skeleton()); }
 
 bool same_bits(const std::vector<Eigen::Isometry3d>& a, const std::vector<Eigen::Isometry3d>& b) {
   if (a.size() != b.size()) return false;

@@ -3,8 +3,8 @@
 // demonstrably do (the remedy of docs/arap.md matters).
 #include <gtest/gtest.h>
 
-#include "deform_scenarios.h"
-#include "test_support.h"
+#include "support/deform_scenarios.h"
+#include "support/test_support.h"
 #include "zoo/arap_solver.h"
 #include "zoo/cotangent.h"
 #include "zoo/deformation_metrics.h"
@@ -76,7 +76,8 @@ TEST(ZooArapRemedy, RawWeightsThatAreNotPositiveDefiniteAreRefusedClearly) {
   opt.weights = WeightPolicy::Raw;
   try {
     arap.precompute(m.V, m.F, sc.handles, opt);
-    GTEST_SKIP() << "raw Laplacian happened to be positive definite here";
+    ADD_FAILURE() << "the raw cotangent Laplacian of the triceratops was accepted; its obtuse triangles make it "
+                     "indefinite, so precompute must refuse it and name the clamped weights";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("clamped"), std::string::npos) << e.what();
   }

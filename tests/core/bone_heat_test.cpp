@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <set>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"
 #include "zoo/pseudo_mesh.h"

@@ -8,7 +8,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "test_support.h"
+#include "support/test_support.h"
+#include "support/tube_rig.h"
 #include "zoo/error.h"
 #include "zoo/gltf_export.h"
 #include "zoo/mesh_io.h"
@@ -21,26 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Skeleton tube_skeleton() {
-  return Skeleton({{"root", Vec3(0, 0, 0), -1}, {"a", Vec3(0, 0, 1), 0}, {"b", Vec3(0.1, 0, 2), 1}, {"tip", Vec3(0, 0.1, 3), 2}});
-}
-
-/// 13 frames (0..12): the tip swings out and back, the root is held.
-AnimationClip tube_clip() {
-  AnimationClip c;
-  c.fps = 24;
-  c.first_frame = 0;
-  c.last_frame = 12;
-  AnimationTrack tip;
-  tip.joint = "tip";
-  tip.keys = {{0, Vec3(0, 0.1, 3), Interpolation::Smooth}, {6, Vec3(0.8, 0.2, 2.8), Interpolation::Linear}, {12, Vec3(0, 0.6, 2.9), Interpolation::Smooth}};
-  AnimationTrack root;
-  root.joint = "root";
-  root.keys = {{0, Vec3(0, 0, 0), Interpolation::Constant}};
-  c.tracks = {tip, root};
-  return c;
-}
-
 /// The tube as a project on disk (mesh, skeleton, cached weights, clip).
 struct TubeProject {
   test::TempDir dir;
@@ -49,12 +30,12 @@ struct TubeProject {
   Project project;
   int vertices = 0;
   explicit TubeProject(bool animation = true) {
-    const Mesh m = make_cylinder(0.25, 3.0, 30, 16);
+    const Mesh m = test::kinked_tube_mesh();
     vertices = static_cast<int>(m.V.rows());
     write_mesh(mesh, m);
-    Rig rig = Rig::build(read_mesh(mesh), tube_skeleton());
+    Rig rig = Rig::build(read_mesh(mesh), test::kinked_tube_skeleton());
     Project p = project_from_rig(rig, mesh, UpAxis::Z, 0.01);
-    if (animation) p.animation = tube_clip();
+    if (animation) p.animation = test::tube_clip();
     save_project(path, p);
     project = load_project(path);
   }
@@ -210,7 +191,7 @@ TEST(ExportProject, BadOptionsAndNoAnimationAreClearErrors) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("has no animation to export"), std::string::npos) << e.what();
   }
-  const AnimationClip c = tube_clip();
+  const AnimationClip c = test::tube_clip();
   o.path = tp.dir.file("x.fbx");  // format Glb
   EXPECT_THROW(check_export_options(o, c), InvalidInput);
   o.path = tp.dir.file("x.glb");
@@ -229,8 +210,8 @@ TEST(ExportProject, BadOptionsAndNoAnimationAreClearErrors) {
 }
 
 TEST(RigPoseBones, SameBonesAsPoseAndTheSurfaceWhenAsked) {
-  const Mesh m = make_cylinder(0.25, 3.0, 30, 16);
-  Rig a = Rig::build(m, tube_skeleton()), b = Rig::build(m, tube_skeleton());
+  const Mesh m = test::kinked_tube_mesh();
+  Rig a = Rig::build(m, test::kinked_tube_skeleton()), b = Rig::build(m, test::kinked_tube_skeleton());
   const std::vector<int> h = {a.pseudo_mesh().joint_vertex[0], a.pseudo_mesh().joint_vertex[3]};
   a.set_handles(h);
   b.set_handles(h);

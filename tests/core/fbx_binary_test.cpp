@@ -10,7 +10,7 @@
 #include <functional>
 #include <random>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 
 using namespace std::string_view_literals;

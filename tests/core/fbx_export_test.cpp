@@ -13,8 +13,8 @@
 #include <random>
 #include <set>
 
-#include "export_test_scenes.h"
-#include "test_support.h"
+#include "support/export_test_scenes.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 #include "zoo/fbx_binary.h"
 #include "zoo/mesh_io.h"

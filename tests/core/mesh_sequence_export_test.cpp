@@ -8,8 +8,8 @@
 #include <limits>
 #include <set>
 
-#include "export_test_scenes.h"
-#include "test_support.h"
+#include "support/export_test_scenes.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 

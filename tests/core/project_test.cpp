@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/animation_clip.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"

@@ -9,8 +9,8 @@
 #include <numeric>
 #include <set>
 
-#include "test_skeletons.h"
-#include "test_support.h"
+#include "support/test_skeletons.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 #include "zoo/skeleton_io.h"
 
@@ -20,32 +20,6 @@ using zoo::Joint;
 using zoo::PseudoMesh;
 using zoo::Skeleton;
 using zoo::Vec3;
-
-// A quadruped in Z-up, X forward (head at +X), Y = the animal's left: pelvis (root), spine x3, neck, head,
-// tail x2, four legs of three bones each.
-Skeleton quadruped() {
-  zoo::test::SkeletonBuilder b;
-  auto add = [&](const std::string& name, Vec3 p, const std::string& parent) { b.add(name, p, parent); };
-  add("pelvis", {0, 0, 1}, "");
-  add("spine.1", {0.3, 0, 1.02}, "pelvis");
-  add("spine.2", {0.6, 0, 1.05}, "spine.1");
-  add("spine.3", {0.9, 0, 1.05}, "spine.2");
-  add("neck", {1.1, 0, 1.25}, "spine.3");
-  add("head", {1.3, 0, 1.35}, "neck");
-  add("tail.1", {-0.3, 0, 0.95}, "pelvis");
-  add("tail.2", {-0.55, 0, 0.8}, "tail.1");
-  for (const char* side : {"L", "R"}) {
-    const double y = side[0] == 'L' ? 0.15 : -0.15;
-    const std::string s = std::string(".") + side;
-    add("shin" + s, {0.0, y, 0.55}, "pelvis");
-    add("foot" + s, {-0.05, y, 0.15}, "shin" + s);
-    add("toe" + s, {0.05, y, 0.0}, "foot" + s);
-    add("forearm" + s, {0.9, y, 0.6}, "spine.3");
-    add("hand" + s, {0.9, y, 0.15}, "forearm" + s);
-    add("finger" + s, {1.0, y, 0.0}, "hand" + s);
-  }
-  return b.build();
-}
 
 Skeleton chain(const std::vector<Vec3>& points) {
   std::vector<Joint> j;
@@ -181,7 +155,7 @@ TEST(PseudoMesh, ChainSharesOneRingPerJoint) {
 TEST(PseudoMesh, BoxesAreNotTwisted) {
   // Parallel transport: for every bone, ring vertex k at the parent end and ring vertex k at the child end
   // point the same way around the bone (projected perpendicular to it), so no box side crosses the box.
-  const Skeleton s = quadruped();
+  const Skeleton s = zoo::test::compact_quadruped();
   const PseudoMesh pm = zoo::build_pseudo_mesh(s);
   int checked = 0;
   for (int b = 0; b < s.bone_count(); ++b) {
@@ -209,7 +183,7 @@ TEST(PseudoMesh, BoxesAreNotTwisted) {
 }
 
 TEST(PseudoMesh, QuadrupedIsOneConnectedPieceWithSoundBones) {
-  const Skeleton s = quadruped();
+  const Skeleton s = zoo::test::compact_quadruped();
   ASSERT_EQ(s.joint_count(), 20);
   ASSERT_EQ(s.bone_count(), 19);
   const PseudoMesh pm = zoo::build_pseudo_mesh(s);
@@ -230,7 +204,7 @@ TEST(PseudoMesh, QuadrupedIsOneConnectedPieceWithSoundBones) {
 }
 
 TEST(PseudoMesh, PerBoneDeltaIsRespected) {
-  const Skeleton s = quadruped();
+  const Skeleton s = zoo::test::compact_quadruped();
   zoo::PseudoMeshOptions opt;
   opt.delta = 0.04;
   const int shin = s.bone_of_joint(s.find("foot.L"));  // the lower hind leg
@@ -299,7 +273,7 @@ TEST(PseudoMesh, SmallExampleSkeletonFile) {
 
 TEST(PseudoMeshFiles, WriteReadRoundTripKeepsMeshMatchAndMaps) {
   zoo::test::TempDir dir;
-  const Skeleton s = quadruped();
+  const Skeleton s = zoo::test::compact_quadruped();
   const PseudoMesh pm = zoo::build_pseudo_mesh(s);
   zoo::write_pseudo_mesh(dir.file("pseudo.off"), dir.file("pseudo.match"), pm);
   const std::string match = zoo::test::read_file(dir.file("pseudo.match"));
@@ -319,7 +293,7 @@ TEST(PseudoMeshFiles, OriginalStyleFileWithDuplicatedCentresAndShuffledVertices)
   // The original wrote separate rings for each branch at a joint, with their own (duplicate) centre vertex,
   // and vertices in any order. Simulate: shuffle the vertices of our mesh, then read it back.
   zoo::test::TempDir dir;
-  const Skeleton s = quadruped();
+  const Skeleton s = zoo::test::compact_quadruped();
   PseudoMesh pm = zoo::build_pseudo_mesh(s);
   const int nv = pm.mesh.vertex_count();
   std::vector<int> perm(nv);

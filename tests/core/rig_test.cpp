@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <set>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"

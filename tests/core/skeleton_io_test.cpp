@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 
 namespace {

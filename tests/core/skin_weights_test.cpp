@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 
 namespace zoo {

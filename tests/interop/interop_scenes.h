@@ -11,7 +11,8 @@
 #include <sys/wait.h>
 #include <vector>
 
-#include "export_test_scenes.h"
+#include "support/export_test_scenes.h"
+#include "support/zoo_meshes.h"
 #include "zoo/export_scene.h"
 #include "zoo/mesh_io.h"
 
@@ -96,7 +97,7 @@ inline std::vector<InteropCase> interop_cases() {
 inline ExportScene make_interop_scene(const InteropCase& c) {
   if (c.name.rfind("zoo_", 0) != 0) return make_tube_scene(c.o);
   const std::string animal = c.name.substr(4);
-  const std::string mesh = std::string(ZOO_ZOO_MESH_DIR) + "/" + animal + ".off";
+  const std::string mesh = test::zoo_mesh(animal);
   if (!std::filesystem::exists(mesh)) throw std::runtime_error(mesh + " missing (run scripts/setup.sh)");
   return make_mesh_rig_scene(read_mesh(mesh), animal, c.o);
 }

@@ -6,7 +6,7 @@
 #include <QUndoStack>
 #include <cmath>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/primitives.h"
 #include "zoo/skeleton.h"
 #include "zoo/ui/document.h"

@@ -110,17 +110,10 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   Project p = load_project(path.toStdString(), {}, &report);
   Mesh m = read_mesh(p.mesh_path);
   validate_mesh(m, p.mesh_path);
-  if (p.skeleton.joint_count() > 0) {
-    // The project's skeleton must fit its mesh (a rig cannot be built otherwise).
-    const Eigen::RowVector3d lo = m.V.colwise().minCoeff(), hi = m.V.colwise().maxCoeff();
-    const double diag = (hi - lo).norm();
-    for (const Joint& j : p.skeleton.joints()) {
-      const Eigen::RowVector3d q = j.position.transpose();
-      if ((q - q.cwiseMax(lo).cwiseMin(hi)).norm() > diag)
-        throw InvalidInput(path.toStdString() + ": /skeleton: joint '" + j.name + "' lies far outside the mesh " +
-                           p.mesh_path + " (is it the skeleton of another mesh?)");
-    }
-  }
+  // The project's skeleton must fit its mesh (a rig cannot be built otherwise).
+  if (const int j = joint_far_outside(p.skeleton, m.V); j >= 0)
+    throw InvalidInput(path.toStdString() + ": /skeleton: joint '" + p.skeleton.joint(j).name +
+                       "' lies far outside the mesh " + p.mesh_path + " (is it the skeleton of another mesh?)");
   HandleTargets targets;
   for (const ProjectHandle& h : p.handles) {
     if (h.joint.empty()) {
@@ -218,17 +211,12 @@ void Document::mark_modified() {
 void Document::set_skeleton(std::optional<Skeleton> skeleton, const QString& source_path) {
   if (skeleton && has_mesh()) {
     // A skeleton made for another mesh or in other units lands far away; say so instead of showing nonsense.
-    const Eigen::RowVector3d lo = mesh_.V.colwise().minCoeff(), hi = mesh_.V.colwise().maxCoeff();
-    const double diag = (hi - lo).norm();
-    for (const Joint& j : skeleton->joints()) {
-      const Eigen::RowVector3d p = j.position.transpose();
-      const double outside = (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
-      if (outside > diag)
-        throw InvalidInput("skeleton" + (source_path.isEmpty() ? std::string() : " " + source_path.toStdString()) +
-                           ": joint '" + j.name + "' lies " + std::to_string(outside) +
-                           " units outside the mesh's bounding box (diagonal " + std::to_string(diag) +
-                           "): is it the skeleton of another mesh or in other units?");
-    }
+    double outside = 0, diag = 0;
+    if (const int j = joint_far_outside(*skeleton, mesh_.V, &outside, &diag); j >= 0)
+      throw InvalidInput("skeleton" + (source_path.isEmpty() ? std::string() : " " + source_path.toStdString()) +
+                         ": joint '" + skeleton->joint(j).name + "' lies " + std::to_string(outside) +
+                         " units outside the mesh's bounding box (diagonal " + std::to_string(diag) +
+                         "): is it the skeleton of another mesh or in other units?");
   }
   undo_->push(new SetSkeleton(this, std::move(skeleton), source_path));
 }
@@ -263,7 +251,7 @@ int Document::extrude_joint(int joint) {
   if (from.parent >= 0) {
     dir = 0.5 * (from.position - joints[static_cast<size_t>(from.parent)].position);
   } else {
-    const double size = has_mesh() ? (mesh_.V.colwise().maxCoeff() - mesh_.V.colwise().minCoeff()).norm() : 1.0;
+    const double size = has_mesh() ? bounding_box_diagonal(mesh_.V) : 1.0;
     dir = 0.1 * size * (up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY());
   }
   if (!dir.allFinite() || dir.norm() == 0) dir = Vec3(0, 0.1, 0);

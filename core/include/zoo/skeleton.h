@@ -69,4 +69,11 @@ class Skeleton {
   int root_ = -1;
 };
 
+/// Whether a skeleton was made for this mesh (and unit): the first joint lying farther outside the bounding
+/// box of V than the box's diagonal, or -1 (also for an empty V). A skeleton of another mesh, or in other units,
+/// lands far away; the editor refuses it with a message naming the joint.
+/// @param[out] distance  optional: how far that joint lies outside the box
+/// @param[out] diagonal  optional: the box's diagonal
+int joint_far_outside(const Skeleton& skeleton, const Points& V, double* distance = nullptr, double* diagonal = nullptr);
+
 }  // namespace zoo

@@ -51,4 +51,30 @@ inline Skeleton quadruped() {
   return b.build();
 }
 
+/// A smaller quadruped in Z-up, X forward (head at +X), Y = the animal's left: pelvis (root), spine x3, neck,
+/// head, tail x2, four legs of three bones each hanging from the pelvis and spine.3. 20 joints, 19 bones.
+inline Skeleton compact_quadruped() {
+  SkeletonBuilder b;
+  auto add = [&](const std::string& name, Vec3 p, const std::string& parent) { b.add(name, p, parent); };
+  add("pelvis", {0, 0, 1}, "");
+  add("spine.1", {0.3, 0, 1.02}, "pelvis");
+  add("spine.2", {0.6, 0, 1.05}, "spine.1");
+  add("spine.3", {0.9, 0, 1.05}, "spine.2");
+  add("neck", {1.1, 0, 1.25}, "spine.3");
+  add("head", {1.3, 0, 1.35}, "neck");
+  add("tail.1", {-0.3, 0, 0.95}, "pelvis");
+  add("tail.2", {-0.55, 0, 0.8}, "tail.1");
+  for (const char* side : {"L", "R"}) {
+    const double y = side[0] == 'L' ? 0.15 : -0.15;
+    const std::string s = std::string(".") + side;
+    add("shin" + s, {0.0, y, 0.55}, "pelvis");
+    add("foot" + s, {-0.05, y, 0.15}, "shin" + s);
+    add("toe" + s, {0.05, y, 0.0}, "foot" + s);
+    add("forearm" + s, {0.9, y, 0.6}, "spine.3");
+    add("hand" + s, {0.9, y, 0.15}, "forearm" + s);
+    add("finger" + s, {1.0, y, 0.0}, "hand" + s);
+  }
+  return b.build();
+}
+
 }  // namespace zoo::test

@@ -11,10 +11,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace zoo::test {
+#include "zoo_meshes.h"
 
-/// Path of a zoo mesh extracted by examples/fetch_zoo.sh (setup), e.g. zoo_mesh("cow").
-inline std::string zoo_mesh(const std::string& name) { return std::string(ZOO_ZOO_MESH_DIR) + "/" + name + ".off"; }
+namespace zoo::test {
 
 /// Skips the current test if the zoo mesh is not there (setup not run); CI runs setup first.
 #define ZOO_REQUIRE_ZOO_MESH(name)                                                                \
