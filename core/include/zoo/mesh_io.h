@@ -8,15 +8,16 @@
 //   | .off      | our strict line-based parser                   | ascii   |
 //   | .obj      | our parser (v / f lines; vt, vn, g, o, ... skipped) | ascii |
 //   | .ply      | our parser: ascii, binary_little_endian, binary_big_endian | ascii, or binary little-endian |
-//   | .stl      | OpenMesh's STL reader (ascii and binary)       | no      |
+//   | .stl      | our parser (ascii and binary)                  | no      |
 //   | anything Assimp reads (.fbx .gltf .glb .dae .3ds .blend .x ...) | Assimp | no |
 //
-// Why our own OFF/OBJ/PLY parsers: OpenMesh 9's readers hand positions over as float32 (so a double written
-// with full precision would not read back exactly), report no line numbers, and its OBJ reader silently drops
-// faces; OFF is the format of every zoo mesh and of the original prototype's files, so its errors must say
-// which line is wrong. OpenMesh is used through a BaseImporter that only collects vertices and faces into
-// lists — never through an OpenMesh halfedge mesh, whose add_face silently drops non-manifold ("complex
-// edge") faces that ZooWorld must keep (the original's pseudo mesh has 103 non-manifold edges).
+// Why our own parsers: OpenMesh 9's readers hand positions over as float32 (so a double written with full
+// precision would not read back exactly), report no line numbers, its OBJ reader silently drops faces and its
+// ascii STL reader turns a coordinate it cannot parse ("nan", "abc", "1e999") into an uninitialised value; OFF
+// is the format of every zoo mesh and of the original prototype's files, so its errors must say which line is
+// wrong. Faces are never put into a halfedge mesh, whose add_face silently drops non-manifold ("complex edge")
+// faces that ZooWorld must keep (the original's pseudo mesh has 103 non-manifold edges).
+// One file per format: core/src/mesh_io_{off,obj,ply,stl,assimp,write}.cpp.
 //
 // What every reader does to the file's faces:
 //   - Polygons with more than 3 vertices are fan-triangulated from their first vertex: (0,1,2), (0,2,3), ...
@@ -36,13 +37,16 @@
 //     joined_vertices, so that ARAP sees one connected surface instead of pieces cut along every seam.
 //
 // Errors (zoo/error.h); every message names the file:
-//   - IoError:      the file is missing or unreadable; a write failed (e.g. the directory does not exist).
+//   - IoError:      the file is missing, unreadable, a folder or not a regular file (a device such as
+//                   /dev/zero, a pipe); a write failed (e.g. the directory does not exist).
 //   - InvalidInput: the extension is not a supported format (for writing: not .off/.obj/.ply);
 //                   write_mesh of a mesh that fails validate_mesh.
 //   - ParseError:   empty, garbage or truncated content, wrong counts, a non-number, a non-finite
 //                   coordinate (names the vertex), a face index out of range (names the face), a file
 //                   with no vertices or no faces left. "FILE:LINE: ..." where the line is knowable
-//                   (OFF, OBJ, ascii PLY); binary formats name the element instead.
+//                   (OFF, OBJ, ascii PLY, ascii STL: also a truncated file, a coordinate that is not a
+//                   finite number); binary formats name the element instead. A UTF-8 byte-order mark at the
+//                   start of a text file is skipped. File content quoted in a message is cut at 40 characters.
 // After parsing, the result also goes through validate_mesh (mesh.h) as a last safety net.
 #include <string>
 
