@@ -6,12 +6,14 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "text_file_util.h"
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
 
 namespace zoo {
 
 VertexConstraints read_constraints(const std::string& path, int vertex_count) {
+  detail::require_regular_file(path, "constraint file");
   std::ifstream in(path);
   if (!in) throw IoError(path + ": cannot open constraint file");
   VertexConstraints c;
@@ -27,18 +29,18 @@ VertexConstraints read_constraints(const std::string& path, int vertex_count) {
     std::istringstream ss(line);
     std::string tok[4], extra;
     if (!(ss >> tok[0] >> tok[1] >> tok[2] >> tok[3]))
-      throw ParseError(path, lineno, "expected 'index x y z', got '" + line + "'");
-    if (ss >> extra) throw ParseError(path, lineno, "unexpected '" + extra + "' after 'index x y z'");
+      throw ParseError(path, lineno, "expected 'index x y z', got '" + detail::shown(line) + "'");
+    if (ss >> extra) throw ParseError(path, lineno, "unexpected '" + detail::shown(extra) + "' after 'index x y z'");
     long idx = 0;
     try {
       size_t used = 0;
       idx = std::stol(tok[0], &used);
       if (used != tok[0].size()) throw std::invalid_argument("");
     } catch (const std::exception&) {
-      throw ParseError(path, lineno, "vertex index '" + tok[0] + "' is not a whole number");
+      throw ParseError(path, lineno, "vertex index '" + detail::shown(tok[0]) + "' is not a whole number");
     }
     if (idx < 0 || idx >= vertex_count)
-      throw ParseError(path, lineno, "vertex index " + tok[0] + " is out of range (the mesh has " +
+      throw ParseError(path, lineno, "vertex index " + detail::shown(tok[0]) + " is out of range (the mesh has " +
                                          std::to_string(vertex_count) + " vertices)");
     Vec3 p;
     for (int k = 0; k < 3; ++k) {
@@ -47,13 +49,13 @@ VertexConstraints read_constraints(const std::string& path, int vertex_count) {
         p[k] = std::stod(tok[k + 1], &used);
         if (used != tok[k + 1].size()) throw std::invalid_argument("");
       } catch (const std::exception&) {
-        throw ParseError(path, lineno, "coordinate '" + tok[k + 1] + "' is not a number");
+        throw ParseError(path, lineno, "coordinate '" + detail::shown(tok[k + 1]) + "' is not a number");
       }
-      if (!std::isfinite(p[k])) throw ParseError(path, lineno, "coordinate '" + tok[k + 1] + "' is not finite");
+      if (!std::isfinite(p[k])) throw ParseError(path, lineno, "coordinate '" + detail::shown(tok[k + 1]) + "' is not finite");
     }
     const auto [it, fresh] = first_line.emplace(static_cast<int>(idx), lineno);
     if (!fresh)
-      throw ParseError(path, lineno, "vertex " + tok[0] + " is already constrained on line " + std::to_string(it->second));
+      throw ParseError(path, lineno, "vertex " + detail::shown(tok[0]) + " is already constrained on line " + std::to_string(it->second));
     c.index.push_back(static_cast<int>(idx));
     targets.push_back(p);
   }

@@ -24,10 +24,16 @@ std::string read_whole_file(const std::string& path) { return detail::read_text_
 struct TextLine {
   int number = 0;                   // 1-based line number in the file
   std::vector<std::string> tokens;  // blank-separated tokens
+  std::string joined;               // the tokens joined by single spaces
+  std::vector<size_t> offset;       // where each token starts in `joined`
 };
 
+// At most this many blank-separated fields on a line: a joint line has 5 plus the words of two names. The
+// bound keeps the split rule's work (quadratic in a line's fields) small on hostile input.
+constexpr size_t kMaxFieldsPerLine = 256;
+
 // Splits into lines (LF or CRLF), drops a UTF-8 BOM, blank lines and '#' comment lines.
-std::vector<TextLine> content_lines(const std::string& text) {
+std::vector<TextLine> content_lines(const std::string& text, const std::string& file) {
   std::vector<TextLine> out;
   size_t pos = 0;
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) pos = 3;
@@ -43,7 +49,15 @@ std::vector<TextLine> content_lines(const std::string& text) {
       while (i < end && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
       size_t j = i;
       while (j < end && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
-      if (j > i) line.tokens.emplace_back(text.substr(i, j - i));
+      if (j > i) {
+        if (line.tokens.size() == kMaxFieldsPerLine && line.tokens[0][0] != '#')
+          throw ParseError(file, number, "more than " + std::to_string(kMaxFieldsPerLine) +
+                                             " fields on one line (a joint line is 'index name x y z [parent name]')");
+        line.offset.push_back(line.joined.size() + (line.joined.empty() ? 0 : 1));
+        if (!line.joined.empty()) line.joined += ' ';
+        line.joined.append(text, i, j - i);
+        line.tokens.emplace_back(text.substr(i, j - i));
+      }
       i = j;
     }
     if (!line.tokens.empty() && line.tokens[0][0] != '#') out.push_back(std::move(line));
@@ -102,7 +116,7 @@ std::string join(const std::vector<std::string>& t, size_t from, size_t to) {
   return s;
 }
 
-std::string line_text(const TextLine& l) { return join(l.tokens, 0, l.tokens.size()); }
+std::string line_text(const TextLine& l) { return detail::shown(l.joined, 80); }
 
 std::string shortest(double x) {
   char buf[64];
@@ -127,11 +141,11 @@ Skeleton finish(std::vector<RawJoint> raw, const std::string& file) {
   const int n = static_cast<int>(raw.size());
   int root = -1;
   for (int k = 0; k < n; ++k) {
-    if (raw[k].parent == k) throw ParseError(file, raw[k].line, "joint '" + raw[k].name + "' is its own parent");
+    if (raw[k].parent == k) throw ParseError(file, raw[k].line, "joint '" + detail::shown(raw[k].name) + "' is its own parent");
     if (raw[k].parent != -1) continue;
     if (root != -1)
       throw ParseError(file, raw[k].line,
-                       "joint '" + raw[k].name + "' has no parent, but joint '" + raw[root].name + "' (line " +
+                       "joint '" + detail::shown(raw[k].name) + "' has no parent, but joint '" + detail::shown(raw[root].name) + "' (line " +
                            std::to_string(raw[root].line) + ") is already the root; exactly one root is allowed");
     root = k;
   }
@@ -158,12 +172,14 @@ Skeleton finish(std::vector<RawJoint> raw, const std::string& file) {
                                           [&](int a, int b) { return raw[a].line < raw[b].line; });
       std::rotate(cyc.begin(), first, cyc.end());
       std::string chain;
-      for (int m : cyc) chain += "'" + raw[m].name + "' -> ";
-      chain += "'" + raw[cyc[0]].name + "'";
+      constexpr size_t kListed = 8;  // a long cycle is cut in the message
+      for (size_t m = 0; m < std::min(cyc.size(), kListed); ++m) chain += "'" + detail::shown(raw[cyc[m]].name) + "' -> ";
+      if (cyc.size() > kListed) chain += "... (" + std::to_string(cyc.size()) + " joints) -> ";
+      chain += "'" + detail::shown(raw[cyc[0]].name) + "'";
       // The file lists a joint's parent on the joint's line, so name it as "child -> parent".
       throw ParseError(file, raw[cyc[0]].line,
                        std::string(root == -1 ? "no root joint (every joint has a parent): " : "") +
-                           "joint '" + raw[cyc[0]].name + "' is on a parent cycle " + chain + " (each joint -> its parent)");
+                           "joint '" + detail::shown(raw[cyc[0]].name) + "' is on a parent cycle " + chain + " (each joint -> its parent)");
     }
     for (int m : walk) colour[m] = 2;
   }
@@ -193,12 +209,12 @@ void check_index(const TextLine& l, const std::string& file, long long& index) {
   const std::string& t = l.tokens[0];
   if (!parse_integer(t, index)) {
     if (is_number(t))
-      throw ParseError(file, l.number, "joint index '" + t + "' is not a whole number");
+      throw ParseError(file, l.number, "joint index '" + detail::shown(t) + "' is not a whole number");
     throw ParseError(file, l.number, "garbage: expected a joint line 'index name x y z [parent name]', found '" +
                                          line_text(l) + "'");
   }
   if (index < 0 || index > INT_MAX)
-    throw ParseError(file, l.number, "joint index " + t + " is out of range (0 .. " + std::to_string(INT_MAX) + ")");
+    throw ParseError(file, l.number, "joint index " + detail::shown(t) + " is out of range (0 .. " + std::to_string(INT_MAX) + ")");
 }
 
 void check_finite(const TextLine& l, const std::string& file, const std::string& who, size_t first, Vec3& p) {
@@ -208,7 +224,7 @@ void check_finite(const TextLine& l, const std::string& file, const std::string&
     parse_number(l.tokens[first + a], v);
     if (!std::isfinite(v))
       throw ParseError(file, l.number, "non-finite " + std::string(axis[a]) + " coordinate '" +
-                                           l.tokens[first + a] + "' of joint " + who);
+                                           detail::shown(l.tokens[first + a]) + "' of joint " + who);
     p[a] = v;
   }
 }
@@ -234,11 +250,22 @@ void write_atomic(const std::string& path, const std::string& content) {
 // -----------------------------------------------------------------------------------------------------------
 
 SkeletonFormat detect_skeleton_format(const std::string& text) {
-  const auto lines = content_lines(text);
+  std::vector<TextLine> lines;
+  try {
+    lines = content_lines(text, "");
+  } catch (const ParseError&) {
+    return SkeletonFormat::Text;  // the text reader reports the line
+  }
   if (lines.empty()) return SkeletonFormat::Text;
+  // Integer-shaped, not necessarily in range: a Pinocchio file with a huge parent index is still Pinocchio's
+  // (and reported as a bad parent index), not a text file whose joint names are numbers.
+  auto integer_shaped = [](const std::string& t) {
+    const size_t b = !t.empty() && (t[0] == '-' || t[0] == '+') ? 1 : 0;
+    return t.size() > b && std::all_of(t.begin() + static_cast<std::ptrdiff_t>(b), t.end(),
+                                       [](char c) { return c >= '0' && c <= '9'; });
+  };
   for (const auto& l : lines) {
-    long long i;
-    if (l.tokens.size() != 5 || !parse_integer(l.tokens[0], i) || !parse_integer(l.tokens[4], i) ||
+    if (l.tokens.size() != 5 || !integer_shaped(l.tokens[0]) || !integer_shaped(l.tokens[4]) ||
         !is_number(l.tokens[1]) || !is_number(l.tokens[2]) || !is_number(l.tokens[3]))
       return SkeletonFormat::Text;
   }
@@ -258,7 +285,7 @@ Skeleton read_pinocchio_skeleton(const std::string& path) {
 }
 
 Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
-  auto lines = content_lines(text);
+  auto lines = content_lines(text, file);
   if (!lines.empty() && is_header(lines.front())) lines.erase(lines.begin());
   if (lines.empty()) throw ParseError(file, 0, "no joints (empty skeleton file)");
 
@@ -286,12 +313,19 @@ Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
   }
 
   // Rule c: narrow ambiguous lines to splits whose parent part is empty or a possible name of another line.
-  auto name_of = [](const Rec& r, size_t i) { return join(r.line->tokens, 1, i); };
-  auto parent_of = [](const Rec& r, size_t i) { return join(r.line->tokens, i + 3, r.line->tokens.size()); };
+  // Names and parents are views into the line's joined tokens: no copy per candidate split.
+  auto name_of = [](const Rec& r, size_t i) {
+    const TextLine& l = *r.line;
+    return std::string_view(l.joined).substr(l.offset[1], l.offset[i] - 1 - l.offset[1]);
+  };
+  auto parent_of = [](const Rec& r, size_t i) {
+    const TextLine& l = *r.line;
+    return i + 3 < l.tokens.size() ? std::string_view(l.joined).substr(l.offset[i + 3]) : std::string_view();
+  };
   bool changed = true;
   while (changed) {
     changed = false;
-    std::multimap<std::string, size_t> possible;  // name -> line (rec index)
+    std::multimap<std::string_view, size_t> possible;  // name -> line (rec index)
     for (size_t k = 0; k < recs.size(); ++k)
       for (size_t i : recs[k].splits) possible.emplace(name_of(recs[k], i), k);
     for (size_t k = 0; k < recs.size(); ++k) {
@@ -299,7 +333,7 @@ Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
       if (r.splits.size() < 2) continue;
       std::vector<size_t> keep;
       for (size_t i : r.splits) {
-        const std::string p = parent_of(r, i);
+        const std::string_view p = parent_of(r, i);
         bool ok = p.empty();
         auto range = possible.equal_range(p);
         for (auto it = range.first; !ok && it != range.second; ++it) ok = it->second != k;
@@ -332,15 +366,15 @@ Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
     RawJoint j;
     j.line = l.number;
     j.index = r.index;
-    j.name = name_of(r, i);
-    check_finite(l, file, "'" + j.name + "'", i, j.position);
+    j.name = std::string(name_of(r, i));
+    check_finite(l, file, "'" + detail::shown(j.name) + "'", i, j.position);
     if (auto [it, fresh] = line_of_index.emplace(r.index, l.number); !fresh)
       throw ParseError(file, l.number, "joint index " + std::to_string(r.index) + " is used twice (also on line " +
                                            std::to_string(it->second) + ")");
     if (auto [it, fresh] = pos_of_name.emplace(j.name, static_cast<int>(raw.size())); !fresh)
-      throw ParseError(file, l.number, "joint name '" + j.name + "' is used twice (also on line " +
+      throw ParseError(file, l.number, "joint name '" + detail::shown(j.name) + "' is used twice (also on line " +
                                            std::to_string(raw[it->second].line) + ")");
-    parent_names.push_back(parent_of(r, i));
+    parent_names.emplace_back(parent_of(r, i));
     raw.push_back(std::move(j));
   }
   for (size_t k = 0; k < raw.size(); ++k) {
@@ -348,14 +382,14 @@ Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
     if (p.empty()) continue;
     auto it = pos_of_name.find(p);
     if (it == pos_of_name.end())
-      throw ParseError(file, raw[k].line, "parent '" + p + "' of joint '" + raw[k].name + "' is not defined");
+      throw ParseError(file, raw[k].line, "parent '" + detail::shown(p) + "' of joint '" + detail::shown(raw[k].name) + "' is not defined");
     raw[k].parent = it->second;
   }
   return finish(std::move(raw), file);
 }
 
 Skeleton parse_pinocchio_skeleton(const std::string& text, const std::string& file) {
-  const auto lines = content_lines(text);
+  const auto lines = content_lines(text, file);
   if (lines.empty()) throw ParseError(file, 0, "no joints (empty skeleton file)");
   std::vector<RawJoint> raw;
   std::vector<long long> parent_index;
@@ -367,7 +401,7 @@ Skeleton parse_pinocchio_skeleton(const std::string& text, const std::string& fi
     if (!parse_integer(l.tokens[0], idx) || idx < 0 || idx > INT_MAX) {
       if (!is_number(l.tokens[0]))
         throw ParseError(file, l.number, "garbage: expected 'index x y z parentIndex', found '" + line_text(l) + "'");
-      throw ParseError(file, l.number, "joint index '" + l.tokens[0] + "' is not a non-negative whole number");
+      throw ParseError(file, l.number, "joint index '" + detail::shown(l.tokens[0]) + "' is not a non-negative whole number");
     }
     if (l.tokens.size() != 5)
       throw ParseError(file, l.number, std::string(l.tokens.size() < 5 ? "missing fields" : "too many fields") +
@@ -375,14 +409,14 @@ Skeleton parse_pinocchio_skeleton(const std::string& text, const std::string& fi
                                            std::to_string(l.tokens.size()) + " in '" + line_text(l) + "'");
     for (int a = 1; a <= 3; ++a)
       if (!is_number(l.tokens[a]))
-        throw ParseError(file, l.number, "coordinate '" + l.tokens[a] + "' of joint " + std::to_string(idx) +
+        throw ParseError(file, l.number, "coordinate '" + detail::shown(l.tokens[a]) + "' of joint " + std::to_string(idx) +
                                              " is not a number");
     j.index = idx;
     j.name = "joint" + std::to_string(idx);
     check_finite(l, file, std::to_string(idx), 1, j.position);
     long long p = 0;
     if (!parse_integer(l.tokens[4], p) || p < -1)
-      throw ParseError(file, l.number, "parent index '" + l.tokens[4] + "' of joint " + std::to_string(idx) +
+      throw ParseError(file, l.number, "parent index '" + detail::shown(l.tokens[4]) + "' of joint " + std::to_string(idx) +
                                            " is not a joint index or -1");
     if (auto [it, fresh] = pos_of_index.emplace(idx, static_cast<int>(raw.size())); !fresh)
       throw ParseError(file, l.number, "joint index " + std::to_string(idx) + " is used twice (also on line " +
@@ -430,7 +464,7 @@ std::string format_skeleton_text(const Skeleton& s) {
     const Joint& a = s.joint(k);
     const Joint& b = back.joint(k);
     if (a.name != b.name || a.parent != b.parent || a.position != b.position)
-      throw InvalidInput("skeleton: joint name '" + a.name +
+      throw InvalidInput("skeleton: joint name '" + detail::shown(a.name) +
                          "' cannot be written unambiguously (its numeric tokens read back as coordinates)");
   }
   return out;

@@ -1,5 +1,7 @@
 #include "zoo/skin_weights.h"
 
+#include "text_file_util.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -156,12 +158,7 @@ SkinWeights read_attachment(const std::string& path, int vertex_count, int bone_
                             double min_weight) {
   check_influences(influences, path);
   if (vertex_count < 0) throw InvalidInput(path + ": negative vertex count");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": read failed");
-  const std::string text = ss.str();
+  const std::string text = detail::read_text_file(path, "weights file");
 
   SkinWeights out;
   out.influences = influences;
@@ -191,7 +188,7 @@ SkinWeights read_attachment(const std::string& path, int vertex_count, int bone_
       const char* num = (*tok == '+') ? tok + 1 : tok;
       double w = 0;
       const auto r = std::from_chars(num, q, w);
-      const std::string token(tok, q);
+      const std::string token = detail::shown(std::string_view(tok, static_cast<size_t>(q - tok)));
       if (r.ec == std::errc::result_out_of_range)
         throw ParseError(path, line, "weight " + std::to_string(cols + 1) + " ('" + token + "') is out of range");
       if (r.ec != std::errc() || r.ptr != q)
