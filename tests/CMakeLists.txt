@@ -65,6 +65,9 @@ foreach(src ${ZOO_CLI_TESTS})
   gtest_discover_tests(${name} PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The hostile-input corpus (issue 15): tests/data/bad/ through every command that reads it.
+add_subdirectory(corpus)
+
 if(ZOO_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()

@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 #include "zoo/export_project.h"
 #include "zoo/project.h"
 
@@ -16,23 +17,26 @@ namespace {
 const char* kUsage =
     "zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply) [--fps F] [--frames A:B] [--progress]";
 
-/// "A:B" -> (A, B).
+/// "A:B" -> (A, B), each a whole number, within zoo/frame_limits.h's bounds.
 std::pair<int, int> parse_frames(const std::string& spec) {
   const auto colon = spec.find(':');
+  auto fail = [&] { return InvalidInput("option --frames: expected A:B (two whole numbers), got '" + spec.substr(0, 40) + "'"); };
   auto parse = [&](const std::string& s) {
     try {
       size_t used = 0;
-      const int v = std::stoi(s, &used);
-      if (used != s.size()) throw std::invalid_argument("");
+      const long long v = std::stoll(s, &used);
+      if (used != s.size()) throw fail();
       return v;
-    } catch (const std::exception&) {
-      throw InvalidInput("option --frames: expected A:B (two integers), got '" + spec + "'");
+    } catch (const InvalidInput&) {
+      throw;
+    } catch (const std::exception&) {  // not a number, or beyond 64 bits
+      throw fail();
     }
   };
-  if (colon == std::string::npos) throw InvalidInput("option --frames: expected A:B (two integers), got '" + spec + "'");
-  const int a = parse(spec.substr(0, colon)), b = parse(spec.substr(colon + 1));
-  if (a > b) throw InvalidInput("option --frames: first frame " + std::to_string(a) + " is after the last " + std::to_string(b));
-  return {a, b};
+  if (colon == std::string::npos) throw fail();
+  const long long a = parse(spec.substr(0, colon)), b = parse(spec.substr(colon + 1));
+  check_frame_range(a, b, "option --frames");
+  return {static_cast<int>(a), static_cast<int>(b)};
 }
 
 int run_export(const std::vector<std::string>& argv) {

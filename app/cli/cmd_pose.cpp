@@ -14,6 +14,7 @@
 #include "command.h"
 #include "zoo/animation.h"
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
@@ -122,7 +123,8 @@ int run_pose(const std::vector<std::string>& argv) {
   if (by_frame && (args.has("target") || args.has("offset") || args.has("fix") || args.has("iterations")))
     throw InvalidInput("option --frame: poses the project's animation; it cannot be combined with --target, "
                        "--offset, --fix or --iterations");
-  const int frame = by_frame ? args.integer("frame", 0, -1000000000) : 0;
+  const int frame = by_frame ? args.integer("frame", 0, -static_cast<int>(kMaxFrameNumber)) : 0;
+  if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
   const std::string project_path = args.positional()[0];
   {

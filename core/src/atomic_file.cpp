@@ -1,6 +1,7 @@
 #include "zoo/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <cstdlib>
 #include <random>
 
 #include "zoo/error.h"
@@ -24,7 +26,36 @@ struct Temporary {
   std::string tmp;
 };
 
+std::function<void(FileStep, const std::string&)>& step_hook() {
+  static std::function<void(FileStep, const std::string&)> hook;
+  return hook;
+}
+
+void step(FileStep s, const std::string& path) {
+  if (step_hook()) step_hook()(s, path);
+}
+
 void remove_quietly(const std::string& tmp) { ::unlink(tmp.c_str()); }
+
+/// Renames, through the fault-injection hook.
+int rename_file(const std::string& from, const std::string& to) {
+  step(FileStep::Rename, to);
+  return ::rename(from.c_str(), to.c_str());
+}
+
+/// Removes temporaries ".NAME.tmp-PID-..." of `target` left by processes that no longer run (killed saves).
+void remove_stale_temporaries(const fs::path& dir, const std::string& name) {
+  const std::string prefix = "." + name + ".tmp-";
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (f.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(f.c_str() + prefix.size(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid() || (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM)) continue;
+    step(FileStep::Remove, it->path().string());
+    remove_quietly(it->path().string());
+  }
+}
 
 Temporary write_temporary(const std::string& path, std::string_view bytes) {
   const fs::path target(path);
@@ -33,6 +64,8 @@ Temporary write_temporary(const std::string& path, std::string_view bytes) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot write: folder '" + dir.string() + "' does not exist");
   if (fs::is_directory(target, ec)) throw IoError(path + ": cannot write: it is a folder");
+  remove_stale_temporaries(dir, target.filename().string());
+  step(FileStep::CreateTemporary, path);
   static std::atomic<unsigned> counter{0};
   static const unsigned salt = std::random_device{}();
   std::string tmp;
@@ -73,7 +106,7 @@ Temporary write_temporary(const std::string& path, std::string_view bytes) {
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
   const Temporary t = write_temporary(path, bytes);
-  if (::rename(t.tmp.c_str(), t.target.c_str()) != 0) {
+  if (rename_file(t.tmp, t.target) != 0) {
     const int err = errno;
     remove_quietly(t.tmp);
     throw IoError(path + ": cannot replace the file: " + std::strerror(err));
@@ -90,7 +123,7 @@ void write_file_durably(const std::string& path, std::string_view bytes, const s
       throw;
     }
   }
-  if (::rename(t.tmp.c_str(), t.target.c_str()) != 0) {
+  if (rename_file(t.tmp, t.target) != 0) {
     const int err = errno;
     remove_quietly(t.tmp);
     throw IoError(path + ": cannot replace the file: " + std::strerror(err));
@@ -113,13 +146,65 @@ void write_files_atomically(const std::vector<AtomicFile>& files) {
     throw;
   }
   for (std::size_t i = 0; i < done.size(); ++i) {
-    if (::rename(done[i].tmp.c_str(), done[i].target.c_str()) != 0) {
+    if (rename_file(done[i].tmp, done[i].target) != 0) {
       const int err = errno;
       for (std::size_t j = i; j < done.size(); ++j) remove_quietly(done[j].tmp);
       throw IoError(done[i].target + ": cannot replace the file: " + std::strerror(err) +
                     (i > 0 ? " (" + done[0].target + " was already replaced)" : std::string()));
     }
   }
+}
+
+std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string content_name(const std::string& prefix, std::string_view bytes, const std::string& suffix) {
+  static const char* hex = "0123456789abcdef";
+  std::string name = prefix;
+  const std::uint64_t h = fnv1a64(bytes);
+  for (int shift = 60; shift >= 0; shift -= 4) name += hex[(h >> shift) & 15];
+  return name + suffix;
+}
+
+void write_file_with_sidecar(const std::string& main_path, std::string_view main_bytes,
+                             const std::string& sidecar_path, std::string_view sidecar_bytes,
+                             const std::string& stale_prefix, const std::string& stale_suffix) {
+  const fs::path side(sidecar_path);
+  std::error_code ec;
+  const bool sidecar_existed = fs::exists(side, ec);
+  // 1. The sidecar under its content name: identical content may already be there (then it is left alone).
+  write_file_durably(sidecar_path, sidecar_bytes);
+  // 2. The main file, which refers to it.
+  try {
+    write_file_durably(main_path, main_bytes);
+  } catch (...) {
+    if (!sidecar_existed) {
+      step(FileStep::Remove, sidecar_path);
+      remove_quietly(sidecar_path);
+    }
+    throw;
+  }
+  // 3. The main file's older sidecars: no current main file refers to them any more.
+  fs::path dir = side.parent_path();
+  if (dir.empty()) dir = ".";
+  const std::string keep = side.filename().string();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (f == keep || f.size() != stale_prefix.size() + 16 + stale_suffix.size() || f.rfind(stale_prefix, 0) != 0 ||
+        f.compare(f.size() - stale_suffix.size(), stale_suffix.size(), stale_suffix) != 0)
+      continue;
+    const std::string middle = f.substr(stale_prefix.size(), 16);
+    if (middle.find_first_not_of("0123456789abcdef") != std::string::npos) continue;
+    step(FileStep::Remove, it->path().string());
+    remove_quietly(it->path().string());
+  }
+}
+
+void set_file_step_hook(std::function<void(FileStep step, const std::string& path)> hook) {
+  step_hook() = std::move(hook);
 }
 
 }  // namespace zoo

@@ -1,6 +1,8 @@
 #include "zoo/export_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "zoo/error.h"
@@ -14,10 +16,26 @@ void check_rigid(const Eigen::Isometry3d& T, const std::string& what) {
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0)
     throw InvalidInput(what + " is not a rotation plus translation");
 }
+
+/// Largest coordinate (in metres, after the unit scale) an export may hold. Files store float32 (glTF, FBX
+/// geometry, OBJ/PLY as read back by most tools): beyond this a value, or a client's product of two, is no longer
+/// finite in float32. Far beyond any animal; a key at 1e300 lands here instead of as ±Inf in the file.
+constexpr double kMaxExportMetres = 1e15;
+
+void check_magnitude(const Eigen::Ref<const Eigen::MatrixXd>& values, double metres_per_unit, const std::string& what) {
+  const double scale = std::max(1.0, std::abs(metres_per_unit));
+  const double m = values.cwiseAbs().maxCoeff() * scale;
+  if (m > kMaxExportMetres) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g", m);
+    throw InvalidInput(what + " reaches " + buf + " m, beyond the ±1e15 m an export can hold as finite float32");
+  }
+}
 }  // namespace
 
 void validate_export_scene(const ExportScene& s) {
   validate_mesh(Mesh{s.V, s.F}, "export mesh '" + s.name + "'");
+  check_magnitude(s.V, s.metres_per_unit, "export mesh '" + s.name + "'");
   const Eigen::Index n = s.V.rows();
   if (s.N.rows() != 0 && (s.N.rows() != n || !s.N.allFinite()))
     throw InvalidInput("export mesh '" + s.name + "': normals missing, wrong count or non-finite");
@@ -30,6 +48,7 @@ void validate_export_scene(const ExportScene& s) {
     if (B.parent < -1 || B.parent >= s.bone_count() || B.parent == b)
       throw InvalidInput("export scene: bone '" + B.name + "' has an invalid parent " + std::to_string(B.parent));
     check_rigid(B.bind_global, "export scene: bind pose of bone '" + B.name + "'");
+    check_magnitude(B.bind_global.translation(), s.metres_per_unit, "export scene: bind pose of bone '" + B.name + "'");
     int steps = 0;  // walking up must reach a root within bone_count steps
     for (int p = B.parent; p >= 0; p = s.bones[p].parent)
       if (++steps > s.bone_count()) throw InvalidInput("export scene: bone '" + B.name + "' is on a parent cycle");
@@ -60,15 +79,21 @@ void validate_export_scene(const ExportScene& s) {
       throw InvalidInput("export scene: frame " + std::to_string(s.first_frame + k) + " has " +
                          std::to_string(s.frames[k].size()) + " bone transforms for " +
                          std::to_string(s.bone_count()) + " bones");
-    for (int b = 0; b < s.bone_count(); ++b)
-      check_rigid(s.frames[k][b], "export scene: frame " + std::to_string(s.first_frame + k) + ", bone '" +
-                                      s.bones[b].name + "'");
+    for (int b = 0; b < s.bone_count(); ++b) {
+      const std::string what = "export scene: frame " + std::to_string(s.first_frame + k) + ", bone '" + s.bones[b].name + "'";
+      check_rigid(s.frames[k][b], what);
+      check_magnitude(s.frames[k][b].translation(), s.metres_per_unit, what);
+    }
   }
   if (!s.baked_vertices.empty()) {
     if (static_cast<int>(s.baked_vertices.size()) != s.frame_count())
       throw InvalidInput("export scene: baked vertices given for some frames only");
-    for (const Points& P : s.baked_vertices)
-      if (P.rows() != n || !P.allFinite()) throw InvalidInput("export scene: a baked frame is non-finite or has the wrong size");
+    for (int k = 0; k < s.frame_count(); ++k) {
+      const Points& P = s.baked_vertices[static_cast<size_t>(k)];
+      const std::string what = "export scene: baked frame " + std::to_string(s.first_frame + k);
+      if (P.rows() != n || !P.allFinite()) throw InvalidInput(what + " is non-finite or has the wrong size");
+      check_magnitude(P, s.metres_per_unit, what);
+    }
   }
 }
 

@@ -547,13 +547,16 @@ void write_gltf(const std::string& path, const ExportScene& scene, const GltfOpt
     check_gltf_limits(scene, options);
     tinygltf::Model m = build_model(scene, options, progress);
     report_progress(progress, 0.8, "encoding");
-    const std::string bin_name = p.stem().string() + ".bin";
+    // The .bin under a name made from its content (walk.3f2a...c1.bin), which the .gltf refers to: a reader
+    // of the old .gltf keeps finding the old .bin until the new .gltf replaces it (atomic_file.h).
+    const std::string_view bin(reinterpret_cast<const char*>(m.buffers[0].data.data()), m.buffers[0].data.size());
+    const std::string bin_name = content_name(p.stem().string() + ".", bin, ".bin");
     const GltfPair pair = gltf_pair(std::move(m), uri_encode(bin_name), options.pretty_json);
     report_progress(progress, 0.95, "writing");
     const std::string bin_path = (p.parent_path() / bin_name).string();
-    write_files_atomically(
-        {{bin_path, std::string_view(reinterpret_cast<const char*>(pair.bin.data()), pair.bin.size())},
-         {path, pair.json}});
+    write_file_with_sidecar(path, pair.json, bin_path,
+                            std::string_view(reinterpret_cast<const char*>(pair.bin.data()), pair.bin.size()),
+                            p.stem().string() + ".", ".bin");
   } else {
     throw InvalidInput(path + ": glTF export writes .glb or .gltf, not '" + p.extension().string() + "'");
   }

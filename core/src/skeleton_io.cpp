@@ -107,15 +107,6 @@ bool is_number(const std::string& tok) {
   return parse_number(tok, v);
 }
 
-std::string join(const std::vector<std::string>& t, size_t from, size_t to) {
-  std::string s;
-  for (size_t k = from; k < to; ++k) {
-    if (k > from) s += ' ';
-    s += t[k];
-  }
-  return s;
-}
-
 std::string line_text(const TextLine& l) { return detail::shown(l.joined, 80); }
 
 std::string shortest(double x) {

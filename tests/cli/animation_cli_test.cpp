@@ -96,8 +96,11 @@ TEST(ExportCli, GltfAndFbxFiles) {
   EXPECT_EQ(test::read_file(c.dir.file("cow.glb")).substr(0, 4), "glTF");
   r = run_cli("export " + c.project + " -o " + c.dir.file("cow.gltf") + " --fps 30");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(c.dir.file("cow.bin")));
-  EXPECT_NE(test::read_file(c.dir.file("cow.gltf")).find("\"animations\""), std::string::npos);
+  const std::string gltf = test::read_file(c.dir.file("cow.gltf"));
+  const size_t uri = gltf.find("\"uri\": \"cow.");  // the .bin, named after its content (cow.<hash>.bin)
+  ASSERT_NE(uri, std::string::npos) << gltf.substr(0, 400);
+  EXPECT_TRUE(fs::exists(c.dir.file(gltf.substr(uri + 8, 4 + 16 + 4))));
+  EXPECT_NE(gltf.find("\"animations\""), std::string::npos);
   r = run_cli("export " + c.project + " -o " + c.dir.file("cow.fbx"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test::read_file(c.dir.file("cow.fbx")).substr(0, 18), "Kaydara FBX Binary");

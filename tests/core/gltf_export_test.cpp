@@ -4,6 +4,8 @@
 #include "zoo/gltf_export.h"
 
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -26,6 +28,12 @@ using zoo::test::make_tube_scene;
 using zoo::test::TubeSceneOptions;
 
 namespace {
+
+/// The .bin a .gltf's one buffer refers to (its "uri").
+std::string gltf_buffer_uri(const std::string& json) {
+  return nlohmann::json::parse(json).at("buffers").at(0).at("uri").get<std::string>();
+}
+
 
 tinygltf::Model load(const std::string& path) {
   tinygltf::TinyGLTF loader;
@@ -563,14 +571,19 @@ TEST(GltfExport, GltfAndBinHoldTheSameData) {
   opt.times_from_zero = true;
   opt.animation_name = "walk";
   zoo::write_gltf(dir.file("Tube.GLTF"), s, opt);
-  EXPECT_TRUE(std::filesystem::exists(dir.file("Tube.bin")));
   EXPECT_EQ(files_in(dir.path()), 2u);
   const std::string json = zoo::test::read_file(dir.file("Tube.GLTF"));
-  EXPECT_NE(json.find("\"uri\": \"Tube.bin\""), std::string::npos) << json.substr(0, 400);
+  const std::string bin_name = gltf_buffer_uri(json);
+  EXPECT_TRUE(bin_name.rfind("Tube.", 0) == 0 && bin_name.size() == 5 + 16 + 4) << bin_name << ": Tube.<hash>.bin";
+  EXPECT_TRUE(std::filesystem::exists(dir.file(bin_name)));
   EXPECT_EQ(json.find("data:"), std::string::npos) << "no embedded base64 buffer";
   const tinygltf::Model m = load(dir.file("Tube.GLTF"));
   ASSERT_EQ(m.buffers.size(), 1u);
-  EXPECT_EQ(m.buffers[0].data.size(), std::filesystem::file_size(dir.file("Tube.bin")));
+  EXPECT_EQ(m.buffers[0].data.size(), std::filesystem::file_size(dir.file(bin_name)));
+  // The name is the content's: the same scene again writes the same two files, nothing else.
+  zoo::write_gltf(dir.file("Tube.GLTF"), s, opt);
+  EXPECT_EQ(zoo::test::read_file(dir.file("Tube.GLTF")), json);
+  EXPECT_EQ(files_in(dir.path()), 2u);
   check_file(m, s, opt);
   EXPECT_EQ(m.animations[0].name, "walk");
   // The same model as a .glb: the same buffer bytes.
@@ -581,8 +594,9 @@ TEST(GltfExport, GltfAndBinHoldTheSameData) {
 
   // A name that needs percent-encoding in the URI.
   zoo::write_gltf(dir.file("my tube#1.gltf"), s);
-  EXPECT_TRUE(std::filesystem::exists(dir.file("my tube#1.bin")));
-  EXPECT_NE(zoo::test::read_file(dir.file("my tube#1.gltf")).find("\"uri\": \"my%20tube%231.bin\""), std::string::npos);
+  const std::string uri = gltf_buffer_uri(zoo::test::read_file(dir.file("my tube#1.gltf")));
+  EXPECT_EQ(uri.rfind("my%20tube%231.", 0), 0u) << uri;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("my tube#1." + uri.substr(14)))) << uri;
 }
 
 TEST(GltfExport, LargeMeshesUse32BitIndicesAndManyBonesUint16Joints) {
@@ -680,13 +694,14 @@ TEST(GltfExport, CancelLeavesNoFile) {
     }
   }
   zoo::write_gltf(dir.file("old.gltf"), s);
-  const std::string before = zoo::test::read_file(dir.file("old.gltf")), before_bin = zoo::test::read_file(dir.file("old.bin"));
+  const std::string old_bin = dir.file(gltf_buffer_uri(zoo::test::read_file(dir.file("old.gltf"))));
+  const std::string before = zoo::test::read_file(dir.file("old.gltf")), before_bin = zoo::test::read_file(old_bin);
   TubeSceneOptions other;
   other.frames = 5;
   EXPECT_THROW(zoo::write_gltf(dir.file("old.gltf"), make_tube_scene(other), [](double f, std::string_view) { return f < 0.9; }),
                zoo::Cancelled);
   EXPECT_EQ(zoo::test::read_file(dir.file("old.gltf")), before);
-  EXPECT_EQ(zoo::test::read_file(dir.file("old.bin")), before_bin);
+  EXPECT_EQ(zoo::test::read_file(old_bin), before_bin);
   EXPECT_EQ(files_in(dir.path()), 2u);
 }
 

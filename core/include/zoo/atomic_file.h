@@ -3,6 +3,10 @@
 // file beside the target (same folder, so the rename cannot cross file systems), are flushed to disk, and the
 // temporary is renamed onto the target only once it is complete. A failed or interrupted write therefore never
 // leaves a half-written target, and an existing file there stays intact until it is replaced whole.
+//
+// Temporaries are named ".NAME.tmp-PID-..." beside NAME. One left behind by a process that was killed while
+// saving is removed by the next save of the same file (only those whose process no longer runs).
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -39,5 +43,34 @@ struct AtomicFile {
 /// @param[in] files  #files targets with their content; paths must be distinct
 /// Throws IoError naming the file at fault.
 void write_files_atomically(const std::vector<AtomicFile>& files);
+
+/// A main file that refers to one sidecar file by name (a .gltf and its .bin, a project and its weights), written
+/// so that a reader never pairs a new half with an old half, whenever the writer is killed: the sidecar goes under
+/// a name made from its content (content_name), which main_bytes already refer to, so it never replaces a file
+/// that the old main file uses; then the main file is replaced in one rename; only then are the main file's
+/// older sidecars (`stale_prefix`*`stale_suffix` in the sidecar's folder, other than the new one) removed.
+/// A kill before the main rename leaves the old pair intact (plus an unreferenced sidecar, removed by the next
+/// save); after it, the new pair. If the sidecar cannot be written nothing changes; if the main file cannot be,
+/// the new sidecar is removed again and nothing changes either.
+/// @param[in] main_path, main_bytes        the main file and its whole content
+/// @param[in] sidecar_path, sidecar_bytes  the sidecar (its name from content_name) and its content
+/// @param[in] stale_prefix, stale_suffix   file names of this main file's sidecars, e.g. "walk." and ".bin"
+/// Throws IoError naming the file at fault.
+void write_file_with_sidecar(const std::string& main_path, std::string_view main_bytes,
+                             const std::string& sidecar_path, std::string_view sidecar_bytes,
+                             const std::string& stale_prefix, const std::string& stale_suffix);
+
+/// PREFIX + 16 hex digits of a 64-bit hash of `bytes` + SUFFIX, e.g. "walk.3f2a...c1.bin": the name under which
+/// write_file_with_sidecar writes a sidecar.
+std::string content_name(const std::string& prefix, std::string_view bytes, const std::string& suffix);
+
+/// 64-bit FNV-1a hash of `bytes`.
+std::uint64_t fnv1a64(std::string_view bytes);
+
+/// Fault injection for tests: a hook called just before every step of the functions above that changes the
+/// file system, with the step and the file it concerns. A test exits (simulating a kill) or throws from it at
+/// the n-th step to check what a crash there leaves. Empty by default; not for production use.
+enum class FileStep { CreateTemporary, Rename, Remove };
+void set_file_step_hook(std::function<void(FileStep step, const std::string& path)> hook);
 
 }  // namespace zoo

@@ -44,9 +44,11 @@ struct GltfOptions {
 };
 
 /// Writes `scene` to `path` as glTF 2.0: binary .glb, or .gltf + .bin (the .bin beside it, named after the
-/// .gltf's stem, e.g. walk.gltf → walk.bin). Built in memory and written atomically: on any error and on Cancel
-/// the existing files at the target paths are untouched and no partial file is left (a .gltf + .bin pair is
-/// written to temporaries first and renamed together, the .bin first).
+/// .gltf's stem and a hash of its content, e.g. walk.gltf → walk.3f2ac41d09b7e6c1.bin). Built in memory and
+/// written atomically: on any error and on Cancel the existing files at the target paths are untouched and no
+/// partial file is left. A .gltf + .bin pair lands together (write_file_with_sidecar, atomic_file.h): the new
+/// .bin never replaces the one the old .gltf uses, the .gltf is replaced in one rename, and then the old .bin of
+/// this .gltf is removed, so a reader (or a kill at any moment) sees the old pair or the new one, never a mix.
 /// @param[in] path      output path ending in .glb or .gltf (any case)
 /// @param[in] scene     baked skinned animation; checked with validate_export_scene plus glTF's limits
 ///                      (metres_per_unit > 0, names valid UTF-8, at most 65536 bones, key times that stay strictly
