@@ -16,6 +16,16 @@ bool parse_double(std::string_view t, double& out) {
   return r.ec == std::errc() && r.ptr == t.data() + t.size();
 }
 
+std::string not_a_number(std::string_view t) {
+  std::string_view n = t;
+  if (!n.empty() && (n.front() == '+' || n.front() == '-')) n.remove_prefix(1);
+  double x = 0;
+  const auto r = std::from_chars(n.data(), n.data() + n.size(), x);
+  if (r.ec == std::errc::result_out_of_range && r.ptr == n.data() + n.size())
+    return "'" + shown(t) + "' is not a finite number (beyond the range of a double)";
+  return "'" + shown(t) + "' is not a number";
+}
+
 /// Parses a whole token as a signed 64-bit integer (a leading '+' allowed).
 bool parse_int(std::string_view t, long long& out) {
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);

@@ -45,6 +45,10 @@ std::string format_ply(const Mesh& m, bool binary);
 /// (1e999); NaN and infinities parse (the caller rejects them with a message naming the vertex).
 bool parse_double(std::string_view t, double& out);
 
+/// "'TOKEN' is not a number", or "'TOKEN' is not a finite number (beyond the range of a double)" for 1e999: the
+/// end of a message for a token parse_double refused.
+std::string not_a_number(std::string_view t);
+
 /// Parses a whole token as a signed 64-bit integer (a leading '+' allowed).
 bool parse_int(std::string_view t, long long& out);
 

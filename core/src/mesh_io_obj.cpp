@@ -54,8 +54,7 @@ Mesh parse_obj(const std::string& path, std::string_view text, MeshReadReport& r
         for (int k = 1; k <= 3; ++k) {
           double x = 0;
           if (!parse_double(tok[static_cast<size_t>(k)], x))
-            throw ParseError(path, number, "vertex " + std::to_string(i) + ": '" + shown(tok[static_cast<size_t>(k)]) +
-                                               "' is not a number");
+            throw ParseError(path, number, "vertex " + std::to_string(i) + ": " + not_a_number(tok[static_cast<size_t>(k)]));
           if (!std::isfinite(x))
             throw ParseError(path, number, "vertex " + std::to_string(i) + " has a non-finite coordinate '" +
                                                shown(tok[static_cast<size_t>(k)]) + "'");

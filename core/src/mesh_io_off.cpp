@@ -68,7 +68,7 @@ Mesh parse_off(const std::string& path, std::string_view text, MeshReadReport& r
     for (int k = 0; k < 3; ++k) {
       double x = 0;
       if (!parse_double(tok[k], x))
-        throw ParseError(path, lines.number(), "vertex " + std::to_string(i) + ": '" + shown(tok[k]) + "' is not a number");
+        throw ParseError(path, lines.number(), "vertex " + std::to_string(i) + ": " + not_a_number(tok[k]));
       if (!std::isfinite(x))
         throw ParseError(path, lines.number(), "vertex " + std::to_string(i) + " has a non-finite coordinate '" +
                                                    shown(tok[k]) + "'");

@@ -76,7 +76,7 @@ class PlyBody {
     if (format_ == Format::Ascii) {
       const std::string_view tok = next_token();
       double x = 0;
-      if (!parse_double(tok, x)) throw ParseError(path_, line_, where() + ": '" + shown(tok) + "' is not a number");
+      if (!parse_double(tok, x)) throw ParseError(path_, line_, where() + ": " + not_a_number(tok));
       return x;
     }
     const size_t n = ply_size(t);

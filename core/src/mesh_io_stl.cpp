@@ -78,7 +78,7 @@ Mesh parse_ascii_stl(const std::string& path, std::string_view text, MeshReadRep
     const std::string_view t = tok.next();
     if (t.empty()) truncated("in facet " + std::to_string(facet));
     double x = 0;
-    if (!parse_double(t, x)) fail(what + ": '" + shown(t) + "' is not a number");
+    if (!parse_double(t, x)) fail(what + ": " + not_a_number(t));
     if (must_be_finite && !std::isfinite(x)) fail(what + " has a non-finite coordinate '" + shown(t) + "'");
     return x;
   };
