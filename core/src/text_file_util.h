@@ -1,5 +1,6 @@
 #pragma once
-// Internal helpers of the readers and writers: whole-file read, atomic write, quoting file content in messages.
+// Internal helpers of the readers and writers (mesh_io*, skeleton_io, constraints_io, skin_weights, pseudo_mesh,
+// the project files): whole-file read of a regular file, atomic write, quoting file content in messages.
 #include <atomic>
 #include <cctype>
 #include <cerrno>
