@@ -61,7 +61,13 @@ int run_pseudo(const std::vector<std::string>& argv) {
     opt.bone_delta[b] = d;
   }
 
-  const PseudoMesh pm = build_pseudo_mesh(skeleton, opt);
+  const PseudoMesh pm = [&] {
+    try {  // a skeleton without bones, a zero-length bone: the skeleton file's fault
+      return build_pseudo_mesh(skeleton, opt);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(skeleton_path + ": " + e.what());
+    }
+  }();
   write_pseudo_mesh(*out, match_path, pm);
 
   if (args.has("json")) {

@@ -90,7 +90,13 @@ int run_rig(const std::vector<std::string>& argv) {
   }
 
   t = std::chrono::steady_clock::now();
-  PseudoMesh pm = build_pseudo_mesh(skeleton, opt.pseudo);
+  PseudoMesh pm = [&] {
+    try {  // a skeleton without bones, a zero-length bone: the skeleton file's fault
+      return build_pseudo_mesh(skeleton, opt.pseudo);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(*skeleton_path + ": " + e.what());
+    }
+  }();
   const double pseudo_ms = ms_since(t);
 
   t = std::chrono::steady_clock::now();

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 
 namespace zoo {
 
@@ -37,8 +38,10 @@ std::vector<int> track_handle_vertices(const Rig& rig, const AnimationClip& clip
 BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const BakeOptions& options,
                const ProgressCallback& progress) {
   clip.validate();
-  if (first > last)
-    throw InvalidInput("bake: first frame " + std::to_string(first) + " is after the last frame " + std::to_string(last));
+  // Bounded by design (zoo/frame_limits.h): the range, and the frames posed to reach it (from the clip's first
+  // frame, warm-started), hold at most kMaxClipFrames frames; 64-bit arithmetic, no overflow.
+  check_frame_range(first, last, "bake");
+  check_frame_range(std::min(first, clip.first_frame), last, "bake (frames posed from the clip's first frame)");
   if (options.iterations < 0 || options.first_iterations < 0) throw InvalidInput("bake: negative iteration count");
   const std::vector<int> tracked = track_handle_vertices(rig, clip);
 

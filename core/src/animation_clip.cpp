@@ -7,6 +7,7 @@
 
 #include "animation_clip_fault.h"
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 
 namespace zoo {
 
@@ -89,6 +90,13 @@ std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
   if (c.last_frame < c.first_frame)
     return {"/last_frame", "last frame " + std::to_string(c.last_frame) + " is before the first frame " +
                                std::to_string(c.first_frame)};
+  try {  // zoo/frame_limits.h: a clip that baking could not finish in bounded time and memory
+    check_frame_number(c.first_frame, "first frame");
+    check_frame_number(c.last_frame, "last frame");
+    check_frame_range(c.first_frame, c.last_frame, "the clip");
+  } catch (const InvalidInput& e) {
+    return {std::abs(static_cast<long long>(c.first_frame)) > kMaxFrameNumber ? "/first_frame" : "/last_frame", e.what()};
+  }
   std::set<std::string> joints;
   std::set<int> vertices;
   for (size_t t = 0; t < c.tracks.size(); ++t) {
@@ -104,6 +112,8 @@ std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
       const AnimationKey& key = tr.keys[k];
       const std::string kp = tp + "/keys/" + std::to_string(k);
       if (!std::isfinite(key.frame)) return {kp + "/frame", "not a finite number"};
+      if (std::abs(key.frame) > static_cast<double>(kMaxFrameNumber))
+        return {kp + "/frame", "frame " + std::to_string(key.frame) + " is beyond ±" + std::to_string(kMaxFrameNumber)};
       if (!key.position.allFinite()) return {kp + "/position", "not finite"};
       if (k > 0 && !(key.frame > tr.keys[k - 1].frame))
         return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +

@@ -1,6 +1,7 @@
 #include "zoo/export_project.h"
 
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <filesystem>
 
@@ -135,14 +136,30 @@ ExportReport export_project_animation(const Project& project, const std::string&
   if (!clip) throw InvalidInput(where + ": the project has no animation to export");
   check_export_options(options, *clip);  // before the rig: a wrong file name fails at once
 
+  // What the rig, the bake and the exporter refuse about this project's data (a zero-length bone, a track of
+  // an unknown joint, a frame whose pose is beyond float32) names the project.
+  auto named = [&](const InvalidInput& e) {
+    const std::string m = e.what();
+    return m.rfind(where, 0) == 0 ? InvalidInput(m) : InvalidInput(where + ": " + m);
+  };
   auto t = std::chrono::steady_clock::now();
   RigFromProjectReport rr;
-  Rig rig = rig_from_project(project, sub_progress(progress, 0.0, 0.1), {}, &rr);
+  std::optional<Rig> rig;
+  try {
+    rig.emplace(rig_from_project(project, sub_progress(progress, 0.0, 0.1), {}, &rr));
+  } catch (const InvalidInput& e) {
+    throw named(e);
+  }
   const double rig_ms = ms_since(t);
 
   ExportOptions o = options;
   if (o.name.empty() && !project_path.empty()) o.name = std::filesystem::path(project_path).stem().string();
-  ExportReport rep = export_animation(rig, *clip, project.up, project.metres_per_unit, o, sub_progress(progress, 0.1, 1.0));
+  ExportReport rep;
+  try {
+    rep = export_animation(*rig, *clip, project.up, project.metres_per_unit, o, sub_progress(progress, 0.1, 1.0));
+  } catch (const InvalidInput& e) {
+    throw named(e);
+  }
   rep.rig_ms = rig_ms;
   rep.weights_recomputed = rr.weights_recomputed;
   rep.stale_reason = rr.stale_reason;

@@ -16,7 +16,13 @@ std::string escape_pointer(const std::string& key);
 /// A short form of a value for "found ..." (long objects / arrays summarised).
 std::string found(const nlohmann::json& v);
 
-/// Parses a whole file's text; ParseError "FILE:LINE: column C: not valid JSON: ..." (truncation noted).
+/// Bounds on what a JSON file may hold (parse_json_file_text refuses more, naming the line): a project nests
+/// about 6 levels deep and holds short strings (names, paths).
+inline constexpr int kMaxJsonDepth = 100;
+inline constexpr size_t kMaxJsonString = 1 << 20;
+
+/// Parses a whole file's text; ParseError "FILE:LINE: column C: not valid JSON: ..." (truncation noted), also
+/// for nesting deeper than kMaxJsonDepth, a string longer than kMaxJsonString and a number beyond a double.
 nlohmann::json parse_json_file_text(const std::string& path, const std::string& text);
 
 /// Validating accessors that name the JSON pointer of the value at fault (ParseError "FILE: /ptr: ...").

@@ -6,6 +6,7 @@
 #include "json_reader.h"
 #include "project_files.h"
 #include "project_json.h"
+#include "text_file_util.h"
 #include "weights_sidecar.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
@@ -25,7 +26,13 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
   };
   const std::string sp = (detail::project_dir(path) / pj.cache_name).string();
   std::error_code ec;
+  // Imported weights exist only in the sidecar: without it (or with another save's) they cannot be recomputed,
+  // so that is an error naming the project, not a silent switch to bone heat.
+  const bool imported = p.weights_source == WeightsSource::Imported && !options.ignore_damaged_weights;
   if (!fs::exists(sp, ec)) {
+    if (imported)
+      throw IoError(path + ": /weights/cache: the imported weights " + sp + " are missing (copy it with the project, "
+                    "or import the weights again)");
     warn(sp + ": the weights cache is missing; the weights will be recomputed");
     return;
   }
@@ -34,11 +41,14 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
   try {
     cw = read_weights_sidecar(sp, &checksum);
   } catch (const Error& e) {
-    if (!options.ignore_damaged_weights) throw;
+    if (!options.ignore_damaged_weights) throw ParseError(path, 0, "/weights/cache: " + detail::shown(e.what(), 300));
     warn(std::string(e.what()) + "; the weights will be recomputed");
   }
   if (!cw) return;
   const std::string& expected = pj.cache_checksum;
+  if (!expected.empty() && detail::hex64(checksum) != expected && imported)
+    throw ParseError(path, 0, "/weights/cache_checksum: the imported weights " + sp + " belong to another save of the "
+                     "project (checksum " + detail::hex64(checksum) + ", the project expects " + expected + ")");
   if (!expected.empty() && detail::hex64(checksum) != expected) {
     warn(sp + ": the weights cache belongs to another save of the project (checksum " + detail::hex64(checksum) +
          ", the project expects " + expected + "; an interrupted save?); it is ignored and the weights "
@@ -77,6 +87,14 @@ void save_project(const std::string& path, const Project& p) {
     checksum = detail::weights_sidecar_checksum(sidecar);
   }
   const std::string text = format_project_json(path, p, checksum);
+  // A project that cannot be written (its path is a folder, its folder is missing) must not cost the sidecar
+  // that the existing project uses: refuse before touching either.
+  {
+    std::error_code ec;
+    const fs::path dir = fs::absolute(fs::path(path)).parent_path();
+    if (fs::is_directory(path, ec)) throw IoError(path + ": cannot save the project: it is a folder");
+    if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot save the project: folder '" + dir.string() + "' does not exist");
+  }
   if (p.weights) {
     const std::string sp = weights_sidecar_path(path);
     // Unchanged weights are not rewritten (most saves: pose, animation, settings).
