@@ -9,8 +9,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git ccache
   # core
   libeigen3-dev libopenmesh-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev zlib1g-dev libembree-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libcgal-demo
+  # tests and benchmarks; clang + libclang-rt (libFuzzer) + libomp for the fuzz targets (tests/fuzz)
+  clang libclang-rt-14-dev libomp-14-dev libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libcgal-demo
   # editor
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libgl1-mesa-dri libglx-mesa0
   # headless GUI tests, screenshots

@@ -68,6 +68,12 @@ endforeach()
 # The hostile-input corpus (issue 15): tests/data/bad/ through every command that reads it.
 add_subdirectory(corpus)
 
+# libFuzzer targets for every parser (opt-in, clang): tests/fuzz/CMakeLists.txt.
+option(ZOO_BUILD_FUZZ "Build the libFuzzer targets (clang; zoo_core instrumented with ASan + UBSan)" OFF)
+if(ZOO_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 if(ZOO_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
