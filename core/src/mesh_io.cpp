@@ -22,6 +22,10 @@ std::string lower(std::string s) {
   return s;
 }
 
+/// Assimp formats not read: their Assimp readers do work unbounded by the file's size on damaged input (the
+/// hostile-input corpus: a 60-byte .x announcing 99,999,999 vertices costs seconds of CPU).
+bool is_refused_assimp_format(const std::string& ext) { return ext == "x"; }
+
 bool is_own_format(const std::string& ext) { return ext == "off" || ext == "obj" || ext == "ply" || ext == "stl"; }
 
 /// Writes `data` to `path` atomically (zoo/atomic_file.h), with the messages the mesh writers promise.
@@ -56,7 +60,7 @@ std::string mesh_file_extension(const std::string& path) {
 
 bool can_read_mesh_extension(const std::string& extension) {
   const std::string e = lower(extension);
-  return is_own_format(e) || detail::assimp_can_read(e);
+  return is_own_format(e) || (!is_refused_assimp_format(e) && detail::assimp_can_read(e));
 }
 
 Mesh read_mesh(const std::string& path, MeshReadReport* report_out) {
@@ -67,6 +71,9 @@ Mesh read_mesh(const std::string& path, MeshReadReport* report_out) {
   if (is_own_format(ext)) {
     mesh = detail::parse_mesh_data(path, ext, detail::read_text_file(path, "mesh file"), report);
   } else {
+    if (is_refused_assimp_format(ext))
+      throw InvalidInput(path + ": DirectX .x files are not read (Assimp's .x reader does unbounded work on damaged "
+                                "files); convert it to glTF, FBX or OBJ");
     if (!detail::assimp_can_read(ext))
       throw InvalidInput(path + ": unsupported mesh format '" + (ext.empty() ? std::string("(no extension)") : "." + ext) +
                          "' (OFF, OBJ, PLY, STL, or a format Assimp reads: FBX, glTF, GLB, DAE, 3DS, ...)");

@@ -9,7 +9,7 @@
 //   | .obj      | our parser (v / f lines; vt, vn, g, o, ... skipped) | ascii |
 //   | .ply      | our parser: ascii, binary_little_endian, binary_big_endian | ascii, or binary little-endian |
 //   | .stl      | our parser (ascii and binary)                  | no      |
-//   | anything Assimp reads (.fbx .gltf .glb .dae .3ds .blend .x ...) | Assimp | no |
+//   | anything Assimp reads (.fbx .gltf .glb .dae .3ds .blend ...), except .x | Assimp | no |
 //
 // Why our own parsers: OpenMesh 9's readers hand positions over as float32 (so a double written with full
 // precision would not read back exactly), report no line numbers, its OBJ reader silently drops faces and its
