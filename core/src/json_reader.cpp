@@ -29,11 +29,10 @@ std::string found(const json& v) {
 
 namespace {
 
-/// nlohmann's parse error -> "FILE:LINE: column C: not valid JSON: ...".
-[[noreturn]] void throw_json_syntax(const std::string& path, const std::string& text, const json::parse_error& e) {
-  const size_t byte = e.byte == 0 ? 0 : e.byte - 1;  // e.byte is 1-based
+/// 1-based line and column of byte `at` of `text`.
+std::pair<int, int> line_and_column(const std::string& text, size_t at) {
   int line = 1, col = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+  for (size_t i = 0; i < at && i < text.size(); ++i) {
     if (text[i] == '\n') {
       ++line;
       col = 1;
@@ -41,6 +40,13 @@ namespace {
       ++col;
     }
   }
+  return {line, col};
+}
+
+/// nlohmann's parse error -> "FILE:LINE: column C: not valid JSON: ...".
+[[noreturn]] void throw_json_syntax(const std::string& path, const std::string& text, const json::parse_error& e) {
+  const size_t byte = e.byte == 0 ? 0 : e.byte - 1;  // e.byte is 1-based
+  const auto [line, col] = line_and_column(text, byte);
   std::string what = e.what();
   const auto at = what.find("column ");
   if (at != std::string::npos) {
@@ -54,15 +60,7 @@ namespace {
 
 /// "FILE:LINE: column C: WHAT" for byte `at` of `text`.
 [[noreturn]] void throw_at(const std::string& path, const std::string& text, size_t at, const std::string& what) {
-  int line = 1, col = 1;
-  for (size_t i = 0; i < at && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
+  const auto [line, col] = line_and_column(text, at);
   throw ParseError(path, line, "column " + std::to_string(col) + ": " + what);
 }
 

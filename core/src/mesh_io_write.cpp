@@ -30,6 +30,30 @@ void append_le(std::string& out, T v) {
   out.append(reinterpret_cast<const char*>(b), sizeof(T));
 }
 
+/// One "PREFIX x y z" line per vertex ("x y z" without a prefix).
+void append_vertex_lines(std::string& s, const Points& V, const char* prefix) {
+  for (Eigen::Index i = 0; i < V.rows(); ++i) {
+    s += prefix;
+    for (int k = 0; k < 3; ++k) {
+      if (k || *prefix) s += ' ';
+      append_double(s, V(i, k));
+    }
+    s += '\n';
+  }
+}
+
+/// One "PREFIX a b c" line per triangle, indices plus `base` (OBJ counts from 1).
+void append_face_lines(std::string& s, const Triangles& F, const char* prefix, long long base) {
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    s += prefix;
+    for (int k = 0; k < 3; ++k) {
+      s += ' ';
+      append_int(s, static_cast<long long>(F(f, k)) + base);
+    }
+    s += '\n';
+  }
+}
+
 }  // namespace
 
 std::string format_off(const Mesh& m) {
@@ -40,21 +64,8 @@ std::string format_off(const Mesh& m) {
   s += ' ';
   append_int(s, m.F.rows());
   s += " 0\n";
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      if (k) s += ' ';
-      append_double(s, m.V(i, k));
-    }
-    s += '\n';
-  }
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    s += '3';
-    for (int k = 0; k < 3; ++k) {
-      s += ' ';
-      append_int(s, m.F(f, k));
-    }
-    s += '\n';
-  }
+  append_vertex_lines(s, m.V, "");
+  append_face_lines(s, m.F, "3", 0);
   return s;
 }
 
@@ -62,22 +73,8 @@ std::string format_obj(const Mesh& m) {
   std::string s;
   s.reserve(static_cast<size_t>(m.V.rows()) * 60 + static_cast<size_t>(m.F.rows()) * 24 + 64);
   s += "# written by ZooWorld\n";
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    s += 'v';
-    for (int k = 0; k < 3; ++k) {
-      s += ' ';
-      append_double(s, m.V(i, k));
-    }
-    s += '\n';
-  }
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    s += 'f';
-    for (int k = 0; k < 3; ++k) {
-      s += ' ';
-      append_int(s, static_cast<long long>(m.F(f, k)) + 1);
-    }
-    s += '\n';
-  }
+  append_vertex_lines(s, m.V, "v");
+  append_face_lines(s, m.F, "f", 1);
   return s;
 }
 
@@ -91,32 +88,18 @@ std::string format_ply(const Mesh& m, bool binary) {
   s += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
   append_int(s, m.F.rows());
   s += "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      if (binary) {
-        append_le<double>(s, m.V(i, k));
-      } else {
-        if (k) s += ' ';
-        append_double(s, m.V(i, k));
-      }
-    }
-    if (!binary) s += '\n';
+  if (!binary) {
+    append_vertex_lines(s, m.V, "");
+    append_face_lines(s, m.F, "3", 0);
+    return s;
   }
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+    for (int k = 0; k < 3; ++k) append_le<double>(s, m.V(i, k));
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-    if (binary) {
-      s += static_cast<char>(3);
-      for (int k = 0; k < 3; ++k) append_le<int32_t>(s, m.F(f, k));
-    } else {
-      s += '3';
-      for (int k = 0; k < 3; ++k) {
-        s += ' ';
-        append_int(s, m.F(f, k));
-      }
-      s += '\n';
-    }
+    s += static_cast<char>(3);
+    for (int k = 0; k < 3; ++k) append_le<int32_t>(s, m.F(f, k));
   }
   return s;
 }
-
 
 }  // namespace zoo::detail

@@ -6,7 +6,6 @@
 #include "json_reader.h"
 #include "project_files.h"
 #include "project_json.h"
-#include "text_file_util.h"
 #include "weights_sidecar.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
@@ -41,7 +40,7 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
   try {
     cw = read_weights_sidecar(sp, &checksum);
   } catch (const Error& e) {
-    if (!options.ignore_damaged_weights) throw ParseError(path, 0, "/weights/cache: " + detail::shown(e.what(), 300));
+    if (!options.ignore_damaged_weights) throw;  // the message names the sidecar
     warn(std::string(e.what()) + "; the weights will be recomputed");
   }
   if (!cw) return;

@@ -3,7 +3,7 @@
 // editor's open path (`zooworld --screenshot`). For each run it asserts:
 //   - no signal (a crash) and no hang (a watchdog kills a run after kHangSeconds: reported as a hang);
 //   - the exit status the manifest expects: 1 for an error, 0 for an input that must be read ("ok");
-//   - for an error: the message names the file ("NAME:" or "NAME "), contains the manifest's fault text
+//   - for an error: the message names the file ("NAME:", "NAME " or, for its sidecar, "NAME."), contains the manifest's fault text
 //     (a line number "NAME:7:", a JSON pointer, a joint, an option), is at most kMaxMessageBytes, and never
 //     says "internal error" or "terminate called";
 //   - bounded work: at most kMaxCpuSeconds of CPU and kMaxRssMb of peak memory (getrusage of the child) more
@@ -340,7 +340,7 @@ int main(int argc, char** argv) {
       else if (e.expect == "ok" && o.exit_code != 0) why = "exit " + std::to_string(o.exit_code) + ", expected 0";
       else if (e.expect != "ok" && o.exit_code != 1) why = "exit " + std::to_string(o.exit_code) + ", expected 1";
       else if (e.expect != "ok" && !name.empty() && o.err.find(name + ":") == std::string::npos &&
-               o.err.find(name + " ") == std::string::npos)
+               o.err.find(name + " ") == std::string::npos && o.err.find(name + ".") == std::string::npos)
         why = "the message does not name the file " + name;
       else if (e.expect != "ok" && o.err.find(e.expect) == std::string::npos)
         why = "the message lacks '" + e.expect + "'";
