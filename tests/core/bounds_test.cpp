@@ -1,0 +1,73 @@
+// Bounds by design (issue 15): frame numbers and ranges (zoo/frame_limits.h), the project JSON's nesting depth,
+// string length and numbers beyond a double: errors naming the file and the line, before any work.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "test_support.h"
+#include "zoo/animation_clip.h"
+#include "zoo/error.h"
+#include "zoo/frame_limits.h"
+#include "zoo/project.h"
+
+namespace {
+
+using zoo::test::TempDir;
+using zoo::test::write_file;
+
+template <class E, class Fn>
+std::string message_of(Fn&& fn) {
+  try {
+    fn();
+  } catch (const E& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "the wrong exception: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "did not throw";
+  return {};
+}
+
+TEST(FrameLimits, RangesAreCheckedWithoutOverflow) {
+  EXPECT_NO_THROW(zoo::check_frame_range(0, 23, "x"));
+  EXPECT_NO_THROW(zoo::check_frame_range(-100, zoo::kMaxClipFrames - 101, "x"));
+  const std::string m = message_of<zoo::InvalidInput>([] { zoo::check_frame_range(-2147483648LL, 2147483647LL, "--frames"); });
+  EXPECT_EQ(m.rfind("--frames: frame -2147483648 is beyond", 0), 0u) << m;
+  EXPECT_NE(message_of<zoo::InvalidInput>([] { zoo::check_frame_range(0, 1000000, "x"); }).find("at most 100000"),
+            std::string::npos);
+  EXPECT_THROW(zoo::check_frame_range(5, 2, "x"), zoo::InvalidInput);
+  EXPECT_THROW(zoo::check_frame_number(zoo::kMaxFrameNumber + 1, "x"), zoo::InvalidInput);
+}
+
+TEST(FrameLimits, ClipsBeyondTheBoundsAreInvalid) {
+  zoo::AnimationClip clip;
+  clip.first_frame = 0;
+  clip.last_frame = 1000000000;
+  EXPECT_NE(message_of<zoo::InvalidInput>([&] { clip.validate(); }).find("/last_frame"), std::string::npos);
+  clip.first_frame = -1000000000;
+  clip.last_frame = 10;
+  EXPECT_NE(message_of<zoo::InvalidInput>([&] { clip.validate(); }).find("/first_frame"), std::string::npos);
+}
+
+TEST(ProjectJsonBounds, DeepNestingLongStringsAndHugeNumbersAreParseErrorsWithTheLine) {
+  TempDir dir;
+  const std::string p = dir.file("bad.zoo");
+  auto error_of = [&](const std::string& text) {
+    write_file(p, text);
+    return message_of<zoo::ParseError>([&] { (void)zoo::load_project(p); });
+  };
+  // 150k levels: once a stack overflow in the recursive JSON copy; now refused in one pass before parsing.
+  std::string deep = "{\n\"format\": \"zooworld-project\",\n\"x\": ";
+  deep += std::string(150000, '[') + std::string(150000, ']') + "}";
+  std::string m = error_of(deep);
+  EXPECT_EQ(m.rfind(p + ":3: column 105: JSON nested more than 100 levels deep", 0), 0u) << m;
+  m = error_of("{\"format\": \"zooworld-project\",\n \"mesh\": \"" + std::string(2 << 20, 'm') + "\"}");
+  EXPECT_EQ(m.rfind(p + ":2: column 10: a string longer than", 0), 0u) << m.substr(0, 200);
+  EXPECT_LT(m.size(), 300u);
+  // A number beyond a double: once "internal error: [json.exception.out_of_range.406]".
+  m = error_of("{\"format\": \"zooworld-project\",\n \"version\": 1,\n \"metres_per_unit\": 1e999}");
+  EXPECT_EQ(m, p + ":3: column 21: the number '1e999' is beyond the range of a double (not a finite number)");
+}
+
+}  // namespace
