@@ -191,7 +191,11 @@ int run_pose(const std::vector<std::string>& argv) {
     const std::optional<AnimationClip> clip = project_animation(project, project_path);
     if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
     const auto tb = std::chrono::steady_clock::now();
-    bake(rig, *clip, frame, frame);
+    try {
+      bake(rig, *clip, frame, frame);
+    } catch (const InvalidInput& e) {  // a track of an unknown joint, a frame beyond the bounds: name the project
+      throw InvalidInput(project_path + ": " + e.what());
+    }
     ps.arap_ms = ms_since(tb);
   } else if (!own_handles) {
     std::vector<int> hv;
