@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
   for (const auto& e : fs::recursive_directory_iterator(corpus)) {
     if (!e.is_regular_file()) continue;
     const std::string rel = fs::relative(e.path(), corpus).generic_string();
-    if (rel.rfind("base/", 0) == 0 || rel == "MANIFEST.tsv" || rel == "make_large.sh" || rel == "README.md") continue;
+    if (rel.rfind("base/", 0) == 0 || rel == "MANIFEST.tsv" || rel == "make_large.sh" || rel == "make_small.py" || rel == "README.md") continue;
     bool listed = false;
     for (const auto& en : entries) listed = listed || en.file == rel;
     if (!listed) {
