@@ -43,15 +43,24 @@ int rename_file(const std::string& from, const std::string& to) {
   return ::rename(from.c_str(), to.c_str());
 }
 
-/// Removes temporaries ".NAME.tmp-PID-..." of `target` left by processes that no longer run (killed saves).
-void remove_stale_temporaries(const fs::path& dir, const std::string& name) {
-  const std::string prefix = "." + name + ".tmp-";
+/// If `f` is a temporary ".NAME.tmp-PID-..." of a process that no longer runs (a killed save), NAME; else empty.
+std::string stale_temporary_target(const std::string& f) {
+  const size_t tag = f.rfind(".tmp-");
+  if (f.size() < 2 || f[0] != '.' || tag == std::string::npos || tag < 2) return {};
+  const long pid = std::strtol(f.c_str() + tag + 5, nullptr, 10);
+  if (pid <= 0 || pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) return {};
+  return f.substr(1, tag - 1);
+}
+
+/// Removes the stale temporaries in `dir` whose target name satisfies `is_target`.
+template <class Pred>
+void remove_stale_temporaries(const fs::path& dir, Pred&& is_target) {
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string f = it->path().filename().string();
-    if (f.rfind(prefix, 0) != 0) continue;
-    const long pid = std::strtol(f.c_str() + prefix.size(), nullptr, 10);
-    if (pid <= 0 || pid == ::getpid() || (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM)) continue;
+    if (f.empty() || f[0] != '.') continue;
+    const std::string target = stale_temporary_target(f);
+    if (target.empty() || !is_target(target)) continue;
     step(FileStep::Remove, it->path().string());
     remove_quietly(it->path().string());
   }
@@ -64,7 +73,8 @@ Temporary write_temporary(const std::string& path, std::string_view bytes) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot write: folder '" + dir.string() + "' does not exist");
   if (fs::is_directory(target, ec)) throw IoError(path + ": cannot write: it is a folder");
-  remove_stale_temporaries(dir, target.filename().string());
+  const std::string name = target.filename().string();
+  remove_stale_temporaries(dir, [&](const std::string& t) { return t == name; });
   step(FileStep::CreateTemporary, path);
   static std::atomic<unsigned> counter{0};
   static const unsigned salt = std::random_device{}();
@@ -191,16 +201,19 @@ void write_file_with_sidecar(const std::string& main_path, std::string_view main
   fs::path dir = side.parent_path();
   if (dir.empty()) dir = ".";
   const std::string keep = side.filename().string();
+  auto is_sidecar = [&](const std::string& f) {
+    if (f.size() != stale_prefix.size() + 16 + stale_suffix.size() || f.rfind(stale_prefix, 0) != 0 ||
+        f.compare(f.size() - stale_suffix.size(), stale_suffix.size(), stale_suffix) != 0)
+      return false;
+    return f.substr(stale_prefix.size(), 16).find_first_not_of("0123456789abcdef") == std::string::npos;
+  };
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string f = it->path().filename().string();
-    if (f == keep || f.size() != stale_prefix.size() + 16 + stale_suffix.size() || f.rfind(stale_prefix, 0) != 0 ||
-        f.compare(f.size() - stale_suffix.size(), stale_suffix.size(), stale_suffix) != 0)
-      continue;
-    const std::string middle = f.substr(stale_prefix.size(), 16);
-    if (middle.find_first_not_of("0123456789abcdef") != std::string::npos) continue;
+    if (f == keep || !is_sidecar(f)) continue;
     step(FileStep::Remove, it->path().string());
     remove_quietly(it->path().string());
   }
+  remove_stale_temporaries(dir, is_sidecar);  // of sidecars a killed save was writing
 }
 
 void set_file_step_hook(std::function<void(FileStep step, const std::string& path)> hook) {

@@ -78,7 +78,7 @@ TEST(AtomicPair, GltfAndBinLandTogetherWhereverTheWriterIsKilled) {
   TubeSceneOptions a_opt, b_opt;
   a_opt.frames = 4;
   b_opt.frames = 7;
-  const zoo::ExportScene a = make_tube_scene(a_opt), b = make_tube_scene(b_opt);
+  const zoo::ExportScene a = zoo::test::make_tube_scene(a_opt), b = zoo::test::make_tube_scene(b_opt);
   zoo::write_gltf(gltf, b);
   const GltfState new_pair = read_pair(dir.path(), "walk.gltf");
   zoo::write_gltf(gltf, a);
@@ -111,7 +111,7 @@ TEST(AtomicPair, GltfAndBinLandTogetherWhereverTheWriterIsKilled) {
 TEST(AtomicPair, FailedMainFileRemovesTheNewSidecarAndChangesNothing) {
   TempDir dir;
   const std::string gltf = dir.file("walk.gltf");
-  zoo::write_gltf(gltf, make_tube_scene({}));
+  zoo::write_gltf(gltf, zoo::test::make_tube_scene({}));
   const GltfState before = read_pair(dir.path(), "walk.gltf");
   const auto names = names_in(dir.path());
   TubeSceneOptions other;
@@ -121,7 +121,7 @@ TEST(AtomicPair, FailedMainFileRemovesTheNewSidecarAndChangesNothing) {
     ++steps;
     if (s == zoo::FileStep::Rename && p == gltf) throw zoo::IoError(p + ": simulated failure");
   });
-  EXPECT_THROW(zoo::write_gltf(gltf, make_tube_scene(other)), zoo::IoError);
+  EXPECT_THROW(zoo::write_gltf(gltf, zoo::test::make_tube_scene(other)), zoo::IoError);
   zoo::set_file_step_hook({});
   EXPECT_GT(steps, 2);
   EXPECT_EQ(read_pair(dir.path(), "walk.gltf").json, before.json);
@@ -146,7 +146,7 @@ TEST(AtomicFile, TemporariesOfKilledSavesAreRemovedByTheNextSave) {
 
 TEST(ExportBounds, HugeFiniteValuesAreRefusedNamingBoneAndFrame) {
   TempDir dir;
-  const zoo::ExportScene good = make_tube_scene({});
+  const zoo::ExportScene good = zoo::test::make_tube_scene({});
   zoo::ExportScene far_key = good;
   far_key.frames[2][1].translation().x() = 1e300;  // finite in double, ±Inf in float32
   for (const std::string ext : {".glb", ".gltf"}) {
