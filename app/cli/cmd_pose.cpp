@@ -14,6 +14,7 @@
 #include "command.h"
 #include "zoo/animation.h"
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
@@ -114,7 +115,8 @@ int run_pose(const std::vector<std::string>& argv) {
   if (by_frame && (args.has("target") || args.has("offset") || args.has("fix") || args.has("iterations")))
     throw InvalidInput("option --frame: poses the project's animation; it cannot be combined with --target, "
                        "--offset, --fix or --iterations");
-  const int frame = by_frame ? args.integer("frame", 0, -1000000000) : 0;
+  const int frame = by_frame ? args.integer("frame", 0, -static_cast<int>(kMaxFrameNumber)) : 0;
+  if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
   const std::string project_path = args.positional()[0];
   {
@@ -181,7 +183,11 @@ int run_pose(const std::vector<std::string>& argv) {
     const std::optional<AnimationClip>& clip = project.animation;
     if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
     const auto tb = std::chrono::steady_clock::now();
-    bake(rig, *clip, frame, frame);
+    try {
+      bake(rig, *clip, frame, frame);
+    } catch (const InvalidInput& e) {  // a track of an unknown joint, a frame beyond the bounds: name the project
+      throw InvalidInput(project_path + ": " + e.what());
+    }
     ps.arap_ms = ms_since(tb);
   } else if (!own_handles) {
     std::vector<int> hv;
