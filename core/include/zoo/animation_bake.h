@@ -9,6 +9,15 @@
 // every later one with BakeOptions::iterations (20), warm-started from the previous frame. Frames before
 // `first` are posed but not returned, so frame N has the same pose whatever range is exported, and the same
 // inputs give the same bits.
+//
+// A looping clip (AnimationClip::loop, e.g. a generated walk cycle: frame last_frame + 1 continues into
+// first_frame, up to a translation with root motion) is baked in its periodic steady state: before the frames
+// are posed, the loop first_frame..last_frame is posed over and over (warm-started, BakeOptions::iterations per
+// frame) until the pose after last_frame repeats from one pass to the next (BakeOptions::loop_tolerance, at most
+// BakeOptions::loop_passes passes); then frame first_frame is posed from last_frame's pose, translated back by
+// the loop's shift when every track moves by the same vector from first_frame to last_frame + 1 (root motion:
+// Rig::translate_pose, exact since ARAP is translation-invariant). Without this, the iterative solve's memory
+// of the rest pose makes frame first_frame differ from frame last_frame + 1 (a seam).
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -28,6 +37,10 @@ struct BakeOptions {
   int iterations = 20;         ///< ARAP iterations per frame after the first (warm-started)
   int first_iterations = 100;  ///< ARAP iterations of the first posed frame (from rest)
   bool keep_surfaces = false;  ///< also return the skinned surface of every frame
+  /// Looping clips: settle passes over the loop until the pose after the last frame moves less than
+  /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
+  int loop_passes = 100;
+  double loop_tolerance = 1e-8;
 };
 
 struct BakedClip {

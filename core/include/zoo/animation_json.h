@@ -6,6 +6,7 @@
 //                                                              "interpolation": "smooth" }, ... ] },
 //                 { "pseudo_vertex": 812,        "keys": [ ... ] } ] }
 // "interpolation" is "constant" | "linear" | "smooth" (default "smooth"); frames are numbers (fractional allowed).
+// Optional "loop": true marks a cycle (AnimationClip::loop; absent = false).
 #include <nlohmann/json.hpp>
 
 #include <string>
