@@ -11,3 +11,15 @@ target_link_libraries(zoo_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRIVATE OpenMeshCore assimp::assimp TinyGLTF::TinyGLTF ZLIB::ZLIB embree Threads::Threads)
 target_compile_definitions(zoo_core PRIVATE _USE_MATH_DEFINES)
+# CHOLMOD (SuiteSparse): the ARAP solver's factorisation and the peer solver of SupernodalLdlt
+# (cholmod_ldlt.h). Optional: without it, Eigen's simplicial LDLT factors.
+find_path(ZOO_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(ZOO_CHOLMOD_LIBRARY cholmod)
+if(ZOO_CHOLMOD_INCLUDE_DIR AND ZOO_CHOLMOD_LIBRARY)
+  target_include_directories(zoo_core PRIVATE ${ZOO_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(zoo_core PRIVATE ${ZOO_CHOLMOD_LIBRARY})
+  target_compile_definitions(zoo_core PRIVATE ZOO_HAVE_CHOLMOD=1)
+  message(STATUS "CHOLMOD: ${ZOO_CHOLMOD_LIBRARY}")
+else()
+  message(STATUS "CHOLMOD not found (libsuitesparse-dev): Eigen factors the ARAP Laplacian")
+endif()

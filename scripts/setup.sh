@@ -9,6 +9,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git ccache
   # core
   libeigen3-dev libopenmesh-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev zlib1g-dev libembree-dev
+  # surface ARAP's CHOLMOD solver (supernodal, OpenBLAS)
+  libsuitesparse-dev libopenblas-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libcgal-demo
   # editor

@@ -72,3 +72,11 @@ endif()
 if(ZOO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Point cache: Blender 3.4's Mesh Cache modifier plays `zooworld-cli export -o NAME.pc2 --refine N` and matches
+# the refined OBJ sequence of the same frames (skipped without Blender).
+add_test(NAME interop.blender_pc2
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_pc2_check.sh "${ZOO_BLENDER_EXECUTABLE}"
+          $<TARGET_FILE:zooworld-cli> ${PROJECT_SOURCE_DIR}/examples/zoo/bear_walk.zoo
+          ${CMAKE_CURRENT_BINARY_DIR}/interop_pc2 ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_pc2_check.py)
+set_tests_properties(interop.blender_pc2 PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)

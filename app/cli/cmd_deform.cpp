@@ -35,13 +35,8 @@ int run_deform(const std::vector<std::string>& argv) {
     opt.energy = ArapEnergy::SpokesAndRims;
   else
     throw InvalidInput("option --energy: '" + energy + "' is not one of spokes, spokes-and-rims");
-  const std::string weights = args.get_or("weights", "clamped");
-  if (weights == "clamped")
-    opt.weights = WeightPolicy::Clamped;
-  else if (weights == "raw")
-    opt.weights = WeightPolicy::Raw;
-  else
-    throw InvalidInput("option --weights: '" + weights + "' is not one of clamped, raw");
+  const std::string weights = args.get_or("weights", weight_policy_name(opt.weights));
+  opt.weights = parse_weight_policy(weights, "option --weights");
 
   const Mesh mesh = read_mesh(args.positional()[0]);
   const VertexConstraints c = read_constraints(*constraints_path, mesh.vertex_count());
@@ -75,6 +70,8 @@ int run_deform(const std::vector<std::string>& argv) {
       j["edge_distortion_mean"] = q.edge_distortion_mean;
       j["edge_distortion_max"] = q.edge_distortion_max;
       j["area_distortion_mean"] = q.area_distortion_mean;
+      j["triangle_distortion_mean"] = q.triangle_distortion_mean;
+      j["triangle_distortion_max"] = q.triangle_distortion_max;
     }
     std::cout << j.dump() << "\n";
   }
@@ -92,12 +89,16 @@ ZOO_COMMAND("deform", "whole-surface ARAP deformation with vertex constraints",
             "  --tolerance T        stop when the energy decreases by less than T relatively (default 1e-6;\n"
             "                       0 runs all iterations)\n"
             "  --energy E           spokes | spokes-and-rims (default spokes-and-rims)\n"
-            "  --weights W          clamped | raw cotangent weights (default clamped; raw may flip triangles\n"
-            "                       on meshes with obtuse triangles, see docs/arap.md)\n"
+            "  --weights W          what becomes of negative cotangent weights (docs/arap.md compares them):\n"
+            "                       intrinsic-delaunay (the default: cotangents of the intrinsic Delaunay\n"
+            "                       triangulation, non-negative), per-angle (each cotangent clamped at 0),\n"
+            "                       zero (negative edge weights set to 0), clamped (raised to a small\n"
+            "                       relative floor), raw (signed; may flip triangles or be refused)\n"
             "  --stats              print one JSON line: vertices, faces, constraints, precompute_ms,\n"
             "                       ms_per_iteration (and its global/local split), iterations,\n"
             "                       energy_first, energy_last, ...\n"
-            "  --quality            with --stats: also flipped_triangles and edge/area distortion\n",
+            "  --quality            with --stats: also flipped_triangles, edge/area distortion and the\n"
+            "                       weight-free triangle distortion (docs/arap.md)\n",
             run_deform);
 
 }  // namespace

@@ -14,7 +14,8 @@ namespace zoo::cli {
 namespace {
 
 const char* kUsage =
-    "zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply) [--fps F] [--frames A:B] [--progress]";
+    "zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply|pc2) [--fps F] [--frames A:B] [--refine N] "
+    "[--progress]";
 
 /// "A:B" -> (A, B).
 std::pair<int, int> parse_frames(const std::string& spec) {
@@ -37,17 +38,21 @@ std::pair<int, int> parse_frames(const std::string& spec) {
 
 int run_export(const std::vector<std::string>& argv) {
   Args args(argv, {"progress"});
-  args.allow_only({"output", "fps", "frames", "progress"});
+  args.allow_only({"output", "fps", "frames", "progress", "refine"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(glb|gltf|fbx|obj|ply); usage: " + std::string(kUsage));
   const std::optional<ExportFormat> format = export_format_from_path(*out);
-  if (!format) throw InvalidInput("-o " + *out + ": expected a .glb, .gltf, .fbx, .obj or .ply file");
+  if (!format) throw InvalidInput("-o " + *out + ": expected a .glb, .gltf, .fbx, .obj, .ply or .pc2 file");
   const std::string project_path = args.positional()[0];
 
   ExportOptions options;
   options.format = *format;
   options.path = *out;
+  options.refine_iterations = args.integer("refine", 0, 0);
+  if (options.refine_iterations > 0 && !stores_surfaces(options.format))
+    std::fprintf(stderr, "zooworld-cli export: note: --refine changes stored surfaces only (.obj, .ply, .pc2); "
+                 "a glTF / FBX file stays skinned\n");
   if (args.has("fps")) {
     options.fps = args.number("fps", 0);
     if (!(*options.fps > 0)) throw InvalidInput("option --fps: expected a positive number");
@@ -70,7 +75,10 @@ int run_export(const std::vector<std::string>& argv) {
   if (show) std::fprintf(stderr, "\n");
   if (rep.weights_recomputed)
     std::fprintf(stderr, "zooworld-cli export: note: %s; bone-heat weights recomputed\n", rep.stale_reason.c_str());
-  if (is_mesh_sequence(options.format))
+  if (options.format == ExportFormat::PointCache)
+    std::printf("wrote %s (%d frames %d..%d, rest mesh %s)\n", rep.files.back().c_str(), rep.frame_count,
+                rep.first_frame, rep.last_frame, rep.files.front().c_str());
+  else if (is_mesh_sequence(options.format))
     std::printf("wrote %zu files %s .. %s\n", rep.files.size(), rep.files.front().c_str(), rep.files.back().c_str());
   else
     std::printf("wrote %s (%d frames %d..%d at %g fps, %d bones)\n", out->c_str(), rep.frame_count, rep.first_frame,
@@ -87,11 +95,15 @@ ZOO_COMMAND("export", "bake a project's animation and export it (glTF 2.0, FBX, 
                 "  .glb / .gltf   glTF 2.0 skinned mesh + baked animation (Y-up, metres; .gltf with a .bin beside it)\n"
                 "  .fbx           binary FBX 7.4 skinned mesh + baked animation\n"
                 "  .obj / .ply    one mesh per frame, OUT_0000.obj, OUT_0001.obj, ... (numbered by frame)\n"
+                "  .pc2           point cache of every frame's surface + the rest mesh OUT.obj beside it\n"
+                "                 (Blender: import the .obj, add a Mesh Cache modifier reading the .pc2)\n"
                 "Files are written atomically: on an error or Cancel no partial file is left.\n"
                 "\noptions:\n"
                 "  -o OUT           output file\n"
                 "  --fps F          playback rate (default: the clip's)\n"
                 "  --frames A:B     frame range to export (default: the clip's range)\n"
+                "  --refine N       refine the stored surfaces (.obj, .ply, .pc2) by N whole-surface ARAP\n"
+                "                   iterations per frame (docs/arap.md); glTF / FBX stay skinned (default 0)\n"
                 "  --progress       progress bar on stderr\n",
             run_export);
 

@@ -23,8 +23,8 @@ namespace {
 
 const char* kUsage =
     "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] [--fix JOINT ...] "
-    "[--iterations N] -o OUT.(obj|off|ply) [--stats]\n"
-    "       zooworld-cli pose PROJECT --frame N -o OUT.(obj|off|ply) [--stats]";
+    "[--iterations N] [--refine N] -o OUT.(obj|off|ply) [--stats]\n"
+    "       zooworld-cli pose PROJECT --frame N [--refine N] -o OUT.(obj|off|ply) [--stats]";
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -114,7 +114,7 @@ std::pair<std::string, Vec3> parse_joint_vector(const std::string& spec, const s
 
 int run_pose(const std::vector<std::string>& argv) {
   Args args(argv, {"stats", "progress"});
-  args.allow_only({"target", "offset", "fix", "iterations", "output", "frame", "stats", "progress"});
+  args.allow_only({"target", "offset", "fix", "iterations", "output", "frame", "stats", "progress", "refine"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(obj|off|ply); usage: " + std::string(kUsage));
@@ -124,6 +124,7 @@ int run_pose(const std::vector<std::string>& argv) {
                        "--offset, --fix or --iterations");
   const int frame = by_frame ? args.integer("frame", 0, -1000000000) : 0;
   const int iterations = args.integer("iterations", 100, 0);
+  const int refine = args.integer("refine", 0, 0);
   const std::string project_path = args.positional()[0];
   {
     const std::string ext = mesh_file_extension(*out);
@@ -206,7 +207,10 @@ int run_pose(const std::vector<std::string>& argv) {
   }
 
   auto t = std::chrono::steady_clock::now();
+  rig.set_refine_iterations(refine);
   const Points& P = rig.posed_surface();
+  const double refine_ms = refine > 0 ? ms_since(t) : 0.0;
+  t = std::chrono::steady_clock::now();
   if (!P.allFinite()) throw InvalidInput("pose: the posed surface is not finite (no file written)");
   write_mesh(*out, Mesh{P, rig.surface().F});
   const double write_ms = ms_since(t);
@@ -223,6 +227,8 @@ int run_pose(const std::vector<std::string>& argv) {
     j["arap_ms"] = ps.arap_ms;
     j["fit_ms"] = ps.fit_ms;
     j["skin_ms"] = ps.skin_ms;
+    j["refine_ms"] = refine_ms;  // skinning again + the refinement's precompute and iterations
+    j["refine_iterations"] = refine;
     j["write_ms"] = write_ms;
     j["iterations"] = ps.iterations;
     j["energy"] = ps.energy;
@@ -246,6 +252,8 @@ ZOO_COMMAND("pose", "pose a rigged .zoo project by moving joints; write the pose
                 "  --fix JOINT                keep JOINT at its rest position (repeatable)\n"
                 "  --iterations N             ARAP iterations (default 100: converged from rest)\n"
                 "  --frame N                  pose frame N of the project's animation, baked as `export` bakes it\n"
+                "  --refine N                 refine the skinned surface by N whole-surface ARAP iterations\n"
+                "                             (vertices one bone dominates held; docs/arap.md; default 0: off)\n"
                 "  -o OUT                     posed surface (.obj, .off or .ply)\n"
                 "  --progress                 progress bar on stderr if the weights must be recomputed\n"
                 "  --stats                    print one JSON line: load_ms, arap_ms, fit_ms, skin_ms, write_ms,\n"

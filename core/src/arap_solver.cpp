@@ -10,6 +10,7 @@
 #include <string>
 
 #include "zoo/error.h"
+#include "zoo/cholmod_ldlt.h"
 #include "zoo/supernodal_ldlt.h"
 #include "simd4.h"
 
@@ -197,6 +198,8 @@ struct ArapSolver::Impl {
 };
 
 namespace {
+constexpr int kCholmodMinSize = 2000;  // free vertices from which CHOLMOD factors
+
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -216,21 +219,17 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
         throw InvalidInput("ARAP: triangle " + std::to_string(f) + " refers to vertex " + std::to_string(Fin(f, k)) +
                            " of " + std::to_string(n));
   rest = V;
-  F = Fin;
   parallel = n >= opt.parallel_threshold;
+  // Spokes with the relative floor clamp merged edges, not corners: their corners come raw.
+  const bool edge_floor = opt.energy == ArapEnergy::Spokes && opt.weights == WeightPolicy::Clamped;
+  CornerWeights cw = corner_weights(V, Fin, edge_floor ? WeightPolicy::Raw : opt.weights);
+  F = std::move(cw.F);  // the cells: the input triangles, or the intrinsic Delaunay ones (same vertices)
   const int nf = static_cast<int>(F.rows());
-  const auto C = corner_cotangents(V, F);  // finite, |cot| bounded
 
   std::vector<Eigen::Triplet<double>> trip;
   rest_sq.assign(n, 0.0);
   if (opt.energy == ArapEnergy::SpokesAndRims) {
-    std::vector<double> c(static_cast<size_t>(nf) * 3);
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) c[3 * f + k] = 0.5 * C(f, k);
-    if (opt.weights == WeightPolicy::Clamped) {
-      const double fl = clamped_weight_floor(c);
-      for (double& x : c) x = std::max(x, fl);
-    }
+    const double* c = cw.c.data();  // row-major: c[3 f + k]
     tri_c.resize(nf);
     tri_e.resize(nf);
     for (int f = 0; f < nf; ++f) {
@@ -297,7 +296,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       for (int k = 0; k < 3; ++k) {
         int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
         if (i > j) std::swap(i, j);
-        e.push_back({i, j, 0.5 * C(f, k)});
+        e.push_back({i, j, cw.c(f, k)});
       }
     std::sort(e.begin(), e.end(), [](const E& a, const E& b2) { return a.i != b2.i ? a.i < b2.i : a.j < b2.j; });
     std::vector<E> m;
@@ -307,7 +306,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       else
         m.push_back(x);
     }
-    if (opt.weights == WeightPolicy::Clamped) {
+    if (edge_floor) {
       std::vector<double> ws(m.size());
       for (size_t k = 0; k < m.size(); ++k) ws[k] = m[k].w;
       const double fl = clamped_weight_floor(ws);
@@ -420,7 +419,21 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
   if (nfree > 0) {
     Eigen::SparseMatrix<double> Lff(nfree, nfree);
     Lff.setFromTriplets(trip.begin(), trip.end());
-    if (!ldlt.compute(Lff)) throw Error("ARAP: the Laplacian could not be factored");
+    // CHOLMOD's supernodal factorisation where it is available and the matrix is big enough to gain from
+    // it (docs/arap.md: several times faster than Eigen's simplicial one on 14k and 55k vertices); the
+    // solve is SupernodalLdlt's either way (faster per iteration than CHOLMOD's own).
+    bool factored = false;
+    if (nfree >= kCholmodMinSize && CholmodLdlt::available()) {
+      CholmodLdlt chol;
+      Eigen::SparseMatrix<double> Lfac;
+      Eigen::VectorXd D;
+      Eigen::VectorXi P;
+      if (chol.compute(Lff) && chol.ldlt_factor(Lfac, D, P)) {
+        ldlt.compute_from_factor(Lfac, D, P);
+        factored = true;
+      }
+    }
+    if (!factored && !ldlt.compute(Lff)) throw Error("ARAP: the Laplacian could not be factored");
     const Eigen::VectorXd& D = ldlt.pivots();
     const double dmax = D.cwiseAbs().maxCoeff();
     for (int k = 0; k < nfree; ++k)
@@ -428,7 +441,11 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
         throw InvalidInput(opt.weights == WeightPolicy::Raw
                                ? "ARAP: with raw cotangent weights the Laplacian of this mesh is not positive definite "
                                  "(too many negative weights); use clamped weights"
-                               : "ARAP: the Laplacian is singular (degenerate mesh)");
+                               : opt.weights == WeightPolicy::Clamped
+                                     ? "ARAP: the Laplacian is singular (degenerate mesh)"
+                                     : std::string("ARAP: with ") + weight_policy_name(opt.weights) +
+                                           " weights a free vertex has no positive weight (singular Laplacian); "
+                                           "use clamped weights");
   }
   y.setZero(nfree, 4);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);

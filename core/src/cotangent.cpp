@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "zoo/error.h"
+
 namespace zoo {
 
 namespace {
@@ -23,15 +25,14 @@ struct EdgeWeight {
 };
 
 // Undirected edge weights (i < j), merged over all triangles containing the edge.
-std::vector<EdgeWeight> edge_weights(const Points& V, const Triangles& F) {
-  const auto C = corner_cotangents(V, F);
+std::vector<EdgeWeight> merge_edges(const Triangles& F, const CornerMatrix& c) {
   std::vector<EdgeWeight> e;
   e.reserve(static_cast<size_t>(F.rows()) * 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
       if (i > j) std::swap(i, j);
-      e.push_back({i, j, 0.5 * C(f, k)});
+      e.push_back({i, j, c(f, k)});
     }
   std::sort(e.begin(), e.end(), [](const EdgeWeight& a, const EdgeWeight& b) {
     return a.i != b.i ? a.i < b.i : a.j < b.j;
@@ -46,6 +47,10 @@ std::vector<EdgeWeight> edge_weights(const Points& V, const Triangles& F) {
   }
   return merged;
 }
+
+std::vector<EdgeWeight> edge_weights(const Points& V, const Triangles& F) {
+  return merge_edges(F, 0.5 * corner_cotangents(V, F));
+}
 }  // namespace
 
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F) {
@@ -58,13 +63,77 @@ Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(cons
   return C;
 }
 
+const char* weight_policy_name(WeightPolicy p) {
+  switch (p) {
+    case WeightPolicy::Raw: return "raw";
+    case WeightPolicy::Clamped: return "clamped";
+    case WeightPolicy::Zero: return "zero";
+    case WeightPolicy::PerAngle: return "per-angle";
+    case WeightPolicy::IntrinsicDelaunay: return "intrinsic-delaunay";
+  }
+  return "?";
+}
+
+WeightPolicy parse_weight_policy(const std::string& name, const std::string& what) {
+  for (WeightPolicy p : {WeightPolicy::Raw, WeightPolicy::Clamped, WeightPolicy::Zero, WeightPolicy::PerAngle,
+                         WeightPolicy::IntrinsicDelaunay})
+    if (name == weight_policy_name(p)) return p;
+  throw InvalidInput(what + ": '" + name + "' is not one of raw, clamped, zero, per-angle, intrinsic-delaunay");
+}
+
+CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy) {
+  CornerWeights out;
+  if (policy == WeightPolicy::IntrinsicDelaunay) {
+    IntrinsicTriangulation t = intrinsic_delaunay(V, F);
+    out.F = std::move(t.F);
+    out.c = 0.5 * corner_cotangents_from_lengths(t.length);
+    out.flips = t.flips;
+  } else {
+    out.F = F;
+    out.c = 0.5 * corner_cotangents(V, F);
+  }
+  double* c = out.c.data();
+  const size_t nc = static_cast<size_t>(out.c.size());
+  switch (policy) {
+    case WeightPolicy::Raw: break;
+    case WeightPolicy::Clamped: {
+      const double floor = clamped_weight_floor(std::vector<double>(c, c + nc));
+      for (size_t k = 0; k < nc; ++k) c[k] = std::max(c[k], floor);
+      break;
+    }
+    case WeightPolicy::PerAngle:
+    case WeightPolicy::IntrinsicDelaunay:  // negative only where an edge could not be flipped
+      for (size_t k = 0; k < nc; ++k) c[k] = std::max(c[k], 0.0);
+      break;
+    case WeightPolicy::Zero: {
+      // Merged weight per edge, then both (all) corners of a negative edge to zero.
+      std::vector<EdgeWeight> e = merge_edges(out.F, out.c);
+      for (Eigen::Index f = 0; f < out.F.rows(); ++f)
+        for (int k = 0; k < 3; ++k) {
+          int i = out.F(f, (k + 1) % 3), j = out.F(f, (k + 2) % 3);
+          if (i > j) std::swap(i, j);
+          const auto at = std::lower_bound(e.begin(), e.end(), EdgeWeight{i, j, 0}, [](const EdgeWeight& a, const EdgeWeight& b) {
+            return a.i != b.i ? a.i < b.i : a.j < b.j;
+          });
+          if (at->w < 0) out.c(f, k) = 0.0;
+        }
+      break;
+    }
+  }
+  return out;
+}
+
 Eigen::SparseMatrix<double> cotangent_laplacian(const Points& V, const Triangles& F, WeightPolicy policy) {
-  std::vector<EdgeWeight> e = edge_weights(V, F);
+  std::vector<EdgeWeight> e;
   if (policy == WeightPolicy::Clamped) {
+    e = edge_weights(V, F);
     std::vector<double> w(e.size());
     for (size_t k = 0; k < e.size(); ++k) w[k] = e[k].w;
     const double floor = clamped_weight_floor(w);
     for (auto& x : e) x.w = std::max(x.w, floor);
+  } else {
+    const CornerWeights cw = corner_weights(V, F, policy);
+    e = merge_edges(cw.F, cw.c);
   }
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(e.size() * 4);

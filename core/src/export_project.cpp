@@ -10,6 +10,7 @@
 #include "zoo/gltf_export.h"
 #include "zoo/mesh_io.h"
 #include "zoo/mesh_sequence_export.h"
+#include "zoo/point_cache_export.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
 
@@ -36,6 +37,7 @@ const char* export_format_extension(ExportFormat format) {
     case ExportFormat::Fbx: return "fbx";
     case ExportFormat::ObjSequence: return "obj";
     case ExportFormat::PlySequence: return "ply";
+    case ExportFormat::PointCache: return "pc2";
   }
   return "glb";
 }
@@ -47,6 +49,7 @@ const char* export_format_label(ExportFormat format) {
     case ExportFormat::Fbx: return "FBX (.fbx)";
     case ExportFormat::ObjSequence: return "OBJ sequence (.obj per frame)";
     case ExportFormat::PlySequence: return "PLY sequence (.ply per frame)";
+    case ExportFormat::PointCache: return "Point cache (.pc2 + rest .obj)";
   }
   return "glTF binary (.glb)";
 }
@@ -70,6 +73,7 @@ void check_export_options(const ExportOptions& o, const AnimationClip& clip) {
   if (first > last)
     throw InvalidInput("export: first frame " + std::to_string(first) + " is after the last frame " +
                        std::to_string(last));
+  if (o.refine_iterations < 0) throw InvalidInput("export: the refinement iteration count must be >= 0");
 }
 
 ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up, double metres_per_unit,
@@ -84,14 +88,15 @@ ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up,
   auto t = std::chrono::steady_clock::now();
   // A mesh sequence wants the project's own skinned surface of every frame (DQS included); glTF / FBX only the
   // bone transforms (their clients skin).
-  const bool sequence = is_mesh_sequence(o.format);
+  const bool sequence = stores_surfaces(o.format);
   const BakedClip baked = bake(rig, clip, first, last, {}, sub_progress(progress, 0.0, 0.8));
   rep.bake_ms = ms_since(t);
 
   t = std::chrono::steady_clock::now();
   report_progress(progress, 0.8, "building the scene");
   const ExportScene scene = make_export_scene(rig, baked.frames, clip.fps, baked.first_frame, up, metres_per_unit,
-                                              o.name.empty() ? std::string("animal") : o.name, sequence);
+                                              o.name.empty() ? std::string("animal") : o.name, sequence,
+                                              sequence ? o.refine_iterations : 0);
   rep.scene_ms = ms_since(t);
 
   t = std::chrono::steady_clock::now();
@@ -116,6 +121,9 @@ ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up,
     case ExportFormat::ObjSequence:
     case ExportFormat::PlySequence:
       rep.files = write_mesh_sequence(o.path, scene, {}, wp);
+      break;
+    case ExportFormat::PointCache:
+      rep.files = write_point_cache(o.path, scene, wp);
       break;
   }
   rep.write_ms = ms_since(t);

@@ -7,6 +7,7 @@
 
 #include "zoo/error.h"
 #include "zoo/rigid_fit.h"
+#include "zoo/surface_refine.h"
 
 namespace zoo {
 
@@ -27,6 +28,11 @@ struct Rig::Impl {
 
   std::vector<int> handles;
   std::optional<ArapSolver> arap;  // only with at least one handle
+  // Pins: per bone whether the last pose pinned it; the ARAP's constrained set is the handles, then the
+  // pinned bones' other pseudo vertices (at rest).
+  std::vector<char> pinned;
+  std::vector<int> constrained;
+  std::unique_ptr<SurfaceRefiner> refiner;  // built on first refined pose
 
   Points posed_pseudo, posed_joints, posed_surface, posed_normals;
   std::vector<Eigen::Isometry3d> transforms;
@@ -39,7 +45,7 @@ struct Rig::Impl {
       const auto& vs = pseudo.bone_vertices[b];
       Points& B = bone_posed[b];
       for (size_t k = 0; k < vs.size(); ++k) B.row(static_cast<Eigen::Index>(k)) = posed_pseudo.row(vs[k]);
-      transforms[b] = fit_rigid_transform(bone_rest[b], B);
+      transforms[b] = pinned[b] ? Eigen::Isometry3d::Identity() : fit_rigid_transform(bone_rest[b], B);
     }
     for (int j = 0; j < skeleton.joint_count(); ++j) posed_joints.row(j) = posed_pseudo.row(pseudo.joint_vertex[j]);
   }
@@ -47,8 +53,20 @@ struct Rig::Impl {
   bool surface_stale = false;
   void skin() {
     skinner.apply(transforms, posed_surface, &posed_normals);
+    const bool pins = hold_pinned_bones(transforms, weights, surface.V, posed_surface, options.dominant_weight) > 0;
+    if (options.refine_iterations > 0) {
+      if (!refiner) {
+        SurfaceRefineOptions ro;
+        ro.dominant_weight = options.dominant_weight;
+        refiner = std::make_unique<SurfaceRefiner>(surface, weights, ro);
+      }
+      refiner->refine(posed_surface, options.refine_iterations);
+    }
+    if (pins || options.refine_iterations > 0) posed_normals = vertex_normals(posed_surface, surface.F);
     surface_stale = false;
   }
+  /// Pins from the targets (handles at their rest position) and the ARAP's constrained set to match.
+  void update_pins(const Points& targets, Points& full_targets);
   void ensure_surface() {
     if (surface_stale) skin();
   }
@@ -135,6 +153,8 @@ void Rig::init_pseudo() {
   }
   m.posed_joints.resize(m.skeleton.joint_count(), 3);
   m.handles.clear();
+  m.constrained.clear();
+  m.pinned.assign(nb, 0);
   m.arap.reset();
   reset_pose();
 }
@@ -151,6 +171,7 @@ void Rig::set_weights(SkinWeights weights) {
   Skinner s(m.surface.V, weights, &m.rest_normals, m.options.skinning);
   m.weights = std::move(weights);
   m.skinner = std::move(s);
+  m.refiner.reset();
   m.skin();
 }
 
@@ -163,6 +184,48 @@ void Rig::set_skinning(SkinningMethod method) {
 void Rig::set_iterations(int iterations) {
   if (iterations < 0) throw InvalidInput("rig: negative iteration count");
   impl_->options.iterations = iterations;
+}
+
+void Rig::set_refine_iterations(int iterations) {
+  if (iterations < 0) throw InvalidInput("rig: negative refinement iteration count");
+  impl_->options.refine_iterations = iterations;
+  impl_->surface_stale = true;
+}
+
+const std::vector<char>& Rig::pinned_bones() const { return impl_->pinned; }
+
+void Rig::Impl::update_pins(const Points& targets, Points& full_targets) {
+  const Points& rest = pseudo.mesh.V;
+  const double tol = 1e-7 * std::max(bounding_box_diagonal(rest), 1e-300);
+  std::vector<char> fixed_joint(skeleton.joint_count(), 0);
+  for (size_t k = 0; k < handles.size(); ++k) {
+    if ((targets.row(static_cast<Eigen::Index>(k)) - rest.row(handles[k])).norm() > tol) continue;
+    for (int j = 0; j < skeleton.joint_count(); ++j)
+      if (pseudo.joint_vertex[j] == handles[k]) fixed_joint[j] = 1;
+  }
+  const int nb = skeleton.bone_count();
+  std::vector<char> pin(nb, 0);
+  for (int b = 0; b < nb; ++b) {
+    const Bone& bone = skeleton.bone(b);
+    const bool leaf = skeleton.children(bone.child_joint).empty();
+    pin[b] = fixed_joint[bone.child_joint] && (leaf || fixed_joint[bone.parent_joint]);
+  }
+  if (pin != pinned || constrained.empty()) {
+    std::vector<int> c = handles;
+    std::vector<char> in(rest.rows(), 0);
+    for (int v : c) in[v] = 1;
+    for (int b = 0; b < nb; ++b)
+      if (pin[b])
+        for (int v : pseudo.bone_vertices[b])
+          if (!in[v]) in[v] = 1, c.push_back(v);
+    if (c != constrained) arap->set_constrained(c);
+    constrained = std::move(c);
+    pinned = std::move(pin);
+  }
+  full_targets.resize(static_cast<Eigen::Index>(constrained.size()), 3);
+  full_targets.topRows(targets.rows()) = targets;
+  for (size_t k = handles.size(); k < constrained.size(); ++k)
+    full_targets.row(static_cast<Eigen::Index>(k)) = rest.row(constrained[k]);
 }
 
 const std::vector<int>& Rig::handles() const { return impl_->handles; }
@@ -178,6 +241,8 @@ void Rig::set_handles(std::vector<int> pseudo_vertices) {
     if (seen[v]) throw InvalidInput("rig: pseudo-mesh vertex " + std::to_string(v) + " is a handle twice");
     seen[v] = 1;
   }
+  m.constrained.clear();
+  m.pinned.assign(m.skeleton.bone_count(), 0);
   if (pseudo_vertices.empty()) {
     m.arap.reset();
   } else if (m.arap) {
@@ -188,6 +253,7 @@ void Rig::set_handles(std::vector<int> pseudo_vertices) {
     m.arap = std::move(s);
   }
   m.handles = std::move(pseudo_vertices);
+  if (m.arap) m.constrained = m.handles;
 }
 
 int Rig::handle_of_joint(int joint) const {
@@ -222,7 +288,9 @@ PoseStats Rig::pose_impl(const Points& targets, int iterations, bool skin_surfac
     return st;
   }
   Points P = m.posed_pseudo;  // warm start; solve() fails before touching it on bad input
-  const ArapSolveStats as = m.arap->solve(targets, P, iterations < 0 ? m.options.iterations : iterations);
+  Points full_targets;
+  m.update_pins(targets, full_targets);
+  const ArapSolveStats as = m.arap->solve(full_targets, P, iterations < 0 ? m.options.iterations : iterations);
   m.posed_pseudo = std::move(P);
   st.arap_ms = ms_since(t0);
   st.iterations = as.iterations;
@@ -245,6 +313,7 @@ void Rig::reset_pose() {
   Impl& m = *impl_;
   m.posed_pseudo = m.pseudo.mesh.V;
   m.transforms.assign(m.skeleton.bone_count(), Eigen::Isometry3d::Identity());
+  if (m.refiner) m.refiner->reset();
   for (int j = 0; j < m.skeleton.joint_count(); ++j) m.posed_joints.row(j) = m.posed_pseudo.row(m.pseudo.joint_vertex[j]);
   if (m.arap) m.arap->reset_rotations();
   m.surface_stale = true;  // the rest surface is skinned on demand (bake resets, then poses bones only)
@@ -273,12 +342,13 @@ int Rig::bone_parent(int bone) const { return impl_->bone_parent.at(static_cast<
 Points Rig::skin(const std::vector<Eigen::Isometry3d>& bone_transforms) const {
   Points out;
   impl_->skinner.apply(bone_transforms, out, nullptr);
+  hold_pinned_bones(bone_transforms, impl_->weights, impl_->surface.V, out, impl_->options.dominant_weight);
   return out;
 }
 
 ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eigen::Isometry3d>>& frames, double fps,
                               int first_frame, UpAxis up, double metres_per_unit, const std::string& name,
-                              bool baked_vertices) {
+                              bool baked_vertices, int refine_iterations) {
   ExportScene s;
   s.name = name;
   s.up = up;
@@ -295,6 +365,12 @@ ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eige
   s.first_frame = first_frame;
   s.frames.reserve(frames.size());
   if (baked_vertices) s.baked_vertices.reserve(frames.size());
+  std::unique_ptr<SurfaceRefiner> refiner;
+  if (baked_vertices && refine_iterations > 0) {
+    SurfaceRefineOptions ro;
+    ro.dominant_weight = rig.options().dominant_weight;
+    refiner = std::make_unique<SurfaceRefiner>(rig.surface(), rig.weights(), ro);
+  }
   for (const auto& T : frames) {
     if (static_cast<int>(T.size()) != sk.bone_count())
       throw InvalidInput("export: a frame has " + std::to_string(T.size()) + " bone transforms for " +
@@ -302,7 +378,10 @@ ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eige
     std::vector<Eigen::Isometry3d> global(T.size());
     for (size_t b = 0; b < T.size(); ++b) global[b] = T[b] * s.bones[b].bind_global;
     s.frames.push_back(std::move(global));
-    if (baked_vertices) s.baked_vertices.push_back(rig.skin(T));
+    if (baked_vertices) {
+      s.baked_vertices.push_back(rig.skin(T));
+      if (refiner) refiner->refine(s.baked_vertices.back(), refine_iterations);
+    }
   }
   return s;
 }

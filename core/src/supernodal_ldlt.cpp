@@ -128,10 +128,18 @@ void split_elimination_tree(const std::vector<int>& parent, const std::vector<do
 }  // namespace
 
 bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
-  *this = SupernodalLdlt();
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(A);
-  if (ldlt.info() != Eigen::Success) return false;
-  const auto& L = ldlt.matrixL().nestedExpression();  // unit lower; the strictly lower entries are used
+  if (ldlt.info() != Eigen::Success) {
+    *this = SupernodalLdlt();
+    return false;
+  }
+  compute_from_factor(ldlt.matrixL().nestedExpression(), ldlt.vectorD(), ldlt.permutationP().indices());
+  return true;
+}
+
+void SupernodalLdlt::compute_from_factor(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& D,
+                                         const Eigen::VectorXi& P) {
+  *this = SupernodalLdlt();
   using Entry = Eigen::SparseMatrix<double>::InnerIterator;
   const int n = n_ = static_cast<int>(L.cols());
 
@@ -166,8 +174,6 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   for (int k = 0; k < n; ++k) label[post[k]] = k;
   // New column j is old column post[j] with its rows relabelled. Those rows are ancestors of the column in
   // the tree, and both labellings increase along every path to the root: the rows stay in order.
-  const Eigen::VectorXd D = ldlt.vectorD();  // a copy each call
-  const auto& P = ldlt.permutationP().indices();
   D_.resize(n);
   Dinv_.resize(n);
   perm_.resize(n);
@@ -246,7 +252,6 @@ bool SupernodalLdlt::compute(const Eigen::SparseMatrix<double>& A) {
   for (int j = 0; j < n; ++j)
     if (in_top[j]) top_rows_.push_back(j);
   for (auto& b : buffer_) b.assign(4 * static_cast<size_t>(n), 0.0);
-  return true;
 }
 
 void SupernodalLdlt::forward(const Supernode& s, double* Y, double* buffer) const {

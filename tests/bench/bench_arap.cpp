@@ -8,6 +8,7 @@
 // the iterations from rest), edge_distortion (mean |l'/l − 1|), energy (after 30 iterations).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 
@@ -15,7 +16,9 @@
 #include "deform_scenarios.h"
 #include "test_skeletons.h"
 #include "zoo/arap_solver.h"
+#include "zoo/cotangent.h"
 #include "zoo/deformation_metrics.h"
+#include "zoo/error.h"
 #include "zoo/primitives.h"
 #include "zoo/pseudo_mesh.h"
 #include "zoo/skeleton.h"
@@ -188,6 +191,101 @@ void BM_CgalArapPreprocess(benchmark::State& state) {
   state.SetLabel(kSurfaces[state.range(0)]);
 }
 BENCHMARK(BM_CgalArapPreprocess)->Apply(cgal_args);
+#endif
+
+// ---------------------------------------------------------------------------------------------------------
+// Weight policies against each other and CGAL (docs/arap.md's table): every zoo animal and the 55k bear,
+// the bend of deform_scenarios.h from rest, spokes-and-rims; after 10, 30 and 100 iterations the weight-free
+// triangle distortion (deformation_metrics.h), flipped triangles and the constraint error (max distance of
+// a handle from its target / bounding-box diagonal); ms_per_iteration over the 100.
+//   zoo_bench --benchmark_filter='ArapWeights' --benchmark_format=json
+const char* kZoo[] = {"armadillo", "bear", "bull", "camel", "cow", "dino", "diplodocus", "elephant", "elk",
+                      "lion", "pig", "triceratops", "bear_50k"};
+constexpr int kZooCount = 13;
+const Mesh& zoo_surface(int i) {
+  const std::string name = kZoo[i];
+  return name == "bear_50k" ? zoo::bench::bear_50k() : zoo::bench::zoo_mesh(name);
+}
+
+template <class Solve>  // Solve(iterations) advances the solver by that many and returns its positions
+void weights_counters(benchmark::State& state, const Mesh& m, const zoo::test::DeformScenario& sc, Solve solve) {
+  const double diag = zoo::bounding_box_diagonal(m.V);
+  int done = 0;
+  for (int its : {10, 30, 100}) {
+    const Points P = solve(its - done);
+    done = its;
+    const auto q = zoo::measure_deformation(m.V, P, m.F);
+    double err = 0;
+    for (size_t k = 0; k < sc.handles.size(); ++k)
+      err = std::max(err, (P.row(sc.handles[k]) - sc.targets.row(static_cast<Eigen::Index>(k))).norm());
+    const std::string at = std::to_string(its);
+    state.counters["dist" + at] = q.triangle_distortion_mean;
+    state.counters["flips" + at] = q.flipped_triangles;
+    state.counters["cerr" + at] = err / diag;
+  }
+}
+
+void BM_ArapWeights(benchmark::State& state) {
+  const Mesh& m = zoo_surface(static_cast<int>(state.range(0)));
+  const auto policy = static_cast<zoo::WeightPolicy>(state.range(1));
+  const auto sc = zoo::test::bend_scenario(m.V);
+  for (auto _ : state) {
+    ArapOptions opt;
+    opt.weights = policy;
+    ArapSolver arap;
+    try {
+      arap.precompute(m.V, m.F, sc.handles, opt);
+    } catch (const zoo::Error& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+    Points P = m.V;
+    double ms = 0;
+    weights_counters(state, m, sc, [&](int its) {
+      ms += arap.solve(sc.targets, P, its).ms_total;
+      return P;
+    });
+    state.counters["ms_per_iteration"] = ms / 100.0;
+  }
+  state.SetLabel(std::string(kZoo[state.range(0)]) + " " + zoo::weight_policy_name(policy));
+}
+BENCHMARK(BM_ArapWeights)->ArgNames({"mesh", "weights"})->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1),
+    benchmark::CreateDenseRange(0, 4, 1)})->Iterations(1)->Unit(benchmark::kMillisecond);
+
+#ifdef ZOO_HAVE_CGAL
+void BM_CgalArapWeights(benchmark::State& state) {
+  const Mesh& m = zoo_surface(static_cast<int>(state.range(0)));
+  const auto sc = zoo::test::bend_scenario(m.V);
+  for (auto _ : state) {
+    SM sm;
+    std::vector<SM::Vertex_index> vh;
+    for (Eigen::Index i = 0; i < m.V.rows(); ++i) vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) sm.add_face(vh[m.F(f, 0)], vh[m.F(f, 1)], vh[m.F(f, 2)]);
+    CGAL::Surface_mesh_deformation<SM> d(sm);
+    d.insert_roi_vertices(sm.vertices().begin(), sm.vertices().end());
+    for (int h : sc.handles) d.insert_control_vertex(vh[h]);
+    d.preprocess();
+    for (size_t k = 0; k < sc.handles.size(); ++k) {
+      const auto r = static_cast<Eigen::Index>(k);
+      d.set_target_position(vh[sc.handles[k]], Kernel::Point_3(sc.targets(r, 0), sc.targets(r, 1), sc.targets(r, 2)));
+    }
+    double ms = 0;
+    weights_counters(state, m, sc, [&](int its) {
+      const auto t0 = std::chrono::steady_clock::now();
+      d.deform(its, 0.0);
+      ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      Points P(m.V.rows(), 3);
+      for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+        const auto& p = sm.point(vh[i]);
+        P.row(i) << p.x(), p.y(), p.z();
+      }
+      return P;
+    });
+    state.counters["ms_per_iteration"] = ms / 100.0;
+  }
+  state.SetLabel(std::string(kZoo[state.range(0)]) + " CGAL");
+}
+BENCHMARK(BM_CgalArapWeights)->ArgName("mesh")->DenseRange(0, kZooCount - 1, 1)->Iterations(1)->Unit(benchmark::kMillisecond);
 #endif
 
 }  // namespace

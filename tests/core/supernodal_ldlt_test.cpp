@@ -5,6 +5,7 @@
 #include <Eigen/SparseCholesky>
 #include <random>
 
+#include "zoo/cholmod_ldlt.h"
 #include "zoo/cotangent.h"
 #include "zoo/primitives.h"
 
@@ -107,6 +108,53 @@ TEST(SupernodalLdlt, SplitsTheWorkOfAGridBetweenTheCores) {
   ASSERT_TRUE(f.compute(grid_matrix(60, 50, 1e-3, 1)));
   EXPECT_GT(f.top_share(), 0.0);  // the rows above the subtrees: solved on one core, after both
   EXPECT_LT(f.top_share(), 0.3);
+}
+
+// The factorisation the ARAP solver takes from CHOLMOD (another ordering: its own fill) gives the same
+// solutions as Eigen's, to rounding; CHOLMOD's own solve too.
+void expect_cholmod_agrees(const Sparse& A, const char* what) {
+  SCOPED_TRACE(what);
+  if (!CholmodLdlt::available()) GTEST_SKIP() << "built without CHOLMOD";
+  CholmodLdlt chol;
+  ASSERT_TRUE(chol.compute(A));
+  Sparse L;
+  Eigen::VectorXd D;
+  Eigen::VectorXi P;
+  ASSERT_TRUE(chol.ldlt_factor(L, D, P));
+  SupernodalLdlt from_cholmod, from_eigen;
+  from_cholmod.compute_from_factor(L, D, P);
+  ASSERT_TRUE(from_eigen.compute(A));
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  Eigen::MatrixX3d B(A.rows(), 3);
+  for (Eigen::Index k = 0; k < B.size(); ++k) B.data()[k] = g(rng);
+  const Eigen::MatrixX3d x_eigen = solve(from_eigen, B, false), x_chol = solve(from_cholmod, B, true);
+  const double scale = 1.0 + x_eigen.cwiseAbs().maxCoeff();
+  EXPECT_LT((x_chol - x_eigen).cwiseAbs().maxCoeff(), 1e-10 * scale);
+  EXPECT_EQ((solve(from_cholmod, B, false) - x_chol).cwiseAbs().maxCoeff(), 0.0);
+  Eigen::Matrix<double, Eigen::Dynamic, 3> X = B;
+  chol.solve(X);
+  EXPECT_LT((X - x_eigen).cwiseAbs().maxCoeff(), 1e-10 * scale);
+}
+
+TEST(CholmodLdlt, ItsFactorAndItsSolveAgreeWithEigensToRounding) {
+  expect_cholmod_agrees(grid_matrix(60, 50, 1e-3, 1), "grid 60 × 50");
+  expect_cholmod_agrees(grid_matrix(7, 1, 0.1, 4), "a path");
+  expect_cholmod_agrees(block_diagonal(grid_matrix(30, 20, 0.01, 5), grid_matrix(9, 9, 0.2, 6)), "two components");
+  const Mesh box = make_box(Vec3(1, 2, 3), 24);
+  const Sparse L = cotangent_laplacian(box.V, box.F, WeightPolicy::IntrinsicDelaunay);
+  Sparse A = L;
+  A.coeffRef(0, 0) += 1.0;  // one vertex tied down: SPD
+  expect_cholmod_agrees(A, "box Laplacian (intrinsic Delaunay)");
+}
+
+TEST(CholmodLdlt, RefusesAnIndefiniteMatrix) {
+  if (!CholmodLdlt::available()) GTEST_SKIP() << "built without CHOLMOD";
+  Sparse A(2, 2);
+  A.insert(0, 0) = 1.0;
+  A.insert(1, 1) = -1.0;
+  CholmodLdlt chol;
+  EXPECT_FALSE(chol.compute(A));
 }
 
 TEST(SupernodalLdlt, RefusesASingularMatrix) {

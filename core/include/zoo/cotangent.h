@@ -8,6 +8,9 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include <string>
+
+#include "zoo/intrinsic_delaunay.h"
 #include "zoo/mesh.h"
 
 namespace zoo {
@@ -19,11 +22,32 @@ constexpr double kMaxCot = 1e4;
 /// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite, clamped to [-kMaxCot, kMaxCot].
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F);
 
-/// How negative weights are treated.
+/// How negative weights are treated (docs/arap.md measures them against each other and CGAL).
 enum class WeightPolicy {
-  Raw,      ///< signed cotangent weights as they come (the textbook operator)
-  Clamped,  ///< each weight clamped below at a small positive floor (see clamped_weight_floor)
+  Raw,        ///< signed cotangent weights as they come (the textbook operator; CGAL's spokes-and-rims)
+  Clamped,    ///< each weight clamped below at a small positive floor (see clamped_weight_floor)
+  Zero,       ///< an edge whose weight ½(cot α + cot β) is negative gets weight 0 (CGAL's spokes)
+  PerAngle,   ///< every angle's cotangent clamped at 0 before summing: ½(max(0, cot α) + max(0, cot β))
+  IntrinsicDelaunay,  ///< cotangents of the intrinsic Delaunay triangulation (intrinsic_delaunay.h): ≥ 0 on
+                      ///< every flippable edge by construction; what is left negative is clamped at 0
 };
+
+/// "raw", "clamped", "zero", "per-angle", "intrinsic-delaunay" (the CLI's --weights values).
+const char* weight_policy_name(WeightPolicy p);
+/// The inverse of weight_policy_name; throws InvalidInput naming `what` and the accepted values.
+WeightPolicy parse_weight_policy(const std::string& name, const std::string& what = "--weights");
+
+/// Per-triangle-corner weights after a policy: the cells of the weights (the input triangles, or for
+/// IntrinsicDelaunay the intrinsic ones: same vertices, other edges) and c(f, k) = ½ cot of the angle at
+/// corner k (the weight of the edge opposite it in that triangle). Merging the corners of an edge gives its
+/// weight w_ij. Clamped clamps the corners (the spokes-and-rims floor); Zero zeroes both corners of an edge
+/// whose merged weight is negative.
+struct CornerWeights {
+  Triangles F;
+  CornerMatrix c;
+  long flips = 0;  ///< IntrinsicDelaunay: edge flips done
+};
+CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy);
 
 /// Lower bound used by WeightPolicy::Clamped: `relative_floor` times the mean |w| of all positive weights.
 constexpr double kClampRelativeFloor = 1e-3;
@@ -34,7 +58,8 @@ double clamped_weight_floor(const std::vector<double>& weights);
 
 /// Symmetric #V by #V cotangent Laplacian L = D − W in the positive semi-definite convention:
 /// L_ij = −w_ij for edges, L_ii = Σ_j w_ij. Edge weight w_ij = ½ Σ cot of the angles opposite edge ij
-/// over all triangles that contain it (boundary edges: one angle; non-manifold edges: all of them).
+/// over all triangles that contain it (boundary edges: one angle; non-manifold edges: all of them), after
+/// the policy (Clamped: the floor per merged edge; IntrinsicDelaunay: the edges of that triangulation).
 Eigen::SparseMatrix<double> cotangent_laplacian(const Points& V, const Triangles& F,
                                                 WeightPolicy policy = WeightPolicy::Raw);
 

@@ -29,11 +29,13 @@ enum class ExportFormat {
   Fbx,          ///< binary FBX 7.4
   ObjSequence,  ///< one .obj per frame: NAME_0000.obj, NAME_0001.obj, ... (numbered by frame)
   PlySequence,  ///< one .ply per frame, named like the OBJ sequence
+  PointCache,   ///< NAME.pc2 point cache (Blender's Mesh Cache modifier) + the rest mesh NAME.obj beside it
 };
 
 /// All formats, in menu order.
 inline constexpr ExportFormat kExportFormats[] = {ExportFormat::Glb, ExportFormat::Gltf, ExportFormat::Fbx,
-                                                  ExportFormat::ObjSequence, ExportFormat::PlySequence};
+                                                  ExportFormat::ObjSequence, ExportFormat::PlySequence,
+                                                  ExportFormat::PointCache};
 
 /// "glb", "gltf", "fbx", "obj", "ply": the extension of the file (or of each file of a sequence).
 const char* export_format_extension(ExportFormat format);
@@ -43,6 +45,9 @@ const char* export_format_label(ExportFormat format);
 std::optional<ExportFormat> export_format_from_path(const std::string& path);
 /// True for the OBJ / PLY sequences (one file per frame).
 inline bool is_mesh_sequence(ExportFormat f) { return f == ExportFormat::ObjSequence || f == ExportFormat::PlySequence; }
+/// True for the formats that store the surface of every frame (mesh sequences, point cache), which surface
+/// refinement changes; glTF and FBX store the skeleton and their clients skin.
+inline bool stores_surfaces(ExportFormat f) { return is_mesh_sequence(f) || f == ExportFormat::PointCache; }
 
 struct ExportOptions {
   ExportFormat format = ExportFormat::Glb;
@@ -54,6 +59,10 @@ struct ExportOptions {
   std::optional<int> last_frame;      ///< default the clip's last frame (>= first)
   /// Mesh / scene name in the file; empty: the project file's stem ("bear_walk"), or "animal".
   std::string name;
+  /// Surface refinement (surface_refine.h) of the stored surfaces: ARAP iterations per frame, warm-started
+  /// frame to frame; 0: skinned surfaces. Only formats that store surfaces (stores_surfaces) use it: a
+  /// glTF / FBX stays skinned.
+  int refine_iterations = 0;
 };
 
 /// What an export wrote.

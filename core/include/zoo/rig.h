@@ -11,6 +11,11 @@
 // handle set refactors the pseudo-mesh Laplacian and nothing else; weights are computed once per rig
 // (bone heat, the slow part) and only again when the surface or the skeleton changes.
 //
+// Pins: a handle whose target is its rest position is fixed. When it is a leaf joint's (a foot, a hand), or
+// both ends of a bone are fixed, that bone is pinned: all its pseudo-mesh vertices are held at rest in the
+// ARAP, its transform is exactly the identity, and the surface it dominates stays at rest whatever the
+// neighbouring bones' weights (hold_pinned_bones in surface_refine.h), with and without refinement.
+//
 // Bone frames for exporters: bone b's frame at rest is the identity rotation at its head (parent joint);
 // posed it is bone_transforms()[b] · rest frame. ExportScene takes exactly these (export_scene.h).
 #include <Eigen/Geometry>
@@ -36,6 +41,11 @@ struct RigOptions {
   SkinningMethod skinning = SkinningMethod::Linear;
   ArapOptions arap;           ///< energy and weight policy of the pseudo-mesh ARAP
   int iterations = 10;        ///< ARAP iterations per pose (interactive default; warm-started)
+  /// Surface refinement (surface_refine.h): whole-surface ARAP iterations after skinning, the vertices
+  /// that one bone dominates held at their skinned positions; 0: off (skinning only).
+  int refine_iterations = 0;
+  /// A vertex is dominated by a bone whose weight is at least this: refinement holds it, a pin keeps it.
+  double dominant_weight = 0.95;
 };
 
 /// Timings of one pose() call, in milliseconds.
@@ -79,6 +89,11 @@ class Rig {
   void set_pseudo_mesh(PseudoMesh pseudo, const PseudoMeshOptions& options);
   void set_skinning(SkinningMethod method);
   void set_iterations(int iterations);
+  /// Surface refinement iterations per pose (0: off). The refiner (a whole-surface factorisation) is built on
+  /// first use. Throws InvalidInput on a negative count.
+  void set_refine_iterations(int iterations);
+  /// Bones pinned by the last pose (see above), by bone index.
+  const std::vector<char>& pinned_bones() const;
 
   // --- handles -----------------------------------------------------------------------------------------
   /// Pseudo-mesh vertex indices that are handles, in target order.
@@ -122,7 +137,7 @@ class Rig {
   /// joint, or -1 when b starts at the root.
   int bone_parent(int bone) const;
 
-  /// Skinned vertices for arbitrary bone transforms (no state change).
+  /// Skinned vertices for arbitrary bone transforms (no state change), pins held (bones at the identity).
   Points skin(const std::vector<Eigen::Isometry3d>& bone_transforms) const;
 
  private:
@@ -139,8 +154,10 @@ class Rig {
 /// `baked_vertices`: false leaves ExportScene::baked_vertices empty (glTF and FBX do not use them; skinning
 /// every frame of a big mesh costs more than writing the file); mesh sequences want them (the rig's own
 /// skinning, DQS included).
+/// `refine_iterations` > 0: the baked vertices are refined (surface_refine.h), frame after frame warm-started
+/// from the previous one, with that many iterations each; glTF / FBX skinning is not affected.
 ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eigen::Isometry3d>>& frames, double fps,
                               int first_frame, UpAxis up, double metres_per_unit, const std::string& name,
-                              bool baked_vertices = true);
+                              bool baked_vertices = true, int refine_iterations = 0);
 
 }  // namespace zoo

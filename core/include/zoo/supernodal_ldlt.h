@@ -23,6 +23,10 @@ class SupernodalLdlt {
   /// Factors A (its lower triangle is read). False if Eigen's factorization fails; the pivots() then tell
   /// nothing. Positive definiteness is the caller's to check on pivots().
   bool compute(const Eigen::SparseMatrix<double>& A);
+  /// Takes a factor computed elsewhere (CHOLMOD's, cholmod_ldlt.h): P A Pᵀ = L D Lᵀ with L unit lower
+  /// triangular (its strictly lower entries are read, rows ascending in each column), D the pivots and
+  /// P[r] the row of P A Pᵀ that row r of A becomes. Any fill-reducing ordering will do.
+  void compute_from_factor(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& D, const Eigen::VectorXi& P);
 
   int size() const { return n_; }
   long nonzeros() const { return static_cast<long>(values_.size()); }  ///< strictly lower non-zeros of L

@@ -1,0 +1,116 @@
+#pragma once
+// A 90° joint bend measured three ways (LBS, DQS, refined), for tests/core/surface_refine_test.cpp and
+// tests/bench/bench_surface.cpp: every bone below `joint` turns by `angle` about the joint, about an axis
+// perpendicular to the joint's child bone; the rest of the skeleton stays. Reported per surface:
+//   volume_change       |V'/V − 1| of the limb: the triangles whose vertices' top bones are the joint's parent
+//                       bone or a bone below it, as cones to the joint (which does not move)
+//   joint_distortion    weight-free triangle distortion (deformation_metrics.h), area-weighted mean over the
+//                       triangles whose rest centroid is within `radius` of the joint
+//   self_intersections  edges piercing a triangle (deformation_metrics.h) among edges within 2 · radius
+// radius: half the shorter of the joint's parent bone and its (first) child bone.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "zoo/deformation_metrics.h"
+#include "zoo/mesh.h"
+#include "zoo/skeleton.h"
+#include "zoo/skin_weights.h"
+#include "zoo/skinning.h"
+#include "zoo/surface_refine.h"
+
+namespace zoo::test {
+
+struct BendQuality {
+  double volume_change = 0, joint_distortion = 0;
+  int self_intersections = 0;
+};
+
+struct JointBend {
+  std::vector<Eigen::Isometry3d> transforms;  ///< per bone
+  std::vector<char> limb_bone;                ///< the parent bone and every bone below the joint
+  Vec3 centre = Vec3::Zero();
+  double radius = 0;
+};
+
+inline JointBend bend_joint(const Skeleton& sk, int joint, double angle) {
+  JointBend b;
+  const int nb = sk.bone_count();
+  b.transforms.assign(nb, Eigen::Isometry3d::Identity());
+  b.limb_bone.assign(nb, 0);
+  b.centre = sk.joint(joint).position;
+  const int child = sk.children(joint).empty() ? -1 : sk.children(joint).front();
+  Vec3 dir = child >= 0 ? Vec3(sk.joint(child).position - b.centre) : Vec3::UnitX();
+  const double child_len = dir.norm();
+  dir.normalize();
+  Eigen::Index e = 0;
+  dir.cwiseAbs().minCoeff(&e);
+  const Vec3 axis = dir.cross(Vec3::Unit(e)).normalized();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(b.centre).rotate(Eigen::AngleAxisd(angle, axis)).translate(-b.centre);
+  // Bones below the joint: those whose parent joint is the joint or one of its descendants.
+  std::vector<char> below(sk.joint_count(), 0);
+  below[joint] = 1;
+  for (int j : sk.topological_order())
+    if (sk.joint(j).parent >= 0 && below[sk.joint(j).parent]) below[j] = 1;
+  for (int bi = 0; bi < nb; ++bi)
+    if (below[sk.bone(bi).parent_joint]) b.transforms[bi] = T, b.limb_bone[bi] = 1;
+  const int parent_bone = sk.bone_of_joint(joint);
+  double parent_len = child_len;
+  if (parent_bone >= 0) {
+    b.limb_bone[parent_bone] = 1;
+    parent_len = (sk.joint(sk.bone(parent_bone).parent_joint).position - b.centre).norm();
+  }
+  b.radius = 0.5 * std::min(parent_len, child_len);
+  return b;
+}
+
+inline BendQuality measure_bend(const Mesh& rest, const Points& posed, const SkinWeights& w, const JointBend& b) {
+  BendQuality q;
+  const Eigen::Index n = rest.V.rows();
+  auto cone = [&](const Points& P, int f) {
+    const Vec3 a = P.row(rest.F(f, 0)).transpose() - b.centre, c = P.row(rest.F(f, 1)).transpose() - b.centre,
+               d = P.row(rest.F(f, 2)).transpose() - b.centre;
+    return a.dot(c.cross(d)) / 6.0;
+  };
+  double v0 = 0, v1 = 0, dist = 0, area = 0;
+  std::vector<char> region(n, 0);
+  for (Eigen::Index i = 0; i < n; ++i) region[i] = (rest.V.row(i).transpose() - b.centre).norm() < 2 * b.radius;
+  for (int f = 0; f < rest.F.rows(); ++f) {
+    bool limb = true;
+    for (int k = 0; k < 3; ++k) limb = limb && b.limb_bone[w.bone(rest.F(f, k), 0)];
+    if (limb) v0 += cone(rest.V, f), v1 += cone(posed, f);
+    const Vec3 a0 = rest.V.row(rest.F(f, 0)), b0 = rest.V.row(rest.F(f, 1)), c0 = rest.V.row(rest.F(f, 2));
+    if (((a0 + b0 + c0) / 3 - b.centre).norm() > b.radius) continue;
+    const double A = 0.5 * (b0 - a0).cross(c0 - a0).norm();
+    dist += A * triangle_distortion(a0, b0, c0, posed.row(rest.F(f, 0)), posed.row(rest.F(f, 1)), posed.row(rest.F(f, 2)));
+    area += A;
+  }
+  q.volume_change = v0 != 0 ? std::abs(v1 / v0 - 1.0) : 0.0;
+  q.joint_distortion = area > 0 ? dist / area : 0.0;
+  q.self_intersections = self_intersections(posed, rest.F, &region);
+  return q;
+}
+
+struct BendComparison {
+  BendQuality lbs, dqs, refined;
+  Points lbs_surface, dqs_surface, refined_surface;
+};
+
+/// LBS, DQS and LBS refined by `iterations` (SurfaceRefiner with default options) of one bend.
+inline BendComparison compare_bend(const Mesh& rest, const SkinWeights& w, const JointBend& b, int iterations) {
+  BendComparison c;
+  Skinner lbs(rest.V, w, nullptr, SkinningMethod::Linear), dqs(rest.V, w, nullptr, SkinningMethod::DualQuaternion);
+  lbs.apply(b.transforms, c.lbs_surface);
+  dqs.apply(b.transforms, c.dqs_surface);
+  c.refined_surface = c.lbs_surface;
+  SurfaceRefiner refiner(rest, w);
+  refiner.refine(c.refined_surface, iterations);
+  c.lbs = measure_bend(rest, c.lbs_surface, w, b);
+  c.dqs = measure_bend(rest, c.dqs_surface, w, b);
+  c.refined = measure_bend(rest, c.refined_surface, w, b);
+  return c;
+}
+
+}  // namespace zoo::test
