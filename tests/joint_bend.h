@@ -6,8 +6,11 @@
 //                       bone or a bone below it, as cones to the joint (which does not move)
 //   joint_distortion    weight-free triangle distortion (deformation_metrics.h), area-weighted mean over the
 //                       triangles whose rest centroid is within `radius` of the joint
-//   self_intersections  edges piercing a triangle (deformation_metrics.h) among edges within 2 · radius
-// radius: half the shorter of the joint's parent bone and its (first) child bone.
+//   self_intersections  edges of the limb piercing a triangle of the limb (deformation_metrics.h, on the limb's
+//                       triangles alone, edges within 2 · radius of the joint): skin folded through skin at
+//                       the joint, not the limb meeting the body (which is the pose's doing)
+// radius: twice the joint's distance to the nearest surface vertex (the limb's radius there), at least half
+// the shorter of the joint's parent bone and its (first) child bone.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -66,8 +69,9 @@ inline JointBend bend_joint(const Skeleton& sk, int joint, double angle) {
   return b;
 }
 
-inline BendQuality measure_bend(const Mesh& rest, const Points& posed, const SkinWeights& w, const JointBend& b) {
+inline BendQuality measure_bend(const Mesh& rest, const Points& posed, const SkinWeights& w, JointBend b) {
   BendQuality q;
+  b.radius = std::max(b.radius, 2.0 * (rest.V.rowwise() - b.centre.transpose()).rowwise().norm().minCoeff());
   const Eigen::Index n = rest.V.rows();
   auto cone = [&](const Points& P, int f) {
     const Vec3 a = P.row(rest.F(f, 0)).transpose() - b.centre, c = P.row(rest.F(f, 1)).transpose() - b.centre,
@@ -77,19 +81,22 @@ inline BendQuality measure_bend(const Mesh& rest, const Points& posed, const Ski
   double v0 = 0, v1 = 0, dist = 0, area = 0;
   std::vector<char> region(n, 0);
   for (Eigen::Index i = 0; i < n; ++i) region[i] = (rest.V.row(i).transpose() - b.centre).norm() < 2 * b.radius;
+  std::vector<Eigen::Vector3i> limb_tris;
   for (int f = 0; f < rest.F.rows(); ++f) {
     bool limb = true;
     for (int k = 0; k < 3; ++k) limb = limb && b.limb_bone[w.bone(rest.F(f, k), 0)];
-    if (limb) v0 += cone(rest.V, f), v1 += cone(posed, f);
+    if (limb) v0 += cone(rest.V, f), v1 += cone(posed, f), limb_tris.push_back(rest.F.row(f).transpose());
     const Vec3 a0 = rest.V.row(rest.F(f, 0)), b0 = rest.V.row(rest.F(f, 1)), c0 = rest.V.row(rest.F(f, 2));
     if (((a0 + b0 + c0) / 3 - b.centre).norm() > b.radius) continue;
     const double A = 0.5 * (b0 - a0).cross(c0 - a0).norm();
     dist += A * triangle_distortion(a0, b0, c0, posed.row(rest.F(f, 0)), posed.row(rest.F(f, 1)), posed.row(rest.F(f, 2)));
     area += A;
   }
+  Triangles limb(static_cast<Eigen::Index>(limb_tris.size()), 3);
+  for (size_t k = 0; k < limb_tris.size(); ++k) limb.row(static_cast<Eigen::Index>(k)) = limb_tris[k].transpose();
   q.volume_change = v0 != 0 ? std::abs(v1 / v0 - 1.0) : 0.0;
   q.joint_distortion = area > 0 ? dist / area : 0.0;
-  q.self_intersections = self_intersections(posed, rest.F, &region);
+  q.self_intersections = limb.rows() ? self_intersections(posed, limb, &region) : 0;
   return q;
 }
 
@@ -98,14 +105,15 @@ struct BendComparison {
   Points lbs_surface, dqs_surface, refined_surface;
 };
 
-/// LBS, DQS and LBS refined by `iterations` (SurfaceRefiner with default options) of one bend.
-inline BendComparison compare_bend(const Mesh& rest, const SkinWeights& w, const JointBend& b, int iterations) {
+/// LBS, DQS and LBS refined by `iterations` (SurfaceRefiner with `options`) of one bend.
+inline BendComparison compare_bend(const Mesh& rest, const SkinWeights& w, const JointBend& b, int iterations,
+                                   const SurfaceRefineOptions& options = {}) {
   BendComparison c;
   Skinner lbs(rest.V, w, nullptr, SkinningMethod::Linear), dqs(rest.V, w, nullptr, SkinningMethod::DualQuaternion);
   lbs.apply(b.transforms, c.lbs_surface);
   dqs.apply(b.transforms, c.dqs_surface);
   c.refined_surface = c.lbs_surface;
-  SurfaceRefiner refiner(rest, w);
+  SurfaceRefiner refiner(rest, w, options);
   refiner.refine(c.refined_surface, iterations);
   c.lbs = measure_bend(rest, c.lbs_surface, w, b);
   c.dqs = measure_bend(rest, c.dqs_surface, w, b);

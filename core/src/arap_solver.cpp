@@ -192,7 +192,12 @@ struct ArapSolver::Impl {
 
   void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
   void factor(const std::vector<int>& c);
-  double local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs, std::vector<Eigen::Matrix3d>& Rot);
+  double local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs, std::vector<Eigen::Matrix3d>& Rot,
+                    bool fit = true);
+  // Rotations at identity since the precompute or reset_rotations(): the first global step then uses them as
+  // they are (the rest shape's rotations, as CGAL and Sorkine & Alexa start) instead of fitting them to an
+  // initial guess whose constrained rows just jumped to their targets.
+  bool fresh = true;
   void global_step(Points& P);
   void check_constraints(const std::vector<int>& c) const;
 };
@@ -453,7 +458,7 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
 }
 
 double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs,
-                                    std::vector<Eigen::Matrix3d>& Rot) {
+                                    std::vector<Eigen::Matrix3d>& Rot, bool fit) {
   // Per vertex the covariance M_i = Σ w ẽ eᵀ over its cell's edges (deformed ẽ, rest e) and Σ w |ẽ|², then
   // the rotation fits four vertices at a time, and the energy Σ w |ẽ − R e|² = Σ w|ẽ|² + Σ w|e|² − 2⟨R, M⟩.
   const bool spokes = opt.energy == ArapEnergy::Spokes;
@@ -500,7 +505,7 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterni
           }
         }
       }
-      fit_rotations(count, M, &Qs[i0], &Rot[i0]);
+      if (fit) fit_rotations(count, M, &Qs[i0], &Rot[i0]);
       for (int l = 0; l < count; ++l) E += s[l] + rest_sq[i0 + l] - 2.0 * (Rot[i0 + l].cwiseProduct(M[l])).sum();
     }
   }
@@ -576,7 +581,9 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
 
   ArapSolveStats stats;
   stats.energy.reserve(static_cast<size_t>(max_iterations) + 1);
-  double E = m.local_step(P, m.Q, m.R);
+  // E before the first global step, with the rotations that step uses.
+  double E = m.local_step(P, m.Q, m.R, !(m.fresh && m.opt.rest_rotations_first));
+  if (max_iterations > 0) m.fresh = false;
   stats.energy.push_back(E);
   for (int it = 0; it < max_iterations; ++it) {
     const auto t_global = std::chrono::steady_clock::now();
@@ -612,6 +619,7 @@ double ArapSolver::energy(const Points& P) const {
 const std::vector<Eigen::Matrix3d>& ArapSolver::rotations() const { return impl_->R; }
 void ArapSolver::reset_rotations() {
   impl_->R.assign(impl_->n, Eigen::Matrix3d::Identity());
+  impl_->fresh = true;
   impl_->Q.assign(impl_->n, Eigen::Quaterniond::Identity());
 }
 int ArapSolver::vertex_count() const { return impl_->n; }

@@ -10,6 +10,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 
 #include "bench_meshes.h"
@@ -20,6 +21,7 @@
 #include "zoo/cholmod_ldlt.h"
 #include "zoo/cotangent.h"
 #include "zoo/error.h"
+#include "zoo/mesh_io.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
 #include "zoo/supernodal_ldlt.h"
@@ -185,15 +187,25 @@ void BM_JointBendQuality(benchmark::State& state) {
   const char* joint = state.range(0) ? "upperarm.L" : "thigh.L";
   const auto bend = zoo::test::bend_joint(rig.skeleton(), rig.skeleton().find(joint), M_PI / 2);
   zoo::test::BendComparison c;
-  for (auto _ : state) c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(1)));
+  zoo::SurfaceRefineOptions ro;
+  ro.dominant_weight = state.range(2) / 100.0;
+  for (auto _ : state) c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(1)), ro);
   for (auto [name, q] : {std::pair{"lbs", c.lbs}, std::pair{"dqs", c.dqs}, std::pair{"refined", c.refined}}) {
     state.counters[std::string(name) + "_volume"] = q.volume_change;
     state.counters[std::string(name) + "_distortion"] = q.joint_distortion;
     state.counters[std::string(name) + "_intersections"] = q.self_intersections;
   }
   state.SetLabel(std::string(joint) + (state.range(0) ? " (elbow)" : " (knee)"));
+  // ZOO_WRITE_BEND_DIR=DIR: the three surfaces as DIR/{knee,elbow}_{lbs,dqs,refined}.obj (README's pictures).
+  if (const char* dir = std::getenv("ZOO_WRITE_BEND_DIR"); dir && state.range(1) == 50 && state.range(2) == 95) {
+    const std::string base = std::string(dir) + "/" + (state.range(0) ? "elbow" : "knee");
+    zoo::write_mesh(base + "_lbs.obj", {c.lbs_surface, rig.surface().F});
+    zoo::write_mesh(base + "_dqs.obj", {c.dqs_surface, rig.surface().F});
+    zoo::write_mesh(base + "_refined.obj", {c.refined_surface, rig.surface().F});
+  }
 }
-BENCHMARK(BM_JointBendQuality)->ArgNames({"elbow", "iterations"})->ArgsProduct({{0, 1}, {10, 50}})->Iterations(1)
+BENCHMARK(BM_JointBendQuality)->ArgNames({"elbow", "iterations", "dominant%"})
+    ->ArgsProduct({{0, 1}, {10, 50}, {95, 80, 60}})->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
