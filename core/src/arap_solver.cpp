@@ -10,7 +10,6 @@
 #include <string>
 
 #include "zoo/error.h"
-#include "zoo/cholmod_ldlt.h"
 #include "zoo/supernodal_ldlt.h"
 #include "simd4.h"
 
@@ -192,19 +191,12 @@ struct ArapSolver::Impl {
 
   void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
   void factor(const std::vector<int>& c);
-  double local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs, std::vector<Eigen::Matrix3d>& Rot,
-                    bool fit = true);
-  // Rotations at identity since the precompute or reset_rotations(): the first global step then uses them as
-  // they are (the rest shape's rotations, as CGAL and Sorkine & Alexa start) instead of fitting them to an
-  // initial guess whose constrained rows just jumped to their targets.
-  bool fresh = true;
+  double local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs, std::vector<Eigen::Matrix3d>& Rot);
   void global_step(Points& P);
   void check_constraints(const std::vector<int>& c) const;
 };
 
 namespace {
-constexpr int kCholmodMinSize = 2000;  // free vertices from which CHOLMOD factors
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -424,21 +416,9 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
   if (nfree > 0) {
     Eigen::SparseMatrix<double> Lff(nfree, nfree);
     Lff.setFromTriplets(trip.begin(), trip.end());
-    // CHOLMOD's supernodal factorisation where it is available and the matrix is big enough to gain from
-    // it (docs/arap.md: several times faster than Eigen's simplicial one on 14k and 55k vertices); the
-    // solve is SupernodalLdlt's either way (faster per iteration than CHOLMOD's own).
-    bool factored = false;
-    if (nfree >= kCholmodMinSize && CholmodLdlt::available()) {
-      CholmodLdlt chol;
-      Eigen::SparseMatrix<double> Lfac;
-      Eigen::VectorXd D;
-      Eigen::VectorXi P;
-      if (chol.compute(Lff) && chol.ldlt_factor(Lfac, D, P)) {
-        ldlt.compute_from_factor(Lfac, D, P);
-        factored = true;
-      }
-    }
-    if (!factored && !ldlt.compute(Lff)) throw Error("ARAP: the Laplacian could not be factored");
+    // Eigen's simplicial factorisation: CHOLMOD's (cholmod_ldlt.h) is no faster on these Laplacians and
+    // handing its factor over costs more than it saves (docs/arap.md, "Solvers").
+    if (!ldlt.compute(Lff)) throw Error("ARAP: the Laplacian could not be factored");
     const Eigen::VectorXd& D = ldlt.pivots();
     const double dmax = D.cwiseAbs().maxCoeff();
     for (int k = 0; k < nfree; ++k)
@@ -458,7 +438,7 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
 }
 
 double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs,
-                                    std::vector<Eigen::Matrix3d>& Rot, bool fit) {
+                                    std::vector<Eigen::Matrix3d>& Rot) {
   // Per vertex the covariance M_i = Σ w ẽ eᵀ over its cell's edges (deformed ẽ, rest e) and Σ w |ẽ|², then
   // the rotation fits four vertices at a time, and the energy Σ w |ẽ − R e|² = Σ w|ẽ|² + Σ w|e|² − 2⟨R, M⟩.
   const bool spokes = opt.energy == ArapEnergy::Spokes;
@@ -505,7 +485,7 @@ double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterni
           }
         }
       }
-      if (fit) fit_rotations(count, M, &Qs[i0], &Rot[i0]);
+      fit_rotations(count, M, &Qs[i0], &Rot[i0]);
       for (int l = 0; l < count; ++l) E += s[l] + rest_sq[i0 + l] - 2.0 * (Rot[i0 + l].cwiseProduct(M[l])).sum();
     }
   }
@@ -582,8 +562,7 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
   ArapSolveStats stats;
   stats.energy.reserve(static_cast<size_t>(max_iterations) + 1);
   // E before the first global step, with the rotations that step uses.
-  double E = m.local_step(P, m.Q, m.R, !(m.fresh && m.opt.rest_rotations_first));
-  if (max_iterations > 0) m.fresh = false;
+  double E = m.local_step(P, m.Q, m.R);
   stats.energy.push_back(E);
   for (int it = 0; it < max_iterations; ++it) {
     const auto t_global = std::chrono::steady_clock::now();
@@ -619,7 +598,6 @@ double ArapSolver::energy(const Points& P) const {
 const std::vector<Eigen::Matrix3d>& ArapSolver::rotations() const { return impl_->R; }
 void ArapSolver::reset_rotations() {
   impl_->R.assign(impl_->n, Eigen::Matrix3d::Identity());
-  impl_->fresh = true;
   impl_->Q.assign(impl_->n, Eigen::Quaterniond::Identity());
 }
 int ArapSolver::vertex_count() const { return impl_->n; }

@@ -53,9 +53,7 @@ SurfaceRefiner::SurfaceRefiner(const Mesh& surface, const SkinWeights& weights, 
       if (weights.weight(i, 0) > weights.weight(best, 0)) best = i;
     held_.push_back(best);
   }
-  ArapOptions arap = options.arap;
-  arap.rest_rotations_first = false;  // the skinned surface is the warm start: fit rotations to it
-  arap_.precompute(surface.V, surface.F, held_, arap);
+  arap_.precompute(surface.V, surface.F, held_, options.arap);
   targets_.resize(static_cast<Eigen::Index>(held_.size()), 3);
 }
 

@@ -44,11 +44,6 @@ struct ArapOptions {
   WeightPolicy weights = WeightPolicy::Clamped;  ///< Raw is for comparison only: it can flip triangles
   /// Meshes with at least this many vertices use both cores for the local step and the right-hand side.
   int parallel_threshold = 4000;
-  /// The first global step after precompute() or reset_rotations() uses the rest rotations (identity) as
-  /// CGAL and Sorkine & Alexa do, instead of rotations fitted to an initial guess whose constrained rows just
-  /// jumped to their targets (which twists the cells around the handles: worse after a few iterations). A
-  /// caller whose initial guess is already a good deformation (surface refinement) turns it off.
-  bool rest_rotations_first = true;
 };
 
 struct ArapSolveStats {
