@@ -80,3 +80,10 @@ add_test(NAME interop.blender_pc2
           $<TARGET_FILE:zooworld-cli> ${PROJECT_SOURCE_DIR}/examples/zoo/bear_walk.zoo
           ${CMAKE_CURRENT_BINARY_DIR}/interop_pc2 ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_pc2_check.py)
 set_tests_properties(interop.blender_pc2 PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# Install and package: cmake --install into a temporary prefix and cpack -G DEB, then run what they installed.
+if(ZOO_BUILD_UI AND TARGET zooworld)
+  add_test(NAME install.prefix_and_deb
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+  set_tests_properties(install.prefix_and_deb PROPERTIES LABELS install TIMEOUT 600)
+endif()
