@@ -14,26 +14,19 @@
 #include "command.h"
 #include "zoo/animation.h"
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
+#include "zoo/util.h"
 
 namespace zoo::cli {
 namespace {
 
 const char* kUsage =
     "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] [--fix JOINT ...] "
-    "[--iterations N] -o OUT.(obj|off|ply) [--stats]\n"
-    "       zooworld-cli pose PROJECT --frame N -o OUT.(obj|off|ply) [--stats]";
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
+    "[--iterations N] [--refine N] -o OUT.(obj|off|ply) [--stats]\n"
+    "       zooworld-cli pose PROJECT --frame N [--refine N] -o OUT.(obj|off|ply) [--stats]";
 
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -51,10 +44,10 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 int find_joint(const Skeleton& sk, const std::string& name, const std::string& option, const std::string& project) {
   const int j = sk.find(name);
   if (j >= 0) return j;
-  const std::string ln = lower(name);
+  const std::string ln = ascii_lower(name);
   std::vector<std::pair<size_t, std::string>> scored;
   for (const Joint& jt : sk.joints()) {
-    const std::string lj = lower(jt.name);
+    const std::string lj = ascii_lower(jt.name);
     size_t d = edit_distance(ln, lj);
     if (!ln.empty() && (lj.find(ln) != std::string::npos || ln.find(lj) != std::string::npos)) d = std::min<size_t>(d, 1);
     scored.emplace_back(d, jt.name);
@@ -114,7 +107,7 @@ std::pair<std::string, Vec3> parse_joint_vector(const std::string& spec, const s
 
 int run_pose(const std::vector<std::string>& argv) {
   Args args(argv, {"stats", "progress"});
-  args.allow_only({"target", "offset", "fix", "iterations", "output", "frame", "stats", "progress"});
+  args.allow_only({"target", "offset", "fix", "iterations", "output", "frame", "stats", "progress", "refine"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(obj|off|ply); usage: " + std::string(kUsage));
@@ -122,8 +115,10 @@ int run_pose(const std::vector<std::string>& argv) {
   if (by_frame && (args.has("target") || args.has("offset") || args.has("fix") || args.has("iterations")))
     throw InvalidInput("option --frame: poses the project's animation; it cannot be combined with --target, "
                        "--offset, --fix or --iterations");
-  const int frame = by_frame ? args.integer("frame", 0, -1000000000) : 0;
+  const int frame = by_frame ? args.integer("frame", 0, -static_cast<int>(kMaxFrameNumber)) : 0;
+  if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
+  const int refine = args.integer("refine", 0, 0);
   const std::string project_path = args.positional()[0];
   {
     const std::string ext = mesh_file_extension(*out);
@@ -186,10 +181,14 @@ int run_pose(const std::vector<std::string>& argv) {
 
   PoseStats ps;
   if (by_frame) {  // the frame exactly as every export bakes it (zoo/animation.h)
-    const std::optional<AnimationClip> clip = project_animation(project, project_path);
+    const std::optional<AnimationClip>& clip = project.animation;
     if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
     const auto tb = std::chrono::steady_clock::now();
-    bake(rig, *clip, frame, frame);
+    try {
+      bake(rig, *clip, frame, frame);
+    } catch (const InvalidInput& e) {  // a track of an unknown joint, a frame beyond the bounds: name the project
+      throw InvalidInput(project_path + ": " + e.what());
+    }
     ps.arap_ms = ms_since(tb);
   } else if (!own_handles) {
     std::vector<int> hv;
@@ -206,7 +205,10 @@ int run_pose(const std::vector<std::string>& argv) {
   }
 
   auto t = std::chrono::steady_clock::now();
+  rig.set_refine_iterations(refine);
   const Points& P = rig.posed_surface();
+  const double refine_ms = refine > 0 ? ms_since(t) : 0.0;
+  t = std::chrono::steady_clock::now();
   if (!P.allFinite()) throw InvalidInput("pose: the posed surface is not finite (no file written)");
   write_mesh(*out, Mesh{P, rig.surface().F});
   const double write_ms = ms_since(t);
@@ -223,6 +225,8 @@ int run_pose(const std::vector<std::string>& argv) {
     j["arap_ms"] = ps.arap_ms;
     j["fit_ms"] = ps.fit_ms;
     j["skin_ms"] = ps.skin_ms;
+    j["refine_ms"] = refine_ms;  // skinning again + the refinement's precompute and iterations
+    j["refine_iterations"] = refine;
     j["write_ms"] = write_ms;
     j["iterations"] = ps.iterations;
     j["energy"] = ps.energy;
@@ -246,6 +250,8 @@ ZOO_COMMAND("pose", "pose a rigged .zoo project by moving joints; write the pose
                 "  --fix JOINT                keep JOINT at its rest position (repeatable)\n"
                 "  --iterations N             ARAP iterations (default 100: converged from rest)\n"
                 "  --frame N                  pose frame N of the project's animation, baked as `export` bakes it\n"
+                "  --refine N                 refine the skinned surface by N whole-surface ARAP iterations\n"
+                "                             (vertices one bone dominates held; docs/arap.md; default 0: off)\n"
                 "  -o OUT                     posed surface (.obj, .off or .ply)\n"
                 "  --progress                 progress bar on stderr if the weights must be recomputed\n"
                 "  --stats                    print one JSON line: load_ms, arap_ms, fit_ms, skin_ms, write_ms,\n"

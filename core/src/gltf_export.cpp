@@ -16,6 +16,7 @@
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
 #include "zoo/mesh.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
@@ -25,11 +26,6 @@ namespace {
 // in turn) and must be 1 within 2e-7 per non-zero weight.
 constexpr double kValidatorWeightTolerance = 2e-7;
 constexpr std::size_t kMaxBufferBytes = static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool valid_utf8(const std::string& s) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
@@ -608,7 +604,7 @@ std::string glb_bytes(const ExportScene& scene, const GltfOptions& options, cons
 void write_gltf(const std::string& path, const ExportScene& scene, const GltfOptions& options,
                 const ProgressCallback& progress) {
   const std::filesystem::path p(path);
-  const std::string ext = lower(p.extension().string());
+  const std::string ext = ascii_lower(p.extension().string());
   if (ext == ".glb") {
     const std::string bytes = glb_bytes(scene, options, progress);
     report_progress(progress, 0.95, "writing");
@@ -618,13 +614,16 @@ void write_gltf(const std::string& path, const ExportScene& scene, const GltfOpt
     check_gltf_limits(scene, options);
     tinygltf::Model m = build_model(scene, options, progress);
     report_progress(progress, 0.8, "encoding");
-    const std::string bin_name = p.stem().string() + ".bin";
+    // The .bin under a name made from its content (walk.3f2a...c1.bin), which the .gltf refers to: a reader
+    // of the old .gltf keeps finding the old .bin until the new .gltf replaces it (atomic_file.h).
+    const std::string_view bin(reinterpret_cast<const char*>(m.buffers[0].data.data()), m.buffers[0].data.size());
+    const std::string bin_name = content_name(p.stem().string() + ".", bin, ".bin");
     const GltfPair pair = gltf_pair(std::move(m), uri_encode(bin_name), options.pretty_json);
     report_progress(progress, 0.95, "writing");
     const std::string bin_path = (p.parent_path() / bin_name).string();
-    write_files_atomically(
-        {{bin_path, std::string_view(reinterpret_cast<const char*>(pair.bin.data()), pair.bin.size())},
-         {path, pair.json}});
+    write_file_with_sidecar(path, pair.json, bin_path,
+                            std::string_view(reinterpret_cast<const char*>(pair.bin.data()), pair.bin.size()),
+                            p.stem().string() + ".", ".bin");
   } else {
     throw InvalidInput(path + ": glTF export writes .glb or .gltf, not '" + p.extension().string() + "'");
   }

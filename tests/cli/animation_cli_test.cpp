@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/animation.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
@@ -48,7 +48,7 @@ struct CowProject {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     Project p = load_project(project);
     clip = cow_clip(p.skeleton);
-    set_project_animation(p, clip);
+    p.animation = clip;
     save_project(project, p);
   }
 };
@@ -72,7 +72,7 @@ TEST(ExportCli, PoseFrameEqualsTheBakedFrameAndTheSequence) {
   // The core's bake of the same project, in process.
   const Project p = load_project(c.project);
   Rig rig = rig_from_project(p);
-  const BakedClip baked = bake(rig, *project_animation(p), {.keep_surfaces = true});
+  const BakedClip baked = bake(rig, *p.animation, {.keep_surfaces = true});
   ASSERT_EQ(baked.frame_count(), 12);
   const double tol = 1e-5 * diagonal(baked.surfaces[6]);
   EXPECT_LT((posed.V - baked.surfaces[6]).cwiseAbs().maxCoeff(), tol);
@@ -96,8 +96,11 @@ TEST(ExportCli, GltfAndFbxFiles) {
   EXPECT_EQ(test::read_file(c.dir.file("cow.glb")).substr(0, 4), "glTF");
   r = run_cli("export " + c.project + " -o " + c.dir.file("cow.gltf") + " --fps 30");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(c.dir.file("cow.bin")));
-  EXPECT_NE(test::read_file(c.dir.file("cow.gltf")).find("\"animations\""), std::string::npos);
+  const std::string gltf = test::read_file(c.dir.file("cow.gltf"));
+  const size_t uri = gltf.find("\"uri\": \"cow.");  // the .bin, named after its content (cow.<hash>.bin)
+  ASSERT_NE(uri, std::string::npos) << gltf.substr(0, 400);
+  EXPECT_TRUE(fs::exists(c.dir.file(gltf.substr(uri + 8, 4 + 16 + 4))));
+  EXPECT_NE(gltf.find("\"animations\""), std::string::npos);
   r = run_cli("export " + c.project + " -o " + c.dir.file("cow.fbx"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test::read_file(c.dir.file("cow.fbx")).substr(0, 18), "Kaydara FBX Binary");
@@ -117,13 +120,13 @@ TEST(ExportCli, BadInputIsAMessageAndNoFile) {
   EXPECT_NE(r.err.find("--frame"), std::string::npos) << r.err;
   // A track naming a joint the skeleton lacks.
   Project p = load_project(c.project);
-  p.animation["tracks"][0]["joint"] = "hoof.L";
+  p.animation->tracks[0].joint = "hoof.L";
   save_project(c.project, p);
   r = run_cli("export " + c.project + " -o " + c.dir.file("x.glb"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("joint 'hoof.L' is not in the rig's skeleton"), std::string::npos) << r.err;
   // No animation at all.
-  p.animation = nullptr;
+  p.animation.reset();
   save_project(c.project, p);
   r = run_cli("export " + c.project + " -o " + c.dir.file("x.glb"));
   EXPECT_EQ(r.exit_code, 1);
@@ -137,7 +140,7 @@ TEST(ExportCli, BearWalkExampleExportsToValidGlbAndFbx) {
   test::TempDir dir;
   const std::string project = source("examples/zoo/bear_walk.zoo");
   ASSERT_TRUE(fs::exists(project));
-  const AnimationClip clip = *project_animation(load_project(project), project);
+  const AnimationClip clip = *load_project(project).animation;
   EXPECT_EQ(clip.fps, 24);
   EXPECT_EQ(clip.frame_count(), 24);
   for (const char* j : {"foot.L", "foot.R", "hand.L", "hand.R", "pelvis", "head"}) EXPECT_NE(clip.find_joint(j), nullptr) << j;

@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "test_support.h"
+#include "support/test_support.h"
+#include "support/tube_rig.h"
 #include "zoo/error.h"
 #include "zoo/fbx_export.h"
 #include "zoo/gltf_export.h"
@@ -107,10 +108,7 @@ TEST(AnimationJson, RoundTripIsExact) {
   const std::string text = animation_to_json(c).dump();
   const AnimationClip back = animation_from_json(nlohmann::json::parse(text));
   EXPECT_EQ(back, c);
-  Project p;
-  set_project_animation(p, c);
-  EXPECT_EQ(*project_animation(p), c);
-  EXPECT_FALSE(project_animation(Project{}).has_value());
+  EXPECT_FALSE(Project{}.animation.has_value());  // a project has no clip until one is set (or loaded)
 }
 
 std::string json_error(const std::string& text) {
@@ -147,12 +145,8 @@ TEST(AnimationJson, ErrorsNameTheJsonPointer) {
   EXPECT_EQ(json_error("[1]"), "bear.zoo: /animation: expected an object, found [1]");
 }
 
-// A tube along Z with a kinked 3-bone chain (joints root, a, b, tip).
-Rig tube_rig() {
-  Mesh tube = make_cylinder(0.25, 3.0, 30, 16);
-  std::vector<Joint> j = {{"root", Vec3(0, 0, 0), -1}, {"a", Vec3(0, 0, 1), 0}, {"b", Vec3(0.1, 0, 2), 1}, {"tip", Vec3(0, 0.1, 3), 2}};
-  return Rig::build(tube, Skeleton(j));
-}
+// The kinked tube (support/tube_rig.h) rigged.
+Rig tube_rig() { return Rig::build(test::kinked_tube_mesh(), test::kinked_tube_skeleton()); }
 
 bool same_bits(const std::vector<Eigen::Isometry3d>& a, const std::vector<Eigen::Isometry3d>& b) {
   if (a.size() != b.size()) return false;

@@ -15,6 +15,7 @@ struct Joint {
   std::string name;
   Vec3 position = Vec3::Zero();  ///< rest position, in mesh coordinates
   int parent = -1;               ///< index into Skeleton::joints(), -1 for the root
+  bool operator==(const Joint&) const = default;  ///< name, position (bit for bit) and parent
 };
 
 struct Bone {
@@ -56,6 +57,9 @@ class Skeleton {
   /// Length of bone b at rest.
   double bone_length(int b) const;
 
+  /// The same joints in the same order (names, positions bit for bit, parents); bones and the rest follow.
+  bool operator==(const Skeleton& other) const { return joints_ == other.joints_; }
+
  private:
   std::vector<Joint> joints_;
   std::vector<Bone> bones_;
@@ -64,5 +68,12 @@ class Skeleton {
   std::vector<int> order_;
   int root_ = -1;
 };
+
+/// Whether a skeleton was made for this mesh (and unit): the first joint lying farther outside the bounding
+/// box of V than the box's diagonal, or -1 (also for an empty V). A skeleton of another mesh, or in other units,
+/// lands far away; the editor refuses it with a message naming the joint.
+/// @param[out] distance  optional: how far that joint lies outside the box
+/// @param[out] diagonal  optional: the box's diagonal
+int joint_far_outside(const Skeleton& skeleton, const Points& V, double* distance = nullptr, double* diagonal = nullptr);
 
 }  // namespace zoo
