@@ -10,6 +10,7 @@
 #include <string>
 
 #include "command.h"
+#include "zoo/auto_skeleton.h"
 #include "zoo/bone_heat.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
@@ -22,7 +23,7 @@ namespace zoo::cli {
 namespace {
 
 const char* kUsage =
-    "zooworld-cli rig MESH --skeleton SKELETON [--delta D] [--influences K] [--skinning lbs|dqs] [--up y|z] "
+    "zooworld-cli rig MESH --skeleton SKELETON|auto [--delta D] [--influences K] [--skinning lbs|dqs] [--up y|z] "
     "-o PROJECT.zoo [--progress] [--stats]";
 
 /// True if a and b name the same file (existing or not).
@@ -45,7 +46,8 @@ int run_rig(const std::vector<std::string>& argv) {
   if (!skeleton_path) throw InvalidInput("missing --skeleton SKELETON; usage: " + std::string(kUsage));
   if (!out) throw InvalidInput("missing -o PROJECT.zoo; usage: " + std::string(kUsage));
   const std::string mesh_path = args.positional()[0];
-  for (const std::string& input : {mesh_path, *skeleton_path})
+  const bool automatic = *skeleton_path == "auto";
+  for (const std::string& input : {mesh_path, automatic ? mesh_path : *skeleton_path})
     for (const std::string& written : {*out, weights_sidecar_path(*out)})
       if (same_file(input, written))
         throw InvalidInput("-o " + *out + " would overwrite the input " + input + " (a project is written as " + *out +
@@ -71,8 +73,34 @@ int run_rig(const std::vector<std::string>& argv) {
   const auto t0 = std::chrono::steady_clock::now();
   auto t = t0;
   Mesh mesh = read_mesh(mesh_path);
-  Skeleton skeleton = read_skeleton(*skeleton_path);
-  const double read_ms = ms_since(t);
+  double read_ms = ms_since(t);
+  double auto_skeleton_ms = 0;
+  Skeleton skeleton;
+  if (automatic) {
+    t = std::chrono::steady_clock::now();
+    AutoSkeletonOptions ao;
+    ao.up = up == UpAxis::Y ? Vec3::UnitY() : Vec3::UnitZ();
+    ProgressCallback ap;
+    if (show_progress) ap = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };
+    AutoSkeletonResult res;
+    try {
+      res = auto_skeleton(mesh, ao, ap);
+    } catch (const NoBodyPlan& e) {
+      throw InvalidInput(mesh_path + ": " + e.what() + " (make one with `zooworld-cli skeleton --template NAME`)");
+    }
+    if (show_progress) std::fputc('\n', stderr);
+    std::fprintf(stderr, "zooworld-cli rig: automatic skeleton: %d joints; %s\n", res.skeleton.joint_count(),
+                 res.message.c_str());
+    if (res.suggested_up)
+      std::fprintf(stderr, "zooworld-cli rig: warning: the legs point down along %s; the project keeps --up %s\n",
+                   axis_name(-*res.suggested_up).c_str(), up_name.c_str());
+    skeleton = std::move(res.skeleton);
+    auto_skeleton_ms = ms_since(t);
+  } else {
+    t = std::chrono::steady_clock::now();
+    skeleton = read_skeleton(*skeleton_path);
+    read_ms += ms_since(t);
+  }
   if (skeleton.bone_count() < 1) throw InvalidInput(*skeleton_path + ": the skeleton has no bone (one joint only)");
 
   // A skeleton in other units or another place than the mesh rigs nothing useful: say so.
@@ -128,6 +156,7 @@ int run_rig(const std::vector<std::string>& argv) {
     j["delta"] = delta;
     j["pseudo_vertices"] = pseudo_vertices;
     j["read_ms"] = read_ms;
+    j["auto_skeleton_ms"] = auto_skeleton_ms;
     j["pseudo_ms"] = pseudo_ms;
     j["weights_ms"] = weights_ms;
     j["assemble_ms"] = assemble_ms;
@@ -159,7 +188,8 @@ ZOO_COMMAND("rig", "rig a mesh with a skeleton (pseudo mesh + bone-heat weights)
                 "mesh path relative to the project's folder) with its weights cache PROJECT.zoo.weights beside it\n"
                 "(docs/project_format.md). Pose it with `zooworld-cli pose`.\n"
                 "\noptions:\n"
-                "  --skeleton FILE        the skeleton (required)\n"
+                "  --skeleton FILE|auto   the skeleton (required); `auto`: the automatic skeleton of MESH\n"
+                "                         (as `zooworld-cli skeleton` makes it, with --up)\n"
                 "  -o PROJECT.zoo         the project to write (required; replaced atomically)\n"
                 "  --delta D              pseudo-mesh box half-diagonal (> 0); default: a quarter of the mean\n"
                 "                         bone length\n"

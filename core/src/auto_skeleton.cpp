@@ -1,0 +1,380 @@
+// The automatic skeleton (auto_skeleton.h): curve skeleton → body plan → named joints inside the mesh.
+#include "zoo/auto_skeleton.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "auto_skeleton_graph.h"
+#include "zoo/error.h"
+#include "zoo/mesh_raycast.h"
+#include "zoo/volume_snap.h"
+
+namespace zoo {
+namespace {
+
+using detail::BodyPlan;
+using detail::Branch;
+using detail::SkeletonTree;
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Vec3 node(const SkeletonTree& t, int i) { return t.nodes.row(i).transpose(); }
+
+// Position and unit tangent at arc length s along a node path (clamped to the path).
+struct PathPoint {
+  Vec3 p, tangent;
+};
+PathPoint point_at(const SkeletonTree& t, const std::vector<int>& path, double s) {
+  if (path.size() == 1) return {node(t, path[0]), Vec3::UnitY()};
+  double acc = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec3 a = node(t, path[i - 1]), b = node(t, path[i]);
+    const double L = (b - a).norm();
+    if (acc + L >= s || i + 1 == path.size()) {
+      const double u = L > 0 ? std::clamp((s - acc) / L, 0.0, 1.0) : 0.0;
+      // The tangent over a few nodes around the segment (the flow's curve zigzags a little).
+      const size_t i0 = i >= 3 ? i - 3 : 0, i1 = std::min(path.size() - 1, i + 2);
+      Vec3 d = node(t, path[i1]) - node(t, path[i0]);
+      if (d.norm() == 0) d = b - a;
+      return {a + u * (b - a), d.norm() > 0 ? Vec3(d.normalized()) : Vec3::UnitY()};
+    }
+    acc += L;
+  }
+  return {node(t, path.back()), Vec3::UnitY()};
+}
+
+// Arc length from the start of `path` to the node `v` on it (-1 if absent).
+double arc_to(const SkeletonTree& t, const std::vector<int>& path, int v) {
+  double acc = 0;
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (i > 0) acc += (node(t, path[i]) - node(t, path[i - 1])).norm();
+    if (path[i] == v) return acc;
+  }
+  return -1;
+}
+
+class JointBuilder {
+ public:
+  JointBuilder(const SkeletonTree& t, const MeshRayCaster& caster) : t_(t), caster_(caster) {}
+  // Adds a joint at arc length s of `path` under `parent` (a name, "" for the root).
+  void add(const std::string& name, const std::string& parent, const std::vector<int>& path, double s) {
+    const PathPoint pp = point_at(t_, path, s);
+    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent);
+    if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent);
+    Joint j;
+    j.name = name;
+    j.position = q;
+    j.parent = parent.empty() ? -1 : index_.at(parent);
+    index_[name] = static_cast<int>(joints_.size());
+    joints_.push_back(std::move(j));
+  }
+  bool has(const std::string& name) const { return index_.count(name) > 0; }
+  std::vector<Joint> take() { return std::move(joints_); }
+
+ private:
+  const SkeletonTree& t_;
+  const MeshRayCaster& caster_;
+  std::vector<Joint> joints_;
+  std::map<std::string, int> index_;
+};
+
+std::string numbered(const std::string& base, int k, int count) {
+  if (count == 1) return base;
+  char buf[16];
+  std::snprintf(buf, sizeof buf, ".%03d", k);
+  return base + buf;
+}
+
+// Skeleton joints along the body plan (auto_skeleton.h, step 6).
+std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan, const SymmetryPlane& plane,
+                                    const MeshRayCaster& caster) {
+  JointBuilder jb(t, caster);
+  const Vec3 up = -plan.down;
+  const double spine_len = t.length(plan.spine);
+  const double unit = std::max(spine_len / 3.0, 1e-9);
+  jb.add("pelvis", "", plan.spine, 0);
+  jb.add("spine.001", "pelvis", plan.spine, spine_len / 3);
+  jb.add("spine.002", "spine.001", plan.spine, 2 * spine_len / 3);
+  jb.add("chest", "spine.002", plan.spine, spine_len);
+
+  // Head path: the head at the most distal side branch's attach node beyond 30% of the path, else at 70%.
+  const double LH = t.length(plan.head);
+  double a_head = -1;
+  for (const Branch& b : plan.head_branches) {
+    const double a = arc_to(t, plan.head, b.nodes.front());
+    if (a > 0.3 * LH) a_head = std::max(a_head, a);
+  }
+  if (a_head < 0) a_head = 0.7 * LH;
+  std::string parent = "chest";
+  if (LH > 0) {
+    const int necks = std::clamp(static_cast<int>(std::lround(a_head / unit)), 1, 4);
+    for (int k = 1; k <= necks; ++k) {
+      const std::string name = numbered("neck", k, necks);
+      jb.add(name, parent, plan.head, a_head * k / (necks + 1.0));
+      parent = name;
+    }
+    jb.add("head", parent, plan.head, a_head);
+    const double distal = LH - a_head;
+    int head_node = plan.head.back();
+    for (int v : plan.head)
+      if (arc_to(t, plan.head, v) >= a_head) {
+        head_node = v;
+        break;
+      }
+    const double r_head = t.radius[static_cast<size_t>(head_node)];
+    if (distal > 2.5 * r_head) {
+      const int n = std::clamp(static_cast<int>(std::lround(distal / (0.5 * unit))), 2, 6);
+      std::string p = "head";
+      for (int k = 1; k <= n; ++k) {
+        const std::string name = numbered("trunk", k, n);
+        jb.add(name, p, plan.head, a_head + distal * (0.95 * k / n));
+        p = name;
+      }
+    } else if (distal > 0) {
+      jb.add("snout", "head", plan.head, a_head + 0.85 * distal);
+    }
+    // Side branches: mirrored pairs get .L/.R; ears point more up than forward, horns more forward.
+    std::vector<char> used(plan.head_branches.size(), 0);
+    std::map<std::string, int> counts;
+    const Vec3 left = up.cross(plan.forward);
+    for (size_t i = 0; i < plan.head_branches.size(); ++i) {
+      if (used[i]) continue;
+      const Branch& b = plan.head_branches[i];
+      const Vec3 tip = node(t, b.nodes.back()), base = node(t, b.nodes.front());
+      const Vec3 dir = tip - base;
+      const std::string kind = dir.dot(up) > dir.dot(plan.forward) ? "ear" : "horn";
+      int twin = -1;
+      double best = 0.25 * std::max(b.length, 1e-12) + 0.1 * spine_len;
+      for (size_t k = i + 1; k < plan.head_branches.size(); ++k) {
+        if (used[k]) continue;
+        const Vec3 other = node(t, plan.head_branches[k].nodes.back());
+        const double d = (plane.reflect(tip) - other).norm();
+        if (plane.signed_distance(tip) * plane.signed_distance(other) < 0 && d < best) best = d, twin = static_cast<int>(k);
+      }
+      const int c = ++counts[kind];
+      const std::string base_name = c == 1 ? kind : numbered(kind, c, 2);
+      if (twin >= 0) {
+        used[static_cast<size_t>(twin)] = 1;
+        const Branch& o = plan.head_branches[static_cast<size_t>(twin)];
+        const bool i_left = (tip - plane.point).dot(left) > (node(t, o.nodes.back()) - plane.point).dot(left);
+        const Branch& L = i_left ? b : o;
+        const Branch& R = i_left ? o : b;
+        jb.add(base_name + ".L", "head", L.nodes, 0.9 * L.length);
+        jb.add(base_name + ".R", "head", R.nodes, 0.9 * R.length);
+      } else {
+        jb.add(base_name, "head", b.nodes, 0.9 * b.length);
+      }
+      used[i] = 1;
+    }
+  }
+
+  // Tail: from just out of the pelvis to its tip.
+  const double LT = t.length(plan.tail);
+  const double r_hind = t.radius[static_cast<size_t>(plan.hind_girdle)];
+  if (LT > r_hind) {
+    const double start = 0.5 * r_hind;
+    const int n = std::clamp(static_cast<int>(std::lround((LT - start) / (0.5 * unit))), 1, 8);
+    std::string p = "pelvis";
+    for (int k = 1; k <= n; ++k) {
+      const std::string name = numbered("tail", k, std::max(n, 2));
+      jb.add(name, p, plan.tail, start + (0.97 * LT - start) * k / n);
+      p = name;
+    }
+  }
+
+  // Legs: hind pelvis.L → thigh.L → shin.L → foot.L, front shoulder.L → upperarm.L → forearm.L → hand.L.
+  static const char* kHind[4] = {"pelvis", "thigh", "shin", "foot"};
+  static const char* kFront[4] = {"shoulder", "upperarm", "forearm", "hand"};
+  for (int k = 0; k < 4; ++k) {
+    const detail::Leg& leg = plan.legs[k];
+    const bool hind = k < 2;
+    const char* const* names = hind ? kHind : kFront;
+    const std::string side = leg.left ? ".L" : ".R";
+    const double L = leg.path.length;
+    const double r_g = t.radius[static_cast<size_t>(leg.path.nodes.front())];
+    const double a0 = std::min(0.6 * r_g, 0.3 * L);
+    const double at[4] = {a0, a0 + 0.4 * (L - a0), a0 + 0.75 * (L - a0), L};
+    std::string p = hind ? "pelvis" : "chest";
+    for (int j = 0; j < 4; ++j) {
+      const std::string name = std::string(names[j]) + side;
+      jb.add(name, p, leg.path.nodes, at[j]);
+      p = name;
+    }
+  }
+  return jb.take();
+}
+
+// Down candidates: the given one first, then the six signed axes (without the given one).
+std::vector<Vec3> down_candidates(const Vec3& up) {
+  std::vector<Vec3> out{-up.normalized()};
+  for (int a = 0; a < 3; ++a)
+    for (double s : {-1.0, 1.0}) {
+      const Vec3 d = s * Vec3::Unit(a);
+      if (d.dot(out.front()) < 0.999) out.push_back(d);
+    }
+  return out;
+}
+
+}  // namespace
+
+const char* body_plan_name(BodyPlanKind kind) {
+  switch (kind) {
+    case BodyPlanKind::Quadruped: return "quadruped";
+    case BodyPlanKind::Upright: return "upright";
+    case BodyPlanKind::Template: return "template";
+  }
+  return "?";
+}
+
+std::string axis_name(const Vec3& d) {
+  const Vec3 u = d.normalized();
+  static const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(u[a]) > 0.999) return std::string(u[a] > 0 ? "+" : "-") + names[a];
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", u.x(), u.y(), u.z());
+  return buf;
+}
+
+AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& options, const ProgressCallback& progress) {
+  validate_mesh(mesh, "automatic skeleton input");
+  if (!(options.up.norm() > 0) || !options.up.allFinite()) throw InvalidInput("automatic skeleton: up must be a non-zero vector");
+  if (!options.forward.allFinite()) throw InvalidInput("automatic skeleton: forward is not finite");
+  if (!(options.spur_factor >= 0)) throw InvalidInput("automatic skeleton: spur_factor must be >= 0");
+  const auto t0 = std::chrono::steady_clock::now();
+  AutoSkeletonResult res;
+  const ProgressCallback sub = [&](double f, std::string_view stage) { return !progress || progress(0.8 * f, stage); };
+  const CurveSkeleton cs = compute_curve_skeleton(mesh, options.curve, sub, &res.stats.curve);
+
+  auto t = std::chrono::steady_clock::now();
+  report_progress(progress, 0.8, "body plan");
+  const SkeletonTree tree = detail::make_tree(cs, options.spur_factor);
+  const std::vector<Branch> branches = detail::terminal_branches(tree);
+  res.stats.tree_nodes = tree.node_count();
+  res.stats.terminal_branches = static_cast<int>(branches.size());
+  const MeshRayCaster caster(mesh);
+  const Vec3 given_up = options.up.normalized();
+  Vec3 forward_hint = options.forward - options.forward.dot(given_up) * given_up;
+  if (forward_hint.norm() < 1e-9) forward_hint = Vec3::Zero();
+
+  struct Trial {
+    Vec3 up;
+    SymmetryPlane plane;
+    std::optional<BodyPlan> plan;
+    std::string why;
+  };
+  std::vector<Trial> trials;
+  double symmetry_ms = 0;
+  for (const Vec3& down : down_candidates(given_up)) {
+    if (options.trust_up && !trials.empty()) break;
+    Trial tr;
+    tr.up = -down;
+    const auto ts = std::chrono::steady_clock::now();
+    bool reused = false;
+    for (const Trial& o : trials)
+      if (std::abs(o.up.dot(tr.up)) > 0.999) tr.plane = o.plane, reused = true;
+    if (!reused) {
+      SymmetryOptions so;
+      so.up = tr.up;
+      tr.plane = find_symmetry_plane(mesh, so);
+    }
+    symmetry_ms += ms_since(ts);
+    // The forward hint belongs to the given up; for another up it only decides the head end.
+    tr.plan = detail::find_body_plan(tree, branches, tr.plane, down, forward_hint, &tr.why);
+    trials.push_back(std::move(tr));
+    report_progress(progress, 0.8 + 0.02 * static_cast<double>(trials.size()), "body plan");
+  }
+  res.stats.symmetry_ms = symmetry_ms;
+  size_t chosen = 0;
+  if (!options.trust_up) {
+    size_t best = 0;
+    for (size_t i = 1; i < trials.size(); ++i)
+      if (trials[i].plan && (!trials[best].plan || trials[i].plan->score > trials[best].plan->score)) best = i;
+    const double given_score = trials[0].plan ? trials[0].plan->score : -2.0;
+    if (best != 0 && trials[best].plan && trials[best].plan->score > 0.3 && trials[best].plan->score >= given_score + 0.3) {
+      chosen = best;
+      res.suggested_up = trials[best].up;
+    }
+  }
+  const Trial& tr = trials[chosen];
+  res.up = tr.up;
+  res.symmetry = tr.plane;
+  res.stats.analysis_ms = ms_since(t) - symmetry_ms;
+  report_progress(progress, 0.92, "placing joints");
+
+  t = std::chrono::steady_clock::now();
+  std::string up_note;
+  if (res.suggested_up)
+    up_note = "; the legs point down along " + axis_name(-tr.up) + ", not along " + axis_name(-given_up) +
+              ": up " + axis_name(tr.up) + " used (suggested up axis: " + axis_name(tr.up) + ")";
+  if (tr.plan) {
+    const BodyPlan& plan = *tr.plan;
+    res.skeleton = Skeleton(joints_from_plan(tree, plan, tr.plane, caster));
+    res.forward = plan.forward;
+    res.legs = 4;
+    res.leg_alignment = plan.score;
+    // Upright: the front feet well above the hind feet.
+    const Eigen::VectorXd B = mesh.V * res.up;
+    const double height = B.maxCoeff() - B.minCoeff();
+    const double hind_foot = std::min(node(tree, plan.legs[0].path.nodes.back()).dot(res.up),
+                                      node(tree, plan.legs[1].path.nodes.back()).dot(res.up));
+    const double front_foot = std::min(node(tree, plan.legs[2].path.nodes.back()).dot(res.up),
+                                       node(tree, plan.legs[3].path.nodes.back()).dot(res.up));
+    res.kind = front_foot - hind_foot > 0.25 * height ? BodyPlanKind::Upright : BodyPlanKind::Quadruped;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%s body plan: spine, 4 legs (alignment with down %.2f), head path with %d side "
+                  "branch(es), %s; symmetry confidence %.2f",
+                  res.kind == BodyPlanKind::Quadruped ? "quadruped" : "upright (sitting or biped: front legs are arms)",
+                  plan.score, static_cast<int>(plan.head_branches.size()),
+                  tree.length(plan.tail) > 0 ? "a tail" : "no tail", tr.plane.confidence);
+    res.message = std::string(buf) + "; " + plan.note + up_note;
+  } else {
+    // Fallback: a template.
+    res.kind = BodyPlanKind::Template;
+    std::optional<SkeletonTemplate> tmpl = options.fallback;
+    const Vec3 up = res.up;
+    Vec3 fwd = forward_hint.norm() > 0 ? forward_hint : Vec3(tr.plane.normal.cross(up));
+    fwd -= fwd.dot(up) * up;
+    if (fwd.norm() < 1e-9) fwd = up.unitOrthogonal();
+    fwd.normalize();
+    const Points S = sample_surface(mesh, 2000);
+    const Eigen::VectorXd h = S * up, f = S * fwd;
+    if (forward_hint.norm() == 0) {
+      // Feet point forward: the lowest 10% of the surface lies ahead of the rest.
+      const double cut = h.minCoeff() + 0.1 * (h.maxCoeff() - h.minCoeff());
+      double low = 0, all = f.mean();
+      int n = 0;
+      for (Eigen::Index i = 0; i < S.rows(); ++i)
+        if (h[i] <= cut) low += f[i], ++n;
+      if (n > 0 && low / n < all) fwd = -fwd;
+    }
+    const double height = h.maxCoeff() - h.minCoeff(), length = (S * fwd).maxCoeff() - (S * fwd).minCoeff();
+    const int limbs = static_cast<int>(branches.size());
+    if (!tmpl) {
+      if (height > length && limbs >= 2) tmpl = SkeletonTemplate::Biped;
+      else if (limbs >= 4) tmpl = SkeletonTemplate::Quadruped;
+    }
+    const std::string why = "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
+                            " terminal branches on the curve skeleton)";
+    if (!tmpl) throw NoBodyPlan("automatic skeleton: no body plan found: " + trials[0].why + " (" +
+                                std::to_string(limbs) + " terminal branches on the curve skeleton); choose a template");
+    TemplateFitOptions fo;
+    fo.up = up;
+    fo.forward = fwd;
+    res.skeleton = fit_skeleton_template(mesh, *tmpl, fo, &caster);
+    res.forward = fwd;
+    res.legs = limbs;
+    res.message = why + "; fitted the " + std::string(skeleton_template_name(*tmpl)) + " template" + up_note;
+  }
+  res.stats.joints_ms = ms_since(t);
+  res.stats.total_ms = ms_since(t0);
+  report_progress(progress, 1.0, "automatic skeleton done");
+  return res;
+}
+
+}  // namespace zoo

@@ -1,0 +1,363 @@
+// The automatic skeleton's tree analysis and body-plan search (auto_skeleton_graph.h).
+#include "auto_skeleton_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <cstdio>
+#include <cstdlib>
+
+namespace zoo::detail {
+namespace {
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+  return x;
+}
+
+Vec3 node(const SkeletonTree& t, int i) { return t.nodes.row(i).transpose(); }
+
+// The farthest node from `start` (by arc length) not passing through `blocked`; the path start → it.
+std::vector<int> farthest_path(const SkeletonTree& t, int start, const std::vector<char>& blocked) {
+  const int n = t.node_count();
+  std::vector<double> dist(static_cast<size_t>(n), -1);
+  std::vector<int> prev(static_cast<size_t>(n), -1);
+  std::vector<int> stack{start};
+  dist[static_cast<size_t>(start)] = 0;
+  int best = start;
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    if (dist[static_cast<size_t>(v)] > dist[static_cast<size_t>(best)]) best = v;
+    for (int w : t.adj[static_cast<size_t>(v)]) {
+      if (dist[static_cast<size_t>(w)] >= 0 || blocked[static_cast<size_t>(w)]) continue;
+      dist[static_cast<size_t>(w)] = dist[static_cast<size_t>(v)] + (node(t, w) - node(t, v)).norm();
+      prev[static_cast<size_t>(w)] = v;
+      stack.push_back(w);
+    }
+  }
+  std::vector<int> path;
+  for (int v = best; v >= 0; v = prev[static_cast<size_t>(v)]) path.push_back(v);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace
+
+std::vector<int> SkeletonTree::path(int a, int b) const {
+  const int n = node_count();
+  std::vector<int> prev(static_cast<size_t>(n), -2);
+  std::vector<int> queue{a};
+  prev[static_cast<size_t>(a)] = -1;
+  for (size_t q = 0; q < queue.size() && prev[static_cast<size_t>(b)] == -2; ++q)
+    for (int w : adj[static_cast<size_t>(queue[q])])
+      if (prev[static_cast<size_t>(w)] == -2) prev[static_cast<size_t>(w)] = queue[q], queue.push_back(w);
+  std::vector<int> out;
+  if (prev[static_cast<size_t>(b)] == -2) return out;
+  for (int v = b; v >= 0; v = prev[static_cast<size_t>(v)]) out.push_back(v);
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+double SkeletonTree::length(const std::vector<int>& p) const {
+  double L = 0;
+  for (size_t i = 1; i < p.size(); ++i) L += (node(*this, p[i]) - node(*this, p[i - 1])).norm();
+  return L;
+}
+
+SkeletonTree make_tree(const CurveSkeleton& cs, double spur_factor) {
+  const int n = cs.node_count();
+  // Minimum spanning forest by edge length (Kruskal): each cycle loses its longest edge.
+  std::vector<std::array<int, 2>> edges = cs.edges;
+  auto len = [&](const std::array<int, 2>& e) { return (cs.nodes.row(e[0]) - cs.nodes.row(e[1])).norm(); };
+  std::sort(edges.begin(), edges.end(), [&](const auto& a, const auto& b) { return len(a) < len(b); });
+  std::vector<int> parent(static_cast<size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<std::vector<int>> adj(static_cast<size_t>(n));
+  for (const auto& e : edges) {
+    if (e[0] == e[1]) continue;
+    const int a = find_root(parent, e[0]), b = find_root(parent, e[1]);
+    if (a == b) continue;
+    parent[static_cast<size_t>(a)] = b;
+    adj[static_cast<size_t>(e[0])].push_back(e[1]);
+    adj[static_cast<size_t>(e[1])].push_back(e[0]);
+  }
+  // The largest piece.
+  std::vector<int> count(static_cast<size_t>(n), 0);
+  for (int i = 0; i < n; ++i) ++count[static_cast<size_t>(find_root(parent, i))];
+  const int big = static_cast<int>(std::max_element(count.begin(), count.end()) - count.begin());
+  std::vector<char> alive(static_cast<size_t>(n), 0);
+  for (int i = 0; i < n; ++i) alive[static_cast<size_t>(i)] = find_root(parent, i) == big;
+
+  // Prune short terminal spurs, repeatedly (a pruned spur can leave another one behind).
+  auto degree = [&](int v) {
+    int d = 0;
+    for (int w : adj[static_cast<size_t>(v)]) d += alive[static_cast<size_t>(w)];
+    return d;
+  };
+  for (int round = 0; round < 8; ++round) {
+    bool changed = false;
+    for (int leaf = 0; leaf < n; ++leaf) {
+      if (!alive[static_cast<size_t>(leaf)] || degree(leaf) != 1) continue;
+      std::vector<int> walk{leaf};
+      double L = 0;
+      int prev = -1, cur = leaf;
+      while (true) {
+        int next = -1;
+        for (int w : adj[static_cast<size_t>(cur)])
+          if (alive[static_cast<size_t>(w)] && w != prev) next = w;
+        if (next < 0) break;
+        L += (cs.nodes.row(next) - cs.nodes.row(cur)).norm();
+        prev = cur, cur = next;
+        if (degree(cur) != 2) break;
+        walk.push_back(cur);
+      }
+      if (degree(cur) >= 3 && L < spur_factor * cs.radius[static_cast<size_t>(cur)]) {
+        for (int v : walk) alive[static_cast<size_t>(v)] = 0;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+
+  SkeletonTree t;
+  std::vector<int> index(static_cast<size_t>(n), -1);
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+    if (alive[static_cast<size_t>(i)]) index[static_cast<size_t>(i)] = m++;
+  t.nodes.resize(m, 3);
+  t.radius.resize(static_cast<size_t>(m));
+  t.adj.resize(static_cast<size_t>(m));
+  for (int i = 0; i < n; ++i) {
+    const int k = index[static_cast<size_t>(i)];
+    if (k < 0) continue;
+    t.nodes.row(k) = cs.nodes.row(i);
+    t.radius[static_cast<size_t>(k)] = cs.radius[static_cast<size_t>(i)];
+    for (int w : adj[static_cast<size_t>(i)])
+      if (index[static_cast<size_t>(w)] >= 0) t.adj[static_cast<size_t>(k)].push_back(index[static_cast<size_t>(w)]);
+  }
+  return t;
+}
+
+std::vector<Branch> terminal_branches(const SkeletonTree& t) {
+  std::vector<Branch> out;
+  for (int leaf = 0; leaf < t.node_count(); ++leaf) {
+    if (t.adj[static_cast<size_t>(leaf)].size() != 1) continue;
+    Branch b;
+    b.nodes.push_back(leaf);
+    int prev = -1, cur = leaf;
+    while (true) {
+      int next = -1;
+      for (int w : t.adj[static_cast<size_t>(cur)])
+        if (w != prev) next = w;
+      if (next < 0) break;
+      prev = cur, cur = next;
+      b.nodes.push_back(cur);
+      if (t.adj[static_cast<size_t>(cur)].size() != 2) break;
+    }
+    if (t.adj[static_cast<size_t>(cur)].size() < 3) continue;  // a bare path: no junction
+    std::reverse(b.nodes.begin(), b.nodes.end());
+    b.length = t.length(b.nodes);
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<Branch>& branches,
+                                       const SymmetryPlane& plane, const Vec3& down_in, const Vec3& forward_hint,
+                                       std::string* why) {
+  const Vec3 down = down_in.normalized();
+  const Vec3 lo = t.nodes.colwise().minCoeff().transpose(), hi = t.nodes.colwise().maxCoeff().transpose();
+  const double D = std::max((hi - lo).norm(), 1e-12);
+  const Vec3 centre = 0.5 * (lo + hi);
+  const int nb = static_cast<int>(branches.size());
+  if (nb < 4) {
+    if (why) *why = "the curve skeleton has " + std::to_string(nb) + " limb-like branches, a quadruped needs 4";
+    return std::nullopt;
+  }
+  auto mid = [&](const Branch& b) {
+    Vec3 m = Vec3::Zero();
+    for (int v : b.nodes) m += node(t, v);
+    return Vec3(m / static_cast<double>(b.nodes.size()));
+  };
+  // Symmetric pairs of branches.
+  struct Pair {
+    int a, b, girdle;
+    double score;
+  };
+  std::vector<Pair> pairs;
+  for (int i = 0; i < nb; ++i)
+    for (int j = i + 1; j < nb; ++j) {
+      const Branch &A = branches[static_cast<size_t>(i)], &B = branches[static_cast<size_t>(j)];
+      const Vec3 ma = mid(A), mb = mid(B);
+      if (plane.signed_distance(ma) * plane.signed_distance(mb) >= 0) continue;
+      const double ratio = A.length / std::max(B.length, 1e-12);
+      if (ratio < 0.4 || ratio > 2.5) continue;
+      const double err = (plane.reflect(ma) - mb).norm() / D;
+      if (err > 0.25) continue;
+      // The girdle: the node of the path between the attach nodes nearest the plane.
+      const std::vector<int> p = t.path(A.nodes.front(), B.nodes.front());
+      if (p.empty()) continue;
+      int g = p.front();
+      for (int v : p)
+        if (std::abs(plane.signed_distance(node(t, v))) < std::abs(plane.signed_distance(node(t, g)))) g = v;
+      const Vec3 la = node(t, A.nodes.back()), lb = node(t, B.nodes.back());
+      const double depth = 0.5 * ((la - centre).dot(down) + (lb - centre).dot(down)) / D;
+      const double length = 0.5 * (A.length + B.length) / D;
+      pairs.push_back({i, j, g, depth + 0.5 * length - err});
+    }
+  if (pairs.size() < 2) {
+    if (why) *why = "fewer than two left/right pairs of limbs in the curve skeleton (" + std::to_string(pairs.size()) + " found)";
+    return std::nullopt;
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score > y.score; });
+  if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
+    std::fprintf(stderr, "down (%.2f %.2f %.2f) plane n (%.3f %.3f %.3f) conf %.2f\n", down.x(), down.y(), down.z(),
+                 plane.normal.x(), plane.normal.y(), plane.normal.z(), plane.confidence);
+    for (int i = 0; i < nb; ++i) {
+      const Branch& b = branches[static_cast<size_t>(i)];
+      const Vec3 a = node(t, b.nodes.front()), l = node(t, b.nodes.back());
+      std::fprintf(stderr, "  branch %d: attach (%.3f %.3f %.3f) r %.3f leaf (%.3f %.3f %.3f) length %.3f\n", i, a.x(), a.y(),
+                   a.z(), t.radius[static_cast<size_t>(b.nodes.front())], l.x(), l.y(), l.z(), b.length);
+    }
+    for (const Pair& p : pairs) std::fprintf(stderr, "  pair %d %d girdle %d score %.3f\n", p.a, p.b, p.girdle, p.score);
+  }
+  std::optional<BodyPlan> best;
+  for (size_t p = 0; p < pairs.size() && !best; ++p)
+    for (size_t q = p + 1; q < pairs.size(); ++q) {
+      const Pair &P = pairs[p], &Q = pairs[q];
+      if (P.a == Q.a || P.a == Q.b || P.b == Q.a || P.b == Q.b) continue;
+      if (P.girdle == Q.girdle) continue;
+      const std::vector<int> spine = t.path(P.girdle, Q.girdle);
+      const double spine_len = t.length(spine);
+      if (spine_len < 0.05 * D) continue;
+      // A leg must not run through the other girdle.
+      bool crosses = false;
+      for (const Pair* X : {&P, &Q})
+        for (int br : {X->a, X->b}) {
+          const int other = X == &P ? Q.girdle : P.girdle;
+          const std::vector<int> leg = t.path(X->girdle, branches[static_cast<size_t>(br)].nodes.back());
+          if (std::find(leg.begin(), leg.end(), other) != leg.end()) crosses = true;
+        }
+      if (crosses) continue;
+      BodyPlan plan;
+      plan.down = down;
+      // Excursions off the spine: from each spine node the farthest way that leaves the spine and avoids the
+      // four legs' branches. The longest one in each half of the spine is that end's head/neck or tail (the
+      // neck may leave the spine in front of where the front legs' stem joins it, the tail behind or before
+      // the hind legs' stem).
+      std::vector<char> blocked(static_cast<size_t>(t.node_count()), 0);
+      for (int v : spine) blocked[static_cast<size_t>(v)] = 1;
+      for (const Pair* X : {&P, &Q})
+        for (int br : {X->a, X->b}) {
+          const std::vector<int>& nodes = branches[static_cast<size_t>(br)].nodes;
+          for (size_t i = 1; i < nodes.size(); ++i) blocked[static_cast<size_t>(nodes[i])] = 1;
+        }
+      struct Excursion {
+        std::vector<int> path;
+        double length = 0;
+        size_t at = 0;  // index into spine
+      };
+      Excursion exP{{spine.front()}, 0, 0}, exQ{{spine.back()}, 0, spine.size() - 1};
+      double arc = 0;
+      for (size_t i = 0; i < spine.size(); ++i) {
+        if (i > 0) arc += (node(t, spine[i]) - node(t, spine[i - 1])).norm();
+        blocked[static_cast<size_t>(spine[i])] = 0;
+        std::vector<int> path = farthest_path(t, spine[i], blocked);
+        blocked[static_cast<size_t>(spine[i])] = 1;
+        const double L = t.length(path);
+        if (L < t.radius[static_cast<size_t>(spine[i])]) continue;  // a bump, not a neck or a tail
+        Excursion& e = arc <= 0.5 * spine_len ? exP : exQ;
+        if (L > e.length) e = {std::move(path), L, i};
+      }
+      // Head end: the forward hint, else the thicker distal part and more side branches.
+      auto head_score = [&](const std::vector<int>& ext, int& side_branches) {
+        const int base = ext.front();
+        const double rg = t.radius[static_cast<size_t>(base)];
+        double r = 0;
+        for (int v : ext)
+          if ((node(t, v) - node(t, base)).norm() > rg) r = std::max(r, t.radius[static_cast<size_t>(v)]);
+        side_branches = 0;
+        for (const Branch& b : branches)
+          if (b.nodes.front() != base && std::find(ext.begin(), ext.end(), b.nodes.front()) != ext.end() &&
+              b.nodes.back() != ext.back())
+            ++side_branches;
+        return r * (1.0 + 0.5 * side_branches) + 1e-3 * t.length(ext);
+      };
+      int sideP = 0, sideQ = 0;
+      const double hP = head_score(exP.path, sideP), hQ = head_score(exQ.path, sideQ);
+      bool p_front;
+      if (forward_hint.norm() > 0) {
+        p_front = (node(t, P.girdle) - node(t, Q.girdle)).dot(forward_hint) > 0;
+        plan.note = "head end from the given forward direction";
+      } else {
+        p_front = hP > hQ;
+        plan.note = "head end: the thicker end with more side branches (" + std::to_string(p_front ? sideP : sideQ) +
+                    " vs " + std::to_string(p_front ? sideQ : sideP) + ")";
+      }
+      const Pair& front = p_front ? P : Q;
+      const Pair& hind = p_front ? Q : P;
+      std::vector<int> sub(spine.begin() + static_cast<long>(exP.at), spine.begin() + static_cast<long>(exQ.at) + 1);
+      if (sub.size() < 2) sub = spine;
+      if (p_front) std::reverse(sub.begin(), sub.end());
+      plan.spine = sub;
+      plan.hind_girdle = sub.front();
+      plan.front_girdle = sub.back();
+      plan.head = p_front ? exP.path : exQ.path;
+      plan.tail = p_front ? exQ.path : exP.path;
+      if (std::getenv("ZOO_AUTO_SKELETON_DEBUG"))
+        std::fprintf(stderr, "  hubs %d %d spine %zu nodes, head %zu nodes %.3f, tail %zu nodes %.3f\n", P.girdle, Q.girdle,
+                     sub.size(), plan.head.size(), t.length(plan.head), plan.tail.size(), t.length(plan.tail));
+      // Forward: along the spine where it is horizontal, else where the limbs reach (an upright body).
+      const Vec3 up = -down;
+      Vec3 axis = plane.normal.cross(up);
+      if (axis.norm() < 1e-6) axis = (node(t, plan.front_girdle) - node(t, plan.hind_girdle));
+      axis -= axis.dot(up) * up;
+      axis.normalize();
+      const double along = (node(t, plan.front_girdle) - node(t, plan.hind_girdle)).dot(axis);
+      double reach = 0;
+      for (const Pair* X : {&P, &Q})
+        for (int br : {X->a, X->b}) reach += (node(t, branches[static_cast<size_t>(br)].nodes.back()) - node(t, X->girdle)).dot(axis);
+      if (forward_hint.norm() > 0) {
+        if (axis.dot(forward_hint) < 0) axis = -axis;
+      } else if (std::abs(along) > 0.3 * spine_len) {
+        if (along < 0) axis = -axis;
+      } else if (reach < 0) {
+        axis = -axis;
+      }
+      plan.forward = axis;
+      const Vec3 left = up.cross(axis);
+      double cos_sum = 0;
+      int k = 0;
+      for (const Pair* X : {&hind, &front}) {
+        const Branch &A = branches[static_cast<size_t>(X->a)], &B = branches[static_cast<size_t>(X->b)];
+        const bool a_left = (mid(A) - plane.point).dot(left) > (mid(B) - plane.point).dot(left);
+        for (int s = 0; s < 2; ++s) {
+          const Branch& br = (s == 0) == a_left ? A : B;  // s = 0: left
+          Leg& leg = plan.legs[k++];
+          leg.left = s == 0;
+          leg.path.nodes = t.path(X == &hind ? plan.hind_girdle : plan.front_girdle, br.nodes.back());
+          leg.path.length = t.length(leg.path.nodes);
+          const Vec3 d = node(t, br.nodes.back()) - node(t, X->girdle);
+          cos_sum += d.norm() > 0 ? d.normalized().dot(down) : 0;
+        }
+      }
+      plan.score = cos_sum / 4;
+      // Side branches of the head path (ears, horns, antlers).
+      for (int i = 0; i < nb; ++i) {
+        if (i == P.a || i == P.b || i == Q.a || i == Q.b) continue;
+        const Branch& b = branches[static_cast<size_t>(i)];
+        if (b.nodes.back() == plan.head.back()) continue;
+        if (b.nodes.front() != plan.front_girdle &&
+            std::find(plan.head.begin(), plan.head.end(), b.nodes.front()) != plan.head.end())
+          plan.head_branches.push_back(b);
+      }
+      best = std::move(plan);
+      break;
+    }
+  if (!best && why) *why = "no two left/right limb pairs on two different places of one spine";
+  return best;
+}
+
+}  // namespace zoo::detail

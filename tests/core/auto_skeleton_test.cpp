@@ -1,0 +1,227 @@
+// The automatic skeleton on every zoo animal: the quadrupeds' body plans (all joints inside, four legs, feet at
+// the legs' ends, left/right labelled as the animal's own sides, the head end at the head), compared with the
+// hand-made example skeletons where they exist; what it does with the others (biped, face mask); the other
+// up-axis convention; progress and cancel.
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+
+#include "test_support.h"
+#include "zoo/auto_skeleton.h"
+#include "zoo/mesh_io.h"
+#include "zoo/mesh_raycast.h"
+#include "zoo/primitives.h"
+#include "zoo/skeleton_io.h"
+#include "zoo/symmetry.h"
+#include "zoo/volume_snap.h"
+
+namespace {
+
+using zoo::Mesh;
+using zoo::Vec3;
+
+struct Animal {
+  const char* name;
+  Vec3 up;       // the mesh's up axis
+  Vec3 forward;  // where its head is (found by looking at each mesh; not given to auto_skeleton)
+  bool example;  // examples/zoo/NAME.txt exists
+};
+
+const Animal kQuadrupeds[] = {
+    {"bull", Vec3::UnitY(), Vec3::UnitX(), false},       {"camel", Vec3::UnitY(), Vec3::UnitZ(), true},
+    {"cow", Vec3::UnitY(), Vec3::UnitX(), true},         {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},
+    {"elephant", Vec3::UnitY(), Vec3::UnitX(), true},    {"elk", Vec3::UnitY(), Vec3::UnitX(), false},
+    {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},       {"triceratops", Vec3::UnitY(), Vec3::UnitX(), false},
+    {"bear", Vec3::UnitY(), Vec3::UnitZ(), true},
+};
+
+const char* kFeet[4] = {"foot.L", "foot.R", "hand.L", "hand.R"};
+const char* kKnees[4] = {"shin.L", "shin.R", "forearm.L", "forearm.R"};
+
+double diagonal(const Mesh& m) { return zoo::bounding_box_diagonal(m.V); }
+
+// The leg's lowest extremity: among the mesh vertices within 15% of the diagonal of the foot joint, the one
+// farthest along the leg's last bone (ankle → foot): the hoof's sole, the paw's tip.
+Vec3 leg_extremity(const Mesh& m, const Vec3& ankle, const Vec3& foot) {
+  const Vec3 d = (foot - ankle).normalized();
+  const double r = 0.15 * diagonal(m);
+  Vec3 best = foot;
+  double best_t = -1e300;
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+    const Vec3 p = m.V.row(i).transpose();
+    if ((p - foot).norm() > r) continue;
+    const double t = (p - foot).dot(d);
+    if (t > best_t) best_t = t, best = p;
+  }
+  return best;
+}
+
+struct Checked {
+  double mean_example_distance = -1;  // mean distance to the example's joints of the same name / diagonal
+};
+
+// The quality checks of issue 11 for one quadruped; `up`, `forward` are its true axes.
+Checked check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoSkeletonResult& res, const Vec3& up,
+                        const Vec3& forward, const zoo::Skeleton* example) {
+  Checked out;
+  SCOPED_TRACE(name + ": " + res.message);
+  const zoo::Skeleton& s = res.skeleton;
+  EXPECT_NE(res.kind, zoo::BodyPlanKind::Template);
+  EXPECT_EQ(res.legs, 4);
+  EXPECT_GT(res.up.dot(up), 0.99) << "up used " << res.up.transpose();
+  const zoo::MeshRayCaster caster(mesh);
+  int outside = 0;
+  for (const zoo::Joint& j : s.joints())
+    if (!zoo::inside_volume(caster, j.position)) ++outside, ADD_FAILURE() << j.name << " outside";
+  const double diag = diagonal(mesh);
+  const Vec3 left = up.cross(forward);
+  for (int k = 0; k < 4; ++k) {
+    const int f = s.find(kFeet[k]), a = s.find(kKnees[k]);
+    ASSERT_GE(f, 0) << kFeet[k];
+    ASSERT_GE(a, 0) << kKnees[k];
+    const Vec3 foot = s.joint(f).position;
+    const Vec3 tip = leg_extremity(mesh, s.joint(a).position, foot);
+    EXPECT_LT((foot - tip).norm(), 0.05 * diag) << kFeet[k] << " is " << (foot - tip).norm() / diag
+                                                << " of the diagonal from its leg's extremity";
+    const int twin = s.find(zoo::mirror_name(kFeet[k]));
+    ASSERT_GE(twin, 0);
+    // The animal's own left: the .L foot lies further along up × forward than its .R twin.
+    if (k % 2 == 0) EXPECT_GT((foot - s.joint(twin).position).dot(left), 0) << kFeet[k] << " is not on the left";
+  }
+  // Front legs ahead of the hind legs, head ahead of the chest, chest ahead of the pelvis (along forward; for
+  // an upright body the head is above the chest instead).
+  const Vec3 pelvis = s.joint(s.find("pelvis")).position, chest = s.joint(s.find("chest")).position;
+  const int head = s.find("head");
+  ASSERT_GE(head, 0);
+  const Vec3 towards_head = res.kind == zoo::BodyPlanKind::Upright ? up : forward;
+  EXPECT_GT((chest - pelvis).dot(towards_head), 0) << "chest behind the pelvis";
+  EXPECT_GT((s.joint(head).position - chest).dot(towards_head), 0) << "head behind the chest";
+  if (example) {
+    double sum = 0;
+    int n = 0;
+    for (const zoo::Joint& j : example->joints()) {
+      const int k = s.find(j.name);
+      if (k < 0) continue;
+      sum += (s.joint(k).position - j.position).norm();
+      ++n;
+    }
+    if (n > 0) out.mean_example_distance = sum / n / diag;
+    std::printf("[ auto     ] %-12s %2d joints, %2d shared with the example, mean distance %.3f of the diagonal\n",
+                name.c_str(), s.joint_count(), n, out.mean_example_distance);
+  } else {
+    std::printf("[ auto     ] %-12s %2d joints\n", name.c_str(), s.joint_count());
+  }
+  return out;
+}
+
+class ZooQuadruped : public ::testing::TestWithParam<Animal> {};
+
+TEST_P(ZooQuadruped, BodyPlanFeetSidesHead) {
+  const Animal& a = GetParam();
+  ZOO_REQUIRE_ZOO_MESH(a.name);
+  const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(a.name));
+  zoo::AutoSkeletonOptions o;
+  o.up = Vec3::UnitY();  // the zoo's convention; the pig lies the other way up and must be found so
+  const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, o);
+  if (a.up.dot(o.up) < 0.99) {
+    ASSERT_TRUE(res.suggested_up) << res.message;
+    EXPECT_GT(res.suggested_up->dot(a.up), 0.99);
+  } else {
+    EXPECT_FALSE(res.suggested_up) << res.message;
+  }
+  std::unique_ptr<zoo::Skeleton> example;
+  if (a.example)
+    example = std::make_unique<zoo::Skeleton>(
+        zoo::read_skeleton(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/" + a.name + ".txt"));
+  const Checked c = check_quadruped(a.name, mesh, res, a.up, a.forward, example.get());
+  // The hand-made skeletons are one reasonable placement among many: a loose bound catches a wrong body plan.
+  if (example) EXPECT_LT(c.mean_example_distance, 0.12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Zoo, ZooQuadruped, ::testing::ValuesIn(kQuadrupeds),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(AutoSkeleton, TheOtherUpAxisConvention) {
+  // The cow and the camel turned to Z-up (x, y, z) → (x, −z, y): the same animals with --up z.
+  for (const char* name : {"cow", "camel"}) {
+    ZOO_REQUIRE_ZOO_MESH(name);
+    Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(name));
+    Eigen::Matrix3d R;
+    R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    mesh.V = (mesh.V * R.transpose()).eval();
+    zoo::AutoSkeletonOptions o;
+    o.up = Vec3::UnitZ();
+    const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, o);
+    EXPECT_FALSE(res.suggested_up) << res.message;
+    const Vec3 forward = std::string(name) == "cow" ? Vec3::UnitX() : Vec3(R * Vec3::UnitZ());
+    check_quadruped(std::string(name) + " z-up", mesh, res, Vec3::UnitZ(), forward, nullptr);
+  }
+}
+
+TEST(AutoSkeleton, WrongUpIsSuggestedAndTrustUpKeepsIt) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh("cow"));
+  zoo::AutoSkeletonOptions o;
+  o.up = Vec3::UnitZ();  // wrong: the cow is Y-up
+  const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, o);
+  ASSERT_TRUE(res.suggested_up) << res.message;
+  EXPECT_GT(res.suggested_up->dot(Vec3::UnitY()), 0.99);
+  EXPECT_NE(res.message.find("suggested up axis: +y"), std::string::npos) << res.message;
+  o.trust_up = true;
+  const zoo::AutoSkeletonResult kept = zoo::auto_skeleton(mesh, o);
+  EXPECT_FALSE(kept.suggested_up);
+  EXPECT_GT(kept.up.dot(Vec3::UnitZ()), 0.99);
+}
+
+TEST(AutoSkeleton, OthersSayWhatTheyAre) {
+  // The dino and the armadillo stand on two legs; the lion is a face mask with no limbs.
+  for (const char* name : {"dino", "armadillo"}) {
+    ZOO_REQUIRE_ZOO_MESH(name);
+    const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(name));
+    const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, {});
+    std::printf("[ auto     ] %-12s %s: %s\n", name, zoo::body_plan_name(res.kind), res.message.c_str());
+    EXPECT_NE(res.kind, zoo::BodyPlanKind::Quadruped) << res.message;
+    const zoo::MeshRayCaster caster(mesh);
+    for (const zoo::Joint& j : res.skeleton.joints()) EXPECT_TRUE(zoo::inside_volume(caster, j.position)) << name << " " << j.name;
+  }
+  ZOO_REQUIRE_ZOO_MESH("lion");
+  const Mesh lion = zoo::read_mesh(zoo::test::zoo_mesh("lion"));
+  try {
+    const zoo::AutoSkeletonResult res = zoo::auto_skeleton(lion, {});
+    ADD_FAILURE() << "the lion mask gave a body plan: " << res.message;
+  } catch (const zoo::NoBodyPlan& e) {
+    std::printf("[ auto     ] lion         %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("no body plan found"), std::string::npos);
+  }
+}
+
+TEST(AutoSkeleton, ProgressAndCancel) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh("cow"));
+  double last = -1;
+  bool monotone = true;
+  int calls = 0;
+  zoo::auto_skeleton(mesh, {}, [&](double f, std::string_view) {
+    monotone = monotone && f >= last && f <= 1.0;
+    last = f;
+    ++calls;
+    return true;
+  });
+  EXPECT_TRUE(monotone);
+  EXPECT_GT(calls, 5);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+  int seen = 0;
+  EXPECT_THROW(zoo::auto_skeleton(mesh, {}, [&](double, std::string_view) { return ++seen < 4; }), zoo::Cancelled);
+}
+
+TEST(AutoSkeleton, BadInputIsRefused) {
+  Mesh empty;
+  EXPECT_THROW(zoo::auto_skeleton(empty, {}), zoo::InvalidInput);
+  zoo::AutoSkeletonOptions o;
+  o.up = Vec3::Zero();
+  EXPECT_THROW(zoo::auto_skeleton(zoo::make_box(Vec3(1, 1, 1), 2), o), zoo::InvalidInput);
+  // A lone box has no limbs: no body plan, clearly.
+  EXPECT_THROW(zoo::auto_skeleton(zoo::make_box(Vec3(1, 0.5, 0.5), 4), {}), zoo::NoBodyPlan);
+}
+
+}  // namespace
