@@ -11,10 +11,11 @@ packages=(
   libeigen3-dev libopenmesh-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev zlib1g-dev libembree-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libcgal-demo
+  # (libcgal-dev is also the core's: the automatic skeleton's curve skeleton)
   # editor
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libgl1-mesa-dri libglx-mesa0
-  # headless GUI tests, screenshots
-  xvfb xauth
+  # headless GUI tests, screenshots (imagemagick: montage for the README's contact sheets)
+  xvfb xauth imagemagick
   # interop tests: Blender imports what we export, Khronos validator via npm
   blender python3-numpy
 )

@@ -64,7 +64,13 @@ class JointBuilder {
   // Adds a joint at arc length s of `path` under `parent` (a name, "" for the root).
   void add(const std::string& name, const std::string& parent, const std::vector<int>& path, double s) {
     const PathPoint pp = point_at(t_, path, s);
-    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent);
+    // Bounded moves: a point of a thin part (a tail) must not jump into the body beside it.
+    int nearest = path[0];
+    for (int v : path)
+      if ((node(t_, v) - pp.p).norm() < (node(t_, nearest) - pp.p).norm()) nearest = v;
+    const double max_move = 3.0 * t_.radius[static_cast<size_t>(nearest)];
+    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move);
+    if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, max_move);
     if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent);
     Joint j;
     j.name = name;
@@ -112,7 +118,7 @@ std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan,
   if (a_head < 0) a_head = 0.7 * LH;
   std::string parent = "chest";
   if (LH > 0) {
-    const int necks = std::clamp(static_cast<int>(std::lround(a_head / unit)), 1, 4);
+    const int necks = std::clamp(static_cast<int>(std::lround(a_head / (1.5 * unit))), 1, 4);
     for (int k = 1; k <= necks; ++k) {
       const std::string name = numbered("neck", k, necks);
       jb.add(name, parent, plan.head, a_head * k / (necks + 1.0));
@@ -178,7 +184,7 @@ std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan,
   const double r_hind = t.radius[static_cast<size_t>(plan.hind_girdle)];
   if (LT > r_hind) {
     const double start = 0.5 * r_hind;
-    const int n = std::clamp(static_cast<int>(std::lround((LT - start) / (0.5 * unit))), 1, 8);
+    const int n = std::clamp(static_cast<int>(std::lround((LT - start) / unit)), 1, 8);
     std::string p = "pelvis";
     for (int k = 1; k <= n; ++k) {
       const std::string name = numbered("tail", k, std::max(n, 2));
@@ -197,7 +203,8 @@ std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan,
     const std::string side = leg.left ? ".L" : ".R";
     const double L = leg.path.length;
     const double r_g = t.radius[static_cast<size_t>(leg.path.nodes.front())];
-    const double a0 = std::min(0.6 * r_g, 0.3 * L);
+    // The hip just out of the girdle or where the leg's own branch begins, whichever is further.
+    const double a0 = std::max(leg.stem, std::min(0.6 * r_g, 0.3 * L));
     const double at[4] = {a0, a0 + 0.4 * (L - a0), a0 + 0.75 * (L - a0), L};
     std::string p = hind ? "pelvis" : "chest";
     for (int j = 0; j < 4; ++j) {
@@ -296,7 +303,8 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
     for (size_t i = 1; i < trials.size(); ++i)
       if (trials[i].plan && (!trials[best].plan || trials[i].plan->score > trials[best].plan->score)) best = i;
     const double given_score = trials[0].plan ? trials[0].plan->score : -2.0;
-    if (best != 0 && trials[best].plan && trials[best].plan->score > 0.3 && trials[best].plan->score >= given_score + 0.3) {
+    if (best != 0 && trials[best].plan && trials[best].plan->score > 0.5 && given_score < 0.25 &&
+        trials[best].plan->score >= given_score + 0.3) {
       chosen = best;
       res.suggested_up = trials[best].up;
     }
@@ -361,8 +369,10 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
     }
     const std::string why = "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
                             " terminal branches on the curve skeleton)";
-    if (!tmpl) throw NoBodyPlan("automatic skeleton: no body plan found: " + trials[0].why + " (" +
-                                std::to_string(limbs) + " terminal branches on the curve skeleton); choose a template");
+    if (!tmpl)
+      throw NoBodyPlan("automatic skeleton: no body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
+                       " terminal branches on a curve skeleton of " + std::to_string(tree.node_count()) +
+                       " nodes); choose a template");
     TemplateFitOptions fo;
     fo.up = up;
     fo.forward = fwd;

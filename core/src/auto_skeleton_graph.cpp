@@ -68,10 +68,13 @@ double SkeletonTree::length(const std::vector<int>& p) const {
 
 SkeletonTree make_tree(const CurveSkeleton& cs, double spur_factor) {
   const int n = cs.node_count();
-  // Minimum spanning forest by edge length (Kruskal): each cycle loses its longest edge.
+  // Maximum spanning forest by thickness (Kruskal, thickest edges first): each cycle loses its thinnest edge,
+  // the bridge where two parts touch (a trunk resting on a leg, a tail against a thigh).
   std::vector<std::array<int, 2>> edges = cs.edges;
-  auto len = [&](const std::array<int, 2>& e) { return (cs.nodes.row(e[0]) - cs.nodes.row(e[1])).norm(); };
-  std::sort(edges.begin(), edges.end(), [&](const auto& a, const auto& b) { return len(a) < len(b); });
+  auto thick = [&](const std::array<int, 2>& e) {
+    return std::min(cs.radius[static_cast<size_t>(e[0])], cs.radius[static_cast<size_t>(e[1])]);
+  };
+  std::stable_sort(edges.begin(), edges.end(), [&](const auto& a, const auto& b) { return thick(a) > thick(b); });
   std::vector<int> parent(static_cast<size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<std::vector<int>> adj(static_cast<size_t>(n));
@@ -176,6 +179,16 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
     if (why) *why = "the curve skeleton has " + std::to_string(nb) + " limb-like branches, a quadruped needs 4";
     return std::nullopt;
   }
+  if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
+    std::fprintf(stderr, "down (%.2f %.2f %.2f) plane n (%.3f %.3f %.3f) conf %.2f\n", down.x(), down.y(), down.z(),
+                 plane.normal.x(), plane.normal.y(), plane.normal.z(), plane.confidence);
+    for (int i = 0; i < nb; ++i) {
+      const Branch& b = branches[static_cast<size_t>(i)];
+      const Vec3 a = node(t, b.nodes.front()), l = node(t, b.nodes.back());
+      std::fprintf(stderr, "  branch %d: attach (%.3f %.3f %.3f) r %.3f leaf (%.3f %.3f %.3f) length %.3f\n", i, a.x(), a.y(),
+                   a.z(), t.radius[static_cast<size_t>(b.nodes.front())], l.x(), l.y(), l.z(), b.length);
+    }
+  }
   auto mid = [&](const Branch& b) {
     Vec3 m = Vec3::Zero();
     for (int v : b.nodes) m += node(t, v);
@@ -207,20 +220,44 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       const double length = 0.5 * (A.length + B.length) / D;
       pairs.push_back({i, j, g, depth + 0.5 * length - err});
     }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score > y.score; });
+  // Second chance, for a pose far from symmetric (a turning bull): the four lowest long branches, paired so
+  // that each pair's branches attach close together (one girdle each); tried after every symmetric pair.
+  {
+    double longest = 0;
+    for (const Branch& b : branches) longest = std::max(longest, b.length);
+    std::vector<int> cand;
+    for (int i = 0; i < nb; ++i)
+      if (branches[static_cast<size_t>(i)].length >= 0.3 * longest) cand.push_back(i);
+    auto depth = [&](int i) { return (node(t, branches[static_cast<size_t>(i)].nodes.back()) - centre).dot(down); };
+    std::sort(cand.begin(), cand.end(), [&](int a, int b) { return depth(a) > depth(b); });
+    if (cand.size() >= 4) {
+      const int c[4] = {cand[0], cand[1], cand[2], cand[3]};
+      const int pairings[3][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}};
+      auto attach_path = [&](int a, int b) {
+        return t.path(branches[static_cast<size_t>(a)].nodes.front(), branches[static_cast<size_t>(b)].nodes.front());
+      };
+      int best_k = 0;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        const int* q = pairings[k];
+        const double d = t.length(attach_path(c[q[0]], c[q[1]])) + t.length(attach_path(c[q[2]], c[q[3]]));
+        if (d < best_d) best_d = d, best_k = k;
+      }
+      const int* q = pairings[best_k];
+      for (int h = 0; h < 2; ++h) {
+        const int a = c[q[2 * h]], b = c[q[2 * h + 1]];
+        const std::vector<int> p = attach_path(a, b);
+        if (p.empty()) continue;
+        pairs.push_back({a, b, p[p.size() / 2], -1e9});
+      }
+    }
+  }
   if (pairs.size() < 2) {
     if (why) *why = "fewer than two left/right pairs of limbs in the curve skeleton (" + std::to_string(pairs.size()) + " found)";
     return std::nullopt;
   }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score > y.score; });
   if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
-    std::fprintf(stderr, "down (%.2f %.2f %.2f) plane n (%.3f %.3f %.3f) conf %.2f\n", down.x(), down.y(), down.z(),
-                 plane.normal.x(), plane.normal.y(), plane.normal.z(), plane.confidence);
-    for (int i = 0; i < nb; ++i) {
-      const Branch& b = branches[static_cast<size_t>(i)];
-      const Vec3 a = node(t, b.nodes.front()), l = node(t, b.nodes.back());
-      std::fprintf(stderr, "  branch %d: attach (%.3f %.3f %.3f) r %.3f leaf (%.3f %.3f %.3f) length %.3f\n", i, a.x(), a.y(),
-                   a.z(), t.radius[static_cast<size_t>(b.nodes.front())], l.x(), l.y(), l.z(), b.length);
-    }
     for (const Pair& p : pairs) std::fprintf(stderr, "  pair %d %d girdle %d score %.3f\n", p.a, p.b, p.girdle, p.score);
   }
   std::optional<BodyPlan> best;
@@ -274,10 +311,13 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       // Head end: the forward hint, else the thicker distal part and more side branches.
       auto head_score = [&](const std::vector<int>& ext, int& side_branches) {
         const int base = ext.front();
-        const double rg = t.radius[static_cast<size_t>(base)];
-        double r = 0;
-        for (int v : ext)
-          if ((node(t, v) - node(t, base)).norm() > rg) r = std::max(r, t.radius[static_cast<size_t>(v)]);
+        // The thickest node of the distal half (a head ends a neck in a blob; a tail tapers).
+        const double half = 0.5 * t.length(ext);
+        double r = 0, arc_v = 0;
+        for (size_t i = 0; i < ext.size(); ++i) {
+          if (i > 0) arc_v += (node(t, ext[i]) - node(t, ext[i - 1])).norm();
+          if (arc_v >= half) r = std::max(r, t.radius[static_cast<size_t>(ext[i])]);
+        }
         side_branches = 0;
         for (const Branch& b : branches)
           if (b.nodes.front() != base && std::find(ext.begin(), ext.end(), b.nodes.front()) != ext.end() &&
@@ -337,21 +377,55 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
           const Branch& br = (s == 0) == a_left ? A : B;  // s = 0: left
           Leg& leg = plan.legs[k++];
           leg.left = s == 0;
-          leg.path.nodes = t.path(X == &hind ? plan.hind_girdle : plan.front_girdle, br.nodes.back());
+          const int girdle = X == &hind ? plan.hind_girdle : plan.front_girdle;
+          leg.path.nodes = t.path(girdle, br.nodes.back());
           leg.path.length = t.length(leg.path.nodes);
+          leg.stem = t.length(t.path(girdle, br.nodes.front()));
           const Vec3 d = node(t, br.nodes.back()) - node(t, X->girdle);
           cos_sum += d.norm() > 0 ? d.normalized().dot(down) : 0;
         }
       }
-      plan.score = cos_sum / 4;
-      // Side branches of the head path (ears, horns, antlers).
-      for (int i = 0; i < nb; ++i) {
-        if (i == P.a || i == P.b || i == Q.a || i == Q.b) continue;
-        const Branch& b = branches[static_cast<size_t>(i)];
-        if (b.nodes.back() == plan.head.back()) continue;
-        if (b.nodes.front() != plan.front_girdle &&
-            std::find(plan.head.begin(), plan.head.end(), b.nodes.front()) != plan.head.end())
-          plan.head_branches.push_back(b);
+      // Legs are long: limbs much shorter than half the spine (ears taken for legs with a wrong down) score less.
+      double leg_len = 0;
+      for (const Leg& leg : plan.legs) leg_len += (leg.path.length - leg.stem) / 4;
+      plan.score = cos_sum / 4 * std::min(1.0, leg_len / std::max(0.5 * t.length(plan.spine), 1e-12));
+      // Side branches of the head path (ears, horns, antlers): terminal branches whose attach node is within
+      // twice the local radius of the head path (through the tree), beyond the path's first node.
+      {
+        const int n = t.node_count();
+        std::vector<double> dist(static_cast<size_t>(n), -1);
+        std::vector<int> source(static_cast<size_t>(n), -1), queue;
+        for (size_t i = 1; i < plan.head.size(); ++i) {
+          dist[static_cast<size_t>(plan.head[i])] = 0;
+          source[static_cast<size_t>(plan.head[i])] = plan.head[i];
+          queue.push_back(plan.head[i]);
+        }
+        if (!plan.head.empty()) dist[static_cast<size_t>(plan.head.front())] = 0;  // not through the girdle
+        for (size_t q = 0; q < queue.size(); ++q) {
+          const int v = queue[q];
+          for (int w : t.adj[static_cast<size_t>(v)]) {
+            if (dist[static_cast<size_t>(w)] >= 0) continue;
+            dist[static_cast<size_t>(w)] = dist[static_cast<size_t>(v)] + (node(t, w) - node(t, v)).norm();
+            source[static_cast<size_t>(w)] = source[static_cast<size_t>(v)];
+            queue.push_back(w);
+          }
+        }
+        for (int i = 0; i < nb; ++i) {
+          if (i == P.a || i == P.b || i == Q.a || i == Q.b) continue;
+          const Branch& b = branches[static_cast<size_t>(i)];
+          if (std::find(plan.head.begin(), plan.head.end(), b.nodes.back()) != plan.head.end()) continue;
+          const int at = b.nodes.front();
+          const int src = source[static_cast<size_t>(at)];
+          if (src < 0 || dist[static_cast<size_t>(at)] > 2.0 * t.radius[static_cast<size_t>(src)]) continue;
+          Branch side = b;
+          if (at != src) {  // start the branch on the head path
+            std::vector<int> link = t.path(src, at);
+            link.pop_back();
+            side.nodes.insert(side.nodes.begin(), link.begin(), link.end());
+            side.length = t.length(side.nodes);
+          }
+          plan.head_branches.push_back(std::move(side));
+        }
       }
       best = std::move(plan);
       break;

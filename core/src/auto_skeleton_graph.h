@@ -10,7 +10,7 @@
 
 namespace zoo::detail {
 
-/// The curve skeleton as a tree: cycles cut at their longest edge (a minimum spanning tree by edge length),
+/// The curve skeleton as a tree: cycles cut at their thinnest edge (a maximum spanning tree by radius),
 /// only the largest connected piece kept, short terminal spurs pruned.
 struct SkeletonTree {
   Points nodes;
@@ -37,6 +37,7 @@ std::vector<Branch> terminal_branches(const SkeletonTree& tree);
 
 struct Leg {
   Branch path;      ///< girdle node (on the spine) first, foot last
+  double stem = 0;  ///< arc length from the girdle to where the leg's own branch begins
   bool left = false;
 };
 

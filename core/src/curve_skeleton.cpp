@@ -13,8 +13,11 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_length_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Midpoint_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <chrono>
@@ -130,9 +133,17 @@ CurveSkeleton compute_curve_skeleton(const Mesh& mesh, const CurveSkeletonOption
   t = std::chrono::steady_clock::now();
   if (static_cast<int>(sm.number_of_vertices()) > options.target_vertices) {
     SMS::Count_stop_predicate<SurfaceMesh> stop(static_cast<std::size_t>(3 * options.target_vertices));
-    SMS::edge_collapse(sm, stop);
+    // Shortest edge first, collapsed to its midpoint: several times faster than Lindstrom-Turk, and the
+    // flow only needs the shape, not a faithful low-poly surface.
+    SMS::edge_collapse(sm, stop,
+                       CGAL::parameters::get_cost(SMS::Edge_length_cost<SurfaceMesh>())
+                           .get_placement(SMS::Midpoint_placement<SurfaceMesh>()));
     sm.collect_garbage();
   }
+  // A coarse mesh (a few hundred vertices) gives the flow too few vertices to resolve the limbs: Loop
+  // subdivision until it has at least half the target.
+  for (int round = 0; round < 4 && static_cast<int>(sm.number_of_vertices()) < options.target_vertices / 2; ++round)
+    CGAL::Subdivision_method_3::Loop_subdivision(sm, CGAL::parameters::number_of_iterations(1));
   stats.simplified_vertices = static_cast<int>(sm.number_of_vertices());
   stats.simplify_ms = ms_since(t);
   if (sm.number_of_faces() < 4) throw InvalidInput("curve skeleton: the mesh simplified to nothing");

@@ -39,7 +39,8 @@ std::optional<std::pair<double, double>> inside_interval(const MeshRayCaster& ca
   return best;
 }
 
-Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds) {
+Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds,
+                             double max_move) {
   Vec3 a = axis.norm() > 0 ? axis.normalized() : Vec3::UnitY();
   // Two directions perpendicular to the axis.
   Vec3 e1 = a.cross(std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).normalized();
@@ -47,12 +48,15 @@ Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const V
   Vec3 q = p;
   for (int r = 0; r < rounds; ++r)
     for (const Vec3& d : {e1, e2})
-      if (const auto iv = inside_interval(caster, q, d)) q += 0.5 * (iv->first + iv->second) * d;
+      if (const auto iv = inside_interval(caster, q, d)) {
+        const double move = 0.5 * (iv->first + iv->second);
+        if (std::abs(move) <= max_move) q += move * d;
+      }
   return q;
 }
 
-Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis) {
-  const Vec3 q = centre_in_cross_section(caster, p, axis);
+Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, double max_move) {
+  const Vec3 q = centre_in_cross_section(caster, p, axis, 2, max_move);
   if (inside_volume(caster, q)) return q;
   Vec3 best = p;
   double best_d = std::numeric_limits<double>::infinity();
@@ -65,7 +69,7 @@ Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis) {
         if (!iv) continue;
         const Vec3 c = q + 0.5 * (iv->first + iv->second) * d;
         const double dist = (c - q).norm();
-        if (dist < best_d && inside_volume(caster, c)) best_d = dist, best = c;
+        if (dist < best_d && dist <= max_move && inside_volume(caster, c)) best_d = dist, best = c;
       }
   return best;
 }

@@ -9,8 +9,9 @@
 //   2. cut to its largest connected component (loose eyes, teeth, ... are dropped and counted),
 //   3. closed: every boundary loop is filled (CGAL's hole triangulation for loops up to 300 edges, a fan
 //      around the loop's centroid beyond that: a face mask becomes a closed shell),
-//   4. simplified by edge collapse to about `target_vertices` vertices (a curve skeleton does not need every
-//      vertex; the flow's own remeshing keeps the shape),
+//   4. simplified by edge collapse (shortest edge first, to its midpoint) to about `target_vertices` vertices (a curve skeleton does not need every
+//      vertex; the flow's own remeshing keeps the shape), or Loop-subdivided while it has fewer than half
+//      of them (a coarse mesh gives the flow too few vertices to resolve thin limbs),
 // then contracted by the flow until the area stops changing (progress reported per iteration, cancellable
 // between iterations), and converted to a graph. Each node keeps the simplified surface's vertices that
 // collapsed onto it; their mean distance to the node is the node's radius (the local thickness).

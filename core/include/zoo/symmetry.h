@@ -16,7 +16,7 @@
 //   Confidence: the score is compared with the samples' own spacing s (the same trimmed mean of each sample's
 //   distance to its nearest other sample): ratio r = score / s is about 1 for an exactly symmetric surface
 //   and grows with asymmetry; confidence = clamp((3 − r) / 2, 0, 1) (1 for r <= 1, 0 for r >= 3).
-//   Cost: O(candidates · samples · log samples); ~20 ms for the default 3000 samples.
+//   Cost: O(candidates · samples · log samples); ~10 ms for the default 1500 samples on an idle core.
 //
 // Mirror map of joints: `.L` ↔ `.R` by name where both exist (mirror_name), otherwise by geometry (the joint
 // nearest the reflected position, within `tolerance`); joints on the plane are their own twins.
@@ -45,9 +45,9 @@ struct SymmetryPlane {
 
 struct SymmetryOptions {
   std::optional<Vec3> up;      ///< if set: the plane contains this direction (normal ⟂ up)
-  int samples = 3000;          ///< surface samples (>= 100)
-  double inlier_share = 0.8;   ///< share of samples the score and the refinement use, in (0, 1]
-  int refine_iterations = 8;   ///< reflective ICP steps per refined candidate
+  int samples = 1500;          ///< surface samples (>= 100)
+  double inlier_share = 0.5;   ///< share of samples the score and the refinement use, in (0, 1]
+  int refine_iterations = 6;   ///< reflective ICP steps per refined candidate
 };
 
 /// The symmetry plane of `mesh` (validated; must have positive area). Throws InvalidInput.

@@ -6,6 +6,7 @@
 // leaving through a small hole of an open mesh, miscounts; the others outvote it).
 // Inside intervals along a line: the crossings of the whole line (from outside the bounding box) paired in
 // order, (1st, 2nd), (3rd, 4th), ... — parity, so the result does not depend on the triangles' orientation.
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -24,10 +25,13 @@ std::optional<std::pair<double, double>> inside_interval(const MeshRayCaster& ca
 /// Moves p to the middle of the mesh's cross-section through p perpendicular to `axis` (the limb's direction):
 /// alternately along two directions perpendicular to axis, p goes to the middle of its inside interval
 /// (or of the nearest one when p is outside), `rounds` times. A line that never enters leaves p as is.
-Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds = 2);
+/// A move longer than `max_move` along one direction is not made.
+Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds = 2,
+                             double max_move = std::numeric_limits<double>::infinity());
 
 /// centre_in_cross_section, then, if p is still outside, the nearest inside point found along 26 directions
-/// (the middle of the nearest inside interval along each); p itself if none.
-Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis);
+/// (the middle of the nearest inside interval along each, within `max_move`); p itself if none.
+Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis,
+                 double max_move = std::numeric_limits<double>::infinity());
 
 }  // namespace zoo
