@@ -11,6 +11,7 @@
 
 #include "zoo/error.h"
 #include "zoo/supernodal_ldlt.h"
+#include "zoo/util.h"
 #include "simd4.h"
 
 namespace zoo {
@@ -196,13 +197,6 @@ struct ArapSolver::Impl {
   void check_constraints(const std::vector<int>& c) const;
 };
 
-namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
-
 void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOptions& o) {
   opt = o;
   n = static_cast<int>(V.rows());
@@ -216,21 +210,17 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
         throw InvalidInput("ARAP: triangle " + std::to_string(f) + " refers to vertex " + std::to_string(Fin(f, k)) +
                            " of " + std::to_string(n));
   rest = V;
-  F = Fin;
   parallel = n >= opt.parallel_threshold;
+  // Spokes with the relative floor clamp merged edges, not corners: their corners come raw.
+  const bool edge_floor = opt.energy == ArapEnergy::Spokes && opt.weights == WeightPolicy::Clamped;
+  CornerWeights cw = corner_weights(V, Fin, edge_floor ? WeightPolicy::Raw : opt.weights);
+  F = std::move(cw.F);  // the cells: the input triangles, or the intrinsic Delaunay ones (same vertices)
   const int nf = static_cast<int>(F.rows());
-  const auto C = corner_cotangents(V, F);  // finite, |cot| bounded
 
   std::vector<Eigen::Triplet<double>> trip;
   rest_sq.assign(n, 0.0);
   if (opt.energy == ArapEnergy::SpokesAndRims) {
-    std::vector<double> c(static_cast<size_t>(nf) * 3);
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) c[3 * f + k] = 0.5 * C(f, k);
-    if (opt.weights == WeightPolicy::Clamped) {
-      const double fl = clamped_weight_floor(c);
-      for (double& x : c) x = std::max(x, fl);
-    }
+    const double* c = cw.c.data();  // row-major: c[3 f + k]
     tri_c.resize(nf);
     tri_e.resize(nf);
     for (int f = 0; f < nf; ++f) {
@@ -297,7 +287,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       for (int k = 0; k < 3; ++k) {
         int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
         if (i > j) std::swap(i, j);
-        e.push_back({i, j, 0.5 * C(f, k)});
+        e.push_back({i, j, cw.c(f, k)});
       }
     std::sort(e.begin(), e.end(), [](const E& a, const E& b2) { return a.i != b2.i ? a.i < b2.i : a.j < b2.j; });
     std::vector<E> m;
@@ -307,7 +297,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
       else
         m.push_back(x);
     }
-    if (opt.weights == WeightPolicy::Clamped) {
+    if (edge_floor) {
       std::vector<double> ws(m.size());
       for (size_t k = 0; k < m.size(); ++k) ws[k] = m[k].w;
       const double fl = clamped_weight_floor(ws);
@@ -420,6 +410,8 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
   if (nfree > 0) {
     Eigen::SparseMatrix<double> Lff(nfree, nfree);
     Lff.setFromTriplets(trip.begin(), trip.end());
+    // Eigen's simplicial factorisation: CHOLMOD's (cholmod_ldlt.h) is no faster on these Laplacians and
+    // handing its factor over costs more than it saves (docs/arap.md, "Solvers").
     if (!ldlt.compute(Lff)) throw Error("ARAP: the Laplacian could not be factored");
     const Eigen::VectorXd& D = ldlt.pivots();
     const double dmax = D.cwiseAbs().maxCoeff();
@@ -428,7 +420,11 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
         throw InvalidInput(opt.weights == WeightPolicy::Raw
                                ? "ARAP: with raw cotangent weights the Laplacian of this mesh is not positive definite "
                                  "(too many negative weights); use clamped weights"
-                               : "ARAP: the Laplacian is singular (degenerate mesh)");
+                               : opt.weights == WeightPolicy::Clamped
+                                     ? "ARAP: the Laplacian is singular (degenerate mesh)"
+                                     : std::string("ARAP: with ") + weight_policy_name(opt.weights) +
+                                           " weights a free vertex has no positive weight (singular Laplacian); "
+                                           "use clamped weights");
   }
   y.setZero(nfree, 4);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
@@ -559,6 +555,7 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
 
   ArapSolveStats stats;
   stats.energy.reserve(static_cast<size_t>(max_iterations) + 1);
+  // E before the first global step, with the rotations that step uses.
   double E = m.local_step(P, m.Q, m.R);
   stats.energy.push_back(E);
   for (int it = 0; it < max_iterations; ++it) {

@@ -36,6 +36,7 @@
 
 #include "zoo/error.h"
 #include "zoo/export_project.h"
+#include "zoo/version.h"
 #include "zoo/mesh_io.h"
 #include "zoo/ui/app_icon.h"
 #include "zoo/ui/document.h"
@@ -134,7 +135,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(rig_builder_, &RigBuilder::finished, this, [this](std::shared_ptr<Rig> rig, double seconds) {
     // Installed only if it still fits the document (a newer edit starts a newer build anyway).
     // A custom engine somebody installed (a test, a plug-in) is left alone.
-    if (!rig || !doc_->has_skeleton() || !rig_matches(*rig, doc_->mesh(), doc_->skeleton()) ||
+    if (!rig || !doc_->has_skeleton() || !rig_fits(*rig, doc_->mesh(), doc_->skeleton()) ||
         !dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) {
       on_rig_stopped(QString());
       return;
@@ -673,7 +674,7 @@ bool MainWindow::open_mesh(const QString& path) {
   add_recent(QFileInfo(path).absoluteFilePath());
   statusBar()->showMessage(tr("Opened %1 (%2 vertices) in %3 s — import a skeleton with Ctrl+I")
                                .arg(QFileInfo(path).fileName(), QLocale().toString(doc_->mesh().vertex_count()))
-                               .arg(t.elapsed() / 1000.0, 0, 'f', 2),
+                               .arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2),
                            8000);
   return true;
 }
@@ -839,7 +840,7 @@ bool MainWindow::open_project(const QString& path) {
   last_dir_ = QFileInfo(path).absolutePath();
   add_recent(QFileInfo(path).absoluteFilePath());
   build_project_rig();
-  QString text = tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(t.elapsed() / 1000.0, 0, 'f', 2);
+  QString text = tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2);
   if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
   statusBar()->showMessage(text, 10000);
   return true;
@@ -889,7 +890,7 @@ bool MainWindow::export_animation_dialog() {
   std::optional<AnimationClip> clip;
   try {
     const Project p = doc_->to_project(current_rig());
-    clip = project_animation(p, doc_->project_path().toStdString());
+    clip = p.animation;
   } catch (const std::exception& e) {
     show_error(tr("Cannot export"), QString::fromStdString(e.what()));
     return false;
@@ -927,7 +928,7 @@ bool MainWindow::start_export(const ExportOptions& options) {
     // The project as it would be saved now: skeleton, handles, the animation, and the rig in use's weights
     // (so the worker rebuilds the rig from them without bone heat).
     p = doc_->to_project(current_rig());
-    const std::optional<AnimationClip> clip = project_animation(p, doc_->project_path().toStdString());
+    const std::optional<AnimationClip>& clip = p.animation;
     if (!clip || !has_keys(*clip)) {
       show_error(tr("Nothing to export"),
                  tr("The document has no animation to export: no key on the timeline.\nKey a pose first (I keys "
@@ -1063,7 +1064,7 @@ void MainWindow::set_recovery_handler(std::function<bool(const QString& text)> h
 
 bool MainWindow::has_rig() const {
   const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
-  return e && e->has_rig() && doc_->has_skeleton() && rig_matches(*e->rig(), doc_->mesh(), doc_->skeleton());
+  return e && e->has_rig() && doc_->has_skeleton() && rig_fits(*e->rig(), doc_->mesh(), doc_->skeleton());
 }
 
 void MainWindow::build_rig(bool force) {
@@ -1077,8 +1078,10 @@ void MainWindow::build_rig(bool force) {
   // project's cached weights while they still fit); Rebuild Rig (force) computes the weights again.
   Project p = doc_->rig_project();
   if (force) p.weights.reset();
+  // zoo::rig_from_project with the document's mesh in memory (no file read; a pseudo-mesh edit keeps the
+  // rig and its weights instead: Rig::set_pseudo_mesh).
   rig_builder_->start_job([p = std::move(p), mesh = doc_->mesh()](const ProgressCallback& cb) {
-    return build_rig_for_project(p, mesh, cb);
+    return rig_from_project(p, mesh, cb);
   });
   rig_progress_->setValue(0);
   rig_progress_->show();
@@ -1221,8 +1224,7 @@ void MainWindow::show_about() {
       tr("<h3>ZooWorld %1</h3>"
          "<p>Pose and animate animal meshes with skeleton-based As-Rigid-As-Possible deformation.</p>"
          "<p>Pose engine: %2<br>%3<br>Qt %4</p>")
-          .arg(QCoreApplication::applicationVersion().isEmpty() ? QStringLiteral("0.1.0")
-                                                                : QCoreApplication::applicationVersion(),
+          .arg(QStringLiteral(ZOO_VERSION_STRING),
                QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info(), QString::fromLatin1(qVersion())));
 }
 
