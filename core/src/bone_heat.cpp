@@ -220,31 +220,10 @@ Triangles laplacian_triangles(const Points& V, const Triangles& F) {
   return out;
 }
 
-}  // namespace
-
-SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton, const BoneHeatOptions& options,
-                                      const ProgressCallback& progress, BoneHeatStats* stats_out) {
-  const auto t_start = Clock::now();
-  validate_mesh(mesh, "bone heat: mesh");
-  if (skeleton.bone_count() < 1) throw InvalidInput("bone heat: the skeleton has no bones (needs two joints or more)");
-  if (options.influences < 1 || options.influences > kMaxInfluences)
-    throw InvalidInput("bone heat: influences must be 1.." + std::to_string(kMaxInfluences) + ", got " +
-                       std::to_string(options.influences));
-  if (!(options.min_weight >= 0 && options.min_weight < 1))
-    throw InvalidInput("bone heat: min_weight must be in [0, 1)");
-  if (!(options.heat_constant > 0) || !std::isfinite(options.heat_constant))
-    throw InvalidInput("bone heat: heat_constant must be positive and finite");
-
-  const Points& V = mesh.V;
-  const Triangles& F = mesh.F;
-  const int nv = mesh.vertex_count();
-  const int nb = skeleton.bone_count();
-  BoneHeatStats stats;
-  stats.vertices = nv;
-  stats.bones = nb;
-
-  std::vector<Segment> seg(static_cast<size_t>(nb));
-  for (int b = 0; b < nb; ++b) {
+/// The bone segments (parent joint -> child joint), by bone.
+std::vector<Segment> bone_segments(const Skeleton& skeleton) {
+  std::vector<Segment> seg(static_cast<size_t>(skeleton.bone_count()));
+  for (int b = 0; b < skeleton.bone_count(); ++b) {
     const Bone& B = skeleton.bone(b);
     Segment& s = seg[b];
     s.a = skeleton.joint(B.parent_joint).position;
@@ -252,25 +231,49 @@ SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton
     s.dir = s.e - s.a;
     s.len2 = s.dir.squaredNorm();
   }
+  return seg;
+}
 
-  // Scale of the scene: mesh and skeleton together.
+/// Scale of the scene: mesh and skeleton together.
+struct SceneScale {
+  Vec3 centre;  // of the bounding box
+  double eps;   // visibility segments are shortened by this at both ends
+  double dmin;  // floor of a vertex's distance to its bones
+};
+
+SceneScale scene_scale(const Points& V, const Skeleton& skeleton) {
   Eigen::Vector3d lo = V.colwise().minCoeff().transpose(), hi = V.colwise().maxCoeff().transpose();
   for (const Joint& j : skeleton.joints()) lo = lo.cwiseMin(j.position), hi = hi.cwiseMax(j.position);
   double diag = (hi - lo).norm();
   if (!(diag > 0)) diag = 1.0;
-  const double eps = kSegmentEps * diag;
-  const double dmin = kMinDistance * diag;
+  return {0.5 * (lo + hi), kSegmentEps * diag, kMinDistance * diag};
+}
 
-  // ---- 1. nearest bones by distance and nearest visible bones ----
+struct NearestBones {
+  std::vector<Nearest> any;      // per vertex: the nearest bones by distance
+  std::vector<Nearest> visible;  // per vertex: the nearest bones it sees (= any without visibility)
+};
+
+/// Stage 1: the nearest bones of every vertex by distance, and the nearest visible ones (Embree rays).
+NearestBones nearest_bones(const Mesh& mesh, const std::vector<Segment>& seg, const SceneScale& scale,
+                           const BoneHeatOptions& options, const ProgressCallback& progress, BoneHeatStats& stats) {
+  const Points& V = mesh.V;
+  const Triangles& F = mesh.F;
+  const int nv = mesh.vertex_count();
+  const int nb = static_cast<int>(seg.size());
   report_progress(progress, 0.0, "visibility");
   const auto t_vis = Clock::now();
   std::unique_ptr<Occluder> occluder;
   if (options.visibility) {
-    occluder = std::make_unique<Occluder>(V, F, 0.5 * (lo + hi));
+    occluder = std::make_unique<Occluder>(V, F, scale.centre);
     if (!occluder->ok()) occluder.reset();
   }
   stats.visibility_tested = occluder != nullptr;
-  std::vector<Nearest> near_any(static_cast<size_t>(nv)), near_vis(static_cast<size_t>(nv));
+  NearestBones out;
+  std::vector<Nearest>& near_any = out.any;
+  std::vector<Nearest>& near_vis = out.visible;
+  near_any.resize(static_cast<size_t>(nv));
+  near_vis.resize(static_cast<size_t>(nv));
   long long rays = 0;
   constexpr int kChunk = 16384;
   for (int begin = 0; begin < nv; begin += kChunk) {
@@ -300,7 +303,7 @@ SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton
           const int b = order[r];
           if (nvis.count > 0 && (dist[b] > nvis.distance * (1 + kTieTolerance) || nvis.count == kMaxTies)) break;
           ++rays;
-          if (!occluder->visible(i, p, closest_point(seg[b], p), eps)) continue;
+          if (!occluder->visible(i, p, closest_point(seg[b], p), scale.eps)) continue;
           if (nvis.count == 0) nvis.distance = dist[b];
           nvis.bones[nvis.count++] = b;
         }
@@ -311,18 +314,34 @@ SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton
   occluder.reset();
   stats.visibility_rays = rays;
   stats.seconds_visibility = seconds_since(t_vis);
+  return out;
+}
 
-  // ---- 2. heat sources: H and p, with the per-component fallback ----
+struct HeatSources {
+  Triangles FL;                        // the triangles of the Laplacian (degenerate ones left out)
+  std::vector<const Nearest*> source;  // per vertex: the bones it exchanges heat with (null: none)
+  Eigen::VectorXd mh;                  // (3 M H)_ii
+};
+
+/// Stage 2: heat sources H and p, with the per-component fallback (a component that sees no bone takes
+/// its heat from the nearest bones by distance).
+HeatSources heat_sources(const Mesh& mesh, const NearestBones& near, const SceneScale& scale,
+                         const BoneHeatOptions& options, BoneHeatStats& stats) {
+  const Points& V = mesh.V;
+  const Triangles& F = mesh.F;
+  const int nv = mesh.vertex_count();
   // Triangles so thin that a cotangent would be clamped (cotangent.h) would make the Laplacian indefinite;
   // they have no area to diffuse over and are left out of it (and of the components).
-  const Triangles FL = laplacian_triangles(V, F);
+  HeatSources h;
+  h.FL = laplacian_triangles(V, F);
+  const Triangles& FL = h.FL;
   int ncomp = 0;
   const std::vector<int> comp = components(nv, FL, ncomp);
   stats.components = ncomp;
   stats.degenerate_triangles = static_cast<int>(F.rows() - FL.rows());
   std::vector<char> anchored(static_cast<size_t>(ncomp), 0);
   for (int i = 0; i < nv; ++i)
-    if (near_vis[i].count > 0) anchored[comp[i]] = 1;
+    if (near.visible[i].count > 0) anchored[comp[i]] = 1;
     else ++stats.vertices_seeing_no_bone;
   std::vector<int> comp_size(static_cast<size_t>(ncomp), 0);
   for (int i = 0; i < nv; ++i) ++comp_size[comp[i]];
@@ -330,82 +349,86 @@ SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton
     if (!anchored[c]) ++stats.fallback_components, stats.fallback_component_vertices += comp_size[c];
 
   // source[i]: the bones vertex i exchanges heat with (empty: none).
-  std::vector<const Nearest*> source(static_cast<size_t>(nv), nullptr);
+  std::vector<const Nearest*>& source = h.source;
+  source.assign(static_cast<size_t>(nv), nullptr);
   for (int i = 0; i < nv; ++i) {
-    if (!anchored[comp[i]]) source[i] = &near_any[i];
-    else if (near_vis[i].count > 0) source[i] = &near_vis[i];
+    if (!anchored[comp[i]]) source[i] = &near.any[i];
+    else if (near.visible[i].count > 0) source[i] = &near.visible[i];
   }
 
   Eigen::VectorXd area = barycentric_areas(V, F);
   const double mean_area = area.sum() / std::max(nv, 1);
   const double area_floor = (mean_area > 0 && std::isfinite(mean_area)) ? kAreaFloor * mean_area : 1e-30;
-  Eigen::VectorXd mh = Eigen::VectorXd::Zero(nv);  // (3 M H)_ii
+  Eigen::VectorXd& mh = h.mh;
+  mh = Eigen::VectorXd::Zero(nv);  // (3 M H)_ii
   for (int i = 0; i < nv; ++i) {
     if (!source[i]) continue;
-    const double d = std::max(source[i]->distance, dmin);
+    const double d = std::max(source[i]->distance, scale.dmin);
     mh[i] = 3.0 * std::max(area[i], area_floor) * options.heat_constant / (d * d);  // 3 M H (see header)
   }
-  report_progress(progress, 0.2, "factorising");
+  return h;
+}
 
-  // ---- 3. factor (L + M H) once, solve once per bone ----
-  Eigen::MatrixXd W(nv, nb);
-  auto solve_all = [&](WeightPolicy policy) -> bool {
-    const auto t0 = Clock::now();
-    Eigen::SparseMatrix<double> A = cotangent_laplacian(V, FL, policy);
-    Eigen::SparseMatrix<double> D(nv, nv);
-    std::vector<Eigen::Triplet<double>> diag_t;
-    diag_t.reserve(static_cast<size_t>(nv));
-    for (int i = 0; i < nv; ++i) diag_t.emplace_back(i, i, mh[i]);
-    D.setFromTriplets(diag_t.begin(), diag_t.end());
-    A += D;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-    ldlt.compute(A);
-    PackedLdlt factor;
-    const bool factored = ldlt.info() == Eigen::Success && factor.pack(ldlt);
-    stats.seconds_factor += seconds_since(t0);
-    if (!factored) return false;
-    // Right-hand sides in blocks of kBlock bones, one fused pass over the factor per block; the blocks run
-    // in parallel, a round of them at a time so that progress can be reported (and cancelled) in between.
-    const auto t1 = Clock::now();
-    const int blocks = (nb + kBlock - 1) / kBlock;
-    const int round = std::max(1, omp_get_max_threads());
-    bool finite = true;
-    for (int k0 = 0; k0 < blocks; k0 += round) {
-      const int k1 = std::min(blocks, k0 + round);
+/// Stage 3 for one cotangent policy: factor (L + M H) once, solve once per bone into W (#V by #bones).
+/// False if the factorisation fails (an indefinite Laplacian) or a weight is not finite.
+bool solve_heat(const Points& V, const HeatSources& h, WeightPolicy policy, int nb, const ProgressCallback& progress,
+                BoneHeatStats& stats, Eigen::MatrixXd& W) {
+  const int nv = static_cast<int>(V.rows());
+  const auto t0 = Clock::now();
+  Eigen::SparseMatrix<double> A = cotangent_laplacian(V, h.FL, policy);
+  Eigen::SparseMatrix<double> D(nv, nv);
+  std::vector<Eigen::Triplet<double>> diag_t;
+  diag_t.reserve(static_cast<size_t>(nv));
+  for (int i = 0; i < nv; ++i) diag_t.emplace_back(i, i, h.mh[i]);
+  D.setFromTriplets(diag_t.begin(), diag_t.end());
+  A += D;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  ldlt.compute(A);
+  PackedLdlt factor;
+  const bool factored = ldlt.info() == Eigen::Success && factor.pack(ldlt);
+  stats.seconds_factor += seconds_since(t0);
+  if (!factored) return false;
+  // Right-hand sides in blocks of kBlock bones, one fused pass over the factor per block; the blocks run
+  // in parallel, a round of them at a time so that progress can be reported (and cancelled) in between.
+  const auto t1 = Clock::now();
+  const int blocks = (nb + kBlock - 1) / kBlock;
+  const int round = std::max(1, omp_get_max_threads());
+  bool finite = true;
+  for (int k0 = 0; k0 < blocks; k0 += round) {
+    const int k1 = std::min(blocks, k0 + round);
 #pragma omp parallel for schedule(dynamic, 1) reduction(&& : finite)
-      for (int blk = k0; blk < k1; ++blk) {
-        const int b0 = blk * kBlock;
-        std::vector<double> y(static_cast<size_t>(kBlock) * nv, 0.0);
-        for (int i = 0; i < nv; ++i) {
-          const Nearest* src = source[i];
-          if (!src) continue;
-          for (int t = 0; t < src->count; ++t) {
-            const int b = src->bones[t] - b0;
-            if (b >= 0 && b < kBlock) y[static_cast<size_t>(kBlock) * factor.perm[i] + b] = mh[i] / src->count;
-          }
+    for (int blk = k0; blk < k1; ++blk) {
+      const int b0 = blk * kBlock;
+      std::vector<double> y(static_cast<size_t>(kBlock) * nv, 0.0);
+      for (int i = 0; i < nv; ++i) {
+        const Nearest* src = h.source[i];
+        if (!src) continue;
+        for (int t = 0; t < src->count; ++t) {
+          const int b = src->bones[t] - b0;
+          if (b >= 0 && b < kBlock) y[static_cast<size_t>(kBlock) * factor.perm[i] + b] = h.mh[i] / src->count;
         }
-        factor.solve(y.data());
-        for (int b = b0; b < std::min(nb, b0 + kBlock); ++b)
-          for (int i = 0; i < nv; ++i) {
-            const double w = y[static_cast<size_t>(kBlock) * factor.perm[i] + (b - b0)];
-            W(i, b) = w;
-            finite = finite && std::isfinite(w);
-          }
       }
-      const int done = std::min(nb, k1 * kBlock);
-      report_progress(progress, std::min(1.0, 0.2 + 0.8 * done / nb),
-                      "bone " + std::to_string(done) + "/" + std::to_string(nb));
+      factor.solve(y.data());
+      for (int b = b0; b < std::min(nb, b0 + kBlock); ++b)
+        for (int i = 0; i < nv; ++i) {
+          const double w = y[static_cast<size_t>(kBlock) * factor.perm[i] + (b - b0)];
+          W(i, b) = w;
+          finite = finite && std::isfinite(w);
+        }
     }
-    stats.seconds_solve += seconds_since(t1);
-    return finite;
-  };
-  if (!solve_all(WeightPolicy::Raw)) {
-    stats.clamped_laplacian = true;
-    report_progress(progress, 0.2, "factorising (clamped cotangents)");
-    solve_all(WeightPolicy::Clamped);
+    const int done = std::min(nb, k1 * kBlock);
+    report_progress(progress, std::min(1.0, 0.2 + 0.8 * done / nb),
+                    "bone " + std::to_string(done) + "/" + std::to_string(nb));
   }
+  stats.seconds_solve += seconds_since(t1);
+  return finite;
+}
 
-  // ---- 4. clip, fall back where nothing is left, keep the K largest ----
+/// Stage 4: clip to [0, 1]; where nothing is left (or a weight was not finite), the nearest (visible) bones
+/// share the vertex equally.
+void clip_and_fall_back(Eigen::MatrixXd& W, const NearestBones& near, const BoneHeatOptions& options,
+                        BoneHeatStats& stats) {
+  const int nv = static_cast<int>(W.rows()), nb = static_cast<int>(W.cols());
   for (int i = 0; i < nv; ++i) {
     double best = 0;
     bool finite = true;
@@ -420,10 +443,49 @@ SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton
     }
     if (finite && best >= options.min_weight && best > 0) continue;
     ++stats.fallback_vertices;
-    const Nearest& n = near_vis[i].count > 0 ? near_vis[i] : near_any[i];
+    const Nearest& n = near.visible[i].count > 0 ? near.visible[i] : near.any[i];
     W.row(i).setZero();
     for (int k = 0; k < n.count; ++k) W(i, n.bones[k]) = 1.0 / n.count;
   }
+}
+
+void check_options(const Mesh& mesh, const Skeleton& skeleton, const BoneHeatOptions& options) {
+  validate_mesh(mesh, "bone heat: mesh");
+  if (skeleton.bone_count() < 1) throw InvalidInput("bone heat: the skeleton has no bones (needs two joints or more)");
+  if (options.influences < 1 || options.influences > kMaxInfluences)
+    throw InvalidInput("bone heat: influences must be 1.." + std::to_string(kMaxInfluences) + ", got " +
+                       std::to_string(options.influences));
+  if (!(options.min_weight >= 0 && options.min_weight < 1))
+    throw InvalidInput("bone heat: min_weight must be in [0, 1)");
+  if (!(options.heat_constant > 0) || !std::isfinite(options.heat_constant))
+    throw InvalidInput("bone heat: heat_constant must be positive and finite");
+}
+
+}  // namespace
+
+SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton, const BoneHeatOptions& options,
+                                      const ProgressCallback& progress, BoneHeatStats* stats_out) {
+  const auto t_start = Clock::now();
+  check_options(mesh, skeleton, options);
+  const int nv = mesh.vertex_count();
+  const int nb = skeleton.bone_count();
+  BoneHeatStats stats;
+  stats.vertices = nv;
+  stats.bones = nb;
+  const std::vector<Segment> seg = bone_segments(skeleton);
+  const SceneScale scale = scene_scale(mesh.V, skeleton);
+
+  const NearestBones near = nearest_bones(mesh, seg, scale, options, progress, stats);
+  const HeatSources heat = heat_sources(mesh, near, scale, options, stats);
+  report_progress(progress, 0.2, "factorising");
+  Eigen::MatrixXd W(nv, nb);
+  if (!solve_heat(mesh.V, heat, WeightPolicy::Raw, nb, progress, stats, W)) {
+    stats.clamped_laplacian = true;
+    report_progress(progress, 0.2, "factorising (clamped cotangents)");
+    solve_heat(mesh.V, heat, WeightPolicy::Clamped, nb, progress, stats, W);
+  }
+  clip_and_fall_back(W, near, options, stats);
+
   SkinWeights result = skin_weights_from_dense(W, options.influences, options.min_weight);
   stats.seconds_total = seconds_since(t_start);
   if (stats_out) *stats_out = stats;

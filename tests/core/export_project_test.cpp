@@ -78,7 +78,9 @@ TEST(ExportProject, WritesEveryFormatWithTheClipsFrames) {
     EXPECT_EQ(r.vertex_count, tp.vertices);
     EXPECT_FALSE(r.weights_recomputed) << r.stale_reason;
     for (const std::string& file : r.files) EXPECT_TRUE(fs::exists(file)) << file;
-    if (f == ExportFormat::Gltf) EXPECT_EQ(r.files.size(), 2u);  // .gltf + .bin
+    if (f == ExportFormat::Gltf) {
+      EXPECT_EQ(r.files.size(), 2u);  // .gltf + .bin
+    }
     if (is_mesh_sequence(f)) {
       EXPECT_EQ(r.files.size(), 13u);
       EXPECT_EQ(fs::path(r.files.front()).filename().string(), std::string("walk_0000.") + export_format_extension(f));
