@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 #include "zoo/export_project.h"
 #include "zoo/project.h"
 
@@ -14,40 +15,48 @@ namespace zoo::cli {
 namespace {
 
 const char* kUsage =
-    "zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply) [--fps F] [--frames A:B] [--progress]";
+    "zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply|pc2) [--fps F] [--frames A:B] [--refine N] "
+    "[--progress]";
 
-/// "A:B" -> (A, B).
+/// "A:B" -> (A, B), each a whole number, within zoo/frame_limits.h's bounds.
 std::pair<int, int> parse_frames(const std::string& spec) {
   const auto colon = spec.find(':');
+  auto fail = [&] { return InvalidInput("option --frames: expected A:B (two whole numbers), got '" + spec.substr(0, 40) + "'"); };
   auto parse = [&](const std::string& s) {
     try {
       size_t used = 0;
-      const int v = std::stoi(s, &used);
-      if (used != s.size()) throw std::invalid_argument("");
+      const long long v = std::stoll(s, &used);
+      if (used != s.size()) throw fail();
       return v;
-    } catch (const std::exception&) {
-      throw InvalidInput("option --frames: expected A:B (two integers), got '" + spec + "'");
+    } catch (const InvalidInput&) {
+      throw;
+    } catch (const std::exception&) {  // not a number, or beyond 64 bits
+      throw fail();
     }
   };
-  if (colon == std::string::npos) throw InvalidInput("option --frames: expected A:B (two integers), got '" + spec + "'");
-  const int a = parse(spec.substr(0, colon)), b = parse(spec.substr(colon + 1));
-  if (a > b) throw InvalidInput("option --frames: first frame " + std::to_string(a) + " is after the last " + std::to_string(b));
-  return {a, b};
+  if (colon == std::string::npos) throw fail();
+  const long long a = parse(spec.substr(0, colon)), b = parse(spec.substr(colon + 1));
+  check_frame_range(a, b, "option --frames");
+  return {static_cast<int>(a), static_cast<int>(b)};
 }
 
 int run_export(const std::vector<std::string>& argv) {
   Args args(argv, {"progress"});
-  args.allow_only({"output", "fps", "frames", "progress"});
+  args.allow_only({"output", "fps", "frames", "progress", "refine"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(glb|gltf|fbx|obj|ply); usage: " + std::string(kUsage));
   const std::optional<ExportFormat> format = export_format_from_path(*out);
-  if (!format) throw InvalidInput("-o " + *out + ": expected a .glb, .gltf, .fbx, .obj or .ply file");
+  if (!format) throw InvalidInput("-o " + *out + ": expected a .glb, .gltf, .fbx, .obj, .ply or .pc2 file");
   const std::string project_path = args.positional()[0];
 
   ExportOptions options;
   options.format = *format;
   options.path = *out;
+  options.refine_iterations = args.integer("refine", 0, 0);
+  if (options.refine_iterations > 0 && !stores_surfaces(options.format))
+    std::fprintf(stderr, "zooworld-cli export: note: --refine changes stored surfaces only (.obj, .ply, .pc2); "
+                 "a glTF / FBX file stays skinned\n");
   if (args.has("fps")) {
     options.fps = args.number("fps", 0);
     if (!(*options.fps > 0)) throw InvalidInput("option --fps: expected a positive number");
@@ -70,7 +79,10 @@ int run_export(const std::vector<std::string>& argv) {
   if (show) std::fprintf(stderr, "\n");
   if (rep.weights_recomputed)
     std::fprintf(stderr, "zooworld-cli export: note: %s; bone-heat weights recomputed\n", rep.stale_reason.c_str());
-  if (is_mesh_sequence(options.format))
+  if (options.format == ExportFormat::PointCache)
+    std::printf("wrote %s (%d frames %d..%d, rest mesh %s)\n", rep.files.back().c_str(), rep.frame_count,
+                rep.first_frame, rep.last_frame, rep.files.front().c_str());
+  else if (is_mesh_sequence(options.format))
     std::printf("wrote %zu files %s .. %s\n", rep.files.size(), rep.files.front().c_str(), rep.files.back().c_str());
   else
     std::printf("wrote %s (%d frames %d..%d at %g fps, %d bones)\n", out->c_str(), rep.frame_count, rep.first_frame,
@@ -87,11 +99,15 @@ ZOO_COMMAND("export", "bake a project's animation and export it (glTF 2.0, FBX, 
                 "  .glb / .gltf   glTF 2.0 skinned mesh + baked animation (Y-up, metres; .gltf with a .bin beside it)\n"
                 "  .fbx           binary FBX 7.4 skinned mesh + baked animation\n"
                 "  .obj / .ply    one mesh per frame, OUT_0000.obj, OUT_0001.obj, ... (numbered by frame)\n"
+                "  .pc2           point cache of every frame's surface + the rest mesh OUT.obj beside it\n"
+                "                 (Blender: import the .obj, add a Mesh Cache modifier reading the .pc2)\n"
                 "Files are written atomically: on an error or Cancel no partial file is left.\n"
                 "\noptions:\n"
                 "  -o OUT           output file\n"
                 "  --fps F          playback rate (default: the clip's)\n"
                 "  --frames A:B     frame range to export (default: the clip's range)\n"
+                "  --refine N       refine the stored surfaces (.obj, .ply, .pc2) by N whole-surface ARAP\n"
+                "                   iterations per frame (docs/arap.md); glTF / FBX stay skinned (default 0)\n"
                 "  --progress       progress bar on stderr\n",
             run_export);
 

@@ -48,6 +48,7 @@ nlohmann::ordered_json animation_to_json(const AnimationClip& clip) {
   j["fps"] = clip.fps;
   j["first_frame"] = clip.first_frame;
   j["last_frame"] = clip.last_frame;
+  if (clip.loop) j["loop"] = true;
   j["tracks"] = nlohmann::ordered_json::array();
   for (const AnimationTrack& t : clip.tracks) {
     nlohmann::ordered_json jt;
@@ -73,8 +74,13 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
   if (!j.is_object()) r.fail(pointer, "expected an object, found " + type_of(j));
   AnimationClip c;
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "fps" && it.key() != "first_frame" && it.key() != "last_frame" && it.key() != "tracks")
-      r.fail(pointer + "/" + it.key(), "unknown key (expected fps, first_frame, last_frame, tracks)");
+    if (it.key() != "fps" && it.key() != "first_frame" && it.key() != "last_frame" && it.key() != "tracks" &&
+        it.key() != "loop")
+      r.fail(pointer + "/" + it.key(), "unknown key (expected fps, first_frame, last_frame, loop, tracks)");
+  if (auto it = j.find("loop"); it != j.end()) {
+    if (!it->is_boolean()) r.fail(pointer + "/loop", "expected true or false, found " + type_of(*it));
+    c.loop = it->get<bool>();
+  }
   c.fps = r.number(r.member(j, pointer, "fps"), pointer + "/fps");
   c.first_frame = r.integer(r.member(j, pointer, "first_frame"), pointer + "/first_frame");
   c.last_frame = r.integer(r.member(j, pointer, "last_frame"), pointer + "/last_frame");

@@ -65,6 +65,9 @@ struct AnimationClip {
   int first_frame = 0;
   int last_frame = 23;  ///< >= first_frame
   std::vector<AnimationTrack> tracks;  ///< at most one per handle
+  /// A cycle: frame last_frame + 1 continues into first_frame (baked in its periodic steady state, see
+  /// animation_bake.h; JSON "loop": true, written only when set).
+  bool loop = false;
 
   int frame_count() const { return last_frame - first_frame + 1; }
   /// The track of a joint / pseudo vertex, or nullptr.
