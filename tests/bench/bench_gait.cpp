@@ -4,7 +4,7 @@
 //   zoo_bench --benchmark_filter=Gait
 #include <benchmark/benchmark.h>
 
-#include "test_skeletons.h"
+#include "support/test_skeletons.h"
 #include "zoo/animation.h"
 #include "zoo/gait.h"
 #include "zoo/gltf_export.h"

@@ -15,8 +15,8 @@
 
 #include "bench_meshes.h"
 #include "bench_rigs.h"
-#include "deform_scenarios.h"
-#include "joint_bend.h"
+#include "support/deform_scenarios.h"
+#include "support/joint_bend.h"
 #include "zoo/arap_solver.h"
 #include "zoo/cholmod_ldlt.h"
 #include "zoo/cotangent.h"

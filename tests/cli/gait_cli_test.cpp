@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/animation.h"
 #include "zoo/project.h"
 

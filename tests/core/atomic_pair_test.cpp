@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "export_test_scenes.h"
-#include "test_support.h"
+#include "support/export_test_scenes.h"
+#include "support/test_support.h"
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
 #include "zoo/gltf_export.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/auto_skeleton.h"
 #include "zoo/mesh_io.h"
 #include "zoo/mesh_raycast.h"

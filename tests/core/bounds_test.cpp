@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/animation_clip.h"
 #include "zoo/error.h"
 #include "zoo/frame_limits.h"

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "test_skeletons.h"
-#include "test_support.h"
+#include "support/test_skeletons.h"
+#include "support/test_support.h"
 #include "zoo/animation.h"
 #include "zoo/error.h"
 #include "zoo/gait.h"

@@ -6,7 +6,7 @@
 #include <map>
 #include <random>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/cotangent.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"

@@ -2,8 +2,8 @@
 // on the zoo skeletons, on mislabelled / unlabelled copies, on the other up axis, and the errors.
 #include <Eigen/Geometry>
 
-#include "test_skeletons.h"
-#include "test_support.h"
+#include "support/test_skeletons.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 #include "zoo/skeleton_anatomy.h"
 #include "zoo/skeleton_io.h"

@@ -4,8 +4,8 @@
 // surface in place with and without refinement; the held set does not depend on the pose.
 #include <gtest/gtest.h>
 
-#include "joint_bend.h"
-#include "test_support.h"
+#include "support/joint_bend.h"
+#include "support/test_support.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"

@@ -2,7 +2,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "test_support.h"
+#include "support/test_support.h"
 #include "zoo/mesh_io.h"
 #include "zoo/mesh_raycast.h"
 #include "zoo/primitives.h"
