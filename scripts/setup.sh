@@ -9,12 +9,15 @@ packages=(
   build-essential cmake ninja-build pkg-config git ccache
   # core
   libeigen3-dev libopenmesh-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev zlib1g-dev libembree-dev
+  # surface ARAP's CHOLMOD solver (supernodal, OpenBLAS)
+  libsuitesparse-dev libopenblas-dev
   # tests and benchmarks; clang + libclang-rt (libFuzzer) + libomp for the fuzz targets (tests/fuzz)
   clang libclang-rt-14-dev libomp-14-dev libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libcgal-demo
+  # (libcgal-dev is also the core's: the automatic skeleton's curve skeleton)
   # editor
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libgl1-mesa-dri libglx-mesa0
-  # headless GUI tests, screenshots
-  xvfb xauth
+  # headless GUI tests, screenshots (imagemagick: montage for the README's contact sheets)
+  xvfb xauth imagemagick
   # interop tests: Blender imports what we export, Khronos validator via npm
   blender python3-numpy
 )

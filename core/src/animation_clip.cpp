@@ -6,19 +6,13 @@
 #include <string>
 
 #include "animation_clip_fault.h"
+#include "enum_names.h"
 #include "zoo/error.h"
 #include "zoo/frame_limits.h"
 
 namespace zoo {
 
-const char* interpolation_name(Interpolation i) {
-  switch (i) {
-    case Interpolation::Constant: return "constant";
-    case Interpolation::Linear: return "linear";
-    case Interpolation::Smooth: return "smooth";
-  }
-  return "smooth";
-}
+const char* interpolation_name(Interpolation i) { return detail::enum_name(detail::kInterpolationNames, i); }
 
 // ---- tracks ---------------------------------------------------------------------------------------------
 

@@ -14,6 +14,7 @@
 
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
+#include "zoo/util.h"
 
 namespace zoo {
 

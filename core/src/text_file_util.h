@@ -15,6 +15,7 @@
 
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
+#include "zoo/util.h"
 
 namespace zoo::detail {
 
@@ -47,15 +48,11 @@ inline void require_regular_file(const std::string& path, const std::string& wha
     throw IoError(path + ": is not a regular file (a device, pipe or socket), not a " + what);
 }
 
-/// Whole content of a regular file; IoError "PATH: cannot open WHAT (reason)" (see require_regular_file).
+/// Whole content of a regular file (zoo::read_file_bytes); IoError "PATH: cannot open WHAT (reason)" (see
+/// require_regular_file).
 inline std::string read_text_file(const std::string& path, const std::string& what) {
   require_regular_file(path, what);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": cannot read " + what);
-  return ss.str();
+  return read_file_bytes(path, what);
 }
 
 /// Writes `content` to a temporary file beside `path` and renames it onto `path` once complete, so a failed
