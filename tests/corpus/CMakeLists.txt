@@ -11,7 +11,6 @@ add_test(NAME corpus.cli
   COMMAND corpus_test ${ZOO_CORPUS_ARGS} --cli $<TARGET_FILE:zooworld-cli> --work ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(corpus.cli PROPERTIES LABELS "cli;corpus" TIMEOUT 1200)
 if(TARGET zooworld)
-  add_dependencies(corpus_test zooworld)
   add_test(NAME corpus.editor
     COMMAND corpus_test ${ZOO_CORPUS_ARGS} --cli $<TARGET_FILE:zooworld-cli> --editor $<TARGET_FILE:zooworld>
             --only-editor --work ${CMAKE_CURRENT_BINARY_DIR}/editor)
