@@ -188,7 +188,7 @@ void BM_JointBendQuality(benchmark::State& state) {
   const auto bend = zoo::test::bend_joint(rig.skeleton(), rig.skeleton().find(joint), M_PI / 2);
   zoo::test::BendComparison c;
   zoo::SurfaceRefineOptions ro;
-  ro.dominant_weight = state.range(2) / 100.0;
+  ro.dominant_weight = static_cast<double>(state.range(2)) / 100.0;
   for (auto _ : state) c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(1)), ro);
   for (auto [name, q] : {std::pair{"lbs", c.lbs}, std::pair{"dqs", c.dqs}, std::pair{"refined", c.refined}}) {
     state.counters[std::string(name) + "_volume"] = q.volume_change;

@@ -83,7 +83,9 @@ TEST(IntrinsicDelaunay, AZooMeshKeepsItsAreaAndLosesItsNegativeWeights) {
   const auto L = cotangent_laplacian(m.V, m.F, WeightPolicy::IntrinsicDelaunay);
   for (int k = 0; k < L.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it)
-      if (it.row() != it.col()) ASSERT_LE(it.value(), 0.0);
+      if (it.row() != it.col()) {
+        ASSERT_LE(it.value(), 0.0);
+      }
 }
 
 TEST(WeightPolicy, NamesRoundTripAndUnknownNamesAreRefused) {
