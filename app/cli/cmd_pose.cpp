@@ -14,9 +14,11 @@
 #include "command.h"
 #include "zoo/animation.h"
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
+#include "zoo/util.h"
 
 namespace zoo::cli {
 namespace {
@@ -25,15 +27,6 @@ const char* kUsage =
     "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] [--fix JOINT ...] "
     "[--iterations N] [--refine N] -o OUT.(obj|off|ply) [--stats]\n"
     "       zooworld-cli pose PROJECT --frame N [--refine N] -o OUT.(obj|off|ply) [--stats]";
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -51,10 +44,10 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 int find_joint(const Skeleton& sk, const std::string& name, const std::string& option, const std::string& project) {
   const int j = sk.find(name);
   if (j >= 0) return j;
-  const std::string ln = lower(name);
+  const std::string ln = ascii_lower(name);
   std::vector<std::pair<size_t, std::string>> scored;
   for (const Joint& jt : sk.joints()) {
-    const std::string lj = lower(jt.name);
+    const std::string lj = ascii_lower(jt.name);
     size_t d = edit_distance(ln, lj);
     if (!ln.empty() && (lj.find(ln) != std::string::npos || ln.find(lj) != std::string::npos)) d = std::min<size_t>(d, 1);
     scored.emplace_back(d, jt.name);
@@ -122,7 +115,8 @@ int run_pose(const std::vector<std::string>& argv) {
   if (by_frame && (args.has("target") || args.has("offset") || args.has("fix") || args.has("iterations")))
     throw InvalidInput("option --frame: poses the project's animation; it cannot be combined with --target, "
                        "--offset, --fix or --iterations");
-  const int frame = by_frame ? args.integer("frame", 0, -1000000000) : 0;
+  const int frame = by_frame ? args.integer("frame", 0, -static_cast<int>(kMaxFrameNumber)) : 0;
+  if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
   const int refine = args.integer("refine", 0, 0);
   const std::string project_path = args.positional()[0];
@@ -187,10 +181,14 @@ int run_pose(const std::vector<std::string>& argv) {
 
   PoseStats ps;
   if (by_frame) {  // the frame exactly as every export bakes it (zoo/animation.h)
-    const std::optional<AnimationClip> clip = project_animation(project, project_path);
+    const std::optional<AnimationClip>& clip = project.animation;
     if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
     const auto tb = std::chrono::steady_clock::now();
-    bake(rig, *clip, frame, frame);
+    try {
+      bake(rig, *clip, frame, frame);
+    } catch (const InvalidInput& e) {  // a track of an unknown joint, a frame beyond the bounds: name the project
+      throw InvalidInput(project_path + ": " + e.what());
+    }
     ps.arap_ms = ms_since(tb);
   } else if (!own_handles) {
     std::vector<int> hv;

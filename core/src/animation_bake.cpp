@@ -4,6 +4,7 @@
 #include <string>
 
 #include "zoo/error.h"
+#include "zoo/frame_limits.h"
 
 namespace zoo {
 
@@ -37,8 +38,10 @@ std::vector<int> track_handle_vertices(const Rig& rig, const AnimationClip& clip
 BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const BakeOptions& options,
                const ProgressCallback& progress) {
   clip.validate();
-  if (first > last)
-    throw InvalidInput("bake: first frame " + std::to_string(first) + " is after the last frame " + std::to_string(last));
+  // Bounded by design (zoo/frame_limits.h): the range, and the frames posed to reach it (from the clip's first
+  // frame, warm-started), hold at most kMaxClipFrames frames; 64-bit arithmetic, no overflow.
+  check_frame_range(first, last, "bake");
+  check_frame_range(std::min(first, clip.first_frame), last, "bake (frames posed from the clip's first frame)");
   if (options.iterations < 0 || options.first_iterations < 0) throw InvalidInput("bake: negative iteration count");
   const std::vector<int> tracked = track_handle_vertices(rig, clip);
 
@@ -71,17 +74,53 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
   const int start = std::min(first, clip.first_frame);
   const double total = static_cast<double>(last - start + 1);
   Points targets = still;
-  for (int f = start; f <= last; ++f) {
-    report_progress(progress, (f - start) / total, "posing frame " + std::to_string(f));
+  auto set_targets = [&](int f) {
     for (size_t h = 0; h < handles.size(); ++h) {
       if (track_of[h] < 0) continue;
       if (auto v = clip.tracks[static_cast<size_t>(track_of[h])].evaluate(f))
         targets.row(static_cast<Eigen::Index>(h)) = v->transpose();
     }
+  };
+  // A looping clip: settle into the periodic steady state first (see the header), so that frame first_frame is
+  // posed from the pose of last_frame as frame last_frame + 1 would be.
+  bool settled = false;
+  Vec3 shift = Vec3::Zero();  // frame last_frame + 1 = frame first_frame + shift (root motion), if every handle agrees
+  if (clip.loop && start == clip.first_frame) {
+    const Points& rest = rig.pseudo_mesh().mesh.V;
+    const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+    bool uniform = true;
+    for (size_t h = 0; h < handles.size(); ++h) {
+      const AnimationTrack* tr = track_of[h] >= 0 ? &clip.tracks[static_cast<size_t>(track_of[h])] : nullptr;
+      const auto a = tr ? tr->evaluate(clip.first_frame) : std::nullopt;
+      const auto b = tr ? tr->evaluate(clip.last_frame + 1) : std::nullopt;
+      const Vec3 d = a && b ? Vec3(*b - *a) : Vec3::Zero();
+      if (h == 0) shift = d;
+      uniform = uniform && (d - shift).norm() <= 1e-9 * diagonal;
+    }
+    if (!uniform) shift.setZero();
+    Points previous;
+    for (int pass = 0; pass < std::max(options.loop_passes, 1); ++pass) {
+      report_progress(progress, 0.0, "settling the loop (pass " + std::to_string(pass + 1) + ")");
+      if (pass > 0) rig.translate_pose(-shift);
+      for (int f = clip.first_frame; f <= clip.last_frame; ++f) {
+        set_targets(f);
+        rig.pose_bones(targets, pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
+      }
+      const Points& P = rig.posed_pseudo();
+      if (!P.allFinite()) throw InvalidInput("bake: the looping clip's pose is not finite (the pose did not converge)");
+      if (pass > 0 && (P - previous).cwiseAbs().maxCoeff() <= options.loop_tolerance * diagonal) break;
+      previous = P;
+    }
+    settled = true;
+    rig.translate_pose(-shift);  // frame first_frame continues from last_frame as frame last_frame + 1 would
+  }
+  for (int f = start; f <= last; ++f) {
+    report_progress(progress, (f - start) / total, "posing frame " + std::to_string(f));
+    set_targets(f);
     // Bones only: the ARAP solve on the pseudo mesh and the per-bone Kabsch fit give the bone transforms,
     // which is all an exporter needs. The surface is skinned only when it is kept (or when somebody asks the
     // rig for it afterwards: Rig skins lazily). Skinning a 50k surface used to be most of a frame's time.
-    rig.pose_bones(targets, f == start ? options.first_iterations : options.iterations);
+    rig.pose_bones(targets, f == start && !settled ? options.first_iterations : options.iterations);
     if (f >= first) {
       // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this
       // is the check the surface test was, without skinning.

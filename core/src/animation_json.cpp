@@ -4,8 +4,8 @@
 #include <string>
 
 #include "animation_clip_fault.h"
+#include "enum_names.h"
 #include "zoo/error.h"
-#include "zoo/project.h"
 
 namespace zoo {
 
@@ -48,6 +48,7 @@ nlohmann::ordered_json animation_to_json(const AnimationClip& clip) {
   j["fps"] = clip.fps;
   j["first_frame"] = clip.first_frame;
   j["last_frame"] = clip.last_frame;
+  if (clip.loop) j["loop"] = true;
   j["tracks"] = nlohmann::ordered_json::array();
   for (const AnimationTrack& t : clip.tracks) {
     nlohmann::ordered_json jt;
@@ -73,8 +74,13 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
   if (!j.is_object()) r.fail(pointer, "expected an object, found " + type_of(j));
   AnimationClip c;
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "fps" && it.key() != "first_frame" && it.key() != "last_frame" && it.key() != "tracks")
-      r.fail(pointer + "/" + it.key(), "unknown key (expected fps, first_frame, last_frame, tracks)");
+    if (it.key() != "fps" && it.key() != "first_frame" && it.key() != "last_frame" && it.key() != "tracks" &&
+        it.key() != "loop")
+      r.fail(pointer + "/" + it.key(), "unknown key (expected fps, first_frame, last_frame, loop, tracks)");
+  if (auto it = j.find("loop"); it != j.end()) {
+    if (!it->is_boolean()) r.fail(pointer + "/loop", "expected true or false, found " + type_of(*it));
+    c.loop = it->get<bool>();
+  }
   c.fps = r.number(r.member(j, pointer, "fps"), pointer + "/fps");
   c.first_frame = r.integer(r.member(j, pointer, "first_frame"), pointer + "/first_frame");
   c.last_frame = r.integer(r.member(j, pointer, "last_frame"), pointer + "/last_frame");
@@ -111,14 +117,11 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
         for (int c3 = 0; c3 < 3; ++c3) key.position[c3] = r.number(p[c3], kp + "/position/" + std::to_string(c3));
         if (auto ji = jk.find("interpolation"); ji != jk.end()) {
           const std::string name = ji->is_string() ? ji->get<std::string>() : "";
-          if (name == "constant")
-            key.interpolation = Interpolation::Constant;
-          else if (name == "linear")
-            key.interpolation = Interpolation::Linear;
-          else if (name == "smooth")
-            key.interpolation = Interpolation::Smooth;
-          else
-            r.fail(kp + "/interpolation", "expected \"constant\", \"linear\" or \"smooth\", found " + type_of(*ji));
+          const std::optional<Interpolation> i = detail::enum_value(detail::kInterpolationNames, name);
+          if (!i)
+            r.fail(kp + "/interpolation",
+                   "expected " + detail::enum_names(detail::kInterpolationNames) + ", found " + type_of(*ji));
+          key.interpolation = *i;
         }
         for (auto m = jk.begin(); m != jk.end(); ++m)
           if (m.key() != "frame" && m.key() != "position" && m.key() != "interpolation")
@@ -131,16 +134,6 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
   const auto [ptr, msg] = detail::clip_fault(c);
   if (!msg.empty()) r.fail(pointer + ptr, msg);
   return c;
-}
-
-std::optional<AnimationClip> project_animation(const Project& project, const std::string& project_path) {
-  if (project.animation.is_null()) return std::nullopt;
-  return animation_from_json(project.animation, project_path, "/animation");
-}
-
-void set_project_animation(Project& project, const AnimationClip& clip) {
-  clip.validate();
-  project.animation = nlohmann::json::parse(animation_to_json(clip).dump());
 }
 
 }  // namespace zoo

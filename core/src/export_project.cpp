@@ -1,6 +1,7 @@
 #include "zoo/export_project.h"
 
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <filesystem>
 
@@ -13,14 +14,11 @@
 #include "zoo/point_cache_export.h"
 #include "zoo/project.h"
 #include "zoo/rig.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Progress of a stage mapped into [lo, hi] of the whole (empty stays empty, so no work is done for it).
 ProgressCallback sub_progress(const ProgressCallback& cb, double lo, double hi) {
@@ -139,18 +137,34 @@ ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up,
 ExportReport export_project_animation(const Project& project, const std::string& project_path,
                                       const ExportOptions& options, const ProgressCallback& progress) {
   const std::string where = project_path.empty() ? std::string("the project") : project_path;
-  std::optional<AnimationClip> clip = project_animation(project, project_path.empty() ? "project" : project_path);
+  const std::optional<AnimationClip>& clip = project.animation;
   if (!clip) throw InvalidInput(where + ": the project has no animation to export");
   check_export_options(options, *clip);  // before the rig: a wrong file name fails at once
 
+  // What the rig, the bake and the exporter refuse about this project's data (a zero-length bone, a track of
+  // an unknown joint, a frame whose pose is beyond float32) names the project.
+  auto named = [&](const InvalidInput& e) {
+    const std::string m = e.what();
+    return m.rfind(where, 0) == 0 ? InvalidInput(m) : InvalidInput(where + ": " + m);
+  };
   auto t = std::chrono::steady_clock::now();
   RigFromProjectReport rr;
-  Rig rig = rig_from_project(project, sub_progress(progress, 0.0, 0.1), {}, &rr);
+  std::optional<Rig> rig;
+  try {
+    rig.emplace(rig_from_project(project, sub_progress(progress, 0.0, 0.1), {}, &rr));
+  } catch (const InvalidInput& e) {
+    throw named(e);
+  }
   const double rig_ms = ms_since(t);
 
   ExportOptions o = options;
   if (o.name.empty() && !project_path.empty()) o.name = std::filesystem::path(project_path).stem().string();
-  ExportReport rep = export_animation(rig, *clip, project.up, project.metres_per_unit, o, sub_progress(progress, 0.1, 1.0));
+  ExportReport rep;
+  try {
+    rep = export_animation(*rig, *clip, project.up, project.metres_per_unit, o, sub_progress(progress, 0.1, 1.0));
+  } catch (const InvalidInput& e) {
+    throw named(e);
+  }
   rep.rig_ms = rig_ms;
   rep.weights_recomputed = rr.weights_recomputed;
   rep.stale_reason = rr.stale_reason;

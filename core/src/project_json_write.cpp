@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <set>
 
+#include "enum_names.h"
 #include "fnv_hash.h"
 #include "json_writer.h"
 #include "project_files.h"
 #include "project_json.h"
+#include "zoo/animation_json.h"
 #include "zoo/error.h"
 
 namespace zoo {
@@ -20,17 +22,17 @@ using detail::vec3_json;
 
 namespace detail {
 
-const char* weights_source_name(WeightsSource s) { return s == WeightsSource::BoneHeat ? "bone-heat" : "imported"; }
-const char* arap_energy_name(ArapEnergy e) { return e == ArapEnergy::Spokes ? "spokes" : "spokes-and-rims"; }
+const char* weights_source_name(WeightsSource s) { return enum_name(kWeightsSourceNames, s); }
+const char* arap_energy_name(ArapEnergy e) { return enum_name(kArapEnergyNames, e); }
 
 }  // namespace detail
 
-const char* up_axis_name(UpAxis up) { return up == UpAxis::Y ? "Y" : "Z"; }
+const char* up_axis_name(UpAxis up) { return detail::enum_name(detail::kUpAxisNames, up); }
 
 SkinningMethod parse_skinning_method(std::string_view name) {
-  if (name == "lbs") return SkinningMethod::Linear;
-  if (name == "dqs") return SkinningMethod::DualQuaternion;
-  throw InvalidInput("skinning method '" + std::string(name) + "' is not one of lbs, dqs");
+  if (const auto m = detail::enum_value(detail::kSkinningMethodNames, name)) return *m;
+  throw InvalidInput("skinning method '" + std::string(name) + "' is not one of " +
+                     detail::enum_names(detail::kSkinningMethodNames, false));
 }
 
 namespace {
@@ -84,6 +86,13 @@ void validate_for_save(const std::string& path, const Project& p) {
     if (!used.insert(v).second) throw InvalidInput(where + "handle " + std::to_string(k) + " is given twice");
     if (hd.target && !hd.target->allFinite())
       throw InvalidInput(where + "handle " + std::to_string(k) + " has a non-finite target");
+  }
+  if (p.animation) {
+    try {
+      p.animation->validate();
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(where + e.what());
+    }
   }
   if (!p.extra.is_null() && !p.extra.is_object()) throw InvalidInput(where + "extra must be an object or null");
 }
@@ -145,7 +154,7 @@ std::string format_project_json(const std::string& path, const Project& p, std::
     handles.push_back(std::move(o));
   }
   j["handles"] = std::move(handles);
-  j["animation"] = ojson(p.animation);
+  j["animation"] = p.animation ? animation_to_json(*p.animation) : ojson(nullptr);
   if (p.extra.is_object())
     for (auto it = p.extra.begin(); it != p.extra.end(); ++it)
       if (!j.contains(it.key())) j[it.key()] = ojson(it.value());

@@ -6,16 +6,13 @@
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
+#include "zoo/util.h"
 
 namespace zoo {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -51,14 +48,20 @@ PseudoMesh pseudo_mesh_from_project(const Project& p) {
 
 Rig rig_from_project(const Project& p, const ProgressCallback& progress, const RigFromProjectOptions& options,
                      RigFromProjectReport* report) {
+  const auto t = std::chrono::steady_clock::now();
+  Mesh surface = read_mesh(p.mesh_path);
+  const double read_ms = ms_since(t);
+  Rig rig = rig_from_project(p, std::move(surface), progress, options, report);
+  if (report) report->read_ms = read_ms;
+  return rig;
+}
+
+Rig rig_from_project(const Project& p, Mesh surface, const ProgressCallback& progress,
+                     const RigFromProjectOptions& options, RigFromProjectReport* report) {
   RigFromProjectReport local;
   RigFromProjectReport& rep = report ? *report : local;
   rep = RigFromProjectReport{};
   auto t = std::chrono::steady_clock::now();
-  Mesh surface = read_mesh(p.mesh_path);
-  rep.read_ms = ms_since(t);
-
-  t = std::chrono::steady_clock::now();
   const RigOptions ro = rig_options_from_project(p);
   PseudoMesh pm = pseudo_mesh_from_project(p);
   rep.pseudo_ms = ms_since(t);

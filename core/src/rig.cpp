@@ -8,14 +8,9 @@
 #include "zoo/error.h"
 #include "zoo/rigid_fit.h"
 #include "zoo/surface_refine.h"
+#include "zoo/util.h"
 
 namespace zoo {
-
-namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 struct Rig::Impl {
   Mesh surface;
@@ -319,6 +314,15 @@ void Rig::reset_pose() {
   m.surface_stale = true;  // the rest surface is skinned on demand (bake resets, then poses bones only)
 }
 
+void Rig::translate_pose(const Vec3& t) {
+  if (!t.allFinite()) throw InvalidInput("rig: translation is not finite");
+  Impl& m = *impl_;
+  m.posed_pseudo.rowwise() += t.transpose();
+  m.posed_joints.rowwise() += t.transpose();
+  for (Eigen::Isometry3d& T : m.transforms) T.pretranslate(t);
+  m.surface_stale = true;
+}
+
 const Points& Rig::posed_pseudo() const { return impl_->posed_pseudo; }
 const Points& Rig::posed_joints() const { return impl_->posed_joints; }
 const Points& Rig::posed_surface() const {
@@ -384,6 +388,12 @@ ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eige
     }
   }
   return s;
+}
+
+bool rig_fits(const Rig& rig, const Mesh& surface, const Skeleton& skeleton) {
+  const Mesh& s = rig.surface();
+  return s.V.rows() == surface.V.rows() && s.F.rows() == surface.F.rows() && s.V == surface.V && s.F == surface.F &&
+         rig.skeleton() == skeleton;
 }
 
 }  // namespace zoo

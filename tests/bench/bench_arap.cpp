@@ -13,8 +13,8 @@
 #include <memory>
 
 #include "bench_meshes.h"
-#include "deform_scenarios.h"
-#include "test_skeletons.h"
+#include "support/deform_scenarios.h"
+#include "support/test_skeletons.h"
 #include "zoo/arap_solver.h"
 #include "zoo/cotangent.h"
 #include "zoo/deformation_metrics.h"

@@ -8,7 +8,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "test_support.h"
+#include "support/test_support.h"
+#include "support/tube_rig.h"
 #include "zoo/error.h"
 #include "zoo/gltf_export.h"
 #include "zoo/mesh_io.h"
@@ -21,26 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Skeleton tube_skeleton() {
-  return Skeleton({{"root", Vec3(0, 0, 0), -1}, {"a", Vec3(0, 0, 1), 0}, {"b", Vec3(0.1, 0, 2), 1}, {"tip", Vec3(0, 0.1, 3), 2}});
-}
-
-/// 13 frames (0..12): the tip swings out and back, the root is held.
-AnimationClip tube_clip() {
-  AnimationClip c;
-  c.fps = 24;
-  c.first_frame = 0;
-  c.last_frame = 12;
-  AnimationTrack tip;
-  tip.joint = "tip";
-  tip.keys = {{0, Vec3(0, 0.1, 3), Interpolation::Smooth}, {6, Vec3(0.8, 0.2, 2.8), Interpolation::Linear}, {12, Vec3(0, 0.6, 2.9), Interpolation::Smooth}};
-  AnimationTrack root;
-  root.joint = "root";
-  root.keys = {{0, Vec3(0, 0, 0), Interpolation::Constant}};
-  c.tracks = {tip, root};
-  return c;
-}
-
 /// The tube as a project on disk (mesh, skeleton, cached weights, clip).
 struct TubeProject {
   test::TempDir dir;
@@ -49,12 +30,12 @@ struct TubeProject {
   Project project;
   int vertices = 0;
   explicit TubeProject(bool animation = true) {
-    const Mesh m = make_cylinder(0.25, 3.0, 30, 16);
+    const Mesh m = test::kinked_tube_mesh();
     vertices = static_cast<int>(m.V.rows());
     write_mesh(mesh, m);
-    Rig rig = Rig::build(read_mesh(mesh), tube_skeleton());
+    Rig rig = Rig::build(read_mesh(mesh), test::kinked_tube_skeleton());
     Project p = project_from_rig(rig, mesh, UpAxis::Z, 0.01);
-    if (animation) set_project_animation(p, tube_clip());
+    if (animation) p.animation = test::tube_clip();
     save_project(path, p);
     project = load_project(path);
   }
@@ -97,7 +78,9 @@ TEST(ExportProject, WritesEveryFormatWithTheClipsFrames) {
     EXPECT_EQ(r.vertex_count, tp.vertices);
     EXPECT_FALSE(r.weights_recomputed) << r.stale_reason;
     for (const std::string& file : r.files) EXPECT_TRUE(fs::exists(file)) << file;
-    if (f == ExportFormat::Gltf) EXPECT_EQ(r.files.size(), 2u);  // .gltf + .bin
+    if (f == ExportFormat::Gltf) {
+      EXPECT_EQ(r.files.size(), 2u);  // .gltf + .bin
+    }
     if (is_mesh_sequence(f)) {
       EXPECT_EQ(r.files.size(), 13u);
       EXPECT_EQ(fs::path(r.files.front()).filename().string(), std::string("walk_0000.") + export_format_extension(f));
@@ -119,7 +102,7 @@ TEST(ExportProject, IsTheBakeOfTheProjectsRig) {
   export_project_animation(tp.project, tp.path, o);
   // By hand: the project's rig, baked, as a scene, as glb bytes.
   Rig rig = rig_from_project(tp.project);
-  const AnimationClip clip = *project_animation(tp.project);
+  const AnimationClip clip = *tp.project.animation;
   const BakedClip baked = bake(rig, clip);
   const ExportScene scene = make_export_scene(rig, baked.frames, clip.fps, 0, UpAxis::Z, 0.01, "tube", false);
   EXPECT_TRUE(test::read_file(o.path) == glb_bytes(scene)) << "export_project_animation differs from bake + write";
@@ -210,7 +193,7 @@ TEST(ExportProject, BadOptionsAndNoAnimationAreClearErrors) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("has no animation to export"), std::string::npos) << e.what();
   }
-  const AnimationClip c = tube_clip();
+  const AnimationClip c = test::tube_clip();
   o.path = tp.dir.file("x.fbx");  // format Glb
   EXPECT_THROW(check_export_options(o, c), InvalidInput);
   o.path = tp.dir.file("x.glb");
@@ -229,8 +212,8 @@ TEST(ExportProject, BadOptionsAndNoAnimationAreClearErrors) {
 }
 
 TEST(RigPoseBones, SameBonesAsPoseAndTheSurfaceWhenAsked) {
-  const Mesh m = make_cylinder(0.25, 3.0, 30, 16);
-  Rig a = Rig::build(m, tube_skeleton()), b = Rig::build(m, tube_skeleton());
+  const Mesh m = test::kinked_tube_mesh();
+  Rig a = Rig::build(m, test::kinked_tube_skeleton()), b = Rig::build(m, test::kinked_tube_skeleton());
   const std::vector<int> h = {a.pseudo_mesh().joint_vertex[0], a.pseudo_mesh().joint_vertex[3]};
   a.set_handles(h);
   b.set_handles(h);

@@ -121,6 +121,10 @@ class Rig {
   PoseStats pose_bones(const Points& targets, int iterations = -1);
   /// Back to the rest pose (and ARAP's warm start forgotten).
   void reset_pose();
+  /// Translates the current pose by t (pseudo mesh, joints, bone transforms; the surface is skinned again
+  /// lazily). ARAP's energy is translation-invariant, so the next pose() continues exactly as if every earlier
+  /// target had been t further: how a looping clip with root motion wraps from its last frame to its first.
+  void translate_pose(const Vec3& t);
 
   const Points& posed_pseudo() const;    ///< #pseudo V by 3
   const Points& posed_joints() const;    ///< #joints by 3 (the joints' centre vertices)
@@ -147,6 +151,10 @@ class Rig {
   void init_pseudo();  // the pseudo-mesh part: bone rest points, parents, ARAP (rebuilt lazily), rest pose
   PoseStats pose_impl(const Points& targets, int iterations, bool skin_surface);
 };
+
+/// True if `rig` was built for exactly this surface (positions bit for bit, triangles) and skeleton
+/// (Skeleton::operator==): the one "does this rig still fit" check of the CLI and the editor.
+bool rig_fits(const Rig& rig, const Mesh& surface, const Skeleton& skeleton);
 
 /// The ExportScene of a rig with the given per-frame bone transforms (rest → posed, one vector per frame):
 /// bones named after their child joints, bind frames, global frames per frame, baked vertices (skinned
