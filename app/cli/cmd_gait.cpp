@@ -53,7 +53,7 @@ int run_gait(const std::vector<std::string>& argv) {
   Project project = load_project(in, {}, &load_report);
   for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli gait: warning: %s\n", w.c_str());
   o.fps = 24;
-  if (const auto clip = project_animation(project, in)) o.fps = clip->fps;
+  if (project.animation) o.fps = project.animation->fps;
   if (args.has("fps")) {
     o.fps = args.number("fps", 0);
     if (!(o.fps > 0) || o.fps > 1000) throw InvalidInput("option --fps: expected a number in (0, 1000]");

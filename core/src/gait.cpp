@@ -258,7 +258,7 @@ GaitReport apply_gait(Project& project, GaitOptions options) {
     report.notes.push_back(std::to_string(dropped) +
                            " control point(s) that the gait does not key were removed (they would pin the body)");
   project.handles = std::move(handles);
-  set_project_animation(project, clip);
+  project.animation = clip;
   return report;
 }
 

@@ -82,7 +82,7 @@ BENCHMARK(BM_GaitBakeExportBearWalk)->Unit(benchmark::kMillisecond);
 // Peer: the hand-keyed example walk (24 frames, 6 tracks, not looping) on the same rig.
 void BM_GaitPeerBakeExportHandKeyed(benchmark::State& state) {
   const zoo::Project p = zoo::load_project(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/bear_walk.zoo");
-  bake_and_export(state, *zoo::project_animation(p));
+  bake_and_export(state, *p.animation);
 }
 BENCHMARK(BM_GaitPeerBakeExportHandKeyed)->Unit(benchmark::kMillisecond);
 

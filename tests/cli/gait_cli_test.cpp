@@ -41,7 +41,7 @@ TEST(GaitCli, WritesALoopingClipOfKeysIntoACopy) {
   ProjectLoadReport rep;
   const Project p = load_project(out, {}, &rep);
   EXPECT_TRUE(rep.warnings.empty());
-  const auto clip = project_animation(p, out);
+  const auto& clip = p.animation;
   ASSERT_TRUE(clip.has_value());
   EXPECT_TRUE(clip->loop);
   EXPECT_DOUBLE_EQ(clip->fps, 30);
@@ -73,7 +73,7 @@ TEST(GaitCli, StatsStrideInPlace) {
   EXPECT_NEAR(j["forward"][0].get<double>(), 1.0, 1e-9);
   // In place: the pelvis keys do not travel.
   const Project p = load_project(c.dir.file("trot.zoo"));
-  const auto clip = project_animation(p);
+  const auto& clip = p.animation;
   const AnimationTrack* pelvis = clip->find_joint("pelvis");
   ASSERT_NE(pelvis, nullptr);
   EXPECT_NEAR((*pelvis->evaluate(0) - *pelvis->evaluate(12)).norm(), 0, 1e-12);
