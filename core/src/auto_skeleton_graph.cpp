@@ -401,8 +401,8 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
           queue.push_back(plan.head[i]);
         }
         if (!plan.head.empty()) dist[static_cast<size_t>(plan.head.front())] = 0;  // not through the girdle
-        for (size_t q = 0; q < queue.size(); ++q) {
-          const int v = queue[q];
+        for (size_t qi = 0; qi < queue.size(); ++qi) {
+          const int v = queue[qi];
           for (int w : t.adj[static_cast<size_t>(v)]) {
             if (dist[static_cast<size_t>(w)] >= 0) continue;
             dist[static_cast<size_t>(w)] = dist[static_cast<size_t>(v)] + (node(t, w) - node(t, v)).norm();

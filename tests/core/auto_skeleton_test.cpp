@@ -68,8 +68,8 @@ struct Checked {
 };
 
 // The quality checks of issue 11 for one quadruped; `up`, `forward` are its true axes.
-Checked check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoSkeletonResult& res, const Vec3& up,
-                        const Vec3& forward, const zoo::Skeleton* example) {
+void check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoSkeletonResult& res, const Vec3& up,
+                     const Vec3& forward, const zoo::Skeleton* example, Checked* result = nullptr) {
   Checked out;
   SCOPED_TRACE(name + ": " + res.message);
   const zoo::Skeleton& s = res.skeleton;
@@ -118,7 +118,7 @@ Checked check_quadruped(const std::string& name, const Mesh& mesh, const zoo::Au
   } else {
     std::printf("[ auto     ] %-12s %2d joints\n", name.c_str(), s.joint_count());
   }
-  return out;
+  if (result) *result = out;
 }
 
 class ZooQuadruped : public ::testing::TestWithParam<Animal> {};
@@ -140,7 +140,8 @@ TEST_P(ZooQuadruped, BodyPlanFeetSidesHead) {
   if (a.example)
     example = std::make_unique<zoo::Skeleton>(
         zoo::read_skeleton(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/" + a.name + ".txt"));
-  const Checked c = check_quadruped(a.name, mesh, res, a.up, a.forward, example.get());
+  Checked c;
+  check_quadruped(a.name, mesh, res, a.up, a.forward, example.get(), &c);
   // The hand-made skeletons are one reasonable placement among many: a loose bound catches a wrong body plan.
   if (example) EXPECT_LT(c.mean_example_distance, 0.12);
 }

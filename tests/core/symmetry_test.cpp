@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "test_support.h"
+#include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/mesh_raycast.h"
 #include "zoo/primitives.h"
