@@ -275,7 +275,7 @@ TEST_F(RigCliTube, UnknownJointListsCloseNames) {
 }
 
 TEST_F(RigCliTube, MalformedTargets) {
-  for (const std::string& t : {"head", "head=1,2", "head=1,2,3,4", "head=1,x,3", "=1,2,3", "head=1,,3", "head=nan,0,0"}) {
+  for (const std::string t : {"head", "head=1,2", "head=1,2,3,4", "head=1,x,3", "=1,2,3", "head=1,,3", "head=nan,0,0"}) {
     const auto r = pose("--target '" + t + "'");
     EXPECT_EQ(r.exit_code, 1) << t;
     EXPECT_NE(r.err.find("option --target"), std::string::npos) << t << ": " << r.err;

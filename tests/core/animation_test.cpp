@@ -224,8 +224,9 @@ TEST(AnimationBake, CancelledExportsLeaveNoFile) {
     const std::string path = dir.file(name);
     int calls = 0;
     auto cancel_late = [&](double f, std::string_view) { return ++calls < 2 || f < 0.5; };
-    if (std::string(name).ends_with(".fbx"))
+    if (std::string(name).ends_with(".fbx")) {
       EXPECT_THROW(write_fbx(path, scene, cancel_late), Cancelled) << name;
+    }
     else
       EXPECT_THROW(write_gltf(path, scene, cancel_late), Cancelled) << name;
     EXPECT_GT(calls, 1) << name;

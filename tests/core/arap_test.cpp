@@ -100,9 +100,12 @@ TEST(FitRotation, EveryLaneOfABatchGetsTheAnswerItGetsAlone) {
     EXPECT_EQ(R[k], Rk) << "matrix " << k;
     EXPECT_EQ(q_batch[k].coeffs(), qk.coeffs()) << "matrix " << k;
     EXPECT_NEAR(R[k].determinant(), 1.0, 1e-12) << "matrix " << k;
-    if (k % 6 == 1 || k % 6 == 4) EXPECT_LT((R[k] - q[k].toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
-    if (k % 6 == 0 || k % 6 == 2 || k % 6 == 5)
+    if (k % 6 == 1 || k % 6 == 4) {
+      EXPECT_LT((R[k] - q[k].toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
+    }
+    if (k % 6 == 0 || k % 6 == 2 || k % 6 == 5) {
       EXPECT_LT((R[k] - svd_rotation(M[k])).cwiseAbs().maxCoeff(), 1e-7) << "matrix " << k;
+    }
   }
 }
 
@@ -254,7 +257,7 @@ TEST_P(ArapEnergies, OneCoreAndTwoCoresGiveTheSameBits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothEnergies, ArapEnergies, ::testing::Values(ArapEnergy::Spokes, ArapEnergy::SpokesAndRims),
-                         [](const auto& info) { return info.param == ArapEnergy::Spokes ? "Spokes" : "SpokesAndRims"; });
+                         [](const auto& tp) { return tp.param == ArapEnergy::Spokes ? "Spokes" : "SpokesAndRims"; });
 
 TEST(Arap, ComponentsWithoutConstraintsStayWhereTheyAre) {
   Mesh a = make_box(Vec3(1, 1, 1), 2), b = make_box(Vec3(1, 1, 1), 2);

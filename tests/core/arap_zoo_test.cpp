@@ -47,9 +47,9 @@ INSTANTIATE_TEST_SUITE_P(NegativeCotangentMeshes, ZooArap,
                                            Case{"triceratops", ArapEnergy::SpokesAndRims},
                                            Case{"triceratops", ArapEnergy::Spokes},
                                            Case{"camel", ArapEnergy::SpokesAndRims}, Case{"camel", ArapEnergy::Spokes}),
-                         [](const auto& info) {
-                           return std::string(info.param.mesh) +
-                                  (info.param.energy == ArapEnergy::Spokes ? "_spokes" : "_spokes_and_rims");
+                         [](const auto& tp) {
+                           return std::string(tp.param.mesh) +
+                                  (tp.param.energy == ArapEnergy::Spokes ? "_spokes" : "_spokes_and_rims");
                          });
 
 TEST(ZooArapRemedy, RawSpokesWeightsFlipTrianglesOnTheCow) {

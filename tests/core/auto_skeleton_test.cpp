@@ -93,7 +93,9 @@ void check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoS
     const int twin = s.find(zoo::mirror_name(kFeet[k]));
     ASSERT_GE(twin, 0);
     // The animal's own left: the .L foot lies further along up × forward than its .R twin.
-    if (k % 2 == 0) EXPECT_GT((foot - s.joint(twin).position).dot(left), 0) << kFeet[k] << " is not on the left";
+    if (k % 2 == 0) {
+      EXPECT_GT((foot - s.joint(twin).position).dot(left), 0) << kFeet[k] << " is not on the left";
+    }
   }
   // Front legs ahead of the hind legs, head ahead of the chest, chest ahead of the pelvis (along forward; for
   // an upright body the head is above the chest instead).
@@ -143,13 +145,15 @@ TEST_P(ZooQuadruped, BodyPlanFeetSidesHead) {
   Checked c;
   check_quadruped(a.name, mesh, res, a.up, a.forward, example.get(), &c);
   // The hand-made skeletons are one reasonable placement among many: a loose bound catches a wrong body plan.
-  if (example) EXPECT_LT(c.mean_example_distance, 0.12);
+  if (example) {
+    EXPECT_LT(c.mean_example_distance, 0.12);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Zoo, ZooQuadruped, ::testing::ValuesIn(kQuadrupeds),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& tp) { return std::string(tp.param.name); });
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, ZooQuadruped, ::testing::ValuesIn(kQuadrupedsNotYet),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& tp) { return std::string(tp.param.name); });
 
 TEST(AutoSkeleton, TheOtherUpAxisConvention) {
   // The cow and the camel turned to Z-up (x, y, z) → (x, −z, y): the same animals with --up z.

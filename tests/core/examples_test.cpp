@@ -153,6 +153,6 @@ TEST_P(ExampleSkeleton, PseudoMeshIsOneConnectedPiece) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Zoo, ExampleSkeleton, ::testing::ValuesIn(kExamples),
-                         [](const ::testing::TestParamInfo<Example>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<Example>& tp) { return std::string(tp.param.name); });
 
 }  // namespace

@@ -216,7 +216,7 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
     EXPECT_EQ(m.nodes.at(static_cast<std::size_t>(node)).name, s.bones[static_cast<std::size_t>(b)].name);
     EXPECT_EQ(node_named(m, s.bones[static_cast<std::size_t>(b)].name), node);
     const int pb = s.bones[static_cast<std::size_t>(b)].parent;
-    if (pb >= 0) EXPECT_EQ(parent[static_cast<std::size_t>(node)], skin.joints[static_cast<std::size_t>(pb)]);
+    if (pb >= 0) { EXPECT_EQ(parent[static_cast<std::size_t>(node)], skin.joints[static_cast<std::size_t>(pb)]); }
   }
   std::vector<int> roots = m.scenes[0].nodes;
   ASSERT_EQ(roots.size(), 2u);
@@ -228,8 +228,9 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
     EXPECT_TRUE(m.nodes[static_cast<std::size_t>(arm)].translation.empty() &&
                 m.nodes[static_cast<std::size_t>(arm)].rotation.empty());
     for (int b = 0; b < nb; ++b)
-      if (s.bones[static_cast<std::size_t>(b)].parent < 0)
+      if (s.bones[static_cast<std::size_t>(b)].parent < 0) {
         EXPECT_EQ(parent[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(b)])], arm);
+      }
   } else {
     EXPECT_EQ(skin.skeleton, roots[1]);
     EXPECT_EQ(std::find(skin.joints.begin(), skin.joints.end(), roots[1]) - skin.joints.begin(), 0)

@@ -90,7 +90,7 @@ TEST(Rig, BendingTheTipKeepsBoneLengthsAndThePinnedRoot) {
   // Vertices near the pinned root stay nearly where they are (bone 'a' is pinned at both ends, but the ring
   // it shares with bone 'b' tilts halfway into the bend, so it tilts by a few degrees: 2% of the length).
   for (Eigen::Index i = 0; i < t.rig.surface().V.rows(); ++i)
-    if (t.rig.surface().V(i, 2) < 0.05) EXPECT_LT((t.rig.posed_surface().row(i) - t.rig.surface().V.row(i)).norm(), 0.06);
+    if (t.rig.surface().V(i, 2) < 0.05) { EXPECT_LT((t.rig.posed_surface().row(i) - t.rig.surface().V.row(i)).norm(), 0.06); }
 }
 
 TEST(Rig, WarmStartedPosesConvergeToTheSameAnswer) {
@@ -378,7 +378,7 @@ TEST(RigCow, WeightsAreNonNegativeNormalisedSparseAndLocal) {
     for (int i = 0; i < m.vertex_count(); ++i)
       if (m.V(i, 0) > m.V(nose, 0)) nose = i;
     for (int s = 0; s < k; ++s)
-      if (w.weight(nose, s) > 0) EXPECT_FALSE(front_left.count(w.bone(nose, s)));
+      if (w.weight(nose, s) > 0) { EXPECT_FALSE(front_left.count(w.bone(nose, s))); }
   }
 }
 

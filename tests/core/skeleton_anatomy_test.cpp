@@ -1,5 +1,6 @@
 // Body plans: the four legs, front/hind, left/right (names checked against the geometry), spine, head, tail;
 // on the zoo skeletons, on mislabelled / unlabelled copies, on the other up axis, and the errors.
+#include <set>
 #include <Eigen/Geometry>
 
 #include "support/test_skeletons.h"
@@ -93,11 +94,9 @@ TEST(SkeletonAnatomy, ZooSkeletonsByName) {
 TEST(SkeletonAnatomy, ContradictingSideIsCorrectedAndReported) {
   // The original's bear: one hind leg .L and the fore leg on the same side .R. Swap the fore legs' sides.
   const Skeleton s = zoo_skeleton("cow");
-  const Skeleton bad = renamed(s, [](int, const std::string& n) {
-    const auto base = zoo::split_side(n).second;
-    return (base == "shoulder" || base == "upperarm" || base == "forearm" || base == "hand" || base == "finger")
-               ? swap_side(n)
-               : n;
+  const std::set<std::string> fore_leg = {"shoulder", "upperarm", "forearm", "hand", "finger"};
+  const Skeleton bad = renamed(s, [&fore_leg](int, const std::string& n) {
+    return fore_leg.count(zoo::split_side(n).second) ? swap_side(n) : n;
   });
   const BodyPlan good = zoo::identify_body_plan(s, Vec3::UnitY());
   const BodyPlan p = zoo::identify_body_plan(bad, Vec3::UnitY());

@@ -274,10 +274,10 @@ int main(int argc, char** argv) {
   std::map<std::string, Outcome> baseline;
   auto program = [&](const Command& c) { return c.editor ? opt.editor : opt.cli; };
   auto expand = [&](const Command& c, const std::string& file) {
-    std::vector<std::string> argv{program(c)};
+    std::vector<std::string> words{program(c)};
     for (const auto& a : c.args)
-      argv.push_back(replace_all(replace_all(replace_all(a, "{F}", file), "{B}", base.string()), "{T}", scratch.string()));
-    return argv;
+      words.push_back(replace_all(replace_all(replace_all(a, "{F}", file), "{B}", base.string()), "{T}", scratch.string()));
+    return words;
   };
   auto reset_scratch = [&] {
     fs::remove_all(scratch);
@@ -328,8 +328,8 @@ int main(int argc, char** argv) {
     seen_inputs[e.file] = true;
     for (const auto& [cmd, path] : runs) {
       reset_scratch();
-      const auto argv = expand(cmd, path);
-      const Outcome o = run(argv, opt.work, !cmd.editor);
+      const auto words = expand(cmd, path);
+      const Outcome o = run(words, opt.work, !cmd.editor);
       ++t.runs;
       std::string why;
       const std::string name = e.reader == "cli" ? std::string() : fs::path(path).filename().string();
@@ -356,7 +356,7 @@ int main(int argc, char** argv) {
       }
       ++t.failures;
       std::string shown_cmd;
-      for (size_t k = 1; k < argv.size(); ++k) shown_cmd += " " + argv[k];
+      for (size_t k = 1; k < words.size(); ++k) shown_cmd += " " + words[k];
       std::cout << "FAIL " << opt.manifest.filename().string() << ":" << e.line << " " << e.file << " [" << cmd.name
                 << "]: " << why << "\n  " << (cmd.editor ? "zooworld" : "zooworld-cli") << shown_cmd << "\n  stderr: "
                 << o.err.substr(0, 600) << (o.err.size() > 600 ? "..." : "") << "\n";

@@ -197,7 +197,7 @@ TEST(EditorExport, BearWalkExampleTimings) {
   QElapsedTimer t;
   t.start();
   ASSERT_TRUE(win.w.start_export(o)) << win.errors.join("\n").toStdString();
-  const double gui_ms = t.nsecsElapsed() / 1e6;
+  const double gui_ms = static_cast<double>(t.nsecsElapsed()) / 1e6;
   ASSERT_TRUE(fin.wait(120000)) << win.errors.join("\n").toStdString();
   const ExportReport& r = win.w.export_runner()->last_report();
   EXPECT_EQ(r.frame_count, 24);
@@ -210,7 +210,7 @@ TEST(EditorExport, BearWalkExampleTimings) {
   t.restart();
   Rig copy = Rig::assemble(live.surface(), live.skeleton(), live.pseudo_mesh(), live.weights(), live.options());
   copy.set_handles(live.handles());
-  const double copy_ms = t.nsecsElapsed() / 1e6;
+  const double copy_ms = static_cast<double>(t.nsecsElapsed()) / 1e6;
   std::printf("[export] bear_walk (%d vertices, %d frames): GUI thread %.1f ms (to_project + start); worker: rig from "
               "cached weights %.1f ms, bake %.1f ms, scene %.1f ms, write %.1f ms; copying the live rig instead: %.1f ms\n",
               r.vertex_count, r.frame_count, gui_ms, r.rig_ms, r.bake_ms, r.scene_ms, r.write_ms, copy_ms);
@@ -346,7 +346,10 @@ TEST(EditorExport, NoAnimationOrNoSkeletonSaysSo) {
   ASSERT_EQ(win.errors.size(), 1);
   EXPECT_EQ(win.titles.front(), "Nothing to export");
   EXPECT_TRUE(win.errors.front().contains("no animation")) << win.errors.front().toStdString();
-  EXPECT_FALSE(win.w.start_export(ExportOptions{ExportFormat::Glb, pp.dir.file("x.glb")}));
+  ExportOptions bad_path;
+  bad_path.format = ExportFormat::Glb;
+  bad_path.path = pp.dir.file("x.glb");
+  EXPECT_FALSE(win.w.start_export(bad_path));
   EXPECT_FALSE(fs::exists(pp.dir.file("x.glb")));
 
   // A mesh without a skeleton.

@@ -353,7 +353,7 @@ TEST(RigPoseEngine, DragFramesOnTheZooBear) {
   QElapsedTimer build;
   build.start();
   doc.import_skeleton_file(kBearSkeleton);
-  const double build_s = build.elapsed() / 1000.0;
+  const double build_s = static_cast<double>(build.elapsed()) / 1000.0;
   auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
   ASSERT_TRUE(engine && engine->has_rig());
   const int root = doc.skeleton().root();

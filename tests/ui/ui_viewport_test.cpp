@@ -67,7 +67,7 @@ class ViewportTest : public ::testing::Test {
     QSignalSpy rig_ready(window_->rig_builder(), &RigBuilder::finished);
     test::load_pillar(*doc());
     // The skeleton starts the background rig build; the tests pose with the real rig.
-    if (window_->rig_builder()->running()) ASSERT_TRUE(rig_ready.wait(60000));
+    if (window_->rig_builder()->running()) { ASSERT_TRUE(rig_ready.wait(60000)); }
     ASSERT_TRUE(window_->has_rig());
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
@@ -363,7 +363,8 @@ TEST_F(ViewportTest, HeatMapColoursTheSelectedBonesWeightsAndPShowsThePseudoMesh
       if (red(heat.pixel(x, y))) red_y += y;
       if (blue(heat.pixel(x, y))) blue_y += y;
     }
-  EXPECT_LT(red_y / std::max<long long>(red_px, 1), blue_y / std::max<long long>(blue_px, 1));
+  EXPECT_LT(static_cast<double>(red_y) / static_cast<double>(std::max<long long>(red_px, 1)),
+            static_cast<double>(blue_y) / static_cast<double>(std::max<long long>(blue_px, 1)));
   // Another bone: another picture.
   doc()->set_selected_joint(1);
   EXPECT_GT(coverage(render(), heat), 0.005);
@@ -410,7 +411,7 @@ TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
   view()->makeCurrent();
   view()->context()->functions()->glFinish();
   view()->doneCurrent();
-  const double wall = t.nsecsElapsed() * 1e-6 / frames;
+  const double wall = static_cast<double>(t.nsecsElapsed()) * 1e-6 / frames;
   doc()->end_drag();
   EXPECT_EQ(view()->frame_stats().surface_uploads - uploads, frames);
   std::printf("[ viewport ] %d vertices: normals+convert %.2f ms, upload total %.2f ms, paintGL CPU %.2f ms, "
@@ -560,7 +561,7 @@ TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {
   t.start();
   ASSERT_TRUE(d->set_pseudo_delta(2.5 * default_pseudo_delta(d->skeleton())));
   std::printf("[ viewport ] delta edit on the bear (%d vertices): pseudo mesh + rig reassembled in %.1f ms\n",
-              d->mesh().vertex_count(), t.nsecsElapsed() / 1e6);
+              d->mesh().vertex_count(), static_cast<double>(t.nsecsElapsed()) / 1e6);
   ASSERT_TRUE(w.has_rig());
   EXPECT_FALSE(w.rig_builder()->running());
   const QImage view_after = w.viewport()->grabFramebuffer();

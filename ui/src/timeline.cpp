@@ -232,7 +232,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
     if (labelled && !rows_.empty()) {  // faint grid line through the rows
       p.save();
       p.setPen(QColor(255, 255, 255, 18));
-      p.drawLine(QPointF(x, kRulerHeight), QPointF(x, kRulerHeight + rows_.size() * kRowHeight));
+      p.drawLine(QPointF(x, kRulerHeight), QPointF(x, kRulerHeight + static_cast<double>(rows_.size()) * kRowHeight));
       p.restore();
     }
   }

@@ -598,14 +598,14 @@ void Viewport::upload_surface_positions() {
   QElapsedTimer t;
   t.start();
   surface_cpu_.update(V, camera_.world_up());
-  stats_.prepare_ms = t.nsecsElapsed() * 1e-6;
+  stats_.prepare_ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
   const int bytes = 3 * static_cast<int>(V.rows()) * static_cast<int>(sizeof(float));
   surface_pos_.bind();
   surface_pos_.write(0, surface_cpu_.positions().data(), bytes);  // glBufferSubData
   surface_nrm_.bind();
   surface_nrm_.write(0, surface_cpu_.normals().data(), bytes);
   surface_nrm_.release();
-  stats_.upload_ms = t.nsecsElapsed() * 1e-6;
+  stats_.upload_ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
   ++stats_.surface_uploads;
 }
 
@@ -1004,11 +1004,11 @@ void Viewport::paintGL() {
   if (d.show_pseudo_mesh) draw_pseudo_mesh(V, P);
   draw_axis_guide(V, P);
 
-  stats_.draw_ms = t.nsecsElapsed() * 1e-6;
+  stats_.draw_ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
   ++stats_.frames;
   const qint64 now = clock_.nsecsElapsed();
   if (last_frame_ns_ > 0 && drag_joint_ >= 0) {
-    const double dt = (now - last_frame_ns_) * 1e-6;
+    const double dt = static_cast<double>(now - last_frame_ns_) * 1e-6;
     frame_dt_ema_ms_ = frame_dt_ema_ms_ > 0 ? 0.8 * frame_dt_ema_ms_ + 0.2 * dt : dt;
     stats_.fps = frame_dt_ema_ms_ > 0 ? 1000.0 / frame_dt_ema_ms_ : 0;
     Q_EMIT dragStats(doc_->last_pose_stats().solve_ms, stats_.fps);
