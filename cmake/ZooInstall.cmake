@@ -12,8 +12,8 @@ if(TARGET zooworld)
   # The editor has its shaders compiled in (resources/zooworld.qrc); the sources ship for reference.
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/shaders DESTINATION ${CMAKE_INSTALL_DATADIR}/zooworld)
 endif()
-install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/zooworld)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/zooworld)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/zooworld/examples
         PATTERN "*.swp" EXCLUDE)
 

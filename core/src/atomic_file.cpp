@@ -38,8 +38,14 @@ void step(FileStep s, const std::string& path) {
 void remove_quietly(const std::string& tmp) { ::unlink(tmp.c_str()); }
 
 /// Renames, through the fault-injection hook.
+/// Renames `from` onto `to`; a failing step hook (fault injection) counts as a failed rename: `from` is removed.
 int rename_file(const std::string& from, const std::string& to) {
-  step(FileStep::Rename, to);
+  try {
+    step(FileStep::Rename, to);
+  } catch (...) {
+    ::unlink(from.c_str());
+    throw;
+  }
   return ::rename(from.c_str(), to.c_str());
 }
 

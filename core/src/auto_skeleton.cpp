@@ -63,7 +63,25 @@ class JointBuilder {
   JointBuilder(const SkeletonTree& t, const MeshRayCaster& caster) : t_(t), caster_(caster) {}
   // Adds a joint at arc length s of `path` under `parent` (a name, "" for the root).
   void add(const std::string& name, const std::string& parent, const std::vector<int>& path, double s) {
-    const PathPoint pp = point_at(t_, path, s);
+    add_at(name, parent, path, point_at(t_, path, s));
+  }
+  // Adds the joint at the end of a limb (a foot, a hand). Mean curvature flow pulls a branch's tip back from
+  // the surface by about the limb's radius, so the tip is carried on along the branch's last direction to
+  // where the ray leaves the volume, less half the local radius: the joint sits in the sole, not the ankle.
+  void add_end(const std::string& name, const std::string& parent, const std::vector<int>& path) {
+    PathPoint pp = point_at(t_, path, 1e300);
+    const double r = t_.radius[static_cast<size_t>(path.back())];
+    if (path.size() >= 2 && pp.tangent.squaredNorm() > 0) {
+      const Vec3 dir = pp.tangent.normalized();
+      for (const RayHit& h : caster_.all_hits(pp.p, dir))
+        if (h.t > 0 && !h.entry) {
+          pp.p += std::max(0.0, h.t - 0.5 * r) * dir;
+          break;
+        }
+    }
+    add_at(name, parent, path, pp);
+  }
+  void add_at(const std::string& name, const std::string& parent, const std::vector<int>& path, const PathPoint& pp) {
     // Bounded moves: a point of a thin part (a tail) must not jump into the body beside it.
     int nearest = path[0];
     for (int v : path)
@@ -209,7 +227,11 @@ std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan,
     std::string p = hind ? "pelvis" : "chest";
     for (int j = 0; j < 4; ++j) {
       const std::string name = std::string(names[j]) + side;
-      jb.add(name, p, leg.path.nodes, at[j]);
+      if (j == 3) {
+        jb.add_end(name, p, leg.path.nodes);
+      } else {
+        jb.add(name, p, leg.path.nodes, at[j]);
+      }
       p = name;
     }
   }

@@ -104,12 +104,7 @@ ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up,
     case ExportFormat::Gltf: {
       GltfOptions go;
       go.times_from_zero = first < 0;  // glTF has no negative key times
-      write_gltf(o.path, scene, go, wp);
-      rep.files.push_back(o.path);
-      if (o.format == ExportFormat::Gltf) {
-        const std::filesystem::path p(o.path);
-        rep.files.push_back((p.parent_path() / (p.stem().string() + ".bin")).string());
-      }
+      rep.files = write_gltf(o.path, scene, go, wp);
       break;
     }
     case ExportFormat::Fbx:

@@ -601,9 +601,10 @@ std::string glb_bytes(const ExportScene& scene, const GltfOptions& options, cons
   return serialise(m, true, false);
 }
 
-void write_gltf(const std::string& path, const ExportScene& scene, const GltfOptions& options,
-                const ProgressCallback& progress) {
+std::vector<std::string> write_gltf(const std::string& path, const ExportScene& scene, const GltfOptions& options,
+                                    const ProgressCallback& progress) {
   const std::filesystem::path p(path);
+  std::vector<std::string> files{path};
   const std::string ext = ascii_lower(p.extension().string());
   if (ext == ".glb") {
     const std::string bytes = glb_bytes(scene, options, progress);
@@ -624,14 +625,17 @@ void write_gltf(const std::string& path, const ExportScene& scene, const GltfOpt
     write_file_with_sidecar(path, pair.json, bin_path,
                             std::string_view(reinterpret_cast<const char*>(pair.bin.data()), pair.bin.size()),
                             p.stem().string() + ".", ".bin");
+    files.push_back(bin_path);
   } else {
     throw InvalidInput(path + ": glTF export writes .glb or .gltf, not '" + p.extension().string() + "'");
   }
   if (progress) progress(1.0, "done");  // the files are in place: a late "cancel" changes nothing
+  return files;
 }
 
-void write_gltf(const std::string& path, const ExportScene& scene, const ProgressCallback& progress) {
-  write_gltf(path, scene, GltfOptions{}, progress);
+std::vector<std::string> write_gltf(const std::string& path, const ExportScene& scene,
+                                    const ProgressCallback& progress) {
+  return write_gltf(path, scene, GltfOptions{}, progress);
 }
 
 }  // namespace zoo

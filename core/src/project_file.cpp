@@ -6,6 +6,7 @@
 #include "json_reader.h"
 #include "project_files.h"
 #include "project_json.h"
+#include "text_file_util.h"
 #include "weights_sidecar.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
@@ -66,7 +67,7 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
 }  // namespace
 
 Project load_project(const std::string& path, const ProjectLoadOptions& options, ProjectLoadReport* report) {
-  const std::string text = read_file_bytes(path, "project");
+  const std::string text = detail::read_text_file(path, "project");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(path, 0, "empty file, not a ZooWorld project");
   const nlohmann::json root = detail::parse_json_file_text(path, text);
   detail::ProjectJson pj = detail::project_from_json(root, path, options);

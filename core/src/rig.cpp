@@ -48,7 +48,8 @@ struct Rig::Impl {
   bool surface_stale = false;
   void skin() {
     skinner.apply(transforms, posed_surface, &posed_normals);
-    const bool pins = hold_pinned_bones(transforms, weights, surface.V, posed_surface, options.dominant_weight) > 0;
+    const bool pins = options.pin_fixed_bones &&
+                      hold_pinned_bones(transforms, weights, surface.V, posed_surface, options.dominant_weight) > 0;
     if (options.refine_iterations > 0) {
       if (!refiner) {
         SurfaceRefineOptions ro;
@@ -189,6 +190,8 @@ void Rig::set_refine_iterations(int iterations) {
 
 const std::vector<char>& Rig::pinned_bones() const { return impl_->pinned; }
 
+void Rig::set_pin_fixed_bones(bool on) { impl_->options.pin_fixed_bones = on; }
+
 void Rig::Impl::update_pins(const Points& targets, Points& full_targets) {
   const Points& rest = pseudo.mesh.V;
   const double tol = 1e-7 * std::max(bounding_box_diagonal(rest), 1e-300);
@@ -203,7 +206,7 @@ void Rig::Impl::update_pins(const Points& targets, Points& full_targets) {
   for (int b = 0; b < nb; ++b) {
     const Bone& bone = skeleton.bone(b);
     const bool leaf = skeleton.children(bone.child_joint).empty();
-    pin[b] = fixed_joint[bone.child_joint] && (leaf || fixed_joint[bone.parent_joint]);
+    pin[b] = options.pin_fixed_bones && fixed_joint[bone.child_joint] && (leaf || fixed_joint[bone.parent_joint]);
   }
   if (pin != pinned || constrained.empty()) {
     std::vector<int> c = handles;
@@ -346,7 +349,8 @@ int Rig::bone_parent(int bone) const { return impl_->bone_parent.at(static_cast<
 Points Rig::skin(const std::vector<Eigen::Isometry3d>& bone_transforms) const {
   Points out;
   impl_->skinner.apply(bone_transforms, out, nullptr);
-  hold_pinned_bones(bone_transforms, impl_->weights, impl_->surface.V, out, impl_->options.dominant_weight);
+  if (impl_->options.pin_fixed_bones)
+    hold_pinned_bones(bone_transforms, impl_->weights, impl_->surface.V, out, impl_->options.dominant_weight);
   return out;
 }
 

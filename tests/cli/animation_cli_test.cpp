@@ -111,7 +111,7 @@ TEST(ExportCli, BadInputIsAMessageAndNoFile) {
   CowProject c;
   auto r = run_cli("export " + c.project + " -o " + c.dir.file("x.stl"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find(".glb, .gltf, .fbx, .obj or .ply"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(".glb, .gltf, .fbx, .obj, .ply or .pc2"), std::string::npos) << r.err;
   r = run_cli("export " + c.project + " --frames 5 -o " + c.dir.file("x.glb"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;

@@ -91,7 +91,8 @@ TEST(ExportProject, WritesEveryFormatWithTheClipsFrames) {
   EXPECT_EQ(glb_key_count(out + "/walk.glb"), 13);
   EXPECT_EQ(glb_json(test::read_file(out + "/walk.glb"))["meshes"][0]["name"], "tube");  // the project's name
   EXPECT_EQ(test::read_file(out + "/walk.fbx").substr(0, 18), "Kaydara FBX Binary");
-  EXPECT_EQ(listing(out).size(), 1u + 2u + 1u + 13u + 13u);  // nothing else (no temporaries)
+  // .glb, .gltf + .bin, .fbx, 13 OBJ, 13 PLY, .pc2 + its rest .obj: nothing else (no temporaries)
+  EXPECT_EQ(listing(out).size(), 1u + 2u + 1u + 13u + 13u + 2u);
 }
 
 TEST(ExportProject, IsTheBakeOfTheProjectsRig) {

@@ -77,6 +77,7 @@ double foot_drift(Rig& rig, int refine) {
 TEST(Pins, AFixedFootKeepsItsSurfaceWithAndWithoutRefinement) {
   ZOO_REQUIRE_ZOO_MESH("bear");
   Rig rig = Rig::assemble(bear_rig().surface(), bear_rig().skeleton(), bear_rig().pseudo_mesh(), bear_rig().weights());
+  rig.set_pin_fixed_bones(true);
   EXPECT_LE(foot_drift(rig, 0), 1e-3);
   EXPECT_LE(foot_drift(rig, 10), 1e-3);
   // The pose really moved the body.

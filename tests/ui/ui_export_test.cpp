@@ -378,7 +378,7 @@ TEST(ExportDialogTest, DefaultsFormatExtensionAndBrowse) {
   EXPECT_EQ(d.path(), "/tmp/zoo/walk.ply");
   d.set_path("/tmp/zoo/run.v2");
   EXPECT_EQ(d.options().path, "/tmp/zoo/run.v2.ply");
-  EXPECT_EQ(d.findChild<QComboBox*>("formatCombo")->count(), 5);
+  EXPECT_EQ(d.findChild<QComboBox*>("formatCombo")->count(), 6);
   EXPECT_EQ(ExportDialog::filter_of(ExportFormat::Glb), "glTF binary (*.glb)");
 
   // Browse…: the file dialog gets the current path; the answer gets the format's extension; its folder is

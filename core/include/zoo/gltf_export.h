@@ -25,6 +25,7 @@
 // metres_per_unit. Buffer views are 4-byte aligned, vertex attributes each in their own tightly packed view with
 // the ARRAY_BUFFER target, indices in an ELEMENT_ARRAY_BUFFER view, no byteStride anywhere.
 #include <string>
+#include <vector>
 
 #include "zoo/export_scene.h"
 #include "zoo/progress.h"
@@ -57,10 +58,12 @@ struct GltfOptions {
 ///                      from the mesh (vertex_normals).
 /// @param[in] options   see GltfOptions
 /// @param[in] progress  optional; reports stages, returning false cancels (throws zoo::Cancelled)
+/// @return the files written: `path`, and for .gltf the .bin beside it (named from its content)
 /// Throws InvalidInput naming the fault (also for another extension), IoError if a file cannot be written, Cancelled.
-void write_gltf(const std::string& path, const ExportScene& scene, const GltfOptions& options = {},
-                const ProgressCallback& progress = {});
-void write_gltf(const std::string& path, const ExportScene& scene, const ProgressCallback& progress);
+std::vector<std::string> write_gltf(const std::string& path, const ExportScene& scene,
+                                    const GltfOptions& options = {}, const ProgressCallback& progress = {});
+std::vector<std::string> write_gltf(const std::string& path, const ExportScene& scene,
+                                    const ProgressCallback& progress);
 
 /// The bytes write_gltf writes to a .glb (deterministic: the same scene gives the same bytes).
 std::string glb_bytes(const ExportScene& scene, const GltfOptions& options = {}, const ProgressCallback& progress = {});

@@ -46,6 +46,9 @@ struct RigOptions {
   int refine_iterations = 0;
   /// A vertex is dominated by a bone whose weight is at least this: refinement holds it, a pin keeps it.
   double dominant_weight = 0.95;
+  /// Pins (above): a bone whose end joints are fixed at rest is held exactly, with the surface it dominates.
+  /// Off by default until it keeps the neighbouring bones' lengths as well as the plain solve does.
+  bool pin_fixed_bones = false;
 };
 
 /// Timings of one pose() call, in milliseconds.
@@ -92,6 +95,8 @@ class Rig {
   /// Surface refinement iterations per pose (0: off). The refiner (a whole-surface factorisation) is built on
   /// first use. Throws InvalidInput on a negative count.
   void set_refine_iterations(int iterations);
+  /// Turns pins (RigOptions::pin_fixed_bones) on or off; the next pose uses the new setting.
+  void set_pin_fixed_bones(bool on);
   /// Bones pinned by the last pose (see above), by bone index.
   const std::vector<char>& pinned_bones() const;
 
