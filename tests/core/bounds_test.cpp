@@ -14,20 +14,7 @@ namespace {
 
 using zoo::test::TempDir;
 using zoo::test::write_file;
-
-template <class E, class Fn>
-std::string message_of(Fn&& fn) {
-  try {
-    fn();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "the wrong exception: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "did not throw";
-  return {};
-}
+using zoo::test::message_of;
 
 TEST(FrameLimits, RangesAreCheckedWithoutOverflow) {
   EXPECT_NO_THROW(zoo::check_frame_range(0, 23, "x"));

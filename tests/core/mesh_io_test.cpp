@@ -23,21 +23,7 @@ namespace {
 using test::read_file;
 using test::TempDir;
 using test::write_file;
-
-// Expects `fn` to throw E; returns its message (empty if it did not throw).
-template <class E, class Fn>
-std::string message_of(Fn&& fn) {
-  try {
-    fn();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw the wrong exception type: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "did not throw";
-  return {};
-}
+using test::message_of;
 
 // Line of the ParseError thrown by reading `path` (-1 if none).
 int parse_error_line(const std::string& path) {

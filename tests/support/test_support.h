@@ -78,4 +78,19 @@ inline RunResult run_command(const std::string& cmdline) {
 /// Runs zooworld-cli with the given argument string.
 inline RunResult run_cli(const std::string& args) { return run_command(std::string(ZOO_CLI_PATH) + " " + args); }
 
+// Expects `fn` to throw E; returns its message (empty, and a test failure, if it did not throw E).
+template <class E, class Fn>
+std::string message_of(Fn&& fn) {
+  try {
+    fn();
+  } catch (const E& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "threw the wrong exception type: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "did not throw";
+  return {};
+}
+
 }  // namespace zoo::test
