@@ -20,6 +20,7 @@
 #include "zoo/ui/app_icon.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
+#include "zoo/ui/prompts.h"
 #include "zoo/ui/rig_pose_engine.h"
 #include "zoo/project.h"
 #include "zoo/ui/viewport.h"
@@ -30,6 +31,16 @@ int fail(const QString& msg) {
   std::fprintf(stderr, "zooworld: error: %s\n", qPrintable(msg));
   return 1;
 }
+
+// A screenshot asks nobody: errors go to stderr, every question gets the answer that changes nothing.
+struct StderrPrompts final : zoo::ui::Prompts {
+  void error(const QString&, const QString& text) override { fail(text); }
+  zoo::ui::UnsavedAnswer unsaved_changes(const QString&) override { return zoo::ui::UnsavedAnswer::Discard; }
+  QString save_project_path(const QString&) override { return {}; }
+  QString export_skeleton_path(const QString&) override { return {}; }
+  bool recover(const QString&) override { return false; }
+  bool export_options(zoo::ui::ExportDialog&) override { return false; }
+};
 
 // Joint index by name, or an error naming it.
 int joint_by_name(const zoo::ui::Document& doc, const QString& name) {
@@ -56,7 +67,7 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
   zoo::ui::Document* doc_ptr = nullptr;
   if (args.isSet("window")) {
     window = std::make_unique<zoo::ui::MainWindow>();
-    window->set_error_handler([](const QString&, const QString& text) { fail(text); });
+    window->set_prompts(std::make_unique<StderrPrompts>());
     doc_ptr = window->document();
   } else {
     own_doc = std::make_unique<zoo::ui::Document>();

@@ -44,10 +44,11 @@ add_test(NAME ui_viewport_test
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_viewport_test>)
 set_tests_properties(ui_viewport_test PROPERTIES LABELS ui TIMEOUT 300)
 
-# Benchmark of the live upload's CPU part (not a test): build-*/tests/ui/zoo_ui_bench
+# Benchmarks of the editor's live paths (not tests): build-*/tests/ui/zoo_ui_bench
 if(ZOO_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(zoo_ui_bench bench_ui.cpp)
   target_link_libraries(zoo_ui_bench PRIVATE zoo::ui benchmark::benchmark)
-  target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes")
+  target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes"
+                                                  ZOO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -1,9 +1,19 @@
-// zoo_ui_bench: the CPU part of the viewport's live surface upload (Google Benchmark; not part of the test
-// run). Per drag frame the viewport converts the posed surface to floats and recomputes smooth normals
-// (SurfaceBuffers::update) before glBufferSubData. Run: build-*/tests/ui/zoo_ui_bench
+// zoo_ui_bench: what the editor's live paths cost (Google Benchmark; not part of the test run).
+//  - BM_Surface*: the CPU part of the viewport's live surface upload. Per drag frame the viewport converts
+//    the posed surface to floats and recomputes smooth normals (SurfaceBuffers::update) before glBufferSubData.
+//  - BM_BearWalk*: File ▸ Export… of examples/zoo/bear_walk.zoo: the GUI thread's part (Document::to_project)
+//    and the worker's (export_project_animation: rig from the cached weights, bake, write the .glb).
+// Run: build-*/tests/ui/zoo_ui_bench
 #include <benchmark/benchmark.h>
 
+#include <QCoreApplication>
+#include <QDir>
+#include <QTemporaryDir>
+
+#include "zoo/export_project.h"
 #include "zoo/mesh_io.h"
+#include "zoo/project.h"
+#include "zoo/ui/document.h"
 #include "zoo/primitives.h"
 #include "zoo/ui/surface_buffers.h"
 
@@ -52,6 +62,52 @@ void BM_SurfaceTopology_Sphere50k(benchmark::State& state) {
 }
 BENCHMARK(BM_SurfaceTopology_Sphere50k)->Unit(benchmark::kMillisecond);
 
+const char* bear_walk() { return ZOO_SOURCE_DIR "/examples/zoo/bear_walk.zoo"; }
+
+void BM_BearWalkToProject(benchmark::State& state) {
+  zoo::ui::Document doc;
+  try {
+    doc.open_project_file(QString::fromUtf8(bear_walk()));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());  // the zoo meshes are not in this checkout
+    return;
+  }
+  for (auto _ : state) {
+    zoo::Project p = doc.to_project();
+    benchmark::DoNotOptimize(p.skeleton);
+  }
+  state.counters["vertices"] = doc.mesh().vertex_count();
+}
+BENCHMARK(BM_BearWalkToProject)->Unit(benchmark::kMillisecond);
+
+void BM_BearWalkExportGlb(benchmark::State& state) {
+  zoo::Project project;
+  try {
+    project = zoo::load_project(bear_walk());
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  QTemporaryDir dir;
+  zoo::ExportOptions o;
+  o.format = zoo::ExportFormat::Glb;
+  o.path = QDir(dir.path()).filePath(QStringLiteral("bear_walk.glb")).toStdString();
+  zoo::ExportReport r;
+  for (auto _ : state) r = zoo::export_project_animation(project, bear_walk(), o);
+  state.counters["frames"] = r.frame_count;
+  state.counters["rig_ms"] = r.rig_ms;
+  state.counters["bake_ms"] = r.bake_ms;
+  state.counters["write_ms"] = r.write_ms;
+}
+BENCHMARK(BM_BearWalkExportGlb)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);  // the document is a QObject with an undo stack
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

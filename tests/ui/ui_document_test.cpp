@@ -567,6 +567,27 @@ TEST(SurfaceBuffers, PositionsAndOutwardUnitNormals) {
   for (float x : b.normals()) ASSERT_TRUE(std::isfinite(x));
 }
 
+// Recovered work is unsaved but has nothing to undo: no empty "Recovered work" step on the stack.
+TEST(Document, MarkModifiedLeavesNoUndoStep) {
+  Document d;
+  test::load_pillar(d);
+  QSignalSpy modified(&d, &Document::modifiedChanged);
+  d.mark_modified();
+  EXPECT_TRUE(d.is_modified());
+  EXPECT_EQ(d.undo_stack()->count(), 0);
+  EXPECT_FALSE(d.undo_stack()->canUndo());
+  ASSERT_EQ(modified.count(), 1);
+  EXPECT_TRUE(modified.at(0).at(0).toBool());
+  // An edit undone again returns to the recovered state: still unsaved.
+  d.set_selected_joint(2);
+  ASSERT_TRUE(d.add_handle(2));
+  d.undo_stack()->undo();
+  EXPECT_TRUE(d.is_modified());
+  // A new document is unmodified.
+  test::load_pillar(d);
+  EXPECT_FALSE(d.is_modified());
+}
+
 TEST(KeyBindings, ListTheOriginalsTable1Exactly) {
   std::vector<QString> original;
   for (const auto& k : key_bindings())

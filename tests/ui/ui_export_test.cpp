@@ -1,6 +1,6 @@
 // File ▸ Export… without a display (offscreen), on a small generated rig: the pillar (a 24 x 24 cylinder, 5-joint
 // skeleton) saved as a project with cached weights and a 12-frame clip, opened in the main window. The dialog is
-// driven programmatically (set_export_dialog_handler); the export runs on the ExportRunner's worker thread.
+// driven programmatically (Prompts::export_options, test::ScriptedPrompts); the export runs on the ExportRunner's worker thread.
 // Checked: a .glb and a .fbx are written and read back with Assimp with the rig's vertex count and one key per
 // frame, and the editor's .glb is byte for byte what `zooworld-cli export` writes for the saved project
 // (zoo::export_project_animation); Cancel (at a fixed point of the export) leaves no file and an existing file
@@ -91,7 +91,7 @@ struct Window : test::QuietWindow {
   /// Runs File ▸ Export… with the dialog set to `format` / `path` and waits for the export to end.
   /// Returns the signal that ended it: "finished", "failed" or "cancelled" ("" if none started).
   QString export_via_dialog(ExportFormat format, const std::string& path) {
-    w.set_export_dialog_handler([&](ExportDialog& d) {
+    test::scripted(w).on_export = ([&](ExportDialog& d) {
       d.set_format(format);
       d.set_path(QString::fromStdString(path));
       return true;
@@ -107,8 +107,7 @@ struct Window : test::QuietWindow {
     QObject::connect(&tick, &QTimer::timeout, [&] { ++ticks; });
     tick.start(1);
     while (fin.isEmpty() && fail.isEmpty() && canc.isEmpty() && t.elapsed() < 120000) QTest::qWait(5);
-    std::printf("[export] %s: %lld ms in the GUI (%d timer ticks while it ran)\n", path.c_str(),
-                static_cast<long long>(t.elapsed()), ticks);
+    EXPECT_GT(ticks, 0) << path << ": the GUI's event loop did not run during the export";
     EXPECT_FALSE(w.export_runner()->running());
     EXPECT_TRUE(w.action("actionExport")->isEnabled());  // again, once it ended
     return !fin.isEmpty() ? QStringLiteral("finished") : !fail.isEmpty() ? QStringLiteral("failed")
@@ -157,8 +156,6 @@ TEST(EditorExport, GlbAndFbxAreWrittenWithTheRigsVerticesAndEveryFrame) {
   const ExportReport& r = win.w.export_runner()->last_report();
   EXPECT_EQ(r.frame_count, 12);
   EXPECT_FALSE(r.weights_recomputed) << r.stale_reason << " (the live rig's weights should be reused)";
-  std::printf("[export] glb: rig %.1f ms, bake %.1f ms, scene %.1f ms, write %.1f ms\n", r.rig_ms, r.bake_ms, r.scene_ms,
-              r.write_ms);
   const QString status = win.w.statusBar()->currentMessage();
   EXPECT_TRUE(status.contains("12 frames")) << status.toStdString();
   EXPECT_TRUE(status.contains("walk.glb")) << status.toStdString();
@@ -181,11 +178,11 @@ TEST(EditorExport, GlbAndFbxAreWrittenWithTheRigsVerticesAndEveryFrame) {
   EXPECT_TRUE(zoo::test::read_file(o.path) == zoo::test::read_file(out + "/walk.glb")) << "editor and core exports differ";
 }
 
-// The bear walk example (13.8k vertices, 24 frames): what the editor does on the GUI thread vs. the worker.
-// Printed, not asserted: the GUI part (Document::to_project with the live rig's weights + starting the thread),
-// the worker's rig rebuild from the cached weights (read mesh, pseudo mesh, assemble, restore the pose), the
-// alternative of assembling a copy of the live rig's parts, bake and write.
-TEST(EditorExport, BearWalkExampleTimings) {
+// The bear walk example (13.8k vertices, 24 frames) exported from the editor: every frame, the live rig's
+// cached weights reused (what each stage costs is measured by zoo_ui_bench, BM_BearWalk*). Then the progress
+// dialog's Cancel stops the next export: the worker is held at its first progress report until the click
+// (set_hold_at_for_testing), so the Cancel always comes while it runs; cancelled, the earlier file untouched.
+TEST(EditorExport, BearWalkExampleExportsAndCancelStopsIt) {
   ZOO_REQUIRE_ZOO_MESH("bear");
   zoo::test::TempDir dir;
   Window win;
@@ -194,36 +191,22 @@ TEST(EditorExport, BearWalkExampleTimings) {
   ExportOptions o;
   o.format = ExportFormat::Glb;
   o.path = dir.file("bear_walk.glb");
-  QElapsedTimer t;
-  t.start();
   ASSERT_TRUE(win.w.start_export(o)) << win.errors.join("\n").toStdString();
-  const double gui_ms = t.nsecsElapsed() / 1e6;
   ASSERT_TRUE(fin.wait(120000)) << win.errors.join("\n").toStdString();
   const ExportReport& r = win.w.export_runner()->last_report();
   EXPECT_EQ(r.frame_count, 24);
   EXPECT_FALSE(r.weights_recomputed) << r.stale_reason;
   EXPECT_EQ(read_back(o.path).second, 24);
-  // The alternative: a copy of the live rig (its parts, assembled) instead of rig_from_project in the worker.
-  const auto* engine = dynamic_cast<const RigPoseEngine*>(&win.w.document()->pose_engine());
-  ASSERT_TRUE(engine && engine->rig());
-  const Rig& live = *engine->rig();
-  t.restart();
-  Rig copy = Rig::assemble(live.surface(), live.skeleton(), live.pseudo_mesh(), live.weights(), live.options());
-  copy.set_handles(live.handles());
-  const double copy_ms = t.nsecsElapsed() / 1e6;
-  std::printf("[export] bear_walk (%d vertices, %d frames): GUI thread %.1f ms (to_project + start); worker: rig from "
-              "cached weights %.1f ms, bake %.1f ms, scene %.1f ms, write %.1f ms; copying the live rig instead: %.1f ms\n",
-              r.vertex_count, r.frame_count, gui_ms, r.rig_ms, r.bake_ms, r.scene_ms, r.write_ms, copy_ms);
 
-  // The progress dialog's Cancel stops the export (pressed right after the start, long before the worker has
-  // rebuilt the rig and baked 24 frames of the bear): cancelled, and the earlier file is untouched.
   const std::string before = zoo::test::read_file(o.path);
   QSignalSpy canc(win.w.export_runner(), &ExportRunner::cancelled);
+  win.w.export_runner()->set_hold_at_for_testing(0.0);
   ASSERT_TRUE(win.w.start_export(o));
   auto* progress = win.w.findChild<QProgressDialog*>("exportProgress");
   ASSERT_NE(progress, nullptr);
   auto* cancel_button = progress->findChild<QPushButton*>();
   ASSERT_NE(cancel_button, nullptr);
+  EXPECT_TRUE(win.w.export_runner()->running());
   cancel_button->click();  // what pressing Cancel does (QProgressDialog::cancel() alone does not tell the runner)
   QElapsedTimer wait;
   wait.start();
@@ -272,7 +255,7 @@ TEST(EditorExport, FrameRangeAndFpsFromTheDialogAndASequence) {
   PillarProject pp;
   Window win;
   win.open(pp.project);
-  win.w.set_export_dialog_handler([&](ExportDialog& d) {
+  test::scripted(win.w).on_export = ([&](ExportDialog& d) {
     EXPECT_EQ(d.findChild<QSpinBox*>("firstFrame")->value(), 0);  // the clip's range and rate by default
     EXPECT_EQ(d.findChild<QSpinBox*>("lastFrame")->value(), 11);
     EXPECT_DOUBLE_EQ(d.findChild<QDoubleSpinBox*>("fpsSpin")->value(), 24.0);
@@ -340,7 +323,7 @@ TEST(EditorExport, NoAnimationOrNoSkeletonSaysSo) {
   Window win;
   win.open(pp.project);
   bool asked = false;
-  win.w.set_export_dialog_handler([&](ExportDialog&) { return asked = true; });
+  test::scripted(win.w).on_export = ([&](ExportDialog&) { return asked = true; });
   EXPECT_FALSE(win.w.export_animation_dialog());
   EXPECT_FALSE(asked);  // no dialog: there is nothing to export
   ASSERT_EQ(win.errors.size(), 1);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <functional>
+#include <map>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QLabel>
@@ -17,6 +19,7 @@
 #include <QUndoStack>
 
 #include "ui_test_support.h"
+#include "zoo/project.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/key_bindings.h"
@@ -28,13 +31,13 @@ namespace {
 struct Recorder {
   QStringList titles, texts;
   void install(MainWindow& w) {
-    w.set_error_handler([this](const QString& t, const QString& m) {
+    test::scripted(w).on_error = ([this](const QString& t, const QString& m) {
       titles << t;
       texts << m;
     });
-    w.set_unsaved_changes_handler([this](const QString&) {
+    test::scripted(w).on_unsaved = ([this](const QString&) {
       ++asked;
-      return QMessageBox::Discard;
+      return UnsavedAnswer::Discard;
     });
   }
   int asked = 0;
@@ -146,10 +149,10 @@ TEST(MainWindow, ClosingWithUnsavedChangesAsks) {
   MainWindow w;
   test::load_pillar(*w.document());
   int asked = 0;
-  w.set_unsaved_changes_handler([&](const QString& text) {
+  test::scripted(w).on_unsaved = ([&](const QString& text) {
     ++asked;
     EXPECT_TRUE(text.contains("unsaved"));
-    return QMessageBox::Cancel;
+    return UnsavedAnswer::Cancel;
   });
   QCloseEvent clean;
   QApplication::sendEvent(&w, &clean);
@@ -160,9 +163,9 @@ TEST(MainWindow, ClosingWithUnsavedChangesAsks) {
   QApplication::sendEvent(&w, &dirty);
   EXPECT_FALSE(dirty.isAccepted());
   EXPECT_EQ(asked, 1);
-  w.set_unsaved_changes_handler([&](const QString&) {
+  test::scripted(w).on_unsaved = ([&](const QString&) {
     ++asked;
-    return QMessageBox::Discard;
+    return UnsavedAnswer::Discard;
   });
   QCloseEvent discard;
   QApplication::sendEvent(&w, &discard);
@@ -175,13 +178,49 @@ TEST(MainWindow, OpeningAnotherMeshOverUnsavedChangesAsksAndCancelKeepsTheDocume
   MainWindow w;
   test::load_pillar(*w.document());
   w.document()->add_handle(1);
-  w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Cancel; });
+  test::scripted(w).on_unsaved = ([](const QString&) { return UnsavedAnswer::Cancel; });
   EXPECT_FALSE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("pig"))));
   EXPECT_TRUE(w.document()->is_handle(1));
-  w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+  test::scripted(w).on_unsaved = ([](const QString&) { return UnsavedAnswer::Discard; });
   EXPECT_TRUE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("pig"))));
   EXPECT_EQ(w.document()->mesh().vertex_count(), 468);
   EXPECT_FALSE(w.document()->has_skeleton());
+}
+
+// The unsaved-changes question comes only once the new file was read and checked (a broken file is an error
+// and no question), says what changed, and its Save saves before the new file replaces the document.
+TEST(MainWindow, TheUnsavedChangesQuestionComesAfterTheNewFileIsCheckedSaysWhatChangedAndCanSave) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  ZOO_REQUIRE_ZOO_MESH("pig");
+  zoo::test::TempDir dir;
+  MainWindow w;
+  test::ScriptedPrompts& p = test::scripted(w);
+  ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+  const std::string skel = dir.file("cow_skeleton.txt");
+  zoo::test::write_file(skel, "0 hips 0 0.2 0\n1 head 0.3 0.3 0 hips\n");
+  ASSERT_TRUE(w.import_skeleton(QString::fromStdString(skel)));
+  w.document()->set_selected_joint(1);
+  ASSERT_TRUE(w.document()->add_handle(1));
+  const std::string broken = dir.file("broken.off");
+  zoo::test::write_file(broken, "OFF\n3 1 0\n0 0 0\n");
+  EXPECT_FALSE(w.open_file(QString::fromStdString(broken)));
+  EXPECT_TRUE(p.unsaved_texts.isEmpty()) << "asked before the file was checked";
+  ASSERT_EQ(p.error_texts.size(), 1);
+  EXPECT_TRUE(p.error_texts[0].contains("broken.off")) << p.error_texts[0].toStdString();
+  EXPECT_TRUE(w.document()->is_handle(1));
+
+  const std::string saved = dir.file("cow.zoo");
+  p.on_unsaved = [](const QString&) { return UnsavedAnswer::Save; };
+  p.on_save_path = [&](const QString&) { return QString::fromStdString(saved); };
+  EXPECT_TRUE(w.open_file(QString::fromStdString(zoo::test::zoo_mesh("pig"))));
+  ASSERT_EQ(p.unsaved_texts.size(), 1);
+  EXPECT_TRUE(p.unsaved_texts[0].contains("pose")) << p.unsaved_texts[0].toStdString();
+  EXPECT_TRUE(p.unsaved_texts[0].contains("skeleton")) << p.unsaved_texts[0].toStdString();
+  EXPECT_FALSE(p.unsaved_texts[0].contains("keys")) << p.unsaved_texts[0].toStdString();
+  EXPECT_EQ(w.document()->mesh().vertex_count(), 468);  // the pig
+  const Project back = load_project(saved);
+  EXPECT_EQ(back.skeleton.joint_count(), 2);
+  EXPECT_EQ(back.handles.size(), 1u);
 }
 
 TEST(MainWindow, RecentFilesAndSettingsPersist) {
@@ -247,6 +286,30 @@ TEST(MainWindow, TheShortcutsDialogListsEveryKey) {
   QStringList inputs;
   for (int r = 0; r < table->rowCount(); ++r) inputs << table->item(r, 0)->text();
   for (const char* k : {"B", "C", "M", "R", "T", "X / Y / Z", "F", "Ctrl+Z"}) EXPECT_TRUE(inputs.contains(k)) << k;
+}
+
+// The menus come from the key table: every action with a menu path is in that menu, none twice, and each
+// menu entry's text is unique (View once listed "Pseudo Mesh" twice: the toggle and the panel).
+TEST(MainWindow, TheMenusAreTheKeyTablesAndListEachEntryOnce) {
+  MainWindow w;
+  std::map<QString, QMenu*> menus;
+  std::function<void(QMenu*, const QString&)> walk = [&](QMenu* m, const QString& path) {
+    menus[path] = m;
+    QStringList texts;
+    for (QAction* a : m->actions()) {
+      if (a->isSeparator()) continue;
+      const QString t = a->text().remove(QLatin1Char('&'));
+      EXPECT_FALSE(texts.contains(t)) << path.toStdString() << ": " << t.toStdString();
+      texts << t;
+      if (a->menu()) walk(a->menu(), path + QLatin1Char('/') + a->menu()->title());
+    }
+  };
+  for (QAction* a : w.menuBar()->actions()) walk(a->menu(), a->menu()->title());
+  for (const ActionSpec& spec : action_table()) {
+    if (!spec.menu) continue;
+    ASSERT_TRUE(menus.count(QString::fromUtf8(spec.menu))) << spec.menu;
+    EXPECT_TRUE(menus[QString::fromUtf8(spec.menu)]->actions().contains(w.action(QLatin1String(spec.id)))) << spec.id;
+  }
 }
 
 TEST(MainWindow, StatusBarShowsModeAndAxis) {

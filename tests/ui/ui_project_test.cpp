@@ -15,6 +15,7 @@
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/viewport.h"
 
 namespace zoo::ui {
 namespace {
@@ -61,7 +62,7 @@ TEST(Project, SaveAsThenOpenGivesBackSkeletonHandlesAndPose) {
     posed_cow(win);
     ASSERT_TRUE(win.doc()->is_modified());
     QString suggested;
-    win.w.set_save_path_handler([&](const QString& s) {
+    test::scripted(win.w).on_save_path = ([&](const QString& s) {
       suggested = s;
       return QString::fromStdString(dir.file("cow"));  // no extension: .zoo is added
     });
@@ -76,7 +77,7 @@ TEST(Project, SaveAsThenOpenGivesBackSkeletonHandlesAndPose) {
     posed = win.doc()->posed_vertices();
     targets = win.doc()->handle_targets();
     // Save again (Ctrl+S): same file, no question asked.
-    win.w.set_save_path_handler([](const QString&) -> QString {
+    test::scripted(win.w).on_save_path = ([](const QString&) -> QString {
       ADD_FAILURE() << "Save asked for a path although the project has one";
       return {};
     });
@@ -161,7 +162,7 @@ TEST(Project, AutosaveWritesARecoveryFileThatTheNextStartOffers) {
     Window next;
     next.w.set_recovery_file(recovery);
     QString asked;
-    next.w.set_recovery_handler([&](const QString& text) {
+    test::scripted(next.w).on_recover = ([&](const QString& text) {
       asked = text;
       return true;
     });
@@ -177,11 +178,47 @@ TEST(Project, AutosaveWritesARecoveryFileThatTheNextStartOffers) {
   }
   Window third;
   third.w.set_recovery_file(recovery);
-  third.w.set_recovery_handler([](const QString&) -> bool {
+  test::scripted(third.w).on_recover = ([](const QString&) -> bool {
     ADD_FAILURE() << "asked although nothing is to be recovered";
     return false;
   });
   EXPECT_FALSE(third.w.offer_recovery());
+}
+
+// The camera is editor state that a user expects back: saved in the project's "editor" object, restored
+// when the project is opened; moving it never marks the document modified. A malformed saved camera is
+// ignored (the scene is framed as for any project).
+TEST(Project, TheCameraIsSavedWithTheProjectAndRestoredWhenOpened) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  zoo::test::TempDir dir;
+  const QString path = QString::fromStdString(dir.file("cow.zoo"));
+  const Vec3 target(0.1, 0.2, -0.3);
+  {
+    Window win;
+    ASSERT_TRUE(win.w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
+    ASSERT_TRUE(win.w.import_skeleton(kCowSkeleton));
+    ASSERT_TRUE(win.w.save_to(path));
+    ASSERT_TRUE(win.w.viewport()->camera().set_view(target, 2.5, 60.0, -20.0));
+    EXPECT_FALSE(win.doc()->is_modified());  // a camera move is no edit
+    ASSERT_TRUE(win.w.save_to(path));
+  }
+  Window next;
+  ASSERT_TRUE(next.w.open_project(path)) << next.errors.join("\n").toStdString();
+  const OrbitCamera& c = next.w.viewport()->camera();
+  EXPECT_NEAR((c.target() - target).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.distance(), 2.5);
+  EXPECT_DOUBLE_EQ(c.yaw_degrees(), 60.0);
+  EXPECT_DOUBLE_EQ(c.pitch_degrees(), -20.0);
+
+  // A camera with a negative distance (hand-edited file) is ignored: the default framing, no error.
+  Project p = load_project(path.toStdString());
+  p.extra["editor"]["camera"]["distance"] = -1.0;
+  save_project(path.toStdString(), p);
+  Window third;
+  ASSERT_TRUE(third.w.open_project(path)) << third.errors.join("\n").toStdString();
+  EXPECT_GT(third.w.viewport()->camera().distance(), 0.0);
+  EXPECT_NE(third.w.viewport()->camera().yaw_degrees(), 60.0);
+  EXPECT_TRUE(third.errors.isEmpty());
 }
 
 }  // namespace

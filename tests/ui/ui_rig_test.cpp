@@ -20,6 +20,7 @@
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/scene_queries.h"
 
 namespace zoo::ui {
 namespace {
@@ -201,8 +202,8 @@ TEST(MainWindowRig, ImportingASkeletonBuildsTheRigInTheBackgroundAndSwapsItIn) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   MainWindow w;
   QStringList errors;
-  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
-  w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+  test::scripted(w).on_error = ([&](const QString&, const QString& m) { errors << m; });
+  test::scripted(w).on_unsaved = ([](const QString&) { return UnsavedAnswer::Discard; });
   ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("cow"))));
   QSignalSpy finished(w.rig_builder(), &RigBuilder::finished);
   ASSERT_TRUE(w.import_skeleton(kCowSkeleton)) << errors.join("\n").toStdString();
@@ -247,7 +248,7 @@ TEST(MainWindowRig, TheCancelButtonStopsABigBuildAndTheWindowStaysUsable) {
   ZOO_REQUIRE_ZOO_MESH("bear");
   MainWindow w;
   QStringList errors;
-  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
+  test::scripted(w).on_error = ([&](const QString&, const QString& m) { errors << m; });
   ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("bear"))));
   QSignalSpy cancelled(w.rig_builder(), &RigBuilder::cancelled);
   ASSERT_TRUE(w.import_skeleton(kBearSkeleton)) << errors.join("\n").toStdString();
@@ -280,7 +281,7 @@ namespace {
 TEST(SkeletonEditing, ExtrudeDeleteRenameAreUndoableAndRebuildTheRig) {
   MainWindow w;
   QStringList errors;
-  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
+  test::scripted(w).on_error = ([&](const QString&, const QString& m) { errors << m; });
   Document* doc = w.document();
   QSignalSpy built(w.rig_builder(), &RigBuilder::finished);
   test::load_pillar(*doc);
@@ -382,6 +383,54 @@ TEST(RigPoseEngine, DragFramesOnTheZooBear) {
               "(ARAP %.2f, fit %.2f, skin %.2f) over %d frames\n",
               doc.mesh().vertex_count(), doc.joint_count(), build_s, solve / frames, arap / frames, fit / frames,
               skin / frames, frames);
+}
+
+// The viewport's caches (SceneQueries) key on the document's rig generation, not on the rig's address: a
+// new rig built where the old one lived (here the same std::optional's storage, as an allocator may do
+// after a free) must not be served the old rig's heat-map weights or pseudo-mesh edges.
+TEST(SceneQueries, ANewRigAtTheOldRigsAddressIsNotServedTheOldCaches) {
+  Document doc;
+  test::load_pillar(doc);
+  std::optional<Rig> slot;
+  auto install = [&] {
+    slot.reset();
+    slot.emplace(Rig::build(doc.mesh(), doc.skeleton()));
+    doc.set_pose_engine(std::make_unique<RigPoseEngine>(std::shared_ptr<Rig>(&*slot, [](Rig*) {})));
+  };
+  auto weights_of = [](const Rig& rig, int bone) {
+    std::vector<float> w(static_cast<size_t>(rig.surface().vertex_count()), 0.f);
+    const SkinWeights& sw = rig.weights();
+    for (int v = 0; v < sw.vertex_count(); ++v)
+      for (int k = 0; k < sw.influences; ++k)
+        if (sw.bone(v, k) == bone) w[static_cast<size_t>(v)] += static_cast<float>(sw.weight(v, k));
+    return w;
+  };
+  install();
+  const Rig* first = &*slot;
+  SceneQueries q(&doc);
+  ASSERT_EQ(q.rig(), first);
+  const std::vector<float> before = q.bone_weights(1);
+  EXPECT_EQ(before, weights_of(*slot, 1));
+  ASSERT_FALSE(q.pseudo_edges().empty());
+
+  // The chest moves down by half a unit: other weights, the same joint count, a new rig at the same address.
+  std::vector<Joint> joints = doc.skeleton().joints();
+  joints[2].position.z() -= 0.5;
+  doc.set_skeleton(Skeleton(joints));
+  install();
+  ASSERT_EQ(&*slot, first);
+  ASSERT_EQ(q.rig(), first);
+  const std::vector<float> after = q.bone_weights(1);
+  EXPECT_EQ(after, weights_of(*slot, 1));
+  EXPECT_NE(after, before);
+  std::vector<std::pair<int, int>> edges;
+  const Triangles& F = slot->pseudo_mesh().mesh.F;
+  for (int f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) edges.emplace_back(std::minmax(F(f, c), F(f, (c + 1) % 3)));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  EXPECT_EQ(q.pseudo_edges(), edges);
+  doc.set_pose_engine(nullptr);  // the engine lets go of the rig before `slot` ends
 }
 
 }  // namespace

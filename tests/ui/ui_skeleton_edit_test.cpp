@@ -1,4 +1,4 @@
-// Skeleton edit mode and pseudo-mesh editing without a display (offscreen), issue 4 deliverables 5 and 6:
+// Skeleton edit mode and pseudo-mesh editing without a display (offscreen):
 // moving a rest joint as ONE undo step (and the rig rebuilt only after the drag, with the document's
 // pseudo-mesh settings), reparenting (cycles and a second root refused with a message, one undo step, the
 // joint tree's drop), exporting the skeleton, global / per-bone δ and pseudo-vertex offsets (undo / redo,
@@ -217,7 +217,7 @@ TEST(SkeletonEdit, ExportSkeletonWritesTheOriginalsTextFormatThatReadsBack) {
   win.doc()->move_joint(0, kArm, Vec3(0.25, 0.05, 2.2));
   ASSERT_NE(win.w.action("actionExportSkeleton"), nullptr);
   QString suggested;
-  win.w.set_export_skeleton_path_handler([&](const QString& s) {
+  test::scripted(win.w).on_export_skeleton_path = ([&](const QString& s) {
     suggested = s;
     return QString::fromStdString(dir.file("edited"));  // ".txt" is added
   });

@@ -1,6 +1,7 @@
 #pragma once
 // Scenes and helpers shared by the editor tests.
-#include <QMessageBox>
+#include <functional>
+#include <memory>
 #include <QString>
 #include <QStringList>
 #include <QUndoStack>
@@ -12,6 +13,7 @@
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/pose_engine.h"
+#include "zoo/ui/prompts.h"
 
 namespace zoo::ui::test {
 
@@ -81,17 +83,53 @@ class ShearEngine final : public PoseEngine {
   Points rest_, joints_;
 };
 
+/// Answers to every question a main window asks (prompts.h), set per test. The defaults never block:
+/// errors are collected (and passed to on_error if set), unsaved changes discarded, file names and recovery
+/// declined, the export dialog cancelled.
+struct ScriptedPrompts final : Prompts {
+  std::function<void(const QString& title, const QString& text)> on_error;
+  std::function<UnsavedAnswer(const QString& text)> on_unsaved = [](const QString&) { return UnsavedAnswer::Discard; };
+  std::function<QString(const QString& suggestion)> on_save_path = [](const QString&) { return QString(); };
+  std::function<QString(const QString& suggestion)> on_export_skeleton_path = [](const QString&) { return QString(); };
+  std::function<bool(const QString& text)> on_recover = [](const QString&) { return false; };
+  std::function<bool(ExportDialog& dialog)> on_export = [](ExportDialog&) { return false; };
+  QStringList error_titles, error_texts, unsaved_texts;
+
+  void error(const QString& title, const QString& text) override {
+    error_titles << title;
+    error_texts << text;
+    if (on_error) on_error(title, text);
+  }
+  UnsavedAnswer unsaved_changes(const QString& text) override {
+    unsaved_texts << text;
+    return on_unsaved(text);
+  }
+  QString save_project_path(const QString& suggestion) override { return on_save_path(suggestion); }
+  QString export_skeleton_path(const QString& suggestion) override { return on_export_skeleton_path(suggestion); }
+  bool recover(const QString& text) override { return on_recover(text); }
+  bool export_options(ExportDialog& dialog) override { return on_export(dialog); }
+};
+
+/// The window's ScriptedPrompts, installed on first use.
+inline ScriptedPrompts& scripted(MainWindow& w) {
+  if (auto* p = dynamic_cast<ScriptedPrompts*>(&w.prompts())) return *p;
+  auto p = std::make_unique<ScriptedPrompts>();
+  ScriptedPrompts& r = *p;
+  w.set_prompts(std::move(p));
+  return r;
+}
+
 /// A main window whose dialogs never block a test: error dialogs are collected (title, message) and
 /// unsaved changes are discarded. Tests derive their own window fixtures from it.
 struct QuietWindow {
   MainWindow w;
   QStringList titles, errors;
   QuietWindow() {
-    w.set_error_handler([this](const QString& t, const QString& m) {
+    scripted(w).on_error = ([this](const QString& t, const QString& m) {
       titles << t;
       errors << m;
     });
-    w.set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+    scripted(w).on_unsaved = ([](const QString&) { return UnsavedAnswer::Discard; });
   }
   Document* doc() { return w.document(); }
 };

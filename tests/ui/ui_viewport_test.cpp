@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
-#include <QElapsedTimer>
 #include <QImage>
 #include <QLabel>
 #include <QMouseEvent>
@@ -21,6 +20,7 @@
 #include "zoo/pseudo_mesh.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
+#include "zoo/ui/key_bindings.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_pose_engine.h"
@@ -61,8 +61,8 @@ class ViewportTest : public ::testing::Test {
  protected:
   void SetUp() override {
     window_ = std::make_unique<MainWindow>();
-    window_->set_error_handler([this](const QString&, const QString& m) { errors_ << m; });
-    window_->set_unsaved_changes_handler([](const QString&) { return QMessageBox::Discard; });
+    test::scripted(*window_).on_error = ([this](const QString&, const QString& m) { errors_ << m; });
+    test::scripted(*window_).on_unsaved = ([](const QString&) { return UnsavedAnswer::Discard; });
     window_->resize(1100, 760);
     QSignalSpy rig_ready(window_->rig_builder(), &RigBuilder::finished);
     test::load_pillar(*doc());
@@ -168,6 +168,28 @@ TEST_F(ViewportTest, TheOriginalsKeysToggleWhatTheyShould) {
   EXPECT_EQ(doc()->axis(), Axis::None);
 }
 
+// The key table's promise (key_bindings.h): every key it declares, pressed in the viewport, triggers its
+// action. What each action does is tested elsewhere (dialogs would block here): its handlers are cut off.
+TEST_F(ViewportTest, EveryKeyOfTheTableTriggersItsAction) {
+  doc()->set_selected_joint(3);
+  int keys = 0;
+  for (const ActionSpec& spec : action_table()) {
+    QAction* a = window_->action(QLatin1String(spec.id));
+    ASSERT_NE(a, nullptr) << spec.id;
+    EXPECT_EQ(a->shortcuts(), QList<QKeySequence>(spec.keys.begin(), spec.keys.end())) << spec.id;
+    QObject::disconnect(a, &QAction::triggered, nullptr, nullptr);
+    a->setEnabled(true);
+    for (const QKeySequence& k : spec.keys) {
+      QSignalSpy spy(a, &QAction::triggered);
+      QTest::keySequence(view(), k);
+      QApplication::processEvents();
+      EXPECT_EQ(spy.count(), 1) << spec.id << " " << k.toString().toStdString();
+      ++keys;
+    }
+  }
+  EXPECT_GE(keys, 30);
+}
+
 // Without a main window (no menu shortcuts) the viewport handles the keys itself.
 TEST(StandaloneViewport, HandlesTheKeysItself) {
   Document d;
@@ -265,7 +287,7 @@ TEST_F(ViewportTest, EscapeCancelsADragInProgress) {
   send_mouse(view(), QEvent::MouseMove, from + QPointF(50, 10), Qt::NoButton, Qt::LeftButton);
   EXPECT_TRUE(view()->dragging_point());
   EXPECT_FALSE(doc()->posed_joints().row(3).transpose().isApprox(rest));
-  view()->handle_key(Qt::Key_Escape);
+  key(Qt::Key_Escape);  // the Esc key, through the window's action
   send_mouse(view(), QEvent::MouseButtonRelease, from + QPointF(50, 10), Qt::LeftButton, Qt::NoButton);
   EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(rest));
   EXPECT_EQ(doc()->undo_stack()->count(), steps);
@@ -380,46 +402,36 @@ TEST_F(ViewportTest, HeatMapColoursTheSelectedBonesWeightsAndPShowsThePseudoMesh
   EXPECT_LT(coverage(render(), clay), 0.002);
 }
 
-TEST_F(ViewportTest, LiveUploadOfFiftyThousandVertices) {
-  // ~51k vertices, a deforming engine, 40 drag frames, each rendered synchronously. Reported, not asserted:
-  // Xvfb uses Mesa's software rasteriser, so the draw part says little about a real GPU. Each frame is
-  // rendered with grabFramebuffer(), which always calls paintGL(); repaint() does not promise that (on the
-  // CI machine it painted only 11 of 40 frames).
+// Every frame of a drag on a ~51k-vertex deforming surface re-uploads it (positions and normals), and what
+// is drawn follows. What a frame costs is measured by zoo_ui_bench (BM_SurfaceUpdate_*, the CPU part), not
+// here: Xvfb's software rasteriser says little about a real GPU. Each frame is rendered with
+// grabFramebuffer(), which always calls paintGL(); repaint() does not promise that.
+TEST_F(ViewportTest, EveryDragFrameOfFiftyThousandVerticesReuploadsTheSurface) {
   Mesh sphere = make_sphere(1.0, 160, 320);
   for (int v = 0; v < sphere.vertex_count(); ++v) sphere.V(v, 2) = 1.5 * (sphere.V(v, 2) + 1.0);
   doc()->reset_to_mesh(sphere, QString(), UpAxis::Z);
   doc()->set_skeleton(test::pillar_skeleton());
   doc()->set_pose_engine(std::make_unique<test::ShearEngine>());
-  window_->rig_builder()->cancel();  // the sphere's rig is not wanted here: no bone heat beside the timing
+  window_->rig_builder()->cancel();  // the sphere's rig is not wanted here
   doc()->add_handle(3);
   view()->frame_all(true);
-  render();
+  const QImage rest = render();
   const int frames = 40;
   const long long uploads = view()->frame_stats().surface_uploads;
-  double prepare = 0, upload = 0, draw = 0;
-  QElapsedTimer t;
-  t.start();
   const int k = doc()->begin_drag();
+  QImage last;
   for (int i = 1; i <= frames; ++i) {
-    doc()->drag_handle(k, 3, Vec3(0.01 * i, 0, 2.9));
-    (void)render();
-    prepare += view()->frame_stats().prepare_ms;
-    upload += view()->frame_stats().upload_ms;
-    draw += view()->frame_stats().draw_ms;
+    doc()->drag_handle(k, 3, Vec3(0.02 * i, 0, 2.9));
+    last = render();
+    ASSERT_TRUE(std::isfinite(view()->frame_stats().upload_ms));
+    EXPECT_GE(view()->frame_stats().upload_ms, view()->frame_stats().prepare_ms);
   }
-  view()->makeCurrent();
-  view()->context()->functions()->glFinish();
-  view()->doneCurrent();
-  const double wall = t.nsecsElapsed() * 1e-6 / frames;
   doc()->end_drag();
   EXPECT_EQ(view()->frame_stats().surface_uploads - uploads, frames);
-  std::printf("[ viewport ] %d vertices: normals+convert %.2f ms, upload total %.2f ms, paintGL CPU %.2f ms, "
-              "wall %.2f ms per frame (%s)\n",
-              sphere.vertex_count(), prepare / frames, upload / frames, draw / frames, wall,
-              qPrintable(view()->gl_info()));
+  EXPECT_NE(last, rest);  // the sheared surface is what is drawn
 }
 
-// ---- skeleton edit mode (issue 4, deliverables 5 and 6) ----------------------------------------------------
+// ---- skeleton edit mode ----------------------------------------------------
 
 TEST_F(ViewportTest, InEditModeADragMovesTheRestJointSnappedMidwayIntoTheVolume) {
   key(Qt::Key_Tab);
@@ -478,7 +490,7 @@ TEST_F(ViewportTest, InEditModeShiftOrAMissKeepsTheJointInTheViewPlane) {
   send_mouse(view(), QEvent::MouseButtonPress, joint_px(3), Qt::LeftButton, Qt::LeftButton);
   send_mouse(view(), QEvent::MouseMove, joint_px(3) + QPointF(40, 0), Qt::NoButton, Qt::LeftButton);
   EXPECT_TRUE(view()->dragging_edit());
-  view()->handle_key(Qt::Key_Escape);
+  key(Qt::Key_Escape);  // the Esc key, through the window's action
   send_mouse(view(), QEvent::MouseButtonRelease, QPointF(300, 300), Qt::LeftButton, Qt::NoButton);
   EXPECT_EQ(doc()->skeleton().joint(3).position, moved);
   EXPECT_EQ(doc()->undo_stack()->count(), steps);
@@ -528,7 +540,7 @@ TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {
   ZOO_REQUIRE_ZOO_MESH("bear");
   MainWindow w;
   QStringList errors;
-  w.set_error_handler([&](const QString&, const QString& m) { errors << m; });
+  test::scripted(w).on_error = ([&](const QString&, const QString& m) { errors << m; });
   w.resize(1280, 800);
   ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("bear"))));
   ASSERT_TRUE(w.import_skeleton(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/bear.txt"))) << errors.join("\n").toStdString();
@@ -556,11 +568,7 @@ TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {
   std::printf("[ screenshot ] /tmp/zoo_ui_edit_mode_bear.png %dx%d\n", shot.width(), shot.height());
   // A wider global δ: the pseudo-mesh wireframe follows at once (no background rebuild).
   const QImage view_before = w.viewport()->grabFramebuffer();
-  QElapsedTimer t;
-  t.start();
   ASSERT_TRUE(d->set_pseudo_delta(2.5 * default_pseudo_delta(d->skeleton())));
-  std::printf("[ viewport ] delta edit on the bear (%d vertices): pseudo mesh + rig reassembled in %.1f ms\n",
-              d->mesh().vertex_count(), t.nsecsElapsed() / 1e6);
   ASSERT_TRUE(w.has_rig());
   EXPECT_FALSE(w.rig_builder()->running());
   const QImage view_after = w.viewport()->grabFramebuffer();

@@ -40,6 +40,17 @@ void OrbitCamera::fit(const Vec3& center, double radius) {
   distance_ = 1.12 * radius_ / std::sin(0.5 * fov_y_ * kDeg);
 }
 
+bool OrbitCamera::set_view(const Vec3& target, double distance, double yaw_degrees, double pitch_degrees) {
+  if (!target.allFinite() || !std::isfinite(distance) || !(distance > 0) || !std::isfinite(yaw_degrees) ||
+      !std::isfinite(pitch_degrees))
+    return false;
+  target_ = target;
+  distance_ = distance;
+  yaw_ = std::remainder(yaw_degrees, 360.0);
+  pitch_ = std::clamp(pitch_degrees, -89.0, 89.0);
+  return true;
+}
+
 void OrbitCamera::orbit(double dx_px, double dy_px) {
   yaw_ += 0.35 * dx_px;  // drag right: the camera goes left around the model, which turns to the right
   yaw_ = std::remainder(yaw_, 360.0);

@@ -9,6 +9,7 @@
 #include "zoo/project.h"
 #include "zoo/skeleton_io.h"
 #include "zoo/ui/commands.h"
+#include "zoo/ui/rig_pose_engine.h"
 
 namespace zoo::ui {
 
@@ -26,7 +27,7 @@ QString to_string(Axis a) {
 
 Document::Document(QObject* parent)
     : QObject(parent), undo_(new QUndoStack(this)), engine_(make_default_pose_engine()) {
-  connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+  connect(undo_, &QUndoStack::cleanChanged, this, [this] { Q_EMIT modifiedChanged(is_modified()); });
 }
 
 Document::~Document() = default;
@@ -37,12 +38,12 @@ QString Document::display_name() const {
   return has_mesh() ? QStringLiteral("untitled") : QString();
 }
 
-bool Document::is_modified() const { return !undo_->isClean(); }
+bool Document::is_modified() const { return !undo_->isClean() || unsaved_without_steps_; }
 
 void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
   if (!engine) engine = make_default_pose_engine();
   engine_ = std::move(engine);
-  rebuild_engine();
+  rebuild_engine();  // a new rig generation
   // An animated document shows its current frame as bake() poses it; otherwise the targets' pose.
   solve_current(!clip_.tracks.empty());
   Q_EMIT poseChanged(true);
@@ -56,9 +57,12 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   finish_reset();
 }
 
-void Document::open_mesh_file(const QString& path) {
+bool Document::open_mesh_file(const QString& path, const std::function<bool()>& before_replace) {
   Mesh m = read_mesh(path.toStdString());  // throws zoo::Error naming the file; nothing changed yet
+  validate_mesh(m, QFileInfo(path).fileName().toStdString());
+  if (before_replace && !before_replace()) return false;
   reset_to_mesh(std::move(m), QFileInfo(path).absoluteFilePath(), up_);
+  return true;
 }
 
 void Document::clear() {
@@ -69,9 +73,11 @@ void Document::clear() {
 void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   undo_->clear();
   mesh_ = std::move(mesh);
+  ++mesh_generation_;
   mesh_path_ = path;
   project_path_.clear();
   project_.reset();
+  opened_view_ = nullptr;
   up_ = up;
   skeleton_.reset();
   skeleton_path_.clear();
@@ -87,6 +93,7 @@ void Document::finish_reset() {
   rebuild_engine();
   solve_pose();
   undo_->setClean();
+  unsaved_without_steps_ = false;
   Q_EMIT documentReset();
   Q_EMIT pseudoEditsChanged();
   Q_EMIT meshChanged();
@@ -104,7 +111,8 @@ void Document::finish_reset() {
 
 // ---- projects --------------------------------------------------------------------------------------------
 
-void Document::open_project_file(const QString& path, std::vector<std::string>* warnings) {
+bool Document::open_project_file(const QString& path, std::vector<std::string>* warnings,
+                                 const std::function<bool()>& before_replace) {
   // Everything is read and checked before anything changes.
   ProjectLoadReport report;
   Project p = load_project(path.toStdString(), {}, &report);
@@ -135,6 +143,7 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   // The animation (ParseError naming the JSON pointer; nothing changed yet).
   std::optional<AnimationClip> clip = project_animation(p, path.toStdString());
   if (warnings) *warnings = report.warnings;
+  if (before_replace && !before_replace()) return false;
 
   // One reset: the engine is rebuilt and the views told once, with the project's data in place.
   reset_data(std::move(m), QString::fromStdString(p.mesh_path), p.up);
@@ -144,10 +153,12 @@ void Document::open_project_file(const QString& path, std::vector<std::string>* 
   pseudo_.delta = p.pseudo_delta;
   pseudo_.bone_delta = p.bone_delta;
   pseudo_.offsets = p.pseudo_offsets;
+  if (p.extra.is_object() && p.extra.contains("editor")) opened_view_ = p.extra["editor"];
   project_ = std::move(p);
   reset_animation(std::move(clip));
   evaluate_tracked_targets();
   finish_reset();
+  return true;
 }
 
 Project Document::to_project(const Rig* rig) const {
@@ -157,6 +168,11 @@ Project Document::to_project(const Rig* rig) const {
   if (!skeleton_) throw InvalidInput("project: import a skeleton first (a project is a rigged mesh)");
   Project p = project_ ? *project_ : Project{};
   p.mesh_path = mesh_path_.toStdString();
+  // The editor's view (the camera) rides in the project's "editor" object (camera_state.h).
+  if (nlohmann::json view = view_provider_ ? view_provider_() : opened_view_; view.is_object()) {
+    if (!p.extra.is_object()) p.extra = nlohmann::json::object();
+    p.extra["editor"] = std::move(view);
+  }
   p.up = up_;
   if (rig && rig_matches_document(*rig)) {
     update_project_from_rig(p, *rig);
@@ -188,15 +204,16 @@ Project Document::to_project(const Rig* rig) const {
 }
 
 bool Document::rig_matches_document(const Rig& rig) const {
-  if (!skeleton_) return false;
-  const Skeleton& k = rig.skeleton();
-  if (rig.surface().V.rows() != mesh_.V.rows() || rig.surface().V != mesh_.V || rig.surface().F != mesh_.F) return false;
-  if (k.joint_count() != skeleton_->joint_count()) return false;
-  for (int j = 0; j < k.joint_count(); ++j)
-    if (k.joint(j).name != skeleton_->joint(j).name || k.joint(j).parent != skeleton_->joint(j).parent ||
-        k.joint(j).position != skeleton_->joint(j).position)
-      return false;
-  return true;
+  return skeleton_ && rig_matches(rig, mesh_, *skeleton_);
+}
+
+const Rig* Document::rig_in_use() const {
+  if (rig_checked_generation_ != rig_generation_) {
+    rig_checked_generation_ = rig_generation_;
+    const auto* e = dynamic_cast<const RigPoseEngine*>(engine_.get());
+    rig_checked_ = e && e->rig() && rig_matches_document(*e->rig()) ? e->rig() : nullptr;
+  }
+  return rig_checked_;
 }
 
 void Document::write_project_copy(const QString& path, const Rig* rig) const {
@@ -209,6 +226,7 @@ void Document::save_project_file(const QString& path, const Rig* rig) {
   project_ = std::move(p);
   set_project_path(QFileInfo(path).absoluteFilePath());
   undo_->setClean();
+  unsaved_without_steps_ = false;
   Q_EMIT modifiedChanged(false);
 }
 
@@ -218,9 +236,35 @@ void Document::set_project_path(const QString& path) {
   Q_EMIT projectPathChanged(project_path_);
 }
 
+QStringList Document::unsaved_changes() const {
+  if (!is_modified()) return {};
+  // The steps between the clean state and now (either way: undone steps are changes too).
+  const int clean = undo_->cleanIndex(), now = undo_->index();
+  bool pose = false, keys = false, skeleton = false, pseudo = false, up = false;
+  const int lo = clean < 0 ? 0 : std::min(clean, now), hi = clean < 0 ? undo_->count() : std::max(clean, now);
+  for (int i = lo; i < hi; ++i) {
+    const QUndoCommand* c = undo_->command(i);
+    pose |= dynamic_cast<const ChangeHandleTargets*>(c) != nullptr;
+    keys |= dynamic_cast<const ChangeClip*>(c) != nullptr;
+    skeleton |= dynamic_cast<const SetSkeleton*>(c) != nullptr;
+    pseudo |= dynamic_cast<const ChangePseudoEdits*>(c) != nullptr;
+    up |= dynamic_cast<const ChangeUpAxis*>(c) != nullptr;
+  }
+  QStringList out;
+  if (pose) out << tr("pose");
+  if (keys) out << tr("keys");
+  if (skeleton) out << tr("skeleton");
+  if (pseudo) out << tr("pseudo mesh");
+  if (up) out << tr("up axis");
+  if (unsaved_without_steps_) out << tr("recovered work");
+  return out;
+}
+
 void Document::mark_modified() {
-  // An empty macro makes the stack unclean without a visible change; undoing it does nothing.
-  undo_->push(new QUndoCommand(tr("Recovered work")));
+  // Unsaved work without an undo step (a recovered autosave): nothing to undo, modified until saved.
+  if (unsaved_without_steps_) return;
+  unsaved_without_steps_ = true;
+  Q_EMIT modifiedChanged(true);
 }
 
 // ---- edits -----------------------------------------------------------------------------------------------
@@ -491,7 +535,7 @@ void Document::set_axis(Axis a) {
 
 void Document::toggle_axis(Axis a) { set_axis(axis_ == a ? Axis::None : a); }
 
-// ==== skeleton edit mode and pseudo-mesh editing (issue 4, deliverables 5 and 6) =========================
+// ==== skeleton edit mode and pseudo-mesh editing =========================
 
 void Document::set_edit_mode(bool on) {
   if (on == edit_mode_) return;
@@ -675,6 +719,7 @@ void Document::apply_up_axis(UpAxis up) {
 }
 
 void Document::rebuild_engine() {
+  ++rig_generation_;
   posed_vertices_ = mesh_.V;
   posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   engine_->rebuild(mesh_, skeleton_ ? &*skeleton_ : nullptr);

@@ -213,10 +213,15 @@ bool ExportRunner::start(const Project& project, const QString& project_path, co
 
   // Reports run on the GUI thread, and only this job's.
   auto deliver = queued_delivery(QPointer<ExportRunner>(this), job, &ExportRunner::job_);
-  const double cancel_at = cancel_at_;
-  thread_ = QThread::create([project, path = project_path.toStdString(), options, job, deliver, cancel_at]() mutable {
+  const double cancel_at = cancel_at_, hold_at = hold_at_;
+  thread_ = QThread::create([project, path = project_path.toStdString(), options, job, deliver, cancel_at,
+                             hold_at]() mutable {
     const ProgressCallback cb = throttled_progress(
-        [job, cancel_at](double f) { return job->cancel.load() || (cancel_at >= 0 && f >= cancel_at); },
+        [job, cancel_at, hold_at](double f) {
+          if (hold_at >= 0 && f >= hold_at)  // tests: wait here for the Cancel
+            for (int i = 0; i < 6000 && !job->cancel.load(); ++i) QThread::msleep(10);
+          return job->cancel.load() || (cancel_at >= 0 && f >= cancel_at);
+        },
         [&deliver](double f, const QString& stage) {
           deliver([f, stage](ExportRunner& r) { Q_EMIT r.progress(f, stage); });
         });

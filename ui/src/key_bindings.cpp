@@ -1,58 +1,225 @@
 #include "zoo/ui/key_bindings.h"
 
 #include <QCoreApplication>
+#include <QStringList>
+#include <algorithm>
+
+#include "zoo/ui/document.h"
+#include "zoo/ui/viewport.h"
 
 namespace zoo::ui {
+namespace {
 
-const std::vector<KeyBinding>& key_bindings() {
+constexpr const char* kContext = "zoo::ui::keys";
+using K = QKeySequence;
+
+void toggle_display(Viewport& v, bool DisplaySettings::*field) {
+  DisplaySettings d = v.document()->display();
+  d.*field = !(d.*field);
+  v.document()->set_display(d);
+}
+
+std::vector<ActionSpec> make_table() {
+  const auto V = ActionScope::Viewport, T = ActionScope::Timeline;
+  return {
+      // ---- File ----
+      {"actionNewFromMesh", "&New from Mesh…", {K(Qt::CTRL | Qt::Key_N)}, "&File", 0,
+       "New document from a mesh file (OFF, OBJ, PLY, STL, glTF, FBX, …)"},
+      {"actionOpen", "&Open…", {K(Qt::CTRL | Qt::Key_O)}, "&File", 0, "Open a project (.zoo) or a mesh"},
+      {"actionSave", "&Save", {K(Qt::CTRL | Qt::Key_S)}, "&File", 1,
+       "Save the project (.zoo: mesh reference, skeleton, pose, animation, cached skin weights)"},
+      {"actionSaveAs", "Save &As…", {K(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}, "&File", 1,
+       "Save the project under a new name"},
+      {"actionImportSkeleton", "&Import Skeleton…", {K(Qt::CTRL | Qt::Key_I)}, "&File", 2,
+       "Import a skeleton in the original's text format or Pinocchio's skeleton.out"},
+      {"actionExportSkeleton", "E&xport Skeleton…", {}, "&File", 2,
+       "Write the skeleton in the original's text format"},
+      {"actionExport", "&Export…", {K(Qt::CTRL | Qt::Key_E)}, "&File", 2,
+       "Export the animation: glTF 2.0 (.glb, .gltf), FBX, or an OBJ / PLY sequence"},
+      {"actionQuit", "&Quit", {K(Qt::CTRL | Qt::Key_Q)}, "&File", 3, "Quit"},
+
+      // ---- Edit ----
+      {"actionUndo", "&Undo", {K(Qt::CTRL | Qt::Key_Z)}, "&Edit", 0, "Undo (a whole drag is one step)"},
+      {"actionRedo", "&Redo", {K(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), K(Qt::CTRL | Qt::Key_Y)}, "&Edit", 0, "Redo"},
+      {"actionAddHandle", "Make &Control Point", {K(Qt::Key_C)}, "&Edit", 1,
+       "Make the selected point a control point (handle)", nullptr, true, false, V,
+       [](Viewport& v) { v.document()->add_handle(v.document()->selected_joint()); }},
+      {"actionRemoveHandle", "&Remove Control Point", {K(Qt::Key_R)}, "&Edit", 1,
+       "Remove the selected control point", nullptr, true, false, V,
+       [](Viewport& v) { v.document()->remove_handle(v.document()->selected_joint()); }},
+      {"actionClearSelection", "Clear Selection / Cancel Drag", {K(Qt::Key_Escape)}, "&Edit", 1,
+       "Clear the selection / cancel the drag in progress", nullptr, false, false, V,
+       [](Viewport& v) { v.escape(); }},
+      {"actionExtrudeJoint", "Add &Child Joint", {K(Qt::Key_E)}, "&Edit", 2,
+       "Add a child joint to the selected joint (extrude); the rig is rebuilt in the background", nullptr, false,
+       false, V, [](Viewport& v) { v.document()->extrude_joint(v.document()->selected_joint()); }},
+      {"actionDeleteJoint", "&Delete Joint", {K(Qt::Key_Delete)}, "&Edit", 2,
+       "Delete the selected joint (its children go to its parent)", "Delete", false, false, V,
+       [](Viewport& v) { v.document()->delete_joint(v.document()->selected_joint()); }},
+      {"actionRenameJoint", "Re&name Joint…", {K(Qt::Key_F2)}, "&Edit", 2, "Rename the selected joint"},
+      {"actionSetParent", "Set &Parent…", {}, "&Edit", 2,
+       "Choose a new parent for the selected joint (or drag it onto another joint in the joint tree)"},
+      {"actionRebuildRig", "Re&build Rig", {}, "&Edit", 2,
+       "Build the pseudo mesh and the skin weights again, in the background"},
+      {"actionEditMode", "Skeleton &Edit Mode", {K(Qt::Key_Tab)}, "&Edit", 3,
+       "Skeleton edit mode on / off: dragging a joint moves its rest position (snapped midway between the front "
+       "and back surface under the cursor); with P, dragging a pseudo vertex moves it by hand",
+       nullptr, false, true, V, [](Viewport& v) { v.document()->toggle_edit_mode(); }},
+      {"actionSnapToVolume", "S&nap Joints to Volume", {}, "&Edit", 3,
+       "A moved joint lands midway between the front and back surface under the cursor (hold Shift while "
+       "dragging to place it freely in the view plane)",
+       nullptr, false, true, V,
+       [](Viewport& v) { v.document()->set_snap_to_volume(!v.document()->snap_to_volume()); }},
+      {"actionUpY", "Y Up", {}, "&Edit/&Up Axis", 4, "The mesh's up axis is +Y", nullptr, false, true, V,
+       [](Viewport& v) { v.document()->set_up_axis(UpAxis::Y); }},
+      {"actionUpZ", "Z Up", {}, "&Edit/&Up Axis", 4, "The mesh's up axis is +Z", nullptr, false, true, V,
+       [](Viewport& v) { v.document()->set_up_axis(UpAxis::Z); }},
+      {"actionPlayPause", "Play / Pause", {K(Qt::Key_Space)}, "&Edit/&Animation", 5,
+       "Timeline: play / pause (at the clip's fps; frames are skipped when posing cannot keep up)", nullptr,
+       false, false, T},
+      {"actionInsertKey", "Key Selected Control Point", {K(Qt::Key_I)}, "&Edit/&Animation", 5,
+       "Timeline: key the selected control point at the current frame", nullptr, false, false, T},
+      {"actionInsertKeyAll", "Key All Control Points", {K(Qt::SHIFT | Qt::Key_I)}, "&Edit/&Animation", 5,
+       "Timeline: key all control points at the current frame", nullptr, false, false, T},
+      {"actionPreviousKey", "Previous Key", {K(Qt::Key_Comma)}, "&Edit/&Animation", 5,
+       "Timeline: jump to the previous / next key (of the selected joint's track, else of any)", ", / .", false,
+       false, T},
+      {"actionNextKey", "Next Key", {K(Qt::Key_Period)}, "&Edit/&Animation", 5,
+       "Timeline: jump to the previous / next key (of the selected joint's track, else of any)", ", / .", false,
+       false, T},
+
+      // ---- View ----
+      {"actionShowSurface", "Show &Surface", {K(Qt::Key_B)}, "&View", 0,
+       "Show / hide the surface mesh (skeleton-only view)", nullptr, true, true, V,
+       [](Viewport& v) { v.document()->toggle_surface(); }},
+      {"actionTransparent", "&Transparent Surface", {K(Qt::Key_T)}, "&View", 0,
+       "Make the surface mesh transparent (again: opaque)", nullptr, true, true, V,
+       [](Viewport& v) { v.document()->toggle_transparent(); }},
+      {"actionWireframe", "&Wireframe", {K(Qt::Key_W)}, "&View", 0, "Wireframe overlay", nullptr, false, true, V,
+       [](Viewport& v) { v.document()->toggle_wireframe(); }},
+      {"actionShowSkeleton", "S&keleton", {K(Qt::Key_K)}, "&View", 0, "Show / hide the skeleton", nullptr, false,
+       true, V, [](Viewport& v) { v.document()->toggle_skeleton(); }},
+      {"actionShowGrid", "&Ground Grid", {K(Qt::Key_G)}, "&View", 0, "Show / hide the ground grid", nullptr, false,
+       true, V, [](Viewport& v) { v.document()->toggle_grid(); }},
+      {"actionSkeletonInFront", "Skeleton &in Front", {}, "&View", 0,
+       "Draw the parts of the skeleton hidden by the surface faded on top", nullptr, false, true, V,
+       [](Viewport& v) { toggle_display(v, &DisplaySettings::skeleton_in_front); }},
+      {"actionHeatMap", "&Heat Map of the Selected Bone", {K(Qt::Key_H)}, "&View", 0,
+       "Heat map: colour the surface by the selected bone's skin weights (blue 0 → red 1)", nullptr, false, true,
+       V, [](Viewport& v) { v.document()->toggle_heat_map(); }},
+      {"actionShowPseudoMesh", "&Pseudo Mesh", {K(Qt::Key_P)}, "&View", 0,
+       "Show / hide the rig's pseudo mesh (wireframe, joint centres in orange)", nullptr, false, true, V,
+       [](Viewport& v) { v.document()->toggle_pseudo_mesh(); }},
+      {"actionModeCamera", "Camera", {}, "&View/&Mouse Mode", 1, "Mouse moves the camera (M switches)", nullptr,
+       false, true, V, [](Viewport& v) { v.document()->set_mouse_mode(MouseMode::Camera); }},
+      {"actionModePoint", "Point", {}, "&View/&Mouse Mode", 1,
+       "Mouse moves the control point under the cursor (M switches)", nullptr, false, true, V,
+       [](Viewport& v) { v.document()->set_mouse_mode(MouseMode::Point); }},
+      {"actionToggleMode", "Switch &Mouse Mode", {K(Qt::Key_M)}, "&View/&Mouse Mode", 2,
+       "Switch the mouse between camera and point movement", nullptr, true, false, V,
+       [](Viewport& v) { v.document()->toggle_mouse_mode(); }},
+      {"actionAxisFree", "Free", {}, "&View/Movement &Axis", 1,
+       "Free drag in the view plane (press the active axis key again)", nullptr, false, true, V,
+       [](Viewport& v) { v.document()->set_axis(Axis::None); }},
+      {"actionAxisX", "X", {K(Qt::Key_X)}, "&View/Movement &Axis", 1,
+       "Constrain point movement to that axis; press again for a free view-plane drag", "X / Y / Z", true, true, V,
+       [](Viewport& v) { v.document()->toggle_axis(Axis::X); }},
+      {"actionAxisY", "Y", {K(Qt::Key_Y)}, "&View/Movement &Axis", 1,
+       "Constrain point movement to that axis; press again for a free view-plane drag", "X / Y / Z", true, true, V,
+       [](Viewport& v) { v.document()->toggle_axis(Axis::Y); }},
+      {"actionAxisZ", "Z", {K(Qt::Key_Z)}, "&View/Movement &Axis", 1,
+       "Constrain point movement to that axis; press again for a free view-plane drag", "X / Y / Z", true, true, V,
+       [](Viewport& v) { v.document()->toggle_axis(Axis::Z); }},
+      {"actionFrameAll", "&Frame All", {K(Qt::Key_F)}, "&View", 2, "Frame all: fit the whole model in the view",
+       nullptr, false, false, V, [](Viewport& v) { v.frame_all(false); }},
+
+      // ---- Help ----
+      {"actionShortcuts", "&Keyboard Shortcuts", {K(Qt::Key_F1)}, "&Help", 0, "This list of keys"},
+      {"actionAbout", "&About ZooWorld", {}, "&Help", 0, "Versions of ZooWorld, its pose engine, OpenGL and Qt"},
+  };
+}
+
+QString tr_keys(const char* s) { return QCoreApplication::translate(kContext, s); }
+
+}  // namespace
+
+const std::vector<ActionSpec>& action_table() {
+  static const std::vector<ActionSpec> table = make_table();
+  return table;
+}
+
+const ActionSpec* find_action(std::string_view id) {
+  for (const ActionSpec& a : action_table())
+    if (id == a.id) return &a;
+  return nullptr;
+}
+
+const ActionSpec* viewport_action_for_key(const QKeySequence& key) {
+  for (const ActionSpec& a : action_table())
+    if (a.scope == ActionScope::Viewport && std::find(a.keys.begin(), a.keys.end(), key) != a.keys.end())
+      return &a;
+  return nullptr;
+}
+
+QString action_text(const ActionSpec& a) { return tr_keys(a.text); }
+QString action_help(const ActionSpec& a) { return a.help ? tr_keys(a.help) : QString(); }
+
+const std::vector<KeyBinding>& gesture_bindings() {
   static const std::vector<KeyBinding> table = [] {
-    auto tr = [](const char* s) { return QCoreApplication::translate("zoo::ui::keys", s); };
     return std::vector<KeyBinding>{
-        {tr("Mouse click"), tr("Select a skeleton point (nearest joint within 8 px; empty space clears)"), true},
-        {tr("Mouse move (left drag)"), tr("Camera mode: orbit the camera. Point mode: move the control point under the cursor"), true},
-        {tr("B"), tr("Show / hide the surface mesh (skeleton-only view)"), true},
-        {tr("C"), tr("Make the selected point a control point (handle)"), true},
-        {tr("M"), tr("Switch the mouse between camera and point movement"), true},
-        {tr("R"), tr("Remove the selected control point"), true},
-        {tr("T"), tr("Make the surface mesh transparent (again: opaque)"), true},
-        {tr("X / Y / Z"), tr("Constrain point movement to that axis; press again for a free view-plane drag"), true},
-        {tr("Middle drag, Shift+left drag"), tr("Pan the camera"), false},
-        {tr("Wheel"), tr("Zoom"), false},
-        {tr("F"), tr("Frame all"), false},
-        {tr("W"), tr("Wireframe overlay"), false},
-        {tr("K"), tr("Show / hide the skeleton"), false},
-        {tr("G"), tr("Show / hide the ground grid"), false},
-        {tr("H"), tr("Heat map: colour the surface by the selected bone's skin weights (blue 0 → red 1)"), false},
-        {tr("P"), tr("Show / hide the rig's pseudo mesh (wireframe, joint centres in orange)"), false},
-        {tr("E"), tr("Add a child joint to the selected joint (extrude); the rig is rebuilt in the background"), false},
-        {tr("Delete"), tr("Delete the selected joint (its children go to its parent)"), false},
-        {tr("F2"), tr("Rename the selected joint"), false},
-        {tr("Tab"), tr("Skeleton edit mode on / off: dragging a joint moves its rest position (snapped midway "
-                       "between the front and back surface under the cursor); with P, dragging a pseudo vertex "
-                       "moves it by hand"), false},
-        {tr("Shift (while dragging a joint)"), tr("Edit mode: no snap to volume, the joint stays in the view plane"), false},
-        {tr("Drag in the joint tree"), tr("Reparent: drop a joint onto its new parent (also Edit ▸ Set Parent…)"), false},
-        {tr("Esc"), tr("Clear the selection / cancel the drag in progress"), false},
-        {tr("Space"), tr("Timeline: play / pause (at the clip's fps; frames are skipped when posing cannot keep up)"), false},
-        {tr("I"), tr("Timeline: key the selected control point at the current frame"), false},
-        {tr("Shift+I"), tr("Timeline: key all control points at the current frame"), false},
-        {tr(", / ."), tr("Timeline: jump to the previous / next key (of the selected joint's track, else of any)"), false},
-        {tr("Delete (timeline focused)"), tr("Delete the selected keys"), false},
-        {tr("Ctrl+C / Ctrl+V (timeline focused)"), tr("Copy the selected keys / paste them at the current frame"), false},
-        {tr("Timeline mouse"), tr("Drag the ruler to scrub; click / Shift+click / box-select keys; drag keys to move them; right-click: interpolation"), false},
-        {tr("Ctrl+Z"), tr("Undo (a whole drag is one step)"), false},
-        {tr("Ctrl+Shift+Z, Ctrl+Y"), tr("Redo"), false},
-        {tr("Ctrl+N"), tr("New from mesh…"), false},
-        {tr("Ctrl+O"), tr("Open…"), false},
-        {tr("Ctrl+S"), tr("Save"), false},
-        {tr("Ctrl+Shift+S"), tr("Save As…"), false},
-        {tr("Ctrl+I"), tr("Import skeleton…"), false},
-        {tr("Cancel (status bar)"), tr("Stop building the rig (it is built in the background after a skeleton change)"), false},
-        {tr("Ctrl+Q"), tr("Quit"), false},
-        {tr("F1"), tr("This list of keys"), false},
+        {tr_keys("Mouse click"), tr_keys("Select a skeleton point (nearest joint within 8 px; empty space clears)"), true},
+        {tr_keys("Mouse move (left drag)"),
+         tr_keys("Camera mode: orbit the camera. Point mode: move the control point under the cursor"), true},
+        {tr_keys("Middle drag, Shift+left drag"), tr_keys("Pan the camera"), false},
+        {tr_keys("Wheel"), tr_keys("Zoom"), false},
+        {tr_keys("Shift (while dragging a joint)"),
+         tr_keys("Edit mode: no snap to volume, the joint stays in the view plane"), false},
+        {tr_keys("Drag in the joint tree"),
+         tr_keys("Reparent: drop a joint onto its new parent (also Edit ▸ Set Parent…)"), false},
+        {tr_keys("Delete (timeline focused)"), tr_keys("Delete the selected keys"), false},
+        {tr_keys("Ctrl+C / Ctrl+V (timeline focused)"),
+         tr_keys("Copy the selected keys / paste them at the current frame"), false},
+        {tr_keys("Timeline mouse"),
+         tr_keys("Drag the ruler to scrub; click / Shift+click / box-select keys; drag keys to move them; "
+                 "right-click: interpolation"),
+         false},
+        {tr_keys("Cancel (status bar)"),
+         tr_keys("Stop building the rig (it is built in the background after a skeleton change)"), false},
     };
   }();
   return table;
+}
+
+const std::vector<KeyBinding>& key_bindings() {
+  static const std::vector<KeyBinding> rows = [] {
+    std::vector<KeyBinding> originals, others;
+    std::vector<QString> seen;
+    for (const ActionSpec& a : action_table()) {
+      if (a.keys.empty() || !a.help) continue;
+      QString input;
+      if (a.input) {
+        input = tr_keys(a.input);
+      } else {
+        QStringList keys;
+        for (const QKeySequence& k : a.keys) keys << k.toString(QKeySequence::PortableText);
+        input = keys.join(QStringLiteral(", "));
+      }
+      if (std::find(seen.begin(), seen.end(), input) != seen.end()) continue;  // one row per shared input
+      seen.push_back(input);
+      (a.original ? originals : others).push_back({input, action_help(a), a.original});
+    }
+    std::stable_sort(originals.begin(), originals.end(),
+                     [](const KeyBinding& x, const KeyBinding& y) { return x.input < y.input; });
+    std::vector<KeyBinding> out;
+    for (const KeyBinding& g : gesture_bindings())
+      if (g.original) out.push_back(g);
+    out.insert(out.end(), originals.begin(), originals.end());
+    out.insert(out.end(), others.begin(), others.end());
+    for (const KeyBinding& g : gesture_bindings())
+      if (!g.original) out.push_back(g);
+    return out;
+  }();
+  return rows;
 }
 
 }  // namespace zoo::ui

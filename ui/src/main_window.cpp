@@ -39,9 +39,14 @@
 #include "zoo/mesh_io.h"
 #include "zoo/ui/app_icon.h"
 #include "zoo/ui/document.h"
+#include "zoo/ui/export_controller.h"
 #include "zoo/ui/export_dialog.h"
+#include "zoo/ui/file_controller.h"
+#include "zoo/ui/help_dialogs.h"
+#include "zoo/ui/prompts.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/timeline.h"
+#include "zoo/ui/action_manager.h"
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/pseudo_mesh_panel.h"
 #include "zoo/ui/rig_builder.h"
@@ -51,47 +56,14 @@
 namespace zoo::ui {
 namespace {
 
-constexpr int kMaxRecent = 10;
-
 QSettings settings() { return QSettings(QStringLiteral("ZooWorld"), QStringLiteral("ZooWorld")); }
-
-bool is_skeleton_file(const QString& path) {
-  const QString ext = QFileInfo(path).suffix().toLower();
-  return ext == QLatin1String("txt") || ext == QLatin1String("out") || ext == QLatin1String("skel");
-}
-
-bool is_mesh_file(const QString& path) {
-  return can_read_mesh_extension(QFileInfo(path).suffix().toLower().toStdString());
-}
-
-QString mesh_filter() {
-  return QObject::tr("Meshes (*.off *.obj *.ply *.stl *.om *.fbx *.gltf *.glb *.dae *.3ds *.blend *.x);;All files (*)");
-}
-
-QString skeleton_filter() {
-  return QObject::tr("Skeletons (*.txt *.out *.skel);;All files (*)");
-}
-
-bool is_project_file(const QString& path) { return QFileInfo(path).suffix().toLower() == QLatin1String("zoo"); }
-
-QString open_filter() {
-  return QObject::tr("Projects and meshes (*.zoo *.off *.obj *.ply *.stl *.om *.fbx *.gltf *.glb *.dae *.3ds *.blend *.x);;"
-                     "ZooWorld projects (*.zoo);;All files (*)");
-}
-
-/// The autosave file (one per user; the editor offers it back at start-up if it was not closed cleanly).
-QString recovery_path() {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-  QDir().mkpath(dir);
-  return dir + QStringLiteral("/recovery.zoo");
-}
 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), doc_(new Document(this)), viewport_(new Viewport(doc_, this)),
       joints_(new JointTreePanel(doc_, this)), rig_builder_(new RigBuilder(this)),
-      export_runner_(new ExportRunner(this)) {
+      prompts_(std::make_unique<DialogPrompts>(this)) {
   init_resources();
   setObjectName(QStringLiteral("MainWindow"));
   setWindowIcon(app_icon());
@@ -111,7 +83,17 @@ MainWindow::MainWindow(QWidget* parent)
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
+  auto prompts = [this]() -> Prompts& { return *prompts_; };
+  auto rig = [this] { return current_rig(); };
+  files_ = new FileController(doc_, prompts, rig, this);
+  auto status = [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); };
+  connect(files_, &FileController::statusText, this, status);
+  connect(files_, &FileController::projectOpened, this, [this] { build_project_rig(); });
+  connect(files_, &FileController::recentFilesChanged, this, [this] { rebuild_recent_menu(); });
+
   create_actions();
+  exports_ = new ExportController(doc_, this, action("actionExport"), prompts, rig);
+  connect(exports_, &ExportController::statusText, this, status);
   create_menus();
   create_toolbar();
   create_status_bar();
@@ -134,8 +116,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(rig_builder_, &RigBuilder::finished, this, [this](std::shared_ptr<Rig> rig, double seconds) {
     // Installed only if it still fits the document (a newer edit starts a newer build anyway).
     // A custom engine somebody installed (a test, a plug-in) is left alone.
-    if (!rig || !doc_->has_skeleton() || !rig_matches(*rig, doc_->mesh(), doc_->skeleton()) ||
-        !dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) {
+    if (!rig || !doc_->rig_matches_document(*rig) || !dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) {
       on_rig_stopped(QString());
       return;
     }
@@ -149,31 +130,6 @@ MainWindow::MainWindow(QWidget* parent)
     on_rig_stopped(tr("Rig building cancelled — dragging moves only the control points (Edit ▸ Rebuild Rig)"));
   });
   connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
-  connect(export_runner_, &ExportRunner::progress, this, [this](double f, const QString& stage) {
-    if (!export_progress_) return;
-    export_progress_->setValue(static_cast<int>(f * 100));
-    export_progress_->setLabelText(tr("Exporting: %1").arg(stage));
-  });
-  connect(export_runner_, &ExportRunner::finished, this, [this] {
-    on_export_ended();
-    const ExportReport& r = export_runner_->last_report();
-    const QString first = QString::fromStdString(r.files.empty() ? std::string() : r.files.front());
-    QString where = QDir::toNativeSeparators(first);
-    if (r.files.size() > 2)  // a sequence
-      where = tr("%1 … %2").arg(where, QFileInfo(QString::fromStdString(r.files.back())).fileName());
-    const QString frames = r.frame_count == 1 ? tr("1 frame") : tr("%1 frames").arg(r.frame_count);
-    QString text = tr("Exported %1 (%2 to %3) to %4").arg(frames).arg(r.first_frame).arg(r.last_frame).arg(where);
-    if (r.weights_recomputed) text += tr(" — skin weights recomputed: %1").arg(QString::fromStdString(r.stale_reason));
-    statusBar()->showMessage(text, 15000);
-  });
-  connect(export_runner_, &ExportRunner::failed, this, [this](const QString& text) {
-    on_export_ended();
-    show_error(tr("Export failed"), tr("The animation was not exported (no file was written):\n%1").arg(text));
-  });
-  connect(export_runner_, &ExportRunner::cancelled, this, [this] {
-    on_export_ended();
-    statusBar()->showMessage(tr("Export cancelled — no file was written"), 8000);
-  });
   connect(doc_, &Document::displayChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::mouseModeChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::axisChanged, this, [this] { sync_from_document(); });
@@ -222,163 +178,41 @@ MainWindow::~MainWindow() = default;
 
 QAction* MainWindow::action(const QString& object_name) const { return findChild<QAction*>(object_name); }
 
-void MainWindow::set_error_handler(std::function<void(const QString&, const QString&)> handler) {
-  error_handler_ = std::move(handler);
-}
-
-void MainWindow::set_unsaved_changes_handler(std::function<QMessageBox::StandardButton(const QString&)> handler) {
-  unsaved_handler_ = std::move(handler);
-}
-
-void MainWindow::show_error(const QString& title, const QString& text) {
-  if (error_handler_) {
-    error_handler_(title, text);
-    return;
-  }
-  QMessageBox::critical(this, title, text);
+void MainWindow::set_prompts(std::unique_ptr<Prompts> prompts) {
+  prompts_ = prompts ? std::move(prompts) : std::make_unique<DialogPrompts>(this);
 }
 
 // ---- actions ---------------------------------------------------------------------------------------------
 
 void MainWindow::create_actions() {
-  auto make = [this](const char* name, const QString& text, const QKeySequence& key = {}) {
-    auto* a = new QAction(text, this);
-    a->setObjectName(QLatin1String(name));
-    if (!key.isEmpty()) a->setShortcut(key);
-    addAction(a);  // window-wide shortcuts even when the menu bar is hidden
-    return a;
-  };
-  auto key = [this](int k) { return [this, k] { viewport_->handle_key(k); }; };
-
-  QAction* a = make("actionNewFromMesh", tr("&New from Mesh…"), QKeySequence::New);
-  a->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
-  a->setStatusTip(tr("Start a new document from a mesh file (OFF, OBJ, PLY, STL, glTF, FBX, …)"));
-  connect(a, &QAction::triggered, this, &MainWindow::new_from_mesh_dialog);
-
-  a = make("actionOpen", tr("&Open…"), QKeySequence::Open);
-  a->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
-  a->setStatusTip(tr("Open a project (.zoo) or a mesh"));
-  connect(a, &QAction::triggered, this, &MainWindow::open_dialog);
-
-  a = make("actionSave", tr("&Save"), QKeySequence::Save);
-  a->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
-  a->setStatusTip(tr("Save the project (.zoo: mesh reference, skeleton, pose, cached skin weights)"));
-  connect(a, &QAction::triggered, this, [this] { save(); });
-
-  a = make("actionSaveAs", tr("Save &As…"), QKeySequence::SaveAs);
-  a->setStatusTip(tr("Save the project under a new name"));
-  connect(a, &QAction::triggered, this, [this] { save_as(); });
-
-  a = make("actionImportSkeleton", tr("&Import Skeleton…"), QKeySequence(Qt::CTRL | Qt::Key_I));
-  a->setStatusTip(tr("Import a skeleton in the original's text format or Pinocchio's skeleton.out"));
-  connect(a, &QAction::triggered, this, &MainWindow::import_skeleton_dialog);
-
-  a = make("actionExport", tr("&Export…"), QKeySequence(Qt::CTRL | Qt::Key_E));
-  a->setToolTip(tr("Export the animation: glTF 2.0 (.glb, .gltf), FBX, or an OBJ / PLY sequence"));
-  a->setStatusTip(a->toolTip());
-  connect(a, &QAction::triggered, this, [this] { export_animation_dialog(); });
-
-  a = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
-  a->setMenuRole(QAction::QuitRole);
-  connect(a, &QAction::triggered, this, &QWidget::close);
-
-  QAction* undo = doc_->undo_stack()->createUndoAction(this, tr("&Undo"));
-  undo->setObjectName(QStringLiteral("actionUndo"));
-  undo->setShortcut(QKeySequence::Undo);
-  undo->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
-  addAction(undo);
-  QAction* redo = doc_->undo_stack()->createRedoAction(this, tr("&Redo"));
-  redo->setObjectName(QStringLiteral("actionRedo"));
-  redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
-  redo->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
-  addAction(redo);
-
-  a = make("actionAddHandle", tr("Make &Control Point"), QKeySequence(Qt::Key_C));
-  a->setStatusTip(tr("Make the selected joint a control point (C)"));
-  connect(a, &QAction::triggered, this, key(Qt::Key_C));
-  a = make("actionRemoveHandle", tr("&Remove Control Point"), QKeySequence(Qt::Key_R));
-  a->setStatusTip(tr("Remove the selected control point (R)"));
-  connect(a, &QAction::triggered, this, key(Qt::Key_R));
-  a = make("actionClearSelection", tr("Clear Selection / Cancel Drag"), QKeySequence(Qt::Key_Escape));
-  connect(a, &QAction::triggered, this, key(Qt::Key_Escape));
-
-  up_group_ = new QActionGroup(this);
-  a = make("actionUpY", tr("Y Up"));
-  a->setCheckable(true);
-  up_group_->addAction(a);
-  connect(a, &QAction::triggered, this, [this] { doc_->set_up_axis(UpAxis::Y); });
-  a = make("actionUpZ", tr("Z Up"));
-  a->setCheckable(true);
-  up_group_->addAction(a);
-  connect(a, &QAction::triggered, this, [this] { doc_->set_up_axis(UpAxis::Z); });
-
-  auto toggle = [&](const char* name, const QString& text, int k, const QString& tip) {
-    QAction* t = make(name, text, k ? QKeySequence(k) : QKeySequence());
-    t->setCheckable(true);
-    t->setStatusTip(tip);
-    t->setToolTip(k ? QStringLiteral("%1 (%2)").arg(tip, QKeySequence(k).toString()) : tip);
-    if (k) connect(t, &QAction::triggered, this, key(k));
-    return t;
-  };
-  toggle("actionShowSurface", tr("Show &Surface"), Qt::Key_B, tr("Show / hide the surface mesh"));
-  toggle("actionTransparent", tr("&Transparent Surface"), Qt::Key_T, tr("See-through surface"));
-  toggle("actionWireframe", tr("&Wireframe"), Qt::Key_W, tr("Triangle edges over the surface"));
-  toggle("actionShowSkeleton", tr("S&keleton"), Qt::Key_K, tr("Show / hide the skeleton"));
-  toggle("actionShowGrid", tr("&Ground Grid"), Qt::Key_G, tr("Show / hide the ground grid"));
-  toggle("actionHeatMap", tr("&Heat Map of the Selected Bone"), Qt::Key_H,
-         tr("Colour the surface by the skin weights of the selected joint's bone (blue 0 → red 1)"));
-  toggle("actionShowPseudoMesh", tr("&Pseudo Mesh"), Qt::Key_P,
-         tr("Show the rig's posed pseudo mesh (the boxes ARAP deforms) as a wireframe"));
-  a = toggle("actionSkeletonInFront", tr("Skeleton &in Front"), 0,
-             tr("Draw the parts of the skeleton hidden by the surface faded on top"));
-  connect(a, &QAction::triggered, this, [this](bool on) {
-    DisplaySettings d = doc_->display();
-    d.skeleton_in_front = on;
-    doc_->set_display(d);
-  });
-
-  mode_group_ = new QActionGroup(this);
-  a = make("actionModeCamera", tr("Camera"));
-  a->setCheckable(true);
-  a->setToolTip(tr("Mouse moves the camera (M switches)"));
-  mode_group_->addAction(a);
-  connect(a, &QAction::triggered, this, [this] { doc_->set_mouse_mode(MouseMode::Camera); });
-  a = make("actionModePoint", tr("Point"));
-  a->setCheckable(true);
-  a->setToolTip(tr("Mouse moves the control point under the cursor (M switches)"));
-  mode_group_->addAction(a);
-  connect(a, &QAction::triggered, this, [this] { doc_->set_mouse_mode(MouseMode::Point); });
-  a = make("actionToggleMode", tr("Switch &Mouse Mode"), QKeySequence(Qt::Key_M));
-  connect(a, &QAction::triggered, this, key(Qt::Key_M));
-
-  axis_group_ = new QActionGroup(this);
-  a = make("actionAxisFree", tr("Free"));
-  a->setCheckable(true);
-  a->setToolTip(tr("Free drag in the view plane (press the active axis key again)"));
-  axis_group_->addAction(a);
-  connect(a, &QAction::triggered, this, [this] { doc_->set_axis(Axis::None); });
-  for (auto [name, text, k] : {std::tuple{"actionAxisX", "X", Qt::Key_X}, std::tuple{"actionAxisY", "Y", Qt::Key_Y},
-                               std::tuple{"actionAxisZ", "Z", Qt::Key_Z}}) {
-    a = make(name, QString::fromLatin1(text), QKeySequence(k));
-    a->setCheckable(true);
-    a->setToolTip(tr("Constrain point movement to the %1 axis (%1; again: free)").arg(QLatin1String(text)));
-    axis_group_->addAction(a);
-    connect(a, &QAction::triggered, this, key(k));
+  // Every action comes from the key table (key_bindings.h); the Viewport-scope ones run on the viewport,
+  // the Window-scope ones are connected here, the Timeline-scope ones by the timeline panel.
+  make_actions(ActionScope::Viewport, this, viewport_);
+  for (const ActionSpec& spec : action_table()) {
+    if (spec.scope != ActionScope::Window) continue;
+    if (spec.id == std::string_view("actionUndo") || spec.id == std::string_view("actionRedo")) {
+      const bool undo = spec.id == std::string_view("actionUndo");
+      QAction* a = undo ? doc_->undo_stack()->createUndoAction(this, action_text(spec))
+                        : doc_->undo_stack()->createRedoAction(this, action_text(spec));
+      apply_action_spec(a, spec, /*set_text=*/false);  // the stack's text names the step ("Undo Move")
+      a->setIcon(style()->standardIcon(undo ? QStyle::SP_ArrowBack : QStyle::SP_ArrowForward));
+      addAction(a);
+      continue;
+    }
+    make_action(spec, this);
   }
+  for (QAction* a : timeline_->actions()) addAction(a);  // its keys work wherever the focus is
 
-  a = make("actionFrameAll", tr("&Frame All"), QKeySequence(Qt::Key_F));
-  a->setStatusTip(tr("Fit the whole model in the view (F)"));
-  connect(a, &QAction::triggered, this, key(Qt::Key_F));
-
-  a = make("actionExtrudeJoint", tr("Add &Child Joint"), QKeySequence(Qt::Key_E));
-  a->setStatusTip(tr("Extrude a child joint from the selected joint (the rig is rebuilt in the background)"));
-  connect(a, &QAction::triggered, this, key(Qt::Key_E));
-  a = make("actionDeleteJoint", tr("&Delete Joint"), QKeySequence(Qt::Key_Delete));
-  a->setStatusTip(tr("Delete the selected joint; its children go to its parent"));
-  connect(a, &QAction::triggered, this, key(Qt::Key_Delete));
-  a = make("actionRenameJoint", tr("Re&name Joint…"), QKeySequence(Qt::Key_F2));
-  a->setStatusTip(tr("Rename the selected joint"));
-  connect(a, &QAction::triggered, this, [this] {
+  auto on = [this](const char* id, auto slot) { connect(action(QLatin1String(id)), &QAction::triggered, this, slot); };
+  on("actionNewFromMesh", [this] { files_->new_from_mesh_dialog(this); });
+  on("actionOpen", [this] { files_->open_dialog(this); });
+  on("actionSave", [this] { files_->save(); });
+  on("actionSaveAs", [this] { files_->save_as(); });
+  on("actionImportSkeleton", [this] { files_->import_skeleton_dialog(this); });
+  on("actionExportSkeleton", [this] { files_->export_skeleton_dialog(); });
+  on("actionExport", [this] { exports_->export_animation_dialog(); });
+  on("actionQuit", [this] { close(); });
+  on("actionRenameJoint", [this] {
     const int j = doc_->selected_joint();
     if (j < 0 || !doc_->has_skeleton()) return;
     bool ok = false;
@@ -386,94 +220,42 @@ void MainWindow::create_actions() {
                                                QString::fromStdString(doc_->skeleton().joint(j).name), &ok);
     if (ok) doc_->rename_joint(j, name);
   });
+  on("actionSetParent", [this] { set_parent_dialog(); });
+  on("actionRebuildRig", [this] { build_rig(true); });
+  on("actionShortcuts", [this] { show_shortcuts_dialog(this); });
+  on("actionAbout", [this] {
+    show_about_dialog(this, QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info());
+  });
+  action("actionQuit")->setMenuRole(QAction::QuitRole);
+  action("actionAbout")->setMenuRole(QAction::AboutRole);
+  action("actionNewFromMesh")->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
+  action("actionOpen")->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+  action("actionSave")->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
+  action("actionEditMode")->setIconText(tr("Edit"));
+  action("actionSnapToVolume")->setIconText(tr("Snap"));
 
-  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
-  a = make("actionEditMode", tr("Skeleton &Edit Mode"), QKeySequence(Qt::Key_Tab));
-  a->setCheckable(true);
-  a->setIconText(tr("Edit"));
-  a->setToolTip(tr("Edit mode (Tab): dragging a joint moves its rest position (snap to volume); with the pseudo "
-                   "mesh shown (P), dragging a pseudo vertex moves it by hand"));
-  a->setStatusTip(a->toolTip());
-  connect(a, &QAction::triggered, this, [this](bool on) { doc_->set_edit_mode(on); });
-  a = make("actionSnapToVolume", tr("S&nap Joints to Volume"));
-  a->setCheckable(true);
-  a->setIconText(tr("Snap"));
-  a->setToolTip(tr("A moved joint lands midway between the front and back surface under the cursor (hold Shift "
-                   "while dragging to place it freely in the view plane)"));
-  a->setStatusTip(a->toolTip());
-  connect(a, &QAction::triggered, this, [this](bool on) { doc_->set_snap_to_volume(on); });
-  a = make("actionSetParent", tr("Set &Parent…"));
-  a->setStatusTip(tr("Choose a new parent for the selected joint (or drag it onto another joint in the joint tree)"));
-  connect(a, &QAction::triggered, this, &MainWindow::set_parent_dialog);
-  a = make("actionExportSkeleton", tr("E&xport Skeleton…"));
-  a->setStatusTip(tr("Write the skeleton in the original's text format"));
-  connect(a, &QAction::triggered, this, &MainWindow::export_skeleton_dialog);
-
-  a = make("actionRebuildRig", tr("Re&build Rig"));
-  a->setStatusTip(tr("Build the pseudo mesh and the skin weights again, in the background"));
-  connect(a, &QAction::triggered, this, [this] { build_rig(true); });
-
-  a = make("actionShortcuts", tr("&Keyboard Shortcuts"), QKeySequence::HelpContents);
-  connect(a, &QAction::triggered, this, &MainWindow::show_shortcuts);
-  a = make("actionAbout", tr("&About ZooWorld"));
-  a->setMenuRole(QAction::AboutRole);
-  connect(a, &QAction::triggered, this, &MainWindow::show_about);
+  // Exclusive choices: one checked action per group.
+  up_group_ = new QActionGroup(this);
+  for (const char* n : {"actionUpY", "actionUpZ"}) up_group_->addAction(action(QLatin1String(n)));
+  mode_group_ = new QActionGroup(this);
+  for (const char* n : {"actionModeCamera", "actionModePoint"}) mode_group_->addAction(action(QLatin1String(n)));
+  axis_group_ = new QActionGroup(this);
+  for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"})
+    axis_group_->addAction(action(QLatin1String(n)));
 }
 
 void MainWindow::create_menus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->setToolTipsVisible(true);
-  file->addAction(action("actionNewFromMesh"));
-  file->addAction(action("actionOpen"));
-  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  const auto menus = build_menus(menuBar(), [this](const char* id) { return action(QLatin1String(id)); });
+  // Open Recent sits after Open (its entries are the settings' list, not actions of the table).
+  QMenu* file = menus.at(QStringLiteral("&File"));
+  const QList<QAction*> entries = file->actions();
+  const qsizetype save = entries.indexOf(action("actionSave"));
+  recent_menu_ = new QMenu(tr("Open &Recent"), file);
   recent_menu_->setObjectName(QStringLiteral("menuRecent"));
-  file->addSeparator();
-  file->addAction(action("actionSave"));
-  file->addAction(action("actionSaveAs"));
-  file->addSeparator();
-  file->addAction(action("actionImportSkeleton"));
-  file->addAction(action("actionExportSkeleton"));
-  file->addAction(action("actionExport"));
-  file->addSeparator();
-  file->addAction(action("actionQuit"));
+  file->insertMenu(save > 0 ? entries.at(save - 1) : nullptr, recent_menu_);
+  menus.at(QStringLiteral("&Edit/&Animation"))->setObjectName(QStringLiteral("menuAnimation"));
 
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  edit->addAction(action("actionUndo"));
-  edit->addAction(action("actionRedo"));
-  edit->addSeparator();
-  edit->addAction(action("actionAddHandle"));
-  edit->addAction(action("actionRemoveHandle"));
-  edit->addAction(action("actionClearSelection"));
-  edit->addSeparator();
-  edit->addAction(action("actionExtrudeJoint"));
-  edit->addAction(action("actionDeleteJoint"));
-  edit->addAction(action("actionRenameJoint"));
-  edit->addAction(action("actionSetParent"));
-  edit->addAction(action("actionRebuildRig"));
-  edit->addSeparator();
-  edit->addAction(action("actionEditMode"));
-  edit->addAction(action("actionSnapToVolume"));
-  edit->addSeparator();
-  QMenu* up = edit->addMenu(tr("&Up Axis"));
-  up->addAction(action("actionUpY"));
-  up->addAction(action("actionUpZ"));
-
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->setToolTipsVisible(true);
-  for (const char* n : {"actionShowSurface", "actionTransparent", "actionWireframe", "actionShowSkeleton",
-                        "actionShowGrid", "actionSkeletonInFront", "actionHeatMap", "actionShowPseudoMesh"})
-    view->addAction(action(QLatin1String(n)));
-  view->addSeparator();
-  QMenu* mode = view->addMenu(tr("&Mouse Mode"));
-  mode->addAction(action("actionModeCamera"));
-  mode->addAction(action("actionModePoint"));
-  mode->addSeparator();
-  mode->addAction(action("actionToggleMode"));
-  QMenu* axis = view->addMenu(tr("Movement &Axis"));
-  for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"})
-    axis->addAction(action(QLatin1String(n)));
-  view->addSeparator();
-  view->addAction(action("actionFrameAll"));
+  QMenu* view = menus.at(QStringLiteral("&View"));
   view->addSeparator();
   QAction* dock = joints_->toggleViewAction();
   dock->setText(tr("Skeleton &Panel"));
@@ -481,20 +263,9 @@ void MainWindow::create_menus() {
   dock = timeline_dock_->toggleViewAction();
   dock->setText(tr("&Timeline"));
   view->addAction(dock);
-
-  // The timeline's window-wide keys, also here so they work while its dock is hidden (Edit ▸ Animation).
-  QMenu* anim = edit->addMenu(tr("&Animation"));
-  anim->setObjectName(QStringLiteral("menuAnimation"));
-  for (const char* n : {"actionPlayPause", "actionInsertKey", "actionInsertKeyAll", "actionPreviousKey", "actionNextKey"})
-    if (auto* a = timeline_->findChild<QAction*>(QLatin1String(n))) {
-      anim->addAction(a);
-      addAction(a);
-    }
-  view->addAction(pseudo_panel_->toggleViewAction());
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(action("actionShortcuts"));
-  help->addAction(action("actionAbout"));
+  dock = pseudo_panel_->toggleViewAction();
+  dock->setText(tr("Pseudo Mesh P&anel"));
+  view->addAction(dock);
 }
 
 void MainWindow::create_toolbar() {
@@ -630,127 +401,23 @@ void MainWindow::update_mesh_info() {
   sync_from_document();
 }
 
-// ---- files -----------------------------------------------------------------------------------------------
-
-bool MainWindow::confirm_discard() {
-  if (!doc_->is_modified()) return true;
-  const QString text = tr("'%1' has unsaved changes (skeleton, control points, pose).\n\nDiscard them?")
-                           .arg(doc_->display_name());
-  QMessageBox::StandardButton answer;
-  if (unsaved_handler_) {
-    answer = unsaved_handler_(text);
-  } else {
-    answer = QMessageBox::warning(this, tr("Unsaved changes"), text, QMessageBox::Discard | QMessageBox::Cancel,
-                                  QMessageBox::Cancel);
-  }
-  return answer == QMessageBox::Discard;
-}
-
-bool MainWindow::open_file(const QString& path) {
-  if (is_project_file(path)) return open_project(path);
-  if (is_skeleton_file(path)) return import_skeleton(path);
-  return open_mesh(path);
-}
-
-bool MainWindow::open_mesh(const QString& path) {
-  if (!confirm_discard()) return false;
-  QElapsedTimer t;
-  t.start();
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  try {
-    doc_->open_mesh_file(path);
-  } catch (const zoo::Error& e) {
-    QApplication::restoreOverrideCursor();
-    show_error(tr("Cannot open mesh"), QString::fromStdString(e.what()));
-    return false;
-  } catch (const std::exception& e) {
-    QApplication::restoreOverrideCursor();
-    show_error(tr("Cannot open mesh"), tr("%1: %2").arg(path, QString::fromStdString(e.what())));
-    return false;
-  }
-  QApplication::restoreOverrideCursor();
-  last_dir_ = QFileInfo(path).absolutePath();
-  add_recent(QFileInfo(path).absoluteFilePath());
-  statusBar()->showMessage(tr("Opened %1 (%2 vertices) in %3 s — import a skeleton with Ctrl+I")
-                               .arg(QFileInfo(path).fileName(), QLocale().toString(doc_->mesh().vertex_count()))
-                               .arg(t.elapsed() / 1000.0, 0, 'f', 2),
-                           8000);
-  return true;
-}
-
-bool MainWindow::import_skeleton(const QString& path) {
-  if (!doc_->has_mesh()) {
-    show_error(tr("Cannot import skeleton"), tr("Open a mesh first: a skeleton is placed inside a mesh."));
-    return false;
-  }
-  try {
-    doc_->import_skeleton_file(path);
-  } catch (const zoo::Error& e) {
-    show_error(tr("Cannot import skeleton"), QString::fromStdString(e.what()));
-    return false;
-  } catch (const std::exception& e) {
-    show_error(tr("Cannot import skeleton"), tr("%1: %2").arg(path, QString::fromStdString(e.what())));
-    return false;
-  }
-  last_dir_ = QFileInfo(path).absolutePath();
-  statusBar()->showMessage(tr("Imported %1 joints from %2 — click a joint, C makes it a control point, M to move it")
-                               .arg(doc_->joint_count())
-                               .arg(QFileInfo(path).fileName()),
-                           8000);
-  return true;
-}
-
-void MainWindow::new_from_mesh_dialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("New from Mesh"), last_dir_, mesh_filter());
-  if (!path.isEmpty()) open_mesh(path);
-}
-
-void MainWindow::open_dialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open"), last_dir_, open_filter());
-  if (!path.isEmpty()) open_file(path);
-}
-
-void MainWindow::import_skeleton_dialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Import Skeleton"), last_dir_, skeleton_filter());
-  if (!path.isEmpty()) import_skeleton(path);
-}
-
-QStringList MainWindow::recent_files() const { return settings().value(QStringLiteral("recentFiles")).toStringList(); }
-
-void MainWindow::add_recent(const QString& path) {
-  QSettings s = settings();
-  QStringList list = s.value(QStringLiteral("recentFiles")).toStringList();
-  list.removeAll(path);
-  list.prepend(path);
-  while (list.size() > kMaxRecent) list.removeLast();
-  s.setValue(QStringLiteral("recentFiles"), list);
-  rebuild_recent_menu();
-}
+// ---- files (the flows are FileController's) ----------------------------------------------------------------
 
 void MainWindow::rebuild_recent_menu() {
   recent_menu_->clear();
-  const QStringList list = recent_files();
+  const QStringList list = files_->recent_files();
   for (int i = 0; i < list.size(); ++i) {
     const QString& path = list[i];
     QAction* a = recent_menu_->addAction(QStringLiteral("&%1 %2").arg((i + 1) % 10).arg(QFileInfo(path).fileName()));
     a->setToolTip(path);
     a->setStatusTip(path);
     connect(a, &QAction::triggered, this, [this, path] {
-      if (!open_file(path) && !QFileInfo::exists(path)) {
-        QSettings s = settings();
-        QStringList l = s.value(QStringLiteral("recentFiles")).toStringList();
-        l.removeAll(path);
-        s.setValue(QStringLiteral("recentFiles"), l);
-        rebuild_recent_menu();
-      }
+      if (!files_->open_file(path) && !QFileInfo::exists(path)) files_->forget_recent(path);
     });
   }
   if (!list.isEmpty()) {
     recent_menu_->addSeparator();
-    recent_menu_->addAction(tr("Clear List"), this, [this] {
-      settings().remove(QStringLiteral("recentFiles"));
-      rebuild_recent_menu();
-    });
+    recent_menu_->addAction(tr("Clear List"), this, [this] { files_->clear_recent(); });
   }
   recent_menu_->setEnabled(!list.isEmpty());
 }
@@ -759,7 +426,6 @@ void MainWindow::read_settings() {
   QSettings s = settings();
   if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 800);
   restoreState(s.value(QStringLiteral("window/state")).toByteArray());
-  last_dir_ = s.value(QStringLiteral("lastDirectory")).toString();
   DisplaySettings d = doc_->display();
   d.wireframe = s.value(QStringLiteral("display/wireframe"), d.wireframe).toBool();
   d.show_grid = s.value(QStringLiteral("display/grid"), d.show_grid).toBool();
@@ -772,7 +438,7 @@ void MainWindow::write_settings() const {
   QSettings s = settings();
   s.setValue(QStringLiteral("window/geometry"), saveGeometry());
   s.setValue(QStringLiteral("window/state"), saveState());
-  s.setValue(QStringLiteral("lastDirectory"), last_dir_);
+  s.setValue(QStringLiteral("lastDirectory"), files_->last_dir());
   const DisplaySettings& d = doc_->display();
   s.setValue(QStringLiteral("display/wireframe"), d.wireframe);
   s.setValue(QStringLiteral("display/grid"), d.show_grid);
@@ -780,12 +446,12 @@ void MainWindow::write_settings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-  if (!confirm_discard()) {
+  if (!files_->confirm_discard()) {
     e->ignore();
     return;
   }
   write_settings();
-  discard_recovery();  // a clean exit: nothing to recover next time
+  files_->discard_recovery();  // a clean exit: nothing to recover next time
   e->accept();
 }
 
@@ -820,30 +486,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
   if (!skeletons.isEmpty()) import_skeleton(skeletons.front());
 }
 
-// ---- projects --------------------------------------------------------------------------------------------
-
-bool MainWindow::open_project(const QString& path) {
-  if (!confirm_discard()) return false;
-  QElapsedTimer t;
-  t.start();
-  std::vector<std::string> warnings;
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  try {
-    doc_->open_project_file(path, &warnings);
-  } catch (const std::exception& e) {
-    QApplication::restoreOverrideCursor();
-    show_error(tr("Cannot open project"), QString::fromStdString(e.what()));
-    return false;
-  }
-  QApplication::restoreOverrideCursor();
-  last_dir_ = QFileInfo(path).absolutePath();
-  add_recent(QFileInfo(path).absoluteFilePath());
-  build_project_rig();
-  QString text = tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(t.elapsed() / 1000.0, 0, 'f', 2);
-  if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
-  statusBar()->showMessage(text, 10000);
-  return true;
-}
+// ---- rig ----------------------------------------------------------------------------------------------
 
 void MainWindow::build_project_rig() {
   if (!doc_->base_project() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) return;
@@ -857,213 +500,11 @@ void MainWindow::build_project_rig() {
 }
 
 const Rig* MainWindow::current_rig() const {
-  const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
-  return e && e->has_rig() && doc_->rig_matches_document(*e->rig()) ? e->rig() : nullptr;
+  return doc_->rig_in_use();
 }
-
-// ---- export ----------------------------------------------------------------------------------------------
-
-namespace {
-const QString kExportFormatKey = QStringLiteral("export/format");
-const QString kExportDirKey = QStringLiteral("export/lastDir");
-
-/// A clip "is an animation" when some track has a key; the document always has a clip (an empty one until the
-/// first key), and exporting its rest pose 24 times is not what anybody wants.
-bool has_keys(const AnimationClip& clip) {
-  for (const AnimationTrack& t : clip.tracks)
-    if (!t.keys.empty()) return true;
-  return false;
-}
-}  // namespace
-
-void MainWindow::set_export_dialog_handler(std::function<bool(ExportDialog&)> handler) {
-  export_dialog_handler_ = std::move(handler);
-}
-
-bool MainWindow::export_animation_dialog() {
-  if (export_runner_->running()) {
-    show_error(tr("Export"), tr("An export is already running; wait for it or cancel it first."));
-    return false;
-  }
-  // The clip for the dialog's defaults; start_export takes its own snapshot (the same project).
-  std::optional<AnimationClip> clip;
-  try {
-    const Project p = doc_->to_project(current_rig());
-    clip = project_animation(p, doc_->project_path().toStdString());
-  } catch (const std::exception& e) {
-    show_error(tr("Cannot export"), QString::fromStdString(e.what()));
-    return false;
-  }
-  if (!clip || !has_keys(*clip)) {
-    show_error(tr("Nothing to export"),
-               tr("The document has no animation to export: no key on the timeline.\nKey a pose first (I keys the "
-                  "selected control point at the current frame), or open a project that has an animation."));
-    return false;
-  }
-  // Suggested file: the last export folder (else the project's or the mesh's), the document's name, the last
-  // format's extension.
-  QSettings s = settings();
-  const QString source = !doc_->project_path().isEmpty() ? doc_->project_path() : doc_->mesh_path();
-  const QString dir = s.value(kExportDirKey, QFileInfo(source).absolutePath()).toString();
-  const QString ext = s.value(kExportFormatKey, QStringLiteral("glb")).toString();
-  const QString name = QFileInfo(source).completeBaseName().isEmpty() ? QStringLiteral("animation")
-                                                                      : QFileInfo(source).completeBaseName();
-  ExportDialog dialog(*clip, dir + QLatin1Char('/') + name + QLatin1Char('.') + ext, this);
-  const bool go = export_dialog_handler_ ? export_dialog_handler_(dialog) : dialog.exec() == QDialog::Accepted;
-  if (!go) return false;
-  const ExportOptions o = dialog.options();
-  s.setValue(kExportFormatKey, QString::fromLatin1(export_format_extension(o.format)));
-  s.setValue(kExportDirKey, QFileInfo(QString::fromStdString(o.path)).absolutePath());
-  return start_export(o);
-}
-
-bool MainWindow::start_export(const ExportOptions& options) {
-  if (export_runner_->running()) {
-    show_error(tr("Export"), tr("An export is already running; wait for it or cancel it first."));
-    return false;
-  }
-  Project p;
-  try {
-    // The project as it would be saved now: skeleton, handles, the animation, and the rig in use's weights
-    // (so the worker rebuilds the rig from them without bone heat).
-    p = doc_->to_project(current_rig());
-    const std::optional<AnimationClip> clip = project_animation(p, doc_->project_path().toStdString());
-    if (!clip || !has_keys(*clip)) {
-      show_error(tr("Nothing to export"),
-                 tr("The document has no animation to export: no key on the timeline.\nKey a pose first (I keys "
-                    "the selected control point at the current frame), or open a project that has an animation."));
-      return false;
-    }
-  } catch (const std::exception& e) {
-    show_error(tr("Cannot export"), QString::fromStdString(e.what()));
-    return false;
-  }
-  if (!export_runner_->start(p, doc_->project_path(), options)) return false;
-  action(QStringLiteral("actionExport"))->setEnabled(false);
-  // Not modal: the window stays usable while the export runs (it works on a snapshot of the document).
-  export_progress_ = new QProgressDialog(tr("Exporting %1…").arg(QFileInfo(QString::fromStdString(options.path)).fileName()),
-                                         tr("Cancel"), 0, 100, this);
-  export_progress_->setObjectName(QStringLiteral("exportProgress"));
-  export_progress_->setWindowTitle(tr("Export"));
-  export_progress_->setWindowModality(Qt::NonModal);
-  export_progress_->setAutoClose(false);
-  export_progress_->setAutoReset(false);
-  export_progress_->setMinimumDuration(300);  // quick exports never show it
-  export_progress_->setValue(0);
-  connect(export_progress_, &QProgressDialog::canceled, export_runner_, &ExportRunner::cancel);
-  statusBar()->showMessage(tr("Exporting to %1…").arg(QDir::toNativeSeparators(QString::fromStdString(options.path))));
-  return true;
-}
-
-void MainWindow::on_export_ended() {
-  action(QStringLiteral("actionExport"))->setEnabled(true);
-  if (export_progress_) {
-    export_progress_->disconnect(this);
-    disconnect(export_progress_, nullptr, export_runner_, nullptr);
-    export_progress_->hide();
-    export_progress_->setObjectName(QString());  // findChild("exportProgress") finds only a live one
-    export_progress_->deleteLater();
-    export_progress_ = nullptr;
-  }
-}
-
-bool MainWindow::save() {
-  if (doc_->project_path().isEmpty()) return save_as();
-  return save_to(doc_->project_path());
-}
-
-bool MainWindow::save_as() {
-  QString suggestion = doc_->project_path();
-  if (suggestion.isEmpty() && !doc_->mesh_path().isEmpty())
-    suggestion = QFileInfo(doc_->mesh_path()).absolutePath() + QLatin1Char('/') +
-                 QFileInfo(doc_->mesh_path()).completeBaseName() + QStringLiteral(".zoo");
-  QString path = save_path_handler_ ? save_path_handler_(suggestion)
-                                    : QFileDialog::getSaveFileName(this, tr("Save Project"), suggestion,
-                                                                   tr("ZooWorld projects (*.zoo)"));
-  if (path.isEmpty()) return false;
-  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".zoo");
-  return save_to(path);
-}
-
-bool MainWindow::save_to(const QString& path) {
-  try {
-    doc_->save_project_file(path, current_rig());
-  } catch (const std::exception& e) {
-    show_error(tr("Cannot save project"), QString::fromStdString(e.what()));
-    return false;
-  }
-  add_recent(QFileInfo(path).absoluteFilePath());
-  discard_recovery();
-  update_title();
-  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
-  return true;
-}
-
-void MainWindow::set_save_path_handler(std::function<QString(const QString&)> handler) {
-  save_path_handler_ = std::move(handler);
-}
-
-QString MainWindow::recovery_file() const { return recovery_path_.isEmpty() ? recovery_path() : recovery_path_; }
-
-void MainWindow::set_recovery_file(const QString& path) { recovery_path_ = path; }
-
-bool MainWindow::autosave() {
-  if (!doc_->is_modified() || !doc_->has_skeleton() || doc_->mesh_path().isEmpty()) return false;
-  try {
-    doc_->write_project_copy(recovery_file(), current_rig());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 8000);
-    return false;
-  }
-  QSettings s = settings();
-  s.setValue(QStringLiteral("recovery/project"), doc_->project_path());
-  return true;
-}
-
-void MainWindow::discard_recovery() {
-  const QString f = recovery_file();
-  QFile::remove(f);
-  QFile::remove(QString::fromStdString(weights_sidecar_path(f.toStdString())));
-}
-
-bool MainWindow::has_recovery() const { return QFileInfo::exists(recovery_file()); }
-
-bool MainWindow::offer_recovery() {
-  if (!has_recovery()) return false;
-  const QString original = settings().value(QStringLiteral("recovery/project")).toString();
-  const QString text = tr("ZooWorld did not close cleanly last time. Recover the autosaved work%1?")
-                           .arg(original.isEmpty() ? QString() : tr(" on %1").arg(QFileInfo(original).fileName()));
-  const bool yes = recovery_handler_ ? recovery_handler_(text)
-                                     : QMessageBox::question(this, tr("Recover work"), text,
-                                                             QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
-  if (!yes) {
-    discard_recovery();
-    return false;
-  }
-  try {
-    doc_->open_project_file(recovery_file());
-  } catch (const std::exception& e) {
-    show_error(tr("Cannot recover"), QString::fromStdString(e.what()));
-    discard_recovery();
-    return false;
-  }
-  doc_->set_project_path(original);  // Save writes where the work came from (or asks for a name)
-  doc_->mark_modified();
-  build_project_rig();
-  update_title();
-  statusBar()->showMessage(tr("Recovered the autosaved work — save it to keep it"), 8000);
-  return true;
-}
-
-void MainWindow::set_recovery_handler(std::function<bool(const QString& text)> handler) {
-  recovery_handler_ = std::move(handler);
-}
-
-// ---- rig -------------------------------------------------------------------------------------------------
 
 bool MainWindow::has_rig() const {
-  const auto* e = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
-  return e && e->has_rig() && doc_->has_skeleton() && rig_matches(*e->rig(), doc_->mesh(), doc_->skeleton());
+  return doc_->rig_in_use() != nullptr;
 }
 
 void MainWindow::build_rig(bool force) {
@@ -1096,9 +537,7 @@ void MainWindow::on_rig_finished(double seconds) {
   rig_cancel_->hide();
   statusBar()->showMessage(tr("Rig ready in %1 s (%2 skin weights per vertex) — drag a control point to pose")
                                .arg(seconds, 0, 'f', 2)
-                               .arg(has_rig() ? dynamic_cast<const RigPoseEngine&>(doc_->pose_engine())
-                                                    .rig()->options().weights.influences
-                                              : 0),
+                               .arg(has_rig() ? doc_->rig_in_use()->options().weights.influences : 0),
                            8000);
 }
 
@@ -1108,7 +547,7 @@ void MainWindow::on_rig_stopped(const QString& text) {
   if (!text.isEmpty()) statusBar()->showMessage(text, 10000);
 }
 
-// ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ------------------------------
+// ---- skeleton edit mode / pseudo-mesh editing ------------------------------
 
 void MainWindow::refresh_pseudo_mesh() {
   if (!doc_->has_mesh() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) return;
@@ -1131,35 +570,6 @@ void MainWindow::refresh_pseudo_mesh() {
   }
 }
 
-bool MainWindow::export_skeleton(const QString& path) {
-  try {
-    doc_->export_skeleton_file(path);
-  } catch (const std::exception& e) {
-    show_error(tr("Cannot export skeleton"), QString::fromStdString(e.what()));
-    return false;
-  }
-  statusBar()->showMessage(tr("Exported %1 joints to %2").arg(doc_->joint_count()).arg(QFileInfo(path).fileName()), 5000);
-  return true;
-}
-
-void MainWindow::set_export_skeleton_path_handler(std::function<QString(const QString&)> handler) {
-  export_skeleton_path_handler_ = std::move(handler);
-}
-
-void MainWindow::export_skeleton_dialog() {
-  if (!doc_->has_skeleton()) return;
-  QString suggestion = doc_->skeleton_path();
-  if (suggestion.isEmpty() || !suggestion.endsWith(QStringLiteral(".txt")))
-    suggestion = (last_dir_.isEmpty() ? QDir::homePath() : last_dir_) + QStringLiteral("/skeleton.txt");
-  QString path = export_skeleton_path_handler_
-                     ? export_skeleton_path_handler_(suggestion)
-                     : QFileDialog::getSaveFileName(this, tr("Export Skeleton"), suggestion,
-                                                    tr("Skeleton, the original's text format (*.txt)"));
-  if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".txt");
-  export_skeleton(path);
-}
-
 void MainWindow::set_parent_dialog() {
   const int j = doc_->selected_joint();
   if (j < 0 || !doc_->has_skeleton()) return;
@@ -1177,53 +587,5 @@ void MainWindow::set_parent_dialog() {
 }
 
 // ---- help ------------------------------------------------------------------------------------------------
-
-void MainWindow::show_shortcuts() {
-  auto* dlg = new QDialog(this);
-  dlg->setObjectName(QStringLiteral("ShortcutsDialog"));
-  dlg->setAttribute(Qt::WA_DeleteOnClose);
-  dlg->setWindowTitle(tr("Keyboard Shortcuts — ZooWorld"));
-  auto* table = new QTableWidget(dlg);
-  table->setObjectName(QStringLiteral("ShortcutsTable"));
-  const auto& keys = key_bindings();
-  table->setColumnCount(3);
-  table->setRowCount(static_cast<int>(keys.size()));
-  table->setHorizontalHeaderLabels({tr("Input"), tr("Action"), tr("From")});
-  for (int r = 0; r < static_cast<int>(keys.size()); ++r) {
-    auto* in = new QTableWidgetItem(keys[r].input);
-    QFont f = in->font();
-    f.setBold(true);
-    in->setFont(f);
-    table->setItem(r, 0, in);
-    table->setItem(r, 1, new QTableWidgetItem(keys[r].action));
-    table->setItem(r, 2, new QTableWidgetItem(keys[r].original ? tr("original (Table 1)") : tr("ZooWorld")));
-  }
-  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table->verticalHeader()->hide();
-  table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-  table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
-  table->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
-  table->setWordWrap(true);
-  table->resizeRowsToContents();
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dlg);
-  connect(buttons, &QDialogButtonBox::rejected, dlg, &QDialog::close);
-  auto* layout = new QVBoxLayout(dlg);
-  layout->addWidget(new QLabel(tr("The first eight rows are the original prototype's controls (report, Table 1)."), dlg));
-  layout->addWidget(table);
-  layout->addWidget(buttons);
-  dlg->resize(760, 620);
-  dlg->show();
-}
-
-void MainWindow::show_about() {
-  QMessageBox::about(
-      this, tr("About ZooWorld"),
-      tr("<h3>ZooWorld %1</h3>"
-         "<p>Pose and animate animal meshes with skeleton-based As-Rigid-As-Possible deformation.</p>"
-         "<p>Pose engine: %2<br>%3<br>Qt %4</p>")
-          .arg(QCoreApplication::applicationVersion().isEmpty() ? QStringLiteral("0.1.0")
-                                                                : QCoreApplication::applicationVersion(),
-               QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info(), QString::fromLatin1(qVersion())));
-}
 
 }  // namespace zoo::ui

@@ -12,7 +12,7 @@
 
 namespace zoo::ui {
 
-// ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+// ---- skeleton edit mode / pseudo-mesh editing ----
 Rig build_rig_for_project(const Project& project, const Mesh& mesh, const ProgressCallback& progress) {
   const RigOptions options = rig_options_from_project(project);
   PseudoMesh pseudo = pseudo_mesh_from_project(project);

@@ -1,5 +1,7 @@
 #include "zoo/ui/timeline.h"
 
+#include "zoo/ui/action_manager.h"
+
 #include <QAction>
 #include <QCheckBox>
 #include <QContextMenuEvent>
@@ -515,22 +517,14 @@ TimelinePanel::TimelinePanel(Document* doc, QWidget* parent)
     if (f != doc_->current_frame()) doc_->set_current_frame(f, /*exact=*/!playing_);  // a typed frame: exact
   });
 
-  // Window-wide keys (the main window's Help ▸ Keyboard shortcuts lists them, key_bindings.cpp).
-  auto make = [this](const char* name, const QString& text, const QKeySequence& key, auto slot) {
-    auto* a = new QAction(text, this);
-    a->setObjectName(QLatin1String(name));
-    a->setShortcut(key);
-    a->setShortcutContext(Qt::WindowShortcut);
-    connect(a, &QAction::triggered, this, slot);
-    addAction(a);
-    return a;
-  };
-  make("actionPlayPause", tr("Play / Pause"), QKeySequence(Qt::Key_Space), [this] { toggle_playback(); });
-  make("actionInsertKey", tr("Key Selected Control Point"), QKeySequence(Qt::Key_I), [this] { doc_->insert_key(false); });
-  make("actionInsertKeyAll", tr("Key All Control Points"), QKeySequence(Qt::SHIFT | Qt::Key_I),
-       [this] { doc_->insert_key(true); });
-  make("actionPreviousKey", tr("Previous Key"), QKeySequence(Qt::Key_Comma), [this] { jump_to_key(false); });
-  make("actionNextKey", tr("Next Key"), QKeySequence(Qt::Key_Period), [this] { jump_to_key(true); });
+  // Window-wide keys, from the key table (key_bindings.h: the main window's menus and shortcut list too).
+  const auto actions = make_actions(ActionScope::Timeline, this);
+  auto on = [&](const char* id, auto slot) { connect(actions.at(QLatin1String(id)), &QAction::triggered, this, slot); };
+  on("actionPlayPause", [this] { toggle_playback(); });
+  on("actionInsertKey", [this] { doc_->insert_key(false); });
+  on("actionInsertKeyAll", [this] { doc_->insert_key(true); });
+  on("actionPreviousKey", [this] { jump_to_key(false); });
+  on("actionNextKey", [this] { jump_to_key(true); });
 
   timer_->setObjectName(QStringLiteral("timelineTimer"));
   timer_->setTimerType(Qt::PreciseTimer);

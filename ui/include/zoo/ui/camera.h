@@ -38,6 +38,9 @@ class OrbitCamera {
   double fov_y_degrees() const { return fov_y_; }
   double scene_radius() const { return radius_; }
   void set_orbit(double yaw_degrees, double pitch_degrees);
+  /// Sets the whole view (a saved camera). False, and nothing changes, unless every value is finite and
+  /// `distance` > 0; the pitch is clamped to ±89°.
+  bool set_view(const Vec3& target, double distance, double yaw_degrees, double pitch_degrees);
 
   Vec3 eye() const;
   /// Unit vectors of the camera frame in world coordinates.

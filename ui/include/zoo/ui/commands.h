@@ -22,7 +22,7 @@ enum CommandId : int {
   kChangeHandleTargetsId = 1001,
   kChangeUpAxisId = 1002,
   kChangeClipId = 1003,
-  // skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6)
+  // skeleton edit mode / pseudo-mesh editing
   kSetSkeletonId = 1101,
   kChangePseudoEditsId = 1102,
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The editor's document (the Tiled pattern, see shared/DESIGN.md): it owns the data and a QUndoStack; every
+// The editor's document (the Tiled pattern, see docs/architecture.md): it owns the data and a QUndoStack; every
 // mutation of the data is a QUndoCommand (ui/commands.h) pushed on that stack; it emits typed change signals
 // that the viewport and the panels observe. Panels never call each other: they read the document and call
 // its edit functions.
@@ -17,6 +17,9 @@
 // with the interactive (warm-started) solve and ask for the exact pose when the playhead comes to rest.
 #include <QObject>
 #include <QString>
+#include <QStringList>
+#include <functional>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -63,7 +66,7 @@ using KeySelection = std::set<KeyRef>;
 
 /// The clip of a new document: 24 fps, frames 0..47, no tracks.
 AnimationClip default_clip();
-/// Hand edits of the pseudo mesh (issue 4, deliverable 6): data, undoable, saved in the project as
+/// Hand edits of the pseudo mesh: data, undoable, saved in the project as
 /// pseudo_delta / bone_delta / pseudo_offsets (zoo/project.h).
 struct PseudoEdits {
   double delta = 0;                          ///< global δ; 0 = auto (default_pseudo_delta)
@@ -113,6 +116,13 @@ class Document : public QObject {
   /// Cost of the last solve (the status bar shows it during a drag).
   const EngineStats& last_pose_stats() const { return last_stats_; }
   PoseEngine& pose_engine() { return *engine_; }
+  const PoseEngine& pose_engine() const { return *engine_; }
+  /// Counts every change of the engine or of what it was built for (set_pose_engine, a rebuild after a
+  /// mesh or skeleton change): caches of rig data key on it, never on the rig's address (a new rig can be
+  /// allocated where a freed one was).
+  std::uint64_t rig_generation() const { return rig_generation_; }
+  /// Counts every change of the rest mesh (a new document, a new mesh): caches of mesh data key on it.
+  std::uint64_t mesh_generation() const { return mesh_generation_; }
   /// Replaces the engine (the rig plugs in here) and rebuilds it for the current data.
   void set_pose_engine(std::unique_ptr<PoseEngine> engine);
 
@@ -121,8 +131,9 @@ class Document : public QObject {
   /// is unusable). `path` is remembered for the title and the project; may be empty.
   void reset_to_mesh(Mesh mesh, const QString& path, UpAxis up = UpAxis::Y);
   /// Reads a mesh file through the core and resets to it. Throws zoo::Error naming the problem; on a throw
-  /// the document is unchanged.
-  void open_mesh_file(const QString& path);
+  /// the document is unchanged. `before_replace` (if given) is asked once the file was read and checked,
+  /// just before the document is replaced: false leaves it unchanged (and returns false).
+  bool open_mesh_file(const QString& path, const std::function<bool()>& before_replace = {});
   /// Empty document.
   void clear();
 
@@ -132,7 +143,9 @@ class Document : public QObject {
   /// fault; on a throw the document is unchanged. `warnings` receives what the loader tolerated.
   /// The rig is not built here: rig_project() is what to build it from (with the project's settings and
   /// cached weights).
-  void open_project_file(const QString& path, std::vector<std::string>* warnings = nullptr);
+  /// `before_replace` as for open_mesh_file.
+  bool open_project_file(const QString& path, std::vector<std::string>* warnings = nullptr,
+                         const std::function<bool()>& before_replace = {});
   /// Saves the document as a project at `path` (atomic; the previous file stays intact on an error) and
   /// marks it unmodified, remembering `path` for Save. `rig`: the rig in use for the current mesh and
   /// skeleton, whose weights and pseudo mesh are cached in the project (nullptr: saved without weights,
@@ -149,10 +162,22 @@ class Document : public QObject {
   /// The project last opened or saved (its settings, cached weights, animation and unknown keys are kept
   /// when saving again); nullopt for a document started from a mesh.
   const std::optional<Project>& base_project() const { return project_; }
-  /// Marks the document modified (a recovered autosave is unsaved work).
+  /// Editor view state saved in the project (its top-level "editor" object, camera_state.h): what the
+  /// opened project had (null for none), and what to_project() writes: the provider's answer when one is
+  /// set (the viewport provides its camera), else what was opened. Not undoable, never marks it modified.
+  const nlohmann::json& opened_view() const { return opened_view_; }
+  void set_view_provider(std::function<nlohmann::json()> provider) { view_provider_ = std::move(provider); }
+  /// What the unsaved changes are, for the unsaved-changes question: "pose", "keys", "skeleton",
+  /// "pseudo mesh", "up axis", "recovered work" (each at most once, in that order); empty when unmodified.
+  QStringList unsaved_changes() const;
+  /// Marks the document modified without an undo step (a recovered autosave is unsaved work): modified
+  /// until saved or replaced, with nothing to undo.
   void mark_modified();
-  /// True if `rig` was built for exactly the current mesh and skeleton.
+  /// True if `rig` was built for exactly the current mesh and skeleton (rig_matches, the one such check).
   bool rig_matches_document(const Rig& rig) const;
+  /// The rig the engine poses with if it was built for exactly the current mesh and skeleton; nullptr
+  /// otherwise (no rig yet, a custom engine, a rig of an older skeleton). Checked once per rig generation.
+  const Rig* rig_in_use() const;
 
   // ---- edits: each pushes exactly one undo command -----------------------------------------------------
   /// Sets (or with nullopt removes) the skeleton; clears the handles and the pose. Throws InvalidInput if a
@@ -266,7 +291,7 @@ class Document : public QObject {
   QUndoStack* undo_stack() const { return undo_; }
   bool is_modified() const;
 
-  // ==== Skeleton edit mode and pseudo-mesh editing (issue 4, deliverables 5 and 6) ========================
+  // ==== Skeleton edit mode and pseudo-mesh editing ========================
   // Edit mode (Tab, view state): dragging a joint moves its REST position (not the pose), with snap to
   // volume; with the pseudo mesh shown, dragging a pseudo vertex stores a hand-edit offset. Each drag is one
   // undo step (the begin_drag / end_drag keys above); the rig is rebuilt once the drag ended.
@@ -340,7 +365,7 @@ class Document : public QObject {
   void clipChanged();
   void currentFrameChanged(int frame);
   void keySelectionChanged();
-  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  // ---- skeleton edit mode / pseudo-mesh editing ----
   void editModeChanged(bool on);
   void snapToVolumeChanged(bool on);
   /// δ, per-bone δ or pseudo-vertex offsets changed (not emitted by skeleton commands: skeletonChanged).
@@ -372,6 +397,13 @@ class Document : public QObject {
 
   QUndoStack* undo_ = nullptr;
   std::unique_ptr<PoseEngine> engine_;
+  std::uint64_t rig_generation_ = 0;
+  std::uint64_t mesh_generation_ = 0;
+  bool unsaved_without_steps_ = false;  // mark_modified()
+  nlohmann::json opened_view_;
+  std::function<nlohmann::json()> view_provider_;
+  mutable std::uint64_t rig_checked_generation_ = ~0ull;  // rig_in_use()'s answer is for this generation
+  mutable const Rig* rig_checked_ = nullptr;
   Mesh mesh_;
   QString mesh_path_;
   QString project_path_;
@@ -401,7 +433,7 @@ class Document : public QObject {
     AnimationKey key;
   };
   std::vector<CopiedKey> clipboard_;
-  // ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+  // ---- skeleton edit mode / pseudo-mesh editing ----
   PseudoEdits pseudo_;
   bool edit_mode_ = false;
   bool snap_ = true;

@@ -98,6 +98,9 @@ class ExportRunner : public QObject {
   /// Tests: the worker's progress callback returns false (cancels) once the export reaches `fraction`
   /// (deterministic, unlike a cancel() racing the worker). Negative: off.
   void set_cancel_at_for_testing(double fraction) { cancel_at_ = fraction; }
+  /// Tests: the worker waits at its first progress report at or beyond `fraction` until cancel() is called
+  /// (at most a minute), so a test's Cancel always comes while the export runs. Negative: off.
+  void set_hold_at_for_testing(double fraction) { hold_at_ = fraction; }
 
  Q_SIGNALS:
   void progress(double fraction, const QString& stage);
@@ -113,6 +116,7 @@ class ExportRunner : public QObject {
   QThread* thread_ = nullptr;
   bool running_ = false;
   double cancel_at_ = -1;
+  double hold_at_ = -1;
   ExportReport report_;
 };
 

@@ -26,7 +26,7 @@ class JointTreePanel : public QDockWidget {
   QStandardItem* item_of_joint(int j) const;
   /// Joint of the current row, -1 if none.
   int current_joint() const;
-  /// Reparenting by drag & drop (issue 4): dropping the row of joint `joint` onto the row of `new_parent`
+  /// Reparenting by drag & drop: dropping the row of joint `joint` onto the row of `new_parent`
   /// asks the document to reparent it (one undo step; a cycle or a second root is refused with a message).
   /// The tree itself is never rearranged by the drop: it is rebuilt from the document.
   bool drop_joint_on(int joint, int new_parent);

@@ -2,10 +2,10 @@
 // The editor's seam to the posing pipeline. The document owns one PoseEngine; every change of the handle
 // targets (a drag, C, R, undo) calls solve(), and the viewport draws what it wrote.
 //
-// The real engine (ARAP on the pseudo mesh → rigid fit per bone → skinning, from the rig issue) plugs in here
-// by subclassing PoseEngine; until then FollowHandlesEngine moves only the handle joints to their targets and
-// leaves the surface at rest, so the whole drag pipeline (pick → drag → command → solve → upload → draw →
-// undo) runs end to end.
+// The real engine is RigPoseEngine (rig_pose_engine.h: ARAP on the pseudo mesh → rigid fit per bone →
+// skinning). Until its rig is built (in the background), it poses like FollowHandlesEngine: the handle joints
+// at their targets, the surface at rest, so the drag pipeline (pick → drag → command → solve → upload → draw →
+// undo) runs end to end from the start. Tests plug in engines of their own.
 #include <map>
 #include <memory>
 

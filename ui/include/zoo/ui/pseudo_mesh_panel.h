@@ -1,5 +1,5 @@
 #pragma once
-// The pseudo-mesh panel (a dock; issue 4, deliverable 6): the global δ (0 shows "auto", i.e.
+// The pseudo-mesh panel (a dock): the global δ (0 shows "auto", i.e.
 // default_pseudo_delta), the selected bone's δ override with a reset, and the count of hand-moved pseudo
 // vertices with a reset. It reads the Document and calls its edit functions (each change one undo step);
 // the editor rebuilds the rig's pseudo mesh right away (MainWindow), so the P wireframe follows live.

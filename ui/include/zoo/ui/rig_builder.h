@@ -19,7 +19,7 @@ class QThread;
 
 namespace zoo::ui {
 
-// ---- skeleton edit mode / pseudo-mesh editing (issue 4, deliverables 5 and 6) ----
+// ---- skeleton edit mode / pseudo-mesh editing ----
 /// The rig of `project` (Document::rig_project(): settings, skeleton, pseudo edits) for `mesh`, without
 /// reading any file: pseudo mesh from the project's δ, per-bone δ and hand edits (pseudo_mesh_from_project),
 /// options from rig_options_from_project, and the project's cached weights if they are still valid for

@@ -1,0 +1,213 @@
+#include "zoo/ui/viewport_tools.h"
+
+#include "zoo/rig.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/scene_queries.h"
+#include "zoo/ui/viewport.h"
+
+namespace zoo::ui {
+namespace {
+
+Eigen::Vector2d px(const QPointF& p) { return {p.x(), p.y()}; }
+
+/// A drag constraint anchored at `anchor` under the document's axis, from the press at `p`.
+DragConstraint constraint(const Viewport& v, const Vec3& anchor, const QPointF& p) {
+  return DragConstraint(anchor, v.document()->axis(), v.camera(), v.width(), v.height(), px(p));
+}
+
+bool plain_left(const ToolEvent& e) { return e.button == Qt::LeftButton && !e.shift(); }
+
+}  // namespace
+
+// ---- camera ----------------------------------------------------------------------------------------------
+
+bool CameraTool::press(const ToolEvent& e) {
+  press_pos_ = last_pos_ = e.pos;
+  if (plain_left(e)) {
+    mode_ = Mode::PendingClick;
+    press_joint_ = view_->joint_at(e.pos);
+    return true;
+  }
+  if (e.button == Qt::MiddleButton || (e.button == Qt::LeftButton && e.shift())) {
+    mode_ = Mode::Pan;
+    view_->setCursor(Qt::SizeAllCursor);
+    return true;
+  }
+  return false;
+}
+
+void CameraTool::move(const ToolEvent& e) {
+  OrbitCamera& cam = view_->camera();
+  switch (mode_) {
+    case Mode::PendingClick:
+      if ((e.pos - press_pos_).manhattanLength() <= 4) break;
+      mode_ = Mode::Orbit;
+      cam.orbit(e.pos.x() - press_pos_.x(), e.pos.y() - press_pos_.y());
+      view_->update();
+      break;
+    case Mode::Orbit:
+      cam.orbit(e.pos.x() - last_pos_.x(), e.pos.y() - last_pos_.y());
+      view_->update();
+      break;
+    case Mode::Pan:
+      cam.pan(e.pos.x() - last_pos_.x(), e.pos.y() - last_pos_.y(), view_->height());
+      view_->update();
+      break;
+  }
+  last_pos_ = e.pos;
+}
+
+void CameraTool::release(const ToolEvent&) {
+  if (mode_ == Mode::PendingClick) view_->document()->set_selected_joint(press_joint_);
+  view_->unsetCursor();
+}
+
+bool CameraTool::wheel(double steps) {
+  if (steps == 0) return false;
+  view_->camera().zoom(steps);
+  view_->update();
+  return true;
+}
+
+// ---- pose drag -------------------------------------------------------------------------------------------
+
+bool PoseDragTool::press(const ToolEvent& e) {
+  Document* doc = view_->document();
+  if (!plain_left(e) || doc->mouse_mode() != MouseMode::Point) return false;
+  const int j = view_->joint_at(e.pos);
+  if (j < 0 || !doc->is_handle(j)) return false;
+  doc->set_selected_joint(j);
+  joint_ = j;
+  last_pos_ = e.pos;
+  drag_.emplace(constraint(*view_, doc->posed_joints().row(j).transpose(), e.pos));
+  key_ = doc->begin_drag();
+  view_->drag_started();
+  view_->setCursor(Qt::ClosedHandCursor);
+  return true;
+}
+
+void PoseDragTool::move(const ToolEvent& e) {
+  last_pos_ = e.pos;
+  if (!drag_) return;
+  if (auto t = drag_->target(view_->camera(), view_->width(), view_->height(), px(e.pos)))
+    view_->document()->drag_handle(key_, joint_, *t);
+}
+
+void PoseDragTool::reanchor() {
+  Document* doc = view_->document();
+  if (joint_ < 0 || joint_ >= doc->posed_joints().rows()) return;
+  drag_.emplace(constraint(*view_, doc->posed_joints().row(joint_).transpose(), last_pos_));
+}
+
+void PoseDragTool::release(const ToolEvent&) {
+  finish();
+  view_->unsetCursor();
+}
+
+bool PoseDragTool::cancel() {
+  if (joint_ < 0) return false;
+  // Back to where the drag started: the merged command becomes a no-op and the stack drops it.
+  Document* doc = view_->document();
+  if (drag_ && joint_ < doc->joint_count() && doc->is_handle(joint_)) doc->drag_handle(key_, joint_, drag_->anchor());
+  finish();
+  return true;
+}
+
+void PoseDragTool::finish() {
+  if (joint_ < 0) return;
+  view_->document()->end_drag();
+  joint_ = -1;
+  drag_.reset();
+  key_ = 0;
+  view_->drag_ended();
+}
+
+// ---- joint edit ------------------------------------------------------------------------------------------
+
+bool JointEditTool::press(const ToolEvent& e) {
+  Document* doc = view_->document();
+  if (!plain_left(e) || !doc->edit_mode()) return false;
+  const int j = view_->joint_at(e.pos);
+  if (j < 0) return false;
+  doc->set_selected_joint(j);
+  joint_ = j;
+  start_ = doc->skeleton().joint(j).position;
+  drag_.emplace(constraint(*view_, doc->posed_joints().row(j).transpose(), e.pos));
+  key_ = doc->begin_drag();
+  view_->setCursor(Qt::ClosedHandCursor);
+  return true;
+}
+
+void JointEditTool::move(const ToolEvent& e) {
+  if (!drag_) return;
+  Document* doc = view_->document();
+  std::optional<Vec3> t = drag_->target(view_->camera(), view_->width(), view_->height(), px(e.pos));
+  // Snap applies to the free drag only (an axis constraint wins) and not while Shift is held.
+  if (doc->snap_to_volume() && !e.shift() && doc->axis() == Axis::None)
+    if (auto s = view_->scene().volume_midpoint(view_->camera(), view_->width(), view_->height(), e.pos)) t = s;
+  if (t && joint_ < doc->joint_count()) doc->move_joint(key_, joint_, *t);
+  view_->update();
+}
+
+bool JointEditTool::finish(bool cancel) {
+  if (joint_ < 0) return false;
+  Document* doc = view_->document();
+  if (cancel && joint_ < doc->joint_count()) doc->move_joint(key_, joint_, start_);  // the step becomes a no-op
+  joint_ = -1;
+  drag_.reset();
+  doc->end_drag();  // the rig is rebuilt now (skeletonDragFinished)
+  key_ = 0;
+  view_->unsetCursor();
+  view_->drag_ended();
+  return true;
+}
+
+void JointEditTool::abandon() {  // the drag's document is gone: nothing to push
+  joint_ = -1;
+  drag_.reset();
+}
+
+// ---- pseudo-vertex edit ----------------------------------------------------------------------------------
+
+bool PseudoVertexTool::press(const ToolEvent& e) {
+  Document* doc = view_->document();
+  if (!plain_left(e) || !doc->edit_mode() || !doc->display().show_pseudo_mesh) return false;
+  if (view_->joint_at(e.pos) >= 0) return false;
+  const int v = view_->pseudo_vertex_at(e.pos);
+  const Rig* rig = view_->scene().rig();
+  if (v < 0 || !rig) return false;
+  vertex_ = v;
+  auto it = doc->pseudo_edits().offsets.find(v);
+  start_ = it != doc->pseudo_edits().offsets.end() ? it->second : Vec3::Zero();
+  drag_.emplace(constraint(*view_, rig->posed_pseudo().row(v).transpose(), e.pos));
+  key_ = doc->begin_drag();
+  view_->setCursor(Qt::ClosedHandCursor);
+  return true;
+}
+
+void PseudoVertexTool::move(const ToolEvent& e) {
+  if (!drag_) return;
+  if (auto t = drag_->target(view_->camera(), view_->width(), view_->height(), px(e.pos)))
+    view_->document()->drag_pseudo_vertex(key_, vertex_, start_ + (*t - drag_->anchor()));
+  view_->update();
+}
+
+bool PseudoVertexTool::finish(bool cancel) {
+  if (vertex_ < 0) return false;
+  Document* doc = view_->document();
+  if (cancel) doc->drag_pseudo_vertex(key_, vertex_, start_);
+  vertex_ = -1;
+  drag_.reset();
+  doc->end_drag();
+  key_ = 0;
+  view_->unsetCursor();
+  view_->drag_ended();
+  return true;
+}
+
+void PseudoVertexTool::abandon() {
+  vertex_ = -1;
+  drag_.reset();
+}
+
+}  // namespace zoo::ui
