@@ -11,6 +11,7 @@
 #include "zoo/ui/commands.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/key_bindings.h"
+#include "zoo/ui/viewport_tool.h"
 #include "zoo/ui/picking.h"
 #include "zoo/ui/surface_buffers.h"
 
@@ -586,6 +587,60 @@ TEST(Document, MarkModifiedLeavesNoUndoStep) {
   // A new document is unmodified.
   test::load_pillar(d);
   EXPECT_FALSE(d.is_modified());
+}
+
+// The viewport's tool manager: a press is offered to the tools by priority and the first that takes it
+// gets the moves until the release of that button; a second button meanwhile is ignored; Esc cancels the
+// gesture (its release then belongs to nobody); a tool added later with a higher priority wins.
+struct ScriptTool final : ViewportTool {
+  ScriptTool(std::string n, bool takes, std::vector<std::string>* log)
+      : ViewportTool(nullptr), name_(std::move(n)), takes_(takes), log_(log) {}
+  const char* name() const override { return name_.c_str(); }
+  bool press(const ToolEvent&) override {
+    log_->push_back(name_ + ":offered");
+    return takes_;
+  }
+  void move(const ToolEvent&) override { log_->push_back(name_ + ":move"); }
+  void release(const ToolEvent&) override { log_->push_back(name_ + ":release"); }
+  bool cancel() override {
+    log_->push_back(name_ + ":cancel");
+    return true;
+  }
+  std::string name_;
+  bool takes_;
+  std::vector<std::string>* log_;
+};
+
+TEST(ToolManager, OffersAPressByPriorityAndKeepsTheGestureWithOneTool) {
+  std::vector<std::string> log;
+  ToolManager m;
+  m.add(std::make_unique<ScriptTool>("camera", true, &log), 0);
+  m.add(std::make_unique<ScriptTool>("pose", false, &log), 100);
+  const ToolEvent left{QPointF(1, 1), Qt::LeftButton}, right{QPointF(1, 1), Qt::RightButton};
+  m.press(left);
+  EXPECT_EQ(log, (std::vector<std::string>{"pose:offered", "camera:offered"}));
+  ASSERT_NE(m.active(), nullptr);
+  EXPECT_STREQ(m.active()->name(), "camera");
+  m.press(right);  // ignored during the gesture
+  EXPECT_TRUE(m.move(left));
+  m.release(right);  // not the gesture's button
+  EXPECT_NE(m.active(), nullptr);
+  m.release(left);
+  EXPECT_EQ(m.active(), nullptr);
+  EXPECT_FALSE(m.move(left));  // no gesture: hover is the viewport's
+  EXPECT_EQ(log, (std::vector<std::string>{"pose:offered", "camera:offered", "camera:move", "camera:release"}));
+
+  // A tool added later (a rotate gizmo) above the others takes the press; Esc cancels it.
+  log.clear();
+  m.add(std::make_unique<ScriptTool>("rotate", true, &log), 500);
+  m.press(left);
+  EXPECT_STREQ(m.active()->name(), "rotate");
+  EXPECT_TRUE(m.cancel());
+  EXPECT_EQ(m.active(), nullptr);
+  m.release(left);
+  EXPECT_EQ(log, (std::vector<std::string>{"rotate:offered", "rotate:cancel"}));
+  EXPECT_FALSE(m.cancel());  // nothing to cancel
+  EXPECT_NE(m.find<ScriptTool>(), nullptr);
 }
 
 TEST(KeyBindings, ListTheOriginalsTable1Exactly) {

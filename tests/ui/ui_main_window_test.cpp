@@ -102,7 +102,7 @@ TEST(MainWindow, ABrokenFileShowsADialogNamingTheProblemAndChangesNothing) {
   ASSERT_EQ(r.texts.size(), 2);
   EXPECT_EQ(r.titles[1], "Cannot import skeleton");
   EXPECT_TRUE(r.texts[1].contains("bad.txt:2")) << r.texts[1].toStdString();
-  EXPECT_EQ(r.asked, 1);  // the mesh would have replaced the document: asked first
+  EXPECT_EQ(r.asked, 0);  // the question comes only once a new file was read and checked: never for a broken one
   EXPECT_EQ(w.document()->joint_count(), 5);
   EXPECT_TRUE(w.document()->is_handle(3));
   EXPECT_EQ(w.document()->undo_stack()->count(), steps);

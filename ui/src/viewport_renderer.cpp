@@ -2,6 +2,8 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QtDebug>
 #include <algorithm>
 #include <cmath>
@@ -317,7 +319,8 @@ void ViewportRenderer::draw_surface(const SceneDescription& s, const OrbitCamera
   const Eigen::Vector3f up = (V.block<3, 3>(0, 0) * cam.world_up().cast<float>()).normalized();
   surface_prog_->setUniformValue("uUpView", QVector3D(up.x(), up.y(), up.z()));
   surface_prog_->setUniformValue("uLit", 1.0f);
-  glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);  // no colour array on the mesh: white
+  // No colour array on the mesh: white.
+  QOpenGLContext::currentContext()->functions()->glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);
   const bool heat = s.display.heat_map;
   surface_prog_->setUniformValue("uHeat", heat ? 1.0f : 0.0f);
   QOpenGLVertexArrayObject::Binder bind(&surface_vao_);
@@ -360,7 +363,7 @@ void ViewportRenderer::draw_wireframe(const SceneDescription& s, const Eigen::Ma
   surface_prog_->setUniformValue("uHeat", 0.0f);
   surface_prog_->setUniformValue("uColor", s.display.transparent ? QVector4D(0.55f, 0.65f, 0.8f, 0.25f)
                                                                  : QVector4D(0.05f, 0.06f, 0.08f, 0.45f));
-  glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);
+  QOpenGLContext::currentContext()->functions()->glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
   glDepthMask(GL_FALSE);

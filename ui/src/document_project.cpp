@@ -1,0 +1,172 @@
+// Document: projects (open, save, the autosave copy, what is unsaved) and the rig in use.
+#include <QFileInfo>
+#include <QUndoStack>
+
+#include "zoo/error.h"
+#include "zoo/mesh_io.h"
+#include "zoo/project.h"
+#include "zoo/ui/commands.h"
+#include "zoo/ui/document.h"
+#include "zoo/ui/rig_pose_engine.h"
+
+namespace zoo::ui {
+
+// ---- projects --------------------------------------------------------------------------------------------
+
+bool Document::open_project_file(const QString& path, std::vector<std::string>* warnings,
+                                 const std::function<bool()>& before_replace) {
+  // Everything is read and checked before anything changes.
+  ProjectLoadReport report;
+  Project p = load_project(path.toStdString(), {}, &report);
+  Mesh m = read_mesh(p.mesh_path);
+  validate_mesh(m, p.mesh_path);
+  if (p.skeleton.joint_count() > 0) {
+    // The project's skeleton must fit its mesh (a rig cannot be built otherwise).
+    const Eigen::RowVector3d lo = m.V.colwise().minCoeff(), hi = m.V.colwise().maxCoeff();
+    const double diag = (hi - lo).norm();
+    for (const Joint& j : p.skeleton.joints()) {
+      const Eigen::RowVector3d q = j.position.transpose();
+      if ((q - q.cwiseMax(lo).cwiseMin(hi)).norm() > diag)
+        throw InvalidInput(path.toStdString() + ": /skeleton: joint '" + j.name + "' lies far outside the mesh " +
+                           p.mesh_path + " (is it the skeleton of another mesh?)");
+    }
+  }
+  HandleTargets targets;
+  for (const ProjectHandle& h : p.handles) {
+    if (h.joint.empty()) {
+      report.warnings.push_back(path.toStdString() + ": a handle on pseudo-mesh vertex " +
+                                std::to_string(h.pseudo_vertex) + " is not shown by the editor yet (ignored)");
+      continue;
+    }
+    const int j = p.skeleton.find(h.joint);
+    if (j < 0) continue;  // load_project already refused unknown joints
+    targets[j] = h.target ? *h.target : p.skeleton.joint(j).position;
+  }
+  // The animation (ParseError naming the JSON pointer; nothing changed yet).
+  std::optional<AnimationClip> clip = project_animation(p, path.toStdString());
+  if (warnings) *warnings = report.warnings;
+  if (before_replace && !before_replace()) return false;
+
+  // One reset: the engine is rebuilt and the views told once, with the project's data in place.
+  reset_data(std::move(m), QString::fromStdString(p.mesh_path), p.up);
+  project_path_ = QFileInfo(path).absoluteFilePath();
+  if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
+  targets_ = std::move(targets);
+  pseudo_.delta = p.pseudo_delta;
+  pseudo_.bone_delta = p.bone_delta;
+  pseudo_.offsets = p.pseudo_offsets;
+  if (p.extra.is_object() && p.extra.contains("editor")) opened_view_ = p.extra["editor"];
+  project_ = std::move(p);
+  reset_animation(std::move(clip));
+  evaluate_tracked_targets();
+  finish_reset();
+  return true;
+}
+
+Project Document::to_project(const Rig* rig) const {
+  if (!has_mesh()) throw InvalidInput("project: there is no mesh to save");
+  if (mesh_path_.isEmpty())
+    throw InvalidInput("project: the mesh was not read from a file (a project refers to its mesh file)");
+  if (!skeleton_) throw InvalidInput("project: import a skeleton first (a project is a rigged mesh)");
+  Project p = project_ ? *project_ : Project{};
+  p.mesh_path = mesh_path_.toStdString();
+  // The editor's view (the camera) rides in the project's "editor" object (camera_state.h).
+  if (nlohmann::json view = view_provider_ ? view_provider_() : opened_view_; view.is_object()) {
+    if (!p.extra.is_object()) p.extra = nlohmann::json::object();
+    p.extra["editor"] = std::move(view);
+  }
+  p.up = up_;
+  if (rig && rig_matches_document(*rig)) {
+    update_project_from_rig(p, *rig);
+  } else {
+    if (p.skeleton.joint_count() != skeleton_->joint_count() ||
+        skeleton_fingerprint_hash(p.skeleton) != skeleton_fingerprint_hash(*skeleton_)) {
+      p.bone_delta.clear();  // per-bone settings and hand edits belonged to the other skeleton
+      p.pseudo_offsets.clear();
+    }
+    p.skeleton = *skeleton_;
+    if (!stale_weights_reason(p, mesh_).empty()) p.weights.reset();
+  }
+  // The document's pseudo edits win over what a (possibly older) rig says: they are what the user sees.
+  {
+    const Project r = rig_project();
+    p.pseudo_delta = r.pseudo_delta;
+    p.bone_delta = r.bone_delta;
+    p.pseudo_offsets = r.pseudo_offsets;
+  }
+  p.handles.clear();
+  for (const auto& [j, target] : targets_) {
+    ProjectHandle h;
+    h.joint = skeleton_->joint(j).name;
+    if ((target - skeleton_->joint(j).position).norm() > 0) h.target = target;
+    p.handles.push_back(std::move(h));
+  }
+  set_project_animation(p, clip_);
+  return p;
+}
+
+bool Document::rig_matches_document(const Rig& rig) const {
+  return skeleton_ && rig_matches(rig, mesh_, *skeleton_);
+}
+
+const Rig* Document::rig_in_use() const {
+  if (rig_checked_generation_ != rig_generation_) {
+    rig_checked_generation_ = rig_generation_;
+    const auto* e = dynamic_cast<const RigPoseEngine*>(engine_.get());
+    rig_checked_ = e && e->rig() && rig_matches_document(*e->rig()) ? e->rig() : nullptr;
+  }
+  return rig_checked_;
+}
+
+void Document::write_project_copy(const QString& path, const Rig* rig) const {
+  save_project(path.toStdString(), to_project(rig));
+}
+
+void Document::save_project_file(const QString& path, const Rig* rig) {
+  Project p = to_project(rig);
+  save_project(path.toStdString(), p);  // atomic; throws before anything here changes
+  project_ = std::move(p);
+  set_project_path(QFileInfo(path).absoluteFilePath());
+  undo_->setClean();
+  unsaved_without_steps_ = false;
+  Q_EMIT modifiedChanged(false);
+}
+
+void Document::set_project_path(const QString& path) {
+  if (path == project_path_) return;
+  project_path_ = path;
+  Q_EMIT projectPathChanged(project_path_);
+}
+
+QStringList Document::unsaved_changes() const {
+  if (!is_modified()) return {};
+  // The steps between the clean state and now (either way: undone steps are changes too).
+  const int clean = undo_->cleanIndex(), now = undo_->index();
+  bool pose = false, keys = false, skeleton = false, pseudo = false, up = false;
+  const int lo = clean < 0 ? 0 : std::min(clean, now), hi = clean < 0 ? undo_->count() : std::max(clean, now);
+  for (int i = lo; i < hi; ++i) {
+    const QUndoCommand* c = undo_->command(i);
+    pose |= dynamic_cast<const ChangeHandleTargets*>(c) != nullptr;
+    keys |= dynamic_cast<const ChangeClip*>(c) != nullptr;
+    skeleton |= dynamic_cast<const SetSkeleton*>(c) != nullptr;
+    pseudo |= dynamic_cast<const ChangePseudoEdits*>(c) != nullptr;
+    up |= dynamic_cast<const ChangeUpAxis*>(c) != nullptr;
+  }
+  QStringList out;
+  if (pose) out << tr("pose");
+  if (keys) out << tr("keys");
+  if (skeleton) out << tr("skeleton");
+  if (pseudo) out << tr("pseudo mesh");
+  if (up) out << tr("up axis");
+  if (unsaved_without_steps_) out << tr("recovered work");
+  return out;
+}
+
+void Document::mark_modified() {
+  // Unsaved work without an undo step (a recovered autosave): nothing to undo, modified until saved.
+  if (unsaved_without_steps_) return;
+  unsaved_without_steps_ = true;
+  Q_EMIT modifiedChanged(true);
+}
+
+}  // namespace zoo::ui
