@@ -34,7 +34,8 @@ QSurfaceFormat editor_surface_format() {
   return f;
 }
 
-Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_(doc), scene_(doc) {
+Viewport::Viewport(Document* doc, QWidget* parent)
+    : QOpenGLWidget(parent), doc_(doc), doc_alive_(doc), scene_(doc) {
   init_resources();
   setFormat(editor_surface_format());
   setFocusPolicy(Qt::StrongFocus);
@@ -88,7 +89,7 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_
 }
 
 Viewport::~Viewport() {
-  doc_->set_view_provider({});
+  if (doc_alive_) doc_->set_view_provider({});
   if (context()) {
     makeCurrent();
     renderer_.cleanup();

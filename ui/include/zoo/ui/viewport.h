@@ -16,6 +16,7 @@
 // glBufferSubData; frame_stats() says what that cost.
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
+#include <QPointer>
 #include <QSurfaceFormat>
 #include <cstdint>
 #include <memory>
@@ -110,6 +111,7 @@ class Viewport : public QOpenGLWidget {
   ToolEvent tool_event(const QMouseEvent* e) const;
 
   Document* doc_;
+  QPointer<Document> doc_alive_;  // a main window deletes its document before its viewport
   OrbitCamera camera_;
   bool camera_framed_ = false;
   mutable SceneQueries scene_;  // caches only
