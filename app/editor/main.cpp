@@ -23,6 +23,7 @@
 #include "zoo/ui/prompts.h"
 #include "zoo/ui/rig_pose_engine.h"
 #include "zoo/project.h"
+#include "zoo/version.h"
 #include "zoo/ui/viewport.h"
 
 namespace {
@@ -146,7 +147,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("ZooWorld"));
   QApplication::setOrganizationName(QStringLiteral("ZooWorld"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QStringLiteral(ZOO_VERSION_STRING));
   QApplication::setDesktopFileName(QStringLiteral("zooworld"));
 
   QCommandLineParser args;
