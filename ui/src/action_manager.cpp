@@ -62,7 +62,7 @@ std::map<QString, QMenu*> build_menus(QMenuBar* bar, const std::function<QAction
     if (!a) continue;
     const QString path = QString::fromUtf8(spec.menu);
     // A submenu's section decides where it sits in its parent: separators go before it there too.
-    const int slash = path.lastIndexOf(QLatin1Char('/'));
+    const qsizetype slash = path.lastIndexOf(QLatin1Char('/'));
     if (slash > 0 && !menus.count(path)) {
       QMenu* parent = menu_for(path.left(slash));
       auto ls = last_section.find(parent);

@@ -127,7 +127,7 @@ bool FileController::open_mesh(const QString& path) {
   add_recent(QFileInfo(path).absoluteFilePath());
   Q_EMIT statusText(tr("Opened %1 (%2 vertices) in %3 s — import a skeleton with Ctrl+I")
                         .arg(QFileInfo(path).fileName(), QLocale().toString(doc_->mesh().vertex_count()))
-                        .arg(t.elapsed() / 1000.0, 0, 'f', 2),
+                        .arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2),
                     8000);
   return true;
 }
@@ -144,7 +144,9 @@ bool FileController::open_project(const QString& path) {
   last_dir_ = QFileInfo(path).absolutePath();
   add_recent(QFileInfo(path).absoluteFilePath());
   Q_EMIT projectOpened();
-  QString text = tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(t.elapsed() / 1000.0, 0, 'f', 2);
+  QString text = tr("Opened %1 in %2 s")
+                     .arg(QFileInfo(path).fileName())
+                     .arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2);
   if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
   Q_EMIT statusText(text, 10000);
   return true;

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "zoo/ui/key_bindings.h"
+#include "zoo/version.h"
 
 namespace zoo::ui {
 
@@ -56,9 +57,7 @@ void show_about_dialog(QWidget* parent, const QString& engine, const QString& gl
       QObject::tr("<h3>ZooWorld %1</h3>"
                   "<p>Pose and animate animal meshes with skeleton-based As-Rigid-As-Possible deformation.</p>"
                   "<p>Pose engine: %2<br>%3<br>Qt %4</p>")
-          .arg(QCoreApplication::applicationVersion().isEmpty() ? QStringLiteral("0.1.0")
-                                                                : QCoreApplication::applicationVersion(),
-               engine, gl_info, QString::fromLatin1(qVersion())));
+          .arg(QStringLiteral(ZOO_VERSION_STRING), engine, gl_info, QString::fromLatin1(qVersion())));
 }
 
 }  // namespace zoo::ui
