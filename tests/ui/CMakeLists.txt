@@ -12,9 +12,6 @@ function(zoo_ui_test name offscreen)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${ZOO_UI_TEST_DEFS} ZOO_UI_TEST_OFFSCREEN=${offscreen})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
-  if(TARGET zooworld)
-    add_dependencies(${name} zooworld)
-  endif()
 endfunction()
 
 zoo_ui_test(ui_document_test 1)
@@ -40,6 +37,9 @@ gtest_discover_tests(ui_skeleton_edit_test PROPERTIES LABELS ui ENVIRONMENT QT_Q
 
 # One ctest entry for the whole binary: a single X server for all its tests.
 zoo_ui_test(ui_viewport_test 0)
+if(TARGET zooworld)
+  add_dependencies(ui_viewport_test zooworld)  # its screenshot test runs the editor
+endif()
 add_test(NAME ui_viewport_test
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_viewport_test>)
 set_tests_properties(ui_viewport_test PROPERTIES LABELS ui TIMEOUT 300)

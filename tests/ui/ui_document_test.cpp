@@ -593,8 +593,8 @@ TEST(Document, MarkModifiedLeavesNoUndoStep) {
 // gets the moves until the release of that button; a second button meanwhile is ignored; Esc cancels the
 // gesture (its release then belongs to nobody); a tool added later with a higher priority wins.
 struct ScriptTool final : ViewportTool {
-  ScriptTool(std::string n, bool takes, std::vector<std::string>* log)
-      : ViewportTool(nullptr), name_(std::move(n)), takes_(takes), log_(log) {}
+  ScriptTool(std::string n, bool takes, std::vector<std::string>* events)
+      : ViewportTool(nullptr), name_(std::move(n)), takes_(takes), log_(events) {}
   const char* name() const override { return name_.c_str(); }
   bool press(const ToolEvent&) override {
     log_->push_back(name_ + ":offered");
@@ -612,13 +612,13 @@ struct ScriptTool final : ViewportTool {
 };
 
 TEST(ToolManager, OffersAPressByPriorityAndKeepsTheGestureWithOneTool) {
-  std::vector<std::string> log;
+  std::vector<std::string> events;
   ToolManager m;
-  m.add(std::make_unique<ScriptTool>("camera", true, &log), 0);
-  m.add(std::make_unique<ScriptTool>("pose", false, &log), 100);
+  m.add(std::make_unique<ScriptTool>("camera", true, &events), 0);
+  m.add(std::make_unique<ScriptTool>("pose", false, &events), 100);
   const ToolEvent left{QPointF(1, 1), Qt::LeftButton}, right{QPointF(1, 1), Qt::RightButton};
   m.press(left);
-  EXPECT_EQ(log, (std::vector<std::string>{"pose:offered", "camera:offered"}));
+  EXPECT_EQ(events, (std::vector<std::string>{"pose:offered", "camera:offered"}));
   ASSERT_NE(m.active(), nullptr);
   EXPECT_STREQ(m.active()->name(), "camera");
   m.press(right);  // ignored during the gesture
@@ -628,17 +628,17 @@ TEST(ToolManager, OffersAPressByPriorityAndKeepsTheGestureWithOneTool) {
   m.release(left);
   EXPECT_EQ(m.active(), nullptr);
   EXPECT_FALSE(m.move(left));  // no gesture: hover is the viewport's
-  EXPECT_EQ(log, (std::vector<std::string>{"pose:offered", "camera:offered", "camera:move", "camera:release"}));
+  EXPECT_EQ(events, (std::vector<std::string>{"pose:offered", "camera:offered", "camera:move", "camera:release"}));
 
   // A tool added later (a rotate gizmo) above the others takes the press; Esc cancels it.
-  log.clear();
-  m.add(std::make_unique<ScriptTool>("rotate", true, &log), 500);
+  events.clear();
+  m.add(std::make_unique<ScriptTool>("rotate", true, &events), 500);
   m.press(left);
   EXPECT_STREQ(m.active()->name(), "rotate");
   EXPECT_TRUE(m.cancel());
   EXPECT_EQ(m.active(), nullptr);
   m.release(left);
-  EXPECT_EQ(log, (std::vector<std::string>{"rotate:offered", "rotate:cancel"}));
+  EXPECT_EQ(events, (std::vector<std::string>{"rotate:offered", "rotate:cancel"}));
   EXPECT_FALSE(m.cancel());  // nothing to cancel
   EXPECT_NE(m.find<ScriptTool>(), nullptr);
 }

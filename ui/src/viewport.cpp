@@ -322,11 +322,11 @@ void Viewport::paintGL() {
   if (!camera_framed_) frame_all(true);
   renderer_.paint(describe(), camera_, width(), height(), float(devicePixelRatioF()), stats_);
 
-  stats_.draw_ms = t.nsecsElapsed() * 1e-6;
+  stats_.draw_ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
   ++stats_.frames;
   const qint64 now = clock_.nsecsElapsed();
   if (last_frame_ns_ > 0 && dragging_point()) {
-    const double dt = (now - last_frame_ns_) * 1e-6;
+    const double dt = static_cast<double>(now - last_frame_ns_) * 1e-6;
     frame_dt_ema_ms_ = frame_dt_ema_ms_ > 0 ? 0.8 * frame_dt_ema_ms_ + 0.2 * dt : dt;
     stats_.fps = frame_dt_ema_ms_ > 0 ? 1000.0 / frame_dt_ema_ms_ : 0;
     Q_EMIT dragStats(doc_->last_pose_stats().solve_ms, stats_.fps);

@@ -69,9 +69,10 @@ bool ViewportRenderer::initialize(QString* info) {
     vbo.bind();
     int offset = 0;
     for (auto [location, size] : attrs) {
-      glEnableVertexAttribArray(location);
-      glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride * sizeof(float),
-                            reinterpret_cast<void*>(offset * sizeof(float)));
+      glEnableVertexAttribArray(static_cast<GLuint>(location));
+      glVertexAttribPointer(static_cast<GLuint>(location), size, GL_FLOAT, GL_FALSE,
+                            stride * static_cast<GLsizei>(sizeof(float)),
+                            reinterpret_cast<void*>(static_cast<size_t>(offset) * sizeof(float)));
       offset += size;
     }
   };
@@ -165,14 +166,14 @@ void ViewportRenderer::upload_positions(const SceneDescription& s, const OrbitCa
   QElapsedTimer t;
   t.start();
   surface_cpu_.update(V, cam.world_up());
-  stats.prepare_ms = t.nsecsElapsed() * 1e-6;
+  stats.prepare_ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
   const int bytes = 3 * static_cast<int>(V.rows()) * static_cast<int>(sizeof(float));
   surface_pos_.bind();
   surface_pos_.write(0, surface_cpu_.positions().data(), bytes);  // glBufferSubData
   surface_nrm_.bind();
   surface_nrm_.write(0, surface_cpu_.normals().data(), bytes);
   surface_nrm_.release();
-  stats.upload_ms = t.nsecsElapsed() * 1e-6;
+  stats.upload_ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
   ++stats.surface_uploads;
 }
 
