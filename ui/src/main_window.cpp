@@ -83,16 +83,16 @@ MainWindow::MainWindow(QWidget* parent)
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
-  auto prompts = [this]() -> Prompts& { return *prompts_; };
+  auto ask = [this]() -> Prompts& { return *prompts_; };
   auto rig_in_use = [this] { return current_rig(); };
-  files_ = new FileController(doc_, prompts, rig_in_use, this);
+  files_ = new FileController(doc_, ask, rig_in_use, this);
   auto status = [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); };
   connect(files_, &FileController::statusText, this, status);
   connect(files_, &FileController::projectOpened, this, [this] { build_project_rig(); });
   connect(files_, &FileController::recentFilesChanged, this, [this] { rebuild_recent_menu(); });
 
   create_actions();
-  exports_ = new ExportController(doc_, this, action("actionExport"), prompts, rig_in_use);
+  exports_ = new ExportController(doc_, this, action("actionExport"), ask, rig_in_use);
   connect(exports_, &ExportController::statusText, this, status);
   create_menus();
   create_toolbar();
