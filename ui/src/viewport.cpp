@@ -79,6 +79,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
     update();
   });
   connect(doc_, &Document::upAxisChanged, this, [this] {
+    if (camera_.up_axis() == doc_->up_axis()) return;  // a reset announces it too: on_reset set it already
     camera_.set_up_axis(doc_->up_axis());
     ++ground_key_;
     frame_all(true);
