@@ -47,8 +47,10 @@ TEST(MainWindow, MenusHaveEveryEntryTheIssueAsksFor) {
   MainWindow w;
   QStringList menus;
   for (QAction* a : w.menuBar()->actions()) menus << a->text().remove('&');
-  EXPECT_EQ(menus, QStringList({"File", "Edit", "View", "Help"}));
-  for (const char* name : {"actionNewFromMesh", "actionOpen", "actionSave", "actionSaveAs", "actionImportSkeleton",
+  EXPECT_EQ(menus, QStringList({"File", "Edit", "Skeleton", "View", "Help"}));
+  for (const char* name : {"actionSubdivideBone", "actionDeleteSubtree", "actionXMirror", "actionSymmetrize",
+                           "actionTemplateQuadruped", "actionAutoSkeleton", "actionCheckSkeleton",
+                           "actionNewFromMesh", "actionOpen", "actionSave", "actionSaveAs", "actionImportSkeleton",
                            "actionExport", "actionQuit", "actionUndo", "actionRedo", "actionShowSurface",
                            "actionTransparent", "actionWireframe", "actionFrameAll", "actionShortcuts", "actionAbout"})
     EXPECT_NE(w.action(name), nullptr) << name;

@@ -90,6 +90,7 @@ void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
 }
 
 void Document::finish_reset() {
+  ++skeleton_generation_;
   rebuild_engine();
   solve_pose();
   undo_->setClean();
@@ -110,125 +111,6 @@ void Document::finish_reset() {
 }
 
 // ---- edits -----------------------------------------------------------------------------------------------
-
-void Document::set_skeleton(std::optional<Skeleton> skeleton, const QString& source_path) {
-  if (skeleton && has_mesh()) {
-    // A skeleton made for another mesh or in other units lands far away; say so instead of showing nonsense.
-    double outside = 0, diag = 0;
-    if (const int j = joint_far_outside(*skeleton, mesh_.V, &outside, &diag); j >= 0)
-      throw InvalidInput("skeleton" + (source_path.isEmpty() ? std::string() : " " + source_path.toStdString()) +
-                         ": joint '" + skeleton->joint(j).name + "' lies " + std::to_string(outside) +
-                         " units outside the mesh's bounding box (diagonal " + std::to_string(diag) +
-                         "): is it the skeleton of another mesh or in other units?");
-  }
-  undo_->push(new SetSkeleton(this, std::move(skeleton), source_path));
-}
-
-void Document::import_skeleton_file(const QString& path) {
-  Skeleton s = read_skeleton(path.toStdString());  // throws zoo::Error naming file and line
-  set_skeleton(std::move(s), QFileInfo(path).absoluteFilePath());
-}
-
-void Document::push_skeleton_edit(Skeleton skeleton, const QString& text, int select,
-                                  std::optional<AnimationClip> clip) {
-  // With a clip (tracks renamed or dropped with their joint): skeleton and clip change in one undo step.
-  if (clip) undo_->beginMacro(text);
-  auto* cmd = new SetSkeleton(this, std::move(skeleton), skeleton_path_);
-  cmd->setText(text);
-  undo_->push(cmd);
-  if (clip) {
-    undo_->push(new ChangeClip(this, text, std::move(*clip)));
-    undo_->endMacro();
-  }
-  set_selected_joint(select);
-}
-
-int Document::extrude_joint(int joint) {
-  if (!skeleton_ || joint < 0 || joint >= joint_count()) {
-    Q_EMIT message(tr("Select a joint first, then press E to add a child joint to it."));
-    return -1;
-  }
-  std::vector<Joint> joints = skeleton_->joints();
-  const Joint& from = joints[static_cast<size_t>(joint)];
-  Vec3 dir;
-  if (from.parent >= 0) {
-    dir = 0.5 * (from.position - joints[static_cast<size_t>(from.parent)].position);
-  } else {
-    const double size = has_mesh() ? bounding_box_diagonal(mesh_.V) : 1.0;
-    dir = 0.1 * size * (up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY());
-  }
-  if (!dir.allFinite() || dir.norm() == 0) dir = Vec3(0, 0.1, 0);
-  std::string name = from.name + ".child";
-  for (int k = 2; skeleton_->find(name) >= 0; ++k) name = from.name + ".child" + std::to_string(k);
-  joints.push_back(Joint{name, from.position + dir, joint});
-  const int added = static_cast<int>(joints.size()) - 1;
-  push_skeleton_edit(Skeleton(std::move(joints)),
-                     tr("Add joint '%1'").arg(QString::fromStdString(name)), added);
-  return added;
-}
-
-bool Document::delete_joint(int joint) {
-  if (!skeleton_ || joint < 0 || joint >= joint_count()) {
-    Q_EMIT message(tr("Select a joint first, then press Delete to remove it."));
-    return false;
-  }
-  const std::vector<Joint>& old = skeleton_->joints();
-  const int parent = old[static_cast<size_t>(joint)].parent;
-  if (parent < 0 && skeleton_->children(joint).size() > 1) {
-    Q_EMIT message(tr("The root '%1' has several children: delete or reparent them first.")
-                       .arg(QString::fromStdString(old[static_cast<size_t>(joint)].name)));
-    return false;
-  }
-  if (old.size() <= 2) {
-    Q_EMIT message(tr("A skeleton needs at least one bone (two joints)."));
-    return false;
-  }
-  std::vector<Joint> joints;
-  for (int j = 0; j < static_cast<int>(old.size()); ++j) {
-    if (j == joint) continue;
-    Joint x = old[static_cast<size_t>(j)];
-    if (x.parent == joint) x.parent = parent;        // children go to the deleted joint's parent
-    if (x.parent > joint) --x.parent;                 // indices after the removed one shift down
-    joints.push_back(std::move(x));
-  }
-  const QString name = QString::fromStdString(old[static_cast<size_t>(joint)].name);
-  // The joint's animation track goes with it (undo brings both back).
-  std::optional<AnimationClip> clip;
-  if (clip_.find_joint(name.toStdString())) {
-    clip = clip_;
-    std::erase_if(clip->tracks, [&](const AnimationTrack& t) { return t.joint == name.toStdString(); });
-  }
-  push_skeleton_edit(Skeleton(std::move(joints)), tr("Delete joint '%1'").arg(name),
-                     parent > joint ? parent - 1 : parent, std::move(clip));
-  return true;
-}
-
-bool Document::rename_joint(int joint, const QString& name) {
-  if (!skeleton_ || joint < 0 || joint >= joint_count()) return false;
-  const std::string n = name.trimmed().toStdString();
-  if (n.empty() || n.find_first_of(" \t\r\n") != std::string::npos) {
-    Q_EMIT message(tr("A joint name must be non-empty and without spaces."));
-    return false;
-  }
-  const int other = skeleton_->find(n);
-  if (other == joint) return false;
-  if (other >= 0) {
-    Q_EMIT message(tr("There is already a joint named '%1'.").arg(QString::fromStdString(n)));
-    return false;
-  }
-  std::vector<Joint> joints = skeleton_->joints();
-  const QString old_name = QString::fromStdString(joints[static_cast<size_t>(joint)].name);
-  joints[static_cast<size_t>(joint)].name = n;
-  // Tracks name their joint: the track follows the rename.
-  std::optional<AnimationClip> clip;
-  if (clip_.find_joint(old_name.toStdString())) {
-    clip = clip_;
-    clip->find_joint(old_name.toStdString())->joint = n;
-  }
-  push_skeleton_edit(Skeleton(std::move(joints)), tr("Rename joint '%1' to '%2'").arg(old_name, QString::fromStdString(n)),
-                     joint, std::move(clip));
-  return true;
-}
 
 bool Document::add_handle(int joint) {
   if (joint < 0 || joint >= joint_count()) {
@@ -388,54 +270,6 @@ void Document::set_snap_to_volume(bool on) {
   Q_EMIT snapToVolumeChanged(on);
 }
 
-bool Document::move_joint(int drag_key, int joint, const Vec3& position) {
-  if (!skeleton_ || joint < 0 || joint >= joint_count() || !position.allFinite()) return false;
-  std::vector<Joint> joints = skeleton_->joints();
-  if (joints[static_cast<size_t>(joint)].position == position) return true;
-  joints[static_cast<size_t>(joint)].position = position;
-  // Set before the push: skeletonChanged handlers see that a drag is running and wait for its end.
-  if (drag_key != 0 && drag_key == current_drag_) skeleton_drag_moved_ = true;
-  auto* cmd = new SetSkeleton(this, Skeleton(std::move(joints)), skeleton_path_, drag_key);
-  cmd->setText(tr("Move joint '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)));
-  undo_->push(cmd);
-  set_selected_joint(joint);
-  return true;
-}
-
-bool Document::set_joint_parent(int joint, int parent) {
-  if (!skeleton_ || joint < 0 || joint >= joint_count()) {
-    Q_EMIT message(tr("Select a joint first, then choose its new parent."));
-    return false;
-  }
-  const QString name = QString::fromStdString(skeleton_->joint(joint).name);
-  if (parent < 0 || parent >= joint_count()) {
-    Q_EMIT message(tr("Joint '%1' cannot become a second root: a skeleton has exactly one root.").arg(name));
-    return false;
-  }
-  const QString pname = QString::fromStdString(skeleton_->joint(parent).name);
-  if (skeleton_->joint(joint).parent < 0) {
-    Q_EMIT message(tr("'%1' is the root: it has no parent to change (reparent its children instead).").arg(name));
-    return false;
-  }
-  if (skeleton_->joint(joint).parent == parent) return false;
-  for (int a = parent; a >= 0; a = skeleton_->joint(a).parent)
-    if (a == joint) {
-      Q_EMIT message(parent == joint ? tr("Joint '%1' cannot be its own parent.").arg(name)
-                                     : tr("'%1' is below '%2' in the tree: making it the parent would be a cycle.")
-                                           .arg(pname, name));
-      return false;
-    }
-  std::vector<Joint> joints = skeleton_->joints();
-  joints[static_cast<size_t>(joint)].parent = parent;
-  push_skeleton_edit(Skeleton(std::move(joints)), tr("Set parent of '%1' to '%2'").arg(name, pname), joint);
-  return true;
-}
-
-void Document::export_skeleton_file(const QString& path) const {
-  if (!skeleton_) throw InvalidInput("export skeleton: the document has no skeleton");
-  write_skeleton(path.toStdString(), *skeleton_);  // atomic: temporary file + rename
-}
-
 bool Document::set_pseudo_delta(double delta) {
   if (!(delta >= 0) || !std::isfinite(delta)) {
     Q_EMIT message(tr("The pseudo-mesh δ must be a finite number ≥ 0 (0: automatic)."));
@@ -537,6 +371,7 @@ void Document::apply_handle_targets(const HandleTargets& targets) {
 void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
                               const HandleTargets& targets) {
   skeleton_ = skeleton;
+  ++skeleton_generation_;
   skeleton_path_ = source_path;
   targets_.clear();
   for (const auto& [j, p] : targets)

@@ -38,6 +38,7 @@
 #include "zoo/export_project.h"
 #include "zoo/mesh_io.h"
 #include "zoo/ui/app_icon.h"
+#include "zoo/ui/skeleton_controller.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/export_controller.h"
 #include "zoo/ui/export_dialog.h"
@@ -94,6 +95,8 @@ MainWindow::MainWindow(QWidget* parent)
   create_actions();
   exports_ = new ExportController(doc_, this, action("actionExport"), ask, rig_in_use);
   connect(exports_, &ExportController::statusText, this, status);
+  skeletons_ = new SkeletonController(doc_, viewport_, this, action("actionAutoSkeleton"));
+  connect(skeletons_, &SkeletonController::statusText, this, status);
   create_menus();
   create_toolbar();
   create_status_bar();
@@ -184,6 +187,12 @@ void MainWindow::set_prompts(std::unique_ptr<Prompts> prompts) {
 
 // ---- actions ---------------------------------------------------------------------------------------------
 
+namespace {
+// Skeleton ▸ Forward Axis, in Document::forward_axis() order.
+const char* const kForwardActions[6] = {"actionForwardPX", "actionForwardNX", "actionForwardPY",
+                                        "actionForwardNY", "actionForwardPZ", "actionForwardNZ"};
+}  // namespace
+
 void MainWindow::create_actions() {
   // Every action comes from the key table (key_bindings.h); the Viewport-scope ones run on the viewport,
   // the Window-scope ones are connected here, the Timeline-scope ones by the timeline panel.
@@ -239,6 +248,8 @@ void MainWindow::create_actions() {
   for (const char* n : {"actionUpY", "actionUpZ"}) up_group_->addAction(action(QLatin1String(n)));
   mode_group_ = new QActionGroup(this);
   for (const char* n : {"actionModeCamera", "actionModePoint"}) mode_group_->addAction(action(QLatin1String(n)));
+  forward_group_ = new QActionGroup(this);
+  for (const char* n : kForwardActions) forward_group_->addAction(action(QLatin1String(n)));
   axis_group_ = new QActionGroup(this);
   for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"})
     axis_group_->addAction(action(QLatin1String(n)));
@@ -364,6 +375,8 @@ void MainWindow::sync_from_document() {
 
   action("actionEditMode")->setChecked(doc_->edit_mode());
   action("actionSnapToVolume")->setChecked(doc_->snap_to_volume());
+  action("actionXMirror")->setChecked(doc_->x_mirror());
+  action(QLatin1String(kForwardActions[doc_->forward_axis()]))->setChecked(true);
   edit_label_->setText(doc_->edit_mode() ? tr("<b style='color:#2a9d8f'>EDIT</b> skeleton%1")
                                                .arg(doc_->snap_to_volume() ? tr(" · snap") : QString())
                                          : tr("Pose"));

@@ -52,18 +52,10 @@ const std::vector<float>& SceneQueries::bone_weights(int bone) {
 
 std::optional<Vec3> SceneQueries::volume_midpoint(const OrbitCamera& camera, int w, int h, const QPointF& px) {
   if (!doc_->has_mesh()) return std::nullopt;
-  if (caster_mesh_ != doc_->mesh_generation()) {
-    caster_.reset();
-    caster_mesh_ = doc_->mesh_generation();
-    try {
-      caster_ = std::make_unique<MeshRayCaster>(doc_->mesh());
-    } catch (const std::exception& e) {
-      qWarning("zooworld: snap to volume unavailable: %s", e.what());
-    }
-  }
-  if (!caster_) return std::nullopt;
+  const MeshRayCaster* caster = doc_->rest_caster();  // built once per mesh, shared with the skeleton check
+  if (!caster) return std::nullopt;
   const Ray r = camera.ray(px.x(), px.y(), w, h);
-  return caster_->volume_midpoint(r.origin, r.direction);
+  return caster->volume_midpoint(r.origin, r.direction);
 }
 
 int SceneQueries::joint_at(const OrbitCamera& camera, int w, int h, const QPointF& p) const {

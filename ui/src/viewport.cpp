@@ -1,8 +1,11 @@
 #include "zoo/ui/viewport.h"
 
+#include <QPainter>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
 #include <QOpenGLFunctions>
 #include <QWheelEvent>
 #include <QtDebug>
@@ -46,6 +49,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
 
   // The tools, highest priority first: edit-mode drags, then the pose drag, then the camera (which takes
   // whatever is left: click-select, orbit, pan).
+  tools_.add(std::make_unique<JointAddTool>(this), 350);
   tools_.add(std::make_unique<JointEditTool>(this), 300);
   tools_.add(std::make_unique<PseudoVertexTool>(this), 200);
   tools_.add(std::make_unique<PoseDragTool>(this), 100);
@@ -171,6 +175,35 @@ std::optional<Vec3> Viewport::snap_point(const QPointF& px) const {
   return scene_.volume_midpoint(camera_, width(), height(), px);
 }
 
+QString Viewport::empty_state_hint() const {
+  if (!doc_->has_mesh())
+    return tr("Open a mesh or a project (Ctrl+O), or drop one on the window.");
+  if (!doc_->has_skeleton() || doc_->skeleton().empty())
+    return doc_->edit_mode()
+               ? tr("Click on the mesh to place the root joint (midway into the body under the cursor).")
+               : tr("No skeleton yet: Skeleton ▸ Automatic Skeleton (Ctrl+Shift+A), Skeleton ▸ New from Template, "
+                    "File ▸ Import Skeleton (Ctrl+I), or Tab (edit mode) and click on the mesh to place the root "
+                    "joint.");
+  if (doc_->edit_mode() && doc_->skeleton().bone_count() == 0)
+    return tr("Ctrl+click on the mesh adds a child of the selected joint there; E extrudes; Shift+X mirrors.");
+  return {};
+}
+
+void Viewport::report_skeleton_fit(bool always) {
+  if (!doc_->has_skeleton() || !doc_->has_mesh()) return;
+  if (!doc_->rest_caster()) {
+    if (always) Q_EMIT doc_->message(tr("Check: this surface cannot be ray cast, so the inside test is unavailable"));
+    return;
+  }
+  const SkeletonFit& f = doc_->skeleton_fit();
+  if (!f.ok())
+    Q_EMIT doc_->message(tr("Skeleton check: %1 — shown red in edit mode (Tab); the rig is built anyway")
+                             .arg(QString::fromStdString(f.summary(doc_->skeleton()))));
+  else if (always)
+    Q_EMIT doc_->message(tr("Skeleton check: all %1 joints and their bones lie inside the mesh").arg(doc_->joint_count()));
+  update();
+}
+
 SceneDescription Viewport::describe() {
   SceneDescription s;
   s.display = doc_->display();
@@ -188,6 +221,22 @@ SceneDescription Viewport::describe() {
   s.handles = &doc_->handle_targets();
   s.selected = doc_->selected_joint();
   s.hovered = hovered_joint_;
+  // Edit mode: joints and bones outside the mesh are drawn red (Document::skeleton_fit).
+  std::vector<char> oj, ob;
+  if (doc_->edit_mode() && s.skeleton) {
+    const SkeletonFit& f = doc_->skeleton_fit();
+    oj.assign(static_cast<size_t>(s.skeleton->joint_count()), 0);
+    ob.assign(static_cast<size_t>(s.skeleton->bone_count()), 0);
+    for (int j : f.joints_outside) oj[static_cast<size_t>(j)] = 1;
+    for (int b : f.bones_outside) ob[static_cast<size_t>(b)] = 1;
+  }
+  if (oj != outside_joints_ || ob != outside_bones_) {
+    outside_joints_ = std::move(oj);
+    outside_bones_ = std::move(ob);
+    ++skeleton_key_;
+  }
+  s.outside_joints = &outside_joints_;
+  s.outside_bones = &outside_bones_;
   s.skeleton_key = skeleton_key_;
   if (m.vertex_count() > 0) {
     s.bounds_lo = m.V.colwise().minCoeff();
@@ -322,6 +371,27 @@ void Viewport::paintGL() {
   }
   if (!camera_framed_) frame_all(true);
   renderer_.paint(describe(), camera_, width(), height(), float(devicePixelRatioF()), stats_);
+  if (const QString hint = empty_state_hint(); !hint.isEmpty()) {
+    // How to go on from an empty state, over the scene (QPainter after the GL calls of this frame, with the
+    // state the renderer leaves reset: depth test and culling off, no program, no vertex array).
+    auto* gl = context()->extraFunctions();
+    gl->glDisable(GL_DEPTH_TEST);
+    gl->glDisable(GL_CULL_FACE);
+    gl->glUseProgram(0);
+    gl->glBindVertexArray(0);
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    QFont f = painter.font();
+    f.setPointSizeF(f.pointSizeF() * 1.1);
+    painter.setFont(f);
+    const QRect box(16, height() - 16 - 96, std::min(width() - 32, 640), 96);
+    const QRect text = painter.boundingRect(box.adjusted(12, 8, -12, -8), Qt::TextWordWrap | Qt::AlignBottom, hint);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(20, 22, 26, 200));
+    painter.drawRoundedRect(text.adjusted(-12, -8, 12, 8), 6, 6);
+    painter.setPen(QColor(235, 235, 235));
+    painter.drawText(text, Qt::TextWordWrap | Qt::AlignBottom, hint);
+  }
 
   stats_.draw_ms = static_cast<double>(t.nsecsElapsed()) * 1e-6;
   ++stats_.frames;

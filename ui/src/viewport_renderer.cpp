@@ -16,6 +16,7 @@ const Eigen::Vector3f kClay(0.52f, 0.49f, 0.44f);
 const Eigen::Vector3f kClayTransparent(0.70f, 0.74f, 0.80f);
 const Eigen::Vector3f kBone(0.30f, 0.36f, 0.46f);
 const Eigen::Vector3f kBoneSelected(0.95f, 0.62f, 0.16f);
+const Eigen::Vector3f kOutside(0.92f, 0.16f, 0.14f);  // a joint / bone outside the mesh (edit mode)
 const Eigen::Vector3f kJoint(0.36f, 0.62f, 1.00f);
 const Eigen::Vector3f kHandle(1.00f, 0.32f, 0.04f);
 const Eigen::Vector3f kSelected(1.00f, 0.86f, 0.22f);
@@ -201,7 +202,10 @@ void ViewportRenderer::rebuild_skeleton(const SceneDescription& s, const OrbitCa
       const Vec3 m = h + 0.2 * L * a;
       const Vec3 q[4] = {m + r * e1, m + r * e2, m - r * e1, m - r * e2};
       const Vec3 centre = h + 0.5 * d;
-      const Eigen::Vector3f col = (b.child_joint == sel) ? kBoneSelected : kBone;
+      const int bi = s.skeleton->bone_of_joint(b.child_joint);
+      const bool out = s.outside_bones && bi >= 0 && bi < static_cast<int>(s.outside_bones->size()) &&
+                       (*s.outside_bones)[static_cast<size_t>(bi)];
+      const Eigen::Vector3f col = (b.child_joint == sel) ? kBoneSelected : out ? kOutside : kBone;
       auto tri = [&](Vec3 p0, Vec3 p1, Vec3 p2) {
         Vec3 n = (p1 - p0).cross(p2 - p0);
         if (n.dot(p0 - centre) < 0) {  // outward winding, so back faces can be culled
@@ -225,8 +229,11 @@ void ViewportRenderer::rebuild_skeleton(const SceneDescription& s, const OrbitCa
       joints_data_.insert(joints_data_.end(), {float(J(j, 0)), float(J(j, 1)), float(J(j, 2)), c.x(), c.y(), c.z(), 1.f,
                                                size + (j == s.hovered ? kHoverExtraPx : 0.f)});
     };
+    auto outside = [&s](int j) {
+      return s.outside_joints && j < static_cast<int>(s.outside_joints->size()) && (*s.outside_joints)[static_cast<size_t>(j)];
+    };
     for (int j = 0; j < J.rows(); ++j)
-      if (j != sel && !is_handle(s, j)) joint(j, kJoint, kJointPx);
+      if (j != sel && !is_handle(s, j)) joint(j, outside(j) ? kOutside : kJoint, kJointPx);
     for (int j = 0; j < J.rows(); ++j)
       if (j != sel && is_handle(s, j)) joint(j, kHandle, kHandlePx);
     if (sel >= 0 && sel < J.rows())

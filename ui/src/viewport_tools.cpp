@@ -1,5 +1,7 @@
 #include "zoo/ui/viewport_tools.h"
 
+#include <cmath>
+
 #include "zoo/rig.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/scene_queries.h"
@@ -123,6 +125,35 @@ void PoseDragTool::finish() {
 }
 
 // ---- joint edit ------------------------------------------------------------------------------------------
+
+// ---- add joint ---------------------------------------------------------------------------------------------
+
+bool JointAddTool::press(const ToolEvent& e) {
+  Document* doc = view_->document();
+  if (!doc->edit_mode() || e.button != Qt::LeftButton || !doc->has_mesh() || e.shift()) return false;
+  const bool ctrl = e.modifiers & Qt::ControlModifier;
+  const bool bare = !doc->has_skeleton() || doc->skeleton().empty();
+  if (!ctrl && !bare) return false;  // a plain click selects / drags (the other tools)
+  std::optional<Vec3> p = view_->scene().volume_midpoint(view_->camera(), view_->width(), view_->height(), e.pos);
+  if (!p && !bare && doc->selected_joint() >= 0) {
+    // Off the mesh: in the view plane through the selected joint.
+    const Ray r = view_->camera().ray(e.pos.x(), e.pos.y(), view_->width(), view_->height());
+    const Vec3 anchor = doc->skeleton().joint(doc->selected_joint()).position;
+    const Vec3 n = view_->camera().ray(view_->width() / 2.0, view_->height() / 2.0, view_->width(), view_->height()).direction;
+    const double dn = r.direction.dot(n);
+    if (std::abs(dn) > 1e-9) p = r.origin + ((anchor - r.origin).dot(n) / dn) * r.direction;
+  }
+  if (!p) {
+    Q_EMIT doc->message(bare ? QObject::tr("Click on the mesh to place the root joint.")
+                             : QObject::tr("Ctrl+click on the mesh to add a joint there."));
+    return true;
+  }
+  doc->add_joint_at(*p);
+  view_->update();
+  return true;
+}
+
+// ---- joint edit --------------------------------------------------------------------------------------------
 
 bool JointEditTool::press(const ToolEvent& e) {
   Document* doc = view_->document();

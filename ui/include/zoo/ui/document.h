@@ -31,9 +31,17 @@
 #include "zoo/mesh.h"
 #include "zoo/project.h"
 #include "zoo/skeleton.h"
+#include "zoo/skeleton_edit.h"
+#include "zoo/skeleton_fit.h"
+#include "zoo/skeleton_template.h"
+#include "zoo/symmetry.h"
 #include "zoo/ui/pose_engine.h"
 
 class QUndoStack;
+
+namespace zoo {
+class MeshRayCaster;
+}
 
 namespace zoo::ui {
 
@@ -316,6 +324,45 @@ class Document : public QObject {
   /// (no skeleton: InvalidInput; I/O: IoError naming the file); the file is untouched then.
   void export_skeleton_file(const QString& path) const;
 
+  // ==== Skeleton authoring (document_skeleton.cpp; the operations are zoo/skeleton_edit.h) =============
+  // Each is one undo step. With X-mirror on, an edit of a joint that has a mirror twin (by ".L" / ".R" name,
+  // else by position across the mesh's symmetry plane) does the same to the twin in the same step.
+  /// Edit mode, a click on the mesh at `position` (the volume midpoint under the cursor): with no skeleton
+  /// it places the root; with a joint selected (Ctrl+click) it adds a child of it there and selects it. A new
+  /// joint off the plane of a centre parent is named for its side (".L" / ".R") and, mirrored, gets its twin.
+  /// Returns the new joint, or -1 (message emitted, nothing pushed).
+  int add_joint_at(const Vec3& position);
+  /// Inserts a joint halfway along the bone that ends at `joint`. Returns the new joint or -1 (message).
+  int subdivide_bone(int joint);
+  /// Removes `joint` and everything below it (and their tracks). False (message) for the root or no joint.
+  bool delete_subtree(int joint);
+  /// Skeleton ▸ Symmetrize: creates / moves the other side's joints as the mirror image of one side.
+  bool symmetrize(MirrorSource source = MirrorSource::Auto);
+  /// Skeleton ▸ New from Template: the template fitted to the mesh (up axis, forward_axis()) replaces the
+  /// skeleton. False (message) without a mesh or when the fit fails.
+  bool new_from_template(SkeletonTemplate t);
+  /// Replaces the skeleton by `skeleton` as one undo step called `text` (an automatic skeleton, a template).
+  void replace_skeleton(Skeleton skeleton, const QString& text);
+  /// Where the animal faces, for templates and side names: a signed axis index 0..5 = +X, -X, +Y, -Y, +Z, -Z.
+  /// View state; by default the horizontal axis along which the mesh is longest, positive.
+  int forward_axis() const;
+  /// The up axis as a unit vector.
+  Vec3 up_direction() const { return up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY(); }
+  void set_forward_axis(int signed_axis);
+  Vec3 forward_direction() const;
+  /// X-mirror editing (view state).
+  bool x_mirror() const { return x_mirror_; }
+  void set_x_mirror(bool on);
+  /// The mesh's left/right symmetry plane (containing the up axis), computed on first use for each mesh;
+  /// nullptr without a mesh or when it cannot be found.
+  const SymmetryPlane* symmetry_plane() const;
+  /// The mirror twin of `joint` (itself for a centre joint), or -1.
+  int mirror_twin(int joint) const;
+  /// A ray caster of the rest mesh (built on first use for each mesh), nullptr without a mesh.
+  const MeshRayCaster* rest_caster() const;
+  /// The skeleton against the mesh: joints and bones outside it (recomputed after each skeleton change).
+  const SkeletonFit& skeleton_fit() const;
+
   const PseudoEdits& pseudo_edits() const { return pseudo_; }
   /// Global δ (0 = auto). One undo step; false (nothing pushed) when negative / not finite or unchanged.
   bool set_pseudo_delta(double delta);
@@ -440,6 +487,22 @@ class Document : public QObject {
   bool edit_mode_ = false;
   bool snap_ = true;
   bool skeleton_drag_moved_ = false;  // the current drag moved joints (rebuild after end_drag)
+  // ---- skeleton authoring ----
+  bool x_mirror_ = false;
+  int forward_axis_ = -1;  // -1: the default (see forward_axis())
+  std::uint64_t skeleton_generation_ = 0;
+  mutable std::uint64_t symmetry_mesh_ = ~0ull;
+  mutable std::optional<SymmetryPlane> symmetry_;
+  mutable std::uint64_t caster_mesh_ = ~0ull;
+  mutable std::shared_ptr<const MeshRayCaster> caster_;
+  mutable std::uint64_t fit_skeleton_ = ~0ull;
+  mutable SkeletonFit fit_;
+  /// The skeleton with `joint` edited by `edit`, and with X-mirror the twin too (looked up by name after the
+  /// first edit); nullopt when `edit` refused (InvalidInput: its message emitted).
+  template <class Edit>
+  std::optional<Skeleton> edit_with_twin(int joint, Edit edit);
+  /// The clip without the tracks of joints that `next` no longer has (nullopt: nothing to drop).
+  std::optional<AnimationClip> clip_without_lost_joints(const Skeleton& next) const;
 };
 
 }  // namespace zoo::ui

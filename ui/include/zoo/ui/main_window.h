@@ -49,6 +49,7 @@ class ExportRunner;
 class TimelinePanel;
 class FileController;
 class ExportController;
+class SkeletonController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -157,9 +158,11 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Prompts> prompts_;
   FileController* files_ = nullptr;
   ExportController* exports_ = nullptr;
+  SkeletonController* skeletons_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QActionGroup* mode_group_ = nullptr;
   QActionGroup* axis_group_ = nullptr;
+  QActionGroup* forward_group_ = nullptr;
   QActionGroup* up_group_ = nullptr;
   QLabel* edit_label_ = nullptr;
   QLabel* mode_label_ = nullptr;

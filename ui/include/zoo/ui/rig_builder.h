@@ -14,8 +14,7 @@
 
 #include "zoo/project.h"
 #include "zoo/rig.h"
-
-class QThread;
+#include "zoo/ui/background_job.h"
 
 namespace zoo::ui {
 
@@ -34,7 +33,7 @@ class RigBuilder : public QObject {
   /// Asks the running build to stop (cancelled() follows); no-op when idle.
   void cancel();
   /// True from start() until the newest build reported.
-  bool running() const { return running_; }
+  bool running() const;
   /// Blocks until every worker thread ended (tests; the destructor). Reports queued on the GUI thread are
   /// delivered by the event loop afterwards.
   void wait_for_workers();
@@ -49,11 +48,7 @@ class RigBuilder : public QObject {
   void cancelled();
 
  private:
-  struct Job;
-  std::shared_ptr<Job> job_;  // newest build
-  std::vector<QThread*> threads_;
-  bool running_ = false;
-  int generation_ = 0;
+  BackgroundJob* job_;  // the shared worker machinery (background_job.h)
 };
 
 }  // namespace zoo::ui

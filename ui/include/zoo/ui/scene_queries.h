@@ -1,7 +1,7 @@
 #pragma once
 // What the viewport's tools and renderer ask about the scene, with the answers that cost something cached:
 // the rig in use (if it fits the document), its pseudo mesh's unique edges, a bone's per-vertex weights for
-// the heat map, and a ray caster of the rest surface for snap to volume.
+// the heat map, and snap to volume (through the document's ray caster of the rest surface).
 //
 // Every cache is keyed on the document's generation counters (Document::rig_generation /
 // mesh_generation), never on an object's address: a new Rig may be allocated where a freed one was, and a
@@ -56,8 +56,6 @@ class SceneQueries {
   int weights_bone_ = -2;
   std::uint64_t weights_key_ = 0;
   std::vector<float> weights_;
-  std::uint64_t caster_mesh_ = ~0ull;
-  std::unique_ptr<MeshRayCaster> caster_;
 };
 
 }  // namespace zoo::ui

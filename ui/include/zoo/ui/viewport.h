@@ -49,6 +49,9 @@ class Viewport : public QOpenGLWidget {
   const OrbitCamera& camera() const { return camera_; }
   /// F: frames the posed surface and skeleton (three-quarter view when `reset_angles`).
   void frame_all(bool reset_angles = false);
+  /// The skeleton-against-mesh check (Document::skeleton_fit) as a status message: always (Skeleton ▸ Check),
+  /// or only when something lies outside (after an import or an edit).
+  void report_skeleton_fit(bool always);
 
   /// Esc: cancels the drag in progress (it is undone), else clears the selection.
   void escape();
@@ -107,6 +110,8 @@ class Viewport : public QOpenGLWidget {
   void on_reset();
   /// The scene as the renderer draws it now.
   SceneDescription describe();
+  /// What to do next when there is nothing to pose (no mesh, no skeleton), drawn over the scene; "" otherwise.
+  QString empty_state_hint() const;
   Vec3 scene_center(double* radius) const;
   ToolEvent tool_event(const QMouseEvent* e) const;
 
@@ -123,6 +128,7 @@ class Viewport : public QOpenGLWidget {
   int hovered_joint_ = -1;
   // what changed since the renderer's last upload (bumped on the document's signals)
   std::uint64_t topology_key_ = 1, surface_key_ = 1, skeleton_key_ = 1, ground_key_ = 1;
+  std::vector<char> outside_joints_, outside_bones_;  // edit mode: what skeleton_fit() found outside
 
   // timing
   FrameStats stats_;

@@ -38,6 +38,8 @@ struct SceneDescription {
   const Points* joints = nullptr;      ///< #J by 3 posed joints
   const HandleTargets* handles = nullptr;
   int selected = -1, hovered = -1;
+  const std::vector<char>* outside_joints = nullptr;  ///< per joint: lies outside the mesh (drawn red)
+  const std::vector<char>* outside_bones = nullptr;   ///< per bone: leaves the mesh (drawn red)
   std::uint64_t skeleton_key = 0;
   // ground: the box it lies under, and when to rebuild it
   Eigen::RowVector3d bounds_lo{-1, -1, -1}, bounds_hi{1, 1, 1};

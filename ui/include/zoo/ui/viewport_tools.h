@@ -71,6 +71,16 @@ class JointEditTool final : public ViewportTool {
   std::optional<DragConstraint> drag_;
 };
 
+/// Edit mode: building a skeleton by clicking. With no skeleton a click on the mesh places the root joint;
+/// Ctrl+click adds a child of the selected joint. The joint lands midway into the volume under the cursor
+/// (snap), or, where the ray misses the mesh, in the view plane through the selected joint.
+class JointAddTool final : public ViewportTool {
+ public:
+  using ViewportTool::ViewportTool;
+  const char* name() const override { return "add joint"; }
+  bool press(const ToolEvent& e) override;
+};
+
 /// Edit mode with the pseudo mesh shown: a left drag on a pseudo vertex (no joint under the cursor) stores a
 /// hand-edit offset, its on-screen displacement in the view plane. One undo step.
 class PseudoVertexTool final : public ViewportTool {
