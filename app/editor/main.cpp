@@ -41,6 +41,7 @@ struct StderrPrompts final : zoo::ui::Prompts {
   QString export_skeleton_path(const QString&) override { return {}; }
   bool recover(const QString&) override { return false; }
   bool export_options(zoo::ui::ExportDialog&) override { return false; }
+  bool gait_options(zoo::ui::GaitDialog&) override { return false; }
 };
 
 // Joint index by name, or an error naming it.

@@ -93,6 +93,7 @@ struct ScriptedPrompts final : Prompts {
   std::function<QString(const QString& suggestion)> on_export_skeleton_path = [](const QString&) { return QString(); };
   std::function<bool(const QString& text)> on_recover = [](const QString&) { return false; };
   std::function<bool(ExportDialog& dialog)> on_export = [](ExportDialog&) { return false; };
+  std::function<bool(GaitDialog& dialog)> on_gait = [](GaitDialog&) { return false; };
   QStringList error_titles, error_texts, unsaved_texts;
 
   void error(const QString& title, const QString& text) override {
@@ -108,6 +109,7 @@ struct ScriptedPrompts final : Prompts {
   QString export_skeleton_path(const QString& suggestion) override { return on_export_skeleton_path(suggestion); }
   bool recover(const QString& text) override { return on_recover(text); }
   bool export_options(ExportDialog& dialog) override { return on_export(dialog); }
+  bool gait_options(GaitDialog& dialog) override { return on_gait(dialog); }
 };
 
 /// The window's ScriptedPrompts, installed on first use.

@@ -5,6 +5,7 @@
 
 #include "zoo/error.h"
 #include "zoo/ui/commands.h"
+#include "zoo/gait.h"
 #include "zoo/ui/document.h"
 
 namespace zoo::ui {
@@ -109,6 +110,29 @@ std::optional<int> Document::adjacent_key_frame(bool next) const {
 void Document::change_clip(AnimationClip clip, const QString& text, int merge_key) {
   clip.validate();  // throws InvalidInput naming the fault; nothing pushed
   undo_->push(new ChangeClip(this, text, std::move(clip), merge_key));
+}
+
+bool Document::apply_gait(const GaitOptions& options, GaitReport* report, QString* error, int merge_key) {
+  try {
+    if (!skeleton_ || skeleton_->bone_count() == 0)
+      throw InvalidInput("a gait needs a skeleton with legs: make or import one first (Skeleton menu)");
+    GaitOptions o = options;
+    o.metres_per_unit = project_ ? project_->metres_per_unit : 1.0;
+    o.first_frame = clip_.first_frame;
+    const BodyPlan plan = identify_body_plan(*skeleton_, up_direction());
+    GaitReport rep;
+    AnimationClip clip = generate_gait(*skeleton_, plan, o, &rep);
+    const QString text = tr("Generate %1").arg(QString::fromLatin1(gait_pattern(o.gait).name));
+    // Control points the gait does not key would pin the body while it walks: they go (as in the CLI).
+    if (!targets_.empty()) change_handle_targets({}, text, merge_key);
+    change_clip(std::move(clip), text, merge_key);
+    set_current_frame(clip_.first_frame, true);
+    if (report) *report = std::move(rep);
+    return true;
+  } catch (const InvalidInput& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
 }
 
 bool Document::set_clip_timing(double fps, int first_frame, int last_frame, int merge_key) {

@@ -38,6 +38,7 @@
 #include "zoo/export_project.h"
 #include "zoo/mesh_io.h"
 #include "zoo/ui/app_icon.h"
+#include "zoo/ui/gait_dialog.h"
 #include "zoo/ui/skeleton_controller.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/export_controller.h"
@@ -111,7 +112,10 @@ MainWindow::MainWindow(QWidget* parent)
     // While a joint is dragged in edit mode the rig waits for the end of the drag (skeletonDragFinished).
     if (!doc_->skeleton_drag_active()) build_rig();
   });
-  connect(doc_, &Document::skeletonDragFinished, this, [this] { build_rig(); });
+  connect(doc_, &Document::skeletonDragFinished, this, [this] {
+    update_mesh_info();
+    build_rig();
+  });
   connect(doc_, &Document::pseudoEditsChanged, this, [this] { refresh_pseudo_mesh(); });
   connect(doc_, &Document::editModeChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::snapToVolumeChanged, this, [this] { sync_from_document(); });
@@ -230,6 +234,7 @@ void MainWindow::create_actions() {
     if (ok) doc_->rename_joint(j, name);
   });
   on("actionSetParent", [this] { set_parent_dialog(); });
+  on("actionGenerateGait", [this] { generate_gait_dialog(); });
   on("actionRebuildRig", [this] { build_rig(true); });
   on("actionShortcuts", [this] { show_shortcuts_dialog(this); });
   on("actionAbout", [this] {
@@ -398,6 +403,20 @@ void MainWindow::update_title() {
   setWindowModified(doc_->is_modified());
 }
 
+bool MainWindow::generate_gait_dialog() {
+  if (!doc_->has_skeleton()) {
+    prompts_->error(tr("No skeleton"), tr("A gait moves the legs of a skeleton: make one first (Skeleton menu)."));
+    return false;
+  }
+  GaitDialog dialog(doc_, this);
+  connect(&dialog, &GaitDialog::playRequested, this, [this] { action("actionPlayPause")->trigger(); });
+  const bool ok = prompts_->gait_options(dialog);
+  statusBar()->showMessage(ok ? tr("Gait generated: %1").arg(dialog.summary().section('\n', 0, 0))
+                              : tr("Gait cancelled; the timeline is as it was"),
+                           8000);
+  return ok;
+}
+
 void MainWindow::update_mesh_info() {
   if (!doc_->has_mesh()) {
     info_label_->clear();
@@ -410,7 +429,18 @@ void MainWindow::update_mesh_info() {
     t += tr(" · %1 joints · %2 control points")
              .arg(doc_->joint_count())
              .arg(static_cast<int>(doc_->handle_targets().size()));
+  // What lies outside the mesh stays in view (the status message of an edit is soon replaced).
+  QString fit_tip;
+  if (doc_->has_skeleton() && !doc_->skeleton_drag_active()) {
+    const SkeletonFit& fit = doc_->skeleton_fit();
+    if (!fit.ok()) {
+      t += tr(" · <b style='color:#e63a2e'>%1 outside</b>")
+               .arg(static_cast<int>(fit.joints_outside.size() + fit.bones_outside.size()));
+      fit_tip = QString::fromStdString(fit.summary(doc_->skeleton())) + tr(" (drawn red in edit mode)");
+    }
+  }
   info_label_->setText(t);
+  info_label_->setToolTip(fit_tip);
   sync_from_document();
 }
 

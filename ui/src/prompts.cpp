@@ -1,5 +1,7 @@
 #include "zoo/ui/prompts.h"
 
+#include "zoo/ui/gait_dialog.h"
+
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QObject>
@@ -35,5 +37,6 @@ bool DialogPrompts::recover(const QString& text) {
 }
 
 bool DialogPrompts::export_options(ExportDialog& dialog) { return dialog.exec() == QDialog::Accepted; }
+bool DialogPrompts::gait_options(GaitDialog& dialog) { return dialog.exec() == QDialog::Accepted; }
 
 }  // namespace zoo::ui

@@ -28,6 +28,7 @@
 #include <string>
 
 #include "zoo/animation.h"
+#include "zoo/gait.h"
 #include "zoo/mesh.h"
 #include "zoo/project.h"
 #include "zoo/skeleton.h"
@@ -292,6 +293,11 @@ class Document : public QObject {
   /// Generic: replaces the clip (one undo step, merged with the previous one if `merge_key` != 0 equals its
   /// key). Throws InvalidInput (nothing pushed) for an invalid clip.
   void change_clip(AnimationClip clip, const QString& text, int merge_key = 0);
+  /// Animation ▸ Generate Gait: the gait's keys (zoo/gait.h, from the skeleton's legs) replace the clip, the
+  /// control points go (they would pin the body), the playhead goes to the first frame. Undo steps merge by
+  /// `merge_key` (the dialog's live preview). False with *error saying why (no legs, options).
+  bool apply_gait(const GaitOptions& options, GaitReport* report = nullptr, QString* error = nullptr,
+                  int merge_key = 0);
 
   const KeySelection& selected_keys() const { return key_selection_; }
   void set_selected_keys(KeySelection keys);

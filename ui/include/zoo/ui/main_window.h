@@ -99,6 +99,8 @@ class MainWindow : public QMainWindow {
   /// File ▸ Export…: checks there is an animation, asks for the options and starts the export in the
   /// background. Returns true if an export started.
   bool export_animation_dialog() { return exports_->export_animation_dialog(); }
+  /// Animation ▸ Generate Gait…: the dialog (through the prompts) with its live preview; true on OK.
+  bool generate_gait_dialog();
   /// Starts exporting the document's animation with `options` (no dialog).
   bool start_export(const ExportOptions& options) { return exports_->start_export(options); }
   /// The background exporter (tests wait on its signals).

@@ -9,6 +9,7 @@ class QWidget;
 namespace zoo::ui {
 
 class ExportDialog;
+class GaitDialog;
 
 /// The answer to "the document has unsaved changes".
 enum class UnsavedAnswer { Save, Discard, Cancel };
@@ -28,6 +29,8 @@ class Prompts {
   virtual bool recover(const QString& text) = 0;
   /// Shows the export dialog (filled with defaults); true: Export, false: Cancel.
   virtual bool export_options(ExportDialog& dialog) = 0;
+  /// Shows the gait dialog (it previews on the document while open); true: OK, false: Cancel.
+  virtual bool gait_options(GaitDialog& dialog) = 0;
 };
 
 /// The real dialogs, parented to `parent`.
@@ -40,6 +43,7 @@ class DialogPrompts final : public Prompts {
   QString export_skeleton_path(const QString& suggestion) override;
   bool recover(const QString& text) override;
   bool export_options(ExportDialog& dialog) override;
+  bool gait_options(GaitDialog& dialog) override;
 
  private:
   QWidget* parent_;
