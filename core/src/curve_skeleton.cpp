@@ -2,6 +2,10 @@
 #ifndef CGAL_EIGEN3_ENABLED
 #define CGAL_EIGEN3_ENABLED
 #endif
+// The meso skeleton's items come from an arena so that the flow's remeshing (which orders edges by address)
+// is repeatable (flow_arena.h).
+#include "flow_arena.h"
+#define CGAL_ALLOCATOR(T) zoo::detail::ArenaAllocator<T>
 #include "zoo/curve_skeleton.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -20,6 +24,7 @@
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Midpoint_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -60,6 +65,11 @@ void fan_fill(SurfaceMesh& sm, SurfaceMesh::Halfedge_index h) {
     sm.add_face(a, b, centre);
   }
 }
+
+// The arena for the flow on a mesh of `vertices` vertices: the meso skeleton's items and everything its
+// remeshing creates over the iterations (measured: 1.8 KiB per vertex over a whole flow on the triceratops),
+// with a wide margin; only the pages used are ever touched.
+std::size_t arena_bytes(std::size_t vertices) { return std::max<std::size_t>(32u << 20, vertices * (16u << 10)); }
 
 }  // namespace
 
@@ -151,6 +161,8 @@ CurveSkeleton compute_curve_skeleton(const Mesh& mesh, const CurveSkeletonOption
 
   // 4. The flow, one contraction at a time (CGAL's contract_until_convergence, with progress and cancel).
   t = std::chrono::steady_clock::now();
+  // The arena outlives every CGAL object that allocates from it (mcs, graph).
+  detail::FlowArena arena(arena_bytes(sm.number_of_vertices()));
   Skeletonization mcs(sm);
   const double original_area = PMP::area(sm);
   double last_area = 0;
