@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "auto_skeleton_graph.h"
@@ -66,30 +67,66 @@ class JointBuilder {
     add_at(name, parent, path, point_at(t_, path, s));
   }
   // Adds the joint at the end of a limb (a foot, a hand). Mean curvature flow pulls a branch's tip back from
-  // the surface by about the limb's radius, so the tip is carried on along the branch's last direction to
-  // where the ray leaves the volume, less half the local radius: the joint sits in the sole, not the ankle.
+  // the surface by about the limb's radius (more where the foot turns: a hoof, a paw lying flat), so the
+  // joint is placed from the limb's own surface instead: among the mesh vertices nearest to the distal half
+  // of the path (and within half the path's length of its tip), the one farthest along the limb's last
+  // direction (from 75% of the path to its tip) is the extremity (the sole, the toe's tip); the joint lies
+  // half the tip's radius back from it, centred in the limb's cross-section there.
   void add_end(const std::string& name, const std::string& parent, const std::vector<int>& path) {
     PathPoint pp = point_at(t_, path, 1e300);
     const double r = t_.radius[static_cast<size_t>(path.back())];
-    if (path.size() >= 2 && pp.tangent.squaredNorm() > 0) {
-      const Vec3 dir = pp.tangent.normalized();
-      for (const RayHit& h : caster_.all_hits(pp.p, dir))
-        if (h.t > 0 && !h.entry) {
-          pp.p += std::max(0.0, h.t - 0.5 * r) * dir;
-          break;
-        }
+    const double L = t_.length(path);
+    Vec3 dir = pp.p - point_at(t_, path, 0.75 * L).p;
+    if (path.size() < 2 || !(dir.norm() > 0)) {
+      add_at(name, parent, path, pp);
+      return;
+    }
+    dir.normalize();
+    std::vector<char> distal(static_cast<size_t>(t_.node_count()), 0);
+    double arc = 0;
+    for (size_t i = 0; i < path.size(); ++i) {
+      if (i > 0) arc += (node(t_, path[i]) - node(t_, path[i - 1])).norm();
+      if (arc >= 0.5 * L) distal[static_cast<size_t>(path[i])] = 1;
+    }
+    const Points& V = caster_.mesh().V;
+    const double reach = 0.5 * L;
+    double best_t = -std::numeric_limits<double>::infinity();
+    Vec3 extremity = pp.p;
+    for (Eigen::Index i = 0; i < V.rows(); ++i) {
+      const Vec3 v = V.row(i).transpose();
+      if ((v - pp.p).norm() > reach) continue;
+      const double along = (v - pp.p).dot(dir);
+      if (along <= best_t) continue;
+      Eigen::Index nearest = 0;
+      (t_.nodes.rowwise() - v.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+      if (!distal[static_cast<size_t>(nearest)]) continue;
+      best_t = along, extremity = v;
+    }
+    if (best_t > 0) {
+      const Vec3 p0 = extremity - 0.5 * r * dir;
+      Vec3 q = centre_in_cross_section(caster_, p0, dir, 2, 2.0 * r, 6.0 * r);
+      if (!inside_volume(caster_, q)) q = snap_inside(caster_, p0, dir, 2.0 * r);
+      if (inside_volume(caster_, q)) {
+        push(name, parent, q);
+        return;
+      }
     }
     add_at(name, parent, path, pp);
   }
   void add_at(const std::string& name, const std::string& parent, const std::vector<int>& path, const PathPoint& pp) {
-    // Bounded moves: a point of a thin part (a tail) must not jump into the body beside it.
+    // Bounded moves: a point of a thin part (a tail) must not jump into the body beside it, nor a limb's
+    // joint near its root into the torso's middle (a section much wider than the limb is not the limb's).
     int nearest = path[0];
     for (int v : path)
       if ((node(t_, v) - pp.p).norm() < (node(t_, nearest) - pp.p).norm()) nearest = v;
-    const double max_move = 3.0 * t_.radius[static_cast<size_t>(nearest)];
-    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move);
+    const double r = t_.radius[static_cast<size_t>(nearest)];
+    const double max_move = 3.0 * r;
+    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move, 6.0 * r);
     if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, max_move);
     if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent);
+    push(name, parent, q);
+  }
+  void push(const std::string& name, const std::string& parent, const Vec3& q) {
     Joint j;
     j.name = name;
     j.position = q;

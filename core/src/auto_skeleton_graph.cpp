@@ -311,12 +311,20 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       // Head end: the forward hint, else the thicker distal part and more side branches.
       auto head_score = [&](const std::vector<int>& ext, int& side_branches) {
         const int base = ext.front();
-        // The thickest node of the distal half (a head ends a neck in a blob; a tail tapers).
+        // The median radius of the distal half (a head ends a neck in a blob; a tail tapers). The median, not
+        // the maximum: the radius of single nodes is noisy, most of all at a branch's tip, where few surface
+        // vertices collapse onto each node.
         const double half = 0.5 * t.length(ext);
-        double r = 0, arc_v = 0;
+        std::vector<double> distal;
+        double arc_v = 0;
         for (size_t i = 0; i < ext.size(); ++i) {
           if (i > 0) arc_v += (node(t, ext[i]) - node(t, ext[i - 1])).norm();
-          if (arc_v >= half) r = std::max(r, t.radius[static_cast<size_t>(ext[i])]);
+          if (arc_v >= half) distal.push_back(t.radius[static_cast<size_t>(ext[i])]);
+        }
+        double r = 0;
+        if (!distal.empty()) {
+          std::nth_element(distal.begin(), distal.begin() + static_cast<long>(distal.size() / 2), distal.end());
+          r = distal[distal.size() / 2];
         }
         side_branches = 0;
         for (const Branch& b : branches)
@@ -327,6 +335,14 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       };
       int sideP = 0, sideQ = 0;
       const double hP = head_score(exP.path, sideP), hQ = head_score(exQ.path, sideQ);
+      if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
+        for (const auto* ex : {&exP, &exQ}) {
+          std::fprintf(stderr, "  ex len %.3f at %zu:", ex->length, ex->at);
+          for (int v : ex->path) std::fprintf(stderr, " %.3f/%.2f", t.radius[static_cast<size_t>(v)], node(t, v).dot(-down));
+          std::fprintf(stderr, "\n");
+        }
+        std::fprintf(stderr, "  hP %.3f hQ %.3f sides %d %d\n", hP, hQ, sideP, sideQ);
+      }
       bool p_front;
       if (forward_hint.norm() > 0) {
         p_front = (node(t, P.girdle) - node(t, Q.girdle)).dot(forward_hint) > 0;

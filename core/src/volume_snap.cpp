@@ -40,7 +40,7 @@ std::optional<std::pair<double, double>> inside_interval(const MeshRayCaster& ca
 }
 
 Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds,
-                             double max_move) {
+                             double max_move, double max_chord) {
   Vec3 a = axis.norm() > 0 ? axis.normalized() : Vec3::UnitY();
   // Two directions perpendicular to the axis.
   Vec3 e1 = a.cross(std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).normalized();
@@ -50,7 +50,7 @@ Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const V
     for (const Vec3& d : {e1, e2})
       if (const auto iv = inside_interval(caster, q, d)) {
         const double move = 0.5 * (iv->first + iv->second);
-        if (std::abs(move) <= max_move) q += move * d;
+        if (std::abs(move) <= max_move && iv->second - iv->first <= max_chord) q += move * d;
       }
   return q;
 }

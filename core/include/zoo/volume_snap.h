@@ -25,9 +25,11 @@ std::optional<std::pair<double, double>> inside_interval(const MeshRayCaster& ca
 /// Moves p to the middle of the mesh's cross-section through p perpendicular to `axis` (the limb's direction):
 /// alternately along two directions perpendicular to axis, p goes to the middle of its inside interval
 /// (or of the nearest one when p is outside), `rounds` times. A line that never enters leaves p as is.
-/// A move longer than `max_move` along one direction is not made.
+/// A move longer than `max_move` along one direction is not made, nor one to the middle of an interval longer
+/// than `max_chord` (that section is another part's: the torso across a limb's root, not the limb's own).
 Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds = 2,
-                             double max_move = std::numeric_limits<double>::infinity());
+                             double max_move = std::numeric_limits<double>::infinity(),
+                             double max_chord = std::numeric_limits<double>::infinity());
 
 /// centre_in_cross_section, then, if p is still outside, the nearest inside point found along 26 directions
 /// (the middle of the nearest inside interval along each, within `max_move`); p itself if none.
