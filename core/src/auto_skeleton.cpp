@@ -70,8 +70,9 @@ class JointBuilder {
   // the surface by about the limb's radius (more where the foot turns: a hoof, a paw lying flat), so the
   // joint is placed from the limb's own surface instead: among the mesh vertices nearest to the distal half
   // of the path (and within half the path's length of its tip), the one farthest along the limb's last
-  // direction (from 75% of the path to its tip) is the extremity (the sole, the toe's tip); the joint lies
-  // half the tip's radius back from it, centred in the limb's cross-section there.
+  // direction (from 75% of the path to its tip), then the one farthest from the parent joint along the
+  // direction to that one, is the extremity (the sole, the toe's tip); the joint lies on the bone from the
+  // parent joint to it, half the tip's radius short of it (inside; snapped within that radius if not).
   void add_end(const std::string& name, const std::string& parent, const std::vector<int>& path) {
     PathPoint pp = point_at(t_, path, 1e300);
     const double r = t_.radius[static_cast<size_t>(path.back())];
@@ -88,27 +89,36 @@ class JointBuilder {
       if (i > 0) arc += (node(t_, path[i]) - node(t_, path[i - 1])).norm();
       if (arc >= 0.5 * L) distal[static_cast<size_t>(path[i])] = 1;
     }
+    // The limb's own surface near its end.
     const Points& V = caster_.mesh().V;
-    const double reach = 0.5 * L;
-    double best_t = -std::numeric_limits<double>::infinity();
-    Vec3 extremity = pp.p;
+    std::vector<Eigen::Index> own;
     for (Eigen::Index i = 0; i < V.rows(); ++i) {
       const Vec3 v = V.row(i).transpose();
-      if ((v - pp.p).norm() > reach) continue;
-      const double along = (v - pp.p).dot(dir);
-      if (along <= best_t) continue;
+      if ((v - pp.p).norm() > 0.5 * L || (v - pp.p).dot(dir) < -r) continue;
       Eigen::Index nearest = 0;
       (t_.nodes.rowwise() - v.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
-      if (!distal[static_cast<size_t>(nearest)]) continue;
-      best_t = along, extremity = v;
+      if (distal[static_cast<size_t>(nearest)]) own.push_back(i);
     }
-    if (best_t > 0) {
-      const Vec3 p0 = extremity - 0.5 * r * dir;
-      Vec3 q = centre_in_cross_section(caster_, p0, dir, 2, 2.0 * r, 6.0 * r);
-      if (!inside_volume(caster_, q)) q = snap_inside(caster_, p0, dir, 2.0 * r);
-      if (inside_volume(caster_, q)) {
-        push(name, parent, q);
-        return;
+    auto farthest = [&](const Vec3& d) {
+      Eigen::Index best = own.front();
+      for (Eigen::Index i : own)
+        if (V.row(i).dot(d) > V.row(best).dot(d)) best = i;
+      return Vec3(V.row(best).transpose());
+    };
+    if (!own.empty()) {
+      // The last bone points at the extremity: farthest along the limb's last direction, then farthest along
+      // the direction from the parent joint (the ankle, the wrist) to it.
+      const Vec3 from = joints_[static_cast<size_t>(index_.at(parent))].position;
+      Vec3 e = farthest(dir);
+      if ((e - from).norm() > 0) e = farthest((e - from).normalized());
+      const Vec3 bone = e - from;
+      if (bone.norm() > r) {
+        Vec3 q = e - 0.5 * r * bone.normalized();
+        if (!inside_volume(caster_, q)) q = snap_inside(caster_, q, bone, r);
+        if (inside_volume(caster_, q)) {
+          push(name, parent, q);
+          return;
+        }
       }
     }
     add_at(name, parent, path, pp);
