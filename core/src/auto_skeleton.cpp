@@ -389,7 +389,25 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   if (res.suggested_up)
     up_note = "; the legs point down along " + axis_name(-tr.up) + ", not along " + axis_name(-given_up) +
               ": up " + axis_name(tr.up) + " used (suggested up axis: " + axis_name(tr.up) + ")";
+  // A biped stands on its hind legs: an upright plan (front limbs off the ground) whose hind legs point down
+  // (within 45 degrees). A sitting animal's hind legs lie along the ground instead; it keeps its body plan.
+  bool biped = false;
+  double hind_down = 0;
   if (tr.plan) {
+    const BodyPlan& plan = *tr.plan;
+    const Eigen::VectorXd B = mesh.V * tr.up;
+    const double height = B.maxCoeff() - B.minCoeff();
+    const double hind_foot = std::min(node(tree, plan.legs[0].path.nodes.back()).dot(tr.up),
+                                      node(tree, plan.legs[1].path.nodes.back()).dot(tr.up));
+    const double front_foot = std::min(node(tree, plan.legs[2].path.nodes.back()).dot(tr.up),
+                                       node(tree, plan.legs[3].path.nodes.back()).dot(tr.up));
+    for (int k = 0; k < 2; ++k) {
+      const Vec3 d = node(tree, plan.legs[k].path.nodes.back()) - node(tree, plan.legs[k].path.nodes.front());
+      hind_down += d.norm() > 0 ? -d.normalized().dot(tr.up) / 2 : 0.0;
+    }
+    biped = front_foot - hind_foot > 0.25 * height && hind_down > std::cos(M_PI / 4);
+  }
+  if (tr.plan && !biped) {
     const BodyPlan& plan = *tr.plan;
     res.skeleton = Skeleton(joints_from_plan(tree, plan, tr.plane, caster));
     res.forward = plan.forward;
@@ -436,8 +454,14 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
       if (height > length && limbs >= 2) tmpl = SkeletonTemplate::Biped;
       else if (limbs >= 4) tmpl = SkeletonTemplate::Quadruped;
     }
-    const std::string why = "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
-                            " terminal branches on the curve skeleton)";
+    if (biped && !tmpl) tmpl = SkeletonTemplate::Biped;
+    char hind[64];
+    std::snprintf(hind, sizeof hind, "%.2f", hind_down);
+    const std::string why =
+        biped ? "no quadruped body plan: it stands on its hind legs (they point down, mean cosine " + std::string(hind) +
+                    "; the front limbs are off the ground): a biped"
+              : "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
+                    " terminal branches on the curve skeleton)";
     if (!tmpl)
       throw NoBodyPlan("automatic skeleton: no body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
                        " terminal branches on a curve skeleton of " + std::to_string(tree.node_count()) +

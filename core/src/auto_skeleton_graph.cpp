@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <cstdio>
-#include <cstdlib>
 
 namespace zoo::detail {
 namespace {
@@ -179,16 +177,6 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
     if (why) *why = "the curve skeleton has " + std::to_string(nb) + " limb-like branches, a quadruped needs 4";
     return std::nullopt;
   }
-  if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
-    std::fprintf(stderr, "down (%.2f %.2f %.2f) plane n (%.3f %.3f %.3f) conf %.2f\n", down.x(), down.y(), down.z(),
-                 plane.normal.x(), plane.normal.y(), plane.normal.z(), plane.confidence);
-    for (int i = 0; i < nb; ++i) {
-      const Branch& b = branches[static_cast<size_t>(i)];
-      const Vec3 a = node(t, b.nodes.front()), l = node(t, b.nodes.back());
-      std::fprintf(stderr, "  branch %d: attach (%.3f %.3f %.3f) r %.3f leaf (%.3f %.3f %.3f) length %.3f\n", i, a.x(), a.y(),
-                   a.z(), t.radius[static_cast<size_t>(b.nodes.front())], l.x(), l.y(), l.z(), b.length);
-    }
-  }
   auto mid = [&](const Branch& b) {
     Vec3 m = Vec3::Zero();
     for (int v : b.nodes) m += node(t, v);
@@ -204,7 +192,11 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
     for (int j = i + 1; j < nb; ++j) {
       const Branch &A = branches[static_cast<size_t>(i)], &B = branches[static_cast<size_t>(j)];
       const Vec3 ma = mid(A), mb = mid(B);
-      if (plane.signed_distance(ma) * plane.signed_distance(mb) >= 0) continue;
+      const double sa = plane.signed_distance(ma), sb = plane.signed_distance(mb);
+      if (sa * sb >= 0) continue;
+      // Mirror images lie about as far from the plane on either side: a branch along the midline (a tail
+      // reaching the ground, a trunk) is no leg's twin.
+      if (std::min(std::abs(sa), std::abs(sb)) < 0.33 * std::max(std::abs(sa), std::abs(sb))) continue;
       const double ratio = A.length / std::max(B.length, 1e-12);
       if (ratio < 0.4 || ratio > 2.5) continue;
       const double err = (plane.reflect(ma) - mb).norm() / D;
@@ -256,9 +248,6 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
   if (pairs.size() < 2) {
     if (why) *why = "fewer than two left/right pairs of limbs in the curve skeleton (" + std::to_string(pairs.size()) + " found)";
     return std::nullopt;
-  }
-  if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
-    for (const Pair& p : pairs) std::fprintf(stderr, "  pair %d %d girdle %d score %.3f\n", p.a, p.b, p.girdle, p.score);
   }
   std::optional<BodyPlan> best;
   for (size_t p = 0; p < pairs.size() && !best; ++p)
@@ -321,28 +310,25 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
           if (i > 0) arc_v += (node(t, ext[i]) - node(t, ext[i - 1])).norm();
           if (arc_v >= half) distal.push_back(t.radius[static_cast<size_t>(ext[i])]);
         }
-        double r = 0;
-        if (!distal.empty()) {
+        double r = 0;  // no excursion at all (just the girdle): no head there
+        if (ext.size() >= 2 && !distal.empty()) {
           std::nth_element(distal.begin(), distal.begin() + static_cast<long>(distal.size() / 2), distal.end());
           r = distal[distal.size() / 2];
         }
+        // Side branches (ears, horns): terminal branches leaving the end's path, not the four legs (a hind leg
+        // may leave the tail's path just behind the girdle).
         side_branches = 0;
-        for (const Branch& b : branches)
+        for (int i = 0; i < nb; ++i) {
+          if (i == P.a || i == P.b || i == Q.a || i == Q.b) continue;
+          const Branch& b = branches[static_cast<size_t>(i)];
           if (b.nodes.front() != base && std::find(ext.begin(), ext.end(), b.nodes.front()) != ext.end() &&
               b.nodes.back() != ext.back())
             ++side_branches;
+        }
         return r * (1.0 + 0.5 * side_branches) + 1e-3 * t.length(ext);
       };
       int sideP = 0, sideQ = 0;
       const double hP = head_score(exP.path, sideP), hQ = head_score(exQ.path, sideQ);
-      if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
-        for (const auto* ex : {&exP, &exQ}) {
-          std::fprintf(stderr, "  ex len %.3f at %zu:", ex->length, ex->at);
-          for (int v : ex->path) std::fprintf(stderr, " %.3f/%.2f", t.radius[static_cast<size_t>(v)], node(t, v).dot(-down));
-          std::fprintf(stderr, "\n");
-        }
-        std::fprintf(stderr, "  hP %.3f hQ %.3f sides %d %d\n", hP, hQ, sideP, sideQ);
-      }
       bool p_front;
       if (forward_hint.norm() > 0) {
         p_front = (node(t, P.girdle) - node(t, Q.girdle)).dot(forward_hint) > 0;
@@ -362,9 +348,6 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       plan.front_girdle = sub.back();
       plan.head = p_front ? exP.path : exQ.path;
       plan.tail = p_front ? exQ.path : exP.path;
-      if (std::getenv("ZOO_AUTO_SKELETON_DEBUG"))
-        std::fprintf(stderr, "  hubs %d %d spine %zu nodes, head %zu nodes %.3f, tail %zu nodes %.3f\n", P.girdle, Q.girdle,
-                     sub.size(), plan.head.size(), t.length(plan.head), plan.tail.size(), t.length(plan.tail));
       // Forward: along the spine where it is horizontal, else where the limbs reach (an upright body).
       const Vec3 up = -down;
       Vec3 axis = plane.normal.cross(up);

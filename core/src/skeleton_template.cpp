@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -163,8 +164,16 @@ Skeleton fit_skeleton_template(const Mesh& mesh, SkeletonTemplate t, const Templ
       else if (joints[i].parent >= 0) d = joints[i].position - joints[static_cast<size_t>(joints[i].parent)].position;
       if (d.norm() > 0) axis[i] = d.normalized();
     }
+    // A side joint stays on its side: centring a girdle joint (pelvis.L, a few hundredths of the width off
+    // the midline) in the cross-section perpendicular to its bone would carry it to the torso's middle and
+    // across, so its move is bounded by its distance to the midline plane.
     const std::vector<Joint> table = joints;
-    for (size_t i = 0; i < joints.size(); ++i) joints[i].position = snap_inside(*caster, table[i].position, axis[i]);
+    for (size_t i = 0; i < joints.size(); ++i) {
+      const double off_midline = std::abs((table[i].position - frame * mid).dot(left));
+      const double max_move = rows[i].l != 0 ? 0.9 * off_midline : std::numeric_limits<double>::infinity();
+      joints[i].position = snap_inside(*caster, table[i].position, axis[i], max_move);
+      if (!inside_volume(*caster, joints[i].position)) joints[i].position = snap_inside(*caster, table[i].position, axis[i]);
+    }
   }
   return Skeleton(std::move(joints));
 }

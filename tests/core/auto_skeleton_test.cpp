@@ -29,19 +29,26 @@ struct Animal {
 
 const Animal kQuadrupeds[] = {
     {"cow", Vec3::UnitY(), Vec3::UnitX(), true},
-};
-// Where the method does not yet meet every check (see docs/auto_skeleton.md). Camel, diplodocus, elk,
-// triceratops and the sitting bear: the body plan is found, but the foot joints stay 5–8% of the leg's diagonal
-// from the leg's extremity (the target is 5%); the bull (a turning pose the pairing misses: it falls back to
-// the quadruped template), the elephant (genus 3: the cut cycles leave a tree whose legs are wrong) and the
-// pig (468 vertices; the flow's curve keeps no limbs). The same checks, disabled so that they show in every
-// run as disabled rather than pass.
-const Animal kQuadrupedsNotYet[] = {
     {"camel", Vec3::UnitY(), Vec3::UnitZ(), true},
-    {"diplodocus", Vec3::UnitY(), -Vec3::UnitX(), false},
-    {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"triceratops", Vec3::UnitY(), Vec3::UnitX(), false},
     {"bear", Vec3::UnitY(), Vec3::UnitZ(), true},
+};
+// Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
+// run as disabled rather than pass:
+// - diplodocus: the body plan, sides and head end are right, but its left hind leg (stretched back in a walking
+//   pose) ends in the curve skeleton well above the hoof, and the tail lying on the ground beside that foot is
+//   farther along the last bone than the hoof: foot.L 14% of the diagonal from the extremity the check finds;
+// - elk (1645 vertices, lying with its legs folded): the hind feet 10% of the diagonal from their extremity, the
+//   leg alignment with down only 0.31 (the folded legs' curves run along the body);
+// - bull (a turning pose; symmetry confidence 0.00): the chest and head come out behind the pelvis along +x
+//   and left/right swapped (front and hind taken the wrong way round; not yet analysed further);
+// - elephant (genus 3: trunk and tusks touch; the cut cycles leave a tree whose right front leg branch ends in
+//   the trunk): hand.R 15% of the diagonal from its extremity;
+// - pig (468 vertices, lying with its legs along +y): the flow's curve keeps only 3 limb branches, so no body
+//   plan is found.
+const Animal kQuadrupedsNotYet[] = {
+    {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},  // the raised head (its highest vertex) is at +x
+    {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"bull", Vec3::UnitY(), Vec3::UnitX(), false},
     {"elephant", Vec3::UnitY(), Vec3::UnitX(), true},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
@@ -52,9 +59,10 @@ const char* kKnees[4] = {"shin.L", "shin.R", "forearm.L", "forearm.R"};
 
 double diagonal(const Mesh& m) { return zoo::bounding_box_diagonal(m.V); }
 
-// The leg's lowest extremity: among the mesh vertices within 15% of the diagonal of the foot joint, the one
+// The leg's lowest extremity: among the mesh vertices within 15% of the diagonal of the foot joint (and nearer
+// to it than to any other foot joint: feet close together, a diplodocus', are each their own leg's), the one
 // farthest along the leg's last bone (ankle → foot): the hoof's sole, the paw's tip.
-Vec3 leg_extremity(const Mesh& m, const Vec3& ankle, const Vec3& foot) {
+Vec3 leg_extremity(const Mesh& m, const Vec3& ankle, const Vec3& foot, const std::vector<Vec3>& other_feet) {
   const Vec3 d = (foot - ankle).normalized();
   const double r = 0.15 * diagonal(m);
   Vec3 best = foot;
@@ -62,6 +70,9 @@ Vec3 leg_extremity(const Mesh& m, const Vec3& ankle, const Vec3& foot) {
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
     const Vec3 p = m.V.row(i).transpose();
     if ((p - foot).norm() > r) continue;
+    bool nearer_other = false;
+    for (const Vec3& o : other_feet) nearer_other = nearer_other || (p - o).norm() < (p - foot).norm();
+    if (nearer_other) continue;
     const double t = (p - foot).dot(d);
     if (t > best_t) best_t = t, best = p;
   }
@@ -92,7 +103,10 @@ void check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoS
     ASSERT_GE(f, 0) << kFeet[k];
     ASSERT_GE(a, 0) << kKnees[k];
     const Vec3 foot = s.joint(f).position;
-    const Vec3 tip = leg_extremity(mesh, s.joint(a).position, foot);
+    std::vector<Vec3> other_feet;
+    for (int o = 0; o < 4; ++o)
+      if (o != k && s.find(kFeet[o]) >= 0) other_feet.push_back(s.joint(s.find(kFeet[o])).position);
+    const Vec3 tip = leg_extremity(mesh, s.joint(a).position, foot, other_feet);
     EXPECT_LT((foot - tip).norm(), 0.05 * diag) << kFeet[k] << " is " << (foot - tip).norm() / diag
                                                 << " of the diagonal from its leg's extremity";
     const int twin = s.find(zoo::mirror_name(kFeet[k]));
@@ -160,8 +174,7 @@ INSTANTIATE_TEST_SUITE_P(Zoo, ZooQuadruped, ::testing::ValuesIn(kQuadrupeds),
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, ZooQuadruped, ::testing::ValuesIn(kQuadrupedsNotYet),
                          [](const auto& tp) { return std::string(tp.param.name); });
 
-// Not yet met: the camel turned to Z-up misses the foot-distance check as it does Y-up (see kQuadrupedsNotYet).
-TEST(AutoSkeleton, DISABLED_TheOtherUpAxisConvention) {
+TEST(AutoSkeleton, TheOtherUpAxisConvention) {
   // The cow and the camel turned to Z-up (x, y, z) → (x, −z, y): the same animals with --up z.
   for (const char* name : {"cow", "camel"}) {
     ZOO_REQUIRE_ZOO_MESH(name);
@@ -193,8 +206,11 @@ TEST(AutoSkeleton, WrongUpIsSuggestedAndTrustUpKeepsIt) {
   EXPECT_GT(kept.up.dot(Vec3::UnitZ()), 0.99);
 }
 
-// Not yet met: the dino is taken for a quadruped in some runs (its front limbs are long enough to pass the
-// leg test; which plan wins depends on the sampled symmetry plane).
+// Not yet met (the result is now repeatable: the curve skeleton no longer depends on the heap): the armadillo is
+// found to stand on its hind legs and gets the biped template, but 5 of the template's joints end outside its
+// thin arms; the dino's four lowest branches pass as a quadruped's (leg alignment 0.33, its front feet less than
+// a quarter of its height above the hind feet); the lion mask gives a "plan" whose legs do not point down
+// (alignment -0.01) instead of "no body plan found".
 TEST(AutoSkeleton, DISABLED_OthersSayWhatTheyAre) {
   // The dino and the armadillo stand on two legs; the lion is a face mask with no limbs.
   for (const char* name : {"dino", "armadillo"}) {
