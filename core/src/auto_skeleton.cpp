@@ -449,7 +449,8 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
       if (n > 0 && low / n < all) fwd = -fwd;
     }
     const double height = h.maxCoeff() - h.minCoeff(), length = (S * fwd).maxCoeff() - (S * fwd).minCoeff();
-    const int limbs = static_cast<int>(branches.size());
+    int limbs = 0;
+    for (const Branch& b : branches) limbs += detail::limb_like(tree, b);
     if (!tmpl) {
       if (height > length && limbs >= 2) tmpl = SkeletonTemplate::Biped;
       else if (limbs >= 4) tmpl = SkeletonTemplate::Quadruped;
@@ -461,10 +462,10 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
         biped ? "no quadruped body plan: it stands on its hind legs (they point down, mean cosine " + std::string(hind) +
                     "; the front limbs are off the ground): a biped"
               : "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
-                    " terminal branches on the curve skeleton)";
+                    " limb-like terminal branches on the curve skeleton)";
     if (!tmpl)
       throw NoBodyPlan("automatic skeleton: no body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
-                       " terminal branches on a curve skeleton of " + std::to_string(tree.node_count()) +
+                       " limb-like terminal branches on a curve skeleton of " + std::to_string(tree.node_count()) +
                        " nodes); choose a template");
     TemplateFitOptions fo;
     fo.up = up;

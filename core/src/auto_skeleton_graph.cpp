@@ -165,6 +165,14 @@ std::vector<Branch> terminal_branches(const SkeletonTree& t) {
   return out;
 }
 
+bool limb_like(const SkeletonTree& t, const Branch& b) {
+  std::vector<double> r;
+  for (size_t i = 1; i < b.nodes.size(); ++i) r.push_back(t.radius[static_cast<size_t>(b.nodes[i])]);
+  if (r.empty()) return false;
+  std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+  return b.length >= 2.0 * r[r.size() / 2];
+}
+
 std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<Branch>& branches,
                                        const SymmetryPlane& plane, const Vec3& down_in, const Vec3& forward_hint,
                                        std::string* why) {
@@ -174,9 +182,11 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
   const Vec3 centre = 0.5 * (lo + hi);
   const int nb = static_cast<int>(branches.size());
   if (nb < 4) {
-    if (why) *why = "the curve skeleton has " + std::to_string(nb) + " limb-like branches, a quadruped needs 4";
+    if (why) *why = "the curve skeleton has " + std::to_string(nb) + " terminal branches, a quadruped needs 4 limbs";
     return std::nullopt;
   }
+  std::vector<char> limb(static_cast<size_t>(nb));
+  for (int i = 0; i < nb; ++i) limb[static_cast<size_t>(i)] = limb_like(t, branches[static_cast<size_t>(i)]);
   auto mid = [&](const Branch& b) {
     Vec3 m = Vec3::Zero();
     for (int v : b.nodes) m += node(t, v);
@@ -190,6 +200,7 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
   std::vector<Pair> pairs;
   for (int i = 0; i < nb; ++i)
     for (int j = i + 1; j < nb; ++j) {
+      if (!limb[static_cast<size_t>(i)] || !limb[static_cast<size_t>(j)]) continue;
       const Branch &A = branches[static_cast<size_t>(i)], &B = branches[static_cast<size_t>(j)];
       const Vec3 ma = mid(A), mb = mid(B);
       const double sa = plane.signed_distance(ma), sb = plane.signed_distance(mb);
@@ -220,7 +231,7 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
     for (const Branch& b : branches) longest = std::max(longest, b.length);
     std::vector<int> cand;
     for (int i = 0; i < nb; ++i)
-      if (branches[static_cast<size_t>(i)].length >= 0.3 * longest) cand.push_back(i);
+      if (limb[static_cast<size_t>(i)] && branches[static_cast<size_t>(i)].length >= 0.3 * longest) cand.push_back(i);
     auto depth = [&](int i) { return (node(t, branches[static_cast<size_t>(i)].nodes.back()) - centre).dot(down); };
     std::sort(cand.begin(), cand.end(), [&](int a, int b) { return depth(a) > depth(b); });
     if (cand.size() >= 4) {
@@ -327,12 +338,24 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
         }
         return r * (1.0 + 0.5 * side_branches) + 1e-3 * t.length(ext);
       };
+      // Feet heights (along up) of a pair, and the tree's height.
+      auto lowest_foot = [&](const Pair& X) {
+        return std::min(-node(t, branches[static_cast<size_t>(X.a)].nodes.back()).dot(down),
+                        -node(t, branches[static_cast<size_t>(X.b)].nodes.back()).dot(down));
+      };
+      const Eigen::VectorXd heights = t.nodes * (-down);
+      const double height = heights.maxCoeff() - heights.minCoeff();
       int sideP = 0, sideQ = 0;
       const double hP = head_score(exP.path, sideP), hQ = head_score(exQ.path, sideQ);
       bool p_front;
       if (forward_hint.norm() > 0) {
         p_front = (node(t, P.girdle) - node(t, Q.girdle)).dot(forward_hint) > 0;
         plan.note = "head end from the given forward direction";
+      } else if (const double raised = lowest_foot(P) - lowest_foot(Q); std::abs(raised) > 0.25 * height) {
+        // An upright body (a biped, a sitting animal): the limbs whose feet are well off the ground are the
+        // front ones (arms), and the head is above them.
+        p_front = raised > 0;
+        plan.note = "head end: beyond the raised front limbs (an upright body)";
       } else {
         p_front = hP > hQ;
         plan.note = "head end: the thicker end with more side branches (" + std::to_string(p_front ? sideP : sideQ) +

@@ -35,6 +35,11 @@ struct Branch {
 /// Every terminal branch: from each leaf up to the first node of degree >= 3.
 std::vector<Branch> terminal_branches(const SkeletonTree& tree);
 
+/// A limb is longer than it is thick: the branch's length is at least its diameter (twice the median radius
+/// of its nodes beyond the attach node). A bump of a thick part (the lumps of a head, a face mask's folds)
+/// is not.
+bool limb_like(const SkeletonTree& tree, const Branch& branch);
+
 struct Leg {
   Branch path;      ///< girdle node (on the spine) first, foot last
   double stem = 0;  ///< arc length from the girdle to where the leg's own branch begins

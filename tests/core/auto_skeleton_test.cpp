@@ -32,6 +32,7 @@ const Animal kQuadrupeds[] = {
     {"camel", Vec3::UnitY(), Vec3::UnitZ(), true},
     {"triceratops", Vec3::UnitY(), Vec3::UnitX(), false},
     {"bear", Vec3::UnitY(), Vec3::UnitZ(), true},
+    {"elephant", Vec3::UnitY(), Vec3::UnitX(), true},
 };
 // Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
 // run as disabled rather than pass:
@@ -42,15 +43,12 @@ const Animal kQuadrupeds[] = {
 //   leg alignment with down only 0.31 (the folded legs' curves run along the body);
 // - bull (a turning pose; symmetry confidence 0.00): the chest and head come out behind the pelvis along +x
 //   and left/right swapped (front and hind taken the wrong way round; not yet analysed further);
-// - elephant (genus 3: trunk and tusks touch; the cut cycles leave a tree whose right front leg branch ends in
-//   the trunk): hand.R 15% of the diagonal from its extremity;
 // - pig (468 vertices, lying with its legs along +y): the flow's curve keeps only 3 limb branches, so no body
 //   plan is found.
 const Animal kQuadrupedsNotYet[] = {
     {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},  // the raised head (its highest vertex) is at +x
     {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"bull", Vec3::UnitY(), Vec3::UnitX(), false},
-    {"elephant", Vec3::UnitY(), Vec3::UnitX(), true},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
 };
 
@@ -206,12 +204,7 @@ TEST(AutoSkeleton, WrongUpIsSuggestedAndTrustUpKeepsIt) {
   EXPECT_GT(kept.up.dot(Vec3::UnitZ()), 0.99);
 }
 
-// Not yet met (the result is now repeatable: the curve skeleton no longer depends on the heap): the armadillo is
-// found to stand on its hind legs and gets the biped template, but 5 of the template's joints end outside its
-// thin arms; the dino's four lowest branches pass as a quadruped's (leg alignment 0.33, its front feet less than
-// a quarter of its height above the hind feet); the lion mask gives a "plan" whose legs do not point down
-// (alignment -0.01) instead of "no body plan found".
-TEST(AutoSkeleton, DISABLED_OthersSayWhatTheyAre) {
+TEST(AutoSkeleton, OthersSayWhatTheyAre) {
   // The dino and the armadillo stand on two legs; the lion is a face mask with no limbs.
   for (const char* name : {"dino", "armadillo"}) {
     ZOO_REQUIRE_ZOO_MESH(name);
