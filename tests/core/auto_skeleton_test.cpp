@@ -33,6 +33,8 @@ const Animal kQuadrupeds[] = {
     {"triceratops", Vec3::UnitY(), Vec3::UnitX(), false},
     {"bear", Vec3::UnitY(), Vec3::UnitZ(), true},
     {"elephant", Vec3::UnitY(), Vec3::UnitX(), true},
+    // Galloping, head and front legs towards -x, the tail raised at +x (its highest vertex is the tail's).
+    {"bull", Vec3::UnitY(), -Vec3::UnitX(), false},
 };
 // Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
 // run as disabled rather than pass:
@@ -41,14 +43,11 @@ const Animal kQuadrupeds[] = {
 //   farther along the last bone than the hoof: foot.L 14% of the diagonal from the extremity the check finds;
 // - elk (1645 vertices, lying with its legs folded): the hind feet 10% of the diagonal from their extremity, the
 //   leg alignment with down only 0.31 (the folded legs' curves run along the body);
-// - bull (a turning pose; symmetry confidence 0.00): the chest and head come out behind the pelvis along +x
-//   and left/right swapped (front and hind taken the wrong way round; not yet analysed further);
 // - pig (468 vertices, lying with its legs along +y): the flow's curve keeps only 3 limb branches, so no body
 //   plan is found.
 const Animal kQuadrupedsNotYet[] = {
     {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},  // the raised head (its highest vertex) is at +x
     {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
-    {"bull", Vec3::UnitY(), Vec3::UnitX(), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
 };
 
