@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -93,6 +94,18 @@ void Args::expect_positionals(size_t n, const std::string& usage) const {
   if (positional_.size() != n)
     throw InvalidInput("expected " + std::to_string(n) + " argument(s), got " + std::to_string(positional_.size()) +
                        "; usage: " + usage);
+}
+
+SignedAxis parse_signed_axis(const std::string& option, const std::string& value) {
+  std::string v = value;
+  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  SignedAxis a;
+  if (!v.empty() && (v[0] == '+' || v[0] == '-')) a.sign = v[0] == '-' ? -1 : 1, v.erase(0, 1);
+  if (v.size() == 1 && v[0] >= 'x' && v[0] <= 'z') {
+    a.axis = v[0] - 'x';
+    return a;
+  }
+  throw InvalidInput("option --" + option + ": '" + value + "' is not an axis (x, y, z, -x, +y, ...)");
 }
 
 bool print_progress(double fraction, const std::string& stage) {

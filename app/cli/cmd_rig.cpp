@@ -53,9 +53,14 @@ int run_rig(const std::vector<std::string>& argv) {
     throw InvalidInput("option --influences: " + std::to_string(opt.weights.influences) + " is out of range (1.." +
                        std::to_string(kMaxInfluences) + ")");
   opt.skinning = parse_skinning_method(args.get_or("skinning", "lbs"));
-  const std::string up_name = ascii_lower(args.get_or("up", "y"));
-  if (up_name != "y" && up_name != "z") throw InvalidInput("option --up: '" + *args.get("up") + "' is not one of y, z");
-  const UpAxis up = up_name == "y" ? UpAxis::Y : UpAxis::Z;
+  // The automatic skeleton takes any signed axis; the project (and the exporters) store +y or +z.
+  const std::string up_name = args.get_or("up", "y");
+  const SignedAxis up_axis = parse_signed_axis("up", up_name);
+  if (up_axis.sign < 0 || up_axis.axis == 0)
+    throw InvalidInput("option --up: '" + up_name + "': a project's up axis is y or z (a negative or x up axis is "
+                       "not stored in projects and exporters yet); make the skeleton with `zooworld-cli skeleton "
+                       "--up " + up_name + "`, or turn the mesh");
+  const UpAxis up = up_axis.axis == 1 ? UpAxis::Y : UpAxis::Z;
   const double metres = args.number("metres-per-unit", 1.0);
   if (!(metres > 0)) throw InvalidInput("option --metres-per-unit: must be > 0");
   const bool show_progress = args.has("progress");
@@ -191,7 +196,9 @@ ZOO_COMMAND("rig", "rig a mesh with a skeleton (pseudo mesh + bone-heat weights)
                 "                         bone length\n"
                 "  --influences K         bones per vertex, 1..8 (default 4)\n"
                 "  --skinning lbs|dqs     linear blend or dual-quaternion skinning (default lbs)\n"
-                "  --up y|z               the mesh's up axis, stored in the project for exporters (default y)\n"
+                "  --up y|z               the mesh's up axis, stored in the project for exporters (default y;\n"
+                "                         +y, +z too; -y, x, ... are refused: projects store y or z up only,\n"
+                "                         `zooworld-cli skeleton --up -y` takes any signed axis)\n"
                 "  --metres-per-unit M    the mesh's unit in metres, for exporters (default 1)\n"
                 "  --progress             progress bar on stderr while the weights are computed\n"
                 "  --stats                print one JSON line: counts and the time of each stage (read_ms,\n"

@@ -25,16 +25,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// "x", "+y", "-z" (any case) → unit vector; InvalidInput naming the option otherwise.
 Vec3 parse_axis(const std::string& option, const std::string& value) {
-  std::string v = value;
-  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
-  double sign = 1;
-  if (!v.empty() && (v[0] == '+' || v[0] == '-')) sign = v[0] == '-' ? -1 : 1, v.erase(0, 1);
-  if (v == "x") return sign * Vec3::UnitX();
-  if (v == "y") return sign * Vec3::UnitY();
-  if (v == "z") return sign * Vec3::UnitZ();
-  throw InvalidInput("option --" + option + ": '" + value + "' is not an axis (x, y, z, -x, +y, ...)");
+  const SignedAxis a = parse_signed_axis(option, value);
+  return static_cast<double>(a.sign) * Vec3::Unit(a.axis);
 }
 
 SkeletonTemplate parse_template(const std::string& option, const std::string& value) {

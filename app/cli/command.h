@@ -55,6 +55,15 @@ struct Registrar {
 /// True if a and b name the same file (existing or not).
 bool same_file(const std::string& a, const std::string& b);
 
+/// A signed axis: `axis` 0, 1, 2 for x, y, z and `sign` +1 or -1.
+struct SignedAxis {
+  int axis = 1;
+  int sign = 1;
+};
+
+/// "x", "+y", "-z" (any case) → the signed axis; InvalidInput naming the option otherwise (--up, --forward).
+SignedAxis parse_signed_axis(const std::string& option, const std::string& value);
+
 /// Prints a progress bar on stderr ("\r[#####     ] 50% stage"), used by --progress.
 bool print_progress(double fraction, const std::string& stage);
 

@@ -33,20 +33,17 @@ const Animal kQuadrupeds[] = {
     {"triceratops", Vec3::UnitY(), Vec3::UnitX(), false},
     {"bear", Vec3::UnitY(), Vec3::UnitZ(), true},
     {"elephant", Vec3::UnitY(), Vec3::UnitX(), true},
+    {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},  // the raised head (its highest vertex) is at +x
     // Galloping, head and front legs towards -x, the tail raised at +x (its highest vertex is the tail's).
     {"bull", Vec3::UnitY(), -Vec3::UnitX(), false},
 };
 // Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
 // run as disabled rather than pass:
-// - diplodocus: the body plan, sides and head end are right, but its left hind leg (stretched back in a walking
-//   pose) ends in the curve skeleton well above the hoof, and the tail lying on the ground beside that foot is
-//   farther along the last bone than the hoof: foot.L 14% of the diagonal from the extremity the check finds;
 // - elk (1645 vertices, lying with its legs folded): the hind feet 10% of the diagonal from their extremity, the
 //   leg alignment with down only 0.31 (the folded legs' curves run along the body);
 // - pig (468 vertices, lying with its legs along +y): the flow's curve keeps only 3 limb branches, so no body
 //   plan is found.
 const Animal kQuadrupedsNotYet[] = {
-    {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},  // the raised head (its highest vertex) is at +x
     {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
 };
@@ -56,20 +53,23 @@ const char* kKnees[4] = {"shin.L", "shin.R", "forearm.L", "forearm.R"};
 
 double diagonal(const Mesh& m) { return zoo::bounding_box_diagonal(m.V); }
 
-// The leg's lowest extremity: among the mesh vertices within 15% of the diagonal of the foot joint (and nearer
-// to it than to any other foot joint: feet close together, a diplodocus', are each their own leg's), the one
-// farthest along the leg's last bone (ankle → foot): the hoof's sole, the paw's tip.
-Vec3 leg_extremity(const Mesh& m, const Vec3& ankle, const Vec3& foot, const std::vector<Vec3>& other_feet) {
-  const Vec3 d = (foot - ankle).normalized();
+// The leg's lowest extremity: among the mesh vertices within 15% of the diagonal of the foot joint that belong to
+// the leg's lower part (their nearest joint is the foot or its ankle: not another foot close by, not a tail
+// lying on the ground beside it, as the diplodocus'), the one farthest along the leg's last bone (ankle → foot):
+// the hoof's sole, the paw's tip.
+Vec3 leg_extremity(const Mesh& m, const zoo::Skeleton& s, int ankle, int foot_joint) {
+  const Vec3 foot = s.joint(foot_joint).position;
+  const Vec3 d = (foot - s.joint(ankle).position).normalized();
   const double r = 0.15 * diagonal(m);
   Vec3 best = foot;
   double best_t = -1e300;
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
     const Vec3 p = m.V.row(i).transpose();
     if ((p - foot).norm() > r) continue;
-    bool nearer_other = false;
-    for (const Vec3& o : other_feet) nearer_other = nearer_other || (p - o).norm() < (p - foot).norm();
-    if (nearer_other) continue;
+    int nearest = 0;
+    for (int j = 1; j < s.joint_count(); ++j)
+      if ((s.joint(j).position - p).norm() < (s.joint(nearest).position - p).norm()) nearest = j;
+    if (nearest != foot_joint && nearest != ankle) continue;
     const double t = (p - foot).dot(d);
     if (t > best_t) best_t = t, best = p;
   }
@@ -100,10 +100,7 @@ void check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoS
     ASSERT_GE(f, 0) << kFeet[k];
     ASSERT_GE(a, 0) << kKnees[k];
     const Vec3 foot = s.joint(f).position;
-    std::vector<Vec3> other_feet;
-    for (int o = 0; o < 4; ++o)
-      if (o != k && s.find(kFeet[o]) >= 0) other_feet.push_back(s.joint(s.find(kFeet[o])).position);
-    const Vec3 tip = leg_extremity(mesh, s.joint(a).position, foot, other_feet);
+    const Vec3 tip = leg_extremity(mesh, s, a, f);
     EXPECT_LT((foot - tip).norm(), 0.05 * diag) << kFeet[k] << " is " << (foot - tip).norm() / diag
                                                 << " of the diagonal from its leg's extremity";
     const int twin = s.find(zoo::mirror_name(kFeet[k]));
