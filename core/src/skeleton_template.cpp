@@ -166,12 +166,24 @@ Skeleton fit_skeleton_template(const Mesh& mesh, SkeletonTemplate t, const Templ
     }
     // A side joint stays on its side: centring a girdle joint (pelvis.L, a few hundredths of the width off
     // the midline) in the cross-section perpendicular to its bone would carry it to the torso's middle and
-    // across, so its move is bounded by its distance to the midline plane.
+    // across, so its move is bounded by its distance to the midline plane; one still outside then goes into
+    // the volume outwards (away from the midline) or straight up or down, and only failing those is it snapped
+    // without a bound.
     const std::vector<Joint> table = joints;
     for (size_t i = 0; i < joints.size(); ++i) {
       const double off_midline = std::abs((table[i].position - frame * mid).dot(left));
       const double max_move = rows[i].l != 0 ? 0.9 * off_midline : std::numeric_limits<double>::infinity();
       joints[i].position = snap_inside(*caster, table[i].position, axis[i], max_move);
+      if (rows[i].l != 0 && !inside_volume(*caster, joints[i].position)) {
+        // Still outside (a bird's narrow legs under a wide body): into the volume outwards, or straight up or
+        // down (which keeps its side), whichever ray enters first.
+        const Vec3 outwards = rows[i].l > 0 ? left : Vec3(-left);
+        for (const Vec3& d : {outwards, up, Vec3(-up)})
+          if (const auto q = caster->volume_midpoint(table[i].position, d); q && inside_volume(*caster, *q)) {
+            joints[i].position = *q;
+            break;
+          }
+      }
       if (!inside_volume(*caster, joints[i].position)) joints[i].position = snap_inside(*caster, table[i].position, axis[i]);
     }
   }

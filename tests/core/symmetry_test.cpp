@@ -134,10 +134,7 @@ TEST(VolumeSnap, InsideTestAndCentring) {
   EXPECT_TRUE(zoo::inside_volume(c, s));
 }
 
-// Not yet met: a side joint's snap is now bounded by its distance to the midline (so it no longer crosses it), but
-// on the cow a few template joints are outside within that bound; snapped without the bound, one .L/.R pair
-// meets on the midline (z equal to 1e-5), so the strict "left of its twin" check still fails for it.
-TEST(SkeletonTemplate, DISABLED_EveryTemplateFitsInsideWithTheConventionsSides) {
+TEST(SkeletonTemplate, EveryTemplateFitsInsideWithTheConventionsSides) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   const Mesh cow = zoo::read_mesh(zoo::test::zoo_mesh("cow"));
   const zoo::MeshRayCaster caster(cow);
