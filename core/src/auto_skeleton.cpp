@@ -389,8 +389,9 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   if (res.suggested_up)
     up_note = "; the legs point down along " + axis_name(-tr.up) + ", not along " + axis_name(-given_up) +
               ": up " + axis_name(tr.up) + " used (suggested up axis: " + axis_name(tr.up) + ")";
-  // A biped stands on its hind legs: an upright plan (front limbs off the ground) whose hind legs point down
-  // (within 45 degrees). A sitting animal's hind legs lie along the ground instead; it keeps its body plan.
+  // A biped stands on its hind legs: an upright plan (front limbs off the ground) whose hind girdle stands more
+  // than half the hind legs' length above their feet. A sitting animal rests on its haunches, its hind legs
+  // along the ground; it keeps its body plan.
   bool biped = false;
   double hind_down = 0;
   if (tr.plan) {
@@ -401,11 +402,12 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
                                       node(tree, plan.legs[1].path.nodes.back()).dot(tr.up));
     const double front_foot = std::min(node(tree, plan.legs[2].path.nodes.back()).dot(tr.up),
                                        node(tree, plan.legs[3].path.nodes.back()).dot(tr.up));
+    // How far the hind girdle stands above the hind feet, in hind leg lengths.
     for (int k = 0; k < 2; ++k) {
       const Vec3 d = node(tree, plan.legs[k].path.nodes.back()) - node(tree, plan.legs[k].path.nodes.front());
-      hind_down += d.norm() > 0 ? -d.normalized().dot(tr.up) / 2 : 0.0;
+      hind_down += -d.dot(tr.up) / std::max(plan.legs[k].path.length, 1e-12) / 2;
     }
-    biped = front_foot - hind_foot > 0.25 * height && hind_down > std::cos(M_PI / 4);
+    biped = front_foot - hind_foot > 0.25 * height && hind_down > 0.5;
   }
   if (tr.plan && !biped) {
     const BodyPlan& plan = *tr.plan;
@@ -421,11 +423,13 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
     const double front_foot = std::min(node(tree, plan.legs[2].path.nodes.back()).dot(res.up),
                                        node(tree, plan.legs[3].path.nodes.back()).dot(res.up));
     res.kind = front_foot - hind_foot > 0.25 * height ? BodyPlanKind::Upright : BodyPlanKind::Quadruped;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s body plan: spine, 4 legs (alignment with down %.2f), head path with %d side "
-                  "branch(es), %s; symmetry confidence %.2f",
-                  res.kind == BodyPlanKind::Quadruped ? "quadruped" : "upright (sitting or biped: front legs are arms)",
-                  plan.score, static_cast<int>(plan.head_branches.size()),
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "%s body plan: spine, 4 legs (alignment with down %.2f; hips %.2f hind leg lengths above the "
+                  "feet), head path with %d side branch(es), %s; symmetry confidence %.2f",
+                  res.kind == BodyPlanKind::Quadruped ? "quadruped"
+                                                      : "upright (sitting: front legs off the ground, hind legs along it)",
+                  plan.score, hind_down, static_cast<int>(plan.head_branches.size()),
                   tree.length(plan.tail) > 0 ? "a tail" : "no tail", tr.plane.confidence);
     res.message = std::string(buf) + "; " + plan.note + up_note;
   } else {
@@ -452,15 +456,14 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
     int limbs = 0;
     for (const Branch& b : branches) limbs += detail::limb_like(tree, b);
     if (!tmpl) {
-      if (height > length && limbs >= 2) tmpl = SkeletonTemplate::Biped;
+      if (biped || (height > length && limbs >= 2)) tmpl = SkeletonTemplate::Biped;
       else if (limbs >= 4) tmpl = SkeletonTemplate::Quadruped;
     }
-    if (biped && !tmpl) tmpl = SkeletonTemplate::Biped;
     char hind[64];
     std::snprintf(hind, sizeof hind, "%.2f", hind_down);
     const std::string why =
-        biped ? "no quadruped body plan: it stands on its hind legs (they point down, mean cosine " + std::string(hind) +
-                    "; the front limbs are off the ground): a biped"
+        biped ? "no quadruped body plan: it stands on its hind legs (the hips " + std::string(hind) +
+                    " hind leg lengths above the feet; the front limbs are off the ground): a biped"
               : "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
                     " limb-like terminal branches on the curve skeleton)";
     if (!tmpl)

@@ -173,13 +173,59 @@ bool limb_like(const SkeletonTree& t, const Branch& b) {
   return b.length >= 2.0 * r[r.size() / 2];
 }
 
-std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<Branch>& branches,
+std::vector<Branch> limbs_with_toes(const SkeletonTree& t, const std::vector<Branch>& branches, const Vec3& down) {
+  std::vector<Branch> out;
+  std::vector<std::vector<int>> at(static_cast<size_t>(t.node_count()));
+  for (size_t i = 0; i < branches.size(); ++i) at[static_cast<size_t>(branches[i].nodes.front())].push_back(static_cast<int>(i));
+  for (int j = 0; j < t.node_count(); ++j) {
+    const std::vector<int>& toes = at[static_cast<size_t>(j)];
+    const int degree = static_cast<int>(t.adj[static_cast<size_t>(j)].size());
+    if (toes.empty() || degree - static_cast<int>(toes.size()) != 1) continue;  // one way back to the body only
+    int lowest = -1;
+    bool all_toes = true;
+    for (int b : toes) {
+      const Branch& toe = branches[static_cast<size_t>(b)];
+      const Vec3 d = node(t, toe.nodes.back()) - node(t, j);
+      all_toes = all_toes && !limb_like(t, toe) && d.dot(down) > 0;
+      if (lowest < 0 || node(t, toe.nodes.back()).dot(down) > node(t, branches[static_cast<size_t>(lowest)].nodes.back()).dot(down))
+        lowest = b;
+    }
+    if (!all_toes) continue;
+    // Walk back from the foot junction to the body (the first node of degree >= 3).
+    std::vector<int> leg{j};
+    int prev = -1, cur = j;
+    for (int w : t.adj[static_cast<size_t>(j)])
+      if (std::none_of(toes.begin(), toes.end(), [&](int b) { return branches[static_cast<size_t>(b)].nodes[1] == w; }))
+        prev = j, cur = w;
+    if (cur == j) continue;
+    leg.push_back(cur);
+    while (t.adj[static_cast<size_t>(cur)].size() == 2) {
+      const int next = t.adj[static_cast<size_t>(cur)][0] == prev ? t.adj[static_cast<size_t>(cur)][1] : t.adj[static_cast<size_t>(cur)][0];
+      prev = cur, cur = next;
+      leg.push_back(cur);
+    }
+    if (t.adj[static_cast<size_t>(cur)].size() < 3) continue;
+    std::reverse(leg.begin(), leg.end());
+    const std::vector<int>& toe = branches[static_cast<size_t>(lowest)].nodes;
+    leg.insert(leg.end(), toe.begin() + 1, toe.end());
+    Branch b;
+    b.nodes = std::move(leg);
+    b.length = t.length(b.nodes);
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<Branch>& terminal,
                                        const SymmetryPlane& plane, const Vec3& down_in, const Vec3& forward_hint,
                                        std::string* why) {
   const Vec3 down = down_in.normalized();
   const Vec3 lo = t.nodes.colwise().minCoeff().transpose(), hi = t.nodes.colwise().maxCoeff().transpose();
   const double D = std::max((hi - lo).norm(), 1e-12);
   const Vec3 centre = 0.5 * (lo + hi);
+  // The terminal branches, and each limb that ends in toes as one branch to its lowest toe's tip.
+  std::vector<Branch> branches = terminal;
+  for (Branch& b : limbs_with_toes(t, terminal, down)) branches.push_back(std::move(b));
   const int nb = static_cast<int>(branches.size());
   if (nb < 4) {
     if (why) *why = "the curve skeleton has " + std::to_string(nb) + " terminal branches, a quadruped needs 4 limbs";

@@ -40,6 +40,11 @@ std::vector<Branch> terminal_branches(const SkeletonTree& tree);
 /// is not.
 bool limb_like(const SkeletonTree& tree, const Branch& branch);
 
+/// Limbs that end in toes (claws, hooves split in two): where only terminal branches that are not limb-like
+/// and point down (along `down`) leave a junction, besides the one way back to the body, the path from the
+/// body's junction through it to the lowest toe's tip, as one branch (attach node first).
+std::vector<Branch> limbs_with_toes(const SkeletonTree& tree, const std::vector<Branch>& branches, const Vec3& down);
+
 struct Leg {
   Branch path;      ///< girdle node (on the spine) first, foot last
   double stem = 0;  ///< arc length from the girdle to where the leg's own branch begins

@@ -9,7 +9,9 @@ thread_local FlowArena* g_current = nullptr;
 }
 
 FlowArena::FlowArena(std::size_t capacity_bytes)
-    : block_(std::make_unique_for_overwrite<std::byte[]>(capacity_bytes)), capacity_(capacity_bytes), previous_(g_current) {
+    : block_(std::make_unique_for_overwrite<std::byte[]>(capacity_bytes)),
+      capacity_(capacity_bytes),
+      previous_(g_current) {
   g_current = this;
 }
 

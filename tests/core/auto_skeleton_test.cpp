@@ -208,6 +208,9 @@ TEST(AutoSkeleton, OthersSayWhatTheyAre) {
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, {});
     std::printf("[ auto     ] %-12s %s: %s\n", name, zoo::body_plan_name(res.kind), res.message.c_str());
     EXPECT_NE(res.kind, zoo::BodyPlanKind::Quadruped) << res.message;
+    // Both stand on their hind legs: the biped template.
+    EXPECT_EQ(res.kind, zoo::BodyPlanKind::Template) << res.message;
+    EXPECT_NE(res.message.find("biped template"), std::string::npos) << res.message;
     const zoo::MeshRayCaster caster(mesh);
     for (const zoo::Joint& j : res.skeleton.joints()) EXPECT_TRUE(zoo::inside_volume(caster, j.position)) << name << " " << j.name;
   }
