@@ -6,13 +6,15 @@
 //   2. A tree: cycles cut (genus > 0), short terminal spurs pruned (shorter than `spur_factor` × the local
 //      radius), then its terminal branches (leaf → first junction).
 //   3. The mesh's left/right symmetry plane (symmetry.h, containing the trial up direction).
-//   4. The body plan: two left/right pairs of terminal branches (mirror images across the plane, similar
-//      lengths) whose feet lie lowest along the trial down direction and that attach to two different places
-//      (girdles) of one spine. The spine is the tree path between the girdles; beyond each girdle the
-//      longest way on is the head/neck or the tail. The head end is the one given by `forward`, or else the
-//      end whose distal part is thicker and carries more side branches (ears, horns, a trunk); other terminal
-//      branches on the head path are its side branches (`ear` when they point more up than forward, else
-//      `horn`). Left is up × forward (the animal's own left).
+//   4. The body plan: two left/right pairs of limb-like terminal branches (longer than their diameter; a limb
+//      ending in toes counts as one branch to its lowest toe), mirror images across the plane (opposite sides,
+//      about as far from it, similar lengths), whose feet lie lowest along the trial down direction and that
+//      attach to two different places (girdles) of one spine. The spine is the tree path between the girdles;
+//      beyond each girdle the longest way on is the head/neck or the tail. The head end is the one given by
+//      `forward`; else, for an upright body (one pair's feet more than a quarter of the height above the
+//      other's), the end beyond the raised pair; else the end whose distal half has the larger median radius,
+//      weighted by its side branches (ears, horns, a trunk); other terminal branches on the head path are its
+//      side branches (`ear` when they point more up than forward, else `horn`). Left is up × forward.
 //   5. Up: the plan is searched with the given up and with the five other signed axes; the legs must point
 //      down (mean cosine between girdle → foot and down). When another axis gives legs that point down
 //      clearly better (by 0.3 or more), the geometry contradicts the given up: `suggested_up` says which, and
@@ -30,7 +32,9 @@
 //      template for one with four limb-like branches, none otherwise). With no template to fall back to,
 //      auto_skeleton throws NoBodyPlan.
 // A body plan whose front limbs do not reach the ground (their feet higher than 25% of the height above the
-// hind feet) is reported as upright (sitting, or a biped whose front limbs are arms); the names are the same.
+// hind feet) is upright: if its hips stand more than half a hind leg's length above the hind feet it stands on
+// them, a biped, and gets the biped template (the message says so); else it sits (the sitting bear) and is
+// reported as upright with the same names as a quadruped.
 // Progress: the curve skeleton reports 0–80%, the analysis and snapping the rest; cancellable (Cancelled).
 #include <optional>
 #include <string>
