@@ -169,19 +169,18 @@ INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, ZooQuadruped, ::testing::ValuesIn(kQua
                          [](const auto& tp) { return std::string(tp.param.name); });
 
 TEST(AutoSkeleton, TheOtherUpAxisConvention) {
-  // The cow and the camel turned to Z-up (x, y, z) → (x, −z, y): the same animals with --up z.
-  for (const char* name : {"cow", "camel"}) {
-    ZOO_REQUIRE_ZOO_MESH(name);
-    Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(name));
-    Eigen::Matrix3d R;
-    R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  // Every quadruped that passes Y-up, turned to Z-up (x, y, z) → (x, −z, y): the same animals with --up z.
+  Eigen::Matrix3d R;
+  R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  for (const Animal& a : kQuadrupeds) {
+    ZOO_REQUIRE_ZOO_MESH(a.name);
+    Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(a.name));
     mesh.V = (mesh.V * R.transpose()).eval();
     zoo::AutoSkeletonOptions o;
     o.up = Vec3::UnitZ();
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, o);
-    EXPECT_FALSE(res.suggested_up) << res.message;
-    const Vec3 forward = std::string(name) == "cow" ? Vec3::UnitX() : Vec3(R * Vec3::UnitZ());
-    check_quadruped(std::string(name) + " z-up", mesh, res, Vec3::UnitZ(), forward, nullptr);
+    EXPECT_FALSE(res.suggested_up) << a.name << ": " << res.message;
+    check_quadruped(std::string(a.name) + " z-up", mesh, res, R * a.up, R * a.forward, nullptr);
   }
 }
 
