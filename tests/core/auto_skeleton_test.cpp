@@ -41,8 +41,8 @@ const Animal kQuadrupeds[] = {
 // run as disabled rather than pass:
 // - elk (1645 vertices, lying with its legs folded): the hind feet 10% of the diagonal from their extremity, the
 //   leg alignment with down only 0.31 (the folded legs' curves run along the body);
-// - pig (468 vertices, lying with its legs along +y): the flow's curve keeps only 3 limb branches, so no body
-//   plan is found.
+// - pig (468 vertices, lying with its legs along +y): its legs are stubs about as long as they are thick; the
+//   flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no body plan found".
 const Animal kQuadrupedsNotYet[] = {
     {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
