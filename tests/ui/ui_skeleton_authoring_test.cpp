@@ -9,6 +9,9 @@
 #include "ui_test_support.h"
 #include "zoo/primitives.h"
 #include "zoo/ui/document.h"
+#include "zoo/ui/gait_dialog.h"
+#include <QComboBox>
+#include <QSpinBox>
 
 namespace zoo::ui {
 namespace {
@@ -144,6 +147,39 @@ TEST_F(Authoring, ATemplateReplacesTheSkeletonInOneStepAndTheCheckNamesWhatIsOut
   doc.undo_stack()->undo();
   doc.undo_stack()->undo();
   EXPECT_FALSE(doc.has_skeleton());
+}
+
+// Animation ▸ Generate Gait: the dialog previews on the document while open; OK leaves one undo step, Cancel
+// leaves the clip as it was and nothing to redo.
+TEST_F(Authoring, TheGaitDialogPreviewsLiveAndIsOneUndoStep) {
+  ASSERT_TRUE(doc.new_from_template(SkeletonTemplate::Quadruped));
+  const AnimationClip before = doc.clip();
+  const int s = steps();
+  {
+    GaitDialog d(&doc);
+    EXPECT_TRUE(d.summary().contains("frames per cycle")) << d.summary().toStdString();
+    EXPECT_GE(doc.clip().tracks.size(), 4u);  // the preview is on the timeline already
+    const int walk_frames = doc.clip().frame_count();
+    d.findChild<QComboBox*>("gaitCombo")->setCurrentText("trot");
+    d.findChild<QSpinBox*>("gaitCycles")->setValue(2);
+    ASSERT_TRUE(d.preview());
+    EXPECT_NE(doc.clip().frame_count(), walk_frames);
+    d.reject();
+  }
+  EXPECT_EQ(doc.clip(), before);
+  EXPECT_EQ(steps(), s);
+  EXPECT_FALSE(doc.undo_stack()->canRedo());
+  {
+    GaitDialog d(&doc);
+    d.findChild<QSpinBox*>("gaitCycles")->setValue(3);
+    ASSERT_TRUE(d.preview());
+    d.accept();
+  }
+  EXPECT_EQ(steps(), s + 1);
+  EXPECT_NE(doc.clip(), before);
+  EXPECT_TRUE(doc.undo_stack()->undoText().contains("gait")) << doc.undo_stack()->undoText().toStdString();
+  doc.undo_stack()->undo();
+  EXPECT_EQ(doc.clip(), before);
 }
 
 }  // namespace

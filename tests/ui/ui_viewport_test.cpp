@@ -468,6 +468,37 @@ TEST_F(ViewportTest, InEditModeADragMovesTheRestJointSnappedMidwayIntoTheVolume)
   EXPECT_EQ(doc()->skeleton().joint(4).position, moved);
 }
 
+// Skeleton authoring with the mouse: on a bare mesh a click in edit mode places the root midway into the
+// volume; Ctrl+click adds a child of the selected joint; each is one undo step.
+TEST_F(ViewportTest, InEditModeAClickPlacesTheRootAndCtrlClickAddsChildren) {
+  const QPointF body = joint_px(1) + QPointF(0, 10);  // over the pillar
+  const QPointF higher = joint_px(2);
+  doc()->set_skeleton(std::nullopt);
+  key(Qt::Key_Tab);
+  ASSERT_TRUE(doc()->edit_mode());
+  const int steps = doc()->undo_stack()->count();
+  send_mouse(view(), QEvent::MouseButtonPress, body, Qt::LeftButton, Qt::LeftButton);
+  send_mouse(view(), QEvent::MouseButtonRelease, body, Qt::LeftButton, Qt::NoButton);
+  ASSERT_TRUE(doc()->has_skeleton());
+  ASSERT_EQ(doc()->joint_count(), 1);
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
+  const Vec3 root = doc()->skeleton().joint(0).position;
+  EXPECT_LT(std::hypot(root.x(), root.y()), 0.3);  // inside the pillar (radius 0.3 around the z axis)
+  EXPECT_LT(QLineF(joint_px(0), body).length(), 1.5);  // under the cursor
+  // A plain click no longer adds (it selects); Ctrl+click adds a child of the selected root.
+  send_mouse(view(), QEvent::MouseButtonPress, higher, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+  send_mouse(view(), QEvent::MouseButtonRelease, higher, Qt::LeftButton, Qt::NoButton, Qt::ControlModifier);
+  ASSERT_EQ(doc()->joint_count(), 2);
+  EXPECT_EQ(doc()->skeleton().joint(1).parent, 0);
+  EXPECT_EQ(doc()->selected_joint(), 1);
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 2);
+  const QImage shot = render();
+  shot.save("/tmp/zoo_ui_authoring.png");
+  std::printf("[ screenshot ] /tmp/zoo_ui_authoring.png: root and a child placed by clicks\n");
+  doc()->undo_stack()->undo();
+  EXPECT_EQ(doc()->joint_count(), 1);
+}
+
 TEST_F(ViewportTest, InEditModeShiftOrAMissKeepsTheJointInTheViewPlane) {
   key(Qt::Key_Tab);
   const Vec3 start = doc()->skeleton().joint(3).position;  // head

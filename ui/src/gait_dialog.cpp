@@ -135,14 +135,14 @@ void GaitDialog::finish(bool keep) {
   open_ = false;
   QUndoStack* stack = doc_->undo_stack();
   stack->endMacro();
-  if (!keep && stack->index() > 0) {
-    // The macro is the newest step: undone and, being obsolete, removed (no "Redo Generate gait" left).
-    if (QUndoCommand* c = const_cast<QUndoCommand*>(stack->command(stack->index() - 1));
-        c && c->text() == tr("Generate gait")) {
-      c->setObsolete(true);
-      stack->undo();
-    }
-  }
+  if (keep || stack->index() == 0 || stack->text(stack->index() - 1) != tr("Generate gait")) return;
+  // Cancel: the macro (the newest step) is undone, and then dropped from the redo list by pushing a step that
+  // removes itself (QUndoStack discards an obsolete command at once).
+  stack->undo();
+  struct Drop final : QUndoCommand {
+    void redo() override { setObsolete(true); }
+  };
+  stack->push(new Drop);
 }
 
 void GaitDialog::accept() {
