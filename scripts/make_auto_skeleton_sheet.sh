@@ -23,6 +23,6 @@ for a in "${animals[@]}"; do
     echo "$a: $(tail -1 "$tmp/$a.log")" >&2
   fi
 done
-montage "${tiles[@]}" -tile 4x -geometry +2+2 -background '#26262b' -fill '#dddddd' -pointsize 16 \
+montage "${tiles[@]}" -font DejaVu-Sans -tile 4x -geometry +2+2 -background '#26262b' -fill '#dddddd' -pointsize 16 \
   "$here/docs/images/auto_skeleton_sheet.png"
 echo "wrote docs/images/auto_skeleton_sheet.png"
