@@ -107,7 +107,9 @@ struct Window : test::QuietWindow {
     QObject::connect(&tick, &QTimer::timeout, [&] { ++ticks; });
     tick.start(1);
     while (fin.isEmpty() && fail.isEmpty() && canc.isEmpty() && t.elapsed() < 120000) QTest::qWait(5);
-    EXPECT_GT(ticks, 0) << path << ": the GUI's event loop did not run during the export";
+    // An export that ends within a few milliseconds (a refused path) may report before the timer's first
+    // tick; one that takes longer must have let the GUI's event loop run.
+    if (t.elapsed() > 50) { EXPECT_GT(ticks, 0) << path << ": the GUI's event loop did not run during the export"; }
     EXPECT_FALSE(w.export_runner()->running());
     EXPECT_TRUE(w.action("actionExport")->isEnabled());  // again, once it ended
     return !fin.isEmpty() ? QStringLiteral("finished") : !fail.isEmpty() ? QStringLiteral("failed")

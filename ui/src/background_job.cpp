@@ -4,6 +4,7 @@
 #include <QThread>
 #include <atomic>
 #include <chrono>
+#include <new>
 
 #include "zoo/error.h"
 #include "zoo/ui/worker.h"
@@ -49,7 +50,7 @@ void BackgroundJob::start(std::function<QVariant(const ProgressCallback&)> work)
   running_ = true;
   // Reports run on the GUI thread, and only the newest job's.
   auto deliver = queued_delivery(QPointer<BackgroundJob>(this), job, &BackgroundJob::job_);
-  QThread* t = QThread::create([work = std::move(work), job, deliver]() mutable {
+  QThread* t = QThread::create([work = std::move(work), job, deliver, late = late_cancel_delivers_]() mutable {
     const auto t0 = std::chrono::steady_clock::now();
     const ProgressCallback cb = throttled_progress([job](double) { return job->cancel.load(); },
                                                    [&deliver](double f, const QString& stage) {
@@ -58,12 +59,12 @@ void BackgroundJob::start(std::function<QVariant(const ProgressCallback&)> work)
     try {
       QVariant result = work(cb);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (job->cancel) throw Cancelled();
+      if (job->cancel && !late) throw Cancelled();
       // cancel() runs on the GUI thread, as this delivery does: a job cancelled after it ended (its result
-      // already queued) still reports cancelled, never a result the caller no longer wants.
-      deliver([result = std::move(result), seconds, job](BackgroundJob& b) {
+      // already queued) still reports cancelled, never a result the caller no longer wants (unless `late`).
+      deliver([result = std::move(result), seconds, job, late](BackgroundJob& b) {
         b.running_ = false;
-        if (job->cancel)
+        if (job->cancel && !late)
           Q_EMIT b.cancelled();
         else
           Q_EMIT b.finished(result, seconds);
@@ -72,6 +73,11 @@ void BackgroundJob::start(std::function<QVariant(const ProgressCallback&)> work)
       deliver([](BackgroundJob& b) {
         b.running_ = false;
         Q_EMIT b.cancelled();
+      });
+    } catch (const std::bad_alloc&) {
+      deliver([](BackgroundJob& b) {
+        b.running_ = false;
+        Q_EMIT b.failed(tr("out of memory"));
       });
     } catch (const std::exception& e) {
       deliver([msg = QString::fromStdString(e.what())](BackgroundJob& b) {

@@ -182,76 +182,47 @@ void ExportDialog::accept() {
 
 // ---- ExportRunner ----------------------------------------------------------------------------------------
 
-struct ExportRunner::Job {
-  std::atomic<bool> cancel{false};
-};
-
-ExportRunner::ExportRunner(QObject* parent) : QObject(parent) {}
+ExportRunner::ExportRunner(QObject* parent)
+    : QObject(parent), job_(new BackgroundJob(QStringLiteral("zoo export"), this)) {
+  // A cancel that comes after the files were renamed into place is too late: they are there, say so.
+  job_->set_late_cancel_delivers(true);
+  connect(job_, &BackgroundJob::progress, this, &ExportRunner::progress);
+  connect(job_, &BackgroundJob::failed, this, &ExportRunner::failed);
+  connect(job_, &BackgroundJob::cancelled, this, &ExportRunner::cancelled);
+  connect(job_, &BackgroundJob::finished, this, [this](const QVariant& rep, double) {
+    report_ = rep.value<ExportReport>();
+    Q_EMIT finished();
+  });
+}
 
 ExportRunner::~ExportRunner() {
-  if (job_) job_->cancel = true;
-  wait_for_worker();
+  job_->cancel();
+  job_->wait_for_workers();
 }
 
-void ExportRunner::wait_for_worker() {
-  if (!thread_) return;
-  thread_->wait();
-  delete thread_;
-  thread_ = nullptr;
-}
+bool ExportRunner::running() const { return job_->running(); }
+void ExportRunner::wait_for_worker() { job_->wait_for_workers(); }
 
 void ExportRunner::cancel() {
-  if (job_ && running_) job_->cancel = true;
+  if (job_->running()) job_->cancel();
 }
 
 bool ExportRunner::start(const Project& project, const QString& project_path, const ExportOptions& options) {
-  if (running_) return false;
-  wait_for_worker();  // the previous worker has reported, so it has ended or is about to
-  auto job = std::make_shared<Job>();
-  job_ = job;
-  running_ = true;
-
-  // Reports run on the GUI thread, and only this job's.
-  auto deliver = queued_delivery(QPointer<ExportRunner>(this), job, &ExportRunner::job_);
+  if (job_->running()) return false;
   const double cancel_at = cancel_at_, hold_at = hold_at_;
-  thread_ = QThread::create([project, path = project_path.toStdString(), options, job, deliver, cancel_at,
-                             hold_at]() mutable {
-    const ProgressCallback cb = throttled_progress(
-        [job, cancel_at, hold_at](double f) {
-          if (hold_at >= 0 && f >= hold_at)  // tests: wait here for the Cancel
-            for (int i = 0; i < 6000 && !job->cancel.load(); ++i) QThread::msleep(10);
-          return job->cancel.load() || (cancel_at >= 0 && f >= cancel_at);
-        },
-        [&deliver](double f, const QString& stage) {
-          deliver([f, stage](ExportRunner& r) { Q_EMIT r.progress(f, stage); });
-        });
-    try {
-      ExportReport rep = export_project_animation(project, path, options, cb);
-      // A cancel that comes after the files were renamed into place is too late: they are there, say so.
-      deliver([rep = std::move(rep)](ExportRunner& r) mutable {
-        r.running_ = false;
-        r.report_ = std::move(rep);
-        Q_EMIT r.finished();
-      });
-    } catch (const Cancelled&) {
-      deliver([](ExportRunner& r) {
-        r.running_ = false;
-        Q_EMIT r.cancelled();
-      });
-    } catch (const std::bad_alloc&) {
-      deliver([](ExportRunner& r) {
-        r.running_ = false;
-        Q_EMIT r.failed(tr("out of memory"));
-      });
-    } catch (const std::exception& e) {
-      deliver([msg = QString::fromStdString(e.what())](ExportRunner& r) {
-        r.running_ = false;
-        Q_EMIT r.failed(msg);
-      });
-    }
+  job_->start([project, path = project_path.toStdString(), options, cancel_at, hold_at](const ProgressCallback& cb) {
+    // The test hooks wrap the job's callback (which returns false once cancel() was called).
+    const ProgressCallback hooked = [&cb, cancel_at, hold_at](double f, std::string_view stage) {
+      if (hold_at >= 0 && f >= hold_at)  // tests: wait here for the Cancel
+        for (int i = 0; i < 6000; ++i) {
+          if (!cb(f, stage)) return false;
+          QThread::msleep(10);
+        }
+      if (cancel_at >= 0 && f >= cancel_at) return false;
+      return cb(f, stage);
+    };
+    return QVariant::fromValue(export_project_animation(project, path, options, hooked));
   });
-  thread_->setObjectName(QStringLiteral("zoo export"));
-  thread_->start(QThread::LowPriority);
   return true;
 }
 

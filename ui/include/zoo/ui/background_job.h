@@ -33,6 +33,10 @@ class BackgroundJob : public QObject {
   void cancel();
   /// True from start() until the newest job reported.
   bool running() const { return running_; }
+  /// What a cancel() that comes after `work` returned means: false (default) cancelled() — the result is no
+  /// longer wanted; true finished() — the work is done and cannot be taken back (an export whose files were
+  /// renamed into place).
+  void set_late_cancel_delivers(bool on) { late_cancel_delivers_ = on; }
   /// Blocks until every worker thread ended (tests; the destructor).
   void wait_for_workers();
 
@@ -49,6 +53,7 @@ class BackgroundJob : public QObject {
   std::vector<QThread*> threads_;
   QString thread_name_;
   bool running_ = false;
+  bool late_cancel_delivers_ = false;
 };
 
 }  // namespace zoo::ui

@@ -17,6 +17,8 @@
 // project by to_project(rig)): the mesh is read again and no bone heat runs; the editor's rig is never touched
 // from the worker.
 #include <QDialog>
+
+#include "zoo/ui/background_job.h"
 #include <QObject>
 #include <QString>
 #include <atomic>
@@ -90,7 +92,7 @@ class ExportRunner : public QObject {
   bool start(const Project& project, const QString& project_path, const ExportOptions& options);
   /// Asks the running export to stop (cancelled() follows unless it already finished); no-op when idle.
   void cancel();
-  bool running() const { return running_; }
+  bool running() const;
   /// The report of the last finished export.
   const ExportReport& last_report() const { return report_; }
   /// Blocks until the worker thread ended (tests; the destructor).
@@ -111,10 +113,7 @@ class ExportRunner : public QObject {
   void cancelled();
 
  private:
-  struct Job;
-  std::shared_ptr<Job> job_;
-  QThread* thread_ = nullptr;
-  bool running_ = false;
+  BackgroundJob* job_;  // the shared worker machinery (background_job.h)
   double cancel_at_ = -1;
   double hold_at_ = -1;
   ExportReport report_;
