@@ -108,6 +108,11 @@ SignedAxis parse_signed_axis(const std::string& option, const std::string& value
   throw InvalidInput("option --" + option + ": '" + value + "' is not an axis (x, y, z, -x, +y, ...)");
 }
 
+UpAxis up_axis_of(const SignedAxis& a) {
+  static constexpr UpAxis pos[3] = {UpAxis::X, UpAxis::Y, UpAxis::Z}, neg[3] = {UpAxis::NegX, UpAxis::NegY, UpAxis::NegZ};
+  return (a.sign < 0 ? neg : pos)[a.axis];
+}
+
 bool print_progress(double fraction, const std::string& stage) {
   const int width = 30;
   const int filled = static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * width));

@@ -24,7 +24,7 @@ namespace zoo::cli {
 namespace {
 
 const char* kUsage =
-    "zooworld-cli rig MESH --skeleton SKELETON|auto [--delta D] [--influences K] [--skinning lbs|dqs] [--up y|z] "
+    "zooworld-cli rig MESH --skeleton SKELETON|auto [--delta D] [--influences K] [--skinning lbs|dqs] [--up AXIS] "
     "-o PROJECT.zoo [--progress] [--stats]";
 
 
@@ -53,14 +53,9 @@ int run_rig(const std::vector<std::string>& argv) {
     throw InvalidInput("option --influences: " + std::to_string(opt.weights.influences) + " is out of range (1.." +
                        std::to_string(kMaxInfluences) + ")");
   opt.skinning = parse_skinning_method(args.get_or("skinning", "lbs"));
-  // The automatic skeleton takes any signed axis; the project (and the exporters) store +y or +z.
+  // Any signed axis: the project stores it, the exporters convert from it.
   const std::string up_name = args.get_or("up", "y");
-  const SignedAxis up_axis = parse_signed_axis("up", up_name);
-  if (up_axis.sign < 0 || up_axis.axis == 0)
-    throw InvalidInput("option --up: '" + up_name + "': a project's up axis is y or z (a negative or x up axis is "
-                       "not stored in projects and exporters yet); make the skeleton with `zooworld-cli skeleton "
-                       "--up " + up_name + "`, or turn the mesh");
-  const UpAxis up = up_axis.axis == 1 ? UpAxis::Y : UpAxis::Z;
+  const UpAxis up = up_axis_of(parse_signed_axis("up", up_name));
   const double metres = args.number("metres-per-unit", 1.0);
   if (!(metres > 0)) throw InvalidInput("option --metres-per-unit: must be > 0");
   const bool show_progress = args.has("progress");
@@ -74,7 +69,7 @@ int run_rig(const std::vector<std::string>& argv) {
   if (automatic) {
     t = std::chrono::steady_clock::now();
     AutoSkeletonOptions ao;
-    ao.up = up == UpAxis::Y ? Vec3::UnitY() : Vec3::UnitZ();
+    ao.up = up_vector(up);
     ProgressCallback ap;
     if (show_progress) ap = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };
     AutoSkeletonResult res;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "zoo/mesh.h"
+
 namespace zoo::cli {
 
 /// Parsed command line of one subcommand: positionals and `--name value` / `--name=value` / `--flag`.
@@ -63,6 +65,8 @@ struct SignedAxis {
 
 /// "x", "+y", "-z" (any case) → the signed axis; InvalidInput naming the option otherwise (--up, --forward).
 SignedAxis parse_signed_axis(const std::string& option, const std::string& value);
+/// The project's up axis of a signed axis.
+UpAxis up_axis_of(const SignedAxis& a);
 
 /// Prints a progress bar on stderr ("\r[#####     ] 50% stage"), used by --progress.
 bool print_progress(double fraction, const std::string& stage);

@@ -27,7 +27,8 @@ inline constexpr EnumName<ArapEnergy> kArapEnergyNames[] = {{ArapEnergy::Spokes,
                                                             {ArapEnergy::SpokesAndRims, "spokes-and-rims"}};
 inline constexpr EnumName<SkinningMethod> kSkinningMethodNames[] = {{SkinningMethod::Linear, "lbs"},
                                                                     {SkinningMethod::DualQuaternion, "dqs"}};
-inline constexpr EnumName<UpAxis> kUpAxisNames[] = {{UpAxis::Y, "Y"}, {UpAxis::Z, "Z"}};
+inline constexpr EnumName<UpAxis> kUpAxisNames[] = {{UpAxis::Y, "Y"},     {UpAxis::Z, "Z"}, {UpAxis::NegY, "-Y"},
+                                                     {UpAxis::NegZ, "-Z"}, {UpAxis::X, "X"}, {UpAxis::NegX, "-X"}};
 inline constexpr EnumName<Interpolation> kInterpolationNames[] = {
     {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Smooth, "smooth"}};
 

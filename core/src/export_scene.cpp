@@ -151,7 +151,7 @@ std::string unique_armature_name(const ExportScene& s, const std::string& mesh_n
 YUpMetres y_up_metres(const ExportScene& s) {
   YUpMetres c;
   c.scale = s.metres_per_unit;
-  if (s.up == UpAxis::Z) c.axes << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // (x, y, z) -> (x, z, -y)
+  c.axes = rotation_to_y_up(s.up);
   return c;
 }
 

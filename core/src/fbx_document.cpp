@@ -1,6 +1,8 @@
 // The FBX file's document-level sections: header extension, global settings (axes, unit, time span),
 // documents, definitions with their property templates, and takes.
+#include <cmath>
 #include <string>
+#include <utility>
 #include <string_view>
 
 #include "fbx_records.h"
@@ -64,14 +66,23 @@ void write_global_settings(FbxBinaryWriter& w, const Plan& p) {
   rec_i32(w, "Version", 1000);
   w.begin("Properties70");
   Props P{w};
-  // Blender's RIGHT_HAND_AXES: Y-up = ('Y', '-Z'), Z-up = ('Z', 'Y'); X is the coord axis in both.
-  const bool y_up = s.up == UpAxis::Y;
-  P.integer("UpAxis", y_up ? 1 : 2);
-  P.integer("UpAxisSign", 1);
-  P.integer("FrontAxis", y_up ? 2 : 1);
-  P.integer("FrontAxisSign", y_up ? 1 : -1);
-  P.integer("CoordAxis", 0);
-  P.integer("CoordAxisSign", 1);
+  // The coordinates are written as they are and the axes declared: up = the scene's up, coord = +X (+Y when up
+  // is ±X), front = coord × up. That is Blender's RIGHT_HAND_AXES entry of each up: Y-up ('Y', '-Z'), Z-up
+  // ('Z', 'Y'), −Y ('-Y', 'Z'), −Z ('-Z', '-Y'), X ('X', 'Z'), −X ('-X', '-Z').
+  const Vec3 up = up_vector(s.up);
+  const Vec3 coord = std::abs(up.x()) > 0.5 ? Vec3::UnitY() : Vec3::UnitX();
+  const Vec3 front = coord.cross(up);
+  auto axis_of = [](const Vec3& v) {
+    int a = 0;
+    v.cwiseAbs().maxCoeff(&a);
+    return std::pair<int, int>(a, v(a) > 0 ? 1 : -1);
+  };
+  P.integer("UpAxis", axis_of(up).first);
+  P.integer("UpAxisSign", axis_of(up).second);
+  P.integer("FrontAxis", axis_of(front).first);
+  P.integer("FrontAxisSign", axis_of(front).second);
+  P.integer("CoordAxis", axis_of(coord).first);
+  P.integer("CoordAxisSign", axis_of(coord).second);
   P.integer("OriginalUpAxis", -1);
   P.integer("OriginalUpAxisSign", 1);
   P.dbl("UnitScaleFactor", 100.0 * s.metres_per_unit);

@@ -49,4 +49,29 @@ Points vertex_normals(const Points& V, const Triangles& F) {
   return N;
 }
 
+Vec3 up_vector(UpAxis up) {
+  switch (up) {
+    case UpAxis::Y: return Vec3::UnitY();
+    case UpAxis::Z: return Vec3::UnitZ();
+    case UpAxis::NegY: return -Vec3::UnitY();
+    case UpAxis::NegZ: return -Vec3::UnitZ();
+    case UpAxis::X: return Vec3::UnitX();
+    case UpAxis::NegX: return -Vec3::UnitX();
+  }
+  return Vec3::UnitY();
+}
+
+Eigen::Matrix3d rotation_to_y_up(UpAxis up) {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  switch (up) {
+    case UpAxis::Y: break;
+    case UpAxis::Z: R << 1, 0, 0, 0, 0, 1, 0, -1, 0; break;     // (x, y, z) -> (x, z, -y)
+    case UpAxis::NegY: R << 1, 0, 0, 0, -1, 0, 0, 0, -1; break;  // (x, y, z) -> (x, -y, -z)
+    case UpAxis::NegZ: R << 1, 0, 0, 0, 0, -1, 0, 1, 0; break;   // (x, y, z) -> (x, -z, y)
+    case UpAxis::X: R << 0, -1, 0, 1, 0, 0, 0, 0, 1; break;      // (x, y, z) -> (-y, x, z)
+    case UpAxis::NegX: R << 0, 1, 0, -1, 0, 0, 0, 0, 1; break;   // (x, y, z) -> (y, -x, z)
+  }
+  return R;
+}
+
 }  // namespace zoo

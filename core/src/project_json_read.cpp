@@ -1,6 +1,7 @@
 // Reading a project's JSON in stages, one per part of the file (docs/project_format.md): format and version,
 // mesh, up axis and unit, skeleton, pseudo mesh, weight settings, posing, handles, animation and unknown keys.
 // Every fault is a ParseError naming the file and the JSON pointer, expected vs found.
+#include <cctype>
 #include <filesystem>
 #include <set>
 #include <unordered_map>
@@ -60,8 +61,14 @@ void read_mesh_path(const Reader& r, const json& root, const std::string& path, 
 
 void read_units(const Reader& r, const json& root, Project& p) {
   const json& up = r.field(root, "", "up");
-  const bool lower = up.is_string() && (up == "y" || up == "z");  // accepted too (hand-written files)
-  p.up = read_enum(r, lower ? json(up == "y" ? "Y" : "Z") : up, "/up", kUpAxisNames);
+  // Lower case ("y", "-z") is accepted too (hand-written files).
+  json upper = up;
+  if (up.is_string() && up.get_ref<const std::string&>().size() <= 2) {
+    std::string u = up.get<std::string>();
+    for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    upper = u;
+  }
+  p.up = read_enum(r, upper, "/up", kUpAxisNames);
   p.metres_per_unit = r.positive(r.field(root, "", "metres_per_unit"), "/metres_per_unit");
 }
 

@@ -22,7 +22,7 @@ const char* leg_long_name(LegId leg) {
   return names[static_cast<int>(leg)];
 }
 
-Vec3 up_direction(UpAxis up) { return up == UpAxis::Y ? Vec3::UnitY() : Vec3::UnitZ(); }
+Vec3 up_direction(UpAxis up) { return up_vector(up); }
 
 namespace {
 

@@ -2,7 +2,7 @@
 // Anti-aliased grid (minor lines, major lines every 5), the two world axes in red and green/blue, a soft
 // contact shadow under the model, and a fade towards the edge.
 in vec3 vWorld;
-uniform int uUpZ;          // 1: ground is the XY plane (Z up), 0: the XZ plane (Y up)
+uniform int uUpAxis;       // 2: ground is the XY plane (±Z up), 1: the XZ plane (±Y up), 0: the YZ plane (±X up)
 uniform float uSpacing;    // minor line spacing (world units)
 uniform vec2 uCenter;      // model centre on the ground plane
 uniform float uExtent;     // fade radius
@@ -16,7 +16,7 @@ float gridLine(vec2 c, float widthPx) {
 }
 
 void main() {
-  vec2 q = uUpZ == 1 ? vWorld.xy : vWorld.xz;
+  vec2 q = uUpAxis == 2 ? vWorld.xy : uUpAxis == 1 ? vWorld.xz : vWorld.yz;
   float fade = 1.0 - smoothstep(0.45 * uExtent, uExtent, length(q - uCenter));
   float minor = gridLine(q / uSpacing, 1.0);
   float major = gridLine(q / (5.0 * uSpacing), 1.3);
@@ -26,10 +26,11 @@ void main() {
 
   // world axes through the origin
   vec2 w = fwidth(q);
-  float ax = 1.0 - clamp(abs(q.y) / (1.5 * w.y), 0.0, 1.0);  // the X axis (other coordinate = 0)
-  float ay = 1.0 - clamp(abs(q.x) / (1.5 * w.x), 0.0, 1.0);  // the Y (Z-up) or Z (Y-up) axis
-  vec3 xCol = vec3(0.85, 0.30, 0.30);
-  vec3 oCol = uUpZ == 1 ? vec3(0.45, 0.78, 0.35) : vec3(0.35, 0.55, 0.95);
+  float ax = 1.0 - clamp(abs(q.y) / (1.5 * w.y), 0.0, 1.0);  // the plane's first axis (X; Y when X is up)
+  float ay = 1.0 - clamp(abs(q.x) / (1.5 * w.x), 0.0, 1.0);  // its second axis (Y when Z is up, else Z)
+  vec3 red = vec3(0.85, 0.30, 0.30), green = vec3(0.45, 0.78, 0.35), blue = vec3(0.35, 0.55, 0.95);
+  vec3 xCol = uUpAxis == 0 ? green : red;
+  vec3 oCol = uUpAxis == 2 ? green : blue;
   if (ax > 0.0) { col = mix(col, xCol, ax); a = max(a, ax * 0.8); }
   if (ay > 0.0) { col = mix(col, oCol, ay); a = max(a, ay * 0.8); }
 

@@ -11,15 +11,18 @@ constexpr double kDeg = M_PI / 180.0;
 // World frame of the orbit: u = up, f = where the viewer is at yaw 0, s = where the viewer goes for yaw 90°.
 // Y up: the zoo meshes (armadillo, bear, ...) face −Z, so the "front" viewer stands at −Z. Z up: Blender's
 // front view, from −Y. Positive yaw moves the viewer towards +X in both.
+// Other up axes: the Y-up frame carried back by rotation_to_y_up's inverse (mesh.h).
 void basis(UpAxis up, Vec3& u, Vec3& f, Vec3& s) {
   if (up == UpAxis::Z) {
     u = Vec3::UnitZ();
     f = -Vec3::UnitY();
+    s = Vec3::UnitX();
   } else {
-    u = Vec3::UnitY();
-    f = -Vec3::UnitZ();
+    const Eigen::Matrix3d back = rotation_to_y_up(up).transpose();
+    u = back * Vec3::UnitY();
+    f = back * -Vec3::UnitZ();
+    s = back * Vec3::UnitX();
   }
-  s = Vec3::UnitX();
 }
 
 }  // namespace
@@ -72,7 +75,7 @@ void OrbitCamera::set_orbit(double yaw_degrees, double pitch_degrees) {
   pitch_ = std::clamp(pitch_degrees, -89.0, 89.0);
 }
 
-Vec3 OrbitCamera::world_up() const { return up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY(); }
+Vec3 OrbitCamera::world_up() const { return up_vector(up_); }
 
 Vec3 OrbitCamera::eye() const {
   Vec3 u, f, s;

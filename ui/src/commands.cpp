@@ -1,5 +1,7 @@
 #include "zoo/ui/commands.h"
 
+#include "zoo/project.h"
+
 #include <QCoreApplication>
 
 #include "zoo/ui/document.h"
@@ -14,7 +16,7 @@ void ChangeClip::set_value(const AnimationClip& value) { doc_->apply_clip(value)
 
 ChangeUpAxis::ChangeUpAxis(Document* doc, UpAxis up)
     : ChangeValue(doc, kChangeUpAxisId,
-                  QCoreApplication::translate("zoo::ui", "Set up axis to %1").arg(up == UpAxis::Y ? "Y" : "Z"), up) {}
+                  QCoreApplication::translate("zoo::ui", "Set up axis to %1").arg(QString::fromLatin1(up_axis_name(up))), up) {}
 UpAxis ChangeUpAxis::get_value() const { return doc_->up_axis(); }
 void ChangeUpAxis::set_value(const UpAxis& value) { doc_->apply_up_axis(value); }
 

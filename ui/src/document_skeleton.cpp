@@ -59,7 +59,7 @@ int Document::extrude_joint(int joint) {
     dir = 0.5 * (from.position - joints[static_cast<size_t>(from.parent)].position);
   } else {
     const double size = has_mesh() ? bounding_box_diagonal(mesh_.V) : 1.0;
-    dir = 0.1 * size * (up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY());
+    dir = 0.1 * size * up_direction();
   }
   if (!dir.allFinite() || dir.norm() == 0) dir = Vec3(0, 0.1, 0);
   std::string name = from.name + ".child";
@@ -204,7 +204,7 @@ const SymmetryPlane* Document::symmetry_plane() const {
     symmetry_.reset();
     try {
       SymmetryOptions o;
-      o.up = up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY();
+      o.up = up_direction();
       symmetry_ = find_symmetry_plane(mesh_, o);
     } catch (const InvalidInput&) {
     }
@@ -227,8 +227,10 @@ int Document::forward_axis() const {
   // The horizontal axis along which the mesh is longest (animals are longer than wide), positive.
   if (!has_mesh()) return 0;
   const Vec3 ext = (mesh_.V.colwise().maxCoeff() - mesh_.V.colwise().minCoeff()).transpose();
-  const int b = up_ == UpAxis::Z ? 1 : 2;  // the horizontal axes are X and b
-  return ext(0) >= ext(b) ? 0 : 2 * b;
+  int up = 0;
+  up_direction().cwiseAbs().maxCoeff(&up);
+  const int a = up == 0 ? 1 : 0, b = up == 2 ? 1 : 2;  // the horizontal axes
+  return ext(a) >= ext(b) ? 2 * a : 2 * b;
 }
 
 void Document::set_forward_axis(int signed_axis) {

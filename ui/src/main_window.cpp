@@ -192,6 +192,8 @@ void MainWindow::set_prompts(std::unique_ptr<Prompts> prompts) {
 // ---- actions ---------------------------------------------------------------------------------------------
 
 namespace {
+// Edit ▸ Up Axis, in UpAxis order.
+const char* const kUpActions[6] = {"actionUpY", "actionUpZ", "actionUpNegY", "actionUpNegZ", "actionUpX", "actionUpNegX"};
 // Skeleton ▸ Forward Axis, in Document::forward_axis() order.
 const char* const kForwardActions[6] = {"actionForwardPX", "actionForwardNX", "actionForwardPY",
                                         "actionForwardNY", "actionForwardPZ", "actionForwardNZ"};
@@ -250,7 +252,7 @@ void MainWindow::create_actions() {
 
   // Exclusive choices: one checked action per group.
   up_group_ = new QActionGroup(this);
-  for (const char* n : {"actionUpY", "actionUpZ"}) up_group_->addAction(action(QLatin1String(n)));
+  for (const char* n : kUpActions) up_group_->addAction(action(QLatin1String(n)));
   mode_group_ = new QActionGroup(this);
   for (const char* n : {"actionModeCamera", "actionModePoint"}) mode_group_->addAction(action(QLatin1String(n)));
   forward_group_ = new QActionGroup(this);
@@ -370,7 +372,7 @@ void MainWindow::sync_from_document() {
   action(camera ? "actionModeCamera" : "actionModePoint")->setChecked(true);
   const char* axis_names[] = {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"};
   action(QLatin1String(axis_names[static_cast<int>(doc_->axis())]))->setChecked(true);
-  action(doc_->up_axis() == UpAxis::Y ? "actionUpY" : "actionUpZ")->setChecked(true);
+  action(QLatin1String(kUpActions[static_cast<int>(doc_->up_axis())]))->setChecked(true);
 
   mode_label_->setText(camera ? tr("Mouse: <b>Camera</b>") : tr("Mouse: <b style='color:#ff8a1e'>Point</b>"));
   mode_label_->setToolTip(tr("M switches between moving the camera and moving a control point"));

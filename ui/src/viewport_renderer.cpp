@@ -250,11 +250,14 @@ void ViewportRenderer::rebuild_skeleton(const SceneDescription& s, const OrbitCa
 
 void ViewportRenderer::rebuild_ground(const SceneDescription& s) {
   ground_key_ = s.ground_key;
-  const bool z_up = s.up == UpAxis::Z;
-  const int up = z_up ? 2 : 1, u = 0, v = z_up ? 1 : 2;
+  // The plane perpendicular to the up axis (any signed axis) under the model: at its lowest point along up.
+  const Vec3 upv = up_vector(s.up);
+  int up = 0;
+  upv.cwiseAbs().maxCoeff(&up);
+  const int u = up == 0 ? 1 : 0, v = up == 2 ? 1 : 2;
   const Eigen::RowVector3d lo = s.bounds_lo, hi = s.bounds_hi;
   const double diag = std::max((hi - lo).norm(), 1e-6);
-  const double level = lo(up) - 1e-4 * diag;
+  const double level = upv(up) > 0 ? lo(up) - 1e-4 * diag : hi(up) + 1e-4 * diag;
   ground_center_ = Eigen::Vector2f(float(0.5 * (lo(u) + hi(u))), float(0.5 * (lo(v) + hi(v))));
   shadow_radius_ = Eigen::Vector2f(float(std::max(0.5 * (hi(u) - lo(u)), 0.05 * diag)) * 1.2f,
                                    float(std::max(0.5 * (hi(v) - lo(v)), 0.05 * diag)) * 1.2f);
@@ -301,7 +304,11 @@ void ViewportRenderer::draw_ground(const SceneDescription& s, const Eigen::Matri
   ground_prog_->bind();
   set_matrix(*ground_prog_, "uView", V);
   set_matrix(*ground_prog_, "uProjection", P);
-  ground_prog_->setUniformValue("uUpZ", s.up == UpAxis::Z ? 1 : 0);
+  {
+    int up = 0;
+    up_vector(s.up).cwiseAbs().maxCoeff(&up);
+    ground_prog_->setUniformValue("uUpAxis", up);
+  }
   ground_prog_->setUniformValue("uSpacing", ground_spacing_);
   ground_prog_->setUniformValue("uCenter", QVector2D(ground_center_.x(), ground_center_.y()));
   ground_prog_->setUniformValue("uExtent", ground_extent_);

@@ -80,8 +80,8 @@ int root_bone_count(const ExportScene& scene);
 std::string unique_armature_name(const ExportScene& scene, const std::string& mesh_name);
 
 /// The change of coordinates from the scene's (up axis, unit) to Y-up metres (glTF's frame; also offered by the
-/// mesh-sequence writer): p' = scale · axes · p, where axes is the identity for a Y-up scene and the rotation of
-/// −90° about X for a Z-up one, (x, y, z) → (x, z, −y), and scale = metres_per_unit.
+/// mesh-sequence writer): p' = scale · axes · p, where axes = rotation_to_y_up(up) (mesh.h: the identity for a
+/// Y-up scene, (x, y, z) → (x, z, −y) for a Z-up one, ...) and scale = metres_per_unit.
 struct YUpMetres {
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
   double scale = 1.0;

@@ -12,8 +12,16 @@ using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 /// #F by 3 vertex indices of counter-clockwise triangles (row-major).
 using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
-/// Up axis of a mesh/project. glTF and FBX exporters convert to what the format requires.
-enum class UpAxis { Y, Z };
+/// Up axis of a mesh/project: any signed coordinate axis (meshes arrive in any orientation: the zoo's pig lies
+/// with its legs along +Y, so its up is −Y). glTF and FBX exporters convert to what the format requires.
+enum class UpAxis { Y, Z, NegY, NegZ, X, NegX };
+
+/// The unit vector of an up axis (+Y, +Z, −Y, −Z, +X, −X).
+Vec3 up_vector(UpAxis up);
+/// The proper rotation R with R · up_vector(up) = +Y that moves the mesh's coordinates to Y-up: the identity
+/// for Y, (x, y, z) → (x, z, −y) for Z (−90° about X), 180° about X for −Y, +90° about X for −Z, +90° about Z
+/// for X and −90° about Z for −X.
+Eigen::Matrix3d rotation_to_y_up(UpAxis up);
 
 struct Mesh {
   Points V;     ///< #V by 3 positions

@@ -353,7 +353,7 @@ class Document : public QObject {
   /// View state; by default the horizontal axis along which the mesh is longest, positive.
   int forward_axis() const;
   /// The up axis as a unit vector.
-  Vec3 up_direction() const { return up_ == UpAxis::Z ? Vec3::UnitZ() : Vec3::UnitY(); }
+  Vec3 up_direction() const { return up_vector(up_); }
   void set_forward_axis(int signed_axis);
   Vec3 forward_direction() const;
   /// X-mirror editing (view state).
