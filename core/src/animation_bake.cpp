@@ -13,6 +13,13 @@ std::vector<int> track_handle_vertices(const Rig& rig, const AnimationClip& clip
   const int nv = static_cast<int>(rig.pseudo_mesh().mesh.V.rows());
   for (size_t t = 0; t < clip.tracks.size(); ++t) {
     const AnimationTrack& tr = clip.tracks[t];
+    if (tr.keys.empty() && !tr.rotation_keys.empty()) {  // rotates its joint, does not hold its position
+      if (rig.skeleton().find(tr.joint) < 0)
+        throw InvalidInput("animation: track " + std::to_string(t) + ": joint '" + tr.joint +
+                           "' is not in the rig's skeleton");
+      out.push_back(-1);
+      continue;
+    }
     if (!tr.joint.empty()) {
       const int j = rig.skeleton().find(tr.joint);
       if (j < 0)
@@ -29,7 +36,7 @@ std::vector<int> track_handle_vertices(const Rig& rig, const AnimationClip& clip
   }
   for (size_t a = 0; a < out.size(); ++a)
     for (size_t b = a + 1; b < out.size(); ++b)
-      if (out[a] == out[b])
+      if (out[a] >= 0 && out[a] == out[b])
         throw InvalidInput("animation: tracks " + std::to_string(a) + " and " + std::to_string(b) +
                            " move the same handle (pseudo vertex " + std::to_string(out[a]) + ")");
   return out;
@@ -51,6 +58,7 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
   std::vector<int> track_of;  // per handle: track index or -1
   track_of.assign(handles.size(), -1);
   for (size_t t = 0; t < tracked.size(); ++t) {
+    if (tracked[t] < 0) continue;
     auto it = std::find(handles.begin(), handles.end(), tracked[t]);
     if (it == handles.end()) {
       handles.push_back(tracked[t]);
@@ -64,7 +72,28 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
     still.row(static_cast<Eigen::Index>(h)) =
         h < static_cast<size_t>(current.rows()) ? Vec3(current.row(static_cast<Eigen::Index>(h)).transpose())
                                                 : Vec3(rig.pseudo_mesh().mesh.V.row(handles[h]).transpose());
+  // Rotation handles likewise: the rig's own (keeping their rotations), then the joints of tracks with rotation keys.
+  std::vector<int> rot_joints = rig.rotation_handles();
+  std::vector<Eigen::Quaterniond> rotations = rig.handle_rotations();
+  std::vector<int> rot_track_of(rot_joints.size(), -1);
+  for (size_t t = 0; t < clip.tracks.size(); ++t) {
+    const AnimationTrack& tr = clip.tracks[t];
+    if (tr.rotation_keys.empty()) continue;
+    const int j = rig.skeleton().find(tr.joint);  // known: track_handle_vertices checked it
+    if (rig.skeleton().children(j).empty())
+      throw InvalidInput("animation: track " + std::to_string(t) + ": joint '" + tr.joint +
+                         "' has rotation keys but no child bone to rotate (a leaf joint)");
+    auto it = std::find(rot_joints.begin(), rot_joints.end(), j);
+    if (it == rot_joints.end()) {
+      rot_joints.push_back(j);
+      rotations.push_back(Eigen::Quaterniond::Identity());
+      rot_track_of.push_back(static_cast<int>(t));
+    } else {
+      rot_track_of[static_cast<size_t>(it - rot_joints.begin())] = static_cast<int>(t);
+    }
+  }
   if (handles != rig.handles()) rig.set_handles(handles);
+  if (rot_joints != rig.rotation_handles()) rig.set_rotation_handles(rot_joints);
   rig.reset_pose();
 
   BakedClip out;
@@ -79,6 +108,10 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       if (track_of[h] < 0) continue;
       if (auto v = clip.tracks[static_cast<size_t>(track_of[h])].evaluate(f))
         targets.row(static_cast<Eigen::Index>(h)) = v->transpose();
+    }
+    for (size_t r = 0; r < rot_joints.size(); ++r) {
+      if (rot_track_of[r] < 0) continue;
+      if (auto q = clip.tracks[static_cast<size_t>(rot_track_of[r])].evaluate_rotation(f)) rotations[r] = *q;
     }
   };
   // A looping clip: settle into the periodic steady state first (see the header), so that frame first_frame is
@@ -104,7 +137,7 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       if (pass > 0) rig.translate_pose(-shift);
       for (int f = clip.first_frame; f <= clip.last_frame; ++f) {
         set_targets(f);
-        rig.pose_bones(targets, pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
+        rig.pose_bones(targets, rotations, pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
       }
       const Points& P = rig.posed_pseudo();
       if (!P.allFinite()) throw InvalidInput("bake: the looping clip's pose is not finite (the pose did not converge)");
@@ -120,7 +153,7 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
     // Bones only: the ARAP solve on the pseudo mesh and the per-bone Kabsch fit give the bone transforms,
     // which is all an exporter needs. The surface is skinned only when it is kept (or when somebody asks the
     // rig for it afterwards: Rig skins lazily). Skinning a 50k surface used to be most of a frame's time.
-    rig.pose_bones(targets, f == start && !settled ? options.first_iterations : options.iterations);
+    rig.pose_bones(targets, rotations, f == start && !settled ? options.first_iterations : options.iterations);
     if (f >= first) {
       // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this
       // is the check the surface test was, without skinning.

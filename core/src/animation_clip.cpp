@@ -13,6 +13,8 @@
 namespace zoo {
 
 const char* interpolation_name(Interpolation i) { return detail::enum_name(detail::kInterpolationNames, i); }
+const char* handle_type_name(HandleType t) { return detail::enum_name(detail::kHandleTypeNames, t); }
+const char* extrapolation_name(Extrapolation e) { return detail::enum_name(detail::kExtrapolationNames, e); }
 
 // ---- tracks ---------------------------------------------------------------------------------------------
 
@@ -32,37 +34,21 @@ std::string AnimationTrack::label() const {
   return "pseudo vertex " + std::to_string(pseudo_vertex);
 }
 
-namespace {
-
-/// Catmull-Rom tangent (per frame) at key k; zero at the ends (clamped).
-Vec3 tangent(const std::vector<AnimationKey>& keys, size_t k) {
-  if (k == 0 || k + 1 >= keys.size()) return Vec3::Zero();
-  return (keys[k + 1].position - keys[k - 1].position) / (keys[k + 1].frame - keys[k - 1].frame);
-}
-
-}  // namespace
-
-std::optional<Vec3> AnimationTrack::evaluate(double frame) const {
-  if (keys.empty()) return std::nullopt;
-  if (!(frame > keys.front().frame)) return keys.front().position;  // also NaN
-  if (frame >= keys.back().frame) return keys.back().position;
-  // Segment k: keys[k].frame <= frame < keys[k + 1].frame.
-  auto it = std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const AnimationKey& k) { return f < k.frame; });
-  const size_t k = static_cast<size_t>(it - keys.begin()) - 1;
-  const AnimationKey& a = keys[k];
-  const AnimationKey& b = keys[k + 1];
-  const double dt = b.frame - a.frame;
-  const double s = (frame - a.frame) / dt;
-  switch (a.interpolation) {
-    case Interpolation::Constant: return a.position;
-    case Interpolation::Linear: return Vec3((1 - s) * a.position + s * b.position);
-    case Interpolation::Smooth: {
-      const double s2 = s * s, s3 = s2 * s;
-      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-      return Vec3(h00 * a.position + h10 * dt * tangent(keys, k) + h01 * b.position + h11 * dt * tangent(keys, k + 1));
-    }
-  }
-  return a.position;
+void AnimationTrack::set_rotation_key(const RotationKey& key) {
+  const double n = key.rotation.norm();
+  if (!std::isfinite(key.frame) || !key.rotation.coeffs().allFinite() || !(n > 1e-12))
+    throw InvalidInput("animation: rotation key of " + label() + " at frame " + std::to_string(key.frame) +
+                       " is not a finite non-zero quaternion");
+  if (key.interpolation == Interpolation::Bezier)
+    throw InvalidInput("animation: rotation key of " + label() + ": rotations interpolate constant, linear or smooth");
+  RotationKey k = key;
+  k.rotation.normalize();
+  auto it = std::lower_bound(rotation_keys.begin(), rotation_keys.end(), k.frame,
+                             [](const RotationKey& r, double f) { return r.frame < f; });
+  if (it != rotation_keys.end() && it->frame == k.frame)
+    *it = k;
+  else
+    rotation_keys.insert(it, k);
 }
 
 // ---- clip -----------------------------------------------------------------------------------------------
@@ -112,6 +98,31 @@ std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
       if (k > 0 && !(key.frame > tr.keys[k - 1].frame))
         return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +
                                    " is not after the previous key's frame " + std::to_string(tr.keys[k - 1].frame)};
+    }
+    for (size_t k = 0; k < tr.keys.size(); ++k)
+      for (int c3 = 0; c3 < 3; ++c3) {
+        const BezierHandle& h = tr.keys[k].handles[static_cast<size_t>(c3)];
+        const std::string hp = tp + "/keys/" + std::to_string(k) + "/handles/" + std::to_string(c3);
+        if (!h.left.allFinite() || !h.right.allFinite()) return {hp, "a handle is not finite"};
+        if (h.left.x() > 0) return {hp + "/left", "the left handle points forward in time (frames must be <= 0)"};
+        if (h.right.x() < 0) return {hp + "/right", "the right handle points back in time (frames must be >= 0)"};
+      }
+    if (!tr.rotation_keys.empty() && tr.joint.empty())
+      return {tp + "/rotation_keys", "rotation keys need a joint track (" + tr.label() + " is a vertex handle)"};
+    for (size_t k = 0; k < tr.rotation_keys.size(); ++k) {
+      const RotationKey& key = tr.rotation_keys[k];
+      const std::string kp = tp + "/rotation_keys/" + std::to_string(k);
+      if (!std::isfinite(key.frame)) return {kp + "/frame", "not a finite number"};
+      if (std::abs(key.frame) > static_cast<double>(kMaxFrameNumber))
+        return {kp + "/frame", "frame " + std::to_string(key.frame) + " is beyond ±" + std::to_string(kMaxFrameNumber)};
+      if (!key.rotation.coeffs().allFinite() || std::abs(key.rotation.norm() - 1) > 1e-6)
+        return {kp + "/rotation", "not a finite unit quaternion"};
+      if (key.interpolation == Interpolation::Bezier)
+        return {kp + "/interpolation", "rotations interpolate \"constant\", \"linear\" or \"smooth\""};
+      if (k > 0 && !(key.frame > tr.rotation_keys[k - 1].frame))
+        return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +
+                                   " is not after the previous rotation key's frame " +
+                                   std::to_string(tr.rotation_keys[k - 1].frame)};
     }
   }
   return {};

@@ -33,6 +33,28 @@ struct Reader {
     if (!std::isfinite(v)) fail(ptr, "expected a finite number");
     return v;
   }
+  Eigen::Vector2d pair(const nlohmann::json& j, const std::string& ptr) const {
+    if (!j.is_array() || j.size() != 2) fail(ptr, "expected [frames, value], found " + type_of(j));
+    return {number(j[0], ptr + "/0"), number(j[1], ptr + "/1")};
+  }
+  BezierHandle handle(const nlohmann::json& j, const std::string& ptr) const {
+    if (!j.is_object()) fail(ptr, "expected an object, found " + type_of(j));
+    BezierHandle h;
+    for (auto m = j.begin(); m != j.end(); ++m)
+      if (m.key() != "type" && m.key() != "left" && m.key() != "right")
+        fail(ptr + "/" + m.key(), "unknown key (expected type, left, right)");
+    const nlohmann::json& t = member(j, ptr, "type");
+    const std::optional<HandleType> ht = detail::enum_value(detail::kHandleTypeNames, t.is_string() ? t.get<std::string>() : "");
+    if (!ht) fail(ptr + "/type", "expected " + detail::enum_names(detail::kHandleTypeNames) + ", found " + type_of(t));
+    h.type = *ht;
+    const bool l = j.contains("left"), rr = j.contains("right");
+    if (l != rr) fail(ptr, "expected both \"left\" and \"right\" or neither");
+    if (l) {
+      h.left = pair(j["left"], ptr + "/left");
+      h.right = pair(j["right"], ptr + "/right");
+    }
+    return h;
+  }
   int integer(const nlohmann::json& j, const std::string& ptr) const {
     if (!j.is_number_integer()) fail(ptr, "expected an integer, found " + type_of(j));
     const auto v = j.get<long long>();
@@ -62,8 +84,32 @@ nlohmann::ordered_json animation_to_json(const AnimationClip& clip) {
       jk["frame"] = k.frame;
       jk["position"] = {k.position.x(), k.position.y(), k.position.z()};
       jk["interpolation"] = interpolation_name(k.interpolation);
+      if (k.handles != std::array<BezierHandle, 3>{}) {
+        nlohmann::ordered_json jh = nlohmann::ordered_json::array();
+        for (const BezierHandle& h : k.handles) {
+          nlohmann::ordered_json o;
+          o["type"] = handle_type_name(h.type);
+          if (!h.left.isZero(0) || !h.right.isZero(0)) {
+            o["left"] = {h.left.x(), h.left.y()};
+            o["right"] = {h.right.x(), h.right.y()};
+          }
+          jh.push_back(std::move(o));
+        }
+        jk["handles"] = std::move(jh);
+      }
       jt["keys"].push_back(std::move(jk));
     }
+    if (!t.rotation_keys.empty()) {
+      jt["rotation_keys"] = nlohmann::ordered_json::array();
+      for (const RotationKey& k : t.rotation_keys) {
+        nlohmann::ordered_json jk;
+        jk["frame"] = k.frame;
+        jk["rotation"] = {k.rotation.x(), k.rotation.y(), k.rotation.z(), k.rotation.w()};
+        jk["interpolation"] = interpolation_name(k.interpolation);
+        jt["rotation_keys"].push_back(std::move(jk));
+      }
+    }
+    if (t.extrapolation != Extrapolation::Constant) jt["extrapolation"] = extrapolation_name(t.extrapolation);
     j["tracks"].push_back(std::move(jt));
   }
   return j;
@@ -93,8 +139,17 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
       if (!jt.is_object()) r.fail(tp, "expected an object, found " + type_of(jt));
       AnimationTrack tr;
       for (auto m = jt.begin(); m != jt.end(); ++m)
-        if (m.key() != "joint" && m.key() != "pseudo_vertex" && m.key() != "keys")
-          r.fail(tp + "/" + m.key(), "unknown key (expected joint, pseudo_vertex, keys)");
+        if (m.key() != "joint" && m.key() != "pseudo_vertex" && m.key() != "keys" && m.key() != "rotation_keys" &&
+            m.key() != "extrapolation")
+          r.fail(tp + "/" + m.key(), "unknown key (expected joint, pseudo_vertex, keys, rotation_keys, extrapolation)");
+      if (auto je = jt.find("extrapolation"); je != jt.end()) {
+        const std::optional<Extrapolation> e =
+            detail::enum_value(detail::kExtrapolationNames, je->is_string() ? je->get<std::string>() : "");
+        if (!e)
+          r.fail(tp + "/extrapolation",
+                 "expected " + detail::enum_names(detail::kExtrapolationNames) + ", found " + type_of(*je));
+        tr.extrapolation = *e;
+      }
       if (auto jj = jt.find("joint"); jj != jt.end()) {
         if (!jj->is_string() || jj->get<std::string>().empty())
           r.fail(tp + "/joint", "expected a joint name, found " + type_of(*jj));
@@ -123,10 +178,46 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
                    "expected " + detail::enum_names(detail::kInterpolationNames) + ", found " + type_of(*ji));
           key.interpolation = *i;
         }
+        if (auto jh = jk.find("handles"); jh != jk.end()) {
+          if (!jh->is_array() || jh->size() != 3)
+            r.fail(kp + "/handles", "expected an array of 3 handles (x, y, z), found " + type_of(*jh));
+          for (size_t c3 = 0; c3 < 3; ++c3)
+            key.handles[c3] = r.handle((*jh)[c3], kp + "/handles/" + std::to_string(c3));
+        }
         for (auto m = jk.begin(); m != jk.end(); ++m)
-          if (m.key() != "frame" && m.key() != "position" && m.key() != "interpolation")
-            r.fail(kp + "/" + m.key(), "unknown key (expected frame, position, interpolation)");
+          if (m.key() != "frame" && m.key() != "position" && m.key() != "interpolation" && m.key() != "handles")
+            r.fail(kp + "/" + m.key(), "unknown key (expected frame, position, interpolation, handles)");
         tr.keys.push_back(key);
+      }
+      if (auto jr = jt.find("rotation_keys"); jr != jt.end()) {
+        if (!jr->is_array()) r.fail(tp + "/rotation_keys", "expected an array, found " + type_of(*jr));
+        for (size_t k = 0; k < jr->size(); ++k) {
+          const nlohmann::json& jk = (*jr)[k];
+          const std::string kp = tp + "/rotation_keys/" + std::to_string(k);
+          if (!jk.is_object()) r.fail(kp, "expected an object, found " + type_of(jk));
+          for (auto m = jk.begin(); m != jk.end(); ++m)
+            if (m.key() != "frame" && m.key() != "rotation" && m.key() != "interpolation")
+              r.fail(kp + "/" + m.key(), "unknown key (expected frame, rotation, interpolation)");
+          RotationKey key;
+          key.frame = r.number(r.member(jk, kp, "frame"), kp + "/frame");
+          const nlohmann::json& q = r.member(jk, kp, "rotation");
+          if (!q.is_array() || q.size() != 4)
+            r.fail(kp + "/rotation", "expected a quaternion [x, y, z, w], found " + type_of(q));
+          double c4[4];
+          for (size_t i = 0; i < 4; ++i) c4[i] = r.number(q[i], kp + "/rotation/" + std::to_string(i));
+          key.rotation = Eigen::Quaterniond(c4[3], c4[0], c4[1], c4[2]);
+          const double n = key.rotation.norm();
+          if (!(n > 1e-12)) r.fail(kp + "/rotation", "the zero quaternion is not a rotation");
+          if (std::abs(n - 1) > 1e-6) key.rotation.normalize();  // written unit; a hand-edited file may round
+          if (auto ji = jk.find("interpolation"); ji != jk.end()) {
+            const std::optional<Interpolation> i =
+                detail::enum_value(detail::kInterpolationNames, ji->is_string() ? ji->get<std::string>() : "");
+            if (!i || *i == Interpolation::Bezier)
+              r.fail(kp + "/interpolation", "expected \"constant\", \"linear\" or \"smooth\", found " + type_of(*ji));
+            key.interpolation = *i;
+          }
+          tr.rotation_keys.push_back(key);
+        }
       }
       c.tracks.push_back(std::move(tr));
     }

@@ -29,7 +29,15 @@ inline constexpr EnumName<SkinningMethod> kSkinningMethodNames[] = {{SkinningMet
                                                                     {SkinningMethod::DualQuaternion, "dqs"}};
 inline constexpr EnumName<UpAxis> kUpAxisNames[] = {{UpAxis::Y, "Y"}, {UpAxis::Z, "Z"}};
 inline constexpr EnumName<Interpolation> kInterpolationNames[] = {
-    {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Smooth, "smooth"}};
+    {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Smooth, "smooth"},
+    {Interpolation::Bezier, "bezier"}};
+inline constexpr EnumName<HandleType> kHandleTypeNames[] = {{HandleType::AutoClamped, "auto-clamped"},
+                                                            {HandleType::Auto, "auto"},
+                                                            {HandleType::Vector, "vector"},
+                                                            {HandleType::Aligned, "aligned"},
+                                                            {HandleType::Free, "free"}};
+inline constexpr EnumName<Extrapolation> kExtrapolationNames[] = {
+    {Extrapolation::Constant, "constant"}, {Extrapolation::Linear, "linear"}, {Extrapolation::Cyclic, "cyclic"}};
 
 /// The name of `value` in `table` (the first entry's name if it is missing: tables list every value).
 template <class E, std::size_t N>

@@ -22,9 +22,14 @@ struct Rig::Impl {
   Points rest_normals;
 
   std::vector<int> handles;
-  std::optional<ArapSolver> arap;  // only with at least one handle
+  // Rotation handles (rig.h): joints, their rotations, the order they are applied in (parents first) and the
+  // box vertices they constrain (not position handles; each owned by the first rotation in that order).
+  std::vector<int> rot_joints;
+  std::vector<Eigen::Quaterniond> rotations;
+  std::vector<int> rot_order, rot_vertices, rot_owner;
+  std::optional<ArapSolver> arap;  // only with at least one handle or rotation handle
   // Pins: per bone whether the last pose pinned it; the ARAP's constrained set is the handles, then the
-  // pinned bones' other pseudo vertices (at rest).
+  // rotated boxes' vertices, then the pinned bones' other pseudo vertices (at rest).
   std::vector<char> pinned;
   std::vector<int> constrained;
   std::unique_ptr<SurfaceRefiner> refiner;  // built on first refined pose
@@ -63,6 +68,10 @@ struct Rig::Impl {
   }
   /// Pins from the targets (handles at their rest position) and the ARAP's constrained set to match.
   void update_pins(const Points& targets, Points& full_targets);
+  /// rot_order / rot_vertices / rot_owner from rot_joints and handles.
+  void assign_rotation_vertices();
+  /// Targets of rot_vertices (rows of `out`, in that order) for the position targets and current rotations.
+  void rotation_targets(const Points& targets, Points& out) const;
   void ensure_surface() {
     if (surface_stale) skin();
   }
@@ -149,6 +158,11 @@ void Rig::init_pseudo() {
   }
   m.posed_joints.resize(m.skeleton.joint_count(), 3);
   m.handles.clear();
+  m.rot_joints.clear();
+  m.rotations.clear();
+  m.rot_order.clear();
+  m.rot_vertices.clear();
+  m.rot_owner.clear();
   m.constrained.clear();
   m.pinned.assign(nb, 0);
   m.arap.reset();
@@ -210,6 +224,7 @@ void Rig::Impl::update_pins(const Points& targets, Points& full_targets) {
   }
   if (pin != pinned || constrained.empty()) {
     std::vector<int> c = handles;
+    c.insert(c.end(), rot_vertices.begin(), rot_vertices.end());
     std::vector<char> in(rest.rows(), 0);
     for (int v : c) in[v] = 1;
     for (int b = 0; b < nb; ++b)
@@ -222,8 +237,85 @@ void Rig::Impl::update_pins(const Points& targets, Points& full_targets) {
   }
   full_targets.resize(static_cast<Eigen::Index>(constrained.size()), 3);
   full_targets.topRows(targets.rows()) = targets;
-  for (size_t k = handles.size(); k < constrained.size(); ++k)
+  if (!rot_vertices.empty()) {
+    Points R;
+    rotation_targets(targets, R);
+    full_targets.middleRows(targets.rows(), R.rows()) = R;
+  }
+  for (size_t k = handles.size() + rot_vertices.size(); k < constrained.size(); ++k)
     full_targets.row(static_cast<Eigen::Index>(k)) = rest.row(constrained[k]);
+}
+
+void Rig::Impl::assign_rotation_vertices() {
+  const int nv = static_cast<int>(pseudo.mesh.V.rows());
+  std::vector<int> rank(static_cast<size_t>(skeleton.joint_count()), 0);
+  const std::vector<int>& topo = skeleton.topological_order();
+  for (size_t k = 0; k < topo.size(); ++k) rank[static_cast<size_t>(topo[k])] = static_cast<int>(k);
+  rot_order.resize(rot_joints.size());
+  for (size_t r = 0; r < rot_joints.size(); ++r) rot_order[r] = static_cast<int>(r);
+  std::stable_sort(rot_order.begin(), rot_order.end(),
+                   [&](int a, int b) { return rank[static_cast<size_t>(rot_joints[static_cast<size_t>(a)])] <
+                                              rank[static_cast<size_t>(rot_joints[static_cast<size_t>(b)])]; });
+  std::vector<char> taken(static_cast<size_t>(nv), 0);
+  for (int v : handles) taken[static_cast<size_t>(v)] = 1;
+  rot_vertices.clear();
+  rot_owner.clear();
+  for (int r : rot_order)
+    for (int child : skeleton.children(rot_joints[static_cast<size_t>(r)]))
+      for (int v : pseudo.bone_vertices[static_cast<size_t>(skeleton.bone_of_joint(child))])
+        if (!taken[static_cast<size_t>(v)]) {
+          taken[static_cast<size_t>(v)] = 1;
+          rot_vertices.push_back(v);
+          rot_owner.push_back(r);
+        }
+}
+
+void Rig::Impl::rotation_targets(const Points& targets, Points& out) const {
+  const Points& rest = pseudo.mesh.V;
+  out.resize(static_cast<Eigen::Index>(rot_vertices.size()), 3);
+  // Where each constrained vertex goes so far (position handles first), for the pivots.
+  std::vector<int> handle_row(static_cast<size_t>(rest.rows()), -1), rot_row(static_cast<size_t>(rest.rows()), -1);
+  for (size_t k = 0; k < handles.size(); ++k) handle_row[static_cast<size_t>(handles[k])] = static_cast<int>(k);
+  size_t next = 0;  // rot_vertices are grouped by owner, in rot_order
+  for (int r : rot_order) {
+    const int J = rot_joints[static_cast<size_t>(r)];
+    const int vj = pseudo.joint_vertex[static_cast<size_t>(J)];
+    const Vec3 j_rest = rest.row(vj).transpose();
+    Vec3 pivot;
+    if (handle_row[static_cast<size_t>(vj)] >= 0) {
+      pivot = targets.row(handle_row[static_cast<size_t>(vj)]).transpose();
+    } else if (rot_row[static_cast<size_t>(vj)] >= 0) {
+      pivot = out.row(rot_row[static_cast<size_t>(vj)]).transpose();
+    } else {
+      const int pb = skeleton.bone_of_joint(J);
+      pivot = pb >= 0 ? Vec3(transforms[static_cast<size_t>(pb)] * j_rest) : Vec3(posed_pseudo.row(vj).transpose());
+    }
+    const Eigen::Matrix3d R = rotations[static_cast<size_t>(r)].toRotationMatrix();
+    for (; next < rot_vertices.size() && rot_owner[next] == r; ++next) {
+      const int v = rot_vertices[next];
+      out.row(static_cast<Eigen::Index>(next)) = (pivot + R * (rest.row(v).transpose() - j_rest)).transpose();
+      rot_row[static_cast<size_t>(v)] = static_cast<int>(next);
+    }
+  }
+}
+
+void Rig::rebuild_solver() {
+  Impl& m = *impl_;
+  m.assign_rotation_vertices();
+  std::vector<int> c = m.handles;
+  c.insert(c.end(), m.rot_vertices.begin(), m.rot_vertices.end());
+  m.constrained.clear();
+  m.pinned.assign(static_cast<size_t>(m.skeleton.bone_count()), 0);
+  if (c.empty()) {
+    m.arap.reset();
+  } else if (m.arap) {
+    m.arap->set_constrained(c);
+  } else {
+    ArapSolver s;
+    s.precompute(m.pseudo.mesh.V, m.pseudo.mesh.F, c, m.options.arap);
+    m.arap = std::move(s);
+  }
+  if (m.arap) m.constrained = std::move(c);
 }
 
 const std::vector<int>& Rig::handles() const { return impl_->handles; }
@@ -239,20 +331,40 @@ void Rig::set_handles(std::vector<int> pseudo_vertices) {
     if (seen[v]) throw InvalidInput("rig: pseudo-mesh vertex " + std::to_string(v) + " is a handle twice");
     seen[v] = 1;
   }
-  m.constrained.clear();
-  m.pinned.assign(m.skeleton.bone_count(), 0);
-  if (pseudo_vertices.empty()) {
-    m.arap.reset();
-  } else if (m.arap) {
-    m.arap->set_constrained(pseudo_vertices);
-  } else {
-    ArapSolver s;
-    s.precompute(m.pseudo.mesh.V, m.pseudo.mesh.F, pseudo_vertices, m.options.arap);
-    m.arap = std::move(s);
-  }
   m.handles = std::move(pseudo_vertices);
-  if (m.arap) m.constrained = m.handles;
+  rebuild_solver();
 }
+
+const std::vector<int>& Rig::rotation_handles() const { return impl_->rot_joints; }
+
+void Rig::set_rotation_handles(std::vector<int> joints) {
+  Impl& m = *impl_;
+  const Skeleton& sk = m.skeleton;
+  std::vector<char> seen(static_cast<size_t>(sk.joint_count()), 0);
+  for (int j : joints) {
+    if (j < 0 || j >= sk.joint_count())
+      throw InvalidInput("rig: rotation handle " + std::to_string(j) + " is not a joint (0.." +
+                         std::to_string(sk.joint_count() - 1) + ")");
+    if (sk.children(j).empty())
+      throw InvalidInput("rig: joint '" + sk.joint(j).name + "' has no child bone to rotate (a leaf joint)");
+    if (seen[static_cast<size_t>(j)]) throw InvalidInput("rig: joint '" + sk.joint(j).name + "' is a rotation handle twice");
+    seen[static_cast<size_t>(j)] = 1;
+  }
+  std::vector<Eigen::Quaterniond> q;
+  for (int j : joints)
+    q.emplace_back(m.transforms[static_cast<size_t>(sk.bone_of_joint(sk.children(j).front()))].rotation());
+  m.rot_joints = std::move(joints);
+  m.rotations = std::move(q);
+  rebuild_solver();
+}
+
+int Rig::rotation_handle_of_joint(int joint) const {
+  const auto& r = impl_->rot_joints;
+  const auto it = std::find(r.begin(), r.end(), joint);
+  return it == r.end() ? -1 : static_cast<int>(it - r.begin());
+}
+
+const std::vector<Eigen::Quaterniond>& Rig::handle_rotations() const { return impl_->rotations; }
 
 int Rig::handle_of_joint(int joint) const {
   const int v = impl_->pseudo.joint_vertex.at(static_cast<size_t>(joint));
@@ -268,17 +380,40 @@ Points Rig::handle_positions() const {
   return P;
 }
 
-PoseStats Rig::pose(const Points& targets, int iterations) { return pose_impl(targets, iterations, true); }
+PoseStats Rig::pose(const Points& targets, int iterations) { return pose_impl(targets, nullptr, iterations, true); }
 
-PoseStats Rig::pose_bones(const Points& targets, int iterations) { return pose_impl(targets, iterations, false); }
+PoseStats Rig::pose_bones(const Points& targets, int iterations) {
+  return pose_impl(targets, nullptr, iterations, false);
+}
 
-PoseStats Rig::pose_impl(const Points& targets, int iterations, bool skin_surface) {
+PoseStats Rig::pose(const Points& targets, const std::vector<Eigen::Quaterniond>& rotations, int iterations) {
+  return pose_impl(targets, &rotations, iterations, true);
+}
+
+PoseStats Rig::pose_bones(const Points& targets, const std::vector<Eigen::Quaterniond>& rotations, int iterations) {
+  return pose_impl(targets, &rotations, iterations, false);
+}
+
+PoseStats Rig::pose_impl(const Points& targets, const std::vector<Eigen::Quaterniond>* rotations, int iterations,
+                         bool skin_surface) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
   if (targets.rows() != static_cast<Eigen::Index>(m.handles.size()))
     throw InvalidInput("rig: " + std::to_string(targets.rows()) + " targets for " + std::to_string(m.handles.size()) +
                        " handles");
   if (!targets.allFinite()) throw InvalidInput("rig: a handle target is not finite");
+  if (rotations) {
+    if (rotations->size() != m.rot_joints.size())
+      throw InvalidInput("rig: " + std::to_string(rotations->size()) + " rotations for " +
+                         std::to_string(m.rot_joints.size()) + " rotation handles");
+    for (size_t r = 0; r < rotations->size(); ++r) {
+      const double n = (*rotations)[r].norm();
+      if (!std::isfinite(n) || !(*rotations)[r].coeffs().allFinite() || n < 1e-12)
+        throw InvalidInput("rig: the rotation of joint '" + m.skeleton.joint(m.rot_joints[r]).name +
+                           "' is not a finite non-zero quaternion");
+    }
+    for (size_t r = 0; r < rotations->size(); ++r) m.rotations[r] = (*rotations)[r].normalized();
+  }
   PoseStats st;
   if (!m.arap) {
     reset_pose();

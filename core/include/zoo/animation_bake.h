@@ -3,7 +3,8 @@
 // transforms (and, if asked, skinned surfaces), what the editor's playback, `zooworld-cli pose --frame N` and
 // every exporter use.
 //
-// bake(): the rig's handle set becomes its own handles plus every tracked handle, the pose is reset to rest
+// bake(): the rig's handle set becomes its own handles plus every tracked handle (and its rotation handles its own
+// plus the joint of every track with rotation keys, posed with AnimationTrack::evaluate_rotation), the pose is reset to rest
 // (the warm start forgotten) and the frames are posed one after the other from the clip's first frame (or
 // `first` if earlier): the first posed frame with BakeOptions::first_iterations ARAP iterations (from rest),
 // every later one with BakeOptions::iterations (20), warm-started from the previous frame. Frames before
@@ -29,8 +30,10 @@
 
 namespace zoo {
 
-/// The rig handle (pseudo-mesh vertex) of each track, in track order. InvalidInput naming the track when its
-/// joint is not in the rig's skeleton or its vertex is not in the pseudo mesh.
+/// The rig handle (pseudo-mesh vertex) of each track, in track order; -1 for a track with rotation keys and no
+/// position key (it rotates its joint, zoo/rig.h's rotation handles, without holding the joint's position).
+/// InvalidInput naming the track when its joint is not in the rig's skeleton or its vertex is not in the pseudo
+/// mesh.
 std::vector<int> track_handle_vertices(const Rig& rig, const AnimationClip& clip);
 
 struct BakeOptions {

@@ -11,6 +11,17 @@
 // handle set refactors the pseudo-mesh Laplacian and nothing else; weights are computed once per rig
 // (bone heat, the slow part) and only again when the surface or the skeleton changes.
 //
+// Rotation handles (orientation handles): rotating joint J turns J's subtree about J. The bones starting at J
+// (J -> each child) have their pseudo-mesh boxes constrained to the rotated rest boxes,
+//   p_v = pivot + R · (rest_v − J_rest),
+// so the rest of the body follows by ARAP as it does for position handles. R is absolute (rest → posed, mesh
+// coordinates). The pivot is J's position target when J is also a position handle (the CLI and the editor's
+// rotate tool make it one), else J's place in an ancestor's rotated box when one holds J (rotations chain down
+// the hierarchy, parents first), else where the bone ending at J put J in the current pose (the warm start; the
+// root's current position). A box vertex that is a position handle keeps its position target; a vertex in two
+// rotated boxes takes the one of the joint nearer the root. Changing the rotation-handle set refactors the
+// pseudo-mesh ARAP (like set_handles); changing rotations does not.
+//
 // Pins: a handle whose target is its rest position is fixed. When it is a leaf joint's (a foot, a hand), or
 // both ends of a bone are fixed, that bone is pinned: all its pseudo-mesh vertices are held at rest in the
 // ARAP, its transform is exactly the identity, and the surface it dominates stays at rest whatever the
@@ -110,6 +121,16 @@ class Rig {
   int handle_of_joint(int joint) const;
   /// Current target of every handle (#handles by 3): where pose() last put them (rest initially).
   Points handle_positions() const;
+  /// Joints with a rotation handle (above), in rotation order.
+  const std::vector<int>& rotation_handles() const;
+  /// Replaces the rotation-handle set (distinct joint indices, each with at least one child bone). Refactors
+  /// the pseudo-mesh ARAP only. Each handle's rotation starts as the current rotation of J's first child bone
+  /// (so the current pose is kept). Throws InvalidInput (rig unchanged) naming the joint.
+  void set_rotation_handles(std::vector<int> joints);
+  /// The rotation-handle index of joint j, or -1.
+  int rotation_handle_of_joint(int joint) const;
+  /// Current rotation (rest → posed, unit) of every rotation handle, in rotation_handles() order.
+  const std::vector<Eigen::Quaterniond>& handle_rotations() const;
 
   // --- posing ------------------------------------------------------------------------------------------
   /// Poses the rig: ARAP on the pseudo mesh (warm start from the current pose), bone fit, skinning.
@@ -118,6 +139,12 @@ class Rig {
   /// With no handle, the pose is the rest pose. Throws InvalidInput on a wrong size or a non-finite target
   /// (the pose is then unchanged).
   PoseStats pose(const Points& targets, int iterations = -1);
+  /// Poses with position targets and rotation targets (#rotation_handles() unit quaternions, rest → posed;
+  /// they are normalised). pose(targets) alone keeps the last rotations. Throws InvalidInput on a wrong count
+  /// or a non-finite or zero quaternion (the pose is then unchanged).
+  PoseStats pose(const Points& targets, const std::vector<Eigen::Quaterniond>& rotations, int iterations = -1);
+  /// pose_bones() with rotation targets (as pose() above).
+  PoseStats pose_bones(const Points& targets, const std::vector<Eigen::Quaterniond>& rotations, int iterations = -1);
   /// Like pose() but stops after the bone fit: the surface is not skinned now (PoseStats::skin_ms is 0).
   /// bone_transforms(), posed_pseudo() and posed_joints() are current; posed_surface() / posed_normals() skin
   /// on their first call afterwards, so every accessor still returns what pose() would have given. For
@@ -154,7 +181,9 @@ class Rig {
   std::unique_ptr<Impl> impl_;
   void init();         // everything from the surface, weights and pseudo mesh
   void init_pseudo();  // the pseudo-mesh part: bone rest points, parents, ARAP (rebuilt lazily), rest pose
-  PoseStats pose_impl(const Points& targets, int iterations, bool skin_surface);
+  PoseStats pose_impl(const Points& targets, const std::vector<Eigen::Quaterniond>* rotations, int iterations,
+                      bool skin_surface);
+  void rebuild_solver();  // the ARAP's constrained set after a change of handles or rotation handles
 };
 
 /// True if `rig` was built for exactly this surface (positions bit for bit, triangles) and skeleton

@@ -1,0 +1,318 @@
+// AnimationTrack's evaluation (zoo/animation_clip.h): interpolation between keys (constant, linear, smooth,
+// bezier with its handle types; slerp / squad for rotations) and extrapolation (constant, linear, cyclic).
+// The one place a track's value at a frame is computed.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "zoo/animation_clip.h"
+#include "zoo/error.h"
+
+namespace zoo {
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+/// A key's place as a neighbour: its frame (shifted by whole periods for cyclic wraps) and index.
+struct Neighbour {
+  double frame;
+  size_t index;
+};
+
+/// The key before (dir -1) or after (dir +1) key k, wrapping around a cycle: with cyclic extrapolation the
+/// key before the first is the last-but-one one period earlier (the last key closes the cycle on the first).
+template <class Key>
+std::optional<Neighbour> neighbour(const std::vector<Key>& keys, size_t k, int dir, Extrapolation ex) {
+  const size_t n = keys.size();
+  if (dir < 0 && k > 0) return Neighbour{keys[k - 1].frame, k - 1};
+  if (dir > 0 && k + 1 < n) return Neighbour{keys[k + 1].frame, k + 1};
+  if (ex != Extrapolation::Cyclic || n < 3) return std::nullopt;
+  const double period = keys.back().frame - keys.front().frame;
+  if (dir < 0) return Neighbour{keys[n - 2].frame - period, n - 2};
+  return Neighbour{keys[1].frame + period, 1};
+}
+
+/// The frame mapped into the keyed range by cyclic extrapolation (unchanged otherwise).
+template <class Key>
+double wrap_frame(const std::vector<Key>& keys, double frame, Extrapolation ex) {
+  if (ex != Extrapolation::Cyclic || keys.size() < 2) return frame;
+  const double t0 = keys.front().frame, period = keys.back().frame - t0;
+  if (frame >= t0 && frame <= keys.back().frame) return frame;
+  double r = std::fmod(frame - t0, period);
+  if (r < 0) r += period;
+  return t0 + r;
+}
+
+/// The segment k with keys[k].frame <= frame < keys[k + 1].frame (frame strictly inside the keyed range).
+template <class Key>
+size_t segment_of(const std::vector<Key>& keys, double frame) {
+  auto it = std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const Key& k) { return f < k.frame; });
+  return static_cast<size_t>(it - keys.begin()) - 1;
+}
+
+double coord(const AnimationKey& k, int c) { return k.position[c]; }
+
+/// The automatic slope (value per frame) of coordinate c at key k: Catmull-Rom; with clamping (auto-clamped)
+/// flat at a local extremum and at most 3 × the smaller neighbouring secant (no overshoot). At an end without a
+/// neighbour: flat, or the end secant under linear extrapolation.
+double auto_slope(const AnimationTrack& t, size_t k, int c, bool clamped) {
+  const auto& keys = t.keys;
+  const auto p = neighbour(keys, k, -1, t.extrapolation), n = neighbour(keys, k, +1, t.extrapolation);
+  const double v = coord(keys[k], c), f = keys[k].frame;
+  if (p && n) {
+    const double vp = coord(keys[p->index], c), vn = coord(keys[n->index], c);
+    double m = (vn - vp) / (n->frame - p->frame);
+    if (clamped) {
+      const double dl = (v - vp) / (f - p->frame), dr = (vn - v) / (n->frame - f);
+      if (dl * dr <= 0) return 0.0;
+      const double limit = 3 * std::min(std::abs(dl), std::abs(dr));
+      m = std::clamp(m, -limit, limit);
+    }
+    return m;
+  }
+  if (t.extrapolation == Extrapolation::Linear && (p || n)) {
+    const Neighbour& o = p ? *p : *n;
+    return (coord(keys[o.index], c) - v) / (o.frame - f);
+  }
+  return 0.0;
+}
+
+/// Value and frame of the 2D Bézier segment from key a (right handle ra) to key b (left handle lb) at `frame`.
+double bezier_value(double ta, double va, Vec2 ra, double tb, double vb, Vec2 lb, double frame) {
+  const double dt = tb - ta;
+  const double reach = ra.x() - lb.x();
+  if (reach > dt) {  // handles overlapping in time: scale both down so x(u) is monotone
+    const double f = dt / reach;
+    ra *= f;
+    lb *= f;
+  }
+  const double x0 = ta, x1 = ta + ra.x(), x2 = tb + lb.x(), x3 = tb;
+  const double y0 = va, y1 = va + ra.y(), y2 = vb + lb.y(), y3 = vb;
+  auto bez = [](double p0, double p1, double p2, double p3, double u) {
+    const double w = 1 - u;
+    return w * w * w * p0 + 3 * w * w * u * p1 + 3 * w * u * u * p2 + u * u * u * p3;
+  };
+  auto dbez = [](double p0, double p1, double p2, double p3, double u) {
+    const double w = 1 - u;
+    return 3 * w * w * (p1 - p0) + 6 * w * u * (p2 - p1) + 3 * u * u * (p3 - p2);
+  };
+  // x(u) = frame: Newton safeguarded by bisection on [0, 1] (x is non-decreasing: control x's are ordered).
+  double lo = 0, hi = 1, u = (frame - ta) / dt;
+  const double tol = 1e-12 * std::max(1.0, std::abs(dt));
+  for (int it = 0; it < 60; ++it) {
+    const double x = bez(x0, x1, x2, x3, u) - frame;
+    if (std::abs(x) <= tol) break;
+    if (x < 0)
+      lo = u;
+    else
+      hi = u;
+    const double d = dbez(x0, x1, x2, x3, u);
+    double next = d > 0 ? u - x / d : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    u = next;
+  }
+  return bez(y0, y1, y2, y3, u);
+}
+
+/// Slope of coordinate c leaving key k forwards (dir +1) or arriving at key k from before (dir -1), for linear
+/// extrapolation: the derivative of the end segment at its end.
+double end_slope(const AnimationTrack& t, size_t a, size_t b, int c, bool at_start) {
+  const AnimationKey& ka = t.keys[a];
+  const AnimationKey& kb = t.keys[b];
+  const double secant = (coord(kb, c) - coord(ka, c)) / (kb.frame - ka.frame);
+  switch (ka.interpolation) {
+    case Interpolation::Constant: return 0.0;
+    case Interpolation::Linear: return secant;
+    case Interpolation::Smooth: return auto_slope(t, at_start ? a : b, c, false);
+    case Interpolation::Bezier: {
+      const BezierHandle h = t.effective_handle(at_start ? a : b, c);
+      const Vec2& v = at_start ? h.right : h.left;
+      return std::abs(v.x()) > 0 ? v.y() / v.x() : secant;
+    }
+  }
+  return 0.0;
+}
+
+double evaluate_coord(const AnimationTrack& t, int c, double frame) {
+  const auto& keys = t.keys;
+  const size_t n = keys.size();
+  if (n == 1) return coord(keys[0], c);
+  if (!(frame > keys.front().frame)) {  // also NaN
+    if (t.extrapolation == Extrapolation::Linear && frame < keys.front().frame)
+      return coord(keys[0], c) + (frame - keys[0].frame) * end_slope(t, 0, 1, c, true);
+    return coord(keys.front(), c);
+  }
+  if (frame >= keys.back().frame) {
+    if (t.extrapolation == Extrapolation::Linear && frame > keys.back().frame)
+      return coord(keys[n - 1], c) + (frame - keys[n - 1].frame) * end_slope(t, n - 2, n - 1, c, false);
+    return coord(keys.back(), c);
+  }
+  const size_t k = segment_of(keys, frame);
+  const AnimationKey& a = keys[k];
+  const AnimationKey& b = keys[k + 1];
+  const double dt = b.frame - a.frame;
+  const double s = (frame - a.frame) / dt;
+  const double va = coord(a, c), vb = coord(b, c);
+  switch (a.interpolation) {
+    case Interpolation::Constant: return va;
+    case Interpolation::Linear: return (1 - s) * va + s * vb;
+    case Interpolation::Smooth: {
+      const double s2 = s * s, s3 = s2 * s;
+      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+      return h00 * va + h10 * dt * auto_slope(t, k, c, false) + h01 * vb + h11 * dt * auto_slope(t, k + 1, c, false);
+    }
+    case Interpolation::Bezier:
+      return bezier_value(a.frame, va, t.effective_handle(k, c).right, b.frame, vb, t.effective_handle(k + 1, c).left,
+                          frame);
+  }
+  return va;
+}
+
+// ---- rotations ----------------------------------------------------------------------------------------------
+
+/// log of a unit quaternion: half the rotation vector.
+Vec3 qlog(const Eigen::Quaterniond& q) {
+  const Vec3 v = q.vec();
+  const double s = v.norm();
+  if (s < 1e-15) return Vec3::Zero();
+  return v * (std::atan2(s, q.w()) / s);
+}
+
+Eigen::Quaterniond qexp(const Vec3& v) {
+  const double a = v.norm();
+  if (a < 1e-15) return Eigen::Quaterniond::Identity();
+  const Vec3 u = v * (std::sin(a) / a);
+  return Eigen::Quaterniond(std::cos(a), u.x(), u.y(), u.z());
+}
+
+/// q in the hemisphere of `ref` (the same rotation, the shorter way from ref).
+Eigen::Quaterniond near(const Eigen::Quaterniond& q, const Eigen::Quaterniond& ref) {
+  return q.dot(ref) < 0 ? Eigen::Quaterniond(-q.coeffs()) : q;
+}
+
+/// q · (q⁻¹ r)^s: slerp from q to r by s (s outside [0, 1] extrapolates).
+Eigen::Quaterniond qpow_toward(const Eigen::Quaterniond& q, const Eigen::Quaterniond& r, double s) {
+  const Eigen::Quaterniond d = q.conjugate() * near(r, q);
+  return (q * qexp(s * qlog(d))).normalized();
+}
+
+/// Squad's inner point at rotation key k (Shoemake): q_k exp(−(log(q_k⁻¹ q_{k+1}) + log(q_k⁻¹ q_{k−1})) / 4); the key
+/// itself at an end without a neighbour.
+Eigen::Quaterniond squad_inner(const AnimationTrack& t, size_t k) {
+  const auto& keys = t.rotation_keys;
+  const auto p = neighbour(keys, k, -1, t.extrapolation), n = neighbour(keys, k, +1, t.extrapolation);
+  const Eigen::Quaterniond& q = keys[k].rotation;
+  if (!p || !n) return q;
+  const Vec3 lp = qlog(q.conjugate() * near(keys[p->index].rotation, q));
+  const Vec3 ln = qlog(q.conjugate() * near(keys[n->index].rotation, q));
+  return (q * qexp(-(lp + ln) / 4)).normalized();
+}
+
+}  // namespace
+
+BezierHandle AnimationTrack::effective_handle(size_t key, int c) const {
+  if (key >= keys.size() || c < 0 || c > 2)
+    throw InvalidInput("animation: " + label() + " has no key " + std::to_string(key) + " / coordinate " +
+                       std::to_string(c));
+  BezierHandle h = keys[key].handles[static_cast<size_t>(c)];
+  if (h.type == HandleType::Aligned || h.type == HandleType::Free) return h;
+  const auto p = neighbour(keys, key, -1, extrapolation), n = neighbour(keys, key, +1, extrapolation);
+  const double f = keys[key].frame, v = coord(keys[key], c);
+  if (h.type == HandleType::Vector) {
+    h.left = p ? Vec2((p->frame - f) / 3, (coord(keys[p->index], c) - v) / 3) : Vec2::Zero();
+    h.right = n ? Vec2((n->frame - f) / 3, (coord(keys[n->index], c) - v) / 3) : Vec2::Zero();
+    return h;
+  }
+  const double m = auto_slope(*this, key, c, h.type == HandleType::AutoClamped);
+  const double dl = p ? (f - p->frame) / 3 : (n ? (n->frame - f) / 3 : 0.0);
+  const double dr = n ? (n->frame - f) / 3 : dl;
+  h.left = Vec2(-dl, -m * dl);
+  h.right = Vec2(dr, m * dr);
+  return h;
+}
+
+void AnimationTrack::set_handle(size_t key, int c, bool right_side, const Eigen::Vector2d& offset) {
+  if (!offset.allFinite()) throw InvalidInput("animation: handle of " + label() + " is not finite");
+  BezierHandle h = effective_handle(key, c);  // throws on a bad index
+  if (h.type == HandleType::Auto || h.type == HandleType::AutoClamped) h.type = HandleType::Aligned;
+  if (h.type == HandleType::Vector) h.type = HandleType::Free;
+  Vec2 o = offset;
+  if (right_side) o.x() = std::max(o.x(), 0.0);
+  else o.x() = std::min(o.x(), 0.0);
+  (right_side ? h.right : h.left) = o;
+  if (h.type == HandleType::Aligned && o.norm() > 0) {
+    Vec2& other = right_side ? h.left : h.right;
+    other = -o.normalized() * other.norm();
+  }
+  keys[key].handles[static_cast<size_t>(c)] = h;
+}
+
+void AnimationTrack::set_handle_type(size_t key, int c, HandleType type) {
+  BezierHandle h = effective_handle(key, c);  // throws on a bad index
+  if (type == HandleType::Aligned || type == HandleType::Free) {
+    h.type = type;
+  } else {
+    h = BezierHandle{type, Vec2::Zero(), Vec2::Zero()};
+  }
+  if (type == HandleType::Aligned && h.right.norm() > 0 && h.left.norm() > 0)
+    h.left = -h.right.normalized() * h.left.norm();
+  keys[key].handles[static_cast<size_t>(c)] = h;
+}
+
+std::optional<Vec3> AnimationTrack::evaluate(double frame) const {
+  if (keys.empty()) return std::nullopt;
+  const double f = wrap_frame(keys, frame, extrapolation);
+  return Vec3(evaluate_coord(*this, 0, f), evaluate_coord(*this, 1, f), evaluate_coord(*this, 2, f));
+}
+
+std::optional<Eigen::Quaterniond> AnimationTrack::evaluate_rotation(double frame) const {
+  const auto& rk = rotation_keys;
+  if (rk.empty()) return std::nullopt;
+  const size_t n = rk.size();
+  if (n == 1) return rk[0].rotation;
+  frame = wrap_frame(rk, frame, extrapolation);
+  if (!(frame > rk.front().frame)) {
+    if (extrapolation == Extrapolation::Linear && frame < rk[0].frame && rk[0].interpolation != Interpolation::Constant)
+      return qpow_toward(rk[0].rotation, rk[1].rotation, (frame - rk[0].frame) / (rk[1].frame - rk[0].frame));
+    return rk.front().rotation;
+  }
+  if (frame >= rk.back().frame) {
+    if (extrapolation == Extrapolation::Linear && frame > rk[n - 1].frame &&
+        rk[n - 2].interpolation != Interpolation::Constant)
+      return qpow_toward(rk[n - 1].rotation, rk[n - 2].rotation,
+                         -(frame - rk[n - 1].frame) / (rk[n - 1].frame - rk[n - 2].frame));
+    return rk.back().rotation;
+  }
+  const size_t k = segment_of(rk, frame);
+  const RotationKey& a = rk[k];
+  const RotationKey& b = rk[k + 1];
+  const double s = (frame - a.frame) / (b.frame - a.frame);
+  switch (a.interpolation) {
+    case Interpolation::Constant:
+    case Interpolation::Bezier:  // rejected by validate(); held like constant
+      return a.rotation;
+    case Interpolation::Linear: return qpow_toward(a.rotation, b.rotation, s);
+    case Interpolation::Smooth: {
+      const Eigen::Quaterniond qb = near(b.rotation, a.rotation);
+      const Eigen::Quaterniond sa = near(squad_inner(*this, k), a.rotation);
+      const Eigen::Quaterniond sb = near(squad_inner(*this, k + 1), qb);
+      const Eigen::Quaterniond outer = qpow_toward(a.rotation, qb, s), inner = qpow_toward(sa, sb, s);
+      return qpow_toward(outer, inner, 2 * s * (1 - s));
+    }
+  }
+  return a.rotation;
+}
+
+std::optional<double> AnimationTrack::evaluate_channel(AnimationChannel channel, double frame) const {
+  if (channel == AnimationChannel::Rotation) {
+    const auto q = evaluate_rotation(frame);
+    if (!q) return std::nullopt;
+    return 2 * std::atan2(q->vec().norm(), std::abs(q->w())) * 180 / std::numbers::pi;
+  }
+  if (keys.empty()) return std::nullopt;
+  return evaluate_coord(*this, static_cast<int>(channel), wrap_frame(keys, frame, extrapolation));
+}
+
+}  // namespace zoo
