@@ -39,8 +39,6 @@ void AnimationTrack::set_rotation_key(const RotationKey& key) {
   if (!std::isfinite(key.frame) || !key.rotation.coeffs().allFinite() || !(n > 1e-12))
     throw InvalidInput("animation: rotation key of " + label() + " at frame " + std::to_string(key.frame) +
                        " is not a finite non-zero quaternion");
-  if (key.interpolation == Interpolation::Bezier)
-    throw InvalidInput("animation: rotation key of " + label() + ": rotations interpolate constant, linear or smooth");
   RotationKey k = key;
   k.rotation.normalize();
   auto it = std::lower_bound(rotation_keys.begin(), rotation_keys.end(), k.frame,
@@ -117,8 +115,6 @@ std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
         return {kp + "/frame", "frame " + std::to_string(key.frame) + " is beyond ±" + std::to_string(kMaxFrameNumber)};
       if (!key.rotation.coeffs().allFinite() || std::abs(key.rotation.norm() - 1) > 1e-6)
         return {kp + "/rotation", "not a finite unit quaternion"};
-      if (key.interpolation == Interpolation::Bezier)
-        return {kp + "/interpolation", "rotations interpolate \"constant\", \"linear\" or \"smooth\""};
       if (k > 0 && !(key.frame > tr.rotation_keys[k - 1].frame))
         return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +
                                    " is not after the previous rotation key's frame " +

@@ -1,5 +1,5 @@
-// AnimationTrack's evaluation (zoo/animation_clip.h): interpolation between keys (constant, linear, smooth,
-// bezier with its handle types; slerp / squad for rotations) and extrapolation (constant, linear, cyclic).
+// AnimationTrack's evaluation (zoo/animation_clip.h): interpolation between keys (constant, linear, smooth
+// with its Bézier handle types; slerp / squad for rotations) and extrapolation (constant, linear, cyclic).
 // The one place a track's value at a frame is computed.
 #include <algorithm>
 #include <cmath>
@@ -125,8 +125,7 @@ double end_slope(const AnimationTrack& t, size_t a, size_t b, int c, bool at_sta
   switch (ka.interpolation) {
     case Interpolation::Constant: return 0.0;
     case Interpolation::Linear: return secant;
-    case Interpolation::Smooth: return auto_slope(t, at_start ? a : b, c, false);
-    case Interpolation::Bezier: {
+    case Interpolation::Smooth: {
       const BezierHandle h = t.effective_handle(at_start ? a : b, c);
       const Vec2& v = at_start ? h.right : h.left;
       return std::abs(v.x()) > 0 ? v.y() / v.x() : secant;
@@ -159,13 +158,16 @@ double evaluate_coord(const AnimationTrack& t, int c, double frame) {
     case Interpolation::Constant: return va;
     case Interpolation::Linear: return (1 - s) * va + s * vb;
     case Interpolation::Smooth: {
-      const double s2 = s * s, s3 = s2 * s;
-      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-      return h00 * va + h10 * dt * auto_slope(t, k, c, false) + h01 * vb + h11 * dt * auto_slope(t, k + 1, c, false);
-    }
-    case Interpolation::Bezier:
+      if (a.handles[static_cast<size_t>(c)].type == HandleType::Auto &&
+          b.handles[static_cast<size_t>(c)].type == HandleType::Auto) {
+        // Auto handles: the Bézier is this Hermite with Catmull-Rom tangents (its frames move linearly).
+        const double s2 = s * s, s3 = s2 * s;
+        const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+        return h00 * va + h10 * dt * auto_slope(t, k, c, false) + h01 * vb + h11 * dt * auto_slope(t, k + 1, c, false);
+      }
       return bezier_value(a.frame, va, t.effective_handle(k, c).right, b.frame, vb, t.effective_handle(k + 1, c).left,
                           frame);
+    }
   }
   return va;
 }
@@ -290,9 +292,7 @@ std::optional<Eigen::Quaterniond> AnimationTrack::evaluate_rotation(double frame
   const RotationKey& b = rk[k + 1];
   const double s = (frame - a.frame) / (b.frame - a.frame);
   switch (a.interpolation) {
-    case Interpolation::Constant:
-    case Interpolation::Bezier:  // rejected by validate(); held like constant
-      return a.rotation;
+    case Interpolation::Constant: return a.rotation;
     case Interpolation::Linear: return qpow_toward(a.rotation, b.rotation, s);
     case Interpolation::Smooth: {
       const Eigen::Quaterniond qb = near(b.rotation, a.rotation);

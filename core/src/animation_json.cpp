@@ -212,8 +212,9 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
           if (auto ji = jk.find("interpolation"); ji != jk.end()) {
             const std::optional<Interpolation> i =
                 detail::enum_value(detail::kInterpolationNames, ji->is_string() ? ji->get<std::string>() : "");
-            if (!i || *i == Interpolation::Bezier)
-              r.fail(kp + "/interpolation", "expected \"constant\", \"linear\" or \"smooth\", found " + type_of(*ji));
+            if (!i)
+              r.fail(kp + "/interpolation",
+                     "expected " + detail::enum_names(detail::kInterpolationNames) + ", found " + type_of(*ji));
             key.interpolation = *i;
           }
           tr.rotation_keys.push_back(key);

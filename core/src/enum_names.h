@@ -29,10 +29,9 @@ inline constexpr EnumName<SkinningMethod> kSkinningMethodNames[] = {{SkinningMet
                                                                     {SkinningMethod::DualQuaternion, "dqs"}};
 inline constexpr EnumName<UpAxis> kUpAxisNames[] = {{UpAxis::Y, "Y"}, {UpAxis::Z, "Z"}};
 inline constexpr EnumName<Interpolation> kInterpolationNames[] = {
-    {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Smooth, "smooth"},
-    {Interpolation::Bezier, "bezier"}};
-inline constexpr EnumName<HandleType> kHandleTypeNames[] = {{HandleType::AutoClamped, "auto-clamped"},
-                                                            {HandleType::Auto, "auto"},
+    {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Smooth, "smooth"}};
+inline constexpr EnumName<HandleType> kHandleTypeNames[] = {{HandleType::Auto, "auto"},
+                                                            {HandleType::AutoClamped, "auto-clamped"},
                                                             {HandleType::Vector, "vector"},
                                                             {HandleType::Aligned, "aligned"},
                                                             {HandleType::Free, "free"}};

@@ -7,18 +7,19 @@
 // interpolation says how the value goes from that key to the next one:
 //   constant  the key's value until the next key (a step at the next key)
 //   linear    straight line to the next key's value
-//   smooth    cubic Hermite to the next key with automatic Catmull-Rom tangents
-//             m_k = (p_{k+1} - p_{k-1}) / (t_{k+1} - t_{k-1}) (per frame), and m = 0 at the first and last key
-//             (clamped ends), so two adjacent smooth segments join C1.
-//   bezier    per coordinate (x, y, z: the graph editor's channels) a cubic Bézier in (frame, value) from the
-//             key through its right handle and the next key's left handle (BezierHandle, Blender's F-curves):
-//             auto-clamped (the default: the Catmull-Rom slope, flat at a local extremum and limited to
-//             3 × the smaller neighbouring secant, so the curve never overshoots its keys), auto (the
-//             Catmull-Rom slope: a bezier key with auto handles gives exactly the smooth curve), vector
-//             (each handle points a third of the way to the neighbouring key), aligned and free (handles as
-//             stored; aligned ones are kept collinear by AnimationTrack::set_handle). Handles reach a third of
-//             the way to the neighbouring key in frames; when a segment's two handles together reach further
-//             than the segment is long they are scaled down, so the curve is a function of the frame.
+//   smooth    per coordinate (x, y, z: the graph editor's channels) a cubic Bézier in (frame, value) from the
+//             key through its right handle and the next key's left handle (BezierHandle, Blender's F-curves).
+//             Handle types: auto (the default, and what every file without handles has): the Catmull-Rom slope
+//             m_k = (p_{k+1} - p_{k-1}) / (t_{k+1} - t_{k-1}) (per frame), m = 0 at the first and last key
+//             (clamped ends), handles a third of the way to the neighbouring keys in frames, which is exactly
+//             the cubic Hermite with Catmull-Rom tangents smooth keys always had (computed as that Hermite
+//             when both ends of a segment are auto), so adjacent smooth segments join C1; auto-clamped (what
+//             the graph editor gives new keys, Blender's default): the same, but flat at a local extremum and
+//             at most 3 × the smaller neighbouring secant, so the curve never overshoots its keys; vector (each
+//             handle points a third of the way to the neighbouring key); aligned and free (handles as stored;
+//             aligned ones are kept collinear by AnimationTrack::set_handle). When a segment's two handles
+//             together reach further in frames than the segment is long they are scaled down, so the curve
+//             stays a function of the frame.
 // Extrapolation (per track, all its channels; AnimationTrack::extrapolation):
 //   constant  before the first key the first key's value, after the last the last key's value (the default);
 //   linear    the end segment continued at its end slope (the secant for linear and smooth ends, the handle's
@@ -34,8 +35,8 @@
 // rotations (rest → posed, mesh coordinates) of the bones starting at the track's joint, about the joint (the
 // rig's rotation handle, zoo/rig.h); keys independent of the position keys' frames. constant: a step; linear:
 // slerp; smooth: squad (Shoemake) with the inner quadrangle points from the neighbouring keys (the end keys
-// are their own: no neighbour), so adjacent smooth segments have continuous angular direction; bezier is not
-// allowed for rotations. The track's extrapolation applies (linear: continues at the end segment's angular
+// are their own: no neighbour), so adjacent smooth segments have continuous angular direction (rotation keys
+// have no Bézier handles). The track's extrapolation applies (linear: continues at the end segment's angular
 // speed). A track with rotation keys and no position keys rotates its joint without pinning its position.
 //
 // The clip is a field of zoo::Project (Project::animation), read and written with the project file; its JSON
@@ -60,16 +61,16 @@
 
 namespace zoo {
 
-enum class Interpolation { Constant, Linear, Smooth, Bezier };
+enum class Interpolation { Constant, Linear, Smooth };
 /// Bézier handle types (Blender's): see the top of this file.
-enum class HandleType { AutoClamped, Auto, Vector, Aligned, Free };
+enum class HandleType { Auto, AutoClamped, Vector, Aligned, Free };
 enum class Extrapolation { Constant, Linear, Cyclic };
 /// The graph editor's channels of a track: the position's coordinates and the rotation (drawn as its angle).
 enum class AnimationChannel { X, Y, Z, Rotation };
 
-/// "constant" / "linear" / "smooth" / "bezier".
+/// "constant" / "linear" / "smooth".
 const char* interpolation_name(Interpolation i);
-/// "auto-clamped" / "auto" / "vector" / "aligned" / "free".
+/// "auto" / "auto-clamped" / "vector" / "aligned" / "free".
 const char* handle_type_name(HandleType t);
 /// "constant" / "linear" / "cyclic".
 const char* extrapolation_name(Extrapolation e);
@@ -78,7 +79,7 @@ const char* extrapolation_name(Extrapolation e);
 /// Stored offsets are what aligned and free handles use; auto-clamped, auto and vector handles are computed from
 /// the neighbouring keys when evaluated (AnimationTrack::effective_handle), whatever is stored.
 struct BezierHandle {
-  HandleType type = HandleType::AutoClamped;
+  HandleType type = HandleType::Auto;
   Eigen::Vector2d left = Eigen::Vector2d::Zero();
   Eigen::Vector2d right = Eigen::Vector2d::Zero();
   bool operator==(const BezierHandle&) const = default;
@@ -88,7 +89,7 @@ struct AnimationKey {
   double frame = 0;                                ///< finite
   Vec3 position = Vec3::Zero();                    ///< target of the handle at that frame (finite)
   Interpolation interpolation = Interpolation::Smooth;  ///< from this key to the next
-  std::array<BezierHandle, 3> handles{};           ///< x, y, z (used by bezier segments)
+  std::array<BezierHandle, 3> handles{};           ///< x, y, z (used by smooth segments)
   bool operator==(const AnimationKey&) const = default;
 };
 
@@ -110,8 +111,8 @@ struct AnimationTrack {
 
   /// Inserts a key, replacing one at the same frame; keeps the keys sorted. InvalidInput on non-finite data.
   void set_key(const AnimationKey& key);
-  /// Inserts a rotation key (normalised), replacing one at the same frame. InvalidInput on non-finite data, a
-  /// zero quaternion or bezier interpolation.
+  /// Inserts a rotation key (normalised), replacing one at the same frame. InvalidInput on non-finite data or a
+  /// zero quaternion.
   void set_rotation_key(const RotationKey& key);
   /// The track's value at a (fractional) frame, or nullopt if it has no key.
   std::optional<Vec3> evaluate(double frame) const;
@@ -119,7 +120,7 @@ struct AnimationTrack {
   std::optional<Eigen::Quaterniond> evaluate_rotation(double frame) const;
   /// One channel's value (a coordinate; the rotation's angle in degrees, 0..180), or nullopt without keys.
   std::optional<double> evaluate_channel(AnimationChannel channel, double frame) const;
-  /// The handles a bezier segment uses at key `key`, coordinate `coord` (0..2): auto and vector ones computed.
+  /// The handles a smooth segment uses at key `key`, coordinate `coord` (0..2): auto and vector ones computed.
   BezierHandle effective_handle(size_t key, int coord) const;
   /// Graph-editor edit: moves one handle of key `key`, coordinate `coord` to `offset` (frames clamped to the
   /// handle's side). An auto or auto-clamped handle becomes aligned, a vector one free (as in Blender); an

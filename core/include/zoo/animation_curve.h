@@ -27,7 +27,7 @@ struct CurveKey {
   size_t key = 0;  ///< index in AnimationTrack::keys (or rotation_keys)
   double frame = 0, value = 0;
   double left_frame = 0, left_value = 0, right_frame = 0, right_value = 0;
-  HandleType handle_type = HandleType::AutoClamped;
+  HandleType handle_type = HandleType::Auto;
   Interpolation interpolation = Interpolation::Smooth;
   bool has_handles = false;  ///< position channels
 };

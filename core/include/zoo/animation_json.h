@@ -5,11 +5,11 @@
 //     "tracks": [ { "joint": "foot.L",            "keys": [ { "frame": 0, "position": [x, y, z],
 //                                                              "interpolation": "smooth" }, ... ] },
 //                 { "pseudo_vertex": 812,        "keys": [ ... ] } ] }
-// "interpolation" is "constant" | "linear" | "smooth" | "bezier" (default "smooth"); frames are numbers
-// (fractional allowed). Optional "loop": true marks a cycle (AnimationClip::loop; absent = false).
-// Optional per key "handles": [hx, hy, hz], each {"type": "auto-clamped" | "auto" | "vector" | "aligned" | "free",
+// "interpolation" is "constant" | "linear" | "smooth" (default "smooth"); frames are numbers (fractional
+// allowed). Optional "loop": true marks a cycle (AnimationClip::loop; absent = false).
+// Optional per key "handles": [hx, hy, hz], each {"type": "auto" | "auto-clamped" | "vector" | "aligned" | "free",
 // "left": [frames, value], "right": [frames, value]} (offsets from the key; left/right written when not zero),
-// written only when some handle differs from the default (auto-clamped, zero offsets); absent = the default.
+// written only when some handle differs from the default (auto, zero offsets); absent = the default.
 // Optional per track "rotation_keys": [ { "frame": f, "rotation": [x, y, z, w] (unit quaternion, glTF order),
 // "interpolation": "constant" | "linear" | "smooth" } ] and "extrapolation": "constant" | "linear" | "cyclic"
 // (absent = constant). Files without them read exactly as before.
