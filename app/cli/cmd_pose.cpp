@@ -1,5 +1,6 @@
-// zooworld-cli pose PROJECT --target "JOINT=x,y,z" ... [--fix JOINT ...] -o OUT: poses a rigged project
-// by moving joints (ARAP on the pseudo mesh, bone fit, skinning) and writes the posed surface.
+// zooworld-cli pose PROJECT --target "JOINT=x,y,z" ... [--rotate "JOINT=ax,ay,az,deg" ...] [--fix JOINT ...]
+// -o OUT: poses a rigged project by moving and rotating joints (ARAP on the pseudo mesh, bone fit, skinning)
+// and writes the posed surface.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
 #include <string>
 
 #include "command.h"
@@ -24,8 +26,9 @@ namespace zoo::cli {
 namespace {
 
 const char* kUsage =
-    "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] [--fix JOINT ...] "
-    "[--iterations N] [--refine N] -o OUT.(obj|off|ply) [--stats]\n"
+    "zooworld-cli pose PROJECT --target \"JOINT=x,y,z\" ... [--offset \"JOINT=dx,dy,dz\" ...] "
+    "[--rotate \"JOINT=ax,ay,az,degrees\" ...] [--fix JOINT ...] [--iterations N] [--refine N] -o OUT.(obj|off|ply) "
+    "[--stats]\n"
     "       zooworld-cli pose PROJECT --frame N [--refine N] -o OUT.(obj|off|ply) [--stats]";
 
 size_t edit_distance(const std::string& a, const std::string& b) {
@@ -72,9 +75,9 @@ int find_joint(const Skeleton& sk, const std::string& name, const std::string& o
   throw InvalidInput(msg);
 }
 
-/// "JOINT=x,y,z" -> (JOINT, xyz). The name is everything before the last '='.
-std::pair<std::string, Vec3> parse_joint_vector(const std::string& spec, const std::string& option) {
-  const std::string form = option == "offset" ? "JOINT=dx,dy,dz" : "JOINT=x,y,z";
+/// "JOINT=a,b,c[,d]" -> (JOINT, `count` numbers). The name is everything before the last '='.
+std::pair<std::string, std::vector<double>> parse_joint_numbers(const std::string& spec, const std::string& option,
+                                                                size_t count, const std::string& form) {
   const auto eq = spec.rfind('=');
   if (eq == std::string::npos || eq == 0)
     throw InvalidInput("option --" + option + ": expected " + form + ", got '" + spec + "'");
@@ -86,11 +89,11 @@ std::pair<std::string, Vec3> parse_joint_vector(const std::string& spec, const s
     else
       toks.back() += c;
   }
-  if (toks.size() != 3)
-    throw InvalidInput("option --" + option + ": expected three comma-separated numbers after '" + name + "=', got '" +
-                       rest + "' (in '" + spec + "')");
-  Vec3 v;
-  for (int c = 0; c < 3; ++c) {
+  if (toks.size() != count)
+    throw InvalidInput("option --" + option + ": expected " + std::to_string(count) + " comma-separated numbers (" +
+                       form + ") after '" + name + "=', got '" + rest + "' (in '" + spec + "')");
+  std::vector<double> v(count);
+  for (size_t c = 0; c < count; ++c) {
     std::string tok = toks[c];
     tok.erase(0, tok.find_first_not_of(" \t"));
     tok.erase(tok.find_last_not_of(" \t") + 1);
@@ -105,16 +108,34 @@ std::pair<std::string, Vec3> parse_joint_vector(const std::string& spec, const s
   return {name, v};
 }
 
+/// "JOINT=x,y,z" -> (JOINT, xyz).
+std::pair<std::string, Vec3> parse_joint_vector(const std::string& spec, const std::string& option) {
+  const auto [name, v] = parse_joint_numbers(spec, option, 3, option == "offset" ? "JOINT=dx,dy,dz" : "JOINT=x,y,z");
+  return {name, Vec3(v[0], v[1], v[2])};
+}
+
+/// "JOINT=ax,ay,az,degrees" -> (JOINT, rotation by `degrees` about the axis). InvalidInput on a zero axis.
+std::pair<std::string, Eigen::Quaterniond> parse_joint_rotation(const std::string& spec) {
+  const auto [name, v] = parse_joint_numbers(spec, "rotate", 4, "JOINT=ax,ay,az,degrees");
+  const Vec3 axis(v[0], v[1], v[2]);
+  const double n = axis.norm();
+  if (!(n > 1e-12) || !std::isfinite(n))
+    throw InvalidInput("option --rotate: the axis of '" + spec + "' is zero (or not finite); give a direction");
+  const double radians = v[3] * std::numbers::pi / 180.0;
+  return {name, Eigen::Quaterniond(Eigen::AngleAxisd(radians, axis / n))};
+}
+
 int run_pose(const std::vector<std::string>& argv) {
   Args args(argv, {"stats", "progress"});
-  args.allow_only({"target", "offset", "fix", "iterations", "output", "frame", "stats", "progress", "refine"});
+  args.allow_only({"target", "offset", "rotate", "fix", "iterations", "output", "frame", "stats", "progress", "refine"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(obj|off|ply); usage: " + std::string(kUsage));
   const bool by_frame = args.has("frame");
-  if (by_frame && (args.has("target") || args.has("offset") || args.has("fix") || args.has("iterations")))
+  if (by_frame && (args.has("target") || args.has("offset") || args.has("rotate") || args.has("fix") ||
+                   args.has("iterations")))
     throw InvalidInput("option --frame: poses the project's animation; it cannot be combined with --target, "
-                       "--offset, --fix or --iterations");
+                       "--offset, --rotate, --fix or --iterations");
   const int frame = by_frame ? args.integer("frame", 0, -static_cast<int>(kMaxFrameNumber)) : 0;
   if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
@@ -165,7 +186,21 @@ int run_pose(const std::vector<std::string>& argv) {
     const int j = find_joint(sk, name, "fix", project_path);
     add(j, sk.joint(j).position, "--fix " + name);
   }
-  const bool own_handles = hs.empty();
+  // Rotations: the joints named by --rotate, each turning its subtree about itself (zoo/rig.h).
+  std::vector<int> rot_joints;
+  std::vector<Eigen::Quaterniond> rotations;
+  for (const std::string& spec : args.all("rotate")) {
+    const auto [name, q] = parse_joint_rotation(spec);
+    const int j = find_joint(sk, name, "rotate", project_path);
+    if (std::find(rot_joints.begin(), rot_joints.end(), j) != rot_joints.end())
+      throw InvalidInput("option --rotate: joint '" + sk.joint(j).name + "' is rotated twice");
+    if (sk.children(j).empty())
+      throw InvalidInput("option --rotate: joint '" + sk.joint(j).name + "' of " + project_path +
+                         " is a leaf: it has no bone to rotate (rotate its parent joint)");
+    rot_joints.push_back(j);
+    rotations.push_back(q);
+  }
+  const bool own_handles = hs.empty() && rot_joints.empty();
   if (!own_handles) project.handles.clear();  // no need to restore the saved pose
 
   ProgressCallback progress;
@@ -198,7 +233,8 @@ int run_pose(const std::vector<std::string>& argv) {
       targets.row(static_cast<Eigen::Index>(k)) = hs[k].target.transpose();
     }
     rig.set_handles(hv);
-    ps = rig.pose(targets, iterations);
+    rig.set_rotation_handles(rot_joints);
+    ps = rig.pose(targets, rotations, iterations);
   } else if (rr.pose_ms > 0) {
     ps.arap_ms = rr.pose_ms;  // the saved pose, restored by rig_from_project
     ps.iterations = iterations;
@@ -220,6 +256,7 @@ int run_pose(const std::vector<std::string>& argv) {
     j["vertices"] = rig.surface().vertex_count();
     j["bones"] = sk.bone_count();
     j["handles"] = rig.handles().size();
+    j["rotation_handles"] = rig.rotation_handles().size();
     j["weights_recomputed"] = rr.weights_recomputed;
     j["load_ms"] = load_ms;
     j["arap_ms"] = ps.arap_ms;
@@ -247,6 +284,9 @@ ZOO_COMMAND("pose", "pose a rigged .zoo project by moving joints; write the pose
                 "\noptions:\n"
                 "  --target \"JOINT=x,y,z\"     move JOINT (named as in the skeleton) to x,y,z (repeatable)\n"
                 "  --offset \"JOINT=dx,dy,dz\"  move JOINT by dx,dy,dz from its rest position (repeatable)\n"
+                "  --rotate \"JOINT=ax,ay,az,deg\"  turn JOINT's subtree by deg degrees about the axis (mesh\n"
+                "                             coordinates) through the joint (repeatable; the joint stays where\n"
+                "                             --target puts it, else at rest; not on a leaf joint)\n"
                 "  --fix JOINT                keep JOINT at its rest position (repeatable)\n"
                 "  --iterations N             ARAP iterations (default 100: converged from rest)\n"
                 "  --frame N                  pose frame N of the project's animation, baked as `export` bakes it\n"
