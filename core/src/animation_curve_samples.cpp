@@ -51,8 +51,11 @@ std::vector<CurveSample> sample_channel(const AnimationTrack& t, AnimationChanne
   for (double f : frames) {
     const double v = *t.evaluate_channel(c, f);
     if (std::binary_search(keys_in.begin(), keys_in.end(), f) && f > first) {
-      const double before = *t.evaluate_channel(c, f - 1e-9 * std::max(1.0, std::abs(f)));
-      if (std::abs(before - v) > 1e-9 * std::max(1.0, std::abs(v))) out.push_back({f, before});
+      // A jump, not a slope: the change over the last ε is far more than over the ε before it.
+      const double eps = 1e-7 * std::max(1.0, std::abs(f));
+      const double before = *t.evaluate_channel(c, f - eps), before2 = *t.evaluate_channel(c, f - 2 * eps);
+      if (std::abs(v - before) > 10 * std::abs(before - before2) + 1e-12 * std::max(1.0, std::abs(v)))
+        out.push_back({f, before});
     }
     out.push_back({f, v});
   }
