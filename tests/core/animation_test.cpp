@@ -141,7 +141,7 @@ TEST(AnimationJson, ErrorsNameTheJsonPointer) {
             "bear.zoo: /animation/tracks/1: a second track for joint 'a'");
   EXPECT_EQ(json_error(head + R"([{"keys": []}]})").rfind("bear.zoo: /animation/tracks/0: a track names no handle", 0), 0u);
   EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [], "extra": 1}]})"),
-            "bear.zoo: /animation/tracks/0/extra: unknown key (expected joint, pseudo_vertex, keys)");
+            "bear.zoo: /animation/tracks/0/extra: unknown key (expected joint, pseudo_vertex, keys, rotation_keys, extrapolation)");
   EXPECT_EQ(json_error("[1]"), "bear.zoo: /animation: expected an object, found [1]");
 }
 

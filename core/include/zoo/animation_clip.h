@@ -106,7 +106,7 @@ struct AnimationTrack {
   std::string joint;        ///< joint name (the joint's centre vertex is the handle); empty for a vertex handle
   int pseudo_vertex = -1;   ///< with an empty joint: the pseudo-mesh vertex that is the handle
   std::vector<AnimationKey> keys;  ///< strictly increasing frames
-  std::vector<RotationKey> rotation_keys;  ///< strictly increasing frames; joint tracks only
+  std::vector<RotationKey> rotation_keys{};  ///< strictly increasing frames; joint tracks only
   Extrapolation extrapolation = Extrapolation::Constant;
 
   /// Inserts a key, replacing one at the same frame; keeps the keys sorted. InvalidInput on non-finite data.
