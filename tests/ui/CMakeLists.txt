@@ -12,9 +12,6 @@ function(zoo_ui_test name offscreen)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${ZOO_UI_TEST_DEFS} ZOO_UI_TEST_OFFSCREEN=${offscreen})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
-  if(TARGET zooworld)
-    add_dependencies(${name} zooworld)
-  endif()
 endfunction()
 
 zoo_ui_test(ui_document_test 1)
@@ -40,14 +37,18 @@ gtest_discover_tests(ui_skeleton_edit_test PROPERTIES LABELS ui ENVIRONMENT QT_Q
 
 # One ctest entry for the whole binary: a single X server for all its tests.
 zoo_ui_test(ui_viewport_test 0)
+if(TARGET zooworld)
+  add_dependencies(ui_viewport_test zooworld)  # its screenshot test runs the editor
+endif()
 add_test(NAME ui_viewport_test
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_viewport_test>)
 set_tests_properties(ui_viewport_test PROPERTIES LABELS ui TIMEOUT 300)
 
-# Benchmark of the live upload's CPU part (not a test): build-*/tests/ui/zoo_ui_bench
+# Benchmarks of the editor's live paths (not tests): build-*/tests/ui/zoo_ui_bench
 if(ZOO_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(zoo_ui_bench bench_ui.cpp)
   target_link_libraries(zoo_ui_bench PRIVATE zoo::ui benchmark::benchmark)
-  target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes")
+  target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes"
+                                                  ZOO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
