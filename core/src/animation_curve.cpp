@@ -7,9 +7,13 @@
 #include <string>
 
 #include "zoo/animation_clip.h"
+#include "animation_segment.h"
 #include "zoo/error.h"
 
 namespace zoo {
+
+using detail::segment_of;
+using detail::wrap_frame;
 
 namespace {
 
@@ -32,24 +36,6 @@ std::optional<Neighbour> neighbour(const std::vector<Key>& keys, size_t k, int d
   const double period = keys.back().frame - keys.front().frame;
   if (dir < 0) return Neighbour{keys[n - 2].frame - period, n - 2};
   return Neighbour{keys[1].frame + period, 1};
-}
-
-/// The frame mapped into the keyed range by cyclic extrapolation (unchanged otherwise).
-template <class Key>
-double wrap_frame(const std::vector<Key>& keys, double frame, Extrapolation ex) {
-  if (ex != Extrapolation::Cyclic || keys.size() < 2) return frame;
-  const double t0 = keys.front().frame, period = keys.back().frame - t0;
-  if (frame >= t0 && frame <= keys.back().frame) return frame;
-  double r = std::fmod(frame - t0, period);
-  if (r < 0) r += period;
-  return t0 + r;
-}
-
-/// The segment k with keys[k].frame <= frame < keys[k + 1].frame (frame strictly inside the keyed range).
-template <class Key>
-size_t segment_of(const std::vector<Key>& keys, double frame) {
-  auto it = std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const Key& k) { return f < k.frame; });
-  return static_cast<size_t>(it - keys.begin()) - 1;
 }
 
 double coord(const AnimationKey& k, int c) { return k.position[c]; }
@@ -79,15 +65,10 @@ double auto_slope(const AnimationTrack& t, size_t k, int c, bool clamped) {
   return 0.0;
 }
 
-/// Value and frame of the 2D Bézier segment from key a (right handle ra) to key b (left handle lb) at `frame`.
-double bezier_value(double ta, double va, Vec2 ra, double tb, double vb, Vec2 lb, double frame) {
+/// Value of the 2D Bézier segment from key a (right handle ra) to key b (left handle lb) at `frame` (handles
+/// already scaled to the segment: coord_segment).
+double bezier_value(double ta, double va, const Vec2& ra, double tb, double vb, const Vec2& lb, double frame) {
   const double dt = tb - ta;
-  const double reach = ra.x() - lb.x();
-  if (reach > dt) {  // handles overlapping in time: scale both down so x(u) is monotone
-    const double f = dt / reach;
-    ra *= f;
-    lb *= f;
-  }
   const double x0 = ta, x1 = ta + ra.x(), x2 = tb + lb.x(), x3 = tb;
   const double y0 = va, y1 = va + ra.y(), y2 = vb + lb.y(), y3 = vb;
   auto bez = [](double p0, double p1, double p2, double p3, double u) {
@@ -148,28 +129,7 @@ double evaluate_coord(const AnimationTrack& t, int c, double frame) {
       return coord(keys[n - 1], c) + (frame - keys[n - 1].frame) * end_slope(t, n - 2, n - 1, c, false);
     return coord(keys.back(), c);
   }
-  const size_t k = segment_of(keys, frame);
-  const AnimationKey& a = keys[k];
-  const AnimationKey& b = keys[k + 1];
-  const double dt = b.frame - a.frame;
-  const double s = (frame - a.frame) / dt;
-  const double va = coord(a, c), vb = coord(b, c);
-  switch (a.interpolation) {
-    case Interpolation::Constant: return va;
-    case Interpolation::Linear: return (1 - s) * va + s * vb;
-    case Interpolation::Smooth: {
-      if (a.handles[static_cast<size_t>(c)].type == HandleType::Auto &&
-          b.handles[static_cast<size_t>(c)].type == HandleType::Auto) {
-        // Auto handles: the Bézier is this Hermite with Catmull-Rom tangents (its frames move linearly).
-        const double s2 = s * s, s3 = s2 * s;
-        const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-        return h00 * va + h10 * dt * auto_slope(t, k, c, false) + h01 * vb + h11 * dt * auto_slope(t, k + 1, c, false);
-      }
-      return bezier_value(a.frame, va, t.effective_handle(k, c).right, b.frame, vb, t.effective_handle(k + 1, c).left,
-                          frame);
-    }
-  }
-  return va;
+  return detail::evaluate_segment(detail::coord_segment(t, segment_of(keys, frame), c), frame);
 }
 
 // ---- rotations ----------------------------------------------------------------------------------------------
@@ -213,6 +173,85 @@ Eigen::Quaterniond squad_inner(const AnimationTrack& t, size_t k) {
 }
 
 }  // namespace
+
+namespace detail {
+
+CoordSegment coord_segment(const AnimationTrack& t, size_t k, int c) {
+  const AnimationKey& a = t.keys[k];
+  const AnimationKey& b = t.keys[k + 1];
+  CoordSegment g;
+  g.ta = a.frame, g.tb = b.frame, g.va = coord(a, c), g.vb = coord(b, c);
+  g.interpolation = a.interpolation;
+  if (a.interpolation != Interpolation::Smooth) return g;
+  if (a.handles[static_cast<size_t>(c)].type == HandleType::Auto && b.handles[static_cast<size_t>(c)].type == HandleType::Auto) {
+    // Auto handles: the Bézier is the Hermite with Catmull-Rom tangents (its frames move linearly).
+    g.hermite = true;
+    g.ma = auto_slope(t, k, c, false);
+    g.mb = auto_slope(t, k + 1, c, false);
+    return g;
+  }
+  g.ra = t.effective_handle(k, c).right;
+  g.lb = t.effective_handle(k + 1, c).left;
+  const double reach = g.ra.x() - g.lb.x(), dt = g.tb - g.ta;
+  if (reach > dt) {  // handles overlapping in time: scale both down so x(u) is monotone
+    g.ra *= dt / reach;
+    g.lb *= dt / reach;
+  }
+  return g;
+}
+
+double evaluate_segment(const CoordSegment& g, double frame) {
+  const double dt = g.tb - g.ta;
+  const double s = (frame - g.ta) / dt;
+  switch (g.interpolation) {
+    case Interpolation::Constant: return g.va;
+    case Interpolation::Linear: return (1 - s) * g.va + s * g.vb;
+    case Interpolation::Smooth: {
+      if (!g.hermite) return bezier_value(g.ta, g.va, g.ra, g.tb, g.vb, g.lb, frame);
+      const double s2 = s * s, s3 = s2 * s;
+      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+      return h00 * g.va + h10 * dt * g.ma + h01 * g.vb + h11 * dt * g.mb;
+    }
+  }
+  return g.va;
+}
+
+RotationSegment rotation_segment(const AnimationTrack& t, size_t k) {
+  const RotationKey& a = t.rotation_keys[k];
+  const RotationKey& b = t.rotation_keys[k + 1];
+  RotationSegment g;
+  g.ta = a.frame, g.tb = b.frame;
+  g.interpolation = a.interpolation;
+  g.a = a.rotation;
+  const Eigen::Quaterniond qb = near(b.rotation, a.rotation);
+  g.log_ab = qlog(a.rotation.conjugate() * qb);
+  if (a.interpolation == Interpolation::Smooth) {
+    g.sa = near(squad_inner(t, k), a.rotation);
+    const Eigen::Quaterniond sb = near(squad_inner(t, k + 1), qb);
+    g.log_s = qlog(g.sa.conjugate() * near(sb, g.sa));
+  }
+  return g;
+}
+
+Eigen::Quaterniond evaluate_segment(const RotationSegment& g, double frame) {
+  const double s = (frame - g.ta) / (g.tb - g.ta);
+  switch (g.interpolation) {
+    case Interpolation::Constant: return g.a;
+    case Interpolation::Linear: return (g.a * qexp(s * g.log_ab)).normalized();  // slerp
+    case Interpolation::Smooth: {  // squad
+      const Eigen::Quaterniond outer = (g.a * qexp(s * g.log_ab)).normalized();
+      const Eigen::Quaterniond inner = (g.sa * qexp(s * g.log_s)).normalized();
+      return qpow_toward(outer, inner, 2 * s * (1 - s));
+    }
+  }
+  return g.a;
+}
+
+double rotation_angle_degrees(const Eigen::Quaterniond& q) {
+  return 2 * std::atan2(q.vec().norm(), std::abs(q.w())) * 180 / std::numbers::pi;
+}
+
+}  // namespace detail
 
 BezierHandle AnimationTrack::effective_handle(size_t key, int c) const {
   if (key >= keys.size() || c < 0 || c > 2)
@@ -287,29 +326,14 @@ std::optional<Eigen::Quaterniond> AnimationTrack::evaluate_rotation(double frame
                          -(frame - rk[n - 1].frame) / (rk[n - 1].frame - rk[n - 2].frame));
     return rk.back().rotation;
   }
-  const size_t k = segment_of(rk, frame);
-  const RotationKey& a = rk[k];
-  const RotationKey& b = rk[k + 1];
-  const double s = (frame - a.frame) / (b.frame - a.frame);
-  switch (a.interpolation) {
-    case Interpolation::Constant: return a.rotation;
-    case Interpolation::Linear: return qpow_toward(a.rotation, b.rotation, s);
-    case Interpolation::Smooth: {
-      const Eigen::Quaterniond qb = near(b.rotation, a.rotation);
-      const Eigen::Quaterniond sa = near(squad_inner(*this, k), a.rotation);
-      const Eigen::Quaterniond sb = near(squad_inner(*this, k + 1), qb);
-      const Eigen::Quaterniond outer = qpow_toward(a.rotation, qb, s), inner = qpow_toward(sa, sb, s);
-      return qpow_toward(outer, inner, 2 * s * (1 - s));
-    }
-  }
-  return a.rotation;
+  return detail::evaluate_segment(detail::rotation_segment(*this, segment_of(rk, frame)), frame);
 }
 
 std::optional<double> AnimationTrack::evaluate_channel(AnimationChannel channel, double frame) const {
   if (channel == AnimationChannel::Rotation) {
     const auto q = evaluate_rotation(frame);
     if (!q) return std::nullopt;
-    return 2 * std::atan2(q->vec().norm(), std::abs(q->w())) * 180 / std::numbers::pi;
+    return detail::rotation_angle_degrees(*q);
   }
   if (keys.empty()) return std::nullopt;
   return evaluate_coord(*this, static_cast<int>(channel), wrap_frame(keys, frame, extrapolation));

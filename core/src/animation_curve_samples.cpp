@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "animation_segment.h"
 #include "zoo/animation_curve.h"
 #include "zoo/error.h"
 
@@ -18,6 +19,65 @@ std::vector<double> key_frames(const AnimationTrack& t, AnimationChannel c) {
     for (const AnimationKey& k : t.keys) f.push_back(k.frame);
   return f;
 }
+
+/// Evaluates one channel at increasing frames, preparing each segment once (detail::*_segment: the same values
+/// as AnimationTrack::evaluate_channel, which it falls back to outside the keyed range).
+class ChannelSampler {
+ public:
+  ChannelSampler(const AnimationTrack& t, AnimationChannel c) : t_(t), c_(c) {}
+  double operator()(double frame) {
+    const bool rot = c_ == AnimationChannel::Rotation;
+    const double first = rot ? t_.rotation_keys.front().frame : t_.keys.front().frame;
+    const double last = rot ? t_.rotation_keys.back().frame : t_.keys.back().frame;
+    const double f = rot ? detail::wrap_frame(t_.rotation_keys, frame, t_.extrapolation)
+                         : detail::wrap_frame(t_.keys, frame, t_.extrapolation);
+    if (!(f > first) || f >= last) return *t_.evaluate_channel(c_, frame);
+    const size_t n = rot ? t_.rotation_keys.size() : t_.keys.size();
+    auto key_frame = [&](size_t k) { return rot ? t_.rotation_keys[k].frame : t_.keys[k].frame; };
+    if (!(have_ && k_ + 1 < n && key_frame(k_) <= f && f < key_frame(k_ + 1))) {
+      have_ = true;
+      k_ = rot ? detail::segment_of(t_.rotation_keys, f) : detail::segment_of(t_.keys, f);
+      if (rot)
+        rs_ = detail::rotation_segment(t_, k_);
+      else
+        cs_ = detail::coord_segment(t_, k_, static_cast<int>(c_));
+    }
+    return rot ? detail::rotation_angle_degrees(detail::evaluate_segment(rs_, f)) : detail::evaluate_segment(cs_, f);
+  }
+
+  /// The value just before `frame` when `frame` is a key's frame (or a cyclic copy of one): the previous
+  /// segment's end, which differs from the key's value only after a constant segment or across a cyclic seam.
+  double left_limit(double frame, double value) const {
+    const bool rot = c_ == AnimationChannel::Rotation;
+    const size_t n = rot ? t_.rotation_keys.size() : t_.keys.size();
+    auto key_frame = [&](size_t k) { return rot ? t_.rotation_keys[k].frame : t_.keys[k].frame; };
+    auto key_value = [&](size_t k) {
+      return rot ? detail::rotation_angle_degrees(t_.rotation_keys[k].rotation)
+                 : t_.keys[k].position[static_cast<int>(c_)];
+    };
+    auto interpolation = [&](size_t k) { return rot ? t_.rotation_keys[k].interpolation : t_.keys[k].interpolation; };
+    const double f = rot ? detail::wrap_frame(t_.rotation_keys, frame, t_.extrapolation)
+                         : detail::wrap_frame(t_.keys, frame, t_.extrapolation);
+    size_t lo = 0, hi = n;  // the key at f
+    while (lo < hi) {
+      const size_t mid = (lo + hi) / 2;
+      if (key_frame(mid) < f) lo = mid + 1;
+      else hi = mid;
+    }
+    if (lo >= n || key_frame(lo) != f) return value;
+    if (lo > 0) return interpolation(lo - 1) == Interpolation::Constant ? key_value(lo - 1) : key_value(lo);
+    if (t_.extrapolation != Extrapolation::Cyclic || n < 2 || frame == key_frame(0)) return value;
+    return interpolation(n - 2) == Interpolation::Constant ? key_value(n - 2) : key_value(n - 1);  // the seam
+  }
+
+ private:
+  const AnimationTrack& t_;
+  AnimationChannel c_;
+  bool have_ = false;
+  size_t k_ = 0;
+  detail::CoordSegment cs_;
+  detail::RotationSegment rs_;
+};
 
 }  // namespace
 
@@ -48,14 +108,12 @@ std::vector<CurveSample> sample_channel(const AnimationTrack& t, AnimationChanne
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   std::sort(keys_in.begin(), keys_in.end());
   out.reserve(frames.size() + keys_in.size());
+  ChannelSampler value(t, c);
   for (double f : frames) {
-    const double v = *t.evaluate_channel(c, f);
+    const double v = value(f);
     if (std::binary_search(keys_in.begin(), keys_in.end(), f) && f > first) {
-      // A jump, not a slope: the change over the last ε is far more than over the ε before it.
-      const double eps = 1e-7 * std::max(1.0, std::abs(f));
-      const double before = *t.evaluate_channel(c, f - eps), before2 = *t.evaluate_channel(c, f - 2 * eps);
-      if (std::abs(v - before) > 10 * std::abs(before - before2) + 1e-12 * std::max(1.0, std::abs(v)))
-        out.push_back({f, before});
+      const double before = value.left_limit(f, v);
+      if (before != v) out.push_back({f, before});
     }
     out.push_back({f, v});
   }

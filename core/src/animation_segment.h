@@ -1,0 +1,58 @@
+#pragma once
+// Internal: one segment of a track's channel prepared for evaluation (AnimationTrack::evaluate's own formulas,
+// animation_curve.cpp), so that the graph editor's dense sampling (animation_curve_samples.cpp) prepares each
+// segment once instead of once per sample. The values are exactly evaluate()'s.
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "zoo/animation_clip.h"
+
+namespace zoo::detail {
+
+/// The frame mapped into the keyed range by cyclic extrapolation (unchanged otherwise).
+template <class Key>
+inline double wrap_frame(const std::vector<Key>& keys, double frame, Extrapolation ex) {
+  if (ex != Extrapolation::Cyclic || keys.size() < 2) return frame;
+  const double t0 = keys.front().frame, period = keys.back().frame - t0;
+  if (frame >= t0 && frame <= keys.back().frame) return frame;
+  double r = std::fmod(frame - t0, period);
+  if (r < 0) r += period;
+  return t0 + r;
+}
+
+/// The segment k with keys[k].frame <= frame < keys[k + 1].frame (frame strictly inside the keyed range).
+template <class Key>
+inline size_t segment_of(const std::vector<Key>& keys, double frame) {
+  auto it = std::upper_bound(keys.begin(), keys.end(), frame, [](double f, const Key& k) { return f < k.frame; });
+  return static_cast<size_t>(it - keys.begin()) - 1;
+}
+
+/// Coordinate c of position segment k -> k + 1.
+struct CoordSegment {
+  double ta = 0, tb = 0, va = 0, vb = 0;
+  Interpolation interpolation = Interpolation::Smooth;
+  bool hermite = false;  ///< both handles auto: the Catmull-Rom Hermite with slopes ma, mb
+  double ma = 0, mb = 0;
+  Eigen::Vector2d ra = Eigen::Vector2d::Zero(), lb = Eigen::Vector2d::Zero();  ///< Bézier handles, scaled to fit
+};
+CoordSegment coord_segment(const AnimationTrack& t, size_t k, int c);
+/// The segment's value at a frame in [ta, tb].
+double evaluate_segment(const CoordSegment& g, double frame);
+
+/// Rotation segment k -> k + 1: slerp log, and squad's inner points' log for smooth segments.
+struct RotationSegment {
+  double ta = 0, tb = 0;
+  Interpolation interpolation = Interpolation::Smooth;
+  Eigen::Quaterniond a = Eigen::Quaterniond::Identity(), sa = Eigen::Quaterniond::Identity();
+  Vec3 log_ab = Vec3::Zero(), log_s = Vec3::Zero();
+};
+RotationSegment rotation_segment(const AnimationTrack& t, size_t k);
+Eigen::Quaterniond evaluate_segment(const RotationSegment& g, double frame);
+
+/// The rotation channel's value: the angle in degrees (0..180).
+double rotation_angle_degrees(const Eigen::Quaterniond& q);
+
+}  // namespace zoo::detail
