@@ -53,7 +53,7 @@ TEST(CurveCli, PoseFrameIsTheCurveValue) {
   save_project(project, p);
 
   for (int frame : {7, 29}) {  // 29: past the tip's keys, cyclic (= frame 13)
-    const std::string out = dir.file("f" + std::to_string(frame) + ".off");
+    const std::string out = dir.file("f" + std::to_string(frame) + ".obj");
     const auto r = run_cli("pose " + q(project) + " --frame " + std::to_string(frame) + " -o " + q(out));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Project loaded = load_project(project);
@@ -76,6 +76,17 @@ TEST(CurveCli, PoseFrameIsTheCurveValue) {
     EXPECT_LT((cli - baked).cwiseAbs().maxCoeff(), 1e-5 * bounding_box_diagonal(baked)) << frame;
   }
   EXPECT_LT((*tip.evaluate(29) - *tip.evaluate(13)).norm(), 1e-12);
+
+  // Every exporter bakes the same frames: the OBJ sequence's frame 29 is pose --frame 29, bit for bit, and the
+  // glTF and FBX exports of the clip succeed.
+  const auto e = run_cli("export " + q(project) + " -o " + q(dir.file("seq.obj")));
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_EQ(read_mesh(dir.file("seq_0029.obj")).V, read_mesh(dir.file("f29.obj")).V);
+  EXPECT_NE(read_mesh(dir.file("seq_0029.obj")).V, read_mesh(dir.file("seq_0007.obj")).V);
+  for (const char* ext : {"glb", "fbx"}) {
+    const auto x = run_cli("export " + q(project) + " -o " + q(dir.file(std::string("clip.") + ext)));
+    EXPECT_EQ(x.exit_code, 0) << ext << ": " << x.err;
+  }
 }
 
 }  // namespace
