@@ -147,6 +147,27 @@ std::vector<CurveKey> channel_keys(const AnimationTrack& t, AnimationChannel c) 
     ck.handle_type = h.type;
     ck.interpolation = t.keys[k].interpolation;
     ck.has_handles = true;
+    // The control points evaluation uses (Hermite segments as their equivalent Bézier).
+    ck.curve_left_frame = ck.curve_right_frame = ck.frame;
+    ck.curve_left_value = ck.curve_right_value = ck.value;
+    auto controls = [](const detail::CoordSegment& g, Eigen::Vector2d& ra, Eigen::Vector2d& lb) {
+      if (!g.hermite) {
+        ra = g.ra, lb = g.lb;
+        return;
+      }
+      const double third = (g.tb - g.ta) / 3;
+      ra = Eigen::Vector2d(third, g.ma * third);
+      lb = Eigen::Vector2d(-third, -g.mb * third);
+    };
+    Eigen::Vector2d ra, lb;
+    if (k > 0 && t.keys[k - 1].interpolation == Interpolation::Smooth) {
+      controls(detail::coord_segment(t, k - 1, coord), ra, lb);
+      ck.curve_left_frame = ck.frame + lb.x(), ck.curve_left_value = ck.value + lb.y();
+    }
+    if (k + 1 < t.keys.size() && t.keys[k].interpolation == Interpolation::Smooth) {
+      controls(detail::coord_segment(t, k, coord), ra, lb);
+      ck.curve_right_frame = ck.frame + ra.x(), ck.curve_right_value = ck.value + ra.y();
+    }
     out.push_back(ck);
   }
   return out;

@@ -214,6 +214,21 @@ TEST(AnimationCurve, GraphSamplesAreTheTrackValuesWithStepsAndKeys) {
   const BezierHandle h = t.effective_handle(1, 2);
   EXPECT_EQ(keys[1].right_frame, 5 + h.right.x());
   EXPECT_EQ(keys[1].right_value, 2.0 + h.right.y());
+  // The cubic through the curve control points is the evaluated curve (auto and hand-moved handles alike).
+  t.set_handle(2, 2, true, Eigen::Vector2d(30, 4));  // reaches past the next key: scaled
+  t.keys[2].interpolation = Interpolation::Smooth;
+  const std::vector<CurveKey> ck = channel_keys(t, AnimationChannel::Z);
+  for (size_t k = 1; k + 1 < ck.size(); ++k) {
+    const double p[4][2] = {{ck[k].frame, ck[k].value}, {ck[k].curve_right_frame, ck[k].curve_right_value},
+                            {ck[k + 1].curve_left_frame, ck[k + 1].curve_left_value}, {ck[k + 1].frame, ck[k + 1].value}};
+    for (double u = 0.05; u < 1; u += 0.1) {
+      double xy[2];
+      for (int d = 0; d < 2; ++d)
+        xy[d] = (1 - u) * (1 - u) * (1 - u) * p[0][d] + 3 * (1 - u) * (1 - u) * u * p[1][d] + 3 * (1 - u) * u * u * p[2][d] +
+                u * u * u * p[3][d];
+      EXPECT_NEAR(xy[1], (*t.evaluate(xy[0])).z(), 1e-9) << k << " " << u;
+    }
+  }
   EXPECT_TRUE(sample_channel(t, AnimationChannel::Rotation, 0, 10, 10).empty());
   EXPECT_THROW(sample_channel(t, AnimationChannel::X, 5, 1, 10), InvalidInput);
   EXPECT_THROW(sample_channel(t, AnimationChannel::X, 0, 1, 0), InvalidInput);

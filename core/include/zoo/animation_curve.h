@@ -23,10 +23,16 @@ std::vector<CurveSample> sample_channel(const AnimationTrack& track, AnimationCh
 
 /// One key of a channel as drawn: its point and, for position channels, its effective handles' absolute
 /// points (frame, value); rotation keys have no handles (left = right = the key's point).
+/// The curve's control points: a smooth segment from key k to key k + 1 is exactly the cubic Bézier
+/// (frame, value) → curve_right of k → curve_left of k + 1 → (frame, value) of k + 1 (the handles as evaluation
+/// uses them: scaled down where a segment's handles overlap in time), so a graph view can draw position curves
+/// as cubics (QPainterPath::cubicTo) between the keys instead of sampling them; linear segments are lines,
+/// constant ones steps; extrapolation and rotations are drawn from sample_channel.
 struct CurveKey {
   size_t key = 0;  ///< index in AnimationTrack::keys (or rotation_keys)
   double frame = 0, value = 0;
   double left_frame = 0, left_value = 0, right_frame = 0, right_value = 0;
+  double curve_left_frame = 0, curve_left_value = 0, curve_right_frame = 0, curve_right_value = 0;
   HandleType handle_type = HandleType::Auto;
   Interpolation interpolation = Interpolation::Smooth;
   bool has_handles = false;  ///< position channels
