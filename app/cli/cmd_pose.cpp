@@ -201,7 +201,10 @@ int run_pose(const std::vector<std::string>& argv) {
     rotations.push_back(q);
   }
   const bool own_handles = hs.empty() && rot_joints.empty();
-  if (!own_handles) project.handles.clear();  // no need to restore the saved pose
+  if (!own_handles) {  // no need to restore the saved pose
+    project.handles.clear();
+    project.rotations.clear();
+  }
 
   ProgressCallback progress;
   if (args.has("progress")) progress = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };

@@ -1,6 +1,7 @@
 // Reading a project's JSON in stages, one per part of the file (docs/project_format.md): format and version,
 // mesh, up axis and unit, skeleton, pseudo mesh, weight settings, posing, handles, animation and unknown keys.
 // Every fault is a ParseError naming the file and the JSON pointer, expected vs found.
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <unordered_map>
@@ -230,13 +231,44 @@ void read_handles(const Reader& r, const json& root, int pseudo_vertices, Projec
   }
 }
 
+/// The saved pose's rotation handles: joints by name (not leaves, each once), unit quaternions [x, y, z, w].
+void read_rotations(const Reader& r, const json& root, Project& p) {
+  const json* rs = r.optional(root, "rotations");
+  if (!rs) return;
+  r.array(*rs, "/rotations");
+  std::set<std::string> seen;
+  for (size_t i = 0; i < rs->size(); ++i) {
+    const std::string ptr = "/rotations/" + std::to_string(i);
+    const json& o = r.object((*rs)[i], ptr, "a rotation {\"joint\": name, \"rotation\": [x, y, z, w]}");
+    ProjectRotation pr;
+    const json* jn = r.optional(o, "joint");
+    if (!jn) r.fail(ptr, "missing \"joint\"");
+    pr.joint = r.string(*jn, ptr + "/joint", "a joint name");
+    const int j = p.skeleton.find(pr.joint);
+    if (j < 0) r.fail(ptr + "/joint", "no joint is named \"" + pr.joint + "\"");
+    if (p.skeleton.children(j).empty()) r.fail(ptr + "/joint", "joint \"" + pr.joint + "\" is a leaf: no bone to rotate");
+    if (!seen.insert(pr.joint).second) r.fail(ptr + "/joint", "joint \"" + pr.joint + "\" is rotated twice");
+    const json* q = r.optional(o, "rotation");
+    if (!q) r.fail(ptr, "missing \"rotation\"");
+    const json& a = r.array(*q, ptr + "/rotation", "a quaternion [x, y, z, w]");
+    if (a.size() != 4) r.fail(ptr + "/rotation", "expected a quaternion [x, y, z, w], found " + found(a));
+    for (int c = 0; c < 4; ++c) pr.rotation[c] = r.number(a[static_cast<size_t>(c)], ptr + "/rotation/" + std::to_string(c));
+    const double n = pr.rotation.norm();
+    if (!std::isfinite(n) || !(n > 1e-12)) r.fail(ptr + "/rotation", "not a rotation (zero or not finite)");
+    if (std::abs(n - 1) > 1e-12) pr.rotation /= n;
+    for (auto it = o.begin(); it != o.end(); ++it)
+      if (it.key() != "joint" && it.key() != "rotation") r.fail(ptr + "/" + it.key(), "unknown key (expected joint, rotation)");
+    p.rotations.push_back(std::move(pr));
+  }
+}
+
 /// The animation clip (null: none) and the top-level keys this version does not know (kept for the next save).
 void read_animation_and_extra(const Reader& r, const json& root, Project& p) {
   if (const json* a = r.optional(root, "animation"); a && !a->is_null())
     p.animation = animation_from_json(*a, r.file(), "/animation");
   static const std::set<std::string> known = {"format", "version",  "mesh",      "up",   "metres_per_unit",
                                               "skeleton", "pseudo_mesh", "weights", "skinning", "arap",
-                                              "handles", "animation"};
+                                              "handles", "rotations", "animation"};
   for (auto it = root.begin(); it != root.end(); ++it)
     if (!known.count(it.key())) p.extra[it.key()] = it.value();
 }
@@ -256,6 +288,7 @@ ProjectJson project_from_json(const json& root, const std::string& path, const P
   read_weight_settings(r, root, out);
   read_posing_settings(r, root, p);
   read_handles(r, root, pseudo_vertices, p);
+  read_rotations(r, root, p);
   read_animation_and_extra(r, root, p);
   return out;
 }

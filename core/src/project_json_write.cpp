@@ -154,6 +154,12 @@ std::string format_project_json(const std::string& path, const Project& p, std::
     handles.push_back(std::move(o));
   }
   j["handles"] = std::move(handles);
+  if (!p.rotations.empty()) {
+    ojson rs = ojson::array();
+    for (const ProjectRotation& r : p.rotations)
+      rs.push_back(ojson{{"joint", r.joint}, {"rotation", {r.rotation.x(), r.rotation.y(), r.rotation.z(), r.rotation.w()}}});
+    j["rotations"] = std::move(rs);
+  }
   j["animation"] = p.animation ? animation_to_json(*p.animation) : ojson(nullptr);
   if (p.extra.is_object())
     for (auto it = p.extra.begin(); it != p.extra.end(); ++it)

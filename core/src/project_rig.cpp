@@ -95,13 +95,22 @@ Rig rig_from_project(const Project& p, Mesh surface, const ProgressCallback& pro
     any_target = any_target || h.target.has_value();
   }
   rig.set_handles(hv);
+  std::vector<int> rj;
+  std::vector<Eigen::Quaterniond> rq;
+  for (const ProjectRotation& r : p.rotations) {
+    const int j = p.skeleton.find(r.joint);
+    if (j < 0) throw InvalidInput("project: rotated joint '" + r.joint + "' is not in the skeleton");
+    rj.push_back(j);
+    rq.emplace_back(r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z());
+  }
+  rig.set_rotation_handles(rj);
   rep.assemble_ms = ms_since(t);
-  if (any_target) {
+  if (any_target || !rj.empty()) {
     t = std::chrono::steady_clock::now();
     Points targets = rig.handle_positions();
     for (size_t k = 0; k < p.handles.size(); ++k)
       if (p.handles[k].target) targets.row(static_cast<Eigen::Index>(k)) = p.handles[k].target->transpose();
-    rig.pose(targets, options.restore_iterations);
+    rig.pose(targets, rq, options.restore_iterations);
     rep.pose_ms = ms_since(t);
   }
   return rig;
@@ -150,6 +159,11 @@ void update_project_from_rig(Project& p, const Rig& rig) {
     const Vec3 target = targets.row(static_cast<Eigen::Index>(k)).transpose();
     if (target != pm.mesh.V.row(v).transpose()) h.target = target;
     p.handles.push_back(std::move(h));
+  }
+  p.rotations.clear();
+  for (size_t r = 0; r < rig.rotation_handles().size(); ++r) {
+    const Eigen::Quaterniond& q = rig.handle_rotations()[r];
+    p.rotations.push_back({sk.joint(rig.rotation_handles()[r]).name, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w())});
   }
 }
 

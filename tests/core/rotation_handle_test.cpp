@@ -1,6 +1,8 @@
 // Rotation handles (zoo/rig.h): rotating joint J turns J's subtree about J, the rest follows by ARAP.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -11,6 +13,7 @@
 #include "support/zoo_meshes.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
+#include "zoo/project.h"
 #include "zoo/rig.h"
 #include "zoo/skeleton_io.h"
 
@@ -148,6 +151,40 @@ TEST(RotationHandle, BadInputIsRefusedAndThePoseKept) {
   rig.pose(Points(0, 3), {Eigen::Quaterniond(2, 0, 0, 0)});
   EXPECT_TRUE(rig.posed_surface().allFinite());
   EXPECT_LT((rig.posed_surface() - rig.surface().V).cwiseAbs().maxCoeff(), 1e-6);  // identity: rest
+}
+
+TEST(RotationHandle, SavedPoseKeepsItsRotations) {
+  test::TempDir dir;
+  const std::string mesh = dir.file("tube.off"), project = dir.file("tube.zoo");
+  write_mesh(mesh, test::kinked_tube_mesh());
+  Rig rig = Rig::build(read_mesh(mesh), test::kinked_tube_skeleton());
+  const Skeleton& sk = rig.skeleton();
+  rig.set_handles({rig.pseudo_mesh().joint_vertex[0]});
+  rig.set_rotation_handles({sk.find("b"), sk.find("a")});
+  Points t(1, 3);
+  t.row(0) = sk.joint(0).position.transpose();
+  rig.pose(t, {degrees_about(30, Vec3(1, 0, 0)), degrees_about(-15, Vec3(0, 1, 0))}, 100);
+  save_project(project, project_from_rig(rig, mesh, UpAxis::Z, 1.0, WeightsSource::BoneHeat));
+  const Project p = load_project(project);
+  ASSERT_EQ(p.rotations.size(), 2u);
+  EXPECT_EQ(p.rotations[0].joint, "b");
+  EXPECT_EQ(p.rotations[1].joint, "a");
+  const Rig back = rig_from_project(p);
+  EXPECT_EQ(back.rotation_handles(), rig.rotation_handles());
+  for (size_t r = 0; r < 2; ++r) EXPECT_LT(back.handle_rotations()[r].angularDistance(rig.handle_rotations()[r]), 1e-12);
+  EXPECT_LT((back.posed_surface() - rig.posed_surface()).cwiseAbs().maxCoeff(), 1e-9);
+  // Hostile rotations are clear errors naming the JSON pointer.
+  const nlohmann::json saved = nlohmann::json::parse(test::read_file(project));
+  ASSERT_TRUE(saved.contains("rotations"));
+  auto with = [&](const std::string& rotations) {
+    nlohmann::json j = saved;
+    j["rotations"] = nlohmann::json::parse(rotations);
+    test::write_file(project, j.dump());
+    return test::message_of<ParseError>([&] { load_project(project); });
+  };
+  EXPECT_NE(with(R"([{"joint": "tip", "rotation": [0, 0, 0, 1]}])").find("/rotations/0/joint"), std::string::npos);
+  EXPECT_NE(with(R"([{"joint": "a", "rotation": [0, 0, 0, 0]}])").find("/rotations/0/rotation"), std::string::npos);
+  EXPECT_NE(with(R"([{"joint": "nobody", "rotation": [0, 0, 0, 1]}])").find("no joint is named"), std::string::npos);
 }
 
 }  // namespace

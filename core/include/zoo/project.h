@@ -79,6 +79,13 @@ struct ProjectHandle {
   bool operator==(const ProjectHandle&) const = default;
 };
 
+/// A rotation handle of the saved pose (zoo/rig.h): the joint, turning its subtree about itself.
+struct ProjectRotation {
+  std::string joint;
+  Eigen::Vector4d rotation = Eigen::Vector4d(0, 0, 0, 1);  ///< unit quaternion x, y, z, w (rest -> posed)
+  bool operator==(const ProjectRotation&) const = default;
+};
+
 /// Everything a `.zoo` project holds.
 struct Project {
   /// Surface mesh file, ABSOLUTE in memory (stored relative to the project file's folder).
@@ -104,6 +111,7 @@ struct Project {
   int iterations = 10;                                   ///< ARAP iterations per interactive pose (>= 0)
   ArapEnergy arap_energy = ArapEnergy::SpokesAndRims;
   std::vector<ProjectHandle> handles;                    ///< in the rig's handle order
+  std::vector<ProjectRotation> rotations{};              ///< the rig's rotation handles, in order ("rotations")
 
   /// The animation (zoo/animation_clip.h; "animation" in the file, zoo/animation_json.h); absent when there is
   /// none (null in the file).
