@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "auto_skeleton_graph.h"
@@ -66,30 +67,76 @@ class JointBuilder {
     add_at(name, parent, path, point_at(t_, path, s));
   }
   // Adds the joint at the end of a limb (a foot, a hand). Mean curvature flow pulls a branch's tip back from
-  // the surface by about the limb's radius, so the tip is carried on along the branch's last direction to
-  // where the ray leaves the volume, less half the local radius: the joint sits in the sole, not the ankle.
+  // the surface by about the limb's radius (more where the foot turns: a hoof, a paw lying flat), so the
+  // joint is placed from the limb's own surface instead: among the mesh vertices nearest to the distal half
+  // of the path (and within half the path's length of its tip), the one farthest along the limb's last
+  // direction (from 75% of the path to its tip), then the one farthest from the parent joint along the
+  // direction to that one, is the extremity (the sole, the toe's tip); the joint lies on the bone from the
+  // parent joint to it, half the tip's radius short of it (inside; snapped within that radius if not).
   void add_end(const std::string& name, const std::string& parent, const std::vector<int>& path) {
     PathPoint pp = point_at(t_, path, 1e300);
     const double r = t_.radius[static_cast<size_t>(path.back())];
-    if (path.size() >= 2 && pp.tangent.squaredNorm() > 0) {
-      const Vec3 dir = pp.tangent.normalized();
-      for (const RayHit& h : caster_.all_hits(pp.p, dir))
-        if (h.t > 0 && !h.entry) {
-          pp.p += std::max(0.0, h.t - 0.5 * r) * dir;
-          break;
+    const double L = t_.length(path);
+    Vec3 dir = pp.p - point_at(t_, path, 0.75 * L).p;
+    if (path.size() < 2 || !(dir.norm() > 0)) {
+      add_at(name, parent, path, pp);
+      return;
+    }
+    dir.normalize();
+    std::vector<char> distal(static_cast<size_t>(t_.node_count()), 0);
+    double arc = 0;
+    for (size_t i = 0; i < path.size(); ++i) {
+      if (i > 0) arc += (node(t_, path[i]) - node(t_, path[i - 1])).norm();
+      if (arc >= 0.5 * L) distal[static_cast<size_t>(path[i])] = 1;
+    }
+    // The limb's own surface near its end.
+    const Points& V = caster_.mesh().V;
+    std::vector<Eigen::Index> own;
+    for (Eigen::Index i = 0; i < V.rows(); ++i) {
+      const Vec3 v = V.row(i).transpose();
+      if ((v - pp.p).norm() > 0.5 * L || (v - pp.p).dot(dir) < -r) continue;
+      Eigen::Index nearest = 0;
+      (t_.nodes.rowwise() - v.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+      if (distal[static_cast<size_t>(nearest)]) own.push_back(i);
+    }
+    auto farthest = [&](const Vec3& d) {
+      Eigen::Index best = own.front();
+      for (Eigen::Index i : own)
+        if (V.row(i).dot(d) > V.row(best).dot(d)) best = i;
+      return Vec3(V.row(best).transpose());
+    };
+    if (!own.empty()) {
+      // The last bone points at the extremity: farthest along the limb's last direction, then farthest along
+      // the direction from the parent joint (the ankle, the wrist) to it.
+      const Vec3 from = joints_[static_cast<size_t>(index_.at(parent))].position;
+      Vec3 e = farthest(dir);
+      if ((e - from).norm() > 0) e = farthest((e - from).normalized());
+      const Vec3 bone = e - from;
+      if (bone.norm() > r) {
+        Vec3 q = e - 0.5 * r * bone.normalized();
+        if (!inside_volume(caster_, q)) q = snap_inside(caster_, q, bone, r);
+        if (inside_volume(caster_, q)) {
+          push(name, parent, q);
+          return;
         }
+      }
     }
     add_at(name, parent, path, pp);
   }
   void add_at(const std::string& name, const std::string& parent, const std::vector<int>& path, const PathPoint& pp) {
-    // Bounded moves: a point of a thin part (a tail) must not jump into the body beside it.
+    // Bounded moves: a point of a thin part (a tail) must not jump into the body beside it, nor a limb's
+    // joint near its root into the torso's middle (a section much wider than the limb is not the limb's).
     int nearest = path[0];
     for (int v : path)
       if ((node(t_, v) - pp.p).norm() < (node(t_, nearest) - pp.p).norm()) nearest = v;
-    const double max_move = 3.0 * t_.radius[static_cast<size_t>(nearest)];
-    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move);
+    const double r = t_.radius[static_cast<size_t>(nearest)];
+    const double max_move = 3.0 * r;
+    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move, 6.0 * r);
     if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, max_move);
     if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent);
+    push(name, parent, q);
+  }
+  void push(const std::string& name, const std::string& parent, const Vec3& q) {
     Joint j;
     j.name = name;
     j.position = q;
@@ -342,7 +389,27 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   if (res.suggested_up)
     up_note = "; the legs point down along " + axis_name(-tr.up) + ", not along " + axis_name(-given_up) +
               ": up " + axis_name(tr.up) + " used (suggested up axis: " + axis_name(tr.up) + ")";
+  // A biped stands on its hind legs: an upright plan (front limbs off the ground) whose hind girdle stands more
+  // than half the hind legs' length above their feet. A sitting animal rests on its haunches, its hind legs
+  // along the ground; it keeps its body plan.
+  bool biped = false;
+  double hind_down = 0;
   if (tr.plan) {
+    const BodyPlan& plan = *tr.plan;
+    const Eigen::VectorXd B = mesh.V * tr.up;
+    const double height = B.maxCoeff() - B.minCoeff();
+    const double hind_foot = std::min(node(tree, plan.legs[0].path.nodes.back()).dot(tr.up),
+                                      node(tree, plan.legs[1].path.nodes.back()).dot(tr.up));
+    const double front_foot = std::min(node(tree, plan.legs[2].path.nodes.back()).dot(tr.up),
+                                       node(tree, plan.legs[3].path.nodes.back()).dot(tr.up));
+    // How far the hind girdle stands above the hind feet, in hind leg lengths.
+    for (int k = 0; k < 2; ++k) {
+      const Vec3 d = node(tree, plan.legs[k].path.nodes.back()) - node(tree, plan.legs[k].path.nodes.front());
+      hind_down += -d.dot(tr.up) / std::max(plan.legs[k].path.length, 1e-12) / 2;
+    }
+    biped = front_foot - hind_foot > 0.25 * height && hind_down > 0.5;
+  }
+  if (tr.plan && !biped) {
     const BodyPlan& plan = *tr.plan;
     res.skeleton = Skeleton(joints_from_plan(tree, plan, tr.plane, caster));
     res.forward = plan.forward;
@@ -356,11 +423,13 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
     const double front_foot = std::min(node(tree, plan.legs[2].path.nodes.back()).dot(res.up),
                                        node(tree, plan.legs[3].path.nodes.back()).dot(res.up));
     res.kind = front_foot - hind_foot > 0.25 * height ? BodyPlanKind::Upright : BodyPlanKind::Quadruped;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s body plan: spine, 4 legs (alignment with down %.2f), head path with %d side "
-                  "branch(es), %s; symmetry confidence %.2f",
-                  res.kind == BodyPlanKind::Quadruped ? "quadruped" : "upright (sitting or biped: front legs are arms)",
-                  plan.score, static_cast<int>(plan.head_branches.size()),
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "%s body plan: spine, 4 legs (alignment with down %.2f; hips %.2f hind leg lengths above the "
+                  "feet), head path with %d side branch(es), %s; symmetry confidence %.2f",
+                  res.kind == BodyPlanKind::Quadruped ? "quadruped"
+                                                      : "upright (sitting: front legs off the ground, hind legs along it)",
+                  plan.score, hind_down, static_cast<int>(plan.head_branches.size()),
                   tree.length(plan.tail) > 0 ? "a tail" : "no tail", tr.plane.confidence);
     res.message = std::string(buf) + "; " + plan.note + up_note;
   } else {
@@ -384,16 +453,22 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
       if (n > 0 && low / n < all) fwd = -fwd;
     }
     const double height = h.maxCoeff() - h.minCoeff(), length = (S * fwd).maxCoeff() - (S * fwd).minCoeff();
-    const int limbs = static_cast<int>(branches.size());
+    int limbs = 0;
+    for (const Branch& b : branches) limbs += detail::limb_like(tree, b);
     if (!tmpl) {
-      if (height > length && limbs >= 2) tmpl = SkeletonTemplate::Biped;
+      if (biped || (height > length && limbs >= 2)) tmpl = SkeletonTemplate::Biped;
       else if (limbs >= 4) tmpl = SkeletonTemplate::Quadruped;
     }
-    const std::string why = "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
-                            " terminal branches on the curve skeleton)";
+    char hind[64];
+    std::snprintf(hind, sizeof hind, "%.2f", hind_down);
+    const std::string why =
+        biped ? "no quadruped body plan: it stands on its hind legs (the hips " + std::string(hind) +
+                    " hind leg lengths above the feet; the front limbs are off the ground): a biped"
+              : "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
+                    " limb-like terminal branches on the curve skeleton)";
     if (!tmpl)
       throw NoBodyPlan("automatic skeleton: no body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
-                       " terminal branches on a curve skeleton of " + std::to_string(tree.node_count()) +
+                       " limb-like terminal branches on a curve skeleton of " + std::to_string(tree.node_count()) +
                        " nodes); choose a template");
     TemplateFitOptions fo;
     fo.up = up;

@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <cstdio>
-#include <cstdlib>
 
 namespace zoo::detail {
 namespace {
@@ -167,28 +165,74 @@ std::vector<Branch> terminal_branches(const SkeletonTree& t) {
   return out;
 }
 
-std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<Branch>& branches,
+bool limb_like(const SkeletonTree& t, const Branch& b) {
+  std::vector<double> r;
+  for (size_t i = 1; i < b.nodes.size(); ++i) r.push_back(t.radius[static_cast<size_t>(b.nodes[i])]);
+  if (r.empty()) return false;
+  std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+  return b.length >= 2.0 * r[r.size() / 2];
+}
+
+std::vector<Branch> limbs_with_toes(const SkeletonTree& t, const std::vector<Branch>& branches, const Vec3& down) {
+  std::vector<Branch> out;
+  std::vector<std::vector<int>> at(static_cast<size_t>(t.node_count()));
+  for (size_t i = 0; i < branches.size(); ++i) at[static_cast<size_t>(branches[i].nodes.front())].push_back(static_cast<int>(i));
+  for (int j = 0; j < t.node_count(); ++j) {
+    const std::vector<int>& toes = at[static_cast<size_t>(j)];
+    const int degree = static_cast<int>(t.adj[static_cast<size_t>(j)].size());
+    if (toes.empty() || degree - static_cast<int>(toes.size()) != 1) continue;  // one way back to the body only
+    int lowest = -1;
+    bool all_toes = true;
+    for (int b : toes) {
+      const Branch& toe = branches[static_cast<size_t>(b)];
+      const Vec3 d = node(t, toe.nodes.back()) - node(t, j);
+      all_toes = all_toes && !limb_like(t, toe) && d.dot(down) > 0;
+      if (lowest < 0 || node(t, toe.nodes.back()).dot(down) > node(t, branches[static_cast<size_t>(lowest)].nodes.back()).dot(down))
+        lowest = b;
+    }
+    if (!all_toes) continue;
+    // Walk back from the foot junction to the body (the first node of degree >= 3).
+    std::vector<int> leg{j};
+    int prev = -1, cur = j;
+    for (int w : t.adj[static_cast<size_t>(j)])
+      if (std::none_of(toes.begin(), toes.end(), [&](int b) { return branches[static_cast<size_t>(b)].nodes[1] == w; }))
+        prev = j, cur = w;
+    if (cur == j) continue;
+    leg.push_back(cur);
+    while (t.adj[static_cast<size_t>(cur)].size() == 2) {
+      const int next = t.adj[static_cast<size_t>(cur)][0] == prev ? t.adj[static_cast<size_t>(cur)][1] : t.adj[static_cast<size_t>(cur)][0];
+      prev = cur, cur = next;
+      leg.push_back(cur);
+    }
+    if (t.adj[static_cast<size_t>(cur)].size() < 3) continue;
+    std::reverse(leg.begin(), leg.end());
+    const std::vector<int>& toe = branches[static_cast<size_t>(lowest)].nodes;
+    leg.insert(leg.end(), toe.begin() + 1, toe.end());
+    Branch b;
+    b.nodes = std::move(leg);
+    b.length = t.length(b.nodes);
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<Branch>& terminal,
                                        const SymmetryPlane& plane, const Vec3& down_in, const Vec3& forward_hint,
                                        std::string* why) {
   const Vec3 down = down_in.normalized();
   const Vec3 lo = t.nodes.colwise().minCoeff().transpose(), hi = t.nodes.colwise().maxCoeff().transpose();
   const double D = std::max((hi - lo).norm(), 1e-12);
   const Vec3 centre = 0.5 * (lo + hi);
+  // The terminal branches, and each limb that ends in toes as one branch to its lowest toe's tip.
+  std::vector<Branch> branches = terminal;
+  for (Branch& b : limbs_with_toes(t, terminal, down)) branches.push_back(std::move(b));
   const int nb = static_cast<int>(branches.size());
   if (nb < 4) {
-    if (why) *why = "the curve skeleton has " + std::to_string(nb) + " limb-like branches, a quadruped needs 4";
+    if (why) *why = "the curve skeleton has " + std::to_string(nb) + " terminal branches, a quadruped needs 4 limbs";
     return std::nullopt;
   }
-  if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
-    std::fprintf(stderr, "down (%.2f %.2f %.2f) plane n (%.3f %.3f %.3f) conf %.2f\n", down.x(), down.y(), down.z(),
-                 plane.normal.x(), plane.normal.y(), plane.normal.z(), plane.confidence);
-    for (int i = 0; i < nb; ++i) {
-      const Branch& b = branches[static_cast<size_t>(i)];
-      const Vec3 a = node(t, b.nodes.front()), l = node(t, b.nodes.back());
-      std::fprintf(stderr, "  branch %d: attach (%.3f %.3f %.3f) r %.3f leaf (%.3f %.3f %.3f) length %.3f\n", i, a.x(), a.y(),
-                   a.z(), t.radius[static_cast<size_t>(b.nodes.front())], l.x(), l.y(), l.z(), b.length);
-    }
-  }
+  std::vector<char> limb(static_cast<size_t>(nb));
+  for (int i = 0; i < nb; ++i) limb[static_cast<size_t>(i)] = limb_like(t, branches[static_cast<size_t>(i)]);
   auto mid = [&](const Branch& b) {
     Vec3 m = Vec3::Zero();
     for (int v : b.nodes) m += node(t, v);
@@ -202,9 +246,14 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
   std::vector<Pair> pairs;
   for (int i = 0; i < nb; ++i)
     for (int j = i + 1; j < nb; ++j) {
+      if (!limb[static_cast<size_t>(i)] || !limb[static_cast<size_t>(j)]) continue;
       const Branch &A = branches[static_cast<size_t>(i)], &B = branches[static_cast<size_t>(j)];
       const Vec3 ma = mid(A), mb = mid(B);
-      if (plane.signed_distance(ma) * plane.signed_distance(mb) >= 0) continue;
+      const double sa = plane.signed_distance(ma), sb = plane.signed_distance(mb);
+      if (sa * sb >= 0) continue;
+      // Mirror images lie about as far from the plane on either side: a branch along the midline (a tail
+      // reaching the ground, a trunk) is no leg's twin.
+      if (std::min(std::abs(sa), std::abs(sb)) < 0.33 * std::max(std::abs(sa), std::abs(sb))) continue;
       const double ratio = A.length / std::max(B.length, 1e-12);
       if (ratio < 0.4 || ratio > 2.5) continue;
       const double err = (plane.reflect(ma) - mb).norm() / D;
@@ -228,7 +277,7 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
     for (const Branch& b : branches) longest = std::max(longest, b.length);
     std::vector<int> cand;
     for (int i = 0; i < nb; ++i)
-      if (branches[static_cast<size_t>(i)].length >= 0.3 * longest) cand.push_back(i);
+      if (limb[static_cast<size_t>(i)] && branches[static_cast<size_t>(i)].length >= 0.3 * longest) cand.push_back(i);
     auto depth = [&](int i) { return (node(t, branches[static_cast<size_t>(i)].nodes.back()) - centre).dot(down); };
     std::sort(cand.begin(), cand.end(), [&](int a, int b) { return depth(a) > depth(b); });
     if (cand.size() >= 4) {
@@ -256,9 +305,6 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
   if (pairs.size() < 2) {
     if (why) *why = "fewer than two left/right pairs of limbs in the curve skeleton (" + std::to_string(pairs.size()) + " found)";
     return std::nullopt;
-  }
-  if (std::getenv("ZOO_AUTO_SKELETON_DEBUG")) {
-    for (const Pair& p : pairs) std::fprintf(stderr, "  pair %d %d girdle %d score %.3f\n", p.a, p.b, p.girdle, p.score);
   }
   std::optional<BodyPlan> best;
   for (size_t p = 0; p < pairs.size() && !best; ++p)
@@ -311,26 +357,51 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       // Head end: the forward hint, else the thicker distal part and more side branches.
       auto head_score = [&](const std::vector<int>& ext, int& side_branches) {
         const int base = ext.front();
-        // The thickest node of the distal half (a head ends a neck in a blob; a tail tapers).
+        // The median radius of the distal half (a head ends a neck in a blob; a tail tapers). The median, not
+        // the maximum: the radius of single nodes is noisy, most of all at a branch's tip, where few surface
+        // vertices collapse onto each node.
         const double half = 0.5 * t.length(ext);
-        double r = 0, arc_v = 0;
+        std::vector<double> distal;
+        double arc_v = 0;
         for (size_t i = 0; i < ext.size(); ++i) {
           if (i > 0) arc_v += (node(t, ext[i]) - node(t, ext[i - 1])).norm();
-          if (arc_v >= half) r = std::max(r, t.radius[static_cast<size_t>(ext[i])]);
+          if (arc_v >= half) distal.push_back(t.radius[static_cast<size_t>(ext[i])]);
         }
+        double r = 0;  // no excursion at all (just the girdle): no head there
+        if (ext.size() >= 2 && !distal.empty()) {
+          std::nth_element(distal.begin(), distal.begin() + static_cast<long>(distal.size() / 2), distal.end());
+          r = distal[distal.size() / 2];
+        }
+        // Side branches (ears, horns): terminal branches leaving the end's path, not the four legs (a hind leg
+        // may leave the tail's path just behind the girdle).
         side_branches = 0;
-        for (const Branch& b : branches)
+        for (int i = 0; i < nb; ++i) {
+          if (i == P.a || i == P.b || i == Q.a || i == Q.b) continue;
+          const Branch& b = branches[static_cast<size_t>(i)];
           if (b.nodes.front() != base && std::find(ext.begin(), ext.end(), b.nodes.front()) != ext.end() &&
               b.nodes.back() != ext.back())
             ++side_branches;
+        }
         return r * (1.0 + 0.5 * side_branches) + 1e-3 * t.length(ext);
       };
+      // Feet heights (along up) of a pair, and the tree's height.
+      auto lowest_foot = [&](const Pair& X) {
+        return std::min(-node(t, branches[static_cast<size_t>(X.a)].nodes.back()).dot(down),
+                        -node(t, branches[static_cast<size_t>(X.b)].nodes.back()).dot(down));
+      };
+      const Eigen::VectorXd heights = t.nodes * (-down);
+      const double height = heights.maxCoeff() - heights.minCoeff();
       int sideP = 0, sideQ = 0;
       const double hP = head_score(exP.path, sideP), hQ = head_score(exQ.path, sideQ);
       bool p_front;
       if (forward_hint.norm() > 0) {
         p_front = (node(t, P.girdle) - node(t, Q.girdle)).dot(forward_hint) > 0;
         plan.note = "head end from the given forward direction";
+      } else if (const double raised = lowest_foot(P) - lowest_foot(Q); std::abs(raised) > 0.25 * height) {
+        // An upright body (a biped, a sitting animal): the limbs whose feet are well off the ground are the
+        // front ones (arms), and the head is above them.
+        p_front = raised > 0;
+        plan.note = "head end: beyond the raised front limbs (an upright body)";
       } else {
         p_front = hP > hQ;
         plan.note = "head end: the thicker end with more side branches (" + std::to_string(p_front ? sideP : sideQ) +
@@ -346,9 +417,6 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       plan.front_girdle = sub.back();
       plan.head = p_front ? exP.path : exQ.path;
       plan.tail = p_front ? exQ.path : exP.path;
-      if (std::getenv("ZOO_AUTO_SKELETON_DEBUG"))
-        std::fprintf(stderr, "  hubs %d %d spine %zu nodes, head %zu nodes %.3f, tail %zu nodes %.3f\n", P.girdle, Q.girdle,
-                     sub.size(), plan.head.size(), t.length(plan.head), plan.tail.size(), t.length(plan.tail));
       // Forward: along the spine where it is horizontal, else where the limbs reach (an upright body).
       const Vec3 up = -down;
       Vec3 axis = plane.normal.cross(up);

@@ -29,21 +29,22 @@ struct Animal {
 
 const Animal kQuadrupeds[] = {
     {"cow", Vec3::UnitY(), Vec3::UnitX(), true},
-};
-// Where the method does not yet meet every check (see docs/auto_skeleton.md). Camel, diplodocus, elk,
-// triceratops and the sitting bear: the body plan is found, but the foot joints stay 5–8% of the leg's diagonal
-// from the leg's extremity (the target is 5%); the bull (a turning pose the pairing misses: it falls back to
-// the quadruped template), the elephant (genus 3: the cut cycles leave a tree whose legs are wrong) and the
-// pig (468 vertices; the flow's curve keeps no limbs). The same checks, disabled so that they show in every
-// run as disabled rather than pass.
-const Animal kQuadrupedsNotYet[] = {
     {"camel", Vec3::UnitY(), Vec3::UnitZ(), true},
-    {"diplodocus", Vec3::UnitY(), -Vec3::UnitX(), false},
-    {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"triceratops", Vec3::UnitY(), Vec3::UnitX(), false},
     {"bear", Vec3::UnitY(), Vec3::UnitZ(), true},
-    {"bull", Vec3::UnitY(), Vec3::UnitX(), false},
     {"elephant", Vec3::UnitY(), Vec3::UnitX(), true},
+    {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},  // the raised head (its highest vertex) is at +x
+    // Galloping, head and front legs towards -x, the tail raised at +x (its highest vertex is the tail's).
+    {"bull", Vec3::UnitY(), -Vec3::UnitX(), false},
+};
+// Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
+// run as disabled rather than pass:
+// - elk (1645 vertices, lying with its legs folded): the hind feet 10% of the diagonal from their extremity, the
+//   leg alignment with down only 0.31 (the folded legs' curves run along the body);
+// - pig (468 vertices, lying with its legs along +y): its legs are stubs about as long as they are thick; the
+//   flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no body plan found".
+const Animal kQuadrupedsNotYet[] = {
+    {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
 };
 
@@ -52,16 +53,23 @@ const char* kKnees[4] = {"shin.L", "shin.R", "forearm.L", "forearm.R"};
 
 double diagonal(const Mesh& m) { return zoo::bounding_box_diagonal(m.V); }
 
-// The leg's lowest extremity: among the mesh vertices within 15% of the diagonal of the foot joint, the one
-// farthest along the leg's last bone (ankle → foot): the hoof's sole, the paw's tip.
-Vec3 leg_extremity(const Mesh& m, const Vec3& ankle, const Vec3& foot) {
-  const Vec3 d = (foot - ankle).normalized();
+// The leg's lowest extremity: among the mesh vertices within 15% of the diagonal of the foot joint that belong to
+// the leg's lower part (their nearest joint is the foot or its ankle: not another foot close by, not a tail
+// lying on the ground beside it, as the diplodocus'), the one farthest along the leg's last bone (ankle → foot):
+// the hoof's sole, the paw's tip.
+Vec3 leg_extremity(const Mesh& m, const zoo::Skeleton& s, int ankle, int foot_joint) {
+  const Vec3 foot = s.joint(foot_joint).position;
+  const Vec3 d = (foot - s.joint(ankle).position).normalized();
   const double r = 0.15 * diagonal(m);
   Vec3 best = foot;
   double best_t = -1e300;
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
     const Vec3 p = m.V.row(i).transpose();
     if ((p - foot).norm() > r) continue;
+    int nearest = 0;
+    for (int j = 1; j < s.joint_count(); ++j)
+      if ((s.joint(j).position - p).norm() < (s.joint(nearest).position - p).norm()) nearest = j;
+    if (nearest != foot_joint && nearest != ankle) continue;
     const double t = (p - foot).dot(d);
     if (t > best_t) best_t = t, best = p;
   }
@@ -92,7 +100,7 @@ void check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoS
     ASSERT_GE(f, 0) << kFeet[k];
     ASSERT_GE(a, 0) << kKnees[k];
     const Vec3 foot = s.joint(f).position;
-    const Vec3 tip = leg_extremity(mesh, s.joint(a).position, foot);
+    const Vec3 tip = leg_extremity(mesh, s, a, f);
     EXPECT_LT((foot - tip).norm(), 0.05 * diag) << kFeet[k] << " is " << (foot - tip).norm() / diag
                                                 << " of the diagonal from its leg's extremity";
     const int twin = s.find(zoo::mirror_name(kFeet[k]));
@@ -160,21 +168,19 @@ INSTANTIATE_TEST_SUITE_P(Zoo, ZooQuadruped, ::testing::ValuesIn(kQuadrupeds),
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, ZooQuadruped, ::testing::ValuesIn(kQuadrupedsNotYet),
                          [](const auto& tp) { return std::string(tp.param.name); });
 
-// Not yet met: the camel turned to Z-up misses the foot-distance check as it does Y-up (see kQuadrupedsNotYet).
-TEST(AutoSkeleton, DISABLED_TheOtherUpAxisConvention) {
-  // The cow and the camel turned to Z-up (x, y, z) → (x, −z, y): the same animals with --up z.
-  for (const char* name : {"cow", "camel"}) {
-    ZOO_REQUIRE_ZOO_MESH(name);
-    Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(name));
-    Eigen::Matrix3d R;
-    R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+TEST(AutoSkeleton, TheOtherUpAxisConvention) {
+  // Every quadruped that passes Y-up, turned to Z-up (x, y, z) → (x, −z, y): the same animals with --up z.
+  Eigen::Matrix3d R;
+  R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  for (const Animal& a : kQuadrupeds) {
+    ZOO_REQUIRE_ZOO_MESH(a.name);
+    Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(a.name));
     mesh.V = (mesh.V * R.transpose()).eval();
     zoo::AutoSkeletonOptions o;
     o.up = Vec3::UnitZ();
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, o);
-    EXPECT_FALSE(res.suggested_up) << res.message;
-    const Vec3 forward = std::string(name) == "cow" ? Vec3::UnitX() : Vec3(R * Vec3::UnitZ());
-    check_quadruped(std::string(name) + " z-up", mesh, res, Vec3::UnitZ(), forward, nullptr);
+    EXPECT_FALSE(res.suggested_up) << a.name << ": " << res.message;
+    check_quadruped(std::string(a.name) + " z-up", mesh, res, R * a.up, R * a.forward, nullptr);
   }
 }
 
@@ -193,9 +199,7 @@ TEST(AutoSkeleton, WrongUpIsSuggestedAndTrustUpKeepsIt) {
   EXPECT_GT(kept.up.dot(Vec3::UnitZ()), 0.99);
 }
 
-// Not yet met: the dino is taken for a quadruped in some runs (its front limbs are long enough to pass the
-// leg test; which plan wins depends on the sampled symmetry plane).
-TEST(AutoSkeleton, DISABLED_OthersSayWhatTheyAre) {
+TEST(AutoSkeleton, OthersSayWhatTheyAre) {
   // The dino and the armadillo stand on two legs; the lion is a face mask with no limbs.
   for (const char* name : {"dino", "armadillo"}) {
     ZOO_REQUIRE_ZOO_MESH(name);
@@ -203,6 +207,9 @@ TEST(AutoSkeleton, DISABLED_OthersSayWhatTheyAre) {
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, {});
     std::printf("[ auto     ] %-12s %s: %s\n", name, zoo::body_plan_name(res.kind), res.message.c_str());
     EXPECT_NE(res.kind, zoo::BodyPlanKind::Quadruped) << res.message;
+    // Both stand on their hind legs: the biped template.
+    EXPECT_EQ(res.kind, zoo::BodyPlanKind::Template) << res.message;
+    EXPECT_NE(res.message.find("biped template"), std::string::npos) << res.message;
     const zoo::MeshRayCaster caster(mesh);
     for (const zoo::Joint& j : res.skeleton.joints()) EXPECT_TRUE(zoo::inside_volume(caster, j.position)) << name << " " << j.name;
   }
