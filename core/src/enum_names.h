@@ -31,6 +31,13 @@ inline constexpr EnumName<UpAxis> kUpAxisNames[] = {{UpAxis::Y, "Y"},     {UpAxi
                                                      {UpAxis::NegZ, "-Z"}, {UpAxis::X, "X"}, {UpAxis::NegX, "-X"}};
 inline constexpr EnumName<Interpolation> kInterpolationNames[] = {
     {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Smooth, "smooth"}};
+inline constexpr EnumName<HandleType> kHandleTypeNames[] = {{HandleType::Auto, "auto"},
+                                                            {HandleType::AutoClamped, "auto-clamped"},
+                                                            {HandleType::Vector, "vector"},
+                                                            {HandleType::Aligned, "aligned"},
+                                                            {HandleType::Free, "free"}};
+inline constexpr EnumName<Extrapolation> kExtrapolationNames[] = {
+    {Extrapolation::Constant, "constant"}, {Extrapolation::Linear, "linear"}, {Extrapolation::Cyclic, "cyclic"}};
 
 /// The name of `value` in `table` (the first entry's name if it is missing: tables list every value).
 template <class E, std::size_t N>
