@@ -32,9 +32,13 @@ int run_gait(const std::vector<std::string>& argv) {
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.zoo; usage: " + std::string(kUsage));
   const std::string in = args.positional()[0];
-  for (const std::string& written : {*out, weights_sidecar_path(*out)})
-    for (const std::string& input : {in, weights_sidecar_path(in)})
-      if (same_file(input, written))
+  // The save replaces OUT and removes OUT's other sidecars: none of them may be the input or one of its sidecars.
+  std::vector<std::string> written = weights_sidecar_files(*out), inputs = weights_sidecar_files(in);
+  written.push_back(*out);
+  inputs.push_back(in);
+  for (const std::string& w : written)
+    for (const std::string& input : inputs)
+      if (same_file(input, w))
         throw InvalidInput("-o " + *out + " would overwrite the input " + input + " (write the gait to a copy)");
 
   GaitOptions o;

@@ -38,11 +38,14 @@ int run_rig(const std::vector<std::string>& argv) {
   if (!out) throw InvalidInput("missing -o PROJECT.zoo; usage: " + std::string(kUsage));
   const std::string mesh_path = args.positional()[0];
   const bool automatic = *skeleton_path == "auto";
+  // The save writes OUT and OUT.CHECKSUM.weights and removes OUT's other sidecars (weights_sidecar_files).
+  std::vector<std::string> written = weights_sidecar_files(*out);
+  written.push_back(*out);
   for (const std::string& input : {mesh_path, automatic ? mesh_path : *skeleton_path})
-    for (const std::string& written : {*out, weights_sidecar_path(*out)})
-      if (same_file(input, written))
+    for (const std::string& w : written)
+      if (same_file(input, w))
         throw InvalidInput("-o " + *out + " would overwrite the input " + input + " (a project is written as " + *out +
-                           " and " + weights_sidecar_path(*out) + ")");
+                           " and " + *out + ".CHECKSUM.weights, replacing " + w + ")");
 
   RigOptions opt;
   opt.pseudo.delta = args.number("delta", 0.0);
@@ -134,7 +137,7 @@ int run_rig(const std::vector<std::string>& argv) {
   const double assemble_ms = ms_since(t);
 
   t = std::chrono::steady_clock::now();
-  save_project(*out, project);
+  const std::string sidecar = save_project(*out, project);
   const double save_ms = ms_since(t);
   const double total_ms = ms_since(t0);
 
@@ -170,7 +173,7 @@ int run_rig(const std::vector<std::string>& argv) {
     std::printf("skeleton  %s: %d joints, %d bones (pseudo mesh: %d vertices, delta %.6g)\n", skeleton_path->c_str(),
                 sk.joint_count(), sk.bone_count(), pseudo_vertices, delta);
     std::printf("weights   bone heat, %d influences per vertex, %.0f ms\n", opt.weights.influences, weights_ms);
-    std::printf("wrote     %s and %s\n", out->c_str(), weights_sidecar_path(*out).c_str());
+    std::printf("wrote     %s and %s\n", out->c_str(), sidecar.c_str());
   }
   return 0;
 }
@@ -181,8 +184,8 @@ ZOO_COMMAND("rig", "rig a mesh with a skeleton (pseudo mesh + bone-heat weights)
                 "Reads MESH (.off .obj .ply .stl or anything Assimp reads) and SKELETON (the original's text\n"
                 "format `index name x y z parentName`, or Pinocchio's skeleton.out; joints in mesh coordinates),\n"
                 "builds the pseudo mesh and the bone-heat skin weights and writes the project PROJECT.zoo (JSON,\n"
-                "mesh path relative to the project's folder) with its weights cache PROJECT.zoo.weights beside it\n"
-                "(docs/project_format.md). Pose it with `zooworld-cli pose`.\n"
+                "mesh path relative to the project's folder) with its weights cache beside it\n"
+                "(PROJECT.zoo.CHECKSUM.weights, docs/project_format.md). Pose it with `zooworld-cli pose`.\n"
                 "\noptions:\n"
                 "  --skeleton FILE|auto   the skeleton (required); `auto`: the automatic skeleton of MESH\n"
                 "                         (as `zooworld-cli skeleton` makes it, with --up)\n"

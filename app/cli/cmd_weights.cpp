@@ -37,7 +37,10 @@ int run_weights(const std::vector<std::string>& argv) {
 
   if (exp) {
     std::error_code ec;
-    for (const std::string& own : {project_path, weights_sidecar_path(project_path), project.mesh_path})
+    std::vector<std::string> own_files = weights_sidecar_files(project_path);
+    own_files.push_back(project_path);
+    own_files.push_back(project.mesh_path);
+    for (const std::string& own : own_files)
       if (std::filesystem::exists(*exp, ec) && std::filesystem::equivalent(*exp, own, ec))
         throw InvalidInput("--export " + *exp + " would overwrite " + own);
     // The weights a rig of this project uses: the cached ones, or recomputed if they are stale.

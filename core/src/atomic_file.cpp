@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -99,6 +100,13 @@ Temporary write_temporary(const std::string& path, std::string_view bytes) {
     remove_quietly(tmp);
     throw IoError(path + ": " + what + ": " + std::strerror(err));
   };
+  try {
+    step(FileStep::Write, path);
+  } catch (...) {
+    ::close(fd);
+    remove_quietly(tmp);
+    throw;
+  }
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -185,14 +193,63 @@ std::string content_name(const std::string& prefix, std::string_view bytes, cons
   return name + suffix;
 }
 
+namespace {
+
+bool is_content_name(const std::string& f, const std::string& prefix, const std::string& suffix) {
+  if (f.size() != prefix.size() + 16 + suffix.size() || f.rfind(prefix, 0) != 0 ||
+      f.compare(f.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  return f.substr(prefix.size(), 16).find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+/// True if `path` is a regular file holding exactly `bytes` (read in chunks: a large sidecar is not copied).
+bool holds_bytes(const std::string& path, std::string_view bytes) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) != bytes.size() || ec) return false;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  char buf[65536];
+  std::size_t at = 0;
+  bool same = true;
+  while (same) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    const auto k = static_cast<std::size_t>(n);
+    same = at + k <= bytes.size() && std::memcmp(buf, bytes.data() + at, k) == 0;
+    at += k;
+  }
+  ::close(fd);
+  return same && at == bytes.size();
+}
+
+}  // namespace
+
+std::vector<std::string> content_named_files(const std::string& dir, const std::string& prefix,
+                                             const std::string& suffix) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir.empty() ? fs::path(".") : fs::path(dir), ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (is_content_name(f, prefix, suffix)) out.push_back(dir.empty() ? f : (fs::path(dir) / f).string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 void write_file_with_sidecar(const std::string& main_path, std::string_view main_bytes,
                              const std::string& sidecar_path, std::string_view sidecar_bytes,
-                             const std::string& stale_prefix, const std::string& stale_suffix) {
-  const fs::path side(sidecar_path);
+                             const std::string& stale_prefix, const std::string& stale_suffix,
+                             const std::vector<std::string>& also_stale) {
+  const fs::path side(sidecar_path.empty() ? main_path : sidecar_path);
   std::error_code ec;
-  const bool sidecar_existed = fs::exists(side, ec);
-  // 1. The sidecar under its content name: identical content may already be there (then it is left alone).
-  write_file_durably(sidecar_path, sidecar_bytes);
+  bool sidecar_existed = true;
+  if (!sidecar_path.empty()) {
+    // 1. The sidecar under its content name: the same bytes may already be there (then they are left alone).
+    sidecar_existed = fs::exists(side, ec);
+    if (!holds_bytes(sidecar_path, sidecar_bytes)) write_file_durably(sidecar_path, sidecar_bytes);
+  }
   // 2. The main file, which refers to it.
   try {
     write_file_durably(main_path, main_bytes);
@@ -206,12 +263,10 @@ void write_file_with_sidecar(const std::string& main_path, std::string_view main
   // 3. The main file's older sidecars: no current main file refers to them any more.
   fs::path dir = side.parent_path();
   if (dir.empty()) dir = ".";
-  const std::string keep = side.filename().string();
+  const std::string keep = sidecar_path.empty() ? std::string() : side.filename().string();
   auto is_sidecar = [&](const std::string& f) {
-    if (f.size() != stale_prefix.size() + 16 + stale_suffix.size() || f.rfind(stale_prefix, 0) != 0 ||
-        f.compare(f.size() - stale_suffix.size(), stale_suffix.size(), stale_suffix) != 0)
-      return false;
-    return f.substr(stale_prefix.size(), 16).find_first_not_of("0123456789abcdef") == std::string::npos;
+    return is_content_name(f, stale_prefix, stale_suffix) ||
+           std::find(also_stale.begin(), also_stale.end(), f) != also_stale.end();
   };
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string f = it->path().filename().string();

@@ -1,5 +1,5 @@
-// load_project and save_project: the project file and its weights sidecar on disk (atomic saves, the sidecar
-// matched to its project by checksum). The JSON itself is project_json_read.cpp / project_json_write.cpp.
+// load_project and save_project: the project file and its weights sidecar on disk (saves that land together:
+// the sidecar under its content name, which the JSON names, with its checksum). The JSON itself is project_json_read.cpp / project_json_write.cpp.
 #include <filesystem>
 
 #include "fnv_hash.h"
@@ -8,6 +8,7 @@
 #include "project_json.h"
 #include "text_file_util.h"
 #include "weights_sidecar.h"
+#include "zoo/atomic_file.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
 #include "zoo/util.h"
@@ -75,7 +76,7 @@ Project load_project(const std::string& path, const ProjectLoadOptions& options,
   return std::move(pj.project);
 }
 
-void save_project(const std::string& path, const Project& p) {
+std::string save_project(const std::string& path, const Project& p) {
   // Everything that can fail on the data is done before any file is touched.
   std::string sidecar;
   std::uint64_t checksum = 0;
@@ -96,24 +97,12 @@ void save_project(const std::string& path, const Project& p) {
     if (fs::is_directory(path, ec)) throw IoError(path + ": cannot save the project: it is a folder");
     if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot save the project: folder '" + dir.string() + "' does not exist");
   }
-  if (p.weights) {
-    const std::string sp = weights_sidecar_path(path);
-    // Unchanged weights are not rewritten (most saves: pose, animation, settings).
-    bool same = false;
-    std::error_code ec;
-    if (fs::is_regular_file(sp, ec) && fs::file_size(sp, ec) == sidecar.size()) {
-      try {
-        same = read_file_bytes(sp, "weights cache") == sidecar;
-      } catch (const Error&) {
-        same = false;
-      }
-    }
-    if (!same) {
-      detail::write_with_save_hook(sp, sidecar, "weights");
-      detail::call_project_save_hook("weights renamed");
-    }
-  }
-  detail::write_with_save_hook(path, text, "project");
+  // The sidecar under its content name (the JSON refers to it), then the JSON, then the project's other
+  // sidecars (content-named ones of earlier saves, the older fixed name) go: zoo/atomic_file.h.
+  const std::string sp = p.weights ? weights_sidecar_path(path, checksum) : std::string();
+  const std::string name = fs::path(path).filename().string();
+  write_file_with_sidecar(path, text, sp, sidecar, name + ".", ".weights", {name + ".weights"});
+  return sp;
 }
 
 }  // namespace zoo

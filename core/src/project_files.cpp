@@ -1,27 +1,10 @@
 #include "project_files.h"
 
-#include "zoo/atomic_file.h"
-#include "zoo/error.h"
-#include "zoo/project.h"
-
 namespace zoo {
 
 namespace fs = std::filesystem;
 
 namespace detail {
-
-std::function<void(std::string_view)>& project_save_hook() {
-  static std::function<void(std::string_view)> hook;
-  return hook;
-}
-
-void call_project_save_hook(std::string_view step) {
-  if (project_save_hook()) project_save_hook()(step);
-}
-
-void write_with_save_hook(const std::string& path, std::string_view data, std::string_view step) {
-  write_file_durably(path, data, [step] { call_project_save_hook(step); });
-}
 
 std::string relative_to(const fs::path& file, const fs::path& dir) {
   const fs::path f = fs::absolute(file).lexically_normal();
@@ -35,9 +18,5 @@ fs::path project_dir(const std::string& project_path) {
 }
 
 }  // namespace detail
-
-void set_project_save_hook_for_testing(std::function<void(std::string_view step)> hook) {
-  detail::project_save_hook() = std::move(hook);
-}
 
 }  // namespace zoo

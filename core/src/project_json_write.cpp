@@ -135,7 +135,7 @@ std::string format_project_json(const std::string& path, const Project& p, std::
   w["heat_constant"] = p.bone_heat.heat_constant;
   w["visibility"] = p.bone_heat.visibility;
   if (p.weights) {
-    w["cache"] = fs::path(weights_sidecar_path(path)).filename().string();
+    w["cache"] = fs::path(weights_sidecar_path(path, sidecar_checksum)).filename().string();
     w["cache_checksum"] = hex64(sidecar_checksum);
   } else {
     w["cache"] = nullptr;

@@ -1,12 +1,14 @@
-// The weights sidecar (PROJECT.zoo.weights): a binary cache of the skin weights with the fingerprint of what
+// The weights sidecar (PROJECT.zoo.CHECKSUM.weights): a binary cache of the skin weights with the fingerprint of what
 // they were computed for and a checksum; see docs/project_format.md.
+#include <algorithm>
 #include <bit>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "fnv_hash.h"
-#include "project_files.h"
 #include "weights_sidecar.h"
+#include "zoo/atomic_file.h"
 #include "zoo/error.h"
 #include "zoo/project.h"
 #include "zoo/util.h"
@@ -114,7 +116,21 @@ CachedWeights parse_sidecar(const std::string& path, const std::string& s, std::
 
 }  // namespace
 
+std::string weights_sidecar_path(const std::string& project_path, std::uint64_t checksum) {
+  return project_path + "." + hex64(checksum) + ".weights";
+}
+
 std::string weights_sidecar_path(const std::string& project_path) { return project_path + ".weights"; }
+
+std::vector<std::string> weights_sidecar_files(const std::string& project_path) {
+  const std::filesystem::path p(project_path);
+  const std::string name = p.filename().string();
+  std::vector<std::string> out = content_named_files(p.parent_path().string(), name + ".", ".weights");
+  std::error_code ec;
+  if (std::filesystem::exists(weights_sidecar_path(project_path), ec)) out.push_back(weights_sidecar_path(project_path));
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 namespace detail {
 
@@ -126,7 +142,7 @@ std::uint64_t weights_sidecar_checksum(const std::string& bytes) { return get_u6
 
 std::uint64_t write_weights_sidecar(const std::string& path, const CachedWeights& weights) {
   const std::string bytes = sidecar_bytes(weights);
-  detail::write_with_save_hook(path, bytes, "weights");
+  write_file_durably(path, bytes);
   return get_u64(bytes, bytes.size() - 8);
 }
 

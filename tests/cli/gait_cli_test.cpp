@@ -36,7 +36,7 @@ TEST(GaitCli, WritesALoopingClipOfKeysIntoACopy) {
   EXPECT_NE(r.out.find("LH      pelvis.L ... toe.L"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("walk, 2 cycle(s)"), std::string::npos) << r.out;
   EXPECT_EQ(test::read_file(c.project), before) << "the input project must not change";
-  ASSERT_TRUE(std::filesystem::exists(weights_sidecar_path(out)));
+  ASSERT_EQ(weights_sidecar_files(out).size(), 1u);
 
   ProjectLoadReport rep;
   const Project p = load_project(out, {}, &rep);

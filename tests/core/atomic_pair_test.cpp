@@ -2,18 +2,15 @@
 // leaves the old pair or the new pair, never a mix, and the next save removes what the killed one left. The
 // kill is simulated deterministically: a forked child runs the save with atomic_file's step hook, which exits
 // the process (no cleanup, no destructors: like kill -9) just before its n-th file-system step; n runs over
-// every step until the save completes.
+// every step until the save completes (tests/support/kill_at_step.h).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "support/export_test_scenes.h"
+#include "support/kill_at_step.h"
 #include "support/test_support.h"
 #include "zoo/atomic_file.h"
 #include "zoo/error.h"
@@ -23,38 +20,11 @@
 namespace {
 
 namespace fs = std::filesystem;
+using zoo::test::names_in;
 using zoo::test::read_file;
+using zoo::test::run_killed_at;
 using zoo::test::TempDir;
 using zoo::test::TubeSceneOptions;
-
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
-  return out;
-}
-
-/// Runs `save` in a child process that dies just before its file-system step number `kill_at` (0-based).
-/// Returns true if the child died there, false if it completed the save first.
-bool run_killed_at(int kill_at, const std::function<void()>& save) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    int steps = 0;
-    zoo::set_file_step_hook([&](zoo::FileStep, const std::string&) {
-      if (steps++ == kill_at) _exit(42);
-    });
-    try {
-      save();
-    } catch (...) {
-      _exit(1);
-    }
-    _exit(0);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  EXPECT_TRUE(WIFEXITED(status));
-  EXPECT_NE(WEXITSTATUS(status), 1) << "the save threw";
-  return WEXITSTATUS(status) == 42;
-}
 
 struct GltfState {
   std::string json, bin;
@@ -104,8 +74,8 @@ TEST(AtomicPair, GltfAndBinLandTogetherWhereverTheWriterIsKilled) {
     EXPECT_EQ(read_pair(dir.path(), "walk.gltf").json, old_pair.json);
     EXPECT_EQ(names_in(dir.path()).size(), 2u) << "left over after a kill before step " << n;
   }
-  // Temporary + rename of the .bin, temporary + rename of the .gltf, removal of the old .bin.
-  EXPECT_GE(killed, 5);
+  // Temporary, write and rename of the .bin, the same for the .gltf, removal of the old .bin.
+  EXPECT_GE(killed, 7);
 }
 
 TEST(AtomicPair, FailedMainFileRemovesTheNewSidecarAndChangesNothing) {
@@ -132,7 +102,7 @@ TEST(AtomicFile, TemporariesOfKilledSavesAreRemovedByTheNextSave) {
   TempDir dir;
   const std::string f = dir.file("a.txt");
   // Killed once the temporary is complete, before its rename.
-  int kill_at = 1;  // step 0: create the temporary, step 1: rename it
+  int kill_at = 2;  // step 0: create the temporary, step 1: write it, step 2: rename it
   ASSERT_TRUE(run_killed_at(kill_at, [&] { zoo::write_file_atomically(f, "new"); }));
   EXPECT_EQ(names_in(dir.path()).size(), 1u) << "the killed save left its temporary";
   EXPECT_FALSE(fs::exists(f));

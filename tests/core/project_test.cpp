@@ -1,5 +1,6 @@
-// The .zoo project file and its weights sidecar: round trips of every field, relative mesh paths, atomic
-// saves under simulated crashes, clear errors for damaged files, stale weights, and the Rig bridge.
+// The .zoo project file and its weights sidecar: round trips of every field, relative mesh paths, saves refused
+// before writing, clear errors for damaged files, stale weights, and the Rig bridge (atomic saves under
+// injected faults: project_save_test.cpp).
 #include "zoo/project.h"
 
 #include <gtest/gtest.h>
@@ -141,7 +142,7 @@ TEST(Project, RoundTripKeepsEveryField) {
   Fixture f;
   const Project p = full_project(f);
   save_project(f.project_path, p);
-  EXPECT_TRUE(fs::exists(weights_sidecar_path(f.project_path)));
+  ASSERT_EQ(weights_sidecar_files(f.project_path).size(), 1u);
   ProjectLoadReport rep;
   const Project q = load_project(f.project_path, {}, &rep);
   EXPECT_TRUE(rep.warnings.empty()) << rep.warnings.front();
@@ -170,7 +171,7 @@ TEST(Project, FileIsVersionedReadableJson) {
   EXPECT_EQ(j["skeleton"]["joints"][1]["parent"], "starting point");
   EXPECT_TRUE(j["skeleton"]["joints"][0]["parent"].is_null());
   EXPECT_EQ(j["pseudo_mesh"]["bone_delta"]["side"], 0.03);
-  EXPECT_EQ(j["weights"]["cache"], "tube.zoo.weights");
+  EXPECT_EQ(j["weights"]["cache"], "tube.zoo." + j["weights"]["cache_checksum"].get<std::string>() + ".weights");
   EXPECT_EQ(j["handles"][2]["pseudo_vertex"], 9);
   EXPECT_EQ(j["editor"]["selected"], "side");  // unknown keys kept
   EXPECT_EQ(j["animation"]["fps"], 30);         // the clip in its JSON form (zoo/animation_json.h)
@@ -269,103 +270,9 @@ TEST(Project, HandEditsMovePseudoVertices) {
       << load_error(f.project_path);
 }
 
-// ------------------------------------------------------------------------------------------ atomic save
+// ------------------------------------------------------------------------------------- refused saves
 
-std::map<std::string, std::string> folder_files(const fs::path& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file()) m[e.path().filename().string()] = read_file(e.path().string());
-  return m;
-}
-
-// A second project differing in skeleton (so in weights) from the first.
-Project second_project(const Fixture& f) {
-  Points P = f.rig.skeleton().positions();
-  P(4, 0) = 0.15;  // the side joint moved
-  Rig r = Rig::build(read_mesh(f.mesh_path), f.rig.skeleton().with_positions(P));
-  Project p = project_from_rig(r, f.mesh_path);
-  p.animation = AnimationClip{};
-  return p;
-}
-
-TEST(ProjectAtomicSave, CrashBeforeAnyRenameChangesNothing) {
-  Fixture f;
-  const Project a = full_project(f);
-  save_project(f.project_path, a);
-  const auto before = folder_files(fs::path(f.project_path).parent_path());
-  for (const char* step : {"weights", "project"}) {
-    set_project_save_hook_for_testing([&](std::string_view s) {
-      if (s == step) throw IoError("simulated crash at " + std::string(s));
-    });
-    if (std::string(step) == "weights") {
-      EXPECT_THROW(save_project(f.project_path, second_project(f)), IoError);
-    } else {
-      // Same weights as on disk: the sidecar is not rewritten, the JSON rename "crashes".
-      Project a2 = a;
-      a2.animation->fps = 25;
-      EXPECT_THROW(save_project(f.project_path, a2), IoError);
-    }
-    set_project_save_hook_for_testing({});
-    EXPECT_EQ(folder_files(fs::path(f.project_path).parent_path()), before) << "step " << step;  // no temp files left
-    ProjectLoadReport rep;
-    expect_same_project(a, load_project(f.project_path, {}, &rep));
-    EXPECT_TRUE(rep.warnings.empty());
-  }
-}
-
-TEST(ProjectAtomicSave, CrashBetweenTheTwoRenamesIsDetected) {
-  Fixture f;
-  const Project a = full_project(f);
-  save_project(f.project_path, a);
-  const std::string json_before = read_file(f.project_path);
-  set_project_save_hook_for_testing([](std::string_view s) {
-    if (s == "weights renamed") throw IoError("simulated crash after the sidecar's rename");
-  });
-  EXPECT_THROW(save_project(f.project_path, second_project(f)), IoError);
-  set_project_save_hook_for_testing({});
-  // The previous JSON is intact; the new sidecar is recognised as not its own and ignored.
-  EXPECT_EQ(read_file(f.project_path), json_before);
-  ProjectLoadReport rep;
-  const Project q = load_project(f.project_path, {}, &rep);
-  EXPECT_FALSE(q.weights.has_value());
-  ASSERT_EQ(rep.warnings.size(), 1u);
-  EXPECT_NE(rep.warnings[0].find("belongs to another save"), std::string::npos) << rep.warnings[0];
-  Project without = a;
-  without.weights.reset();
-  expect_same_project(without, q);
-  // The rig is still made, with recomputed weights equal to the original ones.
-  RigFromProjectReport rr;
-  const Rig r = rig_from_project(q, {}, {}, &rr);
-  EXPECT_TRUE(rr.weights_recomputed);
-  EXPECT_EQ(r.weights().bone, a.weights->weights.bone);
-  EXPECT_LT((r.weights().weight - a.weights->weights.weight).cwiseAbs().maxCoeff(), 1e-12);
-}
-
-TEST(ProjectAtomicSave, UnwritableSidecarLeavesThePreviousProject) {
-  Fixture f;
-  Project a = full_project(f);
-  a.weights.reset();  // a project without cached weights: no sidecar
-  save_project(f.project_path, a);
-  const std::string before = read_file(f.project_path);
-  fs::create_directory(weights_sidecar_path(f.project_path));  // the sidecar cannot be written
-  try {
-    save_project(f.project_path, full_project(f));
-    ADD_FAILURE() << "no error";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("tube.zoo.weights"), std::string::npos) << e.what();
-  }
-  EXPECT_EQ(read_file(f.project_path), before);
-  expect_same_project(a, load_project(f.project_path));
-  // An invalid project is refused before anything is written.
-  fs::remove(weights_sidecar_path(f.project_path));
-  Project bad = full_project(f);
-  bad.handles.push_back({"no such joint", -1, std::nullopt});
-  EXPECT_THROW(save_project(f.project_path, bad), InvalidInput);
-  EXPECT_EQ(read_file(f.project_path), before);
-  EXPECT_FALSE(fs::exists(weights_sidecar_path(f.project_path)));
-  // A missing folder is an IoError naming the file.
-  EXPECT_THROW(save_project((f.dir.path() / "nope" / "x.zoo").string(), full_project(f)), IoError);
-}
+// (Fault injection at every step of a save: project_save_test.cpp.)
 
 TEST(ProjectAtomicSave, InvalidClipIsRefusedBeforeWriting) {
   Fixture f;
@@ -378,7 +285,7 @@ TEST(ProjectAtomicSave, InvalidClipIsRefusedBeforeWriting) {
     EXPECT_NE(std::string(e.what()).find("/tracks/0/keys/1/frame"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(f.project_path));
-  EXPECT_FALSE(fs::exists(weights_sidecar_path(f.project_path)));
+  EXPECT_TRUE(weights_sidecar_files(f.project_path).empty());
 }
 
 TEST(ProjectAtomicSave, NonUtf8NameIsRefusedBeforeWriting) {
@@ -519,7 +426,7 @@ TEST_F(BadFiles, MissingMeshFileNamesTheResolvedPath) {
 // ---------------------------------------------------------------------------------------------- sidecar
 
 TEST_F(BadFiles, DamagedSidecarIsAnErrorNamingIt) {
-  const std::string sp = weights_sidecar_path(path);
+  const std::string sp = weights_sidecar_files(path).at(0);
   const std::string good = read_file(sp);
   auto error_with = [&](const std::string& bytes) {
     write_file(sp, bytes);
@@ -555,7 +462,7 @@ TEST_F(BadFiles, DamagedSidecarIsAnErrorNamingIt) {
 }
 
 TEST_F(BadFiles, MissingSidecarMeansRecompute) {
-  fs::remove(weights_sidecar_path(path));
+  fs::remove(weights_sidecar_files(path).at(0));
   ProjectLoadReport rep;
   const Project q = load_project(path, {}, &rep);
   EXPECT_FALSE(q.weights.has_value());

@@ -7,14 +7,17 @@
 //                      metres per unit, skeleton (joints by name with parent names), pseudo-mesh parameters
 //                      (δ, per-bone δ by bone name) and hand edits (per pseudo-vertex offsets), how the weights
 //                      were made, skinning method, ARAP settings, handles, the animation clip.
-//   bear.zoo.weights   binary cache of the skin weights: magic, version, #V, #bones, K, a fingerprint of what
+//   bear.zoo.f7073699d1e8076d.weights
+//                      binary cache of the skin weights: magic, version, #V, #bones, K, a fingerprint of what
 //                      they were computed for (hash of the surface's positions and triangles, hash of the
-//                      skeleton, hash of the weight settings), then bone indices and weights, then a checksum.
+//                      skeleton, hash of the weight settings), then bone indices and weights, then a checksum,
+//                      which is also in its name (older saves wrote "bear.zoo.weights"; still read).
 //
-// Saves are atomic: each file goes to a temporary file beside it, is fsync'ed and renamed over the old one
-// (and the folder fsync'ed), the sidecar first, then the JSON. The JSON records the sidecar's checksum, so
-// after a crash between the two renames the previous JSON sees that the sidecar belongs to another save and
-// ignores it (the weights are then recomputed) — the previous project is never corrupted or silently mixed.
+// Saves are atomic and land together (zoo/atomic_file.h, write_file_with_sidecar): the sidecar is written
+// under its content name (temporary, fsync, rename), which never replaces the sidecar the previous JSON uses;
+// then the JSON is replaced in one rename; only then are the project's older sidecars removed. Killed at any
+// point, a reader finds the previous pair or the new one, never the new weights with the old JSON or the old
+// weights with the new JSON; a failed save changes nothing.
 //
 // Loading validates everything and names the fault with the JSON pointer, expected vs found, e.g.
 //   project.zoo: /skeleton/joints/3/position: expected an array of 3 numbers, found "abc"
@@ -140,20 +143,30 @@ struct ProjectLoadReport {
 /// not errors: the weights are dropped (or kept and flagged stale), with a warning in the report.
 Project load_project(const std::string& path, const ProjectLoadOptions& options = {}, ProjectLoadReport* report = nullptr);
 
-/// Writes the project atomically: the sidecar (if the project has weights and the file on disk differs),
-/// then the JSON; each via temporary file + fsync + rename.
-/// @param[in] path     the .zoo file to write; the sidecar goes beside it (weights_sidecar_path)
+/// Writes the project so that the JSON and its sidecar land together (see the top of this header): the sidecar
+/// (if the project has weights, under weights_sidecar_path(path, checksum); not rewritten if the same bytes are
+/// there), then the JSON; each via temporary file + fsync + rename; then the project's other sidecars
+/// (weights_sidecar_files) and the temporaries of killed saves of them are removed.
+/// @param[in] path     the .zoo file to write; the sidecar goes beside it
 /// @param[in] project  validated first (InvalidInput naming the fault; nothing is written then)
+/// @return the sidecar written (or kept), "" when the project has no weights
 /// @throws InvalidInput, IoError (names the file; the previous files stay intact)
-void save_project(const std::string& path, const Project& project);
+std::string save_project(const std::string& path, const Project& project);
 
 /// The project as the JSON text save_project writes (without touching any file). `sidecar_checksum` is the
 /// checksum recorded for the weights cache (0 when the project has no weights).
 /// @throws InvalidInput (invalid project, e.g. a string that is not UTF-8)
 std::string format_project_json(const std::string& path, const Project& project, std::uint64_t sidecar_checksum);
 
-/// The sidecar file of a project file: PATH + ".weights" ("bear.zoo" -> "bear.zoo.weights").
+/// The sidecar of a project file for weights with this checksum: PATH + "." + 16 hex digits + ".weights"
+/// ("bear.zoo" -> "bear.zoo.f7073699d1e8076d.weights"), the name save_project writes.
+std::string weights_sidecar_path(const std::string& project_path, std::uint64_t checksum);
+/// The name older saves gave the sidecar, PATH + ".weights" ("bear.zoo" -> "bear.zoo.weights"): still read
+/// when a project names it, removed by the project's next save.
 std::string weights_sidecar_path(const std::string& project_path);
+/// Every sidecar of the project file that exists beside it: weights_sidecar_path(path, any checksum) and the
+/// older name, sorted (what save_project may replace or remove; what to copy or delete with the project).
+std::vector<std::string> weights_sidecar_files(const std::string& project_path);
 
 /// Writes a weights sidecar atomically (temporary file + fsync + rename). Returns the file's checksum.
 /// @throws InvalidInput (weights invalid for the fingerprint's #V / #bones), IoError
@@ -231,11 +244,6 @@ Project project_from_rig(const Rig& rig, const std::string& mesh_path, UpAxis up
 /// index; targets where the current pose moved them). mesh_path, up, units, animation and extra are kept.
 /// @throws InvalidInput if the rig's pseudo mesh is not build_pseudo_mesh's (other vertex/triangle layout)
 void update_project_from_rig(Project& project, const Rig& rig);
-
-/// Test hook: called at each step of save_project ("weights" and "project" once the temporary file is
-/// complete, before its rename; "weights renamed" after the sidecar's rename). A hook that throws simulates a
-/// crash at that point (temporary files are removed). Pass {} to remove it. Not thread-safe; for tests only.
-void set_project_save_hook_for_testing(std::function<void(std::string_view step)> hook);
 
 /// "lbs" / "dqs" -> method; InvalidInput naming the value otherwise.
 SkinningMethod parse_skinning_method(std::string_view name);
