@@ -13,6 +13,7 @@
 #include "support/test_support.h"
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"
+#include "zoo/project.h"
 #include "zoo/skeleton_io.h"
 
 namespace zoo {
@@ -83,7 +84,7 @@ TEST(RigCli, EveryExampleRigsAndPoses) {
     EXPECT_EQ(st["vertices"], rest.vertex_count());
     EXPECT_EQ(st["bones"], sk.bone_count());
     for (const char* k : {"read_ms", "pseudo_ms", "weights_ms", "save_ms", "total_ms"}) EXPECT_GE(st[k].get<double>(), 0) << k;
-    EXPECT_TRUE(fs::exists(project + ".weights"));
+    EXPECT_EQ(weights_sidecar_files(project).size(), 1u);
 
     // Lift the lowest leaf joint (a foot) by a tenth of the skeleton's size; every other leaf stays.
     std::vector<int> leaves;
@@ -390,7 +391,9 @@ TEST_F(RigCliTube, WeightsExportImportRoundTrip) {
   EXPECT_GT((rigid.V - before.V).cwiseAbs().maxCoeff(), 0.01);
 
   // A malformed file is refused and the project stays as it was.
-  const std::string saved = read_file(project), saved_w = read_file(project + ".weights");
+  const std::vector<std::string> sidecars = weights_sidecar_files(project);
+  ASSERT_EQ(sidecars.size(), 1u);
+  const std::string saved = read_file(project), saved_w = read_file(sidecars[0]);
   write_file(dir.file("short.out"), "1 0 0\n0 1 0\n");
   r = run_cli("weights " + q(project) + " --import " + q(dir.file("short.out")));
   EXPECT_EQ(r.exit_code, 1);
@@ -400,7 +403,8 @@ TEST_F(RigCliTube, WeightsExportImportRoundTrip) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cols.out:1:"), std::string::npos) << r.err;
   EXPECT_EQ(read_file(project), saved);
-  EXPECT_EQ(read_file(project + ".weights"), saved_w);
+  EXPECT_EQ(weights_sidecar_files(project), sidecars);
+  EXPECT_EQ(read_file(sidecars[0]), saved_w);
   // Option misuse.
   EXPECT_EQ(run_cli("weights " + q(project)).exit_code, 1);
   EXPECT_EQ(run_cli("weights " + q(project) + " --export a --import b").exit_code, 1);
