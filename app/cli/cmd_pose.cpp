@@ -180,12 +180,13 @@ int run_pose(const std::vector<std::string>& argv) {
   const double load_ms = ms_since(t0) - rr.pose_ms;
 
   PoseStats ps;
+  long long solves = 0;  // --frame: frames posed by an ARAP solve to reach it (held poses are not solved)
   if (by_frame) {  // the frame exactly as every export bakes it (zoo/animation.h)
     const std::optional<AnimationClip>& clip = project.animation;
     if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
     const auto tb = std::chrono::steady_clock::now();
     try {
-      bake(rig, *clip, frame, frame);
+      solves = bake(rig, *clip, frame, frame).solves;
     } catch (const InvalidInput& e) {  // a track of an unknown joint, a frame beyond the bounds: name the project
       throw InvalidInput(project_path + ": " + e.what());
     }
@@ -230,6 +231,7 @@ int run_pose(const std::vector<std::string>& argv) {
     j["write_ms"] = write_ms;
     j["iterations"] = ps.iterations;
     j["energy"] = ps.energy;
+    if (by_frame) j["frame_solves"] = solves;
     std::cout << j.dump() << "\n";
   }
   return 0;
@@ -255,7 +257,8 @@ ZOO_COMMAND("pose", "pose a rigged .zoo project by moving joints; write the pose
                 "  -o OUT                     posed surface (.obj, .off or .ply)\n"
                 "  --progress                 progress bar on stderr if the weights must be recomputed\n"
                 "  --stats                    print one JSON line: load_ms, arap_ms, fit_ms, skin_ms, write_ms,\n"
-                "                             iterations, energy, ...\n"
+                "                             iterations, energy, ... (with --frame: frame_solves, the frames\n"
+                "                             solved to reach it; held poses are not solved again)\n"
                 "\nExample: zooworld-cli pose bear.zoo --offset \"foot.L=0,0.1,0\" --fix foot.R --fix hand.L \\\n"
                 "           --fix hand.R -o bear_posed.obj\n"
                 "\nExit status: 0 on success, 1 on bad input (unknown joint: the closest names are listed).\n",

@@ -1,12 +1,57 @@
 #include "zoo/animation_bake.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
+#include <utility>
 
 #include "zoo/error.h"
 #include "zoo/frame_limits.h"
 
 namespace zoo {
+
+namespace {
+
+bool same_bits(const Points& a, const Points& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+
+/// The states of the frames of one run of identical targets, to find the first one that repeats an earlier
+/// one bit for bit (a cycle of at most kWindow frames; 1 for a fixed point).
+class RepeatedPoses {
+ public:
+  static constexpr int kWindow = 64;
+  void clear() {
+    states_.clear();
+    first_ = 0;
+    period_ = 0;
+  }
+  /// Adds the state after the run's next frame; the cycle's period if it repeats a kept state, else 0.
+  int add(Rig::PoseState s) {
+    const std::uint64_t h = s.hash();
+    for (size_t k = states_.size(); k-- > 0;)
+      if (states_[k].second == h && states_[k].first.same_bits(s)) {
+        period_ = static_cast<int>(states_.size() - k);
+        first_ = k;
+        return period_;
+      }
+    if (states_.size() == kWindow) states_.erase(states_.begin());
+    states_.emplace_back(std::move(s), h);
+    return 0;
+  }
+  /// Once add() found the cycle: the state j >= 1 frames after the frame that closed it.
+  const Rig::PoseState& state_at(int j) const {
+    return states_[first_ + static_cast<size_t>(j % period_)].first;
+  }
+
+ private:
+  std::vector<std::pair<Rig::PoseState, std::uint64_t>> states_;
+  size_t first_ = 0;
+  int period_ = 0;
+};
+
+}  // namespace
 
 std::vector<int> track_handle_vertices(const Rig& rig, const AnimationClip& clip) {
   std::vector<int> out;
@@ -105,6 +150,7 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       for (int f = clip.first_frame; f <= clip.last_frame; ++f) {
         set_targets(f);
         rig.pose_bones(targets, pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
+        ++out.solves;
       }
       const Points& P = rig.posed_pseudo();
       if (!P.allFinite()) throw InvalidInput("bake: the looping clip's pose is not finite (the pose did not converge)");
@@ -114,28 +160,58 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
     settled = true;
     rig.translate_pose(-shift);  // frame first_frame continues from last_frame as frame last_frame + 1 would
   }
+  auto keep_frame = [&](int f) {
+    // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this
+    // is the check the surface test was, without skinning.
+    const std::vector<Eigen::Isometry3d>& T = rig.bone_transforms();
+    for (size_t b = 0; b < T.size(); ++b)
+      if (!T[b].matrix().allFinite())
+        throw InvalidInput("bake: frame " + std::to_string(f) + ": the transform of bone " + std::to_string(b) +
+                           " is not finite (the pose did not converge)");
+    out.frames.push_back(T);
+    if (options.keep_surfaces) {
+      const Points& P = rig.posed_surface();
+      if (!P.allFinite()) throw InvalidInput("bake: frame " + std::to_string(f) + ": the posed surface is not finite");
+      out.surfaces.push_back(P);
+    }
+  };
+  // A run of frames with the same targets (a held pose: before the first key, after the last, a constant key)
+  // poses the same deterministic solve again and again from the previous frame's state; once a state repeats
+  // bit for bit (the solve has converged to a fixed point, or a short cycle of rounding), every later frame of
+  // the run is known without solving it. The frames are exactly those of posing every one.
+  RepeatedPoses run;
+  Points previous_targets;
   for (int f = start; f <= last; ++f) {
     report_progress(progress, (f - start) / total, "posing frame " + std::to_string(f));
     set_targets(f);
+    if (!options.skip_repeated_poses || f == start || !same_bits(targets, previous_targets)) run.clear();
+    previous_targets = targets;
     // Bones only: the ARAP solve on the pseudo mesh and the per-bone Kabsch fit give the bone transforms,
     // which is all an exporter needs. The surface is skinned only when it is kept (or when somebody asks the
     // rig for it afterwards: Rig skins lazily). Skinning a 50k surface used to be most of a frame's time.
     rig.pose_bones(targets, f == start && !settled ? options.first_iterations : options.iterations);
-    if (f >= first) {
-      // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this
-      // is the check the surface test was, without skinning.
-      const std::vector<Eigen::Isometry3d>& T = rig.bone_transforms();
-      for (size_t b = 0; b < T.size(); ++b)
-        if (!T[b].matrix().allFinite())
-          throw InvalidInput("bake: frame " + std::to_string(f) + ": the transform of bone " + std::to_string(b) +
-                             " is not finite (the pose did not converge)");
-      out.frames.push_back(T);
-      if (options.keep_surfaces) {
-        const Points& P = rig.posed_surface();
-        if (!P.allFinite()) throw InvalidInput("bake: frame " + std::to_string(f) + ": the posed surface is not finite");
-        out.surfaces.push_back(P);
-      }
+    ++out.solves;
+    if (f >= first) keep_frame(f);
+    if (!options.skip_repeated_poses) continue;
+    const int period = run.add(rig.pose_state());
+    if (period == 0) continue;
+    // Frames f + 1 .. g have the same targets as f (g: the run's last frame up to `last`); frame f + j is in
+    // the state of frame f + j - period·⌈j / period⌉ of the cycle.
+    int g = f;
+    while (g < last) {
+      set_targets(g + 1);
+      if (!same_bits(targets, previous_targets)) break;
+      ++g;
     }
+    targets = previous_targets;
+    for (int h = f + 1; h <= g; ++h) {
+      if (h < first && h != g) continue;  // only the run's last state matters before the returned range
+      if (h % 4096 == 0) report_progress(progress, (h - start) / total, "posing frame " + std::to_string(h));
+      rig.set_pose_state(run.state_at(h - f));
+      if (h >= first) keep_frame(h);
+    }
+    f = g;
+    run.clear();
   }
   report_progress(progress, 1.0, "posed");
   return out;

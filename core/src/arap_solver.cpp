@@ -594,6 +594,13 @@ void ArapSolver::reset_rotations() {
   impl_->R.assign(impl_->n, Eigen::Matrix3d::Identity());
   impl_->Q.assign(impl_->n, Eigen::Quaterniond::Identity());
 }
+const std::vector<Eigen::Quaterniond>& ArapSolver::rotation_quaternions() const { return impl_->Q; }
+void ArapSolver::set_rotations(const std::vector<Eigen::Matrix3d>& R, const std::vector<Eigen::Quaterniond>& Q) {
+  if (R.size() != static_cast<size_t>(impl_->n) || Q.size() != static_cast<size_t>(impl_->n))
+    throw InvalidInput("ARAP: " + std::to_string(R.size()) + " rotations for " + std::to_string(impl_->n) + " vertices");
+  impl_->R = R;
+  impl_->Q = Q;
+}
 int ArapSolver::vertex_count() const { return impl_->n; }
 const std::vector<int>& ArapSolver::constrained() const { return impl_->constrained; }
 const std::vector<int>& ArapSolver::held_vertices() const { return impl_->held; }

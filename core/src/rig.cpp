@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <optional>
 
+#include "fnv_hash.h"
 #include "zoo/error.h"
 #include "zoo/rigid_fit.h"
 #include "zoo/surface_refine.h"
@@ -315,6 +317,45 @@ void Rig::reset_pose() {
   for (int j = 0; j < m.skeleton.joint_count(); ++j) m.posed_joints.row(j) = m.posed_pseudo.row(m.pseudo.joint_vertex[j]);
   if (m.arap) m.arap->reset_rotations();
   m.surface_stale = true;  // the rest surface is skinned on demand (bake resets, then poses bones only)
+}
+
+bool Rig::PoseState::same_bits(const PoseState& o) const {
+  auto same = [](const auto& a, const auto& b, size_t bytes) { return std::memcmp(a, b, bytes) == 0; };
+  return pseudo.rows() == o.pseudo.rows() && rotations.size() == o.rotations.size() &&
+         quaternions.size() == o.quaternions.size() &&
+         same(pseudo.data(), o.pseudo.data(), sizeof(double) * static_cast<size_t>(pseudo.size())) &&
+         same(rotations.data(), o.rotations.data(), sizeof(Eigen::Matrix3d) * rotations.size()) &&
+         same(quaternions.data(), o.quaternions.data(), sizeof(Eigen::Quaterniond) * quaternions.size());
+}
+
+std::uint64_t Rig::PoseState::hash() const {
+  detail::Fnv f;
+  f.bytes(pseudo.data(), sizeof(double) * static_cast<size_t>(pseudo.size()));
+  f.bytes(rotations.data(), sizeof(Eigen::Matrix3d) * rotations.size());
+  f.bytes(quaternions.data(), sizeof(Eigen::Quaterniond) * quaternions.size());
+  return f.h;
+}
+
+Rig::PoseState Rig::pose_state() const {
+  const Impl& m = *impl_;
+  PoseState s;
+  s.pseudo = m.posed_pseudo;
+  if (m.arap) {
+    s.rotations = m.arap->rotations();
+    s.quaternions = m.arap->rotation_quaternions();
+  }
+  return s;
+}
+
+void Rig::set_pose_state(const PoseState& s) {
+  Impl& m = *impl_;
+  if (s.pseudo.rows() != m.posed_pseudo.rows() || s.pseudo.cols() != 3 || !s.pseudo.allFinite())
+    throw InvalidInput("rig: a pose state of " + std::to_string(s.pseudo.rows()) + " positions for " +
+                       std::to_string(m.posed_pseudo.rows()) + " pseudo vertices");
+  if (m.arap) m.arap->set_rotations(s.rotations, s.quaternions);
+  m.posed_pseudo = s.pseudo;
+  m.fit_bones();
+  m.surface_stale = true;
 }
 
 void Rig::translate_pose(const Vec3& t) {

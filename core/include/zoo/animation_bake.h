@@ -18,6 +18,16 @@
 // the loop's shift when every track moves by the same vector from first_frame to last_frame + 1 (root motion:
 // Rig::translate_pose, exact since ARAP is translation-invariant). Without this, the iterative solve's memory
 // of the rest pose makes frame first_frame differ from frame last_frame + 1 (a seam).
+//
+// Held poses cost nothing per frame: where consecutive frames have the same targets (before the first key,
+// after the last one, across a constant key), each frame is the same deterministic solve from the previous
+// frame's state (Rig::PoseState); as soon as a state repeats bit for bit (the solve reached its fixed point,
+// or a cycle of a few frames of rounding), the remaining frames of the held span are copied from the cycle
+// instead of solved (BakeOptions::skip_repeated_poses). The result is bit for bit that of solving every frame,
+// so `zooworld-cli pose --frame 99000` on a 24-frame clip solves a few dozen frames, not 99,000
+// (BakedClip::solves counts them). Frames inside keyed motion are still solved one after the other from the
+// clip's first frame (each is warm-started from the one before); a clip holds at most 100,000 frames
+// (zoo/frame_limits.h).
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -41,6 +51,9 @@ struct BakeOptions {
   /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
   int loop_passes = 100;
   double loop_tolerance = 1e-8;
+  /// Held poses: copy the frames of a span of identical targets once the pose repeats bit for bit, instead of
+  /// solving each (same result either way; false: solve every frame, for tests and timing).
+  bool skip_repeated_poses = true;
 };
 
 struct BakedClip {
@@ -50,6 +63,9 @@ struct BakedClip {
   std::vector<std::vector<Eigen::Isometry3d>> frames;
   /// With keep_surfaces: #V by 3 skinned surface per frame (Rig::posed_surface()).
   std::vector<Points> surfaces;
+  /// How many frames were posed by an ARAP solve (loop settling passes included); the others were copies of a
+  /// held pose (see the header comment).
+  long long solves = 0;
   int frame_count() const { return static_cast<int>(frames.size()); }
 };
 

@@ -94,6 +94,11 @@ class ArapSolver {
   const std::vector<Eigen::Matrix3d>& rotations() const;
   /// Forget the warm start: rotations back to identity.
   void reset_rotations();
+  /// The quaternions the next local step starts its rotation fits from (with rotations(): the whole warm start
+  /// a later solve() continues from besides the positions).
+  const std::vector<Eigen::Quaterniond>& rotation_quaternions() const;
+  /// Restores a warm start saved from rotations() and rotation_quaternions() (#V each; InvalidInput otherwise).
+  void set_rotations(const std::vector<Eigen::Matrix3d>& R, const std::vector<Eigen::Quaterniond>& Q);
 
   int vertex_count() const;
   const std::vector<int>& constrained() const;

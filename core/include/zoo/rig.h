@@ -19,6 +19,7 @@
 // Bone frames for exporters: bone b's frame at rest is the identity rotation at its head (parent joint);
 // posed it is bone_transforms()[b] · rest frame. ExportScene takes exactly these (export_scene.h).
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -126,6 +127,23 @@ class Rig {
   PoseStats pose_bones(const Points& targets, int iterations = -1);
   /// Back to the rest pose (and ARAP's warm start forgotten).
   void reset_pose();
+
+  /// Everything the next warm-started pose_bones() starts from: the pseudo mesh's posed positions and ARAP's
+  /// rotations. Restoring a saved state (set_pose_state) and posing on gives the same bits as posing on from
+  /// where it was saved, with the same handles: bake() repeats the frames of a held pose without solving them.
+  struct PoseState {
+    Points pseudo;
+    std::vector<Eigen::Matrix3d> rotations;
+    std::vector<Eigen::Quaterniond> quaternions;
+    /// Bit for bit the same state.
+    bool same_bits(const PoseState& other) const;
+    /// A 64-bit hash of the bits (equal states, equal hashes).
+    std::uint64_t hash() const;
+  };
+  PoseState pose_state() const;
+  /// Restores a state from pose_state() of this rig (with its current handles): the bones are fitted to it;
+  /// the surface is skinned lazily. InvalidInput if the sizes do not fit.
+  void set_pose_state(const PoseState& state);
   /// Translates the current pose by t (pseudo mesh, joints, bone transforms; the surface is skinned again
   /// lazily). ARAP's energy is translation-invariant, so the next pose() continues exactly as if every earlier
   /// target had been t further: how a looping clip with root motion wraps from its last frame to its first.
