@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "support/test_support.h"
 #include "zoo/animation.h"
@@ -85,6 +86,19 @@ TEST(ExportCli, PoseFrameEqualsTheBakedFrameAndTheSequence) {
   EXPECT_FALSE(fs::exists(c.dir.file("part_0004.obj")));
   EXPECT_FALSE(fs::exists(c.dir.file("part_0008.obj")));
   EXPECT_EQ(read_mesh(c.dir.file("part_0006.obj")).V, seq.V);
+
+  // A frame far after the last key (issue 15): the held pose is solved until it repeats, not 90,000 times;
+  // counted (frame_solves in --stats), not timed. Frames 5000 and 90000 solve as many frames.
+  auto solves = [&](int frame) {
+    const auto rr = run_cli("pose " + c.project + " --frame " + std::to_string(frame) + " --stats -o " +
+                            c.dir.file("far.obj"));
+    EXPECT_EQ(rr.exit_code, 0) << rr.err;
+    const auto j = nlohmann::json::parse(rr.out.substr(rr.out.rfind('{')));
+    return j.at("frame_solves").get<long long>();
+  };
+  const long long near = solves(5000), far = solves(90000);
+  EXPECT_LT(near, 12 + 2 * 64);
+  EXPECT_EQ(far, near);
 }
 
 TEST(ExportCli, GltfAndFbxFiles) {

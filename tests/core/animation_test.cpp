@@ -180,6 +180,55 @@ TEST(AnimationBake, DeterministicAndIndependentOfTheRange) {
   EXPECT_GT(Eigen::AngleAxisd(T.linear()).angle(), 0.05);
 }
 
+// Held poses (issue 15: `pose --frame N` for a large N): frames of a span of identical targets are copied once
+// the solve repeats bit for bit, so the work is bounded by the keyed frames, not by N; counted in solves (never
+// timed), and compared bit for bit with solving every frame.
+TEST(AnimationBake, HeldPosesAreSolvedOnceNotPerFrameAndGiveTheSameBits) {
+  const AnimationClip c = sample_clip();  // keys on frames 0..12
+  BakeOptions every;
+  every.skip_repeated_poses = false;
+  Rig r1 = tube_rig(), r2 = tube_rig();
+  // Frame 3000, 2988 frames after the last key, the same bits either way.
+  const BakedClip brute = bake(r1, c, 3000, 3000, every);
+  const BakedClip held = bake(r2, c, 3000, 3000);
+  EXPECT_EQ(brute.solves, 3001);
+  EXPECT_TRUE(same_bits(held.frames[0], brute.frames[0]));
+  EXPECT_TRUE(r2.pose_state().same_bits(r1.pose_state()));
+  // The work does not grow with N: frame 99000 (near the bound of 100,000 frames) solves as many frames.
+  const long long solved = held.solves;
+  EXPECT_LT(solved, 13 + 2 * 64) << "the held pose did not repeat within the window";
+  Rig r3 = tube_rig();
+  const BakedClip far = bake(r3, c, 99000, 99000);
+  EXPECT_EQ(far.solves, solved);
+  EXPECT_TRUE(same_bits(far.frames[0], brute.frames[0]));  // long converged: the same pose
+  // A whole range through a held span: every frame as solving each, surfaces too.
+  Rig r4 = tube_rig(), r5 = tube_rig();
+  const BakedClip all_brute = bake(r4, c, 0, 400, {.keep_surfaces = true, .skip_repeated_poses = false});
+  const BakedClip all_held = bake(r5, c, 0, 400, {.keep_surfaces = true});
+  ASSERT_EQ(all_held.frame_count(), 401);
+  ASSERT_EQ(all_held.surfaces.size(), 401u);
+  for (int f = 0; f <= 400; ++f) {
+    EXPECT_TRUE(same_bits(all_held.frames[f], all_brute.frames[f])) << "frame " << f;
+    EXPECT_EQ(all_held.surfaces[f], all_brute.surfaces[f]) << "frame " << f;
+  }
+  EXPECT_LE(all_held.solves, solved);
+  // A clip whose first frame is long before its first key: the held start is not solved frame by frame either,
+  // and a keyed frame after it is the same bits.
+  AnimationClip early = c;
+  early.first_frame = -20000;
+  Rig r6 = tube_rig(), r7 = tube_rig();
+  const BakedClip early_held = bake(r6, early, 6, 6);
+  EXPECT_LT(early_held.solves, 13 + 2 * 64);
+  Rig r8 = tube_rig();
+  AnimationClip shorter = c;
+  shorter.first_frame = -2000;
+  const BakedClip early_brute = bake(r7, shorter, 6, 6, every);
+  const BakedClip shorter_held = bake(r8, shorter, 6, 6);
+  EXPECT_EQ(early_brute.solves, 2007);
+  EXPECT_TRUE(same_bits(shorter_held.frames[0], early_brute.frames[0]));
+  EXPECT_TRUE(same_bits(early_held.frames[0], early_brute.frames[0]));  // converged before the key either way
+}
+
 TEST(AnimationBake, KeyedHandlesReachTheirTargetsAndUnkeyedOnesStay) {
   Rig rig = tube_rig();
   // 'a' is a handle of the rig without a track: it must stay at its rest position.
