@@ -1,7 +1,8 @@
 // The hostile-input corpus test (issue 15): every file of tests/data/bad/ (MANIFEST.tsv), and the large ones
 // tests/data/bad/make_large.sh writes at test time, through every command that reads it: the CLI's and the
 // editor's open path (`zooworld --screenshot`). For each run it asserts:
-//   - no signal (a crash) and no hang (a watchdog kills a run after kHangSeconds: reported as a hang);
+//   - no signal (a crash), no sanitizer report (ASan / UBSan builds: counted as a crash) and no hang (a watchdog
+//     kills a run after kHangSeconds: reported as a hang);
 //   - the exit status the manifest expects: 1 for an error, 0 for an input that must be read ("ok");
 //   - for an error: the message names the file ("NAME:", "NAME " or, for its sidecar, "NAME."), contains the manifest's fault text
 //     (a line number "NAME:7:", a JSON pointer, a joint, an option), is at most kMaxMessageBytes, and never
@@ -335,6 +336,9 @@ int main(int argc, char** argv) {
       const std::string name = e.reader == "cli" ? std::string() : fs::path(path).filename().string();
       if (o.hung) ++t.hangs, why = "hang (killed after " + std::to_string(kHangSeconds) + " s)";
       else if (o.signalled) ++t.crashes, why = std::string("crash: signal ") + strsignal(o.signal);
+      // A sanitizer report exits 1 (ASan's and UBSan's default exit code), like a clear error: found by its text.
+      else if (o.err.find("Sanitizer") != std::string::npos || o.err.find("runtime error:") != std::string::npos)
+        ++t.crashes, why = "a sanitizer report";
       else if (o.err.find("internal error") != std::string::npos || o.err.find("terminate called") != std::string::npos)
         why = "an internal error";
       else if (e.expect == "ok" && o.exit_code != 0) why = "exit " + std::to_string(o.exit_code) + ", expected 0";
