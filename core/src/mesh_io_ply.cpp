@@ -263,7 +263,9 @@ void read_ply_list(const std::string& path, PlyBody& body, const PlyProperty& pr
     if (v != std::floor(v))
       throw ParseError(path, body.line(), body.where() + ": vertex index " + std::to_string(v) + " is not an integer");
     if (v < 0 || v >= static_cast<double>(nv))
-      throw ParseError(path, body.line(), body.where() + " refers to vertex " + std::to_string(static_cast<long long>(v)) +
+      throw ParseError(path, body.line(), body.where() + " refers to vertex " +
+                                              (std::abs(v) < 1e18 ? std::to_string(static_cast<long long>(v))
+                                                                  : shown(std::to_string(v))) +
                                               ", but there are only " + std::to_string(nv) + " vertices");
     idx[static_cast<size_t>(j)] = static_cast<int>(v);
   }
