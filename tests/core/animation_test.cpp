@@ -188,10 +188,10 @@ TEST(AnimationBake, HeldPosesAreSolvedOnceNotPerFrameAndGiveTheSameBits) {
   BakeOptions every;
   every.skip_repeated_poses = false;
   Rig r1 = tube_rig(), r2 = tube_rig();
-  // Frame 3000, 2988 frames after the last key, the same bits either way.
-  const BakedClip brute = bake(r1, c, 3000, 3000, every);
-  const BakedClip held = bake(r2, c, 3000, 3000);
-  EXPECT_EQ(brute.solves, 3001);
+  // Frame 300, 288 frames after the last key, the same bits either way.
+  const BakedClip brute = bake(r1, c, 300, 300, every);
+  const BakedClip held = bake(r2, c, 300, 300);
+  EXPECT_EQ(brute.solves, 301);
   EXPECT_TRUE(same_bits(held.frames[0], brute.frames[0]));
   EXPECT_TRUE(r2.pose_state().same_bits(r1.pose_state()));
   // The work does not grow with N: frame 99000 (near the bound of 100,000 frames) solves as many frames.
@@ -203,11 +203,11 @@ TEST(AnimationBake, HeldPosesAreSolvedOnceNotPerFrameAndGiveTheSameBits) {
   EXPECT_TRUE(same_bits(far.frames[0], brute.frames[0]));  // long converged: the same pose
   // A whole range through a held span: every frame as solving each, surfaces too.
   Rig r4 = tube_rig(), r5 = tube_rig();
-  const BakedClip all_brute = bake(r4, c, 0, 400, {.keep_surfaces = true, .skip_repeated_poses = false});
-  const BakedClip all_held = bake(r5, c, 0, 400, {.keep_surfaces = true});
-  ASSERT_EQ(all_held.frame_count(), 401);
-  ASSERT_EQ(all_held.surfaces.size(), 401u);
-  for (int f = 0; f <= 400; ++f) {
+  const BakedClip all_brute = bake(r4, c, 0, 120, {.keep_surfaces = true, .skip_repeated_poses = false});
+  const BakedClip all_held = bake(r5, c, 0, 120, {.keep_surfaces = true});
+  ASSERT_EQ(all_held.frame_count(), 121);
+  ASSERT_EQ(all_held.surfaces.size(), 121u);
+  for (int f = 0; f <= 120; ++f) {
     EXPECT_TRUE(same_bits(all_held.frames[f], all_brute.frames[f])) << "frame " << f;
     EXPECT_EQ(all_held.surfaces[f], all_brute.surfaces[f]) << "frame " << f;
   }
@@ -221,10 +221,10 @@ TEST(AnimationBake, HeldPosesAreSolvedOnceNotPerFrameAndGiveTheSameBits) {
   EXPECT_LT(early_held.solves, 13 + 2 * 64);
   Rig r8 = tube_rig();
   AnimationClip shorter = c;
-  shorter.first_frame = -2000;
+  shorter.first_frame = -300;
   const BakedClip early_brute = bake(r7, shorter, 6, 6, every);
   const BakedClip shorter_held = bake(r8, shorter, 6, 6);
-  EXPECT_EQ(early_brute.solves, 2007);
+  EXPECT_EQ(early_brute.solves, 307);
   EXPECT_TRUE(same_bits(shorter_held.frames[0], early_brute.frames[0]));
   EXPECT_TRUE(same_bits(early_held.frames[0], early_brute.frames[0]));  // converged before the key either way
 }

@@ -10,7 +10,8 @@
 //   - bounded work: at most kMaxCpuSeconds of CPU and kMaxRssMb of peak memory (getrusage of the child) more
 //     than the same program needs to open the good base input. These are assertions that the work is
 //     bounded by the input's size, not timings: the limits are an order of magnitude above a normal run.
-// --relaxed (sanitizer builds) keeps every check but the CPU and memory bounds.
+// --relaxed (sanitizer builds) keeps every check but the CPU and memory bounds (and stops a runaway child with
+// ASan's hard_rss_limit_mb instead of RLIMIT_AS, under which ASan cannot start).
 //
 // usage: corpus_test --manifest tests/data/bad/MANIFEST.tsv --cli zooworld-cli [--editor zooworld [--only-editor]]
 //                    --work DIR [--relaxed] [--only SUBSTRING]
@@ -224,6 +225,13 @@ int main(int argc, char** argv) {
     std::cerr << "usage: corpus_test --manifest FILE --cli PATH [--editor PATH] --work DIR [--relaxed] [--only S]\n";
     return 2;
   }
+  if (opt.relaxed) {
+    // AddressSanitizer reserves terabytes of address space, so a sanitizer build runs without RLIMIT_AS; its own
+    // hard RSS limit is the stop for a runaway input instead (a report, so a failure).
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string options = (asan && *asan ? std::string(asan) + ":" : std::string()) + "hard_rss_limit_mb=4096";
+    setenv("ASAN_OPTIONS", options.c_str(), 1);
+  }
   const fs::path corpus = opt.manifest.parent_path();
   fs::remove_all(opt.work);
   fs::create_directories(opt.work / "scratch");
@@ -292,7 +300,7 @@ int main(int argc, char** argv) {
     for (const auto& [key, c, input] : {std::tuple{"cli", cli, base / "tube.off"}, std::tuple{"editor", editor, base / "tube.zoo"}}) {
       if (c.editor && opt.editor.empty()) continue;
       reset_scratch();
-      const Outcome o = run(expand(c, input.string()), opt.work, !c.editor);
+      const Outcome o = run(expand(c, input.string()), opt.work, !c.editor && !opt.relaxed);
       if (o.exit_code != 0) {
         std::cerr << "FAIL: the base input does not work with " << key << ": " << o.err << "\n";
         return 1;
@@ -330,7 +338,7 @@ int main(int argc, char** argv) {
     for (const auto& [cmd, path] : runs) {
       reset_scratch();
       const auto words = expand(cmd, path);
-      const Outcome o = run(words, opt.work, !cmd.editor);
+      const Outcome o = run(words, opt.work, !cmd.editor && !opt.relaxed);
       ++t.runs;
       std::string why;
       const std::string name = e.reader == "cli" ? std::string() : fs::path(path).filename().string();
