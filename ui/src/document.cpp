@@ -9,6 +9,7 @@
 #include "zoo/project.h"
 #include "zoo/skeleton_io.h"
 #include "zoo/ui/commands.h"
+#include "zoo/ui/rig_pose_engine.h"
 
 namespace zoo::ui {
 
@@ -26,7 +27,7 @@ QString to_string(Axis a) {
 
 Document::Document(QObject* parent)
     : QObject(parent), undo_(new QUndoStack(this)), engine_(make_default_pose_engine()) {
-  connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+  connect(undo_, &QUndoStack::cleanChanged, this, [this] { Q_EMIT modifiedChanged(is_modified()); });
 }
 
 Document::~Document() = default;
@@ -37,12 +38,12 @@ QString Document::display_name() const {
   return has_mesh() ? QStringLiteral("untitled") : QString();
 }
 
-bool Document::is_modified() const { return !undo_->isClean(); }
+bool Document::is_modified() const { return !undo_->isClean() || unsaved_without_steps_; }
 
 void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
   if (!engine) engine = make_default_pose_engine();
   engine_ = std::move(engine);
-  rebuild_engine();
+  rebuild_engine();  // a new rig generation
   // An animated document shows its current frame as bake() poses it; otherwise the targets' pose.
   solve_current(!clip_.tracks.empty());
   Q_EMIT poseChanged(true);
@@ -56,9 +57,12 @@ void Document::reset_to_mesh(Mesh mesh, const QString& path, UpAxis up) {
   finish_reset();
 }
 
-void Document::open_mesh_file(const QString& path) {
+bool Document::open_mesh_file(const QString& path, const std::function<bool()>& before_replace) {
   Mesh m = read_mesh(path.toStdString());  // throws zoo::Error naming the file; nothing changed yet
+  validate_mesh(m, QFileInfo(path).fileName().toStdString());
+  if (before_replace && !before_replace()) return false;
   reset_to_mesh(std::move(m), QFileInfo(path).absoluteFilePath(), up_);
+  return true;
 }
 
 void Document::clear() {
@@ -69,9 +73,11 @@ void Document::clear() {
 void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   undo_->clear();
   mesh_ = std::move(mesh);
+  ++mesh_generation_;
   mesh_path_ = path;
   project_path_.clear();
   project_.reset();
+  opened_view_ = nullptr;
   up_ = up;
   skeleton_.reset();
   skeleton_path_.clear();
@@ -87,6 +93,7 @@ void Document::finish_reset() {
   rebuild_engine();
   solve_pose();
   undo_->setClean();
+  unsaved_without_steps_ = false;
   Q_EMIT documentReset();
   Q_EMIT pseudoEditsChanged();
   Q_EMIT meshChanged();
@@ -100,110 +107,6 @@ void Document::finish_reset() {
   Q_EMIT keySelectionChanged();
   Q_EMIT projectPathChanged(project_path_);
   Q_EMIT modifiedChanged(false);
-}
-
-// ---- projects --------------------------------------------------------------------------------------------
-
-void Document::open_project_file(const QString& path, std::vector<std::string>* warnings) {
-  // Everything is read and checked before anything changes.
-  ProjectLoadReport report;
-  Project p = load_project(path.toStdString(), {}, &report);
-  Mesh m = read_mesh(p.mesh_path);
-  validate_mesh(m, p.mesh_path);
-  // The project's skeleton must fit its mesh (a rig cannot be built otherwise).
-  if (const int j = joint_far_outside(p.skeleton, m.V); j >= 0)
-    throw InvalidInput(path.toStdString() + ": /skeleton: joint '" + p.skeleton.joint(j).name +
-                       "' lies far outside the mesh " + p.mesh_path + " (is it the skeleton of another mesh?)");
-  HandleTargets targets;
-  for (const ProjectHandle& h : p.handles) {
-    if (h.joint.empty()) {
-      report.warnings.push_back(path.toStdString() + ": a handle on pseudo-mesh vertex " +
-                                std::to_string(h.pseudo_vertex) + " is not shown by the editor yet (kept as saved)");
-      continue;
-    }
-    const int j = p.skeleton.find(h.joint);
-    if (j < 0) continue;  // load_project already refused unknown joints
-    targets[j] = h.target ? *h.target : p.skeleton.joint(j).position;
-  }
-  std::optional<AnimationClip> clip = p.animation;  // load_project validated it
-  if (warnings) *warnings = report.warnings;
-
-  // One reset: the engine is rebuilt and the views told once, with the project's data in place.
-  reset_data(std::move(m), QString::fromStdString(p.mesh_path), p.up);
-  project_path_ = QFileInfo(path).absoluteFilePath();
-  if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
-  targets_ = std::move(targets);
-  pseudo_.delta = p.pseudo_delta;
-  pseudo_.bone_delta = p.bone_delta;
-  pseudo_.offsets = p.pseudo_offsets;
-  project_ = std::move(p);
-  reset_animation(std::move(clip));
-  evaluate_tracked_targets();
-  finish_reset();
-}
-
-Project Document::to_project(const Rig* rig) const {
-  if (!has_mesh()) throw InvalidInput("project: there is no mesh to save");
-  if (mesh_path_.isEmpty())
-    throw InvalidInput("project: the mesh was not read from a file (a project refers to its mesh file)");
-  if (!skeleton_) throw InvalidInput("project: import a skeleton first (a project is a rigged mesh)");
-  Project p = project_ ? *project_ : Project{};
-  p.mesh_path = mesh_path_.toStdString();
-  p.up = up_;
-  if (rig && rig_matches_document(*rig)) {
-    update_project_from_rig(p, *rig);
-  } else {
-    if (p.skeleton != *skeleton_) {
-      p.bone_delta.clear();  // per-bone settings and hand edits belonged to the other skeleton
-      p.pseudo_offsets.clear();
-    }
-    p.skeleton = *skeleton_;
-    if (!stale_weights_reason(p, mesh_).empty()) p.weights.reset();
-  }
-  // The document's pseudo edits win over what a (possibly older) rig says: they are what the user sees.
-  {
-    const Project r = rig_project();
-    p.pseudo_delta = r.pseudo_delta;
-    p.bone_delta = r.bone_delta;
-    p.pseudo_offsets = r.pseudo_offsets;
-  }
-  p.handles.clear();
-  for (const auto& [j, target] : targets_) {
-    ProjectHandle h;
-    h.joint = skeleton_->joint(j).name;
-    if ((target - skeleton_->joint(j).position).norm() > 0) h.target = target;
-    p.handles.push_back(std::move(h));
-  }
-  keep_pseudo_vertex_handles(p);
-  clip_.validate();
-  p.animation = clip_;
-  return p;
-}
-
-bool Document::rig_matches_document(const Rig& rig) const { return skeleton_ && rig_fits(rig, mesh_, *skeleton_); }
-
-void Document::write_project_copy(const QString& path, const Rig* rig) const {
-  save_project(path.toStdString(), to_project(rig));
-}
-
-void Document::save_project_file(const QString& path, const Rig* rig) {
-  Project p = to_project(rig);
-  save_project(path.toStdString(), p);  // atomic; throws before anything here changes
-  project_ = std::move(p);
-  set_project_path(QFileInfo(path).absoluteFilePath());
-  undo_->setClean();
-  Q_EMIT modifiedChanged(false);
-}
-
-void Document::set_project_path(const QString& path) {
-  if (path == project_path_) return;
-  project_path_ = path;
-  Q_EMIT projectPathChanged(project_path_);
-}
-
-void Document::mark_modified() {
-  // An empty macro makes the stack unclean without a visible change; undoing it does nothing.
-  undo_->push(new QUndoCommand(tr("Recovered work")));
 }
 
 // ---- edits -----------------------------------------------------------------------------------------------
@@ -469,7 +372,7 @@ void Document::set_axis(Axis a) {
 
 void Document::toggle_axis(Axis a) { set_axis(axis_ == a ? Axis::None : a); }
 
-// ==== skeleton edit mode and pseudo-mesh editing (issue 4, deliverables 5 and 6) =========================
+// ==== skeleton edit mode and pseudo-mesh editing =========================
 
 void Document::set_edit_mode(bool on) {
   if (on == edit_mode_) return;
@@ -595,24 +498,6 @@ void Document::apply_pseudo_edits(const PseudoEdits& edits, bool notify) {
   if (notify) Q_EMIT pseudoEditsChanged();
 }
 
-void Document::keep_pseudo_vertex_handles(Project& p) const {
-  // Handles on pseudo-mesh vertices other than joint centres are not shown by the editor yet; they stay as the
-  // opened project has them while the pseudo mesh they number has the same layout (same skeleton, same
-  // vertex and triangle numbering), else they are dropped with the other pseudo-mesh data of that skeleton.
-  if (!project_ || !skeleton_ || project_->skeleton != *skeleton_) return;
-  bool any = false;
-  for (const ProjectHandle& h : project_->handles) any = any || h.joint.empty();
-  if (!any) return;
-  try {
-    const Triangles saved = pseudo_mesh_from_project(*project_).mesh.F, now = pseudo_mesh_from_project(p).mesh.F;
-    if (saved.rows() != now.rows() || saved != now) return;
-  } catch (const InvalidInput&) {
-    return;
-  }
-  for (const ProjectHandle& h : project_->handles)
-    if (h.joint.empty()) p.handles.push_back(h);
-}
-
 Project Document::rig_project() const {
   Project p = project_ ? *project_ : Project{};
   p.mesh_path = mesh_path_.toStdString();
@@ -671,6 +556,7 @@ void Document::apply_up_axis(UpAxis up) {
 }
 
 void Document::rebuild_engine() {
+  ++rig_generation_;
   posed_vertices_ = mesh_.V;
   posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   engine_->rebuild(mesh_, skeleton_ ? &*skeleton_ : nullptr);
