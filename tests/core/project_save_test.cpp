@@ -173,13 +173,13 @@ TEST(ProjectSave, OldSidecarNameStillOpensAndTheNextSaveRemovesItWithKilledSaves
   // and a sidecar no JSON refers to. A temporary of a save still running (this process) stays.
   const std::string dead = std::to_string(test::dead_pid()), alive = std::to_string(::getpid());
   const fs::path d = f.project_dir;
-  for (const std::string& leftover :
-       {".tube.zoo.tmp-" + dead + "-1-1", ".tube.zoo.weights.tmp-" + dead + "-1-2",
-        ".tube.zoo.0123456789abcdef.weights.tmp-" + dead + "-1-3", "tube.zoo.0123456789abcdef.weights",
-        ".tube.zoo.tmp-" + alive + "-1-4"})
+  const std::vector<std::string> leftovers{".tube.zoo.tmp-" + dead + "-1-1", ".tube.zoo.weights.tmp-" + dead + "-1-2",
+                                           ".tube.zoo.0123456789abcdef.weights.tmp-" + dead + "-1-3",
+                                           "tube.zoo.0123456789abcdef.weights", ".tube.zoo.tmp-" + alive + "-1-4"};
+  for (const std::string& leftover : leftovers)
     test::write_file((d / leftover).string(), "left over");
   // Files of other projects in the folder are not touched.
-  for (const std::string& other : {"tube.zoo2", "tube.zoo2.0123456789abcdef.weights", "other.zoo.weights"})
+  for (const char* other : {"tube.zoo2", "tube.zoo2.0123456789abcdef.weights", "other.zoo.weights"})
     test::write_file((d / other).string(), "another project's");
   const std::string sp2 = save_project(f.path, f.b);
   EXPECT_EQ(names_in(d), (std::set<std::string>{"tube.zoo", fs::path(sp2).filename().string(),
