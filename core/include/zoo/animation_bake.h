@@ -24,8 +24,9 @@
 // frame's state (Rig::PoseState); as soon as a state repeats bit for bit (the solve reached its fixed point,
 // or a cycle of a few frames of rounding), the remaining frames of the held span are copied from the cycle
 // instead of solved (BakeOptions::skip_repeated_poses). The result is bit for bit that of solving every frame,
-// so `zooworld-cli pose --frame 99000` on a 24-frame clip solves a few dozen frames, not 99,000
-// (BakedClip::solves counts them). Frames inside keyed motion are still solved one after the other from the
+// so `zooworld-cli pose --frame 99000` on a 24-frame clip solves the keyed frames plus the frames the held
+// pose takes to settle bit for bit (4 on the test tube, about 2,200 on the cow), not 99,000, and as many as
+// `--frame 5000` (BakedClip::solves counts them). Frames inside keyed motion are still solved one after the other from the
 // clip's first frame (each is warm-started from the one before); a clip holds at most 100,000 frames
 // (zoo/frame_limits.h).
 #include <vector>
