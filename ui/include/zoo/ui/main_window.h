@@ -49,6 +49,7 @@ class ExportRunner;
 class TimelinePanel;
 class FileController;
 class ExportController;
+class SkeletonController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -98,6 +99,8 @@ class MainWindow : public QMainWindow {
   /// File ▸ Export…: checks there is an animation, asks for the options and starts the export in the
   /// background. Returns true if an export started.
   bool export_animation_dialog() { return exports_->export_animation_dialog(); }
+  /// Animation ▸ Generate Gait…: the dialog (through the prompts) with its live preview; true on OK.
+  bool generate_gait_dialog();
   /// Starts exporting the document's animation with `options` (no dialog).
   bool start_export(const ExportOptions& options) { return exports_->start_export(options); }
   /// The background exporter (tests wait on its signals).
@@ -157,9 +160,11 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Prompts> prompts_;
   FileController* files_ = nullptr;
   ExportController* exports_ = nullptr;
+  SkeletonController* skeletons_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QActionGroup* mode_group_ = nullptr;
   QActionGroup* axis_group_ = nullptr;
+  QActionGroup* forward_group_ = nullptr;
   QActionGroup* up_group_ = nullptr;
   QLabel* edit_label_ = nullptr;
   QLabel* mode_label_ = nullptr;
