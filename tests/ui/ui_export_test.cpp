@@ -317,7 +317,10 @@ TEST(EditorExport, AnUnwritablePathIsAnErrorNamingItAndNoFile) {
   ASSERT_EQ(win.errors.size(), 2);
   EXPECT_TRUE(win.errors.back().contains("missing/walk.fbx")) << win.errors.back().toStdString();
   EXPECT_FALSE(fs::exists(pp.dir.file("missing")));
-  EXPECT_EQ(listing(pp.dir.path()), (std::vector<std::string>{"a_file", "pillar.off", "pillar.zoo", "pillar.zoo.weights"}));
+  std::vector<std::string> files = listing(pp.dir.path());
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(std::vector<std::string>(files.begin(), files.begin() + 3), (std::vector<std::string>{"a_file", "pillar.off", "pillar.zoo"}));
+  EXPECT_EQ(files[3], fs::path(weights_sidecar_files(pp.project).at(0)).filename().string());  // only the project's own files
 }
 
 TEST(EditorExport, NoAnimationOrNoSkeletonSaysSo) {

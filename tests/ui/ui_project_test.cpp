@@ -72,7 +72,7 @@ TEST(Project, SaveAsThenOpenGivesBackSkeletonHandlesAndPose) {
     ASSERT_TRUE(win.w.save()) << win.errors.join("\n").toStdString();  // no project path yet: Save As
     EXPECT_TRUE(suggested.endsWith("cow.zoo")) << suggested.toStdString();
     EXPECT_TRUE(QFile::exists(path));
-    EXPECT_TRUE(QFile::exists(path + ".weights"));  // the rig's weights are cached beside it
+    EXPECT_EQ(weights_sidecar_files(path.toStdString()).size(), 1u);  // the rig's weights are cached beside it
     EXPECT_FALSE(win.doc()->is_modified());
     EXPECT_EQ(win.doc()->project_path(), path);
     EXPECT_TRUE(win.w.windowTitle().contains("cow.zoo")) << win.w.windowTitle().toStdString();

@@ -255,7 +255,7 @@ bool FileController::autosave() {
 void FileController::discard_recovery() {
   const QString f = recovery_file();
   QFile::remove(f);
-  QFile::remove(QString::fromStdString(weights_sidecar_path(f.toStdString())));
+  for (const std::string& sidecar : weights_sidecar_files(f.toStdString())) QFile::remove(QString::fromStdString(sidecar));
 }
 
 bool FileController::has_recovery() const { return QFileInfo::exists(recovery_file()); }
