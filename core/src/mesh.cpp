@@ -68,7 +68,7 @@ Eigen::Matrix3d rotation_to_y_up(UpAxis up) {
     case UpAxis::Z: R << 1, 0, 0, 0, 0, 1, 0, -1, 0; break;     // (x, y, z) -> (x, z, -y)
     case UpAxis::NegY: R << 1, 0, 0, 0, -1, 0, 0, 0, -1; break;  // (x, y, z) -> (x, -y, -z)
     case UpAxis::NegZ: R << 1, 0, 0, 0, 0, -1, 0, 1, 0; break;   // (x, y, z) -> (x, -z, y)
-    case UpAxis::X: R << 0, -1, 0, 1, 0, 0, 0, 0, 1; break;      // (x, y, z) -> (-y, x, z)
+    case UpAxis::X: R << 0, 1, 0, 1, 0, 0, 0, 0, -1; break;      // (x, y, z) -> (y, x, -z)
     case UpAxis::NegX: R << 0, 1, 0, -1, 0, 0, 0, 0, 1; break;   // (x, y, z) -> (y, -x, z)
   }
   return R;

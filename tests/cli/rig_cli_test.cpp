@@ -245,8 +245,9 @@ TEST_F(RigCliTube, RigBadInput) {
   r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " --skinning quat -o " + q(dir.file("a.zoo")));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("'quat' is not one of lbs, dqs"), std::string::npos) << r.err;
-  r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " --up x -o " + q(dir.file("a.zoo")));
+  r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " --up w -o " + q(dir.file("a.zoo")));
   EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("option --up: 'w' is not an axis"), std::string::npos) << r.err;
   r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " --delta -1 -o " + q(dir.file("a.zoo")));
   EXPECT_EQ(r.exit_code, 1);
   r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " -o " + q(dir.file("no_such_folder/a.zoo")));

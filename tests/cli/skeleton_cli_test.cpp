@@ -58,10 +58,11 @@ TEST(SkeletonCli, NoBodyPlanAndBadAxes) {
   r = run_cli("skeleton " + q(test::zoo_mesh("lion")) + " --up y --forward -y -o " + q(out));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--forward"), std::string::npos) << r.err;
-  // rig: the project stores y or z up only; a signed or x up is refused with the way on.
+  // rig takes a signed up axis too (the project stores it); the lion still has no body plan.
   r = run_cli("rig " + q(test::zoo_mesh("lion")) + " --skeleton auto --up -y -o " + q(dir.file("a.zoo")));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("zooworld-cli skeleton --up -y"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no body plan found"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("--up"), std::string::npos) << r.err;
 }
 
 }  // namespace

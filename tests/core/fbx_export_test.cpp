@@ -1,6 +1,7 @@
 // FBX scene export: structure (with our own reader), local transforms that reproduce the baked frames,
 // Euler unwrapping, Assimp 5.2's importer reading the files back, bad input and Cancel leaving files untouched.
 #include "zoo/fbx_export.h"
+#include "zoo/project.h"
 
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
@@ -413,6 +414,27 @@ TEST(FbxExport, ZUpCentimetreSceneDeclaresItsAxesAndUnits) {
   EXPECT_DOUBLE_EQ(property70(gs, "UnitScaleFactor")->prop(4).as_double(), 1.0);
   EXPECT_EQ(property70(gs, "TimeMode")->prop(4).as_int(), 14);
   EXPECT_EQ(property70(gs, "CustomFrameRate")->prop(4).as_double(), 23.5);
+}
+
+// Every signed up axis is declared as the right-handed (up, front, coord) triple Blender's importer knows
+// (io_scene_fbx's RIGHT_HAND_AXES): up (axis, sign), front = coord × up, coord X (Y when X is up).
+TEST(FbxExport, EverySignedUpAxisIsDeclaredAsARightHandedTriple) {
+  struct Case {
+    zoo::UpAxis up;
+    int a[6];  // UpAxis, UpAxisSign, FrontAxis, FrontAxisSign, CoordAxis, CoordAxisSign
+  };
+  const Case cases[] = {{zoo::UpAxis::Y, {1, 1, 2, 1, 0, 1}},     {zoo::UpAxis::Z, {2, 1, 1, -1, 0, 1}},
+                        {zoo::UpAxis::NegY, {1, -1, 2, -1, 0, 1}}, {zoo::UpAxis::NegZ, {2, -1, 1, 1, 0, 1}},
+                        {zoo::UpAxis::X, {0, 1, 2, -1, 1, 1}},     {zoo::UpAxis::NegX, {0, -1, 2, 1, 1, 1}}};
+  const char* names[6] = {"UpAxis", "UpAxisSign", "FrontAxis", "FrontAxisSign", "CoordAxis", "CoordAxisSign"};
+  for (const Case& c : cases) {
+    TubeSceneOptions o;
+    o.up = c.up;
+    const FbxDocument doc = zoo::fbx::parse_fbx_binary(zoo::fbx_bytes(make_tube_scene(o)));
+    const FbxNode& gs = *doc.find("GlobalSettings");
+    for (int k = 0; k < 6; ++k)
+      EXPECT_EQ(property70(gs, names[k])->prop(4).as_int(), c.a[k]) << zoo::up_axis_name(c.up) << " " << names[k];
+  }
 }
 
 TEST(FbxExport, DeterministicAndVersion75) {

@@ -184,6 +184,33 @@ TEST(Project, FileIsVersionedReadableJson) {
       << text;
 }
 
+// Any signed up axis: a mesh lying upside down (the zoo pig: legs along +Y) is "-Y" up; lower case is read too.
+TEST(Project, EverySignedUpAxisRoundTrips) {
+  Fixture f;
+  for (UpAxis up : {UpAxis::Y, UpAxis::Z, UpAxis::NegY, UpAxis::NegZ, UpAxis::X, UpAxis::NegX}) {
+    Project p = project_from_rig(f.rig, f.mesh_path, up);
+    save_project(f.project_path, p);
+    EXPECT_EQ(load_project(f.project_path).up, up) << up_axis_name(up);
+    // The rotation exporters apply takes that axis to +Y and is proper.
+    const Eigen::Matrix3d R = rotation_to_y_up(up);
+    EXPECT_LT((R * up_vector(up) - Vec3::UnitY()).norm(), 1e-15) << up_axis_name(up);
+    EXPECT_LT((R * R.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
+  }
+  auto j = nlohmann::json::parse(read_file(f.project_path));
+  j["up"] = "-y";
+  write_file(f.project_path, j.dump());
+  EXPECT_EQ(load_project(f.project_path).up, UpAxis::NegY);
+  j["up"] = "down";
+  write_file(f.project_path, j.dump());
+  try {
+    load_project(f.project_path);
+    ADD_FAILURE() << "an unknown up axis was read";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("/up"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Project, DefaultsRoundTrip) {
   Fixture f;
   const Project p = project_from_rig(f.rig, f.mesh_path);
@@ -329,7 +356,7 @@ TEST_F(BadFiles, WrongTypeNamesTheJsonPath) {
             path + ": /weights/influences: expected a whole number in 1..8, found 12");
   EXPECT_EQ(error_after([](auto& j) { j["skinning"] = "linear"; }),
             path + ": /skinning: expected \"lbs\" or \"dqs\", found \"linear\"");
-  EXPECT_EQ(error_after([](auto& j) { j["up"] = 1; }), path + ": /up: expected \"Y\" or \"Z\", found 1");
+  EXPECT_EQ(error_after([](auto& j) { j["up"] = 1; }), path + ": /up: expected \"Y\", \"Z\", \"-Y\", \"-Z\", \"X\" or \"-X\", found 1");
   EXPECT_EQ(error_after([](auto& j) { j["skeleton"]["joints"] = {}; }),
             path + ": /skeleton/joints: expected an array of joints, found null");
   EXPECT_EQ(error_after([](auto& j) { j["handles"][0]["target"] = {0, "x", 0}; }),

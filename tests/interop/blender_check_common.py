@@ -38,14 +38,22 @@ class Checker:
         sys.exit(1)
 
 
+# The file's up axis -> Blender's Z up, as Blender's importers turn it (FBX: the RIGHT_HAND_AXES entry the file
+# declares, (up, front) = (Y, -Z), (Z, Y), (-Y, Z), (-Z, -Y), (X, Z), (-X, -Z); glTF: always Y-up on disk).
+BLENDER_FROM_UP = {
+    "Y": ((1, 0, 0), (0, 0, -1), (0, 1, 0)),    # (x, y, z) -> (x, -z, y)
+    "Z": ((1, 0, 0), (0, 1, 0), (0, 0, 1)),
+    "-Y": ((1, 0, 0), (0, 0, 1), (0, -1, 0)),   # (x, y, z) -> (x, z, -y)
+    "-Z": ((1, 0, 0), (0, -1, 0), (0, 0, -1)),  # (x, y, z) -> (x, -y, -z)
+    "X": ((0, 1, 0), (0, 0, 1), (1, 0, 0)),     # (x, y, z) -> (y, z, x)
+    "-X": ((0, 1, 0), (0, 0, -1), (-1, 0, 0)),  # (x, y, z) -> (y, -z, -x)
+}
+
+
 def to_blender_matrix(up, metres_per_unit, fail):
-    if up == "Y":
-        axes = Matrix(((1, 0, 0), (0, 0, -1), (0, 1, 0)))
-    elif up == "Z":
-        axes = Matrix.Identity(3)
-    else:
+    if up not in BLENDER_FROM_UP:
         fail("unknown up axis %r" % up)
-    return Matrix.Scale(metres_per_unit, 3) @ axes
+    return Matrix.Scale(metres_per_unit, 3) @ Matrix(BLENDER_FROM_UP[up])
 
 
 def bbox_diagonal(points):

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "support/export_test_scenes.h"
+#include "zoo/project.h"
 #include "support/zoo_meshes.h"
 #include "zoo/export_scene.h"
 #include "zoo/mesh_io.h"
@@ -32,6 +33,14 @@ inline std::vector<InteropCase> interop_cases() {
     InteropCase c{"tube_yup_metres", {}};
     c.o.frames = 30;
     c.o.fps = 24;
+    cases.push_back(c);
+  }
+  // Signed up axes (a mesh lying upside down, or on its side): -Y up, and X up.
+  for (const auto& [name, up] : {std::pair<const char*, UpAxis>{"tube_negy_up", UpAxis::NegY}, {"tube_x_up", UpAxis::X}}) {
+    InteropCase c{name, {}};
+    c.o.up = up;
+    c.o.frames = 12;
+    c.o.bones = 3;
     cases.push_back(c);
   }
   {
@@ -107,7 +116,7 @@ inline ExportScene make_interop_scene(const InteropCase& c) {
 inline void write_expected_json(const std::string& path, const ExportScene& s) {
   std::ofstream out(path);
   out.precision(17);
-  out << "{\"up\": \"" << (s.up == UpAxis::Y ? "Y" : "Z") << "\", \"metres_per_unit\": " << s.metres_per_unit
+  out << "{\"up\": \"" << up_axis_name(s.up) << "\", \"metres_per_unit\": " << s.metres_per_unit
       << ", \"fps\": " << s.fps << ", \"first_frame\": " << s.first_frame << ", \"frame_count\": " << s.frame_count()
       << ", \"vertex_count\": " << s.V.rows() << ",\n \"bones\": [";
   for (int b = 0; b < s.bone_count(); ++b) out << (b ? ", " : "") << '"' << s.bones[b].name << '"';

@@ -512,7 +512,9 @@ TEST(Timeline, TheMainWindowDocksTheTimelineAndItsKeysDoNotClash) {
   EXPECT_EQ(dock->widget(), w.timeline());
   auto* menu = w.findChild<QMenu*>("menuAnimation");  // Edit ▸ Animation: the keys work with the dock hidden
   ASSERT_NE(menu, nullptr);
-  EXPECT_EQ(menu->actions().size(), 5);
+  // play, the two key actions, previous / next key; then Generate Gait after a separator
+  EXPECT_EQ(menu->actions().size(), 7);
+  EXPECT_EQ(menu->actions().back()->objectName(), "actionGenerateGait");
   EXPECT_TRUE(w.actions().contains(w.timeline()->findChild<QAction*>("actionPlayPause")));
   // No two window-wide actions share a shortcut.
   std::map<QString, QString> seen;

@@ -90,15 +90,15 @@ std::vector<ActionSpec> make_table() {
        "Timeline: key the selected control point at the current frame", nullptr, false, false, T},
       {"actionInsertKeyAll", "Key All Control Points", {K(Qt::SHIFT | Qt::Key_I)}, "&Edit/&Animation", 5,
        "Timeline: key all control points at the current frame", nullptr, false, false, T},
-      {"actionGenerateGait", "Generate &Gait…", {K(Qt::CTRL | Qt::Key_G)}, "&Edit/&Animation", 6,
-       "Generate a walk, amble, trot, pace, canter, gallop or bound from the skeleton's legs, as ordinary keys "
-       "(live preview; one undo step)"},
       {"actionPreviousKey", "Previous Key", {K(Qt::Key_Comma)}, "&Edit/&Animation", 5,
        "Timeline: jump to the previous / next key (of the selected joint's track, else of any)", ", / .", false,
        false, T},
       {"actionNextKey", "Next Key", {K(Qt::Key_Period)}, "&Edit/&Animation", 5,
        "Timeline: jump to the previous / next key (of the selected joint's track, else of any)", ", / .", false,
        false, T},
+      {"actionGenerateGait", "Generate &Gait…", {K(Qt::CTRL | Qt::Key_G)}, "&Edit/&Animation", 6,
+       "Generate a walk, amble, trot, pace, canter, gallop or bound from the skeleton's legs, as ordinary keys "
+       "(live preview; one undo step)"},
 
       // ---- Skeleton (authoring: skeleton_edit.h; X-mirror pairs .L / .R twins) ----
       {"actionSubdivideBone", "S&ubdivide Bone", {K(Qt::SHIFT | Qt::Key_E)}, "&Skeleton", 0,

@@ -19,8 +19,9 @@ enum class UpAxis { Y, Z, NegY, NegZ, X, NegX };
 /// The unit vector of an up axis (+Y, +Z, −Y, −Z, +X, −X).
 Vec3 up_vector(UpAxis up);
 /// The proper rotation R with R · up_vector(up) = +Y that moves the mesh's coordinates to Y-up: the identity
-/// for Y, (x, y, z) → (x, z, −y) for Z (−90° about X), 180° about X for −Y, +90° about X for −Z, +90° about Z
-/// for X and −90° about Z for −X.
+/// for Y, (x, y, z) → (x, z, −y) for Z, (x, −y, −z) for −Y, (x, −z, y) for −Z, (y, x, −z) for X and (y, −x, z)
+/// for −X: chosen so that a glTF file (Y-up) and an FBX file (which declares its axes) of the same scene land
+/// the same way round in Blender.
 Eigen::Matrix3d rotation_to_y_up(UpAxis up);
 
 struct Mesh {
