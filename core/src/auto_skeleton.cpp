@@ -392,7 +392,7 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   // A biped stands on its hind legs: an upright plan (front limbs off the ground) whose hind girdle stands more
   // than half the hind legs' length above their feet. A sitting animal rests on its haunches, its hind legs
   // along the ground; it keeps its body plan.
-  bool biped = false;
+  bool biped = false, upright = false;  // upright: the front feet well above the hind feet
   double hind_down = 0;
   if (tr.plan) {
     const BodyPlan& plan = *tr.plan;
@@ -407,7 +407,8 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
       const Vec3 d = node(tree, plan.legs[k].path.nodes.back()) - node(tree, plan.legs[k].path.nodes.front());
       hind_down += -d.dot(tr.up) / std::max(plan.legs[k].path.length, 1e-12) / 2;
     }
-    biped = front_foot - hind_foot > 0.25 * height && hind_down > 0.5;
+    upright = front_foot - hind_foot > 0.25 * height;
+    biped = upright && hind_down > 0.5;
   }
   if (tr.plan && !biped) {
     const BodyPlan& plan = *tr.plan;
@@ -415,14 +416,7 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
     res.forward = plan.forward;
     res.legs = 4;
     res.leg_alignment = plan.score;
-    // Upright: the front feet well above the hind feet.
-    const Eigen::VectorXd B = mesh.V * res.up;
-    const double height = B.maxCoeff() - B.minCoeff();
-    const double hind_foot = std::min(node(tree, plan.legs[0].path.nodes.back()).dot(res.up),
-                                      node(tree, plan.legs[1].path.nodes.back()).dot(res.up));
-    const double front_foot = std::min(node(tree, plan.legs[2].path.nodes.back()).dot(res.up),
-                                       node(tree, plan.legs[3].path.nodes.back()).dot(res.up));
-    res.kind = front_foot - hind_foot > 0.25 * height ? BodyPlanKind::Upright : BodyPlanKind::Quadruped;
+    res.kind = upright ? BodyPlanKind::Upright : BodyPlanKind::Quadruped;
     char buf[400];
     std::snprintf(buf, sizeof buf,
                   "%s body plan: spine, 4 legs (alignment with down %.2f; hips %.2f hind leg lengths above the "

@@ -325,15 +325,20 @@ void ViewportRenderer::draw_ground(const SceneDescription& s, const Eigen::Matri
   glDisable(GL_BLEND);
 }
 
-void ViewportRenderer::draw_surface(const SceneDescription& s, const OrbitCamera& cam, const Eigen::Matrix4f& V,
-                                    const Eigen::Matrix4f& P, bool transparent) {
-  if (surface_index_count_ == 0) return;
+void ViewportRenderer::bind_lit_surface_program(const OrbitCamera& cam, const Eigen::Matrix4f& V,
+                                                const Eigen::Matrix4f& P) {
   surface_prog_->bind();
   set_matrix(*surface_prog_, "uView", V);
   set_matrix(*surface_prog_, "uProjection", P);
   const Eigen::Vector3f up = (V.block<3, 3>(0, 0) * cam.world_up().cast<float>()).normalized();
   surface_prog_->setUniformValue("uUpView", QVector3D(up.x(), up.y(), up.z()));
   surface_prog_->setUniformValue("uLit", 1.0f);
+}
+
+void ViewportRenderer::draw_surface(const SceneDescription& s, const OrbitCamera& cam, const Eigen::Matrix4f& V,
+                                    const Eigen::Matrix4f& P, bool transparent) {
+  if (surface_index_count_ == 0) return;
+  bind_lit_surface_program(cam, V, P);
   // No colour array on the mesh: white.
   QOpenGLContext::currentContext()->functions()->glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);
   const bool heat = s.display.heat_map;
@@ -400,12 +405,7 @@ void ViewportRenderer::draw_skeleton(const OrbitCamera& cam, int h, float pixel_
   glDepthFunc(hidden_pass ? GL_GREATER : GL_LEQUAL);
   glDepthMask(hidden_pass ? GL_FALSE : GL_TRUE);
   if (bones_vertex_count_ > 0) {
-    surface_prog_->bind();
-    set_matrix(*surface_prog_, "uView", V);
-    set_matrix(*surface_prog_, "uProjection", P);
-    const Eigen::Vector3f up = (V.block<3, 3>(0, 0) * cam.world_up().cast<float>()).normalized();
-    surface_prog_->setUniformValue("uUpView", QVector3D(up.x(), up.y(), up.z()));
-    surface_prog_->setUniformValue("uLit", 1.0f);
+    bind_lit_surface_program(cam, V, P);
     surface_prog_->setUniformValue("uColor", QVector4D(1.f, 1.f, 1.f, alpha));
     surface_prog_->setUniformValue("uSpecular", 0.25f);
     surface_prog_->setUniformValue("uHeat", 0.0f);

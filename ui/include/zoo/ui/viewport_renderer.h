@@ -78,6 +78,8 @@ class ViewportRenderer : protected QOpenGLFunctions_3_3_Core {
 
  private:
   bool build_programs(QString* info);
+  /// The surface program bound with the view, projection and lighting uniforms (surface and bones share it).
+  void bind_lit_surface_program(const OrbitCamera& cam, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
   void upload_topology(const SceneDescription& s);
   void upload_positions(const SceneDescription& s, const OrbitCamera& cam, FrameStats& stats);
   void rebuild_skeleton(const SceneDescription& s, const OrbitCamera& cam);
