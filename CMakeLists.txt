@@ -12,7 +12,10 @@ endif()
 option(ZOO_BUILD_UI "Build the Qt6 editor (ui/ and app/editor)" ON)
 option(ZOO_BUILD_TESTS "Build the tests" ON)
 option(ZOO_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
-option(ZOO_NATIVE "Use AVX2 + FMA (-march=x86-64-v3; every x86-64 CPU since 2015) for Eigen" ON)
+# Portable by default (the x86-64 baseline, or whatever the compiler targets elsewhere): the hot kernels
+# (ARAP rotation fit and local step, back-substitution, skinning) carry an AVX2 + FMA copy chosen at run
+# time (core/src/simd4.h). ON: the whole build for x86-64-v3 (AVX2 + FMA; x86-64 only), no dispatch.
+option(ZOO_NATIVE "Compile everything for x86-64-v3 (runs only on AVX2 + FMA CPUs)" OFF)
 option(ZOO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ZOO_CCACHE "Compile through ccache when it is installed (scripts/setup.sh installs it)" ON)
 
@@ -33,7 +36,11 @@ include(ZooWarnings)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/zoo/version.h @ONLY)
 
 if(ZOO_NATIVE)
-  add_compile_options(-march=x86-64-v3)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    add_compile_options(-march=x86-64-v3)
+  else()
+    message(WARNING "ZOO_NATIVE is for x86-64 (-march=x86-64-v3); ignored on ${CMAKE_SYSTEM_PROCESSOR}")
+  endif()
 endif()
 if(ZOO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

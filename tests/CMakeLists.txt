@@ -19,6 +19,15 @@ foreach(src ${ZOO_CORE_TESTS})
   gtest_discover_tests(${name} PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The portable kernels (core/src/simd4.h) on a CPU that runs the AVX2 ones: the kernels' tests again with
+# ZOO_SIMD=portable.
+foreach(t arap_test supernodal_ldlt_test skinning_test)
+  if(TARGET ${t})
+    add_test(NAME portable_simd.${t} COMMAND ${t})
+    set_tests_properties(portable_simd.${t} PROPERTIES ENVIRONMENT ZOO_SIMD=portable LABELS core)
+  endif()
+endforeach()
+
 # FBX export: fbx_export_test reads the files back with Assimp's importer; the "interop" test has Blender 3.4
 # import them headless and compare the evaluated mesh with the project's own skinning (skipped without Blender).
 if(TARGET fbx_export_test)

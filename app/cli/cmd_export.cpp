@@ -53,6 +53,7 @@ int run_export(const std::vector<std::string>& argv) {
   ExportOptions options;
   options.format = *format;
   options.path = *out;
+  const bool refine_given = args.has("refine");
   options.refine_iterations = args.integer("refine", 0, 0);
   if (options.refine_iterations > 0 && !stores_surfaces(options.format))
     std::fprintf(stderr, "zooworld-cli export: note: --refine changes stored surfaces only (.obj, .ply, .pc2); "
@@ -70,6 +71,9 @@ int run_export(const std::vector<std::string>& argv) {
   ProjectLoadReport load_report;
   const Project project = load_project(project_path, {}, &load_report);
   for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli export: warning: %s\n", w.c_str());
+  // Without --refine, the project's refinement setting ("refine" in the file) decides.
+  if (!refine_given && project.refine_surface && stores_surfaces(options.format))
+    options.refine_iterations = project.refine_iterations;
 
   // The same export as the editor's File > Export (zoo/export_project.h): rig 0-10 %, bake, write.
   const bool show = args.has("progress");
@@ -107,7 +111,8 @@ ZOO_COMMAND("export", "bake a project's animation and export it (glTF 2.0, FBX, 
                 "  --fps F          playback rate (default: the clip's)\n"
                 "  --frames A:B     frame range to export (default: the clip's range)\n"
                 "  --refine N       refine the stored surfaces (.obj, .ply, .pc2) by N whole-surface ARAP\n"
-                "                   iterations per frame (docs/arap.md); glTF / FBX stay skinned (default 0)\n"
+                "                   iterations per frame (docs/arap.md); glTF / FBX stay skinned (default:\n"
+                "                   the project's \"refine\" setting, off when it has none)\n"
                 "  --progress       progress bar on stderr\n",
             run_export);
 

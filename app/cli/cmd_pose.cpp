@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "command.h"
@@ -139,7 +140,9 @@ int run_pose(const std::vector<std::string>& argv) {
   const int frame = by_frame ? args.integer("frame", 0, -static_cast<int>(kMaxFrameNumber)) : 0;
   if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
-  const int refine = args.integer("refine", 0, 0);
+  // --refine N overrides the project's refinement setting (its "refine"; --refine 0: none).
+  const std::optional<int> refine_arg =
+      args.has("refine") ? std::optional<int>(args.integer("refine", 0, 0)) : std::nullopt;
   const std::string project_path = args.positional()[0];
   {
     const std::string ext = mesh_file_extension(*out);
@@ -245,6 +248,7 @@ int run_pose(const std::vector<std::string>& argv) {
   }
 
   auto t = std::chrono::steady_clock::now();
+  const int refine = refine_arg.value_or(rig.options().refine_iterations);
   rig.set_refine_iterations(refine);
   const Points& P = rig.posed_surface();
   const double refine_ms = refine > 0 ? ms_since(t) : 0.0;
@@ -296,7 +300,8 @@ ZOO_COMMAND("pose", "pose a rigged .zoo project by moving joints; write the pose
                 "  --iterations N             ARAP iterations (default 100: converged from rest)\n"
                 "  --frame N                  pose frame N of the project's animation, baked as `export` bakes it\n"
                 "  --refine N                 refine the skinned surface by N whole-surface ARAP iterations\n"
-                "                             (vertices one bone dominates held; docs/arap.md; default 0: off)\n"
+                "                             (vertices one bone dominates held; docs/arap.md; default: the\n"
+                "                             project's \"refine\" setting, off when it has none)\n"
                 "  -o OUT                     posed surface (.obj, .off or .ply)\n"
                 "  --progress                 progress bar on stderr if the weights must be recomputed\n"
                 "  --stats                    print one JSON line: load_ms, arap_ms, fit_ms, skin_ms, write_ms,\n"

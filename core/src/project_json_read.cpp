@@ -200,6 +200,12 @@ void read_posing_settings(const Reader& r, const json& root, Project& p) {
       p.iterations = static_cast<int>(r.integer(*it, "/arap/iterations", 0, 1000000));
     if (const json* e = r.optional(*a, "energy")) p.arap_energy = read_enum(r, *e, "/arap/energy", kArapEnergyNames);
   }
+  if (const json* f = r.optional(root, "refine")) {
+    r.object(*f, "/refine");
+    if (const json* on = r.optional(*f, "enabled")) p.refine_surface = r.boolean(*on, "/refine/enabled");
+    if (const json* it = r.optional(*f, "iterations"))
+      p.refine_iterations = static_cast<int>(r.integer(*it, "/refine/iterations", 1, 100000));
+  }
 }
 
 /// The handles: joints by name, other pseudo vertices by index (< pseudo_vertices, not a joint centre).

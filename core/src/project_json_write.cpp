@@ -143,6 +143,8 @@ std::string format_project_json(const std::string& path, const Project& p, std::
   j["weights"] = std::move(w);
   j["skinning"] = skinning_method_name(p.skinning);
   j["arap"] = ojson{{"iterations", p.iterations}, {"energy", detail::arap_energy_name(p.arap_energy)}};
+  if (p.refine_surface || p.refine_iterations != Project{}.refine_iterations)  // older files stay byte for byte
+    j["refine"] = ojson{{"enabled", p.refine_surface}, {"iterations", p.refine_iterations}};
   ojson handles = ojson::array();
   for (const ProjectHandle& h : p.handles) {
     ojson o;

@@ -30,6 +30,10 @@ RigOptions rig_options_from_project(const Project& p) {
   o.skinning = p.skinning;
   o.iterations = p.iterations;
   o.arap.energy = p.arap_energy;
+  if (p.refine_surface) {
+    if (p.refine_iterations < 1) throw InvalidInput("project: refinement is on with fewer than 1 iteration");
+    o.refine_iterations = p.refine_iterations;
+  }
   return o;
 }
 
@@ -139,6 +143,8 @@ void update_project_from_rig(Project& p, const Rig& rig) {
   p.skinning = ro.skinning;
   p.iterations = ro.iterations;
   p.arap_energy = ro.arap.energy;
+  p.refine_surface = ro.refine_iterations > 0;
+  if (ro.refine_iterations > 0) p.refine_iterations = ro.refine_iterations;
   CachedWeights cw;
   cw.weights = rig.weights();
   cw.fingerprint = weights_fingerprint(rig.surface(), sk, p.weights_source, p.bone_heat);

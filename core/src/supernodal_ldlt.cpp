@@ -15,46 +15,6 @@
 namespace zoo {
 namespace {
 
-// The solve works on rows of 4 lanes (x, y, z, padding): one AVX register each.
-using namespace simd;
-
-/// −Σ_t a[t] · x[t] over w rows x of 4 lanes, as two partial sums (even and odd t: half the FMA latency chain).
-inline D4 dot_rows(const double* __restrict a, const double* __restrict x, int w) {
-  D4 even = zero(), odd = zero();
-  int t = 0;
-  for (; t + 1 < w; t += 2) {
-    even = fnmadd(set1(a[t]), load(x + 4 * t), even);
-    odd = fnmadd(set1(a[t + 1]), load(x + 4 * t + 4), odd);
-  }
-  if (t < w) even = fnmadd(set1(a[t]), load(x + 4 * t), even);
-  return even + odd;  // −Σ
-}
-
-/// Columns t0 … t0 + K − 1 of a supernode's backward pass: z_t = D⁻¹_t u_t − Σ_q B[q][t] z_rows[q], with B
-/// the r × w block below the diagonal (row-major), two partial sums per column (even and odd q).
-template <int K>
-inline void backward_columns(double* __restrict ys, const double* __restrict dinv, const double* __restrict B,
-                             int w, int t0, const int* __restrict rows, int r, const double* __restrict Y) {
-  D4 even[K], odd[K];
-  for (int k = 0; k < K; ++k) even[k] = load(ys + 4 * (t0 + k)) * set1(dinv[t0 + k]), odd[k] = zero();
-  int q = 0;
-  for (; q + 1 < r; q += 2) {
-    const D4 y0 = load(Y + 4 * rows[q]), y1 = load(Y + 4 * rows[q + 1]);
-    const double* b0 = B + static_cast<long>(q) * w + t0;
-    const double* b1 = b0 + w;
-    for (int k = 0; k < K; ++k) {
-      even[k] = fnmadd(set1(b0[k]), y0, even[k]);
-      odd[k] = fnmadd(set1(b1[k]), y1, odd[k]);
-    }
-  }
-  if (q < r) {
-    const D4 y0 = load(Y + 4 * rows[q]);
-    const double* b0 = B + static_cast<long>(q) * w + t0;
-    for (int k = 0; k < K; ++k) even[k] = fnmadd(set1(b0[k]), y0, even[k]);
-  }
-  for (int k = 0; k < K; ++k) store(ys + 4 * (t0 + k), even[k] + odd[k]);
-}
-
 /// The children of every node of a forest given by its parents (−1 at a root), as CSR: the children of v are
 /// list[start[v] … start[v + 1]), ascending.
 struct Children {
@@ -254,84 +214,35 @@ void SupernodalLdlt::compute_from_factor(const Eigen::SparseMatrix<double>& L, c
   for (auto& b : buffer_) b.assign(4 * static_cast<size_t>(n), 0.0);
 }
 
-void SupernodalLdlt::forward(const Supernode& s, double* Y, double* buffer) const {
-  // L u = y: the diagonal block by rows (gathers within the block), then the rows below get the block's
-  // contribution (a dot product each); those in the top go to the core's buffer.
-  const int w = s.width;
-  double* ys = Y + 4 * static_cast<long>(s.first);
-  const double* d = values_.data() + s.values;
-  for (int v = 1; v < w; ++v) {
-    store(ys + 4 * v, load(ys + 4 * v) + dot_rows(d, ys, v));
-    d += v;
-  }
-  const double* B = d;
-  for (int q = s.rows_begin; q < s.rows_end; ++q, B += w) {
-    double* target = (q < s.rows_split ? Y : buffer) + 4 * static_cast<long>(rows_[q]);
-    store(target, load(target) + dot_rows(B, ys, w));
-  }
-}
+// What the solve kernels read (supernodal_kernels.inc).
+struct SupernodalView {
+  const SupernodalLdlt::Supernode* supernodes;
+  const int* rows;
+  const double* values;
+  const double* dinv;
+  const std::vector<std::array<int, 2>>* core_supernodes;  ///< [2]
+  const std::vector<int>& top_supernodes;
+  const std::vector<int>& top_rows;
+  double* buffer[2];
+};
 
-void SupernodalLdlt::backward(const Supernode& s, double* Y) const {
-  // Lᵀ z = D⁻¹ u: the rows below first (already solved: they are ancestors), four columns at a time, then
-  // the diagonal block from its last row up, each solved row scattered into the rows above it in the block.
-  const int w = s.width, r = s.rows_end - s.rows_begin;
-  double* ys = Y + 4 * static_cast<long>(s.first);
-  const double* dinv = Dinv_.data() + s.first;
-  const double* diag = values_.data() + s.values;
-  const double* B = diag + static_cast<long>(w) * (w - 1) / 2;
-  const int* rows = rows_.data() + s.rows_begin;
-  int t0 = 0;
-  for (; t0 + 4 <= w; t0 += 4) backward_columns<4>(ys, dinv, B, w, t0, rows, r, Y);
-  switch (w - t0) {
-    case 3: backward_columns<3>(ys, dinv, B, w, t0, rows, r, Y); break;
-    case 2: backward_columns<2>(ys, dinv, B, w, t0, rows, r, Y); break;
-    case 1: backward_columns<1>(ys, dinv, B, w, t0, rows, r, Y); break;
-    default: break;
-  }
-  for (int v = w - 1; v >= 1; --v) {
-    const double* row = diag + static_cast<long>(v) * (v - 1) / 2;
-    const D4 zv = load(ys + 4 * v);
-    for (int t = 0; t < v; ++t) store(ys + 4 * t, fnmadd(set1(row[t]), zv, load(ys + 4 * t)));
-  }
-}
+namespace supernodal_kernels_base {
+namespace simd = ::zoo::simd::native;
+#include "supernodal_kernels.inc"
+}  // namespace supernodal_kernels_base
+#if ZOO_SIMD_DISPATCH
+ZOO_AVX2_BEGIN
+namespace supernodal_kernels_avx2 {
+namespace simd = ::zoo::simd::avx2;
+#include "supernodal_kernels.inc"
+}  // namespace supernodal_kernels_avx2
+ZOO_AVX2_END
+#endif
 
 void SupernodalLdlt::solve(double* Y, bool parallel) {
-  // Forward: the cores' subtrees side by side, then the top on one core, first folding in what the cores
-  // left in their buffers (the negated sums of their updates of top rows: core 0's, then core 1's).
-  // Backward: the top on one core, then the subtrees side by side.
-#ifdef _OPENMP
-  const int team = std::min(2, omp_get_max_threads());  // two shares of work: more threads would idle
-#else
-  const int team = 1;
-#endif
-#pragma omp parallel num_threads(team) if (parallel && team > 1)
-  {
-#ifdef _OPENMP
-    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
-#else
-    const int threads = 1, me = 0;
-#endif
-    for (int core = me; core < 2; core += threads)
-      for (const auto& [a, b] : core_supernodes_[core])
-        for (int k = a; k < b; ++k) forward(supernodes_[k], Y, buffer_[core].data());
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int i : top_rows_) {
-        double* yi = Y + 4 * static_cast<long>(i);
-        for (auto& buffer : buffer_) {
-          double* b = buffer.data() + 4 * static_cast<long>(i);
-          store(yi, load(yi) + load(b));
-          store(b, zero());
-        }
-      }
-      for (int k : top_supernodes_) forward(supernodes_[k], Y, nullptr);
-      for (auto k = top_supernodes_.rbegin(); k != top_supernodes_.rend(); ++k) backward(supernodes_[*k], Y);
-    }
-    for (int core = me; core < 2; core += threads)
-      for (auto range = core_supernodes_[core].rbegin(); range != core_supernodes_[core].rend(); ++range)
-        for (int k = (*range)[1] - 1; k >= (*range)[0]; --k) backward(supernodes_[k], Y);
-  }
+  const SupernodalView view{supernodes_.data(), rows_.data(), values_.data(), Dinv_.data(), core_supernodes_,
+                            top_supernodes_, top_rows_, {buffer_[0].data(), buffer_[1].data()}};
+  ZOO_SIMD_CALL(supernodal_kernels_base, supernodal_kernels_avx2, solve(view, Y, parallel));
 }
 
 }  // namespace zoo

@@ -53,7 +53,7 @@ void BM_ArapPseudoMesh(benchmark::State& state) {
   for (const char* name : {"foot.L", "foot.R", "hand.L", "hand.R", "head", "pelvis"})
     handles.push_back(pm.joint_vertex[sk.find(name)]);
   ArapSolver arap;
-  ArapOptions opt;
+  ArapOptions opt = zoo::arap_options_fit_first();  // as the rig: warm-started from the previous pose
   opt.energy = static_cast<ArapEnergy>(state.range(0));
   arap.precompute(pm.mesh.V, pm.mesh.F, handles, opt);
   Points targets(static_cast<Eigen::Index>(handles.size()), 3);
@@ -91,7 +91,9 @@ void BM_ArapSurfacePrecompute(benchmark::State& state) {
 void BM_ArapSurfaceIteration(benchmark::State& state) {
   const Mesh& m = surface(static_cast<int>(state.range(0)));
   const auto sc = zoo::test::bend_scenario(m.V);
-  ArapOptions opt;
+  // The solve's extra local step for the initial guess is included (fit_initial_rotations: the same work
+  // per call as before that option existed, so that timings compare across versions).
+  ArapOptions opt = zoo::arap_options_fit_first();
   opt.energy = static_cast<ArapEnergy>(state.range(1));
   ArapSolver arap;
   arap.precompute(m.V, m.F, sc.handles, opt);
@@ -225,13 +227,14 @@ void weights_counters(benchmark::State& state, const Mesh& m, const zoo::test::D
   }
 }
 
-void BM_ArapWeights(benchmark::State& state) {
+void arap_weights(benchmark::State& state, bool fit_initial_rotations) {
   const Mesh& m = zoo_surface(static_cast<int>(state.range(0)));
   const auto policy = static_cast<zoo::WeightPolicy>(state.range(1));
   const auto sc = zoo::test::bend_scenario(m.V);
   for (auto _ : state) {
     ArapOptions opt;
     opt.weights = policy;
+    opt.fit_initial_rotations = fit_initial_rotations;
     ArapSolver arap;
     try {
       arap.precompute(m.V, m.F, sc.handles, opt);
@@ -247,8 +250,14 @@ void BM_ArapWeights(benchmark::State& state) {
     });
     state.counters["ms_per_iteration"] = ms / 100.0;
   }
-  state.SetLabel(std::string(kZoo[state.range(0)]) + " " + zoo::weight_policy_name(policy));
+  state.SetLabel(std::string(kZoo[state.range(0)]) + " " + zoo::weight_policy_name(policy) +
+                 (fit_initial_rotations ? " fit-first" : ""));
 }
+void BM_ArapWeights(benchmark::State& state) { arap_weights(state, false); }
+// The solver's old start (rotations fitted to the initial guess before the first global step), clamped weights.
+void BM_ArapWeightsFitFirst(benchmark::State& state) { arap_weights(state, true); }
+BENCHMARK(BM_ArapWeightsFitFirst)->ArgNames({"mesh", "weights"})->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1),
+    {static_cast<long>(zoo::WeightPolicy::Clamped)}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArapWeights)->ArgNames({"mesh", "weights"})->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1),
     benchmark::CreateDenseRange(0, 4, 1)})->Iterations(1)->Unit(benchmark::kMillisecond);
 

@@ -65,6 +65,8 @@ Project full_project(const Fixture& f) {
   p.skinning = SkinningMethod::DualQuaternion;
   p.iterations = 7;
   p.arap_energy = ArapEnergy::Spokes;
+  p.refine_surface = true;
+  p.refine_iterations = 4;
   p.handles.push_back({"kopf-ü", -1, Vec3(0.3, 0.1, 1.8)});
   p.handles.push_back({"starting point", -1, std::nullopt});
   p.handles.push_back({"", 9, Vec3(0.1, 0.2, 0.3)});
@@ -115,6 +117,8 @@ void expect_same_project(const Project& a, const Project& b) {
   EXPECT_EQ(a.skinning, b.skinning);
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_EQ(a.arap_energy, b.arap_energy);
+  EXPECT_EQ(a.refine_surface, b.refine_surface);
+  EXPECT_EQ(a.refine_iterations, b.refine_iterations);
   EXPECT_EQ(a.handles, b.handles);
   EXPECT_EQ(a.animation, b.animation);
   EXPECT_EQ(a.extra, b.extra);
@@ -363,6 +367,27 @@ TEST_F(BadFiles, WrongTypeNamesTheJsonPath) {
             path + ": /handles/0/target: expected an array of 3 numbers, found [0,\"x\",0]");
   EXPECT_EQ(error_after([](auto& j) { j["pseudo_mesh"]["delta"] = "big"; }),
             path + ": /pseudo_mesh/delta: expected a positive number or \"auto\", found \"big\"");
+  EXPECT_EQ(error_after([](auto& j) { j["refine"] = {{"enabled", 1}}; }),
+            path + ": /refine/enabled: expected true or false, found 1");
+  EXPECT_EQ(error_after([](auto& j) { j["refine"] = {{"enabled", true}, {"iterations", 0}}; }),
+            path + ": /refine/iterations: expected a whole number in 1..100000, found 0");
+}
+
+// The project's refinement setting reaches the rig (RigOptions::refine_iterations) and comes back from it.
+TEST(Project, RefineSettingDrivesTheRig) {
+  Fixture f;
+  Project p = project_from_rig(f.rig, f.mesh_path);
+  EXPECT_FALSE(p.refine_surface);
+  EXPECT_EQ(rig_options_from_project(p).refine_iterations, 0);
+  p.refine_surface = true;
+  p.refine_iterations = 3;
+  EXPECT_EQ(rig_options_from_project(p).refine_iterations, 3);
+  p.refine_surface = false;  // off keeps the count for the next time it is switched on
+  EXPECT_EQ(rig_options_from_project(p).refine_iterations, 0);
+  f.rig.set_refine_iterations(6);
+  const Project q = project_from_rig(f.rig, f.mesh_path);
+  EXPECT_TRUE(q.refine_surface);
+  EXPECT_EQ(q.refine_iterations, 6);
 }
 
 TEST_F(BadFiles, BadAnimationNamesTheJsonPath) {

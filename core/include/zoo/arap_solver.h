@@ -44,7 +44,22 @@ struct ArapOptions {
   WeightPolicy weights = WeightPolicy::Clamped;  ///< Raw is for comparison only: it can flip triangles
   /// Meshes with at least this many vertices use both cores for the local step and the right-hand side.
   int parallel_threshold = 4000;
+  /// The rotations of a solve's first global step. false (default, as CGAL's Surface_mesh_deformation): the
+  /// rotations kept from the previous solve — identity after precompute() or reset_rotations(), so a solve
+  /// from rest starts with the rest shape's rotations and the handles' displacement spreads smoothly.
+  /// true: rotations fitted to the initial guess first (one more local step); right when the guess is
+  /// already a good deformation and the kept rotations are not its own (surface refinement of a skinned
+  /// pose, surface_refine.h).
+  bool fit_initial_rotations = false;
 };
+
+/// ArapOptions with fit_initial_rotations: for solvers warm-started from a pose (the rig's pseudo mesh, the
+/// surface refinement).
+inline ArapOptions arap_options_fit_first() {
+  ArapOptions o;
+  o.fit_initial_rotations = true;
+  return o;
+}
 
 struct ArapSolveStats {
   int iterations = 0;           ///< global steps done
@@ -77,6 +92,15 @@ class ArapSolver {
   /// Changes the constrained set, keeping weights and adjacency: only the factorisation is redone.
   void set_constrained(const std::vector<int>& constrained);
 
+  /// Soft constraints: the energy gains Σ_i λ_i |p_i − q_i|² over the free vertices, with λ_i = s_i · L_ii
+  /// (s_i = 1 pulls vertex i towards q_i as hard as all its edges together hold it to its neighbours).
+  /// `s`: #V finite weights >= 0 (all zero or empty: none). The weights enter the factorisation (refactors,
+  /// as set_constrained); the targets (set_soft_targets) may change every solve without refactoring.
+  /// Throws InvalidInput on a wrong size or a negative / non-finite weight.
+  void set_soft_weights(const std::vector<double>& s);
+  /// The soft constraints' targets q: #V by 3, finite (the rest positions until set).
+  void set_soft_targets(const Points& Q);
+
   /// Runs flip-flop iterations.
   /// @param[in]     targets        #C by 3 positions of the constrained vertices, in the order given to precompute
   /// @param[in,out] P              #V by 3 initial guess on input (constrained rows are overwritten by the
@@ -87,7 +111,8 @@ class ArapSolver {
   /// Throws InvalidInput on a non-finite target or initial guess, or on wrong sizes.
   ArapSolveStats solve(const Points& targets, Points& P, int max_iterations = 10, double tolerance = 0.0);
 
-  /// Energy of positions P with their best-fitting rotations (does not change the solver's state).
+  /// Energy of positions P with their best-fitting rotations, soft constraints included (does not change the
+  /// solver's state).
   double energy(const Points& P) const;
 
   /// Per-vertex rotations of the last solve (#V, identity before the first).

@@ -113,6 +113,10 @@ struct Project {
   SkinningMethod skinning = SkinningMethod::Linear;
   int iterations = 10;                                   ///< ARAP iterations per interactive pose (>= 0)
   ArapEnergy arap_energy = ArapEnergy::SpokesAndRims;
+  /// Surface refinement (surface_refine.h; "refine" in the file): when on, posed and exported surfaces are
+  /// refined by refine_iterations whole-surface ARAP iterations after skinning (RigOptions::refine_iterations).
+  bool refine_surface = false;
+  int refine_iterations = 10;  ///< >= 1; kept while refinement is off
   std::vector<ProjectHandle> handles;                    ///< in the rig's handle order
   std::vector<ProjectRotation> rotations{};              ///< the rig's rotation handles, in order ("rotations")
 

@@ -51,7 +51,7 @@ struct RigOptions {
   PseudoMeshOptions pseudo;   ///< δ and per-bone δ
   BoneHeatOptions weights;    ///< influences per vertex (K), ...
   SkinningMethod skinning = SkinningMethod::Linear;
-  ArapOptions arap;           ///< energy and weight policy of the pseudo-mesh ARAP
+  ArapOptions arap = arap_options_fit_first();  ///< energy and weight policy of the pseudo-mesh ARAP
   int iterations = 10;        ///< ARAP iterations per pose (interactive default; warm-started)
   /// Surface refinement (surface_refine.h): whole-surface ARAP iterations after skinning, the vertices
   /// that one bone dominates held at their skinned positions; 0: off (skinning only).

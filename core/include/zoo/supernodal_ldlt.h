@@ -40,7 +40,7 @@ class SupernodalLdlt {
   /// elimination order. Two OpenMP threads when `parallel`, one otherwise; the same bits either way.
   void solve(double* Y, bool parallel);
 
- private:
+  /// A supernode of the stored factor (public for the solve kernels, supernodal_kernels.inc).
   struct Supernode {
     int first = 0, width = 0;  ///< columns first … first + width − 1
     int rows_begin = 0;        ///< rows_[rows_begin, rows_end): the rows below the diagonal block, ascending
@@ -48,9 +48,7 @@ class SupernodalLdlt {
     int rows_end = 0;
     long values = 0;  ///< values_[values …]: strictly lower diagonal block packed by rows, then the rows below
   };
-  void forward(const Supernode& s, double* Y, double* buffer) const;
-  void backward(const Supernode& s, double* Y) const;
-
+ private:
   int n_ = 0;
   Eigen::VectorXd D_;
   std::vector<double> Dinv_;

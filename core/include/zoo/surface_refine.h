@@ -32,7 +32,12 @@ int hold_pinned_bones(const std::vector<Eigen::Isometry3d>& bone_transforms, con
 
 struct SurfaceRefineOptions {
   double dominant_weight = 0.95;  ///< vertices whose largest weight is at least this are held
-  ArapOptions arap;               ///< energy and weights of the whole-surface ARAP
+  /// Soft pull of the free vertices towards their skinned positions (ArapSolver::set_soft_weights): vertex i
+  /// gets soft_weight · r(w_i), r the smoothstep of its top weight w_i from 0.5 (0) to dominant_weight (1),
+  /// so the pull fades from the held vertices into the joint. Pose-independent: the factorisation is still
+  /// reused every frame. 0: none.
+  double soft_weight = 0;
+  ArapOptions arap = arap_options_fit_first();  ///< energy and weights of the whole-surface ARAP
 };
 
 class SurfaceRefiner {
@@ -57,6 +62,7 @@ class SurfaceRefiner {
   ArapSolver arap_;
   std::vector<int> held_;
   Points targets_;
+  bool soft_ = false;
 };
 
 }  // namespace zoo
