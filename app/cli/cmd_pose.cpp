@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <iostream>
 #include <numbers>
-#include <optional>
 #include <string>
 
 #include "command.h"
@@ -141,8 +140,7 @@ int run_pose(const std::vector<std::string>& argv) {
   if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
   // --refine N overrides the project's refinement setting (its "refine"; --refine 0: none).
-  const std::optional<int> refine_arg =
-      args.has("refine") ? std::optional<int>(args.integer("refine", 0, 0)) : std::nullopt;
+  const int refine_arg = args.has("refine") ? args.integer("refine", 0, 0) : -1;
   const std::string project_path = args.positional()[0];
   {
     const std::string ext = mesh_file_extension(*out);
@@ -248,7 +246,7 @@ int run_pose(const std::vector<std::string>& argv) {
   }
 
   auto t = std::chrono::steady_clock::now();
-  const int refine = refine_arg.value_or(rig.options().refine_iterations);
+  const int refine = refine_arg >= 0 ? refine_arg : rig.options().refine_iterations;
   rig.set_refine_iterations(refine);
   const Points& P = rig.posed_surface();
   const double refine_ms = refine > 0 ? ms_since(t) : 0.0;

@@ -280,7 +280,7 @@ void read_animation_and_extra(const Reader& r, const json& root, Project& p) {
   if (const json* a = r.optional(root, "animation"); a && !a->is_null())
     p.animation = animation_from_json(*a, r.file(), "/animation");
   static const std::set<std::string> known = {"format", "version",  "mesh",      "up",   "metres_per_unit",
-                                              "skeleton", "pseudo_mesh", "weights", "skinning", "arap",
+                                              "skeleton", "pseudo_mesh", "weights", "skinning", "arap", "refine",
                                               "handles", "rotations", "animation"};
   for (auto it = root.begin(); it != root.end(); ++it)
     if (!known.count(it.key())) p.extra[it.key()] = it.value();

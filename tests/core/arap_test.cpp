@@ -153,13 +153,17 @@ TEST_P(ArapEnergies, HandlesMovedByOneRigidMotionGiveThatRigidMotion) {
     EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-9) << "after " << stats.iterations << " iterations";
   }
   {
-    // A long tube converges slowly from rest; from a rigidly moved guess the answer must stay exact.
+    // A long tube converges slowly from rest; from a rigidly moved guess the answer must stay exact when the
+    // first rotations are fitted to that guess (fit_initial_rotations; the default keeps the solver's own
+    // rotations, identity after precompute, as CGAL, and needs many iterations from such a guess).
     Tube t;
     std::vector<int> handles = t.ring(0);
     for (int v : t.ring(t.rings)) handles.push_back(v);
     const Points expected = transform(t.mesh.V, T);
     ArapSolver arap;
-    arap.precompute(t.mesh.V, t.mesh.F, handles, opt);
+    ArapOptions warm = opt;
+    warm.fit_initial_rotations = true;
+    arap.precompute(t.mesh.V, t.mesh.F, handles, warm);
     Points P = expected;
     const auto stats = arap.solve(gather(expected, handles), P, 5, 0.0);
     EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-10);
