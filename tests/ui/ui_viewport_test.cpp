@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QDir>
 #include <QImage>
 #include <QLabel>
 #include <QMouseEvent>
@@ -25,9 +26,12 @@
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_pose_engine.h"
 #include "zoo/ui/viewport.h"
+#include "zoo/ui/viewport_tools.h"
 
 namespace zoo::ui {
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 // Mouse events sent straight to the widget (deterministic under any window manager).
 void send_mouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
@@ -236,6 +240,96 @@ TEST_F(ViewportTest, ADragMovesTheHandleAsOneUndoStepAndUndoRestoresIt) {
   EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(rest));
   doc()->undo_stack()->redo();
   EXPECT_TRUE(doc()->posed_joints().row(3).transpose().isApprox(moved));
+}
+
+// Rotate mode (Shift+R): a drag along the view ring of the gizmo turns the chest's subtree about the view axis
+// by the angle swept on screen, as one undo step; the picture shows the gizmo.
+TEST_F(ViewportTest, TheRotateGizmoTurnsTheSelectedJointAboutTheDraggedRing) {
+  const int root = 0, chest = 2, head = 3;
+  doc()->set_selected_joint(root);
+  key(Qt::Key_C);  // pin the root
+  doc()->set_selected_joint(chest);
+  QTest::keyClick(view(), Qt::Key_R, Qt::ShiftModifier);
+  QApplication::processEvents();
+  ASSERT_EQ(doc()->mouse_mode(), MouseMode::Rotate);
+  const auto gizmo = view()->tools().find<RotateTool>()->gizmo();
+  ASSERT_TRUE(gizmo.has_value());
+  const QImage before = render();
+  // The view ring: drag a quarter of the way round it, counter-clockwise on the screen.
+  Eigen::Vector2d c, a;
+  ASSERT_TRUE(view()->camera().project(gizmo->centre, view()->width(), view()->height(), &c));
+  const double r = 1.2 * RotateGizmo::kRadiusPx;
+  const QPointF from(c.x() + r, c.y()), to(c.x(), c.y() - r);
+  ASSERT_EQ(gizmo->ring_at(view()->camera(), view()->width(), view()->height(), from), Axis::None);
+  const int steps = doc()->undo_stack()->count();
+  const Vec3 head0 = doc()->posed_joints().row(head).transpose(), chest0 = doc()->posed_joints().row(chest).transpose();
+  send_mouse(view(), QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 12; ++i) {
+    const double t = (kPi / 2) * i / 12;
+    send_mouse(view(), QEvent::MouseMove, QPointF(c.x() + r * std::cos(t), c.y() - r * std::sin(t)), Qt::NoButton,
+               Qt::LeftButton);
+    QApplication::processEvents();
+  }
+  const QImage during = render();
+  send_mouse(view(), QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  QApplication::processEvents();
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
+  ASSERT_TRUE(doc()->has_rotation(chest));
+  const Eigen::AngleAxisd aa(doc()->rotations().at(chest));
+  EXPECT_NEAR(aa.angle(), kPi / 2, 2 * kPi / 180);
+  // Counter-clockwise on the screen = right-handed about the axis that points at the viewer.
+  EXPECT_GT(aa.axis().dot(-view()->camera().forward()), 0.99);
+  // On screen, the head went a quarter turn counter-clockwise round the chest.
+  Eigen::Vector2d h0, h1, cc;
+  view()->camera().project(head0, view()->width(), view()->height(), &h0);
+  view()->camera().project(chest0, view()->width(), view()->height(), &cc);
+  h1 = Eigen::Vector2d(joint_px(head).x(), joint_px(head).y());
+  const Eigen::Vector2d u = h0 - cc, w = h1 - cc;
+  EXPECT_NEAR(std::atan2(u.x() * w.y() - u.y() * w.x(), u.dot(w)), -kPi / 2, 0.1);
+  // The gizmo is drawn (the rings change the picture around the joint).
+  EXPECT_GT(coverage(during, before), 0.001);
+  during.save(QDir::temp().filePath(QStringLiteral("zooworld_rotate_gizmo.png")));
+  doc()->undo_stack()->undo();
+  EXPECT_FALSE(doc()->has_rotation(chest));
+}
+
+// Numeric entry like Blender's R X 90: Shift+R, X, 4 5, Enter turns the chest by 45° about X.
+TEST_F(ViewportTest, TypingAnAngleInRotateModeTurnsAboutTheAxisKey) {
+  doc()->set_selected_joint(2);
+  QTest::keyClick(view(), Qt::Key_R, Qt::ShiftModifier);
+  key(Qt::Key_X);
+  ASSERT_EQ(doc()->axis(), Axis::X);
+  const Eigen::Quaterniond start = doc()->current_rotation(2);
+  QTest::keyClicks(view(), QStringLiteral("45"));
+  QApplication::processEvents();
+  EXPECT_TRUE(view()->tools().find<RotateTool>()->typing());
+  EXPECT_EQ(view()->tools().find<RotateTool>()->typed(), QStringLiteral("45"));
+  key(Qt::Key_Return);
+  EXPECT_FALSE(view()->tools().find<RotateTool>()->typing());
+  ASSERT_TRUE(doc()->has_rotation(2));
+  const Eigen::Quaterniond expected = Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 4, Vec3::UnitX())) * start;
+  EXPECT_LT(doc()->rotations().at(2).angularDistance(expected), 1e-9);
+  // '-' toggles the sign, Esc cancels: nothing changes.
+  const int steps = doc()->undo_stack()->count();
+  QTest::keyClicks(view(), QStringLiteral("-30"));
+  key(Qt::Key_Escape);
+  EXPECT_EQ(doc()->undo_stack()->count(), steps);
+  EXPECT_LT(doc()->rotations().at(2).angularDistance(expected), 1e-9);
+}
+
+// Point mode: dragging a joint that is not a control point poses it (it becomes one, one undo step).
+TEST_F(ViewportTest, InPointModeDraggingAnyJointMakesItAControlPoint) {
+  key(Qt::Key_M);
+  ASSERT_EQ(doc()->mouse_mode(), MouseMode::Point);
+  ASSERT_FALSE(doc()->is_handle(4));
+  const int steps = doc()->undo_stack()->count();
+  const QPointF from = joint_px(4);
+  drag(view(), from, from + QPointF(50, -20));
+  EXPECT_TRUE(doc()->is_handle(4));
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
+  EXPECT_LT(QLineF(joint_px(4), from + QPointF(50, -20)).length(), 1.5);
+  doc()->undo_stack()->undo();
+  EXPECT_FALSE(doc()->is_handle(4));
 }
 
 TEST_F(ViewportTest, AnAxisConstrainedDragMovesAlongThatAxisOnly) {

@@ -11,6 +11,9 @@ namespace zoo::ui {
 HandleTargets ChangeHandleTargets::get_value() const { return doc_->handle_targets(); }
 void ChangeHandleTargets::set_value(const HandleTargets& value) { doc_->apply_handle_targets(value); }
 
+RotationTargets ChangeRotations::get_value() const { return doc_->rotations(); }
+void ChangeRotations::set_value(const RotationTargets& value) { doc_->apply_rotations(value); }
+
 AnimationClip ChangeClip::get_value() const { return doc_->clip(); }
 void ChangeClip::set_value(const AnimationClip& value) { doc_->apply_clip(value); }
 
@@ -52,16 +55,17 @@ void SetSkeleton::redo() {
     old_ = doc_->skeleton_opt();
     old_path_ = doc_->skeleton_path();
     old_targets_ = doc_->handle_targets();
+    old_rotations_ = doc_->rotations();
     old_pseudo_ = doc_->pseudo_edits();
     captured_ = true;
   }
   doc_->apply_pseudo_edits(pseudo_edits_for(old_pseudo_, old_, new_), false);
-  doc_->apply_skeleton(new_, new_path_, {});
+  doc_->apply_skeleton(new_, new_path_, {}, {});
 }
 
 void SetSkeleton::undo() {
   doc_->apply_pseudo_edits(old_pseudo_, false);
-  doc_->apply_skeleton(old_, old_path_, old_targets_);
+  doc_->apply_skeleton(old_, old_path_, old_targets_, old_rotations_);
 }
 
 bool SetSkeleton::mergeWith(const QUndoCommand* other) {
@@ -78,7 +82,7 @@ bool SetSkeleton::mergeWith(const QUndoCommand* other) {
       same = old_->joint(j).name == new_->joint(j).name && old_->joint(j).parent == new_->joint(j).parent &&
              old_->joint(j).position == new_->joint(j).position;
   }
-  if (same && old_targets_.empty()) setObsolete(true);
+  if (same && old_targets_.empty() && old_rotations_.empty()) setObsolete(true);
   return true;
 }
 

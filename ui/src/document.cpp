@@ -13,7 +13,9 @@
 
 namespace zoo::ui {
 
-QString to_string(MouseMode m) { return m == MouseMode::Camera ? QStringLiteral("Camera") : QStringLiteral("Point"); }
+QString to_string(MouseMode m) {
+  return m == MouseMode::Camera ? QStringLiteral("Camera") : m == MouseMode::Point ? QStringLiteral("Point") : QStringLiteral("Rotate");
+}
 
 QString to_string(Axis a) {
   switch (a) {
@@ -82,6 +84,8 @@ void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   skeleton_.reset();
   skeleton_path_.clear();
   targets_.clear();
+  rotations_.clear();
+  auto_key_ = false;
   pseudo_ = {};
   skeleton_drag_moved_ = false;
   selected_ = -1;
@@ -369,13 +373,16 @@ void Document::apply_handle_targets(const HandleTargets& targets) {
 }
 
 void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
-                              const HandleTargets& targets) {
+                              const HandleTargets& targets, const RotationTargets& rotations) {
   skeleton_ = skeleton;
   ++skeleton_generation_;
   skeleton_path_ = source_path;
   targets_.clear();
   for (const auto& [j, p] : targets)
     if (j >= 0 && j < joint_count()) targets_.emplace(j, p);
+  rotations_.clear();
+  for (const auto& [j, q] : rotations)
+    if (j >= 0 && j < joint_count()) rotations_.emplace(j, q);
   selected_ = -1;  // joint indices of another skeleton mean other joints
   rebuild_engine();
   solve_pose();
@@ -401,6 +408,7 @@ void Document::solve_pose() {
   if (posed_joints_.rows() != joint_count()) posed_joints_.resize(joint_count(), 3);
   if (posed_vertices_.rows() != mesh_.vertex_count()) posed_vertices_ = mesh_.V;
   engine_->set_interactive(current_drag_ != 0);  // warm start only inside a drag
+  engine_->set_rotations(clip_.tracks.empty() ? rotations_ : posing_rotations());
   last_stats_ = engine_->solve(clip_.tracks.empty() ? targets_ : posing_targets(), posed_joints_, posed_vertices_);
   // No NaN reaches the screen: an engine that produced one is reset to rest for that part.
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);

@@ -53,11 +53,25 @@ HandleTargets Document::posing_targets() const {
   return t;
 }
 
+RotationTargets Document::posing_rotations() const {
+  RotationTargets r = rotations_;
+  for (size_t k = 0; k < clip_.tracks.size(); ++k) {
+    const int j = joint_of_track(static_cast<int>(k));
+    if (j < 0 || r.count(j)) continue;
+    if (auto q = clip_.tracks[k].evaluate_rotation(frame_)) r[j] = *q;
+  }
+  return r;
+}
+
 void Document::evaluate_tracked_targets() {
   for (size_t t = 0; t < clip_.tracks.size(); ++t) {
     const int j = joint_of_track(static_cast<int>(t));
-    if (j < 0 || !targets_.count(j)) continue;  // untracked handles stay; tracked non-handles are not posed
-    if (auto v = clip_.tracks[t].evaluate(frame_); v && v->allFinite()) targets_[j] = *v;
+    if (j < 0) continue;
+    // Untracked handles stay; tracked non-handles are posed from the clip (posing_targets), not stored here.
+    if (targets_.count(j))
+      if (auto v = clip_.tracks[t].evaluate(frame_); v && v->allFinite()) targets_[j] = *v;
+    if (rotations_.count(j))
+      if (auto q = clip_.tracks[t].evaluate_rotation(frame_)) rotations_[j] = *q;
   }
 }
 
@@ -68,6 +82,7 @@ void Document::solve_current(bool exact) {
   }
   if (posed_joints_.rows() != joint_count()) posed_joints_.resize(joint_count(), 3);
   if (posed_vertices_.rows() != mesh_.vertex_count()) posed_vertices_ = mesh_.V;
+  engine_->set_rotations(rotations_);  // the held ones; the engine bakes the clip's own (as bake() does)
   last_stats_ = engine_->solve_clip_frame(clip_, frame_, targets_, posing_targets(), posed_joints_, posed_vertices_);
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   if (last_stats_.surface_changed && !posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
@@ -86,6 +101,11 @@ void Document::pose_frame(bool exact) {
 void Document::set_current_frame(int frame, bool exact) {
   frame = std::clamp(frame, clip_.first_frame, clip_.last_frame);
   const bool moved = frame != frame_;
+  if (moved && current_drag_ == 0 && !unkeyed_tracks().empty()) {
+    // The pose made here was not keyed: the clip poses the new frame, and undo brings the pose back.
+    undo_->push(make_leave_unkeyed_pose(this, frame_, frame, exact));
+    return;
+  }
   frame_ = frame;
   if (moved) Q_EMIT currentFrameChanged(frame_);
   pose_frame(exact);
@@ -156,9 +176,10 @@ bool Document::set_clip_timing(double fps, int first_frame, int last_frame, int 
 }
 
 bool Document::insert_key(bool all_handles) {
-  std::vector<int> joints;
+  std::set<int> joints;
   if (all_handles) {
-    for (const auto& kv : targets_) joints.push_back(kv.first);
+    for (const auto& kv : targets_) joints.insert(kv.first);
+    for (const auto& kv : rotations_) joints.insert(kv.first);
     if (joints.empty()) {
       Q_EMIT message(tr("There are no control points to key: make some with C first."));
       return false;
@@ -168,32 +189,18 @@ bool Document::insert_key(bool all_handles) {
       Q_EMIT message(tr("Select a control point first, then press I to key it (Shift+I keys all of them)."));
       return false;
     }
-    if (!is_handle(selected_)) {
-      Q_EMIT message(tr("Joint '%1' is not a control point: press C first, then I to key it.")
+    if (!is_handle(selected_) && !has_rotation(selected_)) {
+      Q_EMIT message(tr("Joint '%1' is not a control point: press C first (or rotate it), then I to key it.")
                          .arg(qs(skeleton_->joint(selected_).name)));
       return false;
     }
-    joints.push_back(selected_);
+    joints.insert(selected_);
   }
   AnimationClip c = clip_;
   KeySelection sel;
-  for (int j : joints) {
-    const std::string& name = skeleton_->joint(j).name;
-    AnimationTrack* t = c.find_joint(name);
-    if (!t) {
-      c.tracks.push_back(AnimationTrack{name, -1, {}});
-      t = &c.tracks.back();
-    }
-    AnimationKey k;
-    k.frame = frame_;
-    k.position = targets_.at(j);
-    for (const AnimationKey& old : t->keys)
-      if (old.frame == k.frame) k.interpolation = old.interpolation;  // re-keying keeps the interpolation
-    t->set_key(k);
-    sel.insert({static_cast<int>(t - c.tracks.data()), static_cast<double>(frame_)});
-  }
+  for (int j : joints) sel.insert({key_joint(c, j), static_cast<double>(frame_)});
   const QString text = joints.size() == 1
-                           ? tr("Key '%1' at frame %2").arg(qs(skeleton_->joint(joints[0]).name)).arg(frame_)
+                           ? tr("Key '%1' at frame %2").arg(qs(skeleton_->joint(*joints.begin()).name)).arg(frame_)
                            : tr("Key %1 control points at frame %2").arg(joints.size()).arg(frame_);
   change_clip(std::move(c), text);
   set_selected_keys(std::move(sel));

@@ -35,6 +35,10 @@ bool Document::open_project_file(const QString& path, std::vector<std::string>* 
     if (j < 0) continue;  // load_project already refused unknown joints
     targets[j] = h.target ? *h.target : p.skeleton.joint(j).position;
   }
+  RotationTargets rotations;
+  for (const ProjectRotation& r : p.rotations)
+    if (const int j = p.skeleton.find(r.joint); j >= 0)
+      rotations[j] = Eigen::Quaterniond(r.rotation.w(), r.rotation.x(), r.rotation.y(), r.rotation.z()).normalized();
   std::optional<AnimationClip> clip = p.animation;  // load_project validated it
   if (warnings) *warnings = report.warnings;
   if (before_replace && !before_replace()) return false;
@@ -44,6 +48,7 @@ bool Document::open_project_file(const QString& path, std::vector<std::string>* 
   project_path_ = QFileInfo(path).absoluteFilePath();
   if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
   targets_ = std::move(targets);
+  rotations_ = std::move(rotations);
   pseudo_.delta = p.pseudo_delta;
   pseudo_.bone_delta = p.bone_delta;
   pseudo_.offsets = p.pseudo_offsets;
@@ -93,6 +98,9 @@ Project Document::to_project(const Rig* rig) const {
     p.handles.push_back(std::move(h));
   }
   keep_pseudo_vertex_handles(p);
+  p.rotations.clear();
+  for (const auto& [j, q] : rotations_)
+    p.rotations.push_back({skeleton_->joint(j).name, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w())});
   clip_.validate();
   p.animation = clip_;
   return p;
@@ -156,14 +164,16 @@ QStringList Document::unsaved_changes() const {
   const int clean = undo_->cleanIndex(), now = undo_->index();
   bool pose = false, keys = false, skeleton = false, pseudo = false, up = false;
   const int lo = clean < 0 ? 0 : std::min(clean, now), hi = clean < 0 ? undo_->count() : std::max(clean, now);
-  for (int i = lo; i < hi; ++i) {
-    const QUndoCommand* c = undo_->command(i);
-    pose |= dynamic_cast<const ChangeHandleTargets*>(c) != nullptr;
+  // A step may be a macro (a pose gesture, a paste): its children say what it changed.
+  std::function<void(const QUndoCommand*)> visit = [&](const QUndoCommand* c) {
+    pose |= dynamic_cast<const ChangeHandleTargets*>(c) != nullptr || dynamic_cast<const ChangeRotations*>(c) != nullptr;
     keys |= dynamic_cast<const ChangeClip*>(c) != nullptr;
     skeleton |= dynamic_cast<const SetSkeleton*>(c) != nullptr;
     pseudo |= dynamic_cast<const ChangePseudoEdits*>(c) != nullptr;
     up |= dynamic_cast<const ChangeUpAxis*>(c) != nullptr;
-  }
+    for (int k = 0; k < c->childCount(); ++k) visit(c->child(k));
+  };
+  for (int i = lo; i < hi; ++i) visit(undo_->command(i));
   QStringList out;
   if (pose) out << tr("pose");
   if (keys) out << tr("keys");

@@ -96,6 +96,10 @@ std::vector<ActionSpec> make_table() {
       {"actionNextKey", "Next Key", {K(Qt::Key_Period)}, "&Edit/&Animation", 5,
        "Timeline: jump to the previous / next key (of the selected joint's track, else of any)", ", / .", false,
        false, T},
+      {"actionAutoKey", "&Auto-Key", {K(Qt::Key_N)}, "&Edit/&Animation", 5,
+       "Auto-key (record): every pose change keys what it changed at the current frame; off: an unkeyed change "
+       "turns its row and the frame number orange",
+       nullptr, false, true, V, [](Viewport& v) { v.document()->set_auto_key(!v.document()->auto_key()); }},
       {"actionGenerateGait", "Generate &Gait…", {K(Qt::CTRL | Qt::Key_G)}, "&Edit/&Animation", 6,
        "Generate a walk, amble, trot, pace, canter, gallop or bound from the skeleton's legs, as ordinary keys "
        "(live preview; one undo step)"},
@@ -144,6 +148,34 @@ std::vector<ActionSpec> make_table() {
        "Report the joints and bones that lie outside the mesh (they are drawn red)", nullptr, false, false, V,
        [](Viewport& v) { v.report_skeleton_fit(true); }},
 
+      // ---- Pose (document_pose.cpp) ----
+      {"actionRotateTool", "&Rotate Tool", {K(Qt::SHIFT | Qt::Key_R)}, "&Pose", 0,
+       "Rotate mode: drag a ring of the gizmo on the selected joint to turn its subtree about X / Y / Z or the view "
+       "axis; or type an angle (X / Y / Z pick the axis, Enter applies, Esc cancels). Again: back to Point mode",
+       nullptr, false, true, V,
+       [](Viewport& v) {
+         Document* d = v.document();
+         d->set_mouse_mode(d->mouse_mode() == MouseMode::Rotate ? MouseMode::Point : MouseMode::Rotate);
+       }},
+      {"actionCopyPose", "&Copy Pose", {K(Qt::CTRL | Qt::SHIFT | Qt::Key_C)}, "&Pose", 1,
+       "Copy the pose of every control point and rotated joint", nullptr, false, false, V,
+       [](Viewport& v) { v.document()->copy_pose(false); }},
+      {"actionPastePose", "&Paste Pose", {K(Qt::CTRL | Qt::SHIFT | Qt::Key_V)}, "&Pose", 1,
+       "Paste the copied pose (the joints become control points)", nullptr, false, false, V,
+       [](Viewport& v) { v.document()->paste_pose(false); }},
+      {"actionPastePoseMirrored", "Paste Pose &Mirrored", {K(Qt::CTRL | Qt::ALT | Qt::Key_V)}, "&Pose", 1,
+       "Paste the copied pose onto the other side: .L ↔ .R, reflected across the mesh's symmetry plane", nullptr,
+       false, false, V, [](Viewport& v) { v.document()->paste_pose(true); }},
+      {"actionResetSelectedPose", "Reset &Selected to Rest", {K(Qt::ALT | Qt::Key_R)}, "&Pose", 2,
+       "The selected joint back to rest: its control point at its rest position, its rotation cleared", nullptr,
+       false, false, V, [](Viewport& v) { v.document()->reset_pose_of(true); }},
+      {"actionResetAllPose", "Reset &All to Rest", {K(Qt::SHIFT | Qt::ALT | Qt::Key_R)}, "&Pose", 2,
+       "Every control point back to its rest position, every rotation cleared", nullptr, false, false, V,
+       [](Viewport& v) { v.document()->reset_pose_of(false); }},
+      {"actionSelectMirror", "Select &Mirror Joint", {K(Qt::ALT | Qt::Key_M)}, "&Pose", 3,
+       "Select the selected joint's .L / .R twin", nullptr, false, false, V,
+       [](Viewport& v) { v.document()->select_mirror(); }},
+
       // ---- View ----
       {"actionShowSurface", "Show &Surface", {K(Qt::Key_B)}, "&View", 0,
        "Show / hide the surface mesh (skeleton-only view)", nullptr, true, true, V,
@@ -171,6 +203,9 @@ std::vector<ActionSpec> make_table() {
       {"actionModePoint", "Point", {}, "&View/&Mouse Mode", 1,
        "Mouse moves the control point under the cursor (M switches)", nullptr, false, true, V,
        [](Viewport& v) { v.document()->set_mouse_mode(MouseMode::Point); }},
+      {"actionModeRotate", "Rotate", {}, "&View/&Mouse Mode", 1,
+       "Mouse turns the selected joint with the rotate gizmo (Shift+R)", nullptr, false, true, V,
+       [](Viewport& v) { v.document()->set_mouse_mode(MouseMode::Rotate); }},
       {"actionToggleMode", "Switch &Mouse Mode", {K(Qt::Key_M)}, "&View/&Mouse Mode", 2,
        "Switch the mouse between camera and point movement", nullptr, true, false, V,
        [](Viewport& v) { v.document()->toggle_mouse_mode(); }},

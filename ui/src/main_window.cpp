@@ -139,6 +139,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
   connect(doc_, &Document::displayChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::mouseModeChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::autoKeyChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::axisChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::upAxisChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::selectionChanged, this, [this] { sync_from_document(); });
@@ -254,7 +255,7 @@ void MainWindow::create_actions() {
   up_group_ = new QActionGroup(this);
   for (const char* n : kUpActions) up_group_->addAction(action(QLatin1String(n)));
   mode_group_ = new QActionGroup(this);
-  for (const char* n : {"actionModeCamera", "actionModePoint"}) mode_group_->addAction(action(QLatin1String(n)));
+  for (const char* n : {"actionModeCamera", "actionModePoint", "actionModeRotate"}) mode_group_->addAction(action(QLatin1String(n)));
   forward_group_ = new QActionGroup(this);
   for (const char* n : kForwardActions) forward_group_->addAction(action(QLatin1String(n)));
   axis_group_ = new QActionGroup(this);
@@ -369,12 +370,17 @@ void MainWindow::sync_from_document() {
   action("actionShowPseudoMesh")->setChecked(d.show_pseudo_mesh);
   action("actionSkeletonInFront")->setChecked(d.skeleton_in_front);
   const bool camera = doc_->mouse_mode() == MouseMode::Camera;
-  action(camera ? "actionModeCamera" : "actionModePoint")->setChecked(true);
+  const bool rotate = doc_->mouse_mode() == MouseMode::Rotate;
+  action(camera ? "actionModeCamera" : rotate ? "actionModeRotate" : "actionModePoint")->setChecked(true);
+  action("actionRotateTool")->setChecked(rotate);
+  action("actionAutoKey")->setChecked(doc_->auto_key());
   const char* axis_names[] = {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"};
   action(QLatin1String(axis_names[static_cast<int>(doc_->axis())]))->setChecked(true);
   action(QLatin1String(kUpActions[static_cast<int>(doc_->up_axis())]))->setChecked(true);
 
-  mode_label_->setText(camera ? tr("Mouse: <b>Camera</b>") : tr("Mouse: <b style='color:#ff8a1e'>Point</b>"));
+  mode_label_->setText(camera   ? tr("Mouse: <b>Camera</b>")
+                       : rotate ? tr("Mouse: <b style='color:#ffd23c'>Rotate</b>")
+                                : tr("Mouse: <b style='color:#ff8a1e'>Point</b>"));
   mode_label_->setToolTip(tr("M switches between moving the camera and moving a control point"));
   axis_label_->setText(doc_->axis() == Axis::None ? tr("Axis: <b>Free</b> (view plane)")
                                                   : tr("Axis: <b>%1</b>").arg(to_string(doc_->axis())));

@@ -6,6 +6,13 @@
 
 namespace zoo::ui {
 
+bool same_rotations(const RotationTargets& a, const RotationTargets& b) {
+  if (a.size() != b.size()) return false;
+  for (auto i = a.begin(), k = b.begin(); i != a.end(); ++i, ++k)
+    if (i->first != k->first || i->second.coeffs() != k->second.coeffs()) return false;
+  return true;
+}
+
 void FollowHandlesEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress) {
   report_progress(progress, 0.0, "rest pose");
   rest_joints_ = skeleton ? skeleton->positions() : Points(0, 3);

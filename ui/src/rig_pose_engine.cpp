@@ -56,6 +56,26 @@ void RigPoseEngine::sync_handles(const HandleTargets& targets) {
   }
 }
 
+void RigPoseEngine::sync_rotations() {
+  std::vector<int> joints;
+  const Skeleton& sk = rig_->skeleton();
+  for (const auto& [j, q] : rotation_targets_)
+    if (j >= 0 && j < sk.joint_count() && !sk.children(j).empty()) joints.push_back(j);
+  if (joints != rig_->rotation_handles()) rig_->set_rotation_handles(joints);
+  rotations_.resize(joints.size());
+  for (size_t r = 0; r < joints.size(); ++r) rotations_[r] = rotation_targets_.at(joints[r]);
+}
+
+std::optional<Eigen::Quaterniond> RigPoseEngine::bone_rotation(int joint) const {
+  if (!rig_ || joint < 0 || joint >= rig_->skeleton().joint_count()) return std::nullopt;
+  if (const int r = rig_->rotation_handle_of_joint(joint); r >= 0) return rig_->handle_rotations()[size_t(r)];
+  const std::vector<int>& children = rig_->skeleton().children(joint);
+  if (children.empty()) return std::nullopt;
+  const int bone = rig_->skeleton().bone_of_joint(children.front());
+  if (bone < 0 || bone >= static_cast<int>(rig_->bone_transforms().size())) return std::nullopt;
+  return Eigen::Quaterniond(rig_->bone_transforms()[size_t(bone)].linear()).normalized();
+}
+
 EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints,
                                 Points& surface) const {
   if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
@@ -74,6 +94,7 @@ EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame
   // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their
   // current target"): a 0-iteration pose puts the handles exactly at the targets without solving.
   sync_handles(handles);
+  sync_rotations();
   // Only tracks the rig can place (a renamed or deleted joint's track stays in the clip, unused).
   AnimationClip usable = clip;
   usable.tracks.clear();
@@ -85,7 +106,7 @@ EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame
   }
   EngineStats st;
   try {
-    rig_->pose(targets_, 0);
+    rig_->pose(targets_, rotations_, 0);
     bake(*rig_, usable, frame, frame);
   } catch (const Error&) {
     // An invalid clip or target (the document validates its edits; belt and braces): the rest pose.
@@ -102,6 +123,7 @@ EngineStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, P
   if (!rig_) return no_rig_.solve(targets, joints, surface);  // follow handles until the rig is there
 
   sync_handles(targets);
+  sync_rotations();
 
   int iterations = -1;
   if (!interactive_) {
@@ -109,7 +131,7 @@ EngineStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, P
     iterations = rig_->options().iterations * kColdIterationFactor;
   }
   try {
-    rig_stats_ = rig_->pose(targets_, iterations);
+    rig_stats_ = rig_->pose(targets_, rotations_, iterations);
   } catch (const InvalidInput&) {
     // A non-finite target: the pose is unchanged (the document filters those; belt and braces).
   }

@@ -193,13 +193,16 @@ void TimelineView::paintEvent(QPaintEvent*) {
   p.fillRect(rect(), QColor(44, 46, 52));
   const AnimationClip& c = doc_->clip();
 
-  // Rows (alternating), labels; the selected joint's row is highlighted.
+  // Rows (alternating), labels; the selected joint's row is highlighted; a row whose pose was changed and not
+  // keyed has an orange label (Blender's convention), as has the frame number.
+  const std::set<int> unkeyed = doc_->unkeyed_tracks();
+  const QColor orange(255, 150, 40);
   for (size_t r = 0; r < rows_.size(); ++r) {
     const QRect row(0, kRulerHeight + static_cast<int>(r) * kRowHeight, width(), kRowHeight);
     QColor bg = (r % 2) ? QColor(50, 52, 58) : QColor(56, 58, 64);
     if (rows_[r].joint >= 0 && rows_[r].joint == doc_->selected_joint()) bg = QColor(70, 78, 96);
     p.fillRect(row, bg);
-    p.setPen(rows_[r].track >= 0 ? QColor(230, 230, 230) : QColor(160, 160, 160));
+    p.setPen(unkeyed.count(rows_[r].track) ? orange : rows_[r].track >= 0 ? QColor(230, 230, 230) : QColor(160, 160, 160));
     p.drawText(row.adjusted(6, 0, -(width() - kLabelWidth), 0), Qt::AlignVCenter | Qt::AlignLeft,
                p.fontMetrics().elidedText(rows_[r].label, Qt::ElideRight, kLabelWidth - 10));
   }
@@ -279,7 +282,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
   const QString num = QString::number(doc_->current_frame());
   const int tw = p.fontMetrics().horizontalAdvance(num) + 8;
   const QRectF tag(cx - tw / 2.0, 1, tw, kRulerHeight - 8);
-  p.setBrush(QColor(230, 70, 60));
+  p.setBrush(unkeyed.empty() ? QColor(230, 70, 60) : orange);
   p.setPen(Qt::NoPen);
   p.drawRoundedRect(tag, 3, 3);
   p.setPen(Qt::white);
@@ -460,6 +463,20 @@ TimelinePanel::TimelinePanel(Document* doc, QWidget* parent)
   connect(play_, &QToolButton::clicked, this, &TimelinePanel::toggle_playback);
   bar->addWidget(play_);
 
+  record_ = new QToolButton(this);
+  record_->setObjectName(QStringLiteral("timelineAutoKey"));
+  record_->setCheckable(true);
+  record_->setText(QStringLiteral("●"));
+  record_->setToolTip(tr("Auto-key (N): every pose change keys what it changed at the current frame"));
+  record_->setStyleSheet(QStringLiteral("QToolButton { color: #999; font-size: 14px; } "
+                                        "QToolButton:checked { color: #ff4030; background: #5a2a28; }"));
+  connect(record_, &QToolButton::toggled, this, [this](bool on) { doc_->set_auto_key(on); });
+  connect(doc_, &Document::autoKeyChanged, this, [this](bool on) {
+    const QSignalBlocker b(record_);
+    record_->setChecked(on);
+  });
+  bar->addWidget(record_);
+
   loop_ = new QCheckBox(tr("Loop"), this);
   loop_->setObjectName(QStringLiteral("timelineLoop"));
   loop_->setChecked(true);
@@ -539,6 +556,14 @@ TimelinePanel::TimelinePanel(Document* doc, QWidget* parent)
     const QSignalBlocker b(frame_);
     frame_->setValue(doc_->current_frame());
     update_status();
+  });
+  // An unkeyed pose change turns the frame number orange (and the track rows, TimelineView).
+  connect(doc_, &Document::poseChanged, this, [this] {
+    const bool unkeyed = !doc_->unkeyed_tracks().empty();
+    frame_->setStyleSheet(unkeyed ? QStringLiteral("QSpinBox { color: #ff9628; font-weight: bold; }") : QString());
+    frame_->setToolTip(unkeyed ? tr("The pose at this frame was changed and not keyed: I keys it, N turns auto-key on")
+                               : QString());
+    view_->update();
   });
   sync_from_document();
 }

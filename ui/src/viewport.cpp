@@ -52,6 +52,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
   tools_.add(std::make_unique<JointAddTool>(this), 350);
   tools_.add(std::make_unique<JointEditTool>(this), 300);
   tools_.add(std::make_unique<PseudoVertexTool>(this), 200);
+  tools_.add(std::make_unique<RotateTool>(this), 150);
   tools_.add(std::make_unique<PoseDragTool>(this), 100);
   tools_.add(std::make_unique<CameraTool>(this), 0);
 
@@ -80,6 +81,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
   });
   connect(doc_, &Document::axisChanged, this, [this](Axis) {
     tools_.find<PoseDragTool>()->reanchor();  // the drag in progress goes on under the new constraint
+    tools_.find<RotateTool>()->axis_changed();  // a typed rotation turns about the new axis
     update();
   });
   connect(doc_, &Document::upAxisChanged, this, [this] {
@@ -258,8 +260,16 @@ SceneDescription Viewport::describe() {
     }
   const int dragged = tools_.find<PoseDragTool>()->joint();
   const int j = dragged >= 0 ? dragged : doc_->selected_joint();
-  if (doc_->axis() != Axis::None && j >= 0 && j < doc_->posed_joints().rows() && doc_->is_handle(j))
+  const RotateTool* rotate = tools_.find<RotateTool>();
+  if (doc_->mouse_mode() != MouseMode::Rotate && doc_->axis() != Axis::None && j >= 0 &&
+      j < doc_->posed_joints().rows() && doc_->is_handle(j))
     s.axis_guide.emplace(doc_->posed_joints().row(j).transpose(), doc_->axis());
+  if (auto g = rotate->gizmo()) {
+    std::optional<Axis> active = rotate->active_ring();
+    if (!active && doc_->axis() != Axis::None) active = doc_->axis();  // the constraint's ring is the one in use
+    gizmo_lines_ = g->line_data(active, rotate->hovered_ring());
+    s.overlay_lines = &gizmo_lines_;
+  }
   return s;
 }
 
@@ -269,7 +279,36 @@ void Viewport::escape() {
   if (!tools_.cancel()) doc_->set_selected_joint(-1);
 }
 
+namespace {
+/// Keys of the rotate tool's numeric entry: digits, '.', '-' (no modifier but the keypad's), and, while typing,
+/// Backspace, Enter and Esc.
+bool numeric_entry_key(const QKeyEvent* e, bool typing) {
+  if (e->modifiers() & ~(Qt::KeypadModifier | Qt::ShiftModifier)) return false;
+  const QString t = e->text();
+  if (t.size() == 1 && (t[0].isDigit() || t[0] == QLatin1Char('.') || t[0] == QLatin1Char('-'))) return true;
+  return typing && (e->key() == Qt::Key_Backspace || e->key() == Qt::Key_Return || e->key() == Qt::Key_Enter ||
+                    e->key() == Qt::Key_Escape);
+}
+}  // namespace
+
+bool Viewport::event(QEvent* e) {
+  if (e->type() == QEvent::ShortcutOverride && doc_->mouse_mode() == MouseMode::Rotate) {
+    auto* k = static_cast<QKeyEvent*>(e);
+    const RotateTool* rotate = tools_.find<RotateTool>();
+    if (numeric_entry_key(k, rotate->typing()) && (rotate->typing() || doc_->can_rotate(doc_->selected_joint()))) {
+      e->accept();  // keyPressEvent gets it, not the window's shortcut for the same key ('.', ',' …)
+      return true;
+    }
+  }
+  return QOpenGLWidget::event(e);
+}
+
 void Viewport::keyPressEvent(QKeyEvent* e) {
+  if (doc_->mouse_mode() == MouseMode::Rotate && numeric_entry_key(e, tools_.find<RotateTool>()->typing()) &&
+      tools_.find<RotateTool>()->key(e->key(), e->text())) {
+    e->accept();
+    return;
+  }
   // In a main window its QActions take these keys first; a viewport on its own runs them from the table.
   const QKeySequence key(e->keyCombination().toCombined() & ~int(Qt::KeypadModifier));
   if (const ActionSpec* a = e->isAutoRepeat() ? nullptr : viewport_action_for_key(key)) {
@@ -296,6 +335,7 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   if (!tools_.move(tool_event(e))) {  // hover feedback while no gesture runs
+    tools_.find<RotateTool>()->hover(e->position());
     const int j = joint_at(e->position());
     if (j != hovered_joint_) {
       hovered_joint_ = j;

@@ -522,6 +522,12 @@ void ViewportRenderer::paint(const SceneDescription& s, const OrbitCamera& cam, 
   }
   if (d.show_pseudo_mesh) draw_pseudo_mesh(s, V, P);
   draw_axis_guide(s, cam, V, P);
+  draw_overlay(s, V, P);
+}
+
+void ViewportRenderer::draw_overlay(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P) {
+  if (!s.overlay_lines || s.overlay_lines->empty()) return;
+  draw_lines(lines_vao_, lines_vbo_, *s.overlay_lines, V, P);
 }
 
 }  // namespace zoo::ui

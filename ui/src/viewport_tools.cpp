@@ -77,51 +77,201 @@ bool PoseDragTool::press(const ToolEvent& e) {
   Document* doc = view_->document();
   if (!plain_left(e) || doc->mouse_mode() != MouseMode::Point) return false;
   const int j = view_->joint_at(e.pos);
-  if (j < 0 || !doc->is_handle(j)) return false;
+  if (j < 0) return false;
   doc->set_selected_joint(j);
   joint_ = j;
-  last_pos_ = e.pos;
-  drag_.emplace(constraint(*view_, doc->posed_joints().row(j).transpose(), e.pos));
-  key_ = doc->begin_drag();
-  view_->drag_started();
-  view_->setCursor(Qt::ClosedHandCursor);
+  press_pos_ = last_pos_ = e.pos;
+  key_ = 0;  // the gesture starts once the mouse moved: a click only selects
   return true;
 }
 
 void PoseDragTool::move(const ToolEvent& e) {
   last_pos_ = e.pos;
-  if (!drag_) return;
+  Document* doc = view_->document();
+  if (joint_ < 0) return;
+  if (key_ == 0) {
+    if ((e.pos - press_pos_).manhattanLength() <= 3) return;
+    const QString name = QString::fromStdString(doc->skeleton().joint(joint_).name);
+    key_ = doc->begin_pose_gesture(joint_, QObject::tr("Move control point '%1'").arg(name));
+    drag_.emplace(constraint(*view_, doc->posed_joints().row(joint_).transpose(), press_pos_));
+    view_->drag_started();
+    view_->setCursor(Qt::ClosedHandCursor);
+  }
   if (auto t = drag_->target(view_->camera(), view_->width(), view_->height(), px(e.pos)))
-    view_->document()->drag_handle(key_, joint_, *t);
+    doc->drag_handle(key_, joint_, *t);
 }
 
 void PoseDragTool::reanchor() {
   Document* doc = view_->document();
-  if (joint_ < 0 || joint_ >= doc->posed_joints().rows()) return;
+  if (joint_ < 0 || key_ == 0 || joint_ >= doc->posed_joints().rows()) return;
   drag_.emplace(constraint(*view_, doc->posed_joints().row(joint_).transpose(), last_pos_));
 }
 
 void PoseDragTool::release(const ToolEvent&) {
-  finish();
+  finish(true);
   view_->unsetCursor();
 }
 
 bool PoseDragTool::cancel() {
-  if (joint_ < 0) return false;
-  // Back to where the drag started: the merged command becomes a no-op and the stack drops it.
-  Document* doc = view_->document();
-  if (drag_ && joint_ < doc->joint_count() && doc->is_handle(joint_)) doc->drag_handle(key_, joint_, drag_->anchor());
-  finish();
+  if (joint_ < 0 || key_ == 0) {
+    joint_ = -1;
+    return false;
+  }
+  finish(false);  // the gesture is undone: back to where the drag started, no step left
+  view_->unsetCursor();
   return true;
 }
 
-void PoseDragTool::finish() {
+void PoseDragTool::finish(bool keep) {
   if (joint_ < 0) return;
-  view_->document()->end_drag();
+  const bool moved = key_ != 0;
+  if (moved) view_->document()->end_pose_gesture(keep);
   joint_ = -1;
   drag_.reset();
   key_ = 0;
+  if (moved) view_->drag_ended();
+}
+
+// ---- rotate ----------------------------------------------------------------------------------------------
+
+std::optional<RotateGizmo> RotateTool::gizmo() const {
+  const Document* doc = view_->document();
+  const int j = joint_ >= 0 ? joint_ : doc->selected_joint();
+  if (doc->mouse_mode() != MouseMode::Rotate || doc->edit_mode() || !doc->can_rotate(j)) return std::nullopt;
+  return RotateGizmo::make(doc->posed_joints().row(j).transpose(), view_->camera(), view_->width(), view_->height());
+}
+
+void RotateTool::hover(const QPointF& p) {
+  std::optional<Axis> h;
+  if (auto g = gizmo()) h = g->ring_at(view_->camera(), view_->width(), view_->height(), p);
+  if (h != hovered_) {
+    hovered_ = h;
+    view_->update();
+  }
+}
+
+bool RotateTool::begin(int joint, Axis ring) {
+  Document* doc = view_->document();
+  QString why;
+  if (!doc->can_rotate(joint, &why)) {
+    Q_EMIT doc->message(why);
+    return false;
+  }
+  joint_ = joint;
+  active_ = ring;
+  start_ = doc->current_rotation(joint);
+  key_ = doc->begin_pose_gesture(joint, QObject::tr("Rotate '%1'").arg(QString::fromStdString(doc->skeleton().joint(joint).name)));
+  view_->drag_started();
+  view_->update();
+  return true;
+}
+
+void RotateTool::apply_angle(double radians) {
+  const auto g = gizmo();
+  if (!g || joint_ < 0 || !active_ || !std::isfinite(radians)) return;
+  const Eigen::Quaterniond delta(Eigen::AngleAxisd(radians, g->axis_vector(*active_)));
+  view_->document()->rotate_joint(key_, joint_, delta * start_);
+}
+
+bool RotateTool::press(const ToolEvent& e) {
+  Document* doc = view_->document();
+  if (!plain_left(e) || doc->mouse_mode() != MouseMode::Rotate || doc->edit_mode()) return false;
+  if (typing_) {  // a click confirms a typed rotation, as Enter does
+    finish(true);
+    return true;
+  }
+  if (auto g = gizmo())
+    if (auto ring = g->ring_at(view_->camera(), view_->width(), view_->height(), e.pos)) {
+      press_pos_ = e.pos;
+      return begin(doc->selected_joint(), *ring);
+    }
+  const int j = view_->joint_at(e.pos);
+  if (j < 0) return false;  // the camera orbits
+  doc->set_selected_joint(j);
+  QString why;
+  if (!doc->can_rotate(j, &why)) Q_EMIT doc->message(why);
+  view_->update();
+  return true;
+}
+
+void RotateTool::move(const ToolEvent& e) {
+  if (joint_ < 0 || typing_) return;
+  const auto g = gizmo();
+  if (!g || !active_) return;
+  apply_angle(g->drag_angle(*active_, view_->camera(), view_->width(), view_->height(), press_pos_, e.pos));
+}
+
+bool RotateTool::cancel() {
+  if (joint_ < 0) return false;
+  finish(false);
+  return true;
+}
+
+void RotateTool::abandon() {
+  joint_ = -1;
+  key_ = 0;
+  active_.reset();
+  typing_ = false;
+  typed_.clear();
+}
+
+void RotateTool::finish(bool keep) {
+  if (joint_ < 0) return;
+  view_->document()->end_pose_gesture(keep);
+  abandon();
   view_->drag_ended();
+  view_->update();
+}
+
+bool RotateTool::key(int k, const QString& text) {
+  Document* doc = view_->document();
+  if (doc->mouse_mode() != MouseMode::Rotate || doc->edit_mode()) return false;
+  const bool digit = text.size() == 1 && (text[0].isDigit() || text[0] == QLatin1Char('.') ||
+                                          text[0] == QLatin1Char('-'));
+  if (!typing_) {
+    if (!digit || joint_ >= 0) return false;
+    if (!begin(doc->selected_joint(), doc->axis())) return true;  // it said why
+    typing_ = true;
+    typed_.clear();
+  }
+  if (k == Qt::Key_Return || k == Qt::Key_Enter) {
+    finish(true);
+    return true;
+  }
+  if (k == Qt::Key_Escape) {
+    finish(false);
+    return true;
+  }
+  if (k == Qt::Key_Backspace) {
+    typed_.chop(1);
+  } else if (text == QLatin1String("-")) {
+    typed_ = typed_.startsWith(QLatin1Char('-')) ? typed_.mid(1) : QLatin1Char('-') + typed_;  // toggles the sign
+  } else if (digit) {
+    if (text == QLatin1String(".") && typed_.contains(QLatin1Char('.'))) return true;
+    if (typed_.size() < 12) typed_ += text;
+  } else {
+    return false;  // other keys (X / Y / Z: the axis) go on to their actions
+  }
+  update_typed();
+  return true;
+}
+
+void RotateTool::axis_changed() {
+  if (!typing_) return;
+  active_ = view_->document()->axis();
+  update_typed();
+}
+
+void RotateTool::update_typed() {
+  bool ok = false;
+  const double degrees = typed_.toDouble(&ok);
+  apply_angle(ok ? degrees * M_PI / 180.0 : 0.0);
+  Document* doc = view_->document();
+  const QString axis = *active_ == Axis::None ? QObject::tr("the view axis") : to_string(*active_);
+  Q_EMIT doc->message(QObject::tr("Rotate '%1' about %2: %3°   (X / Y / Z: axis, Enter: apply, Esc: cancel)")
+                          .arg(QString::fromStdString(doc->skeleton().joint(joint_).name), axis,
+                               typed_.isEmpty() ? QStringLiteral("0") : typed_));
+  view_->update();
 }
 
 // ---- joint edit ------------------------------------------------------------------------------------------

@@ -22,10 +22,18 @@ enum CommandId : int {
   kChangeHandleTargetsId = 1001,
   kChangeUpAxisId = 1002,
   kChangeClipId = 1003,
+  kChangeRotationsId = 1004,
   // skeleton edit mode / pseudo-mesh editing
   kSetSkeletonId = 1101,
   kChangePseudoEditsId = 1102,
 };
+
+/// Value equality for ChangeValue (quaternions have no operator==).
+template <typename T>
+bool same_value(const T& a, const T& b) {
+  return a == b;
+}
+inline bool same_value(const RotationTargets& a, const RotationTargets& b) { return same_rotations(a, b); }
 
 template <typename T>
 class ChangeValue : public QUndoCommand {
@@ -53,7 +61,7 @@ class ChangeValue : public QUndoCommand {
     if (!o || o->id_ != id_ || merge_key_ == 0 || o->merge_key_ != merge_key_) return false;
     new_ = o->new_;
     setText(o->text());
-    if (new_ == old_) setObsolete(true);
+    if (same_value(new_, old_)) setObsolete(true);
     return true;
   }
 
@@ -84,6 +92,21 @@ class ChangeHandleTargets final : public ChangeValue<HandleTargets> {
   HandleTargets get_value() const override;
   void set_value(const HandleTargets& value) override;
 };
+
+/// Changes the rotation handles (the rotate tool, pose tools; a rotate drag merged).
+class ChangeRotations final : public ChangeValue<RotationTargets> {
+ public:
+  ChangeRotations(Document* doc, const QString& text, RotationTargets rotations, int merge_key = 0)
+      : ChangeValue(doc, kChangeRotationsId, text, std::move(rotations), merge_key) {}
+
+ protected:
+  RotationTargets get_value() const override;
+  void set_value(const RotationTargets& value) override;
+};
+
+/// Moving the playhead away from a pose that was not keyed (Document::set_current_frame): redo poses the new
+/// frame from the clip, undo returns to the old frame with the unkeyed pose (document_pose.cpp).
+QUndoCommand* make_leave_unkeyed_pose(Document* doc, int from, int to, bool exact);
 
 /// Changes the project's up axis (grid plane, camera orbit axis, exporters' conversion).
 class ChangeUpAxis final : public ChangeValue<UpAxis> {
@@ -124,6 +147,7 @@ class SetSkeleton final : public QUndoCommand {
   std::optional<Skeleton> new_, old_;
   QString new_path_, old_path_;
   HandleTargets old_targets_;
+  RotationTargets old_rotations_;
   PseudoEdits old_pseudo_;
   int merge_key_ = 0;
   bool captured_ = false;

@@ -46,8 +46,8 @@ class MeshRayCaster;
 
 namespace zoo::ui {
 
-/// What the left mouse button moves (the original's M key toggles).
-enum class MouseMode { Camera, Point };
+/// What the left mouse button does (the original's M key toggles camera / point; Shift+R: rotate).
+enum class MouseMode { Camera, Point, Rotate };
 
 /// Constraint of a point drag (the original's X / Y / Z keys; None = free drag in the view plane).
 enum class Axis { None, X, Y, Z };
@@ -222,6 +222,49 @@ class Document : public QObject {
   /// equals its key).
   void change_handle_targets(HandleTargets targets, const QString& text, int merge_key = 0);
 
+  // ==== Posing: rotations, gestures, auto-key, pose tools (document_pose.cpp) ==========================
+  /// Rotation handles (data, undoable, saved as the project's "rotations"): joint → absolute rotation (rest →
+  /// posed) of the bones starting at the joint, about the joint (zoo/rig.h). Tracked ones follow the clip.
+  const RotationTargets& rotations() const { return rotations_; }
+  bool has_rotation(int joint) const { return rotations_.count(joint) > 0; }
+  /// True if `joint` can be rotated (it has a child bone); otherwise false and *why says so.
+  bool can_rotate(int joint, QString* why = nullptr) const;
+  /// Where a rotation of `joint` starts from: its rotation handle, else the clip's rotation at this frame,
+  /// else the posed rotation of its first child bone (the engine's), else the identity.
+  Eigen::Quaterniond current_rotation(int joint) const;
+  /// A pose gesture (a point drag, a rotate drag, a typed rotation) is one undo step called `text`: it may
+  /// make `joint` a control point first (a drag on a joint that is none, the rotate tool's pivot) and, with
+  /// auto-key on, keys what it changed when it ends. Returns the gesture's merge key (begin_drag's).
+  int begin_pose_gesture(int joint, const QString& text);
+  /// Ends the gesture: `keep` false undoes everything it did (Esc) and leaves no step.
+  void end_pose_gesture(bool keep);
+  /// Rotates `joint` (absolute rotation, rest → posed) inside gesture `key`; the moves of one gesture merge.
+  /// False (message) when the joint cannot rotate or the rotation is not finite.
+  bool rotate_joint(int key, int joint, const Eigen::Quaterniond& rotation);
+  /// Generic: replaces the rotation handles (one undo step, merged by `merge_key` like change_handle_targets).
+  void change_rotations(RotationTargets rotations, const QString& text, int merge_key = 0);
+
+  /// Auto-key (the timeline's record button, view state): every pose gesture keys the channels it changed
+  /// at the current frame.
+  bool auto_key() const { return auto_key_; }
+  void set_auto_key(bool on);
+  /// Tracks whose joint's pose differs from the clip at the current frame (a change not keyed yet): the
+  /// timeline draws their rows and the frame number orange. Moving the playhead away poses the clip again;
+  /// the unkeyed pose stays recoverable by undo (a step "Leave unkeyed pose" is pushed).
+  std::set<int> unkeyed_tracks() const;
+
+  /// Pose ▸ Copy Pose: remembers the selected joint's pose (or every control point's and rotation's).
+  int copy_pose(bool selected_only);
+  bool has_copied_pose() const { return !pose_clipboard_.empty(); }
+  /// Pose ▸ Paste Pose (mirrored: onto the .L ↔ .R twins, reflected across the mesh's symmetry plane). The
+  /// joints become control points (and rotation handles) at the copied values. One undo step.
+  bool paste_pose(bool mirrored);
+  /// Pose ▸ Reset: the selected joint (or all joints) back to rest: its control point at its rest position,
+  /// its rotation removed. One undo step.
+  bool reset_pose_of(bool selected_only);
+  /// Pose ▸ Select Mirror: selects the selected joint's twin.
+  bool select_mirror();
+
   // ---- view state --------------------------------------------------------------------------------------
   /// Selected joint, -1 for none.
   int selected_joint() const { return selected_; }
@@ -271,8 +314,8 @@ class Document : public QObject {
   bool set_clip_timing(double fps, int first_frame, int last_frame, int merge_key = 0);
   /// A merge key no other edit has (drags and key drags draw theirs from the same counter).
   int new_merge_key() { return next_drag_key_++; }
-  /// I / Shift+I: keys the selected handle (all handles) at the current frame with its current target,
-  /// creating its track. False (message) when there is no such handle.
+  /// I / Shift+I: keys the selected joint (all control points and rotation handles) at the current frame:
+  /// its target and its rotation, creating its track. False (message) when there is no such joint.
   bool insert_key(bool all_handles);
   /// Delete: removes the selected keys (one undo step). Returns how many.
   int delete_selected_keys();
@@ -390,8 +433,13 @@ class Document : public QObject {
 
   // ---- used by the undo commands only (they are the only writers of the data) --------------------------
   void apply_handle_targets(const HandleTargets& targets);
+  void apply_rotations(const RotationTargets& rotations);
+  /// LeaveUnkeyedPose only: the playhead at `frame` with these handles and rotations; `follow_clip` poses the
+  /// tracked joints from the clip (`exact` as set_current_frame), otherwise the pose is solved as given.
+  void apply_frame_pose(int frame, const HandleTargets& targets, const RotationTargets& rotations,
+                        bool follow_clip, bool exact);
   void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
-                      const HandleTargets& targets);
+                      const HandleTargets& targets, const RotationTargets& rotations);
   void apply_up_axis(UpAxis up);
   void apply_clip(const AnimationClip& clip);
 
@@ -418,6 +466,7 @@ class Document : public QObject {
   void clipChanged();
   void currentFrameChanged(int frame);
   void keySelectionChanged();
+  void autoKeyChanged(bool on);
   // ---- skeleton edit mode / pseudo-mesh editing ----
   void editModeChanged(bool on);
   void snapToVolumeChanged(bool on);
@@ -431,8 +480,15 @@ class Document : public QObject {
   void keep_pseudo_vertex_handles(Project& p) const;
   /// Tracked handles take the clip's values at the current frame; then a solve (see set_current_frame).
   void pose_frame(bool exact);
-  /// Tracked handles' targets := the clip's values at the current frame (no signal).
+  /// Tracked handles' targets and rotations := the clip's values at the current frame (no signal).
   void evaluate_tracked_targets();
+  /// rotations_ plus the clip's rotations of tracked joints that are not rotation handles.
+  RotationTargets posing_rotations() const;
+  /// Keys `joint`'s position (a control point) and rotation (a rotation handle) at the current frame into `c`
+  /// (creating its track; a re-key keeps the key's interpolation). Returns the track index.
+  int key_joint(AnimationClip& c, int joint) const;
+  /// Keys what the gesture changed (auto-key), one step inside the gesture.
+  void auto_key_joint(int joint);
   /// solve_pose(), or with `exact` PoseEngine::solve_clip_frame at the current frame (no signal).
   void solve_current(bool exact);
   /// The targets the engine poses: the handles plus the joints the clip tracks that are not handles (at the
@@ -467,6 +523,7 @@ class Document : public QObject {
   std::optional<Skeleton> skeleton_;
   QString skeleton_path_;
   HandleTargets targets_;
+  RotationTargets rotations_;
   Points posed_joints_;
   Points posed_vertices_;
   EngineStats last_stats_;
@@ -482,6 +539,17 @@ class Document : public QObject {
   int frame_ = 0;
   KeySelection key_selection_;
   int current_key_drag_ = 0;
+  bool auto_key_ = false;
+  // the pose gesture in progress (begin_pose_gesture)
+  int gesture_joint_ = -1;
+  bool gesture_open_ = false;
+  QString gesture_text_;
+  struct CopiedPose {
+    std::string joint;
+    std::optional<Vec3> position;
+    std::optional<Eigen::Quaterniond> rotation;
+  };
+  std::vector<CopiedPose> pose_clipboard_;
   struct CopiedKey {
     std::string joint;
     double offset = 0;

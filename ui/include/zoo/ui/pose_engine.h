@@ -6,8 +6,10 @@
 // skinning). Until its rig is built (in the background), it poses like FollowHandlesEngine: the handle joints
 // at their targets, the surface at rest, so the drag pipeline (pick → drag → command → solve → upload → draw →
 // undo) runs end to end from the start. Tests plug in engines of their own.
+#include <Eigen/Geometry>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "zoo/animation.h"
 #include "zoo/mesh.h"
@@ -19,6 +21,11 @@ namespace zoo::ui {
 /// Handle targets: joint index → where that joint is held (mesh coordinates). The keys are the handle set
 /// (the original's "control points").
 using HandleTargets = std::map<int, Vec3>;
+/// Rotation handles: joint index → absolute rotation (rest → posed, unit, mesh coordinates) of the bones
+/// starting at that joint, about the joint: the rig's rotation handles (zoo/rig.h), the rotate tool's data.
+using RotationTargets = std::map<int, Eigen::Quaterniond>;
+/// Equal joints and bit-identical quaternions (Eigen has no operator== for quaternions).
+bool same_rotations(const RotationTargets& a, const RotationTargets& b);
 
 /// What one engine solve cost and did (the rig's own breakdown of a pose is zoo::PoseStats).
 struct EngineStats {
@@ -51,6 +58,13 @@ class PoseEngine {
   /// previous pose (warm start); false (undo, redo, new handles) asks for a pose that depends on the targets
   /// only, not on what was solved before.
   virtual void set_interactive(bool interactive) {}
+
+  /// The rotation handles of the next solve() / solve_clip_frame() (the document sets them before each):
+  /// joints whose subtree is turned about the joint. Engines without rotations ignore them (the default).
+  virtual void set_rotations(const RotationTargets& rotations) {}
+  /// The current posed rotation (rest → posed) of the bones starting at `joint` (its first child bone), where
+  /// a rotate drag starts from; nullopt when the engine does not know (no rig) or the joint has no child bone.
+  virtual std::optional<Eigen::Quaterniond> bone_rotation(int joint) const { return std::nullopt; }
 
   /// Poses frame `frame` of `clip` exactly as zoo::bake() does (the same pose as `zooworld-cli pose --frame`
   /// and every exporter): called when the timeline's playhead comes to rest, never during a drag (it may

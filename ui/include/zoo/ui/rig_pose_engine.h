@@ -35,6 +35,10 @@ class RigPoseEngine final : public PoseEngine {
   void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
   EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
   void set_interactive(bool interactive) override { interactive_ = interactive; }
+  /// Rig::set_rotation_handles when the set of joints changed (joints without a child bone are left out),
+  /// and the rotations the next pose uses.
+  void set_rotations(const RotationTargets& rotations) override { rotation_targets_ = rotations; }
+  std::optional<Eigen::Quaterniond> bone_rotation(int joint) const override;
   /// zoo::bake(rig, clip, frame, frame) on the installed rig (its handle set: the `handles`' joints, held
   /// at their targets, then every other tracked joint in track order, as rig_from_project + bake), so the frame is bit-for-bit the one the CLI and the exporters
   /// bake; without a rig, the default (a cold solve of `targets`). The clip's tracks naming joints this
@@ -65,6 +69,12 @@ class RigPoseEngine final : public PoseEngine {
 
   /// Makes the rig's handles the joints of `targets` (only when they changed) and fills targets_.
   void sync_handles(const HandleTargets& targets);
+  /// Makes the rig's rotation handles the joints of rotation_targets_ (only when they changed) and fills
+  /// rotations_ in the rig's order.
+  void sync_rotations();
+
+  RotationTargets rotation_targets_;
+  std::vector<Eigen::Quaterniond> rotations_;  // rig_->rotation_handles() order
 };
 
 }  // namespace zoo::ui

@@ -143,6 +143,7 @@ class TimelinePanel : public QWidget {
   Document* doc_;
   TimelineView* view_ = nullptr;
   QToolButton* play_ = nullptr;
+  QToolButton* record_ = nullptr;  // auto-key
   QCheckBox* loop_ = nullptr;
   QDoubleSpinBox* fps_ = nullptr;
   QSpinBox* first_ = nullptr;

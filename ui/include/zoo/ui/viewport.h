@@ -101,6 +101,8 @@ class Viewport : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
+  /// Numeric entry of the rotate tool takes digits, '.', '-', Backspace, Enter and Esc before the shortcuts.
+  bool event(QEvent* e) override;
   /// Tab toggles the edit mode instead of moving the keyboard focus.
   bool focusNextPrevChild(bool next) override;
   void leaveEvent(QEvent* e) override;
@@ -129,6 +131,7 @@ class Viewport : public QOpenGLWidget {
   // what changed since the renderer's last upload (bumped on the document's signals)
   std::uint64_t topology_key_ = 1, surface_key_ = 1, skeleton_key_ = 1, ground_key_ = 1;
   std::vector<char> outside_joints_, outside_bones_;  // edit mode: what skeleton_fit() found outside
+  std::vector<float> gizmo_lines_;                    // the rotate gizmo's rings (RotateTool)
 
   // timing
   FrameStats stats_;

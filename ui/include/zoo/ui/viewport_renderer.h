@@ -51,6 +51,8 @@ struct SceneDescription {
   const Points* pseudo_points = nullptr;  ///< posed pseudo mesh; its first `joint_count` vertices are joint centres
   int joint_count = 0;
   std::optional<std::pair<Vec3, Axis>> axis_guide;  ///< a line through the point along the constraint axis
+  /// Lines drawn over everything (the rotate gizmo): x y z r g b a per vertex, two vertices per segment.
+  const std::vector<float>* overlay_lines = nullptr;
 };
 
 /// What the live path costs (the status bar and the tests read it).
@@ -96,6 +98,7 @@ class ViewportRenderer : protected QOpenGLFunctions_3_3_Core {
                   const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
   void draw_axis_guide(const SceneDescription& s, const OrbitCamera& cam, const Eigen::Matrix4f& V,
                        const Eigen::Matrix4f& P);
+  void draw_overlay(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
   void draw_pseudo_mesh(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
   void set_matrix(QOpenGLShaderProgram& prog, const char* name, const Eigen::Matrix4f& m);
 
