@@ -209,6 +209,7 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
         throw InvalidInput("bake: frame " + std::to_string(f) + ": the transform of bone " + std::to_string(b) +
                            " is not finite (the pose did not converge)");
     out.frames.push_back(T);
+    if (options.keep_joints) out.joints.push_back(rig.posed_joints());
     if (options.keep_surfaces) {
       const Points& P = rig.posed_surface();
       if (!P.allFinite()) throw InvalidInput("bake: frame " + std::to_string(f) + ": the posed surface is not finite");

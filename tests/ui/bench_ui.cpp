@@ -16,6 +16,9 @@
 #include "zoo/ui/document.h"
 #include "zoo/primitives.h"
 #include "zoo/ui/surface_buffers.h"
+#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/viewport.h"
+#include "zoo/rig.h"
 
 namespace {
 
@@ -79,6 +82,40 @@ void BM_BearWalkToProject(benchmark::State& state) {
   state.counters["vertices"] = doc.mesh().vertex_count();
 }
 BENCHMARK(BM_BearWalkToProject)->Unit(benchmark::kMillisecond);
+
+// The onion skin's CPU cost per frame during playback: 4 skeleton ghosts (2 before, 2 after) of the bear walk,
+// looked up in the baked clip (baked once per clip change, outside the loop) and turned into line data; the
+// GPU buffer is uploaded only when they change. Target (issue): ≤ 2 ms per frame.
+void BM_OnionSkinFrame_BearWalk(benchmark::State& state) {
+  zoo::ui::Document doc;
+  try {
+    doc.open_project_file(QString::fromUtf8(bear_walk()));
+    doc.set_pose_engine(std::make_unique<zoo::ui::RigPoseEngine>(
+        std::make_shared<zoo::Rig>(zoo::rig_from_project(doc.rig_project()))));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  zoo::ui::DisplaySettings d = doc.display();
+  d.onion_skin = true;
+  doc.set_display(d);
+  benchmark::DoNotOptimize(doc.onion_ghosts().size());  // the bake
+  const int first = doc.clip().first_frame, n = doc.clip().last_frame - first + 1;
+  int f = 0;
+  size_t floats = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    doc.set_current_frame(first + (f++ % n), false);  // posing the frame is not the onion skin's cost
+    state.ResumeTiming();
+    const auto ghosts = doc.onion_ghosts();
+    const std::vector<float> lines = zoo::ui::onion_line_data(doc.skeleton(), ghosts);
+    floats = lines.size();
+    benchmark::DoNotOptimize(lines.data());
+  }
+  state.counters["joints"] = doc.joint_count();
+  state.counters["floats"] = static_cast<double>(floats);
+}
+BENCHMARK(BM_OnionSkinFrame_BearWalk)->Unit(benchmark::kMillisecond);
 
 void BM_BearWalkExportGlb(benchmark::State& state) {
   zoo::Project project;

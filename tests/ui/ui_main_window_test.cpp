@@ -47,12 +47,15 @@ TEST(MainWindow, MenusHaveEveryEntryTheIssueAsksFor) {
   MainWindow w;
   QStringList menus;
   for (QAction* a : w.menuBar()->actions()) menus << a->text().remove('&');
-  EXPECT_EQ(menus, QStringList({"File", "Edit", "Skeleton", "View", "Help"}));
+  EXPECT_EQ(menus, QStringList({"File", "Edit", "Skeleton", "Pose", "View", "Help"}));
   for (const char* name : {"actionSubdivideBone", "actionDeleteSubtree", "actionXMirror", "actionSymmetrize",
                            "actionTemplateQuadruped", "actionAutoSkeleton", "actionCheckSkeleton",
                            "actionNewFromMesh", "actionOpen", "actionSave", "actionSaveAs", "actionImportSkeleton",
                            "actionExport", "actionQuit", "actionUndo", "actionRedo", "actionShowSurface",
-                           "actionTransparent", "actionWireframe", "actionFrameAll", "actionShortcuts", "actionAbout"})
+                           "actionTransparent", "actionWireframe", "actionFrameAll", "actionShortcuts", "actionAbout",
+                           "actionRotateTool", "actionCopyPose", "actionPastePose", "actionPastePoseMirrored",
+                           "actionResetSelectedPose", "actionResetAllPose", "actionSelectMirror", "actionAutoKey",
+                           "actionOnionSkin", "actionOnionSettings"})
     EXPECT_NE(w.action(name), nullptr) << name;
   EXPECT_NE(w.findChild<QMenu*>("menuRecent"), nullptr);
   QAction* exp = w.action("actionExport");

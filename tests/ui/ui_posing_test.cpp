@@ -258,6 +258,47 @@ TEST(PoseTools, PasteMirroredReflectsARotation) {
   EXPECT_LT((M * (q * v) - doc.rotations().at(twin) * (M * v)).norm(), 1e-9);
 }
 
+TEST(OnionSkin, GhostsAreTheClipsPoseAtTheirFramesAndLeaveThePoseAlone) {
+  Document doc;
+  load_rigged_pillar(doc);
+  doc.add_handle(0);
+  doc.add_handle(3);
+  doc.set_current_frame(0);
+  ASSERT_TRUE(doc.insert_key(true));
+  doc.set_current_frame(10);
+  const int key = doc.begin_pose_gesture(3, "Move");
+  doc.drag_handle(key, 3, Vec3(1.0, 0, 2.6));
+  doc.end_pose_gesture(true);
+  ASSERT_TRUE(doc.insert_key(true));
+  doc.set_current_frame(5);
+  EXPECT_TRUE(doc.onion_ghosts().empty());  // off
+
+  DisplaySettings d = doc.display();
+  d.onion_skin = true;
+  d.onion_before = 2;
+  d.onion_after = 2;
+  d.onion_step = 2;
+  doc.set_display(d);
+  const Points pose = doc.posed_joints(), surface = doc.posed_vertices();
+  const auto ghosts = doc.onion_ghosts();
+  ASSERT_EQ(ghosts.size(), 4u);
+  EXPECT_EQ(ghosts[0].offset, -4);
+  EXPECT_EQ(ghosts[1].offset, -2);
+  EXPECT_EQ(ghosts[2].offset, 2);
+  EXPECT_EQ(ghosts[3].offset, 4);
+  EXPECT_EQ(doc.posed_joints(), pose);  // the document's pose is untouched
+  EXPECT_EQ(doc.posed_vertices(), surface);
+  const Points ghost7 = *ghosts[2].joints;
+
+  // The ghost at +2 is frame 7 as the clip poses it.
+  doc.set_current_frame(7);
+  EXPECT_LT((ghost7 - doc.posed_joints()).rowwise().norm().maxCoeff(), 1e-9) << ghost7 << "\n" << doc.posed_joints();
+  EXPECT_GT((ghost7 - pose).rowwise().norm().maxCoeff(), 0.05);  // and not the current frame's pose
+  // Near the clip's end only the ghosts inside the range are shown.
+  doc.set_current_frame(47);
+  EXPECT_EQ(doc.onion_ghosts().size(), 2u);
+}
+
 TEST(Project, RotationsAreSavedAndOpenedAgain) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   zoo::test::TempDir dir;

@@ -512,8 +512,8 @@ TEST(Timeline, TheMainWindowDocksTheTimelineAndItsKeysDoNotClash) {
   EXPECT_EQ(dock->widget(), w.timeline());
   auto* menu = w.findChild<QMenu*>("menuAnimation");  // Edit ▸ Animation: the keys work with the dock hidden
   ASSERT_NE(menu, nullptr);
-  // play, the two key actions, previous / next key; then Generate Gait after a separator
-  EXPECT_EQ(menu->actions().size(), 7);
+  // play, the two key actions, previous / next key, auto-key; then Generate Gait after a separator
+  EXPECT_EQ(menu->actions().size(), 8);
   EXPECT_EQ(menu->actions().back()->objectName(), "actionGenerateGait");
   EXPECT_TRUE(w.actions().contains(w.timeline()->findChild<QAction*>("actionPlayPause")));
   // No two window-wide actions share a shortcut.

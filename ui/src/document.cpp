@@ -227,6 +227,12 @@ void Document::toggle_heat_map() {
   if (d.heat_map) d.show_surface = true;
   set_display(d);
 }
+void Document::toggle_onion_skin() {
+  DisplaySettings d = display_;
+  d.onion_skin = !d.onion_skin;
+  set_display(d);
+}
+
 void Document::toggle_pseudo_mesh() {
   DisplaySettings d = display_;
   d.show_pseudo_mesh = !d.show_pseudo_mesh;
@@ -367,6 +373,7 @@ void Document::apply_handle_targets(const HandleTargets& targets) {
   targets_.clear();
   for (const auto& [j, p] : targets)
     if (j >= 0 && j < joint_count() && p.allFinite()) targets_.emplace(j, p);
+  ++pose_data_generation_;
   solve_pose();
   if (keys_changed) Q_EMIT handlesChanged();
   Q_EMIT poseChanged(last_stats_.surface_changed);
@@ -383,6 +390,7 @@ void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QSt
   rotations_.clear();
   for (const auto& [j, q] : rotations)
     if (j >= 0 && j < joint_count()) rotations_.emplace(j, q);
+  ++pose_data_generation_;
   selected_ = -1;  // joint indices of another skeleton mean other joints
   rebuild_engine();
   solve_pose();

@@ -362,6 +362,7 @@ void Document::set_selected_keys(KeySelection keys) {
 
 void Document::apply_clip(const AnimationClip& clip) {
   clip_ = clip;
+  ++pose_data_generation_;
   const int clamped = std::clamp(frame_, clip_.first_frame, clip_.last_frame);
   const bool frame_moved = clamped != frame_;
   frame_ = clamped;

@@ -99,6 +99,7 @@ void Document::apply_rotations(const RotationTargets& rotations) {
   rotations_.clear();
   for (const auto& [j, q] : rotations)
     if (j >= 0 && j < joint_count() && q.coeffs().allFinite()) rotations_.emplace(j, q.normalized());
+  ++pose_data_generation_;
   solve_pose();
   if (keys_changed) Q_EMIT handlesChanged();
   Q_EMIT poseChanged(last_stats_.surface_changed);
@@ -213,6 +214,7 @@ void Document::apply_frame_pose(int frame, const HandleTargets& targets, const R
   frame_ = frame;
   targets_ = targets;
   rotations_ = rotations;
+  ++pose_data_generation_;
   if (moved) Q_EMIT currentFrameChanged(frame_);
   if (follow_clip) {
     pose_frame(exact);
@@ -220,6 +222,40 @@ void Document::apply_frame_pose(int frame, const HandleTargets& targets, const R
     solve_pose();  // the pose as it was made (not the clip's)
     Q_EMIT poseChanged(last_stats_.surface_changed);
   }
+}
+
+// ---- onion skin ------------------------------------------------------------------------------------------
+
+std::uint64_t Document::onion_key() const {
+  std::uint64_t k = pose_data_generation_;
+  for (const std::uint64_t v : {rig_generation_, static_cast<std::uint64_t>(frame_ + (1 << 20)),
+                                static_cast<std::uint64_t>(display_.onion_before), static_cast<std::uint64_t>(display_.onion_after),
+                                static_cast<std::uint64_t>(display_.onion_step)})
+    k = k * 1000003ull + v;
+  return k;
+}
+
+std::vector<Document::Ghost> Document::onion_ghosts() const {
+  std::vector<Ghost> out;
+  if (!display_.onion_skin || !skeleton_) return out;
+  // Bake once per change (handles held as the project's; not during a drag: its ghosts stay).
+  if ((onion_baked_for_ != pose_data_generation_ || onion_baked_rig_ != rig_generation_) && current_drag_ == 0) {
+    HandleTargets held = targets_;
+    onion_frames_ = engine_->bake_joint_positions(clip_, held);
+    onion_baked_for_ = pose_data_generation_;
+    onion_baked_rig_ = rig_generation_;
+  }
+  if (onion_frames_.size() != static_cast<size_t>(clip_.last_frame - clip_.first_frame + 1)) return out;
+  const int step = std::max(1, display_.onion_step);
+  auto add = [&](int offset) {
+    const int f = frame_ + offset;
+    if (f < clip_.first_frame || f > clip_.last_frame) return;
+    const Points& J = onion_frames_[static_cast<size_t>(f - clip_.first_frame)];
+    if (J.rows() == joint_count()) out.push_back({offset, &J});
+  };
+  for (int k = std::max(0, display_.onion_before); k >= 1; --k) add(-k * step);
+  for (int k = 1; k <= std::max(0, display_.onion_after); ++k) add(k * step);
+  return out;
 }
 
 // ---- pose tools --------------------------------------------------------------------------------------------

@@ -40,6 +40,10 @@ void show_shortcuts_dialog(QWidget* parent) {
   table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
   table->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
   table->setWordWrap(true);
+  // Rows fit their wrapped text at the table's real width: again whenever a column's width changes (the first
+  // layout, a resize of the dialog), not only at the initial width, which left rows of uneven heights.
+  QObject::connect(table->horizontalHeader(), &QHeaderView::sectionResized, table,
+                   [table] { table->resizeRowsToContents(); });
   table->resizeRowsToContents();
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dlg);
   QObject::connect(buttons, &QDialogButtonBox::rejected, dlg, &QDialog::close);

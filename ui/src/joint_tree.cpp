@@ -1,5 +1,7 @@
 #include "zoo/ui/joint_tree.h"
 
+#include <QRegularExpression>
+
 #include <QDropEvent>
 #include <QHeaderView>
 #include <QMenu>
@@ -45,6 +47,7 @@ JointTreePanel::JointTreePanel(Document* doc, QWidget* parent)
   connect(doc_, &Document::skeletonChanged, this, &JointTreePanel::rebuild);
   connect(doc_, &Document::documentReset, this, &JointTreePanel::rebuild);
   connect(doc_, &Document::handlesChanged, this, &JointTreePanel::refresh_handles);
+  connect(doc_, &Document::clipChanged, this, &JointTreePanel::refresh_handles);
   connect(doc_, &Document::selectionChanged, this, &JointTreePanel::on_document_selection);
   rebuild();
 }
@@ -122,8 +125,17 @@ void JointTreePanel::rebuild() {
 
 void JointTreePanel::refresh_handles() {
   for (int j = 0; j < static_cast<int>(handle_items_.size()); ++j) {
-    const bool h = doc_->is_handle(j);
-    handle_items_[j]->setText(h ? QStringLiteral("●") : QString());
+    // ● control point, ↻ rotated (a rotation handle), ◆ animated (the clip has a track for it).
+    const bool h = doc_->is_handle(j), r = doc_->has_rotation(j), a = doc_->track_of_joint(j) >= 0;
+    QStringList marks;
+    if (h) marks << QStringLiteral("●");
+    if (r) marks << QStringLiteral("↻");
+    if (a) marks << QStringLiteral("◆");
+    handle_items_[j]->setText(marks.join(QLatin1Char(' ')));
+    handle_items_[j]->setToolTip(QStringList{h ? tr("control point") : QString(), r ? tr("rotated") : QString(),
+                                             a ? tr("animated") : QString()}
+                                     .filter(QRegularExpression(QStringLiteral(".")))
+                                     .join(QStringLiteral(", ")));
     handle_items_[j]->setForeground(QColor(255, 120, 30));
     QFont f = items_[j]->font();
     f.setBold(h);

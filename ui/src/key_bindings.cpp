@@ -198,6 +198,12 @@ std::vector<ActionSpec> make_table() {
       {"actionShowPseudoMesh", "&Pseudo Mesh", {K(Qt::Key_P)}, "&View", 0,
        "Show / hide the rig's pseudo mesh (wireframe, joint centres in orange)", nullptr, false, true, V,
        [](Viewport& v) { v.document()->toggle_pseudo_mesh(); }},
+      {"actionOnionSkin", "&Onion Skin", {K(Qt::Key_O)}, "&View", 0,
+       "Onion skin: ghosts of the skeleton at frames before (red) and after (blue) the current one, as the clip "
+       "poses them (View ▸ Onion Skin Settings: how many, how far apart)",
+       nullptr, false, true, V, [](Viewport& v) { v.document()->toggle_onion_skin(); }},
+      {"actionOnionSettings", "Onion Skin Se&ttings…", {}, "&View", 0,
+       "How many ghosts before and after the current frame, and how many frames apart"},
       {"actionModeCamera", "Camera", {}, "&View/&Mouse Mode", 1, "Mouse moves the camera (M switches)", nullptr,
        false, true, V, [](Viewport& v) { v.document()->set_mouse_mode(MouseMode::Camera); }},
       {"actionModePoint", "Point", {}, "&View/&Mouse Mode", 1,
@@ -260,7 +266,13 @@ const std::vector<KeyBinding>& gesture_bindings() {
     return std::vector<KeyBinding>{
         {tr_keys("Mouse click"), tr_keys("Select a skeleton point (nearest joint within 8 px; empty space clears)"), true},
         {tr_keys("Mouse move (left drag)"),
-         tr_keys("Camera mode: orbit the camera. Point mode: move the control point under the cursor"), true},
+         tr_keys("Camera mode: orbit the camera. Point mode: move the joint under the cursor (it becomes a "
+                 "control point). Rotate mode (Shift+R): drag a ring of the gizmo to turn the selected joint"),
+         true},
+        {tr_keys("Typing a number (Rotate mode)"),
+         tr_keys("Rotate the selected joint by that many degrees about the X / Y / Z constraint (none: the view "
+                 "axis); '-' flips the sign, Enter applies, Esc cancels"),
+         false},
         {tr_keys("Middle drag, Shift+left drag"), tr_keys("Pan the camera"), false},
         {tr_keys("Wheel"), tr_keys("Zoom"), false},
         {tr_keys("Click on the mesh (edit mode, no skeleton)"),

@@ -1,6 +1,8 @@
 #include "zoo/ui/main_window.h"
 
 #include <QActionGroup>
+#include <QSpinBox>
+#include <QFormLayout>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDialog>
@@ -137,6 +139,7 @@ MainWindow::MainWindow(QWidget* parent)
     on_rig_stopped(tr("Rig building cancelled — dragging moves only the control points (Edit ▸ Rebuild Rig)"));
   });
   connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
+  connect(doc_, &Document::clipChanged, this, [this] { update_mesh_info(); });
   connect(doc_, &Document::displayChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::mouseModeChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::autoKeyChanged, this, [this] { sync_from_document(); });
@@ -240,6 +243,7 @@ void MainWindow::create_actions() {
   on("actionGenerateGait", [this] { generate_gait_dialog(); });
   on("actionRebuildRig", [this] { build_rig(true); });
   on("actionShortcuts", [this] { show_shortcuts_dialog(this); });
+  on("actionOnionSettings", [this] { onion_settings_dialog(); });
   on("actionAbout", [this] {
     show_about_dialog(this, QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info());
   });
@@ -359,6 +363,35 @@ void MainWindow::create_status_bar() {
 
 // ---- document → widgets ----------------------------------------------------------------------------------
 
+void MainWindow::onion_settings_dialog() {
+  QDialog dialog(this);
+  dialog.setObjectName(QStringLiteral("onionSettingsDialog"));
+  dialog.setWindowTitle(tr("Onion Skin Settings"));
+  auto* form = new QFormLayout(&dialog);
+  const DisplaySettings d = doc_->display();
+  auto spin = [&](int value, int lo, int hi, const QString& label) {
+    auto* box = new QSpinBox(&dialog);
+    box->setRange(lo, hi);
+    box->setValue(value);
+    form->addRow(label, box);
+    return box;
+  };
+  QSpinBox* before = spin(d.onion_before, 0, 10, tr("Ghosts before"));
+  QSpinBox* after = spin(d.onion_after, 0, 10, tr("Ghosts after"));
+  QSpinBox* step = spin(d.onion_step, 1, 100, tr("Frames between ghosts"));
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  DisplaySettings n = doc_->display();
+  n.onion_before = before->value();
+  n.onion_after = after->value();
+  n.onion_step = step->value();
+  n.onion_skin = true;
+  doc_->set_display(n);
+}
+
 void MainWindow::sync_from_document() {
   const DisplaySettings& d = doc_->display();
   action("actionShowSurface")->setChecked(d.show_surface);
@@ -368,6 +401,7 @@ void MainWindow::sync_from_document() {
   action("actionShowGrid")->setChecked(d.show_grid);
   action("actionHeatMap")->setChecked(d.heat_map);
   action("actionShowPseudoMesh")->setChecked(d.show_pseudo_mesh);
+  action("actionOnionSkin")->setChecked(d.onion_skin);
   action("actionSkeletonInFront")->setChecked(d.skeleton_in_front);
   const bool camera = doc_->mouse_mode() == MouseMode::Camera;
   const bool rotate = doc_->mouse_mode() == MouseMode::Rotate;
@@ -433,10 +467,15 @@ void MainWindow::update_mesh_info() {
   const QLocale loc;
   QString t = tr("%1 vertices · %2 triangles")
                   .arg(loc.toString(doc_->mesh().vertex_count()), loc.toString(doc_->mesh().face_count()));
-  if (doc_->has_skeleton())
+  if (doc_->has_skeleton()) {
     t += tr(" · %1 joints · %2 control points")
              .arg(doc_->joint_count())
              .arg(static_cast<int>(doc_->handle_targets().size()));
+    if (!doc_->rotations().empty()) t += tr(" · %1 rotated").arg(static_cast<int>(doc_->rotations().size()));
+    int animated = 0;
+    for (int k = 0; k < static_cast<int>(doc_->clip().tracks.size()); ++k) animated += doc_->joint_of_track(k) >= 0;
+    if (animated > 0) t += tr(" · %1 animated").arg(animated);
+  }
   // What lies outside the mesh stays in view (the status message of an edit is soon replaced).
   QString fit_tip;
   if (doc_->has_skeleton() && !doc_->skeleton_drag_active()) {

@@ -87,15 +87,7 @@ EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, Engi
   return st;
 }
 
-EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
-                                          const HandleTargets& targets, Points& joints, Points& surface) {
-  if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
-  const auto t0 = std::chrono::steady_clock::now();
-  // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their
-  // current target"): a 0-iteration pose puts the handles exactly at the targets without solving.
-  sync_handles(handles);
-  sync_rotations();
-  // Only tracks the rig can place (a renamed or deleted joint's track stays in the clip, unused).
+AnimationClip RigPoseEngine::usable_tracks(const AnimationClip& clip) const {
   AnimationClip usable = clip;
   usable.tracks.clear();
   const int pseudo_n = static_cast<int>(rig_->pseudo_mesh().mesh.V.rows());
@@ -104,6 +96,46 @@ EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame
                                     : rig_->skeleton().find(t.joint) >= 0;
     if (ok) usable.tracks.push_back(t);
   }
+  return usable;
+}
+
+std::vector<Points> RigPoseEngine::bake_joint_positions(const AnimationClip& clip, const HandleTargets& handles) {
+  if (!rig_) return {};
+  // The rig's pose, handles and rotation handles are put back afterwards: the document's pose stays as it is.
+  const Rig::PoseState saved = rig_->pose_state();
+  const std::vector<int> saved_handles = rig_->handles(), saved_rotations = rig_->rotation_handles();
+  BakedClip baked;
+  try {
+    sync_handles(handles);
+    sync_rotations();
+    rig_->pose(targets_, rotations_, 0);
+    BakeOptions options;
+    options.keep_joints = true;
+    baked = bake(*rig_, usable_tracks(clip), clip.first_frame, clip.last_frame, options);
+  } catch (const Error&) {
+    baked = {};
+  }
+  if (rig_->rotation_handles() != saved_rotations) rig_->set_rotation_handles(saved_rotations);
+  if (rig_->handles() != saved_handles) rig_->set_handles(saved_handles);
+  try {
+    rig_->set_pose_state(saved);
+  } catch (const Error&) {
+    rig_->reset_pose();
+  }
+  handle_joints_.assign(1, -2);  // the next solve sets its handles again
+
+  return std::move(baked.joints);
+}
+
+EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+                                          const HandleTargets& targets, Points& joints, Points& surface) {
+  if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
+  const auto t0 = std::chrono::steady_clock::now();
+  // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their
+  // current target"): a 0-iteration pose puts the handles exactly at the targets without solving.
+  sync_handles(handles);
+  sync_rotations();
+  const AnimationClip usable = usable_tracks(clip);
   EngineStats st;
   try {
     rig_->pose(targets_, rotations_, 0);

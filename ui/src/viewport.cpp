@@ -206,6 +206,25 @@ void Viewport::report_skeleton_fit(bool always) {
   update();
 }
 
+std::vector<float> onion_line_data(const Skeleton& skeleton, const std::vector<Document::Ghost>& ghosts) {
+  std::vector<float> out;
+  int farthest = 1;
+  for (const Document::Ghost& g : ghosts) farthest = std::max(farthest, std::abs(g.offset));
+  for (const Document::Ghost& g : ghosts) {
+    // Before: warm red; after: cool blue (Blender's onion colours); fainter farther from the current frame.
+    const float r = g.offset < 0 ? 1.0f : 0.35f, gr = g.offset < 0 ? 0.42f : 0.75f, b = g.offset < 0 ? 0.32f : 1.0f;
+    const float alpha = 0.85f - 0.55f * float(std::abs(g.offset) - 1) / float(std::max(1, farthest));
+    const Points& J = *g.joints;
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+      const int p = skeleton.joint(j).parent;
+      if (p < 0) continue;
+      for (int k : {p, j})
+        out.insert(out.end(), {float(J(k, 0)), float(J(k, 1)), float(J(k, 2)), r, gr, b, alpha});
+    }
+  }
+  return out;
+}
+
 SceneDescription Viewport::describe() {
   SceneDescription s;
   s.display = doc_->display();
@@ -260,6 +279,15 @@ SceneDescription Viewport::describe() {
     }
   const int dragged = tools_.find<PoseDragTool>()->joint();
   const int j = dragged >= 0 ? dragged : doc_->selected_joint();
+  if (s.display.onion_skin && s.skeleton) {
+    if (const std::uint64_t key = doc_->onion_key(); key != ghost_lines_key_) {
+      ghost_lines_key_ = key;
+      ghost_lines_ = onion_line_data(*s.skeleton, doc_->onion_ghosts());
+      ++ghost_key_;
+    }
+    s.ghost_lines = &ghost_lines_;
+    s.ghost_key = ghost_key_;
+  }
   const RotateTool* rotate = tools_.find<RotateTool>();
   if (doc_->mouse_mode() != MouseMode::Rotate && doc_->axis() != Axis::None && j >= 0 &&
       j < doc_->posed_joints().rows() && doc_->is_handle(j))

@@ -52,16 +52,16 @@ bool ViewportRenderer::initialize(QString* info) {
                    reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   if (!build_programs(info)) return false;
   for (QOpenGLVertexArrayObject* v :
-       {&surface_vao_, &bones_vao_, &joints_vao_, &ground_vao_, &lines_vao_, &pseudo_vao_, &empty_vao_})
+       {&surface_vao_, &bones_vao_, &joints_vao_, &ground_vao_, &lines_vao_, &pseudo_vao_, &empty_vao_, &ghost_vao_})
     v->create();
   for (QOpenGLBuffer* b : {&surface_pos_, &surface_nrm_, &surface_idx_, &bones_vbo_, &joints_vbo_, &ground_vbo_,
-                           &lines_vbo_, &surface_wgt_, &pseudo_vbo_}) {
+                           &lines_vbo_, &surface_wgt_, &pseudo_vbo_, &ghost_vbo_}) {
     b->create();
     b->setUsagePattern(QOpenGLBuffer::DynamicDraw);
   }
   surface_idx_.setUsagePattern(QOpenGLBuffer::StaticDraw);
   surface_vertex_capacity_ = -1;
-  topology_key_ = surface_key_ = skeleton_key_ = ground_key_ = heat_key_ = ~0ull;
+  topology_key_ = surface_key_ = skeleton_key_ = ground_key_ = heat_key_ = ghost_key_ = ~0ull;
 
   // Fixed attribute layouts: (location, components, offset in floats) per VAO.
   auto layout = [this](QOpenGLVertexArrayObject& vao, QOpenGLBuffer& vbo, int stride,
@@ -83,6 +83,9 @@ bool ViewportRenderer::initialize(QString* info) {
   pseudo_vbo_.allocate(7 * sizeof(float));
   layout(pseudo_vao_, pseudo_vbo_, 7, {{0, 3}, {1, 4}});  // position, colour
   layout(lines_vao_, lines_vbo_, 7, {{0, 3}, {1, 4}});
+  ghost_vbo_.bind();
+  ghost_vbo_.allocate(7 * sizeof(float));
+  layout(ghost_vao_, ghost_vbo_, 7, {{0, 3}, {1, 4}});
   layout(ground_vao_, ground_vbo_, 3, {{0, 3}});
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   ready_ = true;
@@ -111,10 +114,10 @@ bool ViewportRenderer::build_programs(QString* info) {
 void ViewportRenderer::cleanup() {
   if (!surface_vao_.isCreated() && !surface_prog_) return;
   for (QOpenGLVertexArrayObject* v :
-       {&surface_vao_, &bones_vao_, &joints_vao_, &ground_vao_, &lines_vao_, &pseudo_vao_, &empty_vao_})
+       {&surface_vao_, &bones_vao_, &joints_vao_, &ground_vao_, &lines_vao_, &pseudo_vao_, &empty_vao_, &ghost_vao_})
     v->destroy();
   for (QOpenGLBuffer* b : {&surface_pos_, &surface_nrm_, &surface_idx_, &bones_vbo_, &joints_vbo_, &ground_vbo_,
-                           &lines_vbo_, &surface_wgt_, &pseudo_vbo_})
+                           &lines_vbo_, &surface_wgt_, &pseudo_vbo_, &ghost_vbo_})
     b->destroy();
   surface_prog_.reset();
   flat_prog_.reset();
@@ -521,8 +524,32 @@ void ViewportRenderer::paint(const SceneDescription& s, const OrbitCamera& cam, 
     if (surface && d.skeleton_in_front) draw_skeleton(cam, h, pixel_ratio, V, P, true);
   }
   if (d.show_pseudo_mesh) draw_pseudo_mesh(s, V, P);
+  draw_ghosts(s, V, P);
   draw_axis_guide(s, cam, V, P);
   draw_overlay(s, V, P);
+}
+
+void ViewportRenderer::draw_ghosts(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P) {
+  if (!s.ghost_lines) return;
+  if (s.ghost_key != ghost_key_) {  // uploaded once per change of the ghosts; drawn from the GPU every frame
+    ghost_key_ = s.ghost_key;
+    ghost_vertex_count_ = static_cast<int>(s.ghost_lines->size() / 7);
+    ghost_vbo_.bind();
+    ghost_vbo_.allocate(s.ghost_lines->data(), static_cast<int>(s.ghost_lines->size() * sizeof(float)));
+    ghost_vbo_.release();
+  }
+  if (ghost_vertex_count_ == 0) return;
+  flat_prog_->bind();
+  set_matrix(*flat_prog_, "uView", V);
+  set_matrix(*flat_prog_, "uProjection", P);
+  flat_prog_->setUniformValue("uAlpha", 1.0f);
+  glDisable(GL_DEPTH_TEST);  // ghosts of a skeleton inside the body are drawn over the surface
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  QOpenGLVertexArrayObject::Binder bind(&ghost_vao_);
+  glDrawArrays(GL_LINES, 0, ghost_vertex_count_);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
 }
 
 void ViewportRenderer::draw_overlay(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P) {

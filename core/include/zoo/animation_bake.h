@@ -51,6 +51,7 @@ struct BakeOptions {
   int iterations = 20;         ///< ARAP iterations per frame after the first (warm-started)
   int first_iterations = 100;  ///< ARAP iterations of the first posed frame (from rest)
   bool keep_surfaces = false;  ///< also return the skinned surface of every frame
+  bool keep_joints = false;    ///< also return the posed joints of every frame (the editor's onion skin)
   /// Looping clips: settle passes over the loop until the pose after the last frame moves less than
   /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
   int loop_passes = 100;
@@ -67,6 +68,8 @@ struct BakedClip {
   std::vector<std::vector<Eigen::Isometry3d>> frames;
   /// With keep_surfaces: #V by 3 skinned surface per frame (Rig::posed_surface()).
   std::vector<Points> surfaces;
+  /// With keep_joints: #J by 3 posed joints per frame (Rig::posed_joints()).
+  std::vector<Points> joints;
   /// How many frames were posed by an ARAP solve (loop settling passes included); the others were copies of a
   /// held pose (see the header comment).
   long long solves = 0;

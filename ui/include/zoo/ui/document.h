@@ -62,6 +62,9 @@ struct DisplaySettings {
   bool skeleton_in_front = true;  ///< parts of the skeleton hidden by the surface are drawn faded on top
   bool heat_map = false;          ///< H: surface coloured by the selected bone's skin weights (needs the rig)
   bool show_pseudo_mesh = false;  ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
+  bool onion_skin = false;        ///< O: ghosts of the skeleton at frames before / after (needs the rig)
+  int onion_before = 2, onion_after = 2;  ///< ghosts before / after the current frame
+  int onion_step = 2;                     ///< frames between ghosts
   bool operator==(const DisplaySettings&) const = default;
 };
 
@@ -265,6 +268,20 @@ class Document : public QObject {
   /// Pose ▸ Select Mirror: selects the selected joint's twin.
   bool select_mirror();
 
+  /// One ghost of the onion skin: the frame offset from the current frame (negative: before) and the posed
+  /// joints there.
+  struct Ghost {
+    int offset = 0;
+    const Points* joints = nullptr;
+  };
+  /// The onion skin's ghosts now (display().onion_skin; frames inside the clip's range only; empty without a
+  /// rig). The clip is baked (as bake() and the exporters pose it) once per change of the clip, the handles or
+  /// the rig — not during a drag, whose ghosts stay as they were — and the ghosts are looked up in it; the
+  /// document's pose is not touched.
+  std::vector<Ghost> onion_ghosts() const;
+  /// Changes whenever the ghosts may have changed (for GPU buffers keyed on it).
+  std::uint64_t onion_key() const;
+
   // ---- view state --------------------------------------------------------------------------------------
   /// Selected joint, -1 for none.
   int selected_joint() const { return selected_; }
@@ -278,6 +295,7 @@ class Document : public QObject {
   void toggle_grid();
   void toggle_heat_map();     // H
   void toggle_pseudo_mesh();  // P
+  void toggle_onion_skin();   // O
   /// The bone whose weights the heat map shows: the bone ending at the selected joint, for the root the
   /// bone to its first child; -1 without a selection or skeleton.
   int heat_bone() const;
@@ -550,6 +568,9 @@ class Document : public QObject {
     std::optional<Eigen::Quaterniond> rotation;
   };
   std::vector<CopiedPose> pose_clipboard_;
+  std::uint64_t pose_data_generation_ = 0;  // bumped by every change of the clip, handles, rotations
+  mutable std::uint64_t onion_baked_for_ = ~0ull, onion_baked_rig_ = ~0ull;
+  mutable std::vector<Points> onion_frames_;  // clip frames first..last
   struct CopiedKey {
     std::string joint;
     double offset = 0;

@@ -137,6 +137,8 @@ class MainWindow : public QMainWindow {
   void create_menus();
   void create_toolbar();
   void create_status_bar();
+  /// View ▸ Onion Skin Settings: ghosts before / after and their spacing (turns the onion skin on).
+  void onion_settings_dialog();
   void sync_from_document();
   void update_title();
   void update_mesh_info();

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "zoo/animation.h"
 #include "zoo/mesh.h"
@@ -65,6 +66,13 @@ class PoseEngine {
   /// The current posed rotation (rest → posed) of the bones starting at `joint` (its first child bone), where
   /// a rotate drag starts from; nullopt when the engine does not know (no rig) or the joint has no child bone.
   virtual std::optional<Eigen::Quaterniond> bone_rotation(int joint) const { return std::nullopt; }
+
+  /// The posed joints (#J by 3) of every frame first_frame..last_frame of `clip`, as bake() poses them (the
+  /// onion skin's ghosts), with `handles` held as in solve_clip_frame. Leaves the engine's pose undefined: the
+  /// caller poses its frame again. Empty when the engine cannot bake (no rig).
+  virtual std::vector<Points> bake_joint_positions(const AnimationClip& clip, const HandleTargets& handles) {
+    return {};
+  }
 
   /// Poses frame `frame` of `clip` exactly as zoo::bake() does (the same pose as `zooworld-cli pose --frame`
   /// and every exporter): called when the timeline's playhead comes to rest, never during a drag (it may

@@ -39,6 +39,7 @@ class RigPoseEngine final : public PoseEngine {
   /// and the rotations the next pose uses.
   void set_rotations(const RotationTargets& rotations) override { rotation_targets_ = rotations; }
   std::optional<Eigen::Quaterniond> bone_rotation(int joint) const override;
+  std::vector<Points> bake_joint_positions(const AnimationClip& clip, const HandleTargets& handles) override;
   /// zoo::bake(rig, clip, frame, frame) on the installed rig (its handle set: the `handles`' joints, held
   /// at their targets, then every other tracked joint in track order, as rig_from_project + bake), so the frame is bit-for-bit the one the CLI and the exporters
   /// bake; without a rig, the default (a cold solve of `targets`). The clip's tracks naming joints this
@@ -72,6 +73,8 @@ class RigPoseEngine final : public PoseEngine {
   /// Makes the rig's rotation handles the joints of rotation_targets_ (only when they changed) and fills
   /// rotations_ in the rig's order.
   void sync_rotations();
+  /// The clip's tracks that this rig can place (a renamed or deleted joint's track stays in the clip, unused).
+  AnimationClip usable_tracks(const AnimationClip& clip) const;
 
   RotationTargets rotation_targets_;
   std::vector<Eigen::Quaterniond> rotations_;  // rig_->rotation_handles() order

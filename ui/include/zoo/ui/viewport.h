@@ -37,6 +37,10 @@ void init_resources();
 /// QSurfaceFormat::setDefaultFormat(editor_surface_format()) before creating the QApplication.
 QSurfaceFormat editor_surface_format();
 
+/// The onion skin's ghosts as line segments for the renderer (bones from parent to child, x y z r g b a per
+/// vertex): before the current frame warm red, after it cool blue, fainter with distance.
+std::vector<float> onion_line_data(const Skeleton& skeleton, const std::vector<Document::Ghost>& ghosts);
+
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
 
@@ -132,6 +136,8 @@ class Viewport : public QOpenGLWidget {
   std::uint64_t topology_key_ = 1, surface_key_ = 1, skeleton_key_ = 1, ground_key_ = 1;
   std::vector<char> outside_joints_, outside_bones_;  // edit mode: what skeleton_fit() found outside
   std::vector<float> gizmo_lines_;                    // the rotate gizmo's rings (RotateTool)
+  std::vector<float> ghost_lines_;                    // the onion skin's ghosts (uploaded on change only)
+  std::uint64_t ghost_lines_key_ = ~0ull, ghost_key_ = 1;
 
   // timing
   FrameStats stats_;

@@ -51,6 +51,9 @@ struct SceneDescription {
   const Points* pseudo_points = nullptr;  ///< posed pseudo mesh; its first `joint_count` vertices are joint centres
   int joint_count = 0;
   std::optional<std::pair<Vec3, Axis>> axis_guide;  ///< a line through the point along the constraint axis
+  /// The onion skin's skeleton ghosts as lines (x y z r g b a per vertex), re-uploaded only when ghost_key changes.
+  const std::vector<float>* ghost_lines = nullptr;
+  std::uint64_t ghost_key = 0;
   /// Lines drawn over everything (the rotate gizmo): x y z r g b a per vertex, two vertices per segment.
   const std::vector<float>* overlay_lines = nullptr;
 };
@@ -99,6 +102,7 @@ class ViewportRenderer : protected QOpenGLFunctions_3_3_Core {
   void draw_axis_guide(const SceneDescription& s, const OrbitCamera& cam, const Eigen::Matrix4f& V,
                        const Eigen::Matrix4f& P);
   void draw_overlay(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
+  void draw_ghosts(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
   void draw_pseudo_mesh(const SceneDescription& s, const Eigen::Matrix4f& V, const Eigen::Matrix4f& P);
   void set_matrix(QOpenGLShaderProgram& prog, const char* name, const Eigen::Matrix4f& m);
 
@@ -109,7 +113,10 @@ class ViewportRenderer : protected QOpenGLFunctions_3_3_Core {
       surface_idx_{QOpenGLBuffer::IndexBuffer}, bones_vbo_{QOpenGLBuffer::VertexBuffer},
       joints_vbo_{QOpenGLBuffer::VertexBuffer}, ground_vbo_{QOpenGLBuffer::VertexBuffer},
       lines_vbo_{QOpenGLBuffer::VertexBuffer}, surface_wgt_{QOpenGLBuffer::VertexBuffer},
-      pseudo_vbo_{QOpenGLBuffer::VertexBuffer};
+      pseudo_vbo_{QOpenGLBuffer::VertexBuffer}, ghost_vbo_{QOpenGLBuffer::VertexBuffer};
+  QOpenGLVertexArrayObject ghost_vao_;
+  int ghost_vertex_count_ = 0;
+  std::uint64_t ghost_key_ = ~0ull;
   int surface_index_count_ = 0;
   int surface_vertex_capacity_ = 0;
   int bones_vertex_count_ = 0;
