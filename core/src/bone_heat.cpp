@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bone_heat_islands.h"
 #include "embree_scene.h"
 #include "zoo/cotangent.h"
 #include "zoo/error.h"
@@ -325,8 +326,8 @@ struct HeatSources {
 
 /// Stage 2: heat sources H and p, with the per-component fallback (a component that sees no bone takes
 /// its heat from the nearest bones by distance).
-HeatSources heat_sources(const Mesh& mesh, const NearestBones& near, const SceneScale& scale,
-                         const BoneHeatOptions& options, BoneHeatStats& stats) {
+HeatSources heat_sources(const Mesh& mesh, const std::vector<Segment>& seg, const NearestBones& near,
+                         const SceneScale& scale, const BoneHeatOptions& options, BoneHeatStats& stats) {
   const Points& V = mesh.V;
   const Triangles& F = mesh.F;
   const int nv = mesh.vertex_count();
@@ -345,15 +346,68 @@ HeatSources heat_sources(const Mesh& mesh, const NearestBones& near, const Scene
     else ++stats.vertices_seeing_no_bone;
   std::vector<int> comp_size(static_cast<size_t>(ncomp), 0);
   for (int i = 0; i < nv; ++i) ++comp_size[comp[i]];
+  // Loose parts: with several islands, one through which no bone passes (an eye, a detached horn, teeth
+  // inside the head) takes its heat from the nearest bones by distance, not from whatever bone a few of
+  // its vertices happen to see through a gap. Only when some island holds a bone (else: all as before).
+  std::vector<char> holds(static_cast<size_t>(ncomp), 1);
+  if (ncomp > 1) {
+    std::vector<std::pair<Vec3, Vec3>> bones;
+    for (const Segment& s : seg) bones.emplace_back(s.a, s.e);
+    const std::vector<char> inside = detail::islands_holding_bones(V, F, comp, ncomp, bones);
+    if (std::find(inside.begin(), inside.end(), 1) != inside.end()) holds = inside;
+  }
+  std::vector<char> by_distance(static_cast<size_t>(ncomp), 0);
   for (int c = 0; c < ncomp; ++c)
-    if (!anchored[c]) ++stats.fallback_components, stats.fallback_component_vertices += comp_size[c];
+    if (!anchored[c] || !holds[c]) {
+      by_distance[c] = 1;
+      ++stats.fallback_components, stats.fallback_component_vertices += comp_size[c];
+      stats.loose_islands += anchored[c] && !holds[c];
+    }
 
   // source[i]: the bones vertex i exchanges heat with (empty: none).
   std::vector<const Nearest*>& source = h.source;
   source.assign(static_cast<size_t>(nv), nullptr);
   for (int i = 0; i < nv; ++i) {
-    if (!anchored[comp[i]]) source[i] = &near.any[i];
+    if (by_distance[comp[i]]) source[i] = &near.any[i];
     else if (near.visible[i].count > 0) source[i] = &near.visible[i];
+  }
+  // A bone that no vertex sees (hidden behind internal faces, or outside a surface that faces away) would get
+  // no weight at all: the vertices nearest to it by distance take their heat from their nearest bones by
+  // distance instead.
+  const int nb = static_cast<int>(seg.size());
+  std::vector<char> sourced(static_cast<size_t>(nb), 0);
+  for (int i = 0; i < nv; ++i)
+    if (source[i])
+      for (int t = 0; t < source[i]->count; ++t) sourced[source[i]->bones[t]] = 1;
+  for (int b = 0; b < nb; ++b) {
+    if (sourced[b]) continue;
+    int taken = 0;
+    for (int i = 0; i < nv; ++i)
+      for (int t = 0; t < near.any[i].count; ++t)
+        if (near.any[i].bones[t] == b) source[i] = &near.any[i], ++taken;
+    if (taken > 0) stats.bones_seen_by_none.push_back(b);
+  }
+  // What each island weighted by distance was given: its vertices' nearest bones, most vertices first.
+  std::vector<std::vector<int>> votes(static_cast<size_t>(ncomp));
+  for (int i = 0; i < nv; ++i)
+    if (by_distance[comp[i]]) {
+      auto& v = votes[static_cast<size_t>(comp[i])];
+      if (v.empty()) v.assign(static_cast<size_t>(nb), 0);
+      for (int t = 0; t < near.any[i].count; ++t) ++v[near.any[i].bones[t]];
+    }
+  for (int c = 0; c < ncomp; ++c) {
+    if (!by_distance[c]) continue;
+    BoneHeatIsland isl;
+    isl.vertices = comp_size[c];
+    isl.holds_bone = holds[c] != 0;
+    isl.sees_bone = anchored[c] != 0;
+    const auto& v = votes[static_cast<size_t>(c)];
+    std::vector<int> order(static_cast<size_t>(nb));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return v[x] > v[y]; });
+    for (int k = 0; k < std::min(nb, 3); ++k)
+      if (v[order[k]] > 0) isl.nearest_bones.push_back(order[k]);
+    stats.islands_by_distance.push_back(std::move(isl));
   }
 
   Eigen::VectorXd area = barycentric_areas(V, F);
@@ -476,7 +530,7 @@ SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton
   const SceneScale scale = scene_scale(mesh.V, skeleton);
 
   const NearestBones near = nearest_bones(mesh, seg, scale, options, progress, stats);
-  const HeatSources heat = heat_sources(mesh, near, scale, options, stats);
+  const HeatSources heat = heat_sources(mesh, seg, near, scale, options, stats);
   report_progress(progress, 0.2, "factorising");
   Eigen::MatrixXd W(nv, nb);
   if (!solve_heat(mesh.V, heat, WeightPolicy::Raw, nb, progress, stats, W)) {
@@ -487,6 +541,13 @@ SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton
   clip_and_fall_back(W, near, options, stats);
 
   SkinWeights result = skin_weights_from_dense(W, options.influences, options.min_weight);
+  std::vector<char> used(static_cast<size_t>(nb), 0);
+  for (int i = 0; i < nv; ++i)
+    for (int s = 0; s < result.influences; ++s)
+      if (result.weight(i, s) > 0) used[result.bone(i, s)] = 1;
+  for (int b = 0; b < nb; ++b)
+    if (!used[b]) stats.unweighted_bones.push_back(b);
+  stats.message = bone_heat_message(stats, skeleton);
   stats.seconds_total = seconds_since(t_start);
   if (stats_out) *stats_out = stats;
   report_progress(progress, 1.0, "done");

@@ -353,5 +353,74 @@ TEST(BoneHeat, EveryZooMeshGetsValidWeights) {
   }
 }
 
+// A generated creature with loose parts: a body (the chain cylinder) plus two floating eyes half sunk into
+// its head, a detached horn standing in the head's end cap, and a ball floating beside the first bone. Every
+// island must be weighted from the bones nearest to it, and the message must say so.
+TEST(BoneHeat, LoosePartsAreWeightedFromTheirNearestBones) {
+  const Mesh body = chain_cylinder();
+  Mesh eye_l = make_sphere(0.12, 8, 12), eye_r = eye_l, horn = make_cylinder(0.08, 0.6, 6, 8);
+  Mesh ball = make_sphere(0.3, 10, 12);
+  auto shift = [](Mesh& m, const Vec3& d) { m.V.rowwise() += d.transpose(); };
+  shift(eye_l, Vec3(0.25, 0.45, 5.3));
+  shift(eye_r, Vec3(-0.25, 0.45, 5.3));
+  shift(horn, Vec3(0, 0.3, 5.9));
+  shift(ball, Vec3(1.6, 0, 1.0));
+  Mesh m = body;
+  std::vector<std::pair<int, int>> range;  // vertex ranges of the loose parts
+  for (const Mesh* part : {&eye_l, &eye_r, &horn, &ball}) {
+    range.emplace_back(m.vertex_count(), m.vertex_count() + part->vertex_count());
+    m = merge(m, *part);
+  }
+  const Skeleton s = chain_skeleton();
+  BoneHeatStats st;
+  const SkinWeights w = compute_bone_heat_weights(m, s, {}, {}, &st);
+  const std::vector<int> top = check_valid(w, m.vertex_count(), 3, 4);
+  EXPECT_EQ(st.components, 5);
+  EXPECT_EQ(st.fallback_vertices, 0);
+  // The eyes and the horn: a few of their vertices see bone j3 from inside the body, none holds a bone.
+  EXPECT_EQ(st.loose_islands, 3);
+  ASSERT_EQ(st.islands_by_distance.size(), 4u);  // the ball sees no bone at all (rule 2a)
+  int listed = 0;
+  for (const BoneHeatIsland& i : st.islands_by_distance) {
+    listed += i.vertices;
+    ASSERT_FALSE(i.nearest_bones.empty());
+    EXPECT_FALSE(i.holds_bone);
+  }
+  EXPECT_EQ(listed, m.vertex_count() - body.vertex_count());  // the body is weighted by visibility
+  EXPECT_EQ(st.islands_by_distance[0].nearest_bones[0], bone(s, "j3"));
+  EXPECT_EQ(st.islands_by_distance[3].nearest_bones[0], bone(s, "j1"));
+  EXPECT_FALSE(st.islands_by_distance[3].sees_bone);
+  for (int k = 0; k < 4; ++k)
+    for (int i = range[k].first; i < range[k].second; ++i)
+      EXPECT_EQ(top[i], bone(s, k < 3 ? "j3" : "j1")) << "part " << k << " vertex " << i;
+  // Rigid parts move with one bone: the eyes are wholly the head's.
+  for (int i = range[0].first; i < range[1].second; ++i) EXPECT_GT(w.weight(i, 0), 0.99) << "vertex " << i;
+  EXPECT_TRUE(st.unweighted_bones.empty());
+  EXPECT_NE(st.message.find("4 of 5 islands"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("loose part"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("'j3'"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("'j1'"), std::string::npos) << st.message;
+}
+
+// The message names what was done; nothing to say for a plain single-island mesh with its bones inside.
+TEST(BoneHeat, MessageNamesBonesAndIslands) {
+  const Mesh m = chain_cylinder();
+  BoneHeatStats plain;
+  compute_bone_heat_weights(m, chain_skeleton(), {}, {}, &plain);
+  EXPECT_TRUE(plain.message.empty()) << plain.message;
+  EXPECT_EQ(plain.components, 1);
+  BoneHeatStats st;
+  st.components = 3;
+  st.islands_by_distance.push_back({12, true, false, {2, 0}});
+  st.bones_seen_by_none = {1};
+  st.unweighted_bones = {0};
+  const std::string msg = bone_heat_message(st, chain_skeleton());
+  EXPECT_NE(msg.find("1 of 3 islands"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("12 vertices (a loose part, no bone inside) from 'j3', 'j1'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no vertex sees (hidden by internal faces?) weighted from their nearest vertices by distance: 'j2'"),
+            std::string::npos) << msg;
+  EXPECT_NE(msg.find("without weight"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace zoo

@@ -42,10 +42,20 @@
 // every vertex gets valid weights and no NaN ever comes out:
 //   1. A vertex that sees no bone gets H_ii = 0: its weights come from its neighbours by diffusion
 //      (as in Pinocchio), provided its connected component has some vertex that sees a bone.
-//   2. A connected component (vertices joined by triangles) in which no vertex sees any bone would make
-//      the system singular; all its vertices instead take H_ii and p from the nearest bone by distance,
-//      ignoring visibility. Isolated vertices (in no triangle) are such components: they get weight 1 on
-//      their nearest bone.
+//   2. Islands (connected components: vertices joined by triangles) weighted by distance. All vertices of
+//      such an island take H_ii and p from their nearest bones by distance, ignoring visibility, so every
+//      island is weighted from the bones nearest to it:
+//      a. an island in which no vertex sees any bone (its block of the system would be singular). Isolated
+//         vertices (in no triangle) are such islands: they get weight 1 on their nearest bone.
+//      b. a loose part: when the mesh has several islands and some island holds a bone (a bone sample at
+//         1/4, 1/2 or 3/4 of its length has a generalised winding number |w| >= 1/2 with respect to the
+//         island, robust to holes), an island that holds no bone (floating eyes, a detached horn, teeth or a
+//         tongue inside the head) is weighted by distance: by visibility it would take whatever bone a few of
+//         its vertices see through a gap, or none. Islands holding bones (the body; separate closed parts
+//         for the legs of a low-poly model) are weighted by visibility as usual.
+//      c. a bone that no vertex sees (hidden behind internal faces) would get no weight: the vertices that
+//         have it among their nearest bones by distance take their heat from those bones by distance.
+//      BoneHeatStats lists the islands and bones so handled, and its `message` says what was done.
 //   3. Degenerate triangles and slivers with an angle whose cotangent cotangent.h would clamp (|cot| >=
 //      kMaxCot, an angle under ~0.006°) are left out of the Laplacian (their element matrix is not positive
 //      semi-definite and they have no area to diffuse over) and out of the connectivity of rule 2; they
@@ -56,6 +66,9 @@
 //   5. A vertex whose clipped weights are all below min_weight (or still non-finite) gets weight 1 on its
 //      nearest visible bone, or its nearest bone by distance if it sees none.
 // Bones of zero length (parent and child joint at one point) are treated as points.
+#include <string>
+#include <vector>
+
 #include "zoo/mesh.h"
 #include "zoo/progress.h"
 #include "zoo/skeleton.h"
@@ -75,6 +88,14 @@ struct BoneHeatOptions {
   bool visibility = true;
 };
 
+/// An island weighted from its nearest bones by distance (rule 2).
+struct BoneHeatIsland {
+  int vertices = 0;
+  bool sees_bone = false;           ///< false: rule 2a (no vertex sees a bone)
+  bool holds_bone = false;          ///< false with sees_bone: rule 2b (a loose part)
+  std::vector<int> nearest_bones;   ///< up to 3 bones its vertices are nearest to, most vertices first
+};
+
 /// What compute_bone_heat_weights did (for --stats, logs and tests).
 struct BoneHeatStats {
   int vertices = 0;
@@ -85,6 +106,12 @@ struct BoneHeatStats {
   int fallback_components = 0;         ///< components handled by rule 2
   int fallback_component_vertices = 0; ///< vertices in those components
   int fallback_vertices = 0;           ///< vertices handled by rule 5
+  int loose_islands = 0;               ///< islands handled by rule 2b (also counted in fallback_components)
+  std::vector<BoneHeatIsland> islands_by_distance;  ///< rules 2a and 2b, in island order
+  std::vector<int> bones_seen_by_none;              ///< rule 2c
+  std::vector<int> unweighted_bones;   ///< bones with no weight on any vertex in the result (every vertex is
+                                       ///< nearer to other bones, or their weight fell below min_weight / top K)
+  std::string message;                 ///< one paragraph naming what rules 2, 4 and 5 did; empty if nothing
   bool clamped_laplacian = false;      ///< rule 4 was needed
   bool visibility_tested = false;      ///< Embree was used (false if disabled or Embree failed to start)
   long long visibility_rays = 0;       ///< segment tests cast
@@ -105,6 +132,10 @@ struct BoneHeatStats {
 /// @return #V by K weights satisfying validate_skin_weights(w, #V, skeleton.bone_count())
 /// Throws InvalidInput for an invalid mesh, a skeleton without bones or options out of range;
 /// Cancelled if progress asked to stop.
+/// The message of `stats` (as stored in BoneHeatStats::message): islands weighted by distance with their
+/// bones, hidden bones, bones left without weight, the clamped Laplacian and one-hot vertices, by name.
+std::string bone_heat_message(const BoneHeatStats& stats, const Skeleton& skeleton);
+
 SkinWeights compute_bone_heat_weights(const Mesh& mesh, const Skeleton& skeleton, const BoneHeatOptions& options = {},
                                       const ProgressCallback& progress = {}, BoneHeatStats* stats = nullptr);
 
