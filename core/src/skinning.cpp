@@ -20,10 +20,11 @@ using A4 = Eigen::Array<S, 4, 1>;
 // LBS: blend the bones' 3x4 matrices (3 rows of 4 per bone: R(r, 0..2), t(r)) with K influences per vertex:
 // three 4-wide multiply-adds per influence.
 template <typename S, int K>
-void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
+void lbs_kernel(int n, const int* __restrict idx, const S* __restrict P, const S* __restrict N, const int* __restrict B,
                 const S* __restrict W, const A4<S>* __restrict M, S* __restrict outP, S* __restrict outN) {
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
-  for (int i = 0; i < n; ++i) {
+  for (int t = 0; t < n; ++t) {
+    const int i = idx ? idx[t] : t;  // idx: a vertex subset (re-skinning after a brush dab)
     const int* b = B + static_cast<size_t>(K) * i;
     const S* w = W + static_cast<size_t>(K) * i;
     const A4<S>* T = M + 3 * b[0];
@@ -71,11 +72,12 @@ void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* 
 // `sign`: bones by bones table of ±1, the sign of the dot product of two bones' rotation quaternions
 // (precomputed per pose: a lookup instead of a 4-wide dot product and horizontal sum per influence).
 template <typename S, int K>
-void dqs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
+void dqs_kernel(int n, const int* __restrict idx, const S* __restrict P, const S* __restrict N, const int* __restrict B,
                 const S* __restrict W, const A4<S>* __restrict Q, const S* __restrict sign, int bones,
                 S* __restrict outP, S* __restrict outN) {
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
-  for (int i = 0; i < n; ++i) {
+  for (int t = 0; t < n; ++t) {
+    const int i = idx ? idx[t] : t;  // idx: a vertex subset (re-skinning after a brush dab)
     const int* b = B + static_cast<size_t>(K) * i;
     const S* w = W + static_cast<size_t>(K) * i;
     const A4<S>* q0 = Q + 2 * b[0];
@@ -114,14 +116,14 @@ void dqs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* 
 }
 
 template <typename S>
-void run_kernel(SkinningMethod method, int K, int n, const S* P, const S* N, const int* B, const S* W,
+void run_kernel(SkinningMethod method, int K, int n, const int* idx, const S* P, const S* N, const int* B, const S* W,
                 const A4<S>* M, const A4<S>* Q, const S* sign, int bones, S* outP, S* outN) {
 #define ZOO_SKIN_CASE(k)                                                  \
   case k:                                                                 \
     if (method == SkinningMethod::Linear)                                 \
-      lbs_kernel<S, k>(n, P, N, B, W, M, outP, outN);                     \
+      lbs_kernel<S, k>(n, idx, P, N, B, W, M, outP, outN);                \
     else                                                                  \
-      dqs_kernel<S, k>(n, P, N, B, W, Q, sign, bones, outP, outN);        \
+      dqs_kernel<S, k>(n, idx, P, N, B, W, Q, sign, bones, outP, outN);   \
     return;
   switch (K) {
     ZOO_SKIN_CASE(1)
@@ -158,6 +160,16 @@ Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const
     if (rest_normals && !rest_normals->row(i).allFinite())
       throw InvalidInput("skinner: rest normal of vertex " + std::to_string(i) + " is not finite");
   }
+  rest_p_.assign(rest_positions.data(), rest_positions.data() + 3 * static_cast<size_t>(n_));
+  rest_pf_.assign(rest_p_.begin(), rest_p_.end());
+  if (rest_normals) {
+    rest_n_.assign(rest_normals->data(), rest_normals->data() + 3 * static_cast<size_t>(n_));
+    rest_nf_.assign(rest_n_.begin(), rest_n_.end());
+  }
+  load_weights(weights);
+}
+
+void Skinner::load_weights(const SkinWeights& weights) {
   int max_bone = 0, max_count = 1;
   for (int i = 0; i < n_; ++i) {
     int count = 0;
@@ -171,13 +183,6 @@ Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const
   bones_ = max_bone + 1;
   validate_skin_weights(weights, n_, bones_, "skinner: weights");
   k_ = max_count;
-
-  rest_p_.assign(rest_positions.data(), rest_positions.data() + 3 * static_cast<size_t>(n_));
-  rest_pf_.assign(rest_p_.begin(), rest_p_.end());
-  if (rest_normals) {
-    rest_n_.assign(rest_normals->data(), rest_normals->data() + 3 * static_cast<size_t>(n_));
-    rest_nf_.assign(rest_n_.begin(), rest_n_.end());
-  }
   bone_.resize(static_cast<size_t>(k_) * n_);
   weight_.resize(static_cast<size_t>(k_) * n_);
   weightf_.resize(static_cast<size_t>(k_) * n_);
@@ -195,16 +200,70 @@ Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const
   // The (first bone, other bone) pairs some vertex blends: the only entries of the sign table DQS reads.
   sign_.assign(static_cast<size_t>(bones_) * bones_, 1.0);
   signf_.assign(sign_.size(), 1.0f);
-  std::vector<char> used(sign_.size(), 0);
-  for (int i = 0; i < n_; ++i)
-    for (int s = 1; s < k_; ++s) {
-      const size_t o = static_cast<size_t>(k_) * i;
-      const int a = bone_[o], b = bone_[o + s];
-      if (!used[static_cast<size_t>(a) * bones_ + b]) {
-        used[static_cast<size_t>(a) * bones_ + b] = 1;
-        sign_pairs_.emplace_back(a, b);
-      }
+  sign_used_.assign(sign_.size(), 0);
+  sign_pairs_.clear();
+  for (int i = 0; i < n_; ++i) add_sign_pairs(i);
+}
+
+void Skinner::add_sign_pairs(int i) {
+  for (int s = 1; s < k_; ++s) {
+    const size_t o = static_cast<size_t>(k_) * i;
+    const int a = bone_[o], b = bone_[o + s];
+    if (!sign_used_[static_cast<size_t>(a) * bones_ + b]) {
+      sign_used_[static_cast<size_t>(a) * bones_ + b] = 1;
+      sign_pairs_.emplace_back(a, b);
     }
+  }
+}
+
+void Skinner::update_weights(const SkinWeights& weights, const std::vector<int>& vertices) {
+  if (weights.vertex_count() != n_ || weights.weight.cols() != weights.bone.cols())
+    throw InvalidInput("skinner: weights are for " + std::to_string(weights.vertex_count()) + " vertices, the mesh has " +
+                       std::to_string(n_));
+  for (int i : vertices) {
+    if (i < 0 || i >= n_) throw InvalidInput("skinner: vertex " + std::to_string(i) + " out of range");
+    for (int s = 0; s < weights.weight.cols(); ++s)
+      if (weights.weight(i, s) > 0 && (s >= k_ || weights.bone(i, s) >= bones_ || weights.bone(i, s) < 0))
+        return load_weights(weights);  // a new influence slot or bone: reload (validates everything)
+  }
+  for (int i : vertices) {
+    double sum = 0;
+    for (int s = 0; s < k_; ++s) {
+      const size_t o = static_cast<size_t>(k_) * i + s;
+      const bool used = s < weights.weight.cols() && weights.weight(i, s) > 0;
+      const double w = used ? weights.weight(i, s) : 0.0;
+      if (!std::isfinite(w) || w < 0 || w > 1)
+        throw InvalidInput("skinner: weight of vertex " + std::to_string(i) + " out of [0, 1]");
+      sum += w;
+      bone_[o] = used ? weights.bone(i, s) : 0;
+      weight_[o] = w;
+      weightf_[o] = static_cast<float>(w);
+    }
+    if (std::abs(sum - 1) > 1e-6)
+      throw InvalidInput("skinner: weights of vertex " + std::to_string(i) + " sum to " + std::to_string(sum));
+    add_sign_pairs(i);
+  }
+}
+
+void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, const std::vector<int>& vertices,
+                    Points& out_positions, Points* out_normals) {
+  if (out_normals && rest_n_.empty()) throw InvalidInput("skinner: normals asked for, but no rest normals were given");
+  if (out_positions.rows() != n_ || (out_normals && out_normals->rows() != n_))
+    throw InvalidInput("skinner: a vertex subset is posed into #V-sized outputs");
+  for (int i : vertices)
+    if (i < 0 || i >= n_) throw InvalidInput("skinner: vertex " + std::to_string(i) + " out of range");
+  prepare(bone_transforms);
+  if (vertices.empty()) return;
+  run_kernel<double>(method_, k_, static_cast<int>(vertices.size()), vertices.data(), rest_p_.data(),
+                     out_normals ? rest_n_.data() : nullptr, bone_.data(), weight_.data(), mat_.data(), dq_.data(),
+                     sign_.data(), bones_, out_positions.data(), out_normals ? out_normals->data() : nullptr);
+}
+
+void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, const std::vector<int>& vertices,
+                    float* out_positions, float* out_normals) {
+  for (int i : vertices)
+    if (i < 0 || i >= n_) throw InvalidInput("skinner: vertex " + std::to_string(i) + " out of range");
+  apply_float(bone_transforms, static_cast<int>(vertices.size()), vertices.data(), out_positions, out_normals);
 }
 
 void Skinner::prepare(const std::vector<Eigen::Isometry3d>& T) {
@@ -241,12 +300,17 @@ void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, Point
   if (out_positions.rows() != n_) out_positions.resize(n_, 3);
   if (out_normals && out_normals->rows() != n_) out_normals->resize(n_, 3);
   if (n_ == 0) return;
-  run_kernel<double>(method_, k_, n_, rest_p_.data(), out_normals ? rest_n_.data() : nullptr, bone_.data(),
+  run_kernel<double>(method_, k_, n_, nullptr, rest_p_.data(), out_normals ? rest_n_.data() : nullptr, bone_.data(),
                      weight_.data(), mat_.data(), dq_.data(), sign_.data(), bones_, out_positions.data(),
                      out_normals ? out_normals->data() : nullptr);
 }
 
 void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, float* out_positions, float* out_normals) {
+  apply_float(bone_transforms, n_, nullptr, out_positions, out_normals);
+}
+
+void Skinner::apply_float(const std::vector<Eigen::Isometry3d>& bone_transforms, int n, const int* idx,
+                          float* out_positions, float* out_normals) {
   if (out_normals && rest_n_.empty()) throw InvalidInput("skinner: normals asked for, but no rest normals were given");
   if (!out_positions) throw InvalidInput("skinner: no position buffer");
   prepare(bone_transforms);
@@ -257,8 +321,8 @@ void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, float
     for (const auto& [a, b] : sign_pairs_)
       signf_[static_cast<size_t>(a) * bones_ + b] = static_cast<float>(sign_[static_cast<size_t>(a) * bones_ + b]);
   }
-  if (n_ == 0) return;
-  run_kernel<float>(method_, k_, n_, rest_pf_.data(), out_normals ? rest_nf_.data() : nullptr, bone_.data(),
+  if (n == 0) return;
+  run_kernel<float>(method_, k_, n, idx, rest_pf_.data(), out_normals ? rest_nf_.data() : nullptr, bone_.data(),
                     weightf_.data(), matf_.data(), dqf_.data(), signf_.data(), bones_, out_positions, out_normals);
 }
 

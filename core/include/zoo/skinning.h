@@ -63,6 +63,18 @@ class Skinner {
   /// @param[out] out_normals      optional 3·#V floats (needs rest normals); may be null
   void apply(const std::vector<Eigen::Isometry3d>& bone_transforms, float* out_positions, float* out_normals);
 
+  /// Takes the new weights of `vertices` only (after a weight-brush dab: O(#vertices)). The other vertices'
+  /// weights must be unchanged. Reloads everything (O(#V)) when a vertex now needs more influences than
+  /// influences() or a bone beyond bone_count(). Throws InvalidInput for an invalid row or vertex index.
+  void update_weights(const SkinWeights& weights, const std::vector<int>& vertices);
+
+  /// Poses only `vertices` into outputs that already hold all #V vertices (the others are left as they are).
+  void apply(const std::vector<Eigen::Isometry3d>& bone_transforms, const std::vector<int>& vertices,
+             Points& out_positions, Points* out_normals = nullptr);
+  /// The same into float buffers of 3·#V floats.
+  void apply(const std::vector<Eigen::Isometry3d>& bone_transforms, const std::vector<int>& vertices,
+             float* out_positions, float* out_normals);
+
   SkinningMethod method() const { return method_; }
   void set_method(SkinningMethod m) { method_ = m; }
   int vertex_count() const { return n_; }
@@ -74,6 +86,10 @@ class Skinner {
 
  private:
   void prepare(const std::vector<Eigen::Isometry3d>& T);
+  void load_weights(const SkinWeights& weights);
+  void add_sign_pairs(int vertex);
+  void apply_float(const std::vector<Eigen::Isometry3d>& T, int n, const int* idx, float* out_positions,
+                   float* out_normals);
 
   int n_ = 0, k_ = 0, bones_ = 0;
   SkinningMethod method_ = SkinningMethod::Linear;
@@ -91,6 +107,7 @@ class Skinner {
   std::vector<double> sign_;  // DQS: bones by bones, sign of the dot product of two bones' quaternions
   std::vector<float> signf_;
   std::vector<std::pair<int, int>> sign_pairs_;  // the entries of sign_ that apply() reads and refreshes
+  std::vector<char> sign_used_;                  // bones by bones: the pair is in sign_pairs_
 };
 
 }  // namespace zoo
