@@ -77,6 +77,19 @@ SkinWeights mirror_weights(const Mesh& mesh, const Skeleton& skeleton, const Ski
       for (int k = 0; k < own.n; ++k)
         if (!detail::is_locked(locked, own.bone[k])) t.add(own.bone[k], 0.5 * own.weight[k]), U += 0.5 * own.weight[k];
     if (!(U > 0)) continue;  // nothing unlocked to mirror onto this vertex: keep it
+    // On the midline the K limit drops a bone together with its twin (their weights are equal there), so
+    // that the row stays symmetric.
+    while (midline && t.n > K) {
+      int worst = -1;
+      for (int k = 0; k < t.n; ++k)
+        if (!detail::is_locked(locked, t.bone[k]) && (worst < 0 || t.weight[k] < t.weight[worst])) worst = k;
+      if (worst < 0) break;
+      const int pair = twin[static_cast<size_t>(t.bone[worst])];
+      t.remove(worst);
+      ++r.influences_dropped;
+      const int k2 = t.find(pair);
+      if (k2 >= 0 && t.n > 1 && !detail::is_locked(locked, pair)) t.remove(k2), ++r.influences_dropped;
+    }
     detail::normalize_row(t, K, locked, &r.influences_dropped, &r.locked_rescaled);
     if (detail::same_row(w, i, t)) continue;
     detail::write_row(out, i, t);
