@@ -199,8 +199,12 @@ const std::vector<int>& WeightBrush::dab(SkinWeights& w, const Vec3& centre, con
   // Renormalise each touched vertex (b first, then the twin), reset the scratch.
   for (int i : touched_) {
     detail::WeightRow row = detail::read_row(w, i);
-    if (cnt_[0][i] > 0) detail::set_bone_weight(row, b, acc_[0][i] / cnt_[0][i], w.influences, s.locked);
-    if (cnt_[1][i] > 0) detail::set_bone_weight(row, tb, acc_[1][i] / cnt_[1][i], w.influences, s.locked);
+    // b and its twin at once, so the result does not depend on the order (mirror symmetry).
+    int bs[2], n = 0;
+    double xs[2];
+    if (cnt_[0][i] > 0) bs[n] = b, xs[n++] = acc_[0][i] / cnt_[0][i];
+    if (cnt_[1][i] > 0) bs[n] = tb, xs[n++] = acc_[1][i] / cnt_[1][i];
+    detail::set_bone_weights(row, bs, xs, n, w.influences, s.locked);
     acc_[0][i] = acc_[1][i] = 0;
     cnt_[0][i] = cnt_[1][i] = 0;
     if (detail::same_row(w, i, row)) continue;

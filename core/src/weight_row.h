@@ -78,17 +78,17 @@ inline bool same_row(const SkinWeights& w, int i, const WeightRow& r) {
 /// Drops entries <= 0, then the smallest unlocked entries other than `keep` until at most K remain (locked
 /// ones last, counted in *forced).
 inline void enforce_limit(WeightRow& r, int K, const std::vector<char>& locked, int keep = -1, int* dropped = nullptr,
-                          int* forced = nullptr) {
+                          int* forced = nullptr, int keep2 = -1) {
   for (int k = r.n - 1; k >= 0; --k)
     if (!(r.weight[k] > 0)) r.remove(k);
   while (r.n > K) {
     int worst = -1;
     for (int pass = 0; pass < 2 && worst < 0; ++pass)
       for (int k = 0; k < r.n; ++k) {
-        if (r.bone[k] == keep || (pass == 0 && is_locked(locked, r.bone[k]))) continue;
+        if (r.bone[k] == keep || r.bone[k] == keep2 || (pass == 0 && is_locked(locked, r.bone[k]))) continue;
         if (worst < 0 || r.weight[k] < r.weight[worst]) worst = k;
       }
-    if (worst < 0) worst = r.find(keep);
+    if (worst < 0) worst = r.find(keep2) >= 0 ? r.find(keep2) : r.find(keep);
     if (is_locked(locked, r.bone[worst]) && forced) ++*forced;
     r.remove(worst);
     if (dropped) ++*dropped;
@@ -117,42 +117,65 @@ inline bool normalize_row(WeightRow& r, int K, const std::vector<char>& locked, 
   return true;
 }
 
-/// Sets bone b (unlocked) to `value`, the other unlocked influences absorbing the difference in proportion to
-/// their weights (locked ones untouched), at most K influences (the smallest other unlocked ones dropped,
-/// their weight going to the rest). The value is clamped to [0, 1 − locked sum]; if no other unlocked
-/// influence can take the remainder, b keeps it. False (row unchanged) if b is locked or cannot be added
-/// (K locked influences).
-inline bool set_bone_weight(WeightRow& r, int b, double value, int K, const std::vector<char>& locked) {
-  if (is_locked(locked, b) || !std::isfinite(value)) return false;
+/// Sets `count` distinct unlocked bones (1 or 2: a bone and its mirror twin) to their values at once, the
+/// other unlocked influences absorbing the difference in proportion to their weights (locked ones untouched),
+/// at most K influences (the smallest other unlocked ones dropped, their weight going to the rest). Values
+/// are clamped to [0, 1]; if together they exceed 1 − locked sum they are scaled down to fit; if no other
+/// unlocked influence can take the remainder, the set bones share it in proportion (equally if all are 0).
+/// False (row unchanged) if a bone is locked or cannot be added (K locked influences).
+inline bool set_bone_weights(WeightRow& r, const int* bones, const double* values, int count, int K,
+                             const std::vector<char>& locked) {
+  auto is_set = [&](int b) {
+    for (int c = 0; c < count; ++c)
+      if (bones[c] == b) return true;
+    return false;
+  };
+  for (int c = 0; c < count; ++c)
+    if (is_locked(locked, bones[c]) || !std::isfinite(values[c])) return false;
   WeightRow t = r;
   double L = 0;
   for (int k = 0; k < t.n; ++k)
     if (is_locked(locked, t.bone[k])) L += t.weight[k];
   const double avail = std::max(0.0, 1.0 - L);
-  double v = std::clamp(value, 0.0, avail);
-  const int kb = t.find(b);
-  if (kb >= 0) t.remove(kb);
-  if (v > 0) {
-    if (!t.add(b, v)) return false;
-    enforce_limit(t, K, locked, b);
-    if (t.find(b) < 0) return false;
+  double v[2] = {0, 0}, S = 0;
+  for (int c = 0; c < count; ++c) S += v[c] = std::clamp(values[c], 0.0, 1.0);
+  if (S > avail) {
+    for (int c = 0; c < count; ++c) v[c] *= avail / S;
+    S = avail;
   }
+  for (int c = 0; c < count; ++c) {
+    const int kb = t.find(bones[c]);
+    if (kb >= 0) t.remove(kb);
+  }
+  // The K limit first (dropping the smallest others), so that the others' rescaling below sees the survivors.
+  for (int c = 0; c < count; ++c)
+    if (v[c] > 0 && !t.add(bones[c], v[c])) return false;
+  const int keep2 = count > 1 ? bones[1] : -1;
+  enforce_limit(t, K, locked, bones[0], nullptr, nullptr, keep2);
+  for (int c = 0; c < count; ++c)
+    if (v[c] > 0 && t.find(bones[c]) < 0) return false;
   double O = 0;
   for (int k = 0; k < t.n; ++k)
-    if (t.bone[k] != b && !is_locked(locked, t.bone[k])) O += t.weight[k];
-  const double rem = avail - v;
+    if (!is_set(t.bone[k]) && !is_locked(locked, t.bone[k])) O += t.weight[k];
+  const double rem = avail - S;
   if (O > 0) {
     for (int k = 0; k < t.n; ++k)
-      if (t.bone[k] != b && !is_locked(locked, t.bone[k])) t.weight[k] *= rem / O;
-  } else if (rem > 0) {
-    if (t.find(b) < 0 && !t.add(b, 0)) return false;
-    t.weight[t.find(b)] = avail;  // nothing else can take it
-    enforce_limit(t, K, locked, b);
+      if (!is_set(t.bone[k]) && !is_locked(locked, t.bone[k])) t.weight[k] *= rem / O;
+  } else if (rem > 0) {  // nothing else can take it: the set bones share it
+    for (int c = 0; c < count; ++c) {
+      const double share = S > 0 ? v[c] / S : 1.0 / count;
+      if (t.find(bones[c]) < 0 && !t.add(bones[c], 0)) return false;
+      t.weight[t.find(bones[c])] = v[c] + rem * share;
+    }
   }
-  enforce_limit(t, K, locked, b);
+  enforce_limit(t, K, locked, bones[0], nullptr, nullptr, keep2);
   if (t.n == 0) return false;
   r = t;
   return true;
+}
+
+inline bool set_bone_weight(WeightRow& r, int b, double value, int K, const std::vector<char>& locked) {
+  return set_bone_weights(r, &b, &value, 1, K, locked);
 }
 
 }  // namespace zoo::detail
