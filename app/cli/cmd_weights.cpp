@@ -5,6 +5,7 @@
 #include <string>
 
 #include "command.h"
+#include "weights_edit.h"
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
@@ -14,14 +15,21 @@
 namespace zoo::cli {
 namespace {
 
-const char* kUsage = "zooworld-cli weights PROJECT (--export attachment.out | --import attachment.out [--influences K])";
+const char* kUsage =
+    "zooworld-cli weights PROJECT (--export attachment.out | --import attachment.out [--influences K] | TOOLS)";
 
 int run_weights(const std::vector<std::string>& argv) {
-  Args args(argv, {"progress"});
-  args.allow_only({"export", "import", "influences", "progress"});
+  Args args(argv, {"progress", "normalize"});
+  std::vector<std::string> allowed = {"export", "import", "influences", "progress"};
+  for (const std::string& t : weight_tool_options()) allowed.push_back(t);
+  args.allow_only(allowed);
   args.expect_positionals(1, kUsage);
   const auto exp = args.get("export");
   const auto imp = args.get("import");
+  if (has_weight_tools(args)) {
+    if (exp || imp) throw InvalidInput("weight tools cannot be combined with --export / --import; usage: " + std::string(kUsage));
+    return run_weight_tools(args, args.positional()[0]);
+  }
   if (exp.has_value() == imp.has_value())
     throw InvalidInput(std::string(exp ? "give only one of --export and --import" : "missing --export or --import") +
                        "; usage: " + kUsage);
@@ -81,6 +89,15 @@ ZOO_COMMAND("weights", "export or import a project's skin weights as Pinocchio's
                 "                     per mesh vertex and one column per bone\n"
                 "  --influences K     with --import: influences kept per vertex (default: the project's)\n"
                 "  --progress         progress bar on stderr if weights must be recomputed for --export\n"
+                "\nTOOLS (zoo/weight_tools.h; applied in this order, then the project is saved, its weights marked\n"
+                "edited; bones are named by their child joint, lists comma-separated):\n"
+                "  --recompute BONES  bone heat for these bones only, the others rescaled to make room\n"
+                "  --smooth BONES     smooth these bones' weights over the surface (--iterations N, default 4)\n"
+                "  --mirror SIDE      copy the left or right side's weights onto the other (.L <-> .R twins)\n"
+                "  --clean EPS        drop influences below EPS and renormalise\n"
+                "  --limit K          at most K influences per vertex\n"
+                "  --normalize        every vertex sums to 1\n"
+                "  --lock BONES       these bones' weights are never changed by the tools above\n"
                 "\nExit status: 0 on success, 1 on bad input (the message names the file, line and fault).\n",
             run_weights);
 

@@ -1,0 +1,97 @@
+// zooworld-cli weights PROJECT with the weight tools (--limit, --clean, --smooth, --mirror, --recompute,
+// --normalize, --lock) end to end on a symmetric box rig the test makes itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "support/test_support.h"
+#include "zoo/mesh_io.h"
+#include "zoo/primitives.h"
+#include "zoo/skin_weights.h"
+
+namespace zoo {
+namespace {
+
+using test::run_cli;
+using test::TempDir;
+using test::write_file;
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+struct WeightsCli : ::testing::Test {
+  TempDir dir;
+  std::string mesh, skel, project;
+  Mesh box = make_box(Vec3(2, 1, 1), 8);
+  void SetUp() override {
+    mesh = dir.file("box.off");
+    skel = dir.file("box.txt");
+    project = dir.file("box.zoo");
+    write_mesh(mesh, box);
+    write_file(skel,
+               "0 root 0 -0.4 0\n"
+               "1 spine 0 0.1 0 root\n"
+               "2 head 0 0.42 0 spine\n"
+               "3 arm.L 0.9 0.1 0.05 spine\n"
+               "4 arm.R -0.9 0.1 0.05 spine\n");
+    const auto r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " -o " + q(project));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  Eigen::MatrixXd exported(const std::string& name) {
+    const auto r = run_cli("weights " + q(project) + " --export " + q(dir.file(name)));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return skin_weights_to_dense(read_attachment(dir.file(name), box.vertex_count(), 4, 8), 4);
+  }
+};
+
+TEST_F(WeightsCli, ToolsEditAndSaveTheProject) {
+  const Eigen::MatrixXd before = exported("before.out");
+  auto r = run_cli("weights " + q(project) + " --limit 2 --clean 0.05 --smooth arm.L --mirror left --lock spine");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("mirror weights:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("limit total to 2"), std::string::npos) << r.out;
+  const Eigen::MatrixXd after = exported("after.out");
+  for (int i = 0; i < after.rows(); ++i) {
+    EXPECT_NEAR(after.row(i).sum(), 1.0, 1e-9);
+    EXPECT_LE((after.row(i).array() > 0).count(), 2) << "vertex " << i;
+    EXPECT_NEAR(after(i, 0), before(i, 0), 1e-12) << "locked spine changed at vertex " << i;  // bone 0 = spine
+  }
+  // Symmetric after the mirror (the box is): arm.L (bone 2) at x equals arm.R (bone 3) at -x.
+  int checked = 0;
+  for (int i = 0; i < box.vertex_count(); ++i)
+    for (int j = 0; j < box.vertex_count(); ++j)
+      if (std::abs(box.V(i, 0) + box.V(j, 0)) < 1e-9 && std::abs(box.V(i, 1) - box.V(j, 1)) < 1e-9 &&
+          std::abs(box.V(i, 2) - box.V(j, 2)) < 1e-9 && box.V(i, 0) > 0.3) {
+        EXPECT_NEAR(after(i, 2), after(j, 3), 1e-9) << "vertex " << i;
+        ++checked;
+      }
+  EXPECT_GT(checked, 20);
+  // The project poses with the edited weights (they are the project's now, not recomputed).
+  r = run_cli("weights " + q(project) + " --recompute arm.L,arm.R --normalize");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("recomputed"), std::string::npos) << r.err;
+}
+
+TEST_F(WeightsCli, BadToolOptions) {
+  auto r = run_cli("weights " + q(project) + " --smooth tail");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("'tail' is not a bone"), std::string::npos) << r.err;
+  r = run_cli("weights " + q(project) + " --smooth root");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("root"), std::string::npos) << r.err;
+  r = run_cli("weights " + q(project) + " --mirror up");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("left or right"), std::string::npos) << r.err;
+  r = run_cli("weights " + q(project) + " --lock spine");
+  EXPECT_EQ(r.exit_code, 1);
+  r = run_cli("weights " + q(project) + " --limit 9");
+  EXPECT_EQ(r.exit_code, 1);
+  r = run_cli("weights " + q(project) + " --limit 2 --export " + q(dir.file("x.out")));
+  EXPECT_EQ(r.exit_code, 1);
+  r = run_cli("weights " + q(project) + " --smooth arm.L --lock arm.L");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("locked"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace zoo
