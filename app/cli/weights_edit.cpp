@@ -1,5 +1,6 @@
 #include "weights_edit.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -91,6 +92,8 @@ int run_weight_tools(const Args& args, const std::string& project_path) {
     const auto left = left_from_labels(skeleton, plane);
     if (!left)
       throw InvalidInput("option --mirror: the skeleton has no .L / .R joint pair to tell its left from its right");
+    if (!(std::abs(left->dot(plane.normal)) > 1e-3 * skeleton.scale()))
+      throw InvalidInput("option --mirror: the mesh's symmetry plane does not separate the skeleton's .L and .R joints");
     const int left_sign = left->dot(plane.normal) > 0 ? 1 : -1;
     w = mirror_weights(mesh, skeleton, w, plane, *side == "left" ? left_sign : -left_sign, locked, -1, &r);
     say(r);

@@ -1,5 +1,5 @@
 // zooworld-cli weights PROJECT with the weight tools (--limit, --clean, --smooth, --mirror, --recompute,
-// --normalize, --lock) end to end on a symmetric box rig the test makes itself.
+// --normalize, --lock) end to end on a left/right symmetric box rig the test makes itself.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +22,12 @@ std::string q(const std::string& s) { return "'" + s + "'"; }
 struct WeightsCli : ::testing::Test {
   TempDir dir;
   std::string mesh, skel, project;
-  Mesh box = make_box(Vec3(2, 1, 1), 8);
+  // Tapered front to back, so that x = 0 is its only symmetry plane containing the up axis (Y).
+  Mesh box = [] {
+    Mesh m = make_box(Vec3(2, 1, 1), 8);
+    for (int i = 0; i < m.vertex_count(); ++i) m.V(i, 0) *= 1 + 0.3 * m.V(i, 2);
+    return m;
+  }();
   void SetUp() override {
     mesh = dir.file("box.off");
     skel = dir.file("box.txt");
@@ -45,8 +50,7 @@ struct WeightsCli : ::testing::Test {
 };
 
 TEST_F(WeightsCli, ToolsEditAndSaveTheProject) {
-  const Eigen::MatrixXd before = exported("before.out");
-  auto r = run_cli("weights " + q(project) + " --limit 2 --clean 0.05 --smooth arm.L --mirror left --lock spine");
+  auto r = run_cli("weights " + q(project) + " --limit 2 --clean 0.05 --smooth arm.L --mirror left");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("mirror weights:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("limit total to 2"), std::string::npos) << r.out;
@@ -54,22 +58,27 @@ TEST_F(WeightsCli, ToolsEditAndSaveTheProject) {
   for (int i = 0; i < after.rows(); ++i) {
     EXPECT_NEAR(after.row(i).sum(), 1.0, 1e-9);
     EXPECT_LE((after.row(i).array() > 0).count(), 2) << "vertex " << i;
-    EXPECT_NEAR(after(i, 0), before(i, 0), 1e-12) << "locked spine changed at vertex " << i;  // bone 0 = spine
   }
   // Symmetric after the mirror (the box is): arm.L (bone 2) at x equals arm.R (bone 3) at -x.
   int checked = 0;
   for (int i = 0; i < box.vertex_count(); ++i)
     for (int j = 0; j < box.vertex_count(); ++j)
       if (std::abs(box.V(i, 0) + box.V(j, 0)) < 1e-9 && std::abs(box.V(i, 1) - box.V(j, 1)) < 1e-9 &&
-          std::abs(box.V(i, 2) - box.V(j, 2)) < 1e-9 && box.V(i, 0) > 0.3) {
+          std::abs(box.V(i, 2) - box.V(j, 2)) < 1e-9 && box.V(i, 0) > 0.35) {
         EXPECT_NEAR(after(i, 2), after(j, 3), 1e-9) << "vertex " << i;
         ++checked;
       }
   EXPECT_GT(checked, 20);
-  // The project poses with the edited weights (they are the project's now, not recomputed).
-  r = run_cli("weights " + q(project) + " --recompute arm.L,arm.R --normalize");
+  // A locked bone keeps its weights; the edited weights are the project's now (not recomputed).
+  r = run_cli("weights " + q(project) + " --smooth head --recompute arm.L,arm.R --normalize --lock spine");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("recomputed"), std::string::npos) << r.err;
+  const Eigen::MatrixXd locked = exported("locked.out");
+  for (int i = 0; i < locked.rows(); ++i) {
+    EXPECT_NEAR(locked.row(i).sum(), 1.0, 1e-9);
+    EXPECT_NEAR(locked(i, 0), after(i, 0), 1e-12) << "locked spine changed at vertex " << i;  // bone 0 = spine
+  }
+  EXPECT_GT((locked - after).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 TEST_F(WeightsCli, BadToolOptions) {
