@@ -126,6 +126,7 @@ int run_rig(const std::vector<std::string>& argv) {
   if (show_progress) progress = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };
   SkinWeights w = compute_bone_heat_weights(mesh, skeleton, opt.weights, progress, &heat);
   if (show_progress) print_progress(1.0, "weights done");
+  if (!heat.message.empty()) std::fprintf(stderr, "zooworld-cli rig: note: %s\n", heat.message.c_str());
   const double weights_ms = ms_since(t);
 
   t = std::chrono::steady_clock::now();
@@ -167,6 +168,9 @@ int run_rig(const std::vector<std::string>& argv) {
     j["components"] = heat.components;
     j["vertices_seeing_no_bone"] = heat.vertices_seeing_no_bone;
     j["fallback_vertices"] = heat.fallback_vertices + heat.fallback_component_vertices;
+    j["loose_islands"] = heat.loose_islands;
+    j["unweighted_bones"] = heat.unweighted_bones.size();
+    j["bone_heat_message"] = heat.message;
     std::cout << j.dump() << "\n";
   } else {
     std::printf("rigged    %s: %d vertices, %d faces\n", mesh_path.c_str(), vertices, faces);

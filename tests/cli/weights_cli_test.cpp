@@ -81,6 +81,22 @@ TEST_F(WeightsCli, ToolsEditAndSaveTheProject) {
   EXPECT_GT((locked - after).cwiseAbs().maxCoeff(), 1e-3);
 }
 
+TEST_F(WeightsCli, RigNamesTheLooseParts) {
+  // The box plus a floating ball above the left arm: rig says how the ball was weighted.
+  Mesh ball = make_sphere(0.1, 8, 10);
+  ball.V.rowwise() += Vec3(0.8, 0.75, 0).transpose();
+  Mesh m;
+  m.V.resize(box.V.rows() + ball.V.rows(), 3);
+  m.V << box.V, ball.V;
+  m.F.resize(box.F.rows() + ball.F.rows(), 3);
+  m.F << box.F, (ball.F.array() + box.vertex_count()).matrix();
+  write_mesh(dir.file("loose.off"), m);
+  const auto r = run_cli("rig " + q(dir.file("loose.off")) + " --skeleton " + q(skel) + " -o " + q(dir.file("l.zoo")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 of 2 islands weighted from their nearest bones by distance"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'arm.L'"), std::string::npos) << r.err;
+}
+
 TEST_F(WeightsCli, BadToolOptions) {
   auto r = run_cli("weights " + q(project) + " --smooth tail");
   EXPECT_EQ(r.exit_code, 1);
