@@ -21,8 +21,7 @@ void run_dab(benchmark::State& state, double radius_share, BrushMode mode, bool 
   const Skeleton skeleton = bear_skeleton();
   SkinWeights w = bear_weights(mesh);
   SymmetryPlane plane;  // the bear is symmetric about x = 0 (bench_rigs.h)
-  const WeightBrush prototype(mesh, skeleton, plane);
-  WeightBrush brush = prototype;
+  WeightBrush brush(mesh, skeleton, plane);
   const Points N = vertex_normals(mesh.V, mesh.F);
   Skinner skinner(mesh.V, w, &N, SkinningMethod::Linear);
   std::vector<Eigen::Isometry3d> T(static_cast<size_t>(skeleton.bone_count()), Eigen::Isometry3d::Identity());
