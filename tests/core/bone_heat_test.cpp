@@ -402,6 +402,22 @@ TEST(BoneHeat, LoosePartsAreWeightedFromTheirNearestBones) {
   EXPECT_NE(st.message.find("'j1'"), std::string::npos) << st.message;
 }
 
+// A bone that is nowhere the nearest (it continues another bone outward, away from the surface) gets no
+// weight: the stats and the message name it.
+TEST(BoneHeat, ABoneWithoutWeightIsNamed) {
+  const Mesh m = chain_cylinder();
+  const Skeleton s = make_skeleton({{"j0", Vec3(0, 0, 0.25), ""},
+                                    {"j1", Vec3(0, 0, 5.75), "j0"},
+                                    {"a", Vec3(1.0, 0, 3.0), "j0"},
+                                    {"b", Vec3(1.5, 0, 3.0), "a"}});
+  BoneHeatStats st;
+  const SkinWeights w = compute_bone_heat_weights(m, s, {}, {}, &st);
+  check_valid(w, m.vertex_count(), 3, 4);
+  ASSERT_EQ(st.unweighted_bones, std::vector<int>{bone(s, "b")});
+  EXPECT_NE(st.message.find("without weight"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("'b'"), std::string::npos) << st.message;
+}
+
 // The message names what was done; nothing to say for a plain single-island mesh with its bones inside.
 TEST(BoneHeat, MessageNamesBonesAndIslands) {
   const Mesh m = chain_cylinder();
