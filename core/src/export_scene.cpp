@@ -1,6 +1,7 @@
 #include "zoo/export_scene.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -132,6 +133,18 @@ Eigen::Isometry3d bone_local(const ExportScene& s, const std::vector<Eigen::Isom
   const int parent = s.bones[static_cast<std::size_t>(b)].parent;
   if (parent < 0) return global[static_cast<std::size_t>(b)];
   return global[static_cast<std::size_t>(parent)].inverse() * global[static_cast<std::size_t>(b)];
+}
+
+std::string bone_tail_property(const Eigen::Vector3d& tail_in_file, const Eigen::Isometry3d& bind_in_file) {
+  const Eigen::Vector3d t = bind_in_file.inverse() * tail_in_file;
+  std::string out;
+  for (int i = 0; i < 3; ++i) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, t[i]);
+    if (i) out += ' ';
+    out.append(buf, r.ptr);
+  }
+  return out;
 }
 
 int root_bone_count(const ExportScene& s) {

@@ -133,6 +133,10 @@ void write_models(FbxBinaryWriter& w, const Plan& p) {
       P.lcl("Lcl Translation", p.bind_local[b].translation(), "A+");
       P.lcl("Lcl Rotation", p.bind_euler[b], "A+");
       P.lcl("Lcl Scaling", Eigen::Vector3d::Ones(), "A+");
+      // What an importer needs to rebuild the skeleton (rig_import.h), as user properties.
+      const ExportBone& eb = s.bones[b];
+      if (!eb.head_joint.empty()) P.kstring("zooworld_head_joint", eb.head_joint);
+      if (eb.tail) P.kstring("zooworld_tail", bone_tail_property(*eb.tail, eb.bind_global));
     });
   for (int b = 0; b < s.bone_count(); ++b) {
     w.begin("NodeAttribute");

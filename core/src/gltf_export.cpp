@@ -425,7 +425,13 @@ void add_nodes(ModelBuild& mb) {
     if (rest_q[static_cast<std::size_t>(b)].w() < 0) rest_q[static_cast<std::size_t>(b)] = -rest_q[static_cast<std::size_t>(b)];
     if (!L.translation().isZero(0)) node.translation = to_vector(Eigen::Vector3d(L.translation()));
     if (rest_q[static_cast<std::size_t>(b)] != Eigen::Vector4d(0, 0, 0, 1)) node.rotation = to_vector(rest_q[static_cast<std::size_t>(b)]);
-    const int parent = s.bones[static_cast<std::size_t>(b)].parent;
+    const ExportBone& eb = s.bones[static_cast<std::size_t>(b)];
+    tinygltf::Value::Object extras;  // what an importer needs to rebuild the skeleton (rig_import.h)
+    if (!eb.head_joint.empty()) extras["zooworld_head_joint"] = tinygltf::Value(eb.head_joint);
+    if (eb.tail)
+      extras["zooworld_tail"] = tinygltf::Value(bone_tail_property(C.point(*eb.tail), bind[static_cast<std::size_t>(b)]));
+    if (!extras.empty()) node.extras = tinygltf::Value(std::move(extras));
+    const int parent = eb.parent;
     if (parent >= 0)
       m.nodes[static_cast<std::size_t>(first_bone + parent)].children.push_back(first_bone + b);
     else if (armature_node)

@@ -543,8 +543,16 @@ ExportScene make_export_scene(const Rig& rig, const std::vector<std::vector<Eige
   s.influence_bone = rig.weights().bone;
   s.influence_weight = rig.weights().weight;
   const Skeleton& sk = rig.skeleton();
-  for (int b = 0; b < sk.bone_count(); ++b)
-    s.bones.push_back(ExportBone{sk.joint(sk.bone(b).child_joint).name, rig.bone_parent(b), rig.bone_rest_frame(b)});
+  for (int b = 0; b < sk.bone_count(); ++b) {
+    const Bone& bone = sk.bone(b);
+    ExportBone eb;
+    eb.name = sk.joint(bone.child_joint).name;
+    eb.parent = rig.bone_parent(b);
+    eb.bind_global = rig.bone_rest_frame(b);
+    if (bone.parent_joint == sk.root()) eb.head_joint = sk.joint(bone.parent_joint).name;
+    if (sk.children(bone.child_joint).empty()) eb.tail = sk.joint(bone.child_joint).position;
+    s.bones.push_back(std::move(eb));
+  }
   s.fps = fps;
   s.first_frame = first_frame;
   s.frames.reserve(frames.size());

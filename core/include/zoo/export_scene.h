@@ -4,6 +4,7 @@
 // code, so a frame's pose is the same in the editor, the CLI and every exporter. Exporters only convert
 // (up axis, units, local TRS, their file layout); they never re-solve anything.
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,12 @@ struct ExportBone {
   /// Bone frame at rest (bind pose) in project coordinates: origin at the bone's head (its parent joint),
   /// rotation identity unless the rig says otherwise. Its inverse is the inverse bind matrix.
   Eigen::Isometry3d bind_global = Eigen::Isometry3d::Identity();
+  /// Optional, for importers (zoo/rig_import.h): the bone's parent joint name when it is the skeleton's root (a
+  /// top-level bone), and the rest position of its child joint in project coordinates when that is a leaf. A
+  /// file's bone nodes sit at the bones' heads, so the root's name and the leaves' tails are not in it otherwise.
+  /// glTF and FBX write them as the node properties "zooworld_head_joint" and "zooworld_tail" (docs/import.md).
+  std::string head_joint;
+  std::optional<Eigen::Vector3d> tail;
 };
 
 struct ExportScene {
@@ -72,6 +79,12 @@ Points skin_frame_lbs(const ExportScene& scene, int frame_index);
 /// @param[in] global  #bones global frames (bind_global of every bone, or one baked frame)
 /// @param[in] b       bone index
 Eigen::Isometry3d bone_local(const ExportScene& scene, const std::vector<Eigen::Isometry3d>& global, int b);
+
+/// The "zooworld_tail" property of a bone with a tail (ExportBone::tail): the tail in the bone's own bind frame as
+/// written to the file, "x y z" in the shortest form that reads back exactly. Empty without a tail.
+/// @param[in] tail_in_file  the tail converted to the file's coordinates (as the exporter converts positions)
+/// @param[in] bind_in_file  the bone's bind frame in the file's coordinates
+std::string bone_tail_property(const Eigen::Vector3d& tail_in_file, const Eigen::Isometry3d& bind_in_file);
 
 /// Number of top-level bones (parent -1). Exporters add an armature node above them when there are several.
 int root_bone_count(const ExportScene& scene);
