@@ -193,6 +193,11 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
     clip.tracks[static_cast<size_t>(j)].keys.reserve(static_cast<size_t>(nf));
     if (!sk.children(j).empty()) clip.tracks[static_cast<size_t>(j)].rotation_keys.reserve(static_cast<size_t>(nf));
   }
+  // A rotation handle turns all the bones starting at its joint alike (rig.h): joints whose bones turn alike in
+  // every frame (chains; forks of rigidly joined bones) get rotation keys; at other forks the ARAP finds the
+  // bones' turns from the positions of their joints.
+  std::vector<char> rotating(static_cast<size_t>(nj), 0);
+  for (int j = 0; j < nj; ++j) rotating[static_cast<size_t>(j)] = sk.children(j).empty() ? 0 : 1;
   out.frames.assign(static_cast<size_t>(nf), std::vector<Eigen::Isometry3d>(static_cast<size_t>(nb)));
   std::vector<Eigen::Matrix4d> G(nn, Eigen::Matrix4d::Identity());
   std::vector<Eigen::Quaterniond> previous(static_cast<size_t>(nj), Eigen::Quaterniond::Identity());
@@ -222,6 +227,14 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
                                       "' to a non-finite place at frame " + std::to_string(first + k));
     }
     for (int j = 0; j < nj; ++j) {
+      const auto& kids = sk.children(j);
+      for (size_t c = 1; c < kids.size() && rotating[static_cast<size_t>(j)]; ++c) {
+        const Eigen::Quaterniond a(T[static_cast<size_t>(sk.bone_of_joint(kids[0]))].linear());
+        const Eigen::Quaterniond b(T[static_cast<size_t>(sk.bone_of_joint(kids[c]))].linear());
+        if (a.angularDistance(b) > 1e-6) rotating[static_cast<size_t>(j)] = 0;
+      }
+    }
+    for (int j = 0; j < nj; ++j) {
       AnimationTrack& track = clip.tracks[static_cast<size_t>(j)];
       const Vec3 rest = sk.joint(j).position;
       Vec3 pos = Vec3::Zero();
@@ -236,15 +249,8 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
       key.position = pos;
       key.interpolation = Interpolation::Linear;
       track.keys.push_back(key);
-      if (sk.children(j).empty()) continue;
-      // The mean rotation of the joint's bones (a chordal mean: they agree for a chain, not always at a fork).
-      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-      const Eigen::Quaterniond q0(T[static_cast<size_t>(sk.bone_of_joint(sk.children(j)[0]))].linear());
-      for (int c : sk.children(j)) {
-        const Eigen::Quaterniond q(T[static_cast<size_t>(sk.bone_of_joint(c))].linear());
-        sum += q.dot(q0) < 0 ? Eigen::Vector4d(-q.coeffs()) : Eigen::Vector4d(q.coeffs());
-      }
-      Eigen::Quaterniond q(sum(3), sum(0), sum(1), sum(2));
+      if (rotating[static_cast<size_t>(j)] == 0) continue;
+      Eigen::Quaterniond q(T[static_cast<size_t>(sk.bone_of_joint(sk.children(j)[0]))].linear());
       q.normalize();
       if (q.dot(previous[static_cast<size_t>(j)]) < 0) q.coeffs() = -q.coeffs();
       previous[static_cast<size_t>(j)] = q;
@@ -255,6 +261,8 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
       track.rotation_keys.push_back(rk);
     }
   }
+  for (int j = 0; j < nj; ++j)
+    if (!rotating[static_cast<size_t>(j)]) clip.tracks[static_cast<size_t>(j)].rotation_keys.clear();
   rep.fps = fps;
   try {
     clip.validate();
