@@ -53,6 +53,17 @@ add_test(NAME interop.blender_gltf
           ${CMAKE_CURRENT_BINARY_DIR}/interop_gltf_blender)
 set_tests_properties(interop.gltf_validator interop.blender_gltf PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# Rigged-asset import: a rig made in Blender 3.4 headless (armature + automatic weights) imports from its glTF and
+# FBX exports with its bones, weights and motion (skipped without Blender).
+add_executable(rig_import_interop interop/rig_import_interop.cpp)
+target_link_libraries(rig_import_interop PRIVATE zoo::core nlohmann_json::nlohmann_json)
+target_include_directories(rig_import_interop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rig_import_interop PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes")
+add_test(NAME interop.blender_rig_import
+  COMMAND rig_import_interop "${ZOO_BLENDER_EXECUTABLE}" ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_rig_export.py
+          ${CMAKE_CURRENT_BINARY_DIR}/interop_rig_import)
+set_tests_properties(interop.blender_rig_import PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # CLI end-to-end tests run the real zooworld-cli binary.
 file(GLOB ZOO_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 foreach(src ${ZOO_CLI_TESTS})
