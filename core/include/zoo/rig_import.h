@@ -12,7 +12,8 @@
 //            vertices reach. A child bone whose head is not its parent's tail gets a weightless connector bone.
 //        ──► weights: per vertex the K largest (bone, weight) pairs, renormalised (K = options.influences)
 //        ──► animation (the first one): sampled at its frame rate; every joint gets a position key per frame,
-//            every joint with child bones a rotation key (the mean rotation of its bones), linear.
+//            every joint whose child bones turn alike in every frame (chains) a rotation key, linear (at a fork
+//            whose bones turn differently one rotation handle cannot hold them all: the ARAP finds their turns).
 //
 // Errors are zoo::ParseError / InvalidInput naming the file and the fault: no skin, bones of more than one
 // skeleton, joints that are not a tree, weights on a node that is no joint of the armature, a non-finite
@@ -83,7 +84,7 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
 
 /// A project of an import, posing at once: mesh_path (absolute; the caller writes `imported.surface` there),
 /// up and unit, the skeleton, the weights as imported weights with K = their influences (set_project_weights),
-/// the clip, handles on every keyed joint. Save it with save_project.
+/// the clip (bake() makes its tracks handles; no saved pose). Save it with save_project.
 Project project_from_import(const RigImport& imported, const std::string& mesh_path);
 
 }  // namespace zoo
