@@ -358,18 +358,21 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
       kids[static_cast<size_t>(nodes.parent[i])].push_back(static_cast<int>(i));
   std::vector<Eigen::Vector3d> tail(nn, Eigen::Vector3d::Zero());
   std::vector<int> connected(nn, -1);  // the child whose head is the node's tail
+  std::vector<Eigen::Isometry3d> rigid_bind(nn, Eigen::Isometry3d::Identity());
+  for (size_t i = 0; i < nn; ++i)
+    if (is_joint[i]) rigid_bind[i] = rigid_part(bind[i]);
   std::vector<double> reach(nn, 0.0);  // vertices' reach along each joint node's +Y (for guessed tails)
   for (size_t v = 0; v < raw.size(); ++v)
     for (const auto& [n, w] : raw[v])
       if (w >= 0.5) {
-        const Eigen::Isometry3d B = rigid_part(bind[static_cast<size_t>(n)]);
+        const Eigen::Isometry3d& B = rigid_bind[static_cast<size_t>(n)];
         const double along = (V.row(static_cast<Eigen::Index>(v)).transpose() - B.translation()).dot(B.linear().col(1));
         reach[static_cast<size_t>(n)] = std::max(reach[static_cast<size_t>(n)], along);
       }
   for (size_t i = 0; i < nn; ++i) {
     if (!is_joint[i]) continue;
     const int n = static_cast<int>(i);
-    const Eigen::Isometry3d B = rigid_part(bind[i]);
+    const Eigen::Isometry3d& B = rigid_bind[i];
     if (!kids[i].empty()) {
       // The child on the bone's axis (least off it, ahead of the head) is the connected one.
       double best = std::numeric_limits<double>::infinity();
