@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <algorithm>
 #include <array>
 #include <map>
@@ -284,6 +286,44 @@ TEST(RigImportErrors, WeightsOnANodeThatIsNoJoint) {
   const std::string e = import_error(f);
   EXPECT_NE(e.find("meshjoint.gltf"), std::string::npos) << e;
   EXPECT_NE(e.find("not a joint"), std::string::npos) << e;
+}
+
+/// The bear's .gltf with a NaN written over the first float of accessor `accessor` (in a copy of its .bin).
+std::string gltf_with_nan(const std::string& name, const std::function<int(const nlohmann::json&)>& accessor) {
+  BearWalk& b = bear();
+  const std::string src = b.exported(ExportFormat::Gltf);
+  nlohmann::json j = nlohmann::json::parse(test::read_file(src));
+  const std::string bin_name = j["buffers"][0]["uri"].get<std::string>();
+  std::string bin = test::read_file((std::filesystem::path(src).parent_path() / bin_name).string());
+  const nlohmann::json& a = j["accessors"][static_cast<size_t>(accessor(j))];
+  const nlohmann::json& view = j["bufferViews"][a["bufferView"].get<size_t>()];
+  const size_t at = view.value("byteOffset", size_t{0}) + a.value("byteOffset", size_t{0});
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(bin.data() + at, &nan, sizeof nan);
+  j["buffers"][0]["uri"] = name + ".bin";
+  test::write_file(b.dir.file(name + ".bin"), bin);
+  test::write_file(b.dir.file(name), j.dump());
+  return b.dir.file(name);
+}
+
+TEST(RigImportErrors, NonFiniteData) {
+  const std::string ibm = gltf_with_nan("nan_ibm.gltf", [](const nlohmann::json& j) {
+    return j["skins"][0]["inverseBindMatrices"].get<int>();
+  });
+  std::string e = import_error(ibm);
+  EXPECT_NE(e.find("nan_ibm.gltf"), std::string::npos) << e;
+  EXPECT_NE(e.find("non-finite"), std::string::npos) << e;
+  const std::string pos = gltf_with_nan("nan_position.gltf", [](const nlohmann::json& j) {
+    return j["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<int>();
+  });
+  e = import_error(pos);
+  EXPECT_NE(e.find("nan_position.gltf"), std::string::npos) << e;
+  const std::string key = gltf_with_nan("nan_key.gltf", [](const nlohmann::json& j) {
+    return j["animations"][0]["samplers"][0]["output"].get<int>();
+  });
+  e = import_error(key);
+  EXPECT_NE(e.find("nan_key.gltf"), std::string::npos) << e;
+  EXPECT_NE(e.find("not"), std::string::npos) << e;
 }
 
 TEST(RigImportErrors, NotARiggedFormat) {
