@@ -155,6 +155,10 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
   if (!is_rigged_import_extension(mesh_file_extension(path)))
     throw InvalidInput(path + ": not a rigged asset ZooWorld imports (.glb, .gltf, .fbx or .dae)");
   detail::require_regular_file(path, "rigged asset");
+  {
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) == 0 && !ec) throw ParseError(path, 0, "empty file");
+  }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);  // no $AssimpFbx$ helper nodes
   const aiScene* scene = nullptr;
@@ -169,8 +173,8 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
     std::string why = importer.GetErrorString();
     throw ParseError(path, 0, "cannot read it: " + shown(why.empty() ? "unreadable" : why, 200));
   }
-  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
-    throw ParseError(path, 0, "the file holds an incomplete scene (no node tree)");
+  if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw ParseError(path, 0, "the file holds an incomplete scene");
+  if (!scene->mRootNode) throw ParseError(path, 0, "the scene has no node tree");
 
   RigImport out;
   RigImportReport& rep = out.report;
