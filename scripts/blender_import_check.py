@@ -1,8 +1,8 @@
-"""Imports a glTF file in Blender headless (as a user would: File > Import > glTF, default options) and checks
+"""Imports a glTF or FBX file in Blender headless (as a user would: File > Import > glTF 2.0 / FBX, default options) and checks
 that it holds one armature with the expected number of bones, a skinned mesh, an action covering the expected
 frame range, and finite evaluated vertices on its first, middle and last frame.
 
-    blender -b --factory-startup --python scripts/blender_import_check.py -- FILE.glb BONES FRAMES FPS
+    blender -b --factory-startup --python scripts/blender_import_check.py -- FILE.glb|FILE.fbx BONES FRAMES FPS
 
 Prints one summary line; exits 0 on success, 1 on failure. Used by scripts/make_zoo.sh.
 """
@@ -31,7 +31,10 @@ def main():
     path, bones, frames, fps = argv[0], int(argv[1]), int(argv[2]), float(argv[3])
     bpy.ops.wm.read_factory_settings(use_empty=True)
     bpy.context.scene.render.fps = int(round(fps))
-    bpy.ops.import_scene.gltf(filepath=path)
+    if path.lower().endswith(".fbx"):
+        bpy.ops.import_scene.fbx(filepath=path)
+    else:
+        bpy.ops.import_scene.gltf(filepath=path)
     arms = [o for o in bpy.context.scene.objects if o.type == "ARMATURE"]
     meshes = [o for o in bpy.context.scene.objects if o.type == "MESH"]
     if len(arms) != 1 or len(meshes) != 1:

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Regenerates the animated zoo under examples/zoo/gaits/: every zoo quadruped that has a skeleton
-# (examples/zoo/NAME.txt) is rigged (`zooworld-cli rig`, bone-heat weights) and gets a generated walk
-# (`zooworld-cli gait`, 2 cycles, root motion); the big ones (cow, camel, elephant, bull) also a trot and a gallop.
-# Every project is exported to glTF (examples/zoo/gaits/exports/, not committed), checked by the Khronos
-# glTF-Validator (tools/node_modules) and imported in Blender headless (scripts/blender_import_check.py) when
-# node / blender are installed. The projects' .weights sidecars are not committed (they are recomputed on load,
-# or rebuilt here); the JSON projects are.
+# Regenerates the animated zoo under examples/zoo/gaits/: every zoo quadruped is rigged (`zooworld-cli rig`,
+# bone-heat weights) with its hand-made skeleton (examples/zoo/NAME.txt: bear, camel, cow, elephant) or the
+# automatic skeleton (`zooworld-cli skeleton`, written to examples/zoo/gaits/skeletons/NAME.txt and used as it
+# is: docs/auto_skeleton.md says which needed what) and gets a generated walk (`zooworld-cli gait`, 2 cycles,
+# root motion); the big ones (cow, camel, elephant, bull) also a trot and a gallop. Every project is exported to
+# glTF binary and FBX (examples/zoo/gaits/exports/, not committed); each .glb is checked by the Khronos
+# glTF-Validator (tools/node_modules) and both are imported in Blender headless (scripts/blender_import_check.py)
+# when node / blender are installed. The projects' .weights sidecars are not committed (bone heat is recomputed
+# when a project is opened without one, about a second per animal, and they would add ~4 MB of binary that
+# changes with every skeleton); the JSON projects and the automatic skeletons are. Deterministic: the same build
+# writes the same files.
 #
 # The mesh unit is set so that the animal has its real height (the default speed of a gait follows from the
 # leg length in metres: docs/gaits.md).
@@ -22,29 +26,37 @@ mkdir -p "$out" "$exports"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# name  up  real height in metres (ground to the top of the mesh)  gaits
+# name  up  real height in metres (ground to the top of the mesh)  gaits  skeleton (hand: examples/zoo/NAME.txt;
+# auto: the automatic skeleton; auto:-y etc.: with that up axis, the pig lying legs up along +y)
 animals=(
-  "cow y 1.5 walk,trot,gallop"
-  "camel y 2.1 walk,trot,gallop"
-  "elephant y 3.2 walk,trot,gallop"
-  "bull y 1.7 walk,trot,gallop"
-  "bear y 1.5 walk"
-  "pig y 0.9 walk"
-  "elk y 2.3 walk"
-  "diplodocus y 6.0 walk"
-  "triceratops y 3.0 walk"
+  "cow y 1.5 walk,trot,gallop hand"
+  "camel y 2.1 walk,trot,gallop hand"
+  "elephant y 3.2 walk,trot,gallop hand"
+  "bull y 1.7 walk,trot,gallop auto"
+  "bear y 1.5 walk hand"
+  "pig -y 0.9 walk auto"
+  "elk y 2.3 walk auto"
+  "diplodocus y 6.0 walk auto"
+  "triceratops y 3.0 walk auto"
 )
+skeletons="$out/skeletons"
+mkdir -p "$skeletons"
 
 failures=0
 for entry in "${animals[@]}"; do
-  read -r name up height gaits <<<"$entry"
+  read -r name up height gaits source <<<"$entry"
   if [[ -n "${ZOO_ANIMALS:-}" && " $ZOO_ANIMALS " != *" $name "* ]]; then continue; fi
   mesh="$zoo/meshes/$name.off"
-  skeleton="$zoo/$name.txt"
-  if [[ ! -f "$skeleton" ]]; then echo "skip      $name: no skeleton ($skeleton)"; continue; fi
   if [[ ! -f "$mesh" ]]; then echo "skip      $name: no mesh ($mesh; run scripts/setup.sh)"; continue; fi
-  # Height of the mesh along its up axis, from `zooworld-cli info`'s bounding box.
-  axis=$([[ "$up" == z ]] && echo 3 || echo 2)
+  if [[ "$source" == hand ]]; then
+    skeleton="$zoo/$name.txt"
+  else
+    skeleton="$skeletons/$name.txt"
+    # The quadruped template where no body plan is found (the pig: docs/auto_skeleton.md).
+    "$cli" skeleton "$mesh" --up "$up" --fallback quadruped -o "$skeleton" | sed -n 's/^found  */skeleton  '"$name"': /p'
+  fi
+  # Height of the mesh along its up axis, from `zooworld-cli info`'s bounding box (signed: -y is height too).
+  axis=$(case "${up#-}" in x) echo 1 ;; z) echo 3 ;; *) echo 2 ;; esac)
   units=$("$cli" info "$mesh" | sed -n 's/^bounding box *\[\(.*\)\] \.\. \[\(.*\)\]/\1,\2/p' |
           awk -F, -v a="$axis" '{ print $(a + 3) - $a }')
   mpu=$(awk -v h="$height" -v u="$units" 'BEGIN { printf "%.6g", h / u }')
@@ -54,7 +66,9 @@ for entry in "${animals[@]}"; do
     project="$out/${name}_$g.zoo"
     "$cli" gait "$tmp/$name.zoo" --gait "$g" --cycles 2 -o "$project" | sed -n 's/^gait  */gait      '"$name"': /p;s/^note  */note      '"$name"': /p'
     glb="$exports/${name}_$g.glb"
+    fbx="$exports/${name}_$g.fbx"
     report=$("$cli" export "$project" -o "$glb")
+    "$cli" export "$project" -o "$fbx" >/dev/null
     frames=$(sed -n 's/.*(\([0-9]*\) frames.*/\1/p' <<<"$report")
     fps=$(sed -n 's/.* at \([0-9.]*\) fps.*/\1/p' <<<"$report")
     if command -v node >/dev/null && [[ -d "$here/tools/node_modules/gltf-validator" ]]; then
@@ -65,12 +79,14 @@ for entry in "${animals[@]}"; do
       fi
     fi
     if command -v blender >/dev/null; then
-      if blender -b --factory-startup --python "$here/scripts/blender_import_check.py" -- "$glb" "$bones" "$frames" "$fps" \
-           >"$tmp/blender.txt" 2>&1 && grep -q "BLENDER_IMPORT_CHECK OK" "$tmp/blender.txt"; then
-        grep "BLENDER_IMPORT_CHECK OK" "$tmp/blender.txt" | sed 's/^BLENDER_IMPORT_CHECK OK /blender   /'
-      else
-        echo "BLENDER FAILED $glb"; grep -E "BLENDER_IMPORT_CHECK|Error" "$tmp/blender.txt" | tail -5; failures=$((failures + 1))
-      fi
+      for file in "$glb" "$fbx"; do
+        if blender -b --factory-startup --python "$here/scripts/blender_import_check.py" -- "$file" "$bones" "$frames" "$fps" \
+             >"$tmp/blender.txt" 2>&1 && grep -q "BLENDER_IMPORT_CHECK OK" "$tmp/blender.txt"; then
+          grep "BLENDER_IMPORT_CHECK OK" "$tmp/blender.txt" | sed 's/^BLENDER_IMPORT_CHECK OK /blender   /'
+        else
+          echo "BLENDER FAILED $file"; grep -E "BLENDER_IMPORT_CHECK|Error" "$tmp/blender.txt" | tail -5; failures=$((failures + 1))
+        fi
+      done
     fi
   done
 done

@@ -1,5 +1,5 @@
 // AnimationTrack's evaluation (zoo/animation_clip.h): interpolation between keys (constant, linear, smooth
-// with its Bézier handle types; slerp / squad for rotations) and extrapolation (constant, linear, cyclic).
+// with its Bézier handle types; slerp / squad for rotations) and extrapolation (constant, linear, cyclic, cyclic-offset).
 // The one place a track's value at a frame is computed.
 #include <algorithm>
 #include <cmath>
@@ -23,6 +23,7 @@ using Vec2 = Eigen::Vector2d;
 struct Neighbour {
   double frame;
   size_t index;
+  int wraps = 0;  ///< -1 / +1: one period before / after (its value shifted under cyclic-offset extrapolation)
 };
 
 /// The key before (dir -1) or after (dir +1) key k, wrapping around a cycle: with cyclic extrapolation the
@@ -32,13 +33,18 @@ std::optional<Neighbour> neighbour(const std::vector<Key>& keys, size_t k, int d
   const size_t n = keys.size();
   if (dir < 0 && k > 0) return Neighbour{keys[k - 1].frame, k - 1};
   if (dir > 0 && k + 1 < n) return Neighbour{keys[k + 1].frame, k + 1};
-  if (ex != Extrapolation::Cyclic || n < 3) return std::nullopt;
+  if (!detail::is_cyclic(ex) || n < 3) return std::nullopt;
   const double period = keys.back().frame - keys.front().frame;
-  if (dir < 0) return Neighbour{keys[n - 2].frame - period, n - 2};
-  return Neighbour{keys[1].frame + period, 1};
+  if (dir < 0) return Neighbour{keys[n - 2].frame - period, n - 2, -1};
+  return Neighbour{keys[1].frame + period, 1, +1};
 }
 
 double coord(const AnimationKey& k, int c) { return k.position[c]; }
+
+/// Coordinate c of a neighbouring key, shifted by the period offset when it lies across the seam.
+double coord(const AnimationTrack& t, const Neighbour& nb, int c) {
+  return coord(t.keys[nb.index], c) + nb.wraps * detail::period_offset(t, c);
+}
 
 /// The automatic slope (value per frame) of coordinate c at key k: Catmull-Rom; with clamping (auto-clamped)
 /// flat at a local extremum and at most 3 × the smaller neighbouring secant (no overshoot). At an end without a
@@ -48,7 +54,7 @@ double auto_slope(const AnimationTrack& t, size_t k, int c, bool clamped) {
   const auto p = neighbour(keys, k, -1, t.extrapolation), n = neighbour(keys, k, +1, t.extrapolation);
   const double v = coord(keys[k], c), f = keys[k].frame;
   if (p && n) {
-    const double vp = coord(keys[p->index], c), vn = coord(keys[n->index], c);
+    const double vp = coord(t, *p, c), vn = coord(t, *n, c);
     double m = (vn - vp) / (n->frame - p->frame);
     if (clamped) {
       const double dl = (v - vp) / (f - p->frame), dr = (vn - v) / (n->frame - f);
@@ -60,7 +66,7 @@ double auto_slope(const AnimationTrack& t, size_t k, int c, bool clamped) {
   }
   if (t.extrapolation == Extrapolation::Linear && (p || n)) {
     const Neighbour& o = p ? *p : *n;
-    return (coord(keys[o.index], c) - v) / (o.frame - f);
+    return (coord(t, o, c) - v) / (o.frame - f);
   }
   return 0.0;
 }
@@ -262,8 +268,8 @@ BezierHandle AnimationTrack::effective_handle(size_t key, int c) const {
   const auto p = neighbour(keys, key, -1, extrapolation), n = neighbour(keys, key, +1, extrapolation);
   const double f = keys[key].frame, v = coord(keys[key], c);
   if (h.type == HandleType::Vector) {
-    h.left = p ? Vec2((p->frame - f) / 3, (coord(keys[p->index], c) - v) / 3) : Vec2::Zero();
-    h.right = n ? Vec2((n->frame - f) / 3, (coord(keys[n->index], c) - v) / 3) : Vec2::Zero();
+    h.left = p ? Vec2((p->frame - f) / 3, (coord(*this, *p, c) - v) / 3) : Vec2::Zero();
+    h.right = n ? Vec2((n->frame - f) / 3, (coord(*this, *n, c) - v) / 3) : Vec2::Zero();
     return h;
   }
   const double m = auto_slope(*this, key, c, h.type == HandleType::AutoClamped);
@@ -304,8 +310,10 @@ void AnimationTrack::set_handle_type(size_t key, int c, HandleType type) {
 
 std::optional<Vec3> AnimationTrack::evaluate(double frame) const {
   if (keys.empty()) return std::nullopt;
-  const double f = wrap_frame(keys, frame, extrapolation);
-  return Vec3(evaluate_coord(*this, 0, f), evaluate_coord(*this, 1, f), evaluate_coord(*this, 2, f));
+  const double f = wrap_frame(keys, frame, extrapolation), m = detail::wrap_periods(keys, frame, extrapolation);
+  Vec3 v;
+  for (int c = 0; c < 3; ++c) v[c] = evaluate_coord(*this, c, f) + m * detail::period_offset(*this, c);
+  return v;
 }
 
 std::optional<Eigen::Quaterniond> AnimationTrack::evaluate_rotation(double frame) const {
@@ -336,7 +344,9 @@ std::optional<double> AnimationTrack::evaluate_channel(AnimationChannel channel,
     return detail::rotation_angle_degrees(*q);
   }
   if (keys.empty()) return std::nullopt;
-  return evaluate_coord(*this, static_cast<int>(channel), wrap_frame(keys, frame, extrapolation));
+  const int c = static_cast<int>(channel);
+  return evaluate_coord(*this, c, wrap_frame(keys, frame, extrapolation)) +
+         detail::wrap_periods(keys, frame, extrapolation) * detail::period_offset(*this, c);
 }
 
 }  // namespace zoo

@@ -42,7 +42,9 @@ class ChannelSampler {
       else
         cs_ = detail::coord_segment(t_, k_, static_cast<int>(c_));
     }
-    return rot ? detail::rotation_angle_degrees(detail::evaluate_segment(rs_, f)) : detail::evaluate_segment(cs_, f);
+    if (rot) return detail::rotation_angle_degrees(detail::evaluate_segment(rs_, f));
+    return detail::evaluate_segment(cs_, f) + detail::wrap_periods(t_.keys, frame, t_.extrapolation) *
+                                                  detail::period_offset(t_, static_cast<int>(c_));
   }
 
   /// The value just before `frame` when `frame` is a key's frame (or a cyclic copy of one): the previous
@@ -65,9 +67,14 @@ class ChannelSampler {
       else hi = mid;
     }
     if (lo >= n || key_frame(lo) != f) return value;
-    if (lo > 0) return interpolation(lo - 1) == Interpolation::Constant ? key_value(lo - 1) : key_value(lo);
-    if (t_.extrapolation != Extrapolation::Cyclic || n < 2 || frame == key_frame(0)) return value;
-    return interpolation(n - 2) == Interpolation::Constant ? key_value(n - 2) : key_value(n - 1);  // the seam
+    // Under cyclic-offset each period's copy is shifted by its periods × the offset (position channels).
+    const double m = rot ? 0.0 : detail::wrap_periods(t_.keys, frame, t_.extrapolation);
+    const double offset = rot ? 0.0 : detail::period_offset(t_, static_cast<int>(c_));
+    if (lo > 0)
+      return (interpolation(lo - 1) == Interpolation::Constant ? key_value(lo - 1) : key_value(lo)) + m * offset;
+    if (!detail::is_cyclic(t_.extrapolation) || n < 2 || frame == key_frame(0)) return value;
+    // The seam: the previous period's end.
+    return (interpolation(n - 2) == Interpolation::Constant ? key_value(n - 2) : key_value(n - 1)) + (m - 1) * offset;
   }
 
  private:
@@ -95,7 +102,7 @@ std::vector<CurveSample> sample_channel(const AnimationTrack& t, AnimationChanne
   // Key frames in the range (with their cyclic copies, at most a few per sample so the work stays bounded).
   std::vector<double> keys_in;
   const double period = kf.back() - kf.front();
-  const bool cyclic = t.extrapolation == Extrapolation::Cyclic && kf.size() >= 2 && period > 0;
+  const bool cyclic = detail::is_cyclic(t.extrapolation) && kf.size() >= 2 && period > 0;
   const double m0 = cyclic ? std::floor((first - kf.front()) / period) : 0, m1 = cyclic ? std::ceil((last - kf.front()) / period) : 0;
   if ((m1 - m0 + 1) * static_cast<double>(kf.size()) <= 4.0 * steps + 64)
     for (double m = m0; m <= m1; ++m)

@@ -12,15 +12,33 @@
 
 namespace zoo::detail {
 
+/// Cyclic or cyclic-offset extrapolation: the keys repeat.
+inline bool is_cyclic(Extrapolation ex) { return ex == Extrapolation::Cyclic || ex == Extrapolation::CyclicOffset; }
+
 /// The frame mapped into the keyed range by cyclic extrapolation (unchanged otherwise).
 template <class Key>
 inline double wrap_frame(const std::vector<Key>& keys, double frame, Extrapolation ex) {
-  if (ex != Extrapolation::Cyclic || keys.size() < 2) return frame;
+  if (!is_cyclic(ex) || keys.size() < 2) return frame;
   const double t0 = keys.front().frame, period = keys.back().frame - t0;
   if (frame >= t0 && frame <= keys.back().frame) return frame;
   double r = std::fmod(frame - t0, period);
   if (r < 0) r += period;
   return t0 + r;
+}
+
+/// How many whole periods `frame` lies after its wrapped frame (wrap_frame; negative before the keys, 0 inside).
+template <class Key>
+inline double wrap_periods(const std::vector<Key>& keys, double frame, Extrapolation ex) {
+  if (!is_cyclic(ex) || keys.size() < 2) return 0.0;
+  const double period = keys.back().frame - keys.front().frame;
+  if (!(period > 0)) return 0.0;
+  return std::round((frame - wrap_frame(keys, frame, ex)) / period);
+}
+
+/// Cyclic-offset extrapolation's shift of coordinate c per period (last key − first key); 0 otherwise.
+inline double period_offset(const AnimationTrack& t, int c) {
+  if (t.extrapolation != Extrapolation::CyclicOffset || t.keys.size() < 2) return 0.0;
+  return t.keys.back().position[c] - t.keys.front().position[c];
 }
 
 /// The segment k with keys[k].frame <= frame < keys[k + 1].frame (frame strictly inside the keyed range).

@@ -37,7 +37,10 @@ inline constexpr EnumName<HandleType> kHandleTypeNames[] = {{HandleType::Auto, "
                                                             {HandleType::Aligned, "aligned"},
                                                             {HandleType::Free, "free"}};
 inline constexpr EnumName<Extrapolation> kExtrapolationNames[] = {
-    {Extrapolation::Constant, "constant"}, {Extrapolation::Linear, "linear"}, {Extrapolation::Cyclic, "cyclic"}};
+    {Extrapolation::Constant, "constant"},
+    {Extrapolation::Linear, "linear"},
+    {Extrapolation::Cyclic, "cyclic"},
+    {Extrapolation::CyclicOffset, "cyclic-offset"}};
 
 /// The name of `value` in `table` (the first entry's name if it is missing: tables list every value).
 template <class E, std::size_t N>

@@ -166,9 +166,12 @@ AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitO
   clip.first_frame = o.first_frame;
   clip.last_frame = o.first_frame + o.cycles * N - 1;
   clip.loop = true;
-  const double lo = -Nd, hi = (o.cycles + 1) * Nd;  // keys kept within (cycle-extended range)
+  // Every track is keyed over exactly one loop (cycles strides, its last key closing on its first) and repeats
+  // beyond it: cyclic in place, cyclic-offset with root motion (each loop shifted by stride × cycles), so the walk
+  // goes on past the clip (the editor's playback, pose --frame) and the keys' smooth tangents at both ends see
+  // the wrapped neighbours: the curve inside is that of the endless periodic key sequence.
+  const Extrapolation extrapolation = o.in_place ? Extrapolation::Cyclic : Extrapolation::CyclicOffset;
   auto add_key = [&](AnimationTrack& tr, double f, const Vec3& p, Interpolation i) {
-    if (f < lo || f > hi) return;
     tr.keys.push_back({f + o.first_frame, p, i});
   };
 
@@ -180,10 +183,12 @@ AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitO
       const Vec3 neutral = which == 0 ? m.ankle_neutral : m.end_neutral;
       AnimationTrack tr;
       tr.joint = s.joint(joint).name;
-      for (int c = -2; c <= o.cycles + 1; ++c) {
+      tr.extrapolation = extrapolation;
+      for (int c = 0; c <= o.cycles; ++c) {
         const double td = (c + m.phase) * Nd, lo_f = td + beta * Nd, apex = lo_f + (1 - beta) * Nd / 2;
         for (const auto& [f, interp] : {std::pair{td, Interpolation::Linear}, std::pair{lo_f, Interpolation::Smooth},
                                         std::pair{apex, Interpolation::Smooth}}) {
+          if (c == o.cycles && f != td) continue;  // the loop's last key: the first touch-down one loop later
           double lift = 0;
           const double off = foot_offset(m, f + 1e-9 * Nd, &lift);
           const double x = f * travel_per_frame + (f == td ? sweep / 2 : f == lo_f ? -sweep / 2 : off);
@@ -202,6 +207,7 @@ AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitO
     if (it == body_track.end()) {
       AnimationTrack tr;
       tr.joint = s.joint(joint).name;
+      tr.extrapolation = extrapolation;
       clip.tracks.push_back(std::move(tr));
       it = body_track.emplace(joint, static_cast<int>(clip.tracks.size()) - 1).first;
     }
@@ -212,7 +218,7 @@ AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitO
   double tail_length = 0;
   for (size_t k = 0; k < plan.tail_chain.size(); ++k)
     tail_length += (pos(plan.tail_chain[k]) - pos(k == 0 ? plan.hind_girdle : plan.tail_chain[k - 1])).norm();
-  for (int k = -S; k <= (o.cycles + 1) * S; ++k) {
+  for (int k = 0; k <= o.cycles * S; ++k) {
     const double f = k * Nd / S;
     const Vec3 travel = fwd * (f * travel_per_frame);
     const double zh = bob(false, f), zf = bob(true, f);

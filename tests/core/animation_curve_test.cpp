@@ -127,6 +127,36 @@ TEST(AnimationCurve, CyclicRepeatsWithoutASeamAndLinearContinues) {
   EXPECT_EQ(x_at(step, 15), 1.0);
 }
 
+TEST(AnimationCurve, CyclicOffsetRepeatsShiftedWithoutASeam) {
+  // Root motion: a curve that rises 3 per period and wiggles (a walking body's forward coordinate).
+  AnimationTrack c = track({key(0, 0), key(6, 1.5), key(12, 1.2), key(18, 2.6), key(24, 3)}, Extrapolation::CyclicOffset);
+  for (double f : {-30.0, -5.5, 0.0, 3.3, 23.9}) {
+    EXPECT_NEAR(x_at(c, f + 24), x_at(c, f) + 3, 1e-12) << f;
+    EXPECT_NEAR(x_at(c, f + 48), x_at(c, f) + 6, 1e-12) << f;
+    EXPECT_NEAR((*c.evaluate(f + 24)).y(), (*c.evaluate(f)).y() - 3, 1e-12) << f;  // every coordinate: y = -x
+  }
+  // C1 across the seam: the end tangents see the shifted neighbours (the same slope as the endless sequence).
+  const double left = (x_at(c, 24) - x_at(c, 24 - 1e-5)) / 1e-5, right = (x_at(c, 24 + 1e-5) - x_at(c, 24)) / 1e-5;
+  EXPECT_NEAR(left, right, 1e-4);
+  EXPECT_NEAR(right, (1.5 + 3 - 2.6) / 12, 1e-4);  // Catmull-Rom through the neighbours 18 and 24 + 6
+  // The graph editor draws it as evaluate() gives it, with no step at the copies of the keys.
+  const std::vector<CurveSample> s = sample_channel(c, AnimationChannel::X, -24, 72, 96);
+  for (size_t k = 0; k < s.size(); ++k) {
+    EXPECT_NEAR(s[k].value, x_at(c, s[k].frame), 1e-12) << s[k].frame;
+    if (k > 0) EXPECT_GT(s[k].frame, s[k - 1].frame) << "a vertical step at " << s[k].frame;
+  }
+  // Cyclic-offset round-trips in JSON; with equal end keys it is plain cyclic.
+  AnimationClip clip;
+  clip.last_frame = 24;
+  clip.tracks = {c};
+  EXPECT_EQ(animation_from_json(nlohmann::json::parse(animation_to_json(clip).dump()), "t.zoo").tracks.front().extrapolation,
+            Extrapolation::CyclicOffset);
+  c.keys.back().position = c.keys.front().position;
+  AnimationTrack plain = c;
+  plain.extrapolation = Extrapolation::Cyclic;
+  for (double f : {-7.0, 30.5, 50.0}) EXPECT_EQ(x_at(c, f), x_at(plain, f)) << f;
+}
+
 TEST(AnimationCurve, RotationKeysSlerpSquadAndStep) {
   AnimationTrack t;
   t.joint = "b";

@@ -184,6 +184,51 @@ TEST(AutoSkeleton, TheOtherUpAxisConvention) {
   }
 }
 
+TEST(AutoSkeleton, RotatedMeshGivesTheRotatedSkeleton) {
+  // The method has no preferred axis: the cow turned by 90° about its up axis (up unchanged), and about a
+  // horizontal axis with the up given accordingly (+y → -x, a signed axis; +y → +z), gives the same skeleton
+  // turned: the same joints by name, each where the rotation takes the original joint (to 1% of the diagonal:
+  // the simplification and the flow see rotated coordinates, so their rounding differs), the same forward.
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh("cow"));
+  const zoo::AutoSkeletonResult base = zoo::auto_skeleton(mesh, {});
+  ASSERT_EQ(base.kind, zoo::BodyPlanKind::Quadruped) << base.message;
+  const double diag = diagonal(mesh);
+  const struct {
+    const char* label;
+    Eigen::Matrix3d R;
+  } turns[] = {
+      {"90 deg about up (y)", Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()).toRotationMatrix()},
+      {"90 deg about z (up -> -x)", Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix()},
+      {"90 deg about x (up -> +z)", Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix()},
+  };
+  for (const auto& t : turns) {
+    SCOPED_TRACE(t.label);
+    Mesh turned = mesh;
+    turned.V = (mesh.V * t.R.transpose()).eval();
+    zoo::AutoSkeletonOptions o;
+    o.up = (t.R * Vec3::UnitY()).array().round().matrix();  // the signed axis the up went to
+    const zoo::AutoSkeletonResult res = zoo::auto_skeleton(turned, o);
+    EXPECT_FALSE(res.suggested_up) << res.message;
+    EXPECT_EQ(res.kind, base.kind) << res.message;
+    EXPECT_GT(res.forward.dot(t.R * base.forward), 0.99) << res.forward.transpose();
+    ASSERT_EQ(res.skeleton.joint_count(), base.skeleton.joint_count()) << res.message;
+    double worst = 0;
+    std::string worst_joint;
+    for (const zoo::Joint& j : base.skeleton.joints()) {
+      const int k = res.skeleton.find(j.name);
+      ASSERT_GE(k, 0) << j.name << " missing";
+      const double d = (res.skeleton.joint(k).position - t.R * j.position).norm() / diag;
+      if (d > worst) worst = d, worst_joint = j.name;
+      const int p = res.skeleton.joint(k).parent, bp = j.parent;
+      EXPECT_EQ(p < 0 ? std::string() : res.skeleton.joint(p).name,
+                bp < 0 ? std::string() : base.skeleton.joint(bp).name) << j.name << "'s parent";
+    }
+    std::printf("[ auto     ] cow turned %s: worst joint %s %.4f of the diagonal\n", t.label, worst_joint.c_str(), worst);
+    EXPECT_LT(worst, 0.01) << worst_joint;
+  }
+}
+
 TEST(AutoSkeleton, WrongUpIsSuggestedAndTrustUpKeepsIt) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh("cow"));

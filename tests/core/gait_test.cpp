@@ -119,8 +119,8 @@ BakedGait generate_and_bake(Built& b, Gait gait, int cycles, bool in_place) {
   }
   r.N = r.report.cycle_frames;
   r.cycles = cycles;
-  // One cycle more than the clip: the loop's continuation (the seam) and lift-offs near the clip's end.
-  const zoo::BakedClip baked = zoo::bake(b.rig, r.clip, 0, (cycles + 1) * r.N);
+  // Past the clip: the loop's continuation (the seam) and lift-offs near the clip's end; three cycles at least.
+  const zoo::BakedClip baked = zoo::bake(b.rig, r.clip, 0, std::max(cycles + 1, 3) * r.N);
   for (const auto& T : baked.frames) r.joints.push_back(posed_joints(b.rig, T));
   const zoo::Points& V = b.rig.surface().V;
   r.diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
@@ -201,14 +201,15 @@ TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
   EXPECT_NEAR(phase_diff(lift_phase[2], lh), 0.50, tol) << "RH after LH";
   EXPECT_NEAR(phase_diff(lift_phase[3], lh), 0.75, tol) << "RF after LH";
 
-  // Root advance and seamless loop (frame 0 vs frame N, and frame N vs 2N).
+  // Root advance and seamless loop (frame 0 vs frame N, N vs 2N, and 2N — past the clip, where the tracks'
+  // cyclic-offset extrapolation continues the walk — vs 3N).
   const Skeleton& s = b.rig.skeleton();
   const int root = s.root();
   const Vec3 advance = r.joints[static_cast<size_t>(cycles * r.N)][static_cast<size_t>(root)] - r.joints[0][static_cast<size_t>(root)];
   EXPECT_NEAR(advance.dot(plan.forward), stride * cycles, 0.01 * stride);
   double worst = 0;
   for (int j = 0; j < s.joint_count(); ++j)
-    for (int c = 0; c + 1 <= cycles; ++c) {
+    for (int c = 0; c + 1 <= cycles + 1; ++c) {
       const Vec3 d = r.joints[static_cast<size_t>((c + 1) * r.N)][static_cast<size_t>(j)] -
                      r.joints[static_cast<size_t>(c * r.N)][static_cast<size_t>(j)] - plan.forward * stride;
       worst = std::max(worst, d.norm());
@@ -220,7 +221,7 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
   const Animal a = GetParam();
   ASSERT_TRUE(std::filesystem::exists(a.mesh)) << a.mesh << " missing: run scripts/setup.sh";
   Built b = build(a);
-  const BakedGait r = generate_and_bake(b, Gait::Trot, 2, true);
+  const BakedGait r = generate_and_bake(b, Gait::Trot, 1, true);  // the bake runs two cycles past the clip
   const BodyPlan& plan = r.report.plan;
   std::array<double, 4> lift_phase{};
   for (LegId id : kLegs) {
@@ -235,11 +236,14 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
   EXPECT_LE(circ(phase_diff(lift_phase[1], lift_phase[2])), 0.05) << "LF with RH";
   EXPECT_NEAR(phase_diff(lift_phase[1], lift_phase[0]), 0.5, std::max(0.05, 1.0 / r.N)) << "pairs half a stride apart";
 
-  // In place: the body stays (root back where it was), frame N equals frame 0.
+  // In place: the body stays (root back where it was), frame N equals frame 0, and so do 2N and 3N (past the
+  // clip: the tracks' cyclic extrapolation).
   const Skeleton& s = b.rig.skeleton();
   double worst = 0;
-  for (int j = 0; j < s.joint_count(); ++j)
-    worst = std::max(worst, (r.joints[static_cast<size_t>(r.N)][static_cast<size_t>(j)] - r.joints[0][static_cast<size_t>(j)]).norm());
+  for (int c = 1; c <= 3; ++c)
+    for (int j = 0; j < s.joint_count(); ++j)
+      worst = std::max(worst, (r.joints[static_cast<size_t>(c * r.N)][static_cast<size_t>(j)] -
+                               r.joints[0][static_cast<size_t>(j)]).norm());
   EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
   // Stance feet slide back at body speed: the foot's forward speed is -stride / N per frame in stance.
   const auto& lh = plan.leg(LegId::LeftHind);
@@ -270,6 +274,42 @@ TEST(Gait, EveryGaitBakesOnTheTestQuadruped) {
       const FootTrack f = foot_track(r, leg.foot(), r.report.plan.up, leg.length);
       EXPECT_EQ(f.lift_offs.size(), 1u) << zoo::leg_long_name(id);
       EXPECT_GE(f.max_lift, 0.03 * leg.length);
+    }
+  }
+}
+
+TEST(Gait, TracksRepeatPastTheClip) {
+  // Every generated track is keyed over one loop and extrapolated cyclically: in place the value one loop later
+  // (past the clip's end, or before its start) is the same; with root motion it is shifted by stride × cycles
+  // along forward. Checked on the tracks themselves (what the editor's playback and pose --frame evaluate).
+  const Skeleton skeleton = zoo::read_skeleton(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/cow.txt");
+  const BodyPlan plan = zoo::identify_body_plan(skeleton, Vec3::UnitY());
+  for (const bool in_place : {true, false}) {
+    zoo::GaitOptions o;
+    o.cycles = 2;
+    o.in_place = in_place;
+    zoo::GaitReport rep;
+    const zoo::AnimationClip clip = zoo::generate_gait(skeleton, plan, o, &rep);
+    const double loop = clip.last_frame - clip.first_frame + 1;
+    EXPECT_EQ(loop, o.cycles * rep.cycle_frames);
+    const Vec3 shift = in_place ? Vec3::Zero() : Vec3(plan.forward * (rep.stride * o.cycles));
+    for (const zoo::AnimationTrack& t : clip.tracks) {
+      EXPECT_EQ(t.extrapolation, in_place ? zoo::Extrapolation::Cyclic : zoo::Extrapolation::CyclicOffset) << t.joint;
+      EXPECT_GE(t.keys.front().frame, clip.first_frame) << t.joint;
+      EXPECT_LE(t.keys.back().frame, clip.last_frame + 1) << t.joint;
+      double worst = 0;
+      for (double f = clip.first_frame; f <= clip.last_frame + 1; f += 0.37) {
+        const Vec3 v = *t.evaluate(f);
+        worst = std::max(worst, (*t.evaluate(f + loop) - v - shift).norm());
+        worst = std::max(worst, (*t.evaluate(f + 3 * loop) - v - 3 * shift).norm());
+        worst = std::max(worst, (*t.evaluate(f - loop) - v + shift).norm());
+      }
+      EXPECT_LE(worst, 1e-9 * rep.stride) << t.joint << (in_place ? " in place" : " root motion");
+      // C1 across the seam: the slope just before the loop's end is the slope just after its start.
+      const double h = 1e-4, e = clip.last_frame + 1;
+      const Vec3 before = (*t.evaluate(e) - *t.evaluate(e - h)) / h, after = (*t.evaluate(e + h) - *t.evaluate(e)) / h;
+      EXPECT_LE((before - after).norm(), 1e-2 * (before.norm() + after.norm() + rep.stride / rep.cycle_frames))
+          << t.joint;
     }
   }
 }

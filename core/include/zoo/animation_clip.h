@@ -27,7 +27,10 @@
 //             secant, so the curve runs into the line C1;
 //   cyclic    the keys repeat with period last − first key frame (key the first pose again at the last frame
 //             for a seamless cycle); smooth, auto and vector handles at the ends see the wrapped neighbours,
-//             so the loop is C1 across the seam.
+//             so the loop is C1 across the seam;
+//   cyclic-offset  the same, each period shifted by the last key's value − the first's (Blender's "repeat with
+//             offset"): a walk with root motion keeps walking forward beyond its keys; the neighbours across the
+//             seam are shifted too, so it is C1 there. Rotation keys repeat as under cyclic (no offset).
 // A handle with no track (or a track with no key) stays where it is: its position when baking starts (the
 // rig's current handle target: the saved pose, or rest).
 //
@@ -64,7 +67,7 @@ namespace zoo {
 enum class Interpolation { Constant, Linear, Smooth };
 /// Bézier handle types (Blender's): see the top of this file.
 enum class HandleType { Auto, AutoClamped, Vector, Aligned, Free };
-enum class Extrapolation { Constant, Linear, Cyclic };
+enum class Extrapolation { Constant, Linear, Cyclic, CyclicOffset };
 /// The graph editor's channels of a track: the position's coordinates and the rotation (drawn as its angle).
 enum class AnimationChannel { X, Y, Z, Rotation };
 
@@ -72,7 +75,7 @@ enum class AnimationChannel { X, Y, Z, Rotation };
 const char* interpolation_name(Interpolation i);
 /// "auto" / "auto-clamped" / "vector" / "aligned" / "free".
 const char* handle_type_name(HandleType t);
-/// "constant" / "linear" / "cyclic".
+/// "constant" / "linear" / "cyclic" / "cyclic-offset".
 const char* extrapolation_name(Extrapolation e);
 
 /// One coordinate's Bézier handles at a key: offsets (frames, value) from the key. left.x() <= 0 <= right.x().
