@@ -1,23 +1,40 @@
 #!/usr/bin/env bash
-# The README's contact sheet of the generated gaits (docs/images/gaits/NAME_GAIT.png): six frames spread over
-# the first stride of each export made by scripts/make_zoo.sh (examples/zoo/gaits/exports/*.glb), rendered by
-# Blender headless from the animal's left with a fixed camera (scripts/blender_frame_strip.py), so the body
-# travels across the strip and planted feet stay where they are.
-# usage: scripts/make_zoo_contact_sheet.sh [NAME_GAIT ...]   (default: every export)
+# The README's contact sheet of the animated zoo (docs/images/zoo_gaits_sheet.png): one strip per project made
+# by scripts/make_zoo.sh (examples/zoo/gaits/NAME_GAIT.zoo), five frames spread over its first stride, each
+# drawn by the editor's `zooworld --screenshot --frame N` (the frame posed exactly as bake() and every exporter
+# pose it; the view is refitted to each frame, so the animal stays in the picture as it travels), labelled and
+# tiled with ImageMagick's montage (setup installs it). Needs a display or xvfb-run.
+# usage: scripts/make_zoo_contact_sheet.sh [BUILD_DIR] [NAME_GAIT ...]   (default: every project, in make_zoo order)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-exports="$here/examples/zoo/gaits/exports"
-images="$here/docs/images/gaits"
-mkdir -p "$images"
+build="${1:-$here/build/release}"
+shift || true
+gaits="$here/examples/zoo/gaits"
 names=("$@")
-if (( ${#names[@]} == 0 )); then for f in "$exports"/*.glb; do names+=("$(basename "$f" .glb)"); done; fi
+if (( ${#names[@]} == 0 )); then
+  for a in cow camel elephant bull bear pig elk diplodocus triceratops; do
+    for g in walk trot gallop; do [[ -f "$gaits/${a}_$g.zoo" ]] && names+=("${a}_$g"); done
+  done
+fi
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+run=()
+[[ -z "${DISPLAY:-}" ]] && run=(xvfb-run -a -s "-screen 0 1280x1024x24")
+tiles=()
 for n in "${names[@]}"; do
-  project="$here/examples/zoo/gaits/$n.zoo"
+  project="$gaits/$n.zoo"
   # Frames per stride: the clip holds 2 strides (make_zoo.sh).
   last=$(sed -n 's/.*"last_frame": *\([0-9]*\).*/\1/p' "$project" | head -1)
   N=$(( (last + 1) / 2 ))
-  frames=$(awk -v n="$N" 'BEGIN { for (k = 0; k < 6; ++k) printf "%d ", int(k * n / 6 + 0.5) }')
-  # shellcheck disable=SC2086
-  blender -b --factory-startup --python "$here/scripts/blender_frame_strip.py" -- "$exports/$n.glb" \
-    "$images/$n.png" $frames 2>&1 | grep -E "^wrote|Error" || true
+  for k in 0 1 2 3 4; do
+    f=$(( (k * N + 2) / 5 ))
+    "${run[@]}" "$build/app/zooworld" --screenshot "$tmp/${n}_$k.png" --size 200x150 --frame "$f" "$project" >/dev/null
+    label=""
+    (( k == 0 )) && label="${n/_/ }"
+    tiles+=(-label "$label  frame $f" "$tmp/${n}_$k.png")
+  done
+  echo "strip     $n (frames per stride $N)"
 done
+montage "${tiles[@]}" -font DejaVu-Sans -tile 5x -geometry +2+2 -background '#26262b' -fill '#dddddd' -pointsize 12 \
+  -colors 256 "PNG8:$here/docs/images/zoo_gaits_sheet.png"
+echo "wrote docs/images/zoo_gaits_sheet.png"

@@ -61,7 +61,8 @@ double arc_to(const SkeletonTree& t, const std::vector<int>& path, int v) {
 
 class JointBuilder {
  public:
-  JointBuilder(const SkeletonTree& t, const MeshRayCaster& caster) : t_(t), caster_(caster) {}
+  // `up` fixes the cross-sections' frames (volume_snap.h), so a rotated mesh gets the rotated joints.
+  JointBuilder(const SkeletonTree& t, const MeshRayCaster& caster, const Vec3& up) : t_(t), caster_(caster), up_(up) {}
   // Adds a joint at arc length s of `path` under `parent` (a name, "" for the root).
   void add(const std::string& name, const std::string& parent, const std::vector<int>& path, double s) {
     add_at(name, parent, path, point_at(t_, path, s));
@@ -114,7 +115,7 @@ class JointBuilder {
       const Vec3 bone = e - from;
       if (bone.norm() > r) {
         Vec3 q = e - 0.5 * r * bone.normalized();
-        if (!inside_volume(caster_, q)) q = snap_inside(caster_, q, bone, r);
+        if (!inside_volume(caster_, q)) q = snap_inside(caster_, q, bone, r, up_);
         if (inside_volume(caster_, q)) {
           push(name, parent, q);
           return;
@@ -131,9 +132,9 @@ class JointBuilder {
       if ((node(t_, v) - pp.p).norm() < (node(t_, nearest) - pp.p).norm()) nearest = v;
     const double r = t_.radius[static_cast<size_t>(nearest)];
     const double max_move = 3.0 * r;
-    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move, 6.0 * r);
-    if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, max_move);
-    if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent);
+    Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move, 6.0 * r, up_);
+    if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, max_move, up_);
+    if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, std::numeric_limits<double>::infinity(), up_);
     push(name, parent, q);
   }
   void push(const std::string& name, const std::string& parent, const Vec3& q) {
@@ -150,6 +151,7 @@ class JointBuilder {
  private:
   const SkeletonTree& t_;
   const MeshRayCaster& caster_;
+  Vec3 up_;
   std::vector<Joint> joints_;
   std::map<std::string, int> index_;
 };
@@ -164,7 +166,7 @@ std::string numbered(const std::string& base, int k, int count) {
 // Skeleton joints along the body plan (auto_skeleton.h, step 6).
 std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan, const SymmetryPlane& plane,
                                     const MeshRayCaster& caster) {
-  JointBuilder jb(t, caster);
+  JointBuilder jb(t, caster, -plan.down);
   const Vec3 up = -plan.down;
   const double spine_len = t.length(plan.spine);
   const double unit = std::max(spine_len / 3.0, 1e-9);

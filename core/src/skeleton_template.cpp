@@ -173,7 +173,7 @@ Skeleton fit_skeleton_template(const Mesh& mesh, SkeletonTemplate t, const Templ
     for (size_t i = 0; i < joints.size(); ++i) {
       const double off_midline = std::abs((table[i].position - frame * mid).dot(left));
       const double max_move = rows[i].l != 0 ? 0.9 * off_midline : std::numeric_limits<double>::infinity();
-      joints[i].position = snap_inside(*caster, table[i].position, axis[i], max_move);
+      joints[i].position = snap_inside(*caster, table[i].position, axis[i], max_move, up);
       if (rows[i].l != 0 && !inside_volume(*caster, joints[i].position)) {
         // Still outside (a bird's narrow legs under a wide body): into the volume outwards, or straight up or
         // down (which keeps its side), whichever ray enters first.
@@ -184,7 +184,8 @@ Skeleton fit_skeleton_template(const Mesh& mesh, SkeletonTemplate t, const Templ
             break;
           }
       }
-      if (!inside_volume(*caster, joints[i].position)) joints[i].position = snap_inside(*caster, table[i].position, axis[i]);
+      if (!inside_volume(*caster, joints[i].position))
+        joints[i].position = snap_inside(*caster, table[i].position, axis[i], std::numeric_limits<double>::infinity(), up);
     }
   }
   return Skeleton(std::move(joints));

@@ -40,10 +40,13 @@ std::optional<std::pair<double, double>> inside_interval(const MeshRayCaster& ca
 }
 
 Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds,
-                             double max_move, double max_chord) {
+                             double max_move, double max_chord, const Vec3& reference) {
   Vec3 a = axis.norm() > 0 ? axis.normalized() : Vec3::UnitY();
-  // Two directions perpendicular to the axis.
-  Vec3 e1 = a.cross(std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).normalized();
+  // Two directions perpendicular to the axis: from the reference where it is not along the axis (sin > 0.3).
+  Vec3 e1 = a.cross(reference);
+  if (!(reference.norm() > 0) || !(e1.norm() > 0.3 * reference.norm()))
+    e1 = a.cross(std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY());
+  e1.normalize();
   const Vec3 e2 = a.cross(e1).normalized();
   Vec3 q = p;
   for (int r = 0; r < rounds; ++r)
@@ -55,8 +58,8 @@ Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const V
   return q;
 }
 
-Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, double max_move) {
-  const Vec3 q = centre_in_cross_section(caster, p, axis, 2, max_move);
+Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, double max_move, const Vec3& reference) {
+  const Vec3 q = centre_in_cross_section(caster, p, axis, 2, max_move, std::numeric_limits<double>::infinity(), reference);
   if (inside_volume(caster, q)) return q;
   Vec3 best = p;
   double best_d = std::numeric_limits<double>::infinity();

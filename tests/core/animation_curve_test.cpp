@@ -143,7 +143,9 @@ TEST(AnimationCurve, CyclicOffsetRepeatsShiftedWithoutASeam) {
   const std::vector<CurveSample> s = sample_channel(c, AnimationChannel::X, -24, 72, 96);
   for (size_t k = 0; k < s.size(); ++k) {
     EXPECT_NEAR(s[k].value, x_at(c, s[k].frame), 1e-12) << s[k].frame;
-    if (k > 0) EXPECT_GT(s[k].frame, s[k - 1].frame) << "a vertical step at " << s[k].frame;
+    if (k > 0) {
+      EXPECT_GT(s[k].frame, s[k - 1].frame) << "a vertical step at " << s[k].frame;
+    }
   }
   // Cyclic-offset round-trips in JSON; with equal end keys it is plain cyclic.
   AnimationClip clip;

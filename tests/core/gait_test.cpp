@@ -8,6 +8,7 @@
 // On the zoo cow, camel, elephant and bear with their example skeletons, a cow whose side labels are swapped,
 // one without any names, and a Z-up cow. More animals: ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..." (up y|z).
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -221,7 +222,7 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
   const Animal a = GetParam();
   ASSERT_TRUE(std::filesystem::exists(a.mesh)) << a.mesh << " missing: run scripts/setup.sh";
   Built b = build(a);
-  const BakedGait r = generate_and_bake(b, Gait::Trot, 1, true);  // the bake runs two cycles past the clip
+  const BakedGait r = generate_and_bake(b, Gait::Trot, 2, true);
   const BodyPlan& plan = r.report.plan;
   std::array<double, 4> lift_phase{};
   for (LegId id : kLegs) {
@@ -295,8 +296,10 @@ TEST(Gait, TracksRepeatPastTheClip) {
     const Vec3 shift = in_place ? Vec3::Zero() : Vec3(plan.forward * (rep.stride * o.cycles));
     for (const zoo::AnimationTrack& t : clip.tracks) {
       EXPECT_EQ(t.extrapolation, in_place ? zoo::Extrapolation::Cyclic : zoo::Extrapolation::CyclicOffset) << t.joint;
+      // One loop of keys, starting within the first stride (a foot's at its first touch-down).
       EXPECT_GE(t.keys.front().frame, clip.first_frame) << t.joint;
-      EXPECT_LE(t.keys.back().frame, clip.last_frame + 1) << t.joint;
+      EXPECT_LT(t.keys.front().frame, clip.first_frame + rep.cycle_frames) << t.joint;
+      EXPECT_DOUBLE_EQ(t.keys.back().frame - t.keys.front().frame, loop) << t.joint;
       double worst = 0;
       for (double f = clip.first_frame; f <= clip.last_frame + 1; f += 0.37) {
         const Vec3 v = *t.evaluate(f);
@@ -305,8 +308,12 @@ TEST(Gait, TracksRepeatPastTheClip) {
         worst = std::max(worst, (*t.evaluate(f - loop) - v + shift).norm());
       }
       EXPECT_LE(worst, 1e-9 * rep.stride) << t.joint << (in_place ? " in place" : " root motion");
-      // C1 across the seam: the slope just before the loop's end is the slope just after its start.
-      const double h = 1e-4, e = clip.last_frame + 1;
+      // C1 across the seam where the track is smooth (the body's tracks; a foot's touch-down is a corner by
+      // design, the start of its straight stance): the slope just before the loop's end is the one just after.
+      if (std::any_of(t.keys.begin(), t.keys.end(),
+                      [](const zoo::AnimationKey& k) { return k.interpolation != zoo::Interpolation::Smooth; }))
+        continue;
+      const double h = 1e-4, e = t.keys.back().frame;
       const Vec3 before = (*t.evaluate(e) - *t.evaluate(e - h)) / h, after = (*t.evaluate(e + h) - *t.evaluate(e)) / h;
       EXPECT_LE((before - after).norm(), 1e-2 * (before.norm() + after.norm() + rep.stride / rep.cycle_frames))
           << t.joint;

@@ -27,13 +27,17 @@ std::optional<std::pair<double, double>> inside_interval(const MeshRayCaster& ca
 /// (or of the nearest one when p is outside), `rounds` times. A line that never enters leaves p as is.
 /// A move longer than `max_move` along one direction is not made, nor one to the middle of an interval longer
 /// than `max_chord` (that section is another part's: the torso across a limb's root, not the limb's own).
+/// `reference` (e.g. the up direction) fixes the two directions: axis × reference and the one perpendicular to
+/// both, so a rotated mesh (with its reference rotated) is centred to the rotated point; where it is zero or
+/// about parallel to the axis, a coordinate axis is used instead (a result that depends on the mesh's frame).
 Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds = 2,
                              double max_move = std::numeric_limits<double>::infinity(),
-                             double max_chord = std::numeric_limits<double>::infinity());
+                             double max_chord = std::numeric_limits<double>::infinity(),
+                             const Vec3& reference = Vec3::Zero());
 
 /// centre_in_cross_section, then, if p is still outside, the nearest inside point found along 26 directions
 /// (the middle of the nearest inside interval along each, within `max_move`); p itself if none.
 Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis,
-                 double max_move = std::numeric_limits<double>::infinity());
+                 double max_move = std::numeric_limits<double>::infinity(), const Vec3& reference = Vec3::Zero());
 
 }  // namespace zoo
