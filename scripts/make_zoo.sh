@@ -42,6 +42,13 @@ animals=(
 skeletons="$out/skeletons"
 mkdir -p "$skeletons"
 
+# The Khronos glTF-Validator: where scripts/setup.sh installs it (npm), or an unpacked copy in tools/.
+validator=""
+for d in "$here/tools/node_modules/gltf-validator" "$here/tools/gltf-validator"; do
+  [[ -f "$d/index.js" ]] && { validator="$d"; break; }
+done
+[[ -z "$validator" ]] && echo "note      no glTF validator in tools/ (scripts/setup.sh installs it): exports not validated"
+
 failures=0
 for entry in "${animals[@]}"; do
   read -r name up height gaits source <<<"$entry"
@@ -71,8 +78,8 @@ for entry in "${animals[@]}"; do
     "$cli" export "$project" -o "$fbx" >/dev/null
     frames=$(sed -n 's/.*(\([0-9]*\) frames.*/\1/p' <<<"$report")
     fps=$(sed -n 's/.* at \([0-9.]*\) fps.*/\1/p' <<<"$report")
-    if command -v node >/dev/null && [[ -d "$here/tools/node_modules/gltf-validator" ]]; then
-      if node "$here/tests/interop/validate_gltf.mjs" "$glb" >"$tmp/validate.txt" 2>&1; then
+    if command -v node >/dev/null && [[ -n "$validator" ]]; then
+      if node "$here/tests/interop/validate_gltf.mjs" --validator "$validator" "$glb" >"$tmp/validate.txt" 2>&1; then
         echo "valid     $glb"
       else
         echo "INVALID   $glb"; cat "$tmp/validate.txt"; failures=$((failures + 1))
