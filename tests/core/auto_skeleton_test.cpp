@@ -39,10 +39,12 @@ const Animal kQuadrupeds[] = {
 };
 // Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
 // run as disabled rather than pass:
-// - elk (1645 vertices, lying with its legs folded): the hind feet 10% of the diagonal from their extremity, the
-//   leg alignment with down only 0.31 (the folded legs' curves run along the body);
-// - pig (468 vertices, lying with its legs along +y): its legs are stubs about as long as they are thick; the
-//   flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no body plan found".
+// - elk (1645 vertices, a stylised figure: a rod for the body, four spheres for legs, a ring neck, a plate of
+//   antlers): the hind foot joints 10% of the diagonal from the spheres' bottoms, the leg alignment with down
+//   only 0.31 (the spheres' curves run along the rod);
+// - pig (468 vertices, upside down: -y up, its legs along +y): its legs are stubs about as long as they are
+//   thick; the flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no body
+//   plan found" (surface pieces of the lowest band as stub legs were tried: docs/auto_skeleton.md says why not).
 const Animal kQuadrupedsNotYet[] = {
     {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
