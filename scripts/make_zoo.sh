@@ -26,8 +26,9 @@ mkdir -p "$out" "$exports"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# name  up  real height in metres (ground to the top of the mesh)  gaits  skeleton (hand: examples/zoo/NAME.txt;
-# auto: the automatic skeleton; auto:-y etc.: with that up axis, the pig lying legs up along +y)
+# name  up (the pig's file is upside down: its legs point along +y)  real height in metres (ground to the top
+# of the mesh)  gaits  skeleton (hand: examples/zoo/NAME.txt; auto: the automatic skeleton, the quadruped
+# template where it finds no body plan)
 animals=(
   "cow y 1.5 walk,trot,gallop hand"
   "camel y 2.1 walk,trot,gallop hand"
