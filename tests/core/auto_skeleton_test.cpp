@@ -39,10 +39,12 @@ const Animal kQuadrupeds[] = {
 };
 // Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
 // run as disabled rather than pass:
-// - elk (1645 vertices, lying with its legs folded): the hind feet 10% of the diagonal from their extremity, the
-//   leg alignment with down only 0.31 (the folded legs' curves run along the body);
-// - pig (468 vertices, lying with its legs along +y): its legs are stubs about as long as they are thick; the
-//   flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no body plan found".
+// - elk (1645 vertices, a stylised figure: a rod for the body, four spheres for legs, a ring neck, a plate of
+//   antlers): the hind foot joints 10% of the diagonal from the spheres' bottoms, the leg alignment with down
+//   only 0.31 (the spheres' curves run along the rod);
+// - pig (468 vertices, upside down: -y up, its legs along +y): its legs are stubs about as long as they are
+//   thick; the flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no body
+//   plan found" (surface pieces of the lowest band as stub legs were tried: docs/auto_skeleton.md says why not).
 const Animal kQuadrupedsNotYet[] = {
     {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
@@ -181,6 +183,65 @@ TEST(AutoSkeleton, TheOtherUpAxisConvention) {
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, o);
     EXPECT_FALSE(res.suggested_up) << a.name << ": " << res.message;
     check_quadruped(std::string(a.name) + " z-up", mesh, res, R * a.up, R * a.forward, nullptr);
+  }
+}
+
+TEST(AutoSkeleton, RotatedMeshGivesTheRotatedSkeleton) {
+  // The method has no preferred axis: the cow turned by 90° about its up axis (up unchanged), and about a
+  // horizontal axis with the up given accordingly (+y → -x, a signed axis; +y → +z), gives the same skeleton
+  // turned: the same joints by name and parents, the same forward, each joint where the rotation takes the
+  // original one. The turns are exact (signed permutations of the coordinates: what 90° steps and another up
+  // axis convention are), and the cross-sections' ray directions follow the up axis (volume_snap.h). The flow
+  // still sees the coordinates in another order (its sums round differently), so its curve can differ slightly:
+  // the limbs' and the head's ends (leaf joints) agree to 0.5% of the diagonal, the joints on average to 2%;
+  // a girdle's side joint (pelvis.R, shoulder.L: just out of the torso, where the curve crosses it) or the
+  // thigh above it may move more (up to 11% seen), bounded at 15%.
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh("cow"));
+  const zoo::AutoSkeletonResult base = zoo::auto_skeleton(mesh, {});
+  ASSERT_EQ(base.kind, zoo::BodyPlanKind::Quadruped) << base.message;
+  const double diag = diagonal(mesh);
+  auto exact = [](const Eigen::Matrix3d& R) { return Eigen::Matrix3d(R.array().round().matrix()); };
+  const struct {
+    const char* label;
+    Eigen::Matrix3d R;
+  } turns[] = {
+      {"90 deg about up (y)", exact(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()).toRotationMatrix())},
+      {"90 deg about z (up -> -x)", exact(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix())},
+      {"90 deg about x (up -> +z)", exact(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix())},
+  };
+  for (const auto& t : turns) {
+    SCOPED_TRACE(t.label);
+    Mesh turned = mesh;
+    turned.V = (mesh.V * t.R.transpose()).eval();
+    zoo::AutoSkeletonOptions o;
+    o.up = (t.R * Vec3::UnitY()).array().round().matrix();  // the signed axis the up went to
+    const zoo::AutoSkeletonResult res = zoo::auto_skeleton(turned, o);
+    EXPECT_FALSE(res.suggested_up) << res.message;
+    EXPECT_EQ(res.kind, base.kind) << res.message;
+    EXPECT_GT(res.forward.dot(t.R * base.forward), 0.99) << res.forward.transpose();
+    ASSERT_EQ(res.skeleton.joint_count(), base.skeleton.joint_count()) << res.message;
+    double worst = 0, worst_leaf = 0, sum = 0;
+    std::string worst_joint;
+    for (const zoo::Joint& j : base.skeleton.joints()) {
+      const int k = res.skeleton.find(j.name);
+      ASSERT_GE(k, 0) << j.name << " missing";
+      const double d = (res.skeleton.joint(k).position - t.R * j.position).norm() / diag;
+      if (d > worst) worst = d, worst_joint = j.name;
+      sum += d;
+      if (base.skeleton.children(base.skeleton.find(j.name)).empty()) {
+        worst_leaf = std::max(worst_leaf, d);
+        EXPECT_LT(d, 0.005) << j.name << " (an end joint)";
+      }
+      const int p = res.skeleton.joint(k).parent, bp = j.parent;
+      EXPECT_EQ(p < 0 ? std::string() : res.skeleton.joint(p).name,
+                bp < 0 ? std::string() : base.skeleton.joint(bp).name) << j.name << "'s parent";
+    }
+    const double mean = sum / base.skeleton.joint_count();
+    std::printf("[ auto     ] cow turned %s: mean %.4f, end joints at most %.4f, worst %s %.4f of the diagonal\n",
+                t.label, mean, worst_leaf, worst_joint.c_str(), worst);
+    EXPECT_LT(mean, 0.02);
+    EXPECT_LT(worst, 0.15) << worst_joint;
   }
 }
 
