@@ -1,8 +1,10 @@
 #include "zoo/ui/timeline.h"
 
 #include "zoo/ui/action_manager.h"
+#include "zoo/ui/graph_editor.h"
 
 #include <QAction>
+#include <QButtonGroup>
 #include <QCheckBox>
 #include <QContextMenuEvent>
 #include <QDoubleSpinBox>
@@ -16,6 +18,7 @@
 #include <QPainterPath>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
@@ -23,6 +26,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace zoo::ui {
 
@@ -499,7 +503,25 @@ TimelinePanel::TimelinePanel(Document* doc, QWidget* parent)
   lay->setContentsMargins(0, 0, 0, 0);
   lay->setSpacing(0);
   lay->addLayout(bar);
-  lay->addWidget(view_, 1);
+  // Two views of the clip, one shown: the dope sheet and the graph editor (graph_editor.h).
+  auto* pages = new QStackedWidget(this);
+  pages->setObjectName(QStringLiteral("timelinePages"));
+  pages->addWidget(view_);
+  pages->addWidget(new GraphEditor(doc_, pages));
+  auto* views = new QButtonGroup(this);
+  for (const auto& [page, text, name] : {std::tuple{0, tr("Dope Sheet"), "timelineDopeSheetButton"},
+                                         std::tuple{1, tr("Graph"), "timelineGraphButton"}}) {
+    auto* b = new QToolButton(this);
+    b->setObjectName(QLatin1String(name));
+    b->setText(text);
+    b->setCheckable(true);
+    b->setChecked(page == 0);
+    b->setToolTip(tr("Show the dope sheet (keys per control point) or the graph editor (curves per channel)"));
+    views->addButton(b, page);
+    bar->insertWidget(page, b);
+  }
+  connect(views, &QButtonGroup::idClicked, pages, &QStackedWidget::setCurrentIndex);
+  lay->addWidget(pages, 1);
 
   // Timing edits are undoable document edits; a refused one (first > last) puts the boxes back. Arrow steps
   // of one box merge into one undo step until it finishes editing (Enter, focus out).

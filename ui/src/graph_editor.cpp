@@ -1,0 +1,700 @@
+// The graph editor (graph_editor.h): channel rows, the curves as drawn, the view's geometry and painting.
+// Interaction and edits: graph_editor_edit.cpp.
+#include "zoo/ui/graph_editor.h"
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QPainter>
+#include <QResizeEvent>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace zoo::ui {
+
+namespace {
+
+constexpr int kKeyHalf = 3;         // half size of a key's square
+constexpr double kHandleRadius = 3; // a handle's round end
+constexpr double kPadding = 0.08;   // frame all: margin around the content, as a fraction of the range
+
+QColor handle_colour(HandleType t) {  // Blender's handle colours, lightened for the dark background
+  switch (t) {
+    case HandleType::Auto: return QColor(230, 210, 70);
+    case HandleType::AutoClamped: return QColor(235, 110, 110);
+    case HandleType::Vector: return QColor(110, 210, 110);
+    case HandleType::Aligned: return QColor(225, 130, 235);
+    case HandleType::Free: return QColor(170, 170, 170);
+  }
+  return Qt::gray;
+}
+
+/// A readable grid step ≥ `min_step`: 1, 2 or 5 times a power of ten.
+double nice_step(double min_step) {
+  if (!(min_step > 0) || !std::isfinite(min_step)) return 1;
+  const double e = std::pow(10.0, std::floor(std::log10(min_step)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * e >= min_step) return m * e;
+  return 10 * e;
+}
+
+}  // namespace
+
+// ---- GraphView: rows and curves ---------------------------------------------------------------------------
+
+GraphView::GraphView(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  setObjectName(QStringLiteral("graphView"));
+  setFocusPolicy(Qt::StrongFocus);
+  setToolTip(tr("Graph editor: click / Shift+click / drag a box to select keys, drag keys and handles; "
+                "V handle type, T interpolation, Shift+E extrapolation, Home frame all; middle drag pans, "
+                "wheel zooms frames, Ctrl+wheel values."));
+  connect(doc_, &Document::clipChanged, this, [this] { rebuild(); });
+  connect(doc_, &Document::documentReset, this, [this] {
+    framed_once_ = false;
+    selection_.clear();
+    list_scroll_ = 0;
+    rebuild();
+  });
+  connect(doc_, &Document::skeletonChanged, this, [this] { rebuild(); });
+  connect(doc_, &Document::currentFrameChanged, this, [this] { update(); });
+  connect(doc_, &Document::selectionChanged, this, [this] {
+    if (only_selected_) invalidate_paths();
+    update();
+  });
+  rebuild();
+}
+
+QColor GraphView::channel_colour(AnimationChannel c) {
+  switch (c) {
+    case AnimationChannel::X: return QColor(235, 80, 80);
+    case AnimationChannel::Y: return QColor(110, 215, 90);
+    case AnimationChannel::Z: return QColor(90, 150, 255);
+    case AnimationChannel::Rotation: return QColor(240, 210, 60);
+  }
+  return Qt::gray;
+}
+
+QString GraphView::channel_name(AnimationChannel c) {
+  switch (c) {
+    case AnimationChannel::X: return tr("X location");
+    case AnimationChannel::Y: return tr("Y location");
+    case AnimationChannel::Z: return tr("Z location");
+    case AnimationChannel::Rotation: return tr("Rotation (°)");
+  }
+  return {};
+}
+
+std::string GraphView::track_id(int track) const {
+  const auto& tracks = doc_->clip().tracks;
+  if (track < 0 || track >= static_cast<int>(tracks.size())) return {};
+  const AnimationTrack& t = tracks[static_cast<size_t>(track)];
+  return t.joint.empty() ? "#" + std::to_string(t.pseudo_vertex) : t.joint;
+}
+
+bool GraphView::channel_visible(int track, AnimationChannel c) const {
+  return !hidden_.count({track_id(track), static_cast<int>(c)});
+}
+
+void GraphView::set_channel_visible(int track, AnimationChannel c, bool visible) {
+  const std::pair<std::string, int> id{track_id(track), static_cast<int>(c)};
+  if (visible == !hidden_.count(id)) return;
+  if (visible) hidden_.erase(id);
+  else hidden_.insert(id);
+  // Hidden keys cannot be edited: they leave the selection.
+  std::erase_if(selection_, [&](const GraphKey& k) { return k.track == track && k.channel == c && !visible; });
+  invalidate_paths();
+  update();
+}
+
+void GraphView::set_normalized(bool on) {
+  if (on == normalized_) return;
+  normalized_ = on;
+  const ViewRange before = view_;
+  frame_all();
+  view_.f0 = before.f0;  // the frames stay; only the value axis is refitted
+  view_.f1 = before.f1;
+  invalidate_paths();
+  update();
+  Q_EMIT normalizedChanged(on);
+}
+
+void GraphView::set_only_selected(bool on) {
+  if (on == only_selected_) return;
+  only_selected_ = on;
+  invalidate_paths();
+  update();
+  Q_EMIT onlySelectedChanged(on);
+}
+
+void GraphView::rebuild() {
+  const AnimationClip& clip = doc_->clip();
+  // During a drag the normalisation stays as it was (the keys under the cursor must not rescale).
+  std::vector<Curve> old;
+  if (drag_ == Drag::Keys || drag_ == Drag::Handle) old = curves_;
+  rows_.clear();
+  curves_.clear();
+  for (int t = 0; t < static_cast<int>(clip.tracks.size()); ++t) {
+    const AnimationTrack& track = clip.tracks[static_cast<size_t>(t)];
+    if (track.keys.empty() && track.rotation_keys.empty()) continue;
+    rows_.push_back({t, std::nullopt});
+    for (AnimationChannel c : {AnimationChannel::X, AnimationChannel::Y, AnimationChannel::Z,
+                               AnimationChannel::Rotation}) {
+      if ((c == AnimationChannel::Rotation ? track.rotation_keys.empty() : track.keys.empty())) continue;
+      rows_.push_back({t, c});
+      Curve cv;
+      cv.track = t;
+      cv.channel = c;
+      cv.keys = channel_keys(track, c);
+      cv.lo = std::numeric_limits<double>::infinity();
+      cv.hi = -cv.lo;
+      for (const CurveKey& k : cv.keys)
+        for (double v : {k.value, k.curve_left_value, k.curve_right_value}) {
+          cv.lo = std::min(cv.lo, v);
+          cv.hi = std::max(cv.hi, v);
+        }
+      for (const Curve& o : old)
+        if (o.track == t && o.channel == c) {
+          cv.lo = o.lo;
+          cv.hi = o.hi;
+        }
+      curves_.push_back(std::move(cv));
+    }
+  }
+  prune_selection();
+  invalidate_paths();
+  if (!framed_once_ && !curves_.empty() && drag_ == Drag::None) {
+    framed_once_ = true;
+    frame_all();
+  }
+  update();
+}
+
+const GraphView::Curve* GraphView::curve(int track, AnimationChannel c) const {
+  auto it = std::lower_bound(curves_.begin(), curves_.end(), std::pair{track, c}, [](const Curve& a, const auto& b) {
+    return std::pair{a.track, a.channel} < b;
+  });
+  return it != curves_.end() && it->track == track && it->channel == c ? &*it : nullptr;
+}
+
+bool GraphView::curve_shown(const Curve& c) const {
+  if (!channel_visible(c.track, c.channel)) return false;
+  if (only_selected_) {
+    const int sel = doc_->selected_joint();
+    const int t = sel >= 0 ? doc_->track_of_joint(sel) : -1;
+    if (t >= 0 && c.track != t) return false;
+  }
+  return true;
+}
+
+std::optional<size_t> GraphView::key_index(const GraphKey& k) const {
+  const auto& tracks = doc_->clip().tracks;
+  if (k.track < 0 || k.track >= static_cast<int>(tracks.size())) return std::nullopt;
+  const AnimationTrack& t = tracks[static_cast<size_t>(k.track)];
+  auto find = [&](const auto& keys) -> std::optional<size_t> {
+    auto it = std::lower_bound(keys.begin(), keys.end(), k.frame, [](const auto& a, double f) { return a.frame < f; });
+    if (it == keys.end() || it->frame != k.frame) return std::nullopt;
+    return static_cast<size_t>(it - keys.begin());
+  };
+  return k.channel == AnimationChannel::Rotation ? find(t.rotation_keys) : find(t.keys);
+}
+
+void GraphView::prune_selection() {
+  std::erase_if(selection_, [this](const GraphKey& k) { return !key_index(k) || !channel_visible(k.track, k.channel); });
+}
+
+void GraphView::set_selection(GraphKeySelection keys) {
+  selection_ = std::move(keys);
+  prune_selection();
+  update();
+}
+
+void GraphView::select_all(bool select) {
+  GraphKeySelection s;
+  if (select)
+    for (const Curve& c : curves_)
+      if (curve_shown(c))
+        for (const CurveKey& k : c.keys) s.insert({c.track, c.channel, k.frame});
+  set_selection(std::move(s));
+}
+
+// ---- geometry ---------------------------------------------------------------------------------------------
+
+QRect GraphView::graph_rect() const {
+  return QRect(kListWidth, kRulerHeight, std::max(1, width() - kListWidth), std::max(1, height() - kRulerHeight));
+}
+
+void GraphView::set_view_range(const ViewRange& r) {
+  if (!(std::isfinite(r.f0) && std::isfinite(r.f1) && std::isfinite(r.v0) && std::isfinite(r.v1))) return;
+  if (!(r.f1 - r.f0 > 1e-6) || !(r.v1 - r.v0 > 1e-12)) return;  // too deep a zoom: refused
+  if (r.f1 - r.f0 > 1e7 || r.v1 - r.v0 > 1e12) return;
+  view_ = r;
+  invalidate_paths();
+  update();
+}
+
+double GraphView::frame_to_x(double frame) const {
+  const QRect g = graph_rect();
+  return g.left() + (frame - view_.f0) * g.width() / (view_.f1 - view_.f0);
+}
+
+double GraphView::x_to_frame(double x) const {
+  const QRect g = graph_rect();
+  return view_.f0 + (x - g.left()) * (view_.f1 - view_.f0) / g.width();
+}
+
+double GraphView::display_of(const Curve& c, double value) const {
+  if (!normalized_) return value;
+  const double mid = 0.5 * (c.lo + c.hi), half = 0.5 * (c.hi - c.lo);
+  if (!(half > 1e-9 * std::max(1.0, std::abs(mid)))) return value - mid;  // a flat curve lies at 0
+  return (value - mid) / half;
+}
+
+double GraphView::value_of(const Curve& c, double display) const {
+  if (!normalized_) return display;
+  const double mid = 0.5 * (c.lo + c.hi), half = 0.5 * (c.hi - c.lo);
+  if (!(half > 1e-9 * std::max(1.0, std::abs(mid)))) return display + mid;
+  return mid + display * half;
+}
+
+double GraphView::value_to_y(int track, AnimationChannel c, double value) const {
+  const Curve* cv = curve(track, c);
+  const double d = cv ? display_of(*cv, value) : value;
+  const QRect g = graph_rect();
+  return g.top() + g.height() - (d - view_.v0) * g.height() / (view_.v1 - view_.v0);
+}
+
+double GraphView::y_to_value(int track, AnimationChannel c, double y) const {
+  const QRect g = graph_rect();
+  const double d = view_.v0 + (g.top() + g.height() - y) * (view_.v1 - view_.v0) / g.height();
+  const Curve* cv = curve(track, c);
+  return cv ? value_of(*cv, d) : d;
+}
+
+std::optional<QPointF> GraphView::key_point(const GraphKey& k) const {
+  const Curve* c = curve(k.track, k.channel);
+  if (!c) return std::nullopt;
+  for (const CurveKey& ck : c->keys)
+    if (ck.frame == k.frame) return QPointF(frame_to_x(ck.frame), value_to_y(k.track, k.channel, ck.value));
+  return std::nullopt;
+}
+
+std::optional<QPointF> GraphView::handle_point(const GraphKey& k, bool right) const {
+  const Curve* c = curve(k.track, k.channel);
+  if (!c || k.channel == AnimationChannel::Rotation) return std::nullopt;
+  for (const CurveKey& ck : c->keys)
+    if (ck.frame == k.frame)
+      return right ? QPointF(frame_to_x(ck.right_frame), value_to_y(k.track, k.channel, ck.right_value))
+                   : QPointF(frame_to_x(ck.left_frame), value_to_y(k.track, k.channel, ck.left_value));
+  return std::nullopt;
+}
+
+bool GraphView::handles_shown(const GraphKey& k) const {
+  if (k.channel == AnimationChannel::Rotation) return false;
+  auto it = selection_.lower_bound({k.track, k.channel, -std::numeric_limits<double>::infinity()});
+  return it != selection_.end() && it->track == k.track && it->channel == k.channel;
+}
+
+std::optional<GraphKey> GraphView::key_at(const QPoint& pos) const {
+  if (!graph_rect().contains(pos)) return std::nullopt;
+  std::optional<GraphKey> best;
+  double best_d = kKeyHalf + 3;
+  for (const Curve& c : curves_) {
+    if (!curve_shown(c)) continue;
+    for (const CurveKey& k : c.keys) {
+      const double x = frame_to_x(k.frame);
+      if (std::abs(x - pos.x()) > best_d) continue;
+      const double d = std::max(std::abs(x - pos.x()), std::abs(value_to_y(c.track, c.channel, k.value) - pos.y()));
+      // Ties (keys at the same place) go to a selected key, so a selection on top can be dragged.
+      const GraphKey gk{c.track, c.channel, k.frame};
+      if (d < best_d || (d == best_d && selection_.count(gk))) {
+        best_d = d;
+        best = gk;
+      }
+    }
+  }
+  return best;
+}
+
+std::optional<GraphView::HandleRef> GraphView::handle_at(const QPoint& pos) const {
+  if (!graph_rect().contains(pos)) return std::nullopt;
+  std::optional<HandleRef> best;
+  double best_d = kHandleRadius + 3;
+  for (const Curve& c : curves_) {
+    if (!curve_shown(c) || c.channel == AnimationChannel::Rotation) continue;
+    if (!handles_shown({c.track, c.channel, 0})) continue;
+    for (const CurveKey& k : c.keys)
+      for (bool right : {false, true}) {
+        const QPointF h(frame_to_x(right ? k.right_frame : k.left_frame),
+                        value_to_y(c.track, c.channel, right ? k.right_value : k.left_value));
+        const QPointF key(frame_to_x(k.frame), value_to_y(c.track, c.channel, k.value));
+        if ((h - key).manhattanLength() < 2) continue;  // a zero-length handle: the key wins
+        const double d = std::hypot(h.x() - pos.x(), h.y() - pos.y());
+        if (d < best_d) {
+          best_d = d;
+          best = HandleRef{{c.track, c.channel, k.frame}, right};
+        }
+      }
+  }
+  return best;
+}
+
+QRect GraphView::row_rect(int row) const {
+  return QRect(0, kRulerHeight + row * kRowHeight - list_scroll_, kListWidth, kRowHeight);
+}
+
+QRect GraphView::visibility_box(int row) const {
+  const QRect r = row_rect(row);
+  const bool header = row >= 0 && row < static_cast<int>(rows_.size()) && !rows_[static_cast<size_t>(row)].channel;
+  return QRect(header ? 4 : 18, r.top() + 3, 12, 12);
+}
+
+int GraphView::row_at(const QPoint& pos) const {
+  if (pos.x() < 0 || pos.x() >= kListWidth || pos.y() < kRulerHeight) return -1;
+  const int r = (pos.y() - kRulerHeight + list_scroll_) / kRowHeight;
+  return r >= 0 && r < static_cast<int>(rows_.size()) ? r : -1;
+}
+
+void GraphView::frame_all() {
+  const AnimationClip& clip = doc_->clip();
+  double f0 = clip.first_frame, f1 = clip.last_frame;
+  double v0 = std::numeric_limits<double>::infinity(), v1 = -v0;
+  for (const Curve& c : curves_) {
+    if (!curve_shown(c)) continue;
+    for (const CurveKey& k : c.keys) {
+      f0 = std::min({f0, k.frame, k.left_frame});
+      f1 = std::max({f1, k.frame, k.right_frame});
+      for (double v : {k.value, k.left_value, k.right_value}) {
+        v0 = std::min(v0, display_of(c, v));
+        v1 = std::max(v1, display_of(c, v));
+      }
+    }
+  }
+  if (!(v1 >= v0)) {  // nothing shown
+    v0 = -1;
+    v1 = 1;
+  }
+  if (v1 - v0 < 1e-6 * std::max(1.0, std::abs(v0))) {
+    const double m = std::max(0.5, 0.1 * std::abs(v0));
+    v0 -= m;
+    v1 += m;
+  }
+  if (f1 - f0 < 1) f1 = f0 + 1;
+  const double df = (f1 - f0) * kPadding, dv = (v1 - v0) * kPadding * 1.5;
+  set_view_range({f0 - df, f1 + df, v0 - dv, v1 + dv});
+}
+
+QSize GraphView::sizeHint() const { return QSize(800, 220); }
+QSize GraphView::minimumSizeHint() const { return QSize(kListWidth + 200, kRulerHeight + 4 * kRowHeight); }
+
+void GraphView::resizeEvent(QResizeEvent* e) {
+  invalidate_paths();
+  QWidget::resizeEvent(e);
+}
+
+// ---- the curves as drawn ----------------------------------------------------------------------------------
+
+void GraphView::build_path(Curve& c) const {
+  c.path = QPainterPath();
+  const AnimationTrack& t = doc_->clip().tracks[static_cast<size_t>(c.track)];
+  if (c.keys.empty()) return;
+  const QRect g = graph_rect();
+  const double sy = g.height() / (view_.v1 - view_.v0), bottom = g.top() + g.height();
+  auto P = [&](double f, double v) { return QPointF(frame_to_x(f), bottom - (display_of(c, v) - view_.v0) * sy); };
+  // Samples through the core's evaluation, about one per 3 px (at least 1 step, at most the core's bound).
+  auto sampled = [&](double a, double b, bool move_first) {
+    const int steps = std::clamp(static_cast<int>((frame_to_x(b) - frame_to_x(a)) / 3), 1, 100000);
+    const std::vector<CurveSample> s = sample_channel(t, c.channel, a, b, steps);
+    for (size_t i = 0; i < s.size(); ++i) {
+      if (i == 0 && move_first) c.path.moveTo(P(s[i].frame, s[i].value));
+      else c.path.lineTo(P(s[i].frame, s[i].value));
+    }
+  };
+  if (c.channel == AnimationChannel::Rotation) {  // slerp / squad: sampled over the view
+    sampled(view_.f0, view_.f1, true);
+    return;
+  }
+  const double first = c.keys.front().frame, last = c.keys.back().frame;
+  const bool cyclic = t.extrapolation == Extrapolation::Cyclic && c.keys.size() >= 2;
+  const double x0 = std::min(view_.f0, first), x1 = std::max(view_.f1, last);
+  // Before the first key: cyclic copies sampled; constant and linear extrapolation are straight lines.
+  if (x0 < first) {
+    if (cyclic) {
+      sampled(x0, first, true);
+    } else {
+      c.path.moveTo(P(x0, *t.evaluate_channel(c.channel, x0)));
+      c.path.lineTo(P(first, c.keys.front().value));
+    }
+  } else {
+    c.path.moveTo(P(first, c.keys.front().value));
+  }
+  // Between keys: exactly the segments evaluation uses; cubics for smooth ones.
+  const double visible_from = x_to_frame(g.left() - 10), visible_to = x_to_frame(g.right() + 10);
+  for (size_t k = 0; k + 1 < c.keys.size(); ++k) {
+    const CurveKey& a = c.keys[k];
+    const CurveKey& b = c.keys[k + 1];
+    if (b.frame < visible_from || a.frame > visible_to) {  // off screen: a straight stand-in
+      c.path.lineTo(P(b.frame, b.value));
+      continue;
+    }
+    switch (a.interpolation) {
+      case Interpolation::Smooth:
+        c.path.cubicTo(P(a.curve_right_frame, a.curve_right_value), P(b.curve_left_frame, b.curve_left_value),
+                       P(b.frame, b.value));
+        break;
+      case Interpolation::Linear: c.path.lineTo(P(b.frame, b.value)); break;
+      case Interpolation::Constant:
+        c.path.lineTo(P(b.frame, a.value));
+        c.path.lineTo(P(b.frame, b.value));
+        break;
+    }
+  }
+  if (x1 > last) {
+    if (cyclic) {
+      sampled(last, x1, false);
+    } else {
+      c.path.lineTo(P(x1, *t.evaluate_channel(c.channel, x1)));
+    }
+  }
+}
+
+void GraphView::rebuild_paths() const {
+  if (paths_valid_) return;
+  for (Curve& c : curves_)
+    if (curve_shown(c)) build_path(c);
+    else c.path = QPainterPath();
+  paths_valid_ = true;
+}
+
+QPolygonF GraphView::drawn_curve(int track, AnimationChannel c) const {
+  rebuild_paths();
+  const Curve* cv = curve(track, c);
+  if (!cv || cv->path.isEmpty()) return {};
+  QPolygonF out;
+  for (const QPolygonF& sub : cv->path.toSubpathPolygons()) out += sub;
+  return out;
+}
+
+// ---- painting ---------------------------------------------------------------------------------------------
+
+void GraphView::paint_grid(QPainter& p) const {
+  const QRect g = graph_rect();
+  const AnimationClip& clip = doc_->clip();
+  p.fillRect(g, QColor(46, 48, 54));
+  // Outside the clip's range: darker.
+  const double xa = frame_to_x(clip.first_frame), xb = frame_to_x(clip.last_frame);
+  if (xa > g.left()) p.fillRect(QRectF(g.left(), g.top(), xa - g.left(), g.height()), QColor(38, 40, 45));
+  if (xb < g.right()) p.fillRect(QRectF(xb, g.top(), g.right() - xb + 1, g.height()), QColor(38, 40, 45));
+  // Frame lines at the ruler's step, value lines with their labels.
+  const double fstep = std::max(1.0, nice_step(50.0 * (view_.f1 - view_.f0) / g.width()));
+  p.setPen(QColor(58, 60, 67));
+  for (double f = std::ceil(view_.f0 / fstep) * fstep; f <= view_.f1; f += fstep)
+    p.drawLine(QPointF(frame_to_x(f), g.top()), QPointF(frame_to_x(f), g.bottom()));
+  const double vstep = nice_step(30.0 * (view_.v1 - view_.v0) / g.height());
+  auto y_of = [&](double d) { return g.top() + g.height() - (d - view_.v0) * g.height() / (view_.v1 - view_.v0); };
+  for (double v = std::ceil(view_.v0 / vstep) * vstep; v <= view_.v1; v += vstep) {
+    const double y = y_of(v);
+    const bool zero = std::abs(v) < 0.5 * vstep;
+    p.setPen(zero ? QColor(80, 82, 90) : QColor(58, 60, 67));
+    p.drawLine(QPointF(g.left(), y), QPointF(g.right(), y));
+    p.setPen(QColor(140, 140, 145));
+    p.drawText(QPointF(g.left() + 3, y - 2), QString::number(zero ? 0.0 : v, 'g', 4));
+  }
+}
+
+void GraphView::paint_ruler(QPainter& p) const {
+  const QRect g = graph_rect();
+  p.fillRect(QRect(g.left(), 0, g.width(), kRulerHeight), QColor(34, 36, 40));
+  const double fstep = std::max(1.0, nice_step(50.0 * (view_.f1 - view_.f0) / g.width()));
+  p.setPen(QColor(190, 190, 190));
+  for (double f = std::ceil(view_.f0 / fstep) * fstep; f <= view_.f1; f += fstep) {
+    const double x = frame_to_x(f);
+    p.drawLine(QPointF(x, kRulerHeight - 6), QPointF(x, kRulerHeight));
+    p.drawText(QPointF(x + 3, kRulerHeight - 8), QString::number(f, 'g', 6));
+  }
+  // The playhead: a line over the graph, its frame in a tag in the ruler.
+  const double cx = frame_to_x(doc_->current_frame());
+  if (cx < g.left() || cx > g.right()) return;
+  p.setPen(QPen(QColor(230, 70, 60), 2));
+  p.drawLine(QPointF(cx, 0), QPointF(cx, height()));
+  const QString num = QString::number(doc_->current_frame());
+  const int tw = p.fontMetrics().horizontalAdvance(num) + 8;
+  const QRectF tag(cx - tw / 2.0, 1, tw, kRulerHeight - 8);
+  p.setBrush(QColor(230, 70, 60));
+  p.setPen(Qt::NoPen);
+  p.drawRoundedRect(tag, 3, 3);
+  p.setPen(Qt::white);
+  p.drawText(tag, Qt::AlignCenter, num);
+}
+
+void GraphView::paint_list(QPainter& p) const {
+  const AnimationClip& clip = doc_->clip();
+  p.fillRect(QRect(0, 0, kListWidth, height()), QColor(50, 52, 58));
+  p.setClipRect(QRect(0, kRulerHeight, kListWidth, height() - kRulerHeight));
+  const int sel_track = doc_->selected_joint() >= 0 ? doc_->track_of_joint(doc_->selected_joint()) : -1;
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
+    const QRect rr = row_rect(r);
+    if (rr.bottom() < kRulerHeight || rr.top() > height()) continue;
+    const Row& row = rows_[static_cast<size_t>(r)];
+    const QRect box = visibility_box(r);
+    bool visible = true, any = false;
+    if (row.channel) {
+      visible = any = channel_visible(row.track, *row.channel);
+    } else {
+      for (const Curve& c : curves_)
+        if (c.track == row.track) {
+          visible = visible && channel_visible(c.track, c.channel);
+          any = any || channel_visible(c.track, c.channel);
+        }
+    }
+    if (!row.channel) {
+      p.fillRect(rr, row.track == sel_track ? QColor(70, 78, 96) : QColor(60, 62, 70));
+    }
+    p.setPen(QColor(20, 20, 24));
+    p.setBrush(visible ? QColor(200, 200, 205) : any ? QColor(120, 120, 125) : QColor(64, 66, 72));
+    p.drawRect(box);
+    QString text;
+    if (row.channel) {
+      p.fillRect(QRect(box.right() + 5, rr.top() + 5, 10, 8), channel_colour(*row.channel));
+      text = channel_name(*row.channel);
+      p.setPen(visible ? QColor(220, 220, 220) : QColor(130, 130, 130));
+      p.drawText(QRect(box.right() + 20, rr.top(), kListWidth - box.right() - 24, kRowHeight),
+                 Qt::AlignVCenter | Qt::AlignLeft, text);
+    } else {
+      const AnimationTrack& t = clip.tracks[static_cast<size_t>(row.track)];
+      text = t.joint.empty() ? QString::fromStdString(t.label()) : QString::fromStdString(t.joint);
+      if (t.extrapolation != Extrapolation::Constant)
+        text += QStringLiteral("  (%1)").arg(QString::fromLatin1(extrapolation_name(t.extrapolation)));
+      p.setPen(QColor(235, 235, 235));
+      p.drawText(QRect(box.right() + 6, rr.top(), kListWidth - box.right() - 10, kRowHeight),
+                 Qt::AlignVCenter | Qt::AlignLeft,
+                 p.fontMetrics().elidedText(text, Qt::ElideRight, kListWidth - box.right() - 10));
+    }
+  }
+  p.setClipping(false);
+  if (rows_.empty()) {
+    p.setPen(QColor(170, 170, 170));
+    p.drawText(QRect(4, kRulerHeight, kListWidth - 8, 3 * kRowHeight), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
+               tr("No keys yet: key a control point (I)."));
+  }
+  p.fillRect(QRect(0, 0, kListWidth, kRulerHeight), QColor(34, 36, 40));
+  p.setPen(QColor(190, 190, 190));
+  p.drawText(QRect(6, 0, kListWidth - 6, kRulerHeight), Qt::AlignVCenter | Qt::AlignLeft, tr("Channels"));
+  p.setPen(QColor(30, 30, 34));
+  p.drawLine(kListWidth - 1, 0, kListWidth - 1, height());
+}
+
+void GraphView::paintEvent(QPaintEvent*) {
+  rebuild_paths();
+  QPainter p(this);
+  const QRect g = graph_rect();
+  paint_grid(p);
+  p.save();
+  p.setClipRect(g);
+
+  // Curves: the selected joint's and those with selected keys in full, the others dimmed.
+  const int sel_track = doc_->selected_joint() >= 0 ? doc_->track_of_joint(doc_->selected_joint()) : -1;
+  auto active = [&](const Curve& c) { return c.track == sel_track || handles_shown({c.track, c.channel, 0}); };
+  bool any_active = false;
+  for (const Curve& c : curves_) any_active = any_active || (curve_shown(c) && active(c));
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setBrush(Qt::NoBrush);
+  for (const Curve& c : curves_) {
+    if (c.path.isEmpty()) continue;
+    QColor col = channel_colour(c.channel);
+    const bool on = !any_active || active(c);
+    if (!on) col.setAlpha(110);
+    p.setPen(QPen(col, on && any_active ? 2.0 : 1.3));
+    p.drawPath(c.path);
+  }
+
+  // Handles of the curves with a selected key: a line from the key to each end, coloured by type.
+  for (const Curve& c : curves_) {
+    if (c.path.isEmpty() || c.channel == AnimationChannel::Rotation || !handles_shown({c.track, c.channel, 0}))
+      continue;
+    for (size_t k = 0; k < c.keys.size(); ++k) {
+      const CurveKey& ck = c.keys[k];
+      const QPointF kp(frame_to_x(ck.frame), value_to_y(c.track, c.channel, ck.value));
+      if (kp.x() < g.left() - 200 || kp.x() > g.right() + 200) continue;
+      const QColor hc = handle_colour(ck.handle_type);
+      for (bool right : {false, true}) {
+        const QPointF hp(frame_to_x(right ? ck.right_frame : ck.left_frame),
+                         value_to_y(c.track, c.channel, right ? ck.right_value : ck.left_value));
+        p.setPen(QPen(hc, 1.0));
+        p.drawLine(kp, hp);
+        p.setBrush(selection_.count({c.track, c.channel, ck.frame}) ? QColor(255, 255, 255) : QColor(40, 40, 40));
+        p.drawEllipse(hp, kHandleRadius, kHandleRadius);
+        p.setBrush(Qt::NoBrush);
+      }
+    }
+  }
+
+  // Keys: squares, selected ones orange (batched: one call per kind).
+  p.setRenderHint(QPainter::Antialiasing, false);
+  std::vector<QRectF> plain, selected;
+  for (const Curve& c : curves_) {
+    if (c.path.isEmpty()) continue;
+    for (const CurveKey& ck : c.keys) {
+      const double x = frame_to_x(ck.frame);
+      if (x < g.left() - kKeyHalf || x > g.right() + kKeyHalf) continue;
+      const QRectF r(x - kKeyHalf, value_to_y(c.track, c.channel, ck.value) - kKeyHalf, 2 * kKeyHalf, 2 * kKeyHalf);
+      (selection_.count({c.track, c.channel, ck.frame}) ? selected : plain).push_back(r);
+    }
+  }
+  p.setPen(QColor(15, 15, 15));
+  p.setBrush(QColor(225, 225, 225));
+  p.drawRects(plain.data(), static_cast<int>(plain.size()));
+  p.setPen(QColor(255, 255, 255));
+  p.setBrush(QColor(255, 170, 30));
+  p.drawRects(selected.data(), static_cast<int>(selected.size()));
+
+  if (drag_ == Drag::Band) {
+    p.setPen(QPen(palette().color(QPalette::Highlight), 1, Qt::DashLine));
+    p.setBrush(QColor(80, 140, 255, 40));
+    p.drawRect(band_);
+  }
+  p.restore();
+  p.setRenderHint(QPainter::Antialiasing, false);
+  paint_list(p);
+  paint_ruler(p);
+  if (hasFocus()) {
+    p.setPen(QPen(palette().color(QPalette::Highlight), 1));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(rect().adjusted(0, 0, -1, -1));
+  }
+}
+
+// ---- GraphEditor ------------------------------------------------------------------------------------------
+
+GraphEditor::GraphEditor(Document* doc, QWidget* parent) : QWidget(parent), view_(new GraphView(doc, this)) {
+  setObjectName(QStringLiteral("graphEditor"));
+  auto* bar = new QHBoxLayout;
+  bar->setContentsMargins(4, 0, 4, 2);
+  normalize_ = new QCheckBox(tr("Normalize"), this);
+  normalize_->setObjectName(QStringLiteral("graphNormalize"));
+  normalize_->setToolTip(tr("Show each curve scaled to -1..1 (the values are not changed)"));
+  connect(normalize_, &QCheckBox::toggled, view_, &GraphView::set_normalized);
+  connect(view_, &GraphView::normalizedChanged, normalize_, &QCheckBox::setChecked);
+  bar->addWidget(normalize_);
+  only_selected_ = new QCheckBox(tr("Only Selected"), this);
+  only_selected_->setObjectName(QStringLiteral("graphOnlySelected"));
+  only_selected_->setToolTip(tr("Show only the selected joint's curves"));
+  connect(only_selected_, &QCheckBox::toggled, view_, &GraphView::set_only_selected);
+  connect(view_, &GraphView::onlySelectedChanged, only_selected_, &QCheckBox::setChecked);
+  bar->addWidget(only_selected_);
+  auto* frame = new QToolButton(this);
+  frame->setObjectName(QStringLiteral("graphFrameAll"));
+  frame->setText(tr("Frame All"));
+  frame->setToolTip(tr("Fit the visible curves into the view (Home)"));
+  connect(frame, &QToolButton::clicked, view_, &GraphView::frame_all);
+  bar->addWidget(frame);
+  bar->addStretch(1);
+  auto* lay = new QVBoxLayout(this);
+  lay->setContentsMargins(0, 0, 0, 0);
+  lay->setSpacing(0);
+  lay->addLayout(bar);
+  lay->addWidget(view_, 1);
+}
+
+}  // namespace zoo::ui
