@@ -32,6 +32,12 @@ gtest_discover_tests(ui_project_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLA
 
 zoo_ui_test(ui_timeline_test 1)
 gtest_discover_tests(ui_timeline_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+# The graph editor: a real X display (its screenshot shows the whole window, 3D view included).
+zoo_ui_test(ui_graph_editor_test 0)
+target_compile_definitions(ui_graph_editor_test PRIVATE ZOO_GRAPH_SHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME ui_graph_editor_test
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_graph_editor_test>)
+set_tests_properties(ui_graph_editor_test PROPERTIES LABELS ui TIMEOUT 300)
 zoo_ui_test(ui_skeleton_edit_test 1)
 gtest_discover_tests(ui_skeleton_edit_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 zoo_ui_test(ui_skeleton_authoring_test 1)

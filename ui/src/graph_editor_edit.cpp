@@ -515,8 +515,10 @@ void GraphView::zoom(double factor_frames, double factor_values, const QPointF& 
   const QRect g = graph_rect();
   const double f = x_to_frame(about.x());
   const double d = view_.v0 + (g.top() + g.height() - about.y()) * (view_.v1 - view_.v0) / g.height();
-  set_view_range({f - (f - view_.f0) * factor_frames, f + (view_.f1 - f) * factor_frames,
-                  d - (d - view_.v0) * factor_values, d + (view_.v1 - d) * factor_values});
+  ViewRange r = view_;
+  if (factor_frames != 1.0) r = {f - (f - view_.f0) * factor_frames, f + (view_.f1 - f) * factor_frames, r.v0, r.v1};
+  if (factor_values != 1.0) r = {r.f0, r.f1, d - (d - view_.v0) * factor_values, d + (view_.v1 - d) * factor_values};
+  set_view_range(r);
 }
 
 void GraphView::wheelEvent(QWheelEvent* e) {
