@@ -59,4 +59,7 @@ if(ZOO_BUILD_BENCH)
   target_link_libraries(zoo_ui_bench PRIVATE zoo::ui benchmark::benchmark)
   target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes"
                                                   ZOO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The graph editor's repaint (offscreen): build-*/tests/ui/zoo_graph_editor_bench
+  add_executable(zoo_graph_editor_bench bench_graph_editor.cpp)
+  target_link_libraries(zoo_graph_editor_bench PRIVATE zoo::ui benchmark::benchmark)
 endif()

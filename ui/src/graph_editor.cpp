@@ -4,6 +4,7 @@
 
 #include <QCheckBox>
 #include <QHBoxLayout>
+#include <QLineF>
 #include <QPainter>
 #include <QResizeEvent>
 #include <QToolButton>
@@ -19,6 +20,8 @@ namespace {
 constexpr int kKeyHalf = 3;         // half size of a key's square
 constexpr double kHandleRadius = 3; // a handle's round end
 constexpr double kPadding = 0.08;   // frame all: margin around the content, as a fraction of the range
+constexpr int kAntialiasedCurves = 24;  // up to this many curves drawn all antialiased
+constexpr size_t kRotationSamples = 24;  // per rotation segment, sampled when the clip changes
 
 QColor handle_colour(HandleType t) {  // Blender's handle colours, lightened for the dark background
   switch (t) {
@@ -38,6 +41,20 @@ double nice_step(double min_step) {
   for (double m : {1.0, 2.0, 5.0, 10.0})
     if (m * e >= min_step) return m * e;
   return 10 * e;
+}
+
+/// Appends the cubic Bézier p0 → p1 → p2 → p3 (pixels; p0 already in `line`) as points on the curve, as few
+/// as keep the chords within a quarter pixel of it (Wang's bound on uniform subdivision): the drawn curve is
+/// the cubic itself, flattened once per view rather than at every repaint.
+void add_cubic(QPolygonF& line, const QPointF& p0, const QPointF& p1, const QPointF& p2, const QPointF& p3) {
+  const QPointF d1 = p0 - 2 * p1 + p2, d2 = p1 - 2 * p2 + p3;
+  const double m = std::sqrt(std::max(QPointF::dotProduct(d1, d1), QPointF::dotProduct(d2, d2)));
+  constexpr double kTolerance = 0.25;  // px
+  const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(0.75 * m / kTolerance))), 1, 256);
+  for (int i = 1; i <= n; ++i) {
+    const double u = double(i) / n, w = 1 - u;
+    line << w * w * w * p0 + 3 * w * w * u * p1 + 3 * w * u * u * p2 + u * u * u * p3;
+  }
 }
 
 }  // namespace
@@ -131,10 +148,10 @@ void GraphView::set_only_selected(bool on) {
 void GraphView::rebuild() {
   const AnimationClip& clip = doc_->clip();
   // During a drag the normalisation stays as it was (the keys under the cursor must not rescale).
-  std::vector<Curve> old;
-  if (drag_ == Drag::Keys || drag_ == Drag::Handle) old = curves_;
+  const bool dragging = drag_ == Drag::Keys || drag_ == Drag::Handle;
+  std::vector<Curve> previous;
+  previous.swap(curves_);
   rows_.clear();
-  curves_.clear();
   for (int t = 0; t < static_cast<int>(clip.tracks.size()); ++t) {
     const AnimationTrack& track = clip.tracks[static_cast<size_t>(t)];
     if (track.keys.empty() && track.rotation_keys.empty()) continue;
@@ -154,11 +171,25 @@ void GraphView::rebuild() {
           cv.lo = std::min(cv.lo, v);
           cv.hi = std::max(cv.hi, v);
         }
-      for (const Curve& o : old)
-        if (o.track == t && o.channel == c) {
+      for (const Curve& o : previous)
+        if (dragging && o.track == t && o.channel == c) {
           cv.lo = o.lo;
           cv.hi = o.hi;
         }
+      if (c == AnimationChannel::Rotation) {  // sampled once per change of the track's rotation keys
+        for (const Curve& o : previous)
+          if (o.channel == c && o.rotation_keys == track.rotation_keys && o.extrapolation == track.extrapolation) {
+            cv.samples = o.samples;
+            break;
+          }
+        if (cv.samples.empty()) {
+          const double f0 = track.rotation_keys.front().frame, f1 = track.rotation_keys.back().frame;
+          const int steps = static_cast<int>(std::min<size_t>(100000, kRotationSamples * std::max<size_t>(1, track.rotation_keys.size() - 1)));
+          cv.samples = sample_channel(track, c, f0, f1, steps);
+        }
+        cv.rotation_keys = track.rotation_keys;
+        cv.extrapolation = track.extrapolation;
+      }
       curves_.push_back(std::move(cv));
     }
   }
@@ -396,84 +427,100 @@ void GraphView::resizeEvent(QResizeEvent* e) {
 // ---- the curves as drawn ----------------------------------------------------------------------------------
 
 void GraphView::build_path(Curve& c) const {
-  c.path = QPainterPath();
+  c.line.clear();
   const AnimationTrack& t = doc_->clip().tracks[static_cast<size_t>(c.track)];
   if (c.keys.empty()) return;
   const QRect g = graph_rect();
-  const double sy = g.height() / (view_.v1 - view_.v0), bottom = g.top() + g.height();
+  const double sx = g.width() / (view_.f1 - view_.f0), sy = g.height() / (view_.v1 - view_.v0);
+  const double bottom = g.top() + g.height();
   auto P = [&](double f, double v) { return QPointF(frame_to_x(f), bottom - (display_of(c, v) - view_.v0) * sy); };
   // Samples through the core's evaluation, about one per 3 px (at least 1 step, at most the core's bound).
-  auto sampled = [&](double a, double b, bool move_first) {
-    const int steps = std::clamp(static_cast<int>((frame_to_x(b) - frame_to_x(a)) / 3), 1, 100000);
-    const std::vector<CurveSample> s = sample_channel(t, c.channel, a, b, steps);
-    for (size_t i = 0; i < s.size(); ++i) {
-      if (i == 0 && move_first) c.path.moveTo(P(s[i].frame, s[i].value));
-      else c.path.lineTo(P(s[i].frame, s[i].value));
-    }
+  auto sampled = [&](QPolygonF& out, double a, double b) {
+    const int steps = std::clamp(static_cast<int>((b - a) * sx / 3), 1, 100000);
+    for (const CurveSample& s : sample_channel(t, c.channel, a, b, steps)) out << P(s.frame, s.value);
   };
-  if (c.channel == AnimationChannel::Rotation) {  // slerp / squad: sampled over the view
-    sampled(view_.f0, view_.f1, true);
-    return;
-  }
+  const bool rotation = c.channel == AnimationChannel::Rotation;
   const double first = c.keys.front().frame, last = c.keys.back().frame;
-  const bool cyclic = t.extrapolation == Extrapolation::Cyclic && c.keys.size() >= 2;
-  const double x0 = std::min(view_.f0, first), x1 = std::max(view_.f1, last);
-  // Before the first key: cyclic copies sampled; constant and linear extrapolation are straight lines.
-  if (x0 < first) {
-    if (cyclic) {
-      sampled(x0, first, true);
+  const bool cyclic = t.extrapolation == Extrapolation::Cyclic && c.keys.size() >= 2 && last > first;
+  const double visible_from = x_to_frame(g.left() - 10), visible_to = x_to_frame(g.right() + 10);
+
+  // The keyed range [first, last]. Position: exactly the segments evaluation uses (cubics for smooth ones).
+  // Rotation: the samples taken when the clip changed (Curve::samples), or, zoomed in further than they
+  // resolve, the visible part sampled for this view.
+  QPolygonF body;
+  if (rotation) {
+    const double px_per_sample = (last - first) * sx / std::max<double>(1.0, static_cast<double>(c.samples.size()) - 1);
+    if (px_per_sample <= 4 || cyclic || c.keys.size() < 2) {
+      body.reserve(static_cast<qsizetype>(c.samples.size()));
+      for (const CurveSample& s : c.samples) body << P(s.frame, s.value);
     } else {
-      c.path.moveTo(P(x0, *t.evaluate_channel(c.channel, x0)));
-      c.path.lineTo(P(first, c.keys.front().value));
+      body << P(first, c.keys.front().value);
+      const double a = std::max(first, visible_from), b = std::min(last, visible_to);
+      if (a < b) sampled(body, a, b);
+      body << P(last, c.keys.back().value);
     }
   } else {
-    c.path.moveTo(P(first, c.keys.front().value));
-  }
-  // Between keys: exactly the segments evaluation uses; cubics for smooth ones.
-  const double visible_from = x_to_frame(g.left() - 10), visible_to = x_to_frame(g.right() + 10);
-  for (size_t k = 0; k + 1 < c.keys.size(); ++k) {
-    const CurveKey& a = c.keys[k];
-    const CurveKey& b = c.keys[k + 1];
-    if (b.frame < visible_from || a.frame > visible_to) {  // off screen: a straight stand-in
-      c.path.lineTo(P(b.frame, b.value));
-      continue;
-    }
-    switch (a.interpolation) {
-      case Interpolation::Smooth:
-        c.path.cubicTo(P(a.curve_right_frame, a.curve_right_value), P(b.curve_left_frame, b.curve_left_value),
-                       P(b.frame, b.value));
-        break;
-      case Interpolation::Linear: c.path.lineTo(P(b.frame, b.value)); break;
-      case Interpolation::Constant:
-        c.path.lineTo(P(b.frame, a.value));
-        c.path.lineTo(P(b.frame, b.value));
-        break;
+    body << P(first, c.keys.front().value);
+    for (size_t k = 0; k + 1 < c.keys.size(); ++k) {
+      const CurveKey& a = c.keys[k];
+      const CurveKey& b = c.keys[k + 1];
+      if (!cyclic && (b.frame < visible_from || a.frame > visible_to)) {  // off screen: a straight stand-in
+        body << P(b.frame, b.value);
+        continue;
+      }
+      switch (a.interpolation) {
+        case Interpolation::Smooth:
+          add_cubic(body, P(a.frame, a.value), P(a.curve_right_frame, a.curve_right_value),
+                    P(b.curve_left_frame, b.curve_left_value), P(b.frame, b.value));
+          break;
+        case Interpolation::Linear: body << P(b.frame, b.value); break;
+        case Interpolation::Constant: body << P(b.frame, a.value) << P(b.frame, b.value); break;
+      }
     }
   }
+
+  // Cyclic: the keyed range repeats with the period, so its copies are the body shifted by whole periods
+  // (the view's mapping is affine); joined end to start, a seam whose ends differ draws vertical.
+  if (cyclic) {
+    const double period = last - first;
+    const double m0 = std::floor((visible_from - first) / period), m1 = std::ceil((visible_to - first) / period);
+    if ((m1 - m0 + 1) * static_cast<double>(body.size()) <= 200000) {
+      c.line.reserve(static_cast<qsizetype>((m1 - m0 + 1) * static_cast<double>(body.size())));
+      for (double m = m0; m <= m1; ++m) {
+        const double dx = m * period * sx;
+        for (const QPointF& q : body) c.line << QPointF(q.x() + dx, q.y());
+      }
+    } else {  // zoomed out over very many periods: sampled over the view
+      sampled(c.line, view_.f0, view_.f1);
+    }
+    return;
+  }
+  // Constant and linear extrapolation of positions are straight lines; rotations continue as they turn.
+  const double x0 = std::min(view_.f0, first), x1 = std::max(view_.f1, last);
+  if (x0 < first) {
+    if (rotation && t.extrapolation == Extrapolation::Linear) sampled(c.line, x0, first);
+    else c.line << P(x0, *t.evaluate_channel(c.channel, x0));
+  }
+  c.line += body;
   if (x1 > last) {
-    if (cyclic) {
-      sampled(last, x1, false);
-    } else {
-      c.path.lineTo(P(x1, *t.evaluate_channel(c.channel, x1)));
-    }
+    if (rotation && t.extrapolation == Extrapolation::Linear) sampled(c.line, last, x1);
+    else c.line << P(x1, *t.evaluate_channel(c.channel, x1));
   }
 }
 
 void GraphView::rebuild_paths() const {
   if (paths_valid_) return;
+  layer_valid_ = false;
   for (Curve& c : curves_)
     if (curve_shown(c)) build_path(c);
-    else c.path = QPainterPath();
+    else c.line.clear();
   paths_valid_ = true;
 }
 
 QPolygonF GraphView::drawn_curve(int track, AnimationChannel c) const {
   rebuild_paths();
   const Curve* cv = curve(track, c);
-  if (!cv || cv->path.isEmpty()) return {};
-  QPolygonF out;
-  for (const QPolygonF& sub : cv->path.toSubpathPolygons()) out += sub;
-  return out;
+  return cv ? cv->line : QPolygonF();
 }
 
 // ---- painting ---------------------------------------------------------------------------------------------
@@ -585,36 +632,42 @@ void GraphView::paint_list(QPainter& p) const {
   p.drawLine(kListWidth - 1, 0, kListWidth - 1, height());
 }
 
-void GraphView::paintEvent(QPaintEvent*) {
-  rebuild_paths();
-  QPainter p(this);
+void GraphView::paint_layer(QPainter& p) const {
   const QRect g = graph_rect();
   paint_grid(p);
-  p.save();
   p.setClipRect(g);
 
-  // Curves: the selected joint's and those with selected keys in full, the others dimmed.
+  // Curves: the selected joint's and those with selected keys in full, the others dimmed. Antialiased where
+  // few curves are drawn (or for the highlighted ones); with many, the others are drawn aliased, which the
+  // raster engine does in about half the time (30 tracks × 4 channels stay within a repaint's budget).
   const int sel_track = doc_->selected_joint() >= 0 ? doc_->track_of_joint(doc_->selected_joint()) : -1;
   auto active = [&](const Curve& c) { return c.track == sel_track || handles_shown({c.track, c.channel, 0}); };
   bool any_active = false;
-  for (const Curve& c : curves_) any_active = any_active || (curve_shown(c) && active(c));
-  p.setRenderHint(QPainter::Antialiasing, true);
+  int shown = 0;
+  for (const Curve& c : curves_) {
+    any_active = any_active || (curve_shown(c) && active(c));
+    shown += !c.line.isEmpty();
+  }
   p.setBrush(Qt::NoBrush);
   for (const Curve& c : curves_) {
-    if (c.path.isEmpty()) continue;
+    if (c.line.isEmpty()) continue;
     QColor col = channel_colour(c.channel);
     const bool on = !any_active || active(c);
-    if (!on) col.setAlpha(110);
-    p.setPen(QPen(col, on && any_active ? 2.0 : 1.3));
-    p.drawPath(c.path);
+    if (!on)  // dimmed towards the background, opaque (blending each pixel would cost twice as much)
+      col = QColor((col.red() * 45 + 46 * 55) / 100, (col.green() * 45 + 48 * 55) / 100, (col.blue() * 45 + 54 * 55) / 100);
+    QPen pen(col, 1.0);  // 1 px cosmetic: the raster engine's fast lines (2 px would go through its stroker)
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    p.setRenderHint(QPainter::Antialiasing, shown <= kAntialiasedCurves || (on && any_active));
+    p.drawPolyline(c.line);
   }
 
   // Handles of the curves with a selected key: a line from the key to each end, coloured by type.
+  p.setRenderHint(QPainter::Antialiasing, true);
   for (const Curve& c : curves_) {
-    if (c.path.isEmpty() || c.channel == AnimationChannel::Rotation || !handles_shown({c.track, c.channel, 0}))
+    if (c.line.isEmpty() || c.channel == AnimationChannel::Rotation || !handles_shown({c.track, c.channel, 0}))
       continue;
-    for (size_t k = 0; k < c.keys.size(); ++k) {
-      const CurveKey& ck = c.keys[k];
+    for (const CurveKey& ck : c.keys) {
       const QPointF kp(frame_to_x(ck.frame), value_to_y(c.track, c.channel, ck.value));
       if (kp.x() < g.left() - 200 || kp.x() > g.right() + 200) continue;
       const QColor hc = handle_colour(ck.handle_type);
@@ -630,32 +683,55 @@ void GraphView::paintEvent(QPaintEvent*) {
     }
   }
 
-  // Keys: squares, selected ones orange (batched: one call per kind).
+  // Keys: squares, selected ones orange on top. Solid fills of whole pixels: the raster engine's fastest path.
   p.setRenderHint(QPainter::Antialiasing, false);
-  std::vector<QRectF> plain, selected;
+  const QColor outline(15, 15, 15), plain(225, 225, 225), sel_outline(255, 255, 255), sel_fill(255, 170, 30);
+  std::vector<QPoint> selected;
   for (const Curve& c : curves_) {
-    if (c.path.isEmpty()) continue;
+    if (c.line.isEmpty()) continue;
     for (const CurveKey& ck : c.keys) {
       const double x = frame_to_x(ck.frame);
       if (x < g.left() - kKeyHalf || x > g.right() + kKeyHalf) continue;
-      const QRectF r(x - kKeyHalf, value_to_y(c.track, c.channel, ck.value) - kKeyHalf, 2 * kKeyHalf, 2 * kKeyHalf);
-      (selection_.count({c.track, c.channel, ck.frame}) ? selected : plain).push_back(r);
+      const QPoint at(static_cast<int>(std::lround(x)),
+                      static_cast<int>(std::lround(value_to_y(c.track, c.channel, ck.value))));
+      if (selection_.count({c.track, c.channel, ck.frame})) {
+        selected.push_back(at);
+        continue;
+      }
+      p.fillRect(QRect(at.x() - kKeyHalf, at.y() - kKeyHalf, 2 * kKeyHalf + 1, 2 * kKeyHalf + 1), outline);
+      p.fillRect(QRect(at.x() - kKeyHalf + 1, at.y() - kKeyHalf + 1, 2 * kKeyHalf - 1, 2 * kKeyHalf - 1), plain);
     }
   }
-  p.setPen(QColor(15, 15, 15));
-  p.setBrush(QColor(225, 225, 225));
-  p.drawRects(plain.data(), static_cast<int>(plain.size()));
-  p.setPen(QColor(255, 255, 255));
-  p.setBrush(QColor(255, 170, 30));
-  p.drawRects(selected.data(), static_cast<int>(selected.size()));
+  for (const QPoint& at : selected) {
+    p.fillRect(QRect(at.x() - kKeyHalf - 1, at.y() - kKeyHalf - 1, 2 * kKeyHalf + 3, 2 * kKeyHalf + 3), sel_outline);
+    p.fillRect(QRect(at.x() - kKeyHalf, at.y() - kKeyHalf, 2 * kKeyHalf + 1, 2 * kKeyHalf + 1), sel_fill);
+  }
+}
 
+void GraphView::paintEvent(QPaintEvent*) {
+  rebuild_paths();
+  const QRect g = graph_rect();
+  // The graph's layer (grid, curves, handles, keys) is redrawn when they change; a repaint for the playhead,
+  // a rubber band or focus only puts it back.
+  const qreal dpr = devicePixelRatioF();  // the layer is widget-sized: drawn untransformed, the fast path
+  const QSize px(static_cast<int>(std::ceil(width() * dpr)), static_cast<int>(std::ceil(height() * dpr)));
+  if (!layer_valid_ || layer_.size() != px || layer_selection_ != selection_ ||
+      layer_joint_ != doc_->selected_joint()) {
+    layer_ = QImage(px, QImage::Format_ARGB32_Premultiplied);
+    layer_.setDevicePixelRatio(dpr);
+    QPainter lp(&layer_);
+    paint_layer(lp);
+    layer_valid_ = true;
+    layer_selection_ = selection_;
+    layer_joint_ = doc_->selected_joint();
+  }
+  QPainter p(this);
+  p.drawImage(g.topLeft(), layer_, QRectF(g.topLeft() * dpr, g.size() * dpr));
   if (drag_ == Drag::Band) {
     p.setPen(QPen(palette().color(QPalette::Highlight), 1, Qt::DashLine));
     p.setBrush(QColor(80, 140, 255, 40));
     p.drawRect(band_);
   }
-  p.restore();
-  p.setRenderHint(QPainter::Antialiasing, false);
   paint_list(p);
   paint_ruler(p);
   if (hasFocus()) {

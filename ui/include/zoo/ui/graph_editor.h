@@ -31,7 +31,8 @@
 // Document::begin_key_drag, which also poses the frame exactly when it ends). The key selection is the graph
 // editor's own view state (per channel); extrapolation applies to the tracks of the selected keys, or to the
 // selected joint's track.
-#include <QPainterPath>
+#include <QPolygonF>
+#include <QImage>
 #include <QPoint>
 #include <QRect>
 #include <QWidget>
@@ -112,7 +113,7 @@ class GraphView : public QWidget {
     bool right = false;
   };
   std::optional<HandleRef> handle_at(const QPoint& pos) const;
-  /// The curve as drawn (widget coordinates, flattened to a polyline), for the tests; empty when hidden.
+  /// The curve as drawn (a polyline in widget coordinates), for the tests; empty when hidden.
   QPolygonF drawn_curve(int track, AnimationChannel c) const;
   /// Row index under a point of the channel list, or -1.
   int row_at(const QPoint& pos) const;
@@ -158,7 +159,10 @@ class GraphView : public QWidget {
     AnimationChannel channel = AnimationChannel::X;
     std::vector<CurveKey> keys;
     double lo = 0, hi = 0;  ///< value range over the keys and the curve between them (normalisation)
-    QPainterPath path;      ///< in widget coordinates for the view it was built for
+    QPolygonF line;         ///< the curve as drawn: widget coordinates for the view it was built for
+    std::vector<CurveSample> samples;  ///< rotation: the keyed range sampled (frames, degrees)
+    std::vector<RotationKey> rotation_keys;  ///< what `samples` were taken from
+    Extrapolation extrapolation = Extrapolation::Constant;
   };
   const Curve* curve(int track, AnimationChannel c) const;
   bool curve_shown(const Curve& c) const;
@@ -174,6 +178,7 @@ class GraphView : public QWidget {
   void paint_ruler(QPainter& p) const;
   void paint_list(QPainter& p) const;
   void paint_grid(QPainter& p) const;
+  void paint_layer(QPainter& p) const;  // grid, curves, handles, keys
   void list_press(const QPoint& pos);
   void drag_keys(const QPoint& pos, bool snap);
   void drag_handle(const QPoint& pos);
@@ -189,6 +194,10 @@ class GraphView : public QWidget {
   std::vector<Row> rows_;
   mutable std::vector<Curve> curves_;
   mutable bool paths_valid_ = false;
+  QImage layer_;                       // paint_layer's result, redrawn when what it shows changed
+  mutable bool layer_valid_ = false;
+  GraphKeySelection layer_selection_;  // the selection and the selected joint it was drawn with
+  int layer_joint_ = -2;
   std::set<std::pair<std::string, int>> hidden_;  // (track id, channel) not shown
   bool normalized_ = false;
   bool only_selected_ = false;
