@@ -21,6 +21,7 @@
 
 #include "ui_test_support.h"
 #include "zoo/ui/graph_editor.h"
+#include "zoo/ui/key_bindings.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/timeline.h"
 
@@ -379,6 +380,14 @@ TEST(GraphEditor, WheelZoomsFramesCtrlWheelValuesAboutTheCursor) {
   const QPoint ruler(static_cast<int>(std::lround(s.view->frame_to_x(30))), 5);
   QTest::mouseClick(s.view, Qt::LeftButton, {}, ruler);
   EXPECT_EQ(s.doc.current_frame(), 30);
+}
+
+TEST(GraphEditor, ItsKeysAreInTheShortcutsList) {
+  QStringList inputs;
+  for (const KeyBinding& k : key_bindings()) inputs << k.input;
+  for (const char* key : {"V (graph focused)", "T (graph focused)", "Shift+E (graph focused)", "Home (graph focused)",
+                          "A / Alt+A (graph focused)", "Delete (graph focused)", "Graph editor mouse (timeline ▸ Graph)"})
+    EXPECT_TRUE(inputs.contains(QString::fromUtf8(key))) << key;
 }
 
 TEST(GraphEditor, TheTimelineDockSwitchesBetweenDopeSheetAndGraph) {

@@ -243,6 +243,19 @@ const std::vector<KeyBinding>& gesture_bindings() {
          tr_keys("Drag the ruler to scrub; click / Shift+click / box-select keys; drag keys to move them; "
                  "right-click: interpolation"),
          false},
+        {tr_keys("Graph editor mouse (timeline ▸ Graph)"),
+         tr_keys("Click / Shift+click / box-select keys; drag keys (frame and value; Ctrl: free frames) and handles; "
+                 "middle drag pans, wheel zooms frames, Ctrl+wheel values; right-click: handle type, "
+                 "interpolation, extrapolation"),
+         false},
+        {tr_keys("V (graph focused)"), tr_keys("Handle type of the selected keys (free, vector, aligned, automatic, "
+                                               "auto clamped)"), false},
+        {tr_keys("T (graph focused)"), tr_keys("Interpolation of the selected keys (constant, linear, Bézier)"), false},
+        {tr_keys("Shift+E (graph focused)"),
+         tr_keys("Extrapolation of the selected keys' tracks (constant, linear, cyclic)"), false},
+        {tr_keys("Home (graph focused)"), tr_keys("Frame all: fit the visible curves"), false},
+        {tr_keys("A / Alt+A (graph focused)"), tr_keys("Select all keys / none"), false},
+        {tr_keys("Delete (graph focused)"), tr_keys("Delete the selected keys"), false},
         {tr_keys("Cancel (status bar)"),
          tr_keys("Stop building the rig (it is built in the background after a skeleton change)"), false},
     };
