@@ -41,8 +41,9 @@ zoo::AnimationClip big_clip(double phase = 0) {
     for (int k = 0; k < kKeys; ++k) {
       const double f = 2.0 * k, a = 0.3 * k + 0.7 * t + phase;
       zoo::AnimationKey key{f, zoo::Vec3(std::sin(a), std::cos(1.3 * a), 0.5 * std::sin(0.7 * a + 1))};
-      key.interpolation = k % 7 == 3 ? zoo::Interpolation::Linear : k % 11 == 5 ? zoo::Interpolation::Constant
-                                                                               : zoo::Interpolation::Smooth;
+      key.interpolation = k % 7 == 3    ? zoo::Interpolation::Linear
+                          : k % 11 == 5 ? zoo::Interpolation::Constant
+                                        : zoo::Interpolation::Smooth;
       for (auto& h : key.handles) h.type = static_cast<zoo::HandleType>((k + t) % 3);  // auto, clamped, vector
       tr.set_key(key);
       tr.set_rotation_key({f, Eigen::Quaterniond(Eigen::AngleAxisd(1.2 * std::sin(a), zoo::Vec3(0, 0, 1)))});

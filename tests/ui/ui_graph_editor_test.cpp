@@ -94,7 +94,9 @@ std::optional<double> drawn_value(const GraphView& v, int track, C c, double fra
 }
 
 /// One pixel of the value axis, in the channel's units.
-double pixel_value(const GraphView& v, int track, C c) { return std::abs(v.y_to_value(track, c, 100) - v.y_to_value(track, c, 101)); }
+double pixel_value(const GraphView& v, int track, C c) {
+  return std::abs(v.y_to_value(track, c, 100) - v.y_to_value(track, c, 101));
+}
 
 QPoint pt(const QPointF& p) { return p.toPoint(); }
 
@@ -158,10 +160,10 @@ TEST(GraphEditor, ListsEachTrackWithItsChannelsInTheirColours) {
   EXPECT_EQ(rows[3].channel, C::Z);
   EXPECT_EQ(rows[5].channel, C::Rotation);
   EXPECT_EQ(rows[5].track, Scene::kArm);
-  EXPECT_EQ(GraphView::channel_colour(C::X), QColor(235, 80, 80));      // red
-  EXPECT_GT(GraphView::channel_colour(C::Y).green(), 200);             // green
-  EXPECT_GT(GraphView::channel_colour(C::Z).blue(), 200);              // blue
-  EXPECT_GT(GraphView::channel_colour(C::Rotation).red(), 200);        // yellow
+  EXPECT_EQ(GraphView::channel_colour(C::X), QColor(235, 80, 80));  // red
+  EXPECT_GT(GraphView::channel_colour(C::Y).green(), 200);          // green
+  EXPECT_GT(GraphView::channel_colour(C::Z).blue(), 200);           // blue
+  EXPECT_GT(GraphView::channel_colour(C::Rotation).red(), 200);     // yellow
   EXPECT_GT(GraphView::channel_colour(C::Rotation).green(), 200);
 }
 
@@ -358,8 +360,8 @@ TEST(GraphEditor, WheelZoomsFramesCtrlWheelValuesAboutTheCursor) {
   const GraphView::ViewRange r0 = s.view->view_range();
   const QPoint at = s.view->graph_rect().center();
   const double f_at = s.view->x_to_frame(at.x());
-  QWheelEvent zoom_in(at, s.view->mapToGlobal(at), {}, QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
-                      Qt::NoScrollPhase, false);
+  QWheelEvent zoom_in(at, s.view->mapToGlobal(at), {}, QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                      false);
   QApplication::sendEvent(s.view, &zoom_in);
   const GraphView::ViewRange r1 = s.view->view_range();
   EXPECT_LT(r1.f1 - r1.f0, r0.f1 - r0.f0);
@@ -385,8 +387,9 @@ TEST(GraphEditor, WheelZoomsFramesCtrlWheelValuesAboutTheCursor) {
 TEST(GraphEditor, ItsKeysAreInTheShortcutsList) {
   QStringList inputs;
   for (const KeyBinding& k : key_bindings()) inputs << k.input;
-  for (const char* key : {"V (graph focused)", "T (graph focused)", "Shift+E (graph focused)", "Home (graph focused)",
-                          "A / Alt+A (graph focused)", "Delete (graph focused)", "Graph editor mouse (timeline ▸ Graph)"})
+  for (const char* key :
+       {"V (graph focused)", "T (graph focused)", "Shift+E (graph focused)", "Home (graph focused)",
+        "A / Alt+A (graph focused)", "Delete (graph focused)", "Graph editor mouse (timeline ▸ Graph)"})
     EXPECT_TRUE(inputs.contains(QString::fromUtf8(key))) << key;
 }
 

@@ -19,15 +19,15 @@ namespace zoo::ui {
 
 using namespace graph_detail;
 
-
 // ---- GraphView: rows and curves ---------------------------------------------------------------------------
 
 GraphView::GraphView(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setObjectName(QStringLiteral("graphView"));
   setFocusPolicy(Qt::StrongFocus);
-  setToolTip(tr("Graph editor: click / Shift+click / drag a box to select keys, drag keys and handles; "
-                "V handle type, T interpolation, Shift+E extrapolation, Home frame all; middle drag pans, "
-                "wheel zooms frames, Ctrl+wheel values."));
+  setToolTip(
+      tr("Graph editor: click / Shift+click / drag a box to select keys, drag keys and handles; "
+         "V handle type, T interpolation, Shift+E extrapolation, Home frame all; middle drag pans, "
+         "wheel zooms frames, Ctrl+wheel values."));
   connect(doc_, &Document::clipChanged, this, [this] { rebuild(); });
   connect(doc_, &Document::documentReset, this, [this] {
     framed_once_ = false;
@@ -78,8 +78,10 @@ bool GraphView::channel_visible(int track, AnimationChannel c) const {
 void GraphView::set_channel_visible(int track, AnimationChannel c, bool visible) {
   const std::pair<std::string, int> id{track_id(track), static_cast<int>(c)};
   if (visible == !hidden_.count(id)) return;
-  if (visible) hidden_.erase(id);
-  else hidden_.insert(id);
+  if (visible)
+    hidden_.erase(id);
+  else
+    hidden_.insert(id);
   // Hidden keys cannot be edited: they leave the selection.
   std::erase_if(selection_, [&](const GraphKey& k) { return k.track == track && k.channel == c && !visible; });
   invalidate_paths();
@@ -117,8 +119,8 @@ void GraphView::rebuild() {
     const AnimationTrack& track = clip.tracks[static_cast<size_t>(t)];
     if (track.keys.empty() && track.rotation_keys.empty()) continue;
     rows_.push_back({t, std::nullopt});
-    for (AnimationChannel c : {AnimationChannel::X, AnimationChannel::Y, AnimationChannel::Z,
-                               AnimationChannel::Rotation}) {
+    for (AnimationChannel c :
+         {AnimationChannel::X, AnimationChannel::Y, AnimationChannel::Z, AnimationChannel::Rotation}) {
       if ((c == AnimationChannel::Rotation ? track.rotation_keys.empty() : track.keys.empty())) continue;
       rows_.push_back({t, c});
       Curve cv;
@@ -145,7 +147,8 @@ void GraphView::rebuild() {
           }
         if (cv.samples.empty()) {
           const double f0 = track.rotation_keys.front().frame, f1 = track.rotation_keys.back().frame;
-          const int steps = static_cast<int>(std::min<size_t>(100000, kRotationSamples * std::max<size_t>(1, track.rotation_keys.size() - 1)));
+          const int steps = static_cast<int>(
+              std::min<size_t>(100000, kRotationSamples * std::max<size_t>(1, track.rotation_keys.size() - 1)));
           cv.samples = sample_channel(track, c, f0, f1, steps);
         }
         cv.rotation_keys = track.rotation_keys;
@@ -193,7 +196,8 @@ std::optional<size_t> GraphView::key_index(const GraphKey& k) const {
 }
 
 void GraphView::prune_selection() {
-  std::erase_if(selection_, [this](const GraphKey& k) { return !key_index(k) || !channel_visible(k.track, k.channel); });
+  std::erase_if(selection_,
+                [this](const GraphKey& k) { return !key_index(k) || !channel_visible(k.track, k.channel); });
 }
 
 void GraphView::set_selection(GraphKeySelection keys) {
@@ -459,13 +463,17 @@ void GraphView::build_path(Curve& c) const {
   // Constant and linear extrapolation of positions are straight lines; rotations continue as they turn.
   const double x0 = std::min(view_.f0, first), x1 = std::max(view_.f1, last);
   if (x0 < first) {
-    if (rotation && t.extrapolation == Extrapolation::Linear) sampled(c.line, x0, first);
-    else c.line << P(x0, *t.evaluate_channel(c.channel, x0));
+    if (rotation && t.extrapolation == Extrapolation::Linear)
+      sampled(c.line, x0, first);
+    else
+      c.line << P(x0, *t.evaluate_channel(c.channel, x0));
   }
   c.line += body;
   if (x1 > last) {
-    if (rotation && t.extrapolation == Extrapolation::Linear) sampled(c.line, last, x1);
-    else c.line << P(x1, *t.evaluate_channel(c.channel, x1));
+    if (rotation && t.extrapolation == Extrapolation::Linear)
+      sampled(c.line, last, x1);
+    else
+      c.line << P(x1, *t.evaluate_channel(c.channel, x1));
   }
 }
 
@@ -473,8 +481,10 @@ void GraphView::rebuild_paths() const {
   if (paths_valid_) return;
   layer_valid_ = false;
   for (Curve& c : curves_)
-    if (curve_shown(c)) build_path(c);
-    else c.line.clear();
+    if (curve_shown(c))
+      build_path(c);
+    else
+      c.line.clear();
   paths_valid_ = true;
 }
 

@@ -122,7 +122,8 @@ bool GraphView::set_selected_interpolation(Interpolation interpolation) {
     for (const auto& kv : ts.position) t.keys[kv.first].interpolation = interpolation;
     for (size_t k : ts.rotation) t.rotation_keys[k].interpolation = interpolation;
   }
-  return commit(std::move(c), tr("Set interpolation to %1").arg(QString::fromLatin1(interpolation_name(interpolation))));
+  return commit(std::move(c),
+                tr("Set interpolation to %1").arg(QString::fromLatin1(interpolation_name(interpolation))));
 }
 
 bool GraphView::set_extrapolation(Extrapolation extrapolation) {
@@ -152,8 +153,9 @@ bool GraphView::set_extrapolation(Extrapolation extrapolation) {
   if (!commit(std::move(c), tr("Set extrapolation to %1").arg(QString::fromLatin1(extrapolation_name(extrapolation)))))
     return false;
   if (seam)
-    Q_EMIT doc_->message(tr("Cyclic: the last key differs from the first, so the loop jumps there. Key the first "
-                            "pose again at the last frame for a seamless cycle."));
+    Q_EMIT doc_->message(
+        tr("Cyclic: the last key differs from the first, so the loop jumps there. Key the first "
+           "pose again at the last frame for a seamless cycle."));
   return true;
 }
 
@@ -185,10 +187,11 @@ void GraphView::fill_handle_type_menu(QMenu& menu) {
   menu.setTitle(tr("&Handle Type"));
   bool any = false;
   for (const GraphKey& k : selection_) any = any || k.channel != AnimationChannel::Rotation;
-  const std::pair<HandleType, QString> types[] = {
-      {HandleType::Free, tr("&Free")},         {HandleType::Vector, tr("&Vector")},
-      {HandleType::Aligned, tr("&Aligned")},   {HandleType::Auto, tr("Au&tomatic")},
-      {HandleType::AutoClamped, tr("Auto &Clamped")}};
+  const std::pair<HandleType, QString> types[] = {{HandleType::Free, tr("&Free")},
+                                                  {HandleType::Vector, tr("&Vector")},
+                                                  {HandleType::Aligned, tr("&Aligned")},
+                                                  {HandleType::Auto, tr("Au&tomatic")},
+                                                  {HandleType::AutoClamped, tr("Auto &Clamped")}};
   for (const auto& [type, text] : types) {
     QAction* a = menu.addAction(text, this, [this, type = type] { set_selected_handle_type(type); });
     a->setObjectName(QStringLiteral("graphHandle_%1").arg(QString::fromLatin1(handle_type_name(type))));
@@ -218,7 +221,8 @@ void GraphView::fill_extrapolation_menu(QMenu& menu) {
     if (current && *current != e) mixed = true;
     current = e;
   };
-  if (menu_track_ >= 0) see(menu_track_);
+  if (menu_track_ >= 0)
+    see(menu_track_);
   else
     for (const GraphKey& k : selection_) see(k.track);
   const std::pair<Extrapolation, QString> modes[] = {{Extrapolation::Constant, tr("&Constant Extrapolation")},
@@ -289,8 +293,9 @@ GraphKeyAction action_of(const QKeyEvent* k) {
     case Qt::Key_E: return mods == Qt::ShiftModifier ? GraphKeyAction::Extrapolation : GraphKeyAction::None;
     case Qt::Key_Home: return mods == Qt::NoModifier ? GraphKeyAction::FrameAll : GraphKeyAction::None;
     case Qt::Key_A:
-      return mods == Qt::NoModifier ? GraphKeyAction::SelectAll
-             : mods == Qt::AltModifier ? GraphKeyAction::SelectNone : GraphKeyAction::None;
+      return mods == Qt::NoModifier    ? GraphKeyAction::SelectAll
+             : mods == Qt::AltModifier ? GraphKeyAction::SelectNone
+                                       : GraphKeyAction::None;
     case Qt::Key_Delete:
     case Qt::Key_Backspace: return mods == Qt::NoModifier ? GraphKeyAction::Delete : GraphKeyAction::None;
     default: return GraphKeyAction::None;
@@ -310,8 +315,8 @@ bool GraphView::event(QEvent* e) {
 }
 
 void GraphView::keyPressEvent(QKeyEvent* e) {
-  const QPoint cursor = rect().contains(mapFromGlobal(QCursor::pos())) ? QCursor::pos()
-                                                                       : mapToGlobal(graph_rect().center());
+  const QPoint cursor =
+      rect().contains(mapFromGlobal(QCursor::pos())) ? QCursor::pos() : mapToGlobal(graph_rect().center());
   switch (action_of(e)) {
     case GraphKeyAction::HandleType: show_menu(&GraphView::fill_handle_type_menu, cursor); break;
     case GraphKeyAction::Interpolation: show_menu(&GraphView::fill_interpolation_menu, cursor); break;
@@ -431,8 +436,8 @@ void GraphView::drag_keys(const QPoint& pos, bool snap) {
     for (size_t k : ts.rotation) {
       RotationKey& r = t.rotation_keys[k];
       r.frame += df;
-      r.rotation = with_angle(r.rotation, dr, neighbour_axis(drag_clip_.tracks[static_cast<size_t>(track)], k,
-                                                             doc_->up_direction()));
+      r.rotation = with_angle(r.rotation, dr,
+                              neighbour_axis(drag_clip_.tracks[static_cast<size_t>(track)], k, doc_->up_direction()));
     }
     if (!sort_keys(t.keys) || !sort_keys(t.rotation_keys)) return;  // onto another key: this step is refused
   }
@@ -532,8 +537,10 @@ void GraphView::wheelEvent(QWheelEvent* e) {
     return;
   }
   const double factor = std::pow(0.85, steps);  // wheel forward zooms in
-  if (e->modifiers() & Qt::ControlModifier) zoom(1.0, factor, e->position());
-  else zoom(factor, 1.0, e->position());
+  if (e->modifiers() & Qt::ControlModifier)
+    zoom(1.0, factor, e->position());
+  else
+    zoom(factor, 1.0, e->position());
   e->accept();
 }
 

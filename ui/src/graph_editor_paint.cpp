@@ -111,8 +111,8 @@ void GraphView::paint_list(QPainter& p) const {
   p.setClipping(false);
   if (rows_.empty()) {
     p.setPen(QColor(170, 170, 170));
-    p.drawText(QRect(4, kRulerHeight, kListWidth - 8, 3 * kRowHeight), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
-               tr("No keys yet: key a control point (I)."));
+    p.drawText(QRect(4, kRulerHeight, kListWidth - 8, 3 * kRowHeight),
+               Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, tr("No keys yet: key a control point (I)."));
   }
   p.fillRect(QRect(0, 0, kListWidth, kRulerHeight), QColor(34, 36, 40));
   p.setPen(QColor(190, 190, 190));
@@ -143,7 +143,8 @@ void GraphView::paint_layer(QPainter& p) const {
     QColor col = channel_colour(c.channel);
     const bool on = !any_active || active(c);
     if (!on)  // dimmed towards the background, opaque (blending each pixel would cost twice as much)
-      col = QColor((col.red() * 45 + 46 * 55) / 100, (col.green() * 45 + 48 * 55) / 100, (col.blue() * 45 + 54 * 55) / 100);
+      col = QColor((col.red() * 45 + 46 * 55) / 100, (col.green() * 45 + 48 * 55) / 100,
+                   (col.blue() * 45 + 54 * 55) / 100);
     QPen pen(col, 1.0);  // 1 px cosmetic: the raster engine's fast lines (2 px would go through its stroker)
     pen.setCosmetic(true);
     p.setPen(pen);

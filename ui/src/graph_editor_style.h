@@ -12,10 +12,10 @@
 
 namespace zoo::ui::graph_detail {
 
-constexpr int kKeyHalf = 3;         // half size of a key's square
-constexpr double kHandleRadius = 3; // a handle's round end
-constexpr double kPadding = 0.08;   // frame all: margin around the content, as a fraction of the range
-constexpr int kAntialiasedCurves = 24;  // up to this many curves drawn all antialiased
+constexpr int kKeyHalf = 3;              // half size of a key's square
+constexpr double kHandleRadius = 3;      // a handle's round end
+constexpr double kPadding = 0.08;        // frame all: margin around the content, as a fraction of the range
+constexpr int kAntialiasedCurves = 24;   // up to this many curves drawn all antialiased
 constexpr size_t kRotationSamples = 24;  // per rotation segment, sampled when the clip changes
 
 inline QColor handle_colour(HandleType t) {  // Blender's handle colours, lightened for the dark background
@@ -51,6 +51,5 @@ inline void add_cubic(QPolygonF& line, const QPointF& p0, const QPointF& p1, con
     line << w * w * w * p0 + 3 * w * w * u * p1 + 3 * w * u * u * p2 + u * u * u * p3;
   }
 }
-
 
 }  // namespace zoo::ui::graph_detail

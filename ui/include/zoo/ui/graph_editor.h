@@ -158,17 +158,17 @@ class GraphView : public QWidget {
     int track = -1;
     AnimationChannel channel = AnimationChannel::X;
     std::vector<CurveKey> keys;
-    double lo = 0, hi = 0;  ///< value range over the keys and the curve between them (normalisation)
-    QPolygonF line;         ///< the curve as drawn: widget coordinates for the view it was built for
-    std::vector<CurveSample> samples;  ///< rotation: the keyed range sampled (frames, degrees)
+    double lo = 0, hi = 0;                   ///< value range over the keys and the curve between them (normalisation)
+    QPolygonF line;                          ///< the curve as drawn: widget coordinates for the view it was built for
+    std::vector<CurveSample> samples;        ///< rotation: the keyed range sampled (frames, degrees)
     std::vector<RotationKey> rotation_keys;  ///< what `samples` were taken from
     Extrapolation extrapolation = Extrapolation::Constant;
   };
   const Curve* curve(int track, AnimationChannel c) const;
   bool curve_shown(const Curve& c) const;
   std::string track_id(int track) const;
-  void rebuild();                // rows and curves after a clip change
-  void rebuild_paths() const;    // the curves' paths for the current view (lazy)
+  void rebuild();              // rows and curves after a clip change
+  void rebuild_paths() const;  // the curves' paths for the current view (lazy)
   void invalidate_paths() { paths_valid_ = false; }
   void build_path(Curve& c) const;
   double display_of(const Curve& c, double value) const;
@@ -194,7 +194,7 @@ class GraphView : public QWidget {
   std::vector<Row> rows_;
   mutable std::vector<Curve> curves_;
   mutable bool paths_valid_ = false;
-  QImage layer_;                       // paint_layer's result, redrawn when what it shows changed
+  QImage layer_;  // paint_layer's result, redrawn when what it shows changed
   mutable bool layer_valid_ = false;
   GraphKeySelection layer_selection_;  // the selection and the selected joint it was drawn with
   int layer_joint_ = -2;
@@ -208,11 +208,11 @@ class GraphView : public QWidget {
 
   Drag drag_ = Drag::None;
   QPoint press_pos_;
-  AnimationClip drag_clip_;            // the clip when the drag started
-  GraphKeySelection drag_selection_;   // the selection when it started
+  AnimationClip drag_clip_;           // the clip when the drag started
+  GraphKeySelection drag_selection_;  // the selection when it started
   HandleRef drag_handle_;
   ViewRange drag_view_;
-  int drag_merge_key_ = 0;             // 0 until the drag changed something
+  int drag_merge_key_ = 0;  // 0 until the drag changed something
   bool band_additive_ = false;
   QRect band_;
   int menu_track_ = -1;  // the extrapolation menu of a track's row (the channel list's right-click)
