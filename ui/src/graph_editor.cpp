@@ -460,8 +460,16 @@ void GraphView::build_path(Curve& c) const {
     }
     return;
   }
-  // Constant and linear extrapolation of positions are straight lines; rotations continue as they turn.
+  // Constant and linear extrapolation of positions are straight lines; rotations continue as they turn;
+  // cyclic with offset (a walk's root motion) repeats shifted, sampled through the core's evaluation.
   const double x0 = std::min(view_.f0, first), x1 = std::max(view_.f1, last);
+  const bool offset = t.extrapolation == Extrapolation::CyclicOffset && c.keys.size() >= 2 && last > first;
+  if (offset) {
+    if (x0 < first) sampled(c.line, x0, first);
+    c.line += body;
+    if (x1 > last) sampled(c.line, last, x1);
+    return;
+  }
   if (x0 < first) {
     if (rotation && t.extrapolation == Extrapolation::Linear)
       sampled(c.line, x0, first);

@@ -227,7 +227,9 @@ void GraphView::fill_extrapolation_menu(QMenu& menu) {
     for (const GraphKey& k : selection_) see(k.track);
   const std::pair<Extrapolation, QString> modes[] = {{Extrapolation::Constant, tr("&Constant Extrapolation")},
                                                      {Extrapolation::Linear, tr("&Linear Extrapolation")},
-                                                     {Extrapolation::Cyclic, tr("C&yclic (Repeat the Keys)")}};
+                                                     {Extrapolation::Cyclic, tr("C&yclic (Repeat the Keys)")},
+                                                     {Extrapolation::CyclicOffset,
+                                                      tr("Cyclic with &Offset (Repeat, Shifted: Root Motion)")}};
   auto* group = new QActionGroup(&menu);
   for (const auto& [mode, text] : modes) {
     const int track = menu_track_;
