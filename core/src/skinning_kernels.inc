@@ -6,10 +6,11 @@ namespace {
 // LBS: blend the bones' 3x4 matrices (3 rows of 4 per bone: R(r, 0..2), t(r)) with K influences per vertex:
 // three 4-wide multiply-adds per influence.
 template <typename S, int K>
-void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
+void lbs_kernel(int n, const int* __restrict idx, const S* __restrict P, const S* __restrict N, const int* __restrict B,
                 const S* __restrict W, const A4<S>* __restrict M, S* __restrict outP, S* __restrict outN) {
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
-  for (int i = 0; i < n; ++i) {
+  for (int t = 0; t < n; ++t) {
+    const int i = idx ? idx[t] : t;  // idx: a vertex subset (re-skinning after a brush dab)
     const int* b = B + static_cast<size_t>(K) * i;
     const S* w = W + static_cast<size_t>(K) * i;
     const A4<S>* T = M + 3 * b[0];
@@ -57,11 +58,12 @@ void lbs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* 
 // `sign`: bones by bones table of ±1, the sign of the dot product of two bones' rotation quaternions
 // (precomputed per pose: a lookup instead of a 4-wide dot product and horizontal sum per influence).
 template <typename S, int K>
-void dqs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* __restrict B,
+void dqs_kernel(int n, const int* __restrict idx, const S* __restrict P, const S* __restrict N, const int* __restrict B,
                 const S* __restrict W, const A4<S>* __restrict Q, const S* __restrict sign, int bones,
                 S* __restrict outP, S* __restrict outN) {
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
-  for (int i = 0; i < n; ++i) {
+  for (int t = 0; t < n; ++t) {
+    const int i = idx ? idx[t] : t;  // idx: a vertex subset (re-skinning after a brush dab)
     const int* b = B + static_cast<size_t>(K) * i;
     const S* w = W + static_cast<size_t>(K) * i;
     const A4<S>* q0 = Q + 2 * b[0];
@@ -100,14 +102,14 @@ void dqs_kernel(int n, const S* __restrict P, const S* __restrict N, const int* 
 }
 
 template <typename S>
-void run_kernel(SkinningMethod method, int K, int n, const S* P, const S* N, const int* B, const S* W,
+void run_kernel(SkinningMethod method, int K, int n, const int* idx, const S* P, const S* N, const int* B, const S* W,
                 const A4<S>* M, const A4<S>* Q, const S* sign, int bones, S* outP, S* outN) {
 #define ZOO_SKIN_CASE(k)                                                  \
   case k:                                                                 \
     if (method == SkinningMethod::Linear)                                 \
-      lbs_kernel<S, k>(n, P, N, B, W, M, outP, outN);                     \
+      lbs_kernel<S, k>(n, idx, P, N, B, W, M, outP, outN);                \
     else                                                                  \
-      dqs_kernel<S, k>(n, P, N, B, W, Q, sign, bones, outP, outN);        \
+      dqs_kernel<S, k>(n, idx, P, N, B, W, Q, sign, bones, outP, outN);   \
     return;
   switch (K) {
     ZOO_SKIN_CASE(1)

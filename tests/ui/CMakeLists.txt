@@ -32,10 +32,18 @@ gtest_discover_tests(ui_project_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLA
 
 zoo_ui_test(ui_timeline_test 1)
 gtest_discover_tests(ui_timeline_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+# The graph editor: a real X display (its screenshot shows the whole window, 3D view included).
+zoo_ui_test(ui_graph_editor_test 0)
+target_compile_definitions(ui_graph_editor_test PRIVATE ZOO_GRAPH_SHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME ui_graph_editor_test
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_graph_editor_test>)
+set_tests_properties(ui_graph_editor_test PROPERTIES LABELS ui TIMEOUT 300)
 zoo_ui_test(ui_skeleton_edit_test 1)
 gtest_discover_tests(ui_skeleton_edit_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 zoo_ui_test(ui_skeleton_authoring_test 1)
 gtest_discover_tests(ui_skeleton_authoring_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+zoo_ui_test(ui_posing_test 1)
+gtest_discover_tests(ui_posing_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 
 # One ctest entry for the whole binary: a single X server for all its tests.
 zoo_ui_test(ui_viewport_test 0)
@@ -53,4 +61,7 @@ if(ZOO_BUILD_BENCH)
   target_link_libraries(zoo_ui_bench PRIVATE zoo::ui benchmark::benchmark)
   target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes"
                                                   ZOO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The graph editor's repaint (offscreen): build-*/tests/ui/zoo_graph_editor_bench
+  add_executable(zoo_graph_editor_bench bench_graph_editor.cpp)
+  target_link_libraries(zoo_graph_editor_bench PRIVATE zoo::ui benchmark::benchmark)
 endif()

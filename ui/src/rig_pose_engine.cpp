@@ -56,6 +56,26 @@ void RigPoseEngine::sync_handles(const HandleTargets& targets) {
   }
 }
 
+void RigPoseEngine::sync_rotations() {
+  std::vector<int> joints;
+  const Skeleton& sk = rig_->skeleton();
+  for (const auto& [j, q] : rotation_targets_)
+    if (j >= 0 && j < sk.joint_count() && !sk.children(j).empty()) joints.push_back(j);
+  if (joints != rig_->rotation_handles()) rig_->set_rotation_handles(joints);
+  rotations_.resize(joints.size());
+  for (size_t r = 0; r < joints.size(); ++r) rotations_[r] = rotation_targets_.at(joints[r]);
+}
+
+std::optional<Eigen::Quaterniond> RigPoseEngine::bone_rotation(int joint) const {
+  if (!rig_ || joint < 0 || joint >= rig_->skeleton().joint_count()) return std::nullopt;
+  if (const int r = rig_->rotation_handle_of_joint(joint); r >= 0) return rig_->handle_rotations()[size_t(r)];
+  const std::vector<int>& children = rig_->skeleton().children(joint);
+  if (children.empty()) return std::nullopt;
+  const int bone = rig_->skeleton().bone_of_joint(children.front());
+  if (bone < 0 || bone >= static_cast<int>(rig_->bone_transforms().size())) return std::nullopt;
+  return Eigen::Quaterniond(rig_->bone_transforms()[size_t(bone)].linear()).normalized();
+}
+
 EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints,
                                 Points& surface) const {
   if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
@@ -67,14 +87,7 @@ EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, Engi
   return st;
 }
 
-EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
-                                          const HandleTargets& targets, Points& joints, Points& surface) {
-  if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
-  const auto t0 = std::chrono::steady_clock::now();
-  // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their
-  // current target"): a 0-iteration pose puts the handles exactly at the targets without solving.
-  sync_handles(handles);
-  // Only tracks the rig can place (a renamed or deleted joint's track stays in the clip, unused).
+AnimationClip RigPoseEngine::usable_tracks(const AnimationClip& clip) const {
   AnimationClip usable = clip;
   usable.tracks.clear();
   const int pseudo_n = static_cast<int>(rig_->pseudo_mesh().mesh.V.rows());
@@ -83,9 +96,49 @@ EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame
                                     : rig_->skeleton().find(t.joint) >= 0;
     if (ok) usable.tracks.push_back(t);
   }
+  return usable;
+}
+
+std::vector<Points> RigPoseEngine::bake_joint_positions(const AnimationClip& clip, const HandleTargets& handles) {
+  if (!rig_) return {};
+  // The rig's pose, handles and rotation handles are put back afterwards: the document's pose stays as it is.
+  const Rig::PoseState saved = rig_->pose_state();
+  const std::vector<int> saved_handles = rig_->handles(), saved_rotations = rig_->rotation_handles();
+  BakedClip baked;
+  try {
+    sync_handles(handles);
+    sync_rotations();
+    rig_->pose(targets_, rotations_, 0);
+    BakeOptions options;
+    options.keep_joints = true;
+    baked = bake(*rig_, usable_tracks(clip), clip.first_frame, clip.last_frame, options);
+  } catch (const Error&) {
+    baked = {};
+  }
+  if (rig_->rotation_handles() != saved_rotations) rig_->set_rotation_handles(saved_rotations);
+  if (rig_->handles() != saved_handles) rig_->set_handles(saved_handles);
+  try {
+    rig_->set_pose_state(saved);
+  } catch (const Error&) {
+    rig_->reset_pose();
+  }
+  handle_joints_.assign(1, -2);  // the next solve sets its handles again
+
+  return std::move(baked.joints);
+}
+
+EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+                                          const HandleTargets& targets, Points& joints, Points& surface) {
+  if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
+  const auto t0 = std::chrono::steady_clock::now();
+  // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their
+  // current target"): a 0-iteration pose puts the handles exactly at the targets without solving.
+  sync_handles(handles);
+  sync_rotations();
+  const AnimationClip usable = usable_tracks(clip);
   EngineStats st;
   try {
-    rig_->pose(targets_, 0);
+    rig_->pose(targets_, rotations_, 0);
     bake(*rig_, usable, frame, frame);
   } catch (const Error&) {
     // An invalid clip or target (the document validates its edits; belt and braces): the rest pose.
@@ -102,6 +155,7 @@ EngineStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, P
   if (!rig_) return no_rig_.solve(targets, joints, surface);  // follow handles until the rig is there
 
   sync_handles(targets);
+  sync_rotations();
 
   int iterations = -1;
   if (!interactive_) {
@@ -109,7 +163,7 @@ EngineStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, P
     iterations = rig_->options().iterations * kColdIterationFactor;
   }
   try {
-    rig_stats_ = rig_->pose(targets_, iterations);
+    rig_stats_ = rig_->pose(targets_, rotations_, iterations);
   } catch (const InvalidInput&) {
     // A non-finite target: the pose is unchanged (the document filters those; belt and braces).
   }

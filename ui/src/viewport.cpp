@@ -52,6 +52,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
   tools_.add(std::make_unique<JointAddTool>(this), 350);
   tools_.add(std::make_unique<JointEditTool>(this), 300);
   tools_.add(std::make_unique<PseudoVertexTool>(this), 200);
+  tools_.add(std::make_unique<RotateTool>(this), 150);
   tools_.add(std::make_unique<PoseDragTool>(this), 100);
   tools_.add(std::make_unique<CameraTool>(this), 0);
 
@@ -80,6 +81,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
   });
   connect(doc_, &Document::axisChanged, this, [this](Axis) {
     tools_.find<PoseDragTool>()->reanchor();  // the drag in progress goes on under the new constraint
+    tools_.find<RotateTool>()->axis_changed();  // a typed rotation turns about the new axis
     update();
   });
   connect(doc_, &Document::upAxisChanged, this, [this] {
@@ -204,6 +206,25 @@ void Viewport::report_skeleton_fit(bool always) {
   update();
 }
 
+std::vector<float> onion_line_data(const Skeleton& skeleton, const std::vector<Document::Ghost>& ghosts) {
+  std::vector<float> out;
+  int farthest = 1;
+  for (const Document::Ghost& g : ghosts) farthest = std::max(farthest, std::abs(g.offset));
+  for (const Document::Ghost& g : ghosts) {
+    // Before: warm red; after: cool blue (Blender's onion colours); fainter farther from the current frame.
+    const float r = g.offset < 0 ? 1.0f : 0.35f, gr = g.offset < 0 ? 0.42f : 0.75f, b = g.offset < 0 ? 0.32f : 1.0f;
+    const float alpha = 0.85f - 0.55f * float(std::abs(g.offset) - 1) / float(std::max(1, farthest));
+    const Points& J = *g.joints;
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+      const int p = skeleton.joint(j).parent;
+      if (p < 0) continue;
+      for (int k : {p, j})
+        out.insert(out.end(), {float(J(k, 0)), float(J(k, 1)), float(J(k, 2)), r, gr, b, alpha});
+    }
+  }
+  return out;
+}
+
 SceneDescription Viewport::describe() {
   SceneDescription s;
   s.display = doc_->display();
@@ -258,8 +279,25 @@ SceneDescription Viewport::describe() {
     }
   const int dragged = tools_.find<PoseDragTool>()->joint();
   const int j = dragged >= 0 ? dragged : doc_->selected_joint();
-  if (doc_->axis() != Axis::None && j >= 0 && j < doc_->posed_joints().rows() && doc_->is_handle(j))
+  if (s.display.onion_skin && s.skeleton) {
+    if (const std::uint64_t key = doc_->onion_key(); key != ghost_lines_key_) {
+      ghost_lines_key_ = key;
+      ghost_lines_ = onion_line_data(*s.skeleton, doc_->onion_ghosts());
+      ++ghost_key_;
+    }
+    s.ghost_lines = &ghost_lines_;
+    s.ghost_key = ghost_key_;
+  }
+  const RotateTool* rotate = tools_.find<RotateTool>();
+  if (doc_->mouse_mode() != MouseMode::Rotate && doc_->axis() != Axis::None && j >= 0 &&
+      j < doc_->posed_joints().rows() && doc_->is_handle(j))
     s.axis_guide.emplace(doc_->posed_joints().row(j).transpose(), doc_->axis());
+  if (auto g = rotate->gizmo()) {
+    std::optional<Axis> active = rotate->active_ring();
+    if (!active && doc_->axis() != Axis::None) active = doc_->axis();  // the constraint's ring is the one in use
+    gizmo_lines_ = g->line_data(active, rotate->hovered_ring());
+    s.overlay_lines = &gizmo_lines_;
+  }
   return s;
 }
 
@@ -269,7 +307,36 @@ void Viewport::escape() {
   if (!tools_.cancel()) doc_->set_selected_joint(-1);
 }
 
+namespace {
+/// Keys of the rotate tool's numeric entry: digits, '.', '-' (no modifier but the keypad's), and, while typing,
+/// Backspace, Enter and Esc.
+bool numeric_entry_key(const QKeyEvent* e, bool typing) {
+  if (e->modifiers() & ~(Qt::KeypadModifier | Qt::ShiftModifier)) return false;
+  const QString t = e->text();
+  if (t.size() == 1 && (t[0].isDigit() || t[0] == QLatin1Char('.') || t[0] == QLatin1Char('-'))) return true;
+  return typing && (e->key() == Qt::Key_Backspace || e->key() == Qt::Key_Return || e->key() == Qt::Key_Enter ||
+                    e->key() == Qt::Key_Escape);
+}
+}  // namespace
+
+bool Viewport::event(QEvent* e) {
+  if (e->type() == QEvent::ShortcutOverride && doc_->mouse_mode() == MouseMode::Rotate) {
+    auto* k = static_cast<QKeyEvent*>(e);
+    const RotateTool* rotate = tools_.find<RotateTool>();
+    if (numeric_entry_key(k, rotate->typing()) && (rotate->typing() || doc_->can_rotate(doc_->selected_joint()))) {
+      e->accept();  // keyPressEvent gets it, not the window's shortcut for the same key ('.', ',' …)
+      return true;
+    }
+  }
+  return QOpenGLWidget::event(e);
+}
+
 void Viewport::keyPressEvent(QKeyEvent* e) {
+  if (doc_->mouse_mode() == MouseMode::Rotate && numeric_entry_key(e, tools_.find<RotateTool>()->typing()) &&
+      tools_.find<RotateTool>()->key(e->key(), e->text())) {
+    e->accept();
+    return;
+  }
   // In a main window its QActions take these keys first; a viewport on its own runs them from the table.
   const QKeySequence key(e->keyCombination().toCombined() & ~int(Qt::KeypadModifier));
   if (const ActionSpec* a = e->isAutoRepeat() ? nullptr : viewport_action_for_key(key)) {
@@ -296,6 +363,7 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   if (!tools_.move(tool_event(e))) {  // hover feedback while no gesture runs
+    tools_.find<RotateTool>()->hover(e->position());
     const int j = joint_at(e->position());
     if (j != hovered_joint_) {
       hovered_joint_ = j;

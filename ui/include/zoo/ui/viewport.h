@@ -37,6 +37,10 @@ void init_resources();
 /// QSurfaceFormat::setDefaultFormat(editor_surface_format()) before creating the QApplication.
 QSurfaceFormat editor_surface_format();
 
+/// The onion skin's ghosts as line segments for the renderer (bones from parent to child, x y z r g b a per
+/// vertex): before the current frame warm red, after it cool blue, fainter with distance.
+std::vector<float> onion_line_data(const Skeleton& skeleton, const std::vector<Document::Ghost>& ghosts);
+
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
 
@@ -101,6 +105,8 @@ class Viewport : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
+  /// Numeric entry of the rotate tool takes digits, '.', '-', Backspace, Enter and Esc before the shortcuts.
+  bool event(QEvent* e) override;
   /// Tab toggles the edit mode instead of moving the keyboard focus.
   bool focusNextPrevChild(bool next) override;
   void leaveEvent(QEvent* e) override;
@@ -129,6 +135,9 @@ class Viewport : public QOpenGLWidget {
   // what changed since the renderer's last upload (bumped on the document's signals)
   std::uint64_t topology_key_ = 1, surface_key_ = 1, skeleton_key_ = 1, ground_key_ = 1;
   std::vector<char> outside_joints_, outside_bones_;  // edit mode: what skeleton_fit() found outside
+  std::vector<float> gizmo_lines_;                    // the rotate gizmo's rings (RotateTool)
+  std::vector<float> ghost_lines_;                    // the onion skin's ghosts (uploaded on change only)
+  std::uint64_t ghost_lines_key_ = ~0ull, ghost_key_ = 1;
 
   // timing
   FrameStats stats_;
