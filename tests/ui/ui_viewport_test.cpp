@@ -469,7 +469,9 @@ TEST_F(ViewportTest, HeatMapColoursTheSelectedBonesWeightsAndPShowsThePseudoMesh
   const long long red_px = count(heat, red), blue_px = count(heat, blue);
   std::printf("[ viewport ] heat map of the head bone: %lld red, %lld blue pixels (clay: %lld, %lld)\n", red_px, blue_px,
               count(clay, red), count(clay, blue));
-  EXPECT_GT(red_px, 500);
+  // (The arm bone, hidden inside the pillar beside the chest, now takes weight near the top too: bone heat
+  // leaves no bone unweighted. So the head's red cap is a little smaller than it was, about 480 pixels.)
+  EXPECT_GT(red_px, 300);
   EXPECT_GT(blue_px, 500);
   EXPECT_LT(count(clay, red), 50);
   // The red part is above the blue part (the head bone's weights are at the top of the pillar).
