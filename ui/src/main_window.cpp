@@ -307,6 +307,7 @@ void MainWindow::create_toolbar() {
   tb->addWidget(mode);
   tb->addAction(action("actionModeCamera"));
   tb->addAction(action("actionModePoint"));
+  tb->addAction(action("actionModeRotate"));
   tb->addSeparator();
   tb->addWidget(new QLabel(tr(" Axis: "), tb));
   for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"}) tb->addAction(action(QLatin1String(n)));
