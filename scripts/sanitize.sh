@@ -39,7 +39,9 @@ cmake --build build/asan --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 step "core tests under ASan + UBSan"
-ctest --preset asan -j2 -E "^([A-Za-z0-9_]+/)?(${not_run_suites})\\.|_NOT_BUILT"
+# The programs not built are also rerun on the portable kernels as portable_simd.<program> (tests/CMakeLists.txt).
+not_run_programs="$(IFS='|'; echo "${not_run[*]}")"
+ctest --preset asan -j2 -E "^([A-Za-z0-9_]+/)?(${not_run_suites})\\.|_NOT_BUILT|^portable_simd\\.(${not_run_programs})$"
 step "hostile-input corpus through the CLI under ASan + UBSan"
 ctest --test-dir build/asan -R '^corpus\.cli$' --output-on-failure
 step "libFuzzer targets, ${seconds} s each"
