@@ -10,9 +10,7 @@
 
 namespace zoo::detail {
 
-Mesh read_assimp(const std::string& path, MeshReadReport& report) {
-  Assimp::Importer importer;
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
+const aiScene* read_assimp_scene(Assimp::Importer& importer, const std::string& path, unsigned flags) {
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, flags);
@@ -28,6 +26,13 @@ Mesh read_assimp(const std::string& path, MeshReadReport& report) {
   }
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw ParseError(path, 0, "the file holds an incomplete scene");
   if (!scene->mRootNode) throw ParseError(path, 0, "the scene has no node tree");
+  return scene;
+}
+
+Mesh read_assimp(const std::string& path, MeshReadReport& report) {
+  Assimp::Importer importer;
+  const aiScene* scene = read_assimp_scene(
+      importer, path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
   const int fmt = importer.GetPropertyInteger("importerIndex", -1);
   const auto* desc = fmt >= 0 ? importer.GetImporterInfo(static_cast<size_t>(fmt)) : nullptr;
   report.format = std::string("Assimp: ") + (desc && desc->mName ? desc->mName : zoo::mesh_file_extension(path));

@@ -15,6 +15,11 @@
 #include "zoo/mesh.h"
 #include "zoo/mesh_io.h"
 
+namespace Assimp {
+class Importer;
+}
+struct aiScene;
+
 namespace zoo::detail {
 
 // ---------------------------------------------------------------------------------------------------------
@@ -27,6 +32,10 @@ Mesh parse_stl(const std::string& path, std::string_view data, MeshReadReport& r
 /// Assimp reads the file itself (formats such as glTF refer to other files beside it).
 Mesh read_assimp(const std::string& path, MeshReadReport& report);
 bool assimp_can_read(const std::string& extension);
+/// `importer.ReadFile(path, flags)` with every way it can fail as a ParseError naming the file: out of memory,
+/// an exception, no scene (Assimp's message, capped), an incomplete scene, no node tree. The scene is owned by
+/// `importer`.
+const aiScene* read_assimp_scene(Assimp::Importer& importer, const std::string& path, unsigned flags);
 
 /// The parser for `extension` ("off", "obj", "ply", "stl") applied to `data`; nullptr-free dispatch used by
 /// read_mesh and the fuzz targets. InvalidInput for any other extension.

@@ -161,20 +161,8 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
   }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);  // no $AssimpFbx$ helper nodes
-  const aiScene* scene = nullptr;
-  try {
-    scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
-  } catch (const std::bad_alloc&) {
-    throw ParseError(path, 0, "Assimp ran out of memory reading it (corrupt counts?)");
-  } catch (const std::exception& e) {
-    throw ParseError(path, 0, "Assimp failed: " + shown(e.what(), 200));
-  }
-  if (!scene) {
-    std::string why = importer.GetErrorString();
-    throw ParseError(path, 0, "cannot read it: " + shown(why.empty() ? "unreadable" : why, 200));
-  }
-  if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw ParseError(path, 0, "the file holds an incomplete scene");
-  if (!scene->mRootNode) throw ParseError(path, 0, "the scene has no node tree");
+  const aiScene* scene =
+      detail::read_assimp_scene(importer, path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
 
   RigImport out;
   RigImportReport& rep = out.report;

@@ -32,6 +32,12 @@ void load_rigged_pillar(Document& doc) {
   doc.undo_stack()->clear();
 }
 
+/// The zoo cow with its example skeleton (no rig: the pose tools are document data).
+void load_cow(Document& doc) {
+  doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("cow")));
+  doc.import_skeleton_file(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt"));
+}
+
 Vec3 joint(const Document& doc, int j) { return doc.posed_joints().row(j).transpose(); }
 
 TEST(Rotation, TurningTheChestTurnsItsSubtreeAboutItAsOneUndoStep) {
@@ -194,8 +200,7 @@ TEST(Keys, IKeysTheRotationOfARotatedJoint) {
 TEST(PoseTools, CopyPasteResetAndSelectMirrorOnTheCow) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   Document doc;
-  doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("cow")));
-  doc.import_skeleton_file(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt"));
+  load_cow(doc);
   const Skeleton& sk = doc.skeleton();
   int left = -1, right = -1;
   for (int j = 0; j < sk.joint_count() && left < 0; ++j)
@@ -234,8 +239,7 @@ TEST(PoseTools, CopyPasteResetAndSelectMirrorOnTheCow) {
 TEST(PoseTools, PasteMirroredReflectsARotation) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   Document doc;
-  doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("cow")));
-  doc.import_skeleton_file(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt"));
+  load_cow(doc);
   const Skeleton& sk = doc.skeleton();
   int left = -1;
   for (int j = 0; j < sk.joint_count() && left < 0; ++j)
@@ -303,8 +307,7 @@ TEST(Project, RotationsAreSavedAndOpenedAgain) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   zoo::test::TempDir dir;
   Document doc;
-  doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("cow")));
-  doc.import_skeleton_file(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt"));
+  load_cow(doc);
   int j = -1;
   for (int k = 0; k < doc.joint_count() && j < 0; ++k)
     if (!doc.skeleton().children(k).empty() && doc.skeleton().joint(k).parent >= 0) j = k;

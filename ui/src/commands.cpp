@@ -8,6 +8,13 @@
 
 namespace zoo::ui {
 
+void drop_undone_step(QUndoStack* stack) {
+  struct Drop final : QUndoCommand {
+    void redo() override { setObsolete(true); }
+  };
+  stack->push(new Drop);
+}
+
 HandleTargets ChangeHandleTargets::get_value() const { return doc_->handle_targets(); }
 void ChangeHandleTargets::set_value(const HandleTargets& value) { doc_->apply_handle_targets(value); }
 

@@ -18,15 +18,6 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 /// Below this a pose and the clip's value are the same (positions: relative to the scene; rotations: radians).
 constexpr double kSamePosition = 1e-9, kSameAngle = 1e-7;
 
-/// Drops the newest step of the stack (the gesture's macro after it was undone) from the redo list: pushing a
-/// step that makes itself obsolete clears the redo list and leaves nothing behind.
-void drop_redo(QUndoStack* stack) {
-  struct Drop final : QUndoCommand {
-    void redo() override { setObsolete(true); }
-  };
-  stack->push(new Drop);
-}
-
 }  // namespace
 
 /// Moving the playhead away from a pose that was not keyed: redo goes to the new frame (the clip poses the
@@ -77,6 +68,14 @@ Eigen::Quaterniond Document::current_rotation(int joint) const {
 
 void Document::change_rotations(RotationTargets rotations, const QString& text, int merge_key) {
   undo_->push(new ChangeRotations(this, text, std::move(rotations), merge_key));
+}
+
+void Document::change_pose(HandleTargets targets, RotationTargets rotations, const QString& text) {
+  if (targets == targets_ && same_rotations(rotations, rotations_)) return;
+  undo_->beginMacro(text);
+  if (targets != targets_) change_handle_targets(std::move(targets), text);
+  if (!same_rotations(rotations, rotations_)) change_rotations(std::move(rotations), text);
+  undo_->endMacro();
 }
 
 bool Document::rotate_joint(int key, int joint, const Eigen::Quaterniond& rotation) {
@@ -137,7 +136,7 @@ void Document::end_pose_gesture(bool keep) {
   if (!keep || empty) {
     if (macro && macro->text() == gesture_text_) {
       undo_->undo();
-      drop_redo(undo_);
+      drop_undone_step(undo_);
     }
     return;
   }
@@ -316,11 +315,7 @@ bool Document::paste_pose(bool mirrored) {
     Q_EMIT message(tr("None of the copied joints is in this skeleton."));
     return false;
   }
-  const QString text = mirrored ? tr("Paste pose mirrored") : tr("Paste pose");
-  undo_->beginMacro(text);
-  change_handle_targets(std::move(targets), text);
-  if (!same_rotations(rotations, rotations_)) change_rotations(std::move(rotations), text);
-  undo_->endMacro();
+  change_pose(std::move(targets), std::move(rotations), mirrored ? tr("Paste pose mirrored") : tr("Paste pose"));
   return true;
 }
 
@@ -343,12 +338,9 @@ bool Document::reset_pose_of(bool selected_only) {
     Q_EMIT message(tr("Already at rest."));
     return false;
   }
-  const QString text = selected_only ? tr("Reset '%1' to rest").arg(qs(skeleton_->joint(selected_).name))
-                                     : tr("Reset pose to rest");
-  undo_->beginMacro(text);
-  if (targets != targets_) change_handle_targets(std::move(targets), text);
-  if (!same_rotations(rotations, rotations_)) change_rotations(std::move(rotations), text);
-  undo_->endMacro();
+  change_pose(std::move(targets), std::move(rotations),
+              selected_only ? tr("Reset '%1' to rest").arg(qs(skeleton_->joint(selected_).name))
+                            : tr("Reset pose to rest"));
   return true;
 }
 

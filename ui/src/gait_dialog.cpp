@@ -1,5 +1,7 @@
 #include "zoo/ui/gait_dialog.h"
 
+#include "zoo/ui/commands.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -136,13 +138,9 @@ void GaitDialog::finish(bool keep) {
   QUndoStack* stack = doc_->undo_stack();
   stack->endMacro();
   if (keep || stack->index() == 0 || stack->text(stack->index() - 1) != tr("Generate gait")) return;
-  // Cancel: the macro (the newest step) is undone, and then dropped from the redo list by pushing a step that
-  // removes itself (QUndoStack discards an obsolete command at once).
+  // Cancel: the macro (the newest step) is undone and dropped from the redo list.
   stack->undo();
-  struct Drop final : QUndoCommand {
-    void redo() override { setObsolete(true); }
-  };
-  stack->push(new Drop);
+  drop_undone_step(stack);
 }
 
 void GaitDialog::accept() {

@@ -6,6 +6,7 @@
 // mouse moves of one drag become ONE undo step (Document::begin_drag hands out the key). A merge that lands
 // back on the old value makes the command obsolete and QUndoStack drops it.
 #include <QUndoCommand>
+#include <QUndoStack>
 #include <optional>
 
 #include "zoo/animation.h"
@@ -103,6 +104,10 @@ class ChangeRotations final : public ChangeValue<RotationTargets> {
   RotationTargets get_value() const override;
   void set_value(const RotationTargets& value) override;
 };
+
+/// Removes the newest step, once it has been undone, from the redo list (a cancelled gesture or dialog leaves
+/// nothing behind): pushes a step that makes itself obsolete, which QUndoStack discards at once.
+void drop_undone_step(QUndoStack* stack);
 
 /// Moving the playhead away from a pose that was not keyed (Document::set_current_frame): redo poses the new
 /// frame from the clip, undo returns to the old frame with the unkeyed pose (document_pose.cpp).

@@ -246,6 +246,8 @@ class Document : public QObject {
   bool rotate_joint(int key, int joint, const Eigen::Quaterniond& rotation);
   /// Generic: replaces the rotation handles (one undo step, merged by `merge_key` like change_handle_targets).
   void change_rotations(RotationTargets rotations, const QString& text, int merge_key = 0);
+  /// Generic: replaces the handle targets and the rotations together, as one undo step (only what differs).
+  void change_pose(HandleTargets targets, RotationTargets rotations, const QString& text);
 
   /// Auto-key (the timeline's record button, view state): every pose gesture keys the channels it changed
   /// at the current frame.
