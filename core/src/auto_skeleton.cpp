@@ -9,6 +9,7 @@
 #include <map>
 
 #include "auto_skeleton_graph.h"
+#include "principal_frame.h"
 #include "zoo/error.h"
 #include "zoo/mesh_raycast.h"
 #include "zoo/volume_snap.h"
@@ -287,16 +288,20 @@ std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan,
   return jb.take();
 }
 
-// Down candidates: the given one first, then the six signed axes (without the given one).
-std::vector<Vec3> down_candidates(const Vec3& up) {
+// Down candidates: the given one first, then the six signed axes of the caller's frame (without the given
+// one), in the working frame (`to_world` maps it to the caller's).
+std::vector<Vec3> down_candidates(const Vec3& up, const Eigen::Matrix3d& to_world) {
   std::vector<Vec3> out{-up.normalized()};
   for (int a = 0; a < 3; ++a)
     for (double s : {-1.0, 1.0}) {
-      const Vec3 d = s * Vec3::Unit(a);
+      const Vec3 d = to_world.transpose() * (s * Vec3::Unit(a));
       if (d.dot(out.front()) < 0.999) out.push_back(d);
     }
   return out;
 }
+
+AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOptions& options,
+                                          const ProgressCallback& progress, const Eigen::Matrix3d& to_world);
 
 }  // namespace
 
@@ -324,6 +329,49 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   if (!(options.up.norm() > 0) || !options.up.allFinite()) throw InvalidInput("automatic skeleton: up must be a non-zero vector");
   if (!options.forward.allFinite()) throw InvalidInput("automatic skeleton: forward is not finite");
   if (!(options.spur_factor >= 0)) throw InvalidInput("automatic skeleton: spur_factor must be >= 0");
+  // The heading does not matter: the mesh is turned about the given up so that its longest horizontal
+  // principal axis (signed by the shape, principal_frame.h) lies along a direction fixed by the up alone,
+  // worked on there (quantised: copies at other headings give the same coordinates, bit for bit almost
+  // always) and the result turned back. The body plan's forward comes from the symmetry plane and the head
+  // end, never from a coordinate axis.
+  const Vec3 up = options.up.normalized();
+  const Vec3 centre = mesh.V.colwise().mean().transpose();
+  const Points flat = (mesh.V.rowwise() - centre.transpose()) * (Eigen::Matrix3d::Identity() - up * up.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(flat.transpose() * flat);
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // caller's frame -> working frame
+  if (es.info() == Eigen::Success && es.eigenvectors().allFinite()) {
+    Vec3 e1 = es.eigenvectors().col(2);
+    e1 = (e1 - e1.dot(up) * up).normalized();
+    if (e1.allFinite()) {
+      e1 *= detail::shape_sign(mesh.V, centre, e1);
+      const Vec3 h0 = up.unitOrthogonal();
+      R = Eigen::AngleAxisd(std::atan2(e1.cross(h0).dot(up), e1.dot(h0)), up).toRotationMatrix();
+    }
+  }
+  Mesh work = mesh;
+  work.V = (((mesh.V.rowwise() - centre.transpose()) * R.transpose()).rowwise() + centre.transpose()).eval();
+  detail::quantize(work.V, 36);
+  AutoSkeletonOptions o = options;
+  o.up = up;
+  o.forward = R * options.forward;
+  AutoSkeletonResult res = auto_skeleton_in_frame(work, o, progress, R.transpose());
+  // Back to the caller's frame.
+  const Eigen::Matrix3d Rt = R.transpose();
+  std::vector<Joint> joints = res.skeleton.joints();
+  for (Joint& j : joints) j.position = Rt * (j.position - centre) + centre;
+  res.skeleton = Skeleton(std::move(joints));
+  res.up = Rt * res.up;
+  res.forward = Rt * res.forward;
+  if (res.suggested_up) res.suggested_up = Vec3(Rt * *res.suggested_up);
+  res.symmetry.point = Rt * (res.symmetry.point - centre) + centre;
+  res.symmetry.normal = Rt * res.symmetry.normal;
+  return res;
+}
+
+namespace {
+
+AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOptions& options,
+                                          const ProgressCallback& progress, const Eigen::Matrix3d& to_world) {
   const auto t0 = std::chrono::steady_clock::now();
   AutoSkeletonResult res;
   const ProgressCallback sub = [&](double f, std::string_view stage) { return !progress || progress(0.8 * f, stage); };
@@ -348,7 +396,7 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   };
   std::vector<Trial> trials;
   double symmetry_ms = 0;
-  for (const Vec3& down : down_candidates(given_up)) {
+  for (const Vec3& down : down_candidates(given_up, to_world)) {
     if (options.trust_up && !trials.empty()) break;
     Trial tr;
     tr.up = -down;
@@ -389,8 +437,9 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   t = std::chrono::steady_clock::now();
   std::string up_note;
   if (res.suggested_up)
-    up_note = "; the legs point down along " + axis_name(-tr.up) + ", not along " + axis_name(-given_up) +
-              ": up " + axis_name(tr.up) + " used (suggested up axis: " + axis_name(tr.up) + ")";
+    up_note = "; the legs point down along " + axis_name(to_world * -tr.up) + ", not along " +
+              axis_name(to_world * -given_up) + ": up " + axis_name(to_world * tr.up) +
+              " used (suggested up axis: " + axis_name(to_world * tr.up) + ")";
   // A biped stands on its hind legs: an upright plan (front limbs off the ground) whose hind girdle stands more
   // than half the hind legs' length above their feet. A sitting animal rests on its haunches, its hind legs
   // along the ground; it keeps its body plan.
@@ -479,5 +528,7 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   report_progress(progress, 1.0, "automatic skeleton done");
   return res;
 }
+
+}  // namespace
 
 }  // namespace zoo

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <string>
 
+#include "principal_frame.h"
 #include "zoo/error.h"
 
 namespace zoo {
@@ -95,9 +96,21 @@ CurveSkeleton compute_curve_skeleton(const Mesh& mesh, const CurveSkeletonOption
 
   // 1. Polygon soup repair and orientation.
   auto t = std::chrono::steady_clock::now();
+  // The flow in the mesh's own frame (centroid, principal axes signed by the shape; principal_frame.h): it
+  // is not numerically invariant (the same shape with its coordinates permuted rounds its sums differently,
+  // and the simplification's and remeshing's ties break differently: single joints moved by up to 11% of
+  // the diagonal under a 90° turn). In this frame a rotated copy has the same coordinates up to rounding,
+  // and after quantisation almost always bit for bit.
+  const Vec3 centre = mesh.V.colwise().mean().transpose();
+  const Eigen::Matrix3d axes = detail::principal_axes(mesh.V, centre);
+  Points local = (mesh.V.rowwise() - centre.transpose()) * axes;
+  detail::quantize(local, 30);
   std::vector<Point> points;
   points.reserve(static_cast<size_t>(mesh.vertex_count()));
-  for (int i = 0; i < mesh.vertex_count(); ++i) points.emplace_back(mesh.V(i, 0), mesh.V(i, 1), mesh.V(i, 2));
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    points.emplace_back(local(i, 0), local(i, 1), local(i, 2));
+  }
+  local.resize(0, 3);
   std::vector<std::vector<std::size_t>> polygons(static_cast<size_t>(mesh.face_count()));
   for (int f = 0; f < mesh.face_count(); ++f)
     polygons[static_cast<size_t>(f)] = {static_cast<std::size_t>(mesh.F(f, 0)), static_cast<std::size_t>(mesh.F(f, 1)),
@@ -214,6 +227,8 @@ CurveSkeleton compute_curve_skeleton(const Mesh& mesh, const CurveSkeletonOption
         if (out.radius[static_cast<size_t>(j)] > 0) s += out.radius[static_cast<size_t>(j)], ++c;
       out.radius[i] = c > 0 ? s / c : 1e-3 * bounding_box_diagonal(mesh.V);
     }
+  // Back from the mesh's own frame.
+  out.nodes = ((out.nodes * axes.transpose()).rowwise() + centre.transpose()).eval();
   stats.convert_ms = ms_since(t);
   if (stats_out) *stats_out = stats;
   report_progress(progress, 1.0, "curve skeleton done");

@@ -187,61 +187,64 @@ TEST(AutoSkeleton, TheOtherUpAxisConvention) {
 }
 
 TEST(AutoSkeleton, RotatedMeshGivesTheRotatedSkeleton) {
-  // The method has no preferred axis: the cow turned by 90° about its up axis (up unchanged), and about a
-  // horizontal axis with the up given accordingly (+y → -x, a signed axis; +y → +z), gives the same skeleton
-  // turned: the same joints by name and parents, the same forward, each joint where the rotation takes the
-  // original one. The turns are exact (signed permutations of the coordinates: what 90° steps and another up
-  // axis convention are), and the cross-sections' ray directions follow the up axis (volume_snap.h). The flow
-  // still sees the coordinates in another order (its sums round differently), so its curve can differ slightly:
-  // the limbs' and the head's ends (leaf joints) agree to 0.5% of the diagonal, the joints on average to 2%;
-  // a girdle's side joint (pelvis.R, shoulder.L: just out of the torso, where the curve crosses it) or the
-  // thigh above it may move more (up to 11% seen), bounded at 15%.
+  // The method has no preferred frame: the cow turned about its up axis to several headings (up unchanged;
+  // 30° and 135° are not coordinate permutations), and about horizontal axes with the up given accordingly
+  // (+y -> -x, a signed axis; +y -> +z), gives the same skeleton turned: the same joints by name and parents,
+  // the same forward, each joint where the rotation takes the original one. The curve skeleton is computed in
+  // the mesh's own principal frame (curve_skeleton.h), so the flow sees the same coordinates whatever the
+  // heading; everything after it (symmetry plane, body plan, cross-sections cut around the up axis) follows
+  // the geometry. Before that frame, the flow rounded differently under a 90° turn and thigh.R moved by 11%.
   ZOO_REQUIRE_ZOO_MESH("cow");
   const Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh("cow"));
   const zoo::AutoSkeletonResult base = zoo::auto_skeleton(mesh, {});
   ASSERT_EQ(base.kind, zoo::BodyPlanKind::Quadruped) << base.message;
   const double diag = diagonal(mesh);
   auto exact = [](const Eigen::Matrix3d& R) { return Eigen::Matrix3d(R.array().round().matrix()); };
+  auto about = [](double deg, const Vec3& axis) { return Eigen::AngleAxisd(deg * M_PI / 180, axis).toRotationMatrix(); };
   const struct {
     const char* label;
     Eigen::Matrix3d R;
+    Vec3 up;
   } turns[] = {
-      {"90 deg about up (y)", exact(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()).toRotationMatrix())},
-      {"90 deg about z (up -> -x)", exact(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix())},
-      {"90 deg about x (up -> +z)", exact(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix())},
+      {"30 deg about up (y)", about(30, Vec3::UnitY()), Vec3::UnitY()},
+      {"90 deg about up (y)", exact(about(90, Vec3::UnitY())), Vec3::UnitY()},
+      {"135 deg about up (y)", about(135, Vec3::UnitY()), Vec3::UnitY()},
+      {"200 deg about up (y)", about(200, Vec3::UnitY()), Vec3::UnitY()},
+      {"90 deg about z (up -> -x)", exact(about(90, Vec3::UnitZ())), -Vec3::UnitX()},
+      {"90 deg about x (up -> +z)", exact(about(90, Vec3::UnitX())), Vec3::UnitZ()},
   };
   for (const auto& t : turns) {
     SCOPED_TRACE(t.label);
     Mesh turned = mesh;
     turned.V = (mesh.V * t.R.transpose()).eval();
     zoo::AutoSkeletonOptions o;
-    o.up = (t.R * Vec3::UnitY()).array().round().matrix();  // the signed axis the up went to
+    o.up = t.up;
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(turned, o);
     EXPECT_FALSE(res.suggested_up) << res.message;
     EXPECT_EQ(res.kind, base.kind) << res.message;
     EXPECT_GT(res.forward.dot(t.R * base.forward), 0.99) << res.forward.transpose();
-    ASSERT_EQ(res.skeleton.joint_count(), base.skeleton.joint_count()) << res.message;
-    double worst = 0, worst_leaf = 0, sum = 0;
+    EXPECT_EQ(res.skeleton.joint_count(), base.skeleton.joint_count()) << res.message;
+    for (const zoo::Joint& j : res.skeleton.joints()) EXPECT_GE(base.skeleton.find(j.name), 0) << j.name << " is new";
+    double worst = 0, sum = 0;
     std::string worst_joint;
     for (const zoo::Joint& j : base.skeleton.joints()) {
       const int k = res.skeleton.find(j.name);
-      ASSERT_GE(k, 0) << j.name << " missing";
-      const double d = (res.skeleton.joint(k).position - t.R * j.position).norm() / diag;
+      if (k < 0) {
+        ADD_FAILURE() << j.name << " missing";
+        continue;
+      }
+      // Rotated back into the original frame.
+      const double d = (t.R.transpose() * res.skeleton.joint(k).position - j.position).norm() / diag;
       if (d > worst) worst = d, worst_joint = j.name;
       sum += d;
-      if (base.skeleton.children(base.skeleton.find(j.name)).empty()) {
-        worst_leaf = std::max(worst_leaf, d);
-        EXPECT_LT(d, 0.005) << j.name << " (an end joint)";
-      }
       const int p = res.skeleton.joint(k).parent, bp = j.parent;
       EXPECT_EQ(p < 0 ? std::string() : res.skeleton.joint(p).name,
                 bp < 0 ? std::string() : base.skeleton.joint(bp).name) << j.name << "'s parent";
     }
     const double mean = sum / base.skeleton.joint_count();
-    std::printf("[ auto     ] cow turned %s: mean %.4f, end joints at most %.4f, worst %s %.4f of the diagonal\n",
-                t.label, mean, worst_leaf, worst_joint.c_str(), worst);
-    EXPECT_LT(mean, 0.02);
-    EXPECT_LT(worst, 0.15) << worst_joint;
+    std::printf("[ auto     ] cow turned %s: mean %.5f, worst %s %.5f of the diagonal\n", t.label, mean,
+                worst_joint.c_str(), worst);
+    EXPECT_LT(worst, 0.01) << worst_joint;
   }
 }
 
