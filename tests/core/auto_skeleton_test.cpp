@@ -39,12 +39,13 @@ const Animal kQuadrupeds[] = {
 };
 // Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
 // run as disabled rather than pass:
-// - elk (1645 vertices, a stylised figure: a rod for the body, four spheres for legs, a ring neck, a plate of
-//   antlers): the hind foot joints 10% of the diagonal from the spheres' bottoms, the leg alignment with down
-//   only 0.31 (the spheres' curves run along the rod);
-// - pig (468 vertices, upside down: -y up, its legs along +y): its legs are stubs about as long as they are
-//   thick; the flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no body
-//   plan found" (surface pieces of the lowest band as stub legs were tried: docs/auto_skeleton.md says why not).
+// - elk (1645 vertices, a stylised figure heading diagonally: a genus-1 body, four balls for feet beside it, a
+//   plate of antlers on a rod): the balls are as short as they are thick, so their branches are not limb-like
+//   and no two pairs are found (before the principal frame of curve_skeleton.h the flow happened to give two
+//   limb-like ones, with the foot joints 10% of the diagonal from the balls' bottoms);
+// - pig (468 vertices, upside down: -y up, its legs along +y): its legs are stubs barely longer than the belly
+//   around them; the flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no
+//   body plan found", the quadruped template is the fallback.
 const Animal kQuadrupedsNotYet[] = {
     {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
@@ -183,6 +184,20 @@ TEST(AutoSkeleton, TheOtherUpAxisConvention) {
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, o);
     EXPECT_FALSE(res.suggested_up) << a.name << ": " << res.message;
     check_quadruped(std::string(a.name) + " z-up", mesh, res, R * a.up, R * a.forward, nullptr);
+  }
+}
+
+TEST(AutoSkeleton, MirroredCopyIsLabelledFromItsGeometry) {
+  // Every quadruped mirrored (x -> -x: a left-right or front-back swap depending on its heading): .L is still
+  // the animal's own left (up x forward of the mirrored animal), the head still at the head.
+  const Eigen::Matrix3d M = Eigen::Vector3d(-1, 1, 1).asDiagonal();
+  for (const Animal& a : kQuadrupeds) {
+    ZOO_REQUIRE_ZOO_MESH(a.name);
+    Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(a.name));
+    mesh.V = (mesh.V * M).eval();
+    const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, {});
+    EXPECT_FALSE(res.suggested_up) << a.name << ": " << res.message;
+    check_quadruped(std::string(a.name) + " mirrored", mesh, res, M * a.up, M * a.forward, nullptr);
   }
 }
 

@@ -60,7 +60,15 @@ bool SkeletonController::start_auto_skeleton() {
   o.up = doc_->up_direction();
   mesh_generation_ = doc_->mesh_generation();
   job_->start([mesh = doc_->mesh(), o](const ProgressCallback& cb) {
-    return QVariant::fromValue(auto_skeleton(mesh, o, cb));
+    try {
+      return QVariant::fromValue(auto_skeleton(mesh, o, cb));
+    } catch (const NoBodyPlan&) {
+      // Nothing limb-like was found: the user asked for a skeleton to correct, so fit the quadruped template
+      // (the result's message says that no body plan was found and which template was fitted).
+      AutoSkeletonOptions q = o;
+      q.fallback = SkeletonTemplate::Quadruped;
+      return QVariant::fromValue(auto_skeleton(mesh, q, cb));
+    }
   });
   auto_action_->setEnabled(false);
   progress_ = new QProgressDialog(tr("Automatic skeleton…"), tr("Cancel"), 0, 100, window_);
