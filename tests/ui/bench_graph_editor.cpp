@@ -83,6 +83,11 @@ void BM_GraphRepaint_Pan(benchmark::State& state) {
     s.paint();
   }
   state.counters["keys"] = s.keys_drawn();
+  double pts = 0;
+  for (int t = 0; t < kTracks; ++t)
+    for (auto c : {AnimationChannel::X, AnimationChannel::Y, AnimationChannel::Z, AnimationChannel::Rotation})
+      pts += static_cast<double>(s.view.drawn_curve(t, c).size());
+  state.counters["points"] = pts;
 }
 BENCHMARK(BM_GraphRepaint_Pan)->Unit(benchmark::kMillisecond)->Repetitions(5)->DisplayAggregatesOnly(true);
 

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "../../ui/src/pixel_raster.h"
 #include "ui_test_support.h"
 #include "zoo/ui/graph_editor.h"
 #include "zoo/ui/key_bindings.h"
@@ -382,6 +383,119 @@ TEST(GraphEditor, WheelZoomsFramesCtrlWheelValuesAboutTheCursor) {
   const QPoint ruler(static_cast<int>(std::lround(s.view->frame_to_x(30))), 5);
   QTest::mouseClick(s.view, Qt::LeftButton, {}, ruler);
   EXPECT_EQ(s.doc.current_frame(), 30);
+}
+
+TEST(PixelRaster, LinesHitBothEndsStayInTheClipAndIgnoreNonFiniteEnds) {
+  QImage img(40, 30, QImage::Format_ARGB32_Premultiplied);
+  img.fill(Qt::black);
+  const QRgb red = qRgb(255, 0, 0);
+  pixel_raster::Canvas canvas(img, QRect(5, 5, 30, 20));
+  canvas.line(QPointF(10, 10), QPointF(20, 14.4), red);
+  EXPECT_EQ(img.pixel(10, 10), red);
+  EXPECT_EQ(img.pixel(20, 14), red);
+  int drawn = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) drawn += img.pixel(x, y) == red;
+  EXPECT_EQ(drawn, 11);  // one pixel per column of the major axis
+  // Far outside, huge or non-finite: bounded work, nothing outside the clip.
+  img.fill(Qt::black);
+  canvas.line(QPointF(-1e9, 12), QPointF(1e9, 12), red);
+  canvas.line(QPointF(std::nan(""), 0), QPointF(20, 20), red);
+  canvas.line(QPointF(0, 0), QPointF(std::numeric_limits<double>::infinity(), 20), red);
+  canvas.fill_rect(QRect(-100, -100, 1000, 1000), qRgb(0, 0, 255));
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const bool in = x >= 5 && x < 35 && y >= 5 && y < 25;
+      EXPECT_EQ(img.pixel(x, y), in ? qRgb(0, 0, 255) : qRgb(0, 0, 0)) << x << "," << y;
+    }
+}
+
+TEST(GraphEditor, WithManyCurvesKeysAndCurvesArePaintedWhereTheViewMapsThem) {
+  // More curves than are drawn antialiased: the dimmed ones go straight into the image (pixel_raster.h).
+  Document doc;
+  test::load_pillar(doc);
+  AnimationClip clip;
+  clip.first_frame = 0;
+  clip.last_frame = 40;
+  for (int t = 0; t < 12; ++t) {
+    AnimationTrack tr;
+    if (t < doc.skeleton().joint_count())
+      tr.joint = doc.skeleton().joint(t).name;
+    else
+      tr.pseudo_vertex = t;
+    for (int k = 0; k <= 4; ++k)
+      tr.set_key({10.0 * k, Vec3(0.1 * t + 0.3 * std::sin(k + t), 0.2 * std::cos(k * t), 0.05 * k)});
+    clip.tracks.push_back(tr);
+  }
+  doc.change_clip(clip, QStringLiteral("many tracks"));
+  GraphView view(&doc);
+  view.resize(900, 500);
+  view.frame_all();
+  GraphKeySelection sel{{0, C::X, 20.0}};  // one curve highlighted: the other 35 are dimmed and aliased
+  view.set_selection(sel);
+  const QImage img = view.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  img.save(QStringLiteral(ZOO_GRAPH_SHOT_DIR "/graph_many_curves.png"));
+  const QColor key_fill(225, 225, 225), selected_fill(255, 170, 30);
+  int keys = 0;
+  for (int t = 0; t < 12; ++t)
+    for (C c : {C::X, C::Y, C::Z})
+      for (int k = 1; k <= 4; ++k) {  // (the playhead's line covers the keys at frame 0)
+        const GraphKey gk{t, c, 10.0 * k};
+        const auto at = view.key_point(gk);
+        ASSERT_TRUE(at.has_value());
+        const QColor px = img.pixelColor(at->toPoint());
+        // A later key may cover this one: then it is still a key's colour.
+        EXPECT_TRUE(px == key_fill || px == selected_fill || px == QColor(15, 15, 15)) << t << " " << k << " " << px.name().toStdString();
+        keys += px == key_fill || px == selected_fill;
+      }
+  EXPECT_GT(keys, 12 * 3 * 4 * 3 / 4);
+  EXPECT_EQ(img.pixelColor(view.key_point(sel.begin().operator*())->toPoint()), selected_fill);
+  // Between two keys, a pixel of each curve's colour (dimmed: blended 45 % towards the background) lies
+  // within a pixel of where its polyline crosses that frame.
+  for (int t = 1; t < 12; ++t)
+    for (C c : {C::X, C::Y, C::Z}) {
+      const QColor full = GraphView::channel_colour(c);
+      const QColor dim((full.red() * 45 + 46 * 55) / 100, (full.green() * 45 + 48 * 55) / 100,
+                       (full.blue() * 45 + 54 * 55) / 100);
+      const QPolygonF line = view.drawn_curve(t, c);
+      const double x = view.frame_to_x(15);
+      std::optional<double> y;
+      for (int i = 0; i + 1 < line.size() && !y; ++i)
+        if (line[i].x() <= x && line[i + 1].x() >= x && line[i + 1].x() > line[i].x())
+          y = line[i].y() + (x - line[i].x()) / (line[i + 1].x() - line[i].x()) * (line[i + 1].y() - line[i].y());
+      ASSERT_TRUE(y.has_value());
+      bool found = false;
+      for (int dy = -2; dy <= 2 && !found; ++dy)
+        for (int dx = -1; dx <= 1 && !found; ++dx)
+          found = img.pixelColor(static_cast<int>(std::lround(x)) + dx, static_cast<int>(std::lround(*y)) + dy) == dim;
+      EXPECT_TRUE(found) << "track " << t << " channel " << static_cast<int>(c);
+    }
+}
+
+TEST(GraphEditor, AnEditRebuildsTheChangedTrackOnlyAndTheDragsEndRenormalises) {
+  Scene s;
+  s.view->set_channel_visible(Scene::kArm, C::Rotation, true);
+  s.view->set_normalized(true);
+  const QPolygonF arm_before = s.view->drawn_curve(Scene::kArm, C::Rotation);
+  ASSERT_FALSE(arm_before.isEmpty());
+  // Drag the head's middle x key up: the head's curve changes, the arm's stays as it was drawn.
+  const QPoint from = s.key(Scene::kHead, C::X, 10);
+  QTest::mousePress(s.view, Qt::LeftButton, {}, from);
+  QTest::mouseMove(s.view, from + QPoint(0, -10));
+  QTest::mouseMove(s.view, from + QPoint(0, -30));
+  EXPECT_EQ(s.view->drawn_curve(Scene::kArm, C::Rotation), arm_before);
+  QTest::mouseRelease(s.view, Qt::LeftButton, {}, from + QPoint(0, -30));
+  EXPECT_EQ(s.view->drawn_curve(Scene::kArm, C::Rotation), arm_before);
+  // Normalised, the head's x curve is scaled by its new range once the drag ends (it was frozen during the
+  // drag): as a view made afresh on the same clip scales it.
+  GraphView fresh(&s.doc);
+  fresh.resize(s.view->size());
+  fresh.set_normalized(true);
+  fresh.set_view_range(s.view->view_range());
+  const double x10 = s.track(Scene::kHead).keys[1].position.x();
+  EXPECT_NEAR(s.view->value_to_y(Scene::kHead, C::X, x10), fresh.value_to_y(Scene::kHead, C::X, x10), 1e-9);
+  EXPECT_EQ(s.view->drawn_curve(Scene::kHead, C::X), fresh.drawn_curve(Scene::kHead, C::X));
+  s.expect_drawn_is_evaluated(Scene::kHead, C::X, {3, 10, 14});
 }
 
 TEST(GraphEditor, ItsKeysAreInTheShortcutsList) {

@@ -115,14 +115,33 @@ void GraphView::rebuild() {
   std::vector<Curve> previous;
   previous.swap(curves_);
   rows_.clear();
+  // A track that did not change keeps its curves, paths included (a key drag changes one track of many).
+  // Which tracks are shown depends on their ids, so a change of the track list rebuilds every path.
+  const bool same_tracks = built_from_.size() == clip.tracks.size() &&
+                           std::equal(clip.tracks.begin(), clip.tracks.end(), built_from_.begin(),
+                                      [](const AnimationTrack& a, const AnimationTrack& b) {
+                                        return a.joint == b.joint && a.pseudo_vertex == b.pseudo_vertex;
+                                      });
+  auto unchanged = [&](int t) { return same_tracks && built_from_[static_cast<size_t>(t)] == clip.tracks[static_cast<size_t>(t)]; };
+  auto previous_curve = [&](int t, AnimationChannel c) -> Curve* {
+    auto it = std::lower_bound(previous.begin(), previous.end(), std::pair{t, c}, [](const Curve& a, const auto& b) {
+      return std::pair{a.track, a.channel} < b;
+    });
+    return it != previous.end() && it->track == t && it->channel == c ? &*it : nullptr;
+  };
   for (int t = 0; t < static_cast<int>(clip.tracks.size()); ++t) {
     const AnimationTrack& track = clip.tracks[static_cast<size_t>(t)];
     if (track.keys.empty() && track.rotation_keys.empty()) continue;
     rows_.push_back({t, std::nullopt});
+    const bool keep = unchanged(t);
     for (AnimationChannel c :
          {AnimationChannel::X, AnimationChannel::Y, AnimationChannel::Z, AnimationChannel::Rotation}) {
       if ((c == AnimationChannel::Rotation ? track.rotation_keys.empty() : track.keys.empty())) continue;
       rows_.push_back({t, c});
+      if (Curve* o = keep ? previous_curve(t, c) : nullptr) {
+        curves_.push_back(std::move(*o));
+        continue;
+      }
       Curve cv;
       cv.track = t;
       cv.channel = c;
@@ -134,11 +153,10 @@ void GraphView::rebuild() {
           cv.lo = std::min(cv.lo, v);
           cv.hi = std::max(cv.hi, v);
         }
-      for (const Curve& o : previous)
-        if (dragging && o.track == t && o.channel == c) {
-          cv.lo = o.lo;
-          cv.hi = o.hi;
-        }
+      if (const Curve* o = dragging ? previous_curve(t, c) : nullptr) {
+        cv.lo = o->lo;
+        cv.hi = o->hi;
+      }
       if (c == AnimationChannel::Rotation) {  // sampled once per change of the track's rotation keys
         for (const Curve& o : previous)
           if (o.channel == c && o.rotation_keys == track.rotation_keys && o.extrapolation == track.extrapolation) {
@@ -157,8 +175,10 @@ void GraphView::rebuild() {
       curves_.push_back(std::move(cv));
     }
   }
+  built_from_ = clip.tracks;
   prune_selection();
-  invalidate_paths();
+  paths_valid_ = false;  // the new and changed curves' paths
+  if (!same_tracks) invalidate_paths();
   if (!framed_once_ && !curves_.empty() && drag_ == Drag::None) {
     framed_once_ = true;
     frame_all();
@@ -485,14 +505,22 @@ void GraphView::build_path(Curve& c) const {
   }
 }
 
+void GraphView::invalidate_paths() {
+  for (Curve& c : curves_) c.path_valid = false;
+  paths_valid_ = false;
+}
+
 void GraphView::rebuild_paths() const {
   if (paths_valid_) return;
   layer_valid_ = false;
-  for (Curve& c : curves_)
+  for (Curve& c : curves_) {
+    if (c.path_valid) continue;
     if (curve_shown(c))
       build_path(c);
     else
       c.line.clear();
+    c.path_valid = true;
+  }
   paths_valid_ = true;
 }
 

@@ -510,7 +510,8 @@ void GraphView::mouseReleaseEvent(QMouseEvent* e) {
       if (drag_merge_key_ != 0) doc_->end_key_drag();
       drag_merge_key_ = 0;
       drag_clip_ = AnimationClip{};
-      rebuild();  // the normalisation, frozen during the drag, follows the new values
+      built_from_.clear();  // every curve anew: the normalisation, frozen during the drag, follows the values
+      rebuild();
       break;
     case Drag::Band:
     case Drag::Pan:

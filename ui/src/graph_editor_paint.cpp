@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "graph_editor_style.h"
+#include "pixel_raster.h"
 #include "zoo/ui/graph_editor.h"
 
 namespace zoo::ui {
@@ -121,14 +122,21 @@ void GraphView::paint_list(QPainter& p) const {
   p.drawLine(kListWidth - 1, 0, kListWidth - 1, height());
 }
 
-void GraphView::paint_layer(QPainter& p) const {
+void GraphView::paint_layer(QImage& layer) const {
   const QRect g = graph_rect();
-  paint_grid(p);
-  p.setClipRect(g);
+  const double dpr = layer.devicePixelRatio();
+  const QRect g_px(QPoint(static_cast<int>(std::floor(g.left() * dpr)), static_cast<int>(std::floor(g.top() * dpr))),
+                   QPoint(static_cast<int>(std::ceil((g.right() + 1) * dpr)) - 1,
+                          static_cast<int>(std::ceil((g.bottom() + 1) * dpr)) - 1));
+  {
+    QPainter p(&layer);
+    paint_grid(p);
+  }
 
   // Curves: the selected joint's and those with selected keys in full, the others dimmed. Antialiased where
-  // few curves are drawn (or for the highlighted ones); with many, the others are drawn aliased, which the
-  // raster engine does in about half the time (30 tracks × 4 channels stay within a repaint's budget).
+  // few curves are drawn (or for the highlighted ones); with many, the others are drawn aliased, straight
+  // into the image (pixel_raster.h: QPainter's cost per segment would dominate, 30 tracks × 4 channels are
+  // about 80k segments).
   const int sel_track = doc_->selected_joint() >= 0 ? doc_->track_of_joint(doc_->selected_joint()) : -1;
   auto active = [&](const Curve& c) { return c.track == sel_track || handles_shown({c.track, c.channel, 0}); };
   bool any_active = false;
@@ -137,23 +145,36 @@ void GraphView::paint_layer(QPainter& p) const {
     any_active = any_active || (curve_shown(c) && active(c));
     shown += !c.line.isEmpty();
   }
+  auto colour = [&](const Curve& c, bool on) {
+    const QColor col = channel_colour(c.channel);
+    if (on) return col;  // dimmed towards the background, opaque
+    return QColor((col.red() * 45 + 46 * 55) / 100, (col.green() * 45 + 48 * 55) / 100, (col.blue() * 45 + 54 * 55) / 100);
+  };
+  std::vector<const Curve*> antialiased;
+  {
+    pixel_raster::Canvas canvas(layer, g_px);
+    for (const Curve& c : curves_) {
+      if (c.line.isEmpty()) continue;
+      const bool on = !any_active || active(c);
+      if (shown <= kAntialiasedCurves || (on && any_active))
+        antialiased.push_back(&c);
+      else
+        canvas.polyline(c.line, dpr, colour(c, on).rgb());
+    }
+  }
+
+  QPainter p(&layer);
+  p.setClipRect(g);
   p.setBrush(Qt::NoBrush);
-  for (const Curve& c : curves_) {
-    if (c.line.isEmpty()) continue;
-    QColor col = channel_colour(c.channel);
-    const bool on = !any_active || active(c);
-    if (!on)  // dimmed towards the background, opaque (blending each pixel would cost twice as much)
-      col = QColor((col.red() * 45 + 46 * 55) / 100, (col.green() * 45 + 48 * 55) / 100,
-                   (col.blue() * 45 + 54 * 55) / 100);
-    QPen pen(col, 1.0);  // 1 px cosmetic: the raster engine's fast lines (2 px would go through its stroker)
+  p.setRenderHint(QPainter::Antialiasing, true);
+  for (const Curve* c : antialiased) {
+    QPen pen(colour(*c, !any_active || active(*c)), 1.0);  // 1 px cosmetic: the raster engine's fast lines
     pen.setCosmetic(true);
     p.setPen(pen);
-    p.setRenderHint(QPainter::Antialiasing, shown <= kAntialiasedCurves || (on && any_active));
-    p.drawPolyline(c.line);
+    p.drawPolyline(c->line);
   }
 
   // Handles of the curves with a selected key: a line from the key to each end, coloured by type.
-  p.setRenderHint(QPainter::Antialiasing, true);
   for (const Curve& c : curves_) {
     if (c.line.isEmpty() || c.channel == AnimationChannel::Rotation || !handles_shown({c.track, c.channel, 0}))
       continue;
@@ -172,29 +193,35 @@ void GraphView::paint_layer(QPainter& p) const {
       }
     }
   }
+  p.end();
 
-  // Keys: squares, selected ones orange on top. Solid fills of whole pixels: the raster engine's fastest path.
-  p.setRenderHint(QPainter::Antialiasing, false);
-  const QColor outline(15, 15, 15), plain(225, 225, 225), sel_outline(255, 255, 255), sel_fill(255, 170, 30);
+  // Keys: squares of whole device pixels, selected ones orange on top.
+  pixel_raster::Canvas canvas(layer, g_px);
+  const QRgb outline = qRgb(15, 15, 15), plain = qRgb(225, 225, 225), sel_outline = qRgb(255, 255, 255),
+             sel_fill = qRgb(255, 170, 30);
+  const int h = static_cast<int>(std::lround(kKeyHalf * dpr));
+  auto square = [&](const QPoint& at, int half, QRgb c) { canvas.fill_rect(QRect(at.x() - half, at.y() - half, 2 * half + 1, 2 * half + 1), c); };
   std::vector<QPoint> selected;
+  const double fx = g.width() / (view_.f1 - view_.f0), vy = g.height() / (view_.v1 - view_.v0);
   for (const Curve& c : curves_) {
     if (c.line.isEmpty()) continue;
     for (const CurveKey& ck : c.keys) {
-      const double x = frame_to_x(ck.frame);
+      const double x = g.left() + (ck.frame - view_.f0) * fx;  // frame_to_x and value_to_y, for this curve
       if (x < g.left() - kKeyHalf || x > g.right() + kKeyHalf) continue;
-      const QPoint at(static_cast<int>(std::lround(x)),
-                      static_cast<int>(std::lround(value_to_y(c.track, c.channel, ck.value))));
-      if (selection_.count({c.track, c.channel, ck.frame})) {
+      const double y = g.top() + g.height() - (display_of(c, ck.value) - view_.v0) * vy;
+      if (!std::isfinite(y)) continue;
+      const QPoint at(static_cast<int>(std::lround(x * dpr)), static_cast<int>(std::lround(std::clamp(y, -1e6, 1e6) * dpr)));
+      if (!selection_.empty() && selection_.count({c.track, c.channel, ck.frame})) {
         selected.push_back(at);
         continue;
       }
-      p.fillRect(QRect(at.x() - kKeyHalf, at.y() - kKeyHalf, 2 * kKeyHalf + 1, 2 * kKeyHalf + 1), outline);
-      p.fillRect(QRect(at.x() - kKeyHalf + 1, at.y() - kKeyHalf + 1, 2 * kKeyHalf - 1, 2 * kKeyHalf - 1), plain);
+      square(at, h, outline);
+      square(at, h - 1, plain);
     }
   }
   for (const QPoint& at : selected) {
-    p.fillRect(QRect(at.x() - kKeyHalf - 1, at.y() - kKeyHalf - 1, 2 * kKeyHalf + 3, 2 * kKeyHalf + 3), sel_outline);
-    p.fillRect(QRect(at.x() - kKeyHalf, at.y() - kKeyHalf, 2 * kKeyHalf + 1, 2 * kKeyHalf + 1), sel_fill);
+    square(at, h + 1, sel_outline);
+    square(at, h, sel_fill);
   }
 }
 
@@ -207,10 +234,9 @@ void GraphView::paintEvent(QPaintEvent*) {
   const QSize px(static_cast<int>(std::ceil(width() * dpr)), static_cast<int>(std::ceil(height() * dpr)));
   if (!layer_valid_ || layer_.size() != px || layer_selection_ != selection_ ||
       layer_joint_ != doc_->selected_joint()) {
-    layer_ = QImage(px, QImage::Format_ARGB32_Premultiplied);
+    if (layer_.size() != px) layer_ = QImage(px, QImage::Format_ARGB32_Premultiplied);
     layer_.setDevicePixelRatio(dpr);
-    QPainter lp(&layer_);
-    paint_layer(lp);
+    paint_layer(layer_);
     layer_valid_ = true;
     layer_selection_ = selection_;
     layer_joint_ = doc_->selected_joint();

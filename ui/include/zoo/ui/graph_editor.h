@@ -163,13 +163,14 @@ class GraphView : public QWidget {
     std::vector<CurveSample> samples;        ///< rotation: the keyed range sampled (frames, degrees)
     std::vector<RotationKey> rotation_keys;  ///< what `samples` were taken from
     Extrapolation extrapolation = Extrapolation::Constant;
+    bool path_valid = false;                 ///< `line` is for the current view
   };
   const Curve* curve(int track, AnimationChannel c) const;
   bool curve_shown(const Curve& c) const;
   std::string track_id(int track) const;
   void rebuild();              // rows and curves after a clip change
   void rebuild_paths() const;  // the curves' paths for the current view (lazy)
-  void invalidate_paths() { paths_valid_ = false; }
+  void invalidate_paths();      // the view changed: every curve's path is rebuilt at the next paint
   void build_path(Curve& c) const;
   double display_of(const Curve& c, double value) const;
   double value_of(const Curve& c, double display) const;
@@ -178,7 +179,7 @@ class GraphView : public QWidget {
   void paint_ruler(QPainter& p) const;
   void paint_list(QPainter& p) const;
   void paint_grid(QPainter& p) const;
-  void paint_layer(QPainter& p) const;  // grid, curves, handles, keys
+  void paint_layer(QImage& layer) const;  // grid, curves, handles, keys
   void list_press(const QPoint& pos);
   void drag_keys(const QPoint& pos, bool snap);
   void drag_handle(const QPoint& pos);
@@ -193,6 +194,7 @@ class GraphView : public QWidget {
   Document* doc_;
   std::vector<Row> rows_;
   mutable std::vector<Curve> curves_;
+  std::vector<AnimationTrack> built_from_;  // the clip's tracks that curves_ were made from (rebuild)
   mutable bool paths_valid_ = false;
   QImage layer_;  // paint_layer's result, redrawn when what it shows changed
   mutable bool layer_valid_ = false;
