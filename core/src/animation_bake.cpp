@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "animation_loop_settle.h"
 #include "zoo/error.h"
 #include "zoo/frame_limits.h"
 
@@ -183,22 +184,22 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       uniform = uniform && (d - shift).norm() <= 1e-9 * diagonal;
     }
     if (!uniform) shift.setZero();
-    Points previous;
-    for (int pass = 0; pass < std::max(options.loop_passes, 1); ++pass) {
-      report_progress(progress, 0.0, "settling the loop (pass " + std::to_string(pass + 1) + ")");
-      if (pass > 0) rig.translate_pose(-shift);
-      for (int f = clip.first_frame; f <= clip.last_frame; ++f) {
-        set_targets(f);
-        rig.pose_bones(targets, rotations, pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
-        ++out.solves;
-      }
-      const Points& P = rig.posed_pseudo();
-      if (!P.allFinite()) throw InvalidInput("bake: the looping clip's pose is not finite (the pose did not converge)");
-      if (pass > 0 && (P - previous).cwiseAbs().maxCoeff() <= options.loop_tolerance * diagonal) break;
-      previous = P;
-    }
-    settled = true;
-    rig.translate_pose(-shift);  // frame first_frame continues from last_frame as frame last_frame + 1 would
+    detail::LoopSettleOptions settle;
+    settle.max_passes = options.loop_passes;
+    settle.tolerance = options.loop_tolerance * diagonal;
+    settle.history = options.loop_history;
+    settle.shift = shift;
+    const detail::LoopSettleResult r = detail::settle_loop(
+        rig, clip.first_frame, clip.last_frame, settle,
+        [&](int f, int pass) {
+          set_targets(f);
+          rig.pose_bones(targets, rotations,
+                         pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
+        },
+        progress);
+    out.solves += r.solves;
+    out.loop_passes = r.passes;
+    settled = true;  // the rig is where frame first_frame continues from last_frame as frame last_frame + 1 would
   }
   auto keep_frame = [&](int f) {
     // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this

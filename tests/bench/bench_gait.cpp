@@ -52,32 +52,47 @@ zoo::Rig& bear_rig() {
   return rig;
 }
 
-void bake_and_export(benchmark::State& state, const zoo::AnimationClip& clip) {
+void bake_and_export(benchmark::State& state, const zoo::AnimationClip& clip, const zoo::BakeOptions& options = {}) {
   zoo::Rig& rig = bear_rig();
   std::size_t bytes = 0;
-  int frames = 0;
+  int frames = 0, passes = 0;
+  long long solves = 0;
   for (auto _ : state) {
-    const zoo::BakedClip baked = zoo::bake(rig, clip);
+    const zoo::BakedClip baked = zoo::bake(rig, clip, options);
     const zoo::ExportScene scene = zoo::make_export_scene(rig, baked.frames, clip.fps, baked.first_frame,
                                                           zoo::UpAxis::Y, 1.0, "bear", /*baked_vertices=*/false);
     bytes = zoo::glb_bytes(scene).size();
     frames = baked.frame_count();
+    passes = baked.loop_passes;
+    solves = baked.solves;
   }
+  state.counters["settle_passes"] = passes;
+  state.counters["solves"] = static_cast<double>(solves);
   state.counters["vertices"] = rig.surface().vertex_count();
   state.counters["frames"] = frames;
   state.counters["glb_MB"] = static_cast<double>(bytes) / 1e6;
 }
 
-// The generated 2-cycle walk at 24 fps (a looping clip: baking includes the settle passes).
-void BM_GaitBakeExportBearWalk(benchmark::State& state) {
+zoo::AnimationClip bear_walk() {
   zoo::GaitOptions o;
   o.cycles = 2;
   o.fps = 24;
   const zoo::Skeleton& s = bear_rig().skeleton();
-  const zoo::AnimationClip clip = zoo::generate_gait(s, zoo::identify_body_plan(s, zoo::Vec3::UnitY()), o);
-  bake_and_export(state, clip);
+  return zoo::generate_gait(s, zoo::identify_body_plan(s, zoo::Vec3::UnitY()), o);
 }
+
+// The generated 2-cycle walk at 24 fps (a looping clip: baking includes the settle passes, accelerated).
+void BM_GaitBakeExportBearWalk(benchmark::State& state) { bake_and_export(state, bear_walk()); }
 BENCHMARK(BM_GaitBakeExportBearWalk)->Unit(benchmark::kMillisecond);
+
+// Peer: the same walk settled by plain repetition of the passes (BakeOptions::loop_history 0, what bake() did
+// before the acceleration).
+void BM_GaitPeerBakeExportBearWalkPlainSettle(benchmark::State& state) {
+  zoo::BakeOptions o;
+  o.loop_history = 0;
+  bake_and_export(state, bear_walk(), o);
+}
+BENCHMARK(BM_GaitPeerBakeExportBearWalkPlainSettle)->Unit(benchmark::kMillisecond);
 
 // Peer: the hand-keyed example walk (24 frames, 6 tracks, not looping) on the same rig.
 void BM_GaitPeerBakeExportHandKeyed(benchmark::State& state) {

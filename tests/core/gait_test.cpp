@@ -321,6 +321,39 @@ TEST(Gait, TracksRepeatPastTheClip) {
   }
 }
 
+TEST(Gait, AcceleratedLoopSettleGivesThePlainRepetitionsPose) {
+  // bake() settles a looping clip with Anderson-accelerated passes (BakeOptions::loop_history); the frames must
+  // be those of plain repetition (loop_history 0) to well within the seam tolerance, in fewer passes.
+  const Animal cow{"cow", zoo::test::zoo_mesh("cow"), std::string(ZOO_SOURCE_DIR) + "/examples/zoo/cow.txt"};
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  Built b = build(cow);
+  const zoo::Points& V = b.rig.surface().V;
+  const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  for (const bool in_place : {false, true}) {
+    SCOPED_TRACE(in_place ? "in place" : "root motion");
+    zoo::GaitOptions o;
+    o.cycles = 2;
+    o.in_place = in_place;
+    const zoo::AnimationClip clip = zoo::generate_gait(b.rig.skeleton(), zoo::identify_body_plan(b.rig.skeleton(), b.up), o);
+    zoo::BakeOptions plain;
+    plain.loop_history = 0;
+    const zoo::BakedClip p = zoo::bake(b.rig, clip, plain);
+    const zoo::BakedClip a = zoo::bake(b.rig, clip);
+    ASSERT_EQ(p.frame_count(), a.frame_count());
+    EXPECT_GT(p.loop_passes, 1);
+    EXPECT_LT(a.loop_passes, p.loop_passes);
+    EXPECT_LT(a.solves, p.solves);
+    double worst = 0;
+    for (int f = 0; f < p.frame_count(); ++f) {
+      const std::vector<Vec3> jp = posed_joints(b.rig, p.frames[static_cast<size_t>(f)]);
+      const std::vector<Vec3> ja = posed_joints(b.rig, a.frames[static_cast<size_t>(f)]);
+      for (size_t j = 0; j < jp.size(); ++j) worst = std::max(worst, (jp[j] - ja[j]).norm());
+    }
+    EXPECT_LE(worst, 1e-7 * diagonal) << worst / diagonal << " of the diagonal; passes " << a.loop_passes << " vs "
+                                      << p.loop_passes;
+  }
+}
+
 TEST(Gait, ParseAndOptionErrors) {
   EXPECT_EQ(zoo::parse_gait("Gallop"), Gait::Gallop);
   try {

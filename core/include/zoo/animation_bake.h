@@ -56,6 +56,9 @@ struct BakeOptions {
   /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
   int loop_passes = 100;
   double loop_tolerance = 1e-8;
+  /// Looping clips: Anderson acceleration of the settle passes over this many earlier passes (0: plain
+  /// repetition, ~15 passes for the zoo's walks; 3: about a third of them, to the same tolerance).
+  int loop_history = 3;
   /// Held poses: copy the frames of a span of identical targets once the pose repeats bit for bit, instead of
   /// solving each (same result either way; false: solve every frame, for tests and timing).
   bool skip_repeated_poses = true;
@@ -73,6 +76,8 @@ struct BakedClip {
   /// How many frames were posed by an ARAP solve (loop settling passes included); the others were copies of a
   /// held pose (see the header comment).
   long long solves = 0;
+  /// Looping clips: the settle passes over the loop before the frames were posed (0: none).
+  int loop_passes = 0;
   int frame_count() const { return static_cast<int>(frames.size()); }
 };
 
