@@ -110,6 +110,16 @@ add_test(NAME interop.blender_pc2
           ${CMAKE_CURRENT_BINARY_DIR}/interop_pc2 ${CMAKE_CURRENT_SOURCE_DIR}/interop/blender_pc2_check.py)
 set_tests_properties(interop.blender_pc2 PROPERTIES LABELS interop TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# The animated zoo (issue 13): scripts/make_zoo.sh regenerates every gait project of examples/zoo/gaits/ into the
+# build tree (rig, automatic skeletons, gaits), exports each to .glb and .fbx, validates every .glb with the
+# Khronos glTF-Validator and imports all 34 files in one Blender 3.4 process (bone count, the gait's frame count,
+# a moving skinned mesh); any failure fails the test (skipped without node, the validator or Blender).
+add_test(NAME interop.zoo_gaits
+  COMMAND ${CMAKE_COMMAND} -E env ZOO_REQUIRE_CHECKS=1 ZOO_CLI=$<TARGET_FILE:zooworld-cli>
+          ZOO_BLENDER=${ZOO_BLENDER_EXECUTABLE} ZOO_NODE=${ZOO_NODE_EXECUTABLE}
+          bash ${PROJECT_SOURCE_DIR}/scripts/make_zoo.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/interop_zoo_gaits)
+set_tests_properties(interop.zoo_gaits PROPERTIES LABELS interop TIMEOUT 900 SKIP_RETURN_CODE 77)
+
 # Install and package: cmake --install into a temporary prefix and cpack -G DEB, then run what they installed.
 if(ZOO_BUILD_UI AND TARGET zooworld)
   add_test(NAME install.prefix_and_deb
