@@ -1,7 +1,11 @@
 // zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply) [--fps F] [--frames A:B] [--progress]: bakes the
 // project's animation and writes it as glTF 2.0, FBX or a baked mesh sequence: a thin caller of
 // zoo::export_project_animation (zoo/export_project.h), the same export as the editor's File > Export.
+#include <nlohmann/json.hpp>
+
+#include <chrono>
 #include <cstdio>
+#include <iostream>
 #include <optional>
 #include <string>
 
@@ -10,13 +14,14 @@
 #include "zoo/frame_limits.h"
 #include "zoo/export_project.h"
 #include "zoo/project.h"
+#include "zoo/util.h"
 
 namespace zoo::cli {
 namespace {
 
 const char* kUsage =
     "zooworld-cli export PROJECT -o OUT.(glb|gltf|fbx|obj|ply|pc2) [--fps F] [--frames A:B] [--refine N] "
-    "[--progress]";
+    "[--progress] [--stats]";
 
 /// "A:B" -> (A, B), each a whole number, within zoo/frame_limits.h's bounds.
 std::pair<int, int> parse_frames(const std::string& spec) {
@@ -41,8 +46,9 @@ std::pair<int, int> parse_frames(const std::string& spec) {
 }
 
 int run_export(const std::vector<std::string>& argv) {
-  Args args(argv, {"progress"});
-  args.allow_only({"output", "fps", "frames", "progress", "refine"});
+  const auto t0 = std::chrono::steady_clock::now();
+  Args args(argv, {"progress", "stats"});
+  args.allow_only({"output", "fps", "frames", "progress", "refine", "stats"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(glb|gltf|fbx|obj|ply); usage: " + std::string(kUsage));
@@ -70,6 +76,7 @@ int run_export(const std::vector<std::string>& argv) {
 
   ProjectLoadReport load_report;
   const Project project = load_project(project_path, {}, &load_report);
+  const double load_ms = ms_since(t0);
   for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli export: warning: %s\n", w.c_str());
   // Without --refine, the project's refinement setting ("refine" in the file) decides.
   if (!refine_given && project.refine_surface && stores_surfaces(options.format))
@@ -91,6 +98,19 @@ int run_export(const std::vector<std::string>& argv) {
   else
     std::printf("wrote %s (%d frames %d..%d at %g fps, %d bones)\n", out->c_str(), rep.frame_count, rep.first_frame,
                 rep.last_frame, rep.fps, rep.bone_count);
+  if (args.has("stats")) {
+    nlohmann::json j;
+    j["load_ms"] = load_ms;  // the project and its weights sidecar
+    j["rig_ms"] = rep.rig_ms;
+    j["bake_ms"] = rep.bake_ms;  // every frame posed (a looping clip's settle passes included)
+    j["scene_ms"] = rep.scene_ms;
+    j["write_ms"] = rep.write_ms;
+    j["total_ms"] = ms_since(t0);
+    j["frames"] = rep.frame_count;
+    j["bones"] = rep.bone_count;
+    j["vertices"] = rep.vertex_count;
+    std::cout << j.dump() << "\n";
+  }
   return 0;
 }
 
@@ -113,7 +133,9 @@ ZOO_COMMAND("export", "bake a project's animation and export it (glTF 2.0, FBX, 
                 "  --refine N       refine the stored surfaces (.obj, .ply, .pc2) by N whole-surface ARAP\n"
                 "                   iterations per frame (docs/arap.md); glTF / FBX stay skinned (default:\n"
                 "                   the project's \"refine\" setting, off when it has none)\n"
-                "  --progress       progress bar on stderr\n",
+                "  --progress       progress bar on stderr\n"
+                "  --stats          print one JSON line: load_ms, rig_ms, bake_ms, scene_ms, write_ms,\n"
+                "                   total_ms (wall), frames, bones, vertices\n",
             run_export);
 
 }  // namespace
