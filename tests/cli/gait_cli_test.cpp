@@ -52,10 +52,14 @@ TEST(GaitCli, WritesALoopingClipOfKeysIntoACopy) {
   for (const char* j : {"toe.L", "foot.L", "finger.R", "pelvis", "chest", "head", "tail.005"})
     EXPECT_NE(clip->find_joint(j), nullptr) << j;
 
-  // The result exports like any project.
-  const auto e = run_cli("export " + out + " -o " + c.dir.file("walk.glb"));
-  EXPECT_EQ(e.exit_code, 0) << e.err;
+  // The result exports like any project; --stats times it (the bake includes the loop's settle passes).
+  const auto e = run_cli("export " + out + " -o " + c.dir.file("walk.glb") + " --stats");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
   EXPECT_NE(e.out.find("frames 0.." + std::to_string(clip->last_frame)), std::string::npos) << e.out;
+  const nlohmann::json st = nlohmann::json::parse(e.out.substr(e.out.rfind('{')));
+  EXPECT_EQ(st.at("frames").get<int>(), clip->last_frame - clip->first_frame + 1);
+  EXPECT_GT(st.at("bake_ms").get<double>(), 0.0);
+  EXPECT_GE(st.at("total_ms").get<double>(), st.at("bake_ms").get<double>() + st.at("write_ms").get<double>());
 }
 
 TEST(GaitCli, StatsStrideInPlace) {
