@@ -18,7 +18,9 @@
 // BakeOptions::loop_passes passes); then frame first_frame is posed from last_frame's pose, translated back by
 // the loop's shift when every track moves by the same vector from first_frame to last_frame + 1 (root motion:
 // Rig::translate_pose, exact since ARAP is translation-invariant). Without this, the iterative solve's memory
-// of the rest pose makes frame first_frame differ from frame last_frame + 1 (a seam).
+// of the rest pose makes frame first_frame differ from frame last_frame + 1 (a seam). The passes are
+// Anderson-accelerated (BakeOptions::loop_history; core/src/animation_loop_settle.h): about half as many
+// passes to the same tolerance, the last one always an actual pass (BakedClip::loop_passes counts them).
 //
 // Held poses cost nothing per frame: where consecutive frames have the same targets (before the first key,
 // after the last one, across a constant key), each frame is the same deterministic solve from the previous
