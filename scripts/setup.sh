@@ -11,8 +11,9 @@ packages=(
   libeigen3-dev libopenmesh-dev libassimp-dev libtinygltf-dev nlohmann-json3-dev zlib1g-dev libembree-dev
   # surface ARAP's CHOLMOD solver (supernodal, OpenBLAS)
   libsuitesparse-dev libopenblas-dev
-  # tests and benchmarks; clang + libclang-rt (libFuzzer) + libomp for the fuzz targets (tests/fuzz)
-  clang libclang-rt-14-dev libomp-14-dev libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libcgal-demo
+  # tests and benchmarks; clang + libclang-rt (libFuzzer) + libomp for the fuzz targets (tests/fuzz);
+  # clang-format for CI's formatting check (scripts/check_format.sh)
+  clang libclang-rt-14-dev libomp-14-dev clang-format libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libcgal-demo
   # (libcgal-dev is also the core's: the automatic skeleton's curve skeleton)
   # editor
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libgl1-mesa-dri libglx-mesa0

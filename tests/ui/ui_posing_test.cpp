@@ -120,6 +120,34 @@ TEST(Gesture, CancelledOrMotionlessGesturesLeaveNoStep) {
   EXPECT_EQ(doc.undo_stack()->count(), n);
 }
 
+TEST(Gesture, TheSingleControlPointHintComesOnceForThatPoint) {
+  Document doc;
+  test::load_pillar(doc);
+  QSignalSpy msg(&doc, &Document::message);
+  auto drag = [&](int j, double x) {
+    const int key = doc.begin_pose_gesture(j, "Move control point");
+    doc.drag_handle(key, j, Vec3(x, 0, doc.skeleton().joint(j).position.z()));
+    doc.end_pose_gesture(true);
+  };
+  auto hints = [&] {
+    int n = 0;
+    for (const QList<QVariant>& m : msg) n += m.at(0).toString().contains("whole animal");
+    return n;
+  };
+  drag(3, 0.3);
+  EXPECT_EQ(hints(), 1);  // the first drag with one control point
+  drag(3, 0.5);
+  drag(3, 0.6);
+  EXPECT_EQ(hints(), 1);  // not again for the same point
+  doc.add_handle(0);      // the root pinned: two control points, no hint
+  drag(3, 0.7);
+  EXPECT_EQ(hints(), 1);
+  doc.remove_handle(0);   // back to the head alone: a new situation, said once more
+  drag(3, 0.8);
+  drag(3, 0.9);
+  EXPECT_EQ(hints(), 2);
+}
+
 TEST(AutoKey, AGestureKeysPositionAndRotationAtTheCurrentFrameInTheSameStep) {
   Document doc;
   load_rigged_pillar(doc);
@@ -180,6 +208,38 @@ TEST(Unkeyed, AChangedTrackIsMarkedAndLeavingTheFrameIsUndoable) {
   EXPECT_EQ(doc.handle_targets().at(3), Vec3(-1, 0, 2.9));
   doc.undo_stack()->undo();  // and before it, the clip's value
   EXPECT_LT((doc.handle_targets().at(3) - clip5).norm(), 1e-12);
+}
+
+TEST(Unkeyed, ARotationOnATrackWithoutRotationKeysIsHeldAtEveryFrame) {
+  // The rotation channel of a track that keys positions only is not animated: a rotation made there is
+  // held (as an untracked control point is), at every frame and in bake(): nothing is lost when the
+  // playhead moves, so nothing is marked (Blender marks animated channels only).
+  Document doc;
+  load_rigged_pillar(doc);
+  doc.add_handle(2);
+  doc.set_current_frame(0);
+  ASSERT_TRUE(doc.insert_key(true));
+  doc.set_current_frame(10);
+  ASSERT_TRUE(doc.insert_key(true));
+  const Quaterniond q(AngleAxisd(0.4, Vec3::UnitX()));
+  const int key = doc.begin_pose_gesture(2, "Rotate 'chest'");
+  ASSERT_TRUE(doc.rotate_joint(key, 2, q));
+  doc.end_pose_gesture(true);
+  EXPECT_TRUE(doc.unkeyed_tracks().empty());
+  const Vec3 head10 = joint(doc, 3);
+  doc.set_current_frame(5);
+  ASSERT_TRUE(doc.has_rotation(2));
+  EXPECT_LT(doc.rotations().at(2).angularDistance(q), 1e-12);
+  doc.set_current_frame(10);
+  EXPECT_LT((joint(doc, 3) - head10).norm(), 1e-6);  // the same pose when it comes back
+  // A rotation key makes the channel animated: a change there is then marked.
+  doc.set_selected_joint(2);
+  ASSERT_TRUE(doc.insert_key(false));
+  ASSERT_EQ(doc.clip().tracks.at(size_t(doc.track_of_joint(2))).rotation_keys.size(), 1u);
+  const int k2 = doc.begin_pose_gesture(2, "Rotate 'chest'");
+  ASSERT_TRUE(doc.rotate_joint(k2, 2, Quaterniond(AngleAxisd(0.3, Vec3::UnitY()))));
+  doc.end_pose_gesture(true);
+  EXPECT_EQ(doc.unkeyed_tracks(), std::set<int>{doc.track_of_joint(2)});
 }
 
 TEST(Keys, IKeysTheRotationOfARotatedJoint) {

@@ -13,6 +13,7 @@
 #include <QOpenGLFunctions>
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolButton>
 #include <QUndoStack>
 #include <cstdio>
 
@@ -315,6 +316,77 @@ TEST_F(ViewportTest, TypingAnAngleInRotateModeTurnsAboutTheAxisKey) {
   key(Qt::Key_Escape);
   EXPECT_EQ(doc()->undo_stack()->count(), steps);
   EXPECT_LT(doc()->rotations().at(2).angularDistance(expected), 1e-9);
+}
+
+// Auto-key through the timeline's record button (●): on, a drag keys the joint at the current frame in the
+// same undo step; off, a drag is not keyed and the track is marked unkeyed (orange in the dope sheet).
+TEST_F(ViewportTest, TheTimelinesRecordButtonAutoKeysADragAndOffLeavesItMarked) {
+  auto* record = window_->findChild<QToolButton*>(QStringLiteral("timelineAutoKey"));
+  ASSERT_NE(record, nullptr);
+  ASSERT_TRUE(record->isVisible());
+  ASSERT_FALSE(doc()->auto_key());
+  QTest::mouseClick(record, Qt::LeftButton);
+  EXPECT_TRUE(doc()->auto_key());
+  doc()->set_current_frame(6);
+  view()->setFocus();
+  key(Qt::Key_M);
+  const int head = 3, steps = doc()->undo_stack()->count();
+  const QPointF from = joint_px(head);
+  drag(view(), from, from + QPointF(60, -10));
+  EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);  // the pose and its key: one step
+  const int t = doc()->track_of_joint(head);
+  ASSERT_GE(t, 0);
+  ASSERT_EQ(doc()->clip().tracks[size_t(t)].keys.size(), 1u);
+  EXPECT_EQ(doc()->clip().tracks[size_t(t)].keys[0].frame, 6);
+  EXPECT_TRUE(doc()->unkeyed_tracks().empty());
+  QApplication::processEvents();
+  window_->grab().save(QDir::temp().filePath(QStringLiteral("zooworld_auto_key_on.png")));
+
+  // Off: the next drag changes the pose, not the key; the track is marked.
+  QTest::mouseClick(record, Qt::LeftButton);
+  EXPECT_FALSE(doc()->auto_key());
+  EXPECT_FALSE(record->isChecked());
+  view()->setFocus();
+  const Vec3 keyed = doc()->clip().tracks[size_t(t)].keys[0].position;
+  drag(view(), joint_px(head), joint_px(head) + QPointF(0, 40));
+  EXPECT_EQ(doc()->clip().tracks[size_t(t)].keys[0].position, keyed);
+  EXPECT_EQ(doc()->unkeyed_tracks(), std::set<int>{t});
+  QApplication::processEvents();
+  window_->grab().save(QDir::temp().filePath(QStringLiteral("zooworld_auto_key_off_unkeyed.png")));
+  // The N key toggles the same state, and the button follows.
+  key(Qt::Key_N);
+  EXPECT_TRUE(doc()->auto_key());
+  EXPECT_TRUE(record->isChecked());
+}
+
+// Onion skin (O): ghosts of the clip's skeleton at the frames around the current one are drawn, and the
+// pose itself is left alone.
+TEST_F(ViewportTest, OnionSkinOnDrawsGhostsOfTheNeighbouringFrames) {
+  const int head = 3;
+  doc()->add_handle(head);
+  doc()->set_current_frame(0);
+  ASSERT_TRUE(doc()->insert_key(true));
+  doc()->set_current_frame(12);
+  HandleTargets moved = doc()->handle_targets();
+  moved[head] += Vec3(0.8, 0, 0);
+  doc()->change_handle_targets(moved, QStringLiteral("move head"));
+  ASSERT_TRUE(doc()->insert_key(true));
+  doc()->set_current_frame(6);
+  QApplication::processEvents();
+  const Points pose = doc()->posed_joints();
+  const QImage off = render();
+  key(Qt::Key_O);
+  ASSERT_TRUE(doc()->display().onion_skin);
+  QApplication::processEvents();
+  const std::vector<Document::Ghost> ghosts = doc()->onion_ghosts();
+  EXPECT_EQ(ghosts.size(), 4u);  // two before, two after (step 2)
+  const QImage on = render();
+  EXPECT_GT(coverage(on, off), 0.0005);  // the ghosts change the picture
+  EXPECT_LT((doc()->posed_joints() - pose).norm(), 1e-12);
+  on.save(QDir::temp().filePath(QStringLiteral("zooworld_onion_skin.png")));
+  key(Qt::Key_O);
+  EXPECT_FALSE(doc()->display().onion_skin);
+  EXPECT_LT(coverage(render(), off), 0.0005);
 }
 
 // Point mode: dragging a joint that is not a control point poses it (it becomes one, one undo step).

@@ -86,6 +86,7 @@ void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   targets_.clear();
   rotations_.clear();
   auto_key_ = false;
+  single_point_hinted_ = -1;
   pseudo_ = {};
   skeleton_drag_moved_ = false;
   selected_ = -1;

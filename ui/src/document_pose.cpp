@@ -140,10 +140,15 @@ void Document::end_pose_gesture(bool keep) {
     }
     return;
   }
-  // The first drag with a single control point moves the whole animal: say how to pin.
-  if (targets_.size() == 1 && rotations_.empty() && joint >= 0)
+  // The first drag with a single control point moves the whole animal: say how to pin (once for that
+  // point; again only after the pose had other control points).
+  if (targets_.size() != 1 || !rotations_.empty()) {
+    single_point_hinted_ = -1;
+  } else if (joint >= 0 && targets_.begin()->first != single_point_hinted_) {
+    single_point_hinted_ = targets_.begin()->first;
     Q_EMIT message(tr("With one control point the whole animal follows it: make the feet control points (select, "
                       "C) to pin them where they stand."));
+  }
 }
 
 // ---- auto-key and unkeyed changes ------------------------------------------------------------------------

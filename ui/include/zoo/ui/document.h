@@ -564,6 +564,7 @@ class Document : public QObject {
   int gesture_joint_ = -1;
   bool gesture_open_ = false;
   QString gesture_text_;
+  int single_point_hinted_ = -1;  // the single control point whose "pin the feet" hint was shown
   struct CopiedPose {
     std::string joint;
     std::optional<Vec3> position;
