@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <utility>
 
+#include "animation_rigid_motion.h"
 #include "zoo/error.h"
 #include "zoo/frame_limits.h"
 
@@ -170,7 +172,9 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
   // posed from the pose of last_frame as frame last_frame + 1 would be.
   bool settled = false;
   Vec3 shift = Vec3::Zero();  // frame last_frame + 1 = frame first_frame + shift (root motion), if every handle agrees
-  if (clip.loop && start == clip.first_frame) {
+  // A rigid bone motion (see the header) is played as keyed: no solve, no loop to settle.
+  const std::optional<detail::RigidBoneMotion> rigid = detail::RigidBoneMotion::of(rig.skeleton(), clip);
+  if (!rigid && clip.loop && start == clip.first_frame) {
     const Points& rest = rig.pseudo_mesh().mesh.V;
     const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
     bool uniform = true;
@@ -216,6 +220,15 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       out.surfaces.push_back(P);
     }
   };
+  if (rigid) {
+    for (int f = first; f <= last; ++f) {
+      if (f % 256 == 0) report_progress(progress, (f - first) / total, "posing frame " + std::to_string(f));
+      rig.set_bone_pose(rigid->at(f));
+      keep_frame(f);
+    }
+    report_progress(progress, 1.0, "posed");
+    return out;
+  }
   // A run of frames with the same targets (a held pose: before the first key, after the last, a constant key)
   // poses the same deterministic solve again and again from the previous frame's state; once a state repeats
   // bit for bit (the solve has converged to a fixed point, or a short cycle of rounding), every later frame of

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "animation_clip_fault.h"
 #include "enum_names.h"
@@ -86,39 +87,50 @@ std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
       return {tp, "a track names both joint '" + tr.joint + "' and pseudo vertex " + std::to_string(tr.pseudo_vertex)};
     if (!tr.joint.empty() ? !joints.insert(tr.joint).second : !vertices.insert(tr.pseudo_vertex).second)
       return {tp, "a second track for " + tr.label()};
-    for (size_t k = 0; k < tr.keys.size(); ++k) {
-      const AnimationKey& key = tr.keys[k];
-      const std::string kp = tp + "/keys/" + std::to_string(k);
-      if (!std::isfinite(key.frame)) return {kp + "/frame", "not a finite number"};
-      if (std::abs(key.frame) > static_cast<double>(kMaxFrameNumber))
-        return {kp + "/frame", "frame " + std::to_string(key.frame) + " is beyond ±" + std::to_string(kMaxFrameNumber)};
-      if (!key.position.allFinite()) return {kp + "/position", "not finite"};
-      if (k > 0 && !(key.frame > tr.keys[k - 1].frame))
-        return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +
-                                   " is not after the previous key's frame " + std::to_string(tr.keys[k - 1].frame)};
-    }
-    for (size_t k = 0; k < tr.keys.size(); ++k)
-      for (int c3 = 0; c3 < 3; ++c3) {
-        const BezierHandle& h = tr.keys[k].handles[static_cast<size_t>(c3)];
-        const std::string hp = tp + "/keys/" + std::to_string(k) + "/handles/" + std::to_string(c3);
-        if (!h.left.allFinite() || !h.right.allFinite()) return {hp, "a handle is not finite"};
-        if (h.left.x() > 0) return {hp + "/left", "the left handle points forward in time (frames must be <= 0)"};
-        if (h.right.x() < 0) return {hp + "/right", "the right handle points back in time (frames must be >= 0)"};
+    if (!tr.bone_head_keys.empty() && tr.joint.empty())
+      return {tp + "/bone_head_keys", "bone keys need a joint track (" + tr.label() + " is a vertex handle)"};
+    for (const auto& [name, list] : {std::pair{"keys", &tr.keys}, std::pair{"bone_head_keys", &tr.bone_head_keys}}) {
+      const std::vector<AnimationKey>& keys = *list;
+      for (size_t k = 0; k < keys.size(); ++k) {
+        const AnimationKey& key = keys[k];
+        const std::string kp = tp + "/" + name + "/" + std::to_string(k);
+        if (!std::isfinite(key.frame)) return {kp + "/frame", "not a finite number"};
+        if (std::abs(key.frame) > static_cast<double>(kMaxFrameNumber))
+          return {kp + "/frame",
+                  "frame " + std::to_string(key.frame) + " is beyond ±" + std::to_string(kMaxFrameNumber)};
+        if (!key.position.allFinite()) return {kp + "/position", "not finite"};
+        if (k > 0 && !(key.frame > keys[k - 1].frame))
+          return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +
+                                     " is not after the previous key's frame " + std::to_string(keys[k - 1].frame)};
       }
-    if (!tr.rotation_keys.empty() && tr.joint.empty())
-      return {tp + "/rotation_keys", "rotation keys need a joint track (" + tr.label() + " is a vertex handle)"};
-    for (size_t k = 0; k < tr.rotation_keys.size(); ++k) {
-      const RotationKey& key = tr.rotation_keys[k];
-      const std::string kp = tp + "/rotation_keys/" + std::to_string(k);
-      if (!std::isfinite(key.frame)) return {kp + "/frame", "not a finite number"};
-      if (std::abs(key.frame) > static_cast<double>(kMaxFrameNumber))
-        return {kp + "/frame", "frame " + std::to_string(key.frame) + " is beyond ±" + std::to_string(kMaxFrameNumber)};
-      if (!key.rotation.coeffs().allFinite() || std::abs(key.rotation.norm() - 1) > 1e-6)
-        return {kp + "/rotation", "not a finite unit quaternion"};
-      if (k > 0 && !(key.frame > tr.rotation_keys[k - 1].frame))
-        return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +
-                                   " is not after the previous rotation key's frame " +
-                                   std::to_string(tr.rotation_keys[k - 1].frame)};
+      for (size_t k = 0; k < keys.size(); ++k)
+        for (int c3 = 0; c3 < 3; ++c3) {
+          const BezierHandle& h = keys[k].handles[static_cast<size_t>(c3)];
+          const std::string hp = tp + "/" + name + "/" + std::to_string(k) + "/handles/" + std::to_string(c3);
+          if (!h.left.allFinite() || !h.right.allFinite()) return {hp, "a handle is not finite"};
+          if (h.left.x() > 0) return {hp + "/left", "the left handle points forward in time (frames must be <= 0)"};
+          if (h.right.x() < 0) return {hp + "/right", "the right handle points back in time (frames must be >= 0)"};
+        }
+    }
+    for (const auto& [name, list] : {std::pair{"rotation_keys", &tr.rotation_keys},
+                                     std::pair{"bone_rotation_keys", &tr.bone_rotation_keys}}) {
+      const std::vector<RotationKey>& rotation_keys = *list;
+      if (!rotation_keys.empty() && tr.joint.empty())
+        return {tp + "/" + name, "rotation keys need a joint track (" + tr.label() + " is a vertex handle)"};
+      for (size_t k = 0; k < rotation_keys.size(); ++k) {
+        const RotationKey& key = rotation_keys[k];
+        const std::string kp = tp + "/" + name + "/" + std::to_string(k);
+        if (!std::isfinite(key.frame)) return {kp + "/frame", "not a finite number"};
+        if (std::abs(key.frame) > static_cast<double>(kMaxFrameNumber))
+          return {kp + "/frame",
+                  "frame " + std::to_string(key.frame) + " is beyond ±" + std::to_string(kMaxFrameNumber)};
+        if (!key.rotation.coeffs().allFinite() || std::abs(key.rotation.norm() - 1) > 1e-6)
+          return {kp + "/rotation", "not a finite unit quaternion"};
+        if (k > 0 && !(key.frame > rotation_keys[k - 1].frame))
+          return {kp + "/frame", "frame " + std::to_string(key.frame) + " of " + tr.label() +
+                                     " is not after the previous rotation key's frame " +
+                                     std::to_string(rotation_keys[k - 1].frame)};
+      }
     }
   }
   return {};

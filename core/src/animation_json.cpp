@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "animation_clip_fault.h"
 #include "enum_names.h"
@@ -79,34 +81,40 @@ nlohmann::ordered_json animation_to_json(const AnimationClip& clip) {
     else
       jt["pseudo_vertex"] = t.pseudo_vertex;
     jt["keys"] = nlohmann::ordered_json::array();
-    for (const AnimationKey& k : t.keys) {
-      nlohmann::ordered_json jk;
-      jk["frame"] = k.frame;
-      jk["position"] = {k.position.x(), k.position.y(), k.position.z()};
-      jk["interpolation"] = interpolation_name(k.interpolation);
-      if (k.handles != std::array<BezierHandle, 3>{}) {
-        nlohmann::ordered_json jh = nlohmann::ordered_json::array();
-        for (const BezierHandle& h : k.handles) {
-          nlohmann::ordered_json o;
-          o["type"] = handle_type_name(h.type);
-          if (!h.left.isZero(0) || !h.right.isZero(0)) {
-            o["left"] = {h.left.x(), h.left.y()};
-            o["right"] = {h.right.x(), h.right.y()};
+    for (const auto& [name, list] : {std::pair{"keys", &t.keys}, std::pair{"bone_head_keys", &t.bone_head_keys}}) {
+      if (list->empty() && std::string_view(name) != "keys") continue;
+      jt[name] = nlohmann::ordered_json::array();
+      for (const AnimationKey& k : *list) {
+        nlohmann::ordered_json jk;
+        jk["frame"] = k.frame;
+        jk["position"] = {k.position.x(), k.position.y(), k.position.z()};
+        jk["interpolation"] = interpolation_name(k.interpolation);
+        if (k.handles != std::array<BezierHandle, 3>{}) {
+          nlohmann::ordered_json jh = nlohmann::ordered_json::array();
+          for (const BezierHandle& h : k.handles) {
+            nlohmann::ordered_json o;
+            o["type"] = handle_type_name(h.type);
+            if (!h.left.isZero(0) || !h.right.isZero(0)) {
+              o["left"] = {h.left.x(), h.left.y()};
+              o["right"] = {h.right.x(), h.right.y()};
+            }
+            jh.push_back(std::move(o));
           }
-          jh.push_back(std::move(o));
+          jk["handles"] = std::move(jh);
         }
-        jk["handles"] = std::move(jh);
+        jt[name].push_back(std::move(jk));
       }
-      jt["keys"].push_back(std::move(jk));
     }
-    if (!t.rotation_keys.empty()) {
-      jt["rotation_keys"] = nlohmann::ordered_json::array();
-      for (const RotationKey& k : t.rotation_keys) {
+    for (const auto& [name, list] : {std::pair{"rotation_keys", &t.rotation_keys},
+                                     std::pair{"bone_rotation_keys", &t.bone_rotation_keys}}) {
+      if (list->empty()) continue;
+      jt[name] = nlohmann::ordered_json::array();
+      for (const RotationKey& k : *list) {
         nlohmann::ordered_json jk;
         jk["frame"] = k.frame;
         jk["rotation"] = {k.rotation.x(), k.rotation.y(), k.rotation.z(), k.rotation.w()};
         jk["interpolation"] = interpolation_name(k.interpolation);
-        jt["rotation_keys"].push_back(std::move(jk));
+        jt[name].push_back(std::move(jk));
       }
     }
     if (t.extrapolation != Extrapolation::Constant) jt["extrapolation"] = extrapolation_name(t.extrapolation);
@@ -140,8 +148,9 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
       AnimationTrack tr;
       for (auto m = jt.begin(); m != jt.end(); ++m)
         if (m.key() != "joint" && m.key() != "pseudo_vertex" && m.key() != "keys" && m.key() != "rotation_keys" &&
-            m.key() != "extrapolation")
-          r.fail(tp + "/" + m.key(), "unknown key (expected joint, pseudo_vertex, keys, rotation_keys, extrapolation)");
+            m.key() != "bone_rotation_keys" && m.key() != "bone_head_keys" && m.key() != "extrapolation")
+          r.fail(tp + "/" + m.key(), "unknown key (expected joint, pseudo_vertex, keys, rotation_keys, "
+                                     "bone_rotation_keys, bone_head_keys, extrapolation)");
       if (auto je = jt.find("extrapolation"); je != jt.end()) {
         const std::optional<Extrapolation> e =
             detail::enum_value(detail::kExtrapolationNames, je->is_string() ? je->get<std::string>() : "");
@@ -159,41 +168,49 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
         tr.pseudo_vertex = r.integer(*jv, tp + "/pseudo_vertex");
         if (tr.pseudo_vertex < 0) r.fail(tp + "/pseudo_vertex", "expected a vertex index >= 0");
       }
-      const nlohmann::json& keys = r.member(jt, tp, "keys");
-      if (!keys.is_array()) r.fail(tp + "/keys", "expected an array, found " + type_of(keys));
-      for (size_t k = 0; k < keys.size(); ++k) {
-        const nlohmann::json& jk = keys[k];
-        const std::string kp = tp + "/keys/" + std::to_string(k);
-        if (!jk.is_object()) r.fail(kp, "expected an object, found " + type_of(jk));
-        AnimationKey key;
-        key.frame = r.number(r.member(jk, kp, "frame"), kp + "/frame");
-        const nlohmann::json& p = r.member(jk, kp, "position");
-        if (!p.is_array() || p.size() != 3) r.fail(kp + "/position", "expected an array of 3 numbers, found " + type_of(p));
-        for (int c3 = 0; c3 < 3; ++c3) key.position[c3] = r.number(p[c3], kp + "/position/" + std::to_string(c3));
-        if (auto ji = jk.find("interpolation"); ji != jk.end()) {
-          const std::string name = ji->is_string() ? ji->get<std::string>() : "";
-          const std::optional<Interpolation> i = detail::enum_value(detail::kInterpolationNames, name);
-          if (!i)
-            r.fail(kp + "/interpolation",
-                   "expected " + detail::enum_names(detail::kInterpolationNames) + ", found " + type_of(*ji));
-          key.interpolation = *i;
+      for (const auto& [list_name, list] :
+           {std::pair{"keys", &tr.keys}, std::pair{"bone_head_keys", &tr.bone_head_keys}}) {
+        if (list == &tr.bone_head_keys && !jt.contains(list_name)) continue;  // only "keys" is required
+        const nlohmann::json& keys = r.member(jt, tp, list_name);
+        if (!keys.is_array()) r.fail(tp + "/" + list_name, "expected an array, found " + type_of(keys));
+        for (size_t k = 0; k < keys.size(); ++k) {
+          const nlohmann::json& jk = keys[k];
+          const std::string kp = tp + "/" + list_name + "/" + std::to_string(k);
+          if (!jk.is_object()) r.fail(kp, "expected an object, found " + type_of(jk));
+          AnimationKey key;
+          key.frame = r.number(r.member(jk, kp, "frame"), kp + "/frame");
+          const nlohmann::json& p = r.member(jk, kp, "position");
+          if (!p.is_array() || p.size() != 3)
+            r.fail(kp + "/position", "expected an array of 3 numbers, found " + type_of(p));
+          for (int c3 = 0; c3 < 3; ++c3) key.position[c3] = r.number(p[c3], kp + "/position/" + std::to_string(c3));
+          if (auto ji = jk.find("interpolation"); ji != jk.end()) {
+            const std::string name = ji->is_string() ? ji->get<std::string>() : "";
+            const std::optional<Interpolation> i = detail::enum_value(detail::kInterpolationNames, name);
+            if (!i)
+              r.fail(kp + "/interpolation",
+                     "expected " + detail::enum_names(detail::kInterpolationNames) + ", found " + type_of(*ji));
+            key.interpolation = *i;
+          }
+          if (auto jh = jk.find("handles"); jh != jk.end()) {
+            if (!jh->is_array() || jh->size() != 3)
+              r.fail(kp + "/handles", "expected an array of 3 handles (x, y, z), found " + type_of(*jh));
+            for (size_t c3 = 0; c3 < 3; ++c3)
+              key.handles[c3] = r.handle((*jh)[c3], kp + "/handles/" + std::to_string(c3));
+          }
+          for (auto m = jk.begin(); m != jk.end(); ++m)
+            if (m.key() != "frame" && m.key() != "position" && m.key() != "interpolation" && m.key() != "handles")
+              r.fail(kp + "/" + m.key(), "unknown key (expected frame, position, interpolation, handles)");
+          list->push_back(key);
         }
-        if (auto jh = jk.find("handles"); jh != jk.end()) {
-          if (!jh->is_array() || jh->size() != 3)
-            r.fail(kp + "/handles", "expected an array of 3 handles (x, y, z), found " + type_of(*jh));
-          for (size_t c3 = 0; c3 < 3; ++c3)
-            key.handles[c3] = r.handle((*jh)[c3], kp + "/handles/" + std::to_string(c3));
-        }
-        for (auto m = jk.begin(); m != jk.end(); ++m)
-          if (m.key() != "frame" && m.key() != "position" && m.key() != "interpolation" && m.key() != "handles")
-            r.fail(kp + "/" + m.key(), "unknown key (expected frame, position, interpolation, handles)");
-        tr.keys.push_back(key);
       }
-      if (auto jr = jt.find("rotation_keys"); jr != jt.end()) {
-        if (!jr->is_array()) r.fail(tp + "/rotation_keys", "expected an array, found " + type_of(*jr));
+      for (const auto& [name, list] : {std::pair{"rotation_keys", &tr.rotation_keys},
+                                       std::pair{"bone_rotation_keys", &tr.bone_rotation_keys}}) {
+        const auto jr = jt.find(name);
+        if (jr == jt.end()) continue;
+        if (!jr->is_array()) r.fail(tp + "/" + name, "expected an array, found " + type_of(*jr));
         for (size_t k = 0; k < jr->size(); ++k) {
           const nlohmann::json& jk = (*jr)[k];
-          const std::string kp = tp + "/rotation_keys/" + std::to_string(k);
+          const std::string kp = tp + "/" + name + "/" + std::to_string(k);
           if (!jk.is_object()) r.fail(kp, "expected an object, found " + type_of(jk));
           for (auto m = jk.begin(); m != jk.end(); ++m)
             if (m.key() != "frame" && m.key() != "rotation" && m.key() != "interpolation")
@@ -217,7 +234,7 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
                      "expected " + detail::enum_names(detail::kInterpolationNames) + ", found " + type_of(*ji));
             key.interpolation = *i;
           }
-          tr.rotation_keys.push_back(key);
+          list->push_back(key);
         }
       }
       c.tracks.push_back(std::move(tr));

@@ -454,6 +454,32 @@ void Rig::reset_pose() {
   m.surface_stale = true;  // the rest surface is skinned on demand (bake resets, then poses bones only)
 }
 
+void Rig::set_bone_pose(const std::vector<Eigen::Isometry3d>& T) {
+  Impl& m = *impl_;
+  const Skeleton& sk = m.skeleton;
+  if (static_cast<int>(T.size()) != sk.bone_count())
+    throw InvalidInput("rig: " + std::to_string(T.size()) + " bone transforms for " + std::to_string(sk.bone_count()) +
+                       " bones");
+  for (size_t b = 0; b < T.size(); ++b)
+    if (!T[b].matrix().allFinite()) throw InvalidInput("rig: the transform of bone " + std::to_string(b) + " is not finite");
+  m.transforms = T;
+  const Points& rest = m.pseudo.mesh.V;
+  for (Eigen::Index v = 0; v < rest.rows(); ++v) {
+    const auto& bones = m.pseudo.vertex_bones[static_cast<size_t>(v)];
+    if (!bones.empty()) m.posed_pseudo.row(v) = (T[static_cast<size_t>(bones[0])] * Vec3(rest.row(v).transpose())).transpose();
+  }
+  for (int j = 0; j < sk.joint_count(); ++j) {
+    int b = sk.bone_of_joint(j);
+    if (b < 0 && !sk.children(j).empty()) b = sk.bone_of_joint(sk.children(j)[0]);
+    const Vec3 p = sk.joint(j).position;
+    const Vec3 q = b >= 0 ? Vec3(T[static_cast<size_t>(b)] * p) : p;
+    m.posed_joints.row(j) = q.transpose();
+    m.posed_pseudo.row(m.pseudo.joint_vertex[static_cast<size_t>(j)]) = q.transpose();
+  }
+  if (m.arap) m.arap->reset_rotations();
+  m.surface_stale = true;
+}
+
 bool Rig::PoseState::same_bits(const PoseState& o) const {
   auto same = [](const auto& a, const auto& b, size_t bytes) { return std::memcmp(a, b, bytes) == 0; };
   return pseudo.rows() == o.pseudo.rows() && rotations.size() == o.rotations.size() &&

@@ -192,7 +192,12 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
     clip.tracks[static_cast<size_t>(j)].joint = sk.joint(j).name;
     clip.tracks[static_cast<size_t>(j)].keys.reserve(static_cast<size_t>(nf));
     if (!sk.children(j).empty()) clip.tracks[static_cast<size_t>(j)].rotation_keys.reserve(static_cast<size_t>(nf));
+    if (sk.bone_of_joint(j) >= 0) {
+      clip.tracks[static_cast<size_t>(j)].bone_rotation_keys.reserve(static_cast<size_t>(nf));
+      clip.tracks[static_cast<size_t>(j)].bone_head_keys.reserve(static_cast<size_t>(nf));
+    }
   }
+  std::vector<Eigen::Quaterniond> previous_bone(static_cast<size_t>(nb), Eigen::Quaterniond::Identity());
   // A rotation handle turns all the bones starting at its joint alike (rig.h): joints whose bones turn alike in
   // every frame (chains; forks of rigidly joined bones) get rotation keys; at other forks the ARAP finds the
   // bones' turns from the positions of their joints.
@@ -225,6 +230,24 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
       if (!T[static_cast<size_t>(b)].matrix().allFinite())
         throw ParseError(path, 0, "its animation moves joint '" + shown(sk.joint(sk.bone(b).child_joint).name) +
                                       "' to a non-finite place at frame " + std::to_string(first + k));
+    }
+    // Every bone's own motion (the bone channels: its rotation and its head): the file's motion exactly.
+    for (int b = 0; b < nb; ++b) {
+      AnimationTrack& track = clip.tracks[static_cast<size_t>(sk.bone(b).child_joint)];
+      AnimationKey head;
+      head.frame = first + k;
+      head.position = T[static_cast<size_t>(b)] * sk.joint(sk.bone(b).parent_joint).position;
+      head.interpolation = Interpolation::Linear;
+      track.bone_head_keys.push_back(head);
+      Eigen::Quaterniond q(T[static_cast<size_t>(b)].linear());
+      q.normalize();
+      if (q.dot(previous_bone[static_cast<size_t>(b)]) < 0) q.coeffs() = -q.coeffs();
+      previous_bone[static_cast<size_t>(b)] = q;
+      RotationKey rk;
+      rk.frame = first + k;
+      rk.rotation = q;
+      rk.interpolation = Interpolation::Linear;
+      track.bone_rotation_keys.push_back(rk);
     }
     for (int j = 0; j < nj; ++j) {
       const auto& kids = sk.children(j);

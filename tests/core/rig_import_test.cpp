@@ -22,6 +22,7 @@
 #include "zoo/export_scene.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
+#include "zoo/pseudo_mesh.h"
 #include "zoo/rig.h"
 #include "zoo/rig_import.h"
 
@@ -150,31 +151,72 @@ TEST(RigImport, OwnGlbRoundTrip) { expect_round_trip(bear().exported(ExportForma
 TEST(RigImport, OwnGltfRoundTrip) { expect_round_trip(bear().exported(ExportFormat::Gltf)); }
 TEST(RigImport, OwnFbxRoundTrip) { expect_round_trip(bear().exported(ExportFormat::Fbx)); }
 
-// The project of an import poses at once: saved and loaded, its weights are used as imported (no bone heat), and its
-// baked clip follows the file's motion. The project re-solves the pose by ARAP from joint keys (positions, and
-// rotations of the joints whose bones turn alike), so it matches the original's own ARAP solve (from its few keyed
-// handles, warm-started, not converged) only approximately: measured 2e-4 .. 3e-3 of the diagonal on the bear.
-TEST(RigImport, ProjectPosesTheFilesMotion) {
+// The project of an import poses at once: saved and loaded, its weights are used as imported (no bone heat), and
+// its baked clip is the original's pose at every frame within 1e-5 of the diagonal: the clip keys every bone's
+// rotation (AnimationTrack::bone_rotation_keys) and every joint's position, a rigid bone motion that bake() plays
+// without the ARAP solve (animation_bake.h). `pose --frame N` (one frame baked alone) gives the same pose.
+void expect_project_poses_the_motion(ExportFormat format) {
   BearWalk& b = bear();
-  const std::string file = b.exported(ExportFormat::Glb);
+  const std::string file = b.exported(format);
+  SCOPED_TRACE(file);
   const RigImport in = import_rigged(file);
   const std::string mesh = b.dir.file("imported.off"), zoo = b.dir.file("imported.zoo");
   write_mesh(mesh, in.surface);
   save_project(zoo, project_from_import(in, mesh));
   const Project p = load_project(zoo);
   EXPECT_EQ(p.weights_source, WeightsSource::Imported);
+  ASSERT_TRUE(p.animation.has_value());
+  EXPECT_EQ(*p.animation, *in.clip) << "the clip survives saving and loading";
   RigFromProjectReport rr;
   Rig rig = rig_from_project(p, {}, RigFromProjectOptions{false, 100}, &rr);
   EXPECT_FALSE(rr.weights_recomputed);
+  const Mesh surface = read_mesh(mesh);
+  const std::vector<int> to = correspondence(b.rig.surface().V, surface.V);
+  ASSERT_EQ(std::count(to.begin(), to.end(), -1), 0);
   BakeOptions bo;
   bo.keep_surfaces = true;
   const BakedClip baked = bake(rig, *p.animation, bo);
+  EXPECT_EQ(baked.solves, 0) << "a rigid bone motion is not solved";
   ASSERT_EQ(baked.frame_count(), b.baked.frame_count());
   double worst = 0;
-  for (int k = 0; k < baked.frame_count(); ++k)
-    worst = std::max(worst, relative_gap(b.baked.surfaces[static_cast<size_t>(k)], baked.surfaces[static_cast<size_t>(k)]));
+  for (int k = 0; k < baked.frame_count(); ++k) {
+    const double gap = relative_gap(b.baked.surfaces[static_cast<size_t>(k)],
+                                    reordered<Points>(baked.surfaces[static_cast<size_t>(k)], to));
+    EXPECT_LE(gap, 1e-5) << "frame " << baked.first_frame + k;
+    worst = std::max(worst, gap);
+  }
   std::printf("imported project's pose vs the original's: worst %.3g of the diagonal\n", worst);
-  EXPECT_LE(worst, 5e-3);
+  for (int f : {baked.first_frame, baked.first_frame + baked.frame_count() / 2, baked.first_frame + 1000}) {
+    const BakedClip one = bake(rig, *p.animation, f, f);  // `pose --frame f`
+    const int k = std::min(f - baked.first_frame, baked.frame_count() - 1);
+    EXPECT_LE(relative_gap(b.baked.surfaces[static_cast<size_t>(k)], reordered<Points>(rig.posed_surface(), to)), 1e-5)
+        << "frame " << f << " alone";
+    EXPECT_EQ(one.frames[0].size(), rig.bone_transforms().size());
+  }
+}
+
+TEST(RigImport, ProjectPosesTheGlbMotion) { expect_project_poses_the_motion(ExportFormat::Glb); }
+TEST(RigImport, ProjectPosesTheFbxMotion) { expect_project_poses_the_motion(ExportFormat::Fbx); }
+
+// Once an edit breaks the rigid motion (a joint's key moved), the clip is posed by ARAP like any other, the edit
+// shows, and the rest of the motion is still followed closely (the keys of every joint hold it).
+TEST(RigImport, AnEditedImportIsPosedByArap) {
+  BearWalk& b = bear();
+  const RigImport in = import_rigged(b.exported(ExportFormat::Glb));
+  Rig rig = Rig::assemble(in.surface, in.skeleton, build_pseudo_mesh(in.skeleton), in.weights);
+  AnimationClip clip = *in.clip;
+  const int foot = in.skeleton.bone(in.skeleton.bone_count() - 1).child_joint;
+  AnimationTrack* t = clip.find_joint(in.skeleton.joint(foot).name);
+  ASSERT_NE(t, nullptr);
+  const int f = clip.first_frame + clip.frame_count() / 2;
+  AnimationKey key = t->keys[static_cast<size_t>(f - clip.first_frame)];
+  const double diag = diagonal(in.surface.V);
+  key.position += Vec3(0.05, 0, 0) * diag;
+  t->set_key(key);
+  const BakedClip baked = bake(rig, clip, f, f);
+  EXPECT_GT(baked.solves, 0) << "posed by ARAP";
+  EXPECT_LE((Vec3(rig.posed_joints().row(foot).transpose()) - key.position).norm(), 2e-3 * diag)
+      << "the edited joint goes where it was keyed";
 }
 
 // FBX declares its axes and unit: a Z-up project in centimetres comes back Z-up in centimetres, glTF converts to

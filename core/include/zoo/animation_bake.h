@@ -30,6 +30,16 @@
 // `--frame 5000` (BakedClip::solves counts them). Frames inside keyed motion are still solved one after the other from the
 // clip's first frame (each is warm-started from the one before); a clip holds at most 100,000 frames
 // (zoo/frame_limits.h).
+//
+// Rigid bone motion: a clip that keys every bone's motion as a rigid skeleton motion (imports of files animated
+// per bone, zoo/rig_import.h: every joint a position track, every bone rotation keys on its child joint's track,
+// AnimationTrack::bone_rotation_keys, constant extrapolation, no vertex track) is played as keyed, without the
+// ARAP solve: bone b = p → c at frame f is T_b(x) = p(f) + R_b(f) · (x − p_rest), exactly the file's bone
+// transforms at its keys (Rig::set_bone_pose; BakedClip::solves 0). It holds only while the keys agree: at
+// every integer frame of the keyed range each bone must put its child joint at that joint's keyed position and
+// turn like its head joint's rotation keys (tolerances in animation_rigid_motion.h). Once an edit breaks that
+// (a dragged knee, a new key at one joint), the clip is posed by ARAP from its position and rotation keys like
+// any other, the bone rotation keys left aside, so the edit shows.
 #include <vector>
 
 #include <Eigen/Geometry>

@@ -42,6 +42,13 @@
 // have no Bézier handles). The track's extrapolation applies (linear: continues at the end segment's angular
 // speed). A track with rotation keys and no position keys rotates its joint without pinning its position.
 //
+// Bone channels (joint tracks only; AnimationTrack::bone_rotation_keys, bone_head_keys): the rigid motion of the
+// one bone ending at the track's joint (the bone exporters name after the joint): its absolute rotation (rest →
+// posed, about its head), interpolated like the rotation channel, and its head's position, interpolated like
+// the position keys. Imports of files animated per bone key them (zoo/rig_import.h). ARAP posing ignores them;
+// a clip whose tracks key every bone's motion through them, consistently with its position and rotation keys,
+// is played exactly as keyed, without the ARAP solve (animation_bake.h, "Rigid bone motion").
+//
 // The clip is a field of zoo::Project (Project::animation), read and written with the project file; its JSON
 // form is zoo/animation_json.h; posing it frame by frame is zoo/animation_bake.h. AnimationTrack::evaluate is
 // the one place a value between keys is computed (the editor, bake() and so every exporter call it).
@@ -110,6 +117,10 @@ struct AnimationTrack {
   int pseudo_vertex = -1;   ///< with an empty joint: the pseudo-mesh vertex that is the handle
   std::vector<AnimationKey> keys;  ///< strictly increasing frames
   std::vector<RotationKey> rotation_keys{};  ///< strictly increasing frames; joint tracks only
+  /// The bone ending at the joint (above): its rotation and its head's position; strictly increasing frames;
+  /// joint tracks only.
+  std::vector<RotationKey> bone_rotation_keys{};
+  std::vector<AnimationKey> bone_head_keys{};
   Extrapolation extrapolation = Extrapolation::Constant;
 
   /// Inserts a key, replacing one at the same frame; keeps the keys sorted. InvalidInput on non-finite data.

@@ -154,6 +154,12 @@ class Rig {
   PoseStats pose_bones(const Points& targets, int iterations = -1);
   /// Back to the rest pose (and ARAP's warm start forgotten).
   void reset_pose();
+  /// Poses the bones directly (no ARAP solve): bone_transforms() become `transforms` (#bones, rest → posed),
+  /// the joints and the pseudo mesh follow them (a joint where the bone ending at it puts it, the root where its
+  /// first bone puts it; a pseudo vertex moved by its first bone), the surface is skinned lazily and ARAP's warm
+  /// start is forgotten. A clip's rigid bone motion (animation_bake.h). Throws
+  /// InvalidInput (pose unchanged) on a wrong count or a non-finite transform.
+  void set_bone_pose(const std::vector<Eigen::Isometry3d>& transforms);
 
   /// Everything the next warm-started pose_bones() starts from: the pseudo mesh's posed positions and ARAP's
   /// rotations. Restoring a saved state (set_pose_state) and posing on gives the same bits as posing on from
