@@ -402,6 +402,37 @@ TEST(BoneHeat, LoosePartsAreWeightedFromTheirNearestBones) {
   EXPECT_NE(st.message.find("'j1'"), std::string::npos) << st.message;
 }
 
+// Rule 2c: a bone hidden behind internal faces. A short bone "h" leaves the axis chain of the cylinder inside a
+// closed internal box (a sealed chamber around the axis, its 8 corners nearer to the axis bones than to h). The
+// wall vertices next to h are nearer to it than to any other bone, but every segment from them to a bone crosses
+// the chamber's faces, and the chamber's own vertices see the axis bones first: no vertex sees h. Without the
+// rule h would get no weight at all; with it, the vertices nearest to h take their heat from it by distance.
+TEST(BoneHeat, ABoneHiddenBehindInternalFacesIsWeightedByDistance) {
+  Mesh chamber = make_box(Vec3(0.2, 0.2, 2.0));
+  chamber.V.col(2).array() += 3.0;  // x, y in [-0.1, 0.1], z in [2, 4]
+  ASSERT_EQ(chamber.vertex_count(), 8);
+  const Mesh m = merge(chain_cylinder(), chamber);
+  const Skeleton s = make_skeleton({{"j0", Vec3(0, 0, 0.25), ""},
+                                    {"jr", Vec3(0, 0, 2.55), "j0"},
+                                    {"j3", Vec3(0, 0, 5.75), "jr"},
+                                    {"h", Vec3(0.06, 0, 2.9), "jr"}});
+  const int h = bone(s, "h");
+  BoneHeatStats st;
+  const SkinWeights w = compute_bone_heat_weights(m, s, {}, {}, &st);
+  check_valid(w, m.vertex_count(), 3, 4);
+  EXPECT_EQ(st.bones_seen_by_none, std::vector<int>{h});
+  EXPECT_TRUE(st.unweighted_bones.empty()) << st.message;
+  EXPECT_NE(st.message.find("'h'"), std::string::npos) << st.message;
+  // The wall vertex nearest to h's end, (0.5, 0, 2.9), is weighted mostly to h; the chamber follows the axis.
+  Eigen::Index v = 0;
+  (m.V.rowwise() - Eigen::RowVector3d(0.5, 0, 2.9)).rowwise().squaredNorm().minCoeff(&v);
+  double wh = 0;
+  for (int k = 0; k < w.influences; ++k)
+    if (w.bone(v, k) == h) wh += w.weight(v, k);
+  EXPECT_GT(wh, 0.5) << "vertex " << v;
+  for (int i = chain_cylinder().vertex_count(); i < m.vertex_count(); ++i) EXPECT_NE(w.bone(i, 0), h) << "vertex " << i;
+}
+
 // A bone that is nowhere the nearest (it continues another bone outward, away from the surface) gets no
 // weight: the stats and the message name it.
 TEST(BoneHeat, ABoneWithoutWeightIsNamed) {

@@ -330,6 +330,20 @@ TEST(RigImportErrors, WeightsOnANodeThatIsNoJoint) {
   EXPECT_NE(e.find("not a joint"), std::string::npos) << e;
 }
 
+// A bone whose name two nodes carry: which node moves it is ambiguous, the joints are no tree.
+TEST(RigImportErrors, JointsThatAreNoTree) {
+  std::string joint;
+  const std::string f = edited_gltf("twice.gltf", [&](nlohmann::json& j) {
+    joint = j["nodes"][j["skins"][0]["joints"][2].get<size_t>()]["name"].get<std::string>();
+    j["nodes"].push_back({{"name", joint}, {"translation", {0.0, 1.0, 0.0}}});
+    j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);  // a second node of that name, beside the armature
+  });
+  const std::string e = import_error(f);
+  EXPECT_NE(e.find("twice.gltf"), std::string::npos) << e;
+  EXPECT_NE(e.find("do not form a tree"), std::string::npos) << e;
+  EXPECT_NE(e.find("'" + joint + "'"), std::string::npos) << e;
+}
+
 /// The bear's .gltf with a NaN written over the first float of accessor `accessor` (in a copy of its .bin).
 std::string gltf_with_nan(const std::string& name, const std::function<int(const nlohmann::json&)>& accessor) {
   BearWalk& b = bear();

@@ -5,7 +5,8 @@
 // Checked per file: every Blender bone is a joint at the bone's tail (leaf tails of the glTF, which does not store
 // them, only in direction), parented through the bone's head; every vertex's weights are Blender's vertex groups
 // (the largest 4, renormalised: what both exporters write) within 1e-5; the file's motion skinned at the last
-// frame is Blender's evaluated mesh within 1e-4 of the diagonal. Blender's coordinates (Z up) are brought into
+// frame is Blender's evaluated mesh within 1e-4 of the diagonal, and so is the imported clip baked on the imported
+// rig (a rigid bone motion: no ARAP solve). Blender's coordinates (Z up) are brought into
 // the files' (Y up: (x, y, z) -> (x, z, -y); FBX in Blender's default centimetres) independently of the importer.
 // Exit code: 0 passed, 1 a check failed, 77 Blender is not installed (ctest reports the test skipped).
 #include <nlohmann/json.hpp>
@@ -21,6 +22,9 @@
 #include <vector>
 
 #include "interop_scenes.h"
+#include "zoo/animation_bake.h"
+#include "zoo/pseudo_mesh.h"
+#include "zoo/rig.h"
 #include "zoo/rig_import.h"
 
 namespace {
@@ -117,6 +121,28 @@ void check_file(const std::string& file, const nlohmann::json& exp, double scale
             std::to_string(in.clip ? in.clip->fps : 0) + " fps");
   check(worst_pose <= 1e-4, "the last frame, skinned, is Blender's evaluated mesh (worst " + std::to_string(worst_pose) +
                                 " of the diagonal)");
+  // The imported clip poses the rig as Blender does: its keys are a rigid bone motion, baked without ARAP.
+  if (!in.clip) return;
+  try {
+    zoo::Rig rig = zoo::Rig::assemble(in.surface, in.skeleton, zoo::build_pseudo_mesh(in.skeleton), in.weights);
+    const zoo::BakedClip baked = zoo::bake(rig, *in.clip, in.clip->last_frame, in.clip->last_frame);
+    check(baked.solves == 0, "the imported clip is played as keyed (" + std::to_string(baked.solves) + " ARAP solves)");
+    const zoo::Points& P = rig.posed_surface();
+    double worst = 0;
+    for (Eigen::Index v = 0; v < V.rows(); ++v) {
+      size_t best = 0;
+      double best_d = 1e300;
+      for (size_t i = 0; i < blender_rest.size(); ++i) {
+        const double d = (blender_rest[i] - V.row(v).transpose()).norm();
+        if (d < best_d) best_d = d, best = i;
+      }
+      worst = std::max(worst, (P.row(v).transpose() - blender_posed[best]).norm() / diag);
+    }
+    check(worst <= 1e-4, "the imported project's last frame (bake) is Blender's evaluated mesh (worst " +
+                             std::to_string(worst) + " of the diagonal)");
+  } catch (const std::exception& e) {
+    check(false, std::string("bake of the imported clip: ") + e.what());
+  }
 }
 
 }  // namespace

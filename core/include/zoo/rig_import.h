@@ -12,8 +12,9 @@
 //            vertices reach. A child bone whose head is not its parent's tail gets a weightless connector bone.
 //        ──► weights: per vertex the K largest (bone, weight) pairs, renormalised (K = options.influences)
 //        ──► animation (the first one): sampled at its frame rate; every joint gets a position key per frame,
-//            every joint whose child bones turn alike in every frame (chains) a rotation key, linear (at a fork
-//            whose bones turn differently one rotation handle cannot hold them all: the ARAP finds their turns).
+//            every joint whose child bones turn alike in every frame (chains) a rotation key, every bone its own
+//            rotation and head (the bone channels of its child joint's track), linear: a rigid bone motion that
+//            bake() plays exactly as the file moves (animation_bake.h), ARAP once an edit breaks it.
 //
 // Errors are zoo::ParseError / InvalidInput naming the file and the fault: no skin, bones of more than one
 // skeleton, joints that are not a tree, weights on a node that is no joint of the armature, a non-finite
@@ -65,8 +66,8 @@ struct RigImport {
   SkinWeights weights;            ///< #V by K, for skeleton's bones
   UpAxis up = UpAxis::Y;          ///< the file's up axis (glTF: Y; FBX: its UpAxis / UpAxisSign)
   double metres_per_unit = 1.0;   ///< the file's unit (glTF: metres; FBX: UnitScaleFactor cm)
-  /// The file's animation as keys (every joint a position track, joints with child bones rotation keys);
-  /// absent without animation or with options.animation false.
+  /// The file's animation as keys (every joint a position track, chain joints rotation keys, every bone its
+  /// bone channels); absent without animation or with options.animation false.
   std::optional<AnimationClip> clip;
   /// The same animation as the file's bone motion: frames[k][b] is bone b's transform (rest → posed, surface
   /// coordinates) at frame clip->first_frame + k, for every skeleton bone (connectors move with their parent).
