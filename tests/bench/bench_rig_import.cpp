@@ -4,7 +4,8 @@
 // 24-frame walk (feet, hands and head keyed) baked and written by ZooWorld's glTF exporter once per process.
 // BM_RigImport is the whole import (Assimp's read, surface, skeleton, weights, 24 frames sampled into keys); its
 // peer in the same run, BM_RigImportMeshOnly, is read_mesh of the same file (Assimp's read of the geometry alone,
-// what opening it as a plain mesh costs). Reports the median of 5 repetitions.
+// what opening it as a plain mesh costs). BM_ImportedClipFrame/0 is `pose --frame 12` of the imported clip (a
+// rigid bone motion: no ARAP), /1 the same after an edit (ARAP). Reports the median of 5 repetitions.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -83,5 +84,27 @@ void BM_RigImportMeshOnly(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RigImportMeshOnly)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+/// One frame of the imported walk posed as `pose --frame 12` poses it (bake of that frame, the surface skinned):
+/// arg 0 the imported clip as it is (a rigid bone motion, played without ARAP), arg 1 the same clip with one
+/// joint's key moved (an edit: ARAP from the clip's first frame to frame 12), its peer in the same run.
+void BM_ImportedClipFrame(benchmark::State& state) {
+  static const zoo::RigImport in = zoo::import_rigged(bear_walk_glb());
+  zoo::Rig rig = zoo::Rig::assemble(in.surface, in.skeleton, zoo::build_pseudo_mesh(in.skeleton), in.weights);
+  zoo::AnimationClip clip = *in.clip;
+  if (state.range(0) == 1) {
+    zoo::AnimationTrack& t = clip.tracks.back();
+    zoo::AnimationKey k = t.keys[6];
+    k.position += zoo::Vec3(0.01, 0, 0);
+    t.set_key(k);
+  }
+  long long solves = 0;
+  for (auto _ : state) {
+    solves = zoo::bake(rig, clip, 12, 12).solves;
+    benchmark::DoNotOptimize(rig.posed_surface().data());
+  }
+  state.counters["solves"] = static_cast<double>(solves);
+}
+BENCHMARK(BM_ImportedClipFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
