@@ -1,7 +1,10 @@
 // zooworld-cli import: a rigged asset becomes a project that poses at once; bad input exits 1 naming the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "support/test_support.h"
@@ -28,7 +31,25 @@ TEST(ImportCli, ExportedWalkImportsAndPoses) {
   const auto pose = zoo::test::run_cli("pose " + zoo + " --frame 12 -o " + dir.file("f12.obj"));
   ASSERT_EQ(pose.exit_code, 0) << pose.err;
   EXPECT_EQ(pose.err.find("recomput"), std::string::npos) << pose.err;
-  EXPECT_EQ(zoo::read_mesh(dir.file("f12.obj")).V.rows(), zoo::read_mesh(dir.file("walk.off")).V.rows());
+  const zoo::Mesh rest = zoo::read_mesh(dir.file("walk.off")), posed = zoo::read_mesh(dir.file("f12.obj"));
+  ASSERT_EQ(posed.V.rows(), rest.V.rows());
+  // ... and shows the file's motion: frame 12 is the original project's frame 12 within 1e-5 of the diagonal
+  // (vertices matched by their rest positions; the files hold float32).
+  ASSERT_EQ(zoo::test::run_cli("pose " + kBearWalk + " --frame 12 -o " + dir.file("o12.obj")).exit_code, 0);
+  const zoo::Mesh original = zoo::read_mesh(zoo::load_project(kBearWalk).mesh_path);
+  const zoo::Mesh want = zoo::read_mesh(dir.file("o12.obj"));
+  ASSERT_EQ(want.V.rows(), original.V.rows());
+  std::map<std::array<float, 3>, Eigen::Index> at;
+  for (Eigen::Index v = 0; v < original.V.rows(); ++v)
+    at[{float(original.V(v, 0)), float(original.V(v, 1)), float(original.V(v, 2))}] = v;
+  const double diag = (want.V.colwise().maxCoeff() - want.V.colwise().minCoeff()).norm();
+  double worst = 0;
+  for (Eigen::Index v = 0; v < rest.V.rows(); ++v) {
+    const auto it = at.find({float(rest.V(v, 0)), float(rest.V(v, 1)), float(rest.V(v, 2))});
+    ASSERT_NE(it, at.end()) << "vertex " << v;
+    worst = std::max(worst, (posed.V.row(v) - want.V.row(it->second)).norm() / diag);
+  }
+  EXPECT_LE(worst, 1e-5);
   // The mesh file is not replaced without --force.
   const auto again = zoo::test::run_cli("import " + glb + " -o " + zoo);
   EXPECT_EQ(again.exit_code, 1);
