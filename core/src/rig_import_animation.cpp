@@ -18,6 +18,9 @@ namespace {
 
 /// Samples per file (frames × nodes composed) before an import is refused: bounded work on hostile files.
 constexpr double kMaxSamples = 5e7;
+/// Keys per file (frames × joints) before an import is refused: each joint-frame holds a position key, rotation
+/// keys and the bone channels (about 0.5 kB with the sampled bone transform), so at most about 1 GB.
+constexpr double kMaxJointFrames = 2e6;
 
 /// FBX time modes (FBX SDK's FbxTime::EMode) -> frames per second; 0 for the default / custom ones.
 double fbx_time_mode_fps(int mode) {
@@ -164,6 +167,10 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
   for (int n : map.bone_node)
     for (int p = n; p >= 0 && !needed[static_cast<size_t>(p)]; p = nodes.parent[static_cast<size_t>(p)]) needed[static_cast<size_t>(p)] = 1;
   const double work = static_cast<double>(nf) * static_cast<double>(std::count(needed.begin(), needed.end(), 1));
+  const double keyed = static_cast<double>(nf) * static_cast<double>(out.skeleton.joint_count());
+  if (keyed > kMaxJointFrames)
+    throw ParseError(path, 0, "its animation (" + std::to_string(nf) + " frames) is too long to import as keys of its " +
+                                  std::to_string(out.skeleton.joint_count()) + " joints (frames × joints beyond 2·10⁶)");
   if (work > kMaxSamples)
     throw ParseError(path, 0, "its animation (" + std::to_string(nf) + " frames) is too long to sample for its " +
                                   std::to_string(map.bone_node.size()) + " bones");

@@ -382,6 +382,29 @@ TEST(RigImportErrors, NonFiniteData) {
   EXPECT_NE(e.find("not"), std::string::npos) << e;
 }
 
+// An animation whose keys would take too much memory (84,000 frames × 27 joints, beyond 2·10⁶ joint-frames) is
+// refused, naming the file, before anything is sampled.
+TEST(RigImportErrors, AnAnimationTooLongToKey) {
+  BearWalk& b = bear();
+  const std::string src = b.exported(ExportFormat::Gltf);
+  nlohmann::json j = nlohmann::json::parse(test::read_file(src));
+  const std::string bin_name = j["buffers"][0]["uri"].get<std::string>();
+  std::string bin = test::read_file((std::filesystem::path(src).parent_path() / bin_name).string());
+  nlohmann::json& a = j["accessors"][j["animations"][0]["samplers"][0]["input"].get<size_t>()];
+  const nlohmann::json& view = j["bufferViews"][a["bufferView"].get<size_t>()];
+  const size_t last = view.value("byteOffset", size_t{0}) + a.value("byteOffset", size_t{0}) +
+                      (a["count"].get<size_t>() - 1) * sizeof(float);
+  const float late = 3500.0f;  // seconds: 84,000 frames at 24 fps
+  std::memcpy(bin.data() + last, &late, sizeof late);
+  a["max"] = {late};
+  j["buffers"][0]["uri"] = "long.gltf.bin";
+  test::write_file(b.dir.file("long.gltf.bin"), bin);
+  test::write_file(b.dir.file("long.gltf"), j.dump());
+  const std::string e = import_error(b.dir.file("long.gltf"));
+  EXPECT_NE(e.find("long.gltf"), std::string::npos) << e;
+  EXPECT_NE(e.find("too long to import as keys"), std::string::npos) << e;
+}
+
 TEST(RigImportErrors, NotARiggedFormat) {
   const std::string e = import_error(test::zoo_mesh("bear"));
   EXPECT_NE(e.find("bear.off"), std::string::npos) << e;
