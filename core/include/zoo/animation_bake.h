@@ -18,7 +18,9 @@
 // BakeOptions::loop_passes passes); then frame first_frame is posed from last_frame's pose, translated back by
 // the loop's shift when every track moves by the same vector from first_frame to last_frame + 1 (root motion:
 // Rig::translate_pose, exact since ARAP is translation-invariant). Without this, the iterative solve's memory
-// of the rest pose makes frame first_frame differ from frame last_frame + 1 (a seam).
+// of the rest pose makes frame first_frame differ from frame last_frame + 1 (a seam). The passes are
+// Anderson-accelerated (BakeOptions::loop_history; core/src/animation_loop_settle.h): about half as many
+// passes to the same tolerance, the last one always an actual pass (BakedClip::loop_passes counts them).
 //
 // Held poses cost nothing per frame: where consecutive frames have the same targets (before the first key,
 // after the last one, across a constant key), each frame is the same deterministic solve from the previous
@@ -66,6 +68,9 @@ struct BakeOptions {
   /// loop_tolerance × the pseudo mesh's bounding-box diagonal between passes (at most loop_passes passes).
   int loop_passes = 100;
   double loop_tolerance = 1e-8;
+  /// Looping clips: Anderson acceleration of the settle passes over this many earlier passes (0: plain
+  /// repetition, ~15 passes for the zoo's walks; 3: about a third of them, to the same tolerance).
+  int loop_history = 3;
   /// Held poses: copy the frames of a span of identical targets once the pose repeats bit for bit, instead of
   /// solving each (same result either way; false: solve every frame, for tests and timing).
   bool skip_repeated_poses = true;
@@ -83,6 +88,8 @@ struct BakedClip {
   /// How many frames were posed by an ARAP solve (loop settling passes included); the others were copies of a
   /// held pose (see the header comment).
   long long solves = 0;
+  /// Looping clips: the settle passes over the loop before the frames were posed (0: none).
+  int loop_passes = 0;
   int frame_count() const { return static_cast<int>(frames.size()); }
 };
 
