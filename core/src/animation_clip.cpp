@@ -112,8 +112,8 @@ std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
           if (h.right.x() < 0) return {hp + "/right", "the right handle points back in time (frames must be >= 0)"};
         }
     }
-    for (const auto& [name, list] : {std::pair{"rotation_keys", &tr.rotation_keys},
-                                     std::pair{"bone_rotation_keys", &tr.bone_rotation_keys}}) {
+    for (const auto& [name, list] :
+         {std::pair{"rotation_keys", &tr.rotation_keys}, std::pair{"bone_rotation_keys", &tr.bone_rotation_keys}}) {
       const std::vector<RotationKey>& rotation_keys = *list;
       if (!rotation_keys.empty() && tr.joint.empty())
         return {tp + "/" + name, "rotation keys need a joint track (" + tr.label() + " is a vertex handle)"};

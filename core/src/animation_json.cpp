@@ -105,8 +105,8 @@ nlohmann::ordered_json animation_to_json(const AnimationClip& clip) {
         jt[name].push_back(std::move(jk));
       }
     }
-    for (const auto& [name, list] : {std::pair{"rotation_keys", &t.rotation_keys},
-                                     std::pair{"bone_rotation_keys", &t.bone_rotation_keys}}) {
+    for (const auto& [name, list] :
+         {std::pair{"rotation_keys", &t.rotation_keys}, std::pair{"bone_rotation_keys", &t.bone_rotation_keys}}) {
       if (list->empty()) continue;
       jt[name] = nlohmann::ordered_json::array();
       for (const RotationKey& k : *list) {
@@ -149,8 +149,9 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
       for (auto m = jt.begin(); m != jt.end(); ++m)
         if (m.key() != "joint" && m.key() != "pseudo_vertex" && m.key() != "keys" && m.key() != "rotation_keys" &&
             m.key() != "bone_rotation_keys" && m.key() != "bone_head_keys" && m.key() != "extrapolation")
-          r.fail(tp + "/" + m.key(), "unknown key (expected joint, pseudo_vertex, keys, rotation_keys, "
-                                     "bone_rotation_keys, bone_head_keys, extrapolation)");
+          r.fail(tp + "/" + m.key(),
+                 "unknown key (expected joint, pseudo_vertex, keys, rotation_keys, "
+                 "bone_rotation_keys, bone_head_keys, extrapolation)");
       if (auto je = jt.find("extrapolation"); je != jt.end()) {
         const std::optional<Extrapolation> e =
             detail::enum_value(detail::kExtrapolationNames, je->is_string() ? je->get<std::string>() : "");
@@ -203,8 +204,8 @@ AnimationClip animation_from_json(const nlohmann::json& j, const std::string& so
           list->push_back(key);
         }
       }
-      for (const auto& [name, list] : {std::pair{"rotation_keys", &tr.rotation_keys},
-                                       std::pair{"bone_rotation_keys", &tr.bone_rotation_keys}}) {
+      for (const auto& [name, list] :
+           {std::pair{"rotation_keys", &tr.rotation_keys}, std::pair{"bone_rotation_keys", &tr.bone_rotation_keys}}) {
         const auto jr = jt.find(name);
         if (jr == jt.end()) continue;
         if (!jr->is_array()) r.fail(tp + "/" + name, "expected an array, found " + type_of(*jr));

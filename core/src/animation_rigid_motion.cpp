@@ -52,7 +52,7 @@ std::optional<RigidBoneMotion> RigidBoneMotion::of(const Skeleton& sk, const Ani
   Points rest(nj, 3);
   for (int j = 0; j < nj; ++j) rest.row(j) = sk.joint(j).position.transpose();
   const double tol = kPositionTolerance * std::max((rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm(),
-                                           std::numeric_limits<double>::min());
+                                                   std::numeric_limits<double>::min());
   const int root = sk.root();
   for (double f = first; f <= last; f += 1) {
     const std::vector<Eigen::Isometry3d> T = m.at(f);

@@ -26,8 +26,8 @@ class RigidBoneMotion {
 
  private:
   RigidBoneMotion() = default;
-  std::vector<Vec3> head_rest_;        // per bone: its head joint at rest
-  std::vector<AnimationTrack> bone_;   // per bone: its head keys as position keys, its rotation keys
+  std::vector<Vec3> head_rest_;       // per bone: its head joint at rest
+  std::vector<AnimationTrack> bone_;  // per bone: its head keys as position keys, its rotation keys
 };
 
 }  // namespace zoo::detail

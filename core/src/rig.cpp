@@ -461,12 +461,14 @@ void Rig::set_bone_pose(const std::vector<Eigen::Isometry3d>& T) {
     throw InvalidInput("rig: " + std::to_string(T.size()) + " bone transforms for " + std::to_string(sk.bone_count()) +
                        " bones");
   for (size_t b = 0; b < T.size(); ++b)
-    if (!T[b].matrix().allFinite()) throw InvalidInput("rig: the transform of bone " + std::to_string(b) + " is not finite");
+    if (!T[b].matrix().allFinite())
+      throw InvalidInput("rig: the transform of bone " + std::to_string(b) + " is not finite");
   m.transforms = T;
   const Points& rest = m.pseudo.mesh.V;
   for (Eigen::Index v = 0; v < rest.rows(); ++v) {
     const auto& bones = m.pseudo.vertex_bones[static_cast<size_t>(v)];
-    if (!bones.empty()) m.posed_pseudo.row(v) = (T[static_cast<size_t>(bones[0])] * Vec3(rest.row(v).transpose())).transpose();
+    if (!bones.empty())
+      m.posed_pseudo.row(v) = (T[static_cast<size_t>(bones[0])] * Vec3(rest.row(v).transpose())).transpose();
   }
   for (int j = 0; j < sk.joint_count(); ++j) {
     int b = sk.bone_of_joint(j);

@@ -169,8 +169,9 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
   const double work = static_cast<double>(nf) * static_cast<double>(std::count(needed.begin(), needed.end(), 1));
   const double keyed = static_cast<double>(nf) * static_cast<double>(out.skeleton.joint_count());
   if (keyed > kMaxJointFrames)
-    throw ParseError(path, 0, "its animation (" + std::to_string(nf) + " frames) is too long to import as keys of its " +
-                                  std::to_string(out.skeleton.joint_count()) + " joints (frames × joints beyond 2·10⁶)");
+    throw ParseError(path, 0,
+                     "its animation (" + std::to_string(nf) + " frames) is too long to import as keys of its " +
+                         std::to_string(out.skeleton.joint_count()) + " joints (frames × joints beyond 2·10⁶)");
   if (work > kMaxSamples)
     throw ParseError(path, 0, "its animation (" + std::to_string(nf) + " frames) is too long to sample for its " +
                                   std::to_string(map.bone_node.size()) + " bones");

@@ -105,6 +105,11 @@ void BM_ImportedClipFrame(benchmark::State& state) {
   }
   state.counters["solves"] = static_cast<double>(solves);
 }
-BENCHMARK(BM_ImportedClipFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ImportedClipFrame)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace

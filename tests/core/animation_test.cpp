@@ -143,9 +143,12 @@ TEST(AnimationJson, ErrorsNameTheJsonPointer) {
   EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [], "extra": 1}]})"),
             "bear.zoo: /animation/tracks/0/extra: unknown key (expected joint, pseudo_vertex, keys, rotation_keys, "
             "bone_rotation_keys, bone_head_keys, extrapolation)");
-  EXPECT_EQ(json_error(head + R"([{"pseudo_vertex": 0, "keys": [], "bone_rotation_keys": [{"frame": 0, "rotation": [0, 0, 0, 1]}]}]})"),
-            "bear.zoo: /animation/tracks/0/bone_rotation_keys: rotation keys need a joint track (pseudo vertex 0 is a "
-            "vertex handle)");
+  EXPECT_EQ(
+      json_error(
+          head +
+          R"([{"pseudo_vertex": 0, "keys": [], "bone_rotation_keys": [{"frame": 0, "rotation": [0, 0, 0, 1]}]}]})"),
+      "bear.zoo: /animation/tracks/0/bone_rotation_keys: rotation keys need a joint track (pseudo vertex 0 is a "
+      "vertex handle)");
   EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [], "bone_head_keys": [{"frame": 1, "position": [0, 0, 0]}, )"
                               R"({"frame": 0, "position": [0, 0, 0]}]}]})")
                 .rfind("bear.zoo: /animation/tracks/0/bone_head_keys/1/frame: frame 0", 0),
