@@ -187,6 +187,52 @@ void Rig::set_weights(SkinWeights weights) {
   m.skin();
 }
 
+void Rig::update_weights(const SkinWeights& weights, const std::vector<int>& vertices) {
+  Impl& m = *impl_;
+  const int n = m.surface.vertex_count(), bones = m.skeleton.bone_count();
+  if (weights.vertex_count() != n || weights.bone.rows() != n || weights.influences < 1 ||
+      weights.influences > kMaxInfluences || weights.weight.cols() != weights.influences ||
+      weights.bone.cols() != weights.influences)
+    throw InvalidInput("rig: weights for " + std::to_string(weights.vertex_count()) + " vertices and K " +
+                       std::to_string(weights.influences) + ", the surface has " + std::to_string(n) + " vertices");
+  for (int v : vertices) {
+    if (v < 0 || v >= n) throw InvalidInput("rig: vertex " + std::to_string(v) + " out of range");
+    double sum = 0;
+    for (int k = 0; k < weights.influences; ++k) {
+      const double w = weights.weight(v, k);
+      if (!std::isfinite(w) || w < 0 || w > 1 || (w > 0 && (weights.bone(v, k) < 0 || weights.bone(v, k) >= bones)))
+        throw InvalidInput("rig: invalid weight of vertex " + std::to_string(v));
+      sum += w;
+    }
+    if (std::abs(sum - 1) > 1e-6) throw InvalidInput("rig: weights of vertex " + std::to_string(v) + " do not sum to 1");
+  }
+  if (weights.influences > m.weights.influences) {  // widen the rig's rows (padding slots hold 0)
+    SkinWeights wide = m.weights;
+    wide.influences = weights.influences;
+    wide.bone.conservativeResize(n, weights.influences);
+    wide.weight.conservativeResize(n, weights.influences);
+    for (int k = m.weights.influences; k < weights.influences; ++k) {
+      wide.bone.col(k).setZero();
+      wide.weight.col(k).setZero();
+    }
+    m.weights = std::move(wide);
+  }
+  const int K = m.weights.influences;
+  for (int v : vertices)
+    for (int k = 0; k < K; ++k) {
+      const bool in = k < weights.influences;
+      m.weights.bone(v, k) = in ? weights.bone(v, k) : 0;
+      m.weights.weight(v, k) = in ? weights.weight(v, k) : 0.0;
+    }
+  m.skinner.update_weights(m.weights, vertices);
+  m.refiner.reset();  // it holds the dominated vertices of the old weights
+  if (m.options.refine_iterations > 0 || m.options.pin_fixed_bones || m.surface_stale) {
+    m.surface_stale = true;
+    return;
+  }
+  m.skinner.apply(m.transforms, vertices, m.posed_surface, &m.posed_normals);
+}
+
 void Rig::set_skinning(SkinningMethod method) {
   impl_->options.skinning = method;
   impl_->skinner.set_method(method);

@@ -54,6 +54,12 @@ add_test(NAME ui_viewport_test
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_viewport_test>)
 set_tests_properties(ui_viewport_test PROPERTIES LABELS ui TIMEOUT 300)
 
+# Weight paint mode, the Weights menu, File ▸ Open of rigged assets: mouse strokes on a shown viewport (Xvfb).
+zoo_ui_test(ui_weight_paint_test 0)
+add_test(NAME ui_weight_paint_test
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_weight_paint_test>)
+set_tests_properties(ui_weight_paint_test PROPERTIES LABELS ui TIMEOUT 600)
+
 # Benchmarks of the editor's live paths (not tests): build-*/tests/ui/zoo_ui_bench
 if(ZOO_BUILD_BENCH)
   find_package(benchmark REQUIRED)

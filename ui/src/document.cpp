@@ -46,6 +46,8 @@ void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
   if (!engine) engine = make_default_pose_engine();
   engine_ = std::move(engine);
   rebuild_engine();  // a new rig generation
+  sync_weights_to_rig(nullptr);  // a rig built before the last weight edit takes the edited weights
+  ++weights_generation_;
   // An animated document shows its current frame as bake() poses it; otherwise the targets' pose.
   solve_current(!clip_.tracks.empty());
   Q_EMIT poseChanged(true);
@@ -74,6 +76,7 @@ void Document::clear() {
 
 void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   undo_->clear();
+  reset_weight_edits();
   mesh_ = std::move(mesh);
   ++mesh_generation_;
   mesh_path_ = path;
@@ -356,6 +359,7 @@ Project Document::rig_project() const {
   }
   p.pseudo_offsets = pseudo_.offsets;
   if (p.weights && (!skeleton_ || !stale_weights_reason(p, mesh_).empty())) p.weights.reset();
+  add_edited_weights(p);  // painted / tool-edited weights of this skeleton (document_weights.cpp)
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include "zoo/ui/commands.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/weight_commands.h"
 
 namespace zoo::ui {
 
@@ -19,15 +20,24 @@ bool Document::open_project_file(const QString& path, std::vector<std::string>* 
   ProjectLoadReport report;
   Project p = load_project(path.toStdString(), {}, &report);
   Mesh m = read_mesh(p.mesh_path);
+  if (warnings) *warnings = report.warnings;
+  return open_project_data(std::move(p), std::move(m), QFileInfo(path).absoluteFilePath(), warnings, before_replace);
+}
+
+bool Document::open_project_data(Project p, Mesh m, const QString& path, std::vector<std::string>* warnings,
+                                 const std::function<bool()>& before_replace) {
+  ProjectLoadReport report;
+  if (warnings) report.warnings = *warnings;
+  const std::string where = path.isEmpty() ? p.mesh_path : path.toStdString();
   validate_mesh(m, p.mesh_path);
   // The project's skeleton must fit its mesh (a rig cannot be built otherwise).
   if (const int j = joint_far_outside(p.skeleton, m.V); j >= 0)
-    throw InvalidInput(path.toStdString() + ": /skeleton: joint '" + p.skeleton.joint(j).name +
+    throw InvalidInput(where + ": /skeleton: joint '" + p.skeleton.joint(j).name +
                        "' lies far outside the mesh " + p.mesh_path + " (is it the skeleton of another mesh?)");
   HandleTargets targets;
   for (const ProjectHandle& h : p.handles) {
     if (h.joint.empty()) {
-      report.warnings.push_back(path.toStdString() + ": a handle on pseudo-mesh vertex " +
+      report.warnings.push_back(where + ": a handle on pseudo-mesh vertex " +
                                 std::to_string(h.pseudo_vertex) + " is not shown by the editor yet (kept as saved)");
       continue;
     }
@@ -45,7 +55,7 @@ bool Document::open_project_file(const QString& path, std::vector<std::string>* 
 
   // One reset: the engine is rebuilt and the views told once, with the project's data in place.
   reset_data(std::move(m), QString::fromStdString(p.mesh_path), p.up);
-  project_path_ = QFileInfo(path).absoluteFilePath();
+  project_path_ = path;  // empty for an imported asset: Save asks for a name
   if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
   targets_ = std::move(targets);
   rotations_ = std::move(rotations);
@@ -83,6 +93,7 @@ Project Document::to_project(const Rig* rig) const {
     p.skeleton = *skeleton_;
     if (!stale_weights_reason(p, mesh_).empty()) p.weights.reset();
   }
+  add_edited_weights(p);  // painted / tool-edited weights of this skeleton (document_weights.cpp)
   // The document's pseudo edits win over what a (possibly older) rig says: they are what the user sees.
   {
     const Project r = rig_project();
@@ -162,7 +173,7 @@ QStringList Document::unsaved_changes() const {
   if (!is_modified()) return {};
   // The steps between the clean state and now (either way: undone steps are changes too).
   const int clean = undo_->cleanIndex(), now = undo_->index();
-  bool pose = false, keys = false, skeleton = false, pseudo = false, up = false;
+  bool pose = false, keys = false, skeleton = false, pseudo = false, up = false, weights = false;
   const int lo = clean < 0 ? 0 : std::min(clean, now), hi = clean < 0 ? undo_->count() : std::max(clean, now);
   // A step may be a macro (a pose gesture, a paste): its children say what it changed.
   std::function<void(const QUndoCommand*)> visit = [&](const QUndoCommand* c) {
@@ -171,6 +182,7 @@ QStringList Document::unsaved_changes() const {
     skeleton |= dynamic_cast<const SetSkeleton*>(c) != nullptr;
     pseudo |= dynamic_cast<const ChangePseudoEdits*>(c) != nullptr;
     up |= dynamic_cast<const ChangeUpAxis*>(c) != nullptr;
+    weights |= dynamic_cast<const ChangeWeights*>(c) != nullptr;
     for (int k = 0; k < c->childCount(); ++k) visit(c->child(k));
   };
   for (int i = lo; i < hi; ++i) visit(undo_->command(i));
@@ -180,6 +192,7 @@ QStringList Document::unsaved_changes() const {
   if (skeleton) out << tr("skeleton");
   if (pseudo) out << tr("pseudo mesh");
   if (up) out << tr("up axis");
+  if (weights) out << tr("weights");
   if (unsaved_without_steps_) out << tr("recovered work");
   return out;
 }

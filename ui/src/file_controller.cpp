@@ -13,6 +13,7 @@
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
+#include "zoo/rig_import.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/prompts.h"
 
@@ -112,6 +113,7 @@ bool FileController::ask_before_replace() {
 bool FileController::open_file(const QString& path) {
   if (is_project_file(path)) return open_project(path);
   if (is_skeleton_file(path)) return import_skeleton(path);
+  if (is_rigged_import_extension(QFileInfo(path).suffix().toLower().toStdString())) return open_rigged(path);
   return open_mesh(path);
 }
 

@@ -34,6 +34,10 @@ std::vector<ActionSpec> make_table() {
        "Import a skeleton in the original's text format or Pinocchio's skeleton.out"},
       {"actionExportSkeleton", "E&xport Skeleton…", {}, "&File", 2,
        "Write the skeleton in the original's text format"},
+      {"actionImportWeights", "Import &Weights (attachment.out)…", {}, "&File", 2,
+       "Replace the skin weights by Pinocchio's attachment.out (one line per vertex, one weight per bone; one undo step)"},
+      {"actionExportWeights", "Export W&eights (attachment.out)…", {}, "&File", 2,
+       "Write the skin weights as Pinocchio's attachment.out (one line per vertex, one weight per bone)"},
       {"actionExport", "&Export…", {K(Qt::CTRL | Qt::Key_E)}, "&File", 2,
        "Export the animation: glTF 2.0 (.glb, .gltf), FBX, or an OBJ / PLY sequence"},
       {"actionQuit", "&Quit", {K(Qt::CTRL | Qt::Key_Q)}, "&File", 3, "Quit"},
@@ -175,6 +179,49 @@ std::vector<ActionSpec> make_table() {
       {"actionSelectMirror", "Select &Mirror Joint", {K(Qt::ALT | Qt::Key_M)}, "&Pose", 3,
        "Select the selected joint's .L / .R twin", nullptr, false, false, V,
        [](Viewport& v) { v.document()->select_mirror(); }},
+
+      // ---- Weights (weight paint mode: weight_paint_tool.h; the tools: weights_controller.h) ----
+      {"actionWeightPaint", "&Weight Paint Mode", {K(Qt::SHIFT | Qt::Key_W)}, "&Weights", 0,
+       "Weight paint mode: a left drag on the surface paints the selected bone's weights (heat map on; Alt+drag "
+       "orbits; brush settings in the Weight Paint panel; one stroke = one undo step)",
+       nullptr, false, true, V,
+       [](Viewport& v) { v.document()->set_weight_paint_mode(!v.document()->weight_paint_mode()); }},
+      {"actionBrushSmaller", "Brush S&maller", {K(Qt::Key_BracketLeft)}, "&Weights", 0,
+       "Weight paint: brush radius smaller / bigger (by 1/6)", "[ / ]", false, false, V,
+       [](Viewport& v) {
+         WeightPaintSettings s = v.document()->weight_paint_settings();
+         s.radius_px /= 1.2;
+         s.radius_world /= 1.2;
+         v.document()->set_weight_paint_settings(s);
+       }},
+      {"actionBrushBigger", "Brush &Bigger", {K(Qt::Key_BracketRight)}, "&Weights", 0,
+       "Weight paint: brush radius smaller / bigger (by 1/6)", "[ / ]", false, false, V,
+       [](Viewport& v) {
+         WeightPaintSettings s = v.document()->weight_paint_settings();
+         s.radius_px *= 1.2;
+         s.radius_world *= 1.2;
+         v.document()->set_weight_paint_settings(s);
+       }},
+      {"actionLockBone", "&Lock Selected Bone", {K(Qt::Key_L)}, "&Weights", 0,
+       "Lock / unlock the selected bone's weights: the brush and the weight tools leave them as they are", nullptr,
+       false, true, V,
+       [](Viewport& v) {
+         Document* d = v.document();
+         if (const int b = d->heat_bone(); b >= 0) d->set_bone_locked(b, !d->bone_locked(b));
+       }},
+      {"actionWeightNormalize", "&Normalize All", {}, "&Weights", 1,
+       "Every vertex's weights rescaled to sum to 1 (locked bones kept), at most K influences"},
+      {"actionWeightLimit", "&Limit Total", {}, "&Weights", 1,
+       "At most K influences per vertex: the smallest unlocked ones are dropped and the rest renormalised"},
+      {"actionWeightClean", "&Clean", {}, "&Weights", 1,
+       "Drop unlocked influences below ε and renormalise (a vertex keeps its largest)"},
+      {"actionWeightSmooth", "&Smooth Selected Bone", {}, "&Weights", 2,
+       "A few Laplacian steps on the selected bone's weights over the surface; the other bones make room"},
+      {"actionWeightMirror", "&Mirror All Weights", {}, "&Weights", 2,
+       "The other side takes this side's weights with .L ↔ .R twins (across the mesh's symmetry plane)"},
+      {"actionWeightRecompute", "&Recompute Bone Heat for Selected", {}, "&Weights", 2,
+       "Bone heat for the selected bone (with X-mirror: and its twin) only; the other bones rescaled (in the "
+       "background)"},
 
       // ---- View ----
       {"actionShowSurface", "Show &Surface", {K(Qt::Key_B)}, "&View", 0,

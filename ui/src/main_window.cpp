@@ -56,6 +56,7 @@
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_pose_engine.h"
 #include "zoo/ui/viewport.h"
+#include "zoo/ui/weights_controller.h"
 
 namespace zoo::ui {
 namespace {
@@ -103,6 +104,14 @@ MainWindow::MainWindow(QWidget* parent)
   create_menus();
   create_toolbar();
   create_status_bar();
+  weights_ = new WeightsController(doc_, viewport_, this);  // the Weights menu, the Weight Paint panel
+  connect(weights_, &WeightsController::statusText, this, status);
+  for (QAction* m : menuBar()->actions())  // its dock's toggle at the end of the View menu
+    if (m->menu() && m->text() == QStringLiteral("&View")) {
+      QAction* dock = weights_->dock()->toggleViewAction();
+      dock->setText(tr("W&eight Paint Panel"));
+      m->menu()->addAction(dock);
+    }
 
   connect(doc_, &Document::modifiedChanged, this, [this] { update_title(); });
   connect(doc_, &Document::documentReset, this, [this] {

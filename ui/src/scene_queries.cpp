@@ -32,10 +32,12 @@ const std::vector<std::pair<int, int>>& SceneQueries::pseudo_edges() {
 }
 
 const std::vector<float>& SceneQueries::bone_weights(int bone) {
-  const std::uint64_t gen = doc_->rig_generation();
+  const std::uint64_t gen = doc_->rig_generation(), wgen = doc_->weights_generation();
   const int n = doc_->mesh().vertex_count();
-  if (gen == weights_rig_ && bone == weights_bone_ && weights_.size() == static_cast<size_t>(n)) return weights_;
+  if (gen == weights_rig_ && wgen == weights_gen_ && bone == weights_bone_ && weights_.size() == static_cast<size_t>(n))
+    return weights_;
   weights_rig_ = gen;
+  weights_gen_ = wgen;
   weights_bone_ = bone;
   ++weights_key_;
   weights_.assign(static_cast<size_t>(n), 0.f);

@@ -16,6 +16,7 @@
 #include "zoo/ui/camera_state.h"
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/viewport_tools.h"
+#include "zoo/ui/weight_paint_tool.h"
 
 static void zoo_ui_init_resources_impl() { Q_INIT_RESOURCE(zooworld); }
 
@@ -49,6 +50,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
 
   // The tools, highest priority first: edit-mode drags, then the pose drag, then the camera (which takes
   // whatever is left: click-select, orbit, pan).
+  tools_.add(std::make_unique<WeightPaintTool>(this), 400);  // weight paint mode only (weight_paint_tool.h)
   tools_.add(std::make_unique<JointAddTool>(this), 350);
   tools_.add(std::make_unique<JointEditTool>(this), 300);
   tools_.add(std::make_unique<PseudoVertexTool>(this), 200);
@@ -65,6 +67,13 @@ Viewport::Viewport(Document* doc, QWidget* parent)
   connect(doc_, &Document::poseChanged, this, [this](bool surface_changed) {
     ++skeleton_key_;
     if (surface_changed) ++surface_key_;
+    if (surface_changed) tools_.find<WeightPaintTool>()->surface_changed();
+    update();
+  });
+  connect(doc_, &Document::weightsChanged, this, [this] { update(); });
+  connect(doc_, &Document::weightPaintModeChanged, this, [this](bool on) {
+    if (!on) tools_.find<WeightPaintTool>()->clear_hover();
+    if (!on) Q_EMIT brushStatus(QString());
     update();
   });
   auto skeleton_dirty = [this] {
@@ -292,6 +301,9 @@ SceneDescription Viewport::describe() {
   if (doc_->mouse_mode() != MouseMode::Rotate && doc_->axis() != Axis::None && j >= 0 &&
       j < doc_->posed_joints().rows() && doc_->is_handle(j))
     s.axis_guide.emplace(doc_->posed_joints().row(j).transpose(), doc_->axis());
+  if (const WeightPaintTool* paint = tools_.find<WeightPaintTool>();
+      doc_->weight_paint_mode() && !paint->circle_lines().empty())
+    s.overlay_lines = &paint->circle_lines();  // the brush circle
   if (auto g = rotate->gizmo()) {
     std::optional<Axis> active = rotate->active_ring();
     if (!active && doc_->axis() != Axis::None) active = doc_->axis();  // the constraint's ring is the one in use
@@ -364,6 +376,7 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   if (!tools_.move(tool_event(e))) {  // hover feedback while no gesture runs
     tools_.find<RotateTool>()->hover(e->position());
+    tools_.find<WeightPaintTool>()->hover(e->position());
     const int j = joint_at(e->position());
     if (j != hovered_joint_) {
       hovered_joint_ = j;
@@ -392,6 +405,7 @@ void Viewport::wheelEvent(QWheelEvent* e) {
 }
 
 void Viewport::leaveEvent(QEvent* e) {
+  if (!tools_.active()) tools_.find<WeightPaintTool>()->clear_hover();
   if (hovered_joint_ >= 0 && !tools_.active()) {
     hovered_joint_ = -1;
     ++skeleton_key_;

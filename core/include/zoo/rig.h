@@ -96,6 +96,12 @@ class Rig {
   const RigOptions& options() const;
   /// Replaces the weights (e.g. imported attachment.out). Validated against the surface and the bones.
   void set_weights(SkinWeights weights);
+  /// Takes the new weights of `vertices` only (a weight-brush dab, weight_brush.h: O(#vertices)) and re-skins
+  /// just those vertices in the current pose; the other vertices' weights must equal the rig's. `weights` is
+  /// #V by any K ≤ kMaxInfluences (the rig's K grows if needed). With refinement or pins on, the whole surface
+  /// is skinned again on the next access (they couple vertices). Throws InvalidInput (rig unchanged) for
+  /// weights of another size or an invalid row among `vertices`.
+  void update_weights(const SkinWeights& weights, const std::vector<int>& vertices);
   /// Replaces the pseudo mesh by another one of the same skeleton (a new δ, per-bone δ or hand-moved
   /// vertices: the editor's live pseudo-mesh edits), keeping the surface, the weights and the skinner;
   /// `options` (what it was built with) become options().pseudo. The handles are cleared and the pose is

@@ -37,11 +37,14 @@
 #include "zoo/skeleton_template.h"
 #include "zoo/symmetry.h"
 #include "zoo/ui/pose_engine.h"
+#include "zoo/ui/weight_paint_settings.h"
 
 class QUndoStack;
 
 namespace zoo {
 class MeshRayCaster;
+class WeightBrush;
+class Rig;
 }
 
 namespace zoo::ui {
@@ -157,6 +160,11 @@ class Document : public QObject {
   /// cached weights).
   /// `before_replace` as for open_mesh_file.
   bool open_project_file(const QString& path, std::vector<std::string>* warnings = nullptr,
+                         const std::function<bool()>& before_replace = {});
+  /// The same for a project in memory (an imported rigged asset: project_from_import) whose mesh `m` was read
+  /// from p.mesh_path; `path` is the project file (empty: none yet, Save asks for one). Throws like
+  /// open_project_file (the document unchanged); `warnings` in: what the caller found, out: all of them.
+  bool open_project_data(Project p, Mesh m, const QString& path, std::vector<std::string>* warnings = nullptr,
                          const std::function<bool()>& before_replace = {});
   /// Saves the document as a project at `path` (atomic; the previous file stays intact on an error) and
   /// marks it unmodified, remembering `path` for Save. `rig`: the rig in use for the current mesh and
@@ -463,6 +471,47 @@ class Document : public QObject {
   void apply_up_axis(UpAxis up);
   void apply_clip(const AnimationClip& clip);
 
+  // ==== Skin weights: weight paint mode and the Weights menu (document_weights.cpp) ====================
+  // The weights are data (undoable, saved in the project's sidecar as edited weights, WeightsSource::Imported):
+  // the document keeps the edited weights of each skeleton they were made for (a skeleton edit and its undo
+  // give them back), and the rig in use skins with them. One stroke or one Weights-menu tool = one undo step.
+  /// The weights the rig skins with now (edited ones included); nullptr without a rig for this document.
+  const SkinWeights* skin_weights() const;
+  /// Counts every change of skin_weights()' contents (caches of weight data key on it and rig_generation).
+  std::uint64_t weights_generation() const { return weights_generation_; }
+  /// True when the current skeleton's weights were edited (painted, a tool, imported) in this document.
+  bool weights_edited() const;
+  /// Weight paint mode (Shift+W, view state): the left button paints the heat-mapped bone's weights.
+  bool weight_paint_mode() const { return weight_paint_; }
+  void set_weight_paint_mode(bool on);
+  const WeightPaintSettings& weight_paint_settings() const { return paint_settings_; }
+  void set_weight_paint_settings(const WeightPaintSettings& s);
+  /// Per-bone locks (view state): a locked bone's weights are never changed by the brush or the tools.
+  const BoneLocks& weight_locks() const { return weight_locks_; }
+  bool bone_locked(int bone) const;
+  void set_bone_locked(int bone, bool locked);
+  /// The brush of the current mesh and skeleton (built on first use: grid, one-ring, mirror maps).
+  WeightBrush* weight_brush();
+  /// Starts a stroke on heat_bone(): false (message) without a rig, a bone, or when the bone is locked.
+  bool begin_weight_stroke();
+  /// One dab at `rest_centre` (rest-space, on the surface) with the paint settings and a world radius; the
+  /// rig re-skins the changed vertices, the views are told. Returns the changed vertices (empty outside a stroke).
+  std::vector<int> weight_dab(const Vec3& rest_centre, double radius_world);
+  /// Ends the stroke: `keep` pushes one undo step with the changed vertices' weights before / after; false
+  /// restores them (Esc).
+  void end_weight_stroke(bool keep);
+  bool weight_stroke_active() const { return stroke_.has_value(); }
+  /// A Weights-menu tool's result as one undo step called `text` (only the rows that differ are kept).
+  /// False (nothing pushed) without a rig, or when nothing changed.
+  bool apply_weight_tool(const SkinWeights& result, const QString& text);
+  /// Replaces all weights (File ▸ Import Weights): one undo step; validated (InvalidInput, nothing pushed).
+  void import_weights(SkinWeights weights, const QString& text);
+  /// Raw writers (the weight commands only): rows of `vertices` (K columns each), or everything.
+  void apply_weight_rows(const std::vector<int>& vertices, const Eigen::MatrixXi& bones, const Eigen::MatrixXd& weights);
+  void apply_weights(const SkinWeights& weights);
+  /// Adds the edited weights of the current skeleton to `p` (WeightsSource::Imported); nothing without any.
+  void add_edited_weights(Project& p) const;
+
  Q_SIGNALS:
   /// Everything changed (new mesh / cleared): views rebuild all their state and frame the scene.
   void documentReset();
@@ -494,6 +543,12 @@ class Document : public QObject {
   void pseudoEditsChanged();
   /// A drag that moved joints ended: the rig can be rebuilt now.
   void skeletonDragFinished();
+  // ---- skin weights ----
+  /// The weights changed (a dab, a tool, undo); the posed surface is announced by poseChanged if it moved.
+  void weightsChanged();
+  void weightPaintModeChanged(bool on);
+  void weightPaintSettingsChanged();
+  void weightLocksChanged();
 
  private:
   /// to_project's part for the opened project's handles on non-joint pseudo vertices: appended to p.handles.
@@ -600,6 +655,32 @@ class Document : public QObject {
   std::optional<Skeleton> edit_with_twin(int joint, Edit edit);
   /// The clip without the tracks of joints that `next` no longer has (nullopt: nothing to drop).
   std::optional<AnimationClip> clip_without_lost_joints(const Skeleton& next) const;
+  // ---- skin weights (document_weights.cpp) ----
+  /// The rig in use, writable (nullptr without one).
+  Rig* writable_rig() const;
+  /// The edited weights of the current skeleton, made from the rig's on first use (nullptr: no rig, no edits).
+  SkinWeights* edited_weights(bool create);
+  /// The rig takes the edited weights of the current skeleton (a rig just installed, an undo).
+  void sync_weights_to_rig(const std::vector<int>* vertices);
+  void reset_weight_edits();
+  struct WeightEdit {
+    Skeleton skeleton;
+    SkinWeights weights;
+  };
+  std::vector<WeightEdit> weight_edits_;  // newest last, at most a few skeletons
+  std::uint64_t weights_generation_ = 0;
+  bool weight_paint_ = false;
+  WeightPaintSettings paint_settings_;
+  BoneLocks weight_locks_;
+  std::unique_ptr<WeightBrush> brush_;
+  std::uint64_t brush_mesh_ = ~0ull, brush_skeleton_ = ~0ull;
+  struct Stroke {
+    SkinWeights before;          // the weights when the stroke began
+    std::vector<char> touched;   // per vertex
+    std::vector<int> vertices;   // touched, in first-touch order
+    int bone = -1;
+  };
+  std::optional<Stroke> stroke_;
 };
 
 }  // namespace zoo::ui

@@ -38,6 +38,11 @@ class FileController : public QObject {
   bool open_file(const QString& path);
   bool open_mesh(const QString& path);
   bool open_project(const QString& path);
+  /// A rigged .glb / .gltf / .fbx / .dae (file_open_rigged.cpp): zoo::import_rigged + project_from_import into an
+  /// untitled project that poses at once (its weights and its animation's keys); the surface is written beside
+  /// the file as NAME.imported.off (a project refers to its mesh file). A file without a skin opens as a plain
+  /// mesh (open_mesh); other faults (several skeletons, joints that are no tree, ...) are an error naming them.
+  bool open_rigged(const QString& path);
   bool import_skeleton(const QString& path);
   bool save();
   bool save_as();

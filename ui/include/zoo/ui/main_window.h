@@ -50,6 +50,7 @@ class TimelinePanel;
 class FileController;
 class ExportController;
 class SkeletonController;
+class WeightsController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -126,6 +127,8 @@ class MainWindow : public QMainWindow {
   /// Action by object name ("actionShowSurface", ...), for tests and scripting.
   QAction* action(const QString& object_name) const;
   PseudoMeshPanel* pseudo_panel() const { return pseudo_panel_; }
+  /// The Weights menu and the Weight Paint panel (weights_controller.h).
+  WeightsController* weights() const { return weights_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -163,6 +166,7 @@ class MainWindow : public QMainWindow {
   FileController* files_ = nullptr;
   ExportController* exports_ = nullptr;
   SkeletonController* skeletons_ = nullptr;
+  WeightsController* weights_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QActionGroup* mode_group_ = nullptr;
   QActionGroup* axis_group_ = nullptr;

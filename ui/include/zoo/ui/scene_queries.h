@@ -53,6 +53,7 @@ class SceneQueries {
   std::uint64_t edges_rig_ = ~0ull;
   std::vector<std::pair<int, int>> edges_;
   std::uint64_t weights_rig_ = ~0ull;
+  std::uint64_t weights_gen_ = ~0ull;  // Document::weights_generation (painted weights)
   int weights_bone_ = -2;
   std::uint64_t weights_key_ = 0;
   std::vector<float> weights_;

@@ -95,6 +95,8 @@ class Viewport : public QOpenGLWidget {
   void dragFinished();
   /// The joint under the cursor changed (-1: none); for the status bar.
   void hoveredJointChanged(int joint);
+  /// Weight paint mode: the painted bone's weight under the cursor and the brush ("" when off the surface).
+  void brushStatus(const QString& text);
 
  protected:
   void initializeGL() override;
