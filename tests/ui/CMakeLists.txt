@@ -63,7 +63,7 @@ set_tests_properties(ui_weight_paint_test PROPERTIES LABELS ui TIMEOUT 600)
 # Benchmarks of the editor's live paths (not tests): build-*/tests/ui/zoo_ui_bench
 if(ZOO_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(zoo_ui_bench bench_ui.cpp)
+  add_executable(zoo_ui_bench bench_ui.cpp bench_weight_paint.cpp)
   target_link_libraries(zoo_ui_bench PRIVATE zoo::ui benchmark::benchmark)
   target_compile_definitions(zoo_ui_bench PRIVATE ZOO_ZOO_MESH_DIR="${PROJECT_SOURCE_DIR}/examples/zoo/meshes"
                                                   ZOO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 // undo step they share (ChangeWeights, weight_commands.h). See document.h ("Skin weights") and docs/weights.md.
 #include <QUndoStack>
 #include <algorithm>
+#include <cmath>
 
 #include "zoo/error.h"
 #include "zoo/project.h"

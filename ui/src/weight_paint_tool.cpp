@@ -15,6 +15,7 @@ namespace zoo::ui {
 namespace {
 
 constexpr int kCircleSegments = 48;
+constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxDabsPerMove = 32;  // a fast flick is spaced coarser rather than stalling the GUI
 
 }  // namespace
@@ -74,7 +75,7 @@ std::optional<SurfaceHit> WeightPaintTool::hit(const QPointF& p) {
   if (out.normal.dot(r.direction) > 0) out.normal = -out.normal;
   out.depth = std::max(1e-9, (out.posed - cam.eye()).dot(cam.forward()));
   const WeightPaintSettings& s = doc->weight_paint_settings();
-  const double px_world = 2.0 * out.depth * std::tan(0.5 * cam.fov_y_degrees() * M_PI / 180.0) /
+  const double px_world = 2.0 * out.depth * std::tan(0.5 * cam.fov_y_degrees() * kPi / 180.0) /
                           std::max(1, view_->height());
   out.radius_world = s.world_radius ? s.radius_world : s.radius_px * px_world;
   if (!out.rest.allFinite() || !std::isfinite(out.radius_world) || out.radius_world <= 0) return std::nullopt;
@@ -83,7 +84,8 @@ std::optional<SurfaceHit> WeightPaintTool::hit(const QPointF& p) {
 
 bool WeightPaintTool::press(const ToolEvent& e) {
   Document* doc = view_->document();
-  if (!doc->weight_paint_mode() || e.button != Qt::LeftButton || (e.modifiers & (Qt::AltModifier | Qt::ShiftModifier)))
+  if (!doc->weight_paint_mode() || doc->edit_mode() || e.button != Qt::LeftButton ||
+      (e.modifiers & (Qt::AltModifier | Qt::ShiftModifier)))
     return false;
   if (view_->joint_at(e.pos) >= 0) return false;  // a click on a joint selects it (the camera tool)
   const std::optional<SurfaceHit> h = hit(e.pos);
@@ -189,8 +191,8 @@ void WeightPaintTool::update_circle(const std::optional<SurfaceHit>& h) {
     circle_.insert(circle_.end(), {float(p.x()), float(p.y()), float(p.z()), r, g, b, 0.95f});
   };
   for (int k = 0; k < kCircleSegments; ++k) {
-    point(2 * M_PI * k / kCircleSegments);
-    point(2 * M_PI * (k + 1) / kCircleSegments);
+    point(2 * kPi * k / kCircleSegments);
+    point(2 * kPi * (k + 1) / kCircleSegments);
   }
   // The normal: a short tick in the middle.
   const Vec3 tip = c + n * (0.3 * h->radius_world);

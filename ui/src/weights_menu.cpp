@@ -8,6 +8,7 @@
 #include <QMainWindow>
 #include <QProgressDialog>
 #include <QStatusBar>
+#include <cmath>
 #include <memory>
 
 #include "zoo/error.h"
@@ -76,8 +77,9 @@ WeightsController::WeightsController(Document* doc, Viewport* view, QMainWindow*
     sync();
   });
   for (auto signal : {&Document::weightLocksChanged, &Document::documentReset, &Document::skeletonChanged,
-                      &Document::weightsChanged, &Document::poseChanged})
+                      &Document::weightsChanged})
     connect(doc_, signal, this, [this] { sync(); });
+  connect(doc_, &Document::poseChanged, this, [this] { sync(); });  // a rig installed
   connect(doc_, &Document::selectionChanged, this, [this] { sync(); });
 
   connect(job_, &BackgroundJob::progress, this, [this](double f, const QString&) {
