@@ -20,6 +20,7 @@
 #include "zoo/project.h"
 #include "zoo/skin_weights.h"
 #include "zoo/weight_brush.h"
+#include "zoo/weight_tools.h"
 #include "zoo/ui/background_job.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
@@ -60,17 +61,22 @@ Eigen::VectorXd column(const SkinWeights& w, int bone) {
 /// The symmetric box rig of the core's weight tests (support/weight_rig.h) as a mesh file, opened in a shown
 /// main window, its rig built, the viewport looking at the front.
 struct PaintWindow : test::QuietWindow {
-  test::TempDir dir;
-  test::WeightRig rig;
+  zoo::test::TempDir dir;
+  zoo::test::WeightRig rig;
   QString mesh_path = QString::fromStdString(dir.file("box.off"));
+  SkinWeights heat;  // the rig's bone-heat weights before any edit
   PaintWindow() {
+    // The box bent along x (z += 0.3 x²): still symmetric across x = 0, no longer across z = 0, so the editor's
+    // symmetry plane (it contains the up axis Y) is x = 0.
+    for (Eigen::Index v = 0; v < rig.mesh.V.rows(); ++v) rig.mesh.V(v, 2) += 0.3 * rig.mesh.V(v, 0) * rig.mesh.V(v, 0);
     write_mesh(mesh_path.toStdString(), rig.mesh);
+    EXPECT_TRUE(w.open_mesh(mesh_path));
+    doc()->set_skeleton(rig.skeleton);
     w.resize(1100, 800);
     w.show();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(&w));
-    EXPECT_TRUE(w.open_mesh(mesh_path));
-    doc()->set_skeleton(rig.skeleton);
     wait_rig();
+    heat = *doc()->skin_weights();
     w.viewport()->camera().set_up_axis(UpAxis::Y);
     w.viewport()->frame_all(true);
     QApplication::processEvents();
@@ -120,7 +126,7 @@ TEST(WeightPaint, StrokeChangesTheSelectedBoneNearTheCursorOnlyAndUndoRestoresEx
   stroke(pw.view(), p, p);  // one dab
   const SkinWeights& after = pw.weights();
   EXPECT_EQ(pw.doc()->undo_stack()->count(), steps + 1);
-  test::expect_valid_weights(after, pw.rig.mesh.vertex_count(), pw.rig.skeleton.bone_count(), before.influences);
+  zoo::test::expect_valid_weights(after, pw.rig.mesh.vertex_count(), pw.rig.skeleton.bone_count(), before.influences);
   int changed = 0, raised = 0;
   for (int v = 0; v < after.vertex_count(); ++v) {
     const bool differs = after.bone.row(v) != before.bone.row(v) || after.weight.row(v) != before.weight.row(v);
@@ -160,8 +166,10 @@ TEST(WeightPaint, StrokeChangesTheSelectedBoneNearTheCursorOnlyAndUndoRestoresEx
 
 TEST(WeightPaint, PosedSurfaceMovesWhilePaintingAndLockedBonesStay) {
   PaintWindow pw;
-  // Pose: the left arm's tip lifted, so painting more arm.L weight moves the surface there.
+  // Pose: the root held, the left arm's tip lifted, so painting more arm.L weight moves the surface there.
   const int tip = pw.doc()->skeleton().find("arm.L");
+  ASSERT_TRUE(pw.doc()->add_handle(pw.doc()->skeleton().find("root")));
+  ASSERT_TRUE(pw.doc()->add_handle(pw.doc()->skeleton().find("head")));
   ASSERT_TRUE(pw.doc()->add_handle(tip));
   const int key = pw.doc()->begin_drag();
   pw.doc()->drag_handle(key, tip, pw.doc()->skeleton().joint(tip).position + Vec3(0, 0.4, 0));
@@ -183,7 +191,7 @@ TEST(WeightPaint, PosedSurfaceMovesWhilePaintingAndLockedBonesStay) {
   stroke(pw.view(), p, p + QPointF(40, 0), 8);
   std::vector<char> locked(static_cast<size_t>(pw.rig.skeleton.bone_count()), 0);
   locked[static_cast<size_t>(pw.bone("head"))] = 1;
-  test::expect_valid_weights(pw.weights(), pw.rig.mesh.vertex_count(), pw.rig.skeleton.bone_count(), before.influences,
+  zoo::test::expect_valid_weights(pw.weights(), pw.rig.mesh.vertex_count(), pw.rig.skeleton.bone_count(), before.influences,
                              &before, locked);
   EXPECT_GT((pw.doc()->posed_vertices() - posed_before).rowwise().norm().maxCoeff(), 1e-4)
       << "the posed surface follows the painted weights";
@@ -208,6 +216,8 @@ TEST(WeightPaint, XMirrorPaintsTheTwinBoneAtTheMirrorVertex) {
   s.radius_px = 30;
   s.mirror = true;
   pw.doc()->set_weight_paint_settings(s);
+  ASSERT_TRUE(pw.doc()->symmetry_plane());
+  ASSERT_GT(std::abs(pw.doc()->symmetry_plane()->normal.x()), 0.99);
   const SkinWeights before = pw.weights();
   const QPointF p = pw.over("arm.L", {-30, 15});
   ASSERT_TRUE(pw.tool()->hit(p).has_value());
@@ -267,10 +277,10 @@ TEST(WeightPaint, EachWeightsMenuToolIsOneUndoStep) {
   auto one_step = [&](const char* action, auto check) {
     SCOPED_TRACE(action);
     const SkinWeights before = pw.weights();
-    const int n = undo->count();
+    const int n = undo->index();
     pw.w.action(QLatin1String(action))->trigger();
     QApplication::processEvents();
-    ASSERT_EQ(undo->count(), n + 1);
+    ASSERT_EQ(undo->index(), n + 1);
     check(before, pw.weights());
     undo->undo();
     EXPECT_TRUE(same_weights(pw.weights(), before));
@@ -279,23 +289,23 @@ TEST(WeightPaint, EachWeightsMenuToolIsOneUndoStep) {
   pw.doc()->set_selected_joint(pw.doc()->skeleton().find("arm.L"));
   c->panel()->set_influences(2);
   one_step("actionWeightLimit", [&](const SkinWeights&, const SkinWeights& a) {
-    test::expect_valid_weights(a, nv, nb, 2);
+    zoo::test::expect_valid_weights(a, nv, nb, 2);
   });
   undo->undo();
   c->panel()->set_epsilon(0.2);
   one_step("actionWeightClean", [&](const SkinWeights&, const SkinWeights& a) {
-    test::expect_valid_weights(a, nv, nb, original.influences);
+    zoo::test::expect_valid_weights(a, nv, nb, original.influences);
     for (int v = 0; v < nv; ++v)
       for (int k = 1; k < a.influences; ++k) EXPECT_TRUE(a.weight(v, k) == 0 || a.weight(v, k) >= 0.2 - 1e-12);
   });
   undo->undo();
   one_step("actionWeightSmooth", [&](const SkinWeights& b, const SkinWeights& a) {
-    test::expect_valid_weights(a, nv, nb, original.influences);
+    zoo::test::expect_valid_weights(a, nv, nb, original.influences);
     const Eigen::VectorXd cb = column(b, pw.bone("arm.L")), ca = column(a, pw.bone("arm.L"));
     EXPECT_GT((ca - cb).cwiseAbs().maxCoeff(), 1e-6);
   });
   one_step("actionWeightMirror", [&](const SkinWeights&, const SkinWeights& a) {
-    test::expect_valid_weights(a, nv, nb, original.influences);
+    zoo::test::expect_valid_weights(a, nv, nb, original.influences);
     const WeightBrush* brush = pw.doc()->weight_brush();
     ASSERT_TRUE(brush && brush->can_mirror());
     const int L = pw.bone("arm.L"), R = pw.bone("arm.R");
@@ -307,10 +317,10 @@ TEST(WeightPaint, EachWeightsMenuToolIsOneUndoStep) {
   });
   // Normalise all: the weights are normalised already, so nothing is pushed (and nothing changes).
   {
-    const int n = undo->count();
+    const int n = undo->index();
     const SkinWeights before = pw.weights();
     pw.w.action(QStringLiteral("actionWeightNormalize"))->trigger();
-    EXPECT_EQ(undo->count(), n);
+    EXPECT_EQ(undo->index(), n);
     EXPECT_TRUE(same_weights(pw.weights(), before));
   }
   // Recompute bone heat for the selected bone (background): after painting it, its weights come back to bone heat's.
@@ -324,16 +334,20 @@ TEST(WeightPaint, EachWeightsMenuToolIsOneUndoStep) {
   const QPointF p = pw.over("arm.L", {-40, 15});
   stroke(pw.view(), p, p + QPointF(20, 0), 4);
   const int L = pw.bone("arm.L");
-  const Eigen::VectorXd heat = column(pw.rig.weights, L), painted = column(pw.weights(), L);
-  ASSERT_GT((painted - heat).cwiseAbs().maxCoeff(), 0.1);
   {
-    const int n = undo->count();
+    // What the core's tool gives for these weights is what the step applies.
+    const SkinWeights painted = pw.weights();
+    const SkinWeights expected = recompute_bone_heat_for(pw.doc()->mesh(), pw.doc()->skeleton(), painted, {L},
+                                                         pw.doc()->rig_project().bone_heat);
+    ASSERT_GT((column(expected, L) - column(painted, L)).cwiseAbs().maxCoeff(), 0.1);
+    const int n = undo->index();
     QSignalSpy done(c->job(), &BackgroundJob::finished);
     pw.w.action(QStringLiteral("actionWeightRecompute"))->trigger();
     ASSERT_TRUE(done.wait(60000));
-    EXPECT_EQ(undo->count(), n + 1);
-    test::expect_valid_weights(pw.weights(), nv, nb, original.influences);
-    EXPECT_LT((column(pw.weights(), L) - heat).cwiseAbs().maxCoeff(), 0.1 * (painted - heat).cwiseAbs().maxCoeff());
+    QApplication::processEvents();
+    EXPECT_EQ(undo->index(), n + 1);
+    zoo::test::expect_valid_weights(pw.weights(), nv, nb, original.influences);
+    EXPECT_LT((skin_weights_to_dense(pw.weights(), nb) - skin_weights_to_dense(expected, nb)).cwiseAbs().maxCoeff(), 1e-12);
   }
   // attachment.out: export, paint, import back = the exported weights, one step.
   const QString out = QString::fromStdString(pw.dir.file("attachment.out"));
@@ -341,19 +355,19 @@ TEST(WeightPaint, EachWeightsMenuToolIsOneUndoStep) {
   const SkinWeights exported = pw.weights();
   stroke(pw.view(), p, p + QPointF(20, 0), 4);
   ASSERT_FALSE(same_weights(pw.weights(), exported));
-  const int n = undo->count();
+  const int n = undo->index();
   ASSERT_TRUE(c->import_attachment(out));
-  EXPECT_EQ(undo->count(), n + 1);
+  EXPECT_EQ(undo->index(), n + 1);
   const Eigen::MatrixXd A = skin_weights_to_dense(pw.weights(), nb), B = skin_weights_to_dense(exported, nb);
   EXPECT_LT((A - B).cwiseAbs().maxCoeff(), 1e-12);
   // A damaged file: a clear message, nothing changes.
   std::ofstream(pw.dir.file("bad.out")) << "0.5 0.5\nnot a number\n";
   EXPECT_FALSE(c->import_attachment(QString::fromStdString(pw.dir.file("bad.out"))));
-  EXPECT_EQ(undo->count(), n + 1);
+  EXPECT_EQ(undo->index(), n + 1);
 }
 
 TEST(WeightPaint, OpeningZooWorldsBearWalkGlbGivesAPosableDocumentWithItsKeys) {
-  test::TempDir dir;
+  zoo::test::TempDir dir;
   const std::string zoo = std::string(ZOO_SOURCE_DIR) + "/examples/zoo/bear_walk.zoo";
   const Project project = load_project(zoo);
   ExportOptions o;
@@ -392,7 +406,7 @@ TEST(WeightPaint, OpeningZooWorldsBearWalkGlbGivesAPosableDocumentWithItsKeys) {
 }
 
 TEST(WeightPaint, AGltfWithoutSkinOpensAsAPlainMesh) {
-  test::TempDir dir;
+  zoo::test::TempDir dir;
   // One triangle, positions in an embedded buffer (base64 of three float32 vec3).
   const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const QByteArray data = QByteArray(reinterpret_cast<const char*>(pos), sizeof(pos)).toBase64();

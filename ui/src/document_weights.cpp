@@ -17,11 +17,15 @@ namespace {
 
 constexpr size_t kMaxWeightEdits = 6;  // skeletons whose edited weights are kept (undo across skeleton edits)
 
-bool same_row(const SkinWeights& a, const SkinWeights& b, int v) {
+bool same_row(const SkinWeights& a, const SkinWeights& b, int v, double tolerance = 0) {
   for (int k = 0; k < a.influences; ++k)
-    if (a.bone(v, k) != b.bone(v, k) || a.weight(v, k) != b.weight(v, k)) return false;
+    if (a.bone(v, k) != b.bone(v, k) || std::abs(a.weight(v, k) - b.weight(v, k)) > tolerance) return false;
   return true;
 }
+
+/// A tool's row that differs from the current one by rounding only (a normalisation of normalised weights) is
+/// no change: the tool's step keeps the row as it is.
+constexpr double kToolRounding = 1e-12;
 
 }  // namespace
 
@@ -279,7 +283,7 @@ bool Document::apply_weight_tool(const SkinWeights& result, const QString& text)
   }
   std::vector<int> changed;
   for (int v = 0; v < w->vertex_count(); ++v)
-    if (!same_row(*w, result, v)) changed.push_back(v);
+    if (!same_row(*w, result, v, kToolRounding)) changed.push_back(v);
   if (changed.empty()) {
     Q_EMIT message(tr("%1: nothing to change").arg(text));
     return false;
