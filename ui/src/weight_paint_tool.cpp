@@ -211,7 +211,7 @@ void WeightPaintTool::report(const std::optional<SurfaceHit>& h) {
   const QString name = QString::fromStdString(doc->skeleton().joint(doc->skeleton().bone(bone).child_joint).name);
   const WeightPaintSettings& s = doc->weight_paint_settings();
   Q_EMIT view_->brushStatus(
-      QObject::tr("'%1' weight %2 at vertex %3 · %4 %5, radius %6")
+      QObject::tr("%1: %2 (v%3) · %4 %5 · r %6")
           .arg(name)
           .arg(WeightBrush::weight_of(*w, h->vertex, bone), 0, 'f', 3)
           .arg(h->vertex)
