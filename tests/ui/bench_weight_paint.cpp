@@ -60,6 +60,7 @@ struct PaintScene {
 };
 
 void run(benchmark::State& state, bool view_work) {
+  const double scale = static_cast<double>(state.range(0)) / 5.0;  // radius: range(0) % of the diagonal
   static PaintScene s;
   if (!s.ok) {
     state.SkipWithError(s.error.c_str());
@@ -79,7 +80,7 @@ void run(benchmark::State& state, bool view_work) {
     const double t = 0.5 + 0.5 * std::sin(0.1 * k);
     p.mode = (k++ / 8) % 2 ? zoo::BrushMode::Subtract : zoo::BrushMode::Add;  // never saturates
     s.doc.set_weight_paint_settings(p);
-    const std::vector<int> c = s.doc.weight_dab(s.a + t * (s.b - s.a), s.radius);
+    const std::vector<int> c = s.doc.weight_dab(s.a + t * (s.b - s.a), s.radius * scale);
     changed += c.size();
     if (view_work) {
       benchmark::DoNotOptimize(scene.bone_weights(s.doc.heat_bone()).data());
@@ -92,9 +93,9 @@ void run(benchmark::State& state, bool view_work) {
 }
 
 void BM_WeightDabEditor_Bear_Document(benchmark::State& state) { run(state, false); }
-BENCHMARK(BM_WeightDabEditor_Bear_Document)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_WeightDabEditor_Bear_Document)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_WeightDabEditor_Bear_WithViewFrame(benchmark::State& state) { run(state, true); }
-BENCHMARK(BM_WeightDabEditor_Bear_WithViewFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_WeightDabEditor_Bear_WithViewFrame)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 }  // namespace
