@@ -47,7 +47,7 @@ TEST(MainWindow, MenusHaveEveryEntryTheIssueAsksFor) {
   MainWindow w;
   QStringList menus;
   for (QAction* a : w.menuBar()->actions()) menus << a->text().remove('&');
-  EXPECT_EQ(menus, QStringList({"File", "Edit", "Skeleton", "Pose", "View", "Help"}));
+  EXPECT_EQ(menus, QStringList({"File", "Edit", "Skeleton", "Pose", "Weights", "View", "Help"}));
   for (const char* name : {"actionSubdivideBone", "actionDeleteSubtree", "actionXMirror", "actionSymmetrize",
                            "actionTemplateQuadruped", "actionAutoSkeleton", "actionCheckSkeleton",
                            "actionNewFromMesh", "actionOpen", "actionSave", "actionSaveAs", "actionImportSkeleton",
@@ -55,7 +55,9 @@ TEST(MainWindow, MenusHaveEveryEntryTheIssueAsksFor) {
                            "actionTransparent", "actionWireframe", "actionFrameAll", "actionShortcuts", "actionAbout",
                            "actionRotateTool", "actionCopyPose", "actionPastePose", "actionPastePoseMirrored",
                            "actionResetSelectedPose", "actionResetAllPose", "actionSelectMirror", "actionAutoKey",
-                           "actionOnionSkin", "actionOnionSettings"})
+                           "actionOnionSkin", "actionOnionSettings", "actionWeightPaint", "actionLockBone",
+                           "actionWeightNormalize", "actionWeightLimit", "actionWeightClean", "actionWeightSmooth",
+                           "actionWeightMirror", "actionWeightRecompute", "actionImportWeights", "actionExportWeights"})
     EXPECT_NE(w.action(name), nullptr) << name;
   EXPECT_NE(w.findChild<QMenu*>("menuRecent"), nullptr);
   QAction* exp = w.action("actionExport");
