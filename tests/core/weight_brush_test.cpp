@@ -7,6 +7,7 @@
 
 #include "support/weight_rig.h"
 #include "zoo/error.h"
+#include "zoo/rig.h"
 #include "zoo/skinning.h"
 
 namespace zoo {
@@ -235,6 +236,46 @@ TEST(WeightBrush, BadInputIsRefused) {
   EXPECT_EQ(brush_mode_from_name("blur"), BrushMode::Blur);
   EXPECT_FALSE(brush_mode_from_name("paint").has_value());
   EXPECT_EQ(brush_falloff_from_name("linear"), BrushFalloff::Linear);
+}
+
+// The editor's live path: Rig::update_weights takes a dab's rows and re-skins only those vertices in the current
+// pose; the result is what a full set_weights (a new skinner, the whole surface skinned) gives, and a wrong row
+// is refused with the rig unchanged.
+TEST(WeightBrush, RigUpdateWeightsReskinsTheDabLikeAFullReload) {
+  test::WeightRig r;
+  Rig rig = Rig::build(r.mesh, r.skeleton);
+  const int tip = r.skeleton.find("arm.L");
+  rig.set_handles({rig.pseudo_mesh().joint_vertex[static_cast<size_t>(r.skeleton.find("root"))],
+                   rig.pseudo_mesh().joint_vertex[static_cast<size_t>(tip)]});
+  Points targets = rig.handle_positions();
+  targets.row(1) += Eigen::RowVector3d(0, 0.3, 0.1);
+  rig.pose(targets, 50);
+  SkinWeights w = rig.weights();
+  WeightBrush brush(r.mesh, r.skeleton, r.plane);
+  BrushSettings s;
+  s.bone = r.bone("arm.L");
+  s.radius = 0.4;
+  s.strength = 1;
+  s.mirror = true;
+  const std::vector<int> changed = brush.dab(w, Vec3(0.3, 0.1, 0.5), s);
+  ASSERT_FALSE(changed.empty());
+  const Points before = rig.posed_surface();
+  rig.update_weights(w, changed);
+  EXPECT_EQ(rig.weights().weight, w.weight);
+  const Points partial = rig.posed_surface(), partial_n = rig.posed_normals();
+  EXPECT_GT((partial - before).rowwise().norm().maxCoeff(), 1e-4);  // the posed surface moved
+  rig.set_weights(w);
+  EXPECT_LT((rig.posed_surface() - partial).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((rig.posed_normals() - partial_n).cwiseAbs().maxCoeff(), 1e-12);
+  // A row that does not sum to 1: refused, the rig as it was.
+  SkinWeights bad = w;
+  bad.weight(changed.front(), 0) *= 0.5;
+  EXPECT_THROW(rig.update_weights(bad, {changed.front()}), InvalidInput);
+  EXPECT_EQ(rig.weights().weight, w.weight);
+  SkinWeights small = w;
+  small.weight.conservativeResize(3, w.influences);
+  small.bone.conservativeResize(3, w.influences);
+  EXPECT_THROW(rig.update_weights(small, {0}), InvalidInput);
 }
 
 }  // namespace
