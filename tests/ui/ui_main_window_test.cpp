@@ -11,6 +11,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QTest>
 #include <QTableWidget>
 #include <QUrl>
 #include <QSettings>
@@ -317,6 +318,19 @@ TEST(MainWindow, TheMenusAreTheKeyTablesAndListEachEntryOnce) {
     ASSERT_TRUE(menus.count(QString::fromUtf8(spec.menu))) << spec.menu;
     EXPECT_TRUE(menus[QString::fromUtf8(spec.menu)]->actions().contains(w.action(QLatin1String(spec.id)))) << spec.id;
   }
+}
+
+TEST(MainWindow, StartedWithNoFileItShowsAndPaintsEveryPanel) {
+  // zooworld with no argument: no mesh, no skeleton, an empty clip; every panel paints (the timeline asks
+  // which tracks are unkeyed, which measures the mesh).
+  MainWindow w;
+  w.resize(1100, 760);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  QApplication::processEvents();
+  const QImage shot = w.grab().toImage();
+  EXPECT_FALSE(shot.isNull());
+  EXPECT_TRUE(w.document()->unkeyed_tracks().empty());
 }
 
 TEST(MainWindow, StatusBarShowsModeAndAxis) {

@@ -198,7 +198,7 @@ void Document::auto_key_joint(int joint) {
 
 std::set<int> Document::unkeyed_tracks() const {
   std::set<int> out;
-  const double scale = std::max(1e-12, (mesh_.V.colwise().maxCoeff() - mesh_.V.colwise().minCoeff()).norm());
+  const double scale = std::max(1e-12, bounding_box_diagonal(mesh_.V));  // (0 for no mesh yet)
   for (size_t k = 0; k < clip_.tracks.size(); ++k) {
     const int j = joint_of_track(static_cast<int>(k));
     if (j < 0) continue;
