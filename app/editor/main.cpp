@@ -136,6 +136,8 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
   if (!view->gl_ready()) return fail(QStringLiteral("no usable OpenGL: %1").arg(view->gl_info()));
   if (img.isNull()) return fail(QStringLiteral("rendering produced no image"));
   if (!img.save(out, "PNG")) return fail(QStringLiteral("cannot write '%1'").arg(out));
+  // Why part of the scene is not drawn (also written over the picture).
+  if (!doc.view_warning().isEmpty()) std::fprintf(stderr, "zooworld: warning: %s\n", qPrintable(doc.view_warning()));
   std::printf("%s: %dx%d, %d vertices, %d joints (%s)\n", qPrintable(out), img.width(), img.height(),
               doc.mesh().vertex_count(), doc.joint_count(), qPrintable(view->gl_info()));
   return 0;

@@ -54,6 +54,15 @@ add_test(NAME ui_viewport_test
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_viewport_test>)
 set_tests_properties(ui_viewport_test PROPERTIES LABELS ui TIMEOUT 300)
 
+# The view is never blank without a reason (issue 15): real OpenGL (Xvfb), and the screenshot command.
+zoo_ui_test(ui_hostile_view_test 0)
+if(TARGET zooworld)
+  add_dependencies(ui_hostile_view_test zooworld)
+endif()
+add_test(NAME ui_hostile_view_test
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_hostile_view_test>)
+set_tests_properties(ui_hostile_view_test PROPERTIES LABELS ui TIMEOUT 300)
+
 # Benchmarks of the editor's live paths (not tests): build-*/tests/ui/zoo_ui_bench
 if(ZOO_BUILD_BENCH)
   find_package(benchmark REQUIRED)

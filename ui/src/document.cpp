@@ -77,6 +77,7 @@ void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   mesh_ = std::move(mesh);
   ++mesh_generation_;
   mesh_path_ = path;
+  view_warning_.clear();
   project_path_.clear();
   project_.reset();
   opened_view_ = nullptr;
@@ -421,6 +422,7 @@ void Document::solve_pose() {
   // No NaN reaches the screen: an engine that produced one is reset to rest for that part.
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   if (last_stats_.surface_changed && !posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
+  check_view_range();
 }
 
 }  // namespace zoo::ui

@@ -86,6 +86,7 @@ void Document::solve_current(bool exact) {
   last_stats_ = engine_->solve_clip_frame(clip_, frame_, targets_, posing_targets(), posed_joints_, posed_vertices_);
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   if (last_stats_.surface_changed && !posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
+  check_view_range();
 }
 
 void Document::pose_frame(bool exact) {

@@ -11,10 +11,12 @@
 #include <QtDebug>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "zoo/rig.h"
 #include "zoo/ui/camera_state.h"
 #include "zoo/ui/key_bindings.h"
+#include "zoo/ui/view_range.h"
 #include "zoo/ui/viewport_tools.h"
 
 static void zoo_ui_init_resources_impl() { Q_INIT_RESOURCE(zooworld); }
@@ -134,12 +136,8 @@ Vec3 Viewport::scene_center(double* radius) const {
   Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::RowVector3d hi = -lo;
   bool any = false;
-  for (const Points* P : {&doc_->posed_vertices(), &doc_->posed_joints()})
-    if (P->rows() > 0) {
-      lo = lo.cwiseMin(P->colwise().minCoeff());
-      hi = hi.cwiseMax(P->colwise().maxCoeff());
-      any = true;
-    }
+  // What the view can draw (zoo/ui/view_range.h): points beyond it are left out, the document says why.
+  for (const Points* P : {&doc_->posed_vertices(), &doc_->posed_joints()}) any = grow_view_bounds(*P, lo, hi) || any;
   if (!any || !lo.allFinite() || !hi.allFinite()) {
     if (radius) *radius = 1.0;
     return Vec3::Zero();
@@ -178,6 +176,8 @@ std::optional<Vec3> Viewport::snap_point(const QPointF& px) const {
 }
 
 QString Viewport::empty_state_hint() const {
+  // Why part of the scene is not drawn comes first (Document::view_warning).
+  if (const QString& w = doc_->view_warning(); !w.isEmpty()) return w;
   if (!doc_->has_mesh())
     return tr("Open a mesh or a project (Ctrl+O), or drop one on the window.");
   if (!doc_->has_skeleton() || doc_->skeleton().empty())
@@ -259,12 +259,12 @@ SceneDescription Viewport::describe() {
   s.outside_joints = &outside_joints_;
   s.outside_bones = &outside_bones_;
   s.skeleton_key = skeleton_key_;
-  if (m.vertex_count() > 0) {
-    s.bounds_lo = m.V.colwise().minCoeff();
-    s.bounds_hi = m.V.colwise().maxCoeff();
-  } else if (doc_->posed_joints().rows() > 0) {
-    s.bounds_lo = doc_->posed_joints().colwise().minCoeff();
-    s.bounds_hi = doc_->posed_joints().colwise().maxCoeff();
+  {
+    Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    if (grow_view_bounds(m.V, lo, hi) || grow_view_bounds(doc_->posed_joints(), lo, hi)) {
+      s.bounds_lo = lo;
+      s.bounds_hi = hi;
+    }
   }
   s.ground_key = ground_key_;
   if (s.display.heat_map) {

@@ -127,6 +127,10 @@ class Document : public QObject {
   const Points& posed_vertices() const { return posed_vertices_; }
   /// Cost of the last solve (the status bar shows it during a drag).
   const EngineStats& last_pose_stats() const { return last_stats_; }
+  /// Why part of the scene is not drawn, or would not export: geometry, a control point's target or a key
+  /// beyond the range the view can draw (zoo/ui/view_range.h); empty when all is well. Sent to the status bar
+  /// (message) when it changes, and shown over the view.
+  const QString& view_warning() const { return view_warning_; }
   PoseEngine& pose_engine() { return *engine_; }
   const PoseEngine& pose_engine() const { return *engine_; }
   /// Counts every change of the engine or of what it was built for (set_pose_engine, a rebuild after a
@@ -525,6 +529,10 @@ class Document : public QObject {
   void finish_reset();
   void rebuild_engine();
   void solve_pose();
+  // After a solve: the rest pose for one the view cannot draw, and view_warning_ (document_view_range.cpp).
+  void check_view_range();
+  QString find_view_fault() const;
+  bool pose_out_of_view_range() const;
 
   QUndoStack* undo_ = nullptr;
   std::unique_ptr<PoseEngine> engine_;
@@ -547,6 +555,8 @@ class Document : public QObject {
   Points posed_joints_;
   Points posed_vertices_;
   EngineStats last_stats_;
+  QString view_warning_;
+  bool pose_fell_back_ = false;
 
   int selected_ = -1;
   DisplaySettings display_;
