@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # CI's sanitizer and fuzzing steps (issue 15; docs/reliability.md), in one clang tree, build/asan: the "asan"
-# preset (AddressSanitizer + UndefinedBehaviorSanitizer, no editor, no benchmarks) with the libFuzzer targets,
+# preset (AddressSanitizer + UndefinedBehaviorSanitizer, no benchmarks; here with the editor) with the libFuzzer targets,
 # so that zoo_core is compiled once for all three steps:
-#   1. the core tests (label "core") under ASan + UBSan, but those listed below;
+#   1. the core tests (label "core") under ASan + UBSan (a subset of three slow programs, listed below), then
+#      the editor tests (label "ui") under ASan + UBSan on a virtual X server;
 #   2. the hostile-input corpus through the CLI under ASan + UBSan (ctest corpus.cli, --relaxed: every check but
 #      the CPU and memory bounds, which a sanitizer build exceeds by design);
 #   3. every libFuzzer target for FUZZ_SECONDS (default 30), seeded with the corpus (tests/fuzz/run_fuzzers.sh).
@@ -15,23 +16,30 @@ seconds="${1:-30}"
 step() { echo "== sanitize: $1 ($(date +%T))"; }
 
 step "configure build/asan (clang, ASan + UBSan, libFuzzer targets)"
-cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON >/dev/null
-# The core tests run under ASan + UBSan: every tests/core/*_test but these (their suites are excluded below):
-#   gait_test: its loop-settling bakes on the zoo animals take 8 minutes under ASan (bake() itself is covered
-#     by animation_test);
-#   not yet run under ASan on the merged tree (to be added once a run is clean): skeleton_edit_test,
-#     bone_heat_test, supernodal_ldlt_test, intrinsic_delaunay_test, surface_refine_test, symmetry_test,
-#     skeleton_anatomy_test, auto_skeleton_test, arap_zoo_test.
-not_run=(gait_test skeleton_edit_test bone_heat_test supernodal_ldlt_test intrinsic_delaunay_test surface_refine_test
-         symmetry_test skeleton_anatomy_test auto_skeleton_test arap_zoo_test)
-not_run_suites="Gait|GaitOnAnimal|SkeletonEdit|SkeletonFit|BoneHeat|CholmodLdlt|SupernodalLdlt|IntrinsicDelaunay|WeightPolicy"
-not_run_suites+="|JointBendTest|Pins|SurfaceRefine|SkeletonTemplate|Symmetry|VolumeSnap|SkeletonAnatomy|AutoSkeleton"
-not_run_suites+="|ZooQuadruped|ZooArap|ZooArapRemedy"
+cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-1}" = 1 ] && echo ON || echo OFF)" >/dev/null
+# Every core test program runs under ASan + UBSan. Three are slow under it (ASan + UBSan make the ARAP,
+# bone-heat and skeleton-extraction loops 5-10x slower): of those, the tests below are left out and a subset
+# runs, chosen so that every code path of the program is still exercised once (the full programs run in the
+# release suite of scripts/test.sh):
+#   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks and trots on a zoo animal (8 minutes for
+#     the seven under ASan); the cow's run (every gait, foot planting, the loop) and the Gait suite stay.
+#   auto_skeleton_test: each Zoo/ZooQuadruped case extracts a skeleton from a zoo mesh (about a minute each
+#     under ASan); the cow's case and every AutoSkeleton test (other up axis, rotated mesh, wrong up, other
+#     body plans, progress and cancel, bad input) stay.
+#   arap_zoo_test: ZooArap solves a large bend on the cow once per ARAP energy; one energy (spokes and rims,
+#     the default) and the ZooArapRemedy tests stay.
+# ctest names of gtest's parameterised cases: SUITE_PREFIX/SUITE.TEST/PARAM.
+asan_param_suites='Zoo/GaitOnAnimal|Zoo/ZooQuadruped|NegativeCotangentMeshes/ZooArap'
+asan_kept_cases='Zoo/GaitOnAnimal\.[A-Za-z]+/cow_0|Zoo/ZooQuadruped\.[A-Za-z]+/cow'
+asan_kept_cases+='|NegativeCotangentMeshes/ZooArap\.[A-Za-z]+/cow_spokes_and_rims'
 targets=(zooworld-cli corpus_test zoo_fuzz)
-for src in tests/core/*_test.cpp; do
-  t="$(basename "$src" .cpp)"
-  [[ " ${not_run[*]} " == *" $t "* ]] || targets+=("$t")
-done
+for src in tests/core/*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
+# The editor tests (label "ui") run under ASan + UBSan too, under Xvfb (ZOO_SANITIZE_UI=0 leaves them out).
+with_ui="${ZOO_SANITIZE_UI:-1}"
+if [ "$with_ui" = 1 ]; then
+  for src in tests/ui/ui_*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
+  targets+=(zooworld)
+fi
 step "build ${#targets[@]} targets"
 cmake --build build/asan --target "${targets[@]}"
 
@@ -39,9 +47,18 @@ cmake --build build/asan --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 step "core tests under ASan + UBSan"
-# The programs not built are also rerun on the portable kernels as portable_simd.<program> (tests/CMakeLists.txt).
-not_run_programs="$(IFS='|'; echo "${not_run[*]}")"
-ctest --preset asan -j2 -E "^([A-Za-z0-9_]+/)?(${not_run_suites})\\.|_NOT_BUILT|^portable_simd\\.(${not_run_programs})$"
+ctest --preset asan -j2 -E "^(${asan_param_suites})\\."
+ctest --preset asan -j2 -R "^(${asan_kept_cases})( |$)"  # a discovered name goes on with "  # GetParam() = ..."
+if [ "$with_ui" = 1 ]; then
+  step "editor tests under ASan + UBSan (Xvfb; Qt's, Mesa's and fontconfig's own caches: scripts/lsan_qt.supp)"
+  export LSAN_OPTIONS="suppressions=$here/scripts/lsan_qt.supp:print_suppressions=0"
+  if [ -n "${DISPLAY:-}" ]; then
+    ctest --test-dir build/asan -L '^ui$' -j2 --output-on-failure
+  else
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build/asan -L '^ui$' -j2 --output-on-failure
+  fi
+  unset LSAN_OPTIONS
+fi
 step "hostile-input corpus through the CLI under ASan + UBSan"
 ctest --test-dir build/asan -R '^corpus\.cli$' --output-on-failure
 step "libFuzzer targets, ${seconds} s each"
