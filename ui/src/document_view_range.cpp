@@ -5,6 +5,7 @@
 // as it can be and framed without the points beyond. The first fault found becomes view_warning(), shown
 // over the view and sent once to the status bar.
 #include <QString>
+#include <cstdio>
 
 #include "zoo/ui/document.h"
 #include "zoo/ui/view_range.h"
@@ -18,12 +19,16 @@ QString limit() { return number(kViewLimit); }
 
 }  // namespace
 
-QString Document::find_view_fault(const ViewRangeReport& rest, const ViewRangeReport& posed) const {
+bool Document::pose_out_of_view_range() const {
+  return view_range(posed_joints_).beyond > 0 || view_range(posed_vertices_).beyond > 0;
+}
+
+QString Document::find_view_fault() const {
   const auto joint_name = [this](int j) { return QString::fromStdString(skeleton_->joint(j).name); };
-  if (rest.beyond > 0)
+  if (const ViewRangeReport r = view_range(mesh_.V); r.beyond > 0)
     return tr("%1 of %2 mesh vertices lie beyond ±%3 or are not finite (vertex %4 first): the view cannot draw "
               "them and frames the rest.")
-        .arg(rest.beyond).arg(mesh_.vertex_count()).arg(limit()).arg(rest.first);
+        .arg(r.beyond).arg(mesh_.vertex_count()).arg(limit()).arg(r.first);
   if (skeleton_)
     if (const ViewRangeReport r = view_range(skeleton_->positions()); r.beyond > 0)
       return tr("Joint '%1' lies beyond ±%2: the view cannot draw it and frames the rest.")
@@ -54,6 +59,7 @@ QString Document::find_view_fault(const ViewRangeReport& rest, const ViewRangeRe
         .arg(at, limit());
   // Drawn, but an export would refuse it (validate_export_scene): say so before the user gets there.
   const double metres = project_ ? project_->metres_per_unit : 1.0;
+  const ViewRangeReport rest = view_range(mesh_.V), posed = view_range(posed_vertices_);
   if (rest.largest * metres > kExportLimitMetres)
     return tr("The mesh reaches %1 units (vertex %2): the view draws it, but an export refuses coordinates "
               "beyond ±%3 m.")
@@ -66,19 +72,15 @@ QString Document::find_view_fault(const ViewRangeReport& rest, const ViewRangeRe
 }
 
 void Document::check_view_range() {
-  // Three passes over the surface per solve (rest, posed, and the posed again after a fallback only).
-  const ViewRangeReport rest = view_range(mesh_.V);
-  ViewRangeReport posed = view_range(posed_vertices_);
   // A pose the view cannot draw: the rest pose instead (the warning says why).
   pose_fell_back_ = false;
-  if (posed.beyond > 0 || view_range(posed_joints_).beyond > 0) {
+  if (pose_out_of_view_range()) {
     posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
     posed_vertices_ = mesh_.V;
     last_stats_.surface_changed = true;
     pose_fell_back_ = true;
-    posed = rest;
   }
-  QString w = find_view_fault(rest, posed);
+  QString w = find_view_fault();
   if (w == view_warning_) return;
   view_warning_ = std::move(w);
   if (!view_warning_.isEmpty()) Q_EMIT message(view_warning_);

@@ -46,8 +46,6 @@ class MeshRayCaster;
 
 namespace zoo::ui {
 
-struct ViewRangeReport;  // zoo/ui/view_range.h
-
 /// What the left mouse button does (the original's M key toggles camera / point; Shift+R: rotate).
 enum class MouseMode { Camera, Point, Rotate };
 
@@ -533,7 +531,8 @@ class Document : public QObject {
   void solve_pose();
   // After a solve: the rest pose for one the view cannot draw, and view_warning_ (document_view_range.cpp).
   void check_view_range();
-  QString find_view_fault(const ViewRangeReport& rest, const ViewRangeReport& posed) const;
+  QString find_view_fault() const;
+  bool pose_out_of_view_range() const;
 
   QUndoStack* undo_ = nullptr;
   std::unique_ptr<PoseEngine> engine_;
