@@ -2,7 +2,7 @@
 # CI's sanitizer and fuzzing steps (issue 15; docs/reliability.md), in one clang tree, build/asan: the "asan"
 # preset (AddressSanitizer + UndefinedBehaviorSanitizer, no benchmarks; here with the editor) with the libFuzzer targets,
 # so that zoo_core is compiled once for all three steps:
-#   1. the core tests (label "core") under ASan + UBSan (a subset of three slow programs, listed below), then
+#   1. the core tests (label "core") under ASan + UBSan (one slow suite: a subset, see below), then
 #      the editor tests (label "ui") under ASan + UBSan on a virtual X server;
 #   2. the hostile-input corpus through the CLI under ASan + UBSan (ctest corpus.cli, --relaxed: every check but
 #      the CPU and memory bounds, which a sanitizer build exceeds by design);
@@ -17,21 +17,15 @@ step() { echo "== sanitize: $1 ($(date +%T))"; }
 
 step "configure build/asan (clang, ASan + UBSan, libFuzzer targets)"
 cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-1}" = 1 ] && echo ON || echo OFF)" >/dev/null
-# Every core test program runs under ASan + UBSan. Three are slow under it (ASan + UBSan make the ARAP,
-# bone-heat and skeleton-extraction loops 5-10x slower): of those, the tests below are left out and a subset
-# runs, chosen so that every code path of the program is still exercised once (the full programs run in the
-# release suite of scripts/test.sh):
-#   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks and trots on a zoo animal (8 minutes for
-#     the seven under ASan); the cow's run (every gait, foot planting, the loop) and the Gait suite stay.
-#   auto_skeleton_test: each Zoo/ZooQuadruped case extracts a skeleton from a zoo mesh (about a minute each
-#     under ASan); the cow's case and every AutoSkeleton test (other up axis, rotated mesh, wrong up, other
-#     body plans, progress and cancel, bad input) stay.
-#   arap_zoo_test: ZooArap solves a large bend on the cow once per ARAP energy; one energy (spokes and rims,
-#     the default) and the ZooArapRemedy tests stay.
-# ctest names of gtest's parameterised cases: SUITE_PREFIX/SUITE.TEST/PARAM.
-asan_param_suites='Zoo/GaitOnAnimal|Zoo/ZooQuadruped|NegativeCotangentMeshes/ZooArap'
-asan_kept_cases='Zoo/GaitOnAnimal\.[A-Za-z]+/cow_0|Zoo/ZooQuadruped\.[A-Za-z]+/cow'
-asan_kept_cases+='|NegativeCotangentMeshes/ZooArap\.[A-Za-z]+/cow_spokes_and_rims'
+# Every core test program runs under ASan + UBSan, all of their tests but one parameterised suite:
+#   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks and trots on one zoo animal, about a minute
+#     per case under ASan (14 cases, 8 minutes); the same code runs for every animal, so the cow's two cases
+#     (every gait, foot planting, the loop) and the Gait suite run here and all of them in the release suite.
+# (The nine other programs once left out pass under ASan + UBSan; the slowest are auto_skeleton_test,
+# arap_zoo_test and surface_refine_test, 1-2 minutes each with -j2.)
+# ctest names of gtest's parameterised cases: PREFIX/SUITE.TEST/PARAM, then "  # GetParam() = ...".
+asan_subset_suites='Zoo/GaitOnAnimal'
+asan_kept_cases='Zoo/GaitOnAnimal\.[A-Za-z]+/cow_0'
 targets=(zooworld-cli corpus_test zoo_fuzz)
 for src in tests/core/*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
 # The editor tests (label "ui") run under ASan + UBSan too, under Xvfb (ZOO_SANITIZE_UI=0 leaves them out).
@@ -47,7 +41,7 @@ cmake --build build/asan --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 step "core tests under ASan + UBSan"
-ctest --preset asan -j2 -E "^(${asan_param_suites})\\."
+ctest --preset asan -j2 -E "^(${asan_subset_suites})\\."
 ctest --preset asan -j2 -R "^(${asan_kept_cases})( |$)"  # a discovered name goes on with "  # GetParam() = ..."
 if [ "$with_ui" = 1 ]; then
   step "editor tests under ASan + UBSan (Xvfb; Qt's, Mesa's and fontconfig's own caches: scripts/lsan_qt.supp)"
