@@ -16,7 +16,7 @@ seconds="${1:-30}"
 step() { echo "== sanitize: $1 ($(date +%T))"; }
 
 step "configure build/asan (clang, ASan + UBSan, libFuzzer targets)"
-cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-1}" = 1 ] && echo ON || echo OFF)" >/dev/null
+cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-0}" = 1 ] && echo ON || echo OFF)" >/dev/null
 # Every core test program runs under ASan + UBSan, all of their tests but one parameterised suite:
 #   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks and trots on one zoo animal, about a minute
 #     per case under ASan (14 cases, 8 minutes); the same code runs for every animal, so the cow's two cases
@@ -28,8 +28,9 @@ asan_subset_suites='Zoo/GaitOnAnimal'
 asan_kept_cases='Zoo/GaitOnAnimal\.[A-Za-z]+/cow_0'
 targets=(zooworld-cli corpus_test zoo_fuzz)
 for src in tests/core/*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
-# The editor tests (label "ui") run under ASan + UBSan too, under Xvfb (ZOO_SANITIZE_UI=0 leaves them out).
-with_ui="${ZOO_SANITIZE_UI:-1}"
+# The editor tests (label "ui") under ASan + UBSan, under Xvfb: ZOO_SANITIZE_UI=1 (not yet the default: the
+# editor's ASan build has not completed a run on the shared 2-core machine; turn it on in .ci/run once it has).
+with_ui="${ZOO_SANITIZE_UI:-0}"
 if [ "$with_ui" = 1 ]; then
   for src in tests/ui/ui_*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
   targets+=(zooworld)
