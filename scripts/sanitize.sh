@@ -18,11 +18,12 @@ step() { echo "== sanitize: $1 ($(date +%T))"; }
 step "configure build/asan (clang, ASan + UBSan, libFuzzer targets)"
 cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-0}" = 1 ] && echo ON || echo OFF)" >/dev/null
 # Every core test program runs under ASan + UBSan, all of their tests but one parameterised suite:
-#   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks and trots on one zoo animal, about a minute
-#     per case under ASan (14 cases, 8 minutes); the same code runs for every animal, so the cow's two cases
-#     (every gait, foot planting, the loop) and the Gait suite run here and all of them in the release suite.
-# (The nine other programs once left out pass under ASan + UBSan; the slowest are auto_skeleton_test,
-# arap_zoo_test and surface_refine_test, 1-2 minutes each with -j2.)
+#   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks or trots on one zoo animal, about 12 s of
+#     CPU per case under ASan (measured: the cow's two, 120 s of CPU with Gait.EveryGaitBakesOnTheTestQuadruped);
+#     the same code runs for every animal, so the cow's two cases and the Gait suite run here (the other twelve
+#     cases would add 2.5 minutes) and all of them in the release suite.
+# (The nine other programs once left out all pass under ASan + UBSan, measured on this tree; the slowest are
+# auto_skeleton_test, arap_zoo_test and surface_refine_test, 25-120 s of CPU each.)
 # ctest names of gtest's parameterised cases: PREFIX/SUITE.TEST/PARAM, then "  # GetParam() = ...".
 asan_subset_suites='Zoo/GaitOnAnimal'
 asan_kept_cases='Zoo/GaitOnAnimal\.[A-Za-z]+/cow_0'
