@@ -81,6 +81,7 @@ void Document::check_view_range() {
     pose_fell_back_ = true;
   }
   QString w = find_view_fault();
+  if (!w.isEmpty()) w[0] = w[0].toUpper();  // "the target of ..." without a frame in front
   if (w == view_warning_) return;
   view_warning_ = std::move(w);
   if (!view_warning_.isEmpty()) Q_EMIT message(view_warning_);
