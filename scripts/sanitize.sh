@@ -48,10 +48,12 @@ ctest --preset asan -j2 -R "^(${asan_kept_cases})( |$)"  # a discovered name goe
 if [ "$with_ui" = 1 ]; then
   step "editor tests under ASan + UBSan (Xvfb; Qt's, Mesa's and fontconfig's own caches: scripts/lsan_qt.supp)"
   export LSAN_OPTIONS="suppressions=$here/scripts/lsan_qt.supp:print_suppressions=0"
+  # Not corpus.editor (label "ui" too): ~250 starts of the ASan editor; the release suite runs it.
+  ui_tests=(ctest --test-dir build/asan -L '^ui$' -E '^corpus\.editor$' -j2 --output-on-failure)
   if [ -n "${DISPLAY:-}" ]; then
-    ctest --test-dir build/asan -L '^ui$' -j2 --output-on-failure
+    "${ui_tests[@]}"
   else
-    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build/asan -L '^ui$' -j2 --output-on-failure
+    xvfb-run -a -s "-screen 0 1280x1024x24" "${ui_tests[@]}"
   fi
   unset LSAN_OPTIONS
 fi
