@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # CI's sanitizer and fuzzing steps (issue 15; docs/reliability.md), in one clang tree, build/asan: the "asan"
-# preset (AddressSanitizer + UndefinedBehaviorSanitizer, no editor, no benchmarks) with the libFuzzer targets,
+# preset (AddressSanitizer + UndefinedBehaviorSanitizer, no benchmarks; here with the editor) with the libFuzzer targets,
 # so that zoo_core is compiled once for all three steps:
-#   1. the core tests (label "core") under ASan + UBSan, but those listed below;
+#   1. the core tests (label "core") under ASan + UBSan (one slow suite: a subset, see below), then
+#      the editor tests (label "ui") under ASan + UBSan on a virtual X server;
 #   2. the hostile-input corpus through the CLI under ASan + UBSan (ctest corpus.cli, --relaxed: every check but
 #      the CPU and memory bounds, which a sanitizer build exceeds by design);
 #   3. every libFuzzer target for FUZZ_SECONDS (default 30), seeded with the corpus (tests/fuzz/run_fuzzers.sh).
@@ -15,23 +16,26 @@ seconds="${1:-30}"
 step() { echo "== sanitize: $1 ($(date +%T))"; }
 
 step "configure build/asan (clang, ASan + UBSan, libFuzzer targets)"
-cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON >/dev/null
-# The core tests run under ASan + UBSan: every tests/core/*_test but these (their suites are excluded below):
-#   gait_test: its loop-settling bakes on the zoo animals take 8 minutes under ASan (bake() itself is covered
-#     by animation_test);
-#   not yet run under ASan on the merged tree (to be added once a run is clean): skeleton_edit_test,
-#     bone_heat_test, supernodal_ldlt_test, intrinsic_delaunay_test, surface_refine_test, symmetry_test,
-#     skeleton_anatomy_test, auto_skeleton_test, arap_zoo_test.
-not_run=(gait_test skeleton_edit_test bone_heat_test supernodal_ldlt_test intrinsic_delaunay_test surface_refine_test
-         symmetry_test skeleton_anatomy_test auto_skeleton_test arap_zoo_test)
-not_run_suites="Gait|GaitOnAnimal|SkeletonEdit|SkeletonFit|BoneHeat|CholmodLdlt|SupernodalLdlt|IntrinsicDelaunay|WeightPolicy"
-not_run_suites+="|JointBendTest|Pins|SurfaceRefine|SkeletonTemplate|Symmetry|VolumeSnap|SkeletonAnatomy|AutoSkeleton"
-not_run_suites+="|ZooQuadruped|ZooArap|ZooArapRemedy"
+cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-0}" = 1 ] && echo ON || echo OFF)" >/dev/null
+# Every core test program runs under ASan + UBSan, all of their tests but one parameterised suite:
+#   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks or trots on one zoo animal, about 12 s of
+#     CPU per case under ASan (measured: the cow's two, 120 s of CPU with Gait.EveryGaitBakesOnTheTestQuadruped);
+#     the same code runs for every animal, so the cow's two cases and the Gait suite run here (the other twelve
+#     cases would add 2.5 minutes) and all of them in the release suite.
+# (The nine other programs once left out all pass under ASan + UBSan, measured on this tree; the slowest are
+# auto_skeleton_test, arap_zoo_test and surface_refine_test, 25-120 s of CPU each.)
+# ctest names of gtest's parameterised cases: PREFIX/SUITE.TEST/PARAM, then "  # GetParam() = ...".
+asan_subset_suites='Zoo/GaitOnAnimal'
+asan_kept_cases='Zoo/GaitOnAnimal\.[A-Za-z]+/cow_0'
 targets=(zooworld-cli corpus_test zoo_fuzz)
-for src in tests/core/*_test.cpp; do
-  t="$(basename "$src" .cpp)"
-  [[ " ${not_run[*]} " == *" $t "* ]] || targets+=("$t")
-done
+for src in tests/core/*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
+# The editor tests (label "ui") under ASan + UBSan, under Xvfb: ZOO_SANITIZE_UI=1 (not yet the default: the
+# editor's ASan build has not completed a run on the shared 2-core machine; turn it on in .ci/run once it has).
+with_ui="${ZOO_SANITIZE_UI:-0}"
+if [ "$with_ui" = 1 ]; then
+  for src in tests/ui/ui_*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
+  targets+=(zooworld)
+fi
 step "build ${#targets[@]} targets"
 cmake --build build/asan --target "${targets[@]}"
 
@@ -39,9 +43,20 @@ cmake --build build/asan --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 step "core tests under ASan + UBSan"
-# The programs not built are also rerun on the portable kernels as portable_simd.<program> (tests/CMakeLists.txt).
-not_run_programs="$(IFS='|'; echo "${not_run[*]}")"
-ctest --preset asan -j2 -E "^([A-Za-z0-9_]+/)?(${not_run_suites})\\.|_NOT_BUILT|^portable_simd\\.(${not_run_programs})$"
+ctest --preset asan -j2 -E "^(${asan_subset_suites})\\."
+ctest --preset asan -j2 -R "^(${asan_kept_cases})( |$)"  # a discovered name goes on with "  # GetParam() = ..."
+if [ "$with_ui" = 1 ]; then
+  step "editor tests under ASan + UBSan (Xvfb; Qt's, Mesa's and fontconfig's own caches: scripts/lsan_qt.supp)"
+  export LSAN_OPTIONS="suppressions=$here/scripts/lsan_qt.supp:print_suppressions=0"
+  # Not corpus.editor (label "ui" too): ~250 starts of the ASan editor; the release suite runs it.
+  ui_tests=(ctest --test-dir build/asan -L '^ui$' -E '^corpus\.editor$' -j2 --output-on-failure)
+  if [ -n "${DISPLAY:-}" ]; then
+    "${ui_tests[@]}"
+  else
+    xvfb-run -a -s "-screen 0 1280x1024x24" "${ui_tests[@]}"
+  fi
+  unset LSAN_OPTIONS
+fi
 step "hostile-input corpus through the CLI under ASan + UBSan"
 ctest --test-dir build/asan -R '^corpus\.cli$' --output-on-failure
 step "libFuzzer targets, ${seconds} s each"
