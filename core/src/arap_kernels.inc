@@ -109,18 +109,27 @@ void fit_rotations_batch(int count, const Eigen::Matrix3d* M, Eigen::Quaterniond
 
 template <class Impl>
 double local_step(Impl& m, const Points& P, std::vector<Eigen::Quaterniond>& Qs, std::vector<Eigen::Matrix3d>& Rot,
-                  bool fit) {
+                  bool fit, bool active_only) {
   // Per vertex the covariance M_i = Σ w ẽ eᵀ over its cell's edges (deformed ẽ, rest e) and Σ w |ẽ|², then
   // the rotation fits four vertices at a time (unless !fit: the energy of the rotations as they are), and the
   // energy Σ w |ẽ − R e|² = Σ w|ẽ|² + Σ w|e|² − 2⟨R, M⟩.
+  // With an active set (Impl::active_v) and `active_only`, only its vertices and triangles are visited and the
+  // others' energy is m.inactive_energy; a full pass sets m.inactive_energy, and fits the inactive vertices
+  // even when !fit (no free vertex reads their rotations, so that cannot change the global step).
   const bool spokes = m.opt.energy == ArapEnergy::Spokes;
-  const int nf = static_cast<int>(m.F.rows());
-  double E = 0;
+  const bool subset = active_only && !m.active_v.empty();
+  const bool split = !active_only && !m.active_v.empty();
+  const int nf = subset ? static_cast<int>(m.active_f.size()) : static_cast<int>(m.F.rows());
+  const int nv = subset ? static_cast<int>(m.active_v.size()) : m.n;
+  const int* fl = subset ? m.active_f.data() : nullptr;
+  const int* vl = subset ? m.active_v.data() : nullptr;
+  double E = 0, E_inactive = 0;
 #pragma omp parallel if (m.parallel)
   {
     if (!spokes) {  // spokes and rims: a cell is the vertex's triangles, so sum per triangle first
 #pragma omp for schedule(static)
-      for (int f = 0; f < nf; ++f) {
+      for (int t = 0; t < nf; ++t) {
+        const int f = fl ? fl[t] : t;
         Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
         double s = 0;
         for (int k = 0; k < 3; ++k) {
@@ -133,13 +142,15 @@ double local_step(Impl& m, const Points& P, std::vector<Eigen::Quaterniond>& Qs,
         m.tri_s[f] = s;
       }
     }
-#pragma omp for schedule(static) reduction(+ : E)
-    for (int i0 = 0; i0 < m.n; i0 += 4) {
-      const int count = std::min(4, m.n - i0);
+#pragma omp for schedule(static) reduction(+ : E, E_inactive)
+    for (int i0 = 0; i0 < nv; i0 += 4) {
+      const int count = std::min(4, nv - i0);
+      int idx[4];
+      for (int l = 0; l < count; ++l) idx[l] = vl ? vl[i0 + l] : i0 + l;
       Eigen::Matrix3d M[4];
       double s[4];
       for (int l = 0; l < count; ++l) {
-        const int i = i0 + l;
+        const int i = idx[l];
         M[l].setZero();
         s[l] = 0;
         if (spokes) {
@@ -157,10 +168,34 @@ double local_step(Impl& m, const Points& P, std::vector<Eigen::Quaterniond>& Qs,
           }
         }
       }
-      if (fit) fit_rotations_batch(count, M, &Qs[i0], &Rot[i0]);
-      for (int l = 0; l < count; ++l) E += s[l] + m.rest_sq[i0 + l] - 2.0 * (Rot[i0 + l].cwiseProduct(M[l])).sum();
+      bool fit_inactive = false;
+      if (split && !fit)
+        for (int l = 0; l < count; ++l) fit_inactive = fit_inactive || !m.is_active[idx[l]];
+      if (vl) {  // gathered: fit into local lanes, then scatter
+        Eigen::Quaterniond q[4];
+        Eigen::Matrix3d R[4];
+        for (int l = 0; l < count; ++l) q[l] = Qs[idx[l]], R[l] = Rot[idx[l]];
+        if (fit) fit_rotations_batch(count, M, q, R);
+        for (int l = 0; l < count; ++l) Qs[idx[l]] = q[l], Rot[idx[l]] = R[l];
+      } else if (fit) {
+        fit_rotations_batch(count, M, &Qs[i0], &Rot[i0]);
+      } else if (fit_inactive) {  // the kept rotations for active vertices, fitted ones for the others
+        Eigen::Quaterniond q[4];
+        Eigen::Matrix3d R[4];
+        for (int l = 0; l < count; ++l) q[l] = Qs[i0 + l], R[l] = Rot[i0 + l];
+        fit_rotations_batch(count, M, q, R);
+        for (int l = 0; l < count; ++l)
+          if (!m.is_active[i0 + l]) Qs[i0 + l] = q[l], Rot[i0 + l] = R[l];
+      }
+      for (int l = 0; l < count; ++l) {
+        const double e = s[l] + m.rest_sq[idx[l]] - 2.0 * (Rot[idx[l]].cwiseProduct(M[l])).sum();
+        E += e;
+        if (split && !m.is_active[idx[l]]) E_inactive += e;
+      }
     }
   }
+  if (split) m.inactive_energy = E_inactive;
+  if (subset) E += m.inactive_energy;
   return std::max(E, 0.0);  // exact arithmetic gives E >= 0; clip rounding noise
 }
 

@@ -109,6 +109,14 @@ struct ArapSolver::Impl {
   SupernodalLdlt ldlt;  // of L_ff
   double precompute_ms = 0;
 
+  // The active set (factor()): the vertices whose rotations a free vertex's right-hand side reads (the free
+  // vertices and their one-rings) and the triangles at them. Every other vertex's cell has only fixed
+  // vertices, so within a solve its rotation and energy stay what the solve's first local step found: the
+  // later local steps skip them (surface refinement holds most of the surface). Empty: everything is active.
+  std::vector<int> active_v, active_f;
+  std::vector<char> is_active;  // per vertex (sized with active_v)
+  double inactive_energy = 0;  // of the current solve: the skipped vertices' energy (constant)
+
   // State and scratch (sized once). Q is the rotation state (unit quaternions), R its matrices.
   std::vector<Eigen::Matrix3d> R;
   std::vector<Eigen::Quaterniond> Q;
@@ -119,14 +127,19 @@ struct ArapSolver::Impl {
 
   void build(const Points& V, const Triangles& Fin, const ArapOptions& o);
   void factor(const std::vector<int>& c);
+  /// `active_only`: the active set only (plus inactive_energy); otherwise every vertex, and inactive_energy
+  /// is set to the skipped vertices' part of the result.
   double local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs, std::vector<Eigen::Matrix3d>& Rot,
-                    bool fit = true);
+                    bool fit = true, bool active_only = false);
   void global_step(Points& P);
+  void find_active_set();
   void check_constraints(const std::vector<int>& c) const;
 };
 
 void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOptions& o) {
   opt = o;
+  if (opt.weights == WeightPolicy::Auto)  // cotangent.h: signed where the energy's cells keep it >= 0
+    opt.weights = opt.energy == ArapEnergy::SpokesAndRims ? WeightPolicy::Raw : WeightPolicy::Clamped;
   n = static_cast<int>(V.rows());
   if (n == 0) throw InvalidInput("ARAP: the mesh has no vertices");
   if (Fin.rows() == 0) throw InvalidInput("ARAP: the mesh has no triangles");
@@ -357,12 +370,33 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
   }
   y.setZero(nfree, 4);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
+  find_active_set();
   precompute_ms = ms_since(t0);
 }
 
 double ArapSolver::Impl::local_step(const Points& P, std::vector<Eigen::Quaterniond>& Qs,
-                                    std::vector<Eigen::Matrix3d>& Rot, bool fit) {
-  return ZOO_SIMD_CALL(arap_kernels_base, arap_kernels_avx2, local_step(*this, P, Qs, Rot, fit));
+                                    std::vector<Eigen::Matrix3d>& Rot, bool fit, bool active_only) {
+  return ZOO_SIMD_CALL(arap_kernels_base, arap_kernels_avx2, local_step(*this, P, Qs, Rot, fit, active_only));
+}
+
+void ArapSolver::Impl::find_active_set() {
+  active_v.clear();
+  active_f.clear();
+  std::vector<char> on(n, 0);
+  for (int i : free_vertices)
+    for (int p = star_start[i]; p < star_start[i + 1]; ++p) on[star_v[p]] = 1;
+  for (int v = 0; v < n; ++v)
+    if (on[v]) active_v.push_back(v);
+  // Worth it only when a good share of the mesh is skipped (gathering costs a little per vertex).
+  if (active_v.size() * 10 > static_cast<size_t>(n) * 8) {
+    active_v.clear();
+    is_active.clear();
+    return;
+  }
+  is_active = std::move(on);
+  if (opt.energy == ArapEnergy::SpokesAndRims)
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      if (on[F(f, 0)] || on[F(f, 1)] || on[F(f, 2)]) active_f.push_back(static_cast<int>(f));
 }
 
 void ArapSolver::Impl::global_step(Points& P) {
@@ -458,7 +492,7 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
     const auto t_global = std::chrono::steady_clock::now();
     m.global_step(P);
     const auto t_local = std::chrono::steady_clock::now();
-    const double E_new = m.local_step(P, m.Q, m.R) + m.soft_energy(P);
+    const double E_new = m.local_step(P, m.Q, m.R, true, true) + m.soft_energy(P);
     stats.ms_global += std::chrono::duration<double, std::milli>(t_local - t_global).count();
     stats.ms_local += ms_since(t_local);
     stats.energy.push_back(E_new);

@@ -9,16 +9,6 @@
 namespace zoo {
 
 namespace {
-double safe_cot(const Vec3& a, const Vec3& b) {
-  // cot of the angle between a and b = (a·b) / |a×b|, with |a×b| kept >= |a||b| / kMaxCot.
-  const double dot = a.dot(b);
-  const double cross = a.cross(b).norm();
-  const double scale = a.norm() * b.norm();
-  if (!(scale > 0) || !std::isfinite(scale)) return 0.0;  // zero-length edge: no angle
-  const double s = std::max(cross, scale / kMaxCot);
-  return std::clamp(dot / s, -kMaxCot, kMaxCot);
-}
-
 struct EdgeWeight {
   int i, j;
   double w;
@@ -54,12 +44,24 @@ std::vector<EdgeWeight> edge_weights(const Points& V, const Triangles& F) {
 }  // namespace
 
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F) {
+  // cot of the angle at corner k = (a·b) / |a×b| with a, b its two edges; |a×b| = 2A is the same for the three
+  // corners. One denominator per triangle, bounded below relative to its edge lengths, 2A' = max(2A, Σ|e|² /
+  // kMaxCot): then Σ_k ½ cot_k |u_i − u_j|² is (A / A') times the triangle's linear-FEM Dirichlet energy, which
+  // is ≥ 0 for any u, so the cotangent Laplacian stays positive semi-definite even with slivers (a bound per
+  // corner, with other edge lengths at each corner, breaks that: the triceratops' two slivers made L_ff
+  // indefinite), and |cot| <= |a||b| / 2A' <= kMaxCot / 2.
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> C(F.rows(), 3);
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Vec3 p[3] = {V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2))};
+    const double two_area = (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    const double ss = (p[1] - p[0]).squaredNorm() + (p[2] - p[1]).squaredNorm() + (p[0] - p[2]).squaredNorm();
+    const double denom = std::max(two_area, ss / kMaxCot);
     for (int k = 0; k < 3; ++k) {
-      const Vec3 p = V.row(F(f, k)), q = V.row(F(f, (k + 1) % 3)), r = V.row(F(f, (k + 2) % 3));
-      C(f, k) = safe_cot(q - p, r - p);
+      const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+      const double c = a.dot(b) / denom;
+      C(f, k) = std::isfinite(c) && denom > 0 ? std::clamp(c, -kMaxCot, kMaxCot) : 0.0;
     }
+  }
   return C;
 }
 
@@ -70,15 +72,16 @@ const char* weight_policy_name(WeightPolicy p) {
     case WeightPolicy::Zero: return "zero";
     case WeightPolicy::PerAngle: return "per-angle";
     case WeightPolicy::IntrinsicDelaunay: return "intrinsic-delaunay";
+    case WeightPolicy::Auto: return "auto";
   }
   return "?";
 }
 
 WeightPolicy parse_weight_policy(const std::string& name, const std::string& what) {
   for (WeightPolicy p : {WeightPolicy::Raw, WeightPolicy::Clamped, WeightPolicy::Zero, WeightPolicy::PerAngle,
-                         WeightPolicy::IntrinsicDelaunay})
+                         WeightPolicy::IntrinsicDelaunay, WeightPolicy::Auto})
     if (name == weight_policy_name(p)) return p;
-  throw InvalidInput(what + ": '" + name + "' is not one of raw, clamped, zero, per-angle, intrinsic-delaunay");
+  throw InvalidInput(what + ": '" + name + "' is not one of raw, clamped, zero, per-angle, intrinsic-delaunay, auto");
 }
 
 CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy) {
@@ -95,7 +98,8 @@ CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy p
   double* c = out.c.data();
   const size_t nc = static_cast<size_t>(out.c.size());
   switch (policy) {
-    case WeightPolicy::Raw: break;
+    case WeightPolicy::Raw:
+    case WeightPolicy::Auto: break;
     case WeightPolicy::Clamped: {
       const double floor = clamped_weight_floor(std::vector<double>(c, c + nc));
       for (size_t k = 0; k < nc; ++k) c[k] = std::max(c[k], floor);

@@ -54,7 +54,8 @@ struct Rig::Impl {
   // posed_surface / posed_normals lag behind `transforms` after pose_bones() / reset_pose() until asked for.
   bool surface_stale = false;
   void skin() {
-    skinner.apply(transforms, posed_surface, &posed_normals);
+    // Refined surfaces get their normals from the refined positions below: skinning's would be thrown away.
+    skinner.apply(transforms, posed_surface, options.refine_iterations > 0 ? nullptr : &posed_normals);
     const bool pins = options.pin_fixed_bones &&
                       hold_pinned_bones(transforms, weights, surface.V, posed_surface, options.dominant_weight) > 0;
     if (options.refine_iterations > 0) {

@@ -259,7 +259,7 @@ void BM_ArapWeightsFitFirst(benchmark::State& state) { arap_weights(state, true)
 BENCHMARK(BM_ArapWeightsFitFirst)->ArgNames({"mesh", "weights"})->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1),
     {static_cast<long>(zoo::WeightPolicy::Clamped)}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArapWeights)->ArgNames({"mesh", "weights"})->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1),
-    benchmark::CreateDenseRange(0, 4, 1)})->Iterations(1)->Unit(benchmark::kMillisecond);
+    benchmark::CreateDenseRange(0, 5, 1)})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 #ifdef ZOO_HAVE_CGAL
 void BM_CgalArapWeights(benchmark::State& state) {

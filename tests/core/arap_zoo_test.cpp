@@ -67,20 +67,32 @@ TEST(ZooArapRemedy, RawSpokesWeightsFlipTrianglesOnTheCow) {
   EXPECT_GT(measure_deformation(m.V, P, m.F).flipped_triangles, 0);
 }
 
-TEST(ZooArapRemedy, RawWeightsThatAreNotPositiveDefiniteAreRefusedClearly) {
+TEST(ZooArapRemedy, SignedSpokesAndRimsWeightsStayPositiveDefiniteOnSlivers) {
+  // The triceratops has two slivers (smallest angle sine 3.5e-6). With a cotangent bound per corner their
+  // stiffness was indefinite and so was L_ff; with one denominator per triangle (cotangent.h) each triangle's
+  // signed ½-cot stiffness is positive semi-definite, so the raw weights (CGAL's) factor, the default (Auto)
+  // uses them, and the solve folds nothing and never raises the energy.
   ZOO_REQUIRE_ZOO_MESH("triceratops");
   const Mesh m = read_mesh(test::zoo_mesh("triceratops"));
   const auto sc = test::bend_scenario(m.V);
-  ArapSolver arap;
-  ArapOptions opt;
-  opt.weights = WeightPolicy::Raw;
-  try {
-    arap.precompute(m.V, m.F, sc.handles, opt);
-    ADD_FAILURE() << "the raw cotangent Laplacian of the triceratops was accepted; its obtuse triangles make it "
-                     "indefinite, so precompute must refuse it and name the clamped weights";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("clamped"), std::string::npos) << e.what();
+  for (WeightPolicy policy : {WeightPolicy::Raw, WeightPolicy::Auto}) {
+    ArapSolver arap;
+    ArapOptions opt;
+    opt.weights = policy;
+    ASSERT_NO_THROW(arap.precompute(m.V, m.F, sc.handles, opt)) << weight_policy_name(policy);
+    EXPECT_EQ(arap.options().weights, WeightPolicy::Raw);
+    Points P = m.V;
+    const ArapSolveStats st = arap.solve(sc.targets, P, 30);
+    ASSERT_TRUE(P.allFinite());
+    for (size_t k = 2; k < st.energy.size(); ++k) EXPECT_LE(st.energy[k], st.energy[k - 1] * (1 + 1e-9)) << k;
+    EXPECT_EQ(measure_deformation(m.V, P, m.F).flipped_triangles, 0);
   }
+  // Spokes keep the floor by default: their one-ring cells are not non-negative with signed weights.
+  ArapSolver spokes;
+  ArapOptions opt;
+  opt.energy = ArapEnergy::Spokes;
+  spokes.precompute(m.V, m.F, sc.handles, opt);
+  EXPECT_EQ(spokes.options().weights, WeightPolicy::Clamped);
 }
 
 }  // namespace

@@ -90,7 +90,7 @@ TEST(IntrinsicDelaunay, AZooMeshKeepsItsAreaAndLosesItsNegativeWeights) {
 
 TEST(WeightPolicy, NamesRoundTripAndUnknownNamesAreRefused) {
   for (WeightPolicy p : {WeightPolicy::Raw, WeightPolicy::Clamped, WeightPolicy::Zero, WeightPolicy::PerAngle,
-                         WeightPolicy::IntrinsicDelaunay})
+                         WeightPolicy::IntrinsicDelaunay, WeightPolicy::Auto})
     EXPECT_EQ(parse_weight_policy(weight_policy_name(p)), p);
   EXPECT_THROW(parse_weight_policy("delaunay"), InvalidInput);
 }

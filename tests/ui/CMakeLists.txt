@@ -44,6 +44,8 @@ zoo_ui_test(ui_skeleton_authoring_test 1)
 gtest_discover_tests(ui_skeleton_authoring_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 zoo_ui_test(ui_posing_test 1)
 gtest_discover_tests(ui_posing_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
+zoo_ui_test(ui_refine_test 1)
+gtest_discover_tests(ui_refine_test PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen DISCOVERY_TIMEOUT 60)
 
 # One ctest entry for the whole binary: a single X server for all its tests.
 zoo_ui_test(ui_viewport_test 0)

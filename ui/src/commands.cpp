@@ -30,6 +30,14 @@ ChangeUpAxis::ChangeUpAxis(Document* doc, UpAxis up)
 UpAxis ChangeUpAxis::get_value() const { return doc_->up_axis(); }
 void ChangeUpAxis::set_value(const UpAxis& value) { doc_->apply_up_axis(value); }
 
+ChangeRefineSurface::ChangeRefineSurface(Document* doc, bool on)
+    : ChangeValue(doc, kChangeRefineSurfaceId,
+                  on ? QCoreApplication::translate("zoo::ui", "Turn surface refinement on")
+                     : QCoreApplication::translate("zoo::ui", "Turn surface refinement off"),
+                  on) {}
+bool ChangeRefineSurface::get_value() const { return doc_->refine_surface(); }
+void ChangeRefineSurface::set_value(const bool& value) { doc_->apply_refine_surface(value); }
+
 SetSkeleton::SetSkeleton(Document* doc, std::optional<Skeleton> skeleton, const QString& source_path, int merge_key)
     : QUndoCommand(skeleton ? QCoreApplication::translate("zoo::ui", "Import skeleton")
                             : QCoreApplication::translate("zoo::ui", "Remove skeleton")),

@@ -81,6 +81,8 @@ void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
   project_.reset();
   opened_view_ = nullptr;
   up_ = up;
+  refine_surface_ = false;
+  refine_iterations_ = Project{}.refine_iterations;
   skeleton_.reset();
   skeleton_path_.clear();
   targets_.clear();
@@ -164,6 +166,11 @@ bool Document::drag_handle(int drag_key, int joint, const Vec3& target) {
 
 void Document::end_drag() {
   current_drag_ = 0;
+  // Surface refinement: a drag's frames got as many iterations as fit in a frame; now the converged surface.
+  if (refine_surface_ && engine_->settle_surface(posed_vertices_)) {
+    if (!posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
+    Q_EMIT poseChanged(true);
+  }
   if (skeleton_drag_moved_) {
     skeleton_drag_moved_ = false;
     Q_EMIT skeletonDragFinished();
@@ -405,10 +412,24 @@ void Document::apply_up_axis(UpAxis up) {
   Q_EMIT upAxisChanged();
 }
 
+void Document::set_refine_surface(bool on) {
+  if (on == refine_surface_) return;
+  undo_->push(new ChangeRefineSurface(this, on));
+}
+
+void Document::apply_refine_surface(bool on) {
+  refine_surface_ = on;
+  engine_->set_surface_refinement(on ? refine_iterations_ : 0);
+  solve_current(!clip_.tracks.empty());  // the pose as it is, its surface refined or skinned
+  Q_EMIT poseChanged(true);
+  Q_EMIT refineSurfaceChanged(on);
+}
+
 void Document::rebuild_engine() {
   ++rig_generation_;
   posed_vertices_ = mesh_.V;
   posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
+  engine_->set_surface_refinement(refine_surface_ ? refine_iterations_ : 0);
   engine_->rebuild(mesh_, skeleton_ ? &*skeleton_ : nullptr);
 }
 

@@ -1,6 +1,7 @@
 // Document: projects (open, save, the autosave copy, what is unsaved) and the rig in use.
 #include <QFileInfo>
 #include <QUndoStack>
+#include <algorithm>
 
 #include "zoo/error.h"
 #include "zoo/mesh_io.h"
@@ -53,6 +54,8 @@ bool Document::open_project_file(const QString& path, std::vector<std::string>* 
   pseudo_.bone_delta = p.bone_delta;
   pseudo_.offsets = p.pseudo_offsets;
   if (p.extra.is_object() && p.extra.contains("editor")) opened_view_ = p.extra["editor"];
+  refine_surface_ = p.refine_surface;
+  refine_iterations_ = std::max(p.refine_iterations, 1);
   project_ = std::move(p);
   reset_animation(std::move(clip));
   evaluate_tracked_targets();
@@ -73,6 +76,8 @@ Project Document::to_project(const Rig* rig) const {
     p.extra["editor"] = std::move(view);
   }
   p.up = up_;
+  p.refine_surface = refine_surface_;
+  p.refine_iterations = refine_iterations_;
   if (rig && rig_matches_document(*rig)) {
     update_project_from_rig(p, *rig);
   } else {
@@ -162,7 +167,7 @@ QStringList Document::unsaved_changes() const {
   if (!is_modified()) return {};
   // The steps between the clean state and now (either way: undone steps are changes too).
   const int clean = undo_->cleanIndex(), now = undo_->index();
-  bool pose = false, keys = false, skeleton = false, pseudo = false, up = false;
+  bool pose = false, keys = false, skeleton = false, pseudo = false, up = false, refine = false;
   const int lo = clean < 0 ? 0 : std::min(clean, now), hi = clean < 0 ? undo_->count() : std::max(clean, now);
   // A step may be a macro (a pose gesture, a paste): its children say what it changed.
   std::function<void(const QUndoCommand*)> visit = [&](const QUndoCommand* c) {
@@ -171,6 +176,7 @@ QStringList Document::unsaved_changes() const {
     skeleton |= dynamic_cast<const SetSkeleton*>(c) != nullptr;
     pseudo |= dynamic_cast<const ChangePseudoEdits*>(c) != nullptr;
     up |= dynamic_cast<const ChangeUpAxis*>(c) != nullptr;
+    refine |= dynamic_cast<const ChangeRefineSurface*>(c) != nullptr;
     for (int k = 0; k < c->childCount(); ++k) visit(c->child(k));
   };
   for (int i = lo; i < hi; ++i) visit(undo_->command(i));
@@ -180,6 +186,7 @@ QStringList Document::unsaved_changes() const {
   if (skeleton) out << tr("skeleton");
   if (pseudo) out << tr("pseudo mesh");
   if (up) out << tr("up axis");
+  if (refine) out << tr("surface refinement");
   if (unsaved_without_steps_) out << tr("recovered work");
   return out;
 }

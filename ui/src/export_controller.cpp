@@ -89,6 +89,7 @@ bool ExportController::export_animation_dialog() {
   const QString name = QFileInfo(source).completeBaseName().isEmpty() ? QStringLiteral("animation")
                                                                       : QFileInfo(source).completeBaseName();
   ExportDialog dialog(*clip, dir + QLatin1Char('/') + name + QLatin1Char('.') + ext, window_);
+  dialog.set_refine_iterations(doc_->refine_surface() ? doc_->refine_iterations() : 0);
   if (!prompts_().export_options(dialog)) return false;
   const ExportOptions o = dialog.options();
   s.setValue(kExportFormatKey, QString::fromLatin1(export_format_extension(o.format)));

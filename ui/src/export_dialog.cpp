@@ -105,6 +105,10 @@ ExportDialog::ExportDialog(const AnimationClip& clip, const QString& suggested_p
   connect(first_, &QSpinBox::valueChanged, problem_, &QWidget::hide);
   connect(last_, &QSpinBox::valueChanged, problem_, &QWidget::hide);
 
+  refine_note_ = new QLabel(this);
+  refine_note_->setObjectName(QStringLiteral("refineNote"));
+  refine_note_->setWordWrap(true);
+
   auto* form = new QFormLayout;
   form->addRow(tr("&Format:"), format_);
   form->addRow(tr("File:"), path_row);  // a row of two widgets has no buddy for a mnemonic
@@ -118,6 +122,7 @@ ExportDialog::ExportDialog(const AnimationClip& clip, const QString& suggested_p
   connect(buttons, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
   auto* v = new QVBoxLayout(this);
   v->addLayout(form);
+  v->addWidget(refine_note_);
   v->addWidget(problem_);
   v->addWidget(buttons);
 
@@ -129,7 +134,30 @@ ExportDialog::ExportDialog(const AnimationClip& clip, const QString& suggested_p
   if (auto f = export_format_from_path(initial.toStdString())) format_->setCurrentIndex(format_->findData(static_cast<int>(*f)));
   path_->setText(initial);
   // Changing the format changes the path's extension (after the initial format is set, so that stays).
-  connect(format_, &QComboBox::currentIndexChanged, this, [this] { path_->setText(with_extension(path_->text(), format())); });
+  connect(format_, &QComboBox::currentIndexChanged, this, [this] {
+    path_->setText(with_extension(path_->text(), format()));
+    update_refine_note();
+  });
+  update_refine_note();
+}
+
+void ExportDialog::set_refine_iterations(int iterations) {
+  refine_iterations_ = iterations > 0 ? iterations : 0;
+  update_refine_note();
+}
+
+void ExportDialog::update_refine_note() {
+  const bool surfaces = stores_surfaces(format());
+  if (refine_iterations_ == 0)
+    refine_note_->setText(surfaces ? tr("Surfaces: skinned (View ▸ Refine Surface is off).")
+                                   : tr("glTF and FBX store the skinned mesh and its skeleton; the player skins it."));
+  else if (surfaces)
+    refine_note_->setText(tr("Surfaces: refined by %1 whole-surface ARAP iterations per frame "
+                             "(View ▸ Refine Surface).").arg(refine_iterations_));
+  else
+    refine_note_->setText(tr("glTF and FBX stay skinned: they store the mesh, its skeleton and skin weights, and "
+                             "the player skins them, so the surface refinement (View ▸ Refine Surface) is not in "
+                             "them. OBJ / PLY sequences and the .pc2 point cache store refined surfaces."));
 }
 
 ExportFormat ExportDialog::format() const { return static_cast<ExportFormat>(format_->currentData().toInt()); }
@@ -149,6 +177,7 @@ ExportOptions ExportDialog::options() const {
   o.first_frame = first_->value();
   o.last_frame = last_->value();
   o.fps = fps_->value();
+  o.refine_iterations = stores_surfaces(o.format) ? refine_iterations_ : 0;
   return o;
 }
 

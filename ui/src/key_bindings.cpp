@@ -204,6 +204,11 @@ std::vector<ActionSpec> make_table() {
        nullptr, false, true, V, [](Viewport& v) { v.document()->toggle_onion_skin(); }},
       {"actionOnionSettings", "Onion Skin Se&ttings…", {}, "&View", 0,
        "How many ghosts before and after the current frame, and how many frames apart"},
+      {"actionRefineSurface", "&Refine Surface", {}, "&View", 0,
+       "Refine the skinned surface by whole-surface ARAP where skinning is weakest, the joints (a project setting: "
+       "as many iterations as fit in a frame while dragging, converged when the drag stops; glTF / FBX exports "
+       "stay skinned)",
+       nullptr, false, true, V, [](Viewport& v) { v.document()->set_refine_surface(!v.document()->refine_surface()); }},
       {"actionModeCamera", "Camera", {}, "&View/&Mouse Mode", 1, "Mouse moves the camera (M switches)", nullptr,
        false, true, V, [](Viewport& v) { v.document()->set_mouse_mode(MouseMode::Camera); }},
       {"actionModePoint", "Point", {}, "&View/&Mouse Mode", 1,

@@ -145,6 +145,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(doc_, &Document::autoKeyChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::axisChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::upAxisChanged, this, [this] { sync_from_document(); });
+  connect(doc_, &Document::refineSurfaceChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::selectionChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::handlesChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
@@ -404,6 +405,7 @@ void MainWindow::sync_from_document() {
   action("actionShowPseudoMesh")->setChecked(d.show_pseudo_mesh);
   action("actionOnionSkin")->setChecked(d.onion_skin);
   action("actionSkeletonInFront")->setChecked(d.skeleton_in_front);
+  action("actionRefineSurface")->setChecked(doc_->refine_surface());
   const bool camera = doc_->mouse_mode() == MouseMode::Camera;
   const bool rotate = doc_->mouse_mode() == MouseMode::Rotate;
   action(camera ? "actionModeCamera" : rotate ? "actionModeRotate" : "actionModePoint")->setChecked(true);

@@ -1,6 +1,8 @@
 #include "zoo/ui/rig_pose_engine.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "zoo/error.h"
 
@@ -76,14 +78,50 @@ std::optional<Eigen::Quaterniond> RigPoseEngine::bone_rotation(int joint) const 
   return Eigen::Quaterniond(rig_->bone_transforms()[size_t(bone)].linear()).normalized();
 }
 
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+int RigPoseEngine::drag_refine_iterations() const {
+  if (refine_iterations_ <= 0) return 0;
+  if (refine_ms_per_iteration_ <= 0) return std::min(2, refine_iterations_);  // nothing measured yet
+  const double room = kFrameBudgetMs - pose_ms_;
+  const double fit = std::floor(room / refine_ms_per_iteration_);
+  return std::clamp(std::isfinite(fit) ? static_cast<int>(std::min(fit, 1e6)) : 1, 1, refine_iterations_);
+}
+
+void RigPoseEngine::choose_refine_iterations(bool interactive) {
+  const int k = interactive ? drag_refine_iterations() : refine_iterations_;
+  measure_refine_ = interactive;  // a cold solve's time includes a first factorisation: not a frame's
+  if (rig_->options().refine_iterations != k) rig_->set_refine_iterations(k);
+}
+
+bool RigPoseEngine::settle_surface(Points& surface) {
+  if (!rig_ || refine_iterations_ <= 0 || surface.rows() != rig_->surface().vertex_count()) return false;
+  if (rig_->options().refine_iterations == refine_iterations_) return false;  // already converged
+  rig_->set_refine_iterations(refine_iterations_);  // the surface is skinned and refined again on demand
+  surface = rig_->posed_surface();
+  return true;
+}
+
 EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints,
-                                Points& surface) const {
+                                  Points& surface) {
   if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
-  if (surface.rows() == rig_->posed_surface().rows()) {
-    surface = rig_->posed_surface();
+  if (surface.rows() == rig_->surface().vertex_count()) {  // (not posed_surface(): that would skin it here)
+    const double before = ms_since(t0);
+    const auto ts = std::chrono::steady_clock::now();
+    surface = rig_->posed_surface();  // skinning, and the refinement when on
+    const int k = rig_->options().refine_iterations;
+    st.refine_iterations = k;
+    if (k > 0 && measure_refine_) {
+      refine_ms_per_iteration_ = ms_since(ts) / k;
+      pose_ms_ = before;
+    }
     st.surface_changed = true;
   }
-  st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  st.solve_ms = ms_since(t0);
   return st;
 }
 
@@ -146,6 +184,7 @@ EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame
   }
   // bake() may have added tracked joints to the rig's handles: the next solve() sets them again.
   if (rig_->handles().size() != handle_joints_.size()) handle_joints_.assign(1, -2);
+  choose_refine_iterations(false);  // a clip frame at rest on the timeline: converged
   return finish(t0, st, joints, surface);
 }
 
@@ -168,6 +207,7 @@ EngineStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, P
     // A non-finite target: the pose is unchanged (the document filters those; belt and braces).
   }
   st.iterations = rig_stats_.iterations;
+  choose_refine_iterations(interactive_);
   return finish(t0, st, joints, surface);
 }
 

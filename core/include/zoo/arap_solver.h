@@ -15,12 +15,12 @@
 // vertices with the constrained rows moved to the right-hand side. L is the (clamped) cotangent Laplacian
 // of exactly the weights in the energy, so neither step can raise E: the energy never increases.
 //
-// The remedy for bad meshes (see docs/arap.md): with WeightPolicy::Clamped (the default) every weight is
-// clamped below at a small positive floor (cotangent.h) before anything is built — per edge for spokes,
-// per triangle corner for spokes-and-rims. Negative weights reward stretching an edge; on meshes with
-// many obtuse triangles (zoo cow ~14%, the original's bear 16%) the raw spokes energy then prefers folded,
-// flipped configurations. With positive weights every term penalises deviation from rigidity, L_ff is an
-// M-matrix (positive definite, non-positive off-diagonals) and the flips disappear (tests/core/arap_test).
+// Weights (see docs/arap.md): WeightPolicy::Auto (the default) keeps spokes-and-rims' signed cotangents
+// (CGAL's weights): its energy is per triangle the linear-FEM Dirichlet energy of the deviation from a
+// rotation, >= 0 for any positions even with obtuse triangles, and L_ff is positive definite (cotangent.h
+// keeps slivers' stiffness positive semi-definite). Spokes get the relative floor (WeightPolicy::Clamped):
+// a negative weight on a one-ring edge rewards stretching it, and on meshes with many obtuse triangles
+// (zoo cow ~14%, the original's bear 16%) raw spokes prefer folded, flipped configurations.
 //
 // Threads: the local step and the right-hand side run in parallel (OpenMP) on meshes above a few thousand
 // vertices; the three back-substitutions run fused in one pass over the Cholesky factor.
@@ -41,7 +41,9 @@ enum class ArapEnergy {
 
 struct ArapOptions {
   ArapEnergy energy = ArapEnergy::SpokesAndRims;
-  WeightPolicy weights = WeightPolicy::Clamped;  ///< Raw is for comparison only: it can flip triangles
+  /// Auto (default): raw signed cotangents for spokes-and-rims (CGAL's weights; its energy stays >= 0 per
+  /// triangle), clamped for spokes (raw spokes can flip triangles). options() reports the resolved policy.
+  WeightPolicy weights = WeightPolicy::Auto;
   /// Meshes with at least this many vertices use both cores for the local step and the right-hand side.
   int parallel_threshold = 4000;
   /// The rotations of a solve's first global step. false (default, as CGAL's Surface_mesh_deformation): the

@@ -19,7 +19,9 @@ namespace zoo {
 constexpr double kMaxCot = 1e4;
 
 /// #F by 3: C(f, k) = cot of the angle at corner k of triangle f, i.e. the angle opposite the edge
-/// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite, clamped to [-kMaxCot, kMaxCot].
+/// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite: the three corners share one denominator 2A' = max(2A,
+/// Σ|e|² / kMaxCot), so a triangle's ½-cot stiffness stays positive semi-definite even for a sliver, and
+/// |cot| <= kMaxCot / 2.
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F);
 
 /// How negative weights are treated (docs/arap.md measures them against each other and CGAL).
@@ -30,9 +32,14 @@ enum class WeightPolicy {
   PerAngle,   ///< every angle's cotangent clamped at 0 before summing: ½(max(0, cot α) + max(0, cot β))
   IntrinsicDelaunay,  ///< cotangents of the intrinsic Delaunay triangulation (intrinsic_delaunay.h): ≥ 0 on
                       ///< every flippable edge by construction; what is left negative is clamped at 0
+  /// ARAP's default (arap_solver.h): Raw for spokes-and-rims — its energy is per triangle the linear-FEM
+  /// Dirichlet energy of the triangle's deviation from a rotation, ≥ 0 with signed cotangents, and its
+  /// Laplacian positive semi-definite (corner_cotangents) — which is CGAL's choice; Clamped for spokes, whose
+  /// one-ring cells with a negative weight reward stretching. Elsewhere (a bare Laplacian) the same as Raw.
+  Auto,
 };
 
-/// "raw", "clamped", "zero", "per-angle", "intrinsic-delaunay" (the CLI's --weights values).
+/// "raw", "clamped", "zero", "per-angle", "intrinsic-delaunay", "auto" (the CLI's --weights values).
 const char* weight_policy_name(WeightPolicy p);
 /// The inverse of weight_policy_name; throws InvalidInput naming `what` and the accepted values.
 WeightPolicy parse_weight_policy(const std::string& name, const std::string& what = "--weights");

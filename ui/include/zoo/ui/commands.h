@@ -24,6 +24,7 @@ enum CommandId : int {
   kChangeUpAxisId = 1002,
   kChangeClipId = 1003,
   kChangeRotationsId = 1004,
+  kChangeRefineSurfaceId = 1005,
   // skeleton edit mode / pseudo-mesh editing
   kSetSkeletonId = 1101,
   kChangePseudoEditsId = 1102,
@@ -121,6 +122,16 @@ class ChangeUpAxis final : public ChangeValue<UpAxis> {
  protected:
   UpAxis get_value() const override;
   void set_value(const UpAxis& value) override;
+};
+
+/// Turns the project's surface refinement on or off (View ▸ Refine Surface; saved as the project's "refine").
+class ChangeRefineSurface final : public ChangeValue<bool> {
+ public:
+  ChangeRefineSurface(Document* doc, bool on);
+
+ protected:
+  bool get_value() const override;
+  void set_value(const bool& value) override;
 };
 
 /// Changes the animation clip: every key / track / timing edit of the timeline (a key drag merged).

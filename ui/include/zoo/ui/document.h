@@ -311,6 +311,12 @@ class Document : public QObject {
 
   /// Project data, undoable: the up axis (grid plane, camera orbit axis, exporters' conversion).
   void set_up_axis(UpAxis up);
+  /// Project data, undoable: surface refinement (View ▸ Refine Surface; the project's "refine"). On, the posed
+  /// surface is the skinned one refined by whole-surface ARAP (surface_refine.h): refine_iterations() per
+  /// settled pose, as many as fit in a frame while dragging (RigPoseEngine), converged when the drag stops.
+  bool refine_surface() const { return refine_surface_; }
+  int refine_iterations() const { return refine_iterations_; }
+  void set_refine_surface(bool on);
 
   // ---- animation (clip data: undoable; current frame and key selection: view state) ------------------
   const AnimationClip& clip() const { return clip_; }
@@ -461,6 +467,7 @@ class Document : public QObject {
   void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
                       const HandleTargets& targets, const RotationTargets& rotations);
   void apply_up_axis(UpAxis up);
+  void apply_refine_surface(bool on);
   void apply_clip(const AnimationClip& clip);
 
  Q_SIGNALS:
@@ -477,6 +484,7 @@ class Document : public QObject {
   void mouseModeChanged(zoo::ui::MouseMode mode);
   void axisChanged(zoo::ui::Axis axis);
   void upAxisChanged();
+  void refineSurfaceChanged(bool on);
   void modifiedChanged(bool modified);
   /// The project path changed (title bar, recent files).
   void projectPathChanged(const QString& path);
@@ -540,6 +548,8 @@ class Document : public QObject {
   QString project_path_;
   std::optional<Project> project_;
   UpAxis up_ = UpAxis::Y;
+  bool refine_surface_ = false;
+  int refine_iterations_ = Project{}.refine_iterations;
   std::optional<Skeleton> skeleton_;
   QString skeleton_path_;
   HandleTargets targets_;

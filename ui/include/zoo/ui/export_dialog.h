@@ -57,6 +57,9 @@ class ExportDialog : public QDialog {
   void set_path(const QString& path);
   void set_frame_range(int first, int last);
   void set_fps(double fps);
+  /// The project's surface refinement (0: off): options() refines the stored surfaces of OBJ / PLY sequences
+  /// and the .pc2 point cache by this many iterations per frame; the dialog says that glTF / FBX stay skinned.
+  void set_refine_iterations(int iterations);
 
   /// Tests: answers Browse…'s file dialog (given the current path; empty = cancel).
   void set_browse_handler(std::function<QString(const QString& current)> handler) { browse_handler_ = std::move(handler); }
@@ -77,6 +80,9 @@ class ExportDialog : public QDialog {
   QSpinBox* last_ = nullptr;
   QDoubleSpinBox* fps_ = nullptr;
   QLabel* problem_ = nullptr;
+  QLabel* refine_note_ = nullptr;
+  int refine_iterations_ = 0;
+  void update_refine_note();
   std::function<QString(const QString&)> browse_handler_;
 };
 

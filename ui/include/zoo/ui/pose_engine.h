@@ -33,6 +33,7 @@ struct EngineStats {
   double solve_ms = 0.0;          ///< wall time of solve()
   int iterations = 0;             ///< solver iterations (0 for engines that do not iterate)
   bool surface_changed = false;   ///< false: the posed surface is the same as before (no re-upload needed)
+  int refine_iterations = 0;      ///< whole-surface ARAP iterations of the surface refinement (0: none)
 };
 
 class PoseEngine {
@@ -59,6 +60,14 @@ class PoseEngine {
   /// previous pose (warm start); false (undo, redo, new handles) asks for a pose that depends on the targets
   /// only, not on what was solved before.
   virtual void set_interactive(bool interactive) {}
+
+  /// Surface refinement (surface_refine.h; View ▸ Refine Surface): `iterations` > 0 refines the skinned surface
+  /// by whole-surface ARAP — `iterations` per non-interactive solve (converged), and while interactive as many
+  /// warm-started iterations as fit in a frame; 0: off. Engines without a skinned surface ignore it.
+  virtual void set_surface_refinement(int iterations) {}
+  /// The end of a drag: the current pose's surface refined by the full iteration count, without solving the
+  /// pose again. False (surface untouched) when there is nothing to do (refinement off, no rig).
+  virtual bool settle_surface(Points& surface) { return false; }
 
   /// The rotation handles of the next solve() / solve_clip_frame() (the document sets them before each):
   /// joints whose subtree is turned about the joint. Engines without rotations ignore them (the default).

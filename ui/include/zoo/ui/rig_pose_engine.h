@@ -14,6 +14,11 @@
 // Warm start: during a drag (set_interactive(true)) each solve starts from the previous pose, the fast
 // path. Otherwise (undo, redo, adding a handle) the solve starts from the rest pose with more iterations,
 // so the same targets always give the same pose, whatever came before.
+//
+// Surface refinement (View ▸ Refine Surface, set_surface_refinement(N)): the skinned surface is refined by
+// whole-surface ARAP (Rig::set_refine_iterations, surface_refine.h). A non-interactive solve and a clip frame
+// get N iterations; a drag frame as many warm-started ones as fit in kFrameBudgetMs (measured on the frames
+// before, at least 1, at most N); settle_surface() gives the converged N-iteration surface when the drag stops.
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -35,6 +40,12 @@ class RigPoseEngine final : public PoseEngine {
   void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
   EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
   void set_interactive(bool interactive) override { interactive_ = interactive; }
+  void set_surface_refinement(int iterations) override { refine_iterations_ = iterations > 0 ? iterations : 0; }
+  bool settle_surface(Points& surface) override;
+  /// The refinement iterations the next drag frame gets (1..N; 0 when refinement is off).
+  int drag_refine_iterations() const;
+  /// A drag frame's time budget (30 frames per second) that the drag's refinement iterations are fitted to.
+  static constexpr double kFrameBudgetMs = 33.0;
   /// Rig::set_rotation_handles when the set of joints changed (joints without a child bone are left out),
   /// and the rotations the next pose uses.
   void set_rotations(const RotationTargets& rotations) override { rotation_targets_ = rotations; }
@@ -65,8 +76,14 @@ class RigPoseEngine final : public PoseEngine {
   std::vector<int> handle_joints_;  // joints of rig_->handles(), same order
   Points targets_;                  // #handles by 3, reused between frames
   zoo::PoseStats rig_stats_;
+  int refine_iterations_ = 0;        // N of set_surface_refinement (0: off)
+  double refine_ms_per_iteration_ = 0;  // measured on the last refined frame (skinning and normals included)
+  double pose_ms_ = 0;               // the last interactive frame's time before its surface
+  bool measure_refine_ = false;      // the coming surface is a drag frame's: its time updates the estimate
+  /// Sets the rig's refinement count for the coming surface: N, or drag_refine_iterations() while interactive.
+  void choose_refine_iterations(bool interactive);
   /// Copies the rig's posed joints and surface out (sizes permitting) and stamps the solve time.
-  EngineStats finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints, Points& surface) const;
+  EngineStats finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints, Points& surface);
 
   /// Makes the rig's handles the joints of `targets` (only when they changed) and fills targets_.
   void sync_handles(const HandleTargets& targets);
