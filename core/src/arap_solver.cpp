@@ -154,7 +154,7 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
   parallel = n >= opt.parallel_threshold;
   // Spokes with the relative floor clamp merged edges, not corners: their corners come raw.
   const bool edge_floor = opt.energy == ArapEnergy::Spokes && opt.weights == WeightPolicy::Clamped;
-  CornerWeights cw = corner_weights(V, Fin, edge_floor ? WeightPolicy::Raw : opt.weights);
+  CornerWeights cw = corner_weights(V, Fin, edge_floor ? WeightPolicy::Raw : opt.weights, edge_floor);
   F = std::move(cw.F);  // the cells: the input triangles, or the intrinsic Delaunay ones (same vertices)
   const int nf = static_cast<int>(F.rows());
 
@@ -393,10 +393,10 @@ void ArapSolver::Impl::find_active_set() {
     is_active.clear();
     return;
   }
-  is_active = std::move(on);
   if (opt.energy == ArapEnergy::SpokesAndRims)
     for (Eigen::Index f = 0; f < F.rows(); ++f)
       if (on[F(f, 0)] || on[F(f, 1)] || on[F(f, 2)]) active_f.push_back(static_cast<int>(f));
+  is_active = std::move(on);
 }
 
 void ArapSolver::Impl::global_step(Points& P) {

@@ -9,6 +9,16 @@
 namespace zoo {
 
 namespace {
+double safe_cot(const Vec3& a, const Vec3& b) {
+  // cot of the angle between a and b = (a·b) / |a×b|, with |a×b| kept >= |a||b| / kMaxCot.
+  const double dot = a.dot(b);
+  const double cross = a.cross(b).norm();
+  const double scale = a.norm() * b.norm();
+  if (!(scale > 0) || !std::isfinite(scale)) return 0.0;  // zero-length edge: no angle
+  const double s = std::max(cross, scale / kMaxCot);
+  return std::clamp(dot / s, -kMaxCot, kMaxCot);
+}
+
 struct EdgeWeight {
   int i, j;
   double w;
@@ -38,24 +48,34 @@ std::vector<EdgeWeight> merge_edges(const Triangles& F, const CornerMatrix& c) {
   return merged;
 }
 
-std::vector<EdgeWeight> edge_weights(const Points& V, const Triangles& F) {
-  return merge_edges(F, 0.5 * corner_cotangents(V, F));
+std::vector<EdgeWeight> edge_weights(const Points& V, const Triangles& F, bool signed_weights = false) {
+  return merge_edges(F, 0.5 * (signed_weights ? stiffness_cotangents(V, F) : corner_cotangents(V, F)));
 }
 }  // namespace
 
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F) {
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> C(F.rows(), 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = V.row(F(f, k)), q = V.row(F(f, (k + 1) % 3)), r = V.row(F(f, (k + 2) % 3));
+      C(f, k) = safe_cot(q - p, r - p);
+    }
+  return C;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> stiffness_cotangents(const Points& V, const Triangles& F) {
   // cot of the angle at corner k = (a·b) / |a×b| with a, b its two edges; |a×b| = 2A is the same for the three
   // corners. One denominator per triangle, bounded below relative to its edge lengths, 2A' = max(2A, Σ|e|² /
-  // kMaxCot): then Σ_k ½ cot_k |u_i − u_j|² is (A / A') times the triangle's linear-FEM Dirichlet energy, which
+  // (2 kMaxCot)): then Σ_k ½ cot_k |u_i − u_j|² is (A / A') times the triangle's linear-FEM Dirichlet energy, which
   // is ≥ 0 for any u, so the cotangent Laplacian stays positive semi-definite even with slivers (a bound per
   // corner, with other edge lengths at each corner, breaks that: the triceratops' two slivers made L_ff
-  // indefinite), and |cot| <= |a||b| / 2A' <= kMaxCot / 2.
+  // indefinite), and |cot| <= |a||b| / 2A' <= kMaxCot (|a||b| <= Σ|e|² / 2).
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> C(F.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Vec3 p[3] = {V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2))};
     const double two_area = (p[1] - p[0]).cross(p[2] - p[0]).norm();
     const double ss = (p[1] - p[0]).squaredNorm() + (p[2] - p[1]).squaredNorm() + (p[0] - p[2]).squaredNorm();
-    const double denom = std::max(two_area, ss / kMaxCot);
+    const double denom = std::max(two_area, 0.5 * ss / kMaxCot);
     for (int k = 0; k < 3; ++k) {
       const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
       const double c = a.dot(b) / denom;
@@ -84,7 +104,7 @@ WeightPolicy parse_weight_policy(const std::string& name, const std::string& wha
   throw InvalidInput(what + ": '" + name + "' is not one of raw, clamped, zero, per-angle, intrinsic-delaunay, auto");
 }
 
-CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy) {
+CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy, bool per_angle_bound) {
   CornerWeights out;
   if (policy == WeightPolicy::IntrinsicDelaunay) {
     IntrinsicTriangulation t = intrinsic_delaunay(V, F);
@@ -93,7 +113,10 @@ CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy p
     out.flips = t.flips;
   } else {
     out.F = F;
-    out.c = 0.5 * corner_cotangents(V, F);
+    // Signed weights keep every triangle's stiffness PSD (stiffness_cotangents); the clamping policies make
+    // the weights non-negative anyway and keep the per-angle bound.
+    const bool signed_weights = !per_angle_bound && (policy == WeightPolicy::Raw || policy == WeightPolicy::Auto);
+    out.c = 0.5 * (signed_weights ? stiffness_cotangents(V, F) : corner_cotangents(V, F));
   }
   double* c = out.c.data();
   const size_t nc = static_cast<size_t>(out.c.size());

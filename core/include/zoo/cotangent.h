@@ -19,10 +19,14 @@ namespace zoo {
 constexpr double kMaxCot = 1e4;
 
 /// #F by 3: C(f, k) = cot of the angle at corner k of triangle f, i.e. the angle opposite the edge
-/// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite: the three corners share one denominator 2A' = max(2A,
-/// Σ|e|² / kMaxCot), so a triangle's ½-cot stiffness stays positive semi-definite even for a sliver, and
-/// |cot| <= kMaxCot / 2.
+/// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite, clamped to [-kMaxCot, kMaxCot] per angle (sin bounded
+/// below relative to that angle's two edges).
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F);
+/// The same cotangents with one denominator per triangle, 2A' = max(2A, Σ|e|² / (2 kMaxCot)): equal to
+/// corner_cotangents except on slivers, where the per-angle bound (other edges at each corner) makes the
+/// triangle's ½-cot stiffness indefinite; here it stays (A / A') times the linear-FEM Dirichlet stiffness,
+/// positive semi-definite, so signed weights give a positive semi-definite Laplacian. |cot| <= kMaxCot.
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> stiffness_cotangents(const Points& V, const Triangles& F);
 
 /// How negative weights are treated (docs/arap.md measures them against each other and CGAL).
 enum class WeightPolicy {
@@ -54,7 +58,10 @@ struct CornerWeights {
   CornerMatrix c;
   long flips = 0;  ///< IntrinsicDelaunay: edge flips done
 };
-CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy);
+/// Raw / Auto corners come from stiffness_cotangents (positive semi-definite per triangle), the others from
+/// corner_cotangents; `per_angle_bound` gives Raw corners from corner_cotangents too (what a later clamp of
+/// the merged weights starts from: the spokes' relative floor).
+CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy, bool per_angle_bound = false);
 
 /// Lower bound used by WeightPolicy::Clamped: `relative_floor` times the mean |w| of all positive weights.
 constexpr double kClampRelativeFloor = 1e-3;
