@@ -260,6 +260,42 @@ TEST_P(ArapEnergies, OneCoreAndTwoCoresGiveTheSameBits) {
   EXPECT_EQ((Pa - Pb).cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST_P(ArapEnergies, ASmallFreeBandSkipsTheRestAndKeepsTheEnergyExact) {
+  // Surface refinement's case: most vertices constrained (two rigid halves), a band of 5 rings free. The
+  // local steps after the first visit only the band and its neighbours (the active set); the energy they
+  // report must still be the whole mesh's (the full pass of energy() agrees), never increase, and the band
+  // must really move.
+  Tube t;
+  std::vector<int> handles;
+  Points targets(0, 3);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(Vec3(0, 0, 2.0));
+  T.rotate(Eigen::AngleAxisd(0.9, Vec3::UnitX()));
+  T.translate(Vec3(0, 0, -2.0));
+  for (int r = 0; r <= t.rings; ++r) {
+    if (r >= 18 && r <= 22) continue;
+    for (int v : t.ring(r)) handles.push_back(v);
+  }
+  targets = gather(t.mesh.V, handles);
+  for (Eigen::Index k = 0; k < targets.rows(); ++k)
+    if (t.mesh.V(handles[static_cast<size_t>(k)], 2) > 2.0) targets.row(k) = (T * Vec3(targets.row(k).transpose())).transpose();
+  ArapOptions opt;
+  opt.energy = GetParam();
+  ArapSolver arap;
+  arap.precompute(t.mesh.V, t.mesh.F, handles, opt);
+  Points P = t.mesh.V;
+  const ArapSolveStats st = arap.solve(targets, P, 12);
+  ASSERT_TRUE(P.allFinite());
+  for (size_t k = 2; k < st.energy.size(); ++k) EXPECT_LE(st.energy[k], st.energy[k - 1] * (1 + 1e-9)) << k;
+  const double full = arap.energy(P);
+  EXPECT_NEAR(st.energy.back(), full, 1e-9 * std::max(full, 1e-12));
+  EXPECT_GT((P - t.mesh.V).rowwise().norm().maxCoeff(), 0.1);
+  // A second solve from this result continues exactly where the first stopped (the kept rotations).
+  Points P2 = P;
+  const ArapSolveStats st2 = arap.solve(targets, P2, 3);
+  EXPECT_LE(st2.energy.back(), st.energy.back() * (1 + 1e-9));
+}
+
 INSTANTIATE_TEST_SUITE_P(BothEnergies, ArapEnergies, ::testing::Values(ArapEnergy::Spokes, ArapEnergy::SpokesAndRims),
                          [](const auto& tp) { return tp.param == ArapEnergy::Spokes ? "Spokes" : "SpokesAndRims"; });
 
