@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <utility>
 
+#include "animation_loop_settle.h"
+#include "animation_rigid_motion.h"
 #include "zoo/error.h"
 #include "zoo/frame_limits.h"
 
@@ -170,7 +173,9 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
   // posed from the pose of last_frame as frame last_frame + 1 would be.
   bool settled = false;
   Vec3 shift = Vec3::Zero();  // frame last_frame + 1 = frame first_frame + shift (root motion), if every handle agrees
-  if (clip.loop && start == clip.first_frame) {
+  // A rigid bone motion (see the header) is played as keyed: no solve, no loop to settle.
+  const std::optional<detail::RigidBoneMotion> rigid = detail::RigidBoneMotion::of(rig.skeleton(), clip);
+  if (!rigid && clip.loop && start == clip.first_frame) {
     const Points& rest = rig.pseudo_mesh().mesh.V;
     const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
     bool uniform = true;
@@ -183,22 +188,22 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       uniform = uniform && (d - shift).norm() <= 1e-9 * diagonal;
     }
     if (!uniform) shift.setZero();
-    Points previous;
-    for (int pass = 0; pass < std::max(options.loop_passes, 1); ++pass) {
-      report_progress(progress, 0.0, "settling the loop (pass " + std::to_string(pass + 1) + ")");
-      if (pass > 0) rig.translate_pose(-shift);
-      for (int f = clip.first_frame; f <= clip.last_frame; ++f) {
-        set_targets(f);
-        rig.pose_bones(targets, rotations, pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
-        ++out.solves;
-      }
-      const Points& P = rig.posed_pseudo();
-      if (!P.allFinite()) throw InvalidInput("bake: the looping clip's pose is not finite (the pose did not converge)");
-      if (pass > 0 && (P - previous).cwiseAbs().maxCoeff() <= options.loop_tolerance * diagonal) break;
-      previous = P;
-    }
-    settled = true;
-    rig.translate_pose(-shift);  // frame first_frame continues from last_frame as frame last_frame + 1 would
+    detail::LoopSettleOptions settle;
+    settle.max_passes = options.loop_passes;
+    settle.tolerance = options.loop_tolerance * diagonal;
+    settle.history = options.loop_history;
+    settle.shift = shift;
+    const detail::LoopSettleResult r = detail::settle_loop(
+        rig, clip.first_frame, clip.last_frame, settle,
+        [&](int f, int pass) {
+          set_targets(f);
+          rig.pose_bones(targets, rotations,
+                         pass == 0 && f == clip.first_frame ? options.first_iterations : options.iterations);
+        },
+        progress);
+    out.solves += r.solves;
+    out.loop_passes = r.passes;
+    settled = true;  // the rig is where frame first_frame continues from last_frame as frame last_frame + 1 would
   }
   auto keep_frame = [&](int f) {
     // Finite bone transforms give a finite surface (the rest surface and the weights are finite), so this
@@ -216,6 +221,15 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
       out.surfaces.push_back(P);
     }
   };
+  if (rigid) {
+    for (int f = first; f <= last; ++f) {
+      if (f % 256 == 0) report_progress(progress, (f - first) / total, "posing frame " + std::to_string(f));
+      rig.set_bone_pose(rigid->at(f));
+      keep_frame(f);
+    }
+    report_progress(progress, 1.0, "posed");
+    return out;
+  }
   // A run of frames with the same targets (a held pose: before the first key, after the last, a constant key)
   // poses the same deterministic solve again and again from the previous frame's state; once a state repeats
   // bit for bit (the solve has converged to a fixed point, or a short cycle of rounding), every later frame of

@@ -18,6 +18,9 @@ namespace {
 
 /// Samples per file (frames × nodes composed) before an import is refused: bounded work on hostile files.
 constexpr double kMaxSamples = 5e7;
+/// Keys per file (frames × joints) before an import is refused: each joint-frame holds a position key, rotation
+/// keys and the bone channels (about 0.5 kB with the sampled bone transform), so at most about 1 GB.
+constexpr double kMaxJointFrames = 2e6;
 
 /// FBX time modes (FBX SDK's FbxTime::EMode) -> frames per second; 0 for the default / custom ones.
 double fbx_time_mode_fps(int mode) {
@@ -164,6 +167,11 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
   for (int n : map.bone_node)
     for (int p = n; p >= 0 && !needed[static_cast<size_t>(p)]; p = nodes.parent[static_cast<size_t>(p)]) needed[static_cast<size_t>(p)] = 1;
   const double work = static_cast<double>(nf) * static_cast<double>(std::count(needed.begin(), needed.end(), 1));
+  const double keyed = static_cast<double>(nf) * static_cast<double>(out.skeleton.joint_count());
+  if (keyed > kMaxJointFrames)
+    throw ParseError(path, 0,
+                     "its animation (" + std::to_string(nf) + " frames) is too long to import as keys of its " +
+                         std::to_string(out.skeleton.joint_count()) + " joints (frames × joints beyond 2·10⁶)");
   if (work > kMaxSamples)
     throw ParseError(path, 0, "its animation (" + std::to_string(nf) + " frames) is too long to sample for its " +
                                   std::to_string(map.bone_node.size()) + " bones");
@@ -192,7 +200,12 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
     clip.tracks[static_cast<size_t>(j)].joint = sk.joint(j).name;
     clip.tracks[static_cast<size_t>(j)].keys.reserve(static_cast<size_t>(nf));
     if (!sk.children(j).empty()) clip.tracks[static_cast<size_t>(j)].rotation_keys.reserve(static_cast<size_t>(nf));
+    if (sk.bone_of_joint(j) >= 0) {
+      clip.tracks[static_cast<size_t>(j)].bone_rotation_keys.reserve(static_cast<size_t>(nf));
+      clip.tracks[static_cast<size_t>(j)].bone_head_keys.reserve(static_cast<size_t>(nf));
+    }
   }
+  std::vector<Eigen::Quaterniond> previous_bone(static_cast<size_t>(nb), Eigen::Quaterniond::Identity());
   // A rotation handle turns all the bones starting at its joint alike (rig.h): joints whose bones turn alike in
   // every frame (chains; forks of rigidly joined bones) get rotation keys; at other forks the ARAP finds the
   // bones' turns from the positions of their joints.
@@ -225,6 +238,24 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
       if (!T[static_cast<size_t>(b)].matrix().allFinite())
         throw ParseError(path, 0, "its animation moves joint '" + shown(sk.joint(sk.bone(b).child_joint).name) +
                                       "' to a non-finite place at frame " + std::to_string(first + k));
+    }
+    // Every bone's own motion (the bone channels: its rotation and its head): the file's motion exactly.
+    for (int b = 0; b < nb; ++b) {
+      AnimationTrack& track = clip.tracks[static_cast<size_t>(sk.bone(b).child_joint)];
+      AnimationKey head;
+      head.frame = first + k;
+      head.position = T[static_cast<size_t>(b)] * sk.joint(sk.bone(b).parent_joint).position;
+      head.interpolation = Interpolation::Linear;
+      track.bone_head_keys.push_back(head);
+      Eigen::Quaterniond q(T[static_cast<size_t>(b)].linear());
+      q.normalize();
+      if (q.dot(previous_bone[static_cast<size_t>(b)]) < 0) q.coeffs() = -q.coeffs();
+      previous_bone[static_cast<size_t>(b)] = q;
+      RotationKey rk;
+      rk.frame = first + k;
+      rk.rotation = q;
+      rk.interpolation = Interpolation::Linear;
+      track.bone_rotation_keys.push_back(rk);
     }
     for (int j = 0; j < nj; ++j) {
       const auto& kids = sk.children(j);
