@@ -19,8 +19,14 @@ namespace zoo {
 constexpr double kMaxCot = 1e4;
 
 /// #F by 3: C(f, k) = cot of the angle at corner k of triangle f, i.e. the angle opposite the edge
-/// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite, clamped to [-kMaxCot, kMaxCot].
+/// (F(f, k+1), F(f, k+2)) (indices mod 3). Finite, clamped to [-kMaxCot, kMaxCot] per angle (sin bounded
+/// below relative to that angle's two edges).
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> corner_cotangents(const Points& V, const Triangles& F);
+/// The same cotangents with one denominator per triangle, 2A' = max(2A, Σ|e|² / (2 kMaxCot)): equal to
+/// corner_cotangents except on slivers, where the per-angle bound (other edges at each corner) makes the
+/// triangle's ½-cot stiffness indefinite; here it stays (A / A') times the linear-FEM Dirichlet stiffness,
+/// positive semi-definite, so signed weights give a positive semi-definite Laplacian. |cot| <= kMaxCot.
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> stiffness_cotangents(const Points& V, const Triangles& F);
 
 /// How negative weights are treated (docs/arap.md measures them against each other and CGAL).
 enum class WeightPolicy {
@@ -30,9 +36,14 @@ enum class WeightPolicy {
   PerAngle,   ///< every angle's cotangent clamped at 0 before summing: ½(max(0, cot α) + max(0, cot β))
   IntrinsicDelaunay,  ///< cotangents of the intrinsic Delaunay triangulation (intrinsic_delaunay.h): ≥ 0 on
                       ///< every flippable edge by construction; what is left negative is clamped at 0
+  /// ARAP's default (arap_solver.h): Raw for spokes-and-rims — its energy is per triangle the linear-FEM
+  /// Dirichlet energy of the triangle's deviation from a rotation, ≥ 0 with signed cotangents, and its
+  /// Laplacian positive semi-definite (corner_cotangents) — which is CGAL's choice; Clamped for spokes, whose
+  /// one-ring cells with a negative weight reward stretching. Elsewhere (a bare Laplacian) the same as Raw.
+  Auto,
 };
 
-/// "raw", "clamped", "zero", "per-angle", "intrinsic-delaunay" (the CLI's --weights values).
+/// "raw", "clamped", "zero", "per-angle", "intrinsic-delaunay", "auto" (the CLI's --weights values).
 const char* weight_policy_name(WeightPolicy p);
 /// The inverse of weight_policy_name; throws InvalidInput naming `what` and the accepted values.
 WeightPolicy parse_weight_policy(const std::string& name, const std::string& what = "--weights");
@@ -47,7 +58,10 @@ struct CornerWeights {
   CornerMatrix c;
   long flips = 0;  ///< IntrinsicDelaunay: edge flips done
 };
-CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy);
+/// Raw / Auto corners come from stiffness_cotangents (positive semi-definite per triangle), the others from
+/// corner_cotangents; `per_angle_bound` gives Raw corners from corner_cotangents too (what a later clamp of
+/// the merged weights starts from: the spokes' relative floor).
+CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy policy, bool per_angle_bound = false);
 
 /// Lower bound used by WeightPolicy::Clamped: `relative_floor` times the mean |w| of all positive weights.
 constexpr double kClampRelativeFloor = 1e-3;
