@@ -75,7 +75,8 @@ int Args::integer(const std::string& name, int fallback, int min_value) const {
     const long x = std::stol(*v, &used);
     if (used != v->size()) throw std::invalid_argument("");
     if (x < min_value || x > 1000000000L)
-      throw InvalidInput("option --" + name + ": " + *v + " is out of range (at least " + std::to_string(min_value) + ")");
+      throw InvalidInput("option --" + name + ": " + *v + " is out of range (at least " + std::to_string(min_value) +
+                         ")");
     return static_cast<int>(x);
   } catch (const InvalidInput&) {
     throw;
@@ -87,7 +88,8 @@ int Args::integer(const std::string& name, int fallback, int min_value) const {
 void Args::allow_only(const std::vector<std::string>& known) const {
   for (const auto& name : order_)
     if (std::find(known.begin(), known.end(), name) == known.end())
-      throw InvalidInput(name == "output" ? "option -o is not known here" : "unknown option --" + name + " (see --help)");
+      throw InvalidInput(name == "output" ? "option -o is not known here"
+                                          : "unknown option --" + name + " (see --help)");
 }
 
 void Args::expect_positionals(size_t n, const std::string& usage) const {
@@ -109,7 +111,8 @@ SignedAxis parse_signed_axis(const std::string& option, const std::string& value
 }
 
 UpAxis up_axis_of(const SignedAxis& a) {
-  static constexpr UpAxis pos[3] = {UpAxis::X, UpAxis::Y, UpAxis::Z}, neg[3] = {UpAxis::NegX, UpAxis::NegY, UpAxis::NegZ};
+  static constexpr UpAxis pos[3] = {UpAxis::X, UpAxis::Y, UpAxis::Z},
+                          neg[3] = {UpAxis::NegX, UpAxis::NegY, UpAxis::NegZ};
   return (a.sign < 0 ? neg : pos)[a.axis];
 }
 

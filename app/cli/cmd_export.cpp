@@ -26,7 +26,9 @@ const char* kUsage =
 /// "A:B" -> (A, B), each a whole number, within zoo/frame_limits.h's bounds.
 std::pair<int, int> parse_frames(const std::string& spec) {
   const auto colon = spec.find(':');
-  auto fail = [&] { return InvalidInput("option --frames: expected A:B (two whole numbers), got '" + spec.substr(0, 40) + "'"); };
+  auto fail = [&] {
+    return InvalidInput("option --frames: expected A:B (two whole numbers), got '" + spec.substr(0, 40) + "'");
+  };
   auto parse = [&](const std::string& s) {
     try {
       size_t used = 0;
@@ -62,7 +64,8 @@ int run_export(const std::vector<std::string>& argv) {
   const bool refine_given = args.has("refine");
   options.refine_iterations = args.integer("refine", 0, 0);
   if (options.refine_iterations > 0 && !stores_surfaces(options.format))
-    std::fprintf(stderr, "zooworld-cli export: note: --refine changes stored surfaces only (.obj, .ply, .pc2); "
+    std::fprintf(stderr,
+                 "zooworld-cli export: note: --refine changes stored surfaces only (.obj, .ply, .pc2); "
                  "a glTF / FBX file stays skinned\n");
   if (args.has("fps")) {
     options.fps = args.number("fps", 0);
@@ -77,7 +80,8 @@ int run_export(const std::vector<std::string>& argv) {
   ProjectLoadReport load_report;
   const Project project = load_project(project_path, {}, &load_report);
   const double load_ms = ms_since(t0);
-  for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli export: warning: %s\n", w.c_str());
+  for (const std::string& w : load_report.warnings)
+    std::fprintf(stderr, "zooworld-cli export: warning: %s\n", w.c_str());
   // Without --refine, the project's refinement setting ("refine" in the file) decides.
   if (!refine_given && project.refine_surface && stores_surfaces(options.format))
     options.refine_iterations = project.refine_iterations;

@@ -29,14 +29,14 @@ int run_import(const std::vector<std::string>& argv) {
   const std::string input = args.positional()[0];
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o PROJECT.zoo; usage: " + std::string(kUsage));
-  const std::string mesh_path =
-      args.get_or("mesh", std::filesystem::path(*out).replace_extension(".off").string());
+  const std::string mesh_path = args.get_or("mesh", std::filesystem::path(*out).replace_extension(".off").string());
   if (same_file(mesh_path, *out)) throw InvalidInput("--mesh " + mesh_path + " is the project file itself");
   std::vector<std::string> written = weights_sidecar_files(*out);
   written.push_back(*out);
   written.push_back(mesh_path);
   for (const std::string& w : written)
-    if (same_file(input, w)) throw InvalidInput("the import would overwrite its input " + input + " (writing " + w + ")");
+    if (same_file(input, w))
+      throw InvalidInput("the import would overwrite its input " + input + " (writing " + w + ")");
   std::error_code ec;
   if (!args.has("force") && std::filesystem::exists(mesh_path, ec))
     throw InvalidInput("the mesh file " + mesh_path + " exists (give --force to replace it, or --mesh another path)");
@@ -71,8 +71,8 @@ int run_import(const std::vector<std::string>& argv) {
   std::printf("), %d influences per vertex", imported.weights.influences);
   if (imported.clip)
     std::printf(", animation of %d frames at %g fps", imported.clip->frame_count(), imported.clip->fps);
-  std::printf("\nwrote     %s and %s (up %s, %g m per unit)\n", out->c_str(), mesh_path.c_str(), up_axis_name(imported.up),
-              imported.metres_per_unit);
+  std::printf("\nwrote     %s and %s (up %s, %g m per unit)\n", out->c_str(), mesh_path.c_str(),
+              up_axis_name(imported.up), imported.metres_per_unit);
   if (args.has("stats")) {
     nlohmann::json j;
     j["import_ms"] = import_ms;
@@ -90,22 +90,23 @@ int run_import(const std::vector<std::string>& argv) {
   return 0;
 }
 
-ZOO_COMMAND("import", "import a rigged glTF / FBX / Collada asset (mesh, armature, weights, animation) as a project",
-            "usage: " + std::string(kUsage) +
-                "\n\n"
-                "Reads the skinned mesh, its armature (joint names, hierarchy, rest positions from the bind pose), its\n"
-                "skin weights and its first animation, and writes a project that poses at once: PROJECT.zoo, its\n"
-                "weights sidecar (imported weights) and the mesh. The animation becomes keys of every joint, one per\n"
-                "frame at the file's frame rate (positions, and rotations of the joints with child bones). The file's\n"
-                "up axis and unit are kept and recorded in the project (FBX: UpAxis, UnitScaleFactor). See docs/import.md.\n"
-                "\n  -o PROJECT.zoo     the project to write\n"
-                "  --mesh FILE        where to write the surface (default PROJECT.off)\n"
-                "  --influences K     influences kept per vertex, the K largest renormalised (default 4)\n"
-                "  --no-animation     leave the file's animation out\n"
-                "  --force            replace an existing mesh file\n"
-                "  --stats            print one JSON line: import_ms, write_ms, vertices, joints, ...\n"
-                "\nExit status: 0 on success, 1 on bad input (the message names the file and the fault).\n",
-            run_import);
+ZOO_COMMAND(
+    "import", "import a rigged glTF / FBX / Collada asset (mesh, armature, weights, animation) as a project",
+    "usage: " + std::string(kUsage) +
+        "\n\n"
+        "Reads the skinned mesh, its armature (joint names, hierarchy, rest positions from the bind pose), its\n"
+        "skin weights and its first animation, and writes a project that poses at once: PROJECT.zoo, its\n"
+        "weights sidecar (imported weights) and the mesh. The animation becomes keys of every joint, one per\n"
+        "frame at the file's frame rate (positions, and rotations of the joints with child bones). The file's\n"
+        "up axis and unit are kept and recorded in the project (FBX: UpAxis, UnitScaleFactor). See docs/import.md.\n"
+        "\n  -o PROJECT.zoo     the project to write\n"
+        "  --mesh FILE        where to write the surface (default PROJECT.off)\n"
+        "  --influences K     influences kept per vertex, the K largest renormalised (default 4)\n"
+        "  --no-animation     leave the file's animation out\n"
+        "  --force            replace an existing mesh file\n"
+        "  --stats            print one JSON line: import_ms, write_ms, vertices, joints, ...\n"
+        "\nExit status: 0 on success, 1 on bad input (the message names the file and the fault).\n",
+    run_import);
 
 }  // namespace
 }  // namespace zoo::cli

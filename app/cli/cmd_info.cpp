@@ -77,7 +77,8 @@ int run_info(const std::vector<std::string>& argv) {
   std::snprintf(buf, sizeof buf, "%.2f%% of edges", 100.0 * s.negative_cotangent_share);
   row("negative cotangent", buf);
   if (rep.dropped_faces || rep.triangulated_polygons || rep.joined_vertices || rep.ignored_primitives) {
-    std::snprintf(buf, sizeof buf, "%d degenerate face(s) dropped, %d polygon(s) triangulated, %d vertex(es) joined, "
+    std::snprintf(buf, sizeof buf,
+                  "%d degenerate face(s) dropped, %d polygon(s) triangulated, %d vertex(es) joined, "
                   "%d point/line primitive(s) ignored",
                   rep.dropped_faces, rep.triangulated_polygons, rep.joined_vertices, rep.ignored_primitives);
     row("while reading", buf);

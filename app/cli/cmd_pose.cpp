@@ -52,7 +52,8 @@ int find_joint(const Skeleton& sk, const std::string& name, const std::string& o
   for (const Joint& jt : sk.joints()) {
     const std::string lj = ascii_lower(jt.name);
     size_t d = edit_distance(ln, lj);
-    if (!ln.empty() && (lj.find(ln) != std::string::npos || ln.find(lj) != std::string::npos)) d = std::min<size_t>(d, 1);
+    if (!ln.empty() && (lj.find(ln) != std::string::npos || ln.find(lj) != std::string::npos))
+      d = std::min<size_t>(d, 1);
     scored.emplace_back(d, jt.name);
   }
   std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -127,15 +128,17 @@ std::pair<std::string, Eigen::Quaterniond> parse_joint_rotation(const std::strin
 
 int run_pose(const std::vector<std::string>& argv) {
   Args args(argv, {"stats", "progress"});
-  args.allow_only({"target", "offset", "rotate", "fix", "iterations", "output", "frame", "stats", "progress", "refine"});
+  args.allow_only(
+      {"target", "offset", "rotate", "fix", "iterations", "output", "frame", "stats", "progress", "refine"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o OUT.(obj|off|ply); usage: " + std::string(kUsage));
   const bool by_frame = args.has("frame");
-  if (by_frame && (args.has("target") || args.has("offset") || args.has("rotate") || args.has("fix") ||
-                   args.has("iterations")))
-    throw InvalidInput("option --frame: poses the project's animation; it cannot be combined with --target, "
-                       "--offset, --rotate, --fix or --iterations");
+  if (by_frame &&
+      (args.has("target") || args.has("offset") || args.has("rotate") || args.has("fix") || args.has("iterations")))
+    throw InvalidInput(
+        "option --frame: poses the project's animation; it cannot be combined with --target, "
+        "--offset, --rotate, --fix or --iterations");
   const int frame = by_frame ? args.integer("frame", 0, -static_cast<int>(kMaxFrameNumber)) : 0;
   if (by_frame) check_frame_number(frame, "option --frame");
   const int iterations = args.integer("iterations", 100, 0);
@@ -155,7 +158,8 @@ int run_pose(const std::vector<std::string>& argv) {
   {
     std::error_code ec;
     if (std::filesystem::exists(*out, ec) && std::filesystem::equivalent(*out, project.mesh_path, ec))
-      throw InvalidInput("-o " + *out + " is the project's own mesh; writing the posed surface there would change the "
+      throw InvalidInput("-o " + *out +
+                         " is the project's own mesh; writing the posed surface there would change the "
                          "rest pose (and make the cached weights stale)");
   }
 
@@ -208,19 +212,22 @@ int run_pose(const std::vector<std::string>& argv) {
   }
 
   ProgressCallback progress;
-  if (args.has("progress")) progress = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };
+  if (args.has("progress"))
+    progress = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };
   RigFromProjectReport rr;
   RigFromProjectOptions ro;
   ro.restore_iterations = iterations;
   Rig rig = rig_from_project(project, progress, ro, &rr);
   if (rr.weights_recomputed)
-    std::fprintf(stderr, "zooworld-cli pose: note: %s; bone-heat weights recomputed (%.0f ms; `zooworld-cli rig` "
-                 "again to cache them)\n", rr.stale_reason.c_str(), rr.weights_ms);
+    std::fprintf(stderr,
+                 "zooworld-cli pose: note: %s; bone-heat weights recomputed (%.0f ms; `zooworld-cli rig` "
+                 "again to cache them)\n",
+                 rr.stale_reason.c_str(), rr.weights_ms);
   const double load_ms = ms_since(t0) - rr.pose_ms;
 
   PoseStats ps;
   long long solves = 0;  // --frame: frames posed by an ARAP solve to reach it (held poses are not solved)
-  if (by_frame) {  // the frame exactly as every export bakes it (zoo/animation.h)
+  if (by_frame) {        // the frame exactly as every export bakes it (zoo/animation.h)
     const std::optional<AnimationClip>& clip = project.animation;
     if (!clip) throw InvalidInput("option --frame: " + project_path + " has no animation");
     const auto tb = std::chrono::steady_clock::now();

@@ -38,7 +38,8 @@ int run_pseudo(const std::vector<std::string>& argv) {
   const Skeleton skeleton = read_skeleton(skeleton_path);
   PseudoMeshOptions opt;
   opt.delta = args.number("delta", 0.0);
-  if (args.has("delta") && !(opt.delta > 0)) throw InvalidInput("option --delta: must be > 0, got " + *args.get("delta"));
+  if (args.has("delta") && !(opt.delta > 0))
+    throw InvalidInput("option --delta: must be > 0, got " + *args.get("delta"));
   for (const std::string& spec : args.all("bone-delta")) {
     const auto eq = spec.rfind('=');
     if (eq == std::string::npos || eq == 0)
@@ -84,7 +85,8 @@ int run_pseudo(const std::vector<std::string>& argv) {
   } else {
     std::printf("skeleton  %s: %d joints, %d bones\n", skeleton_path.c_str(), skeleton.joint_count(),
                 skeleton.bone_count());
-    std::printf("delta     %.6g%s\n", pm.delta, args.has("delta") ? "" : " (default: a quarter of the mean bone length)");
+    std::printf("delta     %.6g%s\n", pm.delta,
+                args.has("delta") ? "" : " (default: a quarter of the mean bone length)");
     std::printf("vertices  %d\n", pm.mesh.vertex_count());
     std::printf("faces     %d\n", pm.mesh.face_count());
     std::printf("wrote     %s and %s\n", out->c_str(), match_path.c_str());

@@ -27,10 +27,10 @@ const char* kUsage =
     "zooworld-cli rig MESH --skeleton SKELETON|auto [--delta D] [--influences K] [--skinning lbs|dqs] [--up AXIS] "
     "-o PROJECT.zoo [--progress] [--stats]";
 
-
 int run_rig(const std::vector<std::string>& argv) {
   Args args(argv, {"stats", "progress"});
-  args.allow_only({"skeleton", "delta", "influences", "skinning", "up", "metres-per-unit", "output", "progress", "stats"});
+  args.allow_only(
+      {"skeleton", "delta", "influences", "skinning", "up", "metres-per-unit", "output", "progress", "stats"});
   args.expect_positionals(1, kUsage);
   const auto skeleton_path = args.get("skeleton");
   const auto out = args.get("output");

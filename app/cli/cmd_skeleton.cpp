@@ -40,7 +40,8 @@ SkeletonTemplate parse_template(const std::string& option, const std::string& va
 
 int run_skeleton(const std::vector<std::string>& argv) {
   Args args(argv, {"stats", "progress", "trust-up"});
-  args.allow_only({"up", "forward", "template", "fallback", "trust-up", "target-vertices", "output", "stats", "progress"});
+  args.allow_only(
+      {"up", "forward", "template", "fallback", "trust-up", "target-vertices", "output", "stats", "progress"});
   args.expect_positionals(1, kUsage);
   const auto out = args.get("output");
   if (!out) throw InvalidInput("missing -o SKELETON.txt; usage: " + std::string(kUsage));
@@ -54,7 +55,8 @@ int run_skeleton(const std::vector<std::string>& argv) {
   opt.trust_up = args.has("trust-up");
   if (args.has("fallback")) opt.fallback = parse_template("fallback", *args.get("fallback"));
   opt.curve.target_vertices = args.integer("target-vertices", opt.curve.target_vertices, 100);
-  if (args.has("template") && args.has("fallback")) throw InvalidInput("options --template and --fallback exclude each other");
+  if (args.has("template") && args.has("fallback"))
+    throw InvalidInput("options --template and --fallback exclude each other");
   const bool show_progress = args.has("progress");
   ProgressCallback progress;
   if (show_progress) progress = [](double f, std::string_view stage) { return print_progress(f, std::string(stage)); };
@@ -129,7 +131,8 @@ int run_skeleton(const std::vector<std::string>& argv) {
   } else {
     std::printf("skeleton  %s: %d joints\n", mesh_path.c_str(), res.skeleton.joint_count());
     std::printf("found     %s\n", res.message.c_str());
-    if (res.suggested_up) std::printf("up        suggested %s (legs point down along it)\n", axis_name(*res.suggested_up).c_str());
+    if (res.suggested_up)
+      std::printf("up        suggested %s (legs point down along it)\n", axis_name(*res.suggested_up).c_str());
     std::printf("wrote     %s (%.0f ms)\n", out->c_str(), total_ms);
   }
   return 0;

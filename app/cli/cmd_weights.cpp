@@ -27,7 +27,8 @@ int run_weights(const std::vector<std::string>& argv) {
   const auto exp = args.get("export");
   const auto imp = args.get("import");
   if (has_weight_tools(args)) {
-    if (exp || imp) throw InvalidInput("weight tools cannot be combined with --export / --import; usage: " + std::string(kUsage));
+    if (exp || imp)
+      throw InvalidInput("weight tools cannot be combined with --export / --import; usage: " + std::string(kUsage));
     return run_weight_tools(args, args.positional()[0]);
   }
   if (exp.has_value() == imp.has_value())
@@ -40,7 +41,8 @@ int run_weights(const std::vector<std::string>& argv) {
   ProjectLoadOptions lo;
   lo.ignore_damaged_weights = imp.has_value();  // importing replaces them anyway
   Project project = load_project(project_path, lo, &load_report);
-  for (const std::string& w : load_report.warnings) std::fprintf(stderr, "zooworld-cli weights: warning: %s\n", w.c_str());
+  for (const std::string& w : load_report.warnings)
+    std::fprintf(stderr, "zooworld-cli weights: warning: %s\n", w.c_str());
   const int bones = project.skeleton.bone_count();
 
   if (exp) {

@@ -39,8 +39,8 @@ class Args {
 
 struct Command {
   std::string name;
-  std::string summary;  ///< one line, shown by `zooworld-cli --help`
-  std::string help;     ///< full text, shown by `zooworld-cli NAME --help`
+  std::string summary;                                           ///< one line, shown by `zooworld-cli --help`
+  std::string help;                                              ///< full text, shown by `zooworld-cli NAME --help`
   std::function<int(const std::vector<std::string>& argv)> run;  ///< argv excludes the command name
 };
 
@@ -52,7 +52,10 @@ struct Registrar {
 
 #define ZOO_CLI_CONCAT2(a, b) a##b
 #define ZOO_CLI_CONCAT(a, b) ZOO_CLI_CONCAT2(a, b)
-#define ZOO_COMMAND(...) static ::zoo::cli::Registrar ZOO_CLI_CONCAT(zoo_cli_registrar_, __LINE__){::zoo::cli::Command{__VA_ARGS__}}
+#define ZOO_COMMAND(...)                                                      \
+  static ::zoo::cli::Registrar ZOO_CLI_CONCAT(zoo_cli_registrar_, __LINE__) { \
+    ::zoo::cli::Command { __VA_ARGS__ }                                       \
+  }
 
 /// True if a and b name the same file (existing or not).
 bool same_file(const std::string& a, const std::string& b);

@@ -38,7 +38,7 @@ std::vector<int> bones_by_name(const Skeleton& skeleton, const std::string& list
 }  // namespace
 
 const std::vector<std::string>& weight_tool_options() {
-  static const std::vector<std::string> names = {"normalize", "limit", "clean",     "smooth",
+  static const std::vector<std::string> names = {"normalize",  "limit",  "clean",     "smooth",
                                                  "iterations", "mirror", "recompute", "lock"};
   return names;
 }
@@ -61,7 +61,8 @@ int run_weight_tools(const Args& args, const std::string& project_path) {
   project.handles.clear();
   const Rig rig = rig_from_project(project, progress, {}, &rr);
   if (rr.weights_recomputed)
-    std::fprintf(stderr, "zooworld-cli weights: note: %s; editing recomputed bone-heat weights\n", rr.stale_reason.c_str());
+    std::fprintf(stderr, "zooworld-cli weights: note: %s; editing recomputed bone-heat weights\n",
+                 rr.stale_reason.c_str());
   const Mesh& mesh = rig.surface();
   SkinWeights w = rig.weights();
   BoneLocks locked;
@@ -93,7 +94,8 @@ int run_weight_tools(const Args& args, const std::string& project_path) {
     if (!left)
       throw InvalidInput("option --mirror: the skeleton has no .L / .R joint pair to tell its left from its right");
     if (!(std::abs(left->dot(plane.normal)) > 1e-3 * skeleton.scale()))
-      throw InvalidInput("option --mirror: the mesh's symmetry plane does not separate the skeleton's .L and .R joints");
+      throw InvalidInput(
+          "option --mirror: the mesh's symmetry plane does not separate the skeleton's .L and .R joints");
     const int left_sign = left->dot(plane.normal) > 0 ? 1 : -1;
     w = mirror_weights(mesh, skeleton, w, plane, *side == "left" ? left_sign : -left_sign, locked, -1, &r);
     say(r);

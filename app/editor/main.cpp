@@ -46,7 +46,8 @@ struct StderrPrompts final : zoo::ui::Prompts {
 
 // Joint index by name, or an error naming it.
 int joint_by_name(const zoo::ui::Document& doc, const QString& name) {
-  if (!doc.has_skeleton()) throw zoo::InvalidInput("'" + name.toStdString() + "': the document has no skeleton (use --skeleton)");
+  if (!doc.has_skeleton())
+    throw zoo::InvalidInput("'" + name.toStdString() + "': the document has no skeleton (use --skeleton)");
   const int j = doc.skeleton().find(name.toStdString());
   if (j < 0) throw zoo::InvalidInput("skeleton has no joint '" + name.toStdString() + "'");
   return j;
@@ -62,7 +63,8 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
       h = wh[1].toInt(&ok2);
     }
     if (!ok1 || !ok2 || w < 16 || h < 16 || w > 8192 || h > 8192)
-      return fail(QStringLiteral("--size '%1': expected WxH with 16 <= W, H <= 8192, e.g. 1280x800").arg(args.value("size")));
+      return fail(
+          QStringLiteral("--size '%1': expected WxH with 16 <= W, H <= 8192, e.g. 1280x800").arg(args.value("size")));
   }
   std::unique_ptr<zoo::ui::MainWindow> window;
   std::unique_ptr<zoo::ui::Document> own_doc;
@@ -87,7 +89,8 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
     }
     if (args.isSet("skeleton")) doc.import_skeleton_file(args.value("skeleton"));
     if (args.isSet("handles"))
-      for (const QString& name : args.value("handles").split(',', Qt::SkipEmptyParts)) doc.add_handle(joint_by_name(doc, name));
+      for (const QString& name : args.value("handles").split(',', Qt::SkipEmptyParts))
+        doc.add_handle(joint_by_name(doc, name));
     if (args.isSet("select")) doc.set_selected_joint(joint_by_name(doc, args.value("select")));
     if (args.isSet("frame")) {  // the animation's frame N, posed as bake() does (the playhead at rest)
       bool ok = false;
@@ -128,7 +131,8 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
       pitch = yp[1].toDouble(&ok2);
     }
     if (!ok1 || !ok2 || !std::isfinite(yaw) || !(std::abs(pitch) < 90))
-      return fail(QStringLiteral("--view '%1': expected YAW,PITCH in degrees with |PITCH| < 90, e.g. 90,15").arg(args.value("view")));
+      return fail(QStringLiteral("--view '%1': expected YAW,PITCH in degrees with |PITCH| < 90, e.g. 90,15")
+                      .arg(args.value("view")));
     view->camera().set_orbit(yaw, pitch);
     view->frame_all(false);
   }
@@ -157,19 +161,26 @@ int main(int argc, char** argv) {
   args.setApplicationDescription(QStringLiteral("ZooWorld: pose animal meshes with skeleton-based ARAP."));
   args.addHelpOption();
   args.addVersionOption();
-  args.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Mesh to open (OFF, OBJ, PLY, STL, glTF, FBX, ...)."));
+  args.addPositionalArgument(QStringLiteral("file"),
+                             QStringLiteral("Mesh to open (OFF, OBJ, PLY, STL, glTF, FBX, ...)."));
   args.addOptions({
-      {QStringLiteral("screenshot"), QStringLiteral("Render FILE once into the PNG <out> and exit."), QStringLiteral("out")},
+      {QStringLiteral("screenshot"), QStringLiteral("Render FILE once into the PNG <out> and exit."),
+       QStringLiteral("out")},
       {QStringLiteral("size"), QStringLiteral("Screenshot size (default 1280x800)."), QStringLiteral("WxH")},
-      {QStringLiteral("skeleton"), QStringLiteral("Skeleton file to import after opening FILE."), QStringLiteral("skeleton")},
+      {QStringLiteral("skeleton"), QStringLiteral("Skeleton file to import after opening FILE."),
+       QStringLiteral("skeleton")},
       {QStringLiteral("wireframe"), QStringLiteral("Screenshot: wireframe overlay.")},
       {QStringLiteral("transparent"), QStringLiteral("Screenshot: transparent surface.")},
       {QStringLiteral("no-surface"), QStringLiteral("Screenshot: skeleton only.")},
-      {QStringLiteral("handles"), QStringLiteral("Screenshot: make these joints control points."), QStringLiteral("names")},
+      {QStringLiteral("handles"), QStringLiteral("Screenshot: make these joints control points."),
+       QStringLiteral("names")},
       {QStringLiteral("select"), QStringLiteral("Screenshot: select this joint."), QStringLiteral("name")},
       {QStringLiteral("window"), QStringLiteral("Screenshot: the whole main window instead of the 3D view.")},
-      {QStringLiteral("view"), QStringLiteral("Screenshot: camera orbit angles in degrees (yaw about the up axis, pitch)."), QStringLiteral("yaw,pitch")},
-      {QStringLiteral("frame"), QStringLiteral("Screenshot: show this frame of the project's animation."), QStringLiteral("N")},
+      {QStringLiteral("view"),
+       QStringLiteral("Screenshot: camera orbit angles in degrees (yaw about the up axis, pitch)."),
+       QStringLiteral("yaw,pitch")},
+      {QStringLiteral("frame"), QStringLiteral("Screenshot: show this frame of the project's animation."),
+       QStringLiteral("N")},
   });
   args.process(app);
   const QStringList pos = args.positionalArguments();

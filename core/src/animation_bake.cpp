@@ -51,9 +51,7 @@ class RepeatedPoses {
     return 0;
   }
   /// Once add() found the cycle: the state j >= 1 frames after the frame that closed it.
-  const Rig::PoseState& state_at(int j) const {
-    return states_[first_ + static_cast<size_t>(j % period_)].first;
-  }
+  const Rig::PoseState& state_at(int j) const { return states_[first_ + static_cast<size_t>(j % period_)].first; }
 
  private:
   std::vector<std::pair<Rig::PoseState, std::uint64_t>> states_;
@@ -124,9 +122,9 @@ BakedClip bake(Rig& rig, const AnimationClip& clip, int first, int last, const B
   }
   Points still(static_cast<Eigen::Index>(handles.size()), 3);
   for (size_t h = 0; h < handles.size(); ++h)
-    still.row(static_cast<Eigen::Index>(h)) =
-        h < static_cast<size_t>(current.rows()) ? Vec3(current.row(static_cast<Eigen::Index>(h)).transpose())
-                                                : Vec3(rig.pseudo_mesh().mesh.V.row(handles[h]).transpose());
+    still.row(static_cast<Eigen::Index>(h)) = h < static_cast<size_t>(current.rows())
+                                                  ? Vec3(current.row(static_cast<Eigen::Index>(h)).transpose())
+                                                  : Vec3(rig.pseudo_mesh().mesh.V.row(handles[h]).transpose());
   // Rotation handles likewise: the rig's own (keeping their rotations), then the joints of tracks with rotation keys.
   std::vector<int> rot_joints = rig.rotation_handles();
   std::vector<Eigen::Quaterniond> rotations = rig.handle_rotations();

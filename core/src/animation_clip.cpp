@@ -65,7 +65,8 @@ namespace detail {
 
 /// The first fault of a clip as (JSON pointer suffix, message), or empty.
 std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
-  if (!std::isfinite(c.fps) || c.fps <= 0) return {"/fps", "expected a positive number, found " + std::to_string(c.fps)};
+  if (!std::isfinite(c.fps) || c.fps <= 0)
+    return {"/fps", "expected a positive number, found " + std::to_string(c.fps)};
   if (c.last_frame < c.first_frame)
     return {"/last_frame", "last frame " + std::to_string(c.last_frame) + " is before the first frame " +
                                std::to_string(c.first_frame)};
@@ -74,7 +75,8 @@ std::pair<std::string, std::string> clip_fault(const AnimationClip& c) {
     check_frame_number(c.last_frame, "last frame");
     check_frame_range(c.first_frame, c.last_frame, "the clip");
   } catch (const InvalidInput& e) {
-    return {std::abs(static_cast<long long>(c.first_frame)) > kMaxFrameNumber ? "/first_frame" : "/last_frame", e.what()};
+    return {std::abs(static_cast<long long>(c.first_frame)) > kMaxFrameNumber ? "/first_frame" : "/last_frame",
+            e.what()};
   }
   std::set<std::string> joints;
   std::set<int> vertices;

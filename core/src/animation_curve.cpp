@@ -1,6 +1,6 @@
 // AnimationTrack's evaluation (zoo/animation_clip.h): interpolation between keys (constant, linear, smooth
-// with its Bézier handle types; slerp / squad for rotations) and extrapolation (constant, linear, cyclic, cyclic-offset).
-// The one place a track's value at a frame is computed.
+// with its Bézier handle types; slerp / squad for rotations) and extrapolation (constant, linear, cyclic,
+// cyclic-offset). The one place a track's value at a frame is computed.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -189,7 +189,8 @@ CoordSegment coord_segment(const AnimationTrack& t, size_t k, int c) {
   g.ta = a.frame, g.tb = b.frame, g.va = coord(a, c), g.vb = coord(b, c);
   g.interpolation = a.interpolation;
   if (a.interpolation != Interpolation::Smooth) return g;
-  if (a.handles[static_cast<size_t>(c)].type == HandleType::Auto && b.handles[static_cast<size_t>(c)].type == HandleType::Auto) {
+  if (a.handles[static_cast<size_t>(c)].type == HandleType::Auto &&
+      b.handles[static_cast<size_t>(c)].type == HandleType::Auto) {
     // Auto handles: the Bézier is the Hermite with Catmull-Rom tangents (its frames move linearly).
     g.hermite = true;
     g.ma = auto_slope(t, k, c, false);
@@ -244,7 +245,7 @@ Eigen::Quaterniond evaluate_segment(const RotationSegment& g, double frame) {
   switch (g.interpolation) {
     case Interpolation::Constant: return g.a;
     case Interpolation::Linear: return (g.a * qexp(s * g.log_ab)).normalized();  // slerp
-    case Interpolation::Smooth: {  // squad
+    case Interpolation::Smooth: {                                                // squad
       const Eigen::Quaterniond outer = (g.a * qexp(s * g.log_ab)).normalized();
       const Eigen::Quaterniond inner = (g.sa * qexp(s * g.log_s)).normalized();
       return qpow_toward(outer, inner, 2 * s * (1 - s));
@@ -286,8 +287,10 @@ void AnimationTrack::set_handle(size_t key, int c, bool right_side, const Eigen:
   if (h.type == HandleType::Auto || h.type == HandleType::AutoClamped) h.type = HandleType::Aligned;
   if (h.type == HandleType::Vector) h.type = HandleType::Free;
   Vec2 o = offset;
-  if (right_side) o.x() = std::max(o.x(), 0.0);
-  else o.x() = std::min(o.x(), 0.0);
+  if (right_side)
+    o.x() = std::max(o.x(), 0.0);
+  else
+    o.x() = std::min(o.x(), 0.0);
   (right_side ? h.right : h.left) = o;
   if (h.type == HandleType::Aligned && o.norm() > 0) {
     Vec2& other = right_side ? h.left : h.right;

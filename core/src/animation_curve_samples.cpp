@@ -43,8 +43,8 @@ class ChannelSampler {
         cs_ = detail::coord_segment(t_, k_, static_cast<int>(c_));
     }
     if (rot) return detail::rotation_angle_degrees(detail::evaluate_segment(rs_, f));
-    return detail::evaluate_segment(cs_, f) + detail::wrap_periods(t_.keys, frame, t_.extrapolation) *
-                                                  detail::period_offset(t_, static_cast<int>(c_));
+    return detail::evaluate_segment(cs_, f) +
+           detail::wrap_periods(t_.keys, frame, t_.extrapolation) * detail::period_offset(t_, static_cast<int>(c_));
   }
 
   /// The value just before `frame` when `frame` is a key's frame (or a cyclic copy of one): the previous
@@ -63,8 +63,10 @@ class ChannelSampler {
     size_t lo = 0, hi = n;  // the key at f
     while (lo < hi) {
       const size_t mid = (lo + hi) / 2;
-      if (key_frame(mid) < f) lo = mid + 1;
-      else hi = mid;
+      if (key_frame(mid) < f)
+        lo = mid + 1;
+      else
+        hi = mid;
     }
     if (lo >= n || key_frame(lo) != f) return value;
     // Under cyclic-offset each period's copy is shifted by its periods × the offset (position channels).
@@ -91,7 +93,8 @@ class ChannelSampler {
 std::vector<CurveSample> sample_channel(const AnimationTrack& t, AnimationChannel c, double first, double last,
                                         int steps) {
   if (!std::isfinite(first) || !std::isfinite(last) || first > last)
-    throw InvalidInput("graph: the frame range " + std::to_string(first) + ".." + std::to_string(last) + " is not valid");
+    throw InvalidInput("graph: the frame range " + std::to_string(first) + ".." + std::to_string(last) +
+                       " is not valid");
   if (steps < 1 || steps > 100000) throw InvalidInput("graph: " + std::to_string(steps) + " steps (1..100000)");
   std::vector<CurveSample> out;
   const std::vector<double> kf = key_frames(t, c);
@@ -103,7 +106,8 @@ std::vector<CurveSample> sample_channel(const AnimationTrack& t, AnimationChanne
   std::vector<double> keys_in;
   const double period = kf.back() - kf.front();
   const bool cyclic = detail::is_cyclic(t.extrapolation) && kf.size() >= 2 && period > 0;
-  const double m0 = cyclic ? std::floor((first - kf.front()) / period) : 0, m1 = cyclic ? std::ceil((last - kf.front()) / period) : 0;
+  const double m0 = cyclic ? std::floor((first - kf.front()) / period) : 0,
+               m1 = cyclic ? std::ceil((last - kf.front()) / period) : 0;
   if ((m1 - m0 + 1) * static_cast<double>(kf.size()) <= 4.0 * steps + 64)
     for (double m = m0; m <= m1; ++m)
       for (double k : kf) {

@@ -46,7 +46,8 @@ struct Reader {
       if (m.key() != "type" && m.key() != "left" && m.key() != "right")
         fail(ptr + "/" + m.key(), "unknown key (expected type, left, right)");
     const nlohmann::json& t = member(j, ptr, "type");
-    const std::optional<HandleType> ht = detail::enum_value(detail::kHandleTypeNames, t.is_string() ? t.get<std::string>() : "");
+    const std::optional<HandleType> ht =
+        detail::enum_value(detail::kHandleTypeNames, t.is_string() ? t.get<std::string>() : "");
     if (!ht) fail(ptr + "/type", "expected " + detail::enum_names(detail::kHandleTypeNames) + ", found " + type_of(t));
     h.type = *ht;
     const bool l = j.contains("left"), rr = j.contains("right");

@@ -211,7 +211,8 @@ void global_step(Impl& m, Points& P) {
     const int i = m.free_vertices[r];
     Eigen::Vector3d acc = Eigen::Vector3d::Zero();
     for (int p = m.star_start[i]; p < m.star_start[i + 1]; ++p) acc.noalias() += m.R[m.star_v[p]] * m.star_d[p];
-    for (int p = m.lfc_start[r]; p < m.lfc_start[r + 1]; ++p) acc -= m.lfc_val[p] * m.xfix.row(m.lfc_col[p]).transpose();
+    for (int p = m.lfc_start[r]; p < m.lfc_start[r + 1]; ++p)
+      acc -= m.lfc_val[p] * m.xfix.row(m.lfc_col[p]).transpose();
     if (!m.soft.empty()) acc += m.soft[i] * m.soft_q.row(i).transpose();
     m.y.row(perm[r]).template head<3>() = acc.transpose();
   }

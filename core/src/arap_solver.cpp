@@ -81,7 +81,7 @@ struct ArapSolver::Impl {
   // Spokes-and-rims: per triangle corner weights c_k (edge opposite corner k) and rest edges e_k.
   std::vector<Eigen::Vector3d> tri_c;
   std::vector<Eigen::Matrix3d> tri_e;  // column k = e_k = p_{k+1} − p_{k+2}
-  std::vector<int> vt_start, vt_tri;  // vertex → its triangles
+  std::vector<int> vt_start, vt_tri;   // vertex → its triangles
   // Per vertex Σ w |e|² of its cell (constant part of the energy).
   std::vector<double> rest_sq;
   // Right-hand side, either energy: b_i = Σ_v R_v d_iv over v in {i} ∪ one-ring(i), d_iv constant (star CSR).
@@ -115,7 +115,7 @@ struct ArapSolver::Impl {
   // later local steps skip them (surface refinement holds most of the surface). Empty: everything is active.
   std::vector<int> active_v, active_f;
   std::vector<char> is_active;  // per vertex (sized with active_v)
-  double inactive_energy = 0;  // of the current solve: the skipped vertices' energy (constant)
+  double inactive_energy = 0;   // of the current solve: the skipped vertices' energy (constant)
 
   // State and scratch (sized once). Q is the rotation state (unit quaternions), R its matrices.
   std::vector<Eigen::Matrix3d> R;
@@ -362,11 +362,11 @@ void ArapSolver::Impl::factor(const std::vector<int>& c) {
         throw InvalidInput(opt.weights == WeightPolicy::Raw
                                ? "ARAP: with raw cotangent weights the Laplacian of this mesh is not positive definite "
                                  "(too many negative weights); use clamped weights"
-                               : opt.weights == WeightPolicy::Clamped
-                                     ? "ARAP: the Laplacian is singular (degenerate mesh)"
-                                     : std::string("ARAP: with ") + weight_policy_name(opt.weights) +
-                                           " weights a free vertex has no positive weight (singular Laplacian); "
-                                           "use clamped weights");
+                           : opt.weights == WeightPolicy::Clamped
+                               ? "ARAP: the Laplacian is singular (degenerate mesh)"
+                               : std::string("ARAP: with ") + weight_policy_name(opt.weights) +
+                                     " weights a free vertex has no positive weight (singular Laplacian); "
+                                     "use clamped weights");
   }
   y.setZero(nfree, 4);
   xfix.resize(static_cast<Eigen::Index>(fixed.size()), 3);
@@ -454,7 +454,8 @@ void ArapSolver::set_soft_targets(const Points& Q) {
   if (Q.rows() != m.n)
     throw InvalidInput("ARAP: " + std::to_string(Q.rows()) + " soft targets for " + std::to_string(m.n) + " vertices");
   for (Eigen::Index i = 0; i < Q.rows(); ++i)
-    if (!Q.row(i).allFinite()) throw InvalidInput("ARAP: soft target of vertex " + std::to_string(i) + " is not finite");
+    if (!Q.row(i).allFinite())
+      throw InvalidInput("ARAP: soft target of vertex " + std::to_string(i) + " is not finite");
   m.soft_q = Q;
 }
 
@@ -474,7 +475,8 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
     if (!targets.row(k).allFinite())
       throw InvalidInput("ARAP: target of constrained vertex " + std::to_string(m.constrained[k]) + " is not finite");
   for (Eigen::Index i = 0; i < P.rows(); ++i)
-    if (!P.row(i).allFinite()) throw InvalidInput("ARAP: initial guess of vertex " + std::to_string(i) + " is not finite");
+    if (!P.row(i).allFinite())
+      throw InvalidInput("ARAP: initial guess of vertex " + std::to_string(i) + " is not finite");
 
   const size_t nc = m.constrained.size();
   for (size_t k = 0; k < nc; ++k) {
@@ -505,7 +507,8 @@ ArapSolveStats ArapSolver::solve(const Points& targets, Points& P, int max_itera
     }
   }
   for (Eigen::Index i = 0; i < P.rows(); ++i)
-    if (!P.row(i).allFinite()) throw Error("ARAP: the solve produced a non-finite position (vertex " + std::to_string(i) + ")");
+    if (!P.row(i).allFinite())
+      throw Error("ARAP: the solve produced a non-finite position (vertex " + std::to_string(i) + ")");
   stats.ms_total = ms_since(t0);
   stats.ms_per_iteration = stats.iterations ? stats.ms_total / stats.iterations : 0.0;
   return stats;
@@ -527,7 +530,8 @@ void ArapSolver::reset_rotations() {
 const std::vector<Eigen::Quaterniond>& ArapSolver::rotation_quaternions() const { return impl_->Q; }
 void ArapSolver::set_rotations(const std::vector<Eigen::Matrix3d>& R, const std::vector<Eigen::Quaterniond>& Q) {
   if (R.size() != static_cast<size_t>(impl_->n) || Q.size() != static_cast<size_t>(impl_->n))
-    throw InvalidInput("ARAP: " + std::to_string(R.size()) + " rotations for " + std::to_string(impl_->n) + " vertices");
+    throw InvalidInput("ARAP: " + std::to_string(R.size()) + " rotations for " + std::to_string(impl_->n) +
+                       " vertices");
   impl_->R = R;
   impl_->Q = Q;
 }

@@ -238,10 +238,9 @@ std::vector<std::string> content_named_files(const std::string& dir, const std::
   return out;
 }
 
-void write_file_with_sidecar(const std::string& main_path, std::string_view main_bytes,
-                             const std::string& sidecar_path, std::string_view sidecar_bytes,
-                             const std::string& stale_prefix, const std::string& stale_suffix,
-                             const std::vector<std::string>& also_stale) {
+void write_file_with_sidecar(const std::string& main_path, std::string_view main_bytes, const std::string& sidecar_path,
+                             std::string_view sidecar_bytes, const std::string& stale_prefix,
+                             const std::string& stale_suffix, const std::vector<std::string>& also_stale) {
   const fs::path side(sidecar_path.empty() ? main_path : sidecar_path);
   std::error_code ec;
   bool sidecar_existed = true;

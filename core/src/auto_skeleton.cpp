@@ -135,7 +135,8 @@ class JointBuilder {
     const double max_move = 3.0 * r;
     Vec3 q = centre_in_cross_section(caster_, pp.p, pp.tangent, 2, max_move, 6.0 * r, up_);
     if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, max_move, up_);
-    if (!inside_volume(caster_, q)) q = snap_inside(caster_, pp.p, pp.tangent, std::numeric_limits<double>::infinity(), up_);
+    if (!inside_volume(caster_, q))
+      q = snap_inside(caster_, pp.p, pp.tangent, std::numeric_limits<double>::infinity(), up_);
     push(name, parent, q);
   }
   void push(const std::string& name, const std::string& parent, const Vec3& q) {
@@ -228,7 +229,8 @@ std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan,
         if (used[k]) continue;
         const Vec3 other = node(t, plan.head_branches[k].nodes.back());
         const double d = (plane.reflect(tip) - other).norm();
-        if (plane.signed_distance(tip) * plane.signed_distance(other) < 0 && d < best) best = d, twin = static_cast<int>(k);
+        if (plane.signed_distance(tip) * plane.signed_distance(other) < 0 && d < best)
+          best = d, twin = static_cast<int>(k);
       }
       const int c = ++counts[kind];
       const std::string base_name = c == 1 ? kind : numbered(kind, c, 2);
@@ -324,9 +326,11 @@ std::string axis_name(const Vec3& d) {
   return buf;
 }
 
-AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& options, const ProgressCallback& progress) {
+AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& options,
+                                 const ProgressCallback& progress) {
   validate_mesh(mesh, "automatic skeleton input");
-  if (!(options.up.norm() > 0) || !options.up.allFinite()) throw InvalidInput("automatic skeleton: up must be a non-zero vector");
+  if (!(options.up.norm() > 0) || !options.up.allFinite())
+    throw InvalidInput("automatic skeleton: up must be a non-zero vector");
   if (!options.forward.allFinite()) throw InvalidInput("automatic skeleton: forward is not finite");
   if (!(options.spur_factor >= 0)) throw InvalidInput("automatic skeleton: spur_factor must be >= 0");
   // The heading does not matter: the mesh is turned about the given up so that its longest horizontal
@@ -472,8 +476,9 @@ AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOp
     std::snprintf(buf, sizeof buf,
                   "%s body plan: spine, 4 legs (alignment with down %.2f; hips %.2f hind leg lengths above the "
                   "feet), head path with %d side branch(es), %s; symmetry confidence %.2f",
-                  res.kind == BodyPlanKind::Quadruped ? "quadruped"
-                                                      : "upright (sitting: front legs off the ground, hind legs along it)",
+                  res.kind == BodyPlanKind::Quadruped
+                      ? "quadruped"
+                      : "upright (sitting: front legs off the ground, hind legs along it)",
                   plan.score, hind_down, static_cast<int>(plan.head_branches.size()),
                   tree.length(plan.tail) > 0 ? "a tail" : "no tail", tr.plane.confidence);
     res.message = std::string(buf) + "; " + plan.note + up_note;
@@ -501,16 +506,18 @@ AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOp
     int limbs = 0;
     for (const Branch& b : branches) limbs += detail::limb_like(tree, b);
     if (!tmpl) {
-      if (biped || (height > length && limbs >= 2)) tmpl = SkeletonTemplate::Biped;
-      else if (limbs >= 4) tmpl = SkeletonTemplate::Quadruped;
+      if (biped || (height > length && limbs >= 2))
+        tmpl = SkeletonTemplate::Biped;
+      else if (limbs >= 4)
+        tmpl = SkeletonTemplate::Quadruped;
     }
     char hind[64];
     std::snprintf(hind, sizeof hind, "%.2f", hind_down);
-    const std::string why =
-        biped ? "no quadruped body plan: it stands on its hind legs (the hips " + std::string(hind) +
-                    " hind leg lengths above the feet; the front limbs are off the ground): a biped"
-              : "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
-                    " limb-like terminal branches on the curve skeleton)";
+    const std::string why = biped
+                                ? "no quadruped body plan: it stands on its hind legs (the hips " + std::string(hind) +
+                                      " hind leg lengths above the feet; the front limbs are off the ground): a biped"
+                                : "no quadruped body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
+                                      " limb-like terminal branches on the curve skeleton)";
     if (!tmpl)
       throw NoBodyPlan("automatic skeleton: no body plan found: " + trials[0].why + " (" + std::to_string(limbs) +
                        " limb-like terminal branches on a curve skeleton of " + std::to_string(tree.node_count()) +

@@ -10,7 +10,8 @@ namespace zoo::detail {
 namespace {
 
 int find_root(std::vector<int>& parent, int x) {
-  while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+  while (parent[static_cast<size_t>(x)] != x)
+    x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
   return x;
 }
 
@@ -176,7 +177,8 @@ bool limb_like(const SkeletonTree& t, const Branch& b) {
 std::vector<Branch> limbs_with_toes(const SkeletonTree& t, const std::vector<Branch>& branches, const Vec3& down) {
   std::vector<Branch> out;
   std::vector<std::vector<int>> at(static_cast<size_t>(t.node_count()));
-  for (size_t i = 0; i < branches.size(); ++i) at[static_cast<size_t>(branches[i].nodes.front())].push_back(static_cast<int>(i));
+  for (size_t i = 0; i < branches.size(); ++i)
+    at[static_cast<size_t>(branches[i].nodes.front())].push_back(static_cast<int>(i));
   for (int j = 0; j < t.node_count(); ++j) {
     const std::vector<int>& toes = at[static_cast<size_t>(j)];
     const int degree = static_cast<int>(t.adj[static_cast<size_t>(j)].size());
@@ -187,7 +189,8 @@ std::vector<Branch> limbs_with_toes(const SkeletonTree& t, const std::vector<Bra
       const Branch& toe = branches[static_cast<size_t>(b)];
       const Vec3 d = node(t, toe.nodes.back()) - node(t, j);
       all_toes = all_toes && !limb_like(t, toe) && d.dot(down) > 0;
-      if (lowest < 0 || node(t, toe.nodes.back()).dot(down) > node(t, branches[static_cast<size_t>(lowest)].nodes.back()).dot(down))
+      if (lowest < 0 ||
+          node(t, toe.nodes.back()).dot(down) > node(t, branches[static_cast<size_t>(lowest)].nodes.back()).dot(down))
         lowest = b;
     }
     if (!all_toes) continue;
@@ -200,7 +203,8 @@ std::vector<Branch> limbs_with_toes(const SkeletonTree& t, const std::vector<Bra
     if (cur == j) continue;
     leg.push_back(cur);
     while (t.adj[static_cast<size_t>(cur)].size() == 2) {
-      const int next = t.adj[static_cast<size_t>(cur)][0] == prev ? t.adj[static_cast<size_t>(cur)][1] : t.adj[static_cast<size_t>(cur)][0];
+      const int next = t.adj[static_cast<size_t>(cur)][0] == prev ? t.adj[static_cast<size_t>(cur)][1]
+                                                                  : t.adj[static_cast<size_t>(cur)][0];
       prev = cur, cur = next;
       leg.push_back(cur);
     }
@@ -303,7 +307,9 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
     }
   }
   if (pairs.size() < 2) {
-    if (why) *why = "fewer than two left/right pairs of limbs in the curve skeleton (" + std::to_string(pairs.size()) + " found)";
+    if (why)
+      *why =
+          "fewer than two left/right pairs of limbs in the curve skeleton (" + std::to_string(pairs.size()) + " found)";
     return std::nullopt;
   }
   std::optional<BodyPlan> best;
@@ -426,7 +432,8 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
       const double along = (node(t, plan.front_girdle) - node(t, plan.hind_girdle)).dot(axis);
       double reach = 0;
       for (const Pair* X : {&P, &Q})
-        for (int br : {X->a, X->b}) reach += (node(t, branches[static_cast<size_t>(br)].nodes.back()) - node(t, X->girdle)).dot(axis);
+        for (int br : {X->a, X->b})
+          reach += (node(t, branches[static_cast<size_t>(br)].nodes.back()) - node(t, X->girdle)).dot(axis);
       if (forward_hint.norm() > 0) {
         if (axis.dot(forward_hint) < 0) axis = -axis;
       } else if (std::abs(along) > 0.3 * spine_len) {

@@ -59,8 +59,8 @@ struct BodyPlan {
   Leg legs[4];                              ///< hind left, hind right, front left, front right
   std::vector<Branch> head_branches;        ///< other terminal branches attached to the head path
   Vec3 down = Vec3::Zero(), forward = Vec3::Zero();
-  double score = 0;                         ///< how well the legs point along `down` (mean cosine), [-1, 1]
-  std::string note;                         ///< what decided the head end
+  double score = 0;  ///< how well the legs point along `down` (mean cosine), [-1, 1]
+  std::string note;  ///< what decided the head end
 };
 
 /// The quadruped body plan for a trial `down` direction, or nullopt (with the reason in *why): the two

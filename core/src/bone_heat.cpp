@@ -25,7 +25,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-constexpr int kMaxTies = 8;            // bones sharing one vertex's heat at equal distance
+constexpr int kMaxTies = 8;             // bones sharing one vertex's heat at equal distance
 constexpr double kTieTolerance = 1e-5;  // relative distance within which bones tie
 constexpr double kSegmentEps = 1e-5;    // visibility segment shortened by this times the diagonal at both ends
 constexpr double kMinDistance = 1e-4;   // d_i floor, times the diagonal
@@ -62,10 +62,11 @@ class Occluder {
   // Builds a scene of the mesh triangles (embree_scene.h, shared with the ray caster) with the filter that
   // ignores a ray's own vertex. ok() is false if Embree fails.
   Occluder(const Points& V, const Triangles& F, const Vec3& origin)
-      : scene_(V, F, origin, [&F](RTCGeometry g) {
-          rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
-          rtcSetGeometryUserData(g, const_cast<int*>(F.data()));
-        }),
+      : scene_(V, F, origin,
+               [&F](RTCGeometry g) {
+                 rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
+                 rtcSetGeometryUserData(g, const_cast<int*>(F.data()));
+               }),
         origin_(origin) {}
   bool ok() const { return scene_.ok(); }
 
@@ -108,7 +109,7 @@ constexpr int kBlock = 4;  // right-hand sides per pass over the factor (one AVX
 // reads the factor once instead of kBlock times (4x faster than column-by-column solves on the 55k bear).
 struct PackedLdlt {
   int n = 0;
-  std::vector<int> Lp, Li;   // strictly lower part of the unit lower triangular L, compressed by column
+  std::vector<int> Lp, Li;  // strictly lower part of the unit lower triangular L, compressed by column
   std::vector<double> Lx;
   std::vector<double> Dinv;  // 1 / D
   std::vector<int> perm;     // the fill-reducing permutation: row i of the system is row perm[i] of y
@@ -166,9 +167,9 @@ struct PackedLdlt {
 // ---- helpers -------------------------------------------------------------------------------------------
 
 struct Segment {
-  Vec3 a, e;   // parent joint, child joint
-  Vec3 dir;    // e - a
-  double len2; // |e - a|²
+  Vec3 a, e;    // parent joint, child joint
+  Vec3 dir;     // e - a
+  double len2;  // |e - a|²
 };
 
 Vec3 closest_point(const Segment& s, const Vec3& p) {
@@ -288,7 +289,8 @@ NearestBones nearest_bones(const Mesh& mesh, const std::vector<Segment>& seg, co
         const Vec3 p = V.row(i).transpose();
         for (int b = 0; b < nb; ++b) dist[b] = (closest_point(seg[b], p) - p).norm();
         std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), [&](int x, int y) { return dist[x] < dist[y] || (dist[x] == dist[y] && x < y); });
+        std::sort(order.begin(), order.end(),
+                  [&](int x, int y) { return dist[x] < dist[y] || (dist[x] == dist[y] && x < y); });
         Nearest& na = near_any[i];
         na.distance = dist[order[0]];
         for (int r = 0; r < nb && na.count < kMaxTies; ++r) {
@@ -342,8 +344,10 @@ HeatSources heat_sources(const Mesh& mesh, const std::vector<Segment>& seg, cons
   stats.degenerate_triangles = static_cast<int>(F.rows() - FL.rows());
   std::vector<char> anchored(static_cast<size_t>(ncomp), 0);
   for (int i = 0; i < nv; ++i)
-    if (near.visible[i].count > 0) anchored[comp[i]] = 1;
-    else ++stats.vertices_seeing_no_bone;
+    if (near.visible[i].count > 0)
+      anchored[comp[i]] = 1;
+    else
+      ++stats.vertices_seeing_no_bone;
   std::vector<int> comp_size(static_cast<size_t>(ncomp), 0);
   for (int i = 0; i < nv; ++i) ++comp_size[comp[i]];
   // Loose parts: with several islands, one through which no bone passes (an eye, a detached horn, teeth
@@ -368,8 +372,10 @@ HeatSources heat_sources(const Mesh& mesh, const std::vector<Segment>& seg, cons
   std::vector<const Nearest*>& source = h.source;
   source.assign(static_cast<size_t>(nv), nullptr);
   for (int i = 0; i < nv; ++i) {
-    if (by_distance[comp[i]]) source[i] = &near.any[i];
-    else if (near.visible[i].count > 0) source[i] = &near.visible[i];
+    if (by_distance[comp[i]])
+      source[i] = &near.any[i];
+    else if (near.visible[i].count > 0)
+      source[i] = &near.visible[i];
   }
   // A bone that no vertex sees (hidden behind internal faces, or outside a surface that faces away) would get
   // no weight at all: the vertices nearest to it by distance take their heat from their nearest bones by

@@ -45,7 +45,8 @@ std::vector<char> islands_holding_bones(const Points& V, const Triangles& F, con
     for (int c = 0; c < ncomp; ++c) {
       const Vec3& p = samples[static_cast<size_t>(s)];
       if (tris[static_cast<size_t>(c)].empty()) continue;
-      if ((p.array() >= lo[static_cast<size_t>(c)].array()).all() && (p.array() <= hi[static_cast<size_t>(c)].array()).all())
+      if ((p.array() >= lo[static_cast<size_t>(c)].array()).all() &&
+          (p.array() <= hi[static_cast<size_t>(c)].array()).all())
         work.emplace_back(s, c);
     }
   std::vector<char> inside(work.size(), 0);

@@ -40,8 +40,9 @@ VertexConstraints read_constraints(const std::string& path, int vertex_count) {
       throw ParseError(path, lineno, "vertex index '" + detail::shown(tok[0]) + "' is not a whole number");
     }
     if (idx < 0 || idx >= vertex_count)
-      throw ParseError(path, lineno, "vertex index " + detail::shown(tok[0]) + " is out of range (the mesh has " +
-                                         std::to_string(vertex_count) + " vertices)");
+      throw ParseError(path, lineno,
+                       "vertex index " + detail::shown(tok[0]) + " is out of range (the mesh has " +
+                           std::to_string(vertex_count) + " vertices)");
     Vec3 p;
     for (int k = 0; k < 3; ++k) {
       try {
@@ -51,11 +52,14 @@ VertexConstraints read_constraints(const std::string& path, int vertex_count) {
       } catch (const std::exception&) {
         throw ParseError(path, lineno, "coordinate '" + detail::shown(tok[k + 1]) + "' is not a number");
       }
-      if (!std::isfinite(p[k])) throw ParseError(path, lineno, "coordinate '" + detail::shown(tok[k + 1]) + "' is not finite");
+      if (!std::isfinite(p[k]))
+        throw ParseError(path, lineno, "coordinate '" + detail::shown(tok[k + 1]) + "' is not finite");
     }
     const auto [it, fresh] = first_line.emplace(static_cast<int>(idx), lineno);
     if (!fresh)
-      throw ParseError(path, lineno, "vertex " + detail::shown(tok[0]) + " is already constrained on line " + std::to_string(it->second));
+      throw ParseError(
+          path, lineno,
+          "vertex " + detail::shown(tok[0]) + " is already constrained on line " + std::to_string(it->second));
     c.index.push_back(static_cast<int>(idx));
     targets.push_back(p);
   }
@@ -72,7 +76,8 @@ void write_constraints(const std::string& path, const VertexConstraints& c) {
   char buf[160];
   for (size_t k = 0; k < c.index.size(); ++k) {
     const auto r = static_cast<Eigen::Index>(k);
-    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", c.index[k], c.target(r, 0), c.target(r, 1), c.target(r, 2));
+    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g\n", c.index[k], c.target(r, 0), c.target(r, 1),
+                  c.target(r, 2));
     text += buf;
   }
   write_file_atomically(path, text);

@@ -34,9 +34,8 @@ std::vector<EdgeWeight> merge_edges(const Triangles& F, const CornerMatrix& c) {
       if (i > j) std::swap(i, j);
       e.push_back({i, j, c(f, k)});
     }
-  std::sort(e.begin(), e.end(), [](const EdgeWeight& a, const EdgeWeight& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
+  std::sort(e.begin(), e.end(),
+            [](const EdgeWeight& a, const EdgeWeight& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   std::vector<EdgeWeight> merged;
   merged.reserve(e.size() / 2 + 1);
   for (const EdgeWeight& x : e) {
@@ -139,9 +138,9 @@ CornerWeights corner_weights(const Points& V, const Triangles& F, WeightPolicy p
         for (int k = 0; k < 3; ++k) {
           int i = out.F(f, (k + 1) % 3), j = out.F(f, (k + 2) % 3);
           if (i > j) std::swap(i, j);
-          const auto at = std::lower_bound(e.begin(), e.end(), EdgeWeight{i, j, 0}, [](const EdgeWeight& a, const EdgeWeight& b) {
-            return a.i != b.i ? a.i < b.i : a.j < b.j;
-          });
+          const auto at = std::lower_bound(
+              e.begin(), e.end(), EdgeWeight{i, j, 0},
+              [](const EdgeWeight& a, const EdgeWeight& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
           if (at->w < 0) out.c(f, k) = 0.0;
         }
       break;

@@ -87,7 +87,8 @@ CurveSkeleton compute_curve_skeleton(const Mesh& mesh, const CurveSkeletonOption
                                      const ProgressCallback& progress, CurveSkeletonStats* stats_out) {
   validate_mesh(mesh, "curve skeleton input");
   if (options.target_vertices < 100)
-    throw InvalidInput("curve skeleton: target_vertices must be >= 100, got " + std::to_string(options.target_vertices));
+    throw InvalidInput("curve skeleton: target_vertices must be >= 100, got " +
+                       std::to_string(options.target_vertices));
   if (options.max_iterations < 1)
     throw InvalidInput("curve skeleton: max_iterations must be >= 1, got " + std::to_string(options.max_iterations));
   CurveSkeletonStats stats;

@@ -17,7 +17,8 @@ class EmbreeScene {
   /// geometry before it is committed (to install filter functions / user data). ok() is false if Embree
   /// could not start or ran out of memory; the scene must not be used then.
   EmbreeScene(const Points& V, const Triangles& F, const Vec3& origin,
-              const std::function<void(RTCGeometry)>& configure = {}) : origin_(origin) {
+              const std::function<void(RTCGeometry)>& configure = {})
+      : origin_(origin) {
     device_ = rtcNewDevice(nullptr);
     if (!device_) return;
     scene_ = rtcNewScene(device_);

@@ -28,7 +28,7 @@ inline constexpr EnumName<ArapEnergy> kArapEnergyNames[] = {{ArapEnergy::Spokes,
 inline constexpr EnumName<SkinningMethod> kSkinningMethodNames[] = {{SkinningMethod::Linear, "lbs"},
                                                                     {SkinningMethod::DualQuaternion, "dqs"}};
 inline constexpr EnumName<UpAxis> kUpAxisNames[] = {{UpAxis::Y, "Y"},     {UpAxis::Z, "Z"}, {UpAxis::NegY, "-Y"},
-                                                     {UpAxis::NegZ, "-Z"}, {UpAxis::X, "X"}, {UpAxis::NegX, "-X"}};
+                                                    {UpAxis::NegZ, "-Z"}, {UpAxis::X, "X"}, {UpAxis::NegX, "-X"}};
 inline constexpr EnumName<Interpolation> kInterpolationNames[] = {
     {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Smooth, "smooth"}};
 inline constexpr EnumName<HandleType> kHandleTypeNames[] = {{HandleType::Auto, "auto"},
@@ -36,11 +36,10 @@ inline constexpr EnumName<HandleType> kHandleTypeNames[] = {{HandleType::Auto, "
                                                             {HandleType::Vector, "vector"},
                                                             {HandleType::Aligned, "aligned"},
                                                             {HandleType::Free, "free"}};
-inline constexpr EnumName<Extrapolation> kExtrapolationNames[] = {
-    {Extrapolation::Constant, "constant"},
-    {Extrapolation::Linear, "linear"},
-    {Extrapolation::Cyclic, "cyclic"},
-    {Extrapolation::CyclicOffset, "cyclic-offset"}};
+inline constexpr EnumName<Extrapolation> kExtrapolationNames[] = {{Extrapolation::Constant, "constant"},
+                                                                  {Extrapolation::Linear, "linear"},
+                                                                  {Extrapolation::Cyclic, "cyclic"},
+                                                                  {Extrapolation::CyclicOffset, "cyclic-offset"}};
 
 /// The name of `value` in `table` (the first entry's name if it is missing: tables list every value).
 template <class E, std::size_t N>

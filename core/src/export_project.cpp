@@ -92,9 +92,9 @@ ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up,
 
   t = std::chrono::steady_clock::now();
   report_progress(progress, 0.8, "building the scene");
-  const ExportScene scene = make_export_scene(rig, baked.frames, clip.fps, baked.first_frame, up, metres_per_unit,
-                                              o.name.empty() ? std::string("animal") : o.name, sequence,
-                                              sequence ? o.refine_iterations : 0);
+  const ExportScene scene =
+      make_export_scene(rig, baked.frames, clip.fps, baked.first_frame, up, metres_per_unit,
+                        o.name.empty() ? std::string("animal") : o.name, sequence, sequence ? o.refine_iterations : 0);
   rep.scene_ms = ms_since(t);
 
   t = std::chrono::steady_clock::now();
@@ -112,12 +112,8 @@ ExportReport export_animation(Rig& rig, const AnimationClip& clip_in, UpAxis up,
       rep.files.push_back(o.path);
       break;
     case ExportFormat::ObjSequence:
-    case ExportFormat::PlySequence:
-      rep.files = write_mesh_sequence(o.path, scene, {}, wp);
-      break;
-    case ExportFormat::PointCache:
-      rep.files = write_point_cache(o.path, scene, wp);
-      break;
+    case ExportFormat::PlySequence: rep.files = write_mesh_sequence(o.path, scene, {}, wp); break;
+    case ExportFormat::PointCache: rep.files = write_point_cache(o.path, scene, wp); break;
   }
   rep.write_ms = ms_since(t);
   rep.first_frame = first;

@@ -45,7 +45,8 @@ void validate_export_scene(const ExportScene& s) {
   for (int b = 0; b < s.bone_count(); ++b) {
     const ExportBone& B = s.bones[b];
     if (B.name.empty() || !names.insert(B.name).second)
-      throw InvalidInput("export scene: bone " + std::to_string(b) + " has an empty or duplicate name '" + B.name + "'");
+      throw InvalidInput("export scene: bone " + std::to_string(b) + " has an empty or duplicate name '" + B.name +
+                         "'");
     if (B.parent < -1 || B.parent >= s.bone_count() || B.parent == b)
       throw InvalidInput("export scene: bone '" + B.name + "' has an invalid parent " + std::to_string(B.parent));
     check_rigid(B.bind_global, "export scene: bind pose of bone '" + B.name + "'");
@@ -78,10 +79,11 @@ void validate_export_scene(const ExportScene& s) {
   for (int k = 0; k < s.frame_count(); ++k) {
     if (static_cast<int>(s.frames[k].size()) != s.bone_count())
       throw InvalidInput("export scene: frame " + std::to_string(s.first_frame + k) + " has " +
-                         std::to_string(s.frames[k].size()) + " bone transforms for " +
-                         std::to_string(s.bone_count()) + " bones");
+                         std::to_string(s.frames[k].size()) + " bone transforms for " + std::to_string(s.bone_count()) +
+                         " bones");
     for (int b = 0; b < s.bone_count(); ++b) {
-      const std::string what = "export scene: frame " + std::to_string(s.first_frame + k) + ", bone '" + s.bones[b].name + "'";
+      const std::string what =
+          "export scene: frame " + std::to_string(s.first_frame + k) + ", bone '" + s.bones[b].name + "'";
       check_rigid(s.frames[k][b], what);
       check_magnitude(s.frames[k][b].translation(), s.metres_per_unit, what);
     }

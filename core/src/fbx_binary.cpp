@@ -192,7 +192,8 @@ void FbxBinaryWriter::prop_array(std::span<const std::int64_t> v) { put_array('l
 void FbxBinaryWriter::prop_bool_array(std::span<const std::uint8_t> v) { put_array('b', v.data(), v.size(), 1); }
 
 std::string FbxBinaryWriter::finish() {
-  if (!open_.empty()) throw std::logic_error("FBX writer: finish() with " + std::to_string(open_.size()) + " open records");
+  if (!open_.empty())
+    throw std::logic_error("FBX writer: finish() with " + std::to_string(open_.size()) + " open records");
   pending_null_ = false;  // the last top-level record gets no null record of its own
   buf_.append(null_record_bytes(), '\0');
   // Footer, exactly as encode_bin.write(): id, 4 zero bytes, padding to 16 (a full 16 if aligned),
@@ -282,9 +283,9 @@ class Parser {
     pos += name_len;
     node.offset = start;
     node.end_offset = end;
-    if (end > limit || end < pos) fail(start, "record '" + node.name + "' ends at " + std::to_string(end) +
-                                                  ", outside its parent (" + std::to_string(pos) + ".." +
-                                                  std::to_string(limit) + ")");
+    if (end > limit || end < pos)
+      fail(start, "record '" + node.name + "' ends at " + std::to_string(end) + ", outside its parent (" +
+                      std::to_string(pos) + ".." + std::to_string(limit) + ")");
     if (props_len > end - pos) fail(start, "properties of record '" + node.name + "' run past the record");
     const std::size_t props_end = pos + static_cast<std::size_t>(props_len);
     if (nprops > props_len) fail(start, "record '" + node.name + "' claims more properties than bytes");
@@ -324,8 +325,8 @@ class Parser {
     const std::uint64_t raw = std::uint64_t{count} * sizeof(T);
     std::vector<T> out;
     if (encoding == 0) {
-      if (raw != len) fail(at, where + ": raw array of " + std::to_string(count) + " elements has " +
-                                   std::to_string(len) + " bytes");
+      if (raw != len)
+        fail(at, where + ": raw array of " + std::to_string(count) + " elements has " + std::to_string(len) + " bytes");
       out.resize(count);
       if (raw) std::memcpy(out.data(), b_.data() + pos, static_cast<std::size_t>(raw));
     } else if (encoding == 1) {
@@ -354,12 +355,30 @@ class Parser {
       if (pos > limit || limit - pos < n) fail(pos, where + " runs past the property list");
     };
     switch (p.type) {
-      case 'C': need(1); p.value = b_[pos] != 0; return pos + 1;
-      case 'Y': need(2); p.value = read<std::int16_t>(pos); return pos + 2;
-      case 'I': need(4); p.value = read<std::int32_t>(pos); return pos + 4;
-      case 'L': need(8); p.value = read<std::int64_t>(pos); return pos + 8;
-      case 'F': need(4); p.value = read<float>(pos); return pos + 4;
-      case 'D': need(8); p.value = read<double>(pos); return pos + 8;
+      case 'C':
+        need(1);
+        p.value = b_[pos] != 0;
+        return pos + 1;
+      case 'Y':
+        need(2);
+        p.value = read<std::int16_t>(pos);
+        return pos + 2;
+      case 'I':
+        need(4);
+        p.value = read<std::int32_t>(pos);
+        return pos + 4;
+      case 'L':
+        need(8);
+        p.value = read<std::int64_t>(pos);
+        return pos + 8;
+      case 'F':
+        need(4);
+        p.value = read<float>(pos);
+        return pos + 4;
+      case 'D':
+        need(8);
+        p.value = read<double>(pos);
+        return pos + 8;
       case 'S':
       case 'R': {
         need(4);
@@ -369,14 +388,30 @@ class Parser {
         p.value = std::string(b_.data() + pos, len);
         return pos + len;
       }
-      case 'f': need(12); p.value = read_array<float>(pos, limit, where); return pos;
-      case 'd': need(12); p.value = read_array<double>(pos, limit, where); return pos;
-      case 'i': need(12); p.value = read_array<std::int32_t>(pos, limit, where); return pos;
-      case 'l': need(12); p.value = read_array<std::int64_t>(pos, limit, where); return pos;
+      case 'f':
+        need(12);
+        p.value = read_array<float>(pos, limit, where);
+        return pos;
+      case 'd':
+        need(12);
+        p.value = read_array<double>(pos, limit, where);
+        return pos;
+      case 'i':
+        need(12);
+        p.value = read_array<std::int32_t>(pos, limit, where);
+        return pos;
+      case 'l':
+        need(12);
+        p.value = read_array<std::int64_t>(pos, limit, where);
+        return pos;
       case 'b':
-      case 'c': need(12); p.value = read_array<std::uint8_t>(pos, limit, where); return pos;
-      default: fail(pos - 1, "record '" + node + "': unknown property type code " +
-                                 std::to_string(static_cast<unsigned char>(p.type)));
+      case 'c':
+        need(12);
+        p.value = read_array<std::uint8_t>(pos, limit, where);
+        return pos;
+      default:
+        fail(pos - 1,
+             "record '" + node + "': unknown property type code " + std::to_string(static_cast<unsigned char>(p.type)));
     }
   }
 

@@ -15,7 +15,8 @@ std::int64_t frame_to_ticks(double frame, double fps) {
 
 Eigen::Matrix3d rotation_from_euler_xyz_degrees(const Eigen::Vector3d& d) {
   const double k = std::numbers::pi / 180.0;
-  return (Eigen::AngleAxisd(d.z() * k, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(d.y() * k, Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(d.z() * k, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(d.y() * k, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(d.x() * k, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }

@@ -154,9 +154,8 @@ void write_model_template(Props& P) {
   P.vector3d("GeometricRotation", zero);
   P.vector3d("GeometricScaling", one);
   for (const char* n : {"MinDampRangeX", "MinDampRangeY", "MinDampRangeZ", "MaxDampRangeX", "MaxDampRangeY",
-                        "MaxDampRangeZ", "MinDampStrengthX", "MinDampStrengthY", "MinDampStrengthZ",
-                        "MaxDampStrengthX", "MaxDampStrengthY", "MaxDampStrengthZ", "PreferedAngleX",
-                        "PreferedAngleY", "PreferedAngleZ"})
+                        "MaxDampRangeZ", "MinDampStrengthX", "MinDampStrengthY", "MinDampStrengthZ", "MaxDampStrengthX",
+                        "MaxDampStrengthY", "MaxDampStrengthZ", "PreferedAngleX", "PreferedAngleY", "PreferedAngleZ"})
     P.dbl(n, 0);
   P.object("LookAtProperty");
   P.object("UpVectorProperty");
@@ -257,7 +256,6 @@ void write_definitions(FbxBinaryWriter& w, const Plan& p) {
   w.end();
   w.end();  // Definitions
 }
-
 
 void write_takes(FbxBinaryWriter& w, const Plan& p) {
   w.begin("Takes");

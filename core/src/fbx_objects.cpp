@@ -18,7 +18,8 @@ std::vector<std::int32_t> edge_loops(const Triangles& F) {
     for (int j = 0; j < 3; ++j) {
       const auto a = static_cast<std::uint64_t>(static_cast<std::uint32_t>(F(f, j)));
       const auto b = static_cast<std::uint64_t>(static_cast<std::uint32_t>(F(f, (j + 1) % 3)));
-      e[static_cast<std::size_t>(3 * f + j)] = {std::min(a, b) << 32 | std::max(a, b), static_cast<std::int32_t>(3 * f + j)};
+      e[static_cast<std::size_t>(3 * f + j)] = {std::min(a, b) << 32 | std::max(a, b),
+                                                static_cast<std::int32_t>(3 * f + j)};
     }
   std::sort(e.begin(), e.end());
   std::vector<std::int32_t> out;

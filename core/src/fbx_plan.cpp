@@ -28,8 +28,8 @@ Eigen::Isometry3d local_of(const ExportScene& s, const std::vector<Eigen::Isomet
 // FBX_FRAMERATES of Blender's fbx_utils.py (first match wins), else 14 = custom.
 std::int32_t time_mode_for(double fps) {
   static const std::pair<double, int> table[] = {
-      {120.0, 1}, {100.0, 2}, {60.0, 3}, {50.0, 4}, {48.0, 5}, {30.0, 6}, {30.0 / 1.001, 9}, {25.0, 10},
-      {24.0, 11}, {24.0 / 1.001, 13}, {96.0, 15}, {72.0, 16}, {60.0 / 1.001, 17}, {120.0 / 1.001, 18}};
+      {120.0, 1}, {100.0, 2}, {60.0, 3},          {50.0, 4},  {48.0, 5},  {30.0, 6},          {30.0 / 1.001, 9},
+      {25.0, 10}, {24.0, 11}, {24.0 / 1.001, 13}, {96.0, 15}, {72.0, 16}, {60.0 / 1.001, 17}, {120.0 / 1.001, 18}};
   for (const auto& [ref, mode] : table)
     if (std::abs(fps - ref) <= 1e-6 * std::max(fps, ref)) return mode;
   return 14;

@@ -23,9 +23,9 @@ struct Plan {
   std::string mesh_name;
   std::string armature_name;
   bool has_armature_null = false;
-  std::vector<Eigen::Isometry3d> bind_local;      // per bone, relative to parent bone / armature
-  std::vector<Eigen::Vector3d> bind_euler;        // degrees
-  std::vector<Keys> keys;                         // per bone
+  std::vector<Eigen::Isometry3d> bind_local;  // per bone, relative to parent bone / armature
+  std::vector<Eigen::Vector3d> bind_euler;    // degrees
+  std::vector<Keys> keys;                     // per bone
   std::vector<std::int64_t> key_times;
   std::vector<std::vector<std::int32_t>> cluster_index;
   std::vector<std::vector<double>> cluster_weight;

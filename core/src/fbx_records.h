@@ -13,7 +13,6 @@
 
 namespace zoo::fbx::detail {
 
-
 inline constexpr std::int32_t kModelVersion = 232;
 inline constexpr std::int32_t kGeometryVersion = 124;
 inline constexpr std::int32_t kNormalLayerVersion = 101;
@@ -41,25 +40,76 @@ struct Props {
     w.prop_string(t2);
     w.prop_string(flags);
   }
-  void integer(std::string_view n, std::int32_t v) { head(n, "int", "Integer", ""); w.prop_int32(v); w.end(); }
-  void boolean(std::string_view n, bool v) { head(n, "bool", "", ""); w.prop_int32(v ? 1 : 0); w.end(); }
-  void enumeration(std::string_view n, std::int32_t v) { head(n, "enum", "", ""); w.prop_int32(v); w.end(); }
-  void dbl(std::string_view n, double v) { head(n, "double", "Number", ""); w.prop_double(v); w.end(); }
-  void number(std::string_view n, double v, std::string_view flags) { head(n, "Number", "", flags); w.prop_double(v); w.end(); }
-  void ulonglong(std::string_view n, std::int64_t v) { head(n, "ULongLong", "", ""); w.prop_int64(v); w.end(); }
-  void vector3d(std::string_view n, const Eigen::Vector3d& v) { head(n, "Vector3D", "Vector", ""); xyz(v); }
-  void color_rgb(std::string_view n, const Eigen::Vector3d& v) { head(n, "ColorRGB", "Color", ""); xyz(v); }
+  void integer(std::string_view n, std::int32_t v) {
+    head(n, "int", "Integer", "");
+    w.prop_int32(v);
+    w.end();
+  }
+  void boolean(std::string_view n, bool v) {
+    head(n, "bool", "", "");
+    w.prop_int32(v ? 1 : 0);
+    w.end();
+  }
+  void enumeration(std::string_view n, std::int32_t v) {
+    head(n, "enum", "", "");
+    w.prop_int32(v);
+    w.end();
+  }
+  void dbl(std::string_view n, double v) {
+    head(n, "double", "Number", "");
+    w.prop_double(v);
+    w.end();
+  }
+  void number(std::string_view n, double v, std::string_view flags) {
+    head(n, "Number", "", flags);
+    w.prop_double(v);
+    w.end();
+  }
+  void ulonglong(std::string_view n, std::int64_t v) {
+    head(n, "ULongLong", "", "");
+    w.prop_int64(v);
+    w.end();
+  }
+  void vector3d(std::string_view n, const Eigen::Vector3d& v) {
+    head(n, "Vector3D", "Vector", "");
+    xyz(v);
+  }
+  void color_rgb(std::string_view n, const Eigen::Vector3d& v) {
+    head(n, "ColorRGB", "Color", "");
+    xyz(v);
+  }
   void kstring(std::string_view n, std::string_view v, std::string_view label = "") {
     head(n, "KString", label, "");
     w.prop_string(v);
     w.end();
   }
-  void datetime(std::string_view n, std::string_view v) { head(n, "DateTime", "", ""); w.prop_string(v); w.end(); }
-  void ktime(std::string_view n, std::int64_t v) { head(n, "KTime", "Time", ""); w.prop_int64(v); w.end(); }
-  void object(std::string_view n) { head(n, "object", "", ""); w.end(); }
-  void compound(std::string_view n) { head(n, "Compound", "", ""); w.end(); }
-  void lcl(std::string_view n, const Eigen::Vector3d& v, std::string_view flags) { head(n, n, "", flags); xyz(v); }
-  void visibility(double v) { head("Visibility", "Visibility", "", "A"); w.prop_double(v); w.end(); }
+  void datetime(std::string_view n, std::string_view v) {
+    head(n, "DateTime", "", "");
+    w.prop_string(v);
+    w.end();
+  }
+  void ktime(std::string_view n, std::int64_t v) {
+    head(n, "KTime", "Time", "");
+    w.prop_int64(v);
+    w.end();
+  }
+  void object(std::string_view n) {
+    head(n, "object", "", "");
+    w.end();
+  }
+  void compound(std::string_view n) {
+    head(n, "Compound", "", "");
+    w.end();
+  }
+  void lcl(std::string_view n, const Eigen::Vector3d& v, std::string_view flags) {
+    head(n, n, "", flags);
+    xyz(v);
+  }
+  void visibility(double v) {
+    head("Visibility", "Visibility", "", "A");
+    w.prop_double(v);
+    w.end();
+  }
   void visibility_inheritance(std::int32_t v) {
     head("Visibility Inheritance", "Visibility Inheritance", "", "");
     w.prop_int32(v);

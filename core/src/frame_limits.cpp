@@ -13,7 +13,8 @@ void check_frame_range(long long first, long long last, const std::string& what)
   check_frame_number(first, what);
   check_frame_number(last, what);
   if (first > last)
-    throw InvalidInput(what + ": first frame " + std::to_string(first) + " is after the last frame " + std::to_string(last));
+    throw InvalidInput(what + ": first frame " + std::to_string(first) + " is after the last frame " +
+                       std::to_string(last));
   if (last - first + 1 > kMaxClipFrames)
     throw InvalidInput(what + ": frames " + std::to_string(first) + ".." + std::to_string(last) + " are " +
                        std::to_string(last - first + 1) + " frames; at most " + std::to_string(kMaxClipFrames) +

@@ -35,9 +35,9 @@ constexpr int kBodySamplesPerCycle = 12;
 double frac(double x) { return x - std::floor(x); }
 
 struct LegMotion {
-  int end = -1, ankle = -1;        // keyed joints (ankle -1 for a 2-joint leg)
+  int end = -1, ankle = -1;         // keyed joints (ankle -1 for a 2-joint leg)
   Vec3 end_neutral, ankle_neutral;  // standing positions
-  Vec3 hip;                        // rest girdle joint
+  Vec3 hip;                         // rest girdle joint
   double reach = 0, lift = 0, phase = 0;
   bool fore = false;
 };
@@ -64,11 +64,13 @@ Gait parse_gait(std::string_view name) {
 }
 
 AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitOptions& o, GaitReport* report) {
-  if (o.cycles < 1 || o.cycles > 1000) throw InvalidInput("gait: cycles must be 1..1000, got " + std::to_string(o.cycles));
+  if (o.cycles < 1 || o.cycles > 1000)
+    throw InvalidInput("gait: cycles must be 1..1000, got " + std::to_string(o.cycles));
   if (!std::isfinite(o.fps) || o.fps <= 0 || o.fps > 1000) throw InvalidInput("gait: fps must be in (0, 1000]");
   if (!std::isfinite(o.stride) || o.stride < 0) throw InvalidInput("gait: the stride must be a positive length");
   if (!std::isfinite(o.speed) || o.speed < 0) throw InvalidInput("gait: the speed must be positive");
-  if (!std::isfinite(o.metres_per_unit) || o.metres_per_unit <= 0) throw InvalidInput("gait: metres per unit must be > 0");
+  if (!std::isfinite(o.metres_per_unit) || o.metres_per_unit <= 0)
+    throw InvalidInput("gait: metres per unit must be > 0");
   for (const Leg& leg : plan.legs)
     if (leg.joints.size() < 2 || leg.foot() >= s.joint_count())
       throw InvalidInput("gait: the body plan does not belong to this skeleton");
@@ -195,7 +197,8 @@ AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitO
           add_key(tr, f, neutral + fwd * x + up * (f == apex ? m.lift : 0.0), interp);
         }
       }
-      std::sort(tr.keys.begin(), tr.keys.end(), [](const AnimationKey& a, const AnimationKey& b) { return a.frame < b.frame; });
+      std::sort(tr.keys.begin(), tr.keys.end(),
+                [](const AnimationKey& a, const AnimationKey& b) { return a.frame < b.frame; });
       clip.tracks.push_back(std::move(tr));
     }
   }
@@ -256,9 +259,8 @@ GaitReport apply_gait(Project& project, GaitOptions options) {
   for (const AnimationTrack& tr : clip.tracks) handles.push_back({tr.joint, -1, std::nullopt});
   int dropped = 0;
   for (const ProjectHandle& h : project.handles)
-    if (std::none_of(handles.begin(), handles.end(), [&](const ProjectHandle& k) {
-          return !h.joint.empty() && k.joint == h.joint;
-        }))
+    if (std::none_of(handles.begin(), handles.end(),
+                     [&](const ProjectHandle& k) { return !h.joint.empty() && k.joint == h.joint; }))
       ++dropped;
   if (dropped > 0)
     report.notes.push_back(std::to_string(dropped) +

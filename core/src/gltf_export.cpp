@@ -106,8 +106,8 @@ void check_gltf_limits(const ExportScene& s, const GltfOptions& o) {
   }
   // Bytes of the buffer (upper bound) must fit the 32-bit offsets tinygltf writes.
   const double nv = static_cast<double>(s.V.rows()), nb = s.bone_count(), nf = s.frame_count();
-  const double bytes = nv * (12 + 12 + 2 * (8 + 16)) + 12.0 * static_cast<double>(s.F.rows()) + 64 * nb +
-                       4 * nf + nb * nf * (12 + 16) + (o.scale_channels ? 12 * nf : 0);
+  const double bytes = nv * (12 + 12 + 2 * (8 + 16)) + 12.0 * static_cast<double>(s.F.rows()) + 64 * nb + 4 * nf +
+                       nb * nf * (12 + 16) + (o.scale_channels ? 12 * nf : 0);
   if (bytes > static_cast<double>(kMaxBufferBytes))
     throw InvalidInput("glTF export: the scene needs about " + std::to_string(static_cast<long long>(bytes / 1e6)) +
                        " MB of buffer data; the exporter writes at most 2 GiB");
@@ -256,7 +256,8 @@ void fill_joints(const std::vector<std::array<int, 8>>& bone, const std::vector<
   for (std::size_t v = 0; v < n; ++v)
     for (int c = 0; c < 4; ++c) {
       const int slot = set * 4 + c;
-      if (slot < used[v]) out[4 * v + static_cast<std::size_t>(c)] = static_cast<J>(bone[v][static_cast<std::size_t>(slot)]);
+      if (slot < used[v])
+        out[4 * v + static_cast<std::size_t>(c)] = static_cast<J>(bone[v][static_cast<std::size_t>(slot)]);
     }
 }
 
@@ -318,10 +319,10 @@ void add_vertices(ModelBuild& mb, tinygltf::Primitive& prim, const ProgressCallb
   }
   std::vector<double> lo, hi;
   float_bounds(pos.data(), n, 3, lo, hi);
-  prim.attributes["POSITION"] = B.accessor(B.view(pos, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
-                                           TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, lo, hi);
-  prim.attributes["NORMAL"] = B.accessor(B.view(nrm, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
-                                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  prim.attributes["POSITION"] = B.accessor(B.view(pos, TINYGLTF_TARGET_ARRAY_BUFFER), 0, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                           TINYGLTF_TYPE_VEC3, n, lo, hi);
+  prim.attributes["NORMAL"] =
+      B.accessor(B.view(nrm, TINYGLTF_TARGET_ARRAY_BUFFER), 0, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
 }
 
 /// The indices: uint16 only while the primitive-restart value 65535 cannot occur.
@@ -332,12 +333,14 @@ void add_indices(ModelBuild& mb, tinygltf::Primitive& prim) {
   const std::size_t ni = 3 * static_cast<std::size_t>(s.F.rows());
   if (n <= 65535) {
     std::vector<std::uint16_t> idx(ni);
-    for (std::size_t i = 0; i < ni; ++i) idx[i] = static_cast<std::uint16_t>(s.F(static_cast<Eigen::Index>(i / 3), static_cast<Eigen::Index>(i % 3)));
+    for (std::size_t i = 0; i < ni; ++i)
+      idx[i] = static_cast<std::uint16_t>(s.F(static_cast<Eigen::Index>(i / 3), static_cast<Eigen::Index>(i % 3)));
     prim.indices = B.accessor(B.view(idx, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER), 0,
                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, ni);
   } else {
     std::vector<std::uint32_t> idx(ni);
-    for (std::size_t i = 0; i < ni; ++i) idx[i] = static_cast<std::uint32_t>(s.F(static_cast<Eigen::Index>(i / 3), static_cast<Eigen::Index>(i % 3)));
+    for (std::size_t i = 0; i < ni; ++i)
+      idx[i] = static_cast<std::uint32_t>(s.F(static_cast<Eigen::Index>(i / 3), static_cast<Eigen::Index>(i % 3)));
     prim.indices = B.accessor(B.view(idx, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER), 0,
                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, ni);
   }
@@ -356,7 +359,8 @@ void add_skin_weights(ModelBuild& mb, tinygltf::Primitive& prim, const ProgressC
     for (Eigen::Index k = 0; k < s.influence_weight.cols(); ++k) {
       if (!(s.influence_weight(v, k) > 0)) continue;
       bool dup = false;
-      for (Eigen::Index j = 0; j < k; ++j) dup |= s.influence_weight(v, j) > 0 && s.influence_bone(v, j) == s.influence_bone(v, k);
+      for (Eigen::Index j = 0; j < k; ++j)
+        dup |= s.influence_weight(v, j) > 0 && s.influence_bone(v, j) == s.influence_bone(v, k);
       c += dup ? 0 : 1;
     }
     max_used = std::max(max_used, c);
@@ -384,13 +388,14 @@ void add_skin_weights(ModelBuild& mb, tinygltf::Primitive& prim, const ProgressC
     std::vector<float> w(4 * n, 0.0f);
     for (std::size_t v = 0; v < n; ++v)
       for (int c = 0; c < 4; ++c)
-        if (set * 4 + c < used[v]) w[4 * v + static_cast<std::size_t>(c)] = weight[v][static_cast<std::size_t>(set * 4 + c)];
+        if (set * 4 + c < used[v])
+          w[4 * v + static_cast<std::size_t>(c)] = weight[v][static_cast<std::size_t>(set * 4 + c)];
     const std::string k = std::to_string(set);
-    prim.attributes["JOINTS_" + k] =
-        B.accessor(joints_view, 0, nb <= 256 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE : TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                   TINYGLTF_TYPE_VEC4, n);
-    prim.attributes["WEIGHTS_" + k] = B.accessor(B.view(w, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
-                                                 TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n);
+    prim.attributes["JOINTS_" + k] = B.accessor(
+        joints_view, 0, nb <= 256 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE : TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+        TINYGLTF_TYPE_VEC4, n);
+    prim.attributes["WEIGHTS_" + k] =
+        B.accessor(B.view(w, TINYGLTF_TARGET_ARRAY_BUFFER), 0, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n);
   }
 }
 
@@ -405,7 +410,8 @@ void add_nodes(ModelBuild& mb) {
   const std::string& armature_name = mb.armature_name;
   std::vector<Eigen::Isometry3d>& bind = mb.bind;
   bind.resize(static_cast<std::size_t>(nb));
-  for (int b = 0; b < nb; ++b) bind[static_cast<std::size_t>(b)] = C.rigid(s.bones[static_cast<std::size_t>(b)].bind_global);
+  for (int b = 0; b < nb; ++b)
+    bind[static_cast<std::size_t>(b)] = C.rigid(s.bones[static_cast<std::size_t>(b)].bind_global);
   const int mesh_node = mb.mesh_node;
   const int arm_node = mb.arm_node = armature_node ? 1 : -1;
   const int first_bone = mb.first_bone = armature_node ? 2 : 1;
@@ -422,14 +428,17 @@ void add_nodes(ModelBuild& mb) {
     node.name = s.bones[static_cast<std::size_t>(b)].name;
     const Eigen::Isometry3d L = bone_local(s, bind, b);
     rest_q[static_cast<std::size_t>(b)] = quaternion_xyzw(L.linear());
-    if (rest_q[static_cast<std::size_t>(b)].w() < 0) rest_q[static_cast<std::size_t>(b)] = -rest_q[static_cast<std::size_t>(b)];
+    if (rest_q[static_cast<std::size_t>(b)].w() < 0)
+      rest_q[static_cast<std::size_t>(b)] = -rest_q[static_cast<std::size_t>(b)];
     if (!L.translation().isZero(0)) node.translation = to_vector(Eigen::Vector3d(L.translation()));
-    if (rest_q[static_cast<std::size_t>(b)] != Eigen::Vector4d(0, 0, 0, 1)) node.rotation = to_vector(rest_q[static_cast<std::size_t>(b)]);
+    if (rest_q[static_cast<std::size_t>(b)] != Eigen::Vector4d(0, 0, 0, 1))
+      node.rotation = to_vector(rest_q[static_cast<std::size_t>(b)]);
     const ExportBone& eb = s.bones[static_cast<std::size_t>(b)];
     tinygltf::Value::Object extras;  // what an importer needs to rebuild the skeleton (rig_import.h)
     if (!eb.head_joint.empty()) extras["zooworld_head_joint"] = tinygltf::Value(eb.head_joint);
     if (eb.tail)
-      extras["zooworld_tail"] = tinygltf::Value(bone_tail_property(C.point(*eb.tail), bind[static_cast<std::size_t>(b)]));
+      extras["zooworld_tail"] =
+          tinygltf::Value(bone_tail_property(C.point(*eb.tail), bind[static_cast<std::size_t>(b)]));
     if (!extras.empty()) node.extras = tinygltf::Value(std::move(extras));
     const int parent = eb.parent;
     if (parent >= 0)
@@ -459,12 +468,14 @@ void add_skin(ModelBuild& mb) {
   for (int b = 0; b < nb; ++b) {
     Eigen::Matrix4d M = bind[static_cast<std::size_t>(b)].inverse().matrix();
     M.row(3) << 0, 0, 0, 1;
-    for (int i = 0; i < 16; ++i) ibm[16 * static_cast<std::size_t>(b) + static_cast<std::size_t>(i)] = static_cast<float>(M.data()[i]);  // column-major
+    for (int i = 0; i < 16; ++i)
+      ibm[16 * static_cast<std::size_t>(b) + static_cast<std::size_t>(i)] =
+          static_cast<float>(M.data()[i]);  // column-major
   }
   tinygltf::Skin skin;
   skin.name = armature_name;
-  skin.inverseBindMatrices = B.accessor(B.view(ibm, 0), 0, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4,
-                                        static_cast<std::size_t>(nb));
+  skin.inverseBindMatrices =
+      B.accessor(B.view(ibm, 0), 0, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, static_cast<std::size_t>(nb));
   for (int b = 0; b < nb; ++b) skin.joints.push_back(first_bone + b);
   skin.skeleton = armature_node ? arm_node : root_bone;
   m.skins.push_back(std::move(skin));
@@ -488,7 +499,8 @@ void add_animation(ModelBuild& mb, const ProgressCallback& progress) {
   std::vector<Eigen::Isometry3d> g(static_cast<std::size_t>(nb));
   for (int k = 0; k < nf; ++k) {
     if (k % 32 == 0) report_progress(progress, 0.45 + 0.3 * k / nf, "animation");
-    for (int b = 0; b < nb; ++b) g[static_cast<std::size_t>(b)] = C.rigid(s.frames[static_cast<std::size_t>(k)][static_cast<std::size_t>(b)]);
+    for (int b = 0; b < nb; ++b)
+      g[static_cast<std::size_t>(b)] = C.rigid(s.frames[static_cast<std::size_t>(k)][static_cast<std::size_t>(b)]);
     for (int b = 0; b < nb; ++b) {
       const Eigen::Isometry3d L = bone_local(s, g, b);
       Eigen::Vector4d q = quaternion_xyzw(L.linear());
@@ -507,8 +519,8 @@ void add_animation(ModelBuild& mb, const ProgressCallback& progress) {
   int scale_acc = -1;
   if (o.scale_channels) {
     const std::vector<float> ones(3 * static_cast<std::size_t>(nf), 1.0f);
-    scale_acc = B.accessor(B.view(ones, 0), 0, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                           static_cast<std::size_t>(nf));
+    scale_acc =
+        B.accessor(B.view(ones, 0), 0, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, static_cast<std::size_t>(nf));
   }
   tinygltf::Animation anim;
   anim.name = o.animation_name.empty() ? std::string("clip") : o.animation_name;
@@ -527,9 +539,11 @@ void add_animation(ModelBuild& mb, const ProgressCallback& progress) {
   for (int b = 0; b < nb; ++b) {
     const std::size_t off = static_cast<std::size_t>(b) * static_cast<std::size_t>(nf);
     channel(first_bone + b, "translation",
-            B.accessor(trans_view, 12 * off, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, static_cast<std::size_t>(nf)));
+            B.accessor(trans_view, 12 * off, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
+                       static_cast<std::size_t>(nf)));
     channel(first_bone + b, "rotation",
-            B.accessor(rot_view, 16 * off, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, static_cast<std::size_t>(nf)));
+            B.accessor(rot_view, 16 * off, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4,
+                       static_cast<std::size_t>(nf)));
     if (o.scale_channels) channel(first_bone + b, "scale", scale_acc);
   }
   mb.m.animations.push_back(std::move(anim));
@@ -552,8 +566,7 @@ tinygltf::Model build_model(const ExportScene& s, const GltfOptions& o, const Pr
   add_nodes(mb);
   add_skin(mb);
   add_animation(mb, progress);
-  if (m.buffers[0].data.size() > kMaxBufferBytes)
-    throw InvalidInput("glTF export: the buffer data exceeds 2 GiB");
+  if (m.buffers[0].data.size() > kMaxBufferBytes) throw InvalidInput("glTF export: the buffer data exceeds 2 GiB");
   return std::move(mb.m);
 }
 

@@ -32,7 +32,8 @@ struct Corner {
 CornerMatrix corner_cotangents_from_lengths(const CornerMatrix& length) {
   CornerMatrix C(length.rows(), 3);
   for (Eigen::Index f = 0; f < length.rows(); ++f)
-    for (int k = 0; k < 3; ++k) C(f, k) = cot_from_lengths(length(f, k), length(f, (k + 1) % 3), length(f, (k + 2) % 3));
+    for (int k = 0; k < 3; ++k)
+      C(f, k) = cot_from_lengths(length(f, k), length(f, (k + 1) % 3), length(f, (k + 2) % 3));
   return C;
 }
 

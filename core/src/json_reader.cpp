@@ -74,8 +74,10 @@ void check_json_bounds(const std::string& path, const std::string& text) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       if (in_string && i - string_start > kMaxJsonString)
         throw_at(path, text, string_start, "a string longer than " + std::to_string(kMaxJsonString) + " bytes");
       continue;
@@ -104,7 +106,8 @@ json parse_json_file_text(const std::string& path, const std::string& text) {
     // A number beyond a double (1e999): nlohmann names the token; find it for the line.
     std::string what = e.what();
     const size_t q = what.find("parsing '");
-    const std::string token = q == std::string::npos ? std::string() : what.substr(q + 9, what.find('\'', q + 9) - q - 9);
+    const std::string token =
+        q == std::string::npos ? std::string() : what.substr(q + 9, what.find('\'', q + 9) - q - 9);
     const size_t at = token.empty() ? std::string::npos : text.find(token);
     const std::string msg = "the number " + (token.empty() ? std::string() : "'" + shown(token) + "' ") +
                             "is beyond the range of a double (not a finite number)";

@@ -65,7 +65,7 @@ Eigen::Matrix3d rotation_to_y_up(UpAxis up) {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   switch (up) {
     case UpAxis::Y: break;
-    case UpAxis::Z: R << 1, 0, 0, 0, 0, 1, 0, -1, 0; break;     // (x, y, z) -> (x, z, -y)
+    case UpAxis::Z: R << 1, 0, 0, 0, 0, 1, 0, -1, 0; break;      // (x, y, z) -> (x, z, -y)
     case UpAxis::NegY: R << 1, 0, 0, 0, -1, 0, 0, 0, -1; break;  // (x, y, z) -> (x, -y, -z)
     case UpAxis::NegZ: R << 1, 0, 0, 0, 0, -1, 0, 1, 0; break;   // (x, y, z) -> (x, -z, y)
     case UpAxis::X: R << 0, 1, 0, 1, 0, 0, 0, 0, -1; break;      // (x, y, z) -> (y, x, -z)

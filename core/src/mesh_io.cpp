@@ -34,7 +34,8 @@ void write_atomically(const std::string& path, const std::string& data) {
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot write: directory '" + dir.string() + "' does not exist");
+  if (!fs::is_directory(dir, ec))
+    throw IoError(path + ": cannot write: directory '" + dir.string() + "' does not exist");
   if (fs::is_directory(target, ec)) throw IoError(path + ": cannot write: it is a directory");
   write_file_atomically(path, data);
 }
@@ -72,10 +73,12 @@ Mesh read_mesh(const std::string& path, MeshReadReport* report_out) {
     mesh = detail::parse_mesh_data(path, ext, detail::read_text_file(path, "mesh file"), report);
   } else {
     if (is_refused_assimp_format(ext))
-      throw InvalidInput(path + ": DirectX .x files are not read (Assimp's .x reader does unbounded work on damaged "
-                                "files); convert it to glTF, FBX or OBJ");
+      throw InvalidInput(path +
+                         ": DirectX .x files are not read (Assimp's .x reader does unbounded work on damaged "
+                         "files); convert it to glTF, FBX or OBJ");
     if (!detail::assimp_can_read(ext))
-      throw InvalidInput(path + ": unsupported mesh format '" + (ext.empty() ? std::string("(no extension)") : "." + ext) +
+      throw InvalidInput(path + ": unsupported mesh format '" +
+                         (ext.empty() ? std::string("(no extension)") : "." + ext) +
                          "' (OFF, OBJ, PLY, STL, or a format Assimp reads: FBX, glTF, GLB, DAE, 3DS, ...)");
     {
       std::ifstream probe(path, std::ios::binary);

@@ -68,14 +68,18 @@ Mesh read_assimp(const std::string& path, MeshReadReport& report) {
         int idx[3];
         for (int k = 0; k < 3; ++k) {
           const unsigned v = face.mIndices[k];
-          if (v >= mesh->mNumVertices) throw ParseError(path, 0, "mesh '" + shown(mesh->mName.C_Str()) + "' face " +
-                                                                     std::to_string(f) + " refers to a missing vertex");
+          if (v >= mesh->mNumVertices)
+            throw ParseError(
+                path, 0,
+                "mesh '" + shown(mesh->mName.C_Str()) + "' face " + std::to_string(f) + " refers to a missing vertex");
           if (remap[v] < 0) {
             const aiVector3D& p = mesh->mVertices[v];
-            const Eigen::Vector3d q = world.topLeftCorner<3, 3>() * Eigen::Vector3d(p.x, p.y, p.z) + world.topRightCorner<3, 1>();
+            const Eigen::Vector3d q =
+                world.topLeftCorner<3, 3>() * Eigen::Vector3d(p.x, p.y, p.z) + world.topRightCorner<3, 1>();
             if (!q.allFinite())
-              throw ParseError(path, 0, "mesh '" + shown(mesh->mName.C_Str()) + "' vertex " + std::to_string(v) +
-                                            " has a non-finite coordinate (in world space)");
+              throw ParseError(path, 0,
+                               "mesh '" + shown(mesh->mName.C_Str()) + "' vertex " + std::to_string(v) +
+                                   " has a non-finite coordinate (in world space)");
             ++raw_vertices;
             remap[v] = welder.index(q.x(), q.y(), q.z());
           }

@@ -113,8 +113,9 @@ Points to_points(const std::vector<double>& xyz) {
 void require_faces(const std::string& path, const FaceSink& faces, const MeshReadReport& report) {
   if (faces.triangle_count() == 0) {
     if (report.dropped_faces > 0)
-      throw ParseError(path, 0, "no face left after dropping " + std::to_string(report.dropped_faces) +
-                                    " degenerate face(s) that use a vertex twice");
+      throw ParseError(path, 0,
+                       "no face left after dropping " + std::to_string(report.dropped_faces) +
+                           " degenerate face(s) that use a vertex twice");
     throw ParseError(path, 0, "contains no faces (point clouds and line sets are not meshes)");
   }
 }

@@ -18,10 +18,12 @@ enum class PlyType { Int8, Uint8, Int16, Uint16, Int32, Uint32, Float32, Float64
 
 bool ply_type(std::string_view s, PlyType& t) {
   static const std::pair<std::string_view, PlyType> names[] = {
-      {"char", PlyType::Int8},     {"int8", PlyType::Int8},       {"uchar", PlyType::Uint8},   {"uint8", PlyType::Uint8},
-      {"short", PlyType::Int16},   {"int16", PlyType::Int16},     {"ushort", PlyType::Uint16}, {"uint16", PlyType::Uint16},
-      {"int", PlyType::Int32},     {"int32", PlyType::Int32},     {"uint", PlyType::Uint32},   {"uint32", PlyType::Uint32},
-      {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64}, {"float64", PlyType::Float64}};
+      {"char", PlyType::Int8},      {"int8", PlyType::Int8},       {"uchar", PlyType::Uint8},
+      {"uint8", PlyType::Uint8},    {"short", PlyType::Int16},     {"int16", PlyType::Int16},
+      {"ushort", PlyType::Uint16},  {"uint16", PlyType::Uint16},   {"int", PlyType::Int32},
+      {"int32", PlyType::Int32},    {"uint", PlyType::Uint32},     {"uint32", PlyType::Uint32},
+      {"float", PlyType::Float32},  {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+      {"float64", PlyType::Float64}};
   for (const auto& [n, ty] : names)
     if (n == s) {
       t = ty;
@@ -87,14 +89,42 @@ class PlyBody {
     const bool file_le = format_ == Format::BinaryLE;
     if (file_le != (std::endian::native == std::endian::little)) std::reverse(b, b + n);
     switch (t) {
-      case PlyType::Int8: { int8_t v; std::memcpy(&v, b, 1); return v; }
+      case PlyType::Int8: {
+        int8_t v;
+        std::memcpy(&v, b, 1);
+        return v;
+      }
       case PlyType::Uint8: return b[0];
-      case PlyType::Int16: { int16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::Uint16: { uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::Int32: { int32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::Uint32: { uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::Float32: { float v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::Float64: { double v; std::memcpy(&v, b, 8); return v; }
+      case PlyType::Int16: {
+        int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::Uint16: {
+        uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::Int32: {
+        int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::Uint32: {
+        uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::Float32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::Float64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -102,8 +132,9 @@ class PlyBody {
   void end_instance() {
     if (format_ != Format::Ascii) return;
     if (tok_i_ < tok_.size())
-      throw ParseError(path_, line_, where() + ": " + std::to_string(tok_.size() - tok_i_) +
-                                         " value(s) more than the header's properties declare");
+      throw ParseError(path_, line_,
+                       where() + ": " + std::to_string(tok_.size() - tok_i_) +
+                           " value(s) more than the header's properties declare");
     tok_.clear();
     tok_i_ = 0;
   }
@@ -182,10 +213,14 @@ PlyHeader parse_ply_header(const std::string& path, std::string_view text) {
     if (key == "format") {
       if (tok.size() != 3)
         throw ParseError(path, lines.number(), "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-      if (tok[1] == "ascii") h.format = PlyBody::Format::Ascii;
-      else if (tok[1] == "binary_little_endian") h.format = PlyBody::Format::BinaryLE;
-      else if (tok[1] == "binary_big_endian") h.format = PlyBody::Format::BinaryBE;
-      else throw ParseError(path, lines.number(), "unknown PLY format '" + shown(tok[1]) + "'");
+      if (tok[1] == "ascii")
+        h.format = PlyBody::Format::Ascii;
+      else if (tok[1] == "binary_little_endian")
+        h.format = PlyBody::Format::BinaryLE;
+      else if (tok[1] == "binary_big_endian")
+        h.format = PlyBody::Format::BinaryBE;
+      else
+        throw ParseError(path, lines.number(), "unknown PLY format '" + shown(tok[1]) + "'");
       have_format = true;
     } else if (key == "element") {
       long long c = 0;
@@ -254,7 +289,8 @@ void read_ply_list(const std::string& path, PlyBody& body, const PlyProperty& pr
     throw ParseError(path, body.line(), body.where() + ": bad list length " + std::to_string(cnt));
   const long long n = static_cast<long long>(cnt);
   if (wanted) {
-    if (n < 3) throw ParseError(path, body.line(), body.where() + " has " + std::to_string(n) + " vertices (at least 3 needed)");
+    if (n < 3)
+      throw ParseError(path, body.line(), body.where() + " has " + std::to_string(n) + " vertices (at least 3 needed)");
     idx.resize(static_cast<size_t>(n));
   }
   for (long long j = 0; j < n; ++j) {
@@ -263,10 +299,10 @@ void read_ply_list(const std::string& path, PlyBody& body, const PlyProperty& pr
     if (v != std::floor(v))
       throw ParseError(path, body.line(), body.where() + ": vertex index " + std::to_string(v) + " is not an integer");
     if (v < 0 || v >= static_cast<double>(nv))
-      throw ParseError(path, body.line(), body.where() + " refers to vertex " +
-                                              (std::abs(v) < 1e18 ? std::to_string(static_cast<long long>(v))
-                                                                  : shown(std::to_string(v))) +
-                                              ", but there are only " + std::to_string(nv) + " vertices");
+      throw ParseError(path, body.line(),
+                       body.where() + " refers to vertex " +
+                           (std::abs(v) < 1e18 ? std::to_string(static_cast<long long>(v)) : shown(std::to_string(v))) +
+                           ", but there are only " + std::to_string(nv) + " vertices");
     idx[static_cast<size_t>(j)] = static_cast<int>(v);
   }
 }
@@ -303,7 +339,8 @@ Mesh parse_ply(const std::string& path, std::string_view text, MeshReadReport& r
         }
         const double x = body.read(prop.type);
         if (is_vertex && (ki == fields.x || ki == fields.y || ki == fields.z)) {
-          if (!std::isfinite(x)) throw ParseError(path, body.line(), "vertex " + std::to_string(i) + " has a non-finite coordinate");
+          if (!std::isfinite(x))
+            throw ParseError(path, body.line(), "vertex " + std::to_string(i) + " has a non-finite coordinate");
           p[ki == fields.x ? 0 : ki == fields.y ? 1 : 2] = x;
         }
       }
@@ -313,7 +350,8 @@ Mesh parse_ply(const std::string& path, std::string_view text, MeshReadReport& r
     }
   }
   if (!body.at_end_of_data() && header.format == PlyBody::Format::Ascii)
-    throw ParseError(path, body.line() + 1, "unexpected data after the last element (are the header's counts too small?)");
+    throw ParseError(path, body.line() + 1,
+                     "unexpected data after the last element (are the header's counts too small?)");
   require_faces(path, faces, report);
   return Mesh{to_points(xyz), faces.take()};
 }

@@ -111,7 +111,8 @@ Mesh parse_ascii_stl(const std::string& path, std::string_view text, MeshReadRep
     if (t.empty()) truncated(where);
     if (!is_word(t, "endloop")) fail("expected 'vertex' or 'endloop' " + where + ", found '" + shown(t) + "'");
     if (corners.size() < 3)
-      fail("facet " + std::to_string(facet) + " has " + std::to_string(corners.size()) + " vertices (at least 3 needed)");
+      fail("facet " + std::to_string(facet) + " has " + std::to_string(corners.size()) +
+           " vertices (at least 3 needed)");
     expect("endfacet", where);
     faces.add(corners.data(), static_cast<int>(corners.size()));
     ++facet;
@@ -148,7 +149,8 @@ Mesh parse_binary_stl(const std::string& path, std::string_view data, uint32_t f
       for (int a = 0; a < 3; ++a) {
         p[a] = read_f32_le(rec + 12 + 12 * k + 4 * a);
         if (!std::isfinite(p[a]))
-          throw ParseError(path, 0, "facet " + std::to_string(f) + " vertex " + std::to_string(k) + " has a non-finite coordinate");
+          throw ParseError(
+              path, 0, "facet " + std::to_string(f) + " vertex " + std::to_string(k) + " has a non-finite coordinate");
       }
       idx[k] = welder.index(p[0], p[1], p[2]);
     }
@@ -168,15 +170,18 @@ Mesh parse_stl(const std::string& path, std::string_view data, MeshReadReport& r
     if (84 + 50ull * n == data.size()) return parse_binary_stl(path, data, n, report);
   }
   const size_t first = data.find_first_not_of(" \t\r\n");
-  if (first != std::string_view::npos && is_word(data.substr(first, 5), "solid")) return parse_ascii_stl(path, data, report);
+  if (first != std::string_view::npos && is_word(data.substr(first, 5), "solid"))
+    return parse_ascii_stl(path, data, report);
   if (data.size() >= 84) {
     const uint32_t n = read_u32_le(data.data() + 80);
-    throw ParseError(path, 0, "not an STL file: not 'solid ...' text, and as binary STL it announces " + std::to_string(n) +
-                                  " facets (" + std::to_string(84 + 50ull * n) + " bytes) but has " +
-                                  std::to_string(data.size()) + " bytes (truncated?)");
+    throw ParseError(path, 0,
+                     "not an STL file: not 'solid ...' text, and as binary STL it announces " + std::to_string(n) +
+                         " facets (" + std::to_string(84 + 50ull * n) + " bytes) but has " +
+                         std::to_string(data.size()) + " bytes (truncated?)");
   }
-  throw ParseError(path, 0, "not an STL file: not 'solid ...' text, and " + std::to_string(data.size()) +
-                                " bytes are too short for a binary STL (84-byte header)");
+  throw ParseError(path, 0,
+                   "not an STL file: not 'solid ...' text, and " + std::to_string(data.size()) +
+                       " bytes are too short for a binary STL (84-byte header)");
 }
 
 }  // namespace zoo::detail

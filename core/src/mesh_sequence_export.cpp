@@ -29,7 +29,8 @@ std::string file_safe(const std::string& name) {
 
 std::string numbered(int number, int digits) {
   std::string d = std::to_string(std::abs(static_cast<long long>(number)));
-  if (static_cast<int>(d.size()) < digits) d.insert(0, static_cast<std::size_t>(digits - static_cast<int>(d.size())), '0');
+  if (static_cast<int>(d.size()) < digits)
+    d.insert(0, static_cast<std::size_t>(digits - static_cast<int>(d.size())), '0');
   return number < 0 ? "-" + d : d;
 }
 
@@ -48,8 +49,7 @@ Target target_of(const std::string& pattern_or_dir, const std::string& scene_nam
     const std::string ext = o.extension;
     std::string e = ascii_lower(ext);
     if (!e.empty() && e[0] == '.') e.erase(0, 1);
-    if (!supported(e))
-      throw InvalidInput("mesh sequence: format '" + ext + "' is not one of obj, ply, off");
+    if (!supported(e)) throw InvalidInput("mesh sequence: format '" + ext + "' is not one of obj, ply, off");
     return {p, file_safe(scene_name), e};
   }
   const std::string e = mesh_file_extension(pattern_or_dir);
@@ -104,12 +104,15 @@ std::vector<std::string> write_mesh_sequence(const std::string& pattern_or_dir, 
       report_progress(progress, 0.95 * k / nf, "frame " + std::to_string(k + 1) + "/" + std::to_string(nf));
       const int number = options.number_from_zero ? k : scene.first_frame + k;
       finals[static_cast<std::size_t>(k)] = path_of(t, number, options.digits);
-      frame.V = scene.baked_vertices.empty() ? skin_frame_lbs(scene, k) : scene.baked_vertices[static_cast<std::size_t>(k)];
+      frame.V =
+          scene.baked_vertices.empty() ? skin_frame_lbs(scene, k) : scene.baked_vertices[static_cast<std::size_t>(k)];
       if (options.y_up_metres)
-        for (Eigen::Index v = 0; v < frame.V.rows(); ++v) frame.V.row(v) = C.point(frame.V.row(v).transpose()).transpose();
+        for (Eigen::Index v = 0; v < frame.V.rows(); ++v)
+          frame.V.row(v) = C.point(frame.V.row(v).transpose()).transpose();
       const fs::path final_path(finals[static_cast<std::size_t>(k)]);
       // The temporary keeps the extension: write_mesh picks the format from it.
-      const std::string tmp = (final_path.parent_path() / ("." + final_path.stem().string() + ".seq-" + tag + "." + t.ext)).string();
+      const std::string tmp =
+          (final_path.parent_path() / ("." + final_path.stem().string() + ".seq-" + tag + "." + t.ext)).string();
       temps.push_back(tmp);
       write_mesh(tmp, frame, wo);
     }

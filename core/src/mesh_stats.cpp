@@ -116,9 +116,11 @@ MeshStats compute_mesh_stats(const Mesh& mesh) {
       }
   }
   for (int v = 0; v < nv; ++v) {
-    const auto first = he.begin() + bucket[static_cast<size_t>(v)], last = he.begin() + bucket[static_cast<size_t>(v) + 1];
+    const auto first = he.begin() + bucket[static_cast<size_t>(v)],
+               last = he.begin() + bucket[static_cast<size_t>(v) + 1];
     for (auto it = first + (first != last); it < last; ++it)  // insertion sort by (key, face)
-      for (auto jt = it; jt > first && (jt->key < (jt - 1)->key || (jt->key == (jt - 1)->key && jt->face < (jt - 1)->face)); --jt)
+      for (auto jt = it;
+           jt > first && (jt->key < (jt - 1)->key || (jt->key == (jt - 1)->key && jt->face < (jt - 1)->face)); --jt)
         std::iter_swap(jt, jt - 1);
   }
 

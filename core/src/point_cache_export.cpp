@@ -39,7 +39,8 @@ std::string point_cache_bytes(const std::vector<Points>& frames, double start) {
       for (int c = 0; c < 3; ++c) {
         const double v = frames[k](i, c);
         if (!std::isfinite(v))
-          throw InvalidInput("point cache: point " + std::to_string(i) + " of frame " + std::to_string(k) + " is not finite");
+          throw InvalidInput("point cache: point " + std::to_string(i) + " of frame " + std::to_string(k) +
+                             " is not finite");
         put<float>(out, static_cast<float>(v));
       }
   }

@@ -98,7 +98,8 @@ Mesh make_sphere(double radius, int stacks, int slices) {
     const double phi = M_PI * i / stacks - M_PI / 2;
     for (int j = 0; j < slices; ++j) {
       const double t = 2.0 * M_PI * j / slices;
-      v.emplace_back(radius * std::cos(phi) * std::cos(t), radius * std::cos(phi) * std::sin(t), radius * std::sin(phi));
+      v.emplace_back(radius * std::cos(phi) * std::cos(t), radius * std::cos(phi) * std::sin(t),
+                     radius * std::sin(phi));
     }
   }
   v.emplace_back(0, 0, radius);

@@ -1,5 +1,6 @@
 // load_project and save_project: the project file and its weights sidecar on disk (saves that land together:
-// the sidecar under its content name, which the JSON names, with its checksum). The JSON itself is project_json_read.cpp / project_json_write.cpp.
+// the sidecar under its content name, which the JSON names, with its checksum). The JSON itself is
+// project_json_read.cpp / project_json_write.cpp.
 #include <filesystem>
 
 #include "fnv_hash.h"
@@ -33,7 +34,8 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
   const bool imported = p.weights_source == WeightsSource::Imported && !options.ignore_damaged_weights;
   if (!fs::exists(sp, ec)) {
     if (imported)
-      throw IoError(path + ": /weights/cache: the imported weights " + sp + " are missing (copy it with the project, "
+      throw IoError(path + ": /weights/cache: the imported weights " + sp +
+                    " are missing (copy it with the project, "
                     "or import the weights again)");
     warn(sp + ": the weights cache is missing; the weights will be recomputed");
     return;
@@ -49,11 +51,15 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
   if (!cw) return;
   const std::string& expected = pj.cache_checksum;
   if (!expected.empty() && detail::hex64(checksum) != expected && imported)
-    throw ParseError(path, 0, "/weights/cache_checksum: the imported weights " + sp + " belong to another save of the "
-                     "project (checksum " + detail::hex64(checksum) + ", the project expects " + expected + ")");
+    throw ParseError(path, 0,
+                     "/weights/cache_checksum: the imported weights " + sp +
+                         " belong to another save of the "
+                         "project (checksum " +
+                         detail::hex64(checksum) + ", the project expects " + expected + ")");
   if (!expected.empty() && detail::hex64(checksum) != expected) {
     warn(sp + ": the weights cache belongs to another save of the project (checksum " + detail::hex64(checksum) +
-         ", the project expects " + expected + "; an interrupted save?); it is ignored and the weights "
+         ", the project expects " + expected +
+         "; an interrupted save?); it is ignored and the weights "
          "will be recomputed");
     return;
   }
@@ -69,7 +75,8 @@ void load_weights_cache(const std::string& path, const detail::ProjectJson& pj, 
 
 Project load_project(const std::string& path, const ProjectLoadOptions& options, ProjectLoadReport* report) {
   const std::string text = detail::read_text_file(path, "project");
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(path, 0, "empty file, not a ZooWorld project");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ParseError(path, 0, "empty file, not a ZooWorld project");
   const nlohmann::json root = detail::parse_json_file_text(path, text);
   detail::ProjectJson pj = detail::project_from_json(root, path, options);
   if (!pj.cache_name.empty()) load_weights_cache(path, pj, options, pj.project, report);
@@ -95,7 +102,8 @@ std::string save_project(const std::string& path, const Project& p) {
     std::error_code ec;
     const fs::path dir = fs::absolute(fs::path(path)).parent_path();
     if (fs::is_directory(path, ec)) throw IoError(path + ": cannot save the project: it is a folder");
-    if (!fs::is_directory(dir, ec)) throw IoError(path + ": cannot save the project: folder '" + dir.string() + "' does not exist");
+    if (!fs::is_directory(dir, ec))
+      throw IoError(path + ": cannot save the project: folder '" + dir.string() + "' does not exist");
   }
   // The sidecar under its content name (the JSON refers to it), then the JSON, then the project's other
   // sidecars (content-named ones of earlier saves, the older fixed name) go: zoo/atomic_file.h.

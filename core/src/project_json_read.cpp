@@ -177,7 +177,8 @@ void read_weight_settings(const Reader& r, const json& root, ProjectJson& out) {
     if (!(p.bone_heat.min_weight >= 0 && p.bone_heat.min_weight < 1))
       r.fail("/weights/min_weight", "expected a number in [0, 1), found " + found(*x));
   }
-  if (const json* x = r.optional(w, "heat_constant")) p.bone_heat.heat_constant = r.positive(*x, "/weights/heat_constant");
+  if (const json* x = r.optional(w, "heat_constant"))
+    p.bone_heat.heat_constant = r.positive(*x, "/weights/heat_constant");
   if (const json* x = r.optional(w, "visibility")) p.bone_heat.visibility = r.boolean(*x, "/weights/visibility");
   if (const json* c = r.optional(w, "cache"); c && !c->is_null()) {
     out.cache_name = r.string(*c, "/weights/cache", "a file name or null");
@@ -186,7 +187,8 @@ void read_weight_settings(const Reader& r, const json& root, ProjectJson& out) {
       r.fail("/weights/cache", "expected a file name beside the project (no folder), found " + found(*c));
     if (const json* cs = r.optional(w, "cache_checksum")) {
       out.cache_checksum = r.string(*cs, "/weights/cache_checksum", "16 hexadecimal digits");
-      if (out.cache_checksum.size() != 16 || out.cache_checksum.find_first_not_of("0123456789abcdef") != std::string::npos)
+      if (out.cache_checksum.size() != 16 ||
+          out.cache_checksum.find_first_not_of("0123456789abcdef") != std::string::npos)
         r.fail("/weights/cache_checksum", "expected 16 hexadecimal digits, found " + found(*cs));
     }
   }
@@ -259,18 +261,21 @@ void read_rotations(const Reader& r, const json& root, Project& p) {
     pr.joint = r.string(*jn, ptr + "/joint", "a joint name");
     const int j = p.skeleton.find(pr.joint);
     if (j < 0) r.fail(ptr + "/joint", "no joint is named \"" + pr.joint + "\"");
-    if (p.skeleton.children(j).empty()) r.fail(ptr + "/joint", "joint \"" + pr.joint + "\" is a leaf: no bone to rotate");
+    if (p.skeleton.children(j).empty())
+      r.fail(ptr + "/joint", "joint \"" + pr.joint + "\" is a leaf: no bone to rotate");
     if (!seen.insert(pr.joint).second) r.fail(ptr + "/joint", "joint \"" + pr.joint + "\" is rotated twice");
     const json* q = r.optional(o, "rotation");
     if (!q) r.fail(ptr, "missing \"rotation\"");
     const json& a = r.array(*q, ptr + "/rotation", "a quaternion [x, y, z, w]");
     if (a.size() != 4) r.fail(ptr + "/rotation", "expected a quaternion [x, y, z, w], found " + found(a));
-    for (int c = 0; c < 4; ++c) pr.rotation[c] = r.number(a[static_cast<size_t>(c)], ptr + "/rotation/" + std::to_string(c));
+    for (int c = 0; c < 4; ++c)
+      pr.rotation[c] = r.number(a[static_cast<size_t>(c)], ptr + "/rotation/" + std::to_string(c));
     const double n = pr.rotation.norm();
     if (!std::isfinite(n) || !(n > 1e-12)) r.fail(ptr + "/rotation", "not a rotation (zero or not finite)");
     if (std::abs(n - 1) > 1e-12) pr.rotation /= n;
     for (auto it = o.begin(); it != o.end(); ++it)
-      if (it.key() != "joint" && it.key() != "rotation") r.fail(ptr + "/" + it.key(), "unknown key (expected joint, rotation)");
+      if (it.key() != "joint" && it.key() != "rotation")
+        r.fail(ptr + "/" + it.key(), "unknown key (expected joint, rotation)");
     p.rotations.push_back(std::move(pr));
   }
 }
@@ -279,9 +284,9 @@ void read_rotations(const Reader& r, const json& root, Project& p) {
 void read_animation_and_extra(const Reader& r, const json& root, Project& p) {
   if (const json* a = r.optional(root, "animation"); a && !a->is_null())
     p.animation = animation_from_json(*a, r.file(), "/animation");
-  static const std::set<std::string> known = {"format", "version",  "mesh",      "up",   "metres_per_unit",
-                                              "skeleton", "pseudo_mesh", "weights", "skinning", "arap", "refine",
-                                              "handles", "rotations", "animation"};
+  static const std::set<std::string> known = {"format",   "version",     "mesh",      "up",       "metres_per_unit",
+                                              "skeleton", "pseudo_mesh", "weights",   "skinning", "arap",
+                                              "refine",   "handles",     "rotations", "animation"};
   for (auto it = root.begin(); it != root.end(); ++it)
     if (!known.count(it.key())) p.extra[it.key()] = it.value();
 }

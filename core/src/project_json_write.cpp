@@ -53,7 +53,8 @@ void validate_for_save(const std::string& path, const Project& p) {
   for (const auto& [name, d] : p.bone_delta) {
     if (bone_by_name(p.skeleton, name) < 0)
       throw InvalidInput(where + "per-bone delta for '" + name + "', which is no bone's end joint");
-    if (!(d > 0) || !std::isfinite(d)) throw InvalidInput(where + "per-bone delta of '" + name + "' must be finite and > 0");
+    if (!(d > 0) || !std::isfinite(d))
+      throw InvalidInput(where + "per-bone delta of '" + name + "' must be finite and > 0");
   }
   for (const auto& [v, d] : p.pseudo_offsets)
     if (v < 0 || !d.allFinite()) throw InvalidInput(where + "bad hand edit of pseudo vertex " + std::to_string(v));
@@ -61,7 +62,8 @@ void validate_for_save(const std::string& path, const Project& p) {
   if (h.influences < 1 || h.influences > kMaxInfluences)
     throw InvalidInput(where + "influences must be 1.." + std::to_string(kMaxInfluences));
   if (!(h.min_weight >= 0 && h.min_weight < 1)) throw InvalidInput(where + "min weight must be in [0, 1)");
-  if (!(h.heat_constant > 0) || !std::isfinite(h.heat_constant)) throw InvalidInput(where + "heat constant must be > 0");
+  if (!(h.heat_constant > 0) || !std::isfinite(h.heat_constant))
+    throw InvalidInput(where + "heat constant must be > 0");
   if (p.iterations < 0) throw InvalidInput(where + "negative iteration count");
   int pseudo_vertices = 0;
   try {
@@ -96,7 +98,6 @@ void validate_for_save(const std::string& path, const Project& p) {
   }
   if (!p.extra.is_null() && !p.extra.is_object()) throw InvalidInput(where + "extra must be an object or null");
 }
-
 
 }  // namespace
 
@@ -159,7 +160,8 @@ std::string format_project_json(const std::string& path, const Project& p, std::
   if (!p.rotations.empty()) {
     ojson rs = ojson::array();
     for (const ProjectRotation& r : p.rotations)
-      rs.push_back(ojson{{"joint", r.joint}, {"rotation", {r.rotation.x(), r.rotation.y(), r.rotation.z(), r.rotation.w()}}});
+      rs.push_back(
+          ojson{{"joint", r.joint}, {"rotation", {r.rotation.x(), r.rotation.y(), r.rotation.z(), r.rotation.w()}}});
     j["rotations"] = std::move(rs);
   }
   j["animation"] = p.animation ? animation_to_json(*p.animation) : ojson(nullptr);

@@ -12,9 +12,7 @@ namespace zoo {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 RigOptions rig_options_from_project(const Project& p) {
   RigOptions o;
@@ -42,9 +40,10 @@ PseudoMesh pseudo_mesh_from_project(const Project& p) {
   const int n = pm.mesh.vertex_count();
   for (const auto& [v, d] : p.pseudo_offsets) {
     if (v < 0 || v >= n)
-      throw InvalidInput("project: hand edit of pseudo-mesh vertex " + std::to_string(v) + ", but the pseudo mesh has " +
-                         std::to_string(n) + " vertices");
-    if (!d.allFinite()) throw InvalidInput("project: hand edit of pseudo-mesh vertex " + std::to_string(v) + " is not finite");
+      throw InvalidInput("project: hand edit of pseudo-mesh vertex " + std::to_string(v) +
+                         ", but the pseudo mesh has " + std::to_string(n) + " vertices");
+    if (!d.allFinite())
+      throw InvalidInput("project: hand edit of pseudo-mesh vertex " + std::to_string(v) + " is not finite");
     pm.mesh.V.row(v) += d.transpose();
   }
   return pm;
@@ -78,7 +77,8 @@ Rig rig_from_project(const Project& p, Mesh surface, const ProgressCallback& pro
   } else {
     rep.stale_reason = stale;
     if (!options.recompute_stale_weights)
-      throw InvalidInput("project weights cannot be used: " + stale + " (recompute them, e.g. with `zooworld-cli rig`)");
+      throw InvalidInput("project weights cannot be used: " + stale +
+                         " (recompute them, e.g. with `zooworld-cli rig`)");
     w = compute_bone_heat_weights(surface, p.skeleton, p.bone_heat, progress, &rep.bone_heat);
     rep.weights_recomputed = true;
   }

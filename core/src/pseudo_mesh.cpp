@@ -21,12 +21,12 @@ constexpr double kMinAxialGap = 0.25;
 
 struct Ring {
   int joint = -1;
-  Vec3 n = Vec3::UnitZ();   // plane normal (unoriented for the geometry)
-  Vec3 t = Vec3::UnitX();   // in-plane frame; vertex k = centre + delta * {t, b, -t, -b}[k]
+  Vec3 n = Vec3::UnitZ();  // plane normal (unoriented for the geometry)
+  Vec3 t = Vec3::UnitX();  // in-plane frame; vertex k = centre + delta * {t, b, -t, -b}[k]
   Vec3 b = Vec3::UnitY();
   Vec3 cap_dir = Vec3::UnitZ();  // the cap's triangles face this way
   double delta = 0;
-  bool shared = false;      // used by two bones (tilted between them)
+  bool shared = false;  // used by two bones (tilted between them)
   Vec3 vertex(const Vec3& centre, int k) const {
     switch (k & 3) {
       case 0: return centre + delta * t;
@@ -263,7 +263,8 @@ PseudoMesh build_pseudo_mesh(const Skeleton& s, const PseudoMeshOptions& options
     const int S = plan.start_ring[b], E = plan.end_ring[b];
     for (int k = 0; k < 4; ++k) {
       const int s0 = ring_vertex(S, k), s1 = ring_vertex(S, k + 1), e0 = ring_vertex(E, k), e1 = ring_vertex(E, k + 1);
-      const Vec3 mid = 0.25 * (pm.mesh.V.row(s0) + pm.mesh.V.row(s1) + pm.mesh.V.row(e0) + pm.mesh.V.row(e1)).transpose();
+      const Vec3 mid =
+          0.25 * (pm.mesh.V.row(s0) + pm.mesh.V.row(s1) + pm.mesh.V.row(e0) + pm.mesh.V.row(e1)).transpose();
       const Vec3 out = mid - (p + dir[b] * (mid - p).dot(dir[b]));
       // Diagonals alternate from side to side (a zigzag, mirror-symmetric): with every side split the same
       // way the box is chiral, bending couples into twist, and ARAP lets joint-handle chains roll freely.
@@ -458,29 +459,34 @@ std::vector<int> read_match_file(const std::string& path, int joint_count, int v
   const long long count = integer(lines[0], lines[0].tok[0], "entry count");
   if (count < 0) throw ParseError(path, lines[0].number, "negative entry count " + std::to_string(count));
   if (static_cast<long long>(lines.size()) - 1 != count)
-    throw ParseError(path, lines[0].number, "the file announces " + std::to_string(count) + " entries but has " +
-                                                std::to_string(lines.size() - 1));
+    throw ParseError(
+        path, lines[0].number,
+        "the file announces " + std::to_string(count) + " entries but has " + std::to_string(lines.size() - 1));
   if (count != joint_count)
-    throw ParseError(path, lines[0].number, "the file matches " + std::to_string(count) +
-                                                " joints but the skeleton has " + std::to_string(joint_count));
+    throw ParseError(
+        path, lines[0].number,
+        "the file matches " + std::to_string(count) + " joints but the skeleton has " + std::to_string(joint_count));
   std::vector<int> jv(joint_count, -1);
   std::vector<int> line_of(joint_count, 0);
   for (size_t k = 1; k < lines.size(); ++k) {
     const L& l = lines[k];
     if (l.tok.size() != 2)
-      throw ParseError(path, l.number, "expected 'jointIndex vertexIndex', found " + std::to_string(l.tok.size()) +
-                                           " field(s)");
+      throw ParseError(path, l.number,
+                       "expected 'jointIndex vertexIndex', found " + std::to_string(l.tok.size()) + " field(s)");
     const long long j = integer(l, l.tok[0], "joint index");
     const long long v = integer(l, l.tok[1], "vertex index");
     if (j < 0 || j >= joint_count)
-      throw ParseError(path, l.number, "joint index " + std::to_string(j) + " is out of range (the skeleton has " +
-                                           std::to_string(joint_count) + " joints)");
+      throw ParseError(path, l.number,
+                       "joint index " + std::to_string(j) + " is out of range (the skeleton has " +
+                           std::to_string(joint_count) + " joints)");
     if (v < 0 || v >= vertex_count)
-      throw ParseError(path, l.number, "vertex index " + std::to_string(v) + " is out of range (the pseudo mesh has " +
-                                           std::to_string(vertex_count) + " vertices)");
+      throw ParseError(path, l.number,
+                       "vertex index " + std::to_string(v) + " is out of range (the pseudo mesh has " +
+                           std::to_string(vertex_count) + " vertices)");
     if (jv[j] >= 0)
-      throw ParseError(path, l.number, "joint " + std::to_string(j) + " is matched twice (also on line " +
-                                           std::to_string(line_of[j]) + ")");
+      throw ParseError(
+          path, l.number,
+          "joint " + std::to_string(j) + " is matched twice (also on line " + std::to_string(line_of[j]) + ")");
     jv[j] = static_cast<int>(v);
     line_of[j] = l.number;
   }

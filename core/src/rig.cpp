@@ -91,8 +91,7 @@ Rig Rig::build(Mesh surface, Skeleton skeleton, const RigOptions& options, const
   report_progress(progress, 0.0, "pseudo mesh");
   PseudoMesh pm = build_pseudo_mesh(skeleton, options.pseudo);
   ProgressCallback weights_progress;
-  if (progress)
-    weights_progress = [&](double f, std::string_view stage) { return progress(0.02 + 0.96 * f, stage); };
+  if (progress) weights_progress = [&](double f, std::string_view stage) { return progress(0.02 + 0.96 * f, stage); };
   SkinWeights w = compute_bone_heat_weights(surface, skeleton, options.weights, weights_progress);
   Rig rig = assemble(std::move(surface), std::move(skeleton), std::move(pm), std::move(w), options);
   report_progress(progress, 1.0, "done");
@@ -110,7 +109,8 @@ void check_pseudo_mesh(const PseudoMesh& pseudo, const Skeleton& skeleton) {
                        std::to_string(skeleton.joint_count()) + " and " + std::to_string(skeleton.bone_count()) + ")");
   for (int b = 0; b < skeleton.bone_count(); ++b)
     if (pseudo.bone_vertices[b].empty())
-      throw InvalidInput("rig: bone '" + skeleton.joint(skeleton.bone(b).child_joint).name + "' has no pseudo-mesh vertex");
+      throw InvalidInput("rig: bone '" + skeleton.joint(skeleton.bone(b).child_joint).name +
+                         "' has no pseudo-mesh vertex");
   if (!pseudo.mesh.V.allFinite()) throw InvalidInput("rig: a pseudo-mesh vertex is not finite");
 }
 }  // namespace
@@ -156,7 +156,8 @@ void Rig::init_pseudo() {
     const auto& vs = m.pseudo.bone_vertices[b];
     m.bone_rest[b].resize(static_cast<Eigen::Index>(vs.size()), 3);
     m.bone_posed[b].resize(static_cast<Eigen::Index>(vs.size()), 3);
-    for (size_t k = 0; k < vs.size(); ++k) m.bone_rest[b].row(static_cast<Eigen::Index>(k)) = m.pseudo.mesh.V.row(vs[k]);
+    for (size_t k = 0; k < vs.size(); ++k)
+      m.bone_rest[b].row(static_cast<Eigen::Index>(k)) = m.pseudo.mesh.V.row(vs[k]);
     m.bone_parent[b] = m.skeleton.bone_of_joint(m.skeleton.bone(b).parent_joint);
   }
   m.posed_joints.resize(m.skeleton.joint_count(), 3);
@@ -205,7 +206,8 @@ void Rig::update_weights(const SkinWeights& weights, const std::vector<int>& ver
         throw InvalidInput("rig: invalid weight of vertex " + std::to_string(v));
       sum += w;
     }
-    if (std::abs(sum - 1) > 1e-6) throw InvalidInput("rig: weights of vertex " + std::to_string(v) + " do not sum to 1");
+    if (std::abs(sum - 1) > 1e-6)
+      throw InvalidInput("rig: weights of vertex " + std::to_string(v) + " do not sum to 1");
   }
   if (weights.influences > m.weights.influences) {  // widen the rig's rows (padding slots hold 0)
     SkinWeights wide = m.weights;
@@ -302,9 +304,10 @@ void Rig::Impl::assign_rotation_vertices() {
   for (size_t k = 0; k < topo.size(); ++k) rank[static_cast<size_t>(topo[k])] = static_cast<int>(k);
   rot_order.resize(rot_joints.size());
   for (size_t r = 0; r < rot_joints.size(); ++r) rot_order[r] = static_cast<int>(r);
-  std::stable_sort(rot_order.begin(), rot_order.end(),
-                   [&](int a, int b) { return rank[static_cast<size_t>(rot_joints[static_cast<size_t>(a)])] <
-                                              rank[static_cast<size_t>(rot_joints[static_cast<size_t>(b)])]; });
+  std::stable_sort(rot_order.begin(), rot_order.end(), [&](int a, int b) {
+    return rank[static_cast<size_t>(rot_joints[static_cast<size_t>(a)])] <
+           rank[static_cast<size_t>(rot_joints[static_cast<size_t>(b)])];
+  });
   std::vector<char> taken(static_cast<size_t>(nv), 0);
   for (int v : handles) taken[static_cast<size_t>(v)] = 1;
   rot_vertices.clear();
@@ -396,7 +399,8 @@ void Rig::set_rotation_handles(std::vector<int> joints) {
                          std::to_string(sk.joint_count() - 1) + ")");
     if (sk.children(j).empty())
       throw InvalidInput("rig: joint '" + sk.joint(j).name + "' has no child bone to rotate (a leaf joint)");
-    if (seen[static_cast<size_t>(j)]) throw InvalidInput("rig: joint '" + sk.joint(j).name + "' is a rotation handle twice");
+    if (seen[static_cast<size_t>(j)])
+      throw InvalidInput("rig: joint '" + sk.joint(j).name + "' is a rotation handle twice");
     seen[static_cast<size_t>(j)] = 1;
   }
   std::vector<Eigen::Quaterniond> q;
@@ -496,7 +500,8 @@ void Rig::reset_pose() {
   m.posed_pseudo = m.pseudo.mesh.V;
   m.transforms.assign(m.skeleton.bone_count(), Eigen::Isometry3d::Identity());
   if (m.refiner) m.refiner->reset();
-  for (int j = 0; j < m.skeleton.joint_count(); ++j) m.posed_joints.row(j) = m.posed_pseudo.row(m.pseudo.joint_vertex[j]);
+  for (int j = 0; j < m.skeleton.joint_count(); ++j)
+    m.posed_joints.row(j) = m.posed_pseudo.row(m.pseudo.joint_vertex[j]);
   if (m.arap) m.arap->reset_rotations();
   m.surface_stale = true;  // the rest surface is skinned on demand (bake resets, then poses bones only)
 }

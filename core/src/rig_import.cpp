@@ -54,8 +54,8 @@ Eigen::Isometry3d rigid_part(const Eigen::Matrix4d& m) {
 namespace {
 
 using detail::NodeTable;
-using detail::RigMapping;
 using detail::rigid_part;
+using detail::RigMapping;
 using detail::shown;
 using detail::to_eigen;
 
@@ -137,7 +137,7 @@ struct MeshRef {
 /// The ZooWorld skeleton built from the file's joint nodes (see the header comment of rig_import.h).
 struct SkeletonBuild {
   std::vector<Joint> joints;
-  std::vector<int> joint_of_node;     ///< per table node: its joint (at its tail), or -1
+  std::vector<int> joint_of_node;       ///< per table node: its joint (at its tail), or -1
   std::vector<int> bone_node_of_joint;  ///< per joint: the node moving the bone ending there (-1: root)
 };
 
@@ -189,8 +189,9 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
     }
   }
   if (skinned.empty())
-    throw ParseError(path, 0, "has no skin: no mesh is weighted to bones (for a mesh without a rig, use `zooworld-cli "
-                              "rig` or the editor's automatic skeleton)");
+    throw ParseError(path, 0,
+                     "has no skin: no mesh is weighted to bones (for a mesh without a rig, use `zooworld-cli "
+                     "rig` or the editor's automatic skeleton)");
 
   // glTF skins ignore the transform of the skinned mesh's node (glTF 2.0 §3.7.3.3); FBX and Collada apply it.
   const std::string ext = ascii_lower(mesh_file_extension(path));
@@ -212,14 +213,16 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
       const std::string bname = bone->mName.C_Str();
       const auto range = by_name.equal_range(bname);
       if (range.first == range.second)
-        throw ParseError(path, 0, "mesh '" + mesh_name + "' has weights on '" + shown(bname) +
-                                      "', which is no node of the scene (not a joint)");
+        throw ParseError(path, 0,
+                         "mesh '" + mesh_name + "' has weights on '" + shown(bname) +
+                             "', which is no node of the scene (not a joint)");
       if (std::next(range.first) != range.second)
         throw ParseError(path, 0, "the joints do not form a tree: bone '" + shown(bname) + "' names several nodes");
       const int node = range.first->second;
       if (nodes.node[static_cast<size_t>(node)]->mNumMeshes > 0)
-        throw ParseError(path, 0, "mesh '" + mesh_name + "' has weights on '" + shown(bname) +
-                                      "', a node holding a mesh, not a joint");
+        throw ParseError(
+            path, 0,
+            "mesh '" + mesh_name + "' has weights on '" + shown(bname) + "', a node holding a mesh, not a joint");
       const Eigen::Matrix4d offset = to_eigen(bone->mOffsetMatrix);
       const Eigen::Matrix4d B = mesh_world(r.node) * offset.inverse();
       if (!offset.allFinite() || !B.allFinite() || std::abs(offset.topLeftCorner<3, 3>().determinant()) < 1e-30)
@@ -263,9 +266,10 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
       tops.push_back(static_cast<int>(i));
   for (int t : tops)
     if (nodes.parent[static_cast<size_t>(t)] != nodes.parent[static_cast<size_t>(tops[0])])
-      throw ParseError(path, 0, "has bones of more than one skeleton: '" + shown(name_of(nodes.node[static_cast<size_t>(tops[0])])) +
-                                    "' and '" + shown(name_of(nodes.node[static_cast<size_t>(t)])) +
-                                    "' are under different nodes");
+      throw ParseError(path, 0,
+                       "has bones of more than one skeleton: '" +
+                           shown(name_of(nodes.node[static_cast<size_t>(tops[0])])) + "' and '" +
+                           shown(name_of(nodes.node[static_cast<size_t>(t)])) + "' are under different nodes");
 
   // --- the surface (world space at the bind pose) and the raw weights per welded vertex
   std::vector<double> xyz;
@@ -283,7 +287,8 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
       const aiVector3D& p = mesh->mVertices[v];
       const Eigen::Vector3d q = W.topLeftCorner<3, 3>() * Eigen::Vector3d(p.x, p.y, p.z) + W.topRightCorner<3, 1>();
       if (!q.allFinite())
-        throw ParseError(path, 0, "mesh '" + mesh_name + "' vertex " + std::to_string(v) + " has a non-finite coordinate");
+        throw ParseError(path, 0,
+                         "mesh '" + mesh_name + "' vertex " + std::to_string(v) + " has a non-finite coordinate");
       const size_t before = xyz.size();
       remap[v] = welder.index(q.x(), q.y(), q.z());
       ++raw_vertices;
@@ -300,11 +305,15 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
       for (unsigned k = 0; k < bone->mNumWeights; ++k) {
         const aiVertexWeight& w = bone->mWeights[k];
         if (w.mVertexId >= mesh->mNumVertices)
-          throw ParseError(path, 0, "bone '" + shown(bone->mName.C_Str()) + "' weights vertex " +
-                                        std::to_string(w.mVertexId) + ", which mesh '" + mesh_name + "' does not have");
+          throw ParseError(path, 0,
+                           "bone '" + shown(bone->mName.C_Str()) + "' weights vertex " + std::to_string(w.mVertexId) +
+                               ", which mesh '" + mesh_name + "' does not have");
         if (!std::isfinite(w.mWeight) || w.mWeight < 0)
-          throw ParseError(path, 0, "bone '" + shown(bone->mName.C_Str()) + "' has a negative or non-finite weight on "
-                                        "vertex " + std::to_string(w.mVertexId) + " of mesh '" + mesh_name + "'");
+          throw ParseError(path, 0,
+                           "bone '" + shown(bone->mName.C_Str()) +
+                               "' has a negative or non-finite weight on "
+                               "vertex " +
+                               std::to_string(w.mVertexId) + " of mesh '" + mesh_name + "'");
         if (first[w.mVertexId] && w.mWeight > 0)
           raw[static_cast<size_t>(remap[w.mVertexId])].emplace_back(jn, static_cast<double>(w.mWeight));
       }
@@ -315,7 +324,8 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
       int idx[3];
       for (int k = 0; k < 3; ++k) {
         if (face.mIndices[k] >= mesh->mNumVertices)
-          throw ParseError(path, 0, "mesh '" + mesh_name + "' face " + std::to_string(f) + " refers to a missing vertex");
+          throw ParseError(path, 0,
+                           "mesh '" + mesh_name + "' face " + std::to_string(f) + " refers to a missing vertex");
         idx[k] = remap[face.mIndices[k]];
       }
       faces.add(idx, 3);
@@ -334,7 +344,8 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
     ++rep.rigid_meshes;
   }
   if (rep.ignored_meshes > 0)
-    rep.warnings.push_back(std::to_string(rep.ignored_meshes) + " mesh(es) without skin and not under a joint were left out");
+    rep.warnings.push_back(std::to_string(rep.ignored_meshes) +
+                           " mesh(es) without skin and not under a joint were left out");
   rep.joined_vertices = raw_vertices - static_cast<int>(xyz.size() / 3);
   detail::require_faces(path, faces, mesh_report);
   out.surface = Mesh{detail::to_points(xyz), faces.take()};
@@ -428,8 +439,9 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
   Eigen::Vector3d root_pos = head(tops[0]);
   bool tops_together = true;
   for (int t : tops) tops_together = tops_together && (head(t) - root_pos).norm() <= eps;
-  if (!tops_together) root_pos = arm >= 0 ? Eigen::Vector3d(nodes.world[static_cast<size_t>(arm)].topRightCorner<3, 1>())
-                                          : Eigen::Vector3d::Zero();
+  if (!tops_together)
+    root_pos = arm >= 0 ? Eigen::Vector3d(nodes.world[static_cast<size_t>(arm)].topRightCorner<3, 1>())
+                        : Eigen::Vector3d::Zero();
   // Names of the file's joints first (a connector never takes a joint's name).
   for (int n : bone_order) used.insert(name_of(nodes.node[static_cast<size_t>(n)]));
   if (used.count(root_name)) root_name = root_name + ".root";
@@ -442,10 +454,12 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
     const int p = nodes.parent[static_cast<size_t>(n)];
     const bool top = p < 0 || !is_joint[static_cast<size_t>(p)];
     int parent_joint = top ? 0 : place(p);
-    const bool at_parent = top ? (head(n) - root_pos).norm() <= eps : connected[static_cast<size_t>(p)] == n ||
-                                     (head(n) - tail[static_cast<size_t>(p)]).norm() <= eps;
+    const bool at_parent =
+        top ? (head(n) - root_pos).norm() <= eps
+            : connected[static_cast<size_t>(p)] == n || (head(n) - tail[static_cast<size_t>(p)]).norm() <= eps;
     if (!at_parent) {  // a weightless connector from the parent's tail to this bone's head
-      sb.joints.push_back(Joint{unique_name(name_of(nodes.node[static_cast<size_t>(n)]) + ".head"), head(n), parent_joint});
+      sb.joints.push_back(
+          Joint{unique_name(name_of(nodes.node[static_cast<size_t>(n)]) + ".head"), head(n), parent_joint});
       sb.bone_node_of_joint.push_back(top ? n : p);
       ++rep.connector_bones;
       parent_joint = static_cast<int>(sb.joints.size()) - 1;
@@ -490,7 +504,9 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
     for (const auto& [b, w] : sum)
       if (w > 0) row.emplace_back(w, b);
     if (row.empty()) continue;
-    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) {
+      return a.first > b.first || (a.first == b.first && a.second < b.second);
+    });
     if (static_cast<int>(row.size()) > K) rep.dropped_influences += static_cast<int>(row.size()) - K;
     row.resize(std::min<size_t>(row.size(), static_cast<size_t>(K)));
     double total = 0;
@@ -525,9 +541,12 @@ RigImport import_rigged(const std::string& path, const RigImportOptions& options
   if (const auto up = meta_number(scene->mMetaData, "UpAxis")) {
     const double sign = meta_number(scene->mMetaData, "UpAxisSign").value_or(1.0) < 0 ? -1.0 : 1.0;
     const int axis = static_cast<int>(*up);
-    if (axis == 0) out.up = sign > 0 ? UpAxis::X : UpAxis::NegX;
-    else if (axis == 2) out.up = sign > 0 ? UpAxis::Z : UpAxis::NegZ;
-    else out.up = sign > 0 ? UpAxis::Y : UpAxis::NegY;
+    if (axis == 0)
+      out.up = sign > 0 ? UpAxis::X : UpAxis::NegX;
+    else if (axis == 2)
+      out.up = sign > 0 ? UpAxis::Z : UpAxis::NegZ;
+    else
+      out.up = sign > 0 ? UpAxis::Y : UpAxis::NegY;
   }
   if (const auto cm = meta_number(scene->mMetaData, "UnitScaleFactor"))
     if (std::isfinite(*cm) && *cm > 0) out.metres_per_unit = *cm / 100.0;

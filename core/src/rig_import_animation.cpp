@@ -49,8 +49,10 @@ size_t key_before(const Key* keys, unsigned n, double t) {
   size_t lo = 0, hi = n;  // first key after t
   while (lo < hi) {
     const size_t mid = (lo + hi) / 2;
-    if (keys[mid].mTime <= t) lo = mid + 1;
-    else hi = mid;
+    if (keys[mid].mTime <= t)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   return lo == 0 ? 0 : lo - 1;
 }
@@ -82,7 +84,8 @@ Eigen::Quaterniond sample_quat(const aiQuatKey* keys, unsigned n, double t) {
 template <class Key>
 void check_keys(const std::string& path, const std::string& node, const Key* keys, unsigned n, const char* what) {
   for (unsigned k = 0; k < n; ++k) {
-    if (!std::isfinite(keys[k].mTime)) throw ParseError(path, 0, "animation of '" + shown(node) + "': a " + what + " key has a non-finite time");
+    if (!std::isfinite(keys[k].mTime))
+      throw ParseError(path, 0, "animation of '" + shown(node) + "': a " + what + " key has a non-finite time");
     if (k > 0 && keys[k].mTime < keys[k - 1].mTime)
       throw ParseError(path, 0, "animation of '" + shown(node) + "': its " + what + " keys are not in time order");
   }
@@ -118,16 +121,20 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
     check_keys(path, name, ch->mScalingKeys, ch->mNumScalingKeys, "scaling");
     for (unsigned k = 0; k < ch->mNumPositionKeys; ++k)
       if (!vec(ch->mPositionKeys[k].mValue).allFinite())
-        throw ParseError(path, 0, "animation of '" + shown(name) + "': position key " + std::to_string(k) + " is not finite");
+        throw ParseError(path, 0,
+                         "animation of '" + shown(name) + "': position key " + std::to_string(k) + " is not finite");
     for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
       const aiQuaternion& q = ch->mRotationKeys[k].mValue;
       const double norm = std::sqrt(double(q.w) * q.w + double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z);
       if (!std::isfinite(norm) || norm < 1e-12)
-        throw ParseError(path, 0, "animation of '" + shown(name) + "': rotation key " + std::to_string(k) + " is not a finite rotation");
+        throw ParseError(
+            path, 0,
+            "animation of '" + shown(name) + "': rotation key " + std::to_string(k) + " is not a finite rotation");
     }
     for (unsigned k = 0; k < ch->mNumScalingKeys; ++k)
       if (!vec(ch->mScalingKeys[k].mValue).allFinite())
-        throw ParseError(path, 0, "animation of '" + shown(name) + "': scaling key " + std::to_string(k) + " is not finite");
+        throw ParseError(path, 0,
+                         "animation of '" + shown(name) + "': scaling key " + std::to_string(k) + " is not finite");
     const auto it = by_name.find(name);
     if (it == by_name.end()) continue;  // animates nothing of the scene
     for (int n : it->second) channel[static_cast<size_t>(n)] = ch;
@@ -165,7 +172,8 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
   // Nodes whose world transform is needed: the bones' nodes and their ancestors.
   std::vector<char> needed(nn, 0);
   for (int n : map.bone_node)
-    for (int p = n; p >= 0 && !needed[static_cast<size_t>(p)]; p = nodes.parent[static_cast<size_t>(p)]) needed[static_cast<size_t>(p)] = 1;
+    for (int p = n; p >= 0 && !needed[static_cast<size_t>(p)]; p = nodes.parent[static_cast<size_t>(p)])
+      needed[static_cast<size_t>(p)] = 1;
   const double work = static_cast<double>(nf) * static_cast<double>(std::count(needed.begin(), needed.end(), 1));
   const double keyed = static_cast<double>(nf) * static_cast<double>(out.skeleton.joint_count());
   if (keyed > kMaxJointFrames)
@@ -173,8 +181,9 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
                      "its animation (" + std::to_string(nf) + " frames) is too long to import as keys of its " +
                          std::to_string(out.skeleton.joint_count()) + " joints (frames × joints beyond 2·10⁶)");
   if (work > kMaxSamples)
-    throw ParseError(path, 0, "its animation (" + std::to_string(nf) + " frames) is too long to sample for its " +
-                                  std::to_string(map.bone_node.size()) + " bones");
+    throw ParseError(path, 0,
+                     "its animation (" + std::to_string(nf) + " frames) is too long to sample for its " +
+                         std::to_string(map.bone_node.size()) + " bones");
   // Rest locals decomposed (channels replace their parts).
   std::vector<Eigen::Vector3d> rest_t(nn), rest_s(nn);
   std::vector<Eigen::Quaterniond> rest_r(nn);
@@ -220,9 +229,12 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
       if (!needed[i]) continue;
       Eigen::Matrix4d L;
       if (const aiNodeAnim* ch = channel[i]) {
-        const Eigen::Vector3d tr = ch->mNumPositionKeys ? sample_vec(ch->mPositionKeys, ch->mNumPositionKeys, t) : rest_t[i];
-        const Eigen::Quaterniond r = ch->mNumRotationKeys ? sample_quat(ch->mRotationKeys, ch->mNumRotationKeys, t) : rest_r[i];
-        const Eigen::Vector3d sc = ch->mNumScalingKeys ? sample_vec(ch->mScalingKeys, ch->mNumScalingKeys, t) : rest_s[i];
+        const Eigen::Vector3d tr =
+            ch->mNumPositionKeys ? sample_vec(ch->mPositionKeys, ch->mNumPositionKeys, t) : rest_t[i];
+        const Eigen::Quaterniond r =
+            ch->mNumRotationKeys ? sample_quat(ch->mRotationKeys, ch->mNumRotationKeys, t) : rest_r[i];
+        const Eigen::Vector3d sc =
+            ch->mNumScalingKeys ? sample_vec(ch->mScalingKeys, ch->mNumScalingKeys, t) : rest_s[i];
         L.setIdentity();
         L.topLeftCorner<3, 3>() = r.toRotationMatrix() * sc.asDiagonal();
         L.topRightCorner<3, 1>() = tr;
@@ -234,10 +246,12 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
     }
     std::vector<Eigen::Isometry3d>& T = out.frames[static_cast<size_t>(k)];
     for (int b = 0; b < nb; ++b) {
-      T[static_cast<size_t>(b)] = rigid_part(G[static_cast<size_t>(map.bone_node[static_cast<size_t>(b)])] * bind_inv[static_cast<size_t>(b)]);
+      T[static_cast<size_t>(b)] =
+          rigid_part(G[static_cast<size_t>(map.bone_node[static_cast<size_t>(b)])] * bind_inv[static_cast<size_t>(b)]);
       if (!T[static_cast<size_t>(b)].matrix().allFinite())
-        throw ParseError(path, 0, "its animation moves joint '" + shown(sk.joint(sk.bone(b).child_joint).name) +
-                                      "' to a non-finite place at frame " + std::to_string(first + k));
+        throw ParseError(path, 0,
+                         "its animation moves joint '" + shown(sk.joint(sk.bone(b).child_joint).name) +
+                             "' to a non-finite place at frame " + std::to_string(first + k));
     }
     // Every bone's own motion (the bone channels: its rotation and its head): the file's motion exactly.
     for (int b = 0; b < nb; ++b) {

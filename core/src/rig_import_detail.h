@@ -19,7 +19,7 @@ Eigen::Isometry3d rigid_part(const Eigen::Matrix4d& m);
 /// Every node of the scene, parents before children.
 struct NodeTable {
   std::vector<const aiNode*> node;
-  std::vector<int> parent;         ///< -1 for the scene's root node
+  std::vector<int> parent;             ///< -1 for the scene's root node
   std::vector<Eigen::Matrix4d> world;  ///< rest (node transforms) world matrix
 };
 

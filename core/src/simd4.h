@@ -60,7 +60,7 @@ inline D4 operator+(D4 a, D4 b) { return {_mm256_add_pd(a.v, b.v)}; }
 inline D4 operator-(D4 a, D4 b) { return {_mm256_sub_pd(a.v, b.v)}; }
 inline D4 operator*(D4 a, D4 b) { return {_mm256_mul_pd(a.v, b.v)}; }
 inline D4 operator/(D4 a, D4 b) { return {_mm256_div_pd(a.v, b.v)}; }
-inline D4 fmadd(D4 a, D4 b, D4 c) { return {_mm256_fmadd_pd(a.v, b.v, c.v)}; }   // a b + c
+inline D4 fmadd(D4 a, D4 b, D4 c) { return {_mm256_fmadd_pd(a.v, b.v, c.v)}; }    // a b + c
 inline D4 fnmadd(D4 a, D4 b, D4 c) { return {_mm256_fnmadd_pd(a.v, b.v, c.v)}; }  // c − a b
 inline D4 sqrt(D4 a) { return {_mm256_sqrt_pd(a.v)}; }
 inline D4 abs(D4 a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)}; }
@@ -69,9 +69,9 @@ inline M4 operator<(D4 a, D4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; 
 inline M4 operator<=(D4 a, D4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)}; }
 inline M4 operator&(M4 a, M4 b) { return {_mm256_and_pd(a.v, b.v)}; }
 inline M4 operator|(M4 a, M4 b) { return {_mm256_or_pd(a.v, b.v)}; }
-inline M4 andnot(M4 a, M4 b) { return {_mm256_andnot_pd(b.v, a.v)}; }  // a and not b
+inline M4 andnot(M4 a, M4 b) { return {_mm256_andnot_pd(b.v, a.v)}; }             // a and not b
 inline D4 select(M4 m, D4 a, D4 b) { return {_mm256_blendv_pd(b.v, a.v, m.v)}; }  // m ? a : b
-inline int bits(M4 m) { return _mm256_movemask_pd(m.v); }  // bit l set: lane l
+inline int bits(M4 m) { return _mm256_movemask_pd(m.v); }                         // bit l set: lane l
 inline M4 all_lanes() { return {_mm256_castsi256_pd(_mm256_set1_epi64x(-1))}; }
 }  // namespace zoo::simd::avx2
 #if ZOO_SIMD_DISPATCH
@@ -93,13 +93,13 @@ inline void store(double* p, D4 a) {
 inline D4 set1(double a) { return {{a, a, a, a}}; }
 inline D4 set(double a, double b, double c, double d) { return {{a, b, c, d}}; }
 inline D4 zero() { return set1(0.0); }
-#define ZOO_SIMD_LANEWISE(expr) \
-  D4 r;                         \
-  for (int l = 0; l < 4; ++l) r.v[l] = (expr);  \
+#define ZOO_SIMD_LANEWISE(expr)                \
+  D4 r;                                        \
+  for (int l = 0; l < 4; ++l) r.v[l] = (expr); \
   return r
-#define ZOO_SIMD_MASKWISE(expr) \
-  M4 r;                         \
-  for (int l = 0; l < 4; ++l) r.v[l] = (expr);  \
+#define ZOO_SIMD_MASKWISE(expr)                \
+  M4 r;                                        \
+  for (int l = 0; l < 4; ++l) r.v[l] = (expr); \
   return r
 inline D4 operator+(D4 a, D4 b) { ZOO_SIMD_LANEWISE(a.v[l] + b.v[l]); }
 inline D4 operator-(D4 a, D4 b) { ZOO_SIMD_LANEWISE(a.v[l] - b.v[l]); }

@@ -13,13 +13,10 @@ Skeleton::Skeleton(std::vector<Joint> joints) : joints_(std::move(joints)) {
   for (int j = 0; j < n; ++j) {
     const Joint& J = joints_[j];
     if (J.name.empty()) throw InvalidInput("skeleton: joint " + std::to_string(j) + " has an empty name");
-    if (!by_name.emplace(J.name, j).second)
-      throw InvalidInput("skeleton: joint name '" + J.name + "' is used twice");
-    if (!J.position.allFinite())
-      throw InvalidInput("skeleton: joint '" + J.name + "' has a non-finite position");
+    if (!by_name.emplace(J.name, j).second) throw InvalidInput("skeleton: joint name '" + J.name + "' is used twice");
+    if (!J.position.allFinite()) throw InvalidInput("skeleton: joint '" + J.name + "' has a non-finite position");
     if (J.parent < -1 || J.parent >= n)
-      throw InvalidInput("skeleton: parent " + std::to_string(J.parent) + " of joint '" + J.name +
-                         "' is out of range");
+      throw InvalidInput("skeleton: parent " + std::to_string(J.parent) + " of joint '" + J.name + "' is out of range");
     if (J.parent == j) throw InvalidInput("skeleton: joint '" + J.name + "' is its own parent");
     if (J.parent == -1) {
       if (root_ != -1)

@@ -49,8 +49,8 @@ bool contains_any(const std::string& s, std::initializer_list<const char*> token
 
 // +1 fore, -1 hind, 0 neither (by the name's base).
 int limb_vote(const std::string& base) {
-  if (contains_any(base, {"shoulder", "scapula", "clavicle", "arm", "elbow", "wrist", "hand", "finger", "fore",
-                          "front", "carp"}))
+  if (contains_any(base, {"shoulder", "scapula", "clavicle", "arm", "elbow", "wrist", "hand", "finger", "fore", "front",
+                          "carp"}))
     return 1;
   if (contains_any(base, {"pelvis", "hip", "thigh", "shin", "calf", "knee", "hock", "foot", "toe", "hind", "leg",
                           "femur", "tibia", "tars"}))
@@ -111,8 +111,8 @@ struct Tree {
 struct Chain {
   std::vector<int> joints;  // start ... leaf
   double length = 0;
-  char side = 0;   // from names
-  int limb = 0;    // +1 fore, -1 hind (names)
+  char side = 0;  // from names
+  int limb = 0;   // +1 fore, -1 hind (names)
 };
 
 Vec3 horizontal(const Vec3& v, const Vec3& up) { return v - up * v.dot(up); }
@@ -152,7 +152,8 @@ std::pair<char, std::string> split_side(const std::string& name) {
 }
 
 BodyPlan identify_body_plan(const Skeleton& s, const Vec3& up_in) {
-  if (!up_in.allFinite() || up_in.norm() < 1e-12) throw InvalidInput("body plan: the up direction is zero or not finite");
+  if (!up_in.allFinite() || up_in.norm() < 1e-12)
+    throw InvalidInput("body plan: the up direction is zero or not finite");
   if (s.empty()) throw InvalidInput("body plan: the skeleton has no joint");
   const Vec3 up = up_in.normalized();
   const Tree tree(s);
@@ -168,7 +169,8 @@ BodyPlan identify_body_plan(const Skeleton& s, const Vec3& up_in) {
     if (!s.children(j).empty()) continue;
     Chain c;
     int k = j;
-    while (k >= 0 && tree.parent(k) >= 0 && s.children(tree.parent(k)).size() == 1 && tree.parent(tree.parent(k)) >= 0) {
+    while (k >= 0 && tree.parent(k) >= 0 && s.children(tree.parent(k)).size() == 1 &&
+           tree.parent(tree.parent(k)) >= 0) {
       c.joints.push_back(k);
       k = tree.parent(k);
     }
@@ -255,7 +257,8 @@ BodyPlan identify_body_plan(const Skeleton& s, const Vec3& up_in) {
     std::vector<int> order(chains.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return height(chains[static_cast<size_t>(a)].joints.back()) < height(chains[static_cast<size_t>(b)].joints.back());
+      return height(chains[static_cast<size_t>(a)].joints.back()) <
+             height(chains[static_cast<size_t>(b)].joints.back());
     });
     order.resize(std::min<size_t>(order.size(), 8));
     const double ground = height(chains[static_cast<size_t>(order.front())].joints.back());
@@ -269,13 +272,16 @@ BodyPlan identify_body_plan(const Skeleton& s, const Vec3& up_in) {
                                        order[static_cast<size_t>(i2)], order[static_cast<size_t>(i3)]};
             double lift = 0;
             for (int k : q) lift += (height(chains[static_cast<size_t>(k)].joints.back()) - ground) / scale;
-            for (const auto& pr : {std::array<int, 4>{0, 1, 2, 3}, std::array<int, 4>{0, 2, 1, 3},
-                                   std::array<int, 4>{0, 3, 1, 2}}) {
-              const auto& c = [&](int k) -> const Chain& { return chains[static_cast<size_t>(q[static_cast<size_t>(pr[static_cast<size_t>(k)])])]; };
+            for (const auto& pr :
+                 {std::array<int, 4>{0, 1, 2, 3}, std::array<int, 4>{0, 2, 1, 3}, std::array<int, 4>{0, 3, 1, 2}}) {
+              const auto& c = [&](int k) -> const Chain& {
+                return chains[static_cast<size_t>(q[static_cast<size_t>(pr[static_cast<size_t>(k)])])];
+              };
               const double cost = two_pair_cost(c(0), c(1), c(2), c(3)) + lift;
               if (cost < best) {
                 best = cost;
-                for (int k = 0; k < 4; ++k) pick[static_cast<size_t>(k)] = q[static_cast<size_t>(pr[static_cast<size_t>(k)])];
+                for (int k = 0; k < 4; ++k)
+                  pick[static_cast<size_t>(k)] = q[static_cast<size_t>(pr[static_cast<size_t>(k)])];
               }
             }
           }
@@ -407,7 +413,8 @@ BodyPlan identify_body_plan(const Skeleton& s, const Vec3& up_in) {
   if (axis.norm() >= 0.25 * (fg - hg).norm() && axis.norm() > 1e-9 * scale) {
     plan.forward = axis.normalized();
   } else {
-    if (lateral.norm() < 1e-12) throw InvalidInput("body plan: the legs of a pair are not side by side (no left-right axis)");
+    if (lateral.norm() < 1e-12)
+      throw InvalidInput("body plan: the legs of a pair are not side by side (no left-right axis)");
     const Vec3 c = lateral.normalized().cross(up).normalized();
     double vote = (fg - hg).dot(c);
     if (!plan.head_chain.empty()) vote += (pos(plan.head_chain.back()) - fg).dot(c);
@@ -426,7 +433,8 @@ BodyPlan identify_body_plan(const Skeleton& s, const Vec3& up_in) {
     const Chain* b = pairs[p][1];
     const double sa = (chain_mean(s, a->joints) - chain_mean(s, b->joints)).dot(plan.left);
     if (std::abs(sa) < 1e-9 * scale)
-      plan.notes.push_back(std::string("the ") + (fore ? "fore" : "hind") + " legs are not apart left-right; sides assumed");
+      plan.notes.push_back(std::string("the ") + (fore ? "fore" : "hind") +
+                           " legs are not apart left-right; sides assumed");
     const Chain* l = sa >= 0 ? a : b;
     const Chain* r = sa >= 0 ? b : a;
     for (const Chain* c : {l, r}) {
@@ -434,8 +442,8 @@ BodyPlan identify_body_plan(const Skeleton& s, const Vec3& up_in) {
       if (c->side != 0 && (c->side == 'L') != is_left)
         plan.notes.push_back("leg " + chain_label(s, *c) + " is named " + (c->side == 'L' ? "left" : "right") +
                              " but lies on the animal's " + (is_left ? "left" : "right") +
-                             " (up x forward): used as the " + (is_left ? "left " : "right ") + (fore ? "fore" : "hind") +
-                             " leg");
+                             " (up x forward): used as the " + (is_left ? "left " : "right ") +
+                             (fore ? "fore" : "hind") + " leg");
       Leg& leg = plan.leg(fore ? (is_left ? LegId::LeftFore : LegId::RightFore)
                                : (is_left ? LegId::LeftHind : LegId::RightHind));
       leg.joints = c->joints;

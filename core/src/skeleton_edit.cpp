@@ -11,7 +11,8 @@ namespace {
 
 // "leg.L" → {"leg", ".L"}; "spine" → {"spine", ""}.
 std::pair<std::string, std::string> split_side(std::string_view name) {
-  if (has_side_suffix(name)) return {std::string(name.substr(0, name.size() - 2)), std::string(name.substr(name.size() - 2))};
+  if (has_side_suffix(name))
+    return {std::string(name.substr(0, name.size() - 2)), std::string(name.substr(name.size() - 2))};
   return {std::string(name), std::string()};
 }
 
@@ -66,7 +67,8 @@ Skeleton subdivide_bone(const Skeleton& skeleton, int child, double t) {
   std::vector<Joint> joints = skeleton.joints();
   const auto [stem, side] = split_side(c.name);
   const int mid = skeleton.joint_count();
-  joints.push_back(Joint{unique_joint_name(&skeleton, stem + ".mid" + side), p.position + t * (c.position - p.position), c.parent});
+  joints.push_back(
+      Joint{unique_joint_name(&skeleton, stem + ".mid" + side), p.position + t * (c.position - p.position), c.parent});
   joints[static_cast<size_t>(child)].parent = mid;
   return Skeleton(std::move(joints));
 }
@@ -107,7 +109,8 @@ Skeleton dissolve_joint(const Skeleton& skeleton, int joint) {
   const Joint& j = skeleton.joint(joint);
   if (skeleton.joint_count() == 1) throw InvalidInput("dissolve joint: '" + j.name + "' is the only joint");
   if (j.parent < 0 && skeleton.children(joint).size() != 1)
-    throw InvalidInput("dissolve joint: the root '" + j.name + "' has " + std::to_string(skeleton.children(joint).size()) +
+    throw InvalidInput("dissolve joint: the root '" + j.name + "' has " +
+                       std::to_string(skeleton.children(joint).size()) +
                        " children; only a root with one child can be dissolved (that child becomes the root)");
   std::vector<int> parent(static_cast<size_t>(skeleton.joint_count()));
   for (int k = 0; k < skeleton.joint_count(); ++k) {
@@ -152,7 +155,9 @@ Skeleton symmetrize(const Skeleton& skeleton, const SymmetryPlane& plane, Mirror
   }
   if (left + right == 0)
     throw InvalidInput("symmetrize: no joint is named for a side (\".L\" / \".R\"); name one side first");
-  const char from = source == MirrorSource::Left ? 'L' : source == MirrorSource::Right ? 'R' : (left >= right ? 'L' : 'R');
+  const char from = source == MirrorSource::Left    ? 'L'
+                    : source == MirrorSource::Right ? 'R'
+                                                    : (left >= right ? 'L' : 'R');
   std::vector<Joint> joints = skeleton.joints();
   const int n = skeleton.joint_count();
   // twin[j] for every joint of the source side, created in topological order so parents come first.
@@ -185,8 +190,9 @@ Skeleton symmetrize(const Skeleton& skeleton, const SymmetryPlane& plane, Mirror
     if (j < n) twin[static_cast<size_t>(j)] = k;
   }
   Skeleton out(std::move(joints));
-  rep.message = "symmetrized from the " + std::string(from == 'L' ? "left (.L)" : "right (.R)") + " side: " +
-                std::to_string(rep.created) + " joints created, " + std::to_string(rep.moved) + " moved to the mirror image" +
+  rep.message = "symmetrized from the " + std::string(from == 'L' ? "left (.L)" : "right (.R)") +
+                " side: " + std::to_string(rep.created) + " joints created, " + std::to_string(rep.moved) +
+                " moved to the mirror image" +
                 (centre_unsided ? ", " + std::to_string(rep.centred) + " centre joints put on the plane" : "");
   if (report) *report = rep;
   return out;

@@ -51,8 +51,9 @@ std::vector<TextLine> content_lines(const std::string& text, const std::string& 
       while (j < end && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
       if (j > i) {
         if (line.tokens.size() == kMaxFieldsPerLine && line.tokens[0][0] != '#')
-          throw ParseError(file, number, "more than " + std::to_string(kMaxFieldsPerLine) +
-                                             " fields on one line (a joint line is 'index name x y z [parent name]')");
+          throw ParseError(file, number,
+                           "more than " + std::to_string(kMaxFieldsPerLine) +
+                               " fields on one line (a joint line is 'index name x y z [parent name]')");
         line.offset.push_back(line.joined.size() + (line.joined.empty() ? 0 : 1));
         if (!line.joined.empty()) line.joined += ' ';
         line.joined.append(text, i, j - i);
@@ -73,8 +74,12 @@ bool parse_number(const std::string& tok, double& value) {
   const char* b = tok.data();
   const char* e = tok.data() + tok.size();
   bool negative = false;
-  if (b != e && *b == '+') ++b;
-  else if (b != e && *b == '-') { negative = true; ++b; }
+  if (b != e && *b == '+')
+    ++b;
+  else if (b != e && *b == '-') {
+    negative = true;
+    ++b;
+  }
   if (b == e || *b == '+' || *b == '-') return false;
   double v = 0;
   auto [ptr, ec] = std::from_chars(b, e, v);
@@ -132,12 +137,14 @@ Skeleton finish(std::vector<RawJoint> raw, const std::string& file) {
   const int n = static_cast<int>(raw.size());
   int root = -1;
   for (int k = 0; k < n; ++k) {
-    if (raw[k].parent == k) throw ParseError(file, raw[k].line, "joint '" + detail::shown(raw[k].name) + "' is its own parent");
+    if (raw[k].parent == k)
+      throw ParseError(file, raw[k].line, "joint '" + detail::shown(raw[k].name) + "' is its own parent");
     if (raw[k].parent != -1) continue;
     if (root != -1)
       throw ParseError(file, raw[k].line,
-                       "joint '" + detail::shown(raw[k].name) + "' has no parent, but joint '" + detail::shown(raw[root].name) + "' (line " +
-                           std::to_string(raw[root].line) + ") is already the root; exactly one root is allowed");
+                       "joint '" + detail::shown(raw[k].name) + "' has no parent, but joint '" +
+                           detail::shown(raw[root].name) + "' (line " + std::to_string(raw[root].line) +
+                           ") is already the root; exactly one root is allowed");
     root = k;
   }
   // Cycle detection: colour 0 unvisited, 1 on the current walk, 2 known to reach the root.
@@ -159,18 +166,20 @@ Skeleton finish(std::vector<RawJoint> raw, const std::string& file) {
         cyc.push_back(c);
         c = raw[c].parent;
       } while (c != k);
-      const auto first = std::min_element(cyc.begin(), cyc.end(),
-                                          [&](int a, int b) { return raw[a].line < raw[b].line; });
+      const auto first =
+          std::min_element(cyc.begin(), cyc.end(), [&](int a, int b) { return raw[a].line < raw[b].line; });
       std::rotate(cyc.begin(), first, cyc.end());
       std::string chain;
       constexpr size_t kListed = 8;  // a long cycle is cut in the message
-      for (size_t m = 0; m < std::min(cyc.size(), kListed); ++m) chain += "'" + detail::shown(raw[cyc[m]].name) + "' -> ";
+      for (size_t m = 0; m < std::min(cyc.size(), kListed); ++m)
+        chain += "'" + detail::shown(raw[cyc[m]].name) + "' -> ";
       if (cyc.size() > kListed) chain += "... (" + std::to_string(cyc.size()) + " joints) -> ";
       chain += "'" + detail::shown(raw[cyc[0]].name) + "'";
       // The file lists a joint's parent on the joint's line, so name it as "child -> parent".
       throw ParseError(file, raw[cyc[0]].line,
-                       std::string(root == -1 ? "no root joint (every joint has a parent): " : "") +
-                           "joint '" + detail::shown(raw[cyc[0]].name) + "' is on a parent cycle " + chain + " (each joint -> its parent)");
+                       std::string(root == -1 ? "no root joint (every joint has a parent): " : "") + "joint '" +
+                           detail::shown(raw[cyc[0]].name) + "' is on a parent cycle " + chain +
+                           " (each joint -> its parent)");
     }
     for (int m : walk) colour[m] = 2;
   }
@@ -199,13 +208,13 @@ Skeleton finish(std::vector<RawJoint> raw, const std::string& file) {
 void check_index(const TextLine& l, const std::string& file, long long& index) {
   const std::string& t = l.tokens[0];
   if (!parse_integer(t, index)) {
-    if (is_number(t))
-      throw ParseError(file, l.number, "joint index '" + detail::shown(t) + "' is not a whole number");
-    throw ParseError(file, l.number, "garbage: expected a joint line 'index name x y z [parent name]', found '" +
-                                         line_text(l) + "'");
+    if (is_number(t)) throw ParseError(file, l.number, "joint index '" + detail::shown(t) + "' is not a whole number");
+    throw ParseError(file, l.number,
+                     "garbage: expected a joint line 'index name x y z [parent name]', found '" + line_text(l) + "'");
   }
   if (index < 0 || index > INT_MAX)
-    throw ParseError(file, l.number, "joint index " + detail::shown(t) + " is out of range (0 .. " + std::to_string(INT_MAX) + ")");
+    throw ParseError(file, l.number,
+                     "joint index " + detail::shown(t) + " is out of range (0 .. " + std::to_string(INT_MAX) + ")");
 }
 
 void check_finite(const TextLine& l, const std::string& file, const std::string& who, size_t first, Vec3& p) {
@@ -214,8 +223,9 @@ void check_finite(const TextLine& l, const std::string& file, const std::string&
     double v = 0;
     parse_number(l.tokens[first + a], v);
     if (!std::isfinite(v))
-      throw ParseError(file, l.number, "non-finite " + std::string(axis[a]) + " coordinate '" +
-                                           detail::shown(l.tokens[first + a]) + "' of joint " + who);
+      throw ParseError(file, l.number,
+                       "non-finite " + std::string(axis[a]) + " coordinate '" + detail::shown(l.tokens[first + a]) +
+                           "' of joint " + who);
     p[a] = v;
   }
 }
@@ -266,7 +276,7 @@ SkeletonFormat detect_skeleton_format(const std::string& text) {
 Skeleton read_skeleton(const std::string& path) {
   const std::string text = read_whole_file(path);
   return detect_skeleton_format(text) == SkeletonFormat::Pinocchio ? parse_pinocchio_skeleton(text, path)
-                                                                    : parse_skeleton_text(text, path);
+                                                                   : parse_skeleton_text(text, path);
 }
 
 Skeleton read_skeleton_text(const std::string& path) { return parse_skeleton_text(read_whole_file(path), path); }
@@ -291,14 +301,16 @@ Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
     Rec r{&l, 0, {}};
     check_index(l, file, r.index);
     if (l.tokens.size() < 5)
-      throw ParseError(file, l.number, "missing fields: expected 'index name x y z [parent name]', found '" +
-                                           line_text(l) + "'");
+      throw ParseError(file, l.number,
+                       "missing fields: expected 'index name x y z [parent name]', found '" + line_text(l) + "'");
     for (size_t i = 2; i + 2 < l.tokens.size(); ++i)
       if (is_number(l.tokens[i]) && is_number(l.tokens[i + 1]) && is_number(l.tokens[i + 2])) r.splits.push_back(i);
     if (r.splits.empty()) {
       // Name the first token after the name that is not a number, for a precise message.
-      throw ParseError(file, l.number, "missing or non-numeric coordinates: expected 'index name x y z [parent name]' "
-                                       "with three numbers after the name, found '" + line_text(l) + "'");
+      throw ParseError(file, l.number,
+                       "missing or non-numeric coordinates: expected 'index name x y z [parent name]' "
+                       "with three numbers after the name, found '" +
+                           line_text(l) + "'");
     }
     recs.push_back(std::move(r));
   }
@@ -360,11 +372,13 @@ Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
     j.name = std::string(name_of(r, i));
     check_finite(l, file, "'" + detail::shown(j.name) + "'", i, j.position);
     if (auto [it, fresh] = line_of_index.emplace(r.index, l.number); !fresh)
-      throw ParseError(file, l.number, "joint index " + std::to_string(r.index) + " is used twice (also on line " +
-                                           std::to_string(it->second) + ")");
+      throw ParseError(file, l.number,
+                       "joint index " + std::to_string(r.index) + " is used twice (also on line " +
+                           std::to_string(it->second) + ")");
     if (auto [it, fresh] = pos_of_name.emplace(j.name, static_cast<int>(raw.size())); !fresh)
-      throw ParseError(file, l.number, "joint name '" + detail::shown(j.name) + "' is used twice (also on line " +
-                                           std::to_string(raw[it->second].line) + ")");
+      throw ParseError(file, l.number,
+                       "joint name '" + detail::shown(j.name) + "' is used twice (also on line " +
+                           std::to_string(raw[it->second].line) + ")");
     parent_names.emplace_back(parent_of(r, i));
     raw.push_back(std::move(j));
   }
@@ -373,7 +387,9 @@ Skeleton parse_skeleton_text(const std::string& text, const std::string& file) {
     if (p.empty()) continue;
     auto it = pos_of_name.find(p);
     if (it == pos_of_name.end())
-      throw ParseError(file, raw[k].line, "parent '" + detail::shown(p) + "' of joint '" + detail::shown(raw[k].name) + "' is not defined");
+      throw ParseError(
+          file, raw[k].line,
+          "parent '" + detail::shown(p) + "' of joint '" + detail::shown(raw[k].name) + "' is not defined");
     raw[k].parent = it->second;
   }
   return finish(std::move(raw), file);
@@ -392,26 +408,31 @@ Skeleton parse_pinocchio_skeleton(const std::string& text, const std::string& fi
     if (!parse_integer(l.tokens[0], idx) || idx < 0 || idx > INT_MAX) {
       if (!is_number(l.tokens[0]))
         throw ParseError(file, l.number, "garbage: expected 'index x y z parentIndex', found '" + line_text(l) + "'");
-      throw ParseError(file, l.number, "joint index '" + detail::shown(l.tokens[0]) + "' is not a non-negative whole number");
+      throw ParseError(file, l.number,
+                       "joint index '" + detail::shown(l.tokens[0]) + "' is not a non-negative whole number");
     }
     if (l.tokens.size() != 5)
-      throw ParseError(file, l.number, std::string(l.tokens.size() < 5 ? "missing fields" : "too many fields") +
-                                           ": expected 'index x y z parentIndex' (5 fields), found " +
-                                           std::to_string(l.tokens.size()) + " in '" + line_text(l) + "'");
+      throw ParseError(file, l.number,
+                       std::string(l.tokens.size() < 5 ? "missing fields" : "too many fields") +
+                           ": expected 'index x y z parentIndex' (5 fields), found " + std::to_string(l.tokens.size()) +
+                           " in '" + line_text(l) + "'");
     for (int a = 1; a <= 3; ++a)
       if (!is_number(l.tokens[a]))
-        throw ParseError(file, l.number, "coordinate '" + detail::shown(l.tokens[a]) + "' of joint " + std::to_string(idx) +
-                                             " is not a number");
+        throw ParseError(
+            file, l.number,
+            "coordinate '" + detail::shown(l.tokens[a]) + "' of joint " + std::to_string(idx) + " is not a number");
     j.index = idx;
     j.name = "joint" + std::to_string(idx);
     check_finite(l, file, std::to_string(idx), 1, j.position);
     long long p = 0;
     if (!parse_integer(l.tokens[4], p) || p < -1)
-      throw ParseError(file, l.number, "parent index '" + detail::shown(l.tokens[4]) + "' of joint " + std::to_string(idx) +
-                                           " is not a joint index or -1");
+      throw ParseError(file, l.number,
+                       "parent index '" + detail::shown(l.tokens[4]) + "' of joint " + std::to_string(idx) +
+                           " is not a joint index or -1");
     if (auto [it, fresh] = pos_of_index.emplace(idx, static_cast<int>(raw.size())); !fresh)
-      throw ParseError(file, l.number, "joint index " + std::to_string(idx) + " is used twice (also on line " +
-                                           std::to_string(raw[it->second].line) + ")");
+      throw ParseError(file, l.number,
+                       "joint index " + std::to_string(idx) + " is used twice (also on line " +
+                           std::to_string(raw[it->second].line) + ")");
     parent_index.push_back(p);
     raw.push_back(std::move(j));
   }
@@ -420,8 +441,9 @@ Skeleton parse_pinocchio_skeleton(const std::string& text, const std::string& fi
     if (p == -1) continue;
     auto it = pos_of_index.find(p);
     if (it == pos_of_index.end())
-      throw ParseError(file, raw[k].line, "parent index " + std::to_string(p) + " of joint " +
-                                              std::to_string(raw[k].index) + " is not defined");
+      throw ParseError(
+          file, raw[k].line,
+          "parent index " + std::to_string(p) + " of joint " + std::to_string(raw[k].index) + " is not defined");
     raw[k].parent = it->second;
   }
   return finish(std::move(raw), file);

@@ -21,39 +21,63 @@ struct TemplateJoint {
 
 // Hind and front legs of the quadruped (the .L side; .R mirrors l).
 const TemplateJoint kQuadrupedCore[] = {
-    {"pelvis", "", -0.32, 0.63, 0},          {"spine.001", "pelvis", -0.12, 0.61, 0},
-    {"spine.002", "spine.001", 0.05, 0.64, 0}, {"chest", "spine.002", 0.17, 0.64, 0},
-    {"neck", "chest", 0.33, 0.80, 0},        {"head", "neck", 0.42, 0.77, 0},
+    {"pelvis", "", -0.32, 0.63, 0},
+    {"spine.001", "pelvis", -0.12, 0.61, 0},
+    {"spine.002", "spine.001", 0.05, 0.64, 0},
+    {"chest", "spine.002", 0.17, 0.64, 0},
+    {"neck", "chest", 0.33, 0.80, 0},
+    {"head", "neck", 0.42, 0.77, 0},
     {"snout", "head", 0.47, 0.75, 0},
-    {"pelvis.L", "pelvis", -0.32, 0.57, 0.21}, {"thigh.L", "pelvis.L", -0.335, 0.37, 0.24},
-    {"shin.L", "thigh.L", -0.375, 0.21, 0.27}, {"foot.L", "shin.L", -0.37, 0.08, 0.29},
+    {"pelvis.L", "pelvis", -0.32, 0.57, 0.21},
+    {"thigh.L", "pelvis.L", -0.335, 0.37, 0.24},
+    {"shin.L", "thigh.L", -0.375, 0.21, 0.27},
+    {"foot.L", "shin.L", -0.37, 0.08, 0.29},
     {"toe.L", "foot.L", -0.35, 0.03, 0.31},
-    {"shoulder.L", "chest", 0.13, 0.57, 0.21}, {"upperarm.L", "shoulder.L", 0.095, 0.37, 0.24},
-    {"forearm.L", "upperarm.L", 0.10, 0.21, 0.23}, {"hand.L", "forearm.L", 0.115, 0.08, 0.25},
+    {"shoulder.L", "chest", 0.13, 0.57, 0.21},
+    {"upperarm.L", "shoulder.L", 0.095, 0.37, 0.24},
+    {"forearm.L", "upperarm.L", 0.10, 0.21, 0.23},
+    {"hand.L", "forearm.L", 0.115, 0.08, 0.25},
     {"finger.L", "hand.L", 0.13, 0.03, 0.28},
 };
 const TemplateJoint kQuadrupedTail[] = {
-    {"tail.001", "pelvis", -0.41, 0.80, 0}, {"tail.002", "tail.001", -0.44, 0.65, 0},
-    {"tail.003", "tail.002", -0.45, 0.45, 0}, {"tail.004", "tail.003", -0.47, 0.30, 0},
+    {"tail.001", "pelvis", -0.41, 0.80, 0},
+    {"tail.002", "tail.001", -0.44, 0.65, 0},
+    {"tail.003", "tail.002", -0.45, 0.45, 0},
+    {"tail.004", "tail.003", -0.47, 0.30, 0},
 };
 const TemplateJoint kBiped[] = {
-    {"pelvis", "", 0, 0.53, 0},               {"spine.001", "pelvis", 0, 0.61, 0},
-    {"chest", "spine.001", 0, 0.71, 0},        {"neck", "chest", 0, 0.83, 0},
-    {"head", "neck", 0, 0.90, 0},              {"head.top", "head", 0, 0.97, 0},
-    {"pelvis.L", "pelvis", 0, 0.50, 0.08},     {"thigh.L", "pelvis.L", 0, 0.28, 0.09},
-    {"shin.L", "thigh.L", 0, 0.05, 0.10},      {"foot.L", "shin.L", 0.25, 0.02, 0.10},
-    {"shoulder.L", "chest", 0, 0.80, 0.12},    {"upperarm.L", "shoulder.L", 0, 0.68, 0.25},
-    {"forearm.L", "upperarm.L", 0, 0.56, 0.36}, {"hand.L", "forearm.L", 0, 0.50, 0.42},
+    {"pelvis", "", 0, 0.53, 0},
+    {"spine.001", "pelvis", 0, 0.61, 0},
+    {"chest", "spine.001", 0, 0.71, 0},
+    {"neck", "chest", 0, 0.83, 0},
+    {"head", "neck", 0, 0.90, 0},
+    {"head.top", "head", 0, 0.97, 0},
+    {"pelvis.L", "pelvis", 0, 0.50, 0.08},
+    {"thigh.L", "pelvis.L", 0, 0.28, 0.09},
+    {"shin.L", "thigh.L", 0, 0.05, 0.10},
+    {"foot.L", "shin.L", 0.25, 0.02, 0.10},
+    {"shoulder.L", "chest", 0, 0.80, 0.12},
+    {"upperarm.L", "shoulder.L", 0, 0.68, 0.25},
+    {"forearm.L", "upperarm.L", 0, 0.56, 0.36},
+    {"hand.L", "forearm.L", 0, 0.50, 0.42},
 };
 const TemplateJoint kBird[] = {
-    {"pelvis", "", -0.10, 0.45, 0},            {"spine.001", "pelvis", 0.05, 0.50, 0},
-    {"chest", "spine.001", 0.15, 0.55, 0},     {"neck", "chest", 0.25, 0.70, 0},
-    {"head", "neck", 0.32, 0.85, 0},           {"beak", "head", 0.45, 0.85, 0},
-    {"tail.001", "pelvis", -0.30, 0.45, 0},    {"tail.002", "tail.001", -0.45, 0.42, 0},
-    {"shoulder.L", "chest", 0.12, 0.60, 0.08}, {"upperarm.L", "shoulder.L", 0.05, 0.62, 0.20},
-    {"forearm.L", "upperarm.L", -0.05, 0.62, 0.33}, {"hand.L", "forearm.L", -0.15, 0.60, 0.46},
-    {"pelvis.L", "pelvis", -0.05, 0.40, 0.07}, {"thigh.L", "pelvis.L", 0.0, 0.25, 0.08},
-    {"shin.L", "thigh.L", -0.02, 0.08, 0.08},  {"foot.L", "shin.L", 0.08, 0.01, 0.08},
+    {"pelvis", "", -0.10, 0.45, 0},
+    {"spine.001", "pelvis", 0.05, 0.50, 0},
+    {"chest", "spine.001", 0.15, 0.55, 0},
+    {"neck", "chest", 0.25, 0.70, 0},
+    {"head", "neck", 0.32, 0.85, 0},
+    {"beak", "head", 0.45, 0.85, 0},
+    {"tail.001", "pelvis", -0.30, 0.45, 0},
+    {"tail.002", "tail.001", -0.45, 0.42, 0},
+    {"shoulder.L", "chest", 0.12, 0.60, 0.08},
+    {"upperarm.L", "shoulder.L", 0.05, 0.62, 0.20},
+    {"forearm.L", "upperarm.L", -0.05, 0.62, 0.33},
+    {"hand.L", "forearm.L", -0.15, 0.60, 0.46},
+    {"pelvis.L", "pelvis", -0.05, 0.40, 0.07},
+    {"thigh.L", "pelvis.L", 0.0, 0.25, 0.08},
+    {"shin.L", "thigh.L", -0.02, 0.08, 0.08},
+    {"foot.L", "shin.L", 0.08, 0.01, 0.08},
 };
 
 std::string mirrored(const std::string& name) {
@@ -84,14 +108,15 @@ std::vector<Row> template_rows(SkeletonTemplate t, int chain_joints) {
         char name[32];
         std::snprintf(name, sizeof name, "spine.%03d", i + 1);
         const double f = -0.45 + 0.9 * i / (chain_joints - 1);
-        rows.push_back({i + 1 == chain_joints ? std::string("head") : std::string(name), i == 0 ? "" : rows.back().name, f,
-                        0.5, 0});
+        rows.push_back({i + 1 == chain_joints ? std::string("head") : std::string(name), i == 0 ? "" : rows.back().name,
+                        f, 0.5, 0});
       }
       return rows;
   }
   const size_t n = rows.size();
   for (size_t i = 0; i < n; ++i)
-    if (rows[i].l != 0) rows.push_back({mirrored(rows[i].name), mirrored(rows[i].parent), rows[i].f, rows[i].u, -rows[i].l});
+    if (rows[i].l != 0)
+      rows.push_back({mirrored(rows[i].name), mirrored(rows[i].parent), rows[i].f, rows[i].u, -rows[i].l});
   return rows;
 }
 
@@ -119,7 +144,8 @@ std::optional<SkeletonTemplate> parse_skeleton_template(std::string_view name) {
 Skeleton fit_skeleton_template(const Mesh& mesh, SkeletonTemplate t, const TemplateFitOptions& options,
                                const MeshRayCaster* caster) {
   validate_mesh(mesh, "template fit mesh");
-  if (!(options.up.norm() > 0) || !options.up.allFinite()) throw InvalidInput("template fit: up must be a non-zero vector");
+  if (!(options.up.norm() > 0) || !options.up.allFinite())
+    throw InvalidInput("template fit: up must be a non-zero vector");
   if (!(options.forward.norm() > 0) || !options.forward.allFinite())
     throw InvalidInput("template fit: forward must be a non-zero vector");
   if (options.chain_joints < 2 || options.chain_joints > 64)
@@ -160,8 +186,10 @@ Skeleton fit_skeleton_template(const Mesh& mesh, SkeletonTemplate t, const Templ
           break;
         }
       Vec3 d = Vec3::Zero();
-      if (child >= 0) d = joints[static_cast<size_t>(child)].position - joints[i].position;
-      else if (joints[i].parent >= 0) d = joints[i].position - joints[static_cast<size_t>(joints[i].parent)].position;
+      if (child >= 0)
+        d = joints[static_cast<size_t>(child)].position - joints[i].position;
+      else if (joints[i].parent >= 0)
+        d = joints[i].position - joints[static_cast<size_t>(joints[i].parent)].position;
       if (d.norm() > 0) axis[i] = d.normalized();
     }
     // A side joint stays on its side: centring a girdle joint (pelvis.L, a few hundredths of the width off
@@ -185,7 +213,8 @@ Skeleton fit_skeleton_template(const Mesh& mesh, SkeletonTemplate t, const Templ
           }
       }
       if (!inside_volume(*caster, joints[i].position))
-        joints[i].position = snap_inside(*caster, table[i].position, axis[i], std::numeric_limits<double>::infinity(), up);
+        joints[i].position =
+            snap_inside(*caster, table[i].position, axis[i], std::numeric_limits<double>::infinity(), up);
     }
   }
   return Skeleton(std::move(joints));

@@ -143,15 +143,15 @@ void validate_skin_weights(const SkinWeights& weights, int vertex_count, int bon
       if (b < 0 || b >= bone_count)
         throw InvalidInput(v + ": bone index " + std::to_string(b) + " is outside [0, " + std::to_string(bone_count) +
                            ")");
-      if (w == 0 && b != 0) throw InvalidInput(v + ": padding slot " + std::to_string(s) + " has bone " +
-                                               std::to_string(b) + " (expected 0)");
+      if (w == 0 && b != 0)
+        throw InvalidInput(v + ": padding slot " + std::to_string(s) + " has bone " + std::to_string(b) +
+                           " (expected 0)");
       if (w > 0)
         for (Eigen::Index t = 0; t < s; ++t)
           if (weights.bone(i, t) == b) throw InvalidInput(v + ": bone " + std::to_string(b) + " is used twice");
       sum += w;
     }
-    if (std::abs(sum - 1.0) > 1e-6)
-      throw InvalidInput(v + ": weights sum to " + std::to_string(sum) + ", expected 1");
+    if (std::abs(sum - 1.0) > 1e-6) throw InvalidInput(v + ": weights sum to " + std::to_string(sum) + ", expected 1");
   }
 }
 
@@ -168,8 +168,8 @@ SkinWeights read_attachment(const std::string& path, int vertex_count, int bone_
 
   const char* p = text.data();
   const char* const end = p + text.size();
-  int line = 0;   // physical line number (1-based) of the line being parsed
-  int rows = 0;   // data lines read
+  int line = 0;         // physical line number (1-based) of the line being parsed
+  int rows = 0;         // data lines read
   int blank_since = 0;  // first line of a run of blank lines after the last data line (0: none)
   while (p < end) {
     ++line;
@@ -206,8 +206,9 @@ SkinWeights read_attachment(const std::string& path, int vertex_count, int bone_
           while (q < eol && !std::isspace(static_cast<unsigned char>(*q))) ++q;
           ++total;
         }
-        throw ParseError(path, line, "has " + std::to_string(total) + " weights, expected " +
-                                         std::to_string(bone_count) + " (one per bone)");
+        throw ParseError(
+            path, line,
+            "has " + std::to_string(total) + " weights, expected " + std::to_string(bone_count) + " (one per bone)");
       }
       if (w > best) best = w, best_bone = cols;
       if (w > 0 && w >= min_weight) top.offer(w, cols);
@@ -223,16 +224,18 @@ SkinWeights read_attachment(const std::string& path, int vertex_count, int bone_
       throw ParseError(path, line, "more lines than the mesh has vertices (" + std::to_string(vertex_count) + ")");
     if (bone_count <= 0) bone_count = cols;
     if (cols != bone_count)
-      throw ParseError(path, line, "has " + std::to_string(cols) + " weights, expected " + std::to_string(bone_count) +
-                                       " (one per bone)");
+      throw ParseError(
+          path, line,
+          "has " + std::to_string(cols) + " weights, expected " + std::to_string(bone_count) + " (one per bone)");
     if (best_bone < 0) throw ParseError(path, line, "all weights are 0 (vertex " + std::to_string(rows) + ")");
     if (top.n == 0) top.offer(best, best_bone);
     store_row(top, out, rows);
     ++rows;
   }
   if (rows != vertex_count)
-    throw ParseError(path, line, "file ends after " + std::to_string(rows) + " lines of weights, expected " +
-                                     std::to_string(vertex_count) + " (one per vertex)");
+    throw ParseError(path, line,
+                     "file ends after " + std::to_string(rows) + " lines of weights, expected " +
+                         std::to_string(vertex_count) + " (one per vertex)");
   return out;
 }
 

@@ -31,7 +31,6 @@ namespace skinning_kernels_avx2 {
 ZOO_AVX2_END
 #endif
 
-
 const char* skinning_method_name(SkinningMethod m) { return detail::enum_name(detail::kSkinningMethodNames, m); }
 
 Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const Points* rest_normals,
@@ -39,8 +38,8 @@ Skinner::Skinner(const Points& rest_positions, const SkinWeights& weights, const
     : method_(method) {
   n_ = static_cast<int>(rest_positions.rows());
   if (weights.vertex_count() != n_)
-    throw InvalidInput("skinner: weights are for " + std::to_string(weights.vertex_count()) + " vertices, the mesh has " +
-                       std::to_string(n_));
+    throw InvalidInput("skinner: weights are for " + std::to_string(weights.vertex_count()) +
+                       " vertices, the mesh has " + std::to_string(n_));
   if (rest_normals && rest_normals->rows() != n_)
     throw InvalidInput("skinner: " + std::to_string(rest_normals->rows()) + " rest normals for " + std::to_string(n_) +
                        " vertices");
@@ -108,8 +107,8 @@ void Skinner::add_sign_pairs(int i) {
 
 void Skinner::update_weights(const SkinWeights& weights, const std::vector<int>& vertices) {
   if (weights.vertex_count() != n_ || weights.weight.cols() != weights.bone.cols())
-    throw InvalidInput("skinner: weights are for " + std::to_string(weights.vertex_count()) + " vertices, the mesh has " +
-                       std::to_string(n_));
+    throw InvalidInput("skinner: weights are for " + std::to_string(weights.vertex_count()) +
+                       " vertices, the mesh has " + std::to_string(n_));
   for (int i : vertices) {
     if (i < 0 || i >= n_) throw InvalidInput("skinner: vertex " + std::to_string(i) + " out of range");
     for (int s = 0; s < weights.weight.cols(); ++s)
@@ -144,11 +143,11 @@ void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, const
     if (i < 0 || i >= n_) throw InvalidInput("skinner: vertex " + std::to_string(i) + " out of range");
   prepare(bone_transforms);
   if (vertices.empty()) return;
-  ZOO_SIMD_CALL(skinning_kernels_base, skinning_kernels_avx2,
-                run_kernel<double>(method_, k_, static_cast<int>(vertices.size()), vertices.data(),
-                                   rest_p_.data(), out_normals ? rest_n_.data() : nullptr, bone_.data(),
-                                   weight_.data(), mat_.data(), dq_.data(), sign_.data(), bones_,
-                                   out_positions.data(), out_normals ? out_normals->data() : nullptr));
+  ZOO_SIMD_CALL(
+      skinning_kernels_base, skinning_kernels_avx2,
+      run_kernel<double>(method_, k_, static_cast<int>(vertices.size()), vertices.data(), rest_p_.data(),
+                         out_normals ? rest_n_.data() : nullptr, bone_.data(), weight_.data(), mat_.data(), dq_.data(),
+                         sign_.data(), bones_, out_positions.data(), out_normals ? out_normals->data() : nullptr));
 }
 
 void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, const std::vector<int>& vertices,
@@ -185,8 +184,7 @@ void Skinner::prepare(const std::vector<Eigen::Isometry3d>& T) {
           (dq_[2 * static_cast<size_t>(a)] * dq_[2 * static_cast<size_t>(b)]).sum() < 0 ? -1.0 : 1.0;
 }
 
-void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, Points& out_positions,
-                    Points* out_normals) {
+void Skinner::apply(const std::vector<Eigen::Isometry3d>& bone_transforms, Points& out_positions, Points* out_normals) {
   if (out_normals && rest_n_.empty()) throw InvalidInput("skinner: normals asked for, but no rest normals were given");
   prepare(bone_transforms);
   if (out_positions.rows() != n_) out_positions.resize(n_, 3);
@@ -215,10 +213,10 @@ void Skinner::apply_float(const std::vector<Eigen::Isometry3d>& bone_transforms,
       signf_[static_cast<size_t>(a) * bones_ + b] = static_cast<float>(sign_[static_cast<size_t>(a) * bones_ + b]);
   }
   if (n == 0) return;
-  ZOO_SIMD_CALL(skinning_kernels_base, skinning_kernels_avx2,
-                run_kernel<float>(method_, k_, n, idx, rest_pf_.data(), out_normals ? rest_nf_.data() : nullptr,
-                                  bone_.data(), weightf_.data(), matf_.data(), dqf_.data(), signf_.data(), bones_,
-                                  out_positions, out_normals));
+  ZOO_SIMD_CALL(
+      skinning_kernels_base, skinning_kernels_avx2,
+      run_kernel<float>(method_, k_, n, idx, rest_pf_.data(), out_normals ? rest_nf_.data() : nullptr, bone_.data(),
+                        weightf_.data(), matf_.data(), dqf_.data(), signf_.data(), bones_, out_positions, out_normals));
 }
 
 }  // namespace zoo

@@ -104,12 +104,12 @@ void dqs_kernel(int n, const int* __restrict idx, const S* __restrict P, const S
 template <typename S>
 void run_kernel(SkinningMethod method, int K, int n, const int* idx, const S* P, const S* N, const int* B, const S* W,
                 const A4<S>* M, const A4<S>* Q, const S* sign, int bones, S* outP, S* outN) {
-#define ZOO_SKIN_CASE(k)                                                  \
-  case k:                                                                 \
-    if (method == SkinningMethod::Linear)                                 \
-      lbs_kernel<S, k>(n, idx, P, N, B, W, M, outP, outN);                \
-    else                                                                  \
-      dqs_kernel<S, k>(n, idx, P, N, B, W, Q, sign, bones, outP, outN);   \
+#define ZOO_SKIN_CASE(k)                                                \
+  case k:                                                               \
+    if (method == SkinningMethod::Linear)                               \
+      lbs_kernel<S, k>(n, idx, P, N, B, W, M, outP, outN);              \
+    else                                                                \
+      dqs_kernel<S, k>(n, idx, P, N, B, W, Q, sign, bones, outP, outN); \
     return;
   switch (K) {
     ZOO_SKIN_CASE(1)
@@ -120,8 +120,7 @@ void run_kernel(SkinningMethod method, int K, int n, const int* idx, const S* P,
     ZOO_SKIN_CASE(6)
     ZOO_SKIN_CASE(7)
     ZOO_SKIN_CASE(8)
-    default:
-      return;
+    default: return;
   }
 #undef ZOO_SKIN_CASE
 }

@@ -5,11 +5,11 @@ namespace {
 
 // The solve works on rows of 4 lanes (x, y, z, padding): one AVX register each.
 using simd::D4;
-using simd::load;
-using simd::store;
-using simd::set1;
-using simd::zero;
 using simd::fnmadd;
+using simd::load;
+using simd::set1;
+using simd::store;
+using simd::zero;
 
 /// −Σ_t a[t] · x[t] over w rows x of 4 lanes, as two partial sums (even and odd t: half the FMA latency chain).
 inline D4 dot_rows(const double* __restrict a, const double* __restrict x, int w) {
@@ -26,8 +26,8 @@ inline D4 dot_rows(const double* __restrict a, const double* __restrict x, int w
 /// Columns t0 … t0 + K − 1 of a supernode's backward pass: z_t = D⁻¹_t u_t − Σ_q B[q][t] z_rows[q], with B
 /// the r × w block below the diagonal (row-major), two partial sums per column (even and odd q).
 template <int K>
-inline void backward_columns(double* __restrict ys, const double* __restrict dinv, const double* __restrict B,
-                             int w, int t0, const int* __restrict rows, int r, const double* __restrict Y) {
+inline void backward_columns(double* __restrict ys, const double* __restrict dinv, const double* __restrict B, int w,
+                             int t0, const int* __restrict rows, int r, const double* __restrict Y) {
   D4 even[K], odd[K];
   for (int k = 0; k < K; ++k) even[k] = load(ys + 4 * (t0 + k)) * set1(dinv[t0 + k]), odd[k] = zero();
   int q = 0;

@@ -58,7 +58,7 @@ void split_elimination_tree(const std::vector<int>& parent, const std::vector<do
     for (int c : cand) load[load[1] < load[0]] += sub[c];
     const double critical = std::max(load[0], load[1]) + top_cost;
     if (critical < best) best = critical, best_opened = opened.size();
-    const int h = cand.front();  // open the heaviest subtree: its root joins the top, its children compete
+    const int h = cand.front();             // open the heaviest subtree: its root joins the top, its children compete
     if (top_cost + cost[h] >= best) break;  // the top alone would cost more than the best split
     cand.erase(cand.begin());
     opened.push_back(h);
@@ -240,8 +240,9 @@ ZOO_AVX2_END
 #endif
 
 void SupernodalLdlt::solve(double* Y, bool parallel) {
-  const SupernodalView view{supernodes_.data(), rows_.data(), values_.data(), Dinv_.data(), core_supernodes_,
-                            top_supernodes_, top_rows_, {buffer_[0].data(), buffer_[1].data()}};
+  const SupernodalView view{
+      supernodes_.data(), rows_.data(),    values_.data(), Dinv_.data(),
+      core_supernodes_,   top_supernodes_, top_rows_,      {buffer_[0].data(), buffer_[1].data()}};
   ZOO_SIMD_CALL(supernodal_kernels_base, supernodal_kernels_avx2, solve(view, Y, parallel));
 }
 

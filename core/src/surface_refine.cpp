@@ -43,7 +43,8 @@ int hold_pinned_bones(const std::vector<Eigen::Isometry3d>& T, const SkinWeights
     double w = 0;
     for (int k = 0; k < K; ++k) {
       const int b = weights.bone(i, k);
-      if (weights.weight(i, k) > 0 && b < static_cast<int>(pinned.size()) && pinned[b]) w = std::max(w, weights.weight(i, k));
+      if (weights.weight(i, k) > 0 && b < static_cast<int>(pinned.size()) && pinned[b])
+        w = std::max(w, weights.weight(i, k));
     }
     const double s = dominance_ramp(w, dominant_weight);
     if (s == 0) continue;

@@ -28,8 +28,8 @@ struct Scored {
 };
 
 // Distance of each reflected sample to its nearest sample.
-std::vector<double> reflected_distances(const Points& S, const detail::PointKdTree& tree, const Vec3& c,
-                                        const Vec3& n, std::vector<int>* match = nullptr) {
+std::vector<double> reflected_distances(const Points& S, const detail::PointKdTree& tree, const Vec3& c, const Vec3& n,
+                                        std::vector<int>* match = nullptr) {
   std::vector<double> d(static_cast<size_t>(S.rows()));
   if (match) match->resize(d.size());
   for (Eigen::Index i = 0; i < S.rows(); ++i) {
@@ -80,8 +80,10 @@ Points sample_surface(const Mesh& mesh, int count, unsigned seed) {
 
 SymmetryPlane find_symmetry_plane(const Mesh& mesh, const SymmetryOptions& options) {
   if (options.samples < 100) throw InvalidInput("symmetry: samples must be >= 100");
-  if (!(options.inlier_share > 0 && options.inlier_share <= 1)) throw InvalidInput("symmetry: inlier_share must be in (0, 1]");
-  if (options.up && !(options.up->norm() > 0 && options.up->allFinite())) throw InvalidInput("symmetry: up must be a non-zero vector");
+  if (!(options.inlier_share > 0 && options.inlier_share <= 1))
+    throw InvalidInput("symmetry: inlier_share must be in (0, 1]");
+  if (options.up && !(options.up->norm() > 0 && options.up->allFinite()))
+    throw InvalidInput("symmetry: up must be a non-zero vector");
   const Points S = sample_surface(mesh, options.samples);
   const detail::PointKdTree tree(S);
   const Vec3 centroid = S.colwise().mean().transpose();

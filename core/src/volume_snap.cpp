@@ -39,8 +39,8 @@ std::optional<std::pair<double, double>> inside_interval(const MeshRayCaster& ca
   return best;
 }
 
-Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds,
-                             double max_move, double max_chord, const Vec3& reference) {
+Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, int rounds, double max_move,
+                             double max_chord, const Vec3& reference) {
   Vec3 a = axis.norm() > 0 ? axis.normalized() : Vec3::UnitY();
   // Two directions perpendicular to the axis: from the reference where it is not along the axis (sin > 0.3).
   Vec3 e1 = a.cross(reference);
@@ -59,7 +59,8 @@ Vec3 centre_in_cross_section(const MeshRayCaster& caster, const Vec3& p, const V
 }
 
 Vec3 snap_inside(const MeshRayCaster& caster, const Vec3& p, const Vec3& axis, double max_move, const Vec3& reference) {
-  const Vec3 q = centre_in_cross_section(caster, p, axis, 2, max_move, std::numeric_limits<double>::infinity(), reference);
+  const Vec3 q =
+      centre_in_cross_section(caster, p, axis, 2, max_move, std::numeric_limits<double>::infinity(), reference);
   if (inside_volume(caster, q)) return q;
   Vec3 best = p;
   double best_d = std::numeric_limits<double>::infinity();

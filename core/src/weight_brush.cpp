@@ -27,12 +27,9 @@ constexpr int kMaxGridDim = 1024;
 double falloff(BrushFalloff f, double d, double radius) {
   const double t = std::clamp(1.0 - d / radius, 0.0, 1.0);
   switch (f) {
-    case BrushFalloff::Smooth:
-      return t * t * (3 - 2 * t);
-    case BrushFalloff::Linear:
-      return t;
-    case BrushFalloff::Constant:
-      return d <= radius ? 1.0 : 0.0;
+    case BrushFalloff::Smooth: return t * t * (3 - 2 * t);
+    case BrushFalloff::Linear: return t;
+    case BrushFalloff::Constant: return d <= radius ? 1.0 : 0.0;
   }
   return t;
 }
@@ -41,7 +38,9 @@ double falloff(BrushFalloff f, double d, double radius) {
 
 const char* brush_mode_name(BrushMode m) { return detail::enum_name(kBrushModeNames, m); }
 const char* brush_falloff_name(BrushFalloff f) { return detail::enum_name(kBrushFalloffNames, f); }
-std::optional<BrushMode> brush_mode_from_name(std::string_view name) { return detail::enum_value(kBrushModeNames, name); }
+std::optional<BrushMode> brush_mode_from_name(std::string_view name) {
+  return detail::enum_value(kBrushModeNames, name);
+}
 std::optional<BrushFalloff> brush_falloff_from_name(std::string_view name) {
   return detail::enum_value(kBrushFalloffNames, name);
 }
@@ -90,7 +89,8 @@ std::vector<int> WeightBrush::vertices_within(const Vec3& centre, double radius,
   if (!(radius >= 0) || !centre.allFinite() || V_.rows() == 0) return out;
   int c0[3], c1[3];
   for (int a = 0; a < 3; ++a) {
-    const double lo = std::floor((centre[a] - radius - lo_[a]) / cell_), hi = std::floor((centre[a] + radius - lo_[a]) / cell_);
+    const double lo = std::floor((centre[a] - radius - lo_[a]) / cell_),
+                 hi = std::floor((centre[a] + radius - lo_[a]) / cell_);
     if (hi < 0 || lo > dim_[a] - 1) return out;
     c0[a] = static_cast<int>(std::max(lo, 0.0));
     c1[a] = static_cast<int>(std::min(hi, static_cast<double>(dim_[a] - 1)));
@@ -168,15 +168,9 @@ const std::vector<int>& WeightBrush::dab(SkinWeights& w, const Vec3& centre, con
     const double old = weight_of(w, i, b);
     double x = old;
     switch (s.mode) {
-      case BrushMode::Add:
-        x = std::min(1.0, old + a * s.value);
-        break;
-      case BrushMode::Subtract:
-        x = std::max(0.0, old - a * s.value);
-        break;
-      case BrushMode::Replace:
-        x = old + a * (s.value - old);
-        break;
+      case BrushMode::Add: x = std::min(1.0, old + a * s.value); break;
+      case BrushMode::Subtract: x = std::max(0.0, old - a * s.value); break;
+      case BrushMode::Replace: x = old + a * (s.value - old); break;
       case BrushMode::Smooth: {
         const int e0 = adj_start_[static_cast<size_t>(i)], e1 = adj_start_[static_cast<size_t>(i) + 1];
         if (e1 > e0) {
@@ -186,9 +180,7 @@ const std::vector<int>& WeightBrush::dab(SkinWeights& w, const Vec3& centre, con
         }
         break;
       }
-      case BrushMode::Blur:
-        x = old + a * (blur_mean - old);
-        break;
+      case BrushMode::Blur: x = old + a * (blur_mean - old); break;
     }
     put(0, i, x);
     if (s.mirror) {

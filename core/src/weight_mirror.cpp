@@ -96,7 +96,8 @@ SkinWeights mirror_weights(const Mesh& mesh, const Skeleton& skeleton, const Ski
     ++r.vertices_changed;
   }
   r.message = "mirror weights: " + std::to_string(r.vertices_changed) + " vertices changed (from the " +
-              (source_side > 0 ? "+" : "-") + " side), largest mirror mismatch " + std::to_string(r.max_mirror_distance);
+              (source_side > 0 ? "+" : "-") + " side), largest mirror mismatch " +
+              std::to_string(r.max_mirror_distance);
   if (r.influences_dropped) r.message += ", " + std::to_string(r.influences_dropped) + " influences dropped";
   if (report) *report = r;
   return out;

@@ -159,8 +159,8 @@ SkinWeights smooth_bone_weights(const Mesh& mesh, const SkinWeights& w, int bone
 
 SkinWeights recompute_bone_heat_for(const Mesh& mesh, const Skeleton& skeleton, const SkinWeights& w,
                                     const std::vector<int>& bones, const BoneHeatOptions& options,
-                                    const BoneLocks& locked, const ProgressCallback& progress,
-                                    WeightToolReport* report, BoneHeatStats* stats) {
+                                    const BoneLocks& locked, const ProgressCallback& progress, WeightToolReport* report,
+                                    BoneHeatStats* stats) {
   const int nb = skeleton.bone_count();
   validate_skin_weights(w, mesh.vertex_count(), nb, "recompute bone heat: weights");
   if (bones.empty()) throw InvalidInput("recompute bone heat: no bone selected");
@@ -170,8 +170,10 @@ SkinWeights recompute_bone_heat_for(const Mesh& mesh, const Skeleton& skeleton, 
     if (b < 0 || b >= nb)
       throw InvalidInput("recompute bone heat: bone " + std::to_string(b) + " out of range (" + std::to_string(nb) +
                          " bones)");
-    if (detail::is_locked(locked, b)) r.locked_skipped += !selected[b];
-    else selected[b] = 1;
+    if (detail::is_locked(locked, b))
+      r.locked_skipped += !selected[b];
+    else
+      selected[b] = 1;
   }
   if (std::find(selected.begin(), selected.end(), 1) == selected.end())
     throw InvalidInput("recompute bone heat: every selected bone is locked");
@@ -197,8 +199,10 @@ SkinWeights recompute_bone_heat_for(const Mesh& mesh, const Skeleton& skeleton, 
         if (!selected[t.bone[k]] && !detail::is_locked(locked, t.bone[k])) t.weight[k] *= (avail - S) / O;
     } else if (S > 0) {  // the selected bones fill what is left
       for (int k = 0; k < t.n; ++k)
-        if (selected[t.bone[k]]) t.weight[k] *= avail / S;
-        else if (!detail::is_locked(locked, t.bone[k])) t.weight[k] = 0;
+        if (selected[t.bone[k]])
+          t.weight[k] *= avail / S;
+        else if (!detail::is_locked(locked, t.bone[k]))
+          t.weight[k] = 0;
     } else {
       return;  // neither old others nor new selected weights here: keep the row
     }

@@ -89,7 +89,8 @@ CachedWeights parse_sidecar(const std::string& path, const std::string& s, std::
          " bytes for " + std::to_string(nv) + " vertices x " + std::to_string(k) + " influences)");
   const std::uint64_t stored = get_u64(s, expected - 8);
   const std::uint64_t actual = detail::fnv_checksum(std::string_view(s).substr(0, expected - 8));
-  if (stored != actual) fail("corrupt: checksum mismatch (stored " + hex64(stored) + ", content " + hex64(actual) + ")");
+  if (stored != actual)
+    fail("corrupt: checksum mismatch (stored " + hex64(stored) + ", content " + hex64(actual) + ")");
   CachedWeights cw;
   cw.fingerprint.vertex_count = static_cast<int>(nv);
   cw.fingerprint.bone_count = static_cast<int>(nb);
@@ -127,7 +128,8 @@ std::vector<std::string> weights_sidecar_files(const std::string& project_path) 
   const std::string name = p.filename().string();
   std::vector<std::string> out = content_named_files(p.parent_path().string(), name + ".", ".weights");
   std::error_code ec;
-  if (std::filesystem::exists(weights_sidecar_path(project_path), ec)) out.push_back(weights_sidecar_path(project_path));
+  if (std::filesystem::exists(weights_sidecar_path(project_path), ec))
+    out.push_back(weights_sidecar_path(project_path));
   std::sort(out.begin(), out.end());
   return out;
 }

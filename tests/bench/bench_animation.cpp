@@ -34,7 +34,8 @@ zoo::AnimationClip bench_clip(const zoo::Skeleton& sk) {
     const zoo::Vec3 p = sk.joint(sk.find(name)).position;
     for (int f = 0; f <= 120; f += 6) {
       const double a = 2 * M_PI * (f / 24.0) + (phase % 2) * M_PI;
-      t.keys.push_back({static_cast<double>(f), p + zoo::Vec3(0, 0.04 * std::max(0.0, std::sin(a)), 0.06 * std::cos(a))});
+      t.keys.push_back(
+          {static_cast<double>(f), p + zoo::Vec3(0, 0.04 * std::max(0.0, std::sin(a)), 0.06 * std::cos(a))});
     }
     c.tracks.push_back(t);
     ++phase;

@@ -69,8 +69,13 @@ void BM_ArapPseudoMesh(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(pm.mesh.V.rows());
   state.counters["faces"] = static_cast<double>(pm.mesh.F.rows());
 }
-BENCHMARK(BM_ArapPseudoMesh)->ArgName("energy")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ArapPseudoMesh)
+    ->ArgName("energy")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 void BM_ArapSurfacePrecompute(benchmark::State& state) {
   const Mesh& m = surface(static_cast<int>(state.range(0)));
@@ -138,7 +143,8 @@ void cgal_iteration(benchmark::State& state) {
   const auto sc = zoo::test::bend_scenario(m.V);
   SM sm;
   std::vector<SM::Vertex_index> vh;
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i) vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+    vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
   int skipped = 0;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)
     if (sm.add_face(vh[m.F(f, 0)], vh[m.F(f, 1)], vh[m.F(f, 2)]) == SM::null_face()) ++skipped;
@@ -159,7 +165,8 @@ void cgal_iteration(benchmark::State& state) {
     P.row(i) << p.x(), p.y(), p.z();
   }
   const auto q = zoo::measure_deformation(m.V, P, m.F);
-  state.SetLabel(std::string(kSurfaces[state.range(0)]) + (skipped ? " (" + std::to_string(skipped) + " faces skipped)" : ""));
+  state.SetLabel(std::string(kSurfaces[state.range(0)]) +
+                 (skipped ? " (" + std::to_string(skipped) + " faces skipped)" : ""));
   state.counters["vertices"] = static_cast<double>(m.V.rows());
   state.counters["flipped"] = q.flipped_triangles;
   state.counters["edge_distortion"] = q.edge_distortion_mean;
@@ -182,7 +189,8 @@ void BM_CgalArapPreprocess(benchmark::State& state) {
     state.PauseTiming();
     SM sm;
     std::vector<SM::Vertex_index> vh;
-    for (Eigen::Index i = 0; i < m.V.rows(); ++i) vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
+    for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+      vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) sm.add_face(vh[m.F(f, 0)], vh[m.F(f, 1)], vh[m.F(f, 2)]);
     state.ResumeTiming();
     CGAL::Surface_mesh_deformation<SM> d(sm);
@@ -201,8 +209,8 @@ BENCHMARK(BM_CgalArapPreprocess)->Apply(cgal_args);
 // triangle distortion (deformation_metrics.h), flipped triangles and the constraint error (max distance of
 // a handle from its target / bounding-box diagonal); ms_per_iteration over the 100.
 //   zoo_bench --benchmark_filter='ArapWeights' --benchmark_format=json
-const char* kZoo[] = {"armadillo", "bear", "bull", "camel", "cow", "dino", "diplodocus", "elephant", "elk",
-                      "lion", "pig", "triceratops", "bear_50k"};
+const char* kZoo[] = {"armadillo", "bear", "bull", "camel", "cow",         "dino",    "diplodocus",
+                      "elephant",  "elk",  "lion", "pig",   "triceratops", "bear_50k"};
 constexpr int kZooCount = 13;
 const Mesh& zoo_surface(int i) {
   const std::string name = kZoo[i];
@@ -256,10 +264,16 @@ void arap_weights(benchmark::State& state, bool fit_initial_rotations) {
 void BM_ArapWeights(benchmark::State& state) { arap_weights(state, false); }
 // The solver's old start (rotations fitted to the initial guess before the first global step), clamped weights.
 void BM_ArapWeightsFitFirst(benchmark::State& state) { arap_weights(state, true); }
-BENCHMARK(BM_ArapWeightsFitFirst)->ArgNames({"mesh", "weights"})->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1),
-    {static_cast<long>(zoo::WeightPolicy::Clamped)}})->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ArapWeights)->ArgNames({"mesh", "weights"})->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1),
-    benchmark::CreateDenseRange(0, 5, 1)})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArapWeightsFitFirst)
+    ->ArgNames({"mesh", "weights"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1), {static_cast<long>(zoo::WeightPolicy::Clamped)}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArapWeights)
+    ->ArgNames({"mesh", "weights"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, kZooCount - 1, 1), benchmark::CreateDenseRange(0, 5, 1)})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 #ifdef ZOO_HAVE_CGAL
 void BM_CgalArapWeights(benchmark::State& state) {
@@ -268,7 +282,8 @@ void BM_CgalArapWeights(benchmark::State& state) {
   for (auto _ : state) {
     SM sm;
     std::vector<SM::Vertex_index> vh;
-    for (Eigen::Index i = 0; i < m.V.rows(); ++i) vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
+    for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+      vh.push_back(sm.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) sm.add_face(vh[m.F(f, 0)], vh[m.F(f, 1)], vh[m.F(f, 2)]);
     CGAL::Surface_mesh_deformation<SM> d(sm);
     d.insert_roi_vertices(sm.vertices().begin(), sm.vertices().end());
@@ -294,7 +309,11 @@ void BM_CgalArapWeights(benchmark::State& state) {
   }
   state.SetLabel(std::string(kZoo[state.range(0)]) + " CGAL");
 }
-BENCHMARK(BM_CgalArapWeights)->ArgName("mesh")->DenseRange(0, kZooCount - 1, 1)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalArapWeights)
+    ->ArgName("mesh")
+    ->DenseRange(0, kZooCount - 1, 1)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 #endif
 
 }  // namespace

@@ -45,6 +45,12 @@ void BM_FbxBytes(benchmark::State& state) {
   }
   set_counters(state, size);
 }
-BENCHMARK(BM_FbxBytes)->Arg(1)->Arg(0)->ArgName("zlib")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FbxBytes)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("zlib")
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -19,7 +19,8 @@ namespace {
 zoo::Skeleton skeleton30() {
   std::vector<zoo::Joint> j = zoo::test::quadruped().joints();
   auto find = [&](const char* n) {
-    return static_cast<int>(std::find_if(j.begin(), j.end(), [&](const zoo::Joint& x) { return x.name == n; }) - j.begin());
+    return static_cast<int>(std::find_if(j.begin(), j.end(), [&](const zoo::Joint& x) { return x.name == n; }) -
+                            j.begin());
   };
   const int snout = find("snout"), head = find("head"), tail = find("tail.3");
   j.push_back({"snout.tip", j[static_cast<size_t>(snout)].position + zoo::Vec3(0.15, 0, -0.05), snout});

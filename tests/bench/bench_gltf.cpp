@@ -37,7 +37,13 @@ void BM_GltfWrite(benchmark::State& state) {
   std::filesystem::remove(path);
   if (separate) std::filesystem::remove(bin);
 }
-BENCHMARK(BM_GltfWrite)->Arg(0)->Arg(1)->ArgName("gltf_bin")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GltfWrite)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("gltf_bin")
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // In memory only: the .glb bytes.
 void BM_GlbBytes(benchmark::State& state) {

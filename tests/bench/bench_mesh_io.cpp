@@ -67,8 +67,12 @@ void BM_MeshStats(benchmark::State& state, const Mesh* (*get)()) {
   }
   state.counters["vertices"] = static_cast<double>(m.V.rows());
 }
-BENCHMARK_CAPTURE(BM_MeshStats, bear, +[]() -> const Mesh* { return &zoo_mesh("bear"); })->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_MeshStats, bear50k, +[]() -> const Mesh* { return &bear_50k(); })->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(
+    BM_MeshStats, bear, +[]() -> const Mesh* { return &zoo_mesh("bear"); })
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(
+    BM_MeshStats, bear50k, +[]() -> const Mesh* { return &bear_50k(); })
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace zoo::bench

@@ -40,7 +40,13 @@ void BM_RigPose(benchmark::State& state) {
   state.counters["pseudo_vertices"] = static_cast<double>(rig.pseudo_mesh().mesh.V.rows());
   state.SetLabel(opt.skinning == zoo::SkinningMethod::Linear ? "lbs" : "dqs");
 }
-BENCHMARK(BM_RigPose)->ArgNames({"bear_50k", "dqs"})->Args({0, 0})->Args({1, 0})->Args({1, 1})
-    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RigPose)
+    ->ArgNames({"bear_50k", "dqs"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -41,8 +41,13 @@ void BM_RotateHead(benchmark::State& state) {
   state.counters["skin_ms"] = skin / n;
   state.counters["vertices"] = static_cast<double>(m.V.rows());
 }
-BENCHMARK(BM_RotateHead)->ArgNames({"bear_50k"})->Args({0})->Args({1})->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RotateHead)
+    ->ArgNames({"bear_50k"})
+    ->Args({0})
+    ->Args({1})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 /// 30 tracks, each with 50 position keys (mixed interpolations and handle types) and 50 rotation keys.
 std::vector<zoo::AnimationTrack> graph_tracks() {
@@ -61,8 +66,10 @@ std::vector<zoo::AnimationTrack> graph_tracks() {
       tr.set_key(key);
       for (int c = 0; c < 3; ++c)
         if (k % 5 >= 3) tr.set_handle(static_cast<size_t>(k), c, true, Eigen::Vector2d(2.5, 0.1 * std::sin(k + c)));
-      tr.set_rotation_key({f, Eigen::Quaterniond(Eigen::AngleAxisd(0.4 * std::sin(0.25 * k + ph), zoo::Vec3(0, 1, 0.2 * k).normalized())),
-                           zoo::Interpolation::Smooth});
+      tr.set_rotation_key(
+          {f,
+           Eigen::Quaterniond(Eigen::AngleAxisd(0.4 * std::sin(0.25 * k + ph), zoo::Vec3(0, 1, 0.2 * k).normalized())),
+           zoo::Interpolation::Smooth});
     }
   }
   return tracks;
@@ -85,7 +92,12 @@ void BM_GraphEditorRepaint(benchmark::State& state) {
   }
   state.counters["points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_GraphEditorRepaint)->ArgNames({"steps"})->Arg(400)->Arg(1600)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_GraphEditorRepaint)
+    ->ArgNames({"steps"})
+    ->Arg(400)
+    ->Arg(1600)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace

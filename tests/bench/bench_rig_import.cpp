@@ -54,7 +54,8 @@ const std::string& bear_walk_glb() {
     const zoo::ExportScene s = zoo::make_export_scene(rig, baked.frames, baked.fps, baked.first_frame, zoo::UpAxis::Y,
                                                       1.0, "bear_walk", false);
     const std::string p =
-        (std::filesystem::temp_directory_path() / ("zoo_bench_bear_walk_" + std::to_string(::getpid()) + ".glb")).string();
+        (std::filesystem::temp_directory_path() / ("zoo_bench_bear_walk_" + std::to_string(::getpid()) + ".glb"))
+            .string();
     zoo::write_gltf(p, s);
     std::atexit([] { std::filesystem::remove(bear_walk_glb()); });
     return p;

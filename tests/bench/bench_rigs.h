@@ -20,11 +20,10 @@ inline Skeleton bear_skeleton() {
     double x, y, z;
     const char* parent;
   };
-  std::vector<J> js = {{"pelvis", 0, -0.45, 0, ""},       {"spine1", 0, -0.2, 0, "pelvis"},
-                       {"spine2", 0, 0.02, 0, "spine1"},  {"chest", 0, 0.15, 0, "spine2"},
-                       {"neck", 0, 0.3, 0, "chest"},      {"head", 0, 0.5, 0, "neck"},
-                       {"head_top", 0, 0.72, 0, "head"},  {"nose", 0, 0.52, 0.18, "head"},
-                       {"tail", 0, -0.55, -0.25, "pelvis"}};
+  std::vector<J> js = {
+      {"pelvis", 0, -0.45, 0, ""},      {"spine1", 0, -0.2, 0, "pelvis"}, {"spine2", 0, 0.02, 0, "spine1"},
+      {"chest", 0, 0.15, 0, "spine2"},  {"neck", 0, 0.3, 0, "chest"},     {"head", 0, 0.5, 0, "neck"},
+      {"head_top", 0, 0.72, 0, "head"}, {"nose", 0, 0.52, 0.18, "head"},  {"tail", 0, -0.55, -0.25, "pelvis"}};
   // ".L" is +X (the bear's left when it faces +Z with Y up).
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 1 : -1;

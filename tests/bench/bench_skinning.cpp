@@ -18,7 +18,8 @@ std::vector<Eigen::Isometry3d> some_pose(int bones) {
   std::vector<Eigen::Isometry3d> T(static_cast<size_t>(bones));
   for (int b = 0; b < bones; ++b) {
     T[b] = Eigen::Isometry3d::Identity();
-    T[b].linear() = Eigen::AngleAxisd(0.05 * (b + 1), Vec3(std::sin(b), std::cos(b), 0.5).normalized()).toRotationMatrix();
+    T[b].linear() =
+        Eigen::AngleAxisd(0.05 * (b + 1), Vec3(std::sin(b), std::cos(b), 0.5).normalized()).toRotationMatrix();
     T[b].translation() = Vec3(0.01 * b, -0.02 * b, 0.005 * b);
   }
   return T;
@@ -58,18 +59,21 @@ void run_float(benchmark::State& state, const Mesh& mesh, SkinningMethod method,
   state.SetItemsProcessed(state.iterations() * mesh.vertex_count());
 }
 
-#define ZOO_SKIN_BENCH(name, fn, mesh, method, out)                                                   \
-  void name(benchmark::State& state) { fn(state, mesh, method, out); }                               \
+#define ZOO_SKIN_BENCH(name, fn, mesh, method, out)                    \
+  void name(benchmark::State& state) { fn(state, mesh, method, out); } \
   BENCHMARK(name)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true)
 
 ZOO_SKIN_BENCH(BM_Skin_Bear50k_LBS_Double, run_double, bear_50k(), SkinningMethod::Linear, Out::Positions);
-ZOO_SKIN_BENCH(BM_Skin_Bear50k_LBS_Double_Normals, run_double, bear_50k(), SkinningMethod::Linear, Out::PositionsNormals);
+ZOO_SKIN_BENCH(BM_Skin_Bear50k_LBS_Double_Normals, run_double, bear_50k(), SkinningMethod::Linear,
+               Out::PositionsNormals);
 ZOO_SKIN_BENCH(BM_Skin_Bear50k_DQS_Double, run_double, bear_50k(), SkinningMethod::DualQuaternion, Out::Positions);
-ZOO_SKIN_BENCH(BM_Skin_Bear50k_DQS_Double_Normals, run_double, bear_50k(), SkinningMethod::DualQuaternion, Out::PositionsNormals);
+ZOO_SKIN_BENCH(BM_Skin_Bear50k_DQS_Double_Normals, run_double, bear_50k(), SkinningMethod::DualQuaternion,
+               Out::PositionsNormals);
 ZOO_SKIN_BENCH(BM_Skin_Bear50k_LBS_Float, run_float, bear_50k(), SkinningMethod::Linear, Out::Positions);
 ZOO_SKIN_BENCH(BM_Skin_Bear50k_LBS_Float_Normals, run_float, bear_50k(), SkinningMethod::Linear, Out::PositionsNormals);
 ZOO_SKIN_BENCH(BM_Skin_Bear50k_DQS_Float, run_float, bear_50k(), SkinningMethod::DualQuaternion, Out::Positions);
-ZOO_SKIN_BENCH(BM_Skin_Bear50k_DQS_Float_Normals, run_float, bear_50k(), SkinningMethod::DualQuaternion, Out::PositionsNormals);
+ZOO_SKIN_BENCH(BM_Skin_Bear50k_DQS_Float_Normals, run_float, bear_50k(), SkinningMethod::DualQuaternion,
+               Out::PositionsNormals);
 ZOO_SKIN_BENCH(BM_Skin_Bear_LBS_Double, run_double, zoo_mesh("bear"), SkinningMethod::Linear, Out::Positions);
 ZOO_SKIN_BENCH(BM_Skin_Bear_DQS_Double, run_double, zoo_mesh("bear"), SkinningMethod::DualQuaternion, Out::Positions);
 

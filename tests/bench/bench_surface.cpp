@@ -69,8 +69,8 @@ const Sparse& free_block(int mesh) {
 const char* kSolvers[] = {"eigen-simplicial", "cholmod", "supernodal(eigen)", "supernodal(cholmod)"};
 
 void label(benchmark::State& state) {
-  state.SetLabel(std::string(state.range(0) ? "bear_50k " : "bear ") + kSolvers[state.range(1)] + " threads=" +
-                 std::to_string(threads()));
+  state.SetLabel(std::string(state.range(0) ? "bear_50k " : "bear ") + kSolvers[state.range(1)] +
+                 " threads=" + std::to_string(threads()));
   state.counters["n"] = static_cast<double>(free_block(static_cast<int>(state.range(0))).rows());
 }
 
@@ -172,8 +172,15 @@ void BM_RefinedFrame(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(m.V.rows());
   state.SetLabel("threads=" + std::to_string(threads()));
 }
-BENCHMARK(BM_RefinedFrame)->ArgName("refine")->Arg(0)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RefinedFrame)
+    ->ArgName("refine")
+    ->Arg(0)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // 90° knee and elbow of the zoo bear (examples/zoo/bear_walk.zoo: bear.txt and its cached weights).
 void BM_JointBendQuality(benchmark::State& state) {
@@ -190,7 +197,8 @@ void BM_JointBendQuality(benchmark::State& state) {
   zoo::SurfaceRefineOptions ro;
   ro.dominant_weight = static_cast<double>(state.range(2)) / 100.0;
   ro.soft_weight = static_cast<double>(state.range(3)) / 100.0;
-  for (auto _ : state) c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(1)), ro);
+  for (auto _ : state)
+    c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(1)), ro);
   for (auto [name, q] : {std::pair{"lbs", c.lbs}, std::pair{"dqs", c.dqs}, std::pair{"refined", c.refined}}) {
     state.counters[std::string(name) + "_volume"] = q.volume_change;
     state.counters[std::string(name) + "_distortion"] = q.joint_distortion;
@@ -199,16 +207,18 @@ void BM_JointBendQuality(benchmark::State& state) {
   state.SetLabel(std::string(joint) + (state.range(0) ? " (elbow)" : " (knee)") + " soft " +
                  std::to_string(ro.soft_weight));
   // ZOO_WRITE_BEND_DIR=DIR: the three surfaces as DIR/{knee,elbow}_{lbs,dqs,refined}.obj (README's pictures).
-  if (const char* dir = std::getenv("ZOO_WRITE_BEND_DIR"); dir && state.range(1) == 50 && state.range(2) == 95 &&
-                                                           state.range(3) == 0) {
+  if (const char* dir = std::getenv("ZOO_WRITE_BEND_DIR");
+      dir && state.range(1) == 50 && state.range(2) == 95 && state.range(3) == 0) {
     const std::string base = std::string(dir) + "/" + (state.range(0) ? "elbow" : "knee");
     zoo::write_mesh(base + "_lbs.obj", {c.lbs_surface, rig.surface().F});
     zoo::write_mesh(base + "_dqs.obj", {c.dqs_surface, rig.surface().F});
     zoo::write_mesh(base + "_refined.obj", {c.refined_surface, rig.surface().F});
   }
 }
-BENCHMARK(BM_JointBendQuality)->ArgNames({"elbow", "iterations", "dominant%", "soft%"})
-    ->ArgsProduct({{0, 1}, {10, 50}, {95, 80, 60}, {0, 10, 100, 1000}})->Iterations(1)
+BENCHMARK(BM_JointBendQuality)
+    ->ArgNames({"elbow", "iterations", "dominant%", "soft%"})
+    ->ArgsProduct({{0, 1}, {10, 50}, {95, 80, 60}, {0, 10, 100, 1000}})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -26,7 +26,8 @@ void run_dab(benchmark::State& state, double radius_share, BrushMode mode, bool 
   Skinner skinner(mesh.V, w, &N, SkinningMethod::Linear);
   std::vector<Eigen::Isometry3d> T(static_cast<size_t>(skeleton.bone_count()), Eigen::Isometry3d::Identity());
   for (int b = 0; b < skeleton.bone_count(); ++b)
-    T[b].linear() = Eigen::AngleAxisd(0.05 * (b + 1), Vec3(std::sin(b), std::cos(b), 0.5).normalized()).toRotationMatrix();
+    T[b].linear() =
+        Eigen::AngleAxisd(0.05 * (b + 1), Vec3(std::sin(b), std::cos(b), 0.5).normalized()).toRotationMatrix();
   std::vector<float> P(3 * static_cast<size_t>(mesh.vertex_count())), PN(P.size());
   skinner.apply(T, P.data(), PN.data());
   BrushSettings s;
@@ -41,8 +42,10 @@ void run_dab(benchmark::State& state, double radius_share, BrushMode mode, bool 
     s.mode = mode == BrushMode::Add ? ((dabs / 64) % 2 ? BrushMode::Subtract : BrushMode::Add) : mode;
     const std::vector<int>& ch = brush.dab(w, c, s);
     skinner.update_weights(w, ch);
-    if (full_reskin) skinner.apply(T, P.data(), PN.data());
-    else skinner.apply(T, ch, P.data(), PN.data());
+    if (full_reskin)
+      skinner.apply(T, P.data(), PN.data());
+    else
+      skinner.apply(T, ch, P.data(), PN.data());
     benchmark::DoNotOptimize(P.data());
     changed += static_cast<long long>(ch.size());
     ++dabs;
@@ -52,8 +55,8 @@ void run_dab(benchmark::State& state, double radius_share, BrushMode mode, bool 
   state.counters["radius_share"] = radius_share;
 }
 
-#define ZOO_DAB_BENCH(name, share, mode, full)                                     \
-  void name(benchmark::State& state) { run_dab(state, share, mode, full); }       \
+#define ZOO_DAB_BENCH(name, share, mode, full)                              \
+  void name(benchmark::State& state) { run_dab(state, share, mode, full); } \
   BENCHMARK(name)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Repetitions(5)->ReportAggregatesOnly(true)
 
 ZOO_DAB_BENCH(BM_BrushDab_Bear50k_Add_R5, 0.05, BrushMode::Add, false);

@@ -34,7 +34,11 @@ void BM_BoneHeat_Bear50k(benchmark::State& state) { run_bone_heat(state, bear_50
 void BM_BoneHeat_Bear50k_NoVisibility(benchmark::State& state) { run_bone_heat(state, bear_50k(), false); }
 
 BENCHMARK(BM_BoneHeat_Bear)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_BoneHeat_Bear50k)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_BoneHeat_Bear50k)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_BoneHeat_Bear50k_NoVisibility)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)

@@ -45,7 +45,8 @@ struct CowProject {
   std::string project = dir.file("cow.zoo");
   AnimationClip clip;
   CowProject() {
-    const auto r = run_cli("rig " + test::zoo_mesh("cow") + " --skeleton " + source("examples/zoo/cow.txt") + " -o " + project);
+    const auto r =
+        run_cli("rig " + test::zoo_mesh("cow") + " --skeleton " + source("examples/zoo/cow.txt") + " -o " + project);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     Project p = load_project(project);
     clip = cow_clip(p.skeleton);
@@ -61,7 +62,8 @@ TEST(ExportCli, PoseFrameEqualsTheBakedFrameAndTheSequence) {
   CowProject c;
   auto r = run_cli("export " + c.project + " -o " + c.dir.file("walk.obj"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (int f = 0; f <= 11; ++f) EXPECT_TRUE(fs::exists(c.dir.file("walk_" + std::string(f < 10 ? "000" : "00") + std::to_string(f) + ".obj")));
+  for (int f = 0; f <= 11; ++f)
+    EXPECT_TRUE(fs::exists(c.dir.file("walk_" + std::string(f < 10 ? "000" : "00") + std::to_string(f) + ".obj")));
   EXPECT_FALSE(fs::exists(c.dir.file("walk_0012.obj")));
   r = run_cli("pose " + c.project + " --frame 6 -o " + c.dir.file("f6.obj"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -91,8 +93,8 @@ TEST(ExportCli, PoseFrameEqualsTheBakedFrameAndTheSequence) {
   // rig about 2,200 frames after the last key: ARAP's slow modes), not 90,000 times; counted (frame_solves in
   // --stats), not timed. Frames 5000 and 90000 solve as many frames: the work does not grow with N.
   auto solves = [&](int frame) {
-    const auto rr = run_cli("pose " + c.project + " --frame " + std::to_string(frame) + " --stats -o " +
-                            c.dir.file("far.obj"));
+    const auto rr =
+        run_cli("pose " + c.project + " --frame " + std::to_string(frame) + " --stats -o " + c.dir.file("far.obj"));
     EXPECT_EQ(rr.exit_code, 0) << rr.err;
     const auto j = nlohmann::json::parse(rr.out.substr(rr.out.rfind('{')));
     return j.at("frame_solves").get<long long>();
@@ -158,7 +160,8 @@ TEST(ExportCli, BearWalkExampleExportsToValidGlbAndFbx) {
   const AnimationClip clip = *load_project(project).animation;
   EXPECT_EQ(clip.fps, 24);
   EXPECT_EQ(clip.frame_count(), 24);
-  for (const char* j : {"foot.L", "foot.R", "hand.L", "hand.R", "pelvis", "head"}) EXPECT_NE(clip.find_joint(j), nullptr) << j;
+  for (const char* j : {"foot.L", "foot.R", "hand.L", "hand.R", "pelvis", "head"})
+    EXPECT_NE(clip.find_joint(j), nullptr) << j;
   auto r = run_cli("export " + project + " -o " + dir.file("bear_walk.glb"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_cli("export " + project + " -o " + dir.file("bear_walk.fbx"));

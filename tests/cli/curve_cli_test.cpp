@@ -23,8 +23,9 @@ TEST(CurveCli, PoseFrameIsTheCurveValue) {
   test::TempDir dir;
   const std::string mesh = dir.file("tube.off"), skel = dir.file("tube.txt"), project = dir.file("tube.zoo");
   write_mesh(mesh, make_cylinder(0.25, 3.0, 30, 16));
-  test::write_file(skel, "node_name x y z previous_node_name\n0 root 0 0 0\n1 a 0 0 1 root\n2 b 0.1 0 2 a\n"
-                         "3 tip 0 0.1 3 b\n");
+  test::write_file(skel,
+                   "node_name x y z previous_node_name\n0 root 0 0 0\n1 a 0 0 1 root\n2 b 0.1 0 2 a\n"
+                   "3 tip 0 0.1 3 b\n");
   ASSERT_EQ(run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " --up z -o " + q(project)).exit_code, 0);
   Project p = load_project(project);
   AnimationClip clip;
@@ -69,7 +70,9 @@ TEST(CurveCli, PoseFrameIsTheCurveValue) {
     EXPECT_LT((rig.posed_joints().row(sk.find("tip")).transpose() - curve).norm(), 1e-9) << frame;
     const int bone = sk.bone_of_joint(sk.find("b"));  // the bone starting at a
     EXPECT_LT(Eigen::Quaterniond(rig.bone_transforms()[static_cast<size_t>(bone)].rotation())
-                  .angularDistance(*a.evaluate_rotation(frame)), 1e-6) << frame;
+                  .angularDistance(*a.evaluate_rotation(frame)),
+              1e-6)
+        << frame;
     const Points cli = read_mesh(out).V;
     const Points& baked = rig.posed_surface();
     ASSERT_EQ(cli.rows(), baked.rows());

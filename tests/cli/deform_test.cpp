@@ -22,8 +22,8 @@ TEST(CliDeform, BendsTheCowWithoutFlipsAndKeepsVertexOrder) {
                          dir.file("out.obj") + " --iterations 60 --stats --quality");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"vertices", "constraints", "precompute_ms", "ms_per_iteration", "iterations", "energy_first",
-                          "energy_last"})
+  for (const char* key :
+       {"vertices", "constraints", "precompute_ms", "ms_per_iteration", "iterations", "energy_first", "energy_last"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["vertices"], m.vertex_count());
   EXPECT_EQ(j["constraints"], sc.handles.size());

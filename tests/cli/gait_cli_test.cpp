@@ -21,7 +21,8 @@ struct Cow {
   test::TempDir dir;
   std::string project = dir.file("cow.zoo");
   Cow() {
-    const auto r = run_cli("rig " + test::zoo_mesh("cow") + " --skeleton " + source("examples/zoo/cow.txt") + " -o " + project);
+    const auto r =
+        run_cli("rig " + test::zoo_mesh("cow") + " --skeleton " + source("examples/zoo/cow.txt") + " -o " + project);
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
 };
@@ -106,9 +107,10 @@ TEST(GaitCli, Errors) {
 
   // A skeleton with three limbs: a clear message.
   const std::string sk = c.dir.file("tripod.txt");
-  test::write_file(sk,
-                   "node_name x y z previous_node_name\n0 root 0 0.1 0\n1 a1 -0.3 0 -0.1 root\n2 a2 -0.3 -0.25 -0.1 a1\n"
-                   "3 b1 -0.3 0 0.1 root\n4 b2 -0.3 -0.25 0.1 b1\n5 c1 0.2 0 0 root\n6 c2 0.2 -0.25 0 c1\n");
+  test::write_file(
+      sk,
+      "node_name x y z previous_node_name\n0 root 0 0.1 0\n1 a1 -0.3 0 -0.1 root\n2 a2 -0.3 -0.25 -0.1 a1\n"
+      "3 b1 -0.3 0 0.1 root\n4 b2 -0.3 -0.25 0.1 b1\n5 c1 0.2 0 0 root\n6 c2 0.2 -0.25 0 c1\n");
   const std::string tri = c.dir.file("tripod.zoo");
   ASSERT_EQ(run_cli("rig " + test::zoo_mesh("cow") + " --skeleton " + sk + " -o " + tri).exit_code, 0);
   fails(tri + out, "found 3 leg candidate(s)");

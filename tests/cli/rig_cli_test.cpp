@@ -75,7 +75,8 @@ TEST(RigCli, EveryExampleRigsAndPoses) {
   for (const std::string& name : names) {
     SCOPED_TRACE(name);
     TempDir dir;
-    const std::string mesh = test::zoo_mesh(name), project = dir.file(name + ".zoo"), out = dir.file(name + "_posed.obj");
+    const std::string mesh = test::zoo_mesh(name), project = dir.file(name + ".zoo"),
+                      out = dir.file(name + "_posed.obj");
     auto r = run_cli("rig " + q(mesh) + " --skeleton " + q(example_skeleton(name)) + " -o " + q(project) + " --stats");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Mesh rest = read_mesh(mesh);
@@ -83,7 +84,8 @@ TEST(RigCli, EveryExampleRigsAndPoses) {
     const nlohmann::json st = stats_line(r);
     EXPECT_EQ(st["vertices"], rest.vertex_count());
     EXPECT_EQ(st["bones"], sk.bone_count());
-    for (const char* k : {"read_ms", "pseudo_ms", "weights_ms", "save_ms", "total_ms"}) EXPECT_GE(st[k].get<double>(), 0) << k;
+    for (const char* k : {"read_ms", "pseudo_ms", "weights_ms", "save_ms", "total_ms"})
+      EXPECT_GE(st[k].get<double>(), 0) << k;
     EXPECT_EQ(weights_sidecar_files(project).size(), 1u);
 
     // Lift the lowest leaf joint (a foot) by a tenth of the skeleton's size; every other leaf stays.
@@ -219,7 +221,9 @@ struct RigCliTube : ::testing::Test {
     const auto r = run_cli("rig " + q(mesh) + " --skeleton " + q(skel) + " -o " + q(project));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  test::RunResult pose(const std::string& args) { return run_cli("pose " + q(project) + " " + args + " -o " + q(dir.file("o.obj"))); }
+  test::RunResult pose(const std::string& args) {
+    return run_cli("pose " + q(project) + " " + args + " -o " + q(dir.file("o.obj")));
+  }
 };
 
 TEST_F(RigCliTube, RigBadInput) {
@@ -277,7 +281,8 @@ TEST_F(RigCliTube, UnknownJointListsCloseNames) {
 }
 
 TEST_F(RigCliTube, MalformedTargets) {
-  for (const std::string t : {"head", "head=1,2", "head=1,2,3,4", "head=1,x,3", "=1,2,3", "head=1,,3", "head=nan,0,0"}) {
+  for (const std::string t :
+       {"head", "head=1,2", "head=1,2,3,4", "head=1,x,3", "=1,2,3", "head=1,,3", "head=nan,0,0"}) {
     const auto r = pose("--target '" + t + "'");
     EXPECT_EQ(r.exit_code, 1) << t;
     EXPECT_NE(r.err.find("option --target"), std::string::npos) << t << ": " << r.err;

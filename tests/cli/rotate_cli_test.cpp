@@ -72,10 +72,11 @@ TEST(PoseRotateCli, CowHeadTurnsByTheAskedAngleWithFeetFixed) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   test::TempDir dir;
   const std::string project = dir.file("cow.zoo");
-  const auto r = run_cli("rig " + test::zoo_mesh("cow") + " --skeleton " + q(std::string(ZOO_SOURCE_DIR) +
-                         "/examples/zoo/cow.txt") + " -o " + q(project));
+  const auto r = run_cli("rig " + test::zoo_mesh("cow") + " --skeleton " +
+                         q(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/cow.txt") + " -o " + q(project));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::vector<std::string> feet = {"foot.L", "toe.L", "foot.R", "toe.R", "hand.L", "finger.L", "hand.R", "finger.R"};
+  const std::vector<std::string> feet = {"foot.L", "toe.L",    "foot.R", "toe.R",
+                                         "hand.L", "finger.L", "hand.R", "finger.R"};
   check_rotate(dir, project, "head", Vec3(0, 1, 0), 30, feet);   // the cow is Y-up: turn the head
   check_rotate(dir, project, "head", Vec3(1, 0, 0), -20, feet);  // roll it
   check_rotate(dir, project, "neck", Vec3(0, 0, 1), 25, feet);   // nod neck and head
@@ -116,7 +117,8 @@ TEST(PoseRotateCli, ErrorsNameTheFault) {
   err("mid=1,0,nan,30", "'nan' is not a finite number");
   err("mid=1,0,30", "expected 4 comma-separated numbers");
   err("tip=1,0,0,30", "joint 'tip' of");
-  const auto twice = run_cli("pose " + q(project) + " --rotate mid=1,0,0,10 --rotate mid=0,1,0,10 -o " + q(dir.file("o.off")));
+  const auto twice =
+      run_cli("pose " + q(project) + " --rotate mid=1,0,0,10 --rotate mid=0,1,0,10 -o " + q(dir.file("o.off")));
   EXPECT_NE(twice.err.find("rotated twice"), std::string::npos) << twice.err;
   const auto frame = run_cli("pose " + q(project) + " --frame 0 --rotate mid=1,0,0,10 -o " + q(dir.file("o.off")));
   EXPECT_NE(frame.err.find("--rotate"), std::string::npos) << frame.err;

@@ -22,12 +22,12 @@ AnimationTrack track(std::vector<AnimationKey> keys, Extrapolation ex = Extrapol
   return t;
 }
 
-AnimationKey key(double f, double x, Interpolation i = Interpolation::Smooth) {
-  return {f, Vec3(x, -x, 2 * x), i};
-}
+AnimationKey key(double f, double x, Interpolation i = Interpolation::Smooth) { return {f, Vec3(x, -x, 2 * x), i}; }
 
 double x_at(const AnimationTrack& t, double f) { return (*t.evaluate(f)).x(); }
-double slope_at(const AnimationTrack& t, double f, double h = 1e-6) { return (x_at(t, f + h) - x_at(t, f - h)) / (2 * h); }
+double slope_at(const AnimationTrack& t, double f, double h = 1e-6) {
+  return (x_at(t, f + h) - x_at(t, f - h)) / (2 * h);
+}
 
 Eigen::Quaterniond deg(double d, const Vec3& axis) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(d * std::numbers::pi / 180, axis.normalized()));
@@ -39,7 +39,8 @@ TEST(AnimationCurve, SmoothWithoutHandlesIsTheCatmullRomHermiteAsBefore) {
   const double m3 = -0.2, m10 = -1.0 / 9, dt = 7;
   for (double f : {3.5, 6.0, 9.9}) {
     const double s = (f - 3) / dt, s2 = s * s, s3 = s2 * s;
-    const double v = (2 * s3 - 3 * s2 + 1) * 1 + (s3 - 2 * s2 + s) * dt * m3 + (-2 * s3 + 3 * s2) * -2 + (s3 - s2) * dt * m10;
+    const double v =
+        (2 * s3 - 3 * s2 + 1) * 1 + (s3 - 2 * s2 + s) * dt * m3 + (-2 * s3 + 3 * s2) * -2 + (s3 - s2) * dt * m10;
     EXPECT_DOUBLE_EQ(x_at(t, f), v);
   }
   // No handle is written for such a track: the JSON of old files is unchanged.
@@ -105,8 +106,7 @@ TEST(AnimationCurve, VectorHandlesMakeStraightSegmentsAndAlignedStaysCollinear) 
 
 TEST(AnimationCurve, CyclicRepeatsWithoutASeamAndLinearContinues) {
   // A walk-cycle-like curve: the last key repeats the first.
-  const AnimationTrack c =
-      track({key(0, 0), key(6, 1), key(12, 0.2), key(18, -1), key(24, 0)}, Extrapolation::Cyclic);
+  const AnimationTrack c = track({key(0, 0), key(6, 1), key(12, 0.2), key(18, -1), key(24, 0)}, Extrapolation::Cyclic);
   for (double f : {-30.0, -5.5, 0.0, 3.3, 23.9}) {
     EXPECT_NEAR(x_at(c, f + 24), x_at(c, f), 1e-12) << f;
     EXPECT_NEAR(x_at(c, f + 48), x_at(c, f), 1e-12) << f;
@@ -129,7 +129,8 @@ TEST(AnimationCurve, CyclicRepeatsWithoutASeamAndLinearContinues) {
 
 TEST(AnimationCurve, CyclicOffsetRepeatsShiftedWithoutASeam) {
   // Root motion: a curve that rises 3 per period and wiggles (a walking body's forward coordinate).
-  AnimationTrack c = track({key(0, 0), key(6, 1.5), key(12, 1.2), key(18, 2.6), key(24, 3)}, Extrapolation::CyclicOffset);
+  AnimationTrack c =
+      track({key(0, 0), key(6, 1.5), key(12, 1.2), key(18, 2.6), key(24, 3)}, Extrapolation::CyclicOffset);
   for (double f : {-30.0, -5.5, 0.0, 3.3, 23.9}) {
     EXPECT_NEAR(x_at(c, f + 24), x_at(c, f) + 3, 1e-12) << f;
     EXPECT_NEAR(x_at(c, f + 48), x_at(c, f) + 6, 1e-12) << f;
@@ -151,8 +152,9 @@ TEST(AnimationCurve, CyclicOffsetRepeatsShiftedWithoutASeam) {
   AnimationClip clip;
   clip.last_frame = 24;
   clip.tracks = {c};
-  EXPECT_EQ(animation_from_json(nlohmann::json::parse(animation_to_json(clip).dump()), "t.zoo").tracks.front().extrapolation,
-            Extrapolation::CyclicOffset);
+  EXPECT_EQ(
+      animation_from_json(nlohmann::json::parse(animation_to_json(clip).dump()), "t.zoo").tracks.front().extrapolation,
+      Extrapolation::CyclicOffset);
   c.keys.back().position = c.keys.front().position;
   AnimationTrack plain = c;
   plain.extrapolation = Extrapolation::Cyclic;
@@ -168,9 +170,10 @@ TEST(AnimationCurve, RotationKeysSlerpSquadAndStep) {
   t.set_rotation_key({20, deg(90, Vec3(1, 0, 0)), Interpolation::Smooth});
   t.set_rotation_key({30, deg(-40, Vec3(0, 1, 1)), Interpolation::Smooth});
   t.set_rotation_key({40, deg(10, up), Interpolation::Smooth});
-  EXPECT_LT(t.evaluate_rotation(5)->angularDistance(deg(45, up)), 1e-12);  // slerp
+  EXPECT_LT(t.evaluate_rotation(5)->angularDistance(deg(45, up)), 1e-12);     // slerp
   EXPECT_LT(t.evaluate_rotation(19.9)->angularDistance(deg(90, up)), 1e-12);  // step
-  for (const RotationKey& k : t.rotation_keys) EXPECT_LT(t.evaluate_rotation(k.frame)->angularDistance(k.rotation), 1e-9);
+  for (const RotationKey& k : t.rotation_keys)
+    EXPECT_LT(t.evaluate_rotation(k.frame)->angularDistance(k.rotation), 1e-9);
   // Squad is continuous and its angular velocity has no kink at the inner smooth key.
   for (double f = 20; f < 40; f += 0.25)
     EXPECT_LT(t.evaluate_rotation(f)->angularDistance(*t.evaluate_rotation(f + 0.01)), 0.02) << f;
@@ -206,7 +209,8 @@ TEST(AnimationCurve, JsonRoundTripOfHandlesRotationsAndExtrapolation) {
   EXPECT_EQ(back, c);
   EXPECT_EQ(animation_to_json(back).dump(), animation_to_json(c).dump());
   auto fails = [](const std::string& text, const std::string& expect) {
-    const std::string m = test::message_of<ParseError>([&] { animation_from_json(nlohmann::json::parse(text), "a.zoo"); });
+    const std::string m =
+        test::message_of<ParseError>([&] { animation_from_json(nlohmann::json::parse(text), "a.zoo"); });
     EXPECT_NE(m.find(expect), std::string::npos) << m;
   };
   const std::string head = R"({"fps": 24, "first_frame": 0, "last_frame": 10, "tracks": [)";
@@ -214,26 +218,33 @@ TEST(AnimationCurve, JsonRoundTripOfHandlesRotationsAndExtrapolation) {
   fails(head + R"({"joint": "a", "keys": [{"frame": 0, "position": [0,0,0], "handles": [{"type": "auto"}]}]}]})",
         "/animation/tracks/0/keys/0/handles");
   fails(head + R"({"joint": "a", "keys": [{"frame": 0, "position": [0,0,0], "handles": [{"type": "free",
-        "left": [1, 0], "right": [1, 0]}, {"type": "auto"}, {"type": "auto"}]}]}]})", "/handles/0/left");
+        "left": [1, 0], "right": [1, 0]}, {"type": "auto"}, {"type": "auto"}]}]}]})",
+        "/handles/0/left");
   fails(head + R"({"joint": "a", "keys": [{"frame": 0, "position": [0,0,0], "handles": [{"type": "smooth"},
-        {"type": "auto"}, {"type": "auto"}]}]}]})", "/handles/0/type");
+        {"type": "auto"}, {"type": "auto"}]}]}]})",
+        "/handles/0/type");
   fails(head + R"({"joint": "a", "keys": [], "rotation_keys": [{"frame": 0, "rotation": [0, 0, 0, 0]}]}]})",
         "/animation/tracks/0/rotation_keys/0/rotation");
-  fails(head + R"({"joint": "a", "keys": [], "rotation_keys": [{"frame": 0, "rotation": [0, 0, 1]}]}]})", "[x, y, z, w]");
+  fails(head + R"({"joint": "a", "keys": [], "rotation_keys": [{"frame": 0, "rotation": [0, 0, 1]}]}]})",
+        "[x, y, z, w]");
   fails(head + R"({"pseudo_vertex": 3, "keys": [], "rotation_keys": [{"frame": 0, "rotation": [0, 0, 0, 1]}]}]})",
         "rotation keys need a joint track");
   fails(head + R"({"joint": "a", "keys": [], "rotation_keys": [{"frame": 2, "rotation": [0, 0, 0, 1]},
-        {"frame": 1, "rotation": [0, 0, 0, 1]}]}]})", "rotation_keys/1/frame");
+        {"frame": 1, "rotation": [0, 0, 0, 1]}]}]})",
+        "rotation_keys/1/frame");
 }
 
 TEST(AnimationCurve, GraphSamplesAreTheTrackValuesWithStepsAndKeys) {
-  AnimationTrack t = track({key(0, 0, Interpolation::Constant), key(5, 1), key(12, -1, Interpolation::Linear), key(20, 2)});
+  AnimationTrack t =
+      track({key(0, 0, Interpolation::Constant), key(5, 1), key(12, -1, Interpolation::Linear), key(20, 2)});
   const std::vector<CurveSample> s = sample_channel(t, AnimationChannel::Y, -5, 25, 60);
   for (size_t i = 1; i < s.size(); ++i) EXPECT_LE(s[i - 1].frame, s[i].frame);
   int at_five = 0;
   for (const CurveSample& p : s) {
-    if (p.frame == 5) ++at_five;
-    else EXPECT_EQ(p.value, (*t.evaluate(p.frame)).y()) << p.frame;
+    if (p.frame == 5)
+      ++at_five;
+    else
+      EXPECT_EQ(p.value, (*t.evaluate(p.frame)).y()) << p.frame;
   }
   EXPECT_EQ(at_five, 2);  // the constant segment's step: its value, then the next key's
   for (const AnimationKey& k : t.keys) {
@@ -251,13 +262,15 @@ TEST(AnimationCurve, GraphSamplesAreTheTrackValuesWithStepsAndKeys) {
   t.keys[2].interpolation = Interpolation::Smooth;
   const std::vector<CurveKey> ck = channel_keys(t, AnimationChannel::Z);
   for (size_t k = 1; k + 1 < ck.size(); ++k) {
-    const double p[4][2] = {{ck[k].frame, ck[k].value}, {ck[k].curve_right_frame, ck[k].curve_right_value},
-                            {ck[k + 1].curve_left_frame, ck[k + 1].curve_left_value}, {ck[k + 1].frame, ck[k + 1].value}};
+    const double p[4][2] = {{ck[k].frame, ck[k].value},
+                            {ck[k].curve_right_frame, ck[k].curve_right_value},
+                            {ck[k + 1].curve_left_frame, ck[k + 1].curve_left_value},
+                            {ck[k + 1].frame, ck[k + 1].value}};
     for (double u = 0.05; u < 1; u += 0.1) {
       double xy[2];
       for (int d = 0; d < 2; ++d)
-        xy[d] = (1 - u) * (1 - u) * (1 - u) * p[0][d] + 3 * (1 - u) * (1 - u) * u * p[1][d] + 3 * (1 - u) * u * u * p[2][d] +
-                u * u * u * p[3][d];
+        xy[d] = (1 - u) * (1 - u) * (1 - u) * p[0][d] + 3 * (1 - u) * (1 - u) * u * p[1][d] +
+                3 * (1 - u) * u * u * p[2][d] + u * u * u * p[3][d];
       EXPECT_NEAR(xy[1], (*t.evaluate(xy[0])).z(), 1e-9) << k << " " << u;
     }
   }

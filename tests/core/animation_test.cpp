@@ -30,7 +30,8 @@ TEST(AnimationTrack, ValuesAtKeysAreExactForEveryInterpolation) {
 }
 
 TEST(AnimationTrack, LinearMidpointsAndConstantSteps) {
-  const AnimationTrack lin = track({{0, Vec3(0, 0, 0), Interpolation::Linear}, {4, Vec3(4, -8, 2), Interpolation::Linear}});
+  const AnimationTrack lin =
+      track({{0, Vec3(0, 0, 0), Interpolation::Linear}, {4, Vec3(4, -8, 2), Interpolation::Linear}});
   EXPECT_LT((*lin.evaluate(2) - Vec3(2, -4, 1)).norm(), 1e-15);
   EXPECT_LT((*lin.evaluate(1) - Vec3(1, -2, 0.5)).norm(), 1e-15);
   const AnimationTrack con =
@@ -64,7 +65,8 @@ TEST(AnimationTrack, SmoothIsC1AtInnerKeysAndFlatAtTheEnds) {
 }
 
 TEST(AnimationTrack, OutsideTheKeysHoldsTheEndValuesAndNoKeyIsNothing) {
-  const AnimationTrack t = track({{2, Vec3(1, 0, 0), Interpolation::Smooth}, {5, Vec3(0, 1, 0), Interpolation::Linear}});
+  const AnimationTrack t =
+      track({{2, Vec3(1, 0, 0), Interpolation::Smooth}, {5, Vec3(0, 1, 0), Interpolation::Linear}});
   EXPECT_EQ(*t.evaluate(-100), Vec3(1, 0, 0));
   EXPECT_EQ(*t.evaluate(1.5), Vec3(1, 0, 0));
   EXPECT_EQ(*t.evaluate(5.5), Vec3(0, 1, 0));
@@ -126,20 +128,23 @@ TEST(AnimationJson, ErrorsNameTheJsonPointer) {
             "bear.zoo: /animation/fps: expected a number, found \"x\"");
   EXPECT_EQ(json_error(R"({"fps": 24, "last_frame": 1})"), "bear.zoo: /animation: missing \"first_frame\"");
   EXPECT_EQ(json_error(R"({"fps": -1, "first_frame": 0, "last_frame": 1})").rfind("bear.zoo: /animation/fps:", 0), 0u);
-  EXPECT_EQ(json_error(R"({"fps": 24, "first_frame": 5, "last_frame": 1})").rfind("bear.zoo: /animation/last_frame:", 0),
-            0u);
+  EXPECT_EQ(
+      json_error(R"({"fps": 24, "first_frame": 5, "last_frame": 1})").rfind("bear.zoo: /animation/last_frame:", 0), 0u);
   EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [{"frame": 0, "position": [1, 2]}]}]})"),
             "bear.zoo: /animation/tracks/0/keys/0/position: expected an array of 3 numbers, found [1,2]");
-  EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [{"frame": 0, "position": [1, 2, 3], "interpolation": "cubic"}]}]})"),
-            "bear.zoo: /animation/tracks/0/keys/0/interpolation: expected \"constant\", \"linear\" or \"smooth\", found "
-            "\"cubic\"");
+  EXPECT_EQ(
+      json_error(head +
+                 R"([{"joint": "a", "keys": [{"frame": 0, "position": [1, 2, 3], "interpolation": "cubic"}]}]})"),
+      "bear.zoo: /animation/tracks/0/keys/0/interpolation: expected \"constant\", \"linear\" or \"smooth\", found "
+      "\"cubic\"");
   EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [{"frame": 3, "position": [1, 2, 3]},
                                                           {"frame": 3, "position": [1, 2, 3]}]}]})")
                 .rfind("bear.zoo: /animation/tracks/0/keys/1/frame: frame 3", 0),
             0u);
   EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": []}, {"joint": "a", "keys": []}]})"),
             "bear.zoo: /animation/tracks/1: a second track for joint 'a'");
-  EXPECT_EQ(json_error(head + R"([{"keys": []}]})").rfind("bear.zoo: /animation/tracks/0: a track names no handle", 0), 0u);
+  EXPECT_EQ(json_error(head + R"([{"keys": []}]})").rfind("bear.zoo: /animation/tracks/0: a track names no handle", 0),
+            0u);
   EXPECT_EQ(json_error(head + R"([{"joint": "a", "keys": [], "extra": 1}]})"),
             "bear.zoo: /animation/tracks/0/extra: unknown key (expected joint, pseudo_vertex, keys, rotation_keys, "
             "bone_rotation_keys, bone_head_keys, extrapolation)");
@@ -286,8 +291,7 @@ TEST(AnimationBake, CancelledExportsLeaveNoFile) {
     auto cancel_late = [&](double f, std::string_view) { return ++calls < 2 || f < 0.5; };
     if (std::string(name).ends_with(".fbx")) {
       EXPECT_THROW(write_fbx(path, scene, cancel_late), Cancelled) << name;
-    }
-    else
+    } else
       EXPECT_THROW(write_gltf(path, scene, cancel_late), Cancelled) << name;
     EXPECT_GT(calls, 1) << name;
     EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << name << " left a file";

@@ -81,11 +81,11 @@ TEST(FitRotation, EveryLaneOfABatchGetsTheAnswerItGetsAlone) {
     Eigen::Matrix3d m;
     switch (k % 6) {
       case 0: m = Rtrue * Eigen::Vector3d(u(rng), u(rng), u(rng)).asDiagonal(); break;  // far from the start
-      case 1: m = Eigen::Matrix3d::Zero(); break;                                        // no information
-      case 2: m = Eigen::Matrix3d::Random(); break;                                      // any, maybe det < 0
-      case 3: m = Rtrue * Eigen::Vector3d(1.0, 1e-9, 0.0).asDiagonal(); break;           // rank one
-      case 4: m = Eigen::Matrix3d::Constant(std::nan("")); break;                        // garbage
-      default: m = Rtrue * Eigen::Vector3d(2.0, 1.0, 1e-6).asDiagonal(); break;          // nearly flat
+      case 1: m = Eigen::Matrix3d::Zero(); break;                                       // no information
+      case 2: m = Eigen::Matrix3d::Random(); break;                                     // any, maybe det < 0
+      case 3: m = Rtrue * Eigen::Vector3d(1.0, 1e-9, 0.0).asDiagonal(); break;          // rank one
+      case 4: m = Eigen::Matrix3d::Constant(std::nan("")); break;                       // garbage
+      default: m = Rtrue * Eigen::Vector3d(2.0, 1.0, 1e-6).asDiagonal(); break;         // nearly flat
     }
     M.push_back(m);
     q.push_back(Eigen::Quaterniond(random_rotation(rng)));
@@ -245,7 +245,8 @@ TEST_P(ArapEnergies, OneCoreAndTwoCoresGiveTheSameBits) {
   const std::vector<int> top = t.ring(t.rings);
   handles.insert(handles.end(), top.begin(), top.end());
   Points targets = gather(t.mesh.V, handles);
-  for (size_t k = t.segments; k < handles.size(); ++k) targets.row(static_cast<Eigen::Index>(k)) += Eigen::RowVector3d(1.0, 0.5, -0.3);
+  for (size_t k = t.segments; k < handles.size(); ++k)
+    targets.row(static_cast<Eigen::Index>(k)) += Eigen::RowVector3d(1.0, 0.5, -0.3);
   ArapOptions serial, split;
   serial.energy = split.energy = GetParam();
   serial.parallel_threshold = 1 << 30;
@@ -278,7 +279,8 @@ TEST_P(ArapEnergies, ASmallFreeBandSkipsTheRestAndKeepsTheEnergyExact) {
   }
   targets = gather(t.mesh.V, handles);
   for (Eigen::Index k = 0; k < targets.rows(); ++k)
-    if (t.mesh.V(handles[static_cast<size_t>(k)], 2) > 2.0) targets.row(k) = (T * Vec3(targets.row(k).transpose())).transpose();
+    if (t.mesh.V(handles[static_cast<size_t>(k)], 2) > 2.0)
+      targets.row(k) = (T * Vec3(targets.row(k).transpose())).transpose();
   ArapOptions opt;
   opt.energy = GetParam();
   ArapSolver arap;

@@ -108,8 +108,8 @@ void check_quadruped(const std::string& name, const Mesh& mesh, const zoo::AutoS
     char buf[32];
     std::snprintf(buf, sizeof buf, " %.3f", (foot - tip).norm() / diag);
     feet += buf;
-    EXPECT_LT((foot - tip).norm(), 0.05 * diag) << kFeet[k] << " is " << (foot - tip).norm() / diag
-                                                << " of the diagonal from its leg's extremity";
+    EXPECT_LT((foot - tip).norm(), 0.05 * diag)
+        << kFeet[k] << " is " << (foot - tip).norm() / diag << " of the diagonal from its leg's extremity";
     const int twin = s.find(zoo::mirror_name(kFeet[k]));
     ASSERT_GE(twin, 0);
     // The animal's own left: the .L foot lies further along up × forward than its .R twin.
@@ -225,7 +225,9 @@ TEST(AutoSkeleton, RotatedMeshGivesTheRotatedSkeleton) {
   ASSERT_EQ(base.kind, zoo::BodyPlanKind::Quadruped) << base.message;
   const double diag = diagonal(mesh);
   auto exact = [](const Eigen::Matrix3d& R) { return Eigen::Matrix3d(R.array().round().matrix()); };
-  auto about = [](double deg, const Vec3& axis) { return Eigen::AngleAxisd(deg * M_PI / 180, axis).toRotationMatrix(); };
+  auto about = [](double deg, const Vec3& axis) {
+    return Eigen::AngleAxisd(deg * M_PI / 180, axis).toRotationMatrix();
+  };
   const struct {
     const char* label;
     Eigen::Matrix3d R;
@@ -264,7 +266,8 @@ TEST(AutoSkeleton, RotatedMeshGivesTheRotatedSkeleton) {
       sum += d;
       const int p = res.skeleton.joint(k).parent, bp = j.parent;
       EXPECT_EQ(p < 0 ? std::string() : res.skeleton.joint(p).name,
-                bp < 0 ? std::string() : base.skeleton.joint(bp).name) << j.name << "'s parent";
+                bp < 0 ? std::string() : base.skeleton.joint(bp).name)
+          << j.name << "'s parent";
     }
     const double mean = sum / base.skeleton.joint_count();
     std::printf("[ auto     ] cow turned %s: mean %.5f, worst %s %.5f of the diagonal\n", t.label, mean,
@@ -300,7 +303,8 @@ TEST(AutoSkeleton, OthersSayWhatTheyAre) {
     EXPECT_EQ(res.kind, zoo::BodyPlanKind::Template) << res.message;
     EXPECT_NE(res.message.find("biped template"), std::string::npos) << res.message;
     const zoo::MeshRayCaster caster(mesh);
-    for (const zoo::Joint& j : res.skeleton.joints()) EXPECT_TRUE(zoo::inside_volume(caster, j.position)) << name << " " << j.name;
+    for (const zoo::Joint& j : res.skeleton.joints())
+      EXPECT_TRUE(zoo::inside_volume(caster, j.position)) << name << " " << j.name;
   }
   ZOO_REQUIRE_ZOO_MESH("lion");
   const Mesh lion = zoo::read_mesh(zoo::test::zoo_mesh("lion"));

@@ -171,10 +171,9 @@ TEST(BoneHeat, ProgressIsReportedAndCancels) {
   EXPECT_EQ(fractions.back(), 1.0);
   EXPECT_NE(std::find(stages.begin(), stages.end(), "bone 3/3"), stages.end());
   // Cancel at the first bone stage.
-  EXPECT_THROW(compute_bone_heat_weights(m, s, {}, [](double, std::string_view stage) {
-                 return stage.substr(0, 4) != "bone";
-               }),
-               Cancelled);
+  EXPECT_THROW(
+      compute_bone_heat_weights(m, s, {}, [](double, std::string_view stage) { return stage.substr(0, 4) != "bone"; }),
+      Cancelled);
 }
 
 TEST(BoneHeat, VisibilityIgnoresABoneBehindAWall) {
@@ -252,9 +251,9 @@ TEST(BoneHeat, IsolatedVertexAndDegenerateTriangles) {
 // cow's right, so ".L" joints have z < 0. Joints were placed inside the mesh (checked with a ray-parity
 // inside test when the skeleton was made).
 Skeleton cow_skeleton() {
-  std::vector<J> js = {{"hips", Vec3(-0.3, 0.05, 0), ""},      {"spine", Vec3(0.0, 0.05, 0), "hips"},
-                       {"chest", Vec3(0.15, 0.07, 0), "spine"}, {"neck", Vec3(0.3, 0.17, 0), "chest"},
-                       {"head", Vec3(0.42, 0.2, 0), "neck"},    {"tail", Vec3(-0.44, 0.05, 0), "hips"},
+  std::vector<J> js = {{"hips", Vec3(-0.3, 0.05, 0), ""},         {"spine", Vec3(0.0, 0.05, 0), "hips"},
+                       {"chest", Vec3(0.15, 0.07, 0), "spine"},   {"neck", Vec3(0.3, 0.17, 0), "chest"},
+                       {"head", Vec3(0.42, 0.2, 0), "neck"},      {"tail", Vec3(-0.44, 0.05, 0), "hips"},
                        {"tail_end", Vec3(-0.46, -0.1, 0), "tail"}};
   for (const char* side : {"L", "R"}) {
     const double z = std::string(side) == "L" ? -1 : 1;
@@ -295,8 +294,8 @@ TEST(BoneHeat, CowFeetBelongToTheirLegs) {
       if ((m.V(i, 0) > -0.1) != f.front || (m.V(i, 2) < 0) != f.left) continue;
       ++count;
       EXPECT_TRUE(f.bones.count(top[i])) << "vertex " << i << " (front " << f.front << ", left " << f.left
-                                         << ") dominated by bone of joint '"
-                                         << s.joint(s.bone(top[i]).child_joint).name << "'";
+                                         << ") dominated by bone of joint '" << s.joint(s.bone(top[i]).child_joint).name
+                                         << "'";
     }
     EXPECT_GT(count, 20);
   }
@@ -346,10 +345,11 @@ TEST(BoneHeat, EveryZooMeshGetsValidWeights) {
     std::vector<int> dominated(3, 0);
     for (int i = 0; i < m.vertex_count(); ++i) ++dominated[w.bone(i, 0)];
     for (int b = 0; b < 3; ++b) EXPECT_GT(dominated[b], 0) << "bone " << b;
-    std::printf("  %-12s %6d vertices: %5d see no bone, %d fallback vertices, %.3f s (visibility %.3f, factor "
-                "%.3f, solve %.3f)\n",
-                name, st.vertices, st.vertices_seeing_no_bone, st.fallback_vertices, st.seconds_total,
-                st.seconds_visibility, st.seconds_factor, st.seconds_solve);
+    std::printf(
+        "  %-12s %6d vertices: %5d see no bone, %d fallback vertices, %.3f s (visibility %.3f, factor "
+        "%.3f, solve %.3f)\n",
+        name, st.vertices, st.vertices_seeing_no_bone, st.fallback_vertices, st.seconds_total, st.seconds_visibility,
+        st.seconds_factor, st.seconds_solve);
   }
 }
 
@@ -464,8 +464,10 @@ TEST(BoneHeat, MessageNamesBonesAndIslands) {
   const std::string msg = bone_heat_message(st, chain_skeleton());
   EXPECT_NE(msg.find("1 of 3 islands"), std::string::npos) << msg;
   EXPECT_NE(msg.find("12 vertices (a loose part, no bone inside) from 'j3', 'j1'"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("no vertex sees (hidden by internal faces?) weighted from their nearest vertices by distance: 'j2'"),
-            std::string::npos) << msg;
+  EXPECT_NE(
+      msg.find("no vertex sees (hidden by internal faces?) weighted from their nearest vertices by distance: 'j2'"),
+      std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("without weight"), std::string::npos) << msg;
 }
 

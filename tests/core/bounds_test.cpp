@@ -12,14 +12,15 @@
 
 namespace {
 
+using zoo::test::message_of;
 using zoo::test::TempDir;
 using zoo::test::write_file;
-using zoo::test::message_of;
 
 TEST(FrameLimits, RangesAreCheckedWithoutOverflow) {
   EXPECT_NO_THROW(zoo::check_frame_range(0, 23, "x"));
   EXPECT_NO_THROW(zoo::check_frame_range(-100, zoo::kMaxClipFrames - 101, "x"));
-  const std::string m = message_of<zoo::InvalidInput>([] { zoo::check_frame_range(-2147483648LL, 2147483647LL, "--frames"); });
+  const std::string m =
+      message_of<zoo::InvalidInput>([] { zoo::check_frame_range(-2147483648LL, 2147483647LL, "--frames"); });
   EXPECT_EQ(m.rfind("--frames: frame -2147483648 is beyond", 0), 0u) << m;
   EXPECT_NE(message_of<zoo::InvalidInput>([] { zoo::check_frame_range(0, 1000000, "x"); }).find("at most 100000"),
             std::string::npos);

@@ -108,7 +108,8 @@ TEST_P(ExampleSkeleton, LoadsWithAQuadrupedLayout) {
     const std::string r = j.name.substr(0, j.name.size() - 2) + ".R";
     const int k = s.find(r);
     ASSERT_GE(k, 0) << ex.name << ": " << j.name << " has no " << r;
-    EXPECT_GT((j.position - s.joint(k).position).dot(left), 0.01) << ex.name << ": " << j.name << " is not left of " << r;
+    EXPECT_GT((j.position - s.joint(k).position).dot(left), 0.01)
+        << ex.name << ": " << j.name << " is not left of " << r;
     ++pairs;
   }
   EXPECT_GE(pairs, 8);
@@ -144,10 +145,10 @@ TEST_P(ExampleSkeleton, PseudoMeshIsOneConnectedPiece) {
   std::set<int> roots;
   for (int v = 0; v < pm.mesh.vertex_count(); ++v) roots.insert(find(v));
   EXPECT_EQ(roots.size(), 1u) << ex.name;
-  for (int j = 0; j < s.joint_count(); ++j)
-    EXPECT_EQ(Vec3(pm.mesh.V.row(pm.joint_vertex[j])), s.joint(j).position);
+  for (int j = 0; j < s.joint_count(); ++j) EXPECT_EQ(Vec3(pm.mesh.V.row(pm.joint_vertex[j])), s.joint(j).position);
   for (int f = 0; f < pm.mesh.face_count(); ++f) {
-    const Vec3 a = pm.mesh.V.row(pm.mesh.F(f, 0)), b = pm.mesh.V.row(pm.mesh.F(f, 1)), c = pm.mesh.V.row(pm.mesh.F(f, 2));
+    const Vec3 a = pm.mesh.V.row(pm.mesh.F(f, 0)), b = pm.mesh.V.row(pm.mesh.F(f, 1)),
+               c = pm.mesh.V.row(pm.mesh.F(f, 2));
     EXPECT_GT((b - a).cross(c - a).norm(), 1e-4 * pm.delta * pm.delta) << ex.name << " triangle " << f;
   }
 }

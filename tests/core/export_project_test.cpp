@@ -114,7 +114,8 @@ TEST(ExportProject, IsTheBakeOfTheProjectsRig) {
   Rig rig2 = rig_from_project(tp.project);
   const BakedClip with_surfaces = bake(rig2, clip, {.keep_surfaces = true});
   const Points& P = with_surfaces.surfaces[7];
-  EXPECT_LT((read_mesh(r.files[7]).V - P).cwiseAbs().maxCoeff(), 1e-5 * (P.colwise().maxCoeff() - P.colwise().minCoeff()).norm());
+  EXPECT_LT((read_mesh(r.files[7]).V - P).cwiseAbs().maxCoeff(),
+            1e-5 * (P.colwise().maxCoeff() - P.colwise().minCoeff()).norm());
 }
 
 TEST(ExportProject, RangeAndFpsOverrides) {
@@ -159,7 +160,8 @@ TEST(ExportProject, CancelOrFailureLeavesNoFileAndKeepsAnExistingOne) {
         if (fraction >= at) seen = true;
         return fraction < at;
       };
-      EXPECT_THROW(export_project_animation(tp.project, tp.path, o, cancel), Cancelled) << export_format_label(f) << " at " << at;
+      EXPECT_THROW(export_project_animation(tp.project, tp.path, o, cancel), Cancelled)
+          << export_format_label(f) << " at " << at;
       EXPECT_TRUE(seen);
       EXPECT_EQ(listing(out), std::vector<std::string>{fs::path(existing).filename().string()})
           << export_format_label(f) << " at " << at;
@@ -169,7 +171,8 @@ TEST(ExportProject, CancelOrFailureLeavesNoFileAndKeepsAnExistingOne) {
   }
   // A folder that does not exist, a "folder" that is a file: IoError naming the path, nothing written.
   test::write_file(tp.dir.file("plain"), "x");
-  for (const std::string& bad : {tp.dir.file("missing/x.glb"), tp.dir.file("plain/x.fbx"), tp.dir.file("missing/x.obj")}) {
+  for (const std::string& bad :
+       {tp.dir.file("missing/x.glb"), tp.dir.file("plain/x.fbx"), tp.dir.file("missing/x.obj")}) {
     ExportOptions o;
     o.format = *export_format_from_path(bad);
     o.path = bad;
@@ -177,7 +180,8 @@ TEST(ExportProject, CancelOrFailureLeavesNoFileAndKeepsAnExistingOne) {
       export_project_animation(tp.project, tp.path, o);
       ADD_FAILURE() << bad << " was written";
     } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(fs::path(bad).parent_path().filename().string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fs::path(bad).parent_path().filename().string()), std::string::npos)
+          << e.what();
     }
   }
   EXPECT_FALSE(fs::exists(tp.dir.file("missing")));

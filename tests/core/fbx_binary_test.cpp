@@ -104,15 +104,15 @@ TEST(FbxBinary, ArrayPropertyEncodingsRaw) {
 
 TEST(FbxBinary, NestedRecordEndOffsetsAndNullRecords) {
   FbxBinaryWriter w(raw_options());
-  w.begin("Parent");     // at 27
+  w.begin("Parent");  // at 27
   w.prop_int32(5);
-  w.begin("Child");      // child with a property and no children: no null record of its own
+  w.begin("Child");  // child with a property and no children: no null record of its own
   w.prop_int16(1);
   w.end();
-  w.begin("Leaf");       // no properties, last child: no null record (Blender's is_last rule)
+  w.begin("Leaf");  // no properties, last child: no null record (Blender's is_last rule)
   w.end();
   w.end();
-  w.begin("Next");       // top level, last record
+  w.begin("Next");  // top level, last record
   w.end();
   const std::string f = w.finish();
 
@@ -238,7 +238,11 @@ TEST(FbxBinary, IdenticalToBlendersEncodeBin) {
   ASSERT_FALSE(golden.empty()) << "tests/data/fbx/blender_encode_bin_golden.fbx missing";
 
   FbxBinaryWriter w;  // default options, as encode_bin: arrays <= 128 bytes stay raw
-  auto rec_i32 = [&](std::string_view n, std::int32_t v) { w.begin(n); w.prop_int32(v); w.end(); };
+  auto rec_i32 = [&](std::string_view n, std::int32_t v) {
+    w.begin(n);
+    w.prop_int32(v);
+    w.end();
+  };
   w.begin("FBXHeaderExtension");
   rec_i32("FBXHeaderVersion", 1003);
   rec_i32("FBXVersion", 7400);
@@ -269,19 +273,51 @@ TEST(FbxBinary, IdenticalToBlendersEncodeBin) {
   const std::uint8_t bo[] = {1, 0, 1};
   std::vector<double> sixteen(16);
   for (int i = 0; i < 16; ++i) sixteen[static_cast<std::size_t>(i)] = i;
-  w.begin("Floats"); w.prop_array(std::span<const float>(fl)); w.end();
-  w.begin("Doubles"); w.prop_array(std::span<const double>(db)); w.end();
-  w.begin("Ints"); w.prop_array(std::span<const std::int32_t>(in)); w.end();
-  w.begin("Longs"); w.prop_array(std::span<const std::int64_t>(lo)); w.end();
-  w.begin("Bools"); w.prop_bool_array(bo); w.end();
-  w.begin("NoInts"); w.prop_array(std::span<const std::int32_t>()); w.end();
-  w.begin("Sixteen"); w.prop_array(std::span<const double>(sixteen)); w.end();
+  w.begin("Floats");
+  w.prop_array(std::span<const float>(fl));
+  w.end();
+  w.begin("Doubles");
+  w.prop_array(std::span<const double>(db));
+  w.end();
+  w.begin("Ints");
+  w.prop_array(std::span<const std::int32_t>(in));
+  w.end();
+  w.begin("Longs");
+  w.prop_array(std::span<const std::int64_t>(lo));
+  w.end();
+  w.begin("Bools");
+  w.prop_bool_array(bo);
+  w.end();
+  w.begin("NoInts");
+  w.prop_array(std::span<const std::int32_t>());
+  w.end();
+  w.begin("Sixteen");
+  w.prop_array(std::span<const double>(sixteen));
+  w.end();
   w.end();
   w.begin("Objects");
-  w.begin("AnimationStack"); w.prop_int64(7); w.prop_string("Take\x00\x01" "AnimStack"sv); w.prop_string(""); w.end();
-  w.begin("AnimationLayer"); w.prop_int64(8); w.prop_string("Take\x00\x01" "AnimLayer"sv); w.prop_string(""); w.end();
-  w.begin("AnimationLayer"); w.prop_int64(9); w.prop_string(""); w.prop_string(""); w.end();
-  w.begin("Model"); w.prop_int64(10); w.end();
+  w.begin("AnimationStack");
+  w.prop_int64(7);
+  w.prop_string(
+      "Take\x00\x01"
+      "AnimStack"sv);
+  w.prop_string("");
+  w.end();
+  w.begin("AnimationLayer");
+  w.prop_int64(8);
+  w.prop_string(
+      "Take\x00\x01"
+      "AnimLayer"sv);
+  w.prop_string("");
+  w.end();
+  w.begin("AnimationLayer");
+  w.prop_int64(9);
+  w.prop_string("");
+  w.prop_string("");
+  w.end();
+  w.begin("Model");
+  w.prop_int64(10);
+  w.end();
   w.end();
   w.begin("Nested");
   w.begin("A");
@@ -298,7 +334,8 @@ TEST(FbxBinary, IdenticalToBlendersEncodeBin) {
 
   ASSERT_EQ(mine.size(), golden.size());
   for (std::size_t i = 0; i < mine.size(); ++i)
-    ASSERT_EQ(static_cast<int>(static_cast<unsigned char>(mine[i])), static_cast<int>(static_cast<unsigned char>(golden[i])))
+    ASSERT_EQ(static_cast<int>(static_cast<unsigned char>(mine[i])),
+              static_cast<int>(static_cast<unsigned char>(golden[i])))
         << "first difference at byte " << i;
 
   // And the reader sees the tree encode_bin wrote.

@@ -96,7 +96,7 @@ Eigen::Vector3d p70_vec(const FbxNode& obj, const std::string& name) {
 
 // The curve on `model`'s property (e.g. "Lcl Rotation") channel c (0..2): key times and values.
 std::pair<std::vector<std::int64_t>, std::vector<double>> curve(const Objects& o, const FbxNode& model,
-                                                                 const std::string& prop, int c) {
+                                                                const std::string& prop, int c) {
   const auto nodes = o.children(model.prop(0).as_int(), prop);
   EXPECT_EQ(nodes.size(), 1u) << prop;
   if (nodes.size() != 1) return {};
@@ -218,8 +218,9 @@ TEST(FbxExport, FileStructureMatchesTheScene) {
   EXPECT_TRUE(doc.footer_matches_blender);
   std::vector<std::string> top;
   for (const FbxNode& n : doc.nodes) top.push_back(n.name);
-  EXPECT_EQ(top, (std::vector<std::string>{"FBXHeaderExtension", "FileId", "CreationTime", "Creator", "GlobalSettings",
-                                           "Documents", "References", "Definitions", "Objects", "Connections", "Takes"}));
+  EXPECT_EQ(top,
+            (std::vector<std::string>{"FBXHeaderExtension", "FileId", "CreationTime", "Creator", "GlobalSettings",
+                                      "Documents", "References", "Definitions", "Objects", "Connections", "Takes"}));
   EXPECT_EQ(doc.find("FileId")->prop(0).as_string(), zoo::fbx::kFileId);
 
   const FbxNode& gs = *doc.find("GlobalSettings");
@@ -378,7 +379,8 @@ TEST(FbxExport, LocalKeysReproduceTheBakedFrames) {
       const std::int64_t null_id = objs.models.at("Armature")->prop(0).as_int();
       EXPECT_EQ(objs.parent_model(objs.models.at("bone0")->prop(0).as_int()), null_id);
       EXPECT_EQ(objs.parent_model(objs.models.at("bone3")->prop(0).as_int()), null_id);
-      EXPECT_EQ(objs.parent_model(objs.models.at("bone2")->prop(0).as_int()), objs.models.at("bone1")->prop(0).as_int());
+      EXPECT_EQ(objs.parent_model(objs.models.at("bone2")->prop(0).as_int()),
+                objs.models.at("bone1")->prop(0).as_int());
       EXPECT_EQ(objs.parents(null_id), std::vector<std::int64_t>{0});
     }
   }
@@ -423,7 +425,7 @@ TEST(FbxExport, EverySignedUpAxisIsDeclaredAsARightHandedTriple) {
     zoo::UpAxis up;
     int a[6];  // UpAxis, UpAxisSign, FrontAxis, FrontAxisSign, CoordAxis, CoordAxisSign
   };
-  const Case cases[] = {{zoo::UpAxis::Y, {1, 1, 2, 1, 0, 1}},     {zoo::UpAxis::Z, {2, 1, 1, -1, 0, 1}},
+  const Case cases[] = {{zoo::UpAxis::Y, {1, 1, 2, 1, 0, 1}},      {zoo::UpAxis::Z, {2, 1, 1, -1, 0, 1}},
                         {zoo::UpAxis::NegY, {1, -1, 2, -1, 0, 1}}, {zoo::UpAxis::NegZ, {2, -1, 1, 1, 0, 1}},
                         {zoo::UpAxis::X, {0, 1, 2, -1, 1, 1}},     {zoo::UpAxis::NegX, {0, -1, 2, 1, 1, 1}}};
   const char* names[6] = {"UpAxis", "UpAxisSign", "FrontAxis", "FrontAxisSign", "CoordAxis", "CoordAxisSign"};
@@ -519,7 +521,8 @@ void check_with_assimp(const std::string& path, const ExportScene& s) {
   EXPECT_NEAR(a.mDuration / a.mTicksPerSecond, (s.frame_count() - 1) / s.fps, 1e-9);
   EXPECT_EQ(a.mNumChannels, static_cast<unsigned>(s.bone_count()));
   for (unsigned c = 0; c < a.mNumChannels; ++c) {
-    EXPECT_EQ(a.mChannels[c]->mNumPositionKeys, static_cast<unsigned>(s.frame_count())) << a.mChannels[c]->mNodeName.C_Str();
+    EXPECT_EQ(a.mChannels[c]->mNumPositionKeys, static_cast<unsigned>(s.frame_count()))
+        << a.mChannels[c]->mNodeName.C_Str();
     EXPECT_EQ(a.mChannels[c]->mNumRotationKeys, static_cast<unsigned>(s.frame_count()));
   }
 }

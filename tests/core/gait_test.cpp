@@ -53,8 +53,8 @@ std::vector<Animal> animals() {
       const auto c1 = item.find(':'), c2 = item.rfind(':');
       if (c1 == std::string::npos || c2 == c1) continue;
       const std::string up = item.substr(c2 + 1);
-      a.push_back({item, item.substr(0, c1), item.substr(c1 + 1, c2 - c1 - 1), up == "z" ? Vec3::UnitZ() : Vec3::UnitY(),
-                   Animal::AsIs});
+      a.push_back({item, item.substr(0, c1), item.substr(c1 + 1, c2 - c1 - 1),
+                   up == "z" ? Vec3::UnitZ() : Vec3::UnitY(), Animal::AsIs});
     }
   }
   return a;
@@ -191,8 +191,9 @@ TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
     for (size_t k = 0; k < f.stance.size(); ++k) {
       if (!f.stance[k]) continue;
       if (k == 0 || !f.stance[k - 1]) start = k;
-      worst = std::max(worst, (r.joints[k][static_cast<size_t>(leg.foot())] -
-                               r.joints[start][static_cast<size_t>(leg.foot())]).norm());
+      worst = std::max(
+          worst,
+          (r.joints[k][static_cast<size_t>(leg.foot())] - r.joints[start][static_cast<size_t>(leg.foot())]).norm());
     }
     EXPECT_LE(worst, 0.05 * stride) << zoo::leg_long_name(id);
   }
@@ -206,7 +207,8 @@ TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
   // cyclic-offset extrapolation continues the walk — vs 3N).
   const Skeleton& s = b.rig.skeleton();
   const int root = s.root();
-  const Vec3 advance = r.joints[static_cast<size_t>(cycles * r.N)][static_cast<size_t>(root)] - r.joints[0][static_cast<size_t>(root)];
+  const Vec3 advance =
+      r.joints[static_cast<size_t>(cycles * r.N)][static_cast<size_t>(root)] - r.joints[0][static_cast<size_t>(root)];
   EXPECT_NEAR(advance.dot(plan.forward), stride * cycles, 0.01 * stride);
   double worst = 0;
   for (int j = 0; j < s.joint_count(); ++j)
@@ -243,15 +245,17 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
   double worst = 0;
   for (int c = 1; c <= 3; ++c)
     for (int j = 0; j < s.joint_count(); ++j)
-      worst = std::max(worst, (r.joints[static_cast<size_t>(c * r.N)][static_cast<size_t>(j)] -
-                               r.joints[0][static_cast<size_t>(j)]).norm());
+      worst = std::max(
+          worst, (r.joints[static_cast<size_t>(c * r.N)][static_cast<size_t>(j)] - r.joints[0][static_cast<size_t>(j)])
+                     .norm());
   EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
   // Stance feet slide back at body speed: the foot's forward speed is -stride / N per frame in stance.
   const auto& lh = plan.leg(LegId::LeftHind);
   const FootTrack f = foot_track(r, lh.foot(), plan.up, lh.length);
   for (size_t k = 2; k + 1 < f.stance.size(); ++k)
     if (f.stance[k + 1] && f.stance[k] && f.stance[k - 1] && f.stance[k - 2]) {  // well inside a stance
-      const double v = (r.joints[k][static_cast<size_t>(lh.foot())] - r.joints[k - 1][static_cast<size_t>(lh.foot())]).dot(plan.forward);
+      const double v = (r.joints[k][static_cast<size_t>(lh.foot())] - r.joints[k - 1][static_cast<size_t>(lh.foot())])
+                           .dot(plan.forward);
       EXPECT_NEAR(v, -r.report.stride / r.N, 0.05 * r.report.stride / r.N) << "frame " << k;
     }
 }
@@ -334,7 +338,8 @@ TEST(Gait, AcceleratedLoopSettleGivesThePlainRepetitionsPose) {
     zoo::GaitOptions o;
     o.cycles = 2;
     o.in_place = in_place;
-    const zoo::AnimationClip clip = zoo::generate_gait(b.rig.skeleton(), zoo::identify_body_plan(b.rig.skeleton(), b.up), o);
+    const zoo::AnimationClip clip =
+        zoo::generate_gait(b.rig.skeleton(), zoo::identify_body_plan(b.rig.skeleton(), b.up), o);
     zoo::BakeOptions plain;
     plain.loop_history = 0;
     const zoo::BakedClip p = zoo::bake(b.rig, clip, plain);

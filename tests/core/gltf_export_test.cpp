@@ -34,13 +34,13 @@ std::string gltf_buffer_uri(const std::string& json) {
   return nlohmann::json::parse(json).at("buffers").at(0).at("uri").get<std::string>();
 }
 
-
 tinygltf::Model load(const std::string& path) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model m;
   std::string err, warn;
   const bool binary = path.size() > 4 && path.substr(path.size() - 4) == ".glb";
-  const bool ok = binary ? loader.LoadBinaryFromFile(&m, &err, &warn, path) : loader.LoadASCIIFromFile(&m, &err, &warn, path);
+  const bool ok =
+      binary ? loader.LoadBinaryFromFile(&m, &err, &warn, path) : loader.LoadASCIIFromFile(&m, &err, &warn, path);
   EXPECT_TRUE(ok) << err;
   EXPECT_TRUE(err.empty()) << err;
   EXPECT_TRUE(warn.empty()) << warn;
@@ -59,7 +59,8 @@ std::vector<T> data_of(const tinygltf::Model& m, int accessor, int components) {
   EXPECT_LE(a.byteOffset + bytes, v.byteLength);
   EXPECT_LE(v.byteOffset + v.byteLength, b.size());
   std::vector<T> out(a.count * static_cast<std::size_t>(components));
-  if (v.byteOffset + a.byteOffset + bytes <= b.size()) std::memcpy(out.data(), b.data() + v.byteOffset + a.byteOffset, bytes);
+  if (v.byteOffset + a.byteOffset + bytes <= b.size())
+    std::memcpy(out.data(), b.data() + v.byteOffset + a.byteOffset, bytes);
   return out;
 }
 
@@ -148,7 +149,8 @@ zoo::Points client_skinning(const tinygltf::Model& m, std::size_t k) {
   const auto ibm = data_of<float>(m, skin.inverseBindMatrices, 16);
   const auto g = animated_globals(m, k);
   std::vector<Eigen::Matrix4d> J(skin.joints.size());
-  for (std::size_t j = 0; j < J.size(); ++j) J[j] = g[static_cast<std::size_t>(skin.joints[j])].matrix() * ibm_of(ibm, j);
+  for (std::size_t j = 0; j < J.size(); ++j)
+    J[j] = g[static_cast<std::size_t>(skin.joints[j])].matrix() * ibm_of(ibm, j);
   const std::size_t n = pos.size() / 3;
   zoo::Points out = zoo::Points::Zero(static_cast<Eigen::Index>(n), 3);
   for (int set = 0; p.attributes.count("JOINTS_" + std::to_string(set)); ++set) {
@@ -216,7 +218,9 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
     EXPECT_EQ(m.nodes.at(static_cast<std::size_t>(node)).name, s.bones[static_cast<std::size_t>(b)].name);
     EXPECT_EQ(node_named(m, s.bones[static_cast<std::size_t>(b)].name), node);
     const int pb = s.bones[static_cast<std::size_t>(b)].parent;
-    if (pb >= 0) { EXPECT_EQ(parent[static_cast<std::size_t>(node)], skin.joints[static_cast<std::size_t>(pb)]); }
+    if (pb >= 0) {
+      EXPECT_EQ(parent[static_cast<std::size_t>(node)], skin.joints[static_cast<std::size_t>(pb)]);
+    }
   }
   std::vector<int> roots = m.scenes[0].nodes;
   ASSERT_EQ(roots.size(), 2u);
@@ -245,9 +249,14 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
   for (int b = 0; b < nb; ++b) {
     const int node = skin.joints[static_cast<std::size_t>(b)];
     const Eigen::Matrix4d I = ibm_of(ibm, static_cast<std::size_t>(b)) * rest[static_cast<std::size_t>(node)].matrix();
-    EXPECT_LT((I - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), tol) << s.bones[static_cast<std::size_t>(b)].name;
+    EXPECT_LT((I - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), tol)
+        << s.bones[static_cast<std::size_t>(b)].name;
     EXPECT_EQ(ibm_of(ibm, static_cast<std::size_t>(b)).row(3), Eigen::RowVector4d(0, 0, 0, 1));
-    EXPECT_LT((rest[static_cast<std::size_t>(node)].matrix() - C.rigid(s.bones[static_cast<std::size_t>(b)].bind_global).matrix()).cwiseAbs().maxCoeff(), tol);
+    EXPECT_LT((rest[static_cast<std::size_t>(node)].matrix() -
+               C.rigid(s.bones[static_cast<std::size_t>(b)].bind_global).matrix())
+                  .cwiseAbs()
+                  .maxCoeff(),
+              tol);
   }
 
   // Vertices: POSITION with exact bounds, unit normals, triangles as in the scene.
@@ -270,7 +279,8 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
   const zoo::Points expect_pos = to_y_up_metres(s, s.V);
   for (Eigen::Index v = 0; v < s.V.rows(); ++v)
     for (int c = 0; c < 3; ++c)
-      ASSERT_EQ(pos[3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(c)], static_cast<float>(expect_pos(v, c)));
+      ASSERT_EQ(pos[3 * static_cast<std::size_t>(v) + static_cast<std::size_t>(c)],
+                static_cast<float>(expect_pos(v, c)));
   const auto nrm = data_of<float>(m, p.attributes.at("NORMAL"), 3);
   ASSERT_EQ(nrm.size(), pos.size());
   for (std::size_t v = 0; v < pa.count; ++v)
@@ -290,7 +300,9 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
     idx = data_of<std::uint32_t>(m, p.indices, 1);
   }
   for (Eigen::Index f = 0; f < s.F.rows(); ++f)
-    for (int c = 0; c < 3; ++c) ASSERT_EQ(idx[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(c)], static_cast<std::uint32_t>(s.F(f, c)));
+    for (int c = 0; c < 3; ++c)
+      ASSERT_EQ(idx[3 * static_cast<std::size_t>(f) + static_cast<std::size_t>(c)],
+                static_cast<std::uint32_t>(s.F(f, c)));
 
   // Skin: float32 sums as the validator computes them, no duplicate joints, zero weight <=> joint 0 padding,
   // and the scene's weights per bone.
@@ -331,7 +343,8 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
     ASSERT_LE(std::abs(static_cast<double>(sum) - 1.0), 2e-7 * nonzero) << "vertex " << v << " sums to " << sum;
     for (Eigen::Index k = 0; k < s.influence_weight.cols(); ++k)
       if (s.influence_weight(static_cast<Eigen::Index>(v), k) > 0)
-        scene_w[s.influence_bone(static_cast<Eigen::Index>(v), k)] += s.influence_weight(static_cast<Eigen::Index>(v), k);
+        scene_w[s.influence_bone(static_cast<Eigen::Index>(v), k)] +=
+            s.influence_weight(static_cast<Eigen::Index>(v), k);
     ASSERT_EQ(file_w.size(), scene_w.size()) << "vertex " << v;
     for (const auto& [b, w] : scene_w) ASSERT_NEAR(file_w[b], w, 1e-6) << "vertex " << v << " bone " << b;
   }
@@ -343,7 +356,8 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
   ASSERT_EQ(anim.channels.size(), static_cast<std::size_t>(per_bone * nb));
   std::map<std::pair<int, std::string>, int> targets;
   for (const auto& ch : anim.channels) {
-    EXPECT_TRUE(targets.emplace(std::make_pair(ch.target_node, ch.target_path), ch.sampler).second) << "duplicate target";
+    EXPECT_TRUE(targets.emplace(std::make_pair(ch.target_node, ch.target_path), ch.sampler).second)
+        << "duplicate target";
     EXPECT_EQ(anim.samplers.at(static_cast<std::size_t>(ch.sampler)).interpolation, "LINEAR");
   }
   for (int b = 0; b < nb; ++b) {
@@ -366,13 +380,19 @@ void check_file(const tinygltf::Model& m, const ExportScene& s, const zoo::GltfO
     EXPECT_EQ(m.accessors.at(static_cast<std::size_t>(smp.output)).count, static_cast<std::size_t>(nf));
   }
   for (int b = 0; b < nb; ++b) {
-    const auto q = data_of<float>(m, anim.samplers.at(static_cast<std::size_t>(targets[{skin.joints[static_cast<std::size_t>(b)], "rotation"}])).output, 4);
+    const auto q = data_of<float>(
+        m,
+        anim.samplers.at(static_cast<std::size_t>(targets[{skin.joints[static_cast<std::size_t>(b)], "rotation"}]))
+            .output,
+        4);
     for (int k = 0; k < nf; ++k) {
       const std::size_t i = 4 * static_cast<std::size_t>(k);
-      const double len = std::sqrt(double(q[i]) * q[i] + double(q[i + 1]) * q[i + 1] + double(q[i + 2]) * q[i + 2] + double(q[i + 3]) * q[i + 3]);
+      const double len = std::sqrt(double(q[i]) * q[i] + double(q[i + 1]) * q[i + 1] + double(q[i + 2]) * q[i + 2] +
+                                   double(q[i + 3]) * q[i + 3]);
       ASSERT_NEAR(len, 1.0, 1e-6) << "unit quaternion";
       if (k > 0) {
-        const double dot = double(q[i]) * q[i - 4] + double(q[i + 1]) * q[i - 3] + double(q[i + 2]) * q[i - 2] + double(q[i + 3]) * q[i - 1];
+        const double dot = double(q[i]) * q[i - 4] + double(q[i + 1]) * q[i - 3] + double(q[i + 2]) * q[i - 2] +
+                           double(q[i + 3]) * q[i - 1];
         ASSERT_GE(dot, 0.0) << "bone " << b << " frame " << k << ": quaternion sign flips";
       }
     }
@@ -509,7 +529,8 @@ TEST(GltfExport, EightInfluencesUseASecondSet) {
   o.rings = 30;
   const ExportScene s = make_tube_scene(o);
   int most = 0;
-  for (Eigen::Index v = 0; v < s.V.rows(); ++v) most = std::max(most, static_cast<int>((s.influence_weight.row(v).array() > 0).count()));
+  for (Eigen::Index v = 0; v < s.V.rows(); ++v)
+    most = std::max(most, static_cast<int>((s.influence_weight.row(v).array() > 0).count()));
   ASSERT_EQ(most, 8) << "the test scene really has 8 influences";
   zoo::write_gltf(dir.file("eight.glb"), s);
   const tinygltf::Model m = load(dir.file("eight.glb"));
@@ -699,8 +720,9 @@ TEST(GltfExport, CancelLeavesNoFile) {
   const std::string before = zoo::test::read_file(dir.file("old.gltf")), before_bin = zoo::test::read_file(old_bin);
   TubeSceneOptions other;
   other.frames = 5;
-  EXPECT_THROW(zoo::write_gltf(dir.file("old.gltf"), make_tube_scene(other), [](double f, std::string_view) { return f < 0.9; }),
-               zoo::Cancelled);
+  EXPECT_THROW(
+      zoo::write_gltf(dir.file("old.gltf"), make_tube_scene(other), [](double f, std::string_view) { return f < 0.9; }),
+      zoo::Cancelled);
   EXPECT_EQ(zoo::test::read_file(dir.file("old.gltf")), before);
   EXPECT_EQ(zoo::test::read_file(old_bin), before_bin);
   EXPECT_EQ(files_in(dir.path()), 2u);

@@ -20,10 +20,10 @@
 namespace zoo {
 namespace {
 
+using test::message_of;
 using test::read_file;
 using test::TempDir;
 using test::write_file;
-using test::message_of;
 
 // Line of the ParseError thrown by reading `path` (-1 if none).
 int parse_error_line(const std::string& path) {
@@ -213,7 +213,7 @@ TEST(MeshIoObj, ReadsPolygonsSlashFormsNegativeIndicesAndSkipsTheRest) {
              "mtllib a.mtl\r\n"
              "o thing\r\n"
              "v 0 0 0\r\n"
-             "v 1 0 0 1.0\r\n"  // w ignored
+             "v 1 0 0 1.0\r\n"          // w ignored
              "v 1 1 0 0.2 0.3 0.4\r\n"  // vertex colour ignored
              "v 0 1 0\r\n"
              "vt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n"
@@ -298,8 +298,8 @@ std::string binary_ply(bool little, const std::vector<float>& xyz, const std::ve
                        size_t cut = 0) {
   std::string s = std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") +
                   " 1.0\nelement vertex " + std::to_string(xyz.size() / 3) +
-                  "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faces.size()) +
-                  "\nproperty list uchar int vertex_indices\nend_header\n";
+                  "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                  std::to_string(faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   auto put = [&](const void* p, size_t n) {
     std::string b(static_cast<const char*>(p), n);
     if (!little) std::reverse(b.begin(), b.end());  // the test machine is little endian
@@ -626,14 +626,16 @@ TEST(MeshIoRobustness, DamagedFilesNeverCrash) {
     }
   }
   const std::vector<std::pair<std::string, std::string>> seeds = {
-      {"off", "OFF\n# c\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0 1 1 1\n0.5 0.5 1\n4 0 1 2 3\n3 0 1 4\n3 1 2 4 255 0 0\n3 2 3 4\n"},
+      {"off",
+       "OFF\n# c\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0 1 1 1\n0.5 0.5 1\n4 0 1 2 3\n3 0 1 4\n3 1 2 4 255 0 0\n3 2 3 4\n"},
       {"obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1 4/1\nf -1 -2 -3\nl 1 2\n"},
       {"ply",
        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\n"
        "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 3\n"},
       {"ply", binary_ply(true, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, {{0, 1, 2, 3}, {0, 1, 3}})},
-      {"stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
-              "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"},
+      {"stl",
+       "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+       "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"},
       {"stl", stl_binary}};
   const std::string alphabet("0123456789-+.e nNaAiI#\n\r\t/\xff\0", 28);
   std::mt19937 rng(2024);
@@ -733,7 +735,7 @@ TEST(MeshIoWrite, FailedWriteLeavesThePreviousFileIntact) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "2: the write did not fail, 3: wrong exception";
-  EXPECT_EQ(read_file(p), before);                                           // old content intact
+  EXPECT_EQ(read_file(p), before);                                          // old content intact
   EXPECT_EQ(files_in(dir.path()), std::vector<std::string>{"target.obj"});  // no temporary left
   expect_identical(small, read_mesh(p));
   // And without the limit the same write succeeds and replaces the file.

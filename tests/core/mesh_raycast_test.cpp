@@ -49,10 +49,10 @@ TEST(MeshRayCast, ObliqueRayThroughEdgesCountsEachCrossingOnce) {
 
 TEST(MeshRayCast, MissAndRayStartingInsideAndBehind) {
   const MeshRayCaster rc(shifted_box());
-  EXPECT_TRUE(rc.all_hits(Vec3(-5, 10, 0), Vec3(1, 0, 0)).empty());   // passes above the box
+  EXPECT_TRUE(rc.all_hits(Vec3(-5, 10, 0), Vec3(1, 0, 0)).empty());  // passes above the box
   EXPECT_FALSE(rc.volume_midpoint(Vec3(-5, 10, 0), Vec3(1, 0, 0)));
-  EXPECT_TRUE(rc.all_hits(Vec3(5, 0, 0), Vec3(1, 0, 0)).empty());     // box behind the origin
-  EXPECT_TRUE(rc.all_hits(Vec3(-5, 0, 0), Vec3(0, 0, 0)).empty());    // no direction
+  EXPECT_TRUE(rc.all_hits(Vec3(5, 0, 0), Vec3(1, 0, 0)).empty());   // box behind the origin
+  EXPECT_TRUE(rc.all_hits(Vec3(-5, 0, 0), Vec3(0, 0, 0)).empty());  // no direction
   // From inside: only the exit, so no volume pair.
   const auto inside = rc.all_hits(Vec3(1, 0.1, 0.2), Vec3(1, 0, 0));
   ASSERT_EQ(inside.size(), 1u);

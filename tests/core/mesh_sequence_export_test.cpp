@@ -64,7 +64,8 @@ TEST(MeshSequence, BakedVerticesOneObjPerFrame) {
   EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"walk_0005.obj", "walk_0006.obj", "walk_0007.obj",
                                                          "walk_0008.obj", "walk_0009.obj", "walk_0010.obj"}));
   for (int k = 0; k < s.frame_count(); ++k) {
-    EXPECT_EQ(paths[static_cast<std::size_t>(k)], dir.file("walk_" + std::string(k + 5 < 10 ? "000" : "00") + std::to_string(k + 5) + ".obj"));
+    EXPECT_EQ(paths[static_cast<std::size_t>(k)],
+              dir.file("walk_" + std::string(k + 5 < 10 ? "000" : "00") + std::to_string(k + 5) + ".obj"));
     const zoo::Mesh m = zoo::read_mesh(paths[static_cast<std::size_t>(k)]);
     EXPECT_EQ(m.F, s.F);
     EXPECT_EQ(m.V, s.baked_vertices[static_cast<std::size_t>(k)]) << "exact round trip of the baked surface";

@@ -145,10 +145,10 @@ TEST(MeshStats, IsolatedVerticesAndDegenerateFaces) {
   Mesh m = make_box(Vec3(1, 1, 1), 1);
   const int n = m.vertex_count();
   m.V.conservativeResize(n + 4, 3);
-  m.V.row(n) << 9, 9, 9;                                   // isolated
+  m.V.row(n) << 9, 9, 9;  // isolated
   m.V.row(n + 1) << 5, 0, 0;
   m.V.row(n + 2) << 6, 0, 0;
-  m.V.row(n + 3) << 7, 0, 0;                               // collinear with the previous two
+  m.V.row(n + 3) << 7, 0, 0;  // collinear with the previous two
   m.F.conservativeResize(m.F.rows() + 1, 3);
   m.F.row(m.F.rows() - 1) << n + 1, n + 2, n + 3;
   const MeshStats s = compute_mesh_stats(m);

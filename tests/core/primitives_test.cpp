@@ -78,7 +78,9 @@ TEST(Cotangent, ClampedWeightsAreNonNegative) {
   const auto L = cotangent_laplacian(s.V, s.F, WeightPolicy::Clamped);
   for (int k = 0; k < L.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it)
-      if (it.row() != it.col()) { EXPECT_LT(it.value(), 0.0); }
+      if (it.row() != it.col()) {
+        EXPECT_LT(it.value(), 0.0);
+      }
 }
 
 }  // namespace

@@ -176,15 +176,14 @@ TEST(ProjectSave, OldSidecarNameStillOpensAndTheNextSaveRemovesItWithKilledSaves
   const std::vector<std::string> leftovers{".tube.zoo.tmp-" + dead + "-1-1", ".tube.zoo.weights.tmp-" + dead + "-1-2",
                                            ".tube.zoo.0123456789abcdef.weights.tmp-" + dead + "-1-3",
                                            "tube.zoo.0123456789abcdef.weights", ".tube.zoo.tmp-" + alive + "-1-4"};
-  for (const std::string& leftover : leftovers)
-    test::write_file((d / leftover).string(), "left over");
+  for (const std::string& leftover : leftovers) test::write_file((d / leftover).string(), "left over");
   // Files of other projects in the folder are not touched.
   for (const char* other : {"tube.zoo2", "tube.zoo2.0123456789abcdef.weights", "other.zoo.weights"})
     test::write_file((d / other).string(), "another project's");
   const std::string sp2 = save_project(f.path, f.b);
-  EXPECT_EQ(names_in(d), (std::set<std::string>{"tube.zoo", fs::path(sp2).filename().string(),
-                                                 ".tube.zoo.tmp-" + alive + "-1-4", "tube.zoo2",
-                                                 "tube.zoo2.0123456789abcdef.weights", "other.zoo.weights"}));
+  EXPECT_EQ(names_in(d),
+            (std::set<std::string>{"tube.zoo", fs::path(sp2).filename().string(), ".tube.zoo.tmp-" + alive + "-1-4",
+                                   "tube.zoo2", "tube.zoo2.0123456789abcdef.weights", "other.zoo.weights"}));
   EXPECT_EQ(which(f), "b");
 }
 

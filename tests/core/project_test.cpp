@@ -74,9 +74,11 @@ Project full_project(const Fixture& f) {
   clip.fps = 30;
   clip.first_frame = -2;
   clip.last_frame = 48;
-  clip.tracks.push_back({"kopf-ü", -1, {{0, Vec3(0, 0, 1.9), Interpolation::Smooth},
-                                        {24, Vec3(0.3, 0.1, 1.8), Interpolation::Linear},
-                                        {36.5, Vec3(0.1, 1.0 / 3.0, -1e-17), Interpolation::Constant}}});
+  clip.tracks.push_back({"kopf-ü",
+                         -1,
+                         {{0, Vec3(0, 0, 1.9), Interpolation::Smooth},
+                          {24, Vec3(0.3, 0.1, 1.8), Interpolation::Linear},
+                          {36.5, Vec3(0.1, 1.0 / 3.0, -1e-17), Interpolation::Constant}}});
   clip.tracks.push_back({"", 9, {{2.5, Vec3(0.1, 0.2, 0.3), Interpolation::Linear}}});
   clip.tracks.push_back({"side", -1, {}});
   p.animation = clip;
@@ -178,7 +180,7 @@ TEST(Project, FileIsVersionedReadableJson) {
   EXPECT_EQ(j["weights"]["cache"], "tube.zoo." + j["weights"]["cache_checksum"].get<std::string>() + ".weights");
   EXPECT_EQ(j["handles"][2]["pseudo_vertex"], 9);
   EXPECT_EQ(j["editor"]["selected"], "side");  // unknown keys kept
-  EXPECT_EQ(j["animation"]["fps"], 30);         // the clip in its JSON form (zoo/animation_json.h)
+  EXPECT_EQ(j["animation"]["fps"], 30);        // the clip in its JSON form (zoo/animation_json.h)
   EXPECT_EQ(j["animation"]["tracks"][0]["joint"], "kopf-ü");
   EXPECT_EQ(j["animation"]["tracks"][1]["pseudo_vertex"], 9);
   EXPECT_EQ(j["animation"]["tracks"][0]["keys"][1]["interpolation"], "linear");
@@ -295,7 +297,9 @@ TEST(Project, HandEditsMovePseudoVertices) {
   // An edit of a vertex the pseudo mesh does not have is refused on save and on load.
   p.pseudo_offsets[100000] = Vec3(0, 0, 1);
   EXPECT_THROW(save_project(f.project_path, p), InvalidInput);
-  edit_json(f.project_path, [](auto& j) { j["pseudo_mesh"]["vertex_offsets"] = {{{"vertex", 5000}, {"offset", {0, 0, 1}}}}; });
+  edit_json(f.project_path, [](auto& j) {
+    j["pseudo_mesh"]["vertex_offsets"] = {{{"vertex", 5000}, {"offset", {0, 0, 1}}}};
+  });
   EXPECT_NE(load_error(f.project_path).find("/pseudo_mesh/vertex_offsets/0/vertex: pseudo vertex 5000 does not exist"),
             std::string::npos)
       << load_error(f.project_path);
@@ -352,7 +356,9 @@ struct BadFiles : ::testing::Test {
 TEST_F(BadFiles, WrongTypeNamesTheJsonPath) {
   EXPECT_EQ(error_after([](auto& j) { j["skeleton"]["joints"][3]["position"] = "abc"; }),
             path + ": /skeleton/joints/3/position: expected an array of 3 numbers, found \"abc\"");
-  EXPECT_EQ(error_after([](auto& j) { j["skeleton"]["joints"][1]["position"] = {1, 2}; }),
+  EXPECT_EQ(error_after([](auto& j) {
+              j["skeleton"]["joints"][1]["position"] = {1, 2};
+            }),
             path + ": /skeleton/joints/1/position: expected an array of 3 numbers, found [1,2]");
   EXPECT_EQ(error_after([](auto& j) { j["metres_per_unit"] = -2; }),
             path + ": /metres_per_unit: expected a positive number, found -2");
@@ -360,16 +366,23 @@ TEST_F(BadFiles, WrongTypeNamesTheJsonPath) {
             path + ": /weights/influences: expected a whole number in 1..8, found 12");
   EXPECT_EQ(error_after([](auto& j) { j["skinning"] = "linear"; }),
             path + ": /skinning: expected \"lbs\" or \"dqs\", found \"linear\"");
-  EXPECT_EQ(error_after([](auto& j) { j["up"] = 1; }), path + ": /up: expected \"Y\", \"Z\", \"-Y\", \"-Z\", \"X\" or \"-X\", found 1");
+  EXPECT_EQ(error_after([](auto& j) { j["up"] = 1; }),
+            path + ": /up: expected \"Y\", \"Z\", \"-Y\", \"-Z\", \"X\" or \"-X\", found 1");
   EXPECT_EQ(error_after([](auto& j) { j["skeleton"]["joints"] = {}; }),
             path + ": /skeleton/joints: expected an array of joints, found null");
-  EXPECT_EQ(error_after([](auto& j) { j["handles"][0]["target"] = {0, "x", 0}; }),
+  EXPECT_EQ(error_after([](auto& j) {
+              j["handles"][0]["target"] = {0, "x", 0};
+            }),
             path + ": /handles/0/target: expected an array of 3 numbers, found [0,\"x\",0]");
   EXPECT_EQ(error_after([](auto& j) { j["pseudo_mesh"]["delta"] = "big"; }),
             path + ": /pseudo_mesh/delta: expected a positive number or \"auto\", found \"big\"");
-  EXPECT_EQ(error_after([](auto& j) { j["refine"] = {{"enabled", 1}}; }),
+  EXPECT_EQ(error_after([](auto& j) {
+              j["refine"] = {{"enabled", 1}};
+            }),
             path + ": /refine/enabled: expected true or false, found 1");
-  EXPECT_EQ(error_after([](auto& j) { j["refine"] = {{"enabled", true}, {"iterations", 0}}; }),
+  EXPECT_EQ(error_after([](auto& j) {
+              j["refine"] = {{"enabled", true}, {"iterations", 0}};
+            }),
             path + ": /refine/iterations: expected a whole number in 1..100000, found 0");
 }
 
@@ -393,7 +406,9 @@ TEST(Project, RefineSettingDrivesTheRig) {
 TEST_F(BadFiles, BadAnimationNamesTheJsonPath) {
   EXPECT_EQ(error_after([](auto& j) { j["animation"]["fps"] = "x"; }),
             path + ": /animation/fps: expected a number, found \"x\"");
-  EXPECT_EQ(error_after([](auto& j) { j["animation"]["tracks"][0]["keys"][1]["position"] = {1, 2}; }),
+  EXPECT_EQ(error_after([](auto& j) {
+              j["animation"]["tracks"][0]["keys"][1]["position"] = {1, 2};
+            }),
             path + ": /animation/tracks/0/keys/1/position: expected an array of 3 numbers, found [1,2]");
   EXPECT_EQ(error_after([](auto& j) { j["animation"]["tracks"][2]["joint"] = "kopf-ü"; }),
             path + ": /animation/tracks/2: a second track for joint 'kopf-ü'");
@@ -408,8 +423,9 @@ TEST_F(BadFiles, MissingFieldsAndBadReferences) {
             path + ": /skeleton/joints/2/parent: no joint is named \"spine.999\"");
   EXPECT_EQ(error_after([](auto& j) { j["skeleton"]["joints"][2]["name"] = "spine.001"; }),
             path + ": /skeleton/joints/2/name: joint name \"spine.001\" is used twice (also /skeleton/joints/1)");
-  EXPECT_NE(error_after([](auto& j) { j["skeleton"]["joints"][0]["parent"] = "side"; })
-                .find(path + ": /skeleton: skeleton: no root joint"),
+  EXPECT_NE(error_after([](auto& j) {
+              j["skeleton"]["joints"][0]["parent"] = "side";
+            }).find(path + ": /skeleton: skeleton: no root joint"),
             std::string::npos);
   EXPECT_EQ(error_after([](auto& j) { j["handles"][0]["joint"] = "hed"; }),
             path + ": /handles/0/joint: no joint is named \"hed\"");
@@ -418,8 +434,9 @@ TEST_F(BadFiles, MissingFieldsAndBadReferences) {
   EXPECT_EQ(error_after([](auto& j) { j["pseudo_mesh"]["bone_delta"]["starting point"] = 0.1; }),
             path + ": /pseudo_mesh/bone_delta/starting point: \"starting point\" is the root: no bone ends there");
   EXPECT_EQ(error_after([](auto& j) { j["handles"][2]["pseudo_vertex"] = 2; }),
-            path + ": /handles/2/pseudo_vertex: pseudo vertex 2 is the centre of joint \"spine.002\"; name the joint "
-                   "instead");
+            path +
+                ": /handles/2/pseudo_vertex: pseudo vertex 2 is the centre of joint \"spine.002\"; name the joint "
+                "instead");
 }
 
 TEST_F(BadFiles, FormatAndVersion) {

@@ -23,8 +23,7 @@ using zoo::Vec3;
 
 Skeleton chain(const std::vector<Vec3>& points) {
   std::vector<Joint> j;
-  for (size_t k = 0; k < points.size(); ++k)
-    j.push_back({"j" + std::to_string(k), points[k], static_cast<int>(k) - 1});
+  for (size_t k = 0; k < points.size(); ++k) j.push_back({"j" + std::to_string(k), points[k], static_cast<int>(k) - 1});
   return Skeleton(j);
 }
 
@@ -100,7 +99,8 @@ void expect_sound(const Skeleton& s, const PseudoMesh& pm, const std::vector<dou
     }
   }
   for (int v = 0; v < m.vertex_count(); ++v)
-    for (int b : pm.vertex_bones[v]) EXPECT_TRUE(std::binary_search(pm.bone_vertices[b].begin(), pm.bone_vertices[b].end(), v));
+    for (int b : pm.vertex_bones[v])
+      EXPECT_TRUE(std::binary_search(pm.bone_vertices[b].begin(), pm.bone_vertices[b].end(), v));
 }
 
 std::vector<double> uniform(const Skeleton& s, double d) { return std::vector<double>(s.bone_count(), d); }
@@ -130,7 +130,8 @@ TEST(PseudoMesh, SingleBoneIsAClosedOutwardPrism) {
   // Outward: positive signed volume = length * side^2 = 1.3 * (d * sqrt 2)^2.
   double vol = 0;
   for (int f = 0; f < pm.mesh.face_count(); ++f) {
-    const Vec3 a = pm.mesh.V.row(pm.mesh.F(f, 0)), b = pm.mesh.V.row(pm.mesh.F(f, 1)), c = pm.mesh.V.row(pm.mesh.F(f, 2));
+    const Vec3 a = pm.mesh.V.row(pm.mesh.F(f, 0)), b = pm.mesh.V.row(pm.mesh.F(f, 1)),
+               c = pm.mesh.V.row(pm.mesh.F(f, 2));
     vol += a.dot(b.cross(c)) / 6.0;
   }
   EXPECT_NEAR(vol, 1.3 * 2 * d * d, 1e-12);
@@ -223,7 +224,8 @@ TEST(PseudoMesh, ShortBonesSharpBendsAndLeavesGiveValidMeshes) {
   // Bones much shorter than δ, zig-zagging by 50° at every joint: shared tilted rings would fold these
   // boxes, so they must be un-shared where needed; the result stays sound.
   std::vector<Vec3> pts = {{0, 0, 0}};
-  for (int k = 1; k <= 8; ++k) pts.push_back(pts.back() + 0.02 * Vec3(std::sin(k % 2 ? 0.44 : -0.44), 0, std::cos(0.44)));
+  for (int k = 1; k <= 8; ++k)
+    pts.push_back(pts.back() + 0.02 * Vec3(std::sin(k % 2 ? 0.44 : -0.44), 0, std::cos(0.44)));
   const Skeleton s = chain(pts);
   const PseudoMesh pm = zoo::build_pseudo_mesh(s, {0.1, {}});  // δ = 5 x bone length
   expect_sound(s, pm, uniform(s, 0.1));
@@ -233,7 +235,8 @@ TEST(PseudoMesh, ShortBonesSharpBendsAndLeavesGiveValidMeshes) {
     const Vec3 p = s.joint(s.bone(b).parent_joint).position, c = s.joint(s.bone(b).child_joint).position;
     std::vector<int> at_p, at_c;
     for (int v : pm.bone_vertices[b])
-      if (v >= s.joint_count()) ((Vec3(pm.mesh.V.row(v)) - p).norm() < (Vec3(pm.mesh.V.row(v)) - c).norm() ? at_p : at_c).push_back(v);
+      if (v >= s.joint_count())
+        ((Vec3(pm.mesh.V.row(v)) - p).norm() < (Vec3(pm.mesh.V.row(v)) - c).norm() ? at_p : at_c).push_back(v);
     ASSERT_EQ(at_p.size(), 4u);
     for (int k = 0; k < 4; ++k)
       EXPECT_GT((Vec3(pm.mesh.V.row(at_c[k])) - Vec3(pm.mesh.V.row(at_p[k]))).dot(c - p), 0) << b;
@@ -258,8 +261,8 @@ TEST(PseudoMesh, BadInputIsRefusedWithAClearMessage) {
   const Skeleton s = chain({{0, 0, 0}, {0, 0, 1}});
   EXPECT_THROW(zoo::build_pseudo_mesh(s, {-1.0, {}}), zoo::InvalidInput);
   EXPECT_THROW(zoo::build_pseudo_mesh(s, {std::nan(""), {}}), zoo::InvalidInput);
-  EXPECT_THROW(zoo::build_pseudo_mesh(s, {0, {{1, 0.1}}}), zoo::InvalidInput);   // bone 1 does not exist
-  EXPECT_THROW(zoo::build_pseudo_mesh(s, {0, {{0, 0.0}}}), zoo::InvalidInput);   // override must be > 0
+  EXPECT_THROW(zoo::build_pseudo_mesh(s, {0, {{1, 0.1}}}), zoo::InvalidInput);  // bone 1 does not exist
+  EXPECT_THROW(zoo::build_pseudo_mesh(s, {0, {{0, 0.0}}}), zoo::InvalidInput);  // override must be > 0
   EXPECT_THROW(zoo::build_pseudo_mesh(s, {0, {{0, INFINITY}}}), zoo::InvalidInput);
 }
 

@@ -68,7 +68,8 @@ Points lbs(const Points& V, const SkinWeights& w, const std::vector<Eigen::Isome
   for (Eigen::Index v = 0; v < V.rows(); ++v)
     for (int k = 0; k < w.influences; ++k)
       if (w.weight(v, k) > 0)
-        out.row(v) += w.weight(v, k) * (T[static_cast<size_t>(w.bone(v, k))] * Eigen::Vector3d(V.row(v).transpose())).transpose();
+        out.row(v) +=
+            w.weight(v, k) * (T[static_cast<size_t>(w.bone(v, k))] * Eigen::Vector3d(V.row(v).transpose())).transpose();
   return out;
 }
 
@@ -363,9 +364,8 @@ std::string gltf_with_nan(const std::string& name, const std::function<int(const
 }
 
 TEST(RigImportErrors, NonFiniteData) {
-  const std::string ibm = gltf_with_nan("nan_ibm.gltf", [](const nlohmann::json& j) {
-    return j["skins"][0]["inverseBindMatrices"].get<int>();
-  });
+  const std::string ibm = gltf_with_nan(
+      "nan_ibm.gltf", [](const nlohmann::json& j) { return j["skins"][0]["inverseBindMatrices"].get<int>(); });
   std::string e = import_error(ibm);
   EXPECT_NE(e.find("nan_ibm.gltf"), std::string::npos) << e;
   EXPECT_NE(e.find("non-finite"), std::string::npos) << e;
@@ -374,9 +374,8 @@ TEST(RigImportErrors, NonFiniteData) {
   });
   e = import_error(pos);
   EXPECT_NE(e.find("nan_position.gltf"), std::string::npos) << e;
-  const std::string key = gltf_with_nan("nan_key.gltf", [](const nlohmann::json& j) {
-    return j["animations"][0]["samplers"][0]["output"].get<int>();
-  });
+  const std::string key = gltf_with_nan(
+      "nan_key.gltf", [](const nlohmann::json& j) { return j["animations"][0]["samplers"][0]["output"].get<int>(); });
   e = import_error(key);
   EXPECT_NE(e.find("nan_key.gltf"), std::string::npos) << e;
   EXPECT_NE(e.find("not"), std::string::npos) << e;

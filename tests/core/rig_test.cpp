@@ -24,7 +24,8 @@ struct TubeRig {
   explicit TubeRig(bool kinked = false) {
     Mesh tube = make_cylinder(0.25, 3.0, 30, 16);
     const double k = kinked ? 0.1 : 0.0;
-    std::vector<Joint> j = {{"root", Vec3(0, 0, 0), -1}, {"a", Vec3(0, 0, 1), 0}, {"b", Vec3(k, 0, 2), 1}, {"tip", Vec3(0, k, 3), 2}};
+    std::vector<Joint> j = {
+        {"root", Vec3(0, 0, 0), -1}, {"a", Vec3(0, 0, 1), 0}, {"b", Vec3(k, 0, 2), 1}, {"tip", Vec3(0, k, 3), 2}};
     rig = Rig::build(tube, Skeleton(j));
   }
   std::vector<int> joint_handles(std::initializer_list<const char*> names) const {
@@ -61,7 +62,8 @@ TEST(Rig, AllHandlesMovedRigidlyMoveTheSurfaceRigidly) {
   t.rig.pose(targets, 1000);
   for (const auto& B : t.rig.bone_transforms()) EXPECT_LT((B.matrix() - T.matrix()).cwiseAbs().maxCoeff(), 1e-6);
   Points expected = t.rig.surface().V;
-  for (Eigen::Index i = 0; i < expected.rows(); ++i) expected.row(i) = (T * Vec3(expected.row(i).transpose())).transpose();
+  for (Eigen::Index i = 0; i < expected.rows(); ++i)
+    expected.row(i) = (T * Vec3(expected.row(i).transpose())).transpose();
   EXPECT_LT((t.rig.posed_surface() - expected).cwiseAbs().maxCoeff(), 1e-6);
   // Normals turn with the surface.
   const Points n0 = vertex_normals(t.rig.surface().V, t.rig.surface().F);
@@ -90,7 +92,9 @@ TEST(Rig, BendingTheTipKeepsBoneLengthsAndThePinnedRoot) {
   // Vertices near the pinned root stay nearly where they are (bone 'a' is pinned at both ends, but the ring
   // it shares with bone 'b' tilts halfway into the bend, so it tilts by a few degrees: 2% of the length).
   for (Eigen::Index i = 0; i < t.rig.surface().V.rows(); ++i)
-    if (t.rig.surface().V(i, 2) < 0.05) { EXPECT_LT((t.rig.posed_surface().row(i) - t.rig.surface().V.row(i)).norm(), 0.06); }
+    if (t.rig.surface().V(i, 2) < 0.05) {
+      EXPECT_LT((t.rig.posed_surface().row(i) - t.rig.surface().V.row(i)).norm(), 0.06);
+    }
 }
 
 TEST(Rig, WarmStartedPosesConvergeToTheSameAnswer) {
@@ -133,7 +137,7 @@ TEST(Rig, ANewPseudoMeshKeepsTheWeightsAndPosesWithIt) {
   EXPECT_EQ(t.rig.pseudo_mesh().mesh.V, pm.mesh.V);
   EXPECT_EQ(t.rig.options().pseudo.delta, 0.2);
   EXPECT_EQ(t.rig.weights().weight, weights.weight);
-  EXPECT_TRUE(t.rig.handles().empty());                          // cleared with the old pseudo mesh
+  EXPECT_TRUE(t.rig.handles().empty());  // cleared with the old pseudo mesh
   EXPECT_LT((t.rig.posed_surface() - t.rig.surface().V).cwiseAbs().maxCoeff(), 1e-12);  // at rest
   t.rig.set_handles(t.joint_handles({"root", "tip"}));
   Points targets = t.rig.handle_positions();
@@ -317,7 +321,8 @@ TEST(RigCow, LiftingOneFootLeavesTheOthersPlantedAndKeepsLegLengths) {
     for (const char* b : leg.bones) {
       const Bone& bone = sk.bone(c.bone(b));
       const double rest = sk.bone_length(c.bone(b));
-      const double posed = (c.rig.posed_joints().row(bone.child_joint) - c.rig.posed_joints().row(bone.parent_joint)).norm();
+      const double posed =
+          (c.rig.posed_joints().row(bone.child_joint) - c.rig.posed_joints().row(bone.parent_joint)).norm();
       EXPECT_NEAR(posed, rest, tolerance * rest) << "bone " << b;
     }
   }
@@ -363,7 +368,7 @@ TEST(RigCow, WeightsAreNonNegativeNormalisedSparseAndLocal) {
       for (const char* b : leg.bones) bones.insert(sk.bone_of_joint(sk.find(b)));
       for (int i : hoof_vertices(rig.surface(), leg))
         EXPECT_TRUE(bones.count(w.bone(i, 0))) << leg.foot << ": vertex " << i << " dominated by bone '"
-                                                << sk.joint(sk.bone(w.bone(i, 0)).child_joint).name << "'";
+                                               << sk.joint(sk.bone(w.bone(i, 0)).child_joint).name << "'";
     }
     const Mesh& m = rig.surface();
     int lowest = -1;
@@ -378,7 +383,9 @@ TEST(RigCow, WeightsAreNonNegativeNormalisedSparseAndLocal) {
     for (int i = 0; i < m.vertex_count(); ++i)
       if (m.V(i, 0) > m.V(nose, 0)) nose = i;
     for (int s = 0; s < k; ++s)
-      if (w.weight(nose, s) > 0) { EXPECT_FALSE(front_left.count(w.bone(nose, s))); }
+      if (w.weight(nose, s) > 0) {
+        EXPECT_FALSE(front_left.count(w.bone(nose, s)));
+      }
   }
 }
 

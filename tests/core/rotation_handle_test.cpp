@@ -45,7 +45,8 @@ Points pose_rotated(Rig& rig, const std::vector<std::string>& fixed, const std::
 
 /// The check of the posing issue: the rotated joint's region turns by the asked angle (best fit within 3°), the
 /// fixed joints' regions stay within 0.5% of the diagonal.
-void expect_rotation(Rig& rig, const std::vector<std::string>& fixed, const std::string& joint, const Eigen::Quaterniond& q) {
+void expect_rotation(Rig& rig, const std::vector<std::string>& fixed, const std::string& joint,
+                     const Eigen::Quaterniond& q) {
   const Points posed = pose_rotated(rig, fixed, joint, q);
   ASSERT_TRUE(posed.allFinite());
   const Skeleton& sk = rig.skeleton();
@@ -94,7 +95,8 @@ TEST(RotationHandle, CowHeadTurnsWithFeetFixed) {
   if (!std::filesystem::exists(mesh)) GTEST_FAIL() << mesh << " is missing (scripts/setup.sh extracts the zoo)";
   const Skeleton sk = read_skeleton(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/cow.txt");
   Rig rig = Rig::build(read_mesh(mesh), sk);
-  const std::vector<std::string> feet = {"toe.L", "toe.R", "finger.L", "finger.R", "foot.L", "foot.R", "hand.L", "hand.R"};
+  const std::vector<std::string> feet = {"toe.L",  "toe.R",  "finger.L", "finger.R",
+                                         "foot.L", "foot.R", "hand.L",   "hand.R"};
   expect_rotation(rig, feet, "head", degrees_about(30, Vec3(0, 1, 0)));   // turn (the cow's up axis is +Y)
   expect_rotation(rig, feet, "head", degrees_about(-25, Vec3(0, 0, 1)));  // nod
   expect_rotation(rig, feet, "neck", degrees_about(20, Vec3(0, 1, 0)));   // the neck and head together
@@ -134,7 +136,8 @@ TEST(RotationHandle, BadInputIsRefusedAndThePoseKept) {
   EXPECT_THROW(rig.set_rotation_handles({sk.find("tip")}), InvalidInput);  // a leaf: no bone to rotate
   EXPECT_THROW(rig.set_rotation_handles({1, 1}), InvalidInput);
   EXPECT_THROW(rig.set_rotation_handles({7}), InvalidInput);
-  EXPECT_NE(test::message_of<InvalidInput>([&] { rig.set_rotation_handles({sk.find("tip")}); }).find("'tip'"), std::string::npos);
+  EXPECT_NE(test::message_of<InvalidInput>([&] { rig.set_rotation_handles({sk.find("tip")}); }).find("'tip'"),
+            std::string::npos);
   rig.set_handles({0});
   rig.set_rotation_handles({1});
   Points t(1, 3);
@@ -171,7 +174,8 @@ TEST(RotationHandle, SavedPoseKeepsItsRotations) {
   EXPECT_EQ(p.rotations[1].joint, "a");
   const Rig back = rig_from_project(p);
   EXPECT_EQ(back.rotation_handles(), rig.rotation_handles());
-  for (size_t r = 0; r < 2; ++r) EXPECT_LT(back.handle_rotations()[r].angularDistance(rig.handle_rotations()[r]), 1e-12);
+  for (size_t r = 0; r < 2; ++r)
+    EXPECT_LT(back.handle_rotations()[r].angularDistance(rig.handle_rotations()[r]), 1e-12);
   EXPECT_LT((back.posed_surface() - rig.posed_surface()).cwiseAbs().maxCoeff(), 1e-9);
   // Hostile rotations are clear errors naming the JSON pointer.
   const nlohmann::json saved = nlohmann::json::parse(test::read_file(project));

@@ -95,7 +95,7 @@ TEST(SkeletonEdit, SymmetrizeCreatesTheMissingSideAcrossThePlane) {
   ASSERT_GE(hr, 0);
   ASSERT_GE(fr, 0);
   EXPECT_EQ(s.joint(hr).parent, s.find("spine"));  // the parent has no side: the twin shares it
-  EXPECT_EQ(s.joint(fr).parent, hr);                // the parent has a twin: the twin's twin
+  EXPECT_EQ(s.joint(fr).parent, hr);               // the parent has a twin: the twin's twin
   EXPECT_TRUE(s.joint(hr).position.isApprox(Vec3(-0.3, 1, 0)));
   EXPECT_TRUE(s.joint(fr).position.isApprox(Vec3(-0.3, 0, 0)));
   // The input's indices are kept.

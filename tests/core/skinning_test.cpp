@@ -14,7 +14,8 @@ namespace {
 
 Skeleton chain(const std::vector<Vec3>& points) {
   std::vector<Joint> js;
-  for (size_t k = 0; k < points.size(); ++k) js.push_back({"j" + std::to_string(k), points[k], static_cast<int>(k) - 1});
+  for (size_t k = 0; k < points.size(); ++k)
+    js.push_back({"j" + std::to_string(k), points[k], static_cast<int>(k) - 1});
   return Skeleton(std::move(js));
 }
 

@@ -114,7 +114,9 @@ TEST(SupernodalLdlt, SplitsTheWorkOfAGridBetweenTheCores) {
 // solutions as Eigen's, to rounding; CHOLMOD's own solve too.
 void expect_cholmod_agrees(const Sparse& A, const char* what) {
   SCOPED_TRACE(what);
-  if (!CholmodLdlt::available()) { GTEST_SKIP() << "built without CHOLMOD"; }
+  if (!CholmodLdlt::available()) {
+    GTEST_SKIP() << "built without CHOLMOD";
+  }
   CholmodLdlt chol;
   ASSERT_TRUE(chol.compute(A));
   Sparse L;
@@ -149,7 +151,9 @@ TEST(CholmodLdlt, ItsFactorAndItsSolveAgreeWithEigensToRounding) {
 }
 
 TEST(CholmodLdlt, RefusesAnIndefiniteMatrix) {
-  if (!CholmodLdlt::available()) { GTEST_SKIP() << "built without CHOLMOD"; }
+  if (!CholmodLdlt::available()) {
+    GTEST_SKIP() << "built without CHOLMOD";
+  }
   Sparse A(2, 2);
   A.insert(0, 0) = 1.0;
   A.insert(1, 1) = -1.0;

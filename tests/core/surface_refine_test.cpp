@@ -81,7 +81,8 @@ TEST(Pins, AFixedFootKeepsItsSurfaceWithAndWithoutRefinement) {
   EXPECT_LE(foot_drift(rig, 0), 1e-3);
   EXPECT_LE(foot_drift(rig, 10), 1e-3);
   // The pose really moved the body.
-  EXPECT_GT((rig.posed_surface() - rig.surface().V).rowwise().norm().maxCoeff(), 0.05 * bounding_box_diagonal(rig.surface().V));
+  EXPECT_GT((rig.posed_surface() - rig.surface().V).rowwise().norm().maxCoeff(),
+            0.05 * bounding_box_diagonal(rig.surface().V));
 }
 
 TEST(SurfaceRefine, HeldSetIsTheDominatedVerticesAndRefusesBadInput) {
@@ -115,8 +116,8 @@ TEST(Pins, HoldPinnedBonesIsContinuousAndExactWhereDominated) {
   std::vector<Eigen::Isometry3d> T(2, Eigen::Isometry3d::Identity());
   T[1].translate(Vec3(1, 1, 1));
   EXPECT_EQ(hold_pinned_bones(T, w, rest, skinned), 1);
-  EXPECT_EQ(skinned.row(0), rest.row(0));                 // dominated by the pinned bone: at rest
-  EXPECT_GT(skinned(1, 0), 0);                             // in the band: between
+  EXPECT_EQ(skinned.row(0), rest.row(0));  // dominated by the pinned bone: at rest
+  EXPECT_GT(skinned(1, 0), 0);             // in the band: between
   EXPECT_LT(skinned(1, 0), 1);
   EXPECT_EQ(skinned.row(2), Eigen::RowVector3d::Ones());  // the pinned bone has 0.4 < 0.5: untouched
 }

@@ -122,7 +122,8 @@ TEST(WeightBrush, ModesDoWhatTheySay) {
   // Blur flattens the dab: the spread of the bone's weights inside it shrinks.
   auto spread = [&](const SkinWeights& x, const std::vector<int>& vs) {
     double lo = 1, hi = 0;
-    for (int i : vs) lo = std::min(lo, WeightBrush::weight_of(x, i, s.bone)), hi = std::max(hi, WeightBrush::weight_of(x, i, s.bone));
+    for (int i : vs)
+      lo = std::min(lo, WeightBrush::weight_of(x, i, s.bone)), hi = std::max(hi, WeightBrush::weight_of(x, i, s.bone));
     return hi - lo;
   };
   const Vec3 edge(0.45, 0.5, 0.0);  // where arm.L's weight falls off

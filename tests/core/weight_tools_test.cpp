@@ -48,8 +48,10 @@ TEST(WeightTools, NormaliseAllKeepsLockedBones) {
   int impossible = 0;
   for (int i = 0; i < nv; ++i) {
     const double unlocked = W0.row(i).sum() - W0(i, sp);
-    if (W0(i, sp) > 1 || (unlocked == 0 && std::abs(W0(i, sp) - 1) > 1e-12)) ++impossible;
-    else ASSERT_EQ(N0(i, sp), W0(i, sp)) << "vertex " << i;
+    if (W0(i, sp) > 1 || (unlocked == 0 && std::abs(W0(i, sp) - 1) > 1e-12))
+      ++impossible;
+    else
+      ASSERT_EQ(N0(i, sp), W0(i, sp)) << "vertex " << i;
   }
   EXPECT_GT(impossible, 0);
   EXPECT_EQ(rep.locked_rescaled, impossible);

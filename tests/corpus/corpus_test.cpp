@@ -4,7 +4,8 @@
 //   - no signal (a crash), no sanitizer report (ASan / UBSan builds: counted as a crash) and no hang (a watchdog
 //     kills a run after kHangSeconds: reported as a hang);
 //   - the exit status the manifest expects: 1 for an error, 0 for an input that must be read ("ok");
-//   - for an error: the message names the file ("NAME:", "NAME " or, for its sidecar, "NAME."), contains the manifest's fault text
+//   - for an error: the message names the file ("NAME:", "NAME " or, for its sidecar, "NAME."), contains the manifest's
+//   fault text
 //     (a line number "NAME:7:", a JSON pointer, a joint, an option), is at most kMaxMessageBytes, and never
 //     says "internal error" or "terminate called";
 //   - bounded work: at most kMaxCpuSeconds of CPU and kMaxRssMb of peak memory (getrusage of the child) more
@@ -209,13 +210,20 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--manifest") opt.manifest = value();
-    else if (a == "--cli") opt.cli = value();
-    else if (a == "--editor") opt.editor = value();
-    else if (a == "--work") opt.work = value();
-    else if (a == "--only") opt.only = value();
-    else if (a == "--relaxed") opt.relaxed = true;
-    else if (a == "--only-editor") opt.only_editor = true;
+    if (a == "--manifest")
+      opt.manifest = value();
+    else if (a == "--cli")
+      opt.cli = value();
+    else if (a == "--editor")
+      opt.editor = value();
+    else if (a == "--work")
+      opt.work = value();
+    else if (a == "--only")
+      opt.only = value();
+    else if (a == "--relaxed")
+      opt.relaxed = true;
+    else if (a == "--only-editor")
+      opt.only_editor = true;
     else {
       std::cerr << "unknown argument " << a << "\n";
       return 2;
@@ -267,7 +275,9 @@ int main(int argc, char** argv) {
   for (const auto& e : fs::recursive_directory_iterator(corpus)) {
     if (!e.is_regular_file()) continue;
     const std::string rel = fs::relative(e.path(), corpus).generic_string();
-    if (rel.rfind("base/", 0) == 0 || rel == "MANIFEST.tsv" || rel == "make_large.sh" || rel == "make_small.py" || rel == "README.md") continue;
+    if (rel.rfind("base/", 0) == 0 || rel == "MANIFEST.tsv" || rel == "make_large.sh" || rel == "make_small.py" ||
+        rel == "README.md")
+      continue;
     bool listed = false;
     for (const auto& en : entries) listed = listed || en.file == rel;
     if (!listed) {
@@ -285,7 +295,8 @@ int main(int argc, char** argv) {
   auto expand = [&](const Command& c, const std::string& file) {
     std::vector<std::string> words{program(c)};
     for (const auto& a : c.args)
-      words.push_back(replace_all(replace_all(replace_all(a, "{F}", file), "{B}", base.string()), "{T}", scratch.string()));
+      words.push_back(
+          replace_all(replace_all(replace_all(a, "{F}", file), "{B}", base.string()), "{T}", scratch.string()));
     return words;
   };
   auto reset_scratch = [&] {
@@ -297,7 +308,8 @@ int main(int argc, char** argv) {
     // The CLI rigging the base mesh (its heaviest step on a small input); the editor opening the base project.
     const Command cli{"rig", false, {"rig", "{F}", "--skeleton", "{B}/tube.txt", "-o", "{T}/out.zoo"}};
     const Command editor{"editor", true, {"--screenshot", "{T}/shot.png", "--size", "64x64", "{F}"}};
-    for (const auto& [key, c, input] : {std::tuple{"cli", cli, base / "tube.off"}, std::tuple{"editor", editor, base / "tube.zoo"}}) {
+    for (const auto& [key, c, input] :
+         {std::tuple{"cli", cli, base / "tube.off"}, std::tuple{"editor", editor, base / "tube.zoo"}}) {
       if (c.editor && opt.editor.empty()) continue;
       reset_scratch();
       const Outcome o = run(expand(c, input.string()), opt.work, !c.editor && !opt.relaxed);
@@ -323,7 +335,7 @@ int main(int argc, char** argv) {
         std::cerr << opt.manifest.string() << ":" << e.line << ": unknown reader '" << e.reader << "'\n";
         return 2;
       }
-      std::string path = e.file.rfind("gen/", 0) == 0 ? (gen / e.file.substr(4)).string()
+      std::string path = e.file.rfind("gen/", 0) == 0     ? (gen / e.file.substr(4)).string()
                          : fs::path(e.file).is_absolute() ? e.file
                                                           : fs::absolute(corpus / e.file).string();
       const auto wanted = split(e.commands, ',');
@@ -342,25 +354,32 @@ int main(int argc, char** argv) {
       ++t.runs;
       std::string why;
       const std::string name = e.reader == "cli" ? std::string() : fs::path(path).filename().string();
-      if (o.hung) ++t.hangs, why = "hang (killed after " + std::to_string(kHangSeconds) + " s)";
-      else if (o.signalled) ++t.crashes, why = std::string("crash: signal ") + strsignal(o.signal);
+      if (o.hung)
+        ++t.hangs, why = "hang (killed after " + std::to_string(kHangSeconds) + " s)";
+      else if (o.signalled)
+        ++t.crashes, why = std::string("crash: signal ") + strsignal(o.signal);
       // A sanitizer report exits 1 (ASan's and UBSan's default exit code), like a clear error: found by its text.
       else if (o.err.find("Sanitizer") != std::string::npos || o.err.find("runtime error:") != std::string::npos)
         ++t.crashes, why = "a sanitizer report";
       else if (o.err.find("internal error") != std::string::npos || o.err.find("terminate called") != std::string::npos)
         why = "an internal error";
-      else if (e.expect == "ok" && o.exit_code != 0) why = "exit " + std::to_string(o.exit_code) + ", expected 0";
-      else if (e.expect != "ok" && o.exit_code != 1) why = "exit " + std::to_string(o.exit_code) + ", expected 1";
+      else if (e.expect == "ok" && o.exit_code != 0)
+        why = "exit " + std::to_string(o.exit_code) + ", expected 0";
+      else if (e.expect != "ok" && o.exit_code != 1)
+        why = "exit " + std::to_string(o.exit_code) + ", expected 1";
       else if (e.expect != "ok" && !name.empty() && o.err.find(name + ":") == std::string::npos &&
                o.err.find(name + " ") == std::string::npos && o.err.find(name + ".") == std::string::npos)
         why = "the message does not name the file " + name;
       else if (e.expect != "ok" && o.err.find(e.expect) == std::string::npos)
         why = "the message lacks '" + e.expect + "'";
-      else if (o.err.size() > kMaxMessageBytes) why = "a message of " + std::to_string(o.err.size()) + " bytes";
+      else if (o.err.size() > kMaxMessageBytes)
+        why = "a message of " + std::to_string(o.err.size()) + " bytes";
       else if (!opt.relaxed) {
         const Outcome& b = baseline[cmd.editor ? "editor" : "cli"];
-        if (o.cpu_s > b.cpu_s + kMaxCpuSeconds) why = "unbounded work: " + std::to_string(o.cpu_s) + " s of CPU";
-        else if (o.rss_mb > b.rss_mb + kMaxRssMb) why = "unbounded memory: " + std::to_string(o.rss_mb) + " MB";
+        if (o.cpu_s > b.cpu_s + kMaxCpuSeconds)
+          why = "unbounded work: " + std::to_string(o.cpu_s) + " s of CPU";
+        else if (o.rss_mb > b.rss_mb + kMaxRssMb)
+          why = "unbounded memory: " + std::to_string(o.rss_mb) + " MB";
       }
       if (why.empty()) {
         (e.expect == "ok" ? t.read_ok : t.clear_errors)++;
@@ -370,8 +389,8 @@ int main(int argc, char** argv) {
       std::string shown_cmd;
       for (size_t k = 1; k < words.size(); ++k) shown_cmd += " " + words[k];
       std::cout << "FAIL " << opt.manifest.filename().string() << ":" << e.line << " " << e.file << " [" << cmd.name
-                << "]: " << why << "\n  " << (cmd.editor ? "zooworld" : "zooworld-cli") << shown_cmd << "\n  stderr: "
-                << o.err.substr(0, 600) << (o.err.size() > 600 ? "..." : "") << "\n";
+                << "]: " << why << "\n  " << (cmd.editor ? "zooworld" : "zooworld-cli") << shown_cmd
+                << "\n  stderr: " << o.err.substr(0, 600) << (o.err.size() > 600 ? "..." : "") << "\n";
     }
   }
   std::cout << "corpus: " << t.inputs << " inputs, " << t.runs << " runs: " << t.clear_errors << " clear errors, "

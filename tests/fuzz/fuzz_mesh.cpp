@@ -7,8 +7,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   zoo::fuzz::expect_only_zoo_errors([&] {
     zoo::MeshReadReport report;
-    const zoo::Mesh m = zoo::detail::parse_mesh_data("fuzz." ZOO_FUZZ_EXT, ZOO_FUZZ_EXT,
-                                                     std::string_view(reinterpret_cast<const char*>(data), size), report);
+    const zoo::Mesh m = zoo::detail::parse_mesh_data(
+        "fuzz." ZOO_FUZZ_EXT, ZOO_FUZZ_EXT, std::string_view(reinterpret_cast<const char*>(data), size), report);
     zoo::validate_mesh(m, "fuzz");  // what read_mesh checks last: a parser must never hand on a bad mesh
   });
   return 0;

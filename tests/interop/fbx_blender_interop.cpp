@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
     zoo::test::write_expected_json(json, s);
     std::cout << "=== " << c.name << ": " << s.V.rows() << " vertices, " << s.bone_count() << " bones, "
               << s.frame_count() << " frames" << std::endl;
-    const int rc = zoo::test::run_echoed(quoted(blender) + " -b --factory-startup --python " + quoted(script) +
-                                         " -- " + quoted(fbx) + " " + quoted(json) + " 2>&1");
+    const int rc = zoo::test::run_echoed(quoted(blender) + " -b --factory-startup --python " + quoted(script) + " -- " +
+                                         quoted(fbx) + " " + quoted(json) + " 2>&1");
     std::cout << "=== " << c.name << ": " << (rc == 0 ? "passed" : "FAILED (exit " + std::to_string(rc) + ")")
               << std::endl;
     failures += rc != 0;

@@ -111,8 +111,8 @@ int blender_check(const std::string& blender, const std::string& script, const s
     if (c.name == "tube_zup_cm_multiroot_unused") files.push_back((fs::path(out_dir) / (c.name + ".gltf")).string());
     for (const std::string& file : files) {
       zoo::write_gltf(file, s);
-      std::cout << "=== " << fs::path(file).filename().string() << ": " << s.V.rows() << " vertices, "
-                << s.bone_count() << " bones, " << s.frame_count() << " frames" << std::endl;
+      std::cout << "=== " << fs::path(file).filename().string() << ": " << s.V.rows() << " vertices, " << s.bone_count()
+                << " bones, " << s.frame_count() << " frames" << std::endl;
       const int rc = zoo::test::run_echoed(quoted(blender) + " -b --factory-startup --python " + quoted(script) +
                                            " -- " + quoted(file) + " " + quoted(json) + " 2>&1");
       std::cout << "=== " << fs::path(file).filename().string() << ": "

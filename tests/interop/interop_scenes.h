@@ -36,7 +36,8 @@ inline std::vector<InteropCase> interop_cases() {
     cases.push_back(c);
   }
   // Signed up axes (a mesh lying upside down, or on its side): -Y up, and X up.
-  for (const auto& [name, up] : {std::pair<const char*, UpAxis>{"tube_negy_up", UpAxis::NegY}, {"tube_x_up", UpAxis::X}}) {
+  for (const auto& [name, up] :
+       {std::pair<const char*, UpAxis>{"tube_negy_up", UpAxis::NegY}, {"tube_x_up", UpAxis::X}}) {
     InteropCase c{name, {}};
     c.o.up = up;
     c.o.frames = 12;

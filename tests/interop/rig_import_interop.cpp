@@ -48,7 +48,9 @@ void check_file(const std::string& file, const nlohmann::json& exp, double scale
     return;
   }
   // Blender world (Z up, metres) -> the file's coordinates.
-  auto to_file = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return Eigen::Vector3d(p.x(), p.z(), -p.y()) * scale; };
+  auto to_file = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return Eigen::Vector3d(p.x(), p.z(), -p.y()) * scale;
+  };
   const zoo::Points& V = in.surface.V;
   const double diag = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   const zoo::Skeleton& sk = in.skeleton;
@@ -113,14 +115,15 @@ void check_file(const std::string& file, const nlohmann::json& exp, double scale
     worst_pose = std::max(worst_pose, (skinned - blender_posed[best]).norm() / diag);
   }
   check(V.rows() == static_cast<Eigen::Index>(bv.size()), "vertices: " + std::to_string(V.rows()));
-  check(worst_place <= 1e-6, "every vertex at a Blender vertex (worst " + std::to_string(worst_place) + " of the diagonal)");
+  check(worst_place <= 1e-6,
+        "every vertex at a Blender vertex (worst " + std::to_string(worst_place) + " of the diagonal)");
   check(worst_w <= 1e-5, "weights are Blender's vertex groups (worst difference " + std::to_string(worst_w) + ")");
   const int frames = exp["frames"][1].get<int>() - exp["frames"][0].get<int>() + 1;
   check(in.clip && in.clip->frame_count() == frames && in.clip->fps == exp["fps"].get<double>(),
         "animation: " + std::to_string(in.clip ? in.clip->frame_count() : 0) + " frames at " +
             std::to_string(in.clip ? in.clip->fps : 0) + " fps");
-  check(worst_pose <= 1e-4, "the last frame, skinned, is Blender's evaluated mesh (worst " + std::to_string(worst_pose) +
-                                " of the diagonal)");
+  check(worst_pose <= 1e-4, "the last frame, skinned, is Blender's evaluated mesh (worst " +
+                                std::to_string(worst_pose) + " of the diagonal)");
   // The imported clip poses the rig as Blender does: its keys are a rigid bone motion, baked without ARAP.
   if (!in.clip) return;
   try {

@@ -17,11 +17,11 @@
 namespace zoo::test {
 
 struct TubeSceneOptions {
-  int rings = 12;            ///< rings of the tube (rings + 1 vertex rings)
-  int segments = 12;         ///< vertices per ring
+  int rings = 12;     ///< rings of the tube (rings + 1 vertex rings)
+  int segments = 12;  ///< vertices per ring
   double radius = 0.2;
   double length = 3.0;
-  int bones = 3;             ///< chain along the axis, bone i's head at z = i * length / bones
+  int bones = 3;  ///< chain along the axis, bone i's head at z = i * length / bones
   int frames = 20;
   double fps = 24.0;
   int first_frame = 0;
@@ -30,9 +30,10 @@ struct TubeSceneOptions {
   double bend_degrees = 50;  ///< peak local bend of each bone
   bool multi_root = false;   ///< declare the last chain bone a second root (its globals stay the same)
   bool unused_bone = false;  ///< add a leaf bone "unused" at the tip that no vertex uses
-  bool rotated_rest = false; ///< bone frames at rest rotated (Blender-like: local Y along the bone) instead of identity
-  bool spin = false;         ///< the root also spins about the tube axis by 90° per frame (Euler unwrapping)
-  int influences = 4;        ///< K columns of the skin (2 used, the rest padding with weight 0)
+  bool rotated_rest =
+      false;           ///< bone frames at rest rotated (Blender-like: local Y along the bone) instead of identity
+  bool spin = false;   ///< the root also spins about the tube axis by 90° per frame (Euler unwrapping)
+  int influences = 4;  ///< K columns of the skin (2 used, the rest padding with weight 0)
   /// > 2: each vertex is weighted to the `spread` bones nearest to it along the axis (smooth falloff, at most
   /// `influences`), e.g. 8 with influences = 8 for files that need a second JOINTS/WEIGHTS set.
   int spread = 0;
@@ -101,9 +102,10 @@ inline void rig_along_z(ExportScene& s, double length, const TubeSceneOptions& o
                                    0.07 * length * std::cos(ph))
                  : Eigen::Vector3d(0, 0, seg);
       const double a = o.bend_degrees * deg * std::sin(ph + 0.7 * b);
-      local.linear() = (Eigen::AngleAxisd(b == 0 && o.spin ? 90 * deg * k : 0.25 * a, Eigen::Vector3d::UnitZ()) *
-                        Eigen::AngleAxisd(0.5 * a, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
-                           .toRotationMatrix();
+      local.linear() =
+          (Eigen::AngleAxisd(b == 0 && o.spin ? 90 * deg * k : 0.25 * a, Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(0.5 * a, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
       pose[b] = b == 0 ? local : pose[b - 1] * local;
     }
     std::vector<Eigen::Isometry3d> frame(nb);

@@ -89,7 +89,8 @@ inline BendQuality measure_bend(const Mesh& rest, const Points& posed, const Ski
     const Vec3 a0 = rest.V.row(rest.F(f, 0)), b0 = rest.V.row(rest.F(f, 1)), c0 = rest.V.row(rest.F(f, 2));
     if (((a0 + b0 + c0) / 3 - b.centre).norm() > b.radius) continue;
     const double A = 0.5 * (b0 - a0).cross(c0 - a0).norm();
-    dist += A * triangle_distortion(a0, b0, c0, posed.row(rest.F(f, 0)), posed.row(rest.F(f, 1)), posed.row(rest.F(f, 2)));
+    dist +=
+        A * triangle_distortion(a0, b0, c0, posed.row(rest.F(f, 0)), posed.row(rest.F(f, 1)), posed.row(rest.F(f, 2)));
     area += A;
   }
   Triangles limb(static_cast<Eigen::Index>(limb_tris.size()), 3);

@@ -16,9 +16,9 @@
 namespace zoo::test {
 
 /// Skips the current test if the zoo mesh is not there (setup not run); CI runs setup first.
-#define ZOO_REQUIRE_ZOO_MESH(name)                                                                \
-  do {                                                                                            \
-    if (!std::filesystem::exists(::zoo::test::zoo_mesh(name)))                                    \
+#define ZOO_REQUIRE_ZOO_MESH(name)                                                                    \
+  do {                                                                                                \
+    if (!std::filesystem::exists(::zoo::test::zoo_mesh(name)))                                        \
       GTEST_FAIL() << "zoo mesh " << ::zoo::test::zoo_mesh(name) << " missing: run scripts/setup.sh"; \
   } while (0)
 

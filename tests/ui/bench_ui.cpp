@@ -90,8 +90,8 @@ void BM_OnionSkinFrame_BearWalk(benchmark::State& state) {
   zoo::ui::Document doc;
   try {
     doc.open_project_file(QString::fromUtf8(bear_walk()));
-    doc.set_pose_engine(std::make_unique<zoo::ui::RigPoseEngine>(
-        std::make_shared<zoo::Rig>(zoo::rig_from_project(doc.rig_project()))));
+    doc.set_pose_engine(
+        std::make_unique<zoo::ui::RigPoseEngine>(std::make_shared<zoo::Rig>(zoo::rig_from_project(doc.rig_project()))));
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;

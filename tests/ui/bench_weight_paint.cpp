@@ -89,13 +89,18 @@ void run(benchmark::State& state, bool view_work) {
     }
   }
   state.counters["vertices"] = s.doc.mesh().vertex_count();
-  state.counters["changed/dab"] = static_cast<double>(changed) / std::max<double>(1, static_cast<double>(state.iterations()));
+  state.counters["changed/dab"] =
+      static_cast<double>(changed) / std::max<double>(1, static_cast<double>(state.iterations()));
 }
 
 void BM_WeightDabEditor_Bear_Document(benchmark::State& state) { run(state, false); }
 BENCHMARK(BM_WeightDabEditor_Bear_Document)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_WeightDabEditor_Bear_WithViewFrame(benchmark::State& state) { run(state, true); }
-BENCHMARK(BM_WeightDabEditor_Bear_WithViewFrame)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_WeightDabEditor_Bear_WithViewFrame)
+    ->Arg(5)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 }  // namespace

@@ -527,8 +527,10 @@ TEST(DragConstraint, FreeDragStaysInTheViewPlaneAndAxisDragOnTheAxis) {
     ASSERT_TRUE(u) << to_string(ax).toStdString();
     const int k = ax == Axis::X ? 0 : ax == Axis::Y ? 1 : 2;
     for (int c = 0; c < 3; ++c)
-      if (c != k) { EXPECT_NEAR((*u)(c), a(c), 1e-9) << "axis " << k << " coordinate " << c; }
-    EXPECT_GT(std::abs((*u)(k) - a(k)), 1e-3);
+      if (c != k) {
+        EXPECT_NEAR((*u)(c), a(c), 1e-9) << "axis " << k << " coordinate " << c;
+      }
+    EXPECT_GT(std::abs((*u)(k)-a(k)), 1e-3);
   }
 }
 

@@ -1,8 +1,8 @@
 // File ▸ Export… without a display (offscreen), on a small generated rig: the pillar (a 24 x 24 cylinder, 5-joint
 // skeleton) saved as a project with cached weights and a 12-frame clip, opened in the main window. The dialog is
-// driven programmatically (Prompts::export_options, test::ScriptedPrompts); the export runs on the ExportRunner's worker thread.
-// Checked: a .glb and a .fbx are written and read back with Assimp with the rig's vertex count and one key per
-// frame, and the editor's .glb is byte for byte what `zooworld-cli export` writes for the saved project
+// driven programmatically (Prompts::export_options, test::ScriptedPrompts); the export runs on the ExportRunner's
+// worker thread. Checked: a .glb and a .fbx are written and read back with Assimp with the rig's vertex count and one
+// key per frame, and the editor's .glb is byte for byte what `zooworld-cli export` writes for the saved project
 // (zoo::export_project_animation); Cancel (at a fixed point of the export) leaves no file and an existing file
 // intact; an unwritable path gives an error naming the problem and no file; no animation / no skeleton say so;
 // the dialog's defaults, format → extension and Browse….
@@ -53,7 +53,9 @@ AnimationClip pillar_clip(const Skeleton& sk) {
   AnimationTrack head;
   head.joint = "head";
   const Vec3 h = sk.joint(sk.find("head")).position;
-  head.keys = {{0, h, Interpolation::Smooth}, {6, h + Vec3(0.4, 0.1, -0.1), Interpolation::Smooth}, {11, h, Interpolation::Smooth}};
+  head.keys = {{0, h, Interpolation::Smooth},
+               {6, h + Vec3(0.4, 0.1, -0.1), Interpolation::Smooth},
+               {11, h, Interpolation::Smooth}};
   AnimationTrack root;
   root.joint = "root";
   root.keys = {{0, sk.joint(sk.find("root")).position, Interpolation::Constant}};
@@ -109,12 +111,15 @@ struct Window : test::QuietWindow {
     while (fin.isEmpty() && fail.isEmpty() && canc.isEmpty() && t.elapsed() < 120000) QTest::qWait(5);
     // An export that ends within a few milliseconds (a refused path) may report before the timer's first
     // tick; one that takes longer must have let the GUI's event loop run.
-    if (t.elapsed() > 50) { EXPECT_GT(ticks, 0) << path << ": the GUI's event loop did not run during the export"; }
+    if (t.elapsed() > 50) {
+      EXPECT_GT(ticks, 0) << path << ": the GUI's event loop did not run during the export";
+    }
     EXPECT_FALSE(w.export_runner()->running());
     EXPECT_TRUE(w.action("actionExport")->isEnabled());  // again, once it ended
-    return !fin.isEmpty() ? QStringLiteral("finished") : !fail.isEmpty() ? QStringLiteral("failed")
-                                                                          : !canc.isEmpty() ? QStringLiteral("cancelled")
-                                                                                            : QStringLiteral("timeout");
+    return !fin.isEmpty()    ? QStringLiteral("finished")
+           : !fail.isEmpty() ? QStringLiteral("failed")
+           : !canc.isEmpty() ? QStringLiteral("cancelled")
+                             : QStringLiteral("timeout");
   }
 };
 
@@ -135,7 +140,8 @@ std::pair<int, int> read_back(const std::string& path) {
   EXPECT_EQ(s.mNumMeshes, 1u) << path;
   EXPECT_EQ(s.mNumAnimations, 1u) << path;
   if (s.mNumMeshes < 1 || s.mNumAnimations < 1 || s.mAnimations[0]->mNumChannels < 1) return {-1, -1};
-  return {static_cast<int>(s.mMeshes[0]->mNumVertices), static_cast<int>(s.mAnimations[0]->mChannels[0]->mNumPositionKeys)};
+  return {static_cast<int>(s.mMeshes[0]->mNumVertices),
+          static_cast<int>(s.mAnimations[0]->mChannels[0]->mNumPositionKeys)};
 }
 
 /// Files in a folder (names), sorted.
@@ -153,7 +159,8 @@ TEST(EditorExport, GlbAndFbxAreWrittenWithTheRigsVerticesAndEveryFrame) {
   const std::string out = pp.dir.file("out");
   fs::create_directory(out);
 
-  ASSERT_EQ(win.export_via_dialog(ExportFormat::Glb, out + "/walk.glb"), "finished") << win.errors.join("\n").toStdString();
+  ASSERT_EQ(win.export_via_dialog(ExportFormat::Glb, out + "/walk.glb"), "finished")
+      << win.errors.join("\n").toStdString();
   EXPECT_TRUE(win.errors.isEmpty()) << win.errors.join("\n").toStdString();
   const ExportReport& r = win.w.export_runner()->last_report();
   EXPECT_EQ(r.frame_count, 12);
@@ -165,7 +172,8 @@ TEST(EditorExport, GlbAndFbxAreWrittenWithTheRigsVerticesAndEveryFrame) {
   EXPECT_EQ(nv, pp.vertices);
   EXPECT_EQ(keys, 12);
 
-  ASSERT_EQ(win.export_via_dialog(ExportFormat::Fbx, out + "/walk.fbx"), "finished") << win.errors.join("\n").toStdString();
+  ASSERT_EQ(win.export_via_dialog(ExportFormat::Fbx, out + "/walk.fbx"), "finished")
+      << win.errors.join("\n").toStdString();
   std::tie(nv, keys) = read_back(out + "/walk.fbx");
   EXPECT_EQ(nv, pp.vertices);
   EXPECT_EQ(keys, 12);
@@ -177,7 +185,8 @@ TEST(EditorExport, GlbAndFbxAreWrittenWithTheRigsVerticesAndEveryFrame) {
   o.format = ExportFormat::Glb;
   o.path = pp.dir.file("core.glb");
   export_project_animation(load_project(pp.project), pp.project, o);
-  EXPECT_TRUE(zoo::test::read_file(o.path) == zoo::test::read_file(out + "/walk.glb")) << "editor and core exports differ";
+  EXPECT_TRUE(zoo::test::read_file(o.path) == zoo::test::read_file(out + "/walk.glb"))
+      << "editor and core exports differ";
 }
 
 // The bear walk example (13.8k vertices, 24 frames) exported from the editor: every frame, the live rig's
@@ -300,7 +309,8 @@ TEST(EditorExport, CancelLeavesNoFileAndAnExistingFileIntact) {
     fs::remove(out + "/old.fbx");
   }
   EXPECT_TRUE(win.errors.isEmpty()) << win.errors.join("\n").toStdString();  // a cancel is no error
-  EXPECT_TRUE(win.w.statusBar()->currentMessage().contains("cancelled")) << win.w.statusBar()->currentMessage().toStdString();
+  EXPECT_TRUE(win.w.statusBar()->currentMessage().contains("cancelled"))
+      << win.w.statusBar()->currentMessage().toStdString();
 }
 
 TEST(EditorExport, AnUnwritablePathIsAnErrorNamingItAndNoFile) {
@@ -319,8 +329,10 @@ TEST(EditorExport, AnUnwritablePathIsAnErrorNamingItAndNoFile) {
   EXPECT_FALSE(fs::exists(pp.dir.file("missing")));
   std::vector<std::string> files = listing(pp.dir.path());
   ASSERT_EQ(files.size(), 4u);
-  EXPECT_EQ(std::vector<std::string>(files.begin(), files.begin() + 3), (std::vector<std::string>{"a_file", "pillar.off", "pillar.zoo"}));
-  EXPECT_EQ(files[3], fs::path(weights_sidecar_files(pp.project).at(0)).filename().string());  // only the project's own files
+  EXPECT_EQ(std::vector<std::string>(files.begin(), files.begin() + 3),
+            (std::vector<std::string>{"a_file", "pillar.off", "pillar.zoo"}));
+  EXPECT_EQ(files[3],
+            fs::path(weights_sidecar_files(pp.project).at(0)).filename().string());  // only the project's own files
 }
 
 TEST(EditorExport, NoAnimationOrNoSkeletonSaysSo) {

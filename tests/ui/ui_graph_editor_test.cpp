@@ -445,7 +445,8 @@ TEST(GraphEditor, WithManyCurvesKeysAndCurvesArePaintedWhereTheViewMapsThem) {
         ASSERT_TRUE(at.has_value());
         const QColor px = img.pixelColor(at->toPoint());
         // A later key may cover this one: then it is still a key's colour.
-        EXPECT_TRUE(px == key_fill || px == selected_fill || px == QColor(15, 15, 15)) << t << " " << k << " " << px.name().toStdString();
+        EXPECT_TRUE(px == key_fill || px == selected_fill || px == QColor(15, 15, 15))
+            << t << " " << k << " " << px.name().toStdString();
         keys += px == key_fill || px == selected_fill;
       }
   EXPECT_GT(keys, 12 * 3 * 4 * 3 / 4);

@@ -61,8 +61,8 @@ TEST(Rotation, TurningTheChestTurnsItsSubtreeAboutItAsOneUndoStep) {
   // The head (in the chest's subtree) went round the chest by the asked angle.
   const Vec3 a = head0 - chest0, b = joint(doc, head) - joint(doc, chest);
   const double angle = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
-  EXPECT_NEAR(angle, kPi / 3, 3.0 * kPi / 180) << "head moved from " << head0.transpose() << " to "
-                                               << joint(doc, head).transpose();
+  EXPECT_NEAR(angle, kPi / 3, 3.0 * kPi / 180)
+      << "head moved from " << head0.transpose() << " to " << joint(doc, head).transpose();
   EXPECT_LT((joint(doc, chest) - chest0).norm(), 0.02);  // about the joint
 
   doc.undo_stack()->undo();
@@ -142,7 +142,7 @@ TEST(Gesture, TheSingleControlPointHintComesOnceForThatPoint) {
   doc.add_handle(0);      // the root pinned: two control points, no hint
   drag(3, 0.7);
   EXPECT_EQ(hints(), 1);
-  doc.remove_handle(0);   // back to the head alone: a new situation, said once more
+  doc.remove_handle(0);  // back to the head alone: a new situation, said once more
   drag(3, 0.8);
   drag(3, 0.9);
   EXPECT_EQ(hints(), 2);

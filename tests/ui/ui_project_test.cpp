@@ -125,7 +125,8 @@ TEST(Project, PseudoVertexHandlesSurviveOpenAndSave) {
   EXPECT_NE(warnings.front().find("pseudo-mesh vertex " + std::to_string(pv)), std::string::npos) << warnings.front();
   doc.save_project_file(QString::fromStdString(again));
   const Project q = load_project(again);
-  const auto it = std::find_if(q.handles.begin(), q.handles.end(), [&](const ProjectHandle& h) { return h.joint.empty(); });
+  const auto it =
+      std::find_if(q.handles.begin(), q.handles.end(), [&](const ProjectHandle& h) { return h.joint.empty(); });
   ASSERT_NE(it, q.handles.end()) << "the pseudo-vertex handle was dropped on save";
   EXPECT_EQ(*it, p.handles[1]);
   EXPECT_EQ(q.handles.size(), 2u);

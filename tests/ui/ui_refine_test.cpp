@@ -1,9 +1,9 @@
 // View ▸ Refine Surface (offscreen): the project's surface refinement in the editor. On the zoo cow with its
 // example skeleton and a hind leg bent at the knee, turning it on changes the surface near the knee (and
-// distorts the whole surface's triangles less than skinning), leaves the vertices one bone dominates where skinning put them,
-// is one undo step that undo / redo give back bit for bit, is saved as the project's "refine"; a drag with it
-// on refines every frame with as many iterations as fit in the frame and the converged count when it stops;
-// the menu's checkable action follows the document; the export dialog says glTF / FBX stay skinned.
+// distorts the whole surface's triangles less than skinning), leaves the vertices one bone dominates where skinning put
+// them, is one undo step that undo / redo give back bit for bit, is saved as the project's "refine"; a drag with it on
+// refines every frame with as many iterations as fit in the frame and the converged count when it stops; the menu's
+// checkable action follows the document; the export dialog says glTF / FBX stay skinned.
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -94,9 +94,10 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
       moved_near = std::max(moved_near, (refined.row(v) - lbs.row(v)).norm());
   const double d_lbs = distortion_near(doc.mesh(), lbs, knee_rest, r);
   const double d_ref = distortion_near(doc.mesh(), refined, knee_rest, r);
-  std::printf("[ refine ] cow knee: refined moves the skin near the knee by up to %.4f of the diagonal; "
-              "distortion there %.4f skinned, %.4f refined (%d iterations)\n",
-              moved_near / diag, d_lbs, d_ref, doc.refine_iterations());
+  std::printf(
+      "[ refine ] cow knee: refined moves the skin near the knee by up to %.4f of the diagonal; "
+      "distortion there %.4f skinned, %.4f refined (%d iterations)\n",
+      moved_near / diag, d_lbs, d_ref, doc.refine_iterations());
   EXPECT_GT(moved_near, 1e-3 * diag);
   // Measured, not asserted: on this cow the refined knee neighbourhood is *more* distorted than the skinned
   // one (0.094 against 0.077; converged 0.096): the cow's bone-heat weights leave a wide free band, and ARAP

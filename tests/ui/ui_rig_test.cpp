@@ -308,7 +308,8 @@ TEST(SkeletonEditing, ExtrudeDeleteRenameAreUndoableAndRebuildTheRig) {
   ASSERT_TRUE(doc->delete_joint(2));
   ASSERT_EQ(doc->joint_count(), 5);
   EXPECT_EQ(doc->skeleton().find("chest"), -1);
-  const int head = doc->skeleton().find("head"), arm = doc->skeleton().find("arm"), spine = doc->skeleton().find("spine");
+  const int head = doc->skeleton().find("head"), arm = doc->skeleton().find("arm"),
+            spine = doc->skeleton().find("spine");
   EXPECT_EQ(doc->skeleton().joint(head).parent, spine);
   EXPECT_EQ(doc->skeleton().joint(arm).parent, spine);
   EXPECT_EQ(doc->skeleton().joint(doc->skeleton().find("head.child")).parent, head);
@@ -379,10 +380,11 @@ TEST(RigPoseEngine, DragFramesOnTheZooBear) {
   doc.end_drag();
   ASSERT_TRUE(doc.posed_vertices().allFinite());
   EXPECT_GT((doc.posed_vertices() - doc.mesh().V).rowwise().norm().maxCoeff(), 0.02 * diag);
-  std::printf("[ rig ] bear %d vertices, %d joints: rig built in %.2f s; drag frame solve %.2f ms "
-              "(ARAP %.2f, fit %.2f, skin %.2f) over %d frames\n",
-              doc.mesh().vertex_count(), doc.joint_count(), build_s, solve / frames, arap / frames, fit / frames,
-              skin / frames, frames);
+  std::printf(
+      "[ rig ] bear %d vertices, %d joints: rig built in %.2f s; drag frame solve %.2f ms "
+      "(ARAP %.2f, fit %.2f, skin %.2f) over %d frames\n",
+      doc.mesh().vertex_count(), doc.joint_count(), build_s, solve / frames, arap / frames, fit / frames, skin / frames,
+      frames);
 }
 
 // The viewport's caches (SceneQueries) key on the document's rig generation, not on the rig's address: a

@@ -73,7 +73,7 @@ TEST(SkeletonEdit, AJointDragIsOneUndoStepAndClearsTheHandlesUntilUndone) {
   EXPECT_FALSE(doc.skeleton_drag_active());
   EXPECT_EQ(doc.undo_stack()->count(), steps + 1);  // ten moves, one step
   EXPECT_TRUE(joint_pos(doc, kArm).isApprox(start + Vec3(0.1, 0, 0.2)));
-  EXPECT_TRUE(doc.handle_targets().empty());       // a skeleton edit clears the handles
+  EXPECT_TRUE(doc.handle_targets().empty());  // a skeleton edit clears the handles
   EXPECT_EQ(doc.selected_joint(), kArm);
   EXPECT_TRUE(doc.undo_stack()->undoText().contains("arm")) << doc.undo_stack()->undoText().toStdString();
   // The other joints did not move.

@@ -1,5 +1,6 @@
 // Entry point of the editor tests: GoogleTest inside a QApplication.
-// QSettings and the autosave's recovery file are redirected to a private temporary XDG_CONFIG_HOME so tests never touch the user's settings.
+// QSettings and the autosave's recovery file are redirected to a private temporary XDG_CONFIG_HOME so tests never touch
+// the user's settings.
 #include <gtest/gtest.h>
 
 #include <QApplication>

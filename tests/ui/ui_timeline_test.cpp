@@ -168,7 +168,7 @@ TEST(Animation, ScrubbingPosesTheEvaluatedTargetsAndLeavesUntrackedHandles) {
   EXPECT_LT((s.doc.handle_targets().at(s.head) - b).norm(), 1e-12);  // after the last key: its value
   s.doc.set_current_frame(5);
   EXPECT_LT((s.doc.handle_targets().at(s.head) - 0.5 * (a + b)).norm(), 1e-12);  // linear: the midpoint
-  EXPECT_EQ(s.doc.undo_stack()->count(), steps);  // scrubbing pushes nothing
+  EXPECT_EQ(s.doc.undo_stack()->count(), steps);                                 // scrubbing pushes nothing
   // The frame is clamped to the clip's range.
   s.doc.set_current_frame(1000);
   EXPECT_EQ(s.doc.current_frame(), 47);
@@ -376,7 +376,8 @@ TEST(Timeline, ClickingADiamondSelectsItAndDraggingMovesItAsOneStep) {
   const int steps = s.doc.undo_stack()->count();
   const double px = view->frame_to_x(11) - view->frame_to_x(10);
   QTest::mousePress(view, Qt::LeftButton, {}, at10);
-  for (int i = 1; i <= 6; ++i) QTest::mouseMove(view, QPoint(at10.x() + static_cast<int>(std::lround(i * px / 2)), at10.y()));
+  for (int i = 1; i <= 6; ++i)
+    QTest::mouseMove(view, QPoint(at10.x() + static_cast<int>(std::lround(i * px / 2)), at10.y()));
   QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(at10.x() + static_cast<int>(std::lround(3 * px)), at10.y()));
   EXPECT_EQ(frames_of(s.head_track()), std::vector<double>({13, 20}));
   EXPECT_EQ(s.doc.undo_stack()->count(), steps + 1);
@@ -487,7 +488,8 @@ TEST(Timeline, PanelControlsEditTheClipAndTheShortcutsExist) {
   s.doc.undo_stack()->undo();
   EXPECT_EQ(s.doc.clip().last_frame, 47);
   EXPECT_EQ(last->value(), 47);
-  for (const char* name : {"actionPlayPause", "actionInsertKey", "actionInsertKeyAll", "actionPreviousKey", "actionNextKey"})
+  for (const char* name :
+       {"actionPlayPause", "actionInsertKey", "actionInsertKeyAll", "actionPreviousKey", "actionNextKey"})
     EXPECT_NE(panel.findChild<QAction*>(name), nullptr) << name;
   EXPECT_EQ(panel.findChild<QAction*>("actionInsertKey")->shortcut(), QKeySequence(Qt::Key_I));
   // I through the action keys the selected head; '.' and ',' jump between keys.
@@ -554,7 +556,8 @@ TEST(Animation, AFrameAtRestIsThePoseBakeGivesOnTheSameRig) {
   }
   doc.set_selected_joint(head);
   const Vec3 head_rest = doc.skeleton().joint(head).position;
-  for (auto [f, d] : {std::pair{0, Vec3(0, 0, 0)}, std::pair{6, Vec3(0.5, 0, -0.2)}, std::pair{12, Vec3(-0.3, 0.2, 0)}}) {
+  for (auto [f, d] :
+       {std::pair{0, Vec3(0, 0, 0)}, std::pair{6, Vec3(0.5, 0, -0.2)}, std::pair{12, Vec3(-0.3, 0.2, 0)}}) {
     doc.set_current_frame(f);
     const int k = doc.begin_drag();
     doc.drag_handle(k, head, head_rest + d);
@@ -580,7 +583,7 @@ TEST(Animation, AFrameAtRestIsThePoseBakeGivesOnTheSameRig) {
   std::printf("rested frame vs bake: max |d| = %.3g; scrubbed vs bake: %.3g\n", d,
               (scrubbed - baked.surfaces[0]).cwiseAbs().maxCoeff());
   EXPECT_LE(d, 1e-12);
-  EXPECT_LT((rested - doc.mesh().V).cwiseAbs().maxCoeff(), 1e3);  // finite and sane
+  EXPECT_LT((rested - doc.mesh().V).cwiseAbs().maxCoeff(), 1e3);   // finite and sane
   EXPECT_GT((rested - doc.mesh().V).cwiseAbs().maxCoeff(), 1e-3);  // it did move
   // The default engine (no baking pipeline) poses the evaluated targets.
   FollowHandlesEngine follow;
@@ -603,9 +606,9 @@ TEST(Animation, BearWalkAtRestInTheEditorIsTheFrameTheCliBakes) {
   doc.set_pose_engine(std::make_unique<RigPoseEngine>(std::make_shared<Rig>(rig_from_project(*doc.base_project()))));
   TimelinePanel panel(&doc);
   panel.resize(900, 260);
-  EXPECT_EQ(static_cast<int>(panel.view()->rows().size()), 6);  // one row per tracked joint
+  EXPECT_EQ(static_cast<int>(panel.view()->rows().size()), 6);              // one row per tracked joint
   for (int f = 0; f <= 14; ++f) doc.set_current_frame(f, /*exact=*/false);  // scrub ...
-  doc.pose_current_frame_exactly();                                          // ... and let go at 14
+  doc.pose_current_frame_exactly();                                         // ... and let go at 14
   Rig rig = rig_from_project(*doc.base_project());
   BakeOptions bo;
   bo.keep_surfaces = true;

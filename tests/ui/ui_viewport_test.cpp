@@ -72,7 +72,9 @@ class ViewportTest : public ::testing::Test {
     QSignalSpy rig_ready(window_->rig_builder(), &RigBuilder::finished);
     test::load_pillar(*doc());
     // The skeleton starts the background rig build; the tests pose with the real rig.
-    if (window_->rig_builder()->running()) { ASSERT_TRUE(rig_ready.wait(60000)); }
+    if (window_->rig_builder()->running()) {
+      ASSERT_TRUE(rig_ready.wait(60000));
+    }
     ASSERT_TRUE(window_->has_rig());
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
@@ -231,8 +233,9 @@ TEST_F(ViewportTest, ADragMovesTheHandleAsOneUndoStepAndUndoRestoresIt) {
   EXPECT_LT(QLineF(joint_px(3), from + QPointF(80, 30)).length(), 1.5);
   EXPECT_NEAR((moved - rest).dot(view()->camera().forward()), 0.0, 1e-9);
   // One control point: the rig moves the whole skeleton rigidly with it (ARAP with a single constraint).
-  EXPECT_LT((doc()->posed_joints().row(2) - test::pillar_skeleton().positions().row(2) - (moved - rest).transpose()).norm(),
-            1e-3 * (moved - rest).norm());
+  EXPECT_LT(
+      (doc()->posed_joints().row(2) - test::pillar_skeleton().positions().row(2) - (moved - rest).transpose()).norm(),
+      1e-3 * (moved - rest).norm());
   // The status bar showed the solve time and the frame rate of the drag.
   const QString stats = window_->findChild<QLabel*>("statsLabel")->text();
   EXPECT_TRUE(stats.contains("solve") && stats.contains("fps")) << stats.toStdString();
@@ -434,8 +437,8 @@ TEST_F(ViewportTest, InCameraModeADragOrbitsAndMovesNoPoint) {
   send_mouse(view(), QEvent::MouseButtonRelease, QPointF(340, 320), Qt::LeftButton, Qt::NoButton, Qt::ShiftModifier);
   EXPECT_GT((view()->camera().target() - target).norm(), 1e-3);
   const double dist = view()->camera().distance();
-  QWheelEvent wheel(QPointF(300, 300), view()->mapToGlobal(QPointF(300, 300)), QPoint(), QPoint(0, 240),
-                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QWheelEvent wheel(QPointF(300, 300), view()->mapToGlobal(QPointF(300, 300)), QPoint(), QPoint(0, 240), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(view(), &wheel);
   EXPECT_LT(view()->camera().distance(), dist);
   key(Qt::Key_F);
@@ -539,8 +542,8 @@ TEST_F(ViewportTest, HeatMapColoursTheSelectedBonesWeightsAndPShowsThePseudoMesh
   auto red = [](QRgb p) { return qRed(p) > 150 && qGreen(p) < 110 && qBlue(p) < 90; };
   auto blue = [](QRgb p) { return qBlue(p) > 120 && qRed(p) < 70; };
   const long long red_px = count(heat, red), blue_px = count(heat, blue);
-  std::printf("[ viewport ] heat map of the head bone: %lld red, %lld blue pixels (clay: %lld, %lld)\n", red_px, blue_px,
-              count(clay, red), count(clay, blue));
+  std::printf("[ viewport ] heat map of the head bone: %lld red, %lld blue pixels (clay: %lld, %lld)\n", red_px,
+              blue_px, count(clay, red), count(clay, blue));
   // (The arm bone, hidden inside the pillar beside the chest, now takes weight near the top too: bone heat
   // leaves no bone unweighted. So the head's red cap is a little smaller than it was, about 480 pixels.)
   EXPECT_GT(red_px, 300);
@@ -651,7 +654,7 @@ TEST_F(ViewportTest, InEditModeAClickPlacesTheRootAndCtrlClickAddsChildren) {
   ASSERT_EQ(doc()->joint_count(), 1);
   EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
   const Vec3 root = doc()->skeleton().joint(0).position;
-  EXPECT_LT(std::hypot(root.x(), root.y()), 0.3);  // inside the pillar (radius 0.3 around the z axis)
+  EXPECT_LT(std::hypot(root.x(), root.y()), 0.3);      // inside the pillar (radius 0.3 around the z axis)
   EXPECT_LT(QLineF(joint_px(0), body).length(), 1.5);  // under the cursor
   // A plain click no longer adds (it selects); Ctrl+click adds a child of the selected root.
   send_mouse(view(), QEvent::MouseButtonPress, higher, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
@@ -743,7 +746,8 @@ TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {
   test::scripted(w).on_error = ([&](const QString&, const QString& m) { errors << m; });
   w.resize(1280, 800);
   ASSERT_TRUE(w.open_mesh(QString::fromStdString(zoo::test::zoo_mesh("bear"))));
-  ASSERT_TRUE(w.import_skeleton(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/bear.txt"))) << errors.join("\n").toStdString();
+  ASSERT_TRUE(w.import_skeleton(QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/bear.txt")))
+      << errors.join("\n").toStdString();
   if (!w.has_rig()) {
     QSignalSpy done(w.rig_builder(), &RigBuilder::finished);
     ASSERT_TRUE(done.wait(120000));

@@ -191,8 +191,8 @@ TEST(WeightPaint, PosedSurfaceMovesWhilePaintingAndLockedBonesStay) {
   stroke(pw.view(), p, p + QPointF(40, 0), 8);
   std::vector<char> locked(static_cast<size_t>(pw.rig.skeleton.bone_count()), 0);
   locked[static_cast<size_t>(pw.bone("head"))] = 1;
-  zoo::test::expect_valid_weights(pw.weights(), pw.rig.mesh.vertex_count(), pw.rig.skeleton.bone_count(), before.influences,
-                             &before, locked);
+  zoo::test::expect_valid_weights(pw.weights(), pw.rig.mesh.vertex_count(), pw.rig.skeleton.bone_count(),
+                                  before.influences, &before, locked);
   EXPECT_GT((pw.doc()->posed_vertices() - posed_before).rowwise().norm().maxCoeff(), 1e-4)
       << "the posed surface follows the painted weights";
   // What the document shows is what the rig skins.
@@ -288,9 +288,8 @@ TEST(WeightPaint, EachWeightsMenuToolIsOneUndoStep) {
   };
   pw.doc()->set_selected_joint(pw.doc()->skeleton().find("arm.L"));
   c->panel()->set_influences(2);
-  one_step("actionWeightLimit", [&](const SkinWeights&, const SkinWeights& a) {
-    zoo::test::expect_valid_weights(a, nv, nb, 2);
-  });
+  one_step("actionWeightLimit",
+           [&](const SkinWeights&, const SkinWeights& a) { zoo::test::expect_valid_weights(a, nv, nb, 2); });
   undo->undo();
   c->panel()->set_epsilon(0.2);
   one_step("actionWeightClean", [&](const SkinWeights&, const SkinWeights& a) {
@@ -347,7 +346,8 @@ TEST(WeightPaint, EachWeightsMenuToolIsOneUndoStep) {
     QApplication::processEvents();
     EXPECT_EQ(undo->index(), n + 1);
     zoo::test::expect_valid_weights(pw.weights(), nv, nb, original.influences);
-    EXPECT_LT((skin_weights_to_dense(pw.weights(), nb) - skin_weights_to_dense(expected, nb)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((skin_weights_to_dense(pw.weights(), nb) - skin_weights_to_dense(expected, nb)).cwiseAbs().maxCoeff(),
+              1e-12);
   }
   // attachment.out: export, paint, import back = the exported weights, one step.
   const QString out = QString::fromStdString(pw.dir.file("attachment.out"));
@@ -382,7 +382,8 @@ TEST(WeightPaint, OpeningZooWorldsBearWalkGlbGivesAPosableDocumentWithItsKeys) {
   EXPECT_TRUE(doc->project_path().isEmpty()) << "an import is untitled until saved";
   ASSERT_TRUE(project.animation.has_value());
   EXPECT_FALSE(doc->clip().tracks.empty());
-  EXPECT_EQ(doc->clip().last_frame - doc->clip().first_frame, project.animation->last_frame - project.animation->first_frame);
+  EXPECT_EQ(doc->clip().last_frame - doc->clip().first_frame,
+            project.animation->last_frame - project.animation->first_frame);
   if (!qw.w.has_rig()) {
     QSignalSpy done(qw.w.rig_builder(), &RigBuilder::finished);
     ASSERT_TRUE(done.wait(120000));
@@ -395,8 +396,8 @@ TEST(WeightPaint, OpeningZooWorldsBearWalkGlbGivesAPosableDocumentWithItsKeys) {
   const Points a = doc->posed_joints();
   doc->set_current_frame(doc->clip().first_frame + 6);
   const Points b = doc->posed_joints();
-  EXPECT_GT((a - b).rowwise().norm().maxCoeff(), 1e-3 * (doc->mesh().V.colwise().maxCoeff() -
-                                                          doc->mesh().V.colwise().minCoeff()).norm());
+  EXPECT_GT((a - b).rowwise().norm().maxCoeff(),
+            1e-3 * (doc->mesh().V.colwise().maxCoeff() - doc->mesh().V.colwise().minCoeff()).norm());
   // Reopening the same file reuses its surface file; a damaged asset is an error naming it, the document stays.
   std::ofstream(dir.file("broken.glb"), std::ios::binary) << "glTF garbage";
   EXPECT_FALSE(qw.w.open_file(QString::fromStdString(dir.file("broken.glb"))));
@@ -410,12 +411,12 @@ TEST(WeightPaint, AGltfWithoutSkinOpensAsAPlainMesh) {
   // One triangle, positions in an embedded buffer (base64 of three float32 vec3).
   const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const QByteArray data = QByteArray(reinterpret_cast<const char*>(pos), sizeof(pos)).toBase64();
-  const std::string gltf = std::string(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)") +
-                           R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)" +
-                           R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)" +
-                           R"("bufferViews":[{"buffer":0,"byteLength":36}],)" +
-                           R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + data.toStdString() +
-                           R"("}]})";
+  const std::string gltf =
+      std::string(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)") +
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)" +
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)" +
+      R"("bufferViews":[{"buffer":0,"byteLength":36}],)" +
+      R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + data.toStdString() + R"("}]})";
   std::ofstream(dir.file("tri.gltf")) << gltf;
   test::QuietWindow qw;
   ASSERT_TRUE(qw.w.open_file(QString::fromStdString(dir.file("tri.gltf")))) << qw.errors.join("\n").toStdString();

@@ -70,12 +70,13 @@ QPixmap paint_icon(int size) {
   QColor bone = ink;
   bone.setAlphaF(0.9f);
   p.setPen(QPen(bone, 5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-  p.drawPolyline(QPolygonF({QPointF(72, 112), QPointF(104, 104), QPointF(136, 104), QPointF(166, 94), QPointF(190, 72)}));
+  p.drawPolyline(
+      QPolygonF({QPointF(72, 112), QPointF(104, 104), QPointF(136, 104), QPointF(166, 94), QPointF(190, 72)}));
   p.drawLine(QPointF(84, 118), QPointF(84, 196));
   p.drawLine(QPointF(150, 112), QPointF(168, 196));
   p.setPen(Qt::NoPen);
-  for (QPointF c : {QPointF(72, 112), QPointF(104, 104), QPointF(136, 104), QPointF(166, 94), QPointF(84, 196),
-                    QPointF(168, 196)})
+  for (QPointF c :
+       {QPointF(72, 112), QPointF(104, 104), QPointF(136, 104), QPointF(166, 94), QPointF(84, 196), QPointF(168, 196)})
     p.drawEllipse(c, 7, 7);
   p.setPen(QPen(Qt::white, 4));
   p.setBrush(QColor("#ff9a1f"));

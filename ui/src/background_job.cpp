@@ -36,7 +36,7 @@ void BackgroundJob::cancel() {
 }
 
 void BackgroundJob::start(std::function<QVariant(const ProgressCallback&)> work) {
-  if (job_) job_->cancel = true;  // the previous job stops at its next progress check
+  if (job_) job_->cancel = true;                             // the previous job stops at its next progress check
   for (auto it = threads_.begin(); it != threads_.end();) {  // reap workers that already ended
     if ((*it)->isFinished()) {
       delete *it;
@@ -52,10 +52,11 @@ void BackgroundJob::start(std::function<QVariant(const ProgressCallback&)> work)
   auto deliver = queued_delivery(QPointer<BackgroundJob>(this), job, &BackgroundJob::job_);
   QThread* t = QThread::create([work = std::move(work), job, deliver, late = late_cancel_delivers_]() mutable {
     const auto t0 = std::chrono::steady_clock::now();
-    const ProgressCallback cb = throttled_progress([job](double) { return job->cancel.load(); },
-                                                   [&deliver](double f, const QString& stage) {
-                                                     deliver([f, stage](BackgroundJob& b) { Q_EMIT b.progress(f, stage); });
-                                                   });
+    const ProgressCallback cb =
+        throttled_progress([job](double) { return job->cancel.load(); },
+                           [&deliver](double f, const QString& stage) {
+                             deliver([f, stage](BackgroundJob& b) { Q_EMIT b.progress(f, stage); });
+                           });
     try {
       QVariant result = work(cb);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -25,8 +25,9 @@ AnimationClip ChangeClip::get_value() const { return doc_->clip(); }
 void ChangeClip::set_value(const AnimationClip& value) { doc_->apply_clip(value); }
 
 ChangeUpAxis::ChangeUpAxis(Document* doc, UpAxis up)
-    : ChangeValue(doc, kChangeUpAxisId,
-                  QCoreApplication::translate("zoo::ui", "Set up axis to %1").arg(QString::fromLatin1(up_axis_name(up))), up) {}
+    : ChangeValue(
+          doc, kChangeUpAxisId,
+          QCoreApplication::translate("zoo::ui", "Set up axis to %1").arg(QString::fromLatin1(up_axis_name(up))), up) {}
 UpAxis ChangeUpAxis::get_value() const { return doc_->up_axis(); }
 void ChangeUpAxis::set_value(const UpAxis& value) { doc_->apply_up_axis(value); }
 
@@ -41,7 +42,10 @@ void ChangeRefineSurface::set_value(const bool& value) { doc_->apply_refine_surf
 SetSkeleton::SetSkeleton(Document* doc, std::optional<Skeleton> skeleton, const QString& source_path, int merge_key)
     : QUndoCommand(skeleton ? QCoreApplication::translate("zoo::ui", "Import skeleton")
                             : QCoreApplication::translate("zoo::ui", "Remove skeleton")),
-      doc_(doc), new_(std::move(skeleton)), new_path_(source_path), merge_key_(merge_key) {}
+      doc_(doc),
+      new_(std::move(skeleton)),
+      new_path_(source_path),
+      merge_key_(merge_key) {}
 
 namespace {
 
@@ -52,8 +56,7 @@ PseudoEdits pseudo_edits_for(const PseudoEdits& old, const std::optional<Skeleto
   e.delta = old.delta;
   if (!to) return e;
   bool same_layout = from && from->joint_count() == to->joint_count();
-  for (int j = 0; same_layout && j < to->joint_count(); ++j)
-    same_layout = from->joint(j).parent == to->joint(j).parent;
+  for (int j = 0; same_layout && j < to->joint_count(); ++j) same_layout = from->joint(j).parent == to->joint(j).parent;
   for (const auto& [name, d] : old.bone_delta) {
     // Same layout: follow the joint by index (a rename keeps its δ); otherwise by name.
     const int j = same_layout ? from->find(name) : to->find(name);

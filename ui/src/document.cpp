@@ -14,7 +14,9 @@
 namespace zoo::ui {
 
 QString to_string(MouseMode m) {
-  return m == MouseMode::Camera ? QStringLiteral("Camera") : m == MouseMode::Point ? QStringLiteral("Point") : QStringLiteral("Rotate");
+  return m == MouseMode::Camera  ? QStringLiteral("Camera")
+         : m == MouseMode::Point ? QStringLiteral("Point")
+                                 : QStringLiteral("Rotate");
 }
 
 QString to_string(Axis a) {
@@ -45,7 +47,7 @@ bool Document::is_modified() const { return !undo_->isClean() || unsaved_without
 void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
   if (!engine) engine = make_default_pose_engine();
   engine_ = std::move(engine);
-  rebuild_engine();  // a new rig generation
+  rebuild_engine();              // a new rig generation
   sync_weights_to_rig(nullptr);  // a rig built before the last weight edit takes the edited weights
   ++weights_generation_;
   // An animated document shows its current frame as bake() poses it; otherwise the targets' pose.
@@ -129,7 +131,8 @@ bool Document::add_handle(int joint) {
     return false;
   }
   if (is_handle(joint)) {
-    Q_EMIT message(tr("Joint '%1' is already a control point.").arg(QString::fromStdString(skeleton_->joint(joint).name)));
+    Q_EMIT message(
+        tr("Joint '%1' is already a control point.").arg(QString::fromStdString(skeleton_->joint(joint).name)));
     return false;
   }
   HandleTargets t = targets_;
@@ -142,7 +145,8 @@ bool Document::add_handle(int joint) {
 bool Document::remove_handle(int joint) {
   if (!is_handle(joint)) {
     if (joint >= 0 && joint < joint_count())
-      Q_EMIT message(tr("Joint '%1' is not a control point.").arg(QString::fromStdString(skeleton_->joint(joint).name)));
+      Q_EMIT message(
+          tr("Joint '%1' is not a control point.").arg(QString::fromStdString(skeleton_->joint(joint).name)));
     else
       Q_EMIT message(tr("Select a control point first, then press R to remove it."));
     return false;
@@ -163,9 +167,8 @@ bool Document::drag_handle(int drag_key, int joint, const Vec3& target) {
   if (!is_handle(joint) || !target.allFinite()) return false;
   HandleTargets t = targets_;
   t[joint] = target;
-  change_handle_targets(std::move(t),
-                        tr("Move control point '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)),
-                        drag_key);
+  change_handle_targets(
+      std::move(t), tr("Move control point '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)), drag_key);
   return true;
 }
 
@@ -254,7 +257,8 @@ void Document::toggle_pseudo_mesh() {
 int Document::heat_bone() const {
   if (!skeleton_ || selected_ < 0 || selected_ >= skeleton_->joint_count()) return -1;
   int b = skeleton_->bone_of_joint(selected_);
-  if (b < 0 && !skeleton_->children(selected_).empty()) b = skeleton_->bone_of_joint(skeleton_->children(selected_).front());
+  if (b < 0 && !skeleton_->children(selected_).empty())
+    b = skeleton_->bone_of_joint(skeleton_->children(selected_).front());
   return b;
 }
 
@@ -300,8 +304,8 @@ bool Document::set_pseudo_delta(double delta) {
   if (delta == pseudo_.delta) return false;
   PseudoEdits e = pseudo_;
   e.delta = delta;
-  change_pseudo_edits(std::move(e), delta == 0 ? tr("Set pseudo-mesh δ to auto")
-                                               : tr("Set pseudo-mesh δ to %1").arg(delta));
+  change_pseudo_edits(std::move(e),
+                      delta == 0 ? tr("Set pseudo-mesh δ to auto") : tr("Set pseudo-mesh δ to %1").arg(delta));
   return true;
 }
 

@@ -252,9 +252,8 @@ bool Document::move_selected_keys(int delta, int merge_key) {
       const double to = k.frame + delta;
       for (const AnimationKey& other : keys)
         if (other.frame == to && !key_selection_.count({static_cast<int>(t), other.frame})) {
-          Q_EMIT message(tr("Cannot move the keys: %1 already has a key at frame %2.")
-                             .arg(qs(c.tracks[t].label()))
-                             .arg(to));
+          Q_EMIT message(
+              tr("Cannot move the keys: %1 already has a key at frame %2.").arg(qs(c.tracks[t].label())).arg(to));
           return false;
         }
     }
@@ -342,7 +341,8 @@ bool Document::set_selected_keys_interpolation(Interpolation interpolation) {
     if (key_selection_.empty()) Q_EMIT message(tr("Select keys in the timeline first."));
     return false;
   }
-  change_clip(std::move(c), tr("Set %1 key(s) to %2").arg(changed).arg(QLatin1String(interpolation_name(interpolation))));
+  change_clip(std::move(c),
+              tr("Set %1 key(s) to %2").arg(changed).arg(QLatin1String(interpolation_name(interpolation))));
   return true;
 }
 

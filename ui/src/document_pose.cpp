@@ -26,7 +26,11 @@ class LeaveUnkeyedPose final : public QUndoCommand {
  public:
   LeaveUnkeyedPose(Document* doc, int from, int to, bool exact)
       : QUndoCommand(QCoreApplication::translate("zoo::ui", "Leave unkeyed pose at frame %1").arg(from)),
-        doc_(doc), from_(from), to_(to), exact_(exact), targets_(doc->handle_targets()),
+        doc_(doc),
+        from_(from),
+        to_(to),
+        exact_(exact),
+        targets_(doc->handle_targets()),
         rotations_(doc->rotations()) {}
   void redo() override { doc_->apply_frame_pose(to_, targets_, rotations_, true, exact_); }
   void undo() override { doc_->apply_frame_pose(from_, targets_, rotations_, false, true); }
@@ -51,9 +55,9 @@ bool Document::can_rotate(int joint, QString* why) const {
     reason = tr("Select a joint first (click it), then rotate it (Shift+R).");
   else if (skeleton_->children(joint).empty())
     reason = tr("Joint '%1' has no bone below it to rotate: rotate its parent '%2' instead.")
-                 .arg(qs(skeleton_->joint(joint).name),
-                      skeleton_->joint(joint).parent >= 0 ? qs(skeleton_->joint(skeleton_->joint(joint).parent).name)
-                                                          : QString());
+                 .arg(qs(skeleton_->joint(joint).name), skeleton_->joint(joint).parent >= 0
+                                                            ? qs(skeleton_->joint(skeleton_->joint(joint).parent).name)
+                                                            : QString());
   if (why) *why = reason;
   return reason.isEmpty();
 }
@@ -146,8 +150,9 @@ void Document::end_pose_gesture(bool keep) {
     single_point_hinted_ = -1;
   } else if (joint >= 0 && targets_.begin()->first != single_point_hinted_) {
     single_point_hinted_ = targets_.begin()->first;
-    Q_EMIT message(tr("With one control point the whole animal follows it: make the feet control points (select, "
-                      "C) to pin them where they stand."));
+    Q_EMIT message(
+        tr("With one control point the whole animal follows it: make the feet control points (select, "
+           "C) to pin them where they stand."));
   }
 }
 
@@ -232,9 +237,10 @@ void Document::apply_frame_pose(int frame, const HandleTargets& targets, const R
 
 std::uint64_t Document::onion_key() const {
   std::uint64_t k = pose_data_generation_;
-  for (const std::uint64_t v : {rig_generation_, static_cast<std::uint64_t>(frame_ + (1 << 20)),
-                                static_cast<std::uint64_t>(display_.onion_before), static_cast<std::uint64_t>(display_.onion_after),
-                                static_cast<std::uint64_t>(display_.onion_step)})
+  for (const std::uint64_t v :
+       {rig_generation_, static_cast<std::uint64_t>(frame_ + (1 << 20)),
+        static_cast<std::uint64_t>(display_.onion_before), static_cast<std::uint64_t>(display_.onion_after),
+        static_cast<std::uint64_t>(display_.onion_step)})
     k = k * 1000003ull + v;
   return k;
 }
@@ -343,9 +349,9 @@ bool Document::reset_pose_of(bool selected_only) {
     Q_EMIT message(tr("Already at rest."));
     return false;
   }
-  change_pose(std::move(targets), std::move(rotations),
-              selected_only ? tr("Reset '%1' to rest").arg(qs(skeleton_->joint(selected_).name))
-                            : tr("Reset pose to rest"));
+  change_pose(
+      std::move(targets), std::move(rotations),
+      selected_only ? tr("Reset '%1' to rest").arg(qs(skeleton_->joint(selected_).name)) : tr("Reset pose to rest"));
   return true;
 }
 

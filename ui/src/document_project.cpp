@@ -33,13 +33,13 @@ bool Document::open_project_data(Project p, Mesh m, const QString& path, std::ve
   validate_mesh(m, p.mesh_path);
   // The project's skeleton must fit its mesh (a rig cannot be built otherwise).
   if (const int j = joint_far_outside(p.skeleton, m.V); j >= 0)
-    throw InvalidInput(where + ": /skeleton: joint '" + p.skeleton.joint(j).name +
-                       "' lies far outside the mesh " + p.mesh_path + " (is it the skeleton of another mesh?)");
+    throw InvalidInput(where + ": /skeleton: joint '" + p.skeleton.joint(j).name + "' lies far outside the mesh " +
+                       p.mesh_path + " (is it the skeleton of another mesh?)");
   HandleTargets targets;
   for (const ProjectHandle& h : p.handles) {
     if (h.joint.empty()) {
-      report.warnings.push_back(where + ": a handle on pseudo-mesh vertex " +
-                                std::to_string(h.pseudo_vertex) + " is not shown by the editor yet (kept as saved)");
+      report.warnings.push_back(where + ": a handle on pseudo-mesh vertex " + std::to_string(h.pseudo_vertex) +
+                                " is not shown by the editor yet (kept as saved)");
       continue;
     }
     const int j = p.skeleton.find(h.joint);
@@ -140,10 +140,7 @@ void Document::keep_pseudo_vertex_handles(Project& p) const {
     if (h.joint.empty()) p.handles.push_back(h);
 }
 
-
-bool Document::rig_matches_document(const Rig& rig) const {
-  return skeleton_ && rig_fits(rig, mesh_, *skeleton_);
-}
+bool Document::rig_matches_document(const Rig& rig) const { return skeleton_ && rig_fits(rig, mesh_, *skeleton_); }
 
 const Rig* Document::rig_in_use() const {
   if (rig_checked_generation_ != rig_generation_) {
@@ -182,7 +179,8 @@ QStringList Document::unsaved_changes() const {
   const int lo = clean < 0 ? 0 : std::min(clean, now), hi = clean < 0 ? undo_->count() : std::max(clean, now);
   // A step may be a macro (a pose gesture, a paste): its children say what it changed.
   std::function<void(const QUndoCommand*)> visit = [&](const QUndoCommand* c) {
-    pose |= dynamic_cast<const ChangeHandleTargets*>(c) != nullptr || dynamic_cast<const ChangeRotations*>(c) != nullptr;
+    pose |=
+        dynamic_cast<const ChangeHandleTargets*>(c) != nullptr || dynamic_cast<const ChangeRotations*>(c) != nullptr;
     keys |= dynamic_cast<const ChangeClip*>(c) != nullptr;
     skeleton |= dynamic_cast<const SetSkeleton*>(c) != nullptr;
     pseudo |= dynamic_cast<const ChangePseudoEdits*>(c) != nullptr;

@@ -66,8 +66,7 @@ int Document::extrude_joint(int joint) {
   for (int k = 2; skeleton_->find(name) >= 0; ++k) name = from.name + ".child" + std::to_string(k);
   joints.push_back(Joint{name, from.position + dir, joint});
   const int added = static_cast<int>(joints.size()) - 1;
-  push_skeleton_edit(Skeleton(std::move(joints)),
-                     tr("Add joint '%1'").arg(QString::fromStdString(name)), added);
+  push_skeleton_edit(Skeleton(std::move(joints)), tr("Add joint '%1'").arg(QString::fromStdString(name)), added);
   return added;
 }
 
@@ -119,8 +118,8 @@ bool Document::rename_joint(int joint, const QString& name) {
     clip = clip_;
     clip->find_joint(old_name.toStdString())->joint = n;
   }
-  push_skeleton_edit(Skeleton(std::move(joints)), tr("Rename joint '%1' to '%2'").arg(old_name, QString::fromStdString(n)),
-                     joint, std::move(clip));
+  push_skeleton_edit(Skeleton(std::move(joints)),
+                     tr("Rename joint '%1' to '%2'").arg(old_name, QString::fromStdString(n)), joint, std::move(clip));
   return true;
 }
 
@@ -132,7 +131,8 @@ bool Document::move_joint(int drag_key, int joint, const Vec3& position) {
   // X-mirror: the twin follows as the mirror image (a centre joint is its own twin and moves alone).
   if (x_mirror_)
     if (const int t = mirror_twin(joint); t >= 0 && t != joint)
-      if (const SymmetryPlane* plane = symmetry_plane()) joints[static_cast<size_t>(t)].position = plane->reflect(position);
+      if (const SymmetryPlane* plane = symmetry_plane())
+        joints[static_cast<size_t>(t)].position = plane->reflect(position);
   // Set before the push: skeletonChanged handlers see that a drag is running and wait for its end.
   if (drag_key != 0 && drag_key == current_drag_) skeleton_drag_moved_ = true;
   auto* cmd = new SetSkeleton(this, Skeleton(std::move(joints)), skeleton_path_, drag_key);
@@ -160,9 +160,10 @@ bool Document::set_joint_parent(int joint, int parent) {
   if (skeleton_->joint(joint).parent == parent) return false;
   for (int a = parent; a >= 0; a = skeleton_->joint(a).parent)
     if (a == joint) {
-      Q_EMIT message(parent == joint ? tr("Joint '%1' cannot be its own parent.").arg(name)
-                                     : tr("'%1' is below '%2' in the tree: making it the parent would be a cycle.")
-                                           .arg(pname, name));
+      Q_EMIT message(
+          parent == joint
+              ? tr("Joint '%1' cannot be its own parent.").arg(name)
+              : tr("'%1' is below '%2' in the tree: making it the parent would be a cycle.").arg(pname, name));
       return false;
     }
   std::vector<Joint> joints = skeleton_->joints();
@@ -206,8 +207,7 @@ const SymmetryPlane* Document::symmetry_plane() const {
       SymmetryOptions o;
       o.up = up_direction();
       symmetry_ = find_symmetry_plane(mesh_, o);
-    } catch (const InvalidInput&) {
-    }
+    } catch (const InvalidInput&) {}
   }
   return symmetry_ ? &*symmetry_ : nullptr;
 }
@@ -237,7 +237,8 @@ void Document::set_forward_axis(int signed_axis) {
   if (signed_axis < 0 || signed_axis > 5) return;
   forward_axis_ = signed_axis;
   Q_EMIT displayChanged();
-  Q_EMIT message(tr("Forward (where the head is): %1").arg(QStringLiteral("+X -X +Y -Y +Z -Z").split(' ')[signed_axis]));
+  Q_EMIT message(
+      tr("Forward (where the head is): %1").arg(QStringLiteral("+X -X +Y -Y +Z -Z").split(' ')[signed_axis]));
 }
 
 Vec3 Document::forward_direction() const { return kAxes[forward_axis()]; }
@@ -313,9 +314,10 @@ int Document::add_joint_at(const Vec3& position) {
   Skeleton s = add_child_joint(k, parent, position, name);
   const int added = s.joint_count() - 1;
   if (twin_parent >= 0) s = add_child_joint(s, twin_parent, plane->reflect(position), mirror_name(name));
-  push_skeleton_edit(std::move(s), twin_parent >= 0 ? tr("Add joints '%1' and its mirror").arg(qs(name))
-                                                    : tr("Add joint '%1'").arg(qs(name)),
-                     added);
+  push_skeleton_edit(
+      std::move(s),
+      twin_parent >= 0 ? tr("Add joints '%1' and its mirror").arg(qs(name)) : tr("Add joint '%1'").arg(qs(name)),
+      added);
   return added;
 }
 
@@ -325,8 +327,7 @@ int Document::subdivide_bone(int joint) {
     return -1;
   }
   const int before = joint_count();
-  std::optional<Skeleton> s =
-      edit_with_twin(joint, [](const Skeleton& k, int j) { return zoo::subdivide_bone(k, j); });
+  std::optional<Skeleton> s = edit_with_twin(joint, [](const Skeleton& k, int j) { return zoo::subdivide_bone(k, j); });
   if (!s) return -1;
   const QString name = qs(skeleton_->joint(joint).name);
   push_skeleton_edit(std::move(*s), tr("Subdivide bone '%1'").arg(name), before);
@@ -339,7 +340,8 @@ bool Document::delete_subtree(int joint) {
     return false;
   }
   const QString name = qs(skeleton_->joint(joint).name);
-  if (skeleton_->joint(joint).parent >= 0 && skeleton_->joint_count() - static_cast<int>(subtree_of(*skeleton_, joint).size()) < 2) {
+  if (skeleton_->joint(joint).parent >= 0 &&
+      skeleton_->joint_count() - static_cast<int>(subtree_of(*skeleton_, joint).size()) < 2) {
     Q_EMIT message(tr("A skeleton needs at least one bone (two joints)."));
     return false;
   }
@@ -400,7 +402,8 @@ bool Document::new_from_template(SkeletonTemplate t) {
   }
   try {
     Skeleton s = fit_skeleton_template(mesh_, t, o, rest_caster());
-    replace_skeleton(std::move(s), tr("New %1 skeleton from template").arg(QString::fromLatin1(skeleton_template_name(t))));
+    replace_skeleton(std::move(s),
+                     tr("New %1 skeleton from template").arg(QString::fromLatin1(skeleton_template_name(t))));
     return true;
   } catch (const InvalidInput& e) {
     Q_EMIT message(tr("New from template: %1").arg(qs(e.what())));

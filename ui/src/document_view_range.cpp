@@ -28,7 +28,10 @@ QString Document::find_view_fault() const {
   if (const ViewRangeReport r = view_range(mesh_.V); r.beyond > 0)
     return tr("%1 of %2 mesh vertices lie beyond ±%3 or are not finite (vertex %4 first): the view cannot draw "
               "them and frames the rest.")
-        .arg(r.beyond).arg(mesh_.vertex_count()).arg(limit()).arg(r.first);
+        .arg(r.beyond)
+        .arg(mesh_.vertex_count())
+        .arg(limit())
+        .arg(r.first);
   if (skeleton_)
     if (const ViewRangeReport r = view_range(skeleton_->positions()); r.beyond > 0)
       return tr("Joint '%1' lies beyond ±%2: the view cannot draw it and frames the rest.")
@@ -51,8 +54,8 @@ QString Document::find_view_fault() const {
         if (!in_view_range(k.position))
           return tr("The key of '%1' at frame %2 lies at (%3, %4, %5), beyond ±%6 that the view can draw: the "
                     "frames it reaches show the rest pose.")
-              .arg(QString::fromStdString(t.joint), number(k.frame), number(k.position.x()),
-                   number(k.position.y()), number(k.position.z()), limit());
+              .arg(QString::fromStdString(t.joint), number(k.frame), number(k.position.x()), number(k.position.y()),
+                   number(k.position.z()), limit());
   }
   if (pose_fell_back_)
     return tr("%1the pose leaves the range the view can draw (±%2) or is not finite: showing the rest pose.")
@@ -63,11 +66,15 @@ QString Document::find_view_fault() const {
   if (rest.largest * metres > kExportLimitMetres)
     return tr("The mesh reaches %1 units (vertex %2): the view draws it, but an export refuses coordinates "
               "beyond ±%3 m.")
-        .arg(number(rest.largest)).arg(rest.largest_row).arg(number(kExportLimitMetres));
+        .arg(number(rest.largest))
+        .arg(rest.largest_row)
+        .arg(number(kExportLimitMetres));
   if (posed.largest * metres > kExportLimitMetres)
     return tr("%1the pose reaches %2 units (vertex %3): the view draws it, but an export refuses coordinates "
               "beyond ±%4 m.")
-        .arg(at, number(posed.largest)).arg(posed.largest_row).arg(number(kExportLimitMetres));
+        .arg(at, number(posed.largest))
+        .arg(posed.largest_row)
+        .arg(number(kExportLimitMetres));
   return {};
 }
 

@@ -51,20 +51,28 @@ ChangeWeights::ChangeWeights(Document* doc, const QString& text, std::vector<int
 }
 
 ChangeWeights::ChangeWeights(Document* doc, const QString& text, SkinWeights before, SkinWeights after, bool applied)
-    : QUndoCommand(text), doc_(doc), skip_redo_(applied), full_before_(std::move(before)), full_after_(std::move(after)) {}
+    : QUndoCommand(text),
+      doc_(doc),
+      skip_redo_(applied),
+      full_before_(std::move(before)),
+      full_after_(std::move(after)) {}
 
 void ChangeWeights::redo() {
   if (skip_redo_) {
     skip_redo_ = false;
     return;
   }
-  if (full_after_) doc_->apply_weights(*full_after_);
-  else doc_->apply_weight_rows(vertices_, bones_after_, weights_after_);
+  if (full_after_)
+    doc_->apply_weights(*full_after_);
+  else
+    doc_->apply_weight_rows(vertices_, bones_after_, weights_after_);
 }
 
 void ChangeWeights::undo() {
-  if (full_before_) doc_->apply_weights(*full_before_);
-  else doc_->apply_weight_rows(vertices_, bones_before_, weights_before_);
+  if (full_before_)
+    doc_->apply_weights(*full_before_);
+  else
+    doc_->apply_weight_rows(vertices_, bones_before_, weights_before_);
 }
 
 // ---- state -----------------------------------------------------------------------------------------------
@@ -136,8 +144,10 @@ void Document::set_weight_paint_mode(bool on) {
   weight_paint_ = on;
   if (on && !display_.heat_map) toggle_heat_map();  // painting shows what it paints
   Q_EMIT weightPaintModeChanged(on);
-  if (on && !rig_in_use()) Q_EMIT message(tr("Weight paint: the rig is not built yet (its weights are what you paint)"));
-  else if (on && heat_bone() < 0) Q_EMIT message(tr("Weight paint: click a joint — its bone's weights are painted"));
+  if (on && !rig_in_use())
+    Q_EMIT message(tr("Weight paint: the rig is not built yet (its weights are what you paint)"));
+  else if (on && heat_bone() < 0)
+    Q_EMIT message(tr("Weight paint: click a joint — its bone's weights are painted"));
 }
 
 void Document::set_weight_paint_settings(const WeightPaintSettings& s) {
@@ -230,7 +240,8 @@ std::vector<int> Document::weight_dab(const Vec3& rest_centre, double radius_wor
   Points before(static_cast<Eigen::Index>(changed.size()), 3);
   const bool have = posed_vertices_.rows() == mesh_.vertex_count();
   if (have)
-    for (size_t k = 0; k < changed.size(); ++k) before.row(static_cast<Eigen::Index>(k)) = posed_vertices_.row(changed[k]);
+    for (size_t k = 0; k < changed.size(); ++k)
+      before.row(static_cast<Eigen::Index>(k)) = posed_vertices_.row(changed[k]);
   sync_weights_to_rig(&changed);
   bool moved = !have;
   for (size_t k = 0; have && !moved && k < changed.size(); ++k)

@@ -31,8 +31,13 @@ bool has_keys(const AnimationClip& clip) {
 
 ExportController::ExportController(Document* doc, QWidget* window, QAction* export_action,
                                    std::function<Prompts&()> prompts, std::function<const Rig*()> rig_in_use)
-    : QObject(window), doc_(doc), window_(window), export_action_(export_action), prompts_(std::move(prompts)),
-      rig_in_use_(std::move(rig_in_use)), runner_(new ExportRunner(this)) {
+    : QObject(window),
+      doc_(doc),
+      window_(window),
+      export_action_(export_action),
+      prompts_(std::move(prompts)),
+      rig_in_use_(std::move(rig_in_use)),
+      runner_(new ExportRunner(this)) {
   connect(runner_, &ExportRunner::progress, this, [this](double f, const QString& stage) {
     if (!progress_) return;
     progress_->setValue(static_cast<int>(f * 100));

@@ -52,7 +52,8 @@ QString ExportDialog::filter_of(ExportFormat f) {
   return QStringLiteral("%1 (*.%2)").arg(label, ext_of(f));
 }
 
-ExportDialog::ExportDialog(const AnimationClip& clip, const QString& suggested_path, QWidget* parent) : QDialog(parent) {
+ExportDialog::ExportDialog(const AnimationClip& clip, const QString& suggested_path, QWidget* parent)
+    : QDialog(parent) {
   setObjectName(QStringLiteral("exportDialog"));
   setWindowTitle(tr("Export Animation"));
 
@@ -60,8 +61,9 @@ ExportDialog::ExportDialog(const AnimationClip& clip, const QString& suggested_p
   format_->setObjectName(QStringLiteral("formatCombo"));
   for (ExportFormat f : kExportFormats)
     format_->addItem(QString::fromLatin1(export_format_label(f)), static_cast<int>(f));
-  format_->setToolTip(tr("glTF and FBX hold the skinned mesh with its skeleton and one key per frame;\n"
-                         "a sequence writes one mesh file per frame (NAME_0000.obj, NAME_0001.obj, ...)"));
+  format_->setToolTip(
+      tr("glTF and FBX hold the skinned mesh with its skeleton and one key per frame;\n"
+         "a sequence writes one mesh file per frame (NAME_0000.obj, NAME_0001.obj, ...)"));
 
   path_ = new QLineEdit(this);
   path_->setObjectName(QStringLiteral("pathEdit"));
@@ -131,7 +133,8 @@ ExportDialog::ExportDialog(const AnimationClip& clip, const QString& suggested_p
     const QString dir = settings().value(kLastDirKey, QDir::homePath()).toString();
     initial = dir + QStringLiteral("/animation.glb");
   }
-  if (auto f = export_format_from_path(initial.toStdString())) format_->setCurrentIndex(format_->findData(static_cast<int>(*f)));
+  if (auto f = export_format_from_path(initial.toStdString()))
+    format_->setCurrentIndex(format_->findData(static_cast<int>(*f)));
   path_->setText(initial);
   // Changing the format changes the path's extension (after the initial format is set, so that stays).
   connect(format_, &QComboBox::currentIndexChanged, this, [this] {
@@ -153,11 +156,13 @@ void ExportDialog::update_refine_note() {
                                    : tr("glTF and FBX store the skinned mesh and its skeleton; the player skins it."));
   else if (surfaces)
     refine_note_->setText(tr("Surfaces: refined by %1 whole-surface ARAP iterations per frame "
-                             "(View ▸ Refine Surface).").arg(refine_iterations_));
+                             "(View ▸ Refine Surface).")
+                              .arg(refine_iterations_));
   else
-    refine_note_->setText(tr("glTF and FBX stay skinned: they store the mesh, its skeleton and skin weights, and "
-                             "the player skins them, so the surface refinement (View ▸ Refine Surface) is not in "
-                             "them. OBJ / PLY sequences and the .pc2 point cache store refined surfaces."));
+    refine_note_->setText(
+        tr("glTF and FBX stay skinned: they store the mesh, its skeleton and skin weights, and "
+           "the player skins them, so the surface refinement (View ▸ Refine Surface) is not in "
+           "them. OBJ / PLY sequences and the .pc2 point cache store refined surfaces."));
 }
 
 ExportFormat ExportDialog::format() const { return static_cast<ExportFormat>(format_->currentData().toInt()); }
@@ -187,8 +192,8 @@ void ExportDialog::browse() {
   if (current.isEmpty() || QFileInfo(current).isRelative())
     current = settings().value(kLastDirKey, QDir::homePath()).toString() + QLatin1Char('/') +
               (current.isEmpty() ? QStringLiteral("animation.") + ext_of(f) : current);
-  const QString chosen =
-      browse_handler_ ? browse_handler_(current) : QFileDialog::getSaveFileName(this, tr("Export To"), current, filter_of(f));
+  const QString chosen = browse_handler_ ? browse_handler_(current)
+                                         : QFileDialog::getSaveFileName(this, tr("Export To"), current, filter_of(f));
   if (chosen.isEmpty()) return;
   path_->setText(with_extension(chosen, f));
   settings().setValue(kLastDirKey, QFileInfo(chosen).absolutePath());

@@ -31,8 +31,9 @@ QString mesh_filter() {
 QString skeleton_filter() { return QObject::tr("Skeletons (*.txt *.out *.skel);;All files (*)"); }
 
 QString open_filter() {
-  return QObject::tr("Projects and meshes (*.zoo *.off *.obj *.ply *.stl *.om *.fbx *.gltf *.glb *.dae *.3ds *.blend *.x);;"
-                     "ZooWorld projects (*.zoo);;All files (*)");
+  return QObject::tr(
+      "Projects and meshes (*.zoo *.off *.obj *.ply *.stl *.om *.fbx *.gltf *.glb *.dae *.3ds *.blend *.x);;"
+      "ZooWorld projects (*.zoo);;All files (*)");
 }
 
 /// The autosave file (one per user; the editor offers it back at start-up if it was not closed cleanly).
@@ -67,8 +68,8 @@ bool is_mesh_file(const QString& path) {
 
 bool is_project_file(const QString& path) { return QFileInfo(path).suffix().toLower() == QLatin1String("zoo"); }
 
-FileController::FileController(Document* doc, std::function<Prompts&()> prompts,
-                               std::function<const Rig*()> rig_in_use, QObject* parent)
+FileController::FileController(Document* doc, std::function<Prompts&()> prompts, std::function<const Rig*()> rig_in_use,
+                               QObject* parent)
     : QObject(parent), doc_(doc), prompts_(std::move(prompts)), rig_in_use_(std::move(rig_in_use)) {
   last_dir_ = settings().value(QStringLiteral("lastDirectory")).toString();
 }
@@ -92,9 +93,9 @@ bool FileController::guarded(const QString& title, const QString& path, const st
 bool FileController::confirm_discard() {
   if (!doc_->is_modified()) return true;
   const QStringList what = doc_->unsaved_changes();
-  const QString text = tr("'%1' has unsaved changes%2.\n\nSave them first?")
-                           .arg(doc_->display_name(),
-                                what.isEmpty() ? QString() : tr(" (%1)").arg(what.join(QStringLiteral(", "))));
+  const QString text =
+      tr("'%1' has unsaved changes%2.\n\nSave them first?")
+          .arg(doc_->display_name(), what.isEmpty() ? QString() : tr(" (%1)").arg(what.join(QStringLiteral(", "))));
   switch (prompts_().unsaved_changes(text)) {
     case UnsavedAnswer::Save: return save();
     case UnsavedAnswer::Discard: return true;
@@ -146,9 +147,8 @@ bool FileController::open_project(const QString& path) {
   last_dir_ = QFileInfo(path).absolutePath();
   add_recent(QFileInfo(path).absoluteFilePath());
   Q_EMIT projectOpened();
-  QString text = tr("Opened %1 in %2 s")
-                     .arg(QFileInfo(path).fileName())
-                     .arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2);
+  QString text =
+      tr("Opened %1 in %2 s").arg(QFileInfo(path).fileName()).arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2);
   if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
   Q_EMIT statusText(text, 10000);
   return true;
@@ -257,7 +257,8 @@ bool FileController::autosave() {
 void FileController::discard_recovery() {
   const QString f = recovery_file();
   QFile::remove(f);
-  for (const std::string& sidecar : weights_sidecar_files(f.toStdString())) QFile::remove(QString::fromStdString(sidecar));
+  for (const std::string& sidecar : weights_sidecar_files(f.toStdString()))
+    QFile::remove(QString::fromStdString(sidecar));
 }
 
 bool FileController::has_recovery() const { return QFileInfo::exists(recovery_file()); }

@@ -30,7 +30,8 @@ QString imported_mesh_path(const QString& asset, const Mesh& surface) {
     if (dir == data) QDir().mkpath(dir);
     if (!QFileInfo(dir).isWritable()) continue;
     for (int k = 1; k <= 100; ++k) {
-      const QString name = fi.completeBaseName() + (k == 1 ? QStringLiteral(".imported") : QStringLiteral(".imported-%1").arg(k)) +
+      const QString name = fi.completeBaseName() +
+                           (k == 1 ? QStringLiteral(".imported") : QStringLiteral(".imported-%1").arg(k)) +
                            QStringLiteral(".off");
       const QString path = dir + QLatin1Char('/') + name;
       if (!QFileInfo::exists(path)) return path;
@@ -87,8 +88,12 @@ bool FileController::open_rigged(const QString& path) {
                      .arg(QFileInfo(path).fileName(), loc.toString(doc_->mesh().vertex_count()))
                      .arg(doc_->joint_count())
                      .arg(r.weights.influences);
-  if (r.clip) text += tr(", %1 frames of animation at %2 fps").arg(r.clip->last_frame - r.clip->first_frame + 1).arg(r.report.fps);
-  text += tr(" in %1 s (surface in %2)").arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2).arg(QFileInfo(mesh_path).fileName());
+  if (r.clip)
+    text +=
+        tr(", %1 frames of animation at %2 fps").arg(r.clip->last_frame - r.clip->first_frame + 1).arg(r.report.fps);
+  text += tr(" in %1 s (surface in %2)")
+              .arg(static_cast<double>(t.elapsed()) / 1000.0, 0, 'f', 2)
+              .arg(QFileInfo(mesh_path).fileName());
   if (!warnings.empty()) text += QStringLiteral(" — ") + QString::fromStdString(warnings.front());
   Q_EMIT statusText(text, 15000);
   return true;

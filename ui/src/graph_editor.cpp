@@ -122,7 +122,9 @@ void GraphView::rebuild() {
                                       [](const AnimationTrack& a, const AnimationTrack& b) {
                                         return a.joint == b.joint && a.pseudo_vertex == b.pseudo_vertex;
                                       });
-  auto unchanged = [&](int t) { return same_tracks && built_from_[static_cast<size_t>(t)] == clip.tracks[static_cast<size_t>(t)]; };
+  auto unchanged = [&](int t) {
+    return same_tracks && built_from_[static_cast<size_t>(t)] == clip.tracks[static_cast<size_t>(t)];
+  };
   auto previous_curve = [&](int t, AnimationChannel c) -> Curve* {
     auto it = std::lower_bound(previous.begin(), previous.end(), std::pair{t, c}, [](const Curve& a, const auto& b) {
       return std::pair{a.track, a.channel} < b;

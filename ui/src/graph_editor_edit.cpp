@@ -225,11 +225,11 @@ void GraphView::fill_extrapolation_menu(QMenu& menu) {
     see(menu_track_);
   else
     for (const GraphKey& k : selection_) see(k.track);
-  const std::pair<Extrapolation, QString> modes[] = {{Extrapolation::Constant, tr("&Constant Extrapolation")},
-                                                     {Extrapolation::Linear, tr("&Linear Extrapolation")},
-                                                     {Extrapolation::Cyclic, tr("C&yclic (Repeat the Keys)")},
-                                                     {Extrapolation::CyclicOffset,
-                                                      tr("Cyclic with &Offset (Repeat, Shifted: Root Motion)")}};
+  const std::pair<Extrapolation, QString> modes[] = {
+      {Extrapolation::Constant, tr("&Constant Extrapolation")},
+      {Extrapolation::Linear, tr("&Linear Extrapolation")},
+      {Extrapolation::Cyclic, tr("C&yclic (Repeat the Keys)")},
+      {Extrapolation::CyclicOffset, tr("Cyclic with &Offset (Repeat, Shifted: Root Motion)")}};
   auto* group = new QActionGroup(&menu);
   for (const auto& [mode, text] : modes) {
     const int track = menu_track_;

@@ -148,7 +148,8 @@ void GraphView::paint_layer(QImage& layer) const {
   auto colour = [&](const Curve& c, bool on) {
     const QColor col = channel_colour(c.channel);
     if (on) return col;  // dimmed towards the background, opaque
-    return QColor((col.red() * 45 + 46 * 55) / 100, (col.green() * 45 + 48 * 55) / 100, (col.blue() * 45 + 54 * 55) / 100);
+    return QColor((col.red() * 45 + 46 * 55) / 100, (col.green() * 45 + 48 * 55) / 100,
+                  (col.blue() * 45 + 54 * 55) / 100);
   };
   std::vector<const Curve*> antialiased;
   {
@@ -200,7 +201,9 @@ void GraphView::paint_layer(QImage& layer) const {
   const QRgb outline = qRgb(15, 15, 15), plain = qRgb(225, 225, 225), sel_outline = qRgb(255, 255, 255),
              sel_fill = qRgb(255, 170, 30);
   const int h = static_cast<int>(std::lround(kKeyHalf * dpr));
-  auto square = [&](const QPoint& at, int half, QRgb c) { canvas.fill_rect(QRect(at.x() - half, at.y() - half, 2 * half + 1, 2 * half + 1), c); };
+  auto square = [&](const QPoint& at, int half, QRgb c) {
+    canvas.fill_rect(QRect(at.x() - half, at.y() - half, 2 * half + 1, 2 * half + 1), c);
+  };
   std::vector<QPoint> selected;
   const double fx = g.width() / (view_.f1 - view_.f0), vy = g.height() / (view_.v1 - view_.v0);
   for (const Curve& c : curves_) {
@@ -210,7 +213,8 @@ void GraphView::paint_layer(QImage& layer) const {
       if (x < g.left() - kKeyHalf || x > g.right() + kKeyHalf) continue;
       const double y = g.top() + g.height() - (display_of(c, ck.value) - view_.v0) * vy;
       if (!std::isfinite(y)) continue;
-      const QPoint at(static_cast<int>(std::lround(x * dpr)), static_cast<int>(std::lround(std::clamp(y, -1e6, 1e6) * dpr)));
+      const QPoint at(static_cast<int>(std::lround(x * dpr)),
+                      static_cast<int>(std::lround(std::clamp(y, -1e6, 1e6) * dpr)));
       if (!selection_.empty() && selection_.count({c.track, c.channel, ck.frame})) {
         selected.push_back(at);
         continue;

@@ -32,7 +32,8 @@ void show_shortcuts_dialog(QWidget* parent) {
     in->setFont(f);
     table->setItem(r, 0, in);
     table->setItem(r, 1, new QTableWidgetItem(keys[r].action));
-    table->setItem(r, 2, new QTableWidgetItem(keys[r].original ? QObject::tr("original (Table 1)") : QObject::tr("ZooWorld")));
+    table->setItem(
+        r, 2, new QTableWidgetItem(keys[r].original ? QObject::tr("original (Table 1)") : QObject::tr("ZooWorld")));
   }
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table->verticalHeader()->hide();
@@ -48,7 +49,8 @@ void show_shortcuts_dialog(QWidget* parent) {
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dlg);
   QObject::connect(buttons, &QDialogButtonBox::rejected, dlg, &QDialog::close);
   auto* layout = new QVBoxLayout(dlg);
-  layout->addWidget(new QLabel(QObject::tr("The first eight rows are the original prototype's controls (report, Table 1)."), dlg));
+  layout->addWidget(
+      new QLabel(QObject::tr("The first eight rows are the original prototype's controls (report, Table 1)."), dlg));
   layout->addWidget(table);
   layout->addWidget(buttons);
   dlg->resize(760, 620);

@@ -132,10 +132,10 @@ void JointTreePanel::refresh_handles() {
     if (r) marks << QStringLiteral("↻");
     if (a) marks << QStringLiteral("◆");
     handle_items_[j]->setText(marks.join(QLatin1Char(' ')));
-    handle_items_[j]->setToolTip(QStringList{h ? tr("control point") : QString(), r ? tr("rotated") : QString(),
-                                             a ? tr("animated") : QString()}
-                                     .filter(QRegularExpression(QStringLiteral(".")))
-                                     .join(QStringLiteral(", ")));
+    handle_items_[j]->setToolTip(
+        QStringList{h ? tr("control point") : QString(), r ? tr("rotated") : QString(), a ? tr("animated") : QString()}
+            .filter(QRegularExpression(QStringLiteral(".")))
+            .join(QStringLiteral(", ")));
     handle_items_[j]->setForeground(QColor(255, 120, 30));
     QFont f = items_[j]->font();
     f.setBold(h);

@@ -66,8 +66,11 @@ QSettings settings() { return QSettings(QStringLiteral("ZooWorld"), QStringLiter
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), doc_(new Document(this)), viewport_(new Viewport(doc_, this)),
-      joints_(new JointTreePanel(doc_, this)), rig_builder_(new RigBuilder(this)),
+    : QMainWindow(parent),
+      doc_(new Document(this)),
+      viewport_(new Viewport(doc_, this)),
+      joints_(new JointTreePanel(doc_, this)),
+      rig_builder_(new RigBuilder(this)),
       prompts_(std::make_unique<DialogPrompts>(this)) {
   init_resources();
   setObjectName(QStringLiteral("MainWindow"));
@@ -166,7 +169,10 @@ MainWindow::MainWindow(QWidget* parent)
                        .arg(fps, 0, 'f', 0);
     if (const auto* rig = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine()); rig && rig->has_rig()) {
       const zoo::PoseStats& r = rig->last_rig_stats();
-      text += tr(" (ARAP %1 · fit %2 · skin %3 ms)").arg(r.arap_ms, 0, 'f', 2).arg(r.fit_ms, 0, 'f', 2).arg(r.skin_ms, 0, 'f', 2);
+      text += tr(" (ARAP %1 · fit %2 · skin %3 ms)")
+                  .arg(r.arap_ms, 0, 'f', 2)
+                  .arg(r.fit_ms, 0, 'f', 2)
+                  .arg(r.skin_ms, 0, 'f', 2);
     }
     stats_label_->setText(text);
   });
@@ -207,7 +213,8 @@ void MainWindow::set_prompts(std::unique_ptr<Prompts> prompts) {
 
 namespace {
 // Edit ▸ Up Axis, in UpAxis order.
-const char* const kUpActions[6] = {"actionUpY", "actionUpZ", "actionUpNegY", "actionUpNegZ", "actionUpX", "actionUpNegX"};
+const char* const kUpActions[6] = {"actionUpY",    "actionUpZ", "actionUpNegY",
+                                   "actionUpNegZ", "actionUpX", "actionUpNegX"};
 // Skeleton ▸ Forward Axis, in Document::forward_axis() order.
 const char* const kForwardActions[6] = {"actionForwardPX", "actionForwardNX", "actionForwardPY",
                                         "actionForwardNY", "actionForwardPZ", "actionForwardNZ"};
@@ -254,9 +261,8 @@ void MainWindow::create_actions() {
   on("actionRebuildRig", [this] { build_rig(true); });
   on("actionShortcuts", [this] { show_shortcuts_dialog(this); });
   on("actionOnionSettings", [this] { onion_settings_dialog(); });
-  on("actionAbout", [this] {
-    show_about_dialog(this, QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info());
-  });
+  on("actionAbout",
+     [this] { show_about_dialog(this, QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info()); });
   action("actionQuit")->setMenuRole(QAction::QuitRole);
   action("actionAbout")->setMenuRole(QAction::AboutRole);
   action("actionNewFromMesh")->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
@@ -269,7 +275,8 @@ void MainWindow::create_actions() {
   up_group_ = new QActionGroup(this);
   for (const char* n : kUpActions) up_group_->addAction(action(QLatin1String(n)));
   mode_group_ = new QActionGroup(this);
-  for (const char* n : {"actionModeCamera", "actionModePoint", "actionModeRotate"}) mode_group_->addAction(action(QLatin1String(n)));
+  for (const char* n : {"actionModeCamera", "actionModePoint", "actionModeRotate"})
+    mode_group_->addAction(action(QLatin1String(n)));
   forward_group_ = new QActionGroup(this);
   for (const char* n : kForwardActions) forward_group_->addAction(action(QLatin1String(n)));
   axis_group_ = new QActionGroup(this);
@@ -320,7 +327,8 @@ void MainWindow::create_toolbar() {
   tb->addAction(action("actionModeRotate"));
   tb->addSeparator();
   tb->addWidget(new QLabel(tr(" Axis: "), tb));
-  for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"}) tb->addAction(action(QLatin1String(n)));
+  for (const char* n : {"actionAxisFree", "actionAxisX", "actionAxisY", "actionAxisZ"})
+    tb->addAction(action(QLatin1String(n)));
   tb->addSeparator();
   tb->addAction(action("actionEditMode"));
   tb->addAction(action("actionSnapToVolume"));
@@ -436,9 +444,10 @@ void MainWindow::sync_from_document() {
   action("actionSnapToVolume")->setChecked(doc_->snap_to_volume());
   action("actionXMirror")->setChecked(doc_->x_mirror());
   action(QLatin1String(kForwardActions[doc_->forward_axis()]))->setChecked(true);
-  edit_label_->setText(doc_->edit_mode() ? tr("<b style='color:#2a9d8f'>EDIT</b> skeleton%1")
-                                               .arg(doc_->snap_to_volume() ? tr(" · snap") : QString())
-                                         : tr("Pose"));
+  edit_label_->setText(
+      doc_->edit_mode()
+          ? tr("<b style='color:#2a9d8f'>EDIT</b> skeleton%1").arg(doc_->snap_to_volume() ? tr(" · snap") : QString())
+          : tr("Pose"));
   edit_label_->setToolTip(tr("Tab switches between posing and editing the skeleton / pseudo mesh"));
 
   const int sel = doc_->selected_joint();
@@ -560,8 +569,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
   if (e->mimeData()->hasUrls())
     for (const QUrl& u : e->mimeData()->urls())
-      if (u.isLocalFile() && (is_mesh_file(u.toLocalFile()) || is_skeleton_file(u.toLocalFile()) ||
-                              is_project_file(u.toLocalFile()))) {
+      if (u.isLocalFile() &&
+          (is_mesh_file(u.toLocalFile()) || is_skeleton_file(u.toLocalFile()) || is_project_file(u.toLocalFile()))) {
         e->acceptProposedAction();
         return;
       }
@@ -601,13 +610,9 @@ void MainWindow::build_project_rig() {
   rig_cancel_->show();
 }
 
-const Rig* MainWindow::current_rig() const {
-  return doc_->rig_in_use();
-}
+const Rig* MainWindow::current_rig() const { return doc_->rig_in_use(); }
 
-bool MainWindow::has_rig() const {
-  return doc_->rig_in_use() != nullptr;
-}
+bool MainWindow::has_rig() const { return doc_->rig_in_use() != nullptr; }
 
 void MainWindow::build_rig(bool force) {
   if (!doc_->has_mesh() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) {
@@ -622,9 +627,8 @@ void MainWindow::build_rig(bool force) {
   if (force) p.weights.reset();
   // zoo::rig_from_project with the document's mesh in memory (no file read; a pseudo-mesh edit keeps the
   // rig and its weights instead: Rig::set_pseudo_mesh).
-  rig_builder_->start_job([p = std::move(p), mesh = doc_->mesh()](const ProgressCallback& cb) {
-    return rig_from_project(p, mesh, cb);
-  });
+  rig_builder_->start_job(
+      [p = std::move(p), mesh = doc_->mesh()](const ProgressCallback& cb) { return rig_from_project(p, mesh, cb); });
   rig_progress_->setValue(0);
   rig_progress_->show();
   rig_cancel_->show();

@@ -54,8 +54,7 @@ std::optional<Vec3> DragConstraint::hit(const Ray& r) const {
   return anchor_ + s * dir_;
 }
 
-std::optional<Vec3> DragConstraint::target(const OrbitCamera& camera, int w, int h,
-                                           const Eigen::Vector2d& px) const {
+std::optional<Vec3> DragConstraint::target(const OrbitCamera& camera, int w, int h, const Eigen::Vector2d& px) const {
   if (!valid_) return std::nullopt;
   auto g = hit(camera.ray(px.x(), px.y(), w, h));
   if (!g) return std::nullopt;

@@ -60,8 +60,7 @@ class Canvas {
   /// Liang–Barsky against the clip rectangle grown by a pixel: what is left is at most the rectangle's
   /// diagonal long (bounded work for any input). False when nothing is left.
   bool clip_segment(QPointF& a, QPointF& b) const {
-    if (!std::isfinite(a.x()) || !std::isfinite(a.y()) || !std::isfinite(b.x()) || !std::isfinite(b.y()))
-      return false;
+    if (!std::isfinite(a.x()) || !std::isfinite(a.y()) || !std::isfinite(b.x()) || !std::isfinite(b.y())) return false;
     const double x0 = clip_.left() - 1.0, x1 = clip_.right() + 1.0, y0 = clip_.top() - 1.0, y1 = clip_.bottom() + 1.0;
     auto inside = [&](const QPointF& p) { return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1; };
     if (inside(a) && inside(b)) return true;  // the common case: no divisions

@@ -24,8 +24,9 @@ PseudoMeshPanel::PseudoMeshPanel(Document* doc, QWidget* parent) : QDockWidget(t
   global_->setDecimals(4);
   global_->setSpecialValueText(tr("auto"));  // shown at the minimum, 0
   global_->setKeyboardTracking(false);
-  global_->setToolTip(tr("δ: half-diagonal of every bone's box in the pseudo mesh ARAP deforms (0 = auto: a quarter "
-                         "of the mean bone length)"));
+  global_->setToolTip(
+      tr("δ: half-diagonal of every bone's box in the pseudo mesh ARAP deforms (0 = auto: a quarter "
+         "of the mean bone length)"));
   auto_label_ = new QLabel(w);
   auto* grow = new QHBoxLayout;
   grow->addWidget(global_, 1);

@@ -8,9 +8,8 @@ RigBuilder::RigBuilder(QObject* parent)
   connect(job_, &BackgroundJob::progress, this, &RigBuilder::progress);
   connect(job_, &BackgroundJob::failed, this, &RigBuilder::failed);
   connect(job_, &BackgroundJob::cancelled, this, &RigBuilder::cancelled);
-  connect(job_, &BackgroundJob::finished, this, [this](const QVariant& rig, double seconds) {
-    Q_EMIT finished(rig.value<std::shared_ptr<Rig>>(), seconds);
-  });
+  connect(job_, &BackgroundJob::finished, this,
+          [this](const QVariant& rig, double seconds) { Q_EMIT finished(rig.value<std::shared_ptr<Rig>>(), seconds); });
 }
 
 RigBuilder::~RigBuilder() {

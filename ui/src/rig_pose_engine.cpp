@@ -130,8 +130,8 @@ AnimationClip RigPoseEngine::usable_tracks(const AnimationClip& clip) const {
   usable.tracks.clear();
   const int pseudo_n = static_cast<int>(rig_->pseudo_mesh().mesh.V.rows());
   for (const AnimationTrack& t : clip.tracks) {
-    const bool ok = t.joint.empty() ? (t.pseudo_vertex >= 0 && t.pseudo_vertex < pseudo_n)
-                                    : rig_->skeleton().find(t.joint) >= 0;
+    const bool ok =
+        t.joint.empty() ? (t.pseudo_vertex >= 0 && t.pseudo_vertex < pseudo_n) : rig_->skeleton().find(t.joint) >= 0;
     if (ok) usable.tracks.push_back(t);
   }
   return usable;
@@ -166,7 +166,7 @@ std::vector<Points> RigPoseEngine::bake_joint_positions(const AnimationClip& cli
 }
 
 EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
-                                          const HandleTargets& targets, Points& joints, Points& surface) {
+                                            const HandleTargets& targets, Points& joints, Points& surface) {
   if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
   const auto t0 = std::chrono::steady_clock::now();
   // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their

@@ -73,7 +73,8 @@ std::optional<Axis> RotateGizmo::ring_at(const OrbitCamera& cam, int w, int h, c
     for (size_t k = 0; k < n; ++k) {
       Eigen::Vector2d a, b;
       double da = 0, db = 0;
-      if (!cam.project(ring.points[k], w, h, &a, &da) || !cam.project(ring.points[(k + 1) % n], w, h, &b, &db)) continue;
+      if (!cam.project(ring.points[k], w, h, &a, &da) || !cam.project(ring.points[(k + 1) % n], w, h, &b, &db))
+        continue;
       const double d = distance_to_segment(q, a, b);
       if (d > tolerance_px) continue;
       const bool back = ring.axis != Axis::None && 0.5 * (da + db) > cdepth;

@@ -32,7 +32,8 @@ SkeletonController::SkeletonController(Document* doc, Viewport* view, QWidget* w
     doc_->replace_skeleton(r.skeleton, tr("Automatic skeleton (%1)").arg(QString::fromLatin1(body_plan_name(r.kind))));
     QString text = tr("Automatic skeleton in %1 s: %2").arg(seconds, 0, 'f', 1).arg(QString::fromStdString(r.message));
     if (r.suggested_up)
-      text += tr(" — the shape suggests up = %1: check Edit ▸ Up Axis").arg(QString::fromStdString(axis_name(*r.suggested_up)));
+      text += tr(" — the shape suggests up = %1: check Edit ▸ Up Axis")
+                  .arg(QString::fromStdString(axis_name(*r.suggested_up)));
     Q_EMIT statusText(text, 15000);
   });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& text) {

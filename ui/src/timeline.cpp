@@ -50,9 +50,7 @@ QPainterPath key_shape(Interpolation i, QPointF c) {
       p.lineTo(c.x() + r, c.y() + r * 0.8);
       p.lineTo(c.x() - r, c.y() + r * 0.8);
       break;
-    case Interpolation::Constant:
-      p.addRect(QRectF(c.x() - r * 0.8, c.y() - r * 0.8, 1.6 * r, 1.6 * r));
-      break;
+    case Interpolation::Constant: p.addRect(QRectF(c.x() - r * 0.8, c.y() - r * 0.8, 1.6 * r, 1.6 * r)); break;
   }
   p.closeSubpath();
   return p;
@@ -75,8 +73,9 @@ TimelineView::TimelineView(Document* doc, QWidget* parent) : QWidget(parent), do
   setObjectName(QStringLiteral("timelineView"));
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
-  setToolTip(tr("Drag in the ruler to scrub. Keys: ◆ smooth, ▲ linear, ■ constant (right-click to change). "
-                "Click / Shift+click / drag a box to select keys, drag them to move, Delete, Ctrl+C, Ctrl+V."));
+  setToolTip(
+      tr("Drag in the ruler to scrub. Keys: ◆ smooth, ▲ linear, ■ constant (right-click to change). "
+         "Click / Shift+click / drag a box to select keys, drag them to move, Delete, Ctrl+C, Ctrl+V."));
   auto rows = [this] {
     rebuild_rows();
     update();
@@ -109,8 +108,7 @@ void TimelineView::rebuild_rows() {
   std::sort(joints.begin(), joints.end());
   for (int j : joints)
     rows_.push_back({j, doc_->track_of_joint(j), QString::fromStdString(doc_->skeleton().joint(j).name)});
-  for (int t : other_tracks)
-    rows_.push_back({-1, t, QString::fromStdString(c.tracks[static_cast<size_t>(t)].label())});
+  for (int t : other_tracks) rows_.push_back({-1, t, QString::fromStdString(c.tracks[static_cast<size_t>(t)].label())});
   updateGeometry();
 }
 
@@ -206,14 +204,15 @@ void TimelineView::paintEvent(QPaintEvent*) {
     QColor bg = (r % 2) ? QColor(50, 52, 58) : QColor(56, 58, 64);
     if (rows_[r].joint >= 0 && rows_[r].joint == doc_->selected_joint()) bg = QColor(70, 78, 96);
     p.fillRect(row, bg);
-    p.setPen(unkeyed.count(rows_[r].track) ? orange : rows_[r].track >= 0 ? QColor(230, 230, 230) : QColor(160, 160, 160));
+    p.setPen(unkeyed.count(rows_[r].track) ? orange
+             : rows_[r].track >= 0         ? QColor(230, 230, 230)
+                                           : QColor(160, 160, 160));
     p.drawText(row.adjusted(6, 0, -(width() - kLabelWidth), 0), Qt::AlignVCenter | Qt::AlignLeft,
                p.fontMetrics().elidedText(rows_[r].label, Qt::ElideRight, kLabelWidth - 10));
   }
   if (rows_.empty()) {
     p.setPen(QColor(170, 170, 170));
-    p.drawText(QRect(kLabelWidth, kRulerHeight, width() - kLabelWidth, height() - kRulerHeight),
-               Qt::AlignCenter,
+    p.drawText(QRect(kLabelWidth, kRulerHeight, width() - kLabelWidth, height() - kRulerHeight), Qt::AlignCenter,
                doc_->has_skeleton() ? tr("No control points: select a joint and press C, then I to key it.")
                                     : tr("No skeleton: import one to animate."));
   }
@@ -235,7 +234,8 @@ void TimelineView::paintEvent(QPaintEvent*) {
   for (int f = c.first_frame; f <= c.last_frame; ++f) {
     const double x = frame_to_x(f);
     const bool labelled = (f - c.first_frame) % step == 0 || f == c.last_frame;
-    if (px_per_frame >= 4 || labelled) p.drawLine(QPointF(x, kRulerHeight - (labelled ? 9 : 4)), QPointF(x, kRulerHeight));
+    if (px_per_frame >= 4 || labelled)
+      p.drawLine(QPointF(x, kRulerHeight - (labelled ? 9 : 4)), QPointF(x, kRulerHeight));
     if (labelled && (f == c.first_frame || f == c.last_frame || frame_to_x(c.last_frame) - x > 25))
       p.drawText(QRectF(x - 20, 1, 40, kRulerHeight - 10), Qt::AlignCenter, QString::number(f));
     if (labelled && !rows_.empty()) {  // faint grid line through the rows
@@ -437,9 +437,9 @@ void TimelineView::contextMenuEvent(QContextMenuEvent* e) {
   const bool any = !doc_->selected_keys().empty();
   QMenu menu(this);
   menu.setObjectName(QStringLiteral("timelineMenu"));
-  for (auto [i, text] : {std::pair{Interpolation::Constant, tr("&Constant (step)")},
-                         std::pair{Interpolation::Linear, tr("&Linear")},
-                         std::pair{Interpolation::Smooth, tr("&Smooth")}}) {
+  for (auto [i, text] :
+       {std::pair{Interpolation::Constant, tr("&Constant (step)")}, std::pair{Interpolation::Linear, tr("&Linear")},
+        std::pair{Interpolation::Smooth, tr("&Smooth")}}) {
     QAction* a = menu.addAction(text, this, [this, i = i] { doc_->set_selected_keys_interpolation(i); });
     a->setEnabled(any);
   }
@@ -448,7 +448,8 @@ void TimelineView::contextMenuEvent(QContextMenuEvent* e) {
   menu.addAction(tr("Paste Keys at Frame %1").arg(doc_->current_frame()), QKeySequence::Paste, this,
                  [this] { doc_->paste_keys(); })
       ->setEnabled(doc_->has_copied_keys());
-  menu.addAction(tr("Delete Keys"), QKeySequence::Delete, this, [this] { doc_->delete_selected_keys(); })->setEnabled(any);
+  menu.addAction(tr("Delete Keys"), QKeySequence::Delete, this, [this] { doc_->delete_selected_keys(); })
+      ->setEnabled(any);
   menu.exec(e->globalPos());
 }
 
@@ -472,8 +473,9 @@ TimelinePanel::TimelinePanel(Document* doc, QWidget* parent)
   record_->setCheckable(true);
   record_->setText(QStringLiteral("●"));
   record_->setToolTip(tr("Auto-key (N): every pose change keys what it changed at the current frame"));
-  record_->setStyleSheet(QStringLiteral("QToolButton { color: #999; font-size: 14px; } "
-                                        "QToolButton:checked { color: #ff4030; background: #5a2a28; }"));
+  record_->setStyleSheet(
+      QStringLiteral("QToolButton { color: #999; font-size: 14px; } "
+                     "QToolButton:checked { color: #ff4030; background: #5a2a28; }"));
   connect(record_, &QToolButton::toggled, this, [this](bool on) { doc_->set_auto_key(on); });
   connect(doc_, &Document::autoKeyChanged, this, [this](bool on) {
     const QSignalBlocker b(record_);

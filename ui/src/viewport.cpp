@@ -40,8 +40,7 @@ QSurfaceFormat editor_surface_format() {
   return f;
 }
 
-Viewport::Viewport(Document* doc, QWidget* parent)
-    : QOpenGLWidget(parent), doc_(doc), doc_alive_(doc), scene_(doc) {
+Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_(doc), doc_alive_(doc), scene_(doc) {
   init_resources();
   setFormat(editor_surface_format());
   setFocusPolicy(Qt::StrongFocus);
@@ -91,7 +90,7 @@ Viewport::Viewport(Document* doc, QWidget* parent)
     update();
   });
   connect(doc_, &Document::axisChanged, this, [this](Axis) {
-    tools_.find<PoseDragTool>()->reanchor();  // the drag in progress goes on under the new constraint
+    tools_.find<PoseDragTool>()->reanchor();    // the drag in progress goes on under the new constraint
     tools_.find<RotateTool>()->axis_changed();  // a typed rotation turns about the new axis
     update();
   });
@@ -187,8 +186,7 @@ std::optional<Vec3> Viewport::snap_point(const QPointF& px) const {
 QString Viewport::empty_state_hint() const {
   // Why part of the scene is not drawn comes first (Document::view_warning).
   if (const QString& w = doc_->view_warning(); !w.isEmpty()) return w;
-  if (!doc_->has_mesh())
-    return tr("Open a mesh or a project (Ctrl+O), or drop one on the window.");
+  if (!doc_->has_mesh()) return tr("Open a mesh or a project (Ctrl+O), or drop one on the window.");
   if (!doc_->has_skeleton() || doc_->skeleton().empty())
     return doc_->edit_mode()
                ? tr("Click on the mesh to place the root joint (midway into the body under the cursor).")
@@ -211,7 +209,8 @@ void Viewport::report_skeleton_fit(bool always) {
     Q_EMIT doc_->message(tr("Skeleton check: %1 — shown red in edit mode (Tab); the rig is built anyway")
                              .arg(QString::fromStdString(f.summary(doc_->skeleton()))));
   else if (always)
-    Q_EMIT doc_->message(tr("Skeleton check: all %1 joints and their bones lie inside the mesh").arg(doc_->joint_count()));
+    Q_EMIT doc_->message(
+        tr("Skeleton check: all %1 joints and their bones lie inside the mesh").arg(doc_->joint_count()));
   update();
 }
 
@@ -227,8 +226,7 @@ std::vector<float> onion_line_data(const Skeleton& skeleton, const std::vector<D
     for (int j = 0; j < skeleton.joint_count(); ++j) {
       const int p = skeleton.joint(j).parent;
       if (p < 0) continue;
-      for (int k : {p, j})
-        out.insert(out.end(), {float(J(k, 0)), float(J(k, 1)), float(J(k, 2)), r, gr, b, alpha});
+      for (int k : {p, j}) out.insert(out.end(), {float(J(k, 0)), float(J(k, 1)), float(J(k, 2)), r, gr, b, alpha});
     }
   }
   return out;
@@ -418,8 +416,7 @@ void Viewport::leaveEvent(QEvent* e) {
 // ---- OpenGL ----------------------------------------------------------------------------------------------
 
 void Viewport::initializeGL() {
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::on_context_destroyed,
-          Qt::UniqueConnection);
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::on_context_destroyed, Qt::UniqueConnection);
   samples_queried_ = false;
   gl_ready_ = renderer_.initialize(&gl_info_);
   if (!gl_ready_) {

@@ -77,7 +77,7 @@ bool ViewportRenderer::initialize(QString* info) {
       offset += size;
     }
   };
-  layout(bones_vao_, bones_vbo_, 10, {{0, 3}, {1, 3}, {2, 4}});  // position, normal, colour
+  layout(bones_vao_, bones_vbo_, 10, {{0, 3}, {1, 3}, {2, 4}});   // position, normal, colour
   layout(joints_vao_, joints_vbo_, 8, {{0, 3}, {1, 4}, {2, 1}});  // position, colour, size
   pseudo_vbo_.bind();
   pseudo_vbo_.allocate(7 * sizeof(float));
@@ -143,7 +143,8 @@ void ViewportRenderer::upload_topology(const SceneDescription& s) {
   surface_index_count_ = 3 * static_cast<int>(F.rows());
   QOpenGLVertexArrayObject::Binder bind(&surface_vao_);
   surface_idx_.bind();  // the element buffer binding is VAO state
-  surface_idx_.allocate(surface_cpu_.indices().data(), static_cast<int>(surface_cpu_.indices().size() * sizeof(unsigned)));
+  surface_idx_.allocate(surface_cpu_.indices().data(),
+                        static_cast<int>(surface_cpu_.indices().size() * sizeof(unsigned)));
   const int bytes = 3 * n * static_cast<int>(sizeof(float));
   surface_pos_.bind();
   surface_pos_.allocate(std::max(bytes, 12));
@@ -233,7 +234,8 @@ void ViewportRenderer::rebuild_skeleton(const SceneDescription& s, const OrbitCa
                                                size + (j == s.hovered ? kHoverExtraPx : 0.f)});
     };
     auto outside = [&s](int j) {
-      return s.outside_joints && j < static_cast<int>(s.outside_joints->size()) && (*s.outside_joints)[static_cast<size_t>(j)];
+      return s.outside_joints && j < static_cast<int>(s.outside_joints->size()) &&
+             (*s.outside_joints)[static_cast<size_t>(j)];
     };
     for (int j = 0; j < J.rows(); ++j)
       if (j != sel && !is_handle(s, j)) joint(j, outside(j) ? kOutside : kJoint, kJointPx);
@@ -244,7 +246,8 @@ void ViewportRenderer::rebuild_skeleton(const SceneDescription& s, const OrbitCa
     joints_count_ = static_cast<int>(joints_data_.size() / 8);
   }
   bones_vbo_.bind();
-  if (!bones_data_.empty()) bones_vbo_.allocate(bones_data_.data(), static_cast<int>(bones_data_.size() * sizeof(float)));
+  if (!bones_data_.empty())
+    bones_vbo_.allocate(bones_data_.data(), static_cast<int>(bones_data_.size() * sizeof(float)));
   joints_vbo_.bind();
   if (!joints_data_.empty())
     joints_vbo_.allocate(joints_data_.data(), static_cast<int>(joints_data_.size() * sizeof(float)));
@@ -348,8 +351,8 @@ void ViewportRenderer::draw_surface(const SceneDescription& s, const OrbitCamera
   surface_prog_->setUniformValue("uHeat", heat ? 1.0f : 0.0f);
   QOpenGLVertexArrayObject::Binder bind(&surface_vao_);
   if (!transparent) {
-    surface_prog_->setUniformValue("uColor", heat ? QVector4D(1.f, 1.f, 1.f, 1.f)
-                                                  : QVector4D(kClay.x(), kClay.y(), kClay.z(), 1.f));
+    surface_prog_->setUniformValue(
+        "uColor", heat ? QVector4D(1.f, 1.f, 1.f, 1.f) : QVector4D(kClay.x(), kClay.y(), kClay.z(), 1.f));
     surface_prog_->setUniformValue("uSpecular", 0.18f);
     if (s.display.wireframe) {
       glEnable(GL_POLYGON_OFFSET_FILL);
@@ -361,8 +364,9 @@ void ViewportRenderer::draw_surface(const SceneDescription& s, const OrbitCamera
     return;
   }
   // See-through: back faces, then front faces, blended, without depth writes (what is inside stays visible).
-  surface_prog_->setUniformValue("uColor", heat ? QVector4D(1.f, 1.f, 1.f, 0.35f)
-                                                : QVector4D(kClayTransparent.x(), kClayTransparent.y(), kClayTransparent.z(), 0.22f));
+  surface_prog_->setUniformValue(
+      "uColor", heat ? QVector4D(1.f, 1.f, 1.f, 0.35f)
+                     : QVector4D(kClayTransparent.x(), kClayTransparent.y(), kClayTransparent.z(), 0.22f));
   surface_prog_->setUniformValue("uSpecular", 0.35f);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
@@ -384,8 +388,8 @@ void ViewportRenderer::draw_wireframe(const SceneDescription& s, const Eigen::Ma
   set_matrix(*surface_prog_, "uProjection", P);
   surface_prog_->setUniformValue("uLit", 0.0f);
   surface_prog_->setUniformValue("uHeat", 0.0f);
-  surface_prog_->setUniformValue("uColor", s.display.transparent ? QVector4D(0.55f, 0.65f, 0.8f, 0.25f)
-                                                                 : QVector4D(0.05f, 0.06f, 0.08f, 0.45f));
+  surface_prog_->setUniformValue(
+      "uColor", s.display.transparent ? QVector4D(0.55f, 0.65f, 0.8f, 0.25f) : QVector4D(0.05f, 0.06f, 0.08f, 0.45f));
   QOpenGLContext::currentContext()->functions()->glVertexAttrib4f(2, 1.f, 1.f, 1.f, 1.f);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // alpha stays 1
@@ -460,7 +464,7 @@ void ViewportRenderer::draw_axis_guide(const SceneDescription& s, const OrbitCam
   if (!s.axis_guide || s.axis_guide->second == Axis::None) return;
   const auto& [p, a] = *s.axis_guide;
   const Vec3 dir = a == Axis::X ? Vec3::UnitX() : a == Axis::Y ? Vec3::UnitY() : Vec3::UnitZ();
-  const Eigen::Vector3f c = a == Axis::X ? Eigen::Vector3f(0.95f, 0.3f, 0.3f)
+  const Eigen::Vector3f c = a == Axis::X   ? Eigen::Vector3f(0.95f, 0.3f, 0.3f)
                             : a == Axis::Y ? Eigen::Vector3f(0.45f, 0.85f, 0.35f)
                                            : Eigen::Vector3f(0.35f, 0.55f, 1.0f);
   const double L = 1.5 * cam.scene_radius();

@@ -160,7 +160,8 @@ bool RotateTool::begin(int joint, Axis ring) {
   joint_ = joint;
   active_ = ring;
   start_ = doc->current_rotation(joint);
-  key_ = doc->begin_pose_gesture(joint, QObject::tr("Rotate '%1'").arg(QString::fromStdString(doc->skeleton().joint(joint).name)));
+  key_ = doc->begin_pose_gesture(
+      joint, QObject::tr("Rotate '%1'").arg(QString::fromStdString(doc->skeleton().joint(joint).name)));
   view_->drag_started();
   view_->update();
   return true;
@@ -226,8 +227,8 @@ void RotateTool::finish(bool keep) {
 bool RotateTool::key(int k, const QString& text) {
   Document* doc = view_->document();
   if (doc->mouse_mode() != MouseMode::Rotate || doc->edit_mode()) return false;
-  const bool digit = text.size() == 1 && (text[0].isDigit() || text[0] == QLatin1Char('.') ||
-                                          text[0] == QLatin1Char('-'));
+  const bool digit =
+      text.size() == 1 && (text[0].isDigit() || text[0] == QLatin1Char('.') || text[0] == QLatin1Char('-'));
   if (!typing_) {
     if (!digit || joint_ >= 0) return false;
     if (!begin(doc->selected_joint(), doc->axis())) return true;  // it said why
@@ -289,7 +290,8 @@ bool JointAddTool::press(const ToolEvent& e) {
     // Off the mesh: in the view plane through the selected joint.
     const Ray r = view_->camera().ray(e.pos.x(), e.pos.y(), view_->width(), view_->height());
     const Vec3 anchor = doc->skeleton().joint(doc->selected_joint()).position;
-    const Vec3 n = view_->camera().ray(view_->width() / 2.0, view_->height() / 2.0, view_->width(), view_->height()).direction;
+    const Vec3 n =
+        view_->camera().ray(view_->width() / 2.0, view_->height() / 2.0, view_->width(), view_->height()).direction;
     const double dn = r.direction.dot(n);
     if (std::abs(dn) > 1e-9) p = r.origin + ((anchor - r.origin).dot(n) / dn) * r.direction;
   }

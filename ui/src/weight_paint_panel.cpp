@@ -24,7 +24,8 @@ WeightPaintPanel::WeightPaintPanel(Document* doc, QWidget* parent) : QWidget(par
   named(mode_, "brushMode");
   for (BrushMode m : {BrushMode::Add, BrushMode::Subtract, BrushMode::Replace, BrushMode::Smooth, BrushMode::Blur})
     mode_->addItem(QString::fromLatin1(brush_mode_name(m)), static_cast<int>(m));
-  mode_->setToolTip(tr("add / subtract the value, replace by it (mix), smooth (one-ring Laplacian), blur (the dab's mean)"));
+  mode_->setToolTip(
+      tr("add / subtract the value, replace by it (mix), smooth (one-ring Laplacian), blur (the dab's mean)"));
   form->addRow(tr("Mode"), mode_);
   falloff_ = new QComboBox(this);
   named(falloff_, "brushFalloff");

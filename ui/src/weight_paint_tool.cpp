@@ -75,8 +75,8 @@ std::optional<SurfaceHit> WeightPaintTool::hit(const QPointF& p) {
   if (out.normal.dot(r.direction) > 0) out.normal = -out.normal;
   out.depth = std::max(1e-9, (out.posed - cam.eye()).dot(cam.forward()));
   const WeightPaintSettings& s = doc->weight_paint_settings();
-  const double px_world = 2.0 * out.depth * std::tan(0.5 * cam.fov_y_degrees() * kPi / 180.0) /
-                          std::max(1, view_->height());
+  const double px_world =
+      2.0 * out.depth * std::tan(0.5 * cam.fov_y_degrees() * kPi / 180.0) / std::max(1, view_->height());
   out.radius_world = s.world_radius ? s.radius_world : s.radius_px * px_world;
   if (!out.rest.allFinite() || !std::isfinite(out.radius_world) || out.radius_world <= 0) return std::nullopt;
   return out;
@@ -89,8 +89,8 @@ bool WeightPaintTool::press(const ToolEvent& e) {
     return false;
   if (view_->joint_at(e.pos) >= 0) return false;  // a click on a joint selects it (the camera tool)
   const std::optional<SurfaceHit> h = hit(e.pos);
-  if (!h) return false;                            // off the surface: orbit as usual
-  if (!doc->begin_weight_stroke()) return true;    // refused (message shown): the press is used up
+  if (!h) return false;                          // off the surface: orbit as usual
+  if (!doc->begin_weight_stroke()) return true;  // refused (message shown): the press is used up
   painting_ = true;
   dabs_ = 0;
   view_->drag_started();
@@ -216,8 +216,7 @@ void WeightPaintTool::report(const std::optional<SurfaceHit>& h) {
           .arg(WeightBrush::weight_of(*w, h->vertex, bone), 0, 'f', 3)
           .arg(h->vertex)
           .arg(QString::fromLatin1(brush_mode_name(s.mode)))
-          .arg(s.mode == BrushMode::Smooth || s.mode == BrushMode::Blur ? QString()
-                                                                         : QString::number(s.value, 'f', 2))
+          .arg(s.mode == BrushMode::Smooth || s.mode == BrushMode::Blur ? QString() : QString::number(s.value, 'f', 2))
           .arg(s.world_radius ? QString::number(s.radius_world, 'g', 3) : QObject::tr("%1 px").arg(s.radius_px)));
 }
 

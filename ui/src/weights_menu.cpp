@@ -39,7 +39,10 @@ Q_DECLARE_METATYPE(zoo::ui::RecomputeResult)
 namespace zoo::ui {
 
 WeightsController::WeightsController(Document* doc, Viewport* view, QMainWindow* window)
-    : QObject(window), doc_(doc), view_(view), window_(window),
+    : QObject(window),
+      doc_(doc),
+      view_(view),
+      window_(window),
       job_(new BackgroundJob(QStringLiteral("zoo bone heat"), this)) {
   panel_ = new WeightPaintPanel(doc_, window_);
   dock_ = new QDockWidget(tr("Weight Paint"), window_);
@@ -76,8 +79,8 @@ WeightsController::WeightsController(Document* doc, Viewport* view, QMainWindow*
     if (on_) dock_->show();
     sync();
   });
-  for (auto signal : {&Document::weightLocksChanged, &Document::documentReset, &Document::skeletonChanged,
-                      &Document::weightsChanged})
+  for (auto signal :
+       {&Document::weightLocksChanged, &Document::documentReset, &Document::skeletonChanged, &Document::weightsChanged})
     connect(doc_, signal, this, [this] { sync(); });
   connect(doc_, &Document::poseChanged, this, [this] { sync(); });  // a rig installed
   connect(doc_, &Document::selectionChanged, this, [this] { sync(); });
@@ -94,13 +97,14 @@ WeightsController::WeightsController(Document* doc, Viewport* view, QMainWindow*
     }
     const RecomputeResult r = v.value<RecomputeResult>();
     if (doc_->apply_weight_tool(*r.weights, job_text_))
-      Q_EMIT statusText(tr("%1 in %2 s: %3%4")
-                            .arg(job_text_)
-                            .arg(seconds, 0, 'f', 1)
-                            .arg(QString::fromStdString(r.report->message))
-                            .arg(r.stats->message.empty() ? QString()
-                                                          : QStringLiteral(" — ") + QString::fromStdString(r.stats->message)),
-                        15000);
+      Q_EMIT statusText(
+          tr("%1 in %2 s: %3%4")
+              .arg(job_text_)
+              .arg(seconds, 0, 'f', 1)
+              .arg(QString::fromStdString(r.report->message))
+              .arg(r.stats->message.empty() ? QString()
+                                            : QStringLiteral(" — ") + QString::fromStdString(r.stats->message)),
+          15000);
   });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& text) {
     on_job_ended();
@@ -225,9 +229,9 @@ bool WeightsController::mirror_all() {
     const double d = plane->signed_distance(doc_->skeleton().joint(j).position);
     if (std::abs(d) > 1e-9) side = d > 0 ? 1 : -1;
   }
-  const QString text = j >= 0 ? tr("Mirror weights from the side of '%1'")
-                                    .arg(QString::fromStdString(doc_->skeleton().joint(j).name))
-                              : tr("Mirror weights");
+  const QString text =
+      j >= 0 ? tr("Mirror weights from the side of '%1'").arg(QString::fromStdString(doc_->skeleton().joint(j).name))
+             : tr("Mirror weights");
   return run_tool(doc_, this, text, [&](const SkinWeights& w, WeightToolReport& r) {
     return mirror_weights(doc_->mesh(), doc_->skeleton(), w, *plane, side, doc_->weight_locks(), -1, &r);
   });
@@ -297,10 +301,9 @@ bool WeightsController::export_attachment(const QString& path) {
   if (!ready(tr("Export weights"), false)) return false;
   try {
     write_attachment(path.toStdString(), *doc_->skin_weights(), doc_->skeleton().bone_count());
-    Q_EMIT statusText(tr("Wrote the weights of %1 vertices to %2")
-                          .arg(doc_->mesh().vertex_count())
-                          .arg(QFileInfo(path).fileName()),
-                      8000);
+    Q_EMIT statusText(
+        tr("Wrote the weights of %1 vertices to %2").arg(doc_->mesh().vertex_count()).arg(QFileInfo(path).fileName()),
+        8000);
     return true;
   } catch (const zoo::Error& e) {
     Q_EMIT statusText(tr("Weights not exported: %1").arg(QString::fromStdString(e.what())), 15000);

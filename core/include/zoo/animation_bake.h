@@ -4,12 +4,11 @@
 // every exporter use.
 //
 // bake(): the rig's handle set becomes its own handles plus every tracked handle (and its rotation handles its own
-// plus the joint of every track with rotation keys, posed with AnimationTrack::evaluate_rotation), the pose is reset to rest
-// (the warm start forgotten) and the frames are posed one after the other from the clip's first frame (or
-// `first` if earlier): the first posed frame with BakeOptions::first_iterations ARAP iterations (from rest),
-// every later one with BakeOptions::iterations (20), warm-started from the previous frame. Frames before
-// `first` are posed but not returned, so frame N has the same pose whatever range is exported, and the same
-// inputs give the same bits.
+// plus the joint of every track with rotation keys, posed with AnimationTrack::evaluate_rotation), the pose is reset to
+// rest (the warm start forgotten) and the frames are posed one after the other from the clip's first frame (or `first`
+// if earlier): the first posed frame with BakeOptions::first_iterations ARAP iterations (from rest), every later one
+// with BakeOptions::iterations (20), warm-started from the previous frame. Frames before `first` are posed but not
+// returned, so frame N has the same pose whatever range is exported, and the same inputs give the same bits.
 //
 // A looping clip (AnimationClip::loop, e.g. a generated walk cycle: frame last_frame + 1 continues into
 // first_frame, up to a translation with root motion) is baked in its periodic steady state: before the frames
@@ -29,8 +28,8 @@
 // instead of solved (BakeOptions::skip_repeated_poses). The result is bit for bit that of solving every frame,
 // so `zooworld-cli pose --frame 99000` on a 24-frame clip solves the keyed frames plus the frames the held
 // pose takes to settle bit for bit (4 on the test tube, about 2,200 on the cow), not 99,000, and as many as
-// `--frame 5000` (BakedClip::solves counts them). Frames inside keyed motion are still solved one after the other from the
-// clip's first frame (each is warm-started from the one before); a clip holds at most 100,000 frames
+// `--frame 5000` (BakedClip::solves counts them). Frames inside keyed motion are still solved one after the other from
+// the clip's first frame (each is warm-started from the one before); a clip holds at most 100,000 frames
 // (zoo/frame_limits.h).
 //
 // Rigid bone motion: a clip that keys every bone's motion as a rigid skeleton motion (imports of files animated

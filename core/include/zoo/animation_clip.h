@@ -96,25 +96,25 @@ struct BezierHandle {
 };
 
 struct AnimationKey {
-  double frame = 0;                                ///< finite
-  Vec3 position = Vec3::Zero();                    ///< target of the handle at that frame (finite)
+  double frame = 0;                                     ///< finite
+  Vec3 position = Vec3::Zero();                         ///< target of the handle at that frame (finite)
   Interpolation interpolation = Interpolation::Smooth;  ///< from this key to the next
-  std::array<BezierHandle, 3> handles{};           ///< x, y, z (used by smooth segments)
+  std::array<BezierHandle, 3> handles{};                ///< x, y, z (used by smooth segments)
   bool operator==(const AnimationKey&) const = default;
 };
 
 struct RotationKey {
-  double frame = 0;                                          ///< finite
+  double frame = 0;                                              ///< finite
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  ///< unit (set_rotation_key normalises)
-  Interpolation interpolation = Interpolation::Smooth;       ///< constant, linear (slerp) or smooth (squad)
+  Interpolation interpolation = Interpolation::Smooth;           ///< constant, linear (slerp) or smooth (squad)
   bool operator==(const RotationKey& o) const {
     return frame == o.frame && rotation.coeffs() == o.rotation.coeffs() && interpolation == o.interpolation;
   }
 };
 
 struct AnimationTrack {
-  std::string joint;        ///< joint name (the joint's centre vertex is the handle); empty for a vertex handle
-  int pseudo_vertex = -1;   ///< with an empty joint: the pseudo-mesh vertex that is the handle
+  std::string joint;               ///< joint name (the joint's centre vertex is the handle); empty for a vertex handle
+  int pseudo_vertex = -1;          ///< with an empty joint: the pseudo-mesh vertex that is the handle
   std::vector<AnimationKey> keys;  ///< strictly increasing frames
   std::vector<RotationKey> rotation_keys{};  ///< strictly increasing frames; joint tracks only
   /// The bone ending at the joint (above): its rotation and its head's position; strictly increasing frames;
@@ -149,9 +149,9 @@ struct AnimationTrack {
 };
 
 struct AnimationClip {
-  double fps = 24.0;   ///< > 0
+  double fps = 24.0;  ///< > 0
   int first_frame = 0;
-  int last_frame = 23;  ///< >= first_frame
+  int last_frame = 23;                 ///< >= first_frame
   std::vector<AnimationTrack> tracks;  ///< at most one per handle
   /// A cycle: frame last_frame + 1 continues into first_frame (baked in its periodic steady state, see
   /// animation_bake.h; JSON "loop": true, written only when set).

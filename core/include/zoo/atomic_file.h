@@ -60,10 +60,9 @@ void write_files_atomically(const std::vector<AtomicFile>& files);
 /// @param[in] stale_prefix, stale_suffix   file names of this main file's sidecars, e.g. "walk." and ".bin"
 /// @param[in] also_stale                   further file names (no folder) of its older sidecars, if any
 /// Throws IoError naming the file at fault.
-void write_file_with_sidecar(const std::string& main_path, std::string_view main_bytes,
-                             const std::string& sidecar_path, std::string_view sidecar_bytes,
-                             const std::string& stale_prefix, const std::string& stale_suffix,
-                             const std::vector<std::string>& also_stale = {});
+void write_file_with_sidecar(const std::string& main_path, std::string_view main_bytes, const std::string& sidecar_path,
+                             std::string_view sidecar_bytes, const std::string& stale_prefix,
+                             const std::string& stale_suffix, const std::vector<std::string>& also_stale = {});
 
 /// The files in `dir` named `prefix` + 16 lowercase hex digits + `suffix` (content_name's names), sorted.
 std::vector<std::string> content_named_files(const std::string& dir, const std::string& prefix,

@@ -74,13 +74,13 @@ struct AutoSkeletonStats {
 struct AutoSkeletonResult {
   Skeleton skeleton;
   BodyPlanKind kind = BodyPlanKind::Template;
-  std::string message;              ///< what was found (or why not), for the user
-  Vec3 up = Vec3::UnitY();          ///< the up used
-  Vec3 forward = Vec3::UnitX();     ///< the head direction found (or given)
-  std::optional<Vec3> suggested_up; ///< set when the geometry contradicts the given up (then also `up`)
+  std::string message;               ///< what was found (or why not), for the user
+  Vec3 up = Vec3::UnitY();           ///< the up used
+  Vec3 forward = Vec3::UnitX();      ///< the head direction found (or given)
+  std::optional<Vec3> suggested_up;  ///< set when the geometry contradicts the given up (then also `up`)
   SymmetryPlane symmetry;
-  int legs = 0;                     ///< limbs found on the curve skeleton (4 for a body plan)
-  double leg_alignment = 0;         ///< mean cosine of the legs with down
+  int legs = 0;              ///< limbs found on the curve skeleton (4 for a body plan)
+  double leg_alignment = 0;  ///< mean cosine of the legs with down
   AutoSkeletonStats stats;
 };
 

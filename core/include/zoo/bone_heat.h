@@ -91,33 +91,33 @@ struct BoneHeatOptions {
 /// An island weighted from its nearest bones by distance (rule 2).
 struct BoneHeatIsland {
   int vertices = 0;
-  bool sees_bone = false;           ///< false: rule 2a (no vertex sees a bone)
-  bool holds_bone = false;          ///< false with sees_bone: rule 2b (a loose part)
-  std::vector<int> nearest_bones;   ///< up to 3 bones its vertices are nearest to, most vertices first
+  bool sees_bone = false;          ///< false: rule 2a (no vertex sees a bone)
+  bool holds_bone = false;         ///< false with sees_bone: rule 2b (a loose part)
+  std::vector<int> nearest_bones;  ///< up to 3 bones its vertices are nearest to, most vertices first
 };
 
 /// What compute_bone_heat_weights did (for --stats, logs and tests).
 struct BoneHeatStats {
   int vertices = 0;
   int bones = 0;
-  int components = 0;                  ///< connected components (isolated vertices count; rule 3 triangles don't join)
-  int degenerate_triangles = 0;        ///< triangles left out of the Laplacian (rule 3)
-  int vertices_seeing_no_bone = 0;     ///< rule 1
-  int fallback_components = 0;         ///< components handled by rule 2
-  int fallback_component_vertices = 0; ///< vertices in those components
-  int fallback_vertices = 0;           ///< vertices handled by rule 5
-  int loose_islands = 0;               ///< islands handled by rule 2b (also counted in fallback_components)
+  int components = 0;                   ///< connected components (isolated vertices count; rule 3 triangles don't join)
+  int degenerate_triangles = 0;         ///< triangles left out of the Laplacian (rule 3)
+  int vertices_seeing_no_bone = 0;      ///< rule 1
+  int fallback_components = 0;          ///< components handled by rule 2
+  int fallback_component_vertices = 0;  ///< vertices in those components
+  int fallback_vertices = 0;            ///< vertices handled by rule 5
+  int loose_islands = 0;                ///< islands handled by rule 2b (also counted in fallback_components)
   std::vector<BoneHeatIsland> islands_by_distance;  ///< rules 2a and 2b, in island order
   std::vector<int> bones_seen_by_none;              ///< rule 2c
-  std::vector<int> unweighted_bones;   ///< bones with no weight on any vertex in the result (every vertex is
-                                       ///< nearer to other bones, or their weight fell below min_weight / top K)
-  std::string message;                 ///< one paragraph naming what rules 2, 4 and 5 did; empty if nothing
-  bool clamped_laplacian = false;      ///< rule 4 was needed
-  bool visibility_tested = false;      ///< Embree was used (false if disabled or Embree failed to start)
-  long long visibility_rays = 0;       ///< segment tests cast
-  double seconds_visibility = 0;       ///< distances + visibility
-  double seconds_factor = 0;           ///< assembly + factorisation
-  double seconds_solve = 0;            ///< all back-substitutions
+  std::vector<int> unweighted_bones;  ///< bones with no weight on any vertex in the result (every vertex is
+                                      ///< nearer to other bones, or their weight fell below min_weight / top K)
+  std::string message;                ///< one paragraph naming what rules 2, 4 and 5 did; empty if nothing
+  bool clamped_laplacian = false;     ///< rule 4 was needed
+  bool visibility_tested = false;     ///< Embree was used (false if disabled or Embree failed to start)
+  long long visibility_rays = 0;      ///< segment tests cast
+  double seconds_visibility = 0;      ///< distances + visibility
+  double seconds_factor = 0;          ///< assembly + factorisation
+  double seconds_solve = 0;           ///< all back-substitutions
   double seconds_total = 0;
 };
 

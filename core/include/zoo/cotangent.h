@@ -30,10 +30,10 @@ Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> stiffness_cotangents(c
 
 /// How negative weights are treated (docs/arap.md measures them against each other and CGAL).
 enum class WeightPolicy {
-  Raw,        ///< signed cotangent weights as they come (the textbook operator; CGAL's spokes-and-rims)
-  Clamped,    ///< each weight clamped below at a small positive floor (see clamped_weight_floor)
-  Zero,       ///< an edge whose weight ½(cot α + cot β) is negative gets weight 0 (CGAL's spokes)
-  PerAngle,   ///< every angle's cotangent clamped at 0 before summing: ½(max(0, cot α) + max(0, cot β))
+  Raw,                ///< signed cotangent weights as they come (the textbook operator; CGAL's spokes-and-rims)
+  Clamped,            ///< each weight clamped below at a small positive floor (see clamped_weight_floor)
+  Zero,               ///< an edge whose weight ½(cot α + cot β) is negative gets weight 0 (CGAL's spokes)
+  PerAngle,           ///< every angle's cotangent clamped at 0 before summing: ½(max(0, cot α) + max(0, cot β))
   IntrinsicDelaunay,  ///< cotangents of the intrinsic Delaunay triangulation (intrinsic_delaunay.h): ≥ 0 on
                       ///< every flippable edge by construction; what is left negative is clamped at 0
   /// ARAP's default (arap_solver.h): Raw for spokes-and-rims — its energy is per triangle the linear-FEM

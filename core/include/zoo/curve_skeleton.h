@@ -9,7 +9,8 @@
 //   2. cut to its largest connected component (loose eyes, teeth, ... are dropped and counted),
 //   3. closed: every boundary loop is filled (CGAL's hole triangulation for loops up to 300 edges, a fan
 //      around the loop's centroid beyond that: a face mask becomes a closed shell),
-//   4. simplified by edge collapse (shortest edge first, to its midpoint) to about `target_vertices` vertices (a curve skeleton does not need every
+//   4. simplified by edge collapse (shortest edge first, to its midpoint) to about `target_vertices` vertices (a curve
+//   skeleton does not need every
 //      vertex; the flow's own remeshing keeps the shape), or Loop-subdivided while it has fewer than half
 //      of them (a coarse mesh gives the flow too few vertices to resolve thin limbs),
 // then contracted by the flow until the area stops changing (progress reported per iteration, cancellable
@@ -40,9 +41,9 @@ struct CurveSkeletonStats {
 };
 
 struct CurveSkeleton {
-  Points nodes;                              ///< #N by 3 positions
-  std::vector<double> radius;                ///< per node: mean distance to its surface vertices (> 0)
-  std::vector<std::array<int, 2>> edges;     ///< undirected, node indices
+  Points nodes;                           ///< #N by 3 positions
+  std::vector<double> radius;             ///< per node: mean distance to its surface vertices (> 0)
+  std::vector<std::array<int, 2>> edges;  ///< undirected, node indices
   std::vector<std::vector<int>> adjacency() const;
   int node_count() const { return static_cast<int>(nodes.rows()); }
 };

@@ -33,9 +33,9 @@ enum class ExportFormat {
 };
 
 /// All formats, in menu order.
-inline constexpr ExportFormat kExportFormats[] = {ExportFormat::Glb, ExportFormat::Gltf, ExportFormat::Fbx,
-                                                  ExportFormat::ObjSequence, ExportFormat::PlySequence,
-                                                  ExportFormat::PointCache};
+inline constexpr ExportFormat kExportFormats[] = {ExportFormat::Glb,         ExportFormat::Gltf,
+                                                  ExportFormat::Fbx,         ExportFormat::ObjSequence,
+                                                  ExportFormat::PlySequence, ExportFormat::PointCache};
 
 /// "glb", "gltf", "fbx", "obj", "ply": the extension of the file (or of each file of a sequence).
 const char* export_format_extension(ExportFormat format);
@@ -44,7 +44,9 @@ const char* export_format_label(ExportFormat format);
 /// The format of an output path by its extension (any case), or nullopt for another extension.
 std::optional<ExportFormat> export_format_from_path(const std::string& path);
 /// True for the OBJ / PLY sequences (one file per frame).
-inline bool is_mesh_sequence(ExportFormat f) { return f == ExportFormat::ObjSequence || f == ExportFormat::PlySequence; }
+inline bool is_mesh_sequence(ExportFormat f) {
+  return f == ExportFormat::ObjSequence || f == ExportFormat::PlySequence;
+}
 /// True for the formats that store the surface of every frame (mesh sequences, point cache), which surface
 /// refinement changes; glTF and FBX store the skeleton and their clients skin.
 inline bool stores_surfaces(ExportFormat f) { return is_mesh_sequence(f) || f == ExportFormat::PointCache; }
@@ -54,9 +56,9 @@ struct ExportOptions {
   /// Output file: NAME.glb / NAME.gltf / NAME.fbx, or for a sequence the pattern NAME.obj / NAME.ply (the
   /// frames are NAME_0000.obj, ...). Its extension must match the format (InvalidInput otherwise).
   std::string path;
-  std::optional<double> fps;          ///< playback rate; default the clip's (> 0)
-  std::optional<int> first_frame;     ///< default the clip's first frame
-  std::optional<int> last_frame;      ///< default the clip's last frame (>= first)
+  std::optional<double> fps;       ///< playback rate; default the clip's (> 0)
+  std::optional<int> first_frame;  ///< default the clip's first frame
+  std::optional<int> last_frame;   ///< default the clip's last frame (>= first)
   /// Mesh / scene name in the file; empty: the project file's stem ("bear_walk"), or "animal".
   std::string name;
   /// Surface refinement (surface_refine.h) of the stored surfaces: ARAP iterations per frame, warm-started

@@ -13,8 +13,8 @@
 namespace zoo {
 
 struct ExportBone {
-  std::string name;   ///< unique, from the skeleton (the bone's child joint name)
-  int parent = -1;    ///< index into ExportScene::bones, -1 for a top-level bone
+  std::string name;  ///< unique, from the skeleton (the bone's child joint name)
+  int parent = -1;   ///< index into ExportScene::bones, -1 for a top-level bone
   /// Bone frame at rest (bind pose) in project coordinates: origin at the bone's head (its parent joint),
   /// rotation identity unless the rig says otherwise. Its inverse is the inverse bind matrix.
   Eigen::Isometry3d bind_global = Eigen::Isometry3d::Identity();
@@ -27,8 +27,8 @@ struct ExportBone {
 };
 
 struct ExportScene {
-  std::string name = "animal";  ///< mesh / scene name
-  UpAxis up = UpAxis::Y;        ///< up axis of every position and transform below
+  std::string name = "animal";   ///< mesh / scene name
+  UpAxis up = UpAxis::Y;         ///< up axis of every position and transform below
   double metres_per_unit = 1.0;  ///< unit scale of the project coordinates
 
   // The skinned mesh at rest (bind pose), project coordinates.

@@ -45,10 +45,10 @@ inline constexpr std::string_view kNameClassSeparator{"\x00\x01", 2};
 
 /// Options of FbxBinaryWriter.
 struct WriterOptions {
-  std::uint32_t version = 7400;        ///< 7100..7400 (32-bit records) or 7500+ (64-bit records)
-  bool compress_arrays = true;         ///< zlib-compress arrays whose raw size exceeds compress_threshold
+  std::uint32_t version = 7400;          ///< 7100..7400 (32-bit records) or 7500+ (64-bit records)
+  bool compress_arrays = true;           ///< zlib-compress arrays whose raw size exceeds compress_threshold
   std::size_t compress_threshold = 128;  ///< raw bytes; Blender and the FBX converter use 128
-  int compression_level = 1;           ///< zlib level 1..9; Blender uses 1
+  int compression_level = 1;             ///< zlib level 1..9; Blender uses 1
 };
 
 /// Streams FBX records into an in-memory buffer. Usage:
@@ -79,10 +79,10 @@ class FbxBinaryWriter {
   void prop_string(std::string_view v);   ///< S (may contain NUL bytes, e.g. name + kNameClassSeparator + class)
   void prop_raw(std::string_view bytes);  ///< R
   // Array properties (n elements from data). Compressed per WriterOptions.
-  void prop_array(std::span<const float> v);         ///< f
-  void prop_array(std::span<const double> v);        ///< d
-  void prop_array(std::span<const std::int32_t> v);  ///< i
-  void prop_array(std::span<const std::int64_t> v);  ///< l
+  void prop_array(std::span<const float> v);              ///< f
+  void prop_array(std::span<const double> v);             ///< d
+  void prop_array(std::span<const std::int32_t> v);       ///< i
+  void prop_array(std::span<const std::int64_t> v);       ///< l
   void prop_bool_array(std::span<const std::uint8_t> v);  ///< b (one byte per bool, 0 or 1)
 
   /// Number of bytes written so far (the offset the next record would start at).
@@ -99,9 +99,9 @@ class FbxBinaryWriter {
     std::size_t header = 0;       ///< offset of the record's end_offset field
     std::size_t props_begin = 0;  ///< offset of the first property
     std::uint64_t prop_count = 0;
-    bool sealed = false;          ///< property count / length written (a child was started or end() called)
+    bool sealed = false;  ///< property count / length written (a child was started or end() called)
     bool has_children = false;
-    bool always_null = false;     ///< AnimationStack / AnimationLayer quirk
+    bool always_null = false;  ///< AnimationStack / AnimationLayer quirk
   };
   void start_property(char type);
   void seal(Open& rec);
@@ -129,7 +129,9 @@ struct FbxProperty {
                std::vector<double>, std::vector<std::int32_t>, std::vector<std::int64_t>, std::vector<std::uint8_t>>
       value;
 
-  bool is_array() const { return type == 'f' || type == 'd' || type == 'i' || type == 'l' || type == 'b' || type == 'c'; }
+  bool is_array() const {
+    return type == 'f' || type == 'd' || type == 'i' || type == 'l' || type == 'b' || type == 'c';
+  }
   /// Integer value of C, Y, I or L; throws InvalidInput otherwise.
   std::int64_t as_int() const;
   /// Numeric value of C, Y, I, L, F or D; throws InvalidInput otherwise.
@@ -147,9 +149,9 @@ struct FbxNode {
   std::string name;
   std::vector<FbxProperty> props;
   std::vector<FbxNode> children;
-  std::uint64_t offset = 0;       ///< byte offset of the record in the file
-  std::uint64_t end_offset = 0;   ///< its end_offset field
-  bool has_null_record = false;   ///< the record ended with a null record
+  std::uint64_t offset = 0;      ///< byte offset of the record in the file
+  std::uint64_t end_offset = 0;  ///< its end_offset field
+  bool has_null_record = false;  ///< the record ended with a null record
 
   /// First child named `child`, or nullptr.
   const FbxNode* find(std::string_view child) const;

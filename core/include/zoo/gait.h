@@ -36,12 +36,12 @@ enum class Gait { Walk, Amble, Trot, Pace, Canter, Gallop, Bound };
 /// A gait as in docs/gaits.md's table.
 struct GaitPattern {
   Gait gait;
-  const char* name;                 ///< "walk", ...
-  double duty;                      ///< fraction of the stride each foot is on the ground
-  std::array<double, 4> footfall;   ///< touch-down phase per leg (LegId order LH, LF, RH, RF), in [0, 1)
-  double froude;                    ///< default speed: v = sqrt(froude · g · leg reach) (dynamic similarity)
-  double lift;                      ///< swing lift height / leg reach
-  bool symmetrical;                 ///< left and right half a stride apart (Hildebrand's symmetrical gaits)
+  const char* name;                ///< "walk", ...
+  double duty;                     ///< fraction of the stride each foot is on the ground
+  std::array<double, 4> footfall;  ///< touch-down phase per leg (LegId order LH, LF, RH, RF), in [0, 1)
+  double froude;                   ///< default speed: v = sqrt(froude · g · leg reach) (dynamic similarity)
+  double lift;                     ///< swing lift height / leg reach
+  bool symmetrical;                ///< left and right half a stride apart (Hildebrand's symmetrical gaits)
 };
 
 const GaitPattern& gait_pattern(Gait gait);
@@ -52,21 +52,21 @@ Gait parse_gait(std::string_view name);
 
 struct GaitOptions {
   Gait gait = Gait::Walk;
-  int cycles = 1;               ///< strides in the clip, >= 1
-  double stride = 0;            ///< stride length in mesh units (one full cycle); 0: from the leg reach
-  double speed = 0;             ///< body speed in mesh units per second; 0: from the gait's Froude number
-  double fps = 24;              ///< > 0
-  bool in_place = false;        ///< body stays at the origin; stance feet slide back at body speed
-  double metres_per_unit = 1;   ///< the mesh unit (for the default speed: gravity is 9.81 m/s²)
+  int cycles = 1;              ///< strides in the clip, >= 1
+  double stride = 0;           ///< stride length in mesh units (one full cycle); 0: from the leg reach
+  double speed = 0;            ///< body speed in mesh units per second; 0: from the gait's Froude number
+  double fps = 24;             ///< > 0
+  bool in_place = false;       ///< body stays at the origin; stance feet slide back at body speed
+  double metres_per_unit = 1;  ///< the mesh unit (for the default speed: gravity is 9.81 m/s²)
   int first_frame = 0;
 };
 
 struct GaitReport {
   BodyPlan plan;
-  double leg_reach = 0;    ///< mean hip/shoulder-to-foot distance of the standing legs (mesh units)
-  double stride = 0;       ///< mesh units
-  double speed = 0;        ///< mesh units per second (after rounding the cycle to whole frames)
-  int cycle_frames = 0;    ///< N
+  double leg_reach = 0;  ///< mean hip/shoulder-to-foot distance of the standing legs (mesh units)
+  double stride = 0;     ///< mesh units
+  double speed = 0;      ///< mesh units per second (after rounding the cycle to whole frames)
+  int cycle_frames = 0;  ///< N
   double duty = 0;
   std::vector<std::string> keyed_joints;  ///< one track each, in track order
   std::vector<std::string> notes;         ///< the body plan's notes and the generator's warnings

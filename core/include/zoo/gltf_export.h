@@ -60,8 +60,8 @@ struct GltfOptions {
 /// @param[in] progress  optional; reports stages, returning false cancels (throws zoo::Cancelled)
 /// @return the files written: `path`, and for .gltf the .bin beside it (named from its content)
 /// Throws InvalidInput naming the fault (also for another extension), IoError if a file cannot be written, Cancelled.
-std::vector<std::string> write_gltf(const std::string& path, const ExportScene& scene,
-                                    const GltfOptions& options = {}, const ProgressCallback& progress = {});
+std::vector<std::string> write_gltf(const std::string& path, const ExportScene& scene, const GltfOptions& options = {},
+                                    const ProgressCallback& progress = {});
 std::vector<std::string> write_gltf(const std::string& path, const ExportScene& scene,
                                     const ProgressCallback& progress);
 

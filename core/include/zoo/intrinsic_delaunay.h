@@ -22,9 +22,9 @@ namespace zoo {
 using CornerMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 struct IntrinsicTriangulation {
-  Triangles F;          ///< #F by 3 (as many triangles as the input), corners in the input's orientation
-  CornerMatrix length;  ///< length(f, k): intrinsic length of the edge opposite corner k (F(f, k+1), F(f, k+2))
-  long flips = 0;       ///< edge flips done
+  Triangles F;                 ///< #F by 3 (as many triangles as the input), corners in the input's orientation
+  CornerMatrix length;         ///< length(f, k): intrinsic length of the edge opposite corner k (F(f, k+1), F(f, k+2))
+  long flips = 0;              ///< edge flips done
   int non_delaunay_edges = 0;  ///< interior edges left with a negative weight (could not be flipped)
 };
 

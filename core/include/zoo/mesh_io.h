@@ -56,7 +56,7 @@ namespace zoo {
 
 /// What a reader did to the file's content to produce a plain triangle mesh.
 struct MeshReadReport {
-  std::string format;             ///< "OFF", "OBJ", "PLY (ascii)", "PLY (binary little endian)", "STL", "Assimp: glTF2 ...", ...
+  std::string format;  ///< "OFF", "OBJ", "PLY (ascii)", "PLY (binary little endian)", "STL", "Assimp: glTF2 ...", ...
   int dropped_faces = 0;          ///< faces that used one vertex twice, dropped whole
   int triangulated_polygons = 0;  ///< faces with more than 3 vertices, fan-triangulated
   int joined_vertices = 0;        ///< vertices merged into an identical one (STL soups, Assimp seams)

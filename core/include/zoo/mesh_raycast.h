@@ -9,8 +9,9 @@
 //
 // Snap to volume (the editor's skeleton edit mode): a joint dragged under the cursor lands midway between
 // the front and the back surface along the view ray — the first ENTRY hit and the next EXIT hit after it.
-// Nested or overlapping parts (entry, entry, exit, exit) give the first entry and the first exit after it. A ray that never enters (a mesh with flipped or mixed orientation) falls back to the first
-// two crossings; fewer than two crossings: no snap (nullopt), the caller keeps the joint at its depth.
+// Nested or overlapping parts (entry, entry, exit, exit) give the first entry and the first exit after it. A ray that
+// never enters (a mesh with flipped or mixed orientation) falls back to the first two crossings; fewer than two
+// crossings: no snap (nullopt), the caller keeps the joint at its depth.
 #include <memory>
 #include <optional>
 #include <vector>

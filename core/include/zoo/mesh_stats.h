@@ -28,20 +28,20 @@ namespace zoo {
 struct MeshStats {
   int vertices = 0;
   int faces = 0;
-  Vec3 bbox_min = Vec3::Zero();  ///< component-wise minimum of V (zeros for an empty mesh)
-  Vec3 bbox_max = Vec3::Zero();  ///< component-wise maximum of V
-  double bbox_diagonal = 0;      ///< |bbox_max − bbox_min|
-  int edges = 0;                 ///< undirected edges
-  int boundary_edges = 0;        ///< edges in exactly one triangle
-  int boundary_loops = 0;        ///< connected pieces of the boundary (closed loops on a manifold mesh)
-  int non_manifold_edges = 0;    ///< edges in more than two triangles
-  int non_manifold_vertices = 0; ///< see above
-  int orientation_conflicts = 0; ///< see above
-  int connected_components = 0;  ///< triangle-connected pieces (isolated vertices excluded)
-  int euler_characteristic = 0;  ///< V − E + F
-  int genus = -1;                ///< total genus, −1 if the mesh is non-manifold
-  int isolated_vertices = 0;     ///< vertices used by no triangle
-  int degenerate_faces = 0;      ///< zero-area triangles (see above)
+  Vec3 bbox_min = Vec3::Zero();         ///< component-wise minimum of V (zeros for an empty mesh)
+  Vec3 bbox_max = Vec3::Zero();         ///< component-wise maximum of V
+  double bbox_diagonal = 0;             ///< |bbox_max − bbox_min|
+  int edges = 0;                        ///< undirected edges
+  int boundary_edges = 0;               ///< edges in exactly one triangle
+  int boundary_loops = 0;               ///< connected pieces of the boundary (closed loops on a manifold mesh)
+  int non_manifold_edges = 0;           ///< edges in more than two triangles
+  int non_manifold_vertices = 0;        ///< see above
+  int orientation_conflicts = 0;        ///< see above
+  int connected_components = 0;         ///< triangle-connected pieces (isolated vertices excluded)
+  int euler_characteristic = 0;         ///< V − E + F
+  int genus = -1;                       ///< total genus, −1 if the mesh is non-manifold
+  int isolated_vertices = 0;            ///< vertices used by no triangle
+  int degenerate_faces = 0;             ///< zero-area triangles (see above)
   double negative_cotangent_share = 0;  ///< in [0, 1]
 };
 

@@ -99,26 +99,26 @@ struct Project {
   Skeleton skeleton;
 
   // --- pseudo mesh -------------------------------------------------------------------------------------
-  double pseudo_delta = 0;                    ///< δ for every bone; 0 = default_pseudo_delta (stored as "auto")
-  std::map<std::string, double> bone_delta;   ///< per-bone δ, by bone name (the bone's child joint)
+  double pseudo_delta = 0;                   ///< δ for every bone; 0 = default_pseudo_delta (stored as "auto")
+  std::map<std::string, double> bone_delta;  ///< per-bone δ, by bone name (the bone's child joint)
   /// Hand edits: pseudo vertex index -> offset from its position in build_pseudo_mesh (#pseudo V, finite).
   std::map<int, Vec3> pseudo_offsets;
 
   // --- weights -----------------------------------------------------------------------------------------
   WeightsSource weights_source = WeightsSource::BoneHeat;
-  BoneHeatOptions bone_heat;              ///< bone-heat settings; influences = K also for imported weights
-  std::optional<CachedWeights> weights;   ///< the cached weights (sidecar); absent: computed when rigged
+  BoneHeatOptions bone_heat;             ///< bone-heat settings; influences = K also for imported weights
+  std::optional<CachedWeights> weights;  ///< the cached weights (sidecar); absent: computed when rigged
 
   // --- posing ------------------------------------------------------------------------------------------
   SkinningMethod skinning = SkinningMethod::Linear;
-  int iterations = 10;                                   ///< ARAP iterations per interactive pose (>= 0)
+  int iterations = 10;  ///< ARAP iterations per interactive pose (>= 0)
   ArapEnergy arap_energy = ArapEnergy::SpokesAndRims;
   /// Surface refinement (surface_refine.h; "refine" in the file): when on, posed and exported surfaces are
   /// refined by refine_iterations whole-surface ARAP iterations after skinning (RigOptions::refine_iterations).
   bool refine_surface = false;
-  int refine_iterations = 10;  ///< >= 1; kept while refinement is off
-  std::vector<ProjectHandle> handles;                    ///< in the rig's handle order
-  std::vector<ProjectRotation> rotations{};              ///< the rig's rotation handles, in order ("rotations")
+  int refine_iterations = 10;                ///< >= 1; kept while refinement is off
+  std::vector<ProjectHandle> handles;        ///< in the rig's handle order
+  std::vector<ProjectRotation> rotations{};  ///< the rig's rotation handles, in order ("rotations")
 
   /// The animation (zoo/animation_clip.h; "animation" in the file, zoo/animation_json.h); absent when there is
   /// none (null in the file).
@@ -153,7 +153,8 @@ struct ProjectLoadReport {
 ///         ZooWorld (version 7; this one reads 1)"), ParseError naming the sidecar for a damaged sidecar.
 /// A missing sidecar, one written by another save, or weights whose skeleton/settings no longer match are
 /// not errors: the weights are dropped (or kept and flagged stale), with a warning in the report.
-Project load_project(const std::string& path, const ProjectLoadOptions& options = {}, ProjectLoadReport* report = nullptr);
+Project load_project(const std::string& path, const ProjectLoadOptions& options = {},
+                     ProjectLoadReport* report = nullptr);
 
 /// Writes the project so that the JSON and its sidecar land together (see the top of this header): the sidecar
 /// (if the project has weights, under weights_sidecar_path(path, checksum); not rewritten if the same bytes are

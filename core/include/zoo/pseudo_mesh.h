@@ -42,11 +42,11 @@ struct PseudoMeshOptions {
 };
 
 struct PseudoMesh {
-  Mesh mesh;                                   ///< #V by 3 positions, #F by 3 triangles
-  std::vector<int> joint_vertex;               ///< #joints: joint -> its centre (control) vertex
-  std::vector<std::vector<int>> vertex_bones;  ///< #V: vertex -> bones it belongs to (ascending)
-  std::vector<std::vector<int>> bone_vertices; ///< #bones: bone -> its vertices (ascending)
-  double delta = 0;                            ///< the δ used for bones without an override
+  Mesh mesh;                                    ///< #V by 3 positions, #F by 3 triangles
+  std::vector<int> joint_vertex;                ///< #joints: joint -> its centre (control) vertex
+  std::vector<std::vector<int>> vertex_bones;   ///< #V: vertex -> bones it belongs to (ascending)
+  std::vector<std::vector<int>> bone_vertices;  ///< #bones: bone -> its vertices (ascending)
+  double delta = 0;                             ///< the δ used for bones without an override
 };
 
 /// The default δ: a quarter of the mean bone length. Bone length, not the skeleton's overall size, because

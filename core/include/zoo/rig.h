@@ -48,11 +48,11 @@
 namespace zoo {
 
 struct RigOptions {
-  PseudoMeshOptions pseudo;   ///< δ and per-bone δ
-  BoneHeatOptions weights;    ///< influences per vertex (K), ...
+  PseudoMeshOptions pseudo;  ///< δ and per-bone δ
+  BoneHeatOptions weights;   ///< influences per vertex (K), ...
   SkinningMethod skinning = SkinningMethod::Linear;
   ArapOptions arap = arap_options_fit_first();  ///< energy and weight policy of the pseudo-mesh ARAP
-  int iterations = 10;        ///< ARAP iterations per pose (interactive default; warm-started)
+  int iterations = 10;                          ///< ARAP iterations per pose (interactive default; warm-started)
   /// Surface refinement (surface_refine.h): whole-surface ARAP iterations after skinning, the vertices
   /// that one bone dominates held at their skinned positions; 0: off (skinning only).
   int refine_iterations = 0;
@@ -81,7 +81,8 @@ class Rig {
   /// @param[in] surface   the animal (validated)
   /// @param[in] skeleton  its skeleton (at least one bone), in the surface's coordinates
   /// Throws InvalidInput / Cancelled.
-  static Rig build(Mesh surface, Skeleton skeleton, const RigOptions& options = {}, const ProgressCallback& progress = {});
+  static Rig build(Mesh surface, Skeleton skeleton, const RigOptions& options = {},
+                   const ProgressCallback& progress = {});
 
   /// Assembles a rig from parts already computed (a loaded project): no weights are computed.
   /// Throws InvalidInput if the parts do not fit together (sizes, bone counts, invalid weights).
@@ -188,12 +189,12 @@ class Rig {
   /// target had been t further: how a looping clip with root motion wraps from its last frame to its first.
   void translate_pose(const Vec3& t);
 
-  const Points& posed_pseudo() const;    ///< #pseudo V by 3
-  const Points& posed_joints() const;    ///< #joints by 3 (the joints' centre vertices)
+  const Points& posed_pseudo() const;  ///< #pseudo V by 3
+  const Points& posed_joints() const;  ///< #joints by 3 (the joints' centre vertices)
   /// #V by 3. After pose_bones() / reset_pose() the surface is skinned lazily on the first call (so the
   /// first call after one of them is not thread-safe against other calls on the same rig).
   const Points& posed_surface() const;
-  const Points& posed_normals() const;   ///< #V by 3 unit normals (skinned lazily like posed_surface())
+  const Points& posed_normals() const;  ///< #V by 3 unit normals (skinned lazily like posed_surface())
   /// One rigid transform per bone, rest → posed.
   const std::vector<Eigen::Isometry3d>& bone_transforms() const;
 

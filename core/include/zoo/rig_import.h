@@ -35,37 +35,37 @@ namespace zoo {
 struct Project;
 
 struct RigImportOptions {
-  int influences = 4;       ///< K: influences kept per vertex (1..kMaxInfluences)
-  bool animation = true;    ///< import the file's first animation as keys
+  int influences = 4;     ///< K: influences kept per vertex (1..kMaxInfluences)
+  bool animation = true;  ///< import the file's first animation as keys
   /// Frame rate when the file does not say and its keys do not show one (glTF has no frame rate).
   double default_fps = 24.0;
 };
 
 /// What an import found and did (for the CLI's summary and the editor's message).
 struct RigImportReport {
-  std::string format;             ///< Assimp's importer name ("glTF2 Importer", "Autodesk FBX Importer", ...)
-  std::string generator;          ///< the file's generator when it says (e.g. "ZooWorld glTF exporter")
-  int skinned_meshes = 0;         ///< meshes merged into the surface
-  int ignored_meshes = 0;         ///< meshes without skin, not under a joint (left out)
-  int rigid_meshes = 0;           ///< meshes without skin under a joint node: weighted 1 to that joint's bone
-  int joined_vertices = 0;        ///< vertices joined with an identical position
-  int file_bones = 0;             ///< bones (joint nodes) of the file
-  int connector_bones = 0;        ///< weightless bones added from a parent's tail to a child's offset head
-  int guessed_tails = 0;          ///< leaf tails placed along the bone's axis (no information in the file)
-  int dropped_influences = 0;     ///< (vertex, bone) pairs beyond K, dropped before renormalising
-  int unweighted_vertices = 0;    ///< vertices without weight, given their nearest weighted vertex's weights
-  int animations = 0;             ///< animations in the file (the first is imported)
-  double fps = 0;                 ///< the frame rate the animation was sampled at
+  std::string format;           ///< Assimp's importer name ("glTF2 Importer", "Autodesk FBX Importer", ...)
+  std::string generator;        ///< the file's generator when it says (e.g. "ZooWorld glTF exporter")
+  int skinned_meshes = 0;       ///< meshes merged into the surface
+  int ignored_meshes = 0;       ///< meshes without skin, not under a joint (left out)
+  int rigid_meshes = 0;         ///< meshes without skin under a joint node: weighted 1 to that joint's bone
+  int joined_vertices = 0;      ///< vertices joined with an identical position
+  int file_bones = 0;           ///< bones (joint nodes) of the file
+  int connector_bones = 0;      ///< weightless bones added from a parent's tail to a child's offset head
+  int guessed_tails = 0;        ///< leaf tails placed along the bone's axis (no information in the file)
+  int dropped_influences = 0;   ///< (vertex, bone) pairs beyond K, dropped before renormalising
+  int unweighted_vertices = 0;  ///< vertices without weight, given their nearest weighted vertex's weights
+  int animations = 0;           ///< animations in the file (the first is imported)
+  double fps = 0;               ///< the frame rate the animation was sampled at
   std::vector<std::string> warnings;
 };
 
 /// A rigged asset as ZooWorld sees it.
 struct RigImport {
-  Mesh surface;                   ///< world space at the bind pose, file units
-  Skeleton skeleton;              ///< rest pose in the surface's coordinates
-  SkinWeights weights;            ///< #V by K, for skeleton's bones
-  UpAxis up = UpAxis::Y;          ///< the file's up axis (glTF: Y; FBX: its UpAxis / UpAxisSign)
-  double metres_per_unit = 1.0;   ///< the file's unit (glTF: metres; FBX: UnitScaleFactor cm)
+  Mesh surface;                  ///< world space at the bind pose, file units
+  Skeleton skeleton;             ///< rest pose in the surface's coordinates
+  SkinWeights weights;           ///< #V by K, for skeleton's bones
+  UpAxis up = UpAxis::Y;         ///< the file's up axis (glTF: Y; FBX: its UpAxis / UpAxisSign)
+  double metres_per_unit = 1.0;  ///< the file's unit (glTF: metres; FBX: UnitScaleFactor cm)
   /// The file's animation as keys (every joint a position track, chain joints rotation keys, every bone its
   /// bone channels); absent without animation or with options.animation false.
   std::optional<AnimationClip> clip;

@@ -13,8 +13,8 @@ namespace zoo {
 
 struct Joint {
   std::string name;
-  Vec3 position = Vec3::Zero();  ///< rest position, in mesh coordinates
-  int parent = -1;               ///< index into Skeleton::joints(), -1 for the root
+  Vec3 position = Vec3::Zero();                   ///< rest position, in mesh coordinates
+  int parent = -1;                                ///< index into Skeleton::joints(), -1 for the root
   bool operator==(const Joint&) const = default;  ///< name, position (bit for bit) and parent
 };
 
@@ -74,6 +74,7 @@ class Skeleton {
 /// lands far away; the editor refuses it with a message naming the joint.
 /// @param[out] distance  optional: how far that joint lies outside the box
 /// @param[out] diagonal  optional: the box's diagonal
-int joint_far_outside(const Skeleton& skeleton, const Points& V, double* distance = nullptr, double* diagonal = nullptr);
+int joint_far_outside(const Skeleton& skeleton, const Points& V, double* distance = nullptr,
+                      double* diagonal = nullptr);
 
 }  // namespace zoo

@@ -93,11 +93,11 @@ class Skinner {
 
   int n_ = 0, k_ = 0, bones_ = 0;
   SkinningMethod method_ = SkinningMethod::Linear;
-  std::vector<double> rest_p_, rest_n_;    // 3·#V
-  std::vector<float> rest_pf_, rest_nf_;   // 3·#V
-  std::vector<int> bone_;                  // K·#V
-  std::vector<double> weight_;             // K·#V
-  std::vector<float> weightf_;             // K·#V
+  std::vector<double> rest_p_, rest_n_;   // 3·#V
+  std::vector<float> rest_pf_, rest_nf_;  // 3·#V
+  std::vector<int> bone_;                 // K·#V
+  std::vector<double> weight_;            // K·#V
+  std::vector<float> weightf_;            // K·#V
   // Per-bone scratch filled by prepare(): 3x4 matrices as 3 rows of 4 (R(r, 0..2), t(r)) for LBS, or dual
   // quaternions as 2 x 4 (real w x y z, dual w x y z) for DQS.
   template <typename S>

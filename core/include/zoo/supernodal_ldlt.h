@@ -30,7 +30,7 @@ class SupernodalLdlt {
 
   int size() const { return n_; }
   long nonzeros() const { return static_cast<long>(values_.size()); }  ///< strictly lower non-zeros of L
-  const Eigen::VectorXd& pivots() const { return D_; }                  ///< D, in elimination order
+  const Eigen::VectorXd& pivots() const { return D_; }                 ///< D, in elimination order
   /// Unknown r of A is row permutation()[r] of the array solve() works on.
   const std::vector<int>& permutation() const { return perm_; }
   /// Share of the work that the rows above the two cores' subtrees take (diagnostic).
@@ -48,6 +48,7 @@ class SupernodalLdlt {
     int rows_end = 0;
     long values = 0;  ///< values_[values …]: strictly lower diagonal block packed by rows, then the rows below
   };
+
  private:
   int n_ = 0;
   Eigen::VectorXd D_;
@@ -57,8 +58,8 @@ class SupernodalLdlt {
   std::vector<int> rows_;
   std::vector<double> values_;
   std::vector<std::array<int, 2>> core_supernodes_[2];  ///< per core: ranges [begin, end) of supernodes
-  std::vector<int> top_supernodes_, top_rows_;         ///< ascending
-  std::vector<double> buffer_[2];                      ///< per core: its updates of top rows, n × 4
+  std::vector<int> top_supernodes_, top_rows_;          ///< ascending
+  std::vector<double> buffer_[2];                       ///< per core: its updates of top rows, n × 4
   double top_share_ = 0;
 };
 

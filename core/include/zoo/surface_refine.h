@@ -24,9 +24,10 @@ namespace zoo {
 std::vector<int> dominated_vertices(const SkinWeights& weights, double threshold);
 
 /// Pins: a bone whose transform is exactly the identity (what the rig sets for a pinned bone, rig.h; a
-/// fitted transform never is bit for bit) keeps the vertices it dominates at rest. With s = smoothstep of its weight from 0.5 (s = 0) to `dominant_weight` (s = 1), each
-/// vertex becomes s · rest + (1 − s) · skinned: exact at dominated vertices, continuous everywhere.
-/// Does nothing when no bone, or every bone, is at the identity. Returns the number of pinned bones.
+/// fitted transform never is bit for bit) keeps the vertices it dominates at rest. With s = smoothstep of its weight
+/// from 0.5 (s = 0) to `dominant_weight` (s = 1), each vertex becomes s · rest + (1 − s) · skinned: exact at dominated
+/// vertices, continuous everywhere. Does nothing when no bone, or every bone, is at the identity. Returns the number of
+/// pinned bones.
 int hold_pinned_bones(const std::vector<Eigen::Isometry3d>& bone_transforms, const SkinWeights& weights,
                       const Points& rest, Points& skinned, double dominant_weight = 0.95);
 

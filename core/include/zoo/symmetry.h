@@ -31,11 +31,11 @@
 namespace zoo {
 
 struct SymmetryPlane {
-  Vec3 point = Vec3::Zero();      ///< a point on the plane (the surface samples' centroid, refined)
-  Vec3 normal = Vec3::UnitX();    ///< unit normal
-  double error = 0;               ///< trimmed mean distance of reflected samples to the surface samples
-  double spacing = 0;             ///< the samples' own trimmed mean nearest-neighbour distance
-  double confidence = 0;          ///< in [0, 1], see the top of this file
+  Vec3 point = Vec3::Zero();    ///< a point on the plane (the surface samples' centroid, refined)
+  Vec3 normal = Vec3::UnitX();  ///< unit normal
+  double error = 0;             ///< trimmed mean distance of reflected samples to the surface samples
+  double spacing = 0;           ///< the samples' own trimmed mean nearest-neighbour distance
+  double confidence = 0;        ///< in [0, 1], see the top of this file
 
   /// Signed distance of p from the plane (positive on the normal's side).
   double signed_distance(const Vec3& p) const { return (p - point).dot(normal); }
@@ -44,10 +44,10 @@ struct SymmetryPlane {
 };
 
 struct SymmetryOptions {
-  std::optional<Vec3> up;      ///< if set: the plane contains this direction (normal ⟂ up)
-  int samples = 1500;          ///< surface samples (>= 100)
-  double inlier_share = 0.5;   ///< share of samples the score and the refinement use, in (0, 1]
-  int refine_iterations = 6;   ///< reflective ICP steps per refined candidate
+  std::optional<Vec3> up;     ///< if set: the plane contains this direction (normal ⟂ up)
+  int samples = 1500;         ///< surface samples (>= 100)
+  double inlier_share = 0.5;  ///< share of samples the score and the refinement use, in (0, 1]
+  int refine_iterations = 6;  ///< reflective ICP steps per refined candidate
 };
 
 /// The symmetry plane of `mesh` (validated; must have positive area). Throws InvalidInput.

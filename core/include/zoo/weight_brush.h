@@ -45,14 +45,14 @@ std::optional<BrushMode> brush_mode_from_name(std::string_view name);
 std::optional<BrushFalloff> brush_falloff_from_name(std::string_view name);
 
 struct BrushSettings {
-  int bone = -1;                 ///< the painted bone (skeleton.h numbering)
+  int bone = -1;  ///< the painted bone (skeleton.h numbering)
   BrushMode mode = BrushMode::Add;
   BrushFalloff falloff = BrushFalloff::Smooth;
-  double radius = 0.05;          ///< world units, > 0
-  double strength = 0.5;         ///< [0, 1]
-  double value = 1.0;            ///< the brush weight for add / subtract / replace, [0, 1]
-  bool mirror = false;           ///< X-mirror onto the twin bone (needs a brush built with a plane)
-  BoneLocks locked;              ///< see weight_tools.h
+  double radius = 0.05;   ///< world units, > 0
+  double strength = 0.5;  ///< [0, 1]
+  double value = 1.0;     ///< the brush weight for add / subtract / replace, [0, 1]
+  bool mirror = false;    ///< X-mirror onto the twin bone (needs a brush built with a plane)
+  BoneLocks locked;       ///< see weight_tools.h
 };
 
 class WeightBrush {

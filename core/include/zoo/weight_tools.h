@@ -31,12 +31,12 @@ using BoneLocks = std::vector<char>;
 
 /// What a weight tool did.
 struct WeightToolReport {
-  int vertices_changed = 0;     ///< vertices whose influences differ from the input's
-  int influences_dropped = 0;   ///< influences removed (limit, clean, the K limit after an edit)
-  int locked_rescaled = 0;      ///< vertices where locked weights had to be rescaled (see the top)
-  int locked_skipped = 0;       ///< selected bones left alone because they are locked
+  int vertices_changed = 0;        ///< vertices whose influences differ from the input's
+  int influences_dropped = 0;      ///< influences removed (limit, clean, the K limit after an edit)
+  int locked_rescaled = 0;         ///< vertices where locked weights had to be rescaled (see the top)
+  int locked_skipped = 0;          ///< selected bones left alone because they are locked
   double max_mirror_distance = 0;  ///< mirror: largest distance of a reflected vertex to its match
-  std::string message;          ///< one line for the status bar
+  std::string message;             ///< one line for the status bar
 };
 
 /// Normalise all: every vertex's unlocked influences rescaled to sum to 1 with its locked ones, duplicate
@@ -69,7 +69,8 @@ SkinWeights smooth_bone_weights(const Mesh& mesh, const SkinWeights& weights, in
 std::vector<int> mirror_bone_map(const Skeleton& skeleton, const SymmetryPlane& plane);
 
 /// The mirror of every vertex: the vertex nearest to its reflection across `plane`; distances to *distance.
-std::vector<int> mirror_vertex_map(const Points& V, const SymmetryPlane& plane, std::vector<double>* distance = nullptr);
+std::vector<int> mirror_vertex_map(const Points& V, const SymmetryPlane& plane,
+                                   std::vector<double>* distance = nullptr);
 
 /// Mirror all weights across the symmetry plane: vertices on the `source_side` (+1: the normal's side, −1:
 /// the other) keep their weights; every vertex on the other side takes the weights of its mirror vertex with

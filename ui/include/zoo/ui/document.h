@@ -45,7 +45,7 @@ namespace zoo {
 class MeshRayCaster;
 class WeightBrush;
 class Rig;
-}
+}  // namespace zoo
 
 namespace zoo::ui {
 
@@ -57,15 +57,15 @@ enum class Axis { None, X, Y, Z };
 
 /// How the scene is drawn (B, T and the View menu). View state: not undoable, not saved with a project.
 struct DisplaySettings {
-  bool show_surface = true;       ///< B: surface mesh shown (false: skeleton-only view)
-  bool transparent = false;       ///< T: surface drawn see-through
-  bool wireframe = false;         ///< W: triangle edges drawn over the surface
-  bool show_skeleton = true;      ///< K: bones and joints
-  bool show_grid = true;          ///< G: ground grid
-  bool skeleton_in_front = true;  ///< parts of the skeleton hidden by the surface are drawn faded on top
-  bool heat_map = false;          ///< H: surface coloured by the selected bone's skin weights (needs the rig)
-  bool show_pseudo_mesh = false;  ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
-  bool onion_skin = false;        ///< O: ghosts of the skeleton at frames before / after (needs the rig)
+  bool show_surface = true;               ///< B: surface mesh shown (false: skeleton-only view)
+  bool transparent = false;               ///< T: surface drawn see-through
+  bool wireframe = false;                 ///< W: triangle edges drawn over the surface
+  bool show_skeleton = true;              ///< K: bones and joints
+  bool show_grid = true;                  ///< G: ground grid
+  bool skeleton_in_front = true;          ///< parts of the skeleton hidden by the surface are drawn faded on top
+  bool heat_map = false;                  ///< H: surface coloured by the selected bone's skin weights (needs the rig)
+  bool show_pseudo_mesh = false;          ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
+  bool onion_skin = false;                ///< O: ghosts of the skeleton at frames before / after (needs the rig)
   int onion_before = 2, onion_after = 2;  ///< ghosts before / after the current frame
   int onion_step = 2;                     ///< frames between ghosts
   bool operator==(const DisplaySettings&) const = default;
@@ -315,7 +315,7 @@ class Document : public QObject {
   int heat_bone() const;
   MouseMode mouse_mode() const { return mouse_mode_; }
   void set_mouse_mode(MouseMode m);
-  void toggle_mouse_mode();   // M
+  void toggle_mouse_mode();  // M
   Axis axis() const { return axis_; }
   void set_axis(Axis a);
   /// X / Y / Z: constrain to `a`; pressing the active axis again returns to the free view-plane drag.
@@ -474,10 +474,10 @@ class Document : public QObject {
   void apply_rotations(const RotationTargets& rotations);
   /// LeaveUnkeyedPose only: the playhead at `frame` with these handles and rotations; `follow_clip` poses the
   /// tracked joints from the clip (`exact` as set_current_frame), otherwise the pose is solved as given.
-  void apply_frame_pose(int frame, const HandleTargets& targets, const RotationTargets& rotations,
-                        bool follow_clip, bool exact);
-  void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
-                      const HandleTargets& targets, const RotationTargets& rotations);
+  void apply_frame_pose(int frame, const HandleTargets& targets, const RotationTargets& rotations, bool follow_clip,
+                        bool exact);
+  void apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path, const HandleTargets& targets,
+                      const RotationTargets& rotations);
   void apply_up_axis(UpAxis up);
   void apply_refine_surface(bool on);
   void apply_clip(const AnimationClip& clip);
@@ -518,7 +518,8 @@ class Document : public QObject {
   /// Replaces all weights (File ▸ Import Weights): one undo step; validated (InvalidInput, nothing pushed).
   void import_weights(SkinWeights weights, const QString& text);
   /// Raw writers (the weight commands only): rows of `vertices` (K columns each), or everything.
-  void apply_weight_rows(const std::vector<int>& vertices, const Eigen::MatrixXi& bones, const Eigen::MatrixXd& weights);
+  void apply_weight_rows(const std::vector<int>& vertices, const Eigen::MatrixXi& bones,
+                         const Eigen::MatrixXd& weights);
   void apply_weights(const SkinWeights& weights);
   /// Adds the edited weights of the current skeleton to `p` (WeightsSource::Imported); nothing without any.
   void add_edited_weights(Project& p) const;
@@ -696,9 +697,9 @@ class Document : public QObject {
   std::unique_ptr<WeightBrush> brush_;
   std::uint64_t brush_mesh_ = ~0ull, brush_skeleton_ = ~0ull;
   struct Stroke {
-    SkinWeights before;          // the weights when the stroke began
-    std::vector<char> touched;   // per vertex
-    std::vector<int> vertices;   // touched, in first-touch order
+    SkinWeights before;         // the weights when the stroke began
+    std::vector<char> touched;  // per vertex
+    std::vector<int> vertices;  // touched, in first-touch order
     int bone = -1;
   };
   std::optional<Stroke> stroke_;

@@ -62,7 +62,9 @@ class ExportDialog : public QDialog {
   void set_refine_iterations(int iterations);
 
   /// Tests: answers Browse…'s file dialog (given the current path; empty = cancel).
-  void set_browse_handler(std::function<QString(const QString& current)> handler) { browse_handler_ = std::move(handler); }
+  void set_browse_handler(std::function<QString(const QString& current)> handler) {
+    browse_handler_ = std::move(handler);
+  }
   /// Browse…: asks for the output file and remembers its folder.
   void browse();
 

@@ -163,14 +163,14 @@ class GraphView : public QWidget {
     std::vector<CurveSample> samples;        ///< rotation: the keyed range sampled (frames, degrees)
     std::vector<RotationKey> rotation_keys;  ///< what `samples` were taken from
     Extrapolation extrapolation = Extrapolation::Constant;
-    bool path_valid = false;                 ///< `line` is for the current view
+    bool path_valid = false;  ///< `line` is for the current view
   };
   const Curve* curve(int track, AnimationChannel c) const;
   bool curve_shown(const Curve& c) const;
   std::string track_id(int track) const;
   void rebuild();              // rows and curves after a clip change
   void rebuild_paths() const;  // the curves' paths for the current view (lazy)
-  void invalidate_paths();      // the view changed: every curve's path is rebuilt at the next paint
+  void invalidate_paths();     // the view changed: every curve's path is rebuilt at the next paint
   void build_path(Curve& c) const;
   double display_of(const Curve& c, double value) const;
   double value_of(const Curve& c, double display) const;

@@ -24,14 +24,14 @@ class Viewport;
 enum class ActionScope { Window, Viewport, Timeline };
 
 struct ActionSpec {
-  const char* id;                 ///< QAction object name, e.g. "actionShowSurface"
-  const char* text;               ///< menu text (untranslated; action_text() translates it)
-  std::vector<QKeySequence> keys; ///< shortcuts, first = primary; empty: none
-  const char* menu;               ///< menu path, "&View" or "&Edit/&Animation"; nullptr: in no menu
-  int section;                    ///< a separator goes between consecutive entries of a menu with different sections
-  const char* help;               ///< what it does (status tip and the dialog's text); nullptr: not listed
-  const char* input = nullptr;    ///< the dialog's input column when not the keys ("X / Y / Z": one row for three)
-  bool original = false;          ///< one of the original's Table 1 controls
+  const char* id;                  ///< QAction object name, e.g. "actionShowSurface"
+  const char* text;                ///< menu text (untranslated; action_text() translates it)
+  std::vector<QKeySequence> keys;  ///< shortcuts, first = primary; empty: none
+  const char* menu;                ///< menu path, "&View" or "&Edit/&Animation"; nullptr: in no menu
+  int section;                     ///< a separator goes between consecutive entries of a menu with different sections
+  const char* help;                ///< what it does (status tip and the dialog's text); nullptr: not listed
+  const char* input = nullptr;     ///< the dialog's input column when not the keys ("X / Y / Z": one row for three)
+  bool original = false;           ///< one of the original's Table 1 controls
   bool checkable = false;
   ActionScope scope = ActionScope::Window;
   void (*run)(Viewport&) = nullptr;  ///< Viewport scope: what it does

@@ -33,7 +33,7 @@ class QProgressDialog;
 namespace zoo {
 class Rig;
 struct ExportOptions;
-}
+}  // namespace zoo
 
 class QDockWidget;
 

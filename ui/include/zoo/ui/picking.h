@@ -29,8 +29,7 @@ class DragConstraint {
   /// @param[in] camera  view at the start (the plane / line is fixed for the whole drag)
   /// @param[in] w, h    viewport size
   /// @param[in] press   pixel where the drag starts (the grab offset is kept, so the point does not jump)
-  DragConstraint(const Vec3& anchor, Axis axis, const OrbitCamera& camera, int w, int h,
-                 const Eigen::Vector2d& press);
+  DragConstraint(const Vec3& anchor, Axis axis, const OrbitCamera& camera, int w, int h, const Eigen::Vector2d& press);
 
   /// World target for the cursor at `px`; nullopt when the constraint cannot be hit (the ray is parallel
   /// to the plane, or to the axis line, or the hit is behind the camera / absurdly far).

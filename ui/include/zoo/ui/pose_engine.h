@@ -30,10 +30,10 @@ bool same_rotations(const RotationTargets& a, const RotationTargets& b);
 
 /// What one engine solve cost and did (the rig's own breakdown of a pose is zoo::PoseStats).
 struct EngineStats {
-  double solve_ms = 0.0;          ///< wall time of solve()
-  int iterations = 0;             ///< solver iterations (0 for engines that do not iterate)
-  bool surface_changed = false;   ///< false: the posed surface is the same as before (no re-upload needed)
-  int refine_iterations = 0;      ///< whole-surface ARAP iterations of the surface refinement (0: none)
+  double solve_ms = 0.0;         ///< wall time of solve()
+  int iterations = 0;            ///< solver iterations (0 for engines that do not iterate)
+  bool surface_changed = false;  ///< false: the posed surface is the same as before (no re-upload needed)
+  int refine_iterations = 0;     ///< whole-surface ARAP iterations of the surface refinement (0: none)
 };
 
 class PoseEngine {
@@ -95,7 +95,7 @@ class PoseEngine {
   /// @param[out] joints, surface  as solve()
   /// The default (engines without a baking pipeline) solves `targets` from scratch (non-interactive).
   virtual EngineStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
-                                     const HandleTargets& targets, Points& joints, Points& surface) {
+                                       const HandleTargets& targets, Points& joints, Points& surface) {
     set_interactive(false);
     return solve(targets, joints, surface);
   }
@@ -109,8 +109,8 @@ class FollowHandlesEngine final : public PoseEngine {
   EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) override;
 
  private:
-  Points rest_joints_;  // #J by 3
-  Points rest_surface_; // #V by 3
+  Points rest_joints_;   // #J by 3
+  Points rest_surface_;  // #V by 3
   bool surface_dirty_ = true;
 };
 

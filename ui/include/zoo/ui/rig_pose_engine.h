@@ -33,8 +33,7 @@ class RigPoseEngine final : public PoseEngine {
   /// @param[in] rig               a finished rig to use, or nullptr (follow-handles until one is installed)
   /// @param[in] build_in_rebuild  true: rebuild() builds a missing rig synchronously (tests, command line);
   ///                              false (the editor): the caller builds it in the background
-  explicit RigPoseEngine(std::shared_ptr<Rig> rig = nullptr, bool build_in_rebuild = false,
-                         RigOptions options = {});
+  explicit RigPoseEngine(std::shared_ptr<Rig> rig = nullptr, bool build_in_rebuild = false, RigOptions options = {});
 
   const char* name() const override;
   void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress = {}) override;
@@ -52,11 +51,11 @@ class RigPoseEngine final : public PoseEngine {
   std::optional<Eigen::Quaterniond> bone_rotation(int joint) const override;
   std::vector<Points> bake_joint_positions(const AnimationClip& clip, const HandleTargets& handles) override;
   /// zoo::bake(rig, clip, frame, frame) on the installed rig (its handle set: the `handles`' joints, held
-  /// at their targets, then every other tracked joint in track order, as rig_from_project + bake), so the frame is bit-for-bit the one the CLI and the exporters
-  /// bake; without a rig, the default (a cold solve of `targets`). The clip's tracks naming joints this
-  /// skeleton lacks, and pseudo-vertex tracks outside the pseudo mesh, are left out.
+  /// at their targets, then every other tracked joint in track order, as rig_from_project + bake), so the frame is
+  /// bit-for-bit the one the CLI and the exporters bake; without a rig, the default (a cold solve of `targets`). The
+  /// clip's tracks naming joints this skeleton lacks, and pseudo-vertex tracks outside the pseudo mesh, are left out.
   EngineStats solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
-                             const HandleTargets& targets, Points& joints, Points& surface) override;
+                               const HandleTargets& targets, Points& joints, Points& surface) override;
 
   bool has_rig() const { return rig_ != nullptr; }
   /// The rig in use, or nullptr.
@@ -72,14 +71,14 @@ class RigPoseEngine final : public PoseEngine {
   bool build_in_rebuild_ = false;
   RigOptions options_;
   bool interactive_ = false;
-  FollowHandlesEngine no_rig_;  // what posing does until the rig is there
+  FollowHandlesEngine no_rig_;      // what posing does until the rig is there
   std::vector<int> handle_joints_;  // joints of rig_->handles(), same order
   Points targets_;                  // #handles by 3, reused between frames
   zoo::PoseStats rig_stats_;
-  int refine_iterations_ = 0;        // N of set_surface_refinement (0: off)
+  int refine_iterations_ = 0;           // N of set_surface_refinement (0: off)
   double refine_ms_per_iteration_ = 0;  // measured on the last refined frame (skinning and normals included)
-  double pose_ms_ = 0;               // the last interactive frame's time before its surface
-  bool measure_refine_ = false;      // the coming surface is a drag frame's: its time updates the estimate
+  double pose_ms_ = 0;                  // the last interactive frame's time before its surface
+  bool measure_refine_ = false;         // the coming surface is a drag frame's: its time updates the estimate
   /// Sets the rig's refinement count for the coming surface: N, or drag_refine_iterations() while interactive.
   void choose_refine_iterations(bool interactive);
   /// Copies the rig's posed joints and surface out (sizes permitting) and stamps the solve time.

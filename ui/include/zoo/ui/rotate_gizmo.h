@@ -15,14 +15,14 @@
 namespace zoo::ui {
 
 struct GizmoRing {
-  Axis axis = Axis::None;  ///< X / Y / Z; None = the view ring
+  Axis axis = Axis::None;       ///< X / Y / Z; None = the view ring
   Vec3 normal = Vec3::UnitZ();  ///< rotation axis (unit, world)
   std::vector<Vec3> points;     ///< closed loop, world coordinates
 };
 
 struct RotateGizmo {
   Vec3 centre = Vec3::Zero();
-  double radius = 1;  ///< world radius of the axis rings (the view ring is 1.2 times larger)
+  double radius = 1;               ///< world radius of the axis rings (the view ring is 1.2 times larger)
   std::array<GizmoRing, 4> rings;  ///< X, Y, Z, view
 
   static constexpr double kRadiusPx = 70;  ///< on-screen radius of the axis rings

@@ -30,8 +30,8 @@ class SurfaceBuffers {
  private:
   int vertex_count_ = 0;
   std::vector<unsigned> indices_;
-  std::vector<int> vf_offsets_;  // #V + 1
-  std::vector<int> vf_faces_;    // 3·#F
+  std::vector<int> vf_offsets_;      // #V + 1
+  std::vector<int> vf_faces_;        // 3·#F
   std::vector<float> face_normals_;  // 3·#F
   std::vector<float> positions_, normals_;
 };

@@ -103,8 +103,8 @@ class TimelineView : public QWidget {
   std::vector<Row> rows_;
   Drag drag_ = Drag::None;
   QPoint press_pos_;
-  int key_drag_key_ = 0;    // merge key of a key drag (0 until the keys actually moved)
-  int applied_delta_ = 0;   // frames the selection has been moved by in this drag
+  int key_drag_key_ = 0;   // merge key of a key drag (0 until the keys actually moved)
+  int applied_delta_ = 0;  // frames the selection has been moved by in this drag
   bool band_additive_ = false;
   KeySelection band_base_;  // selection before a Shift rubber band
   QRect band_;

@@ -31,7 +31,7 @@ struct SceneDescription {
   // surface
   const Triangles* faces = nullptr;  ///< rest topology (nullptr or empty: no surface)
   int vertex_count = 0;
-  const Points* surface = nullptr;   ///< #V by 3 posed surface
+  const Points* surface = nullptr;  ///< #V by 3 posed surface
   std::uint64_t topology_key = 0, surface_key = 0;
   // skeleton
   const Skeleton* skeleton = nullptr;  ///< nullptr: none
@@ -60,11 +60,11 @@ struct SceneDescription {
 
 /// What the live path costs (the status bar and the tests read it).
 struct FrameStats {
-  double upload_ms = 0;   ///< last surface upload: float conversion + normals + glBufferSubData
-  double prepare_ms = 0;  ///< of which the CPU part (conversion + normals)
-  double draw_ms = 0;     ///< CPU time of the last paintGL (submission; the GPU runs asynchronously)
-  double fps = 0;         ///< frames per second over the recent frames of a drag
-  long long frames = 0;   ///< frames drawn so far
+  double upload_ms = 0;           ///< last surface upload: float conversion + normals + glBufferSubData
+  double prepare_ms = 0;          ///< of which the CPU part (conversion + normals)
+  double draw_ms = 0;             ///< CPU time of the last paintGL (submission; the GPU runs asynchronously)
+  double fps = 0;                 ///< frames per second over the recent frames of a drag
+  long long frames = 0;           ///< frames drawn so far
   long long surface_uploads = 0;  ///< surface re-uploads so far (glBufferSubData of positions + normals)
 };
 

@@ -20,9 +20,9 @@ class WeightPaintPanel : public QWidget {
  public:
   explicit WeightPaintPanel(Document* doc, QWidget* parent = nullptr);
 
-  int influences() const;      ///< K for Limit Total
-  double epsilon() const;      ///< ε for Clean
-  int smooth_steps() const;    ///< Laplacian steps of Smooth Selected Bone
+  int influences() const;    ///< K for Limit Total
+  double epsilon() const;    ///< ε for Clean
+  int smooth_steps() const;  ///< Laplacian steps of Smooth Selected Bone
   void set_influences(int k);
   void set_epsilon(double e);
 

@@ -29,13 +29,13 @@ namespace zoo::ui {
 
 /// Where the view ray through a pixel meets the visible surface.
 struct SurfaceHit {
-  Vec3 posed = Vec3::Zero();   ///< on the posed surface
-  Vec3 rest = Vec3::Zero();    ///< the same surface point on the rest mesh
-  Vec3 normal = Vec3::UnitZ(); ///< posed triangle normal, towards the camera
+  Vec3 posed = Vec3::Zero();    ///< on the posed surface
+  Vec3 rest = Vec3::Zero();     ///< the same surface point on the rest mesh
+  Vec3 normal = Vec3::UnitZ();  ///< posed triangle normal, towards the camera
   int triangle = -1;
-  int vertex = -1;             ///< the hit triangle's vertex nearest the hit
-  double depth = 0;            ///< distance from the camera
-  double radius_world = 0;     ///< the brush's world radius there
+  int vertex = -1;          ///< the hit triangle's vertex nearest the hit
+  double depth = 0;         ///< distance from the camera
+  double radius_world = 0;  ///< the brush's world radius there
 };
 
 class WeightPaintTool final : public ViewportTool {

@@ -37,7 +37,7 @@ auto queued_delivery(QPointer<R> self, std::shared_ptr<Job> job, std::shared_ptr
 inline ProgressCallback throttled_progress(std::function<bool(double)> cancelled,
                                            std::function<void(double, const QString&)> report) {
   return [cancelled = std::move(cancelled), report = std::move(report), last = -1](double f,
-                                                                                    std::string_view stage) mutable {
+                                                                                   std::string_view stage) mutable {
     if (cancelled(f)) return false;
     const int percent = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, 1.0) * 100.0) : 0;
     if (percent != last) {
