@@ -37,6 +37,7 @@
 #include "zoo/skeleton_template.h"
 #include "zoo/symmetry.h"
 #include "zoo/ui/pose_engine.h"
+#include "zoo/ui/view_settings.h"
 #include "zoo/ui/weight_paint_settings.h"
 
 class QUndoStack;
@@ -48,28 +49,6 @@ class Rig;
 }  // namespace zoo
 
 namespace zoo::ui {
-
-/// What the left mouse button does (the original's M key toggles camera / point; Shift+R: rotate).
-enum class MouseMode { Camera, Point, Rotate };
-
-/// Constraint of a point drag (the original's X / Y / Z keys; None = free drag in the view plane).
-enum class Axis { None, X, Y, Z };
-
-/// How the scene is drawn (B, T and the View menu). View state: not undoable, not saved with a project.
-struct DisplaySettings {
-  bool show_surface = true;               ///< B: surface mesh shown (false: skeleton-only view)
-  bool transparent = false;               ///< T: surface drawn see-through
-  bool wireframe = false;                 ///< W: triangle edges drawn over the surface
-  bool show_skeleton = true;              ///< K: bones and joints
-  bool show_grid = true;                  ///< G: ground grid
-  bool skeleton_in_front = true;          ///< parts of the skeleton hidden by the surface are drawn faded on top
-  bool heat_map = false;                  ///< H: surface coloured by the selected bone's skin weights (needs the rig)
-  bool show_pseudo_mesh = false;          ///< P: wireframe of the rig's posed pseudo mesh (needs the rig)
-  bool onion_skin = false;                ///< O: ghosts of the skeleton at frames before / after (needs the rig)
-  int onion_before = 2, onion_after = 2;  ///< ghosts before / after the current frame
-  int onion_step = 2;                     ///< frames between ghosts
-  bool operator==(const DisplaySettings&) const = default;
-};
 
 /// One key of the clip: track index (AnimationClip::tracks) and the key's frame. Key selections are sets of these.
 struct KeyRef {
@@ -89,9 +68,6 @@ struct PseudoEdits {
   std::map<int, Vec3> offsets;               ///< pseudo vertex -> offset from build_pseudo_mesh's position
   bool operator==(const PseudoEdits&) const = default;
 };
-
-QString to_string(MouseMode m);
-QString to_string(Axis a);
 
 class Document : public QObject {
   Q_OBJECT
