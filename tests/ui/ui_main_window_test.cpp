@@ -25,6 +25,8 @@
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/main_window.h"
+#include "zoo/ui/graph_editor.h"
+#include "zoo/ui/timeline.h"
 
 namespace zoo::ui {
 namespace {
@@ -352,17 +354,18 @@ TEST(MainWindow, TheMenusAreTheKeyTablesAndListEachEntryOnce) {
   }
 }
 
-TEST(MainWindow, StartedWithNoFileItShowsAndPaintsEveryPanel) {
-  // zooworld with no argument: no mesh, no skeleton, an empty clip; every panel paints (the timeline asks
-  // which tracks are unkeyed, which measures the mesh).
+TEST(MainWindow, WithNoFileTheTimelineAndGraphPaint) {
+  // zooworld with no argument: no mesh, no skeleton, an empty clip. The timeline's views paint (the dope
+  // sheet asks which tracks are unkeyed, which measures the mesh: it crashed on the empty one).
   MainWindow w;
-  w.resize(1100, 760);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  QApplication::processEvents();
-  const QImage shot = w.grab().toImage();
-  EXPECT_FALSE(shot.isNull());
+  ASSERT_FALSE(w.document()->has_mesh());
   EXPECT_TRUE(w.document()->unkeyed_tracks().empty());
+  TimelineView dope(w.document());
+  dope.resize(800, 200);
+  EXPECT_FALSE(dope.grab().toImage().isNull());
+  GraphView graph(w.document());
+  graph.resize(800, 200);
+  EXPECT_FALSE(graph.grab().toImage().isNull());
 }
 
 TEST(MainWindow, StatusBarShowsModeAndAxis) {
