@@ -23,17 +23,7 @@
 namespace zoo::ui {
 namespace {
 
-/// Share of pixels that differ from `background` by more than 24 (sum of channel differences).
-double coverage(const QImage& img, const QImage& background) {
-  if (img.size() != background.size() || img.isNull()) return -1;
-  long long n = 0;
-  for (int y = 0; y < img.height(); ++y)
-    for (int x = 0; x < img.width(); ++x) {
-      const QRgb a = img.pixel(x, y), b = background.pixel(x, y);
-      if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 24) ++n;
-    }
-  return double(n) / (double(img.width()) * img.height());
-}
+using test::coverage;
 
 class HostileView : public ::testing::Test {
  protected:

@@ -25,15 +25,7 @@ namespace {
 
 const QString kCowSkeleton = QStringLiteral(ZOO_SOURCE_DIR "/examples/zoo/cow.txt");
 
-struct Window : test::QuietWindow {
-  void wait_rig() {
-    if (w.has_rig()) return;
-    QSignalSpy done(w.rig_builder(), &RigBuilder::finished);
-    ASSERT_TRUE(w.rig_builder()->running());
-    ASSERT_TRUE(done.wait(120000));
-    ASSERT_TRUE(w.has_rig());
-  }
-};
+struct Window : test::QuietWindow {};
 
 double max_distance(const Points& a, const Points& b) { return (a - b).rowwise().norm().maxCoeff(); }
 

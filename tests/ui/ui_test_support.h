@@ -2,6 +2,8 @@
 // Scenes and helpers shared by the editor tests.
 #include <functional>
 #include <memory>
+#include <QImage>
+#include <QSignalSpy>
 #include <QString>
 #include <QStringList>
 #include <QUndoStack>
@@ -14,6 +16,7 @@
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/pose_engine.h"
 #include "zoo/ui/prompts.h"
+#include "zoo/ui/rig_builder.h"
 
 namespace zoo::ui::test {
 
@@ -134,6 +137,27 @@ struct QuietWindow {
     scripted(w).on_unsaved = ([](const QString&) { return UnsavedAnswer::Discard; });
   }
   Document* doc() { return w.document(); }
+  /// Waits (up to 2 minutes) for the background rig build the document started.
+  void wait_rig() {
+    if (w.has_rig()) return;
+    QSignalSpy done(w.rig_builder(), &RigBuilder::finished);
+    ASSERT_TRUE(w.rig_builder()->running());
+    ASSERT_TRUE(done.wait(120000));
+    ASSERT_TRUE(w.has_rig());
+  }
 };
+
+/// Share of pixels of `img` that differ from `background` by more than 24 (sum of channel differences); -1
+/// when the sizes differ or an image is null.
+inline double coverage(const QImage& img, const QImage& background) {
+  if (img.size() != background.size() || img.isNull()) return -1;
+  long long n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb a = img.pixel(x, y), b = background.pixel(x, y);
+      if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 24) ++n;
+    }
+  return double(n) / (double(img.width()) * img.height());
+}
 
 }  // namespace zoo::ui::test

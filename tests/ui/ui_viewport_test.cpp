@@ -32,6 +32,8 @@
 namespace zoo::ui {
 namespace {
 
+using test::coverage;
+
 constexpr double kPi = 3.14159265358979323846;
 
 // Mouse events sent straight to the widget (deterministic under any window manager).
@@ -48,18 +50,6 @@ void drag(QWidget* w, QPointF from, QPointF to, int steps = 12) {
     QApplication::processEvents();
   }
   send_mouse(w, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
-}
-
-/// Share of pixels that differ from `background` by more than 24 (sum of channel differences).
-double coverage(const QImage& img, const QImage& background) {
-  if (img.size() != background.size()) return -1;
-  long long n = 0;
-  for (int y = 0; y < img.height(); ++y)
-    for (int x = 0; x < img.width(); ++x) {
-      const QRgb a = img.pixel(x, y), b = background.pixel(x, y);
-      if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 24) ++n;
-    }
-  return double(n) / (double(img.width()) * img.height());
 }
 
 class ViewportTest : public ::testing::Test {

@@ -81,13 +81,6 @@ struct PaintWindow : test::QuietWindow {
     w.viewport()->frame_all(true);
     QApplication::processEvents();
   }
-  void wait_rig() {
-    if (w.has_rig()) return;
-    QSignalSpy done(w.rig_builder(), &RigBuilder::finished);
-    ASSERT_TRUE(w.rig_builder()->running());
-    ASSERT_TRUE(done.wait(120000));
-    ASSERT_TRUE(w.has_rig());
-  }
   Viewport* view() { return w.viewport(); }
   WeightPaintTool* tool() { return view()->tools().find<WeightPaintTool>(); }
   int bone(const char* child) const { return rig.bone(child); }
