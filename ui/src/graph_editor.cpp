@@ -108,6 +108,19 @@ void GraphView::set_only_selected(bool on) {
   Q_EMIT onlySelectedChanged(on);
 }
 
+namespace {
+
+/// The curve of `track`'s channel `c` in `curves` (sorted by track, then channel, as rebuild() makes them), or null.
+template <class Curves>
+auto find_curve(Curves& curves, int track, AnimationChannel c) -> decltype(&curves[0]) {
+  auto it = std::lower_bound(curves.begin(), curves.end(), std::pair{track, c}, [](const auto& a, const auto& b) {
+    return std::pair{a.track, a.channel} < b;
+  });
+  return it != curves.end() && it->track == track && it->channel == c ? &*it : nullptr;
+}
+
+}  // namespace
+
 void GraphView::rebuild() {
   const AnimationClip& clip = doc_->clip();
   // During a drag the normalisation stays as it was (the keys under the cursor must not rescale).
@@ -125,12 +138,6 @@ void GraphView::rebuild() {
   auto unchanged = [&](int t) {
     return same_tracks && built_from_[static_cast<size_t>(t)] == clip.tracks[static_cast<size_t>(t)];
   };
-  auto previous_curve = [&](int t, AnimationChannel c) -> Curve* {
-    auto it = std::lower_bound(previous.begin(), previous.end(), std::pair{t, c}, [](const Curve& a, const auto& b) {
-      return std::pair{a.track, a.channel} < b;
-    });
-    return it != previous.end() && it->track == t && it->channel == c ? &*it : nullptr;
-  };
   for (int t = 0; t < static_cast<int>(clip.tracks.size()); ++t) {
     const AnimationTrack& track = clip.tracks[static_cast<size_t>(t)];
     if (track.keys.empty() && track.rotation_keys.empty()) continue;
@@ -140,7 +147,7 @@ void GraphView::rebuild() {
          {AnimationChannel::X, AnimationChannel::Y, AnimationChannel::Z, AnimationChannel::Rotation}) {
       if ((c == AnimationChannel::Rotation ? track.rotation_keys.empty() : track.keys.empty())) continue;
       rows_.push_back({t, c});
-      if (Curve* o = keep ? previous_curve(t, c) : nullptr) {
+      if (Curve* o = keep ? find_curve(previous, t, c) : nullptr) {
         curves_.push_back(std::move(*o));
         continue;
       }
@@ -155,7 +162,7 @@ void GraphView::rebuild() {
           cv.lo = std::min(cv.lo, v);
           cv.hi = std::max(cv.hi, v);
         }
-      if (const Curve* o = dragging ? previous_curve(t, c) : nullptr) {
+      if (const Curve* o = dragging ? find_curve(previous, t, c) : nullptr) {
         cv.lo = o->lo;
         cv.hi = o->hi;
       }
@@ -188,12 +195,7 @@ void GraphView::rebuild() {
   update();
 }
 
-const GraphView::Curve* GraphView::curve(int track, AnimationChannel c) const {
-  auto it = std::lower_bound(curves_.begin(), curves_.end(), std::pair{track, c}, [](const Curve& a, const auto& b) {
-    return std::pair{a.track, a.channel} < b;
-  });
-  return it != curves_.end() && it->track == track && it->channel == c ? &*it : nullptr;
-}
+const GraphView::Curve* GraphView::curve(int track, AnimationChannel c) const { return find_curve(curves_, track, c); }
 
 bool GraphView::curve_shown(const Curve& c) const {
   if (!channel_visible(c.track, c.channel)) return false;
