@@ -91,6 +91,20 @@ void check_keys(const std::string& path, const std::string& node, const Key* key
   }
 }
 
+/// A linear rotation key at `frame` of the rotation `r`, on the hemisphere of `previous` (so that slerp takes
+/// the short way from the key before); `previous` becomes it.
+RotationKey linear_rotation_key(double frame, const Eigen::Matrix3d& r, Eigen::Quaterniond& previous) {
+  Eigen::Quaterniond q(r);
+  q.normalize();
+  if (q.dot(previous) < 0) q.coeffs() = -q.coeffs();
+  previous = q;
+  RotationKey rk;
+  rk.frame = frame;
+  rk.rotation = q;
+  rk.interpolation = Interpolation::Linear;
+  return rk;
+}
+
 }  // namespace
 
 void sample_animation(const std::string& path, const aiScene& scene, const NodeTable& nodes, const RigMapping& map,
@@ -261,15 +275,8 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
       head.position = T[static_cast<size_t>(b)] * sk.joint(sk.bone(b).parent_joint).position;
       head.interpolation = Interpolation::Linear;
       track.bone_head_keys.push_back(head);
-      Eigen::Quaterniond q(T[static_cast<size_t>(b)].linear());
-      q.normalize();
-      if (q.dot(previous_bone[static_cast<size_t>(b)]) < 0) q.coeffs() = -q.coeffs();
-      previous_bone[static_cast<size_t>(b)] = q;
-      RotationKey rk;
-      rk.frame = first + k;
-      rk.rotation = q;
-      rk.interpolation = Interpolation::Linear;
-      track.bone_rotation_keys.push_back(rk);
+      track.bone_rotation_keys.push_back(
+          linear_rotation_key(first + k, T[static_cast<size_t>(b)].linear(), previous_bone[static_cast<size_t>(b)]));
     }
     for (int j = 0; j < nj; ++j) {
       const auto& kids = sk.children(j);
@@ -295,15 +302,9 @@ void sample_animation(const std::string& path, const aiScene& scene, const NodeT
       key.interpolation = Interpolation::Linear;
       track.keys.push_back(key);
       if (rotating[static_cast<size_t>(j)] == 0) continue;
-      Eigen::Quaterniond q(T[static_cast<size_t>(sk.bone_of_joint(sk.children(j)[0]))].linear());
-      q.normalize();
-      if (q.dot(previous[static_cast<size_t>(j)]) < 0) q.coeffs() = -q.coeffs();
-      previous[static_cast<size_t>(j)] = q;
-      RotationKey rk;
-      rk.frame = first + k;
-      rk.rotation = q;
-      rk.interpolation = Interpolation::Linear;
-      track.rotation_keys.push_back(rk);
+      track.rotation_keys.push_back(
+          linear_rotation_key(first + k, T[static_cast<size_t>(sk.bone_of_joint(sk.children(j)[0]))].linear(),
+                              previous[static_cast<size_t>(j)]));
     }
   }
   for (int j = 0; j < nj; ++j)
