@@ -21,7 +21,7 @@
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/prompts.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/project.h"
 #include "zoo/version.h"
 #include "zoo/ui/viewport.h"
@@ -82,8 +82,7 @@ int screenshot(const QCommandLineParser& args, const QString& out, const QString
     if (file.endsWith(QStringLiteral(".zoo"), Qt::CaseInsensitive)) {
       doc.open_project_file(file);
       if (doc.base_project() && doc.has_skeleton() && doc.skeleton().bone_count() > 0)  // the posed rig, now
-        doc.set_pose_engine(std::make_unique<zoo::ui::RigPoseEngine>(
-            std::make_shared<zoo::Rig>(zoo::rig_from_project(*doc.base_project()))));
+        doc.rig_controller().install(std::make_shared<zoo::Rig>(zoo::rig_from_project(*doc.base_project())));
     } else {
       doc.open_mesh_file(file);
     }

@@ -16,7 +16,7 @@
 #include "zoo/ui/document.h"
 #include "zoo/primitives.h"
 #include "zoo/ui/surface_buffers.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/viewport.h"
 #include "zoo/rig.h"
 
@@ -90,8 +90,7 @@ void BM_OnionSkinFrame_BearWalk(benchmark::State& state) {
   zoo::ui::Document doc;
   try {
     doc.open_project_file(QString::fromUtf8(bear_walk()));
-    doc.set_pose_engine(
-        std::make_unique<zoo::ui::RigPoseEngine>(std::make_shared<zoo::Rig>(zoo::rig_from_project(doc.rig_project()))));
+    doc.rig_controller().install(std::make_shared<zoo::Rig>(zoo::rig_from_project(doc.rig_project())));
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;

@@ -13,7 +13,7 @@
 #include "zoo/project.h"
 #include "zoo/rig.h"
 #include "zoo/ui/document.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/scene_queries.h"
 #include "zoo/ui/surface_buffers.h"
 
@@ -28,8 +28,7 @@ struct PaintScene {
   PaintScene() {
     try {
       doc.open_project_file(QString::fromUtf8(ZOO_SOURCE_DIR "/examples/zoo/bear_walk.zoo"));
-      doc.set_pose_engine(std::make_unique<zoo::ui::RigPoseEngine>(
-          std::make_shared<zoo::Rig>(zoo::rig_from_project(doc.rig_project()))));
+      doc.rig_controller().install(std::make_shared<zoo::Rig>(zoo::rig_from_project(doc.rig_project())));
       doc.set_current_frame(doc.clip().first_frame + 6);
       // A thigh: the first joint named like one, else the first bone's end.
       int j = -1;

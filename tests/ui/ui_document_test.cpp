@@ -381,11 +381,12 @@ TEST(ViewState, AddAndRemoveWithoutSelectionExplainThemselves) {
   EXPECT_TRUE(msg.at(0).at(0).toString().contains("C"));
 }
 
-// ---- pose engines ----------------------------------------------------------------------------------------
+// ---- the rig controller ----------------------------------------------------------------------------------
 
-TEST(PoseEngine, FollowHandlesMovesOnlyHandlesAndKeepsTheSurface) {
+TEST(RigController, WithoutARigTheHandlesFollowAndTheSurfaceStays) {
   Document doc;
   load_pillar(doc);
+  ASSERT_FALSE(doc.rig_controller().has_rig());
   doc.add_handle(1);
   doc.add_handle(3);
   const int k = doc.begin_drag();
@@ -397,13 +398,10 @@ TEST(PoseEngine, FollowHandlesMovesOnlyHandlesAndKeepsTheSurface) {
   EXPECT_FALSE(doc.last_pose_stats().surface_changed);
 }
 
-TEST(PoseEngine, APluggedEngineIsRebuiltAndDrivesTheSurface) {
+TEST(RigController, AnInstalledRigDrivesTheSurfaceUntilTheSkeletonChanges) {
   Document doc;
   load_pillar(doc);
-  auto engine = std::make_unique<test::ShearEngine>();
-  test::ShearEngine* e = engine.get();
-  doc.set_pose_engine(std::move(engine));
-  EXPECT_EQ(e->rebuilds, 1);
+  ASSERT_TRUE(doc.rig_controller().install(std::make_shared<Rig>(Rig::build(doc.mesh(), doc.skeleton()))));
   QSignalSpy pose(&doc, &Document::poseChanged);
   doc.add_handle(3);
   const int k = doc.begin_drag();
@@ -411,37 +409,23 @@ TEST(PoseEngine, APluggedEngineIsRebuiltAndDrivesTheSurface) {
   doc.end_drag();
   ASSERT_EQ(pose.count(), 2);
   EXPECT_TRUE(pose.at(1).at(0).toBool());  // surface changed
-  // The top ring (z = 3) follows the handle's displacement (0.3 in x) fully.
+  // The top ring (z = 3) follows the held head towards +x.
   int top = 0;
   for (int v = 0; v < doc.mesh().vertex_count(); ++v)
     if (doc.mesh().V(v, 2) > doc.mesh().V(top, 2)) top = v;
-  EXPECT_NEAR(doc.posed_vertices()(top, 0) - doc.mesh().V(top, 0), 0.3, 1e-12);
+  EXPECT_GT(doc.posed_vertices()(top, 0) - doc.mesh().V(top, 0), 0.15);
   doc.undo_stack()->undo();
   EXPECT_TRUE(doc.posed_vertices().isApprox(doc.mesh().V));
+  // The same skeleton again: the rig still fits and stays; another one: the rig is dropped.
+  const std::uint64_t generation = doc.rig_generation();
   doc.set_skeleton(test::pillar_skeleton());
-  EXPECT_EQ(e->rebuilds, 2);
-}
-
-class NanEngine final : public PoseEngine {
- public:
-  const char* name() const override { return "nan"; }
-  void rebuild(const Mesh&, const Skeleton*, const ProgressCallback&) override {}
-  EngineStats solve(const HandleTargets&, Points& joints, Points& surface) override {
-    joints.setConstant(std::numeric_limits<double>::quiet_NaN());
-    surface.setConstant(std::numeric_limits<double>::quiet_NaN());
-    EngineStats s;
-    s.surface_changed = true;
-    return s;
-  }
-};
-
-TEST(PoseEngine, NoNaNFromABrokenEngineReachesTheView) {
-  Document doc;
-  load_pillar(doc);
-  doc.set_pose_engine(std::make_unique<NanEngine>());
-  doc.add_handle(2);
-  EXPECT_TRUE(doc.posed_joints().allFinite());
-  EXPECT_TRUE(doc.posed_vertices().allFinite());
+  EXPECT_NE(doc.rig_in_use(), nullptr);
+  EXPECT_NE(doc.rig_generation(), generation);  // a reset is a new generation even when the rig stays
+  std::vector<Joint> joints = doc.skeleton().joints();
+  joints[2].position.z() -= 0.5;
+  doc.set_skeleton(Skeleton(joints));
+  EXPECT_EQ(doc.rig_in_use(), nullptr);
+  EXPECT_FALSE(doc.rig_controller().has_rig());
 }
 
 // ---- camera, picking, dragging math ----------------------------------------------------------------------

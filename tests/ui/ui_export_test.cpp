@@ -37,7 +37,7 @@
 #include "zoo/ui/export_dialog.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 
 namespace zoo::ui {
 namespace {

@@ -14,7 +14,7 @@
 #include "ui_test_support.h"
 #include "zoo/mesh_io.h"
 #include "zoo/ui/document.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 
 namespace zoo::ui {
 namespace {
@@ -27,7 +27,7 @@ constexpr double kPi = std::numbers::pi;
 /// The pillar with a rig built synchronously (a small mesh: about a second).
 void load_rigged_pillar(Document& doc) {
   doc.reset_to_mesh(test::pillar_mesh(), QString(), UpAxis::Z);
-  doc.set_pose_engine(std::make_unique<RigPoseEngine>(nullptr, /*build_in_rebuild=*/true));
+  doc.rig_controller().set_synchronous_builds(true);
   doc.set_skeleton(test::pillar_skeleton());
   doc.undo_stack()->clear();
 }
@@ -43,7 +43,7 @@ Vec3 joint(const Document& doc, int j) { return doc.posed_joints().row(j).transp
 TEST(Rotation, TurningTheChestTurnsItsSubtreeAboutItAsOneUndoStep) {
   Document doc;
   load_rigged_pillar(doc);
-  ASSERT_TRUE(dynamic_cast<RigPoseEngine&>(doc.pose_engine()).has_rig());
+  ASSERT_TRUE(doc.rig_controller().has_rig());
   const int chest = 2, head = 3, root = 0;
   // Pin the root so that the body stays; then rotate the chest by 60° about X.
   ASSERT_TRUE(doc.add_handle(root));

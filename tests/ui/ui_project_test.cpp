@@ -17,7 +17,7 @@
 #include "zoo/ui/rig_builder.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/viewport.h"
 
 namespace zoo::ui {

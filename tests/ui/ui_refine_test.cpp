@@ -19,7 +19,7 @@
 #include "zoo/ui/document.h"
 #include "zoo/ui/export_dialog.h"
 #include "zoo/ui/main_window.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 
 namespace zoo::ui {
 namespace {
@@ -49,11 +49,11 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
   ASSERT_TRUE(std::filesystem::exists(kCowSkeleton.toStdString()));
   Document doc;
   doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("cow")));
-  doc.set_pose_engine(std::make_unique<RigPoseEngine>(nullptr, /*build_in_rebuild=*/true));
+  doc.rig_controller().set_synchronous_builds(true);
   doc.import_skeleton_file(kCowSkeleton);
   doc.undo_stack()->clear();
-  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
-  ASSERT_TRUE(engine && engine->has_rig());
+  auto* controller = &doc.rig_controller();
+  ASSERT_TRUE(controller->has_rig());
   EXPECT_FALSE(doc.refine_surface());
 
   // The left hind leg bent at the knee (shin.L): hip held, the toe pulled forward and up.
@@ -107,7 +107,8 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
   std::printf("[ refine ] whole surface: distortion %.4f skinned, %.4f refined\n", all_lbs, all_ref);
   EXPECT_LT(all_ref, all_lbs);
   // The vertices one bone dominates stay where skinning put them (the refinement holds them).
-  const std::vector<int> held = dominated_vertices(engine->rig()->weights(), engine->rig()->options().dominant_weight);
+  const std::vector<int> held =
+      dominated_vertices(controller->rig()->weights(), controller->rig()->options().dominant_weight);
   ASSERT_FALSE(held.empty());
   for (int v : held) ASSERT_EQ(refined.row(v), lbs.row(v)) << v;
 
@@ -120,7 +121,7 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
   EXPECT_LT((doc.posed_vertices() - refined).cwiseAbs().maxCoeff(), 1e-9 * diag);
 
   // Saved as the project's refinement setting.
-  const Project p = doc.to_project(engine->rig());
+  const Project p = doc.to_project(controller->rig());
   EXPECT_TRUE(p.refine_surface);
   EXPECT_EQ(p.refine_iterations, doc.refine_iterations());
 
@@ -136,7 +137,7 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
   const qsizetype frames_signalled = posed.count();
   const int drag_k = doc.last_pose_stats().refine_iterations;
   doc.end_drag();
-  EXPECT_EQ(engine->rig()->options().refine_iterations, doc.refine_iterations());
+  EXPECT_EQ(controller->rig()->options().refine_iterations, doc.refine_iterations());
   if (drag_k < doc.refine_iterations()) {
     EXPECT_EQ(posed.count(), frames_signalled + 1);  // the settled surface
   }

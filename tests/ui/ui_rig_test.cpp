@@ -1,4 +1,4 @@
-// The real pose engine without a display (offscreen): RigPoseEngine on the zoo cow with its example skeleton
+// The rig controller without a display (offscreen): RigController on the zoo cow with its example skeleton
 // (a drag moves the surface, one undo step, undo gives back the rest surface exactly, redo is repeatable),
 // RigBuilder off the GUI thread (finished / cancelled, the event loop keeps running), and the main window
 // building the rig after a skeleton import and swapping it in, with the status-bar progress and Cancel.
@@ -19,7 +19,7 @@
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/scene_queries.h"
 
 namespace zoo::ui {
@@ -36,20 +36,19 @@ double max_distance(const Points& a, const Points& b) { return (a - b).rowwise()
 /// A document with the cow, a synchronously built rig and its example skeleton.
 void load_rigged_cow(Document& doc) {
   doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("cow")));
-  doc.set_pose_engine(std::make_unique<RigPoseEngine>(nullptr, /*build_in_rebuild=*/true));
+  doc.rig_controller().set_synchronous_builds(true);
   doc.import_skeleton_file(kCowSkeleton);
   doc.undo_stack()->clear();
 }
 
-TEST(RigPoseEngine, ADragOnTheCowMovesTheSurfaceAsOneUndoStepAndUndoRestoresIt) {
+TEST(RigController, ADragOnTheCowMovesTheSurfaceAsOneUndoStepAndUndoRestoresIt) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   ASSERT_TRUE(std::filesystem::exists(kCowSkeleton.toStdString()));
   Document doc;
   load_rigged_cow(doc);
-  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
-  ASSERT_NE(engine, nullptr);
-  ASSERT_TRUE(engine->has_rig());
-  EXPECT_STREQ(engine->name(), "ARAP (pseudo mesh) + skinning");
+  auto* controller = &doc.rig_controller();
+  ASSERT_TRUE(controller->has_rig());
+  EXPECT_EQ(controller->name().toStdString(), "ARAP (pseudo mesh) + skinning");
 
   const Skeleton& sk = doc.skeleton();
   const int pelvis = sk.find("pelvis"), head = sk.find("head");
@@ -107,23 +106,22 @@ TEST(RigPoseEngine, ADragOnTheCowMovesTheSurfaceAsOneUndoStepAndUndoRestoresIt) 
   EXPECT_LT(max_distance(doc.posed_vertices(), rest), 1e-6 * diag);
 }
 
-TEST(RigPoseEngine, WithoutARigItFollowsTheHandlesAndAStaleRigIsDropped) {
+TEST(RigController, WithoutARigItFollowsTheHandlesAndAStaleRigIsRefused) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   Document doc;
   load_rigged_cow(doc);
-  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
-  ASSERT_TRUE(engine && engine->has_rig());
-  std::shared_ptr<Rig> rig = engine->shared_rig();
+  auto* controller = &doc.rig_controller();
+  ASSERT_TRUE(controller->has_rig());
+  std::shared_ptr<Rig> rig = controller->shared_rig();
   // Another skeleton (a moved joint): the rig no longer fits and is not used.
   Skeleton other = doc.skeleton().with_positions(doc.skeleton().positions() * 0.99);
   EXPECT_TRUE(rig_fits(*rig, doc.mesh(), doc.skeleton()));
   EXPECT_FALSE(rig_fits(*rig, doc.mesh(), other));
 
-  Document plain;  // default engine: no rig until one is installed
+  Document plain;  // no rig until one is installed
   plain.reset_to_mesh(test::pillar_mesh(), QString(), UpAxis::Z);
   plain.set_skeleton(test::pillar_skeleton());
-  auto* e2 = dynamic_cast<RigPoseEngine*>(&plain.pose_engine());
-  ASSERT_NE(e2, nullptr);
+  auto* e2 = &plain.rig_controller();
   EXPECT_FALSE(e2->has_rig());
   plain.add_handle(3);
   const int k = plain.begin_drag();
@@ -133,11 +131,23 @@ TEST(RigPoseEngine, WithoutARigItFollowsTheHandlesAndAStaleRigIsDropped) {
   EXPECT_TRUE(plain.posed_joints().row(2).transpose().isApprox(test::pillar_skeleton().joint(2).position));
   EXPECT_TRUE(plain.posed_vertices().isApprox(plain.mesh().V));
 
-  // Installing a rig built for exactly this mesh and skeleton: the next solve deforms the surface.
+  // The cow's rig does not fit the pillar: refused, nothing changes.
+  QSignalSpy changed(&plain.rig_controller(), &RigController::rigChanged);
+  const std::uint64_t generation = plain.rig_generation();
+  EXPECT_FALSE(plain.rig_controller().install(rig));
+  EXPECT_FALSE(plain.rig_controller().has_rig());
+  EXPECT_EQ(plain.rig_in_use(), nullptr);
+  EXPECT_EQ(plain.rig_generation(), generation);
+  EXPECT_EQ(changed.count(), 0);
+  // Installing a rig built for exactly this mesh and skeleton: the document poses again, and the surface
+  // follows the held head.
   auto pillar_rig = std::make_shared<Rig>(Rig::build(plain.mesh(), plain.skeleton()));
-  plain.set_pose_engine(std::make_unique<RigPoseEngine>(pillar_rig));
-  auto* e3 = dynamic_cast<RigPoseEngine*>(&plain.pose_engine());
-  ASSERT_TRUE(e3 && e3->has_rig());
+  EXPECT_TRUE(plain.rig_controller().install(pillar_rig));
+  EXPECT_EQ(changed.count(), 1);
+  EXPECT_NE(plain.rig_generation(), generation);
+  EXPECT_EQ(plain.rig_in_use(), pillar_rig.get());
+  auto* e3 = &plain.rig_controller();
+  ASSERT_TRUE(e3->has_rig());
   EXPECT_FALSE(plain.posed_vertices().isApprox(plain.mesh().V));  // the surface follows the held head now
   EXPECT_TRUE(plain.posed_vertices().allFinite());
 }
@@ -346,18 +356,18 @@ TEST(SkeletonEditing, ExtrudeDeleteRenameAreUndoableAndRebuildTheRig) {
 namespace zoo::ui {
 namespace {
 
-TEST(RigPoseEngine, DragFramesOnTheZooBear) {
+TEST(RigController, DragFramesOnTheZooBear) {
   // The zoo bear (~14k vertices): what one drag frame's solve costs (ARAP + fit + skinning), printed, not asserted.
   ZOO_REQUIRE_ZOO_MESH("bear");
   Document doc;
   doc.open_mesh_file(QString::fromStdString(zoo::test::zoo_mesh("bear")));
-  doc.set_pose_engine(std::make_unique<RigPoseEngine>(nullptr, true));
+  doc.rig_controller().set_synchronous_builds(true);
   QElapsedTimer build;
   build.start();
   doc.import_skeleton_file(kBearSkeleton);
   const double build_s = static_cast<double>(build.elapsed()) / 1000.0;
-  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
-  ASSERT_TRUE(engine && engine->has_rig());
+  auto* controller = &doc.rig_controller();
+  ASSERT_TRUE(controller->has_rig());
   const int root = doc.skeleton().root();
   int leaf = -1;
   for (int j = 0; j < doc.joint_count(); ++j)
@@ -373,9 +383,9 @@ TEST(RigPoseEngine, DragFramesOnTheZooBear) {
   for (int i = 1; i <= frames; ++i) {
     ASSERT_TRUE(doc.drag_handle(k, leaf, p + Vec3(0.1 * diag * i / frames, 0, 0)));
     solve += doc.last_pose_stats().solve_ms;
-    arap += engine->last_rig_stats().arap_ms;
-    fit += engine->last_rig_stats().fit_ms;
-    skin += engine->last_rig_stats().skin_ms;
+    arap += controller->last_rig_stats().arap_ms;
+    fit += controller->last_rig_stats().fit_ms;
+    skin += controller->last_rig_stats().skin_ms;
   }
   doc.end_drag();
   ASSERT_TRUE(doc.posed_vertices().allFinite());
@@ -397,7 +407,7 @@ TEST(SceneQueries, ANewRigAtTheOldRigsAddressIsNotServedTheOldCaches) {
   auto install = [&] {
     slot.reset();
     slot.emplace(Rig::build(doc.mesh(), doc.skeleton()));
-    doc.set_pose_engine(std::make_unique<RigPoseEngine>(std::shared_ptr<Rig>(&*slot, [](Rig*) {})));
+    ASSERT_TRUE(doc.rig_controller().install(std::shared_ptr<Rig>(&*slot, [](Rig*) {})));
   };
   auto weights_of = [](const Rig& rig, int bone) {
     std::vector<float> w(static_cast<size_t>(rig.surface().vertex_count()), 0.f);
@@ -432,7 +442,8 @@ TEST(SceneQueries, ANewRigAtTheOldRigsAddressIsNotServedTheOldCaches) {
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   EXPECT_EQ(q.pseudo_edges(), edges);
-  doc.set_pose_engine(nullptr);  // the engine lets go of the rig before `slot` ends
+  doc.clear();  // the rig controller lets go of the rig before `slot` ends
+  EXPECT_EQ(doc.rig_in_use(), nullptr);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/pseudo_mesh_panel.h"
 #include "zoo/ui/rig_builder.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/viewport.h"
 
 namespace zoo::ui {
@@ -39,10 +39,7 @@ namespace {
 enum { kRoot = 0, kSpine = 1, kChest = 2, kHead = 3, kArm = 4 };
 
 struct Window : test::QuietWindow {
-  const Rig* rig() {
-    const auto* e = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
-    return e ? e->rig() : nullptr;
-  }
+  const Rig* rig() { return doc()->rig_controller().rig(); }
   // Waits until the background build (if any) delivered and the rig fits the document.
   void wait_rig() {
     for (int i = 0; i < 4 && w.rig_builder()->running(); ++i) {

@@ -14,7 +14,7 @@
 #include "zoo/skeleton.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
-#include "zoo/ui/pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/prompts.h"
 #include "zoo/ui/rig_builder.h"
 
@@ -52,39 +52,6 @@ inline void load_pillar(Document& doc, bool with_skeleton = true) {
     doc.undo_stack()->clear();  // as if opened with its skeleton: nothing to undo
   }
 }
-
-/// A test engine that deforms the whole surface: every vertex moves by the mean displacement of the
-/// handles from their rest positions, weighted by its height (so the surface changes every frame).
-class ShearEngine final : public PoseEngine {
- public:
-  const char* name() const override { return "shear (test)"; }
-  void rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback&) override {
-    rest_ = mesh.V;
-    joints_ = skeleton ? skeleton->positions() : Points(0, 3);
-    ++rebuilds;
-  }
-  EngineStats solve(const HandleTargets& targets, Points& joints, Points& surface) override {
-    ++solves;
-    Vec3 d = Vec3::Zero();
-    if (joints.rows() == joints_.rows()) {
-      joints = joints_;
-      for (const auto& [j, p] : targets) {
-        joints.row(j) = p.transpose();
-        d += p - joints_.row(j).transpose();
-      }
-      if (!targets.empty()) d /= double(targets.size());
-    }
-    if (surface.rows() == rest_.rows())
-      for (int v = 0; v < rest_.rows(); ++v) surface.row(v) = rest_.row(v) + (rest_(v, 2) / 3.0) * d.transpose();
-    EngineStats s;
-    s.surface_changed = true;
-    return s;
-  }
-  int rebuilds = 0, solves = 0;
-
- private:
-  Points rest_, joints_;
-};
 
 /// Answers to every question a main window asks (prompts.h), set per test. The defaults never block:
 /// errors are collected (and passed to on_error if set), unsaved changes discarded, file names and recovery

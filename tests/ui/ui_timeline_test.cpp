@@ -24,7 +24,7 @@
 #include "zoo/project.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/main_window.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/timeline.h"
 
 namespace zoo::ui {
@@ -539,11 +539,10 @@ TEST(Animation, AFrameAtRestIsThePoseBakeGivesOnTheSameRig) {
   write_mesh(mesh, test::pillar_mesh());
   Document doc;
   doc.open_mesh_file(QString::fromStdString(mesh));
-  doc.set_pose_engine(std::make_unique<RigPoseEngine>(nullptr, /*build_in_rebuild=*/true));
+  doc.rig_controller().set_synchronous_builds(true);
   doc.set_skeleton(test::pillar_skeleton());
-  auto* engine = dynamic_cast<RigPoseEngine*>(&doc.pose_engine());
-  ASSERT_NE(engine, nullptr);
-  ASSERT_TRUE(engine->has_rig());
+  auto* controller = &doc.rig_controller();
+  ASSERT_TRUE(controller->has_rig());
   const int root = doc.skeleton().find("root"), head = doc.skeleton().find("head"), arm = doc.skeleton().find("arm");
   doc.add_handle(root);
   doc.add_handle(head);
@@ -571,7 +570,7 @@ TEST(Animation, AFrameAtRestIsThePoseBakeGivesOnTheSameRig) {
   const Points rested = doc.posed_vertices();
 
   // What the CLI does: the saved project's rig (its cached weights), bake() of that frame.
-  Project p = doc.to_project(engine->rig());
+  Project p = doc.to_project(controller->rig());
   Rig rig = rig_from_project(p);
   const std::optional<AnimationClip> clip = p.animation;
   ASSERT_TRUE(clip.has_value());
@@ -585,9 +584,10 @@ TEST(Animation, AFrameAtRestIsThePoseBakeGivesOnTheSameRig) {
   EXPECT_LE(d, 1e-12);
   EXPECT_LT((rested - doc.mesh().V).cwiseAbs().maxCoeff(), 1e3);   // finite and sane
   EXPECT_GT((rested - doc.mesh().V).cwiseAbs().maxCoeff(), 1e-3);  // it did move
-  // The default engine (no baking pipeline) poses the evaluated targets.
-  FollowHandlesEngine follow;
-  follow.rebuild(doc.mesh(), &doc.skeleton());
+  // Without a rig (none built yet) the clip frame poses the evaluated targets.
+  RigController follow;
+  follow.reset(doc.mesh(), &doc.skeleton());
+  ASSERT_FALSE(follow.has_rig());
   Points J = doc.skeleton().positions(), S = doc.mesh().V;
   follow.solve_clip_frame(doc.clip(), 9, doc.handle_targets(), doc.handle_targets(), J, S);
   EXPECT_LT((J.row(head).transpose() - *doc.clip().find_joint("head")->evaluate(9)).norm(), 1e-12);
@@ -603,7 +603,7 @@ TEST(Animation, BearWalkAtRestInTheEditorIsTheFrameTheCliBakes) {
   ASSERT_TRUE(doc.base_project().has_value());
   ASSERT_EQ(doc.clip().tracks.size(), 6u);
   EXPECT_TRUE(doc.handle_targets().empty());
-  doc.set_pose_engine(std::make_unique<RigPoseEngine>(std::make_shared<Rig>(rig_from_project(*doc.base_project()))));
+  ASSERT_TRUE(doc.rig_controller().install(std::make_shared<Rig>(rig_from_project(*doc.base_project()))));
   TimelinePanel panel(&doc);
   panel.resize(900, 260);
   EXPECT_EQ(static_cast<int>(panel.view()->rows().size()), 6);              // one row per tracked joint

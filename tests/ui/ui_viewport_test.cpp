@@ -1,6 +1,6 @@
 // The viewport in a real window (X display or Xvfb; OpenGL 3.3 core): the picture shows the mesh, a click
 // on a projected joint selects it, the original's keys do what Table 1 says, a mouse drag moves the handle
-// (and, with a deforming engine, the surface) as ONE undo step, and undo restores it. Also the
+// (and, with the rig, the surface) as ONE undo step, and undo restores it. Also the
 // `zooworld --screenshot` command end to end, and what one live frame costs on a ~50k-vertex surface.
 #include <gtest/gtest.h>
 
@@ -25,7 +25,7 @@
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/viewport.h"
 #include "zoo/ui/viewport_tools.h"
 
@@ -452,8 +452,8 @@ TEST_F(ViewportTest, EscapeCancelsADragInProgress) {
   EXPECT_EQ(doc()->undo_stack()->count(), steps);
 }
 
-TEST_F(ViewportTest, WithADeformingEngineTheDragMovesTheSurfaceAndUndoRestoresIt) {
-  doc()->set_pose_engine(std::make_unique<test::ShearEngine>());
+TEST_F(ViewportTest, ADragOfOneControlPointMovesTheDrawnSurfaceAndUndoRestoresIt) {
+  ASSERT_TRUE(doc()->rig_controller().has_rig());
   doc()->set_selected_joint(3);
   key(Qt::Key_C);
   key(Qt::Key_M);
@@ -473,7 +473,7 @@ TEST_F(ViewportTest, WithADeformingEngineTheDragMovesTheSurfaceAndUndoRestoresIt
 }
 
 TEST_F(ViewportTest, WithTheRigADragBendsThePillarAndUndoRestoresIt) {
-  ASSERT_NE(dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine()), nullptr);
+  ASSERT_TRUE(doc()->rig_controller().has_rig());
   doc()->set_selected_joint(0);
   key(Qt::Key_C);  // the root holds
   doc()->set_selected_joint(3);
@@ -571,10 +571,11 @@ TEST_F(ViewportTest, HeatMapColoursTheSelectedBonesWeightsAndPShowsThePseudoMesh
 TEST_F(ViewportTest, EveryDragFrameOfFiftyThousandVerticesReuploadsTheSurface) {
   Mesh sphere = make_sphere(1.0, 160, 320);
   for (int v = 0; v < sphere.vertex_count(); ++v) sphere.V(v, 2) = 1.5 * (sphere.V(v, 2) + 1.0);
+  doc()->rig_controller().set_synchronous_builds(true);  // the sphere's rig, built here and now
   doc()->reset_to_mesh(sphere, QString(), UpAxis::Z);
   doc()->set_skeleton(test::pillar_skeleton());
-  doc()->set_pose_engine(std::make_unique<test::ShearEngine>());
-  window_->rig_builder()->cancel();  // the sphere's rig is not wanted here
+  ASSERT_TRUE(doc()->rig_controller().has_rig());
+  EXPECT_FALSE(window_->rig_builder()->running());
   doc()->add_handle(3);
   view()->frame_all(true);
   const QImage rest = render();
@@ -692,10 +693,10 @@ TEST_F(ViewportTest, InEditModeShiftOrAMissKeepsTheJointInTheViewPlane) {
 TEST_F(ViewportTest, InEditModeWithThePseudoMeshShownADragMovesAPseudoVertex) {
   key(Qt::Key_Tab);
   key(Qt::Key_P);
-  const auto* engine = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
-  ASSERT_TRUE(engine && engine->rig());
+  const auto* controller = &doc()->rig_controller();
+  ASSERT_TRUE(controller->rig());
   // A pseudo vertex well away (on screen) from every joint, which the mouse picks.
-  const Points X = engine->rig()->posed_pseudo();
+  const Points X = controller->rig()->posed_pseudo();
   int v = -1;
   QPointF at;
   for (int i = 0; i < X.rows() && v < 0; ++i) {
@@ -719,14 +720,14 @@ TEST_F(ViewportTest, InEditModeWithThePseudoMeshShownADragMovesAPseudoVertex) {
   EXPECT_GT(off.norm(), 0.02);
   EXPECT_NEAR(off.dot(view()->camera().forward()), 0.0, 1e-9);  // in the view plane
   // The rig's pseudo mesh has it at once (the wireframe is drawn from it) and the vertex is under the cursor.
-  engine = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
-  ASSERT_TRUE(engine && engine->rig());
-  EXPECT_TRUE((engine->rig()->posed_pseudo().row(v) - X.row(v)).transpose().isApprox(off));
+  controller = &doc()->rig_controller();
+  ASSERT_TRUE(controller->rig());
+  EXPECT_TRUE((controller->rig()->posed_pseudo().row(v) - X.row(v)).transpose().isApprox(off));
   EXPECT_GT(coverage(render(), before), 0.0005);
   doc()->undo_stack()->undo();
   EXPECT_TRUE(doc()->pseudo_edits().offsets.empty());
-  engine = dynamic_cast<const RigPoseEngine*>(&doc()->pose_engine());
-  EXPECT_TRUE(engine->rig()->posed_pseudo().row(v).isApprox(X.row(v)));
+  controller = &doc()->rig_controller();
+  EXPECT_TRUE(controller->rig()->posed_pseudo().row(v).isApprox(X.row(v)));
 }
 
 TEST(EditModeScreenshot, TheBearInEditModeWithItsPseudoMesh) {

@@ -9,7 +9,7 @@
 #include "zoo/project.h"
 #include "zoo/skeleton_io.h"
 #include "zoo/ui/commands.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 
 namespace zoo::ui {
 
@@ -29,9 +29,9 @@ QString to_string(Axis a) {
   return QStringLiteral("Free");
 }
 
-Document::Document(QObject* parent)
-    : QObject(parent), undo_(new QUndoStack(this)), engine_(make_default_pose_engine()) {
+Document::Document(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)), rig_(new RigController(this)) {
   connect(undo_, &QUndoStack::cleanChanged, this, [this] { Q_EMIT modifiedChanged(is_modified()); });
+  connect(rig_, &RigController::rigChanged, this, &Document::on_rig_changed);
 }
 
 Document::~Document() = default;
@@ -43,17 +43,6 @@ QString Document::display_name() const {
 }
 
 bool Document::is_modified() const { return !undo_->isClean() || unsaved_without_steps_; }
-
-void Document::set_pose_engine(std::unique_ptr<PoseEngine> engine) {
-  if (!engine) engine = make_default_pose_engine();
-  engine_ = std::move(engine);
-  rebuild_engine();              // a new rig generation
-  sync_weights_to_rig(nullptr);  // a rig built before the last weight edit takes the edited weights
-  ++weights_generation_;
-  // An animated document shows its current frame as bake() poses it; otherwise the targets' pose.
-  solve_current(!clip_.tracks.empty());
-  Q_EMIT poseChanged(true);
-}
 
 // ---- loading ---------------------------------------------------------------------------------------------
 
@@ -104,7 +93,7 @@ void Document::reset_data(Mesh mesh, const QString& path, UpAxis up) {
 
 void Document::finish_reset() {
   ++skeleton_generation_;
-  rebuild_engine();
+  reset_rig();
   solve_pose();
   undo_->setClean();
   unsaved_without_steps_ = false;
@@ -175,7 +164,7 @@ bool Document::drag_handle(int drag_key, int joint, const Vec3& target) {
 void Document::end_drag() {
   current_drag_ = 0;
   // Surface refinement: a drag's frames got as many iterations as fit in a frame; now the converged surface.
-  if (refine_surface_ && engine_->settle_surface(posed_vertices_)) {
+  if (refine_surface_ && rig_->settle_surface(posed_vertices_)) {
     if (!posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
     Q_EMIT poseChanged(true);
   }
@@ -409,7 +398,7 @@ void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QSt
     if (j >= 0 && j < joint_count()) rotations_.emplace(j, q);
   ++pose_data_generation_;
   selected_ = -1;  // joint indices of another skeleton mean other joints
-  rebuild_engine();
+  reset_rig();
   solve_pose();
   Q_EMIT skeletonChanged();
   Q_EMIT handlesChanged();
@@ -429,27 +418,26 @@ void Document::set_refine_surface(bool on) {
 
 void Document::apply_refine_surface(bool on) {
   refine_surface_ = on;
-  engine_->set_surface_refinement(on ? refine_iterations_ : 0);
+  rig_->set_surface_refinement(on ? refine_iterations_ : 0);
   solve_current(!clip_.tracks.empty());  // the pose as it is, its surface refined or skinned
   Q_EMIT poseChanged(true);
   Q_EMIT refineSurfaceChanged(on);
 }
 
-void Document::rebuild_engine() {
-  ++rig_generation_;
+void Document::reset_rig() {
   posed_vertices_ = mesh_.V;
   posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
-  engine_->set_surface_refinement(refine_surface_ ? refine_iterations_ : 0);
-  engine_->rebuild(mesh_, skeleton_ ? &*skeleton_ : nullptr);
+  rig_->set_surface_refinement(refine_surface_ ? refine_iterations_ : 0);
+  rig_->reset(mesh_, skeleton_ ? &*skeleton_ : nullptr);
 }
 
 void Document::solve_pose() {
   if (posed_joints_.rows() != joint_count()) posed_joints_.resize(joint_count(), 3);
   if (posed_vertices_.rows() != mesh_.vertex_count()) posed_vertices_ = mesh_.V;
-  engine_->set_interactive(current_drag_ != 0);  // warm start only inside a drag
-  engine_->set_rotations(clip_.tracks.empty() ? rotations_ : posing_rotations());
-  last_stats_ = engine_->solve(clip_.tracks.empty() ? targets_ : posing_targets(), posed_joints_, posed_vertices_);
-  // No NaN reaches the screen: an engine that produced one is reset to rest for that part.
+  rig_->set_interactive(current_drag_ != 0);  // warm start only inside a drag
+  rig_->set_rotations(clip_.tracks.empty() ? rotations_ : posing_rotations());
+  last_stats_ = rig_->solve(clip_.tracks.empty() ? targets_ : posing_targets(), posed_joints_, posed_vertices_);
+  // No NaN reaches the screen: a pose that overflowed (huge targets) is reset to rest for that part.
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   if (last_stats_.surface_changed && !posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
   check_view_range();

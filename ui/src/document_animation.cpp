@@ -5,6 +5,7 @@
 
 #include "zoo/error.h"
 #include "zoo/ui/commands.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/gait.h"
 #include "zoo/ui/document.h"
 
@@ -82,8 +83,8 @@ void Document::solve_current(bool exact) {
   }
   if (posed_joints_.rows() != joint_count()) posed_joints_.resize(joint_count(), 3);
   if (posed_vertices_.rows() != mesh_.vertex_count()) posed_vertices_ = mesh_.V;
-  engine_->set_rotations(rotations_);  // the held ones; the engine bakes the clip's own (as bake() does)
-  last_stats_ = engine_->solve_clip_frame(clip_, frame_, targets_, posing_targets(), posed_joints_, posed_vertices_);
+  rig_->set_rotations(rotations_);  // the held ones; the rig bakes the clip's own (as bake() does)
+  last_stats_ = rig_->solve_clip_frame(clip_, frame_, targets_, posing_targets(), posed_joints_, posed_vertices_);
   if (!posed_joints_.allFinite()) posed_joints_ = skeleton_ ? skeleton_->positions() : Points(0, 3);
   if (last_stats_.surface_changed && !posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
   check_view_range();

@@ -8,6 +8,7 @@
 
 #include "zoo/error.h"
 #include "zoo/ui/commands.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/document.h"
 
 namespace zoo::ui {
@@ -66,7 +67,7 @@ Eigen::Quaterniond Document::current_rotation(int joint) const {
   if (auto it = rotations_.find(joint); it != rotations_.end()) return it->second;
   if (const int t = track_of_joint(joint); t >= 0)
     if (auto q = clip_.tracks[static_cast<size_t>(t)].evaluate_rotation(frame_)) return *q;
-  if (auto q = engine_->bone_rotation(joint)) return *q;
+  if (auto q = rig_->bone_rotation(joint)) return *q;
   return Eigen::Quaterniond::Identity();
 }
 
@@ -238,7 +239,7 @@ void Document::apply_frame_pose(int frame, const HandleTargets& targets, const R
 std::uint64_t Document::onion_key() const {
   std::uint64_t k = pose_data_generation_;
   for (const std::uint64_t v :
-       {rig_generation_, static_cast<std::uint64_t>(frame_ + (1 << 20)),
+       {rig_generation(), static_cast<std::uint64_t>(frame_ + (1 << 20)),
         static_cast<std::uint64_t>(display_.onion_before), static_cast<std::uint64_t>(display_.onion_after),
         static_cast<std::uint64_t>(display_.onion_step)})
     k = k * 1000003ull + v;
@@ -249,11 +250,11 @@ std::vector<Document::Ghost> Document::onion_ghosts() const {
   std::vector<Ghost> out;
   if (!display_.onion_skin || !skeleton_) return out;
   // Bake once per change (handles held as the project's; not during a drag: its ghosts stay).
-  if ((onion_baked_for_ != pose_data_generation_ || onion_baked_rig_ != rig_generation_) && current_drag_ == 0) {
+  if ((onion_baked_for_ != pose_data_generation_ || onion_baked_rig_ != rig_generation()) && current_drag_ == 0) {
     HandleTargets held = targets_;
-    onion_frames_ = engine_->bake_joint_positions(clip_, held);
+    onion_frames_ = rig_->bake_joint_positions(clip_, held);
     onion_baked_for_ = pose_data_generation_;
-    onion_baked_rig_ = rig_generation_;
+    onion_baked_rig_ = rig_generation();
   }
   if (onion_frames_.size() != static_cast<size_t>(clip_.last_frame - clip_.first_frame + 1)) return out;
   const int step = std::max(1, display_.onion_step);

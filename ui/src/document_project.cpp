@@ -1,4 +1,4 @@
-// Document: projects (open, save, the autosave copy, what is unsaved) and the rig in use.
+// Document: projects (open, save, the autosave copy, what is unsaved).
 #include <QFileInfo>
 #include <QUndoStack>
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include "zoo/project.h"
 #include "zoo/ui/commands.h"
 #include "zoo/ui/document.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/weight_commands.h"
 
 namespace zoo::ui {
@@ -54,7 +54,7 @@ bool Document::open_project_data(Project p, Mesh m, const QString& path, std::ve
   if (warnings) *warnings = report.warnings;
   if (before_replace && !before_replace()) return false;
 
-  // One reset: the engine is rebuilt and the views told once, with the project's data in place.
+  // One reset: the rig controller is reset and the views told once, with the project's data in place.
   reset_data(std::move(m), QString::fromStdString(p.mesh_path), p.up);
   project_path_ = path;  // empty for an imported asset: Save asks for a name
   if (p.skeleton.joint_count() > 0) skeleton_ = p.skeleton;
@@ -88,7 +88,7 @@ Project Document::to_project(const Rig* rig) const {
   p.up = up_;
   p.refine_surface = refine_surface_;
   p.refine_iterations = refine_iterations_;
-  if (rig && rig_matches_document(*rig)) {
+  if (rig && rig_->fits(*rig)) {
     update_project_from_rig(p, *rig);
   } else {
     if (p.skeleton != *skeleton_) {
@@ -138,17 +138,6 @@ void Document::keep_pseudo_vertex_handles(Project& p) const {
   }
   for (const ProjectHandle& h : project_->handles)
     if (h.joint.empty()) p.handles.push_back(h);
-}
-
-bool Document::rig_matches_document(const Rig& rig) const { return skeleton_ && rig_fits(rig, mesh_, *skeleton_); }
-
-const Rig* Document::rig_in_use() const {
-  if (rig_checked_generation_ != rig_generation_) {
-    rig_checked_generation_ = rig_generation_;
-    const auto* e = dynamic_cast<const RigPoseEngine*>(engine_.get());
-    rig_checked_ = e && e->rig() && rig_matches_document(*e->rig()) ? e->rig() : nullptr;
-  }
-  return rig_checked_;
 }
 
 void Document::write_project_copy(const QString& path, const Rig* rig) const {

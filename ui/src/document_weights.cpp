@@ -8,7 +8,7 @@
 #include "zoo/project.h"
 #include "zoo/rig.h"
 #include "zoo/ui/document.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/weight_commands.h"
 #include "zoo/weight_brush.h"
 
@@ -77,11 +77,7 @@ void ChangeWeights::undo() {
 
 // ---- state -----------------------------------------------------------------------------------------------
 
-Rig* Document::writable_rig() const {
-  if (!rig_in_use()) return nullptr;
-  const auto* e = dynamic_cast<const RigPoseEngine*>(engine_.get());
-  return e ? e->shared_rig().get() : nullptr;
-}
+Rig* Document::writable_rig() const { return rig_->writable_rig(); }
 
 SkinWeights* Document::edited_weights(bool create) {
   if (!skeleton_) return nullptr;

@@ -54,7 +54,7 @@
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/pseudo_mesh_panel.h"
 #include "zoo/ui/rig_builder.h"
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 #include "zoo/ui/viewport.h"
 #include "zoo/ui/weights_controller.h"
 
@@ -70,7 +70,6 @@ MainWindow::MainWindow(QWidget* parent)
       doc_(new Document(this)),
       viewport_(new Viewport(doc_, this)),
       joints_(new JointTreePanel(doc_, this)),
-      rig_builder_(new RigBuilder(this)),
       prompts_(std::make_unique<DialogPrompts>(this)) {
   init_resources();
   setObjectName(QStringLiteral("MainWindow"));
@@ -92,11 +91,11 @@ MainWindow::MainWindow(QWidget* parent)
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
   auto ask = [this]() -> Prompts& { return *prompts_; };
-  auto rig_in_use = [this] { return current_rig(); };
+  auto rig_in_use = [this] { return doc_->rig_in_use(); };
   files_ = new FileController(doc_, ask, rig_in_use, this);
   auto status = [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); };
   connect(files_, &FileController::statusText, this, status);
-  connect(files_, &FileController::projectOpened, this, [this] { build_project_rig(); });
+  connect(files_, &FileController::projectOpened, this, [this] { doc_->build_project_rig(); });
   connect(files_, &FileController::recentFilesChanged, this, [this] { rebuild_recent_menu(); });
 
   create_actions();
@@ -124,30 +123,24 @@ MainWindow::MainWindow(QWidget* parent)
   connect(doc_, &Document::skeletonChanged, this, [this] {
     update_mesh_info();
     // While a joint is dragged in edit mode the rig waits for the end of the drag (skeletonDragFinished).
-    if (!doc_->skeleton_drag_active()) build_rig();
+    if (!doc_->skeleton_drag_active()) doc_->build_rig();
   });
   connect(doc_, &Document::skeletonDragFinished, this, [this] {
     update_mesh_info();
-    build_rig();
+    doc_->build_rig();
   });
-  connect(doc_, &Document::pseudoEditsChanged, this, [this] { refresh_pseudo_mesh(); });
+  connect(doc_, &Document::pseudoEditsChanged, doc_, &Document::refresh_pseudo_mesh);
   connect(doc_, &Document::editModeChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::snapToVolumeChanged, this, [this] { sync_from_document(); });
-  connect(rig_builder_, &RigBuilder::progress, this, &MainWindow::on_rig_progress);
-  connect(rig_builder_, &RigBuilder::finished, this, [this](std::shared_ptr<Rig> rig, double seconds) {
-    // Installed only if it still fits the document (a newer edit starts a newer build anyway).
-    // A custom engine somebody installed (a test, a plug-in) is left alone.
-    if (!rig || !doc_->rig_matches_document(*rig) || !dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) {
-      on_rig_stopped(QString());
-      return;
-    }
-    doc_->set_pose_engine(std::make_unique<RigPoseEngine>(std::move(rig)));
-    on_rig_finished(seconds);
-  });
-  connect(rig_builder_, &RigBuilder::failed, this, [this](const QString& text) {
+  const RigController* builds = &doc_->rig_controller();
+  connect(builds, &RigController::buildStarted, this, &MainWindow::on_rig_build_started);
+  connect(builds, &RigController::buildProgress, this, &MainWindow::on_rig_progress);
+  connect(builds, &RigController::buildFinished, this, &MainWindow::on_rig_finished);
+  connect(builds, &RigController::buildDiscarded, this, [this] { on_rig_stopped(QString()); });
+  connect(builds, &RigController::buildFailed, this, [this](const QString& text) {
     on_rig_stopped(tr("Rig not built: %1 — dragging moves only the control points").arg(text));
   });
-  connect(rig_builder_, &RigBuilder::cancelled, this, [this] {
+  connect(builds, &RigController::buildCancelled, this, [this] {
     on_rig_stopped(tr("Rig building cancelled — dragging moves only the control points (Edit ▸ Rebuild Rig)"));
   });
   connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
@@ -167,8 +160,8 @@ MainWindow::MainWindow(QWidget* parent)
                        .arg(solve_ms, 0, 'f', 2)
                        .arg(s.upload_ms, 0, 'f', 2)
                        .arg(fps, 0, 'f', 0);
-    if (const auto* rig = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine()); rig && rig->has_rig()) {
-      const zoo::PoseStats& r = rig->last_rig_stats();
+    if (const RigController& rig = doc_->rig_controller(); rig.has_rig()) {
+      const zoo::PoseStats& r = rig.last_rig_stats();
       text += tr(" (ARAP %1 · fit %2 · skin %3 ms)")
                   .arg(r.arap_ms, 0, 'f', 2)
                   .arg(r.fit_ms, 0, 'f', 2)
@@ -258,11 +251,10 @@ void MainWindow::create_actions() {
   });
   on("actionSetParent", [this] { set_parent_dialog(); });
   on("actionGenerateGait", [this] { generate_gait_dialog(); });
-  on("actionRebuildRig", [this] { build_rig(true); });
+  on("actionRebuildRig", [this] { doc_->build_rig(true); });
   on("actionShortcuts", [this] { show_shortcuts_dialog(this); });
   on("actionOnionSettings", [this] { onion_settings_dialog(); });
-  on("actionAbout",
-     [this] { show_about_dialog(this, QString::fromLatin1(doc_->pose_engine().name()), viewport_->gl_info()); });
+  on("actionAbout", [this] { show_about_dialog(this, doc_->rig_controller().name(), viewport_->gl_info()); });
   action("actionQuit")->setMenuRole(QAction::QuitRole);
   action("actionAbout")->setMenuRole(QAction::AboutRole);
   action("actionNewFromMesh")->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
@@ -368,7 +360,7 @@ void MainWindow::create_status_bar() {
   rig_cancel_->setText(tr("Cancel"));
   rig_cancel_->setToolTip(tr("Stop building the rig"));
   rig_cancel_->hide();
-  connect(rig_cancel_, &QToolButton::clicked, rig_builder_, &RigBuilder::cancel);
+  connect(rig_cancel_, &QToolButton::clicked, &doc_->rig_controller(), &RigController::cancel_build);
   statusBar()->addPermanentWidget(rig_progress_);
   statusBar()->addPermanentWidget(rig_cancel_);
   edit_label_ = new QLabel(this);
@@ -599,36 +591,11 @@ void MainWindow::dropEvent(QDropEvent* e) {
 
 // ---- rig ----------------------------------------------------------------------------------------------
 
-void MainWindow::build_project_rig() {
-  if (!doc_->base_project() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) return;
-  if (!dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) return;
-  Project p = *doc_->base_project();
-  // The rig with the project's pseudo-mesh settings and cached weights (bone heat only if they are stale).
-  rig_builder_->start_job([p = std::move(p)](const ProgressCallback& cb) { return rig_from_project(p, cb); });
-  rig_progress_->setValue(0);
-  rig_progress_->show();
-  rig_cancel_->show();
-}
-
-const Rig* MainWindow::current_rig() const { return doc_->rig_in_use(); }
+RigBuilder* MainWindow::rig_builder() const { return doc_->rig_controller().builder(); }
 
 bool MainWindow::has_rig() const { return doc_->rig_in_use() != nullptr; }
 
-void MainWindow::build_rig(bool force) {
-  if (!doc_->has_mesh() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) {
-    if (rig_builder_->running()) rig_builder_->cancel();
-    return;
-  }
-  if (!dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine())) return;  // a custom engine: nothing to build
-  if (!force && has_rig()) return;
-  // With the document's settings: δ, per-bone δ, pseudo-vertex offsets, influences, skinning, ARAP (and the
-  // project's cached weights while they still fit); Rebuild Rig (force) computes the weights again.
-  Project p = doc_->rig_project();
-  if (force) p.weights.reset();
-  // zoo::rig_from_project with the document's mesh in memory (no file read; a pseudo-mesh edit keeps the
-  // rig and its weights instead: Rig::set_pseudo_mesh).
-  rig_builder_->start_job(
-      [p = std::move(p), mesh = doc_->mesh()](const ProgressCallback& cb) { return rig_from_project(p, mesh, cb); });
+void MainWindow::on_rig_build_started() {
   rig_progress_->setValue(0);
   rig_progress_->show();
   rig_cancel_->show();
@@ -656,27 +623,6 @@ void MainWindow::on_rig_stopped(const QString& text) {
 }
 
 // ---- skeleton edit mode / pseudo-mesh editing ------------------------------
-
-void MainWindow::refresh_pseudo_mesh() {
-  if (!doc_->has_mesh() || !doc_->has_skeleton() || doc_->skeleton().bone_count() == 0) return;
-  const auto* engine = dynamic_cast<const RigPoseEngine*>(&doc_->pose_engine());
-  if (!engine) return;
-  if (!has_rig()) {  // no rig yet (or one being built for other settings): build it with these
-    build_rig();
-    return;
-  }
-  try {
-    // The skin weights do not depend on the pseudo mesh: the rig keeps its surface, weights and skinner and
-    // takes the new pseudo mesh (its ARAP factor follows at the next pose: milliseconds), so the P
-    // wireframe follows a drag live. The rig lives on the GUI thread only (exports and rebuilds copy).
-    const Project p = doc_->rig_project();
-    std::shared_ptr<Rig> rig = engine->shared_rig();
-    rig->set_pseudo_mesh(pseudo_mesh_from_project(p), rig_options_from_project(p).pseudo);
-    doc_->set_pose_engine(std::make_unique<RigPoseEngine>(std::move(rig)));
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Pseudo mesh not rebuilt: %1").arg(QString::fromStdString(e.what())), 8000);
-  }
-}
 
 void MainWindow::set_parent_dialog() {
   const int j = doc_->selected_joint();

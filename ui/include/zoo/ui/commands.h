@@ -12,7 +12,7 @@
 #include "zoo/animation.h"
 #include "zoo/skeleton.h"
 #include "zoo/ui/document.h"
-#include "zoo/ui/pose_engine.h"
+#include "zoo/ui/pose_targets.h"
 
 namespace zoo::ui {
 

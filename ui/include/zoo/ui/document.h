@@ -13,7 +13,7 @@
 // Animation: the document owns one AnimationClip (zoo/animation.h; saved in the project's "animation"
 // object). Setting the current frame poses the document at that frame: every tracked handle takes the clip's
 // value there, untracked handles stay (no undo command, not modified). Posing "exactly" goes through
-// PoseEngine::solve_clip_frame (zoo::bake(), the CLI's and the exporters' pose); scrubbing and playback pose
+// RigController::solve_clip_frame (zoo::bake(), the CLI's and the exporters' pose); scrubbing and playback pose
 // with the interactive (warm-started) solve and ask for the exact pose when the playhead comes to rest.
 #include <QObject>
 #include <QString>
@@ -36,7 +36,7 @@
 #include "zoo/skeleton_fit.h"
 #include "zoo/skeleton_template.h"
 #include "zoo/symmetry.h"
-#include "zoo/ui/pose_engine.h"
+#include "zoo/ui/pose_targets.h"
 #include "zoo/ui/view_settings.h"
 #include "zoo/ui/weight_paint_settings.h"
 
@@ -49,6 +49,8 @@ class Rig;
 }  // namespace zoo
 
 namespace zoo::ui {
+
+class RigController;
 
 /// One key of the clip: track index (AnimationClip::tracks) and the key's frame. Key selections are sets of these.
 struct KeyRef {
@@ -102,24 +104,34 @@ class Document : public QObject {
 
   /// #J by 3 posed joint positions (the rest positions when nothing is posed); empty without a skeleton.
   const Points& posed_joints() const { return posed_joints_; }
-  /// #V by 3 posed surface (the rest surface until an engine deforms it).
+  /// #V by 3 posed surface (the rest surface until the rig deforms it).
   const Points& posed_vertices() const { return posed_vertices_; }
   /// Cost of the last solve (the status bar shows it during a drag).
-  const EngineStats& last_pose_stats() const { return last_stats_; }
+  const SolveStats& last_pose_stats() const { return last_stats_; }
   /// Why part of the scene is not drawn, or would not export: geometry, a control point's target or a key
   /// beyond the range the view can draw (zoo/ui/view_range.h); empty when all is well. Sent to the status bar
   /// (message) when it changes, and shown over the view.
   const QString& view_warning() const { return view_warning_; }
-  PoseEngine& pose_engine() { return *engine_; }
-  const PoseEngine& pose_engine() const { return *engine_; }
-  /// Counts every change of the engine or of what it was built for (set_pose_engine, a rebuild after a
-  /// mesh or skeleton change): caches of rig data key on it, never on the rig's address (a new rig can be
-  /// allocated where a freed one was).
-  std::uint64_t rig_generation() const { return rig_generation_; }
+  /// The rig controller (rig_controller.h): the rig of the document's rest state, its background builds, and
+  /// the posing. Installing a rig (RigController::install, a finished build) poses the document again.
+  RigController& rig_controller() { return *rig_; }
+  const RigController& rig_controller() const { return *rig_; }
+  /// Counts every change of the rig or of what it was built for (RigController::generation): caches of rig
+  /// data key on it, never on the rig's address (a new rig can be allocated where a freed one was).
+  std::uint64_t rig_generation() const;
   /// Counts every change of the rest mesh (a new document, a new mesh): caches of mesh data key on it.
   std::uint64_t mesh_generation() const { return mesh_generation_; }
-  /// Replaces the engine (the rig plugs in here) and rebuilds it for the current data.
-  void set_pose_engine(std::unique_ptr<PoseEngine> engine);
+  /// Starts building the rig in the background with the document's settings (δ, per-bone δ, pseudo-vertex
+  /// offsets, influences, skinning, ARAP) and the project's cached weights while they still fit; `force`
+  /// (Edit ▸ Rebuild Rig) computes the weights again. Without a mesh or bones: cancels a running build.
+  /// No-op when a rig is in use, unless `force`.
+  void build_rig(bool force = false);
+  /// The opened project's rig in the background: its mesh file read again, its cached weights (bone heat only
+  /// if they are stale). False (nothing started) without an opened project with bones.
+  bool build_project_rig();
+  /// The rig in use takes the document's pseudo-mesh settings (its weights stay: milliseconds), or without a
+  /// rig one is built with them (build_rig). A refused pseudo mesh is reported by message().
+  void refresh_pseudo_mesh();
 
   // ---- loading: a new document (clears the undo stack, leaves it unmodified) ---------------------------
   /// Replaces everything with `mesh` (validated first: throws zoo::InvalidInput and changes nothing when it
@@ -173,10 +185,8 @@ class Document : public QObject {
   /// Marks the document modified without an undo step (a recovered autosave is unsaved work): modified
   /// until saved or replaced, with nothing to undo.
   void mark_modified();
-  /// True if `rig` was built for exactly the current mesh and skeleton (rig_matches, the one such check).
-  bool rig_matches_document(const Rig& rig) const;
-  /// The rig the engine poses with if it was built for exactly the current mesh and skeleton; nullptr
-  /// otherwise (no rig yet, a custom engine, a rig of an older skeleton). Checked once per rig generation.
+  /// The rig the document poses with (always one of the current mesh and skeleton: RigController::fits),
+  /// nullptr while there is none.
   const Rig* rig_in_use() const;
 
   // ---- edits: each pushes exactly one undo command -----------------------------------------------------
@@ -221,7 +231,7 @@ class Document : public QObject {
   /// True if `joint` can be rotated (it has a child bone); otherwise false and *why says so.
   bool can_rotate(int joint, QString* why = nullptr) const;
   /// Where a rotation of `joint` starts from: its rotation handle, else the clip's rotation at this frame,
-  /// else the posed rotation of its first child bone (the engine's), else the identity.
+  /// else the posed rotation of its first child bone (the rig's), else the identity.
   Eigen::Quaterniond current_rotation(int joint) const;
   /// A pose gesture (a point drag, a rotate drag, a typed rotation) is one undo step called `text`: it may
   /// make `joint` a control point first (a drag on a joint that is none, the rotate tool's pivot) and, with
@@ -301,7 +311,7 @@ class Document : public QObject {
   void set_up_axis(UpAxis up);
   /// Project data, undoable: surface refinement (View ▸ Refine Surface; the project's "refine"). On, the posed
   /// surface is the skinned one refined by whole-surface ARAP (surface_refine.h): refine_iterations() per
-  /// settled pose, as many as fit in a frame while dragging (RigPoseEngine), converged when the drag stops.
+  /// settled pose, as many as fit in a frame while dragging (RigController), converged when the drag stops.
   bool refine_surface() const { return refine_surface_; }
   int refine_iterations() const { return refine_iterations_; }
   void set_refine_surface(bool on);
@@ -314,7 +324,7 @@ class Document : public QObject {
   int joint_of_track(int track) const;
   int current_frame() const { return frame_; }
   /// Moves the playhead (clamped to the clip's range) and poses that frame: `exact` through
-  /// PoseEngine::solve_clip_frame (as bake() does; the playhead at rest), otherwise the interactive solve
+  /// RigController::solve_clip_frame (as bake() does; the playhead at rest), otherwise the interactive solve
   /// (scrubbing, playback). Not undoable, does not mark the document modified.
   void set_current_frame(int frame, bool exact = true);
   /// Poses the current frame again, exactly (scrub released, playback paused).
@@ -553,9 +563,9 @@ class Document : public QObject {
   int key_joint(AnimationClip& c, int joint) const;
   /// Keys what the gesture changed (auto-key), one step inside the gesture.
   void auto_key_joint(int joint);
-  /// solve_pose(), or with `exact` PoseEngine::solve_clip_frame at the current frame (no signal).
+  /// solve_pose(), or with `exact` RigController::solve_clip_frame at the current frame (no signal).
   void solve_current(bool exact);
-  /// The targets the engine poses: the handles plus the joints the clip tracks that are not handles (at the
+  /// The targets the rig poses: the handles plus the joints the clip tracks that are not handles (at the
   /// clip's values at the current frame; bake() poses them too).
   HandleTargets posing_targets() const;
   void reset_animation(std::optional<AnimationClip> clip);
@@ -564,10 +574,13 @@ class Document : public QObject {
   /// The start of every reset (new mesh, clear, open project): data, view state and clip to defaults, undo
   /// history gone; no signal yet.
   void reset_data(Mesh mesh, const QString& path, UpAxis up);
-  /// The end of every reset: engine rebuilt, pose solved, unmodified, and every view told (documentReset and
+  /// The end of every reset: rig controller reset, pose solved, unmodified, and every view told (documentReset and
   /// each data signal).
   void finish_reset();
-  void rebuild_engine();
+  /// The rig controller takes the current rest state (mesh, skeleton) and refinement setting; the pose is rest.
+  void reset_rig();
+  /// A rig was installed or its pseudo mesh replaced: the edited weights go in, and the pose is solved again.
+  void on_rig_changed();
   void solve_pose();
   // After a solve: the rest pose for one the view cannot draw, and view_warning_ (document_view_range.cpp).
   void check_view_range();
@@ -575,14 +588,11 @@ class Document : public QObject {
   bool pose_out_of_view_range() const;
 
   QUndoStack* undo_ = nullptr;
-  std::unique_ptr<PoseEngine> engine_;
-  std::uint64_t rig_generation_ = 0;
+  RigController* rig_ = nullptr;  // a child QObject
   std::uint64_t mesh_generation_ = 0;
   bool unsaved_without_steps_ = false;  // mark_modified()
   nlohmann::json opened_view_;
   std::function<nlohmann::json()> view_provider_;
-  mutable std::uint64_t rig_checked_generation_ = ~0ull;  // rig_in_use()'s answer is for this generation
-  mutable const Rig* rig_checked_ = nullptr;
   Mesh mesh_;
   QString mesh_path_;
   QString project_path_;
@@ -596,7 +606,7 @@ class Document : public QObject {
   RotationTargets rotations_;
   Points posed_joints_;
   Points posed_vertices_;
-  EngineStats last_stats_;
+  SolveStats last_stats_;
   QString view_warning_;
   bool pose_fell_back_ = false;
 

@@ -3,8 +3,8 @@
 // solve time / fps during a drag, mesh statistics), the viewport in the centre and the joint tree dock.
 // It owns the Document; the viewport and the panels observe the document only.
 //
-// The rig (pseudo mesh + bone-heat weights) is built off the GUI thread by a RigBuilder after every
-// skeleton change, with a progress bar and a Cancel button in the status bar; until it is installed, a
+// The rig (pseudo mesh + bone-heat weights) is built off the GUI thread by the document's RigController after
+// every skeleton change, with a progress bar and a Cancel button in the status bar; until it is installed, a
 // drag moves only the control points.
 //
 // The window is thin: its actions and menus come from the key table (key_bindings.h, action_manager.h), the
@@ -108,16 +108,10 @@ class MainWindow : public QMainWindow {
   ExportRunner* export_runner() const { return exports_->runner(); }
 
   // ---- the rig ----
-  /// The background rig builder (tests wait on its signals).
-  RigBuilder* rig_builder() const { return rig_builder_; }
-  /// True when the document's engine poses with a rig built for its current mesh and skeleton.
+  /// The document's background rig builder (tests wait on its signals; RigController::builder).
+  RigBuilder* rig_builder() const;
+  /// True when the document poses with a rig (one built for its current mesh and skeleton).
   bool has_rig() const;
-  /// Starts building the rig for the document's mesh and skeleton in the background if it has none
-  /// (called after every skeleton change); `force` rebuilds even when there is one.
-  void build_rig(bool force = false);
-  /// After a pseudo edit (δ, per-bone δ, vertex offset): rebuilds the rig's pseudo mesh at once with the
-  /// current rig's weights (milliseconds: shown live), or the whole rig in the background if there is none.
-  void refresh_pseudo_mesh();
 
   /// Every question the window asks (errors, unsaved changes, file names, recovery, the export dialog).
   /// Default: DialogPrompts (real dialogs); tests install their own. nullptr restores the dialogs.
@@ -149,8 +143,7 @@ class MainWindow : public QMainWindow {
   void read_settings();
   void write_settings() const;
   void set_parent_dialog();
-  void build_project_rig();
-  const Rig* current_rig() const;
+  void on_rig_build_started();
   void on_rig_progress(double fraction, const QString& stage);
   void on_rig_finished(double seconds);
   void on_rig_stopped(const QString& text);
@@ -161,7 +154,6 @@ class MainWindow : public QMainWindow {
   TimelinePanel* timeline_ = nullptr;
   QDockWidget* timeline_dock_ = nullptr;
   PseudoMeshPanel* pseudo_panel_ = nullptr;
-  RigBuilder* rig_builder_ = nullptr;
   std::unique_ptr<Prompts> prompts_;
   FileController* files_ = nullptr;
   ExportController* exports_ = nullptr;

@@ -1,34 +1,119 @@
-#include "zoo/ui/rig_pose_engine.h"
+#include "zoo/ui/rig_controller.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "zoo/error.h"
+#include "zoo/ui/rig_builder.h"
 
 namespace zoo::ui {
 
-RigPoseEngine::RigPoseEngine(std::shared_ptr<Rig> rig, bool build_in_rebuild, RigOptions options)
-    : rig_(std::move(rig)), build_in_rebuild_(build_in_rebuild), options_(std::move(options)) {}
-
-const char* RigPoseEngine::name() const {
-  return rig_ ? "ARAP (pseudo mesh) + skinning" : "ARAP (pseudo mesh) + skinning — rig not built yet";
+RigController::RigController(QObject* parent) : QObject(parent), builder_(new RigBuilder(this)) {
+  // Connected first, so the rig is installed before anybody else hears of the finished build.
+  connect(builder_, &RigBuilder::progress, this, &RigController::buildProgress);
+  connect(builder_, &RigBuilder::finished, this, [this](std::shared_ptr<Rig> rig, double seconds) {
+    if (rig && install(std::move(rig)))
+      Q_EMIT buildFinished(seconds);
+    else
+      Q_EMIT buildDiscarded();
+  });
+  connect(builder_, &RigBuilder::failed, this, &RigController::buildFailed);
+  connect(builder_, &RigBuilder::cancelled, this, &RigController::buildCancelled);
 }
 
-void RigPoseEngine::rebuild(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress) {
-  no_rig_.rebuild(mesh, skeleton);
+RigController::~RigController() = default;  // builder_ (a child) cancels and waits for its worker
+
+QString RigController::name() const {
+  return rig_ ? tr("ARAP (pseudo mesh) + skinning")
+              : tr("ARAP (pseudo mesh) + skinning — rig not built yet (the control points follow the mouse)");
+}
+
+bool RigController::fits(const Rig& rig) const { return rest_skeleton_ && rig_fits(rig, rest_mesh_, *rest_skeleton_); }
+
+void RigController::reset(const Mesh& mesh, const Skeleton* skeleton, const ProgressCallback& progress) {
+  ++generation_;
+  rest_mesh_ = mesh;
+  rest_skeleton_ = skeleton ? std::optional<Skeleton>(*skeleton) : std::nullopt;
+  rest_joints_ = skeleton ? skeleton->positions() : Points(0, 3);
+  rest_surface_pending_ = true;
   handle_joints_.clear();
   rig_stats_ = {};
-  if (rig_ && (!skeleton || !rig_fits(*rig_, mesh, *skeleton))) rig_.reset();
-  if (!rig_ && build_in_rebuild_ && skeleton && skeleton->bone_count() > 0 && mesh.vertex_count() > 0)
-    rig_ = std::make_shared<Rig>(Rig::build(mesh, *skeleton, options_, progress));
+  if (rig_ && !fits(*rig_)) rig_.reset();
+  if (synchronous_) build_now(progress);
   if (rig_) {
     rig_->set_handles({});
     rig_->reset_pose();
   }
 }
 
-void RigPoseEngine::sync_handles(const HandleTargets& targets) {
+bool RigController::install(std::shared_ptr<Rig> rig) {
+  if (!rig || !fits(*rig)) return false;
+  ++generation_;
+  rig_ = std::move(rig);
+  handle_joints_.clear();
+  rig_stats_ = {};
+  rig_->set_handles({});
+  rig_->reset_pose();
+  Q_EMIT rigChanged();
+  return true;
+}
+
+void RigController::set_pseudo_mesh(PseudoMesh pseudo, const PseudoMeshOptions& options) {
+  if (!rig_) return;
+  rig_->set_pseudo_mesh(std::move(pseudo), options);
+  ++generation_;
+  handle_joints_.clear();
+  Q_EMIT rigChanged();
+}
+
+void RigController::build(std::function<Rig(const ProgressCallback&)> make_rig) {
+  builder_->start_job(std::move(make_rig));
+  Q_EMIT buildStarted();
+}
+
+void RigController::cancel_build() { builder_->cancel(); }
+
+bool RigController::building() const { return builder_->running(); }
+
+void RigController::set_synchronous_builds(bool on, RigOptions options) {
+  synchronous_ = on;
+  sync_options_ = std::move(options);
+  if (on && !rig_) {
+    build_now();
+    if (rig_) {
+      ++generation_;
+      Q_EMIT rigChanged();
+    }
+  }
+}
+
+void RigController::build_now(const ProgressCallback& progress) {
+  if (rig_ || !rest_skeleton_ || rest_skeleton_->bone_count() == 0 || rest_mesh_.vertex_count() == 0) return;
+  rig_ = std::make_shared<Rig>(Rig::build(rest_mesh_, *rest_skeleton_, sync_options_, progress));
+  handle_joints_.clear();
+  rig_->set_handles({});
+  rig_->reset_pose();
+}
+
+SolveStats RigController::follow_handles(const HandleTargets& targets, Points& joints, Points& surface) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveStats st;
+  if (joints.rows() == rest_joints_.rows()) {
+    joints = rest_joints_;  // same size: a copy into the existing storage, no allocation
+    for (const auto& [j, p] : targets)
+      if (j >= 0 && j < joints.rows()) joints.row(j) = p.transpose();
+  }
+  if (rest_surface_pending_ && surface.rows() == rest_mesh_.V.rows()) {
+    surface = rest_mesh_.V;
+    rest_surface_pending_ = false;
+    st.surface_changed = true;
+  }
+  st.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+void RigController::sync_handles(const HandleTargets& targets) {
   // The handle set: a refactorisation only when it changed.
   const std::vector<int>& jv = rig_->pseudo_mesh().joint_vertex;
   bool same = handle_joints_.size() == targets.size();
@@ -58,7 +143,7 @@ void RigPoseEngine::sync_handles(const HandleTargets& targets) {
   }
 }
 
-void RigPoseEngine::sync_rotations() {
+void RigController::sync_rotations() {
   std::vector<int> joints;
   const Skeleton& sk = rig_->skeleton();
   for (const auto& [j, q] : rotation_targets_)
@@ -68,7 +153,7 @@ void RigPoseEngine::sync_rotations() {
   for (size_t r = 0; r < joints.size(); ++r) rotations_[r] = rotation_targets_.at(joints[r]);
 }
 
-std::optional<Eigen::Quaterniond> RigPoseEngine::bone_rotation(int joint) const {
+std::optional<Eigen::Quaterniond> RigController::bone_rotation(int joint) const {
   if (!rig_ || joint < 0 || joint >= rig_->skeleton().joint_count()) return std::nullopt;
   if (const int r = rig_->rotation_handle_of_joint(joint); r >= 0) return rig_->handle_rotations()[size_t(r)];
   const std::vector<int>& children = rig_->skeleton().children(joint);
@@ -84,7 +169,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-int RigPoseEngine::drag_refine_iterations() const {
+int RigController::drag_refine_iterations() const {
   if (refine_iterations_ <= 0) return 0;
   if (refine_ms_per_iteration_ <= 0) return std::min(2, refine_iterations_);  // nothing measured yet
   const double room = kFrameBudgetMs - pose_ms_;
@@ -92,13 +177,13 @@ int RigPoseEngine::drag_refine_iterations() const {
   return std::clamp(std::isfinite(fit) ? static_cast<int>(std::min(fit, 1e6)) : 1, 1, refine_iterations_);
 }
 
-void RigPoseEngine::choose_refine_iterations(bool interactive) {
+void RigController::choose_refine_iterations(bool interactive) {
   const int k = interactive ? drag_refine_iterations() : refine_iterations_;
   measure_refine_ = interactive;  // a cold solve's time includes a first factorisation: not a frame's
   if (rig_->options().refine_iterations != k) rig_->set_refine_iterations(k);
 }
 
-bool RigPoseEngine::settle_surface(Points& surface) {
+bool RigController::settle_surface(Points& surface) {
   if (!rig_ || refine_iterations_ <= 0 || surface.rows() != rig_->surface().vertex_count()) return false;
   if (rig_->options().refine_iterations == refine_iterations_) return false;  // already converged
   rig_->set_refine_iterations(refine_iterations_);  // the surface is skinned and refined again on demand
@@ -106,8 +191,8 @@ bool RigPoseEngine::settle_surface(Points& surface) {
   return true;
 }
 
-EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, EngineStats st, Points& joints,
-                                  Points& surface) {
+SolveStats RigController::finish(std::chrono::steady_clock::time_point t0, SolveStats st, Points& joints,
+                                 Points& surface) {
   if (joints.rows() == rig_->posed_joints().rows()) joints = rig_->posed_joints();
   if (surface.rows() == rig_->surface().vertex_count()) {  // (not posed_surface(): that would skin it here)
     const double before = ms_since(t0);
@@ -125,7 +210,7 @@ EngineStats RigPoseEngine::finish(std::chrono::steady_clock::time_point t0, Engi
   return st;
 }
 
-AnimationClip RigPoseEngine::usable_tracks(const AnimationClip& clip) const {
+AnimationClip RigController::usable_tracks(const AnimationClip& clip) const {
   AnimationClip usable = clip;
   usable.tracks.clear();
   const int pseudo_n = static_cast<int>(rig_->pseudo_mesh().mesh.V.rows());
@@ -137,7 +222,7 @@ AnimationClip RigPoseEngine::usable_tracks(const AnimationClip& clip) const {
   return usable;
 }
 
-std::vector<Points> RigPoseEngine::bake_joint_positions(const AnimationClip& clip, const HandleTargets& handles) {
+std::vector<Points> RigController::bake_joint_positions(const AnimationClip& clip, const HandleTargets& handles) {
   if (!rig_) return {};
   // The rig's pose, handles and rotation handles are put back afterwards: the document's pose stays as it is.
   const Rig::PoseState saved = rig_->pose_state();
@@ -165,16 +250,16 @@ std::vector<Points> RigPoseEngine::bake_joint_positions(const AnimationClip& cli
   return std::move(baked.joints);
 }
 
-EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
-                                            const HandleTargets& targets, Points& joints, Points& surface) {
-  if (!rig_) return PoseEngine::solve_clip_frame(clip, frame, handles, targets, joints, surface);
+SolveStats RigController::solve_clip_frame(const AnimationClip& clip, int frame, const HandleTargets& handles,
+                                           const HandleTargets& targets, Points& joints, Points& surface) {
+  if (!rig_) return follow_handles(targets, joints, surface);
   const auto t0 = std::chrono::steady_clock::now();
   // The rig's handles and their current targets are what bake() starts from ("un-keyed handles keep their
   // current target"): a 0-iteration pose puts the handles exactly at the targets without solving.
   sync_handles(handles);
   sync_rotations();
   const AnimationClip usable = usable_tracks(clip);
-  EngineStats st;
+  SolveStats st;
   try {
     rig_->pose(targets_, rotations_, 0);
     bake(*rig_, usable, frame, frame);
@@ -188,10 +273,10 @@ EngineStats RigPoseEngine::solve_clip_frame(const AnimationClip& clip, int frame
   return finish(t0, st, joints, surface);
 }
 
-EngineStats RigPoseEngine::solve(const HandleTargets& targets, Points& joints, Points& surface) {
+SolveStats RigController::solve(const HandleTargets& targets, Points& joints, Points& surface) {
   const auto t0 = std::chrono::steady_clock::now();
-  EngineStats st;
-  if (!rig_) return no_rig_.solve(targets, joints, surface);  // follow handles until the rig is there
+  SolveStats st;
+  if (!rig_) return follow_handles(targets, joints, surface);  // until the rig is there
 
   sync_handles(targets);
   sync_rotations();
