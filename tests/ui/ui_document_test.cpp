@@ -34,9 +34,9 @@ TEST(Document, StartsEmptyAndUnmodified) {
 
 TEST(Document, ResetToMeshSetsTheRestPoseAndClearsHistory) {
   Document doc;
-  QSignalSpy reset(&doc, &Document::documentReset);
+  test::ChangeSpy reset(doc);
   load_pillar(doc);
-  EXPECT_GE(reset.count(), 1);
+  EXPECT_GE(reset.count(DocumentChange::Reset), 1);
   EXPECT_EQ(doc.mesh().vertex_count(), test::pillar_mesh().vertex_count());
   EXPECT_EQ(doc.posed_vertices(), doc.mesh().V);
   EXPECT_EQ(doc.joint_count(), 5);
@@ -97,9 +97,9 @@ TEST(Document, OpenMeshFileReadsAZooMesh) {
 TEST(SetSkeletonCommand, DoUndoRedo) {
   Document doc;
   load_pillar(doc, false);
-  QSignalSpy skel(&doc, &Document::skeletonChanged);
+  test::ChangeSpy skel(doc);
   doc.set_skeleton(test::pillar_skeleton(), "pillar.txt");
-  EXPECT_EQ(skel.count(), 1);
+  EXPECT_EQ(skel.count(DocumentChange::Skeleton), 1);
   EXPECT_TRUE(doc.has_skeleton());
   EXPECT_TRUE(doc.is_modified());
   EXPECT_EQ(doc.undo_stack()->count(), 1);
@@ -111,7 +111,7 @@ TEST(SetSkeletonCommand, DoUndoRedo) {
   doc.undo_stack()->redo();
   EXPECT_TRUE(doc.has_skeleton());
   EXPECT_EQ(doc.joint_count(), 5);
-  EXPECT_EQ(skel.count(), 3);
+  EXPECT_EQ(skel.count(DocumentChange::Skeleton), 3);
 }
 
 TEST(SetSkeletonCommand, ReplacingClearsHandlesAndUndoBringsThemBack) {
@@ -173,10 +173,10 @@ TEST(SetSkeletonCommand, ImportFileAndParseErrors) {
 TEST(ChangeHandleTargets, AddHandleDoUndoRedo) {
   Document doc;
   load_pillar(doc);
-  QSignalSpy handles(&doc, &Document::handlesChanged);
+  test::ChangeSpy handles(doc);
   EXPECT_TRUE(doc.add_handle(3));
   EXPECT_TRUE(doc.is_handle(3));
-  EXPECT_EQ(handles.count(), 1);
+  EXPECT_EQ(handles.count(DocumentChange::Handles), 1);
   EXPECT_TRUE(doc.handle_targets().at(3).isApprox(Vec3(0, 0, 2.9)));
   EXPECT_EQ(doc.undo_stack()->undoText().toStdString(), "Add control point 'head'");
   EXPECT_FALSE(doc.add_handle(3));  // already one: nothing pushed
@@ -185,7 +185,7 @@ TEST(ChangeHandleTargets, AddHandleDoUndoRedo) {
   EXPECT_EQ(doc.undo_stack()->count(), 1);
   doc.undo_stack()->undo();
   EXPECT_FALSE(doc.is_handle(3));
-  EXPECT_EQ(handles.count(), 2);
+  EXPECT_EQ(handles.count(DocumentChange::Handles), 2);
   doc.undo_stack()->redo();
   EXPECT_TRUE(doc.is_handle(3));
 }
@@ -215,11 +215,11 @@ TEST(ChangeHandleTargets, AWholeDragIsOneUndoStep) {
   load_pillar(doc);
   doc.add_handle(3);
   const int before = doc.undo_stack()->count();
-  QSignalSpy pose(&doc, &Document::poseChanged);
+  test::ChangeSpy pose(doc);
   const int key = doc.begin_drag();
   for (int i = 1; i <= 50; ++i) ASSERT_TRUE(doc.drag_handle(key, 3, Vec3(0.01 * i, 0, 2.9)));
   doc.end_drag();
-  EXPECT_EQ(pose.count(), 50);
+  EXPECT_EQ(pose.count(DocumentChange::Pose), 50);
   EXPECT_EQ(doc.undo_stack()->count(), before + 1);
   EXPECT_TRUE(joint_pos(doc, 3).isApprox(Vec3(0.5, 0, 2.9)));
   EXPECT_TRUE(joint_pos(doc, 2).isApprox(Vec3(0, 0, 2.0)));  // only the dragged joint moves
@@ -321,7 +321,7 @@ TEST(ChangeHandleTargets, GenericCommandMergesOnlySameKindAndKey) {
 TEST(ChangeUpAxis, DoUndoRedo) {
   Document doc;
   load_pillar(doc);
-  QSignalSpy up(&doc, &Document::upAxisChanged);
+  test::ChangeSpy up(doc);
   doc.set_up_axis(UpAxis::Y);
   EXPECT_EQ(doc.up_axis(), UpAxis::Y);
   EXPECT_TRUE(doc.is_modified());
@@ -331,7 +331,7 @@ TEST(ChangeUpAxis, DoUndoRedo) {
   EXPECT_EQ(doc.up_axis(), UpAxis::Z);
   doc.undo_stack()->redo();
   EXPECT_EQ(doc.up_axis(), UpAxis::Y);
-  EXPECT_EQ(up.count(), 3);
+  EXPECT_EQ(up.count(DocumentChange::UpAxis), 3);
 }
 
 // ---- view state ------------------------------------------------------------------------------------------
@@ -381,6 +381,48 @@ TEST(ViewState, AddAndRemoveWithoutSelectionExplainThemselves) {
   EXPECT_TRUE(msg.at(0).at(0).toString().contains("C"));
 }
 
+// ---- the change event ------------------------------------------------------------------------------------
+
+TEST(DocumentChange, EachChangeIsAnnouncedOnceWithWhatItTouchedAndWhichJoint) {
+  Document doc;
+  load_pillar(doc);
+  test::ChangeSpy spy(doc);
+  doc.add_handle(3);
+  ASSERT_EQ(spy.events.size(), 1u);
+  EXPECT_EQ(spy.events[0].parts, unsigned(DocumentChange::Handles | DocumentChange::Pose));
+  EXPECT_EQ(spy.events[0].joint, 3);
+  const int k = doc.begin_drag();
+  doc.drag_handle(k, 3, Vec3(0.2, 0, 2.9));
+  ASSERT_EQ(spy.events.size(), 2u);
+  EXPECT_EQ(spy.events[1].parts, unsigned(DocumentChange::Pose));  // the handle set stayed
+  EXPECT_EQ(spy.events[1].joint, 3);
+  doc.end_drag();
+  doc.add_handle(1);
+  doc.undo_stack()->undo();  // an undo is announced like the edit
+  ASSERT_EQ(spy.events.size(), 4u);
+  EXPECT_EQ(spy.events[3].parts, unsigned(DocumentChange::Handles | DocumentChange::Pose));
+  EXPECT_EQ(spy.events[3].joint, 1);
+  doc.set_skeleton(test::pillar_skeleton());
+  EXPECT_EQ(spy.events.back().parts,
+            unsigned(DocumentChange::Skeleton | DocumentChange::Handles | DocumentChange::Pose));
+  EXPECT_EQ(spy.events.back().joint, -1);
+  const size_t before = spy.events.size();
+  doc.reset_to_mesh(test::pillar_mesh(), QString(), UpAxis::Z);
+  ASSERT_EQ(spy.events.size(), before + 1);  // a reset is one change with every part
+  EXPECT_EQ(spy.events.back().parts, DocumentChange::kEverything);
+}
+
+TEST(DocumentChange, TheChangedJointOfTwoMapsIsTheOnlyOneThatDiffers) {
+  const auto eq = [](double a, double b) { return a == b; };
+  const std::map<int, double> a{{1, 1.0}, {4, 2.0}};
+  EXPECT_EQ(only_changed_joint(a, a, eq), -1);
+  EXPECT_EQ(only_changed_joint(a, std::map<int, double>{{1, 1.0}, {4, 3.0}}, eq), 4);
+  EXPECT_EQ(only_changed_joint(a, std::map<int, double>{{1, 1.0}}, eq), 4);
+  EXPECT_EQ(only_changed_joint(a, std::map<int, double>{{0, 0.0}, {1, 1.0}, {4, 2.0}}, eq), 0);
+  EXPECT_EQ(only_changed_joint(a, std::map<int, double>{{1, 5.0}, {4, 3.0}}, eq), -1);
+  EXPECT_EQ(only_changed_joint(std::map<int, double>{}, std::map<int, double>{{7, 1.0}}, eq), 7);
+}
+
 // ---- the rig controller ----------------------------------------------------------------------------------
 
 TEST(RigController, WithoutARigTheHandlesFollowAndTheSurfaceStays) {
@@ -402,13 +444,13 @@ TEST(RigController, AnInstalledRigDrivesTheSurfaceUntilTheSkeletonChanges) {
   Document doc;
   load_pillar(doc);
   ASSERT_TRUE(doc.rig_controller().install(std::make_shared<Rig>(Rig::build(doc.mesh(), doc.skeleton()))));
-  QSignalSpy pose(&doc, &Document::poseChanged);
+  test::ChangeSpy pose(doc);
   doc.add_handle(3);
   const int k = doc.begin_drag();
   doc.drag_handle(k, 3, Vec3(0.3, 0, 2.9));
   doc.end_drag();
-  ASSERT_EQ(pose.count(), 2);
-  EXPECT_TRUE(pose.at(1).at(0).toBool());  // surface changed
+  ASSERT_EQ(pose.count(DocumentChange::Pose), 2);
+  EXPECT_TRUE(pose.with(DocumentChange::Pose)[1].surface);  // surface changed
   // The top ring (z = 3) follows the held head towards +x.
   int top = 0;
   for (int v = 0; v < doc.mesh().vertex_count(); ++v)

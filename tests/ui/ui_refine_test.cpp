@@ -74,10 +74,10 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
   const Points lbs = doc.posed_vertices();
   const int steps = doc.undo_stack()->count();
 
-  QSignalSpy changed(&doc, &Document::refineSurfaceChanged);
+  test::ChangeSpy changed(doc);
   doc.set_refine_surface(true);
   EXPECT_TRUE(doc.refine_surface());
-  EXPECT_EQ(changed.count(), 1);
+  EXPECT_EQ(changed.count(DocumentChange::RefineSurface), 1);
   EXPECT_EQ(doc.undo_stack()->count(), steps + 1);
   EXPECT_TRUE(doc.is_modified());
   EXPECT_TRUE(doc.unsaved_changes().contains("surface refinement"));
@@ -126,7 +126,7 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
   EXPECT_EQ(p.refine_iterations, doc.refine_iterations());
 
   // A drag with refinement on: every frame refined by 1..N iterations, the converged N when it stops.
-  QSignalSpy posed(&doc, &Document::poseChanged);
+  test::ChangeSpy posed(doc);
   key = doc.begin_drag();
   for (int i = 1; i <= 6; ++i) {
     ASSERT_TRUE(doc.drag_handle(key, toe, toe_rest + pull * (1.0 - 0.03 * i)));
@@ -134,12 +134,12 @@ TEST(RefineSurface, TogglingRefinesTheBentKneeAsOneUndoStepAndDragsSettleConverg
     EXPECT_LE(doc.last_pose_stats().refine_iterations, doc.refine_iterations());
     ASSERT_TRUE(doc.posed_vertices().allFinite());
   }
-  const qsizetype frames_signalled = posed.count();
+  const qsizetype frames_signalled = posed.count(DocumentChange::Pose);
   const int drag_k = doc.last_pose_stats().refine_iterations;
   doc.end_drag();
   EXPECT_EQ(controller->rig()->options().refine_iterations, doc.refine_iterations());
   if (drag_k < doc.refine_iterations()) {
-    EXPECT_EQ(posed.count(), frames_signalled + 1);  // the settled surface
+    EXPECT_EQ(posed.count(DocumentChange::Pose), frames_signalled + 1);  // the settled surface
   }
   const Points settled = doc.posed_vertices();
   // The settled surface is the converged one of this pose: close to what a cold solve (undo + redo) gives.

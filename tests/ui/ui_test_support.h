@@ -53,6 +53,28 @@ inline void load_pillar(Document& doc, bool with_skeleton = true) {
   }
 }
 
+/// Records the document's change events (Document::changed) from its construction on.
+struct ChangeSpy {
+  explicit ChangeSpy(Document& doc) {
+    QObject::connect(&doc, &Document::changed, &context, [this](const DocumentChange& c) { events.push_back(c); });
+  }
+  /// How many events carried `part`.
+  int count(DocumentChange::Part part) const {
+    int n = 0;
+    for (const DocumentChange& c : events) n += c.has(part) ? 1 : 0;
+    return n;
+  }
+  /// The events that carried `part`, in order.
+  std::vector<DocumentChange> with(DocumentChange::Part part) const {
+    std::vector<DocumentChange> out;
+    for (const DocumentChange& c : events)
+      if (c.has(part)) out.push_back(c);
+    return out;
+  }
+  QObject context;  // the connection ends with the spy
+  std::vector<DocumentChange> events;
+};
+
 /// Answers to every question a main window asks (prompts.h), set per test. The defaults never block:
 /// errors are collected (and passed to on_error if set), unsaved changes discarded, file names and recovery
 /// declined, the export dialog cancelled.

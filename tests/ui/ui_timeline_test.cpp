@@ -104,14 +104,14 @@ TEST(Animation, ANewDocumentHasTheDefaultClipAtFrameZero) {
 TEST(Animation, InsertingAKeyIsOneUndoStepAndUndoRemovesTheTrack) {
   Scene s;
   const AnimationClip before = s.doc.clip();
-  QSignalSpy clip_changed(&s.doc, &Document::clipChanged);
+  test::ChangeSpy clip_changed(s.doc);
   s.doc.set_current_frame(7);
   EXPECT_FALSE(s.doc.is_modified());  // the current frame is view state
   const int steps = s.doc.undo_stack()->count();
   ASSERT_TRUE(s.doc.insert_key(false));
   EXPECT_EQ(s.doc.undo_stack()->count(), steps + 1);
   EXPECT_TRUE(s.doc.is_modified());
-  EXPECT_GE(clip_changed.count(), 1);
+  EXPECT_GE(clip_changed.count(DocumentChange::Clip), 1);
   ASSERT_NE(s.head_track(), nullptr);
   ASSERT_EQ(s.head_track()->keys.size(), 1u);
   EXPECT_EQ(s.head_track()->keys[0].frame, 7);

@@ -97,15 +97,8 @@ void Document::finish_reset() {
   solve_pose();
   undo_->setClean();
   unsaved_without_steps_ = false;
-  Q_EMIT documentReset();
-  Q_EMIT pseudoEditsChanged();
-  Q_EMIT meshChanged();
-  Q_EMIT skeletonChanged();
-  Q_EMIT handlesChanged();
-  Q_EMIT poseChanged(true);
+  Q_EMIT changed({DocumentChange::kEverything, true, -1});
   Q_EMIT selectionChanged(selected_);
-  Q_EMIT upAxisChanged();
-  Q_EMIT clipChanged();
   Q_EMIT currentFrameChanged(frame_);
   Q_EMIT keySelectionChanged();
   Q_EMIT projectPathChanged(project_path_);
@@ -166,7 +159,7 @@ void Document::end_drag() {
   // Surface refinement: a drag's frames got as many iterations as fit in a frame; now the converged surface.
   if (refine_surface_ && rig_->settle_surface(posed_vertices_)) {
     if (!posed_vertices_.allFinite()) posed_vertices_ = mesh_.V;
-    Q_EMIT poseChanged(true);
+    Q_EMIT changed({DocumentChange::Pose, true, -1});
   }
   if (skeleton_drag_moved_) {
     skeleton_drag_moved_ = false;
@@ -344,7 +337,7 @@ void Document::change_pseudo_edits(PseudoEdits edits, const QString& text, int m
 
 void Document::apply_pseudo_edits(const PseudoEdits& edits, bool notify) {
   pseudo_ = edits;
-  if (notify) Q_EMIT pseudoEditsChanged();
+  if (notify) Q_EMIT changed({DocumentChange::PseudoEdits, false, -1});
 }
 
 Project Document::rig_project() const {
@@ -376,13 +369,14 @@ void Document::apply_handle_targets(const HandleTargets& targets) {
         break;
       }
   }
+  const int joint = only_changed_joint(targets_, targets, [](const Vec3& x, const Vec3& y) { return x == y; });
   targets_.clear();
   for (const auto& [j, p] : targets)
     if (j >= 0 && j < joint_count() && p.allFinite()) targets_.emplace(j, p);
   ++pose_data_generation_;
   solve_pose();
-  if (keys_changed) Q_EMIT handlesChanged();
-  Q_EMIT poseChanged(last_stats_.surface_changed);
+  Q_EMIT changed(
+      {DocumentChange::Pose | (keys_changed ? DocumentChange::Handles : 0u), last_stats_.surface_changed, joint});
 }
 
 void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QString& source_path,
@@ -400,15 +394,13 @@ void Document::apply_skeleton(const std::optional<Skeleton>& skeleton, const QSt
   selected_ = -1;  // joint indices of another skeleton mean other joints
   reset_rig();
   solve_pose();
-  Q_EMIT skeletonChanged();
-  Q_EMIT handlesChanged();
-  Q_EMIT poseChanged(true);
+  Q_EMIT changed({DocumentChange::Skeleton | DocumentChange::Handles | DocumentChange::Pose, true, -1});
   Q_EMIT selectionChanged(selected_);
 }
 
 void Document::apply_up_axis(UpAxis up) {
   up_ = up;
-  Q_EMIT upAxisChanged();
+  Q_EMIT changed({DocumentChange::UpAxis, false, -1});
 }
 
 void Document::set_refine_surface(bool on) {
@@ -420,8 +412,7 @@ void Document::apply_refine_surface(bool on) {
   refine_surface_ = on;
   rig_->set_surface_refinement(on ? refine_iterations_ : 0);
   solve_current(!clip_.tracks.empty());  // the pose as it is, its surface refined or skinned
-  Q_EMIT poseChanged(true);
-  Q_EMIT refineSurfaceChanged(on);
+  Q_EMIT changed({DocumentChange::RefineSurface | DocumentChange::Pose, true, -1});
 }
 
 void Document::reset_rig() {

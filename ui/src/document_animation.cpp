@@ -97,7 +97,7 @@ void Document::pose_frame(bool exact) {
   if (!exact && current_drag_ == 0) current_drag_ = -1;  // solve_pose() asks for the interactive solve
   solve_current(exact);
   current_drag_ = saved_drag;
-  Q_EMIT poseChanged(last_stats_.surface_changed);
+  Q_EMIT changed({DocumentChange::Pose, last_stats_.surface_changed, -1});
 }
 
 void Document::set_current_frame(int frame, bool exact) {
@@ -370,7 +370,7 @@ void Document::apply_clip(const AnimationClip& clip) {
   frame_ = clamped;
   // Selected keys that no longer exist (undo of an insert, a move) drop out of the selection.
   set_selected_keys(key_selection_);
-  Q_EMIT clipChanged();
+  Q_EMIT changed({DocumentChange::Clip, false, -1});
   if (frame_moved) Q_EMIT currentFrameChanged(frame_);
   // The pose follows the clip: exact unless a key drag is running (that one poses exactly when it ends).
   pose_frame(current_key_drag_ == 0);

@@ -100,13 +100,16 @@ void Document::apply_rotations(const RotationTargets& rotations) {
   bool keys_changed = rotations.size() != rotations_.size();
   for (auto a = rotations.cbegin(), b = rotations_.cbegin(); !keys_changed && a != rotations.cend(); ++a, ++b)
     keys_changed = a->first != b->first;
+  const int joint = only_changed_joint(
+      rotations_, rotations,
+      [](const Eigen::Quaterniond& x, const Eigen::Quaterniond& y) { return x.coeffs() == y.coeffs(); });
   rotations_.clear();
   for (const auto& [j, q] : rotations)
     if (j >= 0 && j < joint_count() && q.coeffs().allFinite()) rotations_.emplace(j, q.normalized());
   ++pose_data_generation_;
   solve_pose();
-  if (keys_changed) Q_EMIT handlesChanged();
-  Q_EMIT poseChanged(last_stats_.surface_changed);
+  Q_EMIT changed(
+      {DocumentChange::Pose | (keys_changed ? DocumentChange::Handles : 0u), last_stats_.surface_changed, joint});
 }
 
 // ---- gestures --------------------------------------------------------------------------------------------
@@ -230,7 +233,7 @@ void Document::apply_frame_pose(int frame, const HandleTargets& targets, const R
     pose_frame(exact);
   } else {
     solve_pose();  // the pose as it was made (not the clip's)
-    Q_EMIT poseChanged(last_stats_.surface_changed);
+    Q_EMIT changed({DocumentChange::Pose, last_stats_.surface_changed, -1});
   }
 }
 

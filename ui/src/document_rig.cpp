@@ -16,7 +16,7 @@ void Document::on_rig_changed() {
   ++weights_generation_;
   // An animated document shows its current frame as bake() poses it; otherwise the targets' pose.
   solve_current(!clip_.tracks.empty());
-  Q_EMIT poseChanged(true);
+  Q_EMIT changed({DocumentChange::Pose | DocumentChange::Weights, true, -1});
 }
 
 void Document::build_rig(bool force) {

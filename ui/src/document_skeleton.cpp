@@ -133,7 +133,7 @@ bool Document::move_joint(int drag_key, int joint, const Vec3& position) {
     if (const int t = mirror_twin(joint); t >= 0 && t != joint)
       if (const SymmetryPlane* plane = symmetry_plane())
         joints[static_cast<size_t>(t)].position = plane->reflect(position);
-  // Set before the push: skeletonChanged handlers see that a drag is running and wait for its end.
+  // Set before the push: the Skeleton change's handlers see that a drag is running and wait for its end.
   if (drag_key != 0 && drag_key == current_drag_) skeleton_drag_moved_ = true;
   auto* cmd = new SetSkeleton(this, Skeleton(std::move(joints)), skeleton_path_, drag_key);
   cmd->setText(tr("Move joint '%1'").arg(QString::fromStdString(skeleton_->joint(joint).name)));

@@ -225,27 +225,26 @@ std::vector<int> Document::weight_dab(const Vec3& rest_centre, double radius_wor
   s.value = paint_settings_.value;
   s.mirror = paint_settings_.mirror && brush->can_mirror();
   s.locked = weight_locks_;
-  std::vector<int> changed = brush->dab(*w, rest_centre, s);
-  if (changed.empty()) return changed;
-  for (int v : changed)
+  std::vector<int> dabbed = brush->dab(*w, rest_centre, s);
+  if (dabbed.empty()) return dabbed;
+  for (int v : dabbed)
     if (!stroke_->touched[static_cast<size_t>(v)]) {
       stroke_->touched[static_cast<size_t>(v)] = 1;
       stroke_->vertices.push_back(v);
     }
   // The rig re-skins only these vertices; the surface moved only if they did (at rest nothing moves).
-  Points before(static_cast<Eigen::Index>(changed.size()), 3);
+  Points before(static_cast<Eigen::Index>(dabbed.size()), 3);
   const bool have = posed_vertices_.rows() == mesh_.vertex_count();
   if (have)
-    for (size_t k = 0; k < changed.size(); ++k)
-      before.row(static_cast<Eigen::Index>(k)) = posed_vertices_.row(changed[k]);
-  sync_weights_to_rig(&changed);
+    for (size_t k = 0; k < dabbed.size(); ++k)
+      before.row(static_cast<Eigen::Index>(k)) = posed_vertices_.row(dabbed[k]);
+  sync_weights_to_rig(&dabbed);
   bool moved = !have;
-  for (size_t k = 0; have && !moved && k < changed.size(); ++k)
-    moved = before.row(static_cast<Eigen::Index>(k)) != posed_vertices_.row(changed[k]);
+  for (size_t k = 0; have && !moved && k < dabbed.size(); ++k)
+    moved = before.row(static_cast<Eigen::Index>(k)) != posed_vertices_.row(dabbed[k]);
   ++weights_generation_;
-  Q_EMIT weightsChanged();
-  if (moved) Q_EMIT poseChanged(true);
-  return changed;
+  Q_EMIT changed({DocumentChange::Weights | (moved ? DocumentChange::Pose : 0u), moved, -1});
+  return dabbed;
 }
 
 void Document::end_weight_stroke(bool keep) {
@@ -315,8 +314,7 @@ void Document::apply_weight_rows(const std::vector<int>& vertices, const Eigen::
   }
   sync_weights_to_rig(&vertices);
   ++weights_generation_;
-  Q_EMIT weightsChanged();
-  Q_EMIT poseChanged(true);
+  Q_EMIT changed({DocumentChange::Weights | DocumentChange::Pose, true, -1});
 }
 
 void Document::apply_weights(const SkinWeights& weights) {
@@ -329,8 +327,7 @@ void Document::apply_weights(const SkinWeights& weights) {
   }
   sync_weights_to_rig(nullptr);
   ++weights_generation_;
-  Q_EMIT weightsChanged();
-  Q_EMIT poseChanged(true);
+  Q_EMIT changed({DocumentChange::Weights | DocumentChange::Pose, true, -1});
 }
 
 }  // namespace zoo::ui

@@ -28,14 +28,14 @@ GraphView::GraphView(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc
       tr("Graph editor: click / Shift+click / drag a box to select keys, drag keys and handles; "
          "V handle type, T interpolation, Shift+E extrapolation, Home frame all; middle drag pans, "
          "wheel zooms frames, Ctrl+wheel values."));
-  connect(doc_, &Document::clipChanged, this, [this] { rebuild(); });
-  connect(doc_, &Document::documentReset, this, [this] {
-    framed_once_ = false;
-    selection_.clear();
-    list_scroll_ = 0;
-    rebuild();
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.has(DocumentChange::Reset)) {
+      framed_once_ = false;
+      selection_.clear();
+      list_scroll_ = 0;
+    }
+    if (c.any(DocumentChange::Reset | DocumentChange::Clip | DocumentChange::Skeleton)) rebuild();
   });
-  connect(doc_, &Document::skeletonChanged, this, [this] { rebuild(); });
   connect(doc_, &Document::currentFrameChanged, this, [this] { update(); });
   connect(doc_, &Document::selectionChanged, this, [this] {
     if (only_selected_) invalidate_paths();

@@ -44,10 +44,10 @@ JointTreePanel::JointTreePanel(Document* doc, QWidget* parent)
 
   connect(view_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] { on_view_selection(); });
   connect(view_, &QWidget::customContextMenuRequested, this, &JointTreePanel::show_context_menu);
-  connect(doc_, &Document::skeletonChanged, this, &JointTreePanel::rebuild);
-  connect(doc_, &Document::documentReset, this, &JointTreePanel::rebuild);
-  connect(doc_, &Document::handlesChanged, this, &JointTreePanel::refresh_handles);
-  connect(doc_, &Document::clipChanged, this, &JointTreePanel::refresh_handles);
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.any(DocumentChange::Reset | DocumentChange::Skeleton)) rebuild();
+    if (c.any(DocumentChange::Handles | DocumentChange::Clip)) refresh_handles();
+  });
   connect(doc_, &Document::selectionChanged, this, &JointTreePanel::on_document_selection);
   rebuild();
 }

@@ -116,20 +116,20 @@ MainWindow::MainWindow(QWidget* parent)
     }
 
   connect(doc_, &Document::modifiedChanged, this, [this] { update_title(); });
-  connect(doc_, &Document::documentReset, this, [this] {
-    update_title();
-    update_mesh_info();
-  });
-  connect(doc_, &Document::skeletonChanged, this, [this] {
-    update_mesh_info();
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.has(DocumentChange::Reset)) update_title();
+    if (c.any(DocumentChange::Reset | DocumentChange::Skeleton | DocumentChange::Handles | DocumentChange::Clip))
+      update_mesh_info();
     // While a joint is dragged in edit mode the rig waits for the end of the drag (skeletonDragFinished).
-    if (!doc_->skeleton_drag_active()) doc_->build_rig();
+    if (c.has(DocumentChange::Skeleton) && !doc_->skeleton_drag_active()) doc_->build_rig();
+    // The pseudo mesh follows its edits at once (a reset's pseudo edits come with its new rig).
+    if (c.has(DocumentChange::PseudoEdits) && !c.has(DocumentChange::Reset)) doc_->refresh_pseudo_mesh();
+    if (c.any(DocumentChange::UpAxis | DocumentChange::RefineSurface | DocumentChange::Handles)) sync_from_document();
   });
   connect(doc_, &Document::skeletonDragFinished, this, [this] {
     update_mesh_info();
     doc_->build_rig();
   });
-  connect(doc_, &Document::pseudoEditsChanged, doc_, &Document::refresh_pseudo_mesh);
   connect(doc_, &Document::editModeChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::snapToVolumeChanged, this, [this] { sync_from_document(); });
   const RigController* builds = &doc_->rig_controller();
@@ -143,16 +143,11 @@ MainWindow::MainWindow(QWidget* parent)
   connect(builds, &RigController::buildCancelled, this, [this] {
     on_rig_stopped(tr("Rig building cancelled — dragging moves only the control points (Edit ▸ Rebuild Rig)"));
   });
-  connect(doc_, &Document::handlesChanged, this, [this] { update_mesh_info(); });
-  connect(doc_, &Document::clipChanged, this, [this] { update_mesh_info(); });
   connect(doc_, &Document::displayChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::mouseModeChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::autoKeyChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::axisChanged, this, [this] { sync_from_document(); });
-  connect(doc_, &Document::upAxisChanged, this, [this] { sync_from_document(); });
-  connect(doc_, &Document::refineSurfaceChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::selectionChanged, this, [this] { sync_from_document(); });
-  connect(doc_, &Document::handlesChanged, this, [this] { sync_from_document(); });
   connect(doc_, &Document::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
   connect(viewport_, &Viewport::dragStats, this, [this](double solve_ms, double fps) {
     const FrameStats& s = viewport_->frame_stats();

@@ -83,8 +83,9 @@ PseudoMeshPanel::PseudoMeshPanel(Document* doc, QWidget* parent) : QDockWidget(t
     if (b >= 0) doc_->set_bone_delta(b, std::nullopt);
   });
   connect(reset_offsets_, &QPushButton::clicked, this, [this] { doc_->reset_pseudo_offsets(); });
-  for (auto sig : {&Document::pseudoEditsChanged, &Document::skeletonChanged, &Document::documentReset})
-    connect(doc_, sig, this, &PseudoMeshPanel::refresh);
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.any(DocumentChange::PseudoEdits | DocumentChange::Skeleton | DocumentChange::Reset)) refresh();
+  });
   connect(doc_, &Document::selectionChanged, this, &PseudoMeshPanel::refresh);
   refresh();
 }

@@ -45,8 +45,8 @@ SkeletonController::SkeletonController(Document* doc, Viewport* view, QWidget* w
     Q_EMIT statusText(tr("Automatic skeleton cancelled; the skeleton is unchanged"), 8000);
   });
   // After every skeleton change (not during a drag): what lies outside the mesh.
-  connect(doc_, &Document::skeletonChanged, this, [this] {
-    if (!doc_->skeleton_drag_active()) view_->report_skeleton_fit(false);
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.has(DocumentChange::Skeleton) && !doc_->skeleton_drag_active()) view_->report_skeleton_fit(false);
   });
   connect(doc_, &Document::skeletonDragFinished, this, [this] { view_->report_skeleton_fit(false); });
 }

@@ -76,14 +76,12 @@ TimelineView::TimelineView(Document* doc, QWidget* parent) : QWidget(parent), do
   setToolTip(
       tr("Drag in the ruler to scrub. Keys: ◆ smooth, ▲ linear, ■ constant (right-click to change). "
          "Click / Shift+click / drag a box to select keys, drag them to move, Delete, Ctrl+C, Ctrl+V."));
-  auto rows = [this] {
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (!c.any(DocumentChange::Clip | DocumentChange::Handles | DocumentChange::Skeleton | DocumentChange::Reset))
+      return;
     rebuild_rows();
     update();
-  };
-  connect(doc_, &Document::clipChanged, this, rows);
-  connect(doc_, &Document::handlesChanged, this, rows);
-  connect(doc_, &Document::skeletonChanged, this, rows);
-  connect(doc_, &Document::documentReset, this, rows);
+  });
   connect(doc_, &Document::currentFrameChanged, this, [this] { update(); });
   connect(doc_, &Document::keySelectionChanged, this, [this] { update(); });
   connect(doc_, &Document::selectionChanged, this, [this] { update(); });
@@ -571,25 +569,26 @@ TimelinePanel::TimelinePanel(Document* doc, QWidget* parent)
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &TimelinePanel::tick);
 
-  connect(doc_, &Document::clipChanged, this, &TimelinePanel::sync_from_document);
-  connect(doc_, &Document::documentReset, this, [this] {
-    pause();
-    sync_from_document();
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.has(DocumentChange::Reset)) pause();
+    if (c.any(DocumentChange::Reset | DocumentChange::Clip)) sync_from_document();
+    if (c.has(DocumentChange::Pose)) show_unkeyed();
   });
   connect(doc_, &Document::currentFrameChanged, this, [this] {
     const QSignalBlocker b(frame_);
     frame_->setValue(doc_->current_frame());
     update_status();
   });
-  // An unkeyed pose change turns the frame number orange (and the track rows, TimelineView).
-  connect(doc_, &Document::poseChanged, this, [this] {
-    const bool unkeyed = !doc_->unkeyed_tracks().empty();
-    frame_->setStyleSheet(unkeyed ? QStringLiteral("QSpinBox { color: #ff9628; font-weight: bold; }") : QString());
-    frame_->setToolTip(unkeyed ? tr("The pose at this frame was changed and not keyed: I keys it, N turns auto-key on")
-                               : QString());
-    view_->update();
-  });
   sync_from_document();
+}
+
+void TimelinePanel::show_unkeyed() {
+  // An unkeyed pose change turns the frame number orange (and the track rows, TimelineView).
+  const bool unkeyed = !doc_->unkeyed_tracks().empty();
+  frame_->setStyleSheet(unkeyed ? QStringLiteral("QSpinBox { color: #ff9628; font-weight: bold; }") : QString());
+  frame_->setToolTip(unkeyed ? tr("The pose at this frame was changed and not keyed: I keys it, N turns auto-key on")
+                             : QString());
+  view_->update();
 }
 
 void TimelinePanel::sync_from_document() {

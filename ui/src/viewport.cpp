@@ -59,31 +59,33 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_
   tools_.add(std::make_unique<PoseDragTool>(this), 100);
   tools_.add(std::make_unique<CameraTool>(this), 0);
 
-  connect(doc_, &Document::documentReset, this, &Viewport::on_reset);
-  connect(doc_, &Document::meshChanged, this, [this] {
-    ++topology_key_;
-    ++ground_key_;
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.has(DocumentChange::Reset)) on_reset();
+    if (c.has(DocumentChange::Mesh)) {
+      ++topology_key_;
+      ++ground_key_;
+    }
+    if (c.any(DocumentChange::Skeleton | DocumentChange::Handles | DocumentChange::Pose)) ++skeleton_key_;
+    if (c.has(DocumentChange::Pose) && c.surface) {
+      ++surface_key_;
+      tools_.find<WeightPaintTool>()->surface_changed();
+    }
+    if (c.has(DocumentChange::UpAxis) && camera_.up_axis() != doc_->up_axis()) {  // (a reset: on_reset set it)
+      camera_.set_up_axis(doc_->up_axis());
+      ++ground_key_;
+      frame_all(true);
+    }
     update();
   });
-  connect(doc_, &Document::poseChanged, this, [this](bool surface_changed) {
-    ++skeleton_key_;
-    if (surface_changed) ++surface_key_;
-    if (surface_changed) tools_.find<WeightPaintTool>()->surface_changed();
-    update();
-  });
-  connect(doc_, &Document::weightsChanged, this, [this] { update(); });
   connect(doc_, &Document::weightPaintModeChanged, this, [this](bool on) {
     if (!on) tools_.find<WeightPaintTool>()->clear_hover();
     if (!on) Q_EMIT brushStatus(QString());
     update();
   });
-  auto skeleton_dirty = [this] {
+  connect(doc_, &Document::selectionChanged, this, [this] {
     ++skeleton_key_;
     update();
-  };
-  connect(doc_, &Document::skeletonChanged, this, skeleton_dirty);
-  connect(doc_, &Document::handlesChanged, this, skeleton_dirty);
-  connect(doc_, &Document::selectionChanged, this, skeleton_dirty);
+  });
   connect(doc_, &Document::displayChanged, this, [this] { update(); });
   connect(doc_, &Document::mouseModeChanged, this, [this](MouseMode) {
     unsetCursor();
@@ -93,12 +95,6 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_
     tools_.find<PoseDragTool>()->reanchor();    // the drag in progress goes on under the new constraint
     tools_.find<RotateTool>()->axis_changed();  // a typed rotation turns about the new axis
     update();
-  });
-  connect(doc_, &Document::upAxisChanged, this, [this] {
-    if (camera_.up_axis() == doc_->up_axis()) return;  // a reset announces it too: on_reset set it already
-    camera_.set_up_axis(doc_->up_axis());
-    ++ground_key_;
-    frame_all(true);
   });
   // The camera is saved with the project and restored when one is opened (camera_state.h).
   doc_->set_view_provider([this] { return nlohmann::json{{"camera", camera_to_json(camera_)}}; });

@@ -94,9 +94,11 @@ WeightPaintPanel::WeightPaintPanel(Document* doc, QWidget* parent) : QWidget(par
   connect(lock_, &QCheckBox::toggled, this, [this](bool on) {
     if (!syncing_) doc_->set_bone_locked(doc_->heat_bone(), on);
   });
-  for (auto signal : {&Document::weightPaintSettingsChanged, &Document::weightLocksChanged, &Document::documentReset,
-                      &Document::skeletonChanged, &Document::weightsChanged})
+  for (auto signal : {&Document::weightPaintSettingsChanged, &Document::weightLocksChanged})
     connect(doc_, signal, this, [this] { from_document(); });
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.any(DocumentChange::Reset | DocumentChange::Skeleton | DocumentChange::Weights)) from_document();
+  });
   connect(doc_, &Document::selectionChanged, this, [this] { from_document(); });
   from_document();
 }

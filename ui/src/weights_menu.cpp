@@ -79,10 +79,11 @@ WeightsController::WeightsController(Document* doc, Viewport* view, QMainWindow*
     if (on_) dock_->show();
     sync();
   });
-  for (auto signal :
-       {&Document::weightLocksChanged, &Document::documentReset, &Document::skeletonChanged, &Document::weightsChanged})
-    connect(doc_, signal, this, [this] { sync(); });
-  connect(doc_, &Document::poseChanged, this, [this] { sync(); });  // a rig installed
+  connect(doc_, &Document::weightLocksChanged, this, [this] { sync(); });
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    // (Weights: a rig installed brings its weights too.)
+    if (c.any(DocumentChange::Reset | DocumentChange::Skeleton | DocumentChange::Weights)) sync();
+  });
   connect(doc_, &Document::selectionChanged, this, [this] { sync(); });
 
   connect(job_, &BackgroundJob::progress, this, [this](double f, const QString&) {

@@ -1,8 +1,8 @@
 #pragma once
 // The editor's document (the Tiled pattern, see docs/architecture.md): it owns the data and a QUndoStack; every
-// mutation of the data is a QUndoCommand (ui/commands.h) pushed on that stack; it emits typed change signals
-// that the viewport and the panels observe. Panels never call each other: they read the document and call
-// its edit functions.
+// mutation of the data is a QUndoCommand (ui/commands.h) pushed on that stack; each change is announced by one
+// typed change event (changed(DocumentChange), document_change.h) that the viewport and the panels observe. Panels
+// never call each other: they read the document and call its edit functions.
 //
 // Two kinds of state live here:
 //  - data (undoable, marks the document modified): the skeleton, the handle set and the handle targets
@@ -36,6 +36,7 @@
 #include "zoo/skeleton_fit.h"
 #include "zoo/skeleton_template.h"
 #include "zoo/symmetry.h"
+#include "zoo/ui/document_change.h"
 #include "zoo/ui/pose_targets.h"
 #include "zoo/ui/view_settings.h"
 #include "zoo/ui/weight_paint_settings.h"
@@ -196,7 +197,7 @@ class Document : public QObject {
   /// Reads a skeleton file through the core and sets it. Throws zoo::Error; then nothing changes.
   void import_skeleton_file(const QString& path);
   // Skeleton edits by hand: each is one undo step (the handles are cleared with it and come back on undo),
-  // and the editor rebuilds the rig in the background after it (skeletonChanged).
+  // and the editor rebuilds the rig in the background after it (a Skeleton change).
   /// E: adds a child joint to `joint`, placed along the parent → joint direction (half the bone's length; a
   /// tenth of the mesh's size from the root), named "<joint>.child" (made unique), and selects it. Returns
   /// the new joint's index, or -1 (nothing pushed) without a valid joint.
@@ -451,8 +452,8 @@ class Document : public QObject {
   /// weights if still valid) with the current skeleton and pseudo edits (per-bone δ of joints that are no
   /// bone ends dropped). mesh_path may be empty (a generated mesh). Handles are not included.
   Project rig_project() const;
-  /// Raw writer (ChangePseudoEdits and SetSkeleton only). `notify` false: no pseudoEditsChanged (a skeleton
-  /// command changes both and announces it with skeletonChanged).
+  /// Raw writer (ChangePseudoEdits and SetSkeleton only). `notify` false: no PseudoEdits change (a skeleton
+  /// command changes both and announces it as one Skeleton change).
   void apply_pseudo_edits(const PseudoEdits& edits, bool notify = true);
 
   // ---- used by the undo commands only (they are the only writers of the data) --------------------------
@@ -511,40 +512,28 @@ class Document : public QObject {
   void add_edited_weights(Project& p) const;
 
  Q_SIGNALS:
-  /// Everything changed (new mesh / cleared): views rebuild all their state and frame the scene.
-  void documentReset();
-  void meshChanged();
-  void skeletonChanged();
-  /// The set of handles (keys of the targets) changed.
-  void handlesChanged();
-  /// Posed joints and/or surface changed; `surface_changed` false = only the joints moved.
-  void poseChanged(bool surface_changed);
+  /// The data changed: what, in `change.parts` (a reset, the mesh, the skeleton, the handle set, the pose, the
+  /// clip, the pseudo edits, the up axis, the surface refinement, the weights), once per change.
+  void changed(const zoo::ui::DocumentChange& change);
+  // ---- view state and file state: signals of their own ----
   void selectionChanged(int joint);
   void displayChanged();
   void mouseModeChanged(zoo::ui::MouseMode mode);
   void axisChanged(zoo::ui::Axis axis);
-  void upAxisChanged();
-  void refineSurfaceChanged(bool on);
   void modifiedChanged(bool modified);
   /// The project path changed (title bar, recent files).
   void projectPathChanged(const QString& path);
   /// Text for the status bar ("joint 'head' is not a control point: press C first").
   void message(const QString& text);
-  /// The clip's data changed (keys, tracks, fps, range).
-  void clipChanged();
   void currentFrameChanged(int frame);
   void keySelectionChanged();
   void autoKeyChanged(bool on);
   // ---- skeleton edit mode / pseudo-mesh editing ----
   void editModeChanged(bool on);
   void snapToVolumeChanged(bool on);
-  /// δ, per-bone δ or pseudo-vertex offsets changed (not emitted by skeleton commands: skeletonChanged).
-  void pseudoEditsChanged();
   /// A drag that moved joints ended: the rig can be rebuilt now.
   void skeletonDragFinished();
   // ---- skin weights ----
-  /// The weights changed (a dab, a tool, undo); the posed surface is announced by poseChanged if it moved.
-  void weightsChanged();
   void weightPaintModeChanged(bool on);
   void weightPaintSettingsChanged();
   void weightLocksChanged();
@@ -574,8 +563,8 @@ class Document : public QObject {
   /// The start of every reset (new mesh, clear, open project): data, view state and clip to defaults, undo
   /// history gone; no signal yet.
   void reset_data(Mesh mesh, const QString& path, UpAxis up);
-  /// The end of every reset: rig controller reset, pose solved, unmodified, and every view told (documentReset and
-  /// each data signal).
+  /// The end of every reset: rig controller reset, pose solved, unmodified, and every view told (one change with
+  /// every part, DocumentChange::kEverything, then selectionChanged).
   void finish_reset();
   /// The rig controller takes the current rest state (mesh, skeleton) and refinement setting; the pose is rest.
   void reset_rig();

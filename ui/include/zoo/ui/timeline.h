@@ -136,6 +136,8 @@ class TimelinePanel : public QWidget {
 
  private:
   void sync_from_document();
+  /// The frame number turns orange while the pose at this frame differs from the keys (unkeyed_tracks).
+  void show_unkeyed();
   void tick();
   void update_status();
   void jump_to_key(bool next);
