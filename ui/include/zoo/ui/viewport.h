@@ -11,8 +11,8 @@
 //    generation counters.
 // Keys come from the key table (key_bindings.h); inside a main window its QActions take them first.
 //
-// Live updates: a Pose change (Document::changed) → the joints (tiny) are re-uploaded, and when the surface changed, its float
-// positions and normals are recomputed (SurfaceBuffers, parallel, allocation-free) and sent with
+// Live updates: a Pose change (Document::changed) → the joints (tiny) are re-uploaded, and when the surface changed,
+// its float positions and normals are recomputed (SurfaceBuffers, parallel, allocation-free) and sent with
 // glBufferSubData; frame_stats() says what that cost.
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
