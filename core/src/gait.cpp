@@ -100,7 +100,15 @@ AnimationClip generate_gait(const Skeleton& s, const BodyPlan& plan, const GaitO
         return p;
       };
       m.end_neutral = place(t.foot());
-      m.ankle_neutral = m.ankle >= 0 ? place(t.joints[t.joints.size() - 2]) : m.end_neutral;
+      m.ankle_neutral = m.end_neutral;
+      if (m.ankle >= 0) {
+        // The foot bone (ankle -> end: both held) turned like the template's, at this leg's own length: a
+        // mirrored template ankle would stretch or squash the bone of a leg whose foot differs from its twin's
+        // (an asymmetric automatic skeleton, the elephant's lifted leg), which no rigid bone can follow.
+        const Vec3 d = place(t.joints[t.joints.size() - 2]) - m.end_neutral;
+        const double own = (pos(m.ankle) - pos(m.end)).norm();
+        m.ankle_neutral = d.norm() > 0 ? Vec3(m.end_neutral + d.normalized() * own) : Vec3(m.end_neutral + up * own);
+      }
       m.reach = (m.end_neutral - m.hip).norm();
       if (leg != &t && (m.end_neutral - pos(m.end)).norm() > 0.05 * leg->length)
         notes.push_back("the " + std::string(fore ? "fore" : "hind") + " foot '" + s.joint(m.end).name +

@@ -38,16 +38,36 @@ struct Rig::Impl {
 
   Points posed_pseudo, posed_joints, posed_surface, posed_normals;
   std::vector<Eigen::Isometry3d> transforms;
-  // Per-bone Kabsch inputs (rest positions gathered once).
+  // Per-bone fit inputs (rest positions gathered once).
   std::vector<Points> bone_rest, bone_posed;
   std::vector<int> bone_parent;
+  std::vector<char> held;  // per pseudo vertex: in `constrained` (scratch of fit_bones)
 
+  /// Each bone's rigid transform from the posed pseudo mesh: through its posed joint vertices (its axis onto
+  /// the posed head -> tail line, the twist fitted to its box: fit_rigid_transform_through), so a joint held by
+  /// a handle ends exactly where its target is, on the bones on both sides of it. A plain Kabsch fit of the
+  /// box (what this was) puts the box's centroid right instead and leaves a held foot 1-8% of the leg length
+  /// off its target wherever ARAP bends the box (docs/gaits.md). The one thing a rigid bone cannot follow, a
+  /// change of its length, is left at the end that is not held (split evenly when both or neither are).
   void fit_bones() {
+    held.assign(static_cast<size_t>(pseudo.mesh.V.rows()), 0);
+    for (int v : constrained) held[static_cast<size_t>(v)] = 1;
+    const Points& rest = pseudo.mesh.V;
     for (int b = 0; b < skeleton.bone_count(); ++b) {
+      if (pinned[b]) {
+        transforms[b] = Eigen::Isometry3d::Identity();
+        continue;
+      }
       const auto& vs = pseudo.bone_vertices[b];
       Points& B = bone_posed[b];
       for (size_t k = 0; k < vs.size(); ++k) B.row(static_cast<Eigen::Index>(k)) = posed_pseudo.row(vs[k]);
-      transforms[b] = pinned[b] ? Eigen::Isometry3d::Identity() : fit_rigid_transform(bone_rest[b], B);
+      const int h = pseudo.joint_vertex[skeleton.bone(b).parent_joint];
+      const int t = pseudo.joint_vertex[skeleton.bone(b).child_joint];
+      const bool hh = held[static_cast<size_t>(h)], th = held[static_cast<size_t>(t)];
+      const double tail_share = hh == th ? 0.5 : th ? 1.0 : 0.0;
+      transforms[b] = fit_rigid_transform_through(bone_rest[b], B, rest.row(h).transpose(), rest.row(t).transpose(),
+                                                  posed_pseudo.row(h).transpose(), posed_pseudo.row(t).transpose(),
+                                                  tail_share);
     }
     for (int j = 0; j < skeleton.joint_count(); ++j) posed_joints.row(j) = posed_pseudo.row(pseudo.joint_vertex[j]);
   }

@@ -1,6 +1,7 @@
 #include "zoo/rigid_fit.h"
 
 #include <Eigen/SVD>
+#include <cmath>
 
 #include "zoo/error.h"
 
@@ -50,6 +51,46 @@ Eigen::Isometry3d fit_rigid_transform(const Points& A, const Points& B, const Ei
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = R;
   T.translation() = cb - R * ca;
+  return T;
+}
+
+Eigen::Isometry3d fit_rigid_transform_through(const Points& A, const Points& B, const Vec3& a0, const Vec3& a1,
+                                              const Vec3& b0, const Vec3& b1, double tail_share,
+                                              const Eigen::VectorXd& w) {
+  if (!a0.allFinite() || !a1.allFinite() || !b0.allFinite() || !b1.allFinite())
+    throw InvalidInput("rigid fit: a non-finite joint");
+  if (!(tail_share >= 0 && tail_share <= 1))
+    throw InvalidInput("rigid fit: tail share " + std::to_string(tail_share) + " is not in [0, 1]");
+  const double la = (a1 - a0).norm(), lb = (b1 - b0).norm();
+  if (lb <= 1e-9 * la || !(la > 0)) {  // no direction: the plain fit, its point at tail_share put on the posed one
+    Eigen::Isometry3d T = fit_rigid_transform(A, B, w);
+    T.pretranslate(b0 + tail_share * (b1 - b0) - T * Vec3(a0 + tail_share * (a1 - a0)));
+    return T;
+  }
+  const Eigen::Index n = A.rows();
+  if (n == 0 || B.rows() != n || (w.size() != 0 && w.size() != n))
+    throw InvalidInput("rigid fit: point sets of sizes " + std::to_string(A.rows()) + " and " +
+                       std::to_string(B.rows()) + " (weights " + std::to_string(w.size()) + ")");
+  if (!A.allFinite() || !B.allFinite() || (w.size() && !w.allFinite()))
+    throw InvalidInput("rigid fit: non-finite point or weight");
+  const Vec3 u = (a1 - a0) / la, v = (b1 - b0) / lb;
+  const Eigen::Matrix3d Q = Eigen::Quaterniond::FromTwoVectors(u, v).normalized().toRotationMatrix();  // swing
+  // Twist about v: the angle that best turns the points' components across the axis (rest, swung) onto the
+  // posed ones: maximise Σ w (R_θ x)·y, i.e. θ = atan2(Σ w v·(x × y), Σ w x·y).
+  double c = 0, s = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double wk = w.size() ? w[k] : 1.0;
+    if (wk < 0) throw InvalidInput("rigid fit: negative weight");
+    Vec3 x = Q * (A.row(k).transpose() - a0), y = B.row(k).transpose() - b0;
+    x -= v * x.dot(v);
+    y -= v * y.dot(v);
+    c += wk * x.dot(y);
+    s += wk * v.dot(x.cross(y));
+  }
+  const double theta = (c != 0 || s != 0) ? std::atan2(s, c) : 0.0;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(theta, v).toRotationMatrix() * Q;
+  T.translation() = b0 + tail_share * (lb - la) * v - T.linear() * a0;
   return T;
 }
 
