@@ -4,9 +4,12 @@
 //   pairs together), planted feet (with root motion a stance foot moves <= 5% of the stride in world space),
 //   lift (>= 3% of the leg length once per stride), root advance (stride x cycles), seamless loop (frame 0 vs
 //   one cycle later: equal in place, equal up to the forward shift with root motion; within 1e-6 of the
-//   diagonal).
+//   diagonal), and every keyed joint exactly at its key on every baked frame (the bones on both sides of it
+//   pass through it: 1e-9 of the diagonal).
 // On the zoo cow, camel, elephant and bear with their example skeletons, a cow whose side labels are swapped,
-// one without any names, and a Z-up cow. More animals: ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..." (up y|z).
+// one without any names, a Z-up cow, and the elk with its automatic skeleton (examples/zoo/gaits/skeletons:
+// short, asymmetric legs; Y-up and rotated to Z-up). More animals: ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..."
+// (up y|z).
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdlib>
@@ -46,6 +49,11 @@ std::vector<Animal> animals() {
   a.push_back({"cow (sides swapped)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::SwappedSides});
   a.push_back({"cow (no names)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::NoNames});
   a.push_back({"cow (Z-up)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitZ(), Animal::ZUp});
+  // The automatic skeleton as scripts/make_zoo.sh commits it: its legs differ left to right (foot bones of 7%
+  // and 10% of the leg), so a mirrored foot that kept its twin's bone stretched it and the per-bone fit of the
+  // box left the stance feet 1% of the leg off their keys.
+  a.push_back({"elk", zoo::test::zoo_mesh("elk"), ex + "gaits/skeletons/elk.txt", Vec3::UnitY(), Animal::AsIs});
+  a.push_back({"elk (Z-up)", zoo::test::zoo_mesh("elk"), ex + "gaits/skeletons/elk.txt", Vec3::UnitZ(), Animal::ZUp});
   if (const char* extra = std::getenv("ZOO_GAIT_EXTRA")) {
     std::stringstream ss(extra);
     std::string item;
@@ -100,6 +108,7 @@ struct BakedGait {
   zoo::GaitReport report;
   zoo::AnimationClip clip;
   std::vector<std::vector<Vec3>> joints;  // frames 0 .. (cycles + 1) * N (past the clip: the loop's continuation)
+  std::vector<std::vector<Eigen::Isometry3d>> frames;  // the bone transforms of those frames
   int N = 0, cycles = 0;
   double diagonal = 0;
 };
@@ -123,6 +132,7 @@ BakedGait generate_and_bake(Built& b, Gait gait, int cycles, bool in_place) {
   // Past the clip: the loop's continuation (the seam) and lift-offs near the clip's end; three cycles at least.
   const zoo::BakedClip baked = zoo::bake(b.rig, r.clip, 0, std::max(cycles + 1, 3) * r.N);
   for (const auto& T : baked.frames) r.joints.push_back(posed_joints(b.rig, T));
+  r.frames = baked.frames;
   const zoo::Points& V = b.rig.surface().V;
   r.diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   return r;
@@ -156,6 +166,25 @@ FootTrack foot_track(const BakedGait& r, int joint, const Vec3& up, double leg_l
     f.stance.push_back(h <= low);
   }
   return f;
+}
+
+/// Largest distance, over the baked frames (past the clip too) and the keyed joints, of a joint from its key,
+/// as the bones on both sides of it place it: the bone ending at it (posed_joints) and every bone starting at it.
+double worst_off_key(const Rig& rig, const BakedGait& r) {
+  const Skeleton& s = rig.skeleton();
+  double worst = 0;
+  for (const zoo::AnimationTrack& t : r.clip.tracks) {
+    const int j = s.find(t.joint);
+    EXPECT_GE(j, 0) << t.joint;
+    if (j < 0) continue;
+    for (size_t f = 0; f < r.frames.size(); ++f) {
+      const Vec3 key = *t.evaluate(static_cast<double>(f));
+      worst = std::max(worst, (r.joints[f][static_cast<size_t>(j)] - key).norm());
+      for (int c : s.children(j))
+        worst = std::max(worst, (r.frames[f][static_cast<size_t>(s.bone_of_joint(c))] * s.joint(j).position - key).norm());
+    }
+  }
+  return worst;
 }
 
 double phase_diff(double a, double b) {  // a - b in [0, 1)
@@ -218,6 +247,9 @@ TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
       worst = std::max(worst, d.norm());
     }
   EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
+  // Held joints: the feet, the girdles, the head and the tail tip exactly where their keys put them.
+  const double off = worst_off_key(b.rig, r);
+  EXPECT_LE(off, 1e-9 * r.diagonal) << "a keyed joint " << off / r.diagonal << " of the diagonal off its key";
 }
 
 TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
@@ -249,6 +281,8 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
           worst, (r.joints[static_cast<size_t>(c * r.N)][static_cast<size_t>(j)] - r.joints[0][static_cast<size_t>(j)])
                      .norm());
   EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
+  const double off = worst_off_key(b.rig, r);
+  EXPECT_LE(off, 1e-9 * r.diagonal) << "a keyed joint " << off / r.diagonal << " of the diagonal off its key";
   // Stance feet slide back at body speed: the foot's forward speed is -stride / N per frame in stance.
   const auto& lh = plan.leg(LegId::LeftHind);
   const FootTrack f = foot_track(r, lh.foot(), plan.up, lh.length);
