@@ -12,6 +12,7 @@
 #include "zoo/mesh_io.h"
 #include "zoo/primitives.h"
 #include "zoo/pseudo_mesh.h"
+#include "zoo/rigid_fit.h"
 #include "zoo/skeleton_io.h"
 
 namespace zoo {
@@ -95,6 +96,62 @@ TEST(Rig, BendingTheTipKeepsBoneLengthsAndThePinnedRoot) {
     if (t.rig.surface().V(i, 2) < 0.05) {
       EXPECT_LT((t.rig.posed_surface().row(i) - t.rig.surface().V.row(i)).norm(), 0.06);
     }
+}
+
+/// Largest distance of a held joint (a joint-vertex handle) from its target as the bones at it place it: every
+/// bone ending or starting at it, T_b applied to the joint's rest position.
+double held_joint_error(const Rig& rig, const Points& targets) {
+  const Skeleton& sk = rig.skeleton();
+  double worst = 0;
+  for (int j = 0; j < sk.joint_count(); ++j) {
+    const int h = rig.handle_of_joint(j);
+    if (h < 0) continue;
+    const Vec3 target = targets.row(h).transpose();
+    for (int b = 0; b < sk.bone_count(); ++b)
+      if (sk.bone(b).parent_joint == j || sk.bone(b).child_joint == j)
+        worst = std::max(worst, (rig.bone_transforms()[static_cast<size_t>(b)] * sk.joint(j).position - target).norm());
+  }
+  return worst;
+}
+
+TEST(Rig, HeldJointsEndAtTheirTargetsOnTheBonesBesideThem) {
+  // Root held at rest, 'b' and the tip dragged: ARAP bends the boxes. Each bone's transform passes exactly
+  // through the held joints at its ends; at the free joint 'a' a bone leaves only its own length change (a
+  // rigid bone cannot stretch), at its end that is not held.
+  TubeRig t;
+  t.rig.set_handles(t.joint_handles({"root", "b", "tip"}));
+  Points targets = t.rig.handle_positions();
+  targets.row(1) = Eigen::RowVector3d(0.5, 0.2, 1.8);
+  targets.row(2) = targets.row(1) + Eigen::RowVector3d(0.8, 0.1, 0.6).normalized();  // b -> tip keeps its length
+  t.rig.pose(targets, 200);
+  EXPECT_LT(held_joint_error(t.rig, targets), 1e-12);
+  // Held at both ends 0.2 further apart than the bone is long: the bone splits the difference.
+  Points stretched = targets;
+  stretched.row(2) = targets.row(1) + 1.2 * Eigen::RowVector3d(0.8, 0.1, 0.6).normalized();
+  TubeRig s;
+  s.rig.set_handles(s.joint_handles({"root", "b", "tip"}));
+  s.rig.pose(stretched, 200);
+  const Eigen::Isometry3d& last = s.rig.bone_transforms()[2];
+  EXPECT_NEAR((last * Vec3(0, 0, 2) - Vec3(stretched.row(1).transpose())).norm(), 0.1, 1e-12);
+  EXPECT_NEAR((last * Vec3(0, 0, 3) - Vec3(stretched.row(2).transpose())).norm(), 0.1, 1e-12);
+  const Skeleton& sk = t.rig.skeleton();
+  const Points& J = t.rig.posed_joints();
+  const int a = sk.find("a");
+  for (int b = 0; b < 2; ++b) {  // root -> a (head held), a -> b (tail held)
+    const Bone& bone = sk.bone(b);
+    const double change = (J.row(bone.child_joint) - J.row(bone.parent_joint)).norm() - sk.bone_length(b);
+    const Vec3 at_a = t.rig.bone_transforms()[static_cast<size_t>(b)] * sk.joint(a).position;
+    EXPECT_NEAR((at_a - Vec3(J.row(a).transpose())).norm(), std::abs(change), 1e-12) << "bone " << b;
+  }
+  // The boxes are bent: a plain fit of the tip's box misses the held tip (what the rig's fit used to be).
+  const std::vector<int>& vs = t.rig.pseudo_mesh().bone_vertices[2];
+  Points A(static_cast<Eigen::Index>(vs.size()), 3), B(static_cast<Eigen::Index>(vs.size()), 3);
+  for (size_t k = 0; k < vs.size(); ++k) {
+    A.row(static_cast<Eigen::Index>(k)) = t.rig.pseudo_mesh().mesh.V.row(vs[k]);
+    B.row(static_cast<Eigen::Index>(k)) = t.rig.posed_pseudo().row(vs[k]);
+  }
+  EXPECT_GT((fit_rigid_transform(A, B) * sk.joint(sk.find("tip")).position - Vec3(targets.row(2).transpose())).norm(),
+            1e-3);
 }
 
 TEST(Rig, WarmStartedPosesConvergeToTheSameAnswer) {
@@ -330,6 +387,24 @@ TEST(RigCow, LiftingOneFootLeavesTheOthersPlantedAndKeepsLegLengths) {
   // measured, for the foot's 8).
   EXPECT_LT((c.rig.posed_joints().row(c.joint("pelvis")) - sk.positions().row(c.joint("pelvis"))).norm(), 0.02);
   EXPECT_GT((c.rig.posed_joints().row(c.joint("forearm.L")) - sk.positions().row(c.joint("forearm.L"))).norm(), 0.02);
+}
+
+TEST(RigCow, HeldFeetEndAtTheirTargets) {
+  // The two lowest joints of every foot held, one foot lifted and another pushed forward: every held joint is
+  // exactly at its target on every bone at it, so the skinned hoofs sit where the handles are.
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  CowRig c;
+  std::vector<int> h;
+  for (const Leg& leg : cow_legs()) {
+    h.push_back(c.vertex(leg.foot));
+    h.push_back(c.vertex(leg.tip));
+  }
+  c.rig.set_handles(h);
+  Points targets = c.rig.handle_positions();
+  targets.topRows(2).rowwise() += Eigen::RowVector3d(0.02, 0.08, 0);
+  targets.middleRows(4, 2).rowwise() += Eigen::RowVector3d(0.06, 0, 0.01);
+  c.rig.pose(targets, 100);
+  EXPECT_LT(held_joint_error(c.rig, targets), 1e-12);
 }
 
 TEST(RigCow, WeightsAreNonNegativeNormalisedSparseAndLocal) {
