@@ -41,6 +41,8 @@ struct Animal {
   enum Variant { AsIs, SwappedSides, NoNames, ZUp } variant = AsIs;
 };
 
+void PrintTo(const Animal& a, std::ostream* os) { *os << a.label; }
+
 std::vector<Animal> animals() {
   const std::string ex = std::string(ZOO_SOURCE_DIR) + "/examples/zoo/";
   std::vector<Animal> a;
@@ -314,6 +316,35 @@ TEST(Gait, EveryGaitBakesOnTheTestQuadruped) {
       EXPECT_EQ(f.lift_offs.size(), 1u) << zoo::leg_long_name(id);
       EXPECT_GE(f.max_lift, 0.03 * leg.length);
     }
+  }
+}
+
+TEST(Gait, EveryFootBoneIsKeyedAtItsOwnLength) {
+  // The foot end and the joint above it are both keyed (both held): their keys must keep the bone between them
+  // at its rest length, or no rigid bone can follow them. A leg that walks mirroring its twin (the elephant's
+  // lifted leg; every leg of the elk, whose automatic skeleton differs left to right) takes its twin's foot
+  // direction at its own length.
+  const std::string ex = std::string(ZOO_SOURCE_DIR) + "/examples/zoo/";
+  for (const std::string& path : {ex + "elephant.txt", ex + "gaits/skeletons/elk.txt", ex + "bear.txt"}) {
+    SCOPED_TRACE(path);
+    const Skeleton s = zoo::read_skeleton(path);
+    const BodyPlan plan = zoo::identify_body_plan(s, Vec3::UnitY());
+    const zoo::AnimationClip clip = zoo::generate_gait(s, plan, zoo::GaitOptions{});
+    int checked = 0;
+    for (LegId id : kLegs) {
+      const auto& leg = plan.leg(id);
+      const int end = leg.foot(), ankle = leg.joints[leg.joints.size() - 2];
+      const double rest = (s.joint(end).position - s.joint(ankle).position).norm();
+      const zoo::AnimationTrack *te = nullptr, *ta = nullptr;
+      for (const zoo::AnimationTrack& t : clip.tracks) {
+        if (t.joint == s.joint(end).name) te = &t;
+        if (t.joint == s.joint(ankle).name) ta = &t;
+      }
+      ASSERT_TRUE(te && ta) << zoo::leg_long_name(id);
+      for (double f = clip.first_frame; f <= clip.last_frame + 1; f += 0.5, ++checked)
+        EXPECT_NEAR((*te->evaluate(f) - *ta->evaluate(f)).norm(), rest, 1e-9 * rest) << zoo::leg_long_name(id) << f;
+    }
+    EXPECT_GT(checked, 0);
   }
 }
 
