@@ -65,9 +65,9 @@ struct Rig::Impl {
       const int t = pseudo.joint_vertex[skeleton.bone(b).child_joint];
       const bool hh = held[static_cast<size_t>(h)], th = held[static_cast<size_t>(t)];
       const double tail_share = hh == th ? 0.5 : th ? 1.0 : 0.0;
-      transforms[b] = fit_rigid_transform_through(bone_rest[b], B, rest.row(h).transpose(), rest.row(t).transpose(),
-                                                  posed_pseudo.row(h).transpose(), posed_pseudo.row(t).transpose(),
-                                                  tail_share);
+      transforms[b] =
+          fit_rigid_transform_through(bone_rest[b], B, rest.row(h).transpose(), rest.row(t).transpose(),
+                                      posed_pseudo.row(h).transpose(), posed_pseudo.row(t).transpose(), tail_share);
     }
     for (int j = 0; j < skeleton.joint_count(); ++j) posed_joints.row(j) = posed_pseudo.row(pseudo.joint_vertex[j]);
   }

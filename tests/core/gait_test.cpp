@@ -183,7 +183,8 @@ double worst_off_key(const Rig& rig, const BakedGait& r) {
       const Vec3 key = *t.evaluate(static_cast<double>(f));
       worst = std::max(worst, (r.joints[f][static_cast<size_t>(j)] - key).norm());
       for (int c : s.children(j))
-        worst = std::max(worst, (r.frames[f][static_cast<size_t>(s.bone_of_joint(c))] * s.joint(j).position - key).norm());
+        worst =
+            std::max(worst, (r.frames[f][static_cast<size_t>(s.bone_of_joint(c))] * s.joint(j).position - key).norm());
     }
   }
   return worst;

@@ -79,7 +79,8 @@ TEST(RigidFit, ThroughTheJointsOfADeformedBox) {
     // The twist is the best one about that axis: no turn of F about it fits the rings better.
     auto error = [&](const Eigen::Isometry3d& X) {
       double e = 0;
-      for (Eigen::Index k = 0; k < 8; ++k) e += (X * Vec3(box.A.row(k).transpose()) - Vec3(B.row(k).transpose())).squaredNorm();
+      for (Eigen::Index k = 0; k < 8; ++k)
+        e += (X * Vec3(box.A.row(k).transpose()) - Vec3(B.row(k).transpose())).squaredNorm();
       return e;
     };
     const Vec3 axis = (b1 - b0).normalized();
@@ -131,8 +132,7 @@ TEST(RigidFit, BadInputIsAClearError) {
   EXPECT_THROW(fit_rigid_transform_through(box.A, box.A, box.a0, box.a1, nan, box.a1, 0.5), InvalidInput);
   EXPECT_THROW(fit_rigid_transform_through(box.A, box.A, box.a0, box.a1, box.a0, box.a1, 1.5), InvalidInput);
   EXPECT_THROW(fit_rigid_transform_through(box.A, box.A, box.a0, box.a1, box.a0, box.a1, NAN), InvalidInput);
-  EXPECT_THROW(fit_rigid_transform_through(box.A, box.A.topRows(3), box.a0, box.a1, box.a0, box.a1, 0.5),
-               InvalidInput);
+  EXPECT_THROW(fit_rigid_transform_through(box.A, box.A.topRows(3), box.a0, box.a1, box.a0, box.a1, 0.5), InvalidInput);
   Points bad = box.A;
   bad(2, 1) = INFINITY;
   EXPECT_THROW(fit_rigid_transform_through(box.A, bad, box.a0, box.a1, box.a0, box.a1, 0.5), InvalidInput);
