@@ -7,9 +7,9 @@
 //   diagonal), and every keyed joint exactly at its key on every baked frame (the bones on both sides of it
 //   pass through it: 1e-9 of the diagonal).
 // On the zoo cow, camel, elephant and bear with their example skeletons, a cow whose side labels are swapped,
-// one without any names, a Z-up cow, and the elk with its automatic skeleton (examples/zoo/gaits/skeletons:
-// short, asymmetric legs; Y-up and rotated to Z-up). More animals: ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..."
-// (up y|z).
+// one without any names, a Z-up cow, and the elk with the skeleton scripts/make_zoo.sh gives it (Y-up and
+// rotated to Z-up) and with an earlier, asymmetric automatic one. More animals:
+// ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..." (up y|z).
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdlib>
@@ -51,11 +51,15 @@ std::vector<Animal> animals() {
   a.push_back({"cow (sides swapped)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::SwappedSides});
   a.push_back({"cow (no names)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::NoNames});
   a.push_back({"cow (Z-up)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitZ(), Animal::ZUp});
-  // The automatic skeleton as scripts/make_zoo.sh commits it: its legs differ left to right (foot bones of 7%
-  // and 10% of the leg), so a mirrored foot that kept its twin's bone stretched it and the per-bone fit of the
-  // box left the stance feet 1% of the leg off their keys.
+  // The elk's skeleton as scripts/make_zoo.sh makes it (the quadruped template: zigzag legs whose bones add up
+  // to 1.9 times their reach), Y-up and rotated to Z-up; and an earlier automatic skeleton of it whose legs
+  // differ left to right (foot bones of 7% and 10% of the leg: a mirrored foot that kept its twin's bone
+  // stretched it), tests/data/elk_auto_asymmetric.txt. On all three the per-bone fit of the box used to leave
+  // the keyed feet 1-9% of the leg off their keys.
   a.push_back({"elk", zoo::test::zoo_mesh("elk"), ex + "gaits/skeletons/elk.txt", Vec3::UnitY(), Animal::AsIs});
   a.push_back({"elk (Z-up)", zoo::test::zoo_mesh("elk"), ex + "gaits/skeletons/elk.txt", Vec3::UnitZ(), Animal::ZUp});
+  a.push_back({"elk (asymmetric skeleton)", zoo::test::zoo_mesh("elk"),
+               std::string(ZOO_TEST_DATA_DIR) + "/elk_auto_asymmetric.txt", Vec3::UnitY(), Animal::AsIs});
   if (const char* extra = std::getenv("ZOO_GAIT_EXTRA")) {
     std::stringstream ss(extra);
     std::string item;
@@ -146,13 +150,18 @@ struct FootTrack {
   double max_lift = 0;
 };
 
-/// Stance / swing of a foot from its height above its lowest baked height, with hysteresis: stance at most
-/// 0.5% of the leg length up, swing above 1.5%; a lift-off is the last stance frame before a swing.
-FootTrack foot_track(const BakedGait& r, int joint, const Vec3& up, double leg_length) {
+/// Stance / swing of a leg's foot from its height above its lowest baked height, with hysteresis: stance at most
+/// 0.5% of the leg's reach up, swing above 1.5%; a lift-off is the last stance frame before a swing. The reach
+/// (girdle joint to foot at rest: what the generator scales the lift by) rather than the leg's length (the
+/// sum of its bones): the same for a straight leg, and a zigzag leg (the elk's template skeleton: bones 1.9
+/// times its reach) would otherwise count the first frames of every swing as stance.
+FootTrack foot_track(const BakedGait& r, const Skeleton& s, const zoo::Leg& leg, const Vec3& up) {
   FootTrack f;
+  const int joint = leg.foot();
   double ground = 1e300;
   for (const auto& P : r.joints) ground = std::min(ground, P[static_cast<size_t>(joint)].dot(up));
-  const double low = 0.005 * leg_length, high = 0.015 * leg_length;
+  const double reach = (s.joint(leg.foot()).position - s.joint(leg.girdle_joint()).position).norm();
+  const double low = 0.005 * reach, high = 0.015 * reach;
   bool in_stance = true;
   int last_low = -1;
   for (size_t k = 0; k < r.joints.size(); ++k) {
@@ -211,7 +220,7 @@ TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
   std::array<double, 4> lift_phase{};
   for (LegId id : kLegs) {
     const auto& leg = plan.leg(id);
-    const FootTrack f = foot_track(r, leg.foot(), plan.up, leg.length);
+    const FootTrack f = foot_track(r, b.rig.skeleton(), leg, plan.up);
     ASSERT_EQ(f.lift_offs.size(), static_cast<size_t>(cycles)) << zoo::leg_long_name(id);
     EXPECT_EQ(f.lift_offs[1] - f.lift_offs[0], r.N) << zoo::leg_long_name(id);
     EXPECT_GE(f.max_lift, 0.03 * leg.length) << zoo::leg_long_name(id);
@@ -264,7 +273,7 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
   std::array<double, 4> lift_phase{};
   for (LegId id : kLegs) {
     const auto& leg = plan.leg(id);
-    const FootTrack f = foot_track(r, leg.foot(), plan.up, leg.length);
+    const FootTrack f = foot_track(r, b.rig.skeleton(), leg, plan.up);
     ASSERT_EQ(f.lift_offs.size(), 2u) << zoo::leg_long_name(id);
     EXPECT_GE(f.max_lift, 0.03 * leg.length) << zoo::leg_long_name(id);
     lift_phase[static_cast<size_t>(id)] = static_cast<double>(f.lift_offs[0]) / r.N;
@@ -288,9 +297,14 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
   EXPECT_LE(off, 1e-9 * r.diagonal) << "a keyed joint " << off / r.diagonal << " of the diagonal off its key";
   // Stance feet slide back at body speed: the foot's forward speed is -stride / N per frame in stance.
   const auto& lh = plan.leg(LegId::LeftHind);
-  const FootTrack f = foot_track(r, lh.foot(), plan.up, lh.length);
-  for (size_t k = 2; k + 1 < f.stance.size(); ++k)
-    if (f.stance[k + 1] && f.stance[k] && f.stance[k - 1] && f.stance[k - 2]) {  // well inside a stance
+  const FootTrack f = foot_track(r, b.rig.skeleton(), lh, plan.up);
+  // Well inside a stance: m frames of stance on either side (m: 3% of a stride, at least 2), since the first
+  // frames of a swing leave the ground slowly (h grows as t² from the lift-off key) and the height test still
+  // counts them as stance: ~3% of the stride below 0.5% of the reach, 2 frames at the elk's 114 per stride.
+  const size_t m = static_cast<size_t>(std::max(2, static_cast<int>(std::ceil(0.03 * r.N))));
+  for (size_t k = m; k + m < f.stance.size(); ++k)
+    if (std::all_of(f.stance.begin() + static_cast<std::ptrdiff_t>(k - m),
+                    f.stance.begin() + static_cast<std::ptrdiff_t>(k + m + 1), [](bool st) { return st; })) {
       const double v = (r.joints[k][static_cast<size_t>(lh.foot())] - r.joints[k - 1][static_cast<size_t>(lh.foot())])
                            .dot(plan.forward);
       EXPECT_NEAR(v, -r.report.stride / r.N, 0.05 * r.report.stride / r.N) << "frame " << k;
@@ -313,7 +327,7 @@ TEST(Gait, EveryGaitBakesOnTheTestQuadruped) {
     const BakedGait r = generate_and_bake(b, g, 1, false);
     for (LegId id : kLegs) {
       const auto& leg = r.report.plan.leg(id);
-      const FootTrack f = foot_track(r, leg.foot(), r.report.plan.up, leg.length);
+      const FootTrack f = foot_track(r, b.rig.skeleton(), leg, r.report.plan.up);
       EXPECT_EQ(f.lift_offs.size(), 1u) << zoo::leg_long_name(id);
       EXPECT_GE(f.max_lift, 0.03 * leg.length);
     }
@@ -326,7 +340,8 @@ TEST(Gait, EveryFootBoneIsKeyedAtItsOwnLength) {
   // lifted leg; every leg of the elk, whose automatic skeleton differs left to right) takes its twin's foot
   // direction at its own length.
   const std::string ex = std::string(ZOO_SOURCE_DIR) + "/examples/zoo/";
-  for (const std::string& path : {ex + "elephant.txt", ex + "gaits/skeletons/elk.txt", ex + "bear.txt"}) {
+  for (const std::string& path : {ex + "elephant.txt", std::string(ZOO_TEST_DATA_DIR) + "/elk_auto_asymmetric.txt",
+                                  ex + "gaits/skeletons/elk.txt", ex + "bear.txt"}) {
     SCOPED_TRACE(path);
     const Skeleton s = zoo::read_skeleton(path);
     const BodyPlan plan = zoo::identify_body_plan(s, Vec3::UnitY());
