@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <queue>
 #include <string>
+#include <utility>
 
 #include "zoo/error.h"
 
@@ -24,6 +29,82 @@ std::vector<int> dominated_vertices(const SkinWeights& weights, double threshold
   for (int i = 0; i < weights.vertex_count(); ++i)
     if (weights.weight(i, 0) >= threshold) out.push_back(i);
   return out;
+}
+
+std::vector<double> seam_distances(const Mesh& surface, const SkinWeights& weights) {
+  const int n = surface.vertex_count();
+  if (weights.vertex_count() != n)
+    throw InvalidInput("seam distances: " + std::to_string(weights.vertex_count()) + " weight rows for " +
+                       std::to_string(n) + " vertices");
+  const Triangles& F = surface.F;
+  // One-rings as CSR (each triangle's edges both ways; a repeated neighbour is harmless for Dijkstra).
+  std::vector<int> start(static_cast<size_t>(n) + 1, 0), nbr(static_cast<size_t>(F.rows()) * 6);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) start[static_cast<size_t>(F(f, k)) + 1] += 2;
+  for (int i = 0; i < n; ++i) start[static_cast<size_t>(i) + 1] += start[static_cast<size_t>(i)];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k);
+      nbr[static_cast<size_t>(fill[a]++)] = F(f, (k + 1) % 3);
+      nbr[static_cast<size_t>(fill[a]++)] = F(f, (k + 2) % 3);
+    }
+  auto top = [&](int i) { return weights.bone(i, 0); };
+  // Seams: per unordered pair of top bones, the vertices on an edge between them; each seam's radius.
+  std::map<std::pair<int, int>, int> seam_of_pair;
+  std::vector<int> seam_of(static_cast<size_t>(n), -1);
+  std::vector<Vec3> sum;
+  std::vector<double> sum_sq, count;
+  for (int i = 0; i < n; ++i)
+    for (int e = start[static_cast<size_t>(i)]; e < start[static_cast<size_t>(i) + 1]; ++e) {
+      const int j = nbr[static_cast<size_t>(e)];
+      if (top(i) == top(j)) continue;
+      const auto key = std::minmax(top(i), top(j));
+      auto [it, fresh] = seam_of_pair.try_emplace({key.first, key.second}, static_cast<int>(sum.size()));
+      if (fresh) sum.emplace_back(Vec3::Zero()), sum_sq.push_back(0), count.push_back(0);
+      if (seam_of[static_cast<size_t>(i)] >= 0) continue;  // a vertex on two seams belongs to the first
+      const int s = it->second;
+      seam_of[static_cast<size_t>(i)] = s;
+      const Vec3 p = surface.V.row(i).transpose();
+      sum[static_cast<size_t>(s)] += p, sum_sq[static_cast<size_t>(s)] += p.squaredNorm(), count[static_cast<size_t>(s)]++;
+    }
+  std::vector<double> radius(sum.size());
+  double mean_edge = 0;
+  for (int i = 0; i < n && F.rows(); ++i)
+    for (int e = start[static_cast<size_t>(i)]; e < start[static_cast<size_t>(i) + 1]; ++e)
+      mean_edge += (surface.V.row(i) - surface.V.row(nbr[static_cast<size_t>(e)])).norm();
+  mean_edge /= std::max<double>(1.0, static_cast<double>(nbr.size()));
+  for (size_t s = 0; s < sum.size(); ++s) {
+    const Vec3 c = sum[s] / count[s];
+    const double var = sum_sq[s] / count[s] - c.squaredNorm();
+    // A seam of a vertex or two has no radius to speak of: a few edge lengths.
+    radius[s] = std::max(std::sqrt(std::max(var, 0.0)), 2 * mean_edge);
+  }
+  // Multi-source Dijkstra, each path's length divided by the radius of the seam it started from.
+  std::vector<double> dist(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<int> src(static_cast<size_t>(n), -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (int i = 0; i < n; ++i)
+    if (seam_of[static_cast<size_t>(i)] >= 0) {
+      dist[static_cast<size_t>(i)] = 0, src[static_cast<size_t>(i)] = seam_of[static_cast<size_t>(i)];
+      queue.emplace(0.0, i);
+    }
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<size_t>(i)]) continue;
+    const double inv_r = 1.0 / radius[static_cast<size_t>(src[static_cast<size_t>(i)])];
+    for (int e = start[static_cast<size_t>(i)]; e < start[static_cast<size_t>(i) + 1]; ++e) {
+      const int j = nbr[static_cast<size_t>(e)];
+      const double dj = d + (surface.V.row(i) - surface.V.row(j)).norm() * inv_r;
+      if (dj < dist[static_cast<size_t>(j)]) {
+        dist[static_cast<size_t>(j)] = dj, src[static_cast<size_t>(j)] = src[static_cast<size_t>(i)];
+        queue.emplace(dj, j);
+      }
+    }
+  }
+  return dist;
 }
 
 int hold_pinned_bones(const std::vector<Eigen::Isometry3d>& T, const SkinWeights& weights, const Points& rest,
@@ -57,7 +138,15 @@ SurfaceRefiner::SurfaceRefiner(const Mesh& surface, const SkinWeights& weights, 
   if (weights.vertex_count() != surface.vertex_count())
     throw InvalidInput("surface refinement: " + std::to_string(weights.vertex_count()) + " weight rows for " +
                        std::to_string(surface.vertex_count()) + " vertices");
-  held_ = dominated_vertices(weights, options.dominant_weight);
+  if (!(options.band > 0)) throw InvalidInput("surface refinement: the free band's width must be > 0");
+  if (std::isinf(options.band)) {
+    held_ = dominated_vertices(weights, options.dominant_weight);
+  } else {
+    const std::vector<double> d = seam_distances(surface, weights);
+    for (int i = 0; i < weights.vertex_count(); ++i)
+      if (weights.weight(i, 0) >= options.dominant_weight || d[static_cast<size_t>(i)] >= options.band)
+        held_.push_back(i);
+  }
   if (held_.empty() && weights.vertex_count() > 0) {
     int best = 0;
     for (int i = 1; i < weights.vertex_count(); ++i)

@@ -11,6 +11,7 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <map>
 
 #include "bench_meshes.h"
@@ -182,42 +183,45 @@ BENCHMARK(BM_RefinedFrame)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
-// 90° knee and elbow of the zoo bear (examples/zoo/bear_walk.zoo: bear.txt and its cached weights).
+// 90° knee and elbow of the zoo bear (Y-up) and the zoo cow turned to Z-up (tests/support/joint_bend.h):
+// LBS, DQS and refined, with the free band (SurfaceRefineOptions::band, in limb radii; 0: no band, the
+// weights alone decide) and the iterations as arguments.
 void BM_JointBendQuality(benchmark::State& state) {
-  static const zoo::Rig rig = [] {
-    zoo::RigFromProjectOptions o;
-    o.recompute_stale_weights = false;
-    zoo::Project p = zoo::load_project(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/bear_walk.zoo");
-    p.handles.clear();
-    return zoo::rig_from_project(p, {}, o);
-  }();
-  const char* joint = state.range(0) ? "upperarm.L" : "thigh.L";
+  static std::map<int, zoo::Rig> rigs;
+  const auto animal = static_cast<zoo::test::BendAnimal>(state.range(0));
+  auto it = rigs.find(static_cast<int>(state.range(0)));
+  if (it == rigs.end()) it = rigs.emplace(static_cast<int>(state.range(0)), zoo::test::bend_rig(animal)).first;
+  const zoo::Rig& rig = it->second;
+  const char* joint = state.range(1) ? "upperarm.L" : "thigh.L";
   const auto bend = zoo::test::bend_joint(rig.skeleton(), rig.skeleton().find(joint), M_PI / 2);
   zoo::test::BendComparison c;
   zoo::SurfaceRefineOptions ro;
-  ro.dominant_weight = static_cast<double>(state.range(2)) / 100.0;
-  ro.soft_weight = static_cast<double>(state.range(3)) / 100.0;
+  ro.band = state.range(2) ? static_cast<double>(state.range(2)) / 100.0 : std::numeric_limits<double>::infinity();
+  ro.dominant_weight = static_cast<double>(state.range(4)) / 100.0;
   for (auto _ : state)
-    c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(1)), ro);
+    c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(3)), ro);
   for (auto [name, q] : {std::pair{"lbs", c.lbs}, std::pair{"dqs", c.dqs}, std::pair{"refined", c.refined}}) {
-    state.counters[std::string(name) + "_volume"] = q.volume_change;
+    state.counters[std::string(name) + "_volume"] = q.volume_ratio;
     state.counters[std::string(name) + "_distortion"] = q.joint_distortion;
     state.counters[std::string(name) + "_intersections"] = q.self_intersections;
   }
-  state.SetLabel(std::string(joint) + (state.range(0) ? " (elbow)" : " (knee)") + " soft " +
-                 std::to_string(ro.soft_weight));
-  // ZOO_WRITE_BEND_DIR=DIR: the three surfaces as DIR/{knee,elbow}_{lbs,dqs,refined}.obj (README's pictures).
+  state.counters["free"] = c.free_vertices;
+  state.SetLabel(std::string(zoo::test::bend_animal_name(animal)) + " " + joint +
+                 (state.range(1) ? " (elbow)" : " (knee)"));
+  // ZOO_WRITE_BEND_DIR=DIR: the three surfaces as DIR/ANIMAL_{knee,elbow}_{lbs,dqs,refined}.obj (README's
+  // pictures), for the default options.
   if (const char* dir = std::getenv("ZOO_WRITE_BEND_DIR");
-      dir && state.range(1) == 50 && state.range(2) == 95 && state.range(3) == 0) {
-    const std::string base = std::string(dir) + "/" + (state.range(0) ? "elbow" : "knee");
+      dir && state.range(2) == 0 && state.range(3) == 50 && state.range(4) == 95) {
+    const std::string base = std::string(dir) + "/" + (state.range(0) ? "cow" : "bear") + "_" +
+                             (state.range(1) ? "elbow" : "knee");
     zoo::write_mesh(base + "_lbs.obj", {c.lbs_surface, rig.surface().F});
     zoo::write_mesh(base + "_dqs.obj", {c.dqs_surface, rig.surface().F});
     zoo::write_mesh(base + "_refined.obj", {c.refined_surface, rig.surface().F});
   }
 }
 BENCHMARK(BM_JointBendQuality)
-    ->ArgNames({"elbow", "iterations", "dominant%", "soft%"})
-    ->ArgsProduct({{0, 1}, {10, 50}, {95, 80, 60}, {0, 10, 100, 1000}})
+    ->ArgNames({"animal", "elbow", "band%", "iterations", "dominant%"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 10, 30}, {50}, {95, 80, 60}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -10,6 +10,7 @@
 //
 // Pins (a bone that did not move) are part of the same picture: hold_pinned_bones() keeps the surface such a
 // bone dominates at rest, whatever its neighbours' weights, before refinement holds it there.
+#include <limits>
 #include <vector>
 
 #include "zoo/arap_solver.h"
@@ -23,6 +24,13 @@ namespace zoo {
 /// Vertices whose largest weight (the first influence) is >= threshold.
 std::vector<int> dominated_vertices(const SkinWeights& weights, double threshold);
 
+/// Per vertex, its distance from the nearest weight seam in units of that seam's radius. A seam is where the
+/// top bone changes (the edges whose ends have different first influences), one per pair of bones; its radius
+/// is the RMS distance of its vertices from their centroid (for a limb, the limb's radius at the joint).
+/// Distances are shortest paths along the mesh's edges (multi-source Dijkstra), each seam's path lengths
+/// divided by its radius. Vertices no seam reaches (one bone's whole component) get infinity. Rest state only.
+std::vector<double> seam_distances(const Mesh& surface, const SkinWeights& weights);
+
 /// Pins: a bone whose transform is exactly the identity (what the rig sets for a pinned bone, rig.h; a
 /// fitted transform never is bit for bit) keeps the vertices it dominates at rest. With s = smoothstep of its weight
 /// from 0.5 (s = 0) to `dominant_weight` (s = 1), each vertex becomes s · rest + (1 − s) · skinned: exact at dominated
@@ -33,6 +41,11 @@ int hold_pinned_bones(const std::vector<Eigen::Isometry3d>& bone_transforms, con
 
 struct SurfaceRefineOptions {
   double dominant_weight = 0.95;  ///< vertices whose largest weight is at least this are held
+  /// Half-width of the free band around each joint, in limb radii (seam_distances): vertices farther than
+  /// this from every weight seam are held too, whatever their weights. Infinity (default): the weights alone
+  /// decide. Measured on the 90° knee / elbow (docs/arap.md): a band narrower than the weights' blend moves
+  /// the result towards LBS on all three measures, so it is off by default.
+  double band = std::numeric_limits<double>::infinity();
   /// Soft pull of the free vertices towards their skinned positions (ArapSolver::set_soft_weights): vertex i
   /// gets soft_weight · r(w_i), r the smoothstep of its top weight w_i from 0.5 (0) to dominant_weight (1),
   /// so the pull fades from the held vertices into the joint. Pose-independent: the factorisation is still
