@@ -198,9 +198,11 @@ void BM_JointBendQuality(benchmark::State& state) {
   zoo::SurfaceRefineOptions ro;
   ro.band = state.range(2) ? static_cast<double>(state.range(2)) / 100.0 : std::numeric_limits<double>::infinity();
   ro.dominant_weight = static_cast<double>(state.range(4)) / 100.0;
+  if (state.range(5)) ro.arap.energy = zoo::ArapEnergy::Spokes;
   for (auto _ : state)
     c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(3)), ro);
-  for (auto [name, q] : {std::pair{"lbs", c.lbs}, std::pair{"dqs", c.dqs}, std::pair{"refined", c.refined}}) {
+  for (auto [name, q] : {std::pair{"lbs", c.lbs}, std::pair{"dqs", c.dqs}, std::pair{"refined", c.refined},
+                        std::pair{"dqsref", c.dqs_refined}}) {
     state.counters[std::string(name) + "_volume"] = q.volume_ratio;
     state.counters[std::string(name) + "_distortion"] = q.joint_distortion;
     state.counters[std::string(name) + "_intersections"] = q.self_intersections;
@@ -212,7 +214,7 @@ void BM_JointBendQuality(benchmark::State& state) {
   // pictures), for the default options.
   if (const char* dir = std::getenv("ZOO_WRITE_BEND_DIR");
       dir && state.range(2) == 0 && state.range(3) == 50 && state.range(4) == 95) {
-    const std::string base = std::string(dir) + "/" + (state.range(0) ? "cow" : "bear") + "_" +
+    const std::string base = std::string(dir) + "/" + (state.range(0) == 0 ? "bear" : state.range(0) == 1 ? "cow" : "elephant") + "_" +
                              (state.range(1) ? "elbow" : "knee");
     zoo::write_mesh(base + "_lbs.obj", {c.lbs_surface, rig.surface().F});
     zoo::write_mesh(base + "_dqs.obj", {c.dqs_surface, rig.surface().F});
@@ -220,8 +222,8 @@ void BM_JointBendQuality(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_JointBendQuality)
-    ->ArgNames({"animal", "elbow", "band%", "iterations", "dominant%"})
-    ->ArgsProduct({{0, 1}, {0, 1}, {0, 10, 30}, {50}, {95, 80, 60}})
+    ->ArgNames({"animal", "elbow", "band%", "iterations", "dominant%", "spokes"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {0, 10}, {50}, {95, 80}, {0}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -33,11 +33,14 @@
 namespace zoo::test {
 
 /// The animals the bend is measured on: the zoo bear of examples/zoo/bear_walk.zoo (Y-up, its cached
-/// weights), and the zoo cow with examples/zoo/cow.txt turned to Z-up ((x, y, z) -> (x, -z, y)), bone-heat
-/// weights computed here. Both need the zoo meshes (examples/fetch_zoo.sh).
-enum class BendAnimal { BearYUp, CowZUp };
+/// weights), the zoo cow with examples/zoo/cow.txt turned to Z-up ((x, y, z) -> (x, -z, y)) and the zoo
+/// elephant with examples/zoo/elephant.txt (Y-up), bone-heat weights computed here. They need the zoo meshes
+/// (examples/fetch_zoo.sh).
+enum class BendAnimal { BearYUp, CowZUp, ElephantYUp };
 
-inline const char* bend_animal_name(BendAnimal a) { return a == BendAnimal::BearYUp ? "bear (Y-up)" : "cow (Z-up)"; }
+inline const char* bend_animal_name(BendAnimal a) {
+  return a == BendAnimal::BearYUp ? "bear (Y-up)" : a == BendAnimal::CowZUp ? "cow (Z-up)" : "elephant (Y-up)";
+}
 
 inline Rig bend_rig(BendAnimal a) {
   const std::string src = ZOO_SOURCE_DIR;
@@ -48,6 +51,9 @@ inline Rig bend_rig(BendAnimal a) {
     p.handles.clear();
     return rig_from_project(p, {}, o);
   }
+  if (a == BendAnimal::ElephantYUp)
+    return Rig::build(read_mesh(src + "/examples/zoo/meshes/elephant.off"),
+                      read_skeleton(src + "/examples/zoo/elephant.txt"));
   Mesh m = read_mesh(src + "/examples/zoo/meshes/cow.off");
   Skeleton sk = read_skeleton(src + "/examples/zoo/cow.txt");
   Eigen::Matrix3d R;
@@ -162,12 +168,12 @@ inline BendQuality measure_bend(const Mesh& rest, const Points& posed, const Ski
 }
 
 struct BendComparison {
-  BendQuality lbs, dqs, refined;
-  Points lbs_surface, dqs_surface, refined_surface;
+  BendQuality lbs, dqs, refined, dqs_refined;
+  Points lbs_surface, dqs_surface, refined_surface, dqs_refined_surface;
   int free_vertices = 0;  ///< of the refinement
 };
 
-/// LBS, DQS and LBS refined by `iterations` (SurfaceRefiner with `options`) of one bend.
+/// LBS, DQS, LBS refined and DQS refined by `iterations` (SurfaceRefiner with `options`) of one bend.
 inline BendComparison compare_bend(const Mesh& rest, const SkinWeights& w, const JointBend& b, int iterations,
                                    const SurfaceRefineOptions& options = {}) {
   BendComparison c;
@@ -178,9 +184,13 @@ inline BendComparison compare_bend(const Mesh& rest, const SkinWeights& w, const
   SurfaceRefiner refiner(rest, w, options);
   refiner.refine(c.refined_surface, iterations);
   c.free_vertices = rest.vertex_count() - static_cast<int>(refiner.held().size());
+  refiner.reset();
+  c.dqs_refined_surface = c.dqs_surface;
+  refiner.refine(c.dqs_refined_surface, iterations);
   c.lbs = measure_bend(rest, c.lbs_surface, w, b);
   c.dqs = measure_bend(rest, c.dqs_surface, w, b);
   c.refined = measure_bend(rest, c.refined_surface, w, b);
+  c.dqs_refined = measure_bend(rest, c.dqs_refined_surface, w, b);
   return c;
 }
 
