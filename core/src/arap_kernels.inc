@@ -126,19 +126,13 @@ double local_step(Impl& m, const Points& P, std::vector<Eigen::Quaterniond>& Qs,
   double E = 0, E_inactive = 0;
 #pragma omp parallel if (m.parallel)
   {
-    if (!spokes) {  // spokes and rims: a cell is the vertex's triangles, so sum per triangle first
+    if (!spokes) {  // spokes and rims: Σ c |ẽ|² per triangle (the energy), summed per vertex below
 #pragma omp for schedule(static)
       for (int t = 0; t < nf; ++t) {
         const int f = fl ? fl[t] : t;
-        Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
         double s = 0;
-        for (int k = 0; k < 3; ++k) {
-          const Eigen::Vector3d ed = (P.row(m.F(f, (k + 1) % 3)) - P.row(m.F(f, (k + 2) % 3))).transpose();
-          const Eigen::Vector3d we = m.tri_c[f][k] * ed;
-          T.noalias() += we * m.tri_e[f].col(k).transpose();
-          s += we.dot(ed);
-        }
-        m.tri_T[f] = T;
+        for (int k = 0; k < 3; ++k)
+          s += m.tri_c[f][k] * (P.row(m.F(f, (k + 1) % 3)) - P.row(m.F(f, (k + 2) % 3))).squaredNorm();
         m.tri_s[f] = s;
       }
     }
@@ -162,10 +156,10 @@ double local_step(Impl& m, const Points& P, std::vector<Eigen::Quaterniond>& Qs,
             s[l] += we.dot(ed);
           }
         } else {
-          for (int p = m.vt_start[i]; p < m.vt_start[i + 1]; ++p) {
-            M[l] += m.tri_T[m.vt_tri[p]];
-            s[l] += m.tri_s[m.vt_tri[p]];
-          }
+          const Eigen::Vector3d pi = P.row(i).transpose();
+          for (int p = m.star_start[i] + 1; p < m.star_start[i + 1]; ++p)
+            M[l].noalias() += (P.row(m.star_v[p]).transpose() - pi) * m.star_h[p].transpose();
+          for (int p = m.vt_start[i]; p < m.vt_start[i + 1]; ++p) s[l] += m.tri_s[m.vt_tri[p]];
         }
       }
       bool fit_inactive = false;

@@ -87,6 +87,10 @@ struct ArapSolver::Impl {
   // Right-hand side, either energy: b_i = Σ_v R_v d_iv over v in {i} ∪ one-ring(i), d_iv constant (star CSR).
   std::vector<int> star_start, star_v;
   std::vector<Eigen::Vector3d> star_d;
+  // Spokes-and-rims local step: M_i = Σ_t∋i Σ_k c_k ẽ_k e_kᵀ is linear in the positions, so over the same star
+  // M_i = Σ_{v ≠ i} (p_v − p_i) h_ivᵀ with constant h_iv (the star's first entry, v = i, is unused): one
+  // gather per vertex, no per-triangle 3×3 matrices.
+  std::vector<Eigen::Vector3d> star_h;
 
   Eigen::SparseMatrix<double> L;  // n × n, the Laplacian of the weights above
 
@@ -120,8 +124,7 @@ struct ArapSolver::Impl {
   // State and scratch (sized once). Q is the rotation state (unit quaternions), R its matrices.
   std::vector<Eigen::Matrix3d> R;
   std::vector<Eigen::Quaterniond> Q;
-  std::vector<Eigen::Matrix3d> tri_T;  // per triangle Σ c e' eᵀ (local step)
-  std::vector<double> tri_s;
+  std::vector<double> tri_s;  // per triangle Σ c |e'|² (local step, spokes and rims)
   RowPoints xfix;
   Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> y;  // x, y, z padded to 4: one AVX register per row
 
@@ -193,27 +196,35 @@ void ArapSolver::Impl::build(const Points& V, const Triangles& Fin, const ArapOp
         vt_tri[p] = f;
         vt_corner[p] = k;
       }
-    tri_T.resize(nf);
     tri_s.resize(nf);
     // Right-hand side (Chao et al.): b_i = Σ over the triangles t at i (corner m) of R̄_t h_tm, with R̄_t the
     // mean of t's three rotations and h_tm = c_{m+2} e_{m+2} − c_{m+1} e_{m+1} (indices mod 3); so
-    // d_iv = ⅓ Σ h_tm over the triangles at i that contain v.
+    // d_iv = ⅓ Σ h_tm over the triangles at i that contain v. The local step's h_iv (star_h) is Σ h_tk over
+    // the triangles at i, k the corner of v: T_t = Σ_k c_k ẽ_k e_kᵀ = Σ_k p_k h_tkᵀ.
     star_start.assign(n + 1, 0);
-    std::vector<std::pair<int, Eigen::Vector3d>> star;
+    struct StarEntry {
+      int v;
+      Eigen::Vector3d d, h;
+    };
+    std::vector<StarEntry> star;
+    auto corner_h = [&](int f, int m) {
+      const int k2 = (m + 2) % 3, k1 = (m + 1) % 3;
+      return Eigen::Vector3d(tri_c[f][k2] * tri_e[f].col(k2) - tri_c[f][k1] * tri_e[f].col(k1));
+    };
     for (int i = 0; i < n; ++i) {
-      star.assign(1, {i, Eigen::Vector3d::Zero()});
+      star.assign(1, {i, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
       for (int p = vt_start[i]; p < vt_start[i + 1]; ++p) {
         const int f = vt_tri[p], m = vt_corner[p];
-        const int k2 = (m + 2) % 3, k1 = (m + 1) % 3;
-        const Eigen::Vector3d h = (tri_c[f][k2] * tri_e[f].col(k2) - tri_c[f][k1] * tri_e[f].col(k1)) / 3.0;
+        const Eigen::Vector3d h = corner_h(f, m) / 3.0;
         for (int k = 0; k < 3; ++k) {
           const int v = F(f, k);
-          auto at = std::find_if(star.begin(), star.end(), [v](const auto& e) { return e.first == v; });
-          if (at == star.end()) at = star.insert(star.end(), {v, Eigen::Vector3d::Zero()});
-          at->second += h;
+          auto at = std::find_if(star.begin(), star.end(), [v](const auto& e) { return e.v == v; });
+          if (at == star.end()) at = star.insert(star.end(), {v, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+          at->d += h;
+          at->h += corner_h(f, k);
         }
       }
-      for (const auto& [v, d] : star) star_v.push_back(v), star_d.push_back(d);
+      for (const auto& e : star) star_v.push_back(e.v), star_d.push_back(e.d), star_h.push_back(e.h);
       star_start[i + 1] = static_cast<int>(star_v.size());
     }
   } else {
