@@ -68,7 +68,11 @@ INSTANTIATE_TEST_SUITE_P(KneeAndElbow, JointBendTest,
                          ::testing::Values(BendCase{test::BendAnimal::BearYUp, "thigh.L"},
                                            BendCase{test::BendAnimal::BearYUp, "upperarm.L"},
                                            BendCase{test::BendAnimal::CowZUp, "thigh.L"},
-                                           BendCase{test::BendAnimal::CowZUp, "upperarm.L"}));
+                                           BendCase{test::BendAnimal::CowZUp, "upperarm.L"}),
+                         [](const ::testing::TestParamInfo<BendCase>& p) {
+                           return std::string(p.param.animal == test::BendAnimal::BearYUp ? "BearYUp" : "CowZUp") +
+                                  (std::string(p.param.joint) == "thigh.L" ? "Knee" : "Elbow");
+                         });
 
 double foot_drift(Rig& rig, int refine) {
   const Skeleton& sk = rig.skeleton();
