@@ -36,43 +36,45 @@ std::vector<double> seam_distances(const Mesh& surface, const SkinWeights& weigh
   if (weights.vertex_count() != n)
     throw InvalidInput("seam distances: " + std::to_string(weights.vertex_count()) + " weight rows for " +
                        std::to_string(n) + " vertices");
+  validate_mesh(surface, "seam distances");  // indices in range, finite positions
   const Triangles& F = surface.F;
   // One-rings as CSR (each triangle's edges both ways; a repeated neighbour is harmless for Dijkstra).
-  std::vector<int> start(static_cast<size_t>(n) + 1, 0), nbr(static_cast<size_t>(F.rows()) * 6);
+  std::vector<int> start(n + 1, 0), nbr(F.rows() * 6);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) start[static_cast<size_t>(F(f, k)) + 1] += 2;
-  for (int i = 0; i < n; ++i) start[static_cast<size_t>(i) + 1] += start[static_cast<size_t>(i)];
+    for (int k = 0; k < 3; ++k) start[F(f, k) + 1] += 2;
+  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k);
-      nbr[static_cast<size_t>(fill[a]++)] = F(f, (k + 1) % 3);
-      nbr[static_cast<size_t>(fill[a]++)] = F(f, (k + 2) % 3);
+      nbr[fill[a]++] = F(f, (k + 1) % 3);
+      nbr[fill[a]++] = F(f, (k + 2) % 3);
     }
   auto top = [&](int i) { return weights.bone(i, 0); };
   // Seams: per unordered pair of top bones, the vertices on an edge between them; each seam's radius.
   std::map<std::pair<int, int>, int> seam_of_pair;
-  std::vector<int> seam_of(static_cast<size_t>(n), -1);
+  std::vector<int> seam_of(n, -1);
   std::vector<Vec3> sum;
   std::vector<double> sum_sq, count;
   for (int i = 0; i < n; ++i)
-    for (int e = start[static_cast<size_t>(i)]; e < start[static_cast<size_t>(i) + 1]; ++e) {
-      const int j = nbr[static_cast<size_t>(e)];
+    for (int e = start[i]; e < start[i + 1]; ++e) {
+      const int j = nbr[e];
       if (top(i) == top(j)) continue;
       const auto key = std::minmax(top(i), top(j));
       auto [it, fresh] = seam_of_pair.try_emplace({key.first, key.second}, static_cast<int>(sum.size()));
       if (fresh) sum.emplace_back(Vec3::Zero()), sum_sq.push_back(0), count.push_back(0);
-      if (seam_of[static_cast<size_t>(i)] >= 0) continue;  // a vertex on two seams belongs to the first
+      if (seam_of[i] >= 0) continue;  // a vertex on two seams belongs to the first
       const int s = it->second;
-      seam_of[static_cast<size_t>(i)] = s;
+      seam_of[i] = s;
       const Vec3 p = surface.V.row(i).transpose();
-      sum[static_cast<size_t>(s)] += p, sum_sq[static_cast<size_t>(s)] += p.squaredNorm(), count[static_cast<size_t>(s)]++;
+      sum[s] += p;
+      sum_sq[s] += p.squaredNorm();
+      count[s] += 1;
     }
   std::vector<double> radius(sum.size());
   double mean_edge = 0;
-  for (int i = 0; i < n && F.rows(); ++i)
-    for (int e = start[static_cast<size_t>(i)]; e < start[static_cast<size_t>(i) + 1]; ++e)
-      mean_edge += (surface.V.row(i) - surface.V.row(nbr[static_cast<size_t>(e)])).norm();
+  for (int i = 0; i < n; ++i)
+    for (int e = start[i]; e < start[i + 1]; ++e) mean_edge += (surface.V.row(i) - surface.V.row(nbr[e])).norm();
   mean_edge /= std::max<double>(1.0, static_cast<double>(nbr.size()));
   for (size_t s = 0; s < sum.size(); ++s) {
     const Vec3 c = sum[s] / count[s];
@@ -81,25 +83,25 @@ std::vector<double> seam_distances(const Mesh& surface, const SkinWeights& weigh
     radius[s] = std::max(std::sqrt(std::max(var, 0.0)), 2 * mean_edge);
   }
   // Multi-source Dijkstra, each path's length divided by the radius of the seam it started from.
-  std::vector<double> dist(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
-  std::vector<int> src(static_cast<size_t>(n), -1);
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> src(n, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   for (int i = 0; i < n; ++i)
-    if (seam_of[static_cast<size_t>(i)] >= 0) {
-      dist[static_cast<size_t>(i)] = 0, src[static_cast<size_t>(i)] = seam_of[static_cast<size_t>(i)];
+    if (seam_of[i] >= 0) {
+      dist[i] = 0, src[i] = seam_of[i];
       queue.emplace(0.0, i);
     }
   while (!queue.empty()) {
     const auto [d, i] = queue.top();
     queue.pop();
-    if (d > dist[static_cast<size_t>(i)]) continue;
-    const double inv_r = 1.0 / radius[static_cast<size_t>(src[static_cast<size_t>(i)])];
-    for (int e = start[static_cast<size_t>(i)]; e < start[static_cast<size_t>(i) + 1]; ++e) {
-      const int j = nbr[static_cast<size_t>(e)];
+    if (d > dist[i]) continue;
+    const double inv_r = 1.0 / radius[src[i]];
+    for (int e = start[i]; e < start[i + 1]; ++e) {
+      const int j = nbr[e];
       const double dj = d + (surface.V.row(i) - surface.V.row(j)).norm() * inv_r;
-      if (dj < dist[static_cast<size_t>(j)]) {
-        dist[static_cast<size_t>(j)] = dj, src[static_cast<size_t>(j)] = src[static_cast<size_t>(i)];
+      if (dj < dist[j]) {
+        dist[j] = dj, src[j] = src[i];
         queue.emplace(dj, j);
       }
     }

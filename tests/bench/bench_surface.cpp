@@ -202,7 +202,7 @@ void BM_JointBendQuality(benchmark::State& state) {
   for (auto _ : state)
     c = zoo::test::compare_bend(rig.surface(), rig.weights(), bend, static_cast<int>(state.range(3)), ro);
   for (auto [name, q] : {std::pair{"lbs", c.lbs}, std::pair{"dqs", c.dqs}, std::pair{"refined", c.refined},
-                        std::pair{"dqsref", c.dqs_refined}}) {
+                         std::pair{"dqsref", c.dqs_refined}}) {
     state.counters[std::string(name) + "_volume"] = q.volume_ratio;
     state.counters[std::string(name) + "_distortion"] = q.joint_distortion;
     state.counters[std::string(name) + "_intersections"] = q.self_intersections;
@@ -214,8 +214,11 @@ void BM_JointBendQuality(benchmark::State& state) {
   // pictures), for the default options.
   if (const char* dir = std::getenv("ZOO_WRITE_BEND_DIR");
       dir && state.range(2) == 0 && state.range(3) == 50 && state.range(4) == 95) {
-    const std::string base = std::string(dir) + "/" + (state.range(0) == 0 ? "bear" : state.range(0) == 1 ? "cow" : "elephant") + "_" +
-                             (state.range(1) ? "elbow" : "knee");
+    const std::string base = std::string(dir) + "/" +
+                             (state.range(0) == 0   ? "bear"
+                              : state.range(0) == 1 ? "cow"
+                                                    : "elephant") +
+                             "_" + (state.range(1) ? "elbow" : "knee");
     zoo::write_mesh(base + "_lbs.obj", {c.lbs_surface, rig.surface().F});
     zoo::write_mesh(base + "_dqs.obj", {c.dqs_surface, rig.surface().F});
     zoo::write_mesh(base + "_refined.obj", {c.refined_surface, rig.surface().F});

@@ -47,11 +47,12 @@ TEST_P(JointBendTest, RefinedDistortsTheJointLessThanLbsAndDqs) {
   const test::BendComparison c = test::compare_bend(rig.surface(), rig.weights(), bend, 50);
   ASSERT_TRUE(c.refined_surface.allFinite());
   const std::string what = std::string(test::bend_animal_name(bc.animal)) + " " + bc.joint;
-  std::printf("[ bend ] %s: volume change LBS %.3f DQS %.3f refined %.3f; distortion %.3f %.3f %.3f; "
-              "intersections %d %d %d\n",
-              what.c_str(), c.lbs.volume_change, c.dqs.volume_change, c.refined.volume_change, c.lbs.joint_distortion,
-              c.dqs.joint_distortion, c.refined.joint_distortion, c.lbs.self_intersections, c.dqs.self_intersections,
-              c.refined.self_intersections);
+  std::printf(
+      "[ bend ] %s: volume change LBS %.3f DQS %.3f refined %.3f; distortion %.3f %.3f %.3f; "
+      "intersections %d %d %d\n",
+      what.c_str(), c.lbs.volume_change, c.dqs.volume_change, c.refined.volume_change, c.lbs.joint_distortion,
+      c.dqs.joint_distortion, c.refined.joint_distortion, c.lbs.self_intersections, c.dqs.self_intersections,
+      c.refined.self_intersections);
   // Measured (docs/arap.md): bear 0.19 / 0.20 LBS, 0.05 / 0.07 refined; Z-up cow 0.26 / 0.18 LBS, 0.13 / 0.15
   // refined. Volume and self-intersections are NOT asserted: refinement does not beat LBS on them on every
   // joint (the bear's knee and elbow lose more volume and fold more), see docs/arap.md.
@@ -172,6 +173,9 @@ TEST(SurfaceRefine, SeamDistancesAndTheBandHoldMoreButNeverLess) {
   w.bone.conservativeResize(10, w.bone.cols());
   w.weight.conservativeResize(10, w.weight.cols());
   EXPECT_THROW(seam_distances(rig.surface(), w), InvalidInput);
+  Mesh bad = rig.surface();
+  bad.F(0, 1) = bad.vertex_count() + 5;
+  EXPECT_THROW(seam_distances(bad, rig.weights()), InvalidInput);
 }
 
 }  // namespace
