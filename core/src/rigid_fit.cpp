@@ -61,7 +61,7 @@ Eigen::Isometry3d fit_rigid_transform_through(const Points& A, const Points& B, 
     throw InvalidInput("rigid fit: a non-finite joint");
   if (!(tail_share >= 0 && tail_share <= 1))
     throw InvalidInput("rigid fit: tail share " + std::to_string(tail_share) + " is not in [0, 1]");
-  const double la = (a1 - a0).norm(), lb = (b1 - b0).norm();
+  const double la = (a1 - a0).stableNorm(), lb = (b1 - b0).stableNorm();  // (no overflow for 1e300 joints)
   if (lb <= 1e-9 * la || !(la > 0)) {  // no direction: the plain fit, its point at tail_share put on the posed one
     Eigen::Isometry3d T = fit_rigid_transform(A, B, w);
     T.pretranslate(b0 + tail_share * (b1 - b0) - T * Vec3(a0 + tail_share * (a1 - a0)));

@@ -126,6 +126,19 @@ TEST(RigidFit, CoincidentJointsFallBackToThePlainFit) {
   EXPECT_TRUE(F.matrix().allFinite() && G.matrix().allFinite());
 }
 
+TEST(RigidFit, HugeFiniteJointsGiveAFiniteTransform) {
+  // A key at 1e300 (finite): the bone's length does not overflow on the way (its square would), so the fit is
+  // finite and the export's range check, not a NaN, says what is wrong.
+  const Box box;
+  const Vec3 far(1e300, 0, 0);
+  Points B = box.A;
+  B.row(9) = far.transpose();
+  const Eigen::Isometry3d F = fit_rigid_transform_through(box.A, B, box.a0, box.a1, box.a0, far, 0.0);
+  ASSERT_TRUE(F.matrix().allFinite());
+  EXPECT_LT((F.linear() * Vec3(0, 0, 1) - Vec3(1, 0, 0)).norm(), 1e-12);  // the axis turned onto +x
+  EXPECT_LT((F * box.a0 - box.a0).norm(), 1e-9);                          // the held head stays
+}
+
 TEST(RigidFit, BadInputIsAClearError) {
   const Box box;
   const Vec3 nan(NAN, 0, 0);

@@ -285,7 +285,7 @@ proj('zoo/anim_first_after_last.zoo',setk(['animation','first_frame'],20),'/anim
 proj('zoo/anim_frame_huge.zoo',setk(['animation','last_frame'],1000000000),'/animation/last_frame','frame,export,editor')
 proj('zoo/anim_first_negative_huge.zoo',setk(['animation','first_frame'],-1000000000),'/animation/first_frame','frame,export,editor')
 proj('zoo/anim_frame_overflow.zoo',setk(['animation','last_frame'],99999999999),'/animation/last_frame','frame,export,editor')
-proj('zoo/anim_key_1e300.zoo',lambda p:p['animation']['tracks'][1]['keys'][1].__setitem__('position',[1e300,0,0]),"frame 1, bone 'mid' reaches",'export')
+proj('zoo/anim_key_1e300.zoo',lambda p:p['animation']['tracks'][1]['keys'][1].__setitem__('position',[1e300,0,0]),"frame 1, bone 'tip' reaches",'export')
 proj('zoo/anim_unknown_joint.zoo',lambda p:p['animation']['tracks'][1].__setitem__('joint','nobody'),"joint 'nobody'",'frame,export')  # the editor does not refuse it yet
 proj('zoo/anim_keys_not_array.zoo',lambda p:p['animation']['tracks'][1].__setitem__('keys',7),'/animation/tracks/1/keys','frame,export,editor')
 proj('zoo/anim_bad_interpolation.zoo',lambda p:p['animation']['tracks'][1]['keys'][0].__setitem__('interpolation','bouncy'),'/animation/tracks/1/keys/0','frame,export,editor')
