@@ -111,6 +111,7 @@ int run_skeleton(const std::vector<std::string>& argv) {
     j["message"] = res.message;
     j["simplified_vertices"] = s.curve.simplified_vertices;
     j["holes_filled"] = s.curve.holes_filled;
+    j["reoriented"] = s.curve.reoriented;
     j["components_dropped"] = s.curve.components_dropped;
     j["flow_iterations"] = s.curve.iterations;
     j["tree_nodes"] = s.tree_nodes;

@@ -74,12 +74,27 @@ class JointBuilder {
   // of the path (and within half the path's length of its tip), the one farthest along the limb's last
   // direction (from 75% of the path to its tip), then the one farthest from the parent joint along the
   // direction to that one, is the extremity (the sole, the toe's tip); the joint lies on the bone from the
-  // parent joint to it, half the tip's radius short of it (inside; snapped within that radius if not).
-  void add_end(const std::string& name, const std::string& parent, const std::vector<int>& path) {
+  // parent joint to it, half the end's radius short of it (inside; snapped within that radius if not).
+  // `down` (non-zero): a stub, a leg as long as it is thick, whose path's direction says little: its
+  // extremity is first the lowest point of its surface (the sole of a ball foot), its surface is looked for
+  // up to the end's radius further from the tip, and the joint sits a quarter of that radius short of it.
+  void add_end(const std::string& name, const std::string& parent, const std::vector<int>& path,
+               const Vec3& down = Vec3::Zero()) {
     PathPoint pp = point_at(t_, path, 1e300);
-    const double r = t_.radius[static_cast<size_t>(path.back())];
     const double L = t_.length(path);
-    Vec3 dir = pp.p - point_at(t_, path, 0.75 * L).p;
+    // The end's radius: the median over the distal quarter of the path (a single tip node's radius is noise:
+    // few surface vertices collapse onto it).
+    std::vector<double> tip_radii;
+    double arc_left = L;
+    for (size_t k = path.size(); k-- > 0;) {
+      tip_radii.push_back(t_.radius[static_cast<size_t>(path[k])]);
+      if (k == 0) break;
+      arc_left -= (node(t_, path[k]) - node(t_, path[k - 1])).norm();
+      if (arc_left < 0.75 * L) break;
+    }
+    std::nth_element(tip_radii.begin(), tip_radii.begin() + static_cast<long>(tip_radii.size() / 2), tip_radii.end());
+    const double r = tip_radii[tip_radii.size() / 2];
+    Vec3 dir = down.norm() > 0 ? down : Vec3(pp.p - point_at(t_, path, 0.75 * L).p);
     if (path.size() < 2 || !(dir.norm() > 0)) {
       add_at(name, parent, path, pp);
       return;
@@ -91,12 +106,14 @@ class JointBuilder {
       if (i > 0) arc += (node(t_, path[i]) - node(t_, path[i - 1])).norm();
       if (arc >= 0.5 * L) distal[static_cast<size_t>(path[i])] = 1;
     }
-    // The limb's own surface near its end.
+    // The limb's own surface near its end (a stub's surface lies about its radius from the tip).
+    const bool stub = down.norm() > 0;
+    const double reach = stub ? 0.5 * L + r : 0.5 * L;
     const Points& V = caster_.mesh().V;
     std::vector<Eigen::Index> own;
     for (Eigen::Index i = 0; i < V.rows(); ++i) {
       const Vec3 v = V.row(i).transpose();
-      if ((v - pp.p).norm() > 0.5 * L || (v - pp.p).dot(dir) < -r) continue;
+      if ((v - pp.p).norm() > reach || (v - pp.p).dot(dir) < -r) continue;
       Eigen::Index nearest = 0;
       (t_.nodes.rowwise() - v.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
       if (distal[static_cast<size_t>(nearest)]) own.push_back(i);
@@ -114,8 +131,9 @@ class JointBuilder {
       Vec3 e = farthest(dir);
       if ((e - from).norm() > 0) e = farthest((e - from).normalized());
       const Vec3 bone = e - from;
-      if (bone.norm() > r) {
-        Vec3 q = e - 0.5 * r * bone.normalized();
+      const double back = (stub ? 0.25 : 0.5) * r;  // how far short of the extremity the joint sits
+      if (bone.norm() > 2 * back) {
+        Vec3 q = e - back * bone.normalized();
         if (!inside_volume(caster_, q)) q = snap_inside(caster_, q, bone, r, up_);
         if (inside_volume(caster_, q)) {
           push(name, parent, q);
@@ -280,7 +298,7 @@ std::vector<Joint> joints_from_plan(const SkeletonTree& t, const BodyPlan& plan,
     for (int j = 0; j < 4; ++j) {
       const std::string name = std::string(names[j]) + side;
       if (j == 3) {
-        jb.add_end(name, p, leg.path.nodes);
+        jb.add_end(name, p, leg.path.nodes, leg.stub ? plan.down : Vec3::Zero());
       } else {
         jb.add(name, p, leg.path.nodes, at[j]);
       }
@@ -353,7 +371,10 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
     }
   }
   Mesh work = mesh;
-  work.V = (((mesh.V.rowwise() - centre.transpose()) * R.transpose()).rowwise() + centre.transpose()).eval();
+  // About the centroid, at the origin: a mirrored copy then lands on the exact mirror image of the original's
+  // working mesh (a coordinate flip for an axis up), not on a mirror image shifted by the centroids'
+  // difference, which rounds differently (the symmetry plane moved, and with it the sitting bear's girdles).
+  work.V = ((mesh.V.rowwise() - centre.transpose()) * R.transpose()).eval();
   detail::quantize(work.V, 36);
   AutoSkeletonOptions o = options;
   o.up = up;
@@ -362,12 +383,12 @@ AutoSkeletonResult auto_skeleton(const Mesh& mesh, const AutoSkeletonOptions& op
   // Back to the caller's frame.
   const Eigen::Matrix3d Rt = R.transpose();
   std::vector<Joint> joints = res.skeleton.joints();
-  for (Joint& j : joints) j.position = Rt * (j.position - centre) + centre;
+  for (Joint& j : joints) j.position = Rt * j.position + centre;
   res.skeleton = Skeleton(std::move(joints));
   res.up = Rt * res.up;
   res.forward = Rt * res.forward;
   if (res.suggested_up) res.suggested_up = Vec3(Rt * *res.suggested_up);
-  res.symmetry.point = Rt * (res.symmetry.point - centre) + centre;
+  res.symmetry.point = Rt * res.symmetry.point + centre;
   res.symmetry.normal = Rt * res.symmetry.normal;
   return res;
 }
@@ -418,6 +439,15 @@ AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOp
     tr.plan = detail::find_body_plan(tree, branches, tr.plane, down, forward_hint, &tr.why);
     trials.push_back(std::move(tr));
     report_progress(progress, 0.8 + 0.02 * static_cast<double>(trials.size()), "body plan");
+  }
+  // No plan with limbs longer than they are thick along any axis: short thick legs (stubs) count too.
+  bool stub_legs = false;
+  if (std::none_of(trials.begin(), trials.end(), [](const Trial& x) { return x.plan.has_value(); })) {
+    for (Trial& x : trials) {
+      std::string why;
+      x.plan = detail::find_body_plan(tree, branches, x.plane, -x.up, forward_hint, &why, true);
+      stub_legs = stub_legs || x.plan.has_value();
+    }
   }
   res.stats.symmetry_ms = symmetry_ms;
   size_t chosen = 0;
@@ -481,7 +511,8 @@ AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOp
                       : "upright (sitting: front legs off the ground, hind legs along it)",
                   plan.score, hind_down, static_cast<int>(plan.head_branches.size()),
                   tree.length(plan.tail) > 0 ? "a tail" : "no tail", tr.plane.confidence);
-    res.message = std::string(buf) + "; " + plan.note + up_note;
+    res.message = std::string(buf) + (stub_legs ? "; short legs (as long as they are thick)" : "") + "; " +
+                  plan.note + up_note;
   } else {
     // Fallback: a template.
     res.kind = BodyPlanKind::Template;

@@ -166,12 +166,14 @@ std::vector<Branch> terminal_branches(const SkeletonTree& t) {
   return out;
 }
 
-bool limb_like(const SkeletonTree& t, const Branch& b) {
+bool limb_like(const SkeletonTree& t, const Branch& b, bool stubs) {
   std::vector<double> r;
   for (size_t i = 1; i < b.nodes.size(); ++i) r.push_back(t.radius[static_cast<size_t>(b.nodes[i])]);
   if (r.empty()) return false;
   std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
-  return b.length >= 2.0 * r[r.size() / 2];
+  // A stub's reach: the flow pulls a branch's tip back from the surface by about the tip's radius.
+  const double reach = b.length + (stubs ? t.radius[static_cast<size_t>(b.nodes.back())] : 0.0);
+  return reach >= 2.0 * r[r.size() / 2];
 }
 
 std::vector<Branch> limbs_with_toes(const SkeletonTree& t, const std::vector<Branch>& branches, const Vec3& down) {
@@ -222,7 +224,7 @@ std::vector<Branch> limbs_with_toes(const SkeletonTree& t, const std::vector<Bra
 
 std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<Branch>& terminal,
                                        const SymmetryPlane& plane, const Vec3& down_in, const Vec3& forward_hint,
-                                       std::string* why) {
+                                       std::string* why, bool stubs) {
   const Vec3 down = down_in.normalized();
   const Vec3 lo = t.nodes.colwise().minCoeff().transpose(), hi = t.nodes.colwise().maxCoeff().transpose();
   const double D = std::max((hi - lo).norm(), 1e-12);
@@ -236,7 +238,7 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
     return std::nullopt;
   }
   std::vector<char> limb(static_cast<size_t>(nb));
-  for (int i = 0; i < nb; ++i) limb[static_cast<size_t>(i)] = limb_like(t, branches[static_cast<size_t>(i)]);
+  for (int i = 0; i < nb; ++i) limb[static_cast<size_t>(i)] = limb_like(t, branches[static_cast<size_t>(i)], stubs);
   auto mid = [&](const Branch& b) {
     Vec3 m = Vec3::Zero();
     for (int v : b.nodes) m += node(t, v);
@@ -456,6 +458,7 @@ std::optional<BodyPlan> find_body_plan(const SkeletonTree& t, const std::vector<
           leg.path.nodes = t.path(girdle, br.nodes.back());
           leg.path.length = t.length(leg.path.nodes);
           leg.stem = t.length(t.path(girdle, br.nodes.front()));
+          leg.stub = stubs;  // legs of one animal are alike: all four ends as stubs
           const Vec3 d = node(t, br.nodes.back()) - node(t, X->girdle);
           cos_sum += d.norm() > 0 ? d.normalized().dot(down) : 0;
         }

@@ -37,8 +37,10 @@ std::vector<Branch> terminal_branches(const SkeletonTree& tree);
 
 /// A limb is longer than it is thick: the branch's length is at least its diameter (twice the median radius
 /// of its nodes beyond the attach node). A bump of a thick part (the lumps of a head, a face mask's folds)
-/// is not.
-bool limb_like(const SkeletonTree& tree, const Branch& branch);
+/// is not. `stubs`: the length counts the tip's radius as well (how far the protrusion reaches beyond the
+/// flow's tip, which the flow pulls back from the surface by about that radius): short thick legs (ball feet,
+/// a pig's trotters) pass; tried only where no body plan is found without it.
+bool limb_like(const SkeletonTree& tree, const Branch& branch, bool stubs = false);
 
 /// Limbs that end in toes (claws, hooves split in two): where only terminal branches that are not limb-like
 /// and point down (along `down`) leave a junction, besides the one way back to the body, the path from the
@@ -49,6 +51,7 @@ struct Leg {
   Branch path;      ///< girdle node (on the spine) first, foot last
   double stem = 0;  ///< arc length from the girdle to where the leg's own branch begins
   bool left = false;
+  bool stub = false;  ///< of a plan found only with `stubs` (short thick legs): its end is its lowest part
 };
 
 struct BodyPlan {
@@ -66,9 +69,9 @@ struct BodyPlan {
 /// The quadruped body plan for a trial `down` direction, or nullopt (with the reason in *why): the two
 /// symmetric pairs of terminal branches whose feet lie lowest along down, on two different girdles.
 /// `forward_hint` (non-zero) decides the head end; otherwise the end with the thicker distal part and more
-/// side branches is the head.
+/// side branches is the head. `stubs`: limbs as limb_like(..., true) judges them.
 std::optional<BodyPlan> find_body_plan(const SkeletonTree& tree, const std::vector<Branch>& branches,
                                        const SymmetryPlane& plane, const Vec3& down, const Vec3& forward_hint,
-                                       std::string* why);
+                                       std::string* why, bool stubs = false);
 
 }  // namespace zoo::detail

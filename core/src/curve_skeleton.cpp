@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -150,6 +151,13 @@ CurveSkeleton compute_curve_skeleton(const Mesh& mesh, const CurveSkeletonOption
   if (!CGAL::is_closed(sm) || !CGAL::is_triangle_mesh(sm))
     throw InvalidInput("curve skeleton: the mesh could not be closed (non-manifold boundary left after filling " +
                        std::to_string(stats.holes_filled) + " holes)");
+  // Outward: the flow's medial attraction takes each vertex's Voronoi pole on the side opposite to its normal,
+  // so an inward-facing surface (a mirrored copy of a file, or a file written inside out) would be pulled
+  // towards poles outside the body. orient_polygon_soup only makes the orientation consistent.
+  if (!PMP::is_outward_oriented(sm)) {
+    PMP::reverse_face_orientations(sm);
+    stats.reoriented = true;
+  }
   stats.close_ms = ms_since(t);
   report_progress(progress, 0.1, "simplifying");
 

@@ -22,8 +22,10 @@ inline double shape_sign(const Points& V, const Vec3& centre, const Vec3& axis) 
   return 1.0;
 }
 
-/// The principal axes (columns, ascending variance) of the points about their centroid, signed by
-/// shape_sign and right-handed. Identity when degenerate.
+/// The principal axes (columns, ascending variance) of the points about their centroid, each signed by
+/// shape_sign. Not made right-handed: a mirror image gets the mirrored axes, so in this frame it has the same
+/// coordinates as the original (a right-handed frame would show it mirrored, and the flow's rounding and
+/// tie-breaking would differ). Identity when degenerate.
 inline Eigen::Matrix3d principal_axes(const Points& V, const Vec3& centre) {
   const Points X = V.rowwise() - centre.transpose();
   const Eigen::Matrix3d C = X.transpose() * X / static_cast<double>(std::max<Eigen::Index>(V.rows(), 1));
@@ -31,7 +33,6 @@ inline Eigen::Matrix3d principal_axes(const Points& V, const Vec3& centre) {
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
   if (es.info() == Eigen::Success && es.eigenvectors().allFinite()) axes = es.eigenvectors();
   for (int a = 0; a < 3; ++a) axes.col(a) *= shape_sign(V, centre, axes.col(a));
-  if (axes.determinant() < 0) axes.col(0) *= -1;  // the weakest axis' sign
   return axes;
 }
 

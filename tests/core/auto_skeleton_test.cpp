@@ -36,18 +36,17 @@ const Animal kQuadrupeds[] = {
     {"diplodocus", Vec3::UnitY(), Vec3::UnitX(), false},  // the raised head (its highest vertex) is at +x
     // Galloping, head and front legs towards -x, the tail raised at +x (its highest vertex is the tail's).
     {"bull", Vec3::UnitY(), -Vec3::UnitX(), false},
+    // A stylised figure heading diagonally: a genus-1 body, four overlapping balls for feet, a plate of
+    // antlers. Its legs are stubs (as long as they are thick): found only when nothing longer makes a plan.
+    {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
 };
 // Where the method does not yet meet every check (see docs/auto_skeleton.md), disabled so that they show in every
 // run as disabled rather than pass:
-// - elk (1645 vertices, a stylised figure heading diagonally: a genus-1 body, four balls for feet beside it, a
-//   plate of antlers on a rod): the balls are as short as they are thick, so their branches are not limb-like
-//   and no two pairs are found (before the principal frame of curve_skeleton.h the flow happened to give two
-//   limb-like ones, with the foot joints 10% of the diagonal from the balls' bottoms);
 // - pig (468 vertices, upside down: -y up, its legs along +y): its legs are stubs barely longer than the belly
-//   around them; the flow absorbs them into the body and its curve is a spine with two ears (3 branches): "no
-//   body plan found", the quadruped template is the fallback.
+//   around them; the flow absorbs them into the body entirely and its curve is a bare path (no terminal branch
+//   at all, so not even the stub rule of the elk finds legs): "no body plan found", the quadruped template is
+//   the fallback.
 const Animal kQuadrupedsNotYet[] = {
-    {"elk", Vec3::UnitY(), Vec3(0.636, 0, -0.771), false},
     {"pig", -Vec3::UnitY(), Vec3::UnitZ(), false},
 };
 
@@ -195,19 +194,39 @@ TEST(AutoSkeleton, TheOtherUpAxisConvention) {
 
 TEST(AutoSkeleton, MirroredCopyIsLabelledFromItsGeometry) {
   // Every quadruped mirrored (x -> -x: a left-right or front-back swap depending on its heading): .L is still
-  // the animal's own left (up x forward of the mirrored animal), the head still at the head.
-  // Not yet: the sitting bear mirrored. Its flow (in the mirrored principal frame, curve_skeleton.cpp) gives
-  // a curve on which the upside-down trial's plan wins: it is reported as a biped with up -y. Left out here so
-  // that the others are checked; docs/auto_skeleton.md lists it.
+  // the animal's own left (up x forward of the mirrored animal), the head still at the head, and the result
+  // is the original's mirrored: the same body plan, each joint where the mirror takes its twin (a mirror
+  // turns the left side into the right). The sitting bear mirrored used to come out as a biped with up -y:
+  // the flow's principal frame was made right-handed, so it saw the mirror image of the original and
+  // rounded differently, and the mirrored surface faced inwards, which turned the flow's medial poles
+  // outwards (curve_skeleton.cpp).
   const Eigen::Matrix3d M = Eigen::Vector3d(-1, 1, 1).asDiagonal();
   for (const Animal& a : kQuadrupeds) {
-    if (std::string(a.name) == "bear") continue;
     ZOO_REQUIRE_ZOO_MESH(a.name);
-    Mesh mesh = zoo::read_mesh(zoo::test::zoo_mesh(a.name));
+    const Mesh original = zoo::read_mesh(zoo::test::zoo_mesh(a.name));
+    Mesh mesh = original;
     mesh.V = (mesh.V * M).eval();
     const zoo::AutoSkeletonResult res = zoo::auto_skeleton(mesh, {});
     EXPECT_FALSE(res.suggested_up) << a.name << ": " << res.message;
     check_quadruped(std::string(a.name) + " mirrored", mesh, res, M * a.up, M * a.forward, nullptr);
+    const zoo::AutoSkeletonResult base = zoo::auto_skeleton(original, {});
+    EXPECT_EQ(res.kind, base.kind) << a.name << ": " << res.message << " / original: " << base.message;
+    EXPECT_EQ(res.skeleton.joint_count(), base.skeleton.joint_count()) << a.name;
+    const double diag = diagonal(original);
+    double worst = 0;
+    std::string worst_joint;
+    for (const zoo::Joint& j : base.skeleton.joints()) {
+      const int k = res.skeleton.find(zoo::mirror_name(j.name));
+      if (k < 0) {
+        ADD_FAILURE() << a.name << ": " << zoo::mirror_name(j.name) << " missing in the mirrored copy";
+        continue;
+      }
+      const double d = (res.skeleton.joint(k).position - M * j.position).norm() / diag;
+      if (d > worst) worst = d, worst_joint = j.name;
+    }
+    std::printf("[ auto     ] %-12s mirrored: worst joint %s %.5f of the diagonal from the original's mirrored\n",
+                a.name, worst_joint.c_str(), worst);
+    EXPECT_LT(worst, 0.01) << a.name << " " << worst_joint;
   }
 }
 

@@ -38,6 +38,7 @@ struct CurveSkeletonStats {
   int holes_filled = 0;         ///< boundary loops closed
   int simplified_vertices = 0;  ///< vertices the flow started from
   int iterations = 0;           ///< flow iterations run
+  bool reoriented = false;      ///< the closed surface faced inwards and was turned outwards
 };
 
 struct CurveSkeleton {
