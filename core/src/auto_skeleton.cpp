@@ -511,8 +511,8 @@ AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOp
                       : "upright (sitting: front legs off the ground, hind legs along it)",
                   plan.score, hind_down, static_cast<int>(plan.head_branches.size()),
                   tree.length(plan.tail) > 0 ? "a tail" : "no tail", tr.plane.confidence);
-    res.message = std::string(buf) + (stub_legs ? "; short legs (as long as they are thick)" : "") + "; " +
-                  plan.note + up_note;
+    res.message =
+        std::string(buf) + (stub_legs ? "; short legs (as long as they are thick)" : "") + "; " + plan.note + up_note;
   } else {
     // Fallback: a template.
     res.kind = BodyPlanKind::Template;
