@@ -18,8 +18,11 @@
 #include <cstdio>
 
 #include "ui_test_support.h"
+#include "zoo/mesh_io.h"
 #include "zoo/mesh_raycast.h"
 #include "zoo/pseudo_mesh.h"
+#include "zoo/skeleton_io.h"
+#include "zoo/symmetry.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/key_bindings.h"
@@ -800,6 +803,75 @@ TEST(Screenshot, TheCommandWritesAPictureOfAZooMesh) {
                                            " --size 12 " + zoo::test::zoo_mesh("cow"));
   EXPECT_NE(size.exit_code, 0);
   EXPECT_NE(size.err.find("--size"), std::string::npos) << size.err;
+}
+
+// Mirror editing, the head seen from the side: with the centre joint "head" selected and X-mirror on,
+// Ctrl+click on the head adds ONE centre joint on the symmetry plane, not a .L/.R pair beside it. Where the
+// ray leaves the head through its top or its snout rather than its far side (rays off the view's centre are
+// oblique in perspective), the middle of its way through the volume lies off the plane; a ray whose way
+// through the volume crosses the plane clicks on a part across the midline.
+TEST_F(ViewportTest, MirrorEditingACtrlClickOnTheHeadFromTheSideAddsOneCentreJoint) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  doc()->reset_to_mesh(read_mesh(zoo::test::zoo_mesh("cow")), QString(), UpAxis::Y);
+  doc()->set_skeleton(read_skeleton(std::string(ZOO_SOURCE_DIR) + "/examples/zoo/cow.txt"));
+  doc()->set_x_mirror(true);
+  const SymmetryPlane* plane = doc()->symmetry_plane();
+  ASSERT_NE(plane, nullptr);
+  const int head = doc()->skeleton().find("head");
+  ASSERT_GE(head, 0);
+  key(Qt::Key_Tab);
+  ASSERT_TRUE(doc()->edit_mode());
+  // From the side: the orbit whose view direction is closest to the plane's normal.
+  view()->frame_all(true);
+  double best = -1, best_yaw = 0;
+  for (double yaw = 0; yaw < 360; yaw += 90) {
+    view()->camera().set_orbit(yaw, 0);
+    const Ray r = view()->camera().ray(view()->width() / 2.0, view()->height() / 2.0, view()->width(),
+                                       view()->height());
+    const double c = std::abs(r.direction.normalized().dot(plane->normal));
+    if (c > best) best = c, best_yaw = yaw;
+  }
+  view()->camera().set_orbit(best_yaw, 0);
+  ASSERT_GT(best, 0.9);
+  render();
+  const double tolerance = 0.02 * bounding_box_diagonal(doc()->mesh().V);  // Document::add_joint_at's
+  const MeshRayCaster caster(doc()->mesh());
+  int clicked = 0, off_plane_midpoints = 0;
+  const QPointF centre = joint_px(head);
+  for (int dy = -24; dy <= 24; dy += 8)
+    for (int dx = -24; dx <= 24; dx += 8) {
+      const QPointF px = centre + QPointF(dx, dy);
+      const Ray r = view()->camera().ray(px.x(), px.y(), view()->width(), view()->height());
+      const Vec3 d = r.direction.normalized();
+      const std::vector<RayHit> hits = caster.all_hits(r.origin, d);
+      if (hits.size() < 2 || !hits[0].entry || hits[1].entry) continue;
+      const double s0 = plane->signed_distance(r.origin + hits[0].t * d);
+      const double s1 = plane->signed_distance(r.origin + hits[1].t * d);
+      if (s0 * s1 >= 0) continue;  // not across the midline (an ear, a horn)
+      const std::optional<Vec3> mid = volume_midpoint(hits, r.origin, d);
+      ASSERT_TRUE(mid);
+      off_plane_midpoints += std::abs(plane->signed_distance(*mid)) > tolerance;
+      doc()->set_selected_joint(head);
+      const int before = doc()->joint_count(), steps = doc()->undo_stack()->count();
+      send_mouse(view(), QEvent::MouseButtonPress, px, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+      send_mouse(view(), QEvent::MouseButtonRelease, px, Qt::LeftButton, Qt::NoButton, Qt::ControlModifier);
+      ++clicked;
+      SCOPED_TRACE("click at (" + std::to_string(dx) + ", " + std::to_string(dy) + ") px from the head");
+      ASSERT_EQ(doc()->joint_count(), before + 1) << "a mirrored pair, not one centre joint";
+      const Joint& added = doc()->skeleton().joint(before);
+      EXPECT_FALSE(has_side_suffix(added.name)) << added.name;
+      EXPECT_EQ(added.parent, head);
+      EXPECT_LT(std::abs(plane->signed_distance(added.position)), 1e-6 * tolerance);
+      EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
+      doc()->undo_stack()->undo();
+      ASSERT_EQ(doc()->joint_count(), before);
+    }
+  std::printf("[ viewport ] cow's head from the side: %d Ctrl+clicks across the midline, %d of them with the "
+              "middle of the volume more than the tolerance off the plane\n",
+              clicked, off_plane_midpoints);
+  EXPECT_GE(clicked, 10);
+  // The test covers the case: some rays' middle of the volume lies off the plane.
+  EXPECT_GT(off_plane_midpoints, 0);
 }
 
 }  // namespace
