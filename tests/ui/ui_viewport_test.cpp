@@ -12,6 +12,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTest>
 #include <QToolButton>
 #include <QUndoStack>
@@ -23,12 +24,14 @@
 #include "zoo/pseudo_mesh.h"
 #include "zoo/skeleton_io.h"
 #include "zoo/symmetry.h"
+#include "zoo/ui/background_job.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/joint_tree.h"
 #include "zoo/ui/key_bindings.h"
 #include "zoo/ui/main_window.h"
 #include "zoo/ui/rig_builder.h"
 #include "zoo/ui/rig_controller.h"
+#include "zoo/ui/skeleton_controller.h"
 #include "zoo/ui/viewport.h"
 #include "zoo/ui/viewport_tools.h"
 
@@ -873,6 +876,35 @@ TEST_F(ViewportTest, MirrorEditingACtrlClickOnTheHeadFromTheSideAddsOneCentreJoi
   EXPECT_GE(clicked, 10);
   // The test covers the case: some rays' middle of the volume lies off the plane.
   EXPECT_GT(off_plane_midpoints, 0);
+}
+
+// The automatic skeleton's result in the status bar: one short line that fits beside the status bar's
+// permanent labels (the method's report, a line with its alignment, symmetry and head-end reasons, was cut
+// off), and the full report in the status bar's tooltip while the message shows.
+TEST_F(ViewportTest, TheAutomaticSkeletonSaysItInOneShortLineWithTheReportInTheTooltip) {
+  ZOO_REQUIRE_ZOO_MESH("cow");
+  window_->resize(1280, 900);
+  doc()->reset_to_mesh(read_mesh(zoo::test::zoo_mesh("cow")), QString(), UpAxis::Y);
+  auto* controller = window_->findChild<SkeletonController*>();
+  ASSERT_NE(controller, nullptr);
+  QSignalSpy done(controller->job(), &BackgroundJob::finished);
+  window_->action("actionAutoSkeleton")->trigger();
+  ASSERT_TRUE(done.wait(120000));
+  QApplication::processEvents();
+  QStatusBar* bar = window_->statusBar();
+  const QString shown = bar->currentMessage();
+  std::printf("[ viewport ] status: %s\n[ viewport ] tooltip:\n%s\n", qPrintable(shown), qPrintable(bar->toolTip()));
+  EXPECT_TRUE(shown.startsWith("Automatic skeleton: quadruped body plan")) << shown.toStdString();
+  EXPECT_TRUE(bar->toolTip().contains("symmetry confidence")) << bar->toolTip().toStdString();
+  // The whole message fits left of the permanent widgets (the labels on the right).
+  int right = bar->width();
+  for (QWidget* w : bar->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+    if (w->isVisible() && w->x() > 0) right = std::min(right, w->x());
+  EXPECT_LT(QFontMetrics(bar->font()).horizontalAdvance(shown) + 8, right)
+      << shown.toStdString() << " (" << right << " px for it)";
+  // The next message takes the tooltip with it.
+  bar->showMessage(QStringLiteral("something else"));
+  EXPECT_TRUE(bar->toolTip().isEmpty());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "zoo/auto_skeleton.h"
 #include "zoo/ui/background_job.h"
 #include "zoo/ui/document.h"
+#include "zoo/ui/status_details.h"
 #include "zoo/ui/viewport.h"
 
 Q_DECLARE_METATYPE(zoo::AutoSkeletonResult)
@@ -30,15 +31,34 @@ SkeletonController::SkeletonController(Document* doc, Viewport* view, QWidget* w
     if (doc_->mesh_generation() != mesh_generation_) return;  // the mesh changed meanwhile
     const AutoSkeletonResult r = v.value<AutoSkeletonResult>();
     doc_->replace_skeleton(r.skeleton, tr("Automatic skeleton (%1)").arg(QString::fromLatin1(body_plan_name(r.kind))));
-    QString text = tr("Automatic skeleton in %1 s: %2").arg(seconds, 0, 'f', 1).arg(QString::fromStdString(r.message));
+    // One short line (the status bar shows no more); the method's full report in its tooltip.
+    const QString what = r.kind == BodyPlanKind::Template  ? tr("no body plan found, template fitted")
+                         : r.kind == BodyPlanKind::Upright ? tr("upright (sitting) body plan")
+                                                           : tr("quadruped body plan");
+    QString text =
+        tr("Automatic skeleton: %1, %2 joints (%3 s)").arg(what).arg(r.skeleton.joint_count()).arg(seconds, 0, 'f', 1);
+    QString details = details_lines(QString::fromStdString(r.message));
     if (r.suggested_up)
-      text += tr(" — the shape suggests up = %1: check Edit ▸ Up Axis")
-                  .arg(QString::fromStdString(axis_name(*r.suggested_up)));
+      text += tr("; up %1 suggested (Edit ▸ Up Axis)").arg(QString::fromStdString(axis_name(*r.suggested_up)));
+    if (doc_->rest_caster()) {
+      const SkeletonFit& fit = doc_->skeleton_fit();
+      if (!fit.ok()) {
+        text += tr("; %1 joint(s), %2 bone(s) outside the mesh (red in edit mode)")
+                    .arg(fit.joints_outside.size())
+                    .arg(fit.bones_outside.size());
+        details +=
+            QLatin1Char('\n') + tr("Skeleton check: %1").arg(QString::fromStdString(fit.summary(doc_->skeleton())));
+      }
+    }
+    text += tr(" — hover here for details");
     Q_EMIT statusText(text, 15000);
+    attach_status_details(window_, text, details);
   });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& text) {
     on_ended();
-    Q_EMIT statusText(tr("No automatic skeleton: %1 — try Skeleton ▸ New from Template").arg(text), 15000);
+    const QString shown = tr("No automatic skeleton — try Skeleton ▸ New from Template; hover here for why");
+    Q_EMIT statusText(shown, 15000);
+    attach_status_details(window_, shown, details_lines(text));
   });
   connect(job_, &BackgroundJob::cancelled, this, [this] {
     on_ended();

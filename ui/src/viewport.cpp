@@ -16,6 +16,7 @@
 #include "zoo/rig.h"
 #include "zoo/ui/camera_state.h"
 #include "zoo/ui/key_bindings.h"
+#include "zoo/ui/status_details.h"
 #include "zoo/ui/view_range.h"
 #include "zoo/ui/viewport_tools.h"
 #include "zoo/ui/weight_paint_tool.h"
@@ -205,10 +206,16 @@ void Viewport::report_skeleton_fit(bool always) {
     return;
   }
   const SkeletonFit& f = doc_->skeleton_fit();
-  if (!f.ok())
-    Q_EMIT doc_->message(tr("Skeleton check: %1 — shown red in edit mode (Tab); the rig is built anyway")
-                             .arg(QString::fromStdString(f.summary(doc_->skeleton()))));
-  else if (always)
+  if (!f.ok()) {
+    // One short line; which joints and bones, in the status bar's tooltip.
+    const QString text =
+        tr("Skeleton check: %1 joint(s) and %2 bone(s) outside the mesh, red in edit mode (Tab); the rig is built "
+           "anyway — hover here for which")
+            .arg(f.joints_outside.size())
+            .arg(f.bones_outside.size());
+    Q_EMIT doc_->message(text);
+    attach_status_details(this, text, details_lines(QString::fromStdString(f.summary(doc_->skeleton()))));
+  } else if (always)
     Q_EMIT doc_->message(
         tr("Skeleton check: all %1 joints and their bones lie inside the mesh").arg(doc_->joint_count()));
   update();
