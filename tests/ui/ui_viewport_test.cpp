@@ -830,8 +830,8 @@ TEST_F(ViewportTest, MirrorEditingACtrlClickOnTheHeadFromTheSideAddsOneCentreJoi
   double best = -1, best_yaw = 0;
   for (double yaw = 0; yaw < 360; yaw += 90) {
     view()->camera().set_orbit(yaw, 0);
-    const Ray r = view()->camera().ray(view()->width() / 2.0, view()->height() / 2.0, view()->width(),
-                                       view()->height());
+    const Ray r =
+        view()->camera().ray(view()->width() / 2.0, view()->height() / 2.0, view()->width(), view()->height());
     const double c = std::abs(r.direction.normalized().dot(plane->normal));
     if (c > best) best = c, best_yaw = yaw;
   }
@@ -870,9 +870,10 @@ TEST_F(ViewportTest, MirrorEditingACtrlClickOnTheHeadFromTheSideAddsOneCentreJoi
       doc()->undo_stack()->undo();
       ASSERT_EQ(doc()->joint_count(), before);
     }
-  std::printf("[ viewport ] cow's head from the side: %d Ctrl+clicks across the midline, %d of them with the "
-              "middle of the volume more than the tolerance off the plane\n",
-              clicked, off_plane_midpoints);
+  std::printf(
+      "[ viewport ] cow's head from the side: %d Ctrl+clicks across the midline, %d of them with the "
+      "middle of the volume more than the tolerance off the plane\n",
+      clicked, off_plane_midpoints);
   EXPECT_GE(clicked, 10);
   // The test covers the case: some rays' middle of the volume lies off the plane.
   EXPECT_GT(off_plane_midpoints, 0);
