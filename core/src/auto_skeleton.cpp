@@ -456,7 +456,10 @@ AutoSkeletonResult auto_skeleton_in_frame(const Mesh& mesh, const AutoSkeletonOp
     for (size_t i = 1; i < trials.size(); ++i)
       if (trials[i].plan && (!trials[best].plan || trials[i].plan->score > trials[best].plan->score)) best = i;
     const double given_score = trials[0].plan ? trials[0].plan->score : -2.0;
-    if (best != 0 && trials[best].plan && trials[best].plan->score > 0.5 && given_score < 0.25 &&
+    // Another axis' legs point down clearly (or at all, where the given up's point up: splayed stub legs, as
+    // the elk's, align with down by only about 0.5), and clearly better than the given up's.
+    const double clear = given_score < 0 ? 0.25 : 0.5;
+    if (best != 0 && trials[best].plan && trials[best].plan->score > clear && given_score < 0.25 &&
         trials[best].plan->score >= given_score + 0.3) {
       chosen = best;
       res.suggested_up = trials[best].up;

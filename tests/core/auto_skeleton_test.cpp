@@ -308,6 +308,14 @@ TEST(AutoSkeleton, WrongUpIsSuggestedAndTrustUpKeepsIt) {
   const zoo::AutoSkeletonResult kept = zoo::auto_skeleton(mesh, o);
   EXPECT_FALSE(kept.suggested_up);
   EXPECT_GT(kept.up.dot(Vec3::UnitZ()), 0.99);
+  // Upside down: the elk's stub legs splay out (alignment 0.49 with the right up), and with -y they point up.
+  ZOO_REQUIRE_ZOO_MESH("elk");
+  zoo::AutoSkeletonOptions e;
+  e.up = -Vec3::UnitY();
+  const zoo::AutoSkeletonResult elk = zoo::auto_skeleton(zoo::read_mesh(zoo::test::zoo_mesh("elk")), e);
+  ASSERT_TRUE(elk.suggested_up) << elk.message;
+  EXPECT_GT(elk.suggested_up->dot(Vec3::UnitY()), 0.99) << elk.message;
+  EXPECT_GT(elk.leg_alignment, 0) << elk.message;
 }
 
 TEST(AutoSkeleton, OthersSayWhatTheyAre) {

@@ -835,67 +835,72 @@ TEST_F(ViewportTest, MirrorEditingACtrlClickOnTheHeadFromTheSideAddsOneCentreJoi
     const double c = std::abs(r.direction.normalized().dot(plane->normal));
     if (c > best) best = c, best_yaw = yaw;
   }
-  view()->camera().set_orbit(best_yaw, 0);
   ASSERT_GT(best, 0.9);
-  render();
   const double tolerance = 0.02 * bounding_box_diagonal(doc()->mesh().V);  // Document::add_joint_at's
   const MeshRayCaster caster(doc()->mesh());
   int clicked = 0, off_plane_midpoints = 0;
-  const QPointF centre = joint_px(head);
-  for (int dy = -24; dy <= 24; dy += 8)
-    for (int dx = -24; dx <= 24; dx += 8) {
-      const QPointF px = centre + QPointF(dx, dy);
-      const Ray r = view()->camera().ray(px.x(), px.y(), view()->width(), view()->height());
-      const Vec3 d = r.direction.normalized();
-      const std::vector<RayHit> hits = caster.all_hits(r.origin, d);
-      if (hits.size() < 2 || !hits[0].entry || hits[1].entry) continue;
-      const double s0 = plane->signed_distance(r.origin + hits[0].t * d);
-      const double s1 = plane->signed_distance(r.origin + hits[1].t * d);
-      if (s0 * s1 >= 0) continue;  // not across the midline (an ear, a horn)
-      const std::optional<Vec3> mid = volume_midpoint(hits, r.origin, d);
-      ASSERT_TRUE(mid);
-      off_plane_midpoints += std::abs(plane->signed_distance(*mid)) > tolerance;
-      doc()->set_selected_joint(head);
-      const int before = doc()->joint_count(), steps = doc()->undo_stack()->count();
-      send_mouse(view(), QEvent::MouseButtonPress, px, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
-      send_mouse(view(), QEvent::MouseButtonRelease, px, Qt::LeftButton, Qt::NoButton, Qt::ControlModifier);
-      ++clicked;
-      SCOPED_TRACE("click at (" + std::to_string(dx) + ", " + std::to_string(dy) + ") px from the head");
-      ASSERT_EQ(doc()->joint_count(), before + 1) << "a mirrored pair, not one centre joint";
-      const Joint& added = doc()->skeleton().joint(before);
-      EXPECT_FALSE(has_side_suffix(added.name)) << added.name;
-      EXPECT_EQ(added.parent, head);
-      EXPECT_LT(std::abs(plane->signed_distance(added.position)), 1e-6 * tolerance);
-      EXPECT_EQ(doc()->undo_stack()->count(), steps + 1);
-      doc()->undo_stack()->undo();
-      ASSERT_EQ(doc()->joint_count(), before);
-    }
+  // Square from the side, then turned 40° towards the head and looking down 25° (rays more oblique).
+  for (const double turn : {0.0, 40.0}) {
+    view()->camera().set_orbit(best_yaw + turn, turn > 0 ? 25.0 : 0.0);
+    render();
+    const QPointF centre = joint_px(head);
+    for (int dy = -24; dy <= 24; dy += 8)
+      for (int dx = -24; dx <= 24; dx += 8) {
+        const QPointF px = centre + QPointF(dx, dy);
+        const Ray r = view()->camera().ray(px.x(), px.y(), view()->width(), view()->height());
+        const Vec3 d = r.direction.normalized();
+        const std::vector<RayHit> hits = caster.all_hits(r.origin, d);
+        if (hits.size() < 2 || !hits[0].entry || hits[1].entry) continue;
+        const double s0 = plane->signed_distance(r.origin + hits[0].t * d);
+        const double s1 = plane->signed_distance(r.origin + hits[1].t * d);
+        if (s0 * s1 >= 0) continue;  // not across the midline (an ear, a horn)
+        const std::optional<Vec3> mid = volume_midpoint(hits, r.origin, d);
+        ASSERT_TRUE(mid);
+        off_plane_midpoints += std::abs(plane->signed_distance(*mid)) > tolerance;
+        doc()->set_selected_joint(head);
+        const int before = doc()->joint_count(), steps = doc()->undo_stack()->index();
+        send_mouse(view(), QEvent::MouseButtonPress, px, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+        send_mouse(view(), QEvent::MouseButtonRelease, px, Qt::LeftButton, Qt::NoButton, Qt::ControlModifier);
+        ++clicked;
+        SCOPED_TRACE("view turned " + std::to_string(turn) + "°, click at (" + std::to_string(dx) + ", " +
+                     std::to_string(dy) + ") px from the head");
+        ASSERT_EQ(doc()->joint_count(), before + 1) << "a mirrored pair, not one centre joint";
+        const Joint& added = doc()->skeleton().joint(before);
+        EXPECT_FALSE(has_side_suffix(added.name)) << added.name;
+        EXPECT_EQ(added.parent, head);
+        EXPECT_LT(std::abs(plane->signed_distance(added.position)), 1e-6 * tolerance);
+        EXPECT_EQ(doc()->undo_stack()->index(), steps + 1);
+        doc()->undo_stack()->undo();
+        ASSERT_EQ(doc()->joint_count(), before);
+      }
+  }
   std::printf(
       "[ viewport ] cow's head from the side: %d Ctrl+clicks across the midline, %d of them with the "
-      "middle of the volume more than the tolerance off the plane\n",
+      "middle of the volume more than the tolerance off the plane (a .L/.R pair before)\n",
       clicked, off_plane_midpoints);
   EXPECT_GE(clicked, 10);
-  // The test covers the case: some rays' middle of the volume lies off the plane.
+  // The test covers the case of the report: some rays' middle of the volume lies off the plane.
   EXPECT_GT(off_plane_midpoints, 0);
 }
 
 // The automatic skeleton's result in the status bar: one short line that fits beside the status bar's
 // permanent labels (the method's report, a line with its alignment, symmetry and head-end reasons, was cut
-// off), and the full report in the status bar's tooltip while the message shows.
+// off), and the full report in the status bar's tooltip until the skeleton changes.
 TEST_F(ViewportTest, TheAutomaticSkeletonSaysItInOneShortLineWithTheReportInTheTooltip) {
   ZOO_REQUIRE_ZOO_MESH("cow");
   window_->resize(1280, 900);
   doc()->reset_to_mesh(read_mesh(zoo::test::zoo_mesh("cow")), QString(), UpAxis::Y);
   auto* controller = window_->findChild<SkeletonController*>();
   ASSERT_NE(controller, nullptr);
+  QStatusBar* bar = window_->statusBar();
+  QString shown;  // when the result arrives (the rig's own messages follow it)
+  QObject::connect(controller->job(), &BackgroundJob::finished, bar, [&] { shown = bar->currentMessage(); });
   QSignalSpy done(controller->job(), &BackgroundJob::finished);
   window_->action("actionAutoSkeleton")->trigger();
   ASSERT_TRUE(done.wait(120000));
   QApplication::processEvents();
-  QStatusBar* bar = window_->statusBar();
-  const QString shown = bar->currentMessage();
   std::printf("[ viewport ] status: %s\n[ viewport ] tooltip:\n%s\n", qPrintable(shown), qPrintable(bar->toolTip()));
-  EXPECT_TRUE(shown.startsWith("Automatic skeleton: quadruped body plan")) << shown.toStdString();
+  EXPECT_TRUE(shown.startsWith("Automatic skeleton: quadruped, ")) << shown.toStdString();
   EXPECT_TRUE(bar->toolTip().contains("symmetry confidence")) << bar->toolTip().toStdString();
   // The whole message fits left of the permanent widgets (the labels on the right).
   int right = bar->width();
@@ -903,9 +908,11 @@ TEST_F(ViewportTest, TheAutomaticSkeletonSaysItInOneShortLineWithTheReportInTheT
     if (w->isVisible() && w->x() > 0) right = std::min(right, w->x());
   EXPECT_LT(QFontMetrics(bar->font()).horizontalAdvance(shown) + 8, right)
       << shown.toStdString() << " (" << right << " px for it)";
-  // The next message takes the tooltip with it.
+  // It outlives the next message (the rig's), not the next skeleton change.
   bar->showMessage(QStringLiteral("something else"));
-  EXPECT_TRUE(bar->toolTip().isEmpty());
+  EXPECT_FALSE(bar->toolTip().isEmpty());
+  doc()->undo_stack()->undo();
+  EXPECT_TRUE(bar->toolTip().isEmpty()) << bar->toolTip().toStdString();
 }
 
 }  // namespace

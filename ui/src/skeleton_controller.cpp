@@ -31,34 +31,33 @@ SkeletonController::SkeletonController(Document* doc, Viewport* view, QWidget* w
     if (doc_->mesh_generation() != mesh_generation_) return;  // the mesh changed meanwhile
     const AutoSkeletonResult r = v.value<AutoSkeletonResult>();
     doc_->replace_skeleton(r.skeleton, tr("Automatic skeleton (%1)").arg(QString::fromLatin1(body_plan_name(r.kind))));
-    // One short line (the status bar shows no more); the method's full report in its tooltip.
-    const QString what = r.kind == BodyPlanKind::Template  ? tr("no body plan found, template fitted")
-                         : r.kind == BodyPlanKind::Upright ? tr("upright (sitting) body plan")
-                                                           : tr("quadruped body plan");
-    QString text =
-        tr("Automatic skeleton: %1, %2 joints (%3 s)").arg(what).arg(r.skeleton.joint_count()).arg(seconds, 0, 'f', 1);
-    QString details = details_lines(QString::fromStdString(r.message));
-    if (r.suggested_up)
-      text += tr("; up %1 suggested (Edit ▸ Up Axis)").arg(QString::fromStdString(axis_name(*r.suggested_up)));
+    // One short line (the status bar has room for no more); the method's full report in its tooltip.
+    const int joints = r.skeleton.joint_count();
+    QString text = r.kind == BodyPlanKind::Template
+                       ? tr("No body plan found: a template fitted (%1 joints)").arg(joints)
+                       : tr("Automatic skeleton: %1, %2 joints")
+                             .arg(r.kind == BodyPlanKind::Upright ? tr("sitting quadruped") : tr("quadruped"))
+                             .arg(joints);
+    QString details = tr("Automatic skeleton in %1 s").arg(seconds, 0, 'f', 1) + QLatin1Char('\n') +
+                      details_lines(QString::fromStdString(r.message));
+    if (r.suggested_up) text += tr(", up %1 suggested").arg(QString::fromStdString(axis_name(*r.suggested_up)));
     if (doc_->rest_caster()) {
       const SkeletonFit& fit = doc_->skeleton_fit();
       if (!fit.ok()) {
-        text += tr("; %1 joint(s), %2 bone(s) outside the mesh (red in edit mode)")
-                    .arg(fit.joints_outside.size())
-                    .arg(fit.bones_outside.size());
+        text += tr(", %1 outside the mesh").arg(fit.joints_outside.size() + fit.bones_outside.size());
         details +=
-            QLatin1Char('\n') + tr("Skeleton check: %1").arg(QString::fromStdString(fit.summary(doc_->skeleton())));
+            QLatin1Char('\n') +
+            tr("Skeleton check: %1 (red in edit mode, Tab)").arg(QString::fromStdString(fit.summary(doc_->skeleton())));
       }
     }
-    text += tr(" — hover here for details");
+    text += tr(" — hover for details");
     Q_EMIT statusText(text, 15000);
-    attach_status_details(window_, text, details);
+    set_status_details(window_, details);
   });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& text) {
     on_ended();
-    const QString shown = tr("No automatic skeleton — try Skeleton ▸ New from Template; hover here for why");
-    Q_EMIT statusText(shown, 15000);
-    attach_status_details(window_, shown, details_lines(text));
+    Q_EMIT statusText(tr("No automatic skeleton — try Skeleton ▸ New from Template; hover for why"), 15000);
+    set_status_details(window_, details_lines(text));
   });
   connect(job_, &BackgroundJob::cancelled, this, [this] {
     on_ended();

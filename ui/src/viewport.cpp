@@ -200,6 +200,7 @@ QString Viewport::empty_state_hint() const {
 }
 
 void Viewport::report_skeleton_fit(bool always) {
+  set_status_details(this, QString());  // a report of an earlier skeleton no longer applies
   if (!doc_->has_skeleton() || !doc_->has_mesh()) return;
   if (!doc_->rest_caster()) {
     if (always) Q_EMIT doc_->message(tr("Check: this surface cannot be ray cast, so the inside test is unavailable"));
@@ -208,16 +209,15 @@ void Viewport::report_skeleton_fit(bool always) {
   const SkeletonFit& f = doc_->skeleton_fit();
   if (!f.ok()) {
     // One short line; which joints and bones, in the status bar's tooltip.
-    const QString text =
-        tr("Skeleton check: %1 joint(s) and %2 bone(s) outside the mesh, red in edit mode (Tab); the rig is built "
-           "anyway — hover here for which")
-            .arg(f.joints_outside.size())
-            .arg(f.bones_outside.size());
-    Q_EMIT doc_->message(text);
-    attach_status_details(this, text, details_lines(QString::fromStdString(f.summary(doc_->skeleton()))));
-  } else if (always)
+    Q_EMIT doc_->message(tr("Skeleton check: %1 joints, %2 bones outside the mesh — hover for which")
+                             .arg(f.joints_outside.size())
+                             .arg(f.bones_outside.size()));
+    set_status_details(this, details_lines(QString::fromStdString(f.summary(doc_->skeleton()))) + QLatin1Char('\n') +
+                                 tr("Shown red in edit mode (Tab); the rig is built anyway"));
+  } else if (always) {
     Q_EMIT doc_->message(
         tr("Skeleton check: all %1 joints and their bones lie inside the mesh").arg(doc_->joint_count()));
+  }
   update();
 }
 

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "zoo/mesh_raycast.h"
 #include "zoo/rig.h"
+#include "zoo/symmetry.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/scene_queries.h"
 #include "zoo/ui/viewport.h"
@@ -18,6 +20,35 @@ DragConstraint constraint(const Viewport& v, const Vec3& anchor, const QPointF& 
 }
 
 bool plain_left(const ToolEvent& e) { return e.button == Qt::LeftButton && !e.shift(); }
+
+// Mirror editing: a child of a centre joint clicked on a part across the symmetry plane (the head or the back
+// seen from the side: the ray's way through the volume crosses the plane) is a centre joint, on the plane
+// where the ray crosses it. The middle of that way lies off the plane wherever the ray leaves through the top
+// or the snout rather than the far side (rays off the view's centre are oblique), and would make a .L/.R pair.
+std::optional<Vec3> on_midline(const Document& doc, const Ray& ray) {
+  const SymmetryPlane* plane = doc.x_mirror() ? doc.symmetry_plane() : nullptr;
+  const int parent = doc.selected_joint();
+  if (!plane || !doc.has_skeleton() || parent < 0 || parent >= doc.joint_count() ||
+      has_side_suffix(doc.skeleton().joint(parent).name))
+    return std::nullopt;
+  const MeshRayCaster* caster = doc.rest_caster();
+  if (!caster || !(ray.direction.norm() > 0)) return std::nullopt;
+  const Vec3 d = ray.direction.normalized();
+  const std::vector<RayHit> hits = caster->all_hits(ray.origin, d);
+  // The first way through the volume, as volume_midpoint takes it.
+  for (size_t i = 0; i < hits.size(); ++i) {
+    if (!hits[i].entry) continue;
+    for (size_t k = i + 1; k < hits.size(); ++k) {
+      if (hits[k].entry) continue;
+      const double s0 = plane->signed_distance(ray.origin + hits[i].t * d);
+      const double s1 = plane->signed_distance(ray.origin + hits[k].t * d);
+      if (!(s0 * s1 < 0)) return std::nullopt;
+      return ray.origin + (hits[i].t + (hits[k].t - hits[i].t) * s0 / (s0 - s1)) * d;
+    }
+    break;
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -286,6 +317,10 @@ bool JointAddTool::press(const ToolEvent& e) {
   const bool bare = !doc->has_skeleton() || doc->skeleton().empty();
   if (!ctrl && !bare) return false;  // a plain click selects / drags (the other tools)
   std::optional<Vec3> p = view_->scene().volume_midpoint(view_->camera(), view_->width(), view_->height(), e.pos);
+  if (p && !bare)
+    if (const std::optional<Vec3> m =
+            on_midline(*doc, view_->camera().ray(e.pos.x(), e.pos.y(), view_->width(), view_->height())))
+      p = m;
   if (!p && !bare && doc->selected_joint() >= 0) {
     // Off the mesh: in the view plane through the selected joint.
     const Ray r = view_->camera().ray(e.pos.x(), e.pos.y(), view_->width(), view_->height());

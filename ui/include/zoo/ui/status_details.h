@@ -1,29 +1,20 @@
 #pragma once
 // The full report behind a short status bar message: the status bar has room for one short line (a result
-// summary); the details (what the automatic skeleton found, which joints lie outside the mesh) go into the
-// status bar's tooltip while that message is shown, one item per line.
+// summary; the rig's own messages follow it within a second), so the details (what the automatic skeleton
+// found, which joints lie outside the mesh) go into the status bar's tooltip, one item per line, until the
+// next report or the next skeleton change replaces them.
 #include <QMainWindow>
 #include <QStatusBar>
 #include <QString>
 #include <QStringList>
-#include <memory>
 
 namespace zoo::ui {
 
-/// If the status bar of `widget`'s main window shows `message` now, its tooltip becomes `details` until the
-/// message changes (a later message or its timeout). Nothing happens outside a main window.
-inline void attach_status_details(QWidget* widget, const QString& message, const QString& details) {
-  auto* window = widget ? qobject_cast<QMainWindow*>(widget->window()) : nullptr;
-  if (!window) return;
-  QStatusBar* bar = window->statusBar();
-  if (bar->currentMessage() != message) return;
-  bar->setToolTip(details);
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = QObject::connect(bar, &QStatusBar::messageChanged, bar, [bar, message, connection](const QString& m) {
-    if (m == message) return;
-    bar->setToolTip(QString());
-    QObject::disconnect(*connection);
-  });
+/// The status bar of `widget`'s main window gets `details` as its tooltip (empty: none). Nothing happens
+/// outside a main window.
+inline void set_status_details(QWidget* widget, const QString& details) {
+  if (auto* window = widget ? qobject_cast<QMainWindow*>(widget->window()) : nullptr)
+    window->statusBar()->setToolTip(details);
 }
 
 /// "a; b; c" as one item per line, for a tooltip.
