@@ -35,7 +35,7 @@ SkeletonController::SkeletonController(Document* doc, Viewport* view, QWidget* w
     const int joints = r.skeleton.joint_count();
     QString text = r.kind == BodyPlanKind::Template
                        ? tr("No body plan found: a template fitted (%1 joints)").arg(joints)
-                       : tr("Automatic skeleton: %1, %2 joints")
+                       : tr("Auto skeleton: %1, %2 joints")
                              .arg(r.kind == BodyPlanKind::Upright ? tr("sitting quadruped") : tr("quadruped"))
                              .arg(joints);
     QString details = tr("Automatic skeleton in %1 s").arg(seconds, 0, 'f', 1) + QLatin1Char('\n') +
@@ -44,13 +44,13 @@ SkeletonController::SkeletonController(Document* doc, Viewport* view, QWidget* w
     if (doc_->rest_caster()) {
       const SkeletonFit& fit = doc_->skeleton_fit();
       if (!fit.ok()) {
-        text += tr(", %1 outside the mesh").arg(fit.joints_outside.size() + fit.bones_outside.size());
+        text += tr(", %1 outside").arg(fit.joints_outside.size() + fit.bones_outside.size());
         details +=
             QLatin1Char('\n') +
             tr("Skeleton check: %1 (red in edit mode, Tab)").arg(QString::fromStdString(fit.summary(doc_->skeleton())));
       }
     }
-    text += tr(" — hover for details");
+    text += tr(" — hover for more");
     Q_EMIT statusText(text, 15000);
     set_status_details(window_, details);
   });

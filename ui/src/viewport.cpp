@@ -209,9 +209,11 @@ void Viewport::report_skeleton_fit(bool always) {
   const SkeletonFit& f = doc_->skeleton_fit();
   if (!f.ok()) {
     // One short line; which joints and bones, in the status bar's tooltip.
-    Q_EMIT doc_->message(tr("Skeleton check: %1 joints, %2 bones outside the mesh — hover for which")
-                             .arg(f.joints_outside.size())
-                             .arg(f.bones_outside.size()));
+    QStringList parts;
+    if (!f.joints_outside.empty()) parts << tr("%1 joint(s)").arg(f.joints_outside.size());
+    if (!f.bones_outside.empty()) parts << tr("%1 bone(s)").arg(f.bones_outside.size());
+    Q_EMIT doc_->message(
+        tr("Skeleton check: %1 outside the mesh — hover for which").arg(parts.join(QStringLiteral(", "))));
     set_status_details(this, details_lines(QString::fromStdString(f.summary(doc_->skeleton()))) + QLatin1Char('\n') +
                                  tr("Shown red in edit mode (Tab); the rig is built anyway"));
   } else if (always) {

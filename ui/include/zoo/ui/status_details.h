@@ -6,7 +6,6 @@
 #include <QMainWindow>
 #include <QStatusBar>
 #include <QString>
-#include <QStringList>
 
 namespace zoo::ui {
 
@@ -17,11 +16,21 @@ inline void set_status_details(QWidget* widget, const QString& details) {
     window->statusBar()->setToolTip(details);
 }
 
-/// "a; b; c" as one item per line, for a tooltip.
+/// "a; b (c; d); e" as one item per line ("a", "b (c; d)", "e"), for a tooltip.
 inline QString details_lines(const QString& text) {
-  QStringList items = text.split(QStringLiteral("; "), Qt::SkipEmptyParts);
-  for (QString& s : items) s = s.trimmed();
-  return items.join(QLatin1Char('\n'));
+  QString out;
+  int depth = 0;
+  for (qsizetype i = 0; i < text.size(); ++i) {
+    const QChar c = text[i];
+    depth += c == QLatin1Char('(') ? 1 : c == QLatin1Char(')') && depth > 0 ? -1 : 0;
+    if (c == QLatin1Char(';') && depth == 0) {
+      out += QLatin1Char('\n');
+      while (i + 1 < text.size() && text[i + 1] == QLatin1Char(' ')) ++i;
+    } else {
+      out += c;
+    }
+  }
+  return out.trimmed();
 }
 
 }  // namespace zoo::ui
