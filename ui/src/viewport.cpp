@@ -16,6 +16,7 @@
 #include "zoo/rig.h"
 #include "zoo/ui/camera_state.h"
 #include "zoo/ui/key_bindings.h"
+#include "zoo/ui/status_details.h"
 #include "zoo/ui/view_range.h"
 #include "zoo/ui/viewport_tools.h"
 #include "zoo/ui/weight_paint_tool.h"
@@ -195,18 +196,26 @@ QString Viewport::empty_state_hint() const {
 }
 
 void Viewport::report_skeleton_fit(bool always) {
+  set_status_details(this, QString());  // a report of an earlier skeleton no longer applies
   if (!doc_->has_skeleton() || !doc_->has_mesh()) return;
   if (!doc_->rest_caster()) {
     if (always) Q_EMIT doc_->message(tr("Check: this surface cannot be ray cast, so the inside test is unavailable"));
     return;
   }
   const SkeletonFit& f = doc_->skeleton_fit();
-  if (!f.ok())
-    Q_EMIT doc_->message(tr("Skeleton check: %1 — shown red in edit mode (Tab); the rig is built anyway")
-                             .arg(QString::fromStdString(f.summary(doc_->skeleton()))));
-  else if (always)
+  if (!f.ok()) {
+    // One short line; which joints and bones, in the status bar's tooltip.
+    QStringList parts;
+    if (!f.joints_outside.empty()) parts << tr("%1 joint(s)").arg(f.joints_outside.size());
+    if (!f.bones_outside.empty()) parts << tr("%1 bone(s)").arg(f.bones_outside.size());
+    Q_EMIT doc_->message(
+        tr("Skeleton check: %1 outside the mesh — hover for which").arg(parts.join(QStringLiteral(", "))));
+    set_status_details(this, details_lines(QString::fromStdString(f.summary(doc_->skeleton()))) + QLatin1Char('\n') +
+                                 tr("Shown red in edit mode (Tab); the rig is built anyway"));
+  } else if (always) {
     Q_EMIT doc_->message(
         tr("Skeleton check: all %1 joints and their bones lie inside the mesh").arg(doc_->joint_count()));
+  }
   update();
 }
 
