@@ -346,7 +346,7 @@ void MainWindow::create_status_bar() {
   rig_progress_ = new QProgressBar(this);
   rig_progress_->setObjectName(QStringLiteral("rigProgress"));
   rig_progress_->setRange(0, 100);
-  rig_progress_->setMaximumWidth(220);
+  rig_progress_->setMaximumWidth(150);
   rig_progress_->setFormat(tr("rig %p%"));
   rig_progress_->setToolTip(tr("Building the rig (pseudo mesh and bone-heat skin weights) in the background"));
   rig_progress_->hide();
@@ -594,8 +594,11 @@ void MainWindow::on_rig_build_started() {
   rig_progress_->setValue(0);
   rig_progress_->show();
   rig_cancel_->show();
-  statusBar()->showMessage(tr("Building the rig (pseudo mesh, skin weights)… the window stays usable"), 5000);
+  // The rig's progress bar says it all; a result just reported (the automatic skeleton's, a check's) stays.
+  if (statusBar()->currentMessage().isEmpty()) statusBar()->showMessage(building_message(), 5000);
 }
+
+QString MainWindow::building_message() const { return tr("Building the rig… the window stays usable"); }
 
 void MainWindow::on_rig_progress(double fraction, const QString& stage) {
   rig_progress_->setValue(static_cast<int>(fraction * 100.0 + 0.5));
@@ -605,10 +608,14 @@ void MainWindow::on_rig_progress(double fraction, const QString& stage) {
 void MainWindow::on_rig_finished(double seconds) {
   rig_progress_->hide();
   rig_cancel_->hide();
-  statusBar()->showMessage(tr("Rig ready in %1 s (%2 skin weights per vertex) — drag a control point to pose")
-                               .arg(seconds, 0, 'f', 2)
-                               .arg(has_rig() ? doc_->rig_in_use()->options().weights.influences : 0),
-                           8000);
+  // Unless a result the user has yet to read is showing (the automatic skeleton's, a check's): the progress bar
+  // going away says it too.
+  const QString current = statusBar()->currentMessage();
+  if (current.isEmpty() || current == building_message())
+    statusBar()->showMessage(tr("Rig ready in %1 s (%2 weights per vertex) — drag a control point to pose")
+                                 .arg(seconds, 0, 'f', 2)
+                                 .arg(has_rig() ? doc_->rig_in_use()->options().weights.influences : 0),
+                             8000);
 }
 
 void MainWindow::on_rig_stopped(const QString& text) {

@@ -144,6 +144,7 @@ class MainWindow : public QMainWindow {
   void write_settings() const;
   void set_parent_dialog();
   void on_rig_build_started();
+  QString building_message() const;
   void on_rig_progress(double fraction, const QString& stage);
   void on_rig_finished(double seconds);
   void on_rig_stopped(const QString& text);
