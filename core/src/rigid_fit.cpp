@@ -7,13 +7,21 @@
 
 namespace zoo {
 
-Eigen::Isometry3d fit_rigid_transform(const Points& A, const Points& B, const Eigen::VectorXd& w) {
+namespace {
+/// Both fits' input check: equal, non-empty point sets, finite, with one weight per point or none. Returns n.
+Eigen::Index check_point_sets(const Points& A, const Points& B, const Eigen::VectorXd& w) {
   const Eigen::Index n = A.rows();
   if (n == 0 || B.rows() != n || (w.size() != 0 && w.size() != n))
     throw InvalidInput("rigid fit: point sets of sizes " + std::to_string(A.rows()) + " and " +
                        std::to_string(B.rows()) + " (weights " + std::to_string(w.size()) + ")");
   if (!A.allFinite() || !B.allFinite() || (w.size() && !w.allFinite()))
     throw InvalidInput("rigid fit: non-finite point or weight");
+  return n;
+}
+}  // namespace
+
+Eigen::Isometry3d fit_rigid_transform(const Points& A, const Points& B, const Eigen::VectorXd& w) {
+  const Eigen::Index n = check_point_sets(A, B, w);
   double total = 0;
   Vec3 ca = Vec3::Zero(), cb = Vec3::Zero();
   for (Eigen::Index k = 0; k < n; ++k) {
@@ -67,12 +75,7 @@ Eigen::Isometry3d fit_rigid_transform_through(const Points& A, const Points& B, 
     T.pretranslate(b0 + tail_share * (b1 - b0) - T * Vec3(a0 + tail_share * (a1 - a0)));
     return T;
   }
-  const Eigen::Index n = A.rows();
-  if (n == 0 || B.rows() != n || (w.size() != 0 && w.size() != n))
-    throw InvalidInput("rigid fit: point sets of sizes " + std::to_string(A.rows()) + " and " +
-                       std::to_string(B.rows()) + " (weights " + std::to_string(w.size()) + ")");
-  if (!A.allFinite() || !B.allFinite() || (w.size() && !w.allFinite()))
-    throw InvalidInput("rigid fit: non-finite point or weight");
+  const Eigen::Index n = check_point_sets(A, B, w);
   const Vec3 u = (a1 - a0) / la, v = (b1 - b0) / lb;
   const Eigen::Matrix3d Q = Eigen::Quaterniond::FromTwoVectors(u, v).normalized().toRotationMatrix();  // swing
   // Twist about v: the angle that best turns the points' components across the axis (rest, swung) onto the

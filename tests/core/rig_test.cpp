@@ -284,6 +284,16 @@ const std::vector<Leg>& cow_legs() {
   return legs;
 }
 
+/// The rig's handles: the two lowest joints of every foot, in cow_legs() order (foot, tip, foot, tip, ...).
+void hold_feet(CowRig& c) {
+  std::vector<int> h;
+  for (const Leg& leg : cow_legs()) {
+    h.push_back(c.vertex(leg.foot));
+    h.push_back(c.vertex(leg.tip));
+  }
+  c.rig.set_handles(h);
+}
+
 // Vertices of a hoof: the lowest 0.05 of the mesh, in the leg's quadrant.
 std::vector<int> hoof_vertices(const Mesh& m, const Leg& leg) {
   const double floor_y = m.V.col(1).minCoeff();
@@ -331,12 +341,7 @@ TEST(RigCow, LiftingOneFootLeavesTheOthersPlantedAndKeepsLegLengths) {
   const Mesh& m = c.rig.surface();
   // Handles: the two lowest joints of every foot. The left front foot is lifted by 0.08 (a quarter of the
   // leg's length); the others are pinned where they are.
-  std::vector<int> h;
-  for (const Leg& leg : cow_legs()) {
-    h.push_back(c.vertex(leg.foot));
-    h.push_back(c.vertex(leg.tip));
-  }
-  c.rig.set_handles(h);
+  hold_feet(c);
   Points targets = c.rig.handle_positions();
   const Eigen::RowVector3d lift(0.0, 0.08, 0);
   targets.row(0) += lift;
@@ -394,12 +399,7 @@ TEST(RigCow, HeldFeetEndAtTheirTargets) {
   // exactly at its target on every bone at it, so the skinned hoofs sit where the handles are.
   ZOO_REQUIRE_ZOO_MESH("cow");
   CowRig c;
-  std::vector<int> h;
-  for (const Leg& leg : cow_legs()) {
-    h.push_back(c.vertex(leg.foot));
-    h.push_back(c.vertex(leg.tip));
-  }
-  c.rig.set_handles(h);
+  hold_feet(c);
   Points targets = c.rig.handle_positions();
   targets.topRows(2).rowwise() += Eigen::RowVector3d(0.02, 0.08, 0);
   targets.middleRows(4, 2).rowwise() += Eigen::RowVector3d(0.06, 0, 0.01);
