@@ -592,10 +592,17 @@ bool MainWindow::has_rig() const { return doc_->rig_in_use() != nullptr; }
 
 void MainWindow::on_rig_build_started() {
   rig_progress_->setValue(0);
-  rig_progress_->show();
-  rig_cancel_->show();
+  show_rig_progress(true);
   // The rig's progress bar says it all; a result just reported (the automatic skeleton's, a check's) stays.
   if (statusBar()->currentMessage().isEmpty()) statusBar()->showMessage(building_message(), 5000);
+}
+
+void MainWindow::show_rig_progress(bool on) {
+  // While the rig builds, its progress and Cancel take the mesh statistics' place: the left part keeps room for
+  // the message that started the build (the automatic skeleton's line, a check's).
+  rig_progress_->setVisible(on);
+  rig_cancel_->setVisible(on);
+  info_label_->setVisible(!on);
 }
 
 QString MainWindow::building_message() const { return tr("Building the rig… the window stays usable"); }
@@ -606,8 +613,7 @@ void MainWindow::on_rig_progress(double fraction, const QString& stage) {
 }
 
 void MainWindow::on_rig_finished(double seconds) {
-  rig_progress_->hide();
-  rig_cancel_->hide();
+  show_rig_progress(false);
   // Unless a result the user has yet to read is showing (the automatic skeleton's, a check's): the progress bar
   // going away says it too.
   const QString current = statusBar()->currentMessage();
@@ -619,8 +625,7 @@ void MainWindow::on_rig_finished(double seconds) {
 }
 
 void MainWindow::on_rig_stopped(const QString& text) {
-  rig_progress_->hide();
-  rig_cancel_->hide();
+  show_rig_progress(false);
   if (!text.isEmpty()) statusBar()->showMessage(text, 10000);
 }
 

@@ -145,6 +145,7 @@ class MainWindow : public QMainWindow {
   void set_parent_dialog();
   void on_rig_build_started();
   QString building_message() const;
+  void show_rig_progress(bool on);
   void on_rig_progress(double fraction, const QString& stage);
   void on_rig_finished(double seconds);
   void on_rig_stopped(const QString& text);
