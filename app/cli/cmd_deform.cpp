@@ -9,6 +9,7 @@
 #include "zoo/constraints_io.h"
 #include "zoo/deformation_metrics.h"
 #include "zoo/error.h"
+#include "zoo/export_range.h"
 #include "zoo/mesh_io.h"
 
 namespace zoo::cli {
@@ -41,10 +42,19 @@ int run_deform(const std::vector<std::string>& argv) {
   const Mesh mesh = read_mesh(args.positional()[0]);
   const VertexConstraints c = read_constraints(*constraints_path, mesh.vertex_count());
 
+  // Every written coordinate finite and within float32's range (zoo/export_range.h; the mesh has no unit here): a
+  // constraint's target beyond it is refused before the solve, a deformed vertex beyond it after.
+  const Eigen::Index k = first_row_beyond_export_range(c.target, 1.0);
+  if (k >= 0)
+    throw InvalidInput(*constraints_path + ": the target of vertex " + std::to_string(c.index[static_cast<size_t>(k)]) +
+                       " " + export_range_fault(c.target, k, 1.0) + "; " + *out_path + " not written");
   ArapSolver arap;
   arap.precompute(mesh.V, mesh.F, c.index, opt);
   Points P = mesh.V;
   const ArapSolveStats s = arap.solve(c.target, P, iterations, tolerance);
+  if (const Eigen::Index v = first_row_beyond_export_range(P, 1.0); v >= 0)
+    throw InvalidInput(args.positional()[0] + ": deformed vertex " + std::to_string(v) + " " +
+                       export_range_fault(P, v, 1.0) + "; " + *out_path + " not written");
   write_mesh(*out_path, Mesh{P, mesh.F});
 
   if (args.has("stats")) {

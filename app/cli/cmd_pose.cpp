@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -16,6 +17,7 @@
 #include "command.h"
 #include "zoo/animation.h"
 #include "zoo/error.h"
+#include "zoo/export_range.h"
 #include "zoo/frame_limits.h"
 #include "zoo/mesh_io.h"
 #include "zoo/project.h"
@@ -124,6 +126,34 @@ std::pair<std::string, Eigen::Quaterniond> parse_joint_rotation(const std::strin
     throw InvalidInput("option --rotate: the axis of '" + spec + "' is zero (or not finite); give a direction");
   const double radians = v[3] * std::numbers::pi / 180.0;
   return {name, Eigen::Quaterniond(Eigen::AngleAxisd(radians, axis / n))};
+}
+
+/// Refuses a pose that OUT cannot hold (issue 15; zoo/export_range.h): a posed joint or surface vertex that is not
+/// finite or beyond ±1e15 m. Names `where` (the project and the frame or the pose), the joint (a handle before the
+/// other joints: it is the cause; `handle_label` says which handle, "" for a joint that is none) or the vertex.
+/// The joints are checked before the surface is skinned (or refined), the surface after.
+void check_posed_joints(const Rig& rig, double metres_per_unit, const std::string& where, const std::string& out,
+                        const std::function<std::string(int)>& handle_label) {
+  const Points& J = rig.posed_joints();
+  int bad = -1;
+  std::string label;
+  for (int j = 0; j < static_cast<int>(J.rows()); ++j) {
+    if (first_row_beyond_export_range(J.row(j), metres_per_unit) < 0) continue;
+    const std::string l = handle_label(j);
+    if (bad < 0 || !l.empty()) bad = j, label = l;
+    if (!l.empty()) break;
+  }
+  if (bad >= 0)
+    throw InvalidInput(where + ": joint '" + rig.skeleton().joint(bad).name + "'" +
+                       (label.empty() ? "" : " (" + label + ")") + " " + export_range_fault(J, bad, metres_per_unit) +
+                       "; " + out + " not written");
+}
+
+void check_posed_surface(const Points& P, double metres_per_unit, const std::string& where, const std::string& out) {
+  const Eigen::Index v = first_row_beyond_export_range(P, metres_per_unit);
+  if (v >= 0)
+    throw InvalidInput(where + ": posed vertex " + std::to_string(v) + " " + export_range_fault(P, v, metres_per_unit) +
+                       "; " + out + " not written");
 }
 
 int run_pose(const std::vector<std::string>& argv) {
@@ -252,13 +282,27 @@ int run_pose(const std::vector<std::string>& argv) {
     ps.iterations = iterations;
   }
 
+  // Where the pose comes from (for the message if the file cannot hold it), and which joints are its handles.
+  std::string where = project_path + ": the pose";
+  if (by_frame)
+    where = project_path + ": frame " + std::to_string(frame);
+  else if (own_handles)
+    where = project_path + ": the saved pose";
+  const std::vector<int>& jv = rig.pseudo_mesh().joint_vertex;
+  check_posed_joints(rig, project.metres_per_unit, where, *out, [&](int j) -> std::string {
+    for (const Handle& h : hs)
+      if (h.joint == j) return h.spec;
+    const std::vector<int>& hv = rig.handles();
+    if (std::find(hv.begin(), hv.end(), jv[static_cast<size_t>(j)]) == hv.end()) return "";
+    return by_frame ? "a keyed handle" : "a handle";
+  });
   auto t = std::chrono::steady_clock::now();
   const int refine = refine_arg >= 0 ? refine_arg : rig.options().refine_iterations;
   rig.set_refine_iterations(refine);
   const Points& P = rig.posed_surface();
   const double refine_ms = refine > 0 ? ms_since(t) : 0.0;
   t = std::chrono::steady_clock::now();
-  if (!P.allFinite()) throw InvalidInput("pose: the posed surface is not finite (no file written)");
+  check_posed_surface(P, project.metres_per_unit, where, *out);
   write_mesh(*out, Mesh{P, rig.surface().F});
   const double write_ms = ms_since(t);
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "zoo/error.h"
+#include "zoo/export_range.h"
 
 namespace zoo {
 
@@ -18,25 +18,11 @@ void check_rigid(const Eigen::Isometry3d& T, const std::string& what) {
     throw InvalidInput(what + " is not a rotation plus translation");
 }
 
-/// Largest coordinate (in metres, after the unit scale) an export may hold. Files store float32 (glTF, FBX
-/// geometry, OBJ/PLY as read back by most tools): beyond this a value, or a client's product of two, is no longer
-/// finite in float32. Far beyond any animal; a key at 1e300 lands here instead of as ±Inf in the file.
-constexpr double kMaxExportMetres = 1e15;
-
-void check_magnitude(const Eigen::Ref<const Eigen::MatrixXd>& values, double metres_per_unit, const std::string& what) {
-  const double scale = std::max(1.0, std::abs(metres_per_unit));
-  const double m = values.cwiseAbs().maxCoeff() * scale;
-  if (m > kMaxExportMetres) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3g", m);
-    throw InvalidInput(what + " reaches " + buf + " m, beyond the ±1e15 m an export can hold as finite float32");
-  }
-}
 }  // namespace
 
 void validate_export_scene(const ExportScene& s) {
   validate_mesh(Mesh{s.V, s.F}, "export mesh '" + s.name + "'");
-  check_magnitude(s.V, s.metres_per_unit, "export mesh '" + s.name + "'");
+  check_export_range(s.V, s.metres_per_unit, "export mesh '" + s.name + "'");
   const Eigen::Index n = s.V.rows();
   if (s.N.rows() != 0 && (s.N.rows() != n || !s.N.allFinite()))
     throw InvalidInput("export mesh '" + s.name + "': normals missing, wrong count or non-finite");
@@ -50,7 +36,8 @@ void validate_export_scene(const ExportScene& s) {
     if (B.parent < -1 || B.parent >= s.bone_count() || B.parent == b)
       throw InvalidInput("export scene: bone '" + B.name + "' has an invalid parent " + std::to_string(B.parent));
     check_rigid(B.bind_global, "export scene: bind pose of bone '" + B.name + "'");
-    check_magnitude(B.bind_global.translation(), s.metres_per_unit, "export scene: bind pose of bone '" + B.name + "'");
+    check_export_range(B.bind_global.translation().transpose(), s.metres_per_unit,
+                       "export scene: bind pose of bone '" + B.name + "'");
     int steps = 0;  // walking up must reach a root within bone_count steps
     for (int p = B.parent; p >= 0; p = s.bones[p].parent)
       if (++steps > s.bone_count()) throw InvalidInput("export scene: bone '" + B.name + "' is on a parent cycle");
@@ -85,7 +72,7 @@ void validate_export_scene(const ExportScene& s) {
       const std::string what =
           "export scene: frame " + std::to_string(s.first_frame + k) + ", bone '" + s.bones[b].name + "'";
       check_rigid(s.frames[k][b], what);
-      check_magnitude(s.frames[k][b].translation(), s.metres_per_unit, what);
+      check_export_range(s.frames[k][b].translation().transpose(), s.metres_per_unit, what);
     }
   }
   if (!s.baked_vertices.empty()) {
@@ -95,7 +82,7 @@ void validate_export_scene(const ExportScene& s) {
       const Points& P = s.baked_vertices[static_cast<size_t>(k)];
       const std::string what = "export scene: baked frame " + std::to_string(s.first_frame + k);
       if (P.rows() != n || !P.allFinite()) throw InvalidInput(what + " is non-finite or has the wrong size");
-      check_magnitude(P, s.metres_per_unit, what);
+      check_export_range(P, s.metres_per_unit, what);
     }
   }
 }

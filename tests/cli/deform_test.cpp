@@ -59,6 +59,12 @@ TEST(CliDeform, BadInputGivesClearErrors) {
   test::write_file(dir.file("c.txt"), "5 0 0 nan\n");
   r = run_cli("deform " + cow + " --constraints " + dir.file("c.txt") + " -o " + dir.file("o.obj"));
   EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
+  // Finite, but no float32 file holds the deformed surface (issue 15, zoo/export_range.h): once written, exit 0.
+  test::write_file(dir.file("c.txt"), "5 0 0 0\n7 0 1e300 0\n");
+  r = run_cli("deform " + cow + " --constraints " + dir.file("c.txt") + " -o " + dir.file("o.obj"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(dir.file("c.txt") + ": the target of vertex 7 reaches 1e+300 m"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(dir.file("o.obj") + " not written"), std::string::npos) << r.err;
   r = run_cli("deform " + cow + " --constraints " + dir.file("missing.txt") + " -o " + dir.file("o.obj"));
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("missing.txt"), std::string::npos) << r.err;

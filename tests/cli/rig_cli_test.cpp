@@ -312,6 +312,50 @@ TEST_F(RigCliTube, MalformedTargets) {
   EXPECT_NE(r.err.find("/skinning: expected \"lbs\" or \"dqs\", found 3"), std::string::npos) << r.err;
 }
 
+// Issue 15: a pose whose joints or surface no float32 file holds (not finite, or beyond ±1e15 m after the unit
+// scale: zoo/export_range.h) is refused naming the project, the pose or frame, the joint and its handle; the file
+// is not written. Once `pose --target head=1e300,0,0` wrote 1e300 vertices with exit 0.
+TEST_F(RigCliTube, APoseNoFileCanHoldIsRefusedNamingTheJointAndTheHandle) {
+  auto r = pose("--target 'head=1e300,0,0' --fix base");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(project +
+                       ": the pose: joint 'head' (--target head=1e300,0,0) reaches 1e+300 m, beyond the "
+                       "±1e15 m that a file can hold as finite float32; " +
+                       dir.file("o.obj") + " not written"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("o.obj")));
+  r = pose("--offset 'head=0,-3e15,0'");  // finite and far beyond float32's range of a product
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("joint 'head' (--offset head=0,-3e15,0) reaches 3e+15 m"), std::string::npos) << r.err;
+  // The bound is in metres: 1e13 units of a kilometre are beyond it, the same number in metres is not.
+  ASSERT_EQ(pose("--target 'head=1e13,0,0'").exit_code, 0);
+  fs::remove(dir.file("o.obj"));
+  auto j = nlohmann::ordered_json::parse(read_file(project));
+  j["metres_per_unit"] = 1000.0;
+  write_file(project, j.dump(2));
+  r = pose("--target 'head=1e13,0,0'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("joint 'head' (--target head=1e13,0,0) reaches 1e+16 m"), std::string::npos) << r.err;
+  // The saved pose and a keyed frame name the handle too.
+  j["metres_per_unit"] = 1.0;
+  j["handles"] = nlohmann::ordered_json::parse(R"([{"joint": "head", "target": [0, 1e300, 0]}])");
+  write_file(project, j.dump(2));
+  r = pose("");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(project + ": the saved pose: joint 'head' (a handle) reaches 1e+300 m"), std::string::npos)
+      << r.err;
+  j["handles"] = nlohmann::ordered_json::array();
+  j["animation"] = nlohmann::ordered_json::parse(R"({"fps": 24, "first_frame": 0, "last_frame": 4, "tracks": [
+      {"joint": "head", "keys": [{"frame": 0, "position": [0, 0, 1.95]}, {"frame": 4, "position": [0, 4e16, 1.95]}]}]})");
+  write_file(project, j.dump(2));
+  r = pose("--frame 2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(project + ": frame 2: joint 'head' (a keyed handle) reaches"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("o.obj")));
+  EXPECT_EQ(pose("--frame 0").exit_code, 0);
+}
+
 TEST_F(RigCliTube, WithoutTargetsTheProjectsSavedPoseIsUsed) {
   auto r = pose("--target 'head=0.5,0,1.8' --fix base");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -2,11 +2,13 @@
 // string length and numbers beyond a double: errors naming the file and the line, before any work.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 
 #include "support/test_support.h"
 #include "zoo/animation_clip.h"
 #include "zoo/error.h"
+#include "zoo/export_range.h"
 #include "zoo/frame_limits.h"
 #include "zoo/project.h"
 
@@ -26,6 +28,23 @@ TEST(FrameLimits, RangesAreCheckedWithoutOverflow) {
             std::string::npos);
   EXPECT_THROW(zoo::check_frame_range(5, 2, "x"), zoo::InvalidInput);
   EXPECT_THROW(zoo::check_frame_number(zoo::kMaxFrameNumber + 1, "x"), zoo::InvalidInput);
+}
+
+TEST(ExportRange, TheFirstRowThatNoFloat32FileHoldsIsFound) {
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(4, 3);
+  P(3, 1) = 1e15;  // the bound itself is inside
+  EXPECT_EQ(zoo::first_row_beyond_export_range(P, 1.0), -1);
+  EXPECT_EQ(zoo::first_row_beyond_export_range(P, 2.0), 3);    // 2e15 m
+  EXPECT_EQ(zoo::first_row_beyond_export_range(P, 0.01), -1);  // a unit below a metre never lifts the bound
+  P(2, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(zoo::first_row_beyond_export_range(P, 1.0), 2);
+  EXPECT_EQ(zoo::export_range_fault(P, 2, 1.0), "is not finite");
+  P(1, 2) = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(zoo::first_row_beyond_export_range(P, 1.0), 1);
+  P(0, 0) = -1e300;
+  EXPECT_EQ(zoo::first_row_beyond_export_range(P, 1.0), 0);
+  EXPECT_EQ(message_of<zoo::InvalidInput>([&] { zoo::check_export_range(P, 1.0, "frame 3, bone 'tip'"); }),
+            "frame 3, bone 'tip' reaches 1e+300 m, beyond the ±1e15 m that a file can hold as finite float32");
 }
 
 TEST(FrameLimits, ClipsBeyondTheBoundsAreInvalid) {

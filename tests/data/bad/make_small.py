@@ -50,7 +50,7 @@ w('off/binary_garbage.off',bytes(range(256))*4,'mesh','expected the OFF header')
 w('off/index_overflow.off',T+'3 0 1 99999999999999999999\n3 0 2 3\n','mesh',":7: face 0: vertex index '99999999999999999999' is not an integer")
 w('off/crlf_bad_vertex.off','OFF\r\n3 1 0\r\n0 0 0\r\n1 0 x\r\n0 1 0\r\n3 0 1 2\r\n','mesh',":4: vertex 1: 'x' is not a number")
 w('off/bom_ok.off','\xef\xbb\xbfOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n','mesh','ok','info,editor')
-w('off/huge_coordinates_ok.off','OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1e300 0\n3 0 1 2\n','mesh','ok','info')
+w('off/huge_coordinates_ok.off','OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1e300 0\n3 0 1 2\n','mesh','ok','info,editor')
 
 # ---------------- OBJ
 w('obj/empty.obj','','mesh','empty file')
@@ -227,6 +227,8 @@ w('constraints/extra_field.constraints','0 0 0 0 9\n','constraints',":1: unexpec
 w('constraints/duplicate.constraints','0 0 0 0\n0 1 1 1\n','constraints',':2: vertex 0 is already constrained on line 1')
 w('constraints/missing_field.constraints','0 0 0\n','constraints',":1: expected 'index x y z'")
 w('constraints/huge_index.constraints','99999999999999999999 0 0 0\n','constraints',":1: vertex index '99999999999999999999' is not a whole number")
+# finite, but no float32 file holds the deformed surface: once written with exit 0
+w('constraints/target_1e300.constraints','0 0.2 -1 0\n100 1e300 1 0\n','constraints',"target_1e300.constraints: the target of vertex 100 reaches 1e+300 m, beyond the ±1e15 m that a file can hold")
 
 # ---------------- attachment (110 vertices, 2 bones)
 good=''.join('0.5 0.5\n' for _ in range(110))
@@ -286,6 +288,19 @@ proj('zoo/anim_frame_huge.zoo',setk(['animation','last_frame'],1000000000),'/ani
 proj('zoo/anim_first_negative_huge.zoo',setk(['animation','first_frame'],-1000000000),'/animation/first_frame','frame,export,editor')
 proj('zoo/anim_frame_overflow.zoo',setk(['animation','last_frame'],99999999999),'/animation/last_frame','frame,export,editor')
 proj('zoo/anim_key_1e300.zoo',lambda p:p['animation']['tracks'][1]['keys'][1].__setitem__('position',[1e300,0,0]),"frame 1, bone 'mid' reaches",'export')
+m('zoo/anim_key_1e300.zoo','project','ok','editor')  # the editor shows the rest pose with a warning (ui_hostile_view_test)
+# `pose --frame 3` of it: once a .obj of 3.75e299 coordinates with exit 0 (no float32 file or viewer holds them)
+m('zoo/anim_key_1e300.zoo','project',"frame 3: joint 'tip' (a keyed handle) reaches 3.75e+299 m, beyond the ±1e15 m that a file can hold",'frame')
+m('zoo/handle_target_huge.zoo','project','the project has no animation to export','export')
+m('zoo/handle_target_huge.zoo','project','ok','editor')
+# its saved pose through `pose`: once 1e300 vertices written with exit 0
+m('zoo/handle_target_huge.zoo','project',"the saved pose: joint 'tip' (a handle) reaches 1e+300 m",'pose')
+# written by hand (rotation keys, Bézier handles, extrapolation)
+m('zoo/anim_rotation_zero.zoo','project','/animation/tracks/1/rotation_keys/0/rotation','frame,export,editor')
+m('zoo/anim_rotation_huge.zoo','project','/animation/tracks/1/rotation_keys/0/rotation','frame,export,editor')
+m('zoo/anim_handle_backwards.zoo','project','/animation/tracks/1/keys/0/handles/0/left','frame,export,editor')
+m('zoo/anim_extrapolation_bad.zoo','project','/animation/tracks/1/extrapolation','frame,export,editor')
+m('zoo/anim_rotation_leaf.zoo','project','no child bone to rotate','frame,export')
 proj('zoo/anim_unknown_joint.zoo',lambda p:p['animation']['tracks'][1].__setitem__('joint','nobody'),"joint 'nobody'",'frame,export')  # the editor does not refuse it yet
 proj('zoo/anim_keys_not_array.zoo',lambda p:p['animation']['tracks'][1].__setitem__('keys',7),'/animation/tracks/1/keys','frame,export,editor')
 proj('zoo/anim_bad_interpolation.zoo',lambda p:p['animation']['tracks'][1]['keys'][0].__setitem__('interpolation','bouncy'),'/animation/tracks/1/keys/0','frame,export,editor')
@@ -326,6 +341,13 @@ cli('pose {B}/tube.zoo --target "nobody=1,2,3" -o {T}/p.obj','nobody')
 cli('pose {B}/tube.zoo --target "tip=nan,0,0" -o {T}/p.obj','--target')
 cli('pose {B}/tube.zoo --fix nobody -o {T}/p.obj','nobody')
 cli('pose {B}/tube.zoo --iterations -5 -o {T}/p.obj','--iterations')
+# handle targets no float32 file holds (once written with exit 0): named with the joint and the option
+cli('pose {B}/tube.zoo --target "tip=1e300,0,0" -o {T}/p.obj',"tube.zoo: the pose: joint 'tip' (--target tip=1e300,0,0) reaches 1e+300 m;")
+cli('pose {B}/tube.zoo --target "tip=0,2e15,0" -o {T}/p.obj',"tube.zoo: the pose: joint 'tip' (--target tip=0,2e15,0) reaches 2e+15 m")
+cli('pose {B}/tube.zoo --target "tip=1e300,0,0" --refine 2 -o {T}/p.ply',"p.ply not written")
+# every exporter of posed surfaces refuses the 1e300 key like glTF (mesh sequences, point cache, FBX)
+for o in ('seq.obj','seq.ply','a.pc2','a.fbx','a.gltf'):
+    cli('export {B}/../zoo/anim_key_1e300.zoo -o {T}/'+o,"anim_key_1e300.zoo: export scene: frame 1, bone 'mid' reaches")
 cli('deform {B}/tube.off --constraints {B}/tube.constraints --iterations 99999999999 -o {T}/d.off','--iterations')
 cli('deform {B}/tube.off --constraints {B}/tube.constraints --tolerance nan -o {T}/d.off','--tolerance')
 cli('deform {B}/tube.off --constraints {B}/tube.constraints --energy foo -o {T}/d.off','--energy')
@@ -337,6 +359,15 @@ cli('weights {B}/tube.zoo --import {B}/tube.txt --influences 0','--influences')
 cli('info {B}/tube.off --bogus','--bogus')
 cli('info','argument')
 cli('export {B}/tube.zoo -o','-o')
+cli('import {B}/../assimp/garbage.fbx -o {T}/i.zoo','garbage.fbx: cannot read it')
+cli('import {B}/../assimp/empty.gltf -o {T}/i.zoo','empty.gltf: empty file')
+cli('import {B}/../assimp/huge_accessor.gltf -o {T}/i.zoo','huge_accessor.gltf: cannot read it')
+cli('import {B}/../assimp/truncated.glb -o {T}/i.zoo','truncated.glb: cannot read it')
+cli('import {B}/../assimp/no_triangles.gltf -o {T}/i.zoo','no_triangles.gltf: the file holds an incomplete scene')
+cli('import {B}/../assimp/garbage.dae -o {T}/i.zoo','garbage.dae: cannot read it')
+cli('import {B}/../assimp/missing_buffer.gltf -o {T}/i.zoo','missing_buffer.gltf')
+cli('import {B}/tube.off -o {T}/i.zoo','not a rigged asset')
+cli('import /dev/zero -o {T}/i.zoo','not a rigged asset')
 
 open(os.path.join(root,'MANIFEST.tsv'),'w').write(
  "# The hostile-input corpus: one line per input and the outcome expected of every command that reads it\n"
