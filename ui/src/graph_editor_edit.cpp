@@ -425,8 +425,9 @@ void GraphView::drag_keys(const QPoint& pos, bool snap) {
   GraphKeySelection moved;
   for (const auto& [track, ts] : by_track(drag_clip_, drag_selection_)) {
     AnimationTrack& t = c.tracks[static_cast<size_t>(track)];
-    auto dv = [&](AnimationChannel ch) {  // the value change of a channel (its normalisation as displayed)
-      const Curve* cv = curve(track, ch);
+    // The value change of a channel (its normalisation as displayed). `tr`: clang 14 cannot capture a binding.
+    auto dv = [&, tr = track](AnimationChannel ch) {
+      const Curve* cv = curve(tr, ch);
       return cv ? value_of(*cv, dd) - value_of(*cv, 0.0) : dd;
     };
     for (const auto& [k, coords] : ts.position) {
