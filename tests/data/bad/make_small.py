@@ -342,7 +342,7 @@ cli('pose {B}/tube.zoo --target "tip=nan,0,0" -o {T}/p.obj','--target')
 cli('pose {B}/tube.zoo --fix nobody -o {T}/p.obj','nobody')
 cli('pose {B}/tube.zoo --iterations -5 -o {T}/p.obj','--iterations')
 # handle targets no float32 file holds (once written with exit 0): named with the joint and the option
-cli('pose {B}/tube.zoo --target "tip=1e300,0,0" -o {T}/p.obj',"tube.zoo: the pose: joint 'tip' (--target tip=1e300,0,0) reaches 1e+300 m;")
+cli('pose {B}/tube.zoo --target "tip=1e300,0,0" -o {T}/p.obj',"tube.zoo: the pose: joint 'tip' (--target tip=1e300,0,0) reaches 1e+300 m, beyond")
 cli('pose {B}/tube.zoo --target "tip=0,2e15,0" -o {T}/p.obj',"tube.zoo: the pose: joint 'tip' (--target tip=0,2e15,0) reaches 2e+15 m")
 cli('pose {B}/tube.zoo --target "tip=1e300,0,0" --refine 2 -o {T}/p.ply',"p.ply not written")
 # every exporter of posed surfaces refuses the 1e300 key like glTF (mesh sequences, point cache, FBX)
