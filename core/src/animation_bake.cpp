@@ -16,8 +16,9 @@ namespace zoo {
 namespace {
 
 bool same_bits(const Points& a, const Points& b) {
+  // An empty matrix's data() is null, which memcmp must not get even for 0 bytes (UBSan).
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
 }
 
 bool same_rotations(const std::vector<Eigen::Quaterniond>& a, const std::vector<Eigen::Quaterniond>& b) {

@@ -108,6 +108,9 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_
 Viewport::~Viewport() {
   if (doc_alive_) doc_->set_view_provider({});
   if (context()) {
+    // ~QOpenGLWidget destroys the context after this object's part is gone: its aboutToBeDestroyed must not call
+    // on_context_destroyed then (a member of a destroyed Viewport; UBSan's vptr check).
+    disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::on_context_destroyed);
     makeCurrent();
     renderer_.cleanup();
     doneCurrent();
