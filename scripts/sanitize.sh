@@ -48,8 +48,16 @@ ctest --preset asan -j2 -R "^(${asan_kept_cases})( |$)"  # a discovered name goe
 if [ "$with_ui" = 1 ]; then
   step "editor tests under ASan + UBSan (Xvfb; Qt's, Mesa's and fontconfig's own caches: scripts/lsan_qt.supp)"
   export LSAN_OPTIONS="suppressions=$here/scripts/lsan_qt.supp:print_suppressions=0"
+  # Mesa loads its driver (swrast_dri.so, which links libLLVM) with dlopen and unloads it when the display
+  # closes, before LeakSanitizer reports at exit: the driver's own allocations then have their frames in
+  # "<unknown module>", which no suppression can name (measured: 1 MB in 4 blocks in every test program that
+  # shows a window, and in the editor). Preloading the driver keeps it mapped (dlclose only drops the count
+  # to the preload's), so those leaks are named swrast_dri.so and suppressed like the rest of Mesa's. Our code
+  # is linked statically into every test program and the editor, never in an unloaded module.
+  mesa_driver="$(ls /usr/lib/*/dri/swrast_dri.so /usr/lib64/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)"
   # Not corpus.editor (label "ui" too): ~250 starts of the ASan editor; the release suite runs it.
-  ui_tests=(ctest --test-dir build/asan -L '^ui$' -E '^corpus\.editor$' -j2 --output-on-failure)
+  ui_tests=(env ${mesa_driver:+LD_PRELOAD="$mesa_driver"} ctest --test-dir build/asan -L '^ui$' -E '^corpus\.editor$'
+    -j2 --output-on-failure)
   if [ -n "${DISPLAY:-}" ]; then
     "${ui_tests[@]}"
   else

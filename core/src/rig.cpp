@@ -535,7 +535,8 @@ void Rig::set_bone_pose(const std::vector<Eigen::Isometry3d>& T) {
 }
 
 bool Rig::PoseState::same_bits(const PoseState& o) const {
-  auto same = [](const auto& a, const auto& b, size_t bytes) { return std::memcmp(a, b, bytes) == 0; };
+  // bytes == 0: an empty vector's data() may be null, which memcmp must not get (UBSan).
+  auto same = [](const auto& a, const auto& b, size_t bytes) { return bytes == 0 || std::memcmp(a, b, bytes) == 0; };
   return pseudo.rows() == o.pseudo.rows() && rotations.size() == o.rotations.size() &&
          quaternions.size() == o.quaternions.size() &&
          same(pseudo.data(), o.pseudo.data(), sizeof(double) * static_cast<size_t>(pseudo.size())) &&
