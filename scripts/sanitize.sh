@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI's sanitizer and fuzzing steps (issue 15; docs/reliability.md), in one clang tree, build/asan: the "asan"
 # preset (AddressSanitizer + UndefinedBehaviorSanitizer, no benchmarks; here with the editor) with the libFuzzer targets,
-# so that zoo_core is compiled once for all three steps:
+# so that zoo_core is compiled once for all the steps:
 #   1. the core tests (label "core") under ASan + UBSan (one slow suite: a subset, see below), then
 #      the editor tests (label "ui") under ASan + UBSan on a virtual X server;
 #   2. the hostile-input corpus through the CLI under ASan + UBSan (ctest corpus.cli, --relaxed: every check but
@@ -16,7 +16,7 @@ seconds="${1:-30}"
 step() { echo "== sanitize: $1 ($(date +%T))"; }
 
 step "configure build/asan (clang, ASan + UBSan, libFuzzer targets)"
-cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-0}" = 1 ] && echo ON || echo OFF)" >/dev/null
+cmake --preset asan -DCMAKE_CXX_COMPILER="$(command -v clang++)" -DZOO_BUILD_FUZZ=ON -DZOO_BUILD_UI="$([ "${ZOO_SANITIZE_UI:-1}" = 1 ] && echo ON || echo OFF)" >/dev/null
 # Every core test program runs under ASan + UBSan, all of their tests but one parameterised suite:
 #   gait_test: each Zoo/GaitOnAnimal case bakes loop-settling walks or trots on one zoo animal, about 12 s of
 #     CPU per case under ASan (measured: the cow's two, 120 s of CPU with Gait.EveryGaitBakesOnTheTestQuadruped);
@@ -29,9 +29,12 @@ asan_subset_suites='Zoo/GaitOnAnimal'
 asan_kept_cases='Zoo/GaitOnAnimal\.[A-Za-z]+/cow_0'
 targets=(zooworld-cli corpus_test zoo_fuzz)
 for src in tests/core/*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
-# The editor tests (label "ui") under ASan + UBSan, under Xvfb: ZOO_SANITIZE_UI=1 (not yet the default: the
-# editor's ASan build has not completed a run on the shared 2-core machine; turn it on in .ci/run once it has).
-with_ui="${ZOO_SANITIZE_UI:-0}"
+# The editor tests (label "ui") under ASan + UBSan, under Xvfb (ZOO_SANITIZE_UI=0 leaves them, and the editor,
+# out of build/asan). Every ui test program runs, all of its tests. Measured on the shared 2-core machine (load 5-7
+# from the other engineers' builds): building the editor part of build/asan (zoo_ui, 15 test programs, the editor)
+# cold at -j1 took 29 min of wall time, about 9 min of CPU (4 files timed); the tests took 5.6 min at -j2
+# (ui_viewport_test, one ctest entry, the longest: 3.7 min). docs/reliability.md has the numbers.
+with_ui="${ZOO_SANITIZE_UI:-1}"
 if [ "$with_ui" = 1 ]; then
   for src in tests/ui/ui_*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
   targets+=(zooworld)
