@@ -32,7 +32,7 @@ for src in tests/core/*_test.cpp; do targets+=("$(basename "$src" .cpp)"); done
 # The editor tests (label "ui") under ASan + UBSan, under Xvfb (ZOO_SANITIZE_UI=0 leaves them, and the editor,
 # out of build/asan). Every ui test program runs, all of its tests. Measured on the shared 2-core machine (load 5-7
 # from the other engineers' builds): building the editor part of build/asan (zoo_ui, 15 test programs, the editor)
-# cold at -j1 took 29 min of wall time, about 9 min of CPU (4 files timed); the tests took 5.6 min at -j2
+# cold at -j1 took 29 min of wall time, about 9 min of CPU (4 files timed); the tests took 3.4-5.6 min at -j2
 # (ui_viewport_test, one ctest entry, the longest: 3.7 min). docs/reliability.md has the numbers.
 with_ui="${ZOO_SANITIZE_UI:-1}"
 if [ "$with_ui" = 1 ]; then
