@@ -4,9 +4,12 @@
 //   pairs together), planted feet (with root motion a stance foot moves <= 5% of the stride in world space),
 //   lift (>= 3% of the leg length once per stride), root advance (stride x cycles), seamless loop (frame 0 vs
 //   one cycle later: equal in place, equal up to the forward shift with root motion; within 1e-6 of the
-//   diagonal).
+//   diagonal), and every keyed joint exactly at its key on every baked frame (the bones on both sides of it
+//   pass through it: 1e-9 of the diagonal).
 // On the zoo cow, camel, elephant and bear with their example skeletons, a cow whose side labels are swapped,
-// one without any names, and a Z-up cow. More animals: ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..." (up y|z).
+// one without any names, a Z-up cow, and the elk with the skeleton scripts/make_zoo.sh gives it (Y-up and
+// rotated to Z-up) and with an earlier, asymmetric automatic one. More animals:
+// ZOO_GAIT_EXTRA="mesh.off:skeleton.txt:y;..." (up y|z).
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdlib>
@@ -38,6 +41,8 @@ struct Animal {
   enum Variant { AsIs, SwappedSides, NoNames, ZUp } variant = AsIs;
 };
 
+void PrintTo(const Animal& a, std::ostream* os) { *os << a.label; }
+
 std::vector<Animal> animals() {
   const std::string ex = std::string(ZOO_SOURCE_DIR) + "/examples/zoo/";
   std::vector<Animal> a;
@@ -46,6 +51,15 @@ std::vector<Animal> animals() {
   a.push_back({"cow (sides swapped)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::SwappedSides});
   a.push_back({"cow (no names)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitY(), Animal::NoNames});
   a.push_back({"cow (Z-up)", zoo::test::zoo_mesh("cow"), ex + "cow.txt", Vec3::UnitZ(), Animal::ZUp});
+  // The elk's skeleton as scripts/make_zoo.sh makes it (the quadruped template: zigzag legs whose bones add up
+  // to 1.9 times their reach), Y-up and rotated to Z-up; and an earlier automatic skeleton of it whose legs
+  // differ left to right (foot bones of 7% and 10% of the leg: a mirrored foot that kept its twin's bone
+  // stretched it), tests/data/elk_auto_asymmetric.txt. On all three the per-bone fit of the box used to leave
+  // the keyed feet 1-9% of the leg off their keys.
+  a.push_back({"elk", zoo::test::zoo_mesh("elk"), ex + "gaits/skeletons/elk.txt", Vec3::UnitY(), Animal::AsIs});
+  a.push_back({"elk (Z-up)", zoo::test::zoo_mesh("elk"), ex + "gaits/skeletons/elk.txt", Vec3::UnitZ(), Animal::ZUp});
+  a.push_back({"elk (asymmetric skeleton)", zoo::test::zoo_mesh("elk"),
+               std::string(ZOO_TEST_DATA_DIR) + "/elk_auto_asymmetric.txt", Vec3::UnitY(), Animal::AsIs});
   if (const char* extra = std::getenv("ZOO_GAIT_EXTRA")) {
     std::stringstream ss(extra);
     std::string item;
@@ -100,6 +114,7 @@ struct BakedGait {
   zoo::GaitReport report;
   zoo::AnimationClip clip;
   std::vector<std::vector<Vec3>> joints;  // frames 0 .. (cycles + 1) * N (past the clip: the loop's continuation)
+  std::vector<std::vector<Eigen::Isometry3d>> frames;  // the bone transforms of those frames
   int N = 0, cycles = 0;
   double diagonal = 0;
 };
@@ -123,6 +138,7 @@ BakedGait generate_and_bake(Built& b, Gait gait, int cycles, bool in_place) {
   // Past the clip: the loop's continuation (the seam) and lift-offs near the clip's end; three cycles at least.
   const zoo::BakedClip baked = zoo::bake(b.rig, r.clip, 0, std::max(cycles + 1, 3) * r.N);
   for (const auto& T : baked.frames) r.joints.push_back(posed_joints(b.rig, T));
+  r.frames = baked.frames;
   const zoo::Points& V = b.rig.surface().V;
   r.diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   return r;
@@ -134,13 +150,18 @@ struct FootTrack {
   double max_lift = 0;
 };
 
-/// Stance / swing of a foot from its height above its lowest baked height, with hysteresis: stance at most
-/// 0.5% of the leg length up, swing above 1.5%; a lift-off is the last stance frame before a swing.
-FootTrack foot_track(const BakedGait& r, int joint, const Vec3& up, double leg_length) {
+/// Stance / swing of a leg's foot from its height above its lowest baked height, with hysteresis: stance at most
+/// 0.5% of the leg's reach up, swing above 1.5%; a lift-off is the last stance frame before a swing. The reach
+/// (girdle joint to foot at rest: what the generator scales the lift by) rather than the leg's length (the
+/// sum of its bones): the same for a straight leg, and a zigzag leg (the elk's template skeleton: bones 1.9
+/// times its reach) would otherwise count the first frames of every swing as stance.
+FootTrack foot_track(const BakedGait& r, const Skeleton& s, const zoo::Leg& leg, const Vec3& up) {
   FootTrack f;
+  const int joint = leg.foot();
   double ground = 1e300;
   for (const auto& P : r.joints) ground = std::min(ground, P[static_cast<size_t>(joint)].dot(up));
-  const double low = 0.005 * leg_length, high = 0.015 * leg_length;
+  const double reach = (s.joint(leg.foot()).position - s.joint(leg.girdle_joint()).position).norm();
+  const double low = 0.005 * reach, high = 0.015 * reach;
   bool in_stance = true;
   int last_low = -1;
   for (size_t k = 0; k < r.joints.size(); ++k) {
@@ -156,6 +177,26 @@ FootTrack foot_track(const BakedGait& r, int joint, const Vec3& up, double leg_l
     f.stance.push_back(h <= low);
   }
   return f;
+}
+
+/// Largest distance, over the baked frames (past the clip too) and the keyed joints, of a joint from its key,
+/// as the bones on both sides of it place it: the bone ending at it (posed_joints) and every bone starting at it.
+double worst_off_key(const Rig& rig, const BakedGait& r) {
+  const Skeleton& s = rig.skeleton();
+  double worst = 0;
+  for (const zoo::AnimationTrack& t : r.clip.tracks) {
+    const int j = s.find(t.joint);
+    EXPECT_GE(j, 0) << t.joint;
+    if (j < 0) continue;
+    for (size_t f = 0; f < r.frames.size(); ++f) {
+      const Vec3 key = *t.evaluate(static_cast<double>(f));
+      worst = std::max(worst, (r.joints[f][static_cast<size_t>(j)] - key).norm());
+      for (int c : s.children(j))
+        worst =
+            std::max(worst, (r.frames[f][static_cast<size_t>(s.bone_of_joint(c))] * s.joint(j).position - key).norm());
+    }
+  }
+  return worst;
 }
 
 double phase_diff(double a, double b) {  // a - b in [0, 1)
@@ -179,7 +220,7 @@ TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
   std::array<double, 4> lift_phase{};
   for (LegId id : kLegs) {
     const auto& leg = plan.leg(id);
-    const FootTrack f = foot_track(r, leg.foot(), plan.up, leg.length);
+    const FootTrack f = foot_track(r, b.rig.skeleton(), leg, plan.up);
     ASSERT_EQ(f.lift_offs.size(), static_cast<size_t>(cycles)) << zoo::leg_long_name(id);
     EXPECT_EQ(f.lift_offs[1] - f.lift_offs[0], r.N) << zoo::leg_long_name(id);
     EXPECT_GE(f.max_lift, 0.03 * leg.length) << zoo::leg_long_name(id);
@@ -218,6 +259,9 @@ TEST_P(GaitOnAnimal, WalkFootfallsPlantedFeetLoop) {
       worst = std::max(worst, d.norm());
     }
   EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
+  // Held joints: the feet, the girdles, the head and the tail tip exactly where their keys put them.
+  const double off = worst_off_key(b.rig, r);
+  EXPECT_LE(off, 1e-9 * r.diagonal) << "a keyed joint " << off / r.diagonal << " of the diagonal off its key";
 }
 
 TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
@@ -229,7 +273,7 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
   std::array<double, 4> lift_phase{};
   for (LegId id : kLegs) {
     const auto& leg = plan.leg(id);
-    const FootTrack f = foot_track(r, leg.foot(), plan.up, leg.length);
+    const FootTrack f = foot_track(r, b.rig.skeleton(), leg, plan.up);
     ASSERT_EQ(f.lift_offs.size(), 2u) << zoo::leg_long_name(id);
     EXPECT_GE(f.max_lift, 0.03 * leg.length) << zoo::leg_long_name(id);
     lift_phase[static_cast<size_t>(id)] = static_cast<double>(f.lift_offs[0]) / r.N;
@@ -249,11 +293,18 @@ TEST_P(GaitOnAnimal, TrotDiagonalPairsAndInPlaceLoop) {
           worst, (r.joints[static_cast<size_t>(c * r.N)][static_cast<size_t>(j)] - r.joints[0][static_cast<size_t>(j)])
                      .norm());
   EXPECT_LE(worst, 1e-6 * r.diagonal) << "loop seam " << worst / r.diagonal << " of the diagonal";
+  const double off = worst_off_key(b.rig, r);
+  EXPECT_LE(off, 1e-9 * r.diagonal) << "a keyed joint " << off / r.diagonal << " of the diagonal off its key";
   // Stance feet slide back at body speed: the foot's forward speed is -stride / N per frame in stance.
   const auto& lh = plan.leg(LegId::LeftHind);
-  const FootTrack f = foot_track(r, lh.foot(), plan.up, lh.length);
-  for (size_t k = 2; k + 1 < f.stance.size(); ++k)
-    if (f.stance[k + 1] && f.stance[k] && f.stance[k - 1] && f.stance[k - 2]) {  // well inside a stance
+  const FootTrack f = foot_track(r, b.rig.skeleton(), lh, plan.up);
+  // Well inside a stance: m frames of stance on either side (m: 3% of a stride, at least 2), since the first
+  // frames of a swing leave the ground slowly (h grows as t² from the lift-off key) and the height test still
+  // counts them as stance: ~3% of the stride below 0.5% of the reach, 2 frames at the elk's 114 per stride.
+  const size_t m = static_cast<size_t>(std::max(2, static_cast<int>(std::ceil(0.03 * r.N))));
+  for (size_t k = m; k + m < f.stance.size(); ++k)
+    if (std::all_of(f.stance.begin() + static_cast<std::ptrdiff_t>(k - m),
+                    f.stance.begin() + static_cast<std::ptrdiff_t>(k + m + 1), [](bool st) { return st; })) {
       const double v = (r.joints[k][static_cast<size_t>(lh.foot())] - r.joints[k - 1][static_cast<size_t>(lh.foot())])
                            .dot(plan.forward);
       EXPECT_NEAR(v, -r.report.stride / r.N, 0.05 * r.report.stride / r.N) << "frame " << k;
@@ -276,10 +327,40 @@ TEST(Gait, EveryGaitBakesOnTheTestQuadruped) {
     const BakedGait r = generate_and_bake(b, g, 1, false);
     for (LegId id : kLegs) {
       const auto& leg = r.report.plan.leg(id);
-      const FootTrack f = foot_track(r, leg.foot(), r.report.plan.up, leg.length);
+      const FootTrack f = foot_track(r, b.rig.skeleton(), leg, r.report.plan.up);
       EXPECT_EQ(f.lift_offs.size(), 1u) << zoo::leg_long_name(id);
       EXPECT_GE(f.max_lift, 0.03 * leg.length);
     }
+  }
+}
+
+TEST(Gait, EveryFootBoneIsKeyedAtItsOwnLength) {
+  // The foot end and the joint above it are both keyed (both held): their keys must keep the bone between them
+  // at its rest length, or no rigid bone can follow them. A leg that walks mirroring its twin (the elephant's
+  // lifted leg; every leg of the elk, whose automatic skeleton differs left to right) takes its twin's foot
+  // direction at its own length.
+  const std::string ex = std::string(ZOO_SOURCE_DIR) + "/examples/zoo/";
+  for (const std::string& path : {ex + "elephant.txt", std::string(ZOO_TEST_DATA_DIR) + "/elk_auto_asymmetric.txt",
+                                  ex + "gaits/skeletons/elk.txt", ex + "bear.txt"}) {
+    SCOPED_TRACE(path);
+    const Skeleton s = zoo::read_skeleton(path);
+    const BodyPlan plan = zoo::identify_body_plan(s, Vec3::UnitY());
+    const zoo::AnimationClip clip = zoo::generate_gait(s, plan, zoo::GaitOptions{});
+    int checked = 0;
+    for (LegId id : kLegs) {
+      const auto& leg = plan.leg(id);
+      const int end = leg.foot(), ankle = leg.joints[leg.joints.size() - 2];
+      const double rest = (s.joint(end).position - s.joint(ankle).position).norm();
+      const zoo::AnimationTrack *te = nullptr, *ta = nullptr;
+      for (const zoo::AnimationTrack& t : clip.tracks) {
+        if (t.joint == s.joint(end).name) te = &t;
+        if (t.joint == s.joint(ankle).name) ta = &t;
+      }
+      ASSERT_TRUE(te && ta) << zoo::leg_long_name(id);
+      for (double f = clip.first_frame; f <= clip.last_frame + 1; f += 0.5, ++checked)
+        EXPECT_NEAR((*te->evaluate(f) - *ta->evaluate(f)).norm(), rest, 1e-9 * rest) << zoo::leg_long_name(id) << f;
+    }
+    EXPECT_GT(checked, 0);
   }
 }
 

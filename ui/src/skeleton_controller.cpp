@@ -6,6 +6,7 @@
 #include "zoo/auto_skeleton.h"
 #include "zoo/ui/background_job.h"
 #include "zoo/ui/document.h"
+#include "zoo/ui/status_details.h"
 #include "zoo/ui/viewport.h"
 
 Q_DECLARE_METATYPE(zoo::AutoSkeletonResult)
@@ -30,23 +31,41 @@ SkeletonController::SkeletonController(Document* doc, Viewport* view, QWidget* w
     if (doc_->mesh_generation() != mesh_generation_) return;  // the mesh changed meanwhile
     const AutoSkeletonResult r = v.value<AutoSkeletonResult>();
     doc_->replace_skeleton(r.skeleton, tr("Automatic skeleton (%1)").arg(QString::fromLatin1(body_plan_name(r.kind))));
-    QString text = tr("Automatic skeleton in %1 s: %2").arg(seconds, 0, 'f', 1).arg(QString::fromStdString(r.message));
-    if (r.suggested_up)
-      text += tr(" — the shape suggests up = %1: check Edit ▸ Up Axis")
-                  .arg(QString::fromStdString(axis_name(*r.suggested_up)));
+    // One short line (the status bar has room for no more); the method's full report in its tooltip.
+    const int joints = r.skeleton.joint_count();
+    QString text = r.kind == BodyPlanKind::Template
+                       ? tr("No body plan found: a template fitted (%1 joints)").arg(joints)
+                       : tr("Auto skeleton: %1, %2 joints")
+                             .arg(r.kind == BodyPlanKind::Upright ? tr("sitting quadruped") : tr("quadruped"))
+                             .arg(joints);
+    QString details = tr("Automatic skeleton in %1 s").arg(seconds, 0, 'f', 1) + QLatin1Char('\n') +
+                      details_lines(QString::fromStdString(r.message));
+    if (r.suggested_up) text += tr(", up %1 suggested").arg(QString::fromStdString(axis_name(*r.suggested_up)));
+    if (doc_->rest_caster()) {
+      const SkeletonFit& fit = doc_->skeleton_fit();
+      if (!fit.ok()) {
+        text += tr(", %1 outside").arg(fit.joints_outside.size() + fit.bones_outside.size());
+        details +=
+            QLatin1Char('\n') +
+            tr("Skeleton check: %1 (red in edit mode, Tab)").arg(QString::fromStdString(fit.summary(doc_->skeleton())));
+      }
+    }
+    text += tr(" — hover for more");
     Q_EMIT statusText(text, 15000);
+    set_status_details(window_, details);
   });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& text) {
     on_ended();
-    Q_EMIT statusText(tr("No automatic skeleton: %1 — try Skeleton ▸ New from Template").arg(text), 15000);
+    Q_EMIT statusText(tr("No automatic skeleton — try Skeleton ▸ New from Template; hover for why"), 15000);
+    set_status_details(window_, details_lines(text));
   });
   connect(job_, &BackgroundJob::cancelled, this, [this] {
     on_ended();
     Q_EMIT statusText(tr("Automatic skeleton cancelled; the skeleton is unchanged"), 8000);
   });
   // After every skeleton change (not during a drag): what lies outside the mesh.
-  connect(doc_, &Document::skeletonChanged, this, [this] {
-    if (!doc_->skeleton_drag_active()) view_->report_skeleton_fit(false);
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.has(DocumentChange::Skeleton) && !doc_->skeleton_drag_active()) view_->report_skeleton_fit(false);
   });
   connect(doc_, &Document::skeletonDragFinished, this, [this] { view_->report_skeleton_fit(false); });
 }

@@ -16,6 +16,7 @@
 #include "zoo/rig.h"
 #include "zoo/ui/camera_state.h"
 #include "zoo/ui/key_bindings.h"
+#include "zoo/ui/status_details.h"
 #include "zoo/ui/view_range.h"
 #include "zoo/ui/viewport_tools.h"
 #include "zoo/ui/weight_paint_tool.h"
@@ -59,31 +60,33 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_
   tools_.add(std::make_unique<PoseDragTool>(this), 100);
   tools_.add(std::make_unique<CameraTool>(this), 0);
 
-  connect(doc_, &Document::documentReset, this, &Viewport::on_reset);
-  connect(doc_, &Document::meshChanged, this, [this] {
-    ++topology_key_;
-    ++ground_key_;
+  connect(doc_, &Document::changed, this, [this](const DocumentChange& c) {
+    if (c.has(DocumentChange::Reset)) on_reset();
+    if (c.has(DocumentChange::Mesh)) {
+      ++topology_key_;
+      ++ground_key_;
+    }
+    if (c.any(DocumentChange::Skeleton | DocumentChange::Handles | DocumentChange::Pose)) ++skeleton_key_;
+    if (c.has(DocumentChange::Pose) && c.surface) {
+      ++surface_key_;
+      tools_.find<WeightPaintTool>()->surface_changed();
+    }
+    if (c.has(DocumentChange::UpAxis) && camera_.up_axis() != doc_->up_axis()) {  // (a reset: on_reset set it)
+      camera_.set_up_axis(doc_->up_axis());
+      ++ground_key_;
+      frame_all(true);
+    }
     update();
   });
-  connect(doc_, &Document::poseChanged, this, [this](bool surface_changed) {
-    ++skeleton_key_;
-    if (surface_changed) ++surface_key_;
-    if (surface_changed) tools_.find<WeightPaintTool>()->surface_changed();
-    update();
-  });
-  connect(doc_, &Document::weightsChanged, this, [this] { update(); });
   connect(doc_, &Document::weightPaintModeChanged, this, [this](bool on) {
     if (!on) tools_.find<WeightPaintTool>()->clear_hover();
     if (!on) Q_EMIT brushStatus(QString());
     update();
   });
-  auto skeleton_dirty = [this] {
+  connect(doc_, &Document::selectionChanged, this, [this] {
     ++skeleton_key_;
     update();
-  };
-  connect(doc_, &Document::skeletonChanged, this, skeleton_dirty);
-  connect(doc_, &Document::handlesChanged, this, skeleton_dirty);
-  connect(doc_, &Document::selectionChanged, this, skeleton_dirty);
+  });
   connect(doc_, &Document::displayChanged, this, [this] { update(); });
   connect(doc_, &Document::mouseModeChanged, this, [this](MouseMode) {
     unsetCursor();
@@ -93,12 +96,6 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QOpenGLWidget(parent), doc_
     tools_.find<PoseDragTool>()->reanchor();    // the drag in progress goes on under the new constraint
     tools_.find<RotateTool>()->axis_changed();  // a typed rotation turns about the new axis
     update();
-  });
-  connect(doc_, &Document::upAxisChanged, this, [this] {
-    if (camera_.up_axis() == doc_->up_axis()) return;  // a reset announces it too: on_reset set it already
-    camera_.set_up_axis(doc_->up_axis());
-    ++ground_key_;
-    frame_all(true);
   });
   // The camera is saved with the project and restored when one is opened (camera_state.h).
   doc_->set_view_provider([this] { return nlohmann::json{{"camera", camera_to_json(camera_)}}; });
@@ -202,18 +199,26 @@ QString Viewport::empty_state_hint() const {
 }
 
 void Viewport::report_skeleton_fit(bool always) {
+  set_status_details(this, QString());  // a report of an earlier skeleton no longer applies
   if (!doc_->has_skeleton() || !doc_->has_mesh()) return;
   if (!doc_->rest_caster()) {
     if (always) Q_EMIT doc_->message(tr("Check: this surface cannot be ray cast, so the inside test is unavailable"));
     return;
   }
   const SkeletonFit& f = doc_->skeleton_fit();
-  if (!f.ok())
-    Q_EMIT doc_->message(tr("Skeleton check: %1 — shown red in edit mode (Tab); the rig is built anyway")
-                             .arg(QString::fromStdString(f.summary(doc_->skeleton()))));
-  else if (always)
+  if (!f.ok()) {
+    // One short line; which joints and bones, in the status bar's tooltip.
+    QStringList parts;
+    if (!f.joints_outside.empty()) parts << tr("%1 joint(s)").arg(f.joints_outside.size());
+    if (!f.bones_outside.empty()) parts << tr("%1 bone(s)").arg(f.bones_outside.size());
+    Q_EMIT doc_->message(
+        tr("Skeleton check: %1 outside the mesh — hover for which").arg(parts.join(QStringLiteral(", "))));
+    set_status_details(this, details_lines(QString::fromStdString(f.summary(doc_->skeleton()))) + QLatin1Char('\n') +
+                                 tr("Shown red in edit mode (Tab); the rig is built anyway"));
+  } else if (always) {
     Q_EMIT doc_->message(
         tr("Skeleton check: all %1 joints and their bones lie inside the mesh").arg(doc_->joint_count()));
+  }
   update();
 }
 

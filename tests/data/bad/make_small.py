@@ -287,7 +287,7 @@ proj('zoo/anim_first_after_last.zoo',setk(['animation','first_frame'],20),'/anim
 proj('zoo/anim_frame_huge.zoo',setk(['animation','last_frame'],1000000000),'/animation/last_frame','frame,export,editor')
 proj('zoo/anim_first_negative_huge.zoo',setk(['animation','first_frame'],-1000000000),'/animation/first_frame','frame,export,editor')
 proj('zoo/anim_frame_overflow.zoo',setk(['animation','last_frame'],99999999999),'/animation/last_frame','frame,export,editor')
-proj('zoo/anim_key_1e300.zoo',lambda p:p['animation']['tracks'][1]['keys'][1].__setitem__('position',[1e300,0,0]),"frame 1, bone 'mid' reaches",'export')
+proj('zoo/anim_key_1e300.zoo',lambda p:p['animation']['tracks'][1]['keys'][1].__setitem__('position',[1e300,0,0]),"frame 1, bone 'tip' reaches",'export')
 m('zoo/anim_key_1e300.zoo','project','ok','editor')  # the editor shows the rest pose with a warning (ui_hostile_view_test)
 # `pose --frame 3` of it: once a .obj of 3.75e299 coordinates with exit 0 (no float32 file or viewer holds them)
 m('zoo/anim_key_1e300.zoo','project',"frame 3: joint 'tip' (a keyed handle) reaches 3.75e+299 m, beyond the ±1e15 m that a file can hold",'frame')
@@ -347,7 +347,7 @@ cli('pose {B}/tube.zoo --target "tip=0,2e15,0" -o {T}/p.obj',"tube.zoo: the pose
 cli('pose {B}/tube.zoo --target "tip=1e300,0,0" --refine 2 -o {T}/p.ply',"p.ply not written")
 # every exporter of posed surfaces refuses the 1e300 key like glTF (mesh sequences, point cache, FBX)
 for o in ('seq.obj','seq.ply','a.pc2','a.fbx','a.gltf'):
-    cli('export {B}/../zoo/anim_key_1e300.zoo -o {T}/'+o,"anim_key_1e300.zoo: export scene: frame 1, bone 'mid' reaches")
+    cli('export {B}/../zoo/anim_key_1e300.zoo -o {T}/'+o,"anim_key_1e300.zoo: export scene: frame 1, bone 'tip' reaches")
 cli('deform {B}/tube.off --constraints {B}/tube.constraints --iterations 99999999999 -o {T}/d.off','--iterations')
 cli('deform {B}/tube.off --constraints {B}/tube.constraints --tolerance nan -o {T}/d.off','--tolerance')
 cli('deform {B}/tube.off --constraints {B}/tube.constraints --energy foo -o {T}/d.off','--energy')
