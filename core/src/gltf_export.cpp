@@ -132,7 +132,7 @@ class BufferBuilder {
     v.target = target;
     const std::size_t at = buf.size();
     buf.resize(at + v.byteLength);
-    std::memcpy(buf.data() + at, data.data(), v.byteLength);
+    if (v.byteLength > 0) std::memcpy(buf.data() + at, data.data(), v.byteLength);  // (no null pointer)
     m_.bufferViews.push_back(std::move(v));
     return static_cast<int>(m_.bufferViews.size()) - 1;
   }

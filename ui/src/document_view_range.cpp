@@ -7,6 +7,7 @@
 #include <QString>
 #include <cstdio>
 
+#include "zoo/export_range.h"
 #include "zoo/ui/document.h"
 #include "zoo/ui/view_range.h"
 
@@ -63,18 +64,18 @@ QString Document::find_view_fault() const {
   // Drawn, but an export would refuse it (validate_export_scene): say so before the user gets there.
   const double metres = project_ ? project_->metres_per_unit : 1.0;
   const ViewRangeReport rest = view_range(mesh_.V), posed = view_range(posed_vertices_);
-  if (rest.largest * metres > kExportLimitMetres)
+  if (rest.largest * metres > kMaxExportMetres)
     return tr("The mesh reaches %1 units (vertex %2): the view draws it, but an export refuses coordinates "
               "beyond ±%3 m.")
         .arg(number(rest.largest))
         .arg(rest.largest_row)
-        .arg(number(kExportLimitMetres));
-  if (posed.largest * metres > kExportLimitMetres)
+        .arg(number(kMaxExportMetres));
+  if (posed.largest * metres > kMaxExportMetres)
     return tr("%1the pose reaches %2 units (vertex %3): the view draws it, but an export refuses coordinates "
               "beyond ±%4 m.")
         .arg(at, number(posed.largest))
         .arg(posed.largest_row)
-        .arg(number(kExportLimitMetres));
+        .arg(number(kMaxExportMetres));
   return {};
 }
 

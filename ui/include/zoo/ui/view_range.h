@@ -11,8 +11,6 @@ namespace zoo::ui {
 
 /// Largest |coordinate| the view draws (float32 holds 3.4e38; 1e8 of headroom for the view and projection).
 inline constexpr double kViewLimit = 1e30;
-/// Largest |coordinate| in metres an export holds (validate_export_scene, core/src/export_scene.cpp).
-inline constexpr double kExportLimitMetres = 1e15;
 
 /// Points of a set that the view cannot draw: not finite, or a coordinate beyond ±kViewLimit.
 struct ViewRangeReport {
