@@ -37,10 +37,14 @@ void RigController::reset(const Mesh& mesh, const Skeleton* skeleton, const Prog
   rest_skeleton_ = skeleton ? std::optional<Skeleton>(*skeleton) : std::nullopt;
   rest_joints_ = skeleton ? skeleton->positions() : Points(0, 3);
   rest_surface_pending_ = true;
-  handle_joints_.clear();
-  rig_stats_ = {};
   if (rig_ && !fits(*rig_)) rig_.reset();
   if (synchronous_) build_now(progress);
+  start_from_rest();
+}
+
+void RigController::start_from_rest() {
+  handle_joints_.clear();
+  rig_stats_ = {};
   if (rig_) {
     rig_->set_handles({});
     rig_->reset_pose();
@@ -51,10 +55,7 @@ bool RigController::install(std::shared_ptr<Rig> rig) {
   if (!rig || !fits(*rig)) return false;
   ++generation_;
   rig_ = std::move(rig);
-  handle_joints_.clear();
-  rig_stats_ = {};
-  rig_->set_handles({});
-  rig_->reset_pose();
+  start_from_rest();
   Q_EMIT rigChanged();
   return true;
 }
@@ -82,6 +83,7 @@ void RigController::set_synchronous_builds(bool on, RigOptions options) {
   if (on && !rig_) {
     build_now();
     if (rig_) {
+      start_from_rest();
       ++generation_;
       Q_EMIT rigChanged();
     }
@@ -91,9 +93,6 @@ void RigController::set_synchronous_builds(bool on, RigOptions options) {
 void RigController::build_now(const ProgressCallback& progress) {
   if (rig_ || !rest_skeleton_ || rest_skeleton_->bone_count() == 0 || rest_mesh_.vertex_count() == 0) return;
   rig_ = std::make_shared<Rig>(Rig::build(rest_mesh_, *rest_skeleton_, sync_options_, progress));
-  handle_joints_.clear();
-  rig_->set_handles({});
-  rig_->reset_pose();
 }
 
 SolveStats RigController::follow_handles(const HandleTargets& targets, Points& joints, Points& surface) {

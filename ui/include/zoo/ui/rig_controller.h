@@ -162,6 +162,8 @@ class RigController : public QObject {
   SolveStats follow_handles(const HandleTargets& targets, Points& joints, Points& surface);
   /// With synchronous builds: builds the missing rig of the rest state now.
   void build_now(const ProgressCallback& progress = {});
+  /// The next solve starts from the rest pose with a new handle set (after a reset or a new rig).
+  void start_from_rest();
 
   RigBuilder* builder_;
   std::shared_ptr<Rig> rig_;
