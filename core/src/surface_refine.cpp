@@ -60,8 +60,8 @@ std::vector<double> seam_distances(const Mesh& surface, const SkinWeights& weigh
     for (int e = start[i]; e < start[i + 1]; ++e) {
       const int j = nbr[e];
       if (top(i) == top(j)) continue;
-      const auto key = std::minmax(top(i), top(j));
-      auto [it, fresh] = seam_of_pair.try_emplace({key.first, key.second}, static_cast<int>(sum.size()));
+      const int bi = top(i), bj = top(j);  // (std::minmax of the calls would refer to dead temporaries)
+      auto [it, fresh] = seam_of_pair.try_emplace({std::min(bi, bj), std::max(bi, bj)}, static_cast<int>(sum.size()));
       if (fresh) sum.emplace_back(Vec3::Zero()), sum_sq.push_back(0), count.push_back(0);
       if (seam_of[i] >= 0) continue;  // a vertex on two seams belongs to the first
       const int s = it->second;
