@@ -32,6 +32,9 @@ const Rig& cow_z_up_rig() {
 struct BendCase {
   test::BendAnimal animal;
   const char* joint;
+  /// Refined distortion below this times LBS's and DQS's: the bear's cases keep the bound they had before the
+  /// cow joined (0.5); the Z-up cow's measured ratios are 0.50 (knee) and 0.81 (elbow).
+  double ratio;
 };
 
 class JointBendTest : public ::testing::TestWithParam<BendCase> {};
@@ -56,8 +59,8 @@ TEST_P(JointBendTest, RefinedDistortsTheJointLessThanLbsAndDqs) {
   // Measured (docs/arap.md): bear 0.19 / 0.20 LBS, 0.05 / 0.07 refined; Z-up cow 0.26 / 0.18 LBS, 0.13 / 0.15
   // refined. Volume and self-intersections are NOT asserted: refinement does not beat LBS on them on every
   // joint (the bear's knee and elbow lose more volume and fold more), see docs/arap.md.
-  EXPECT_LT(c.refined.joint_distortion, 0.9 * c.lbs.joint_distortion) << what;
-  EXPECT_LT(c.refined.joint_distortion, 0.9 * c.dqs.joint_distortion) << what;
+  EXPECT_LT(c.refined.joint_distortion, bc.ratio * c.lbs.joint_distortion) << what;
+  EXPECT_LT(c.refined.joint_distortion, bc.ratio * c.dqs.joint_distortion) << what;
   EXPECT_GT(c.lbs.joint_distortion, 0.05) << "the bend must hurt LBS at all";
   // Held vertices stay exactly at their skinned positions.
   for (int v : dominated_vertices(rig.weights(), 0.95)) ASSERT_EQ(c.refined_surface.row(v), c.lbs_surface.row(v));
@@ -66,10 +69,10 @@ TEST_P(JointBendTest, RefinedDistortsTheJointLessThanLbsAndDqs) {
 // The example skeletons: thigh.L is the knee (joints are named after the bone ending there), upperarm.L the
 // elbow.
 INSTANTIATE_TEST_SUITE_P(KneeAndElbow, JointBendTest,
-                         ::testing::Values(BendCase{test::BendAnimal::BearYUp, "thigh.L"},
-                                           BendCase{test::BendAnimal::BearYUp, "upperarm.L"},
-                                           BendCase{test::BendAnimal::CowZUp, "thigh.L"},
-                                           BendCase{test::BendAnimal::CowZUp, "upperarm.L"}),
+                         ::testing::Values(BendCase{test::BendAnimal::BearYUp, "thigh.L", 0.5},
+                                           BendCase{test::BendAnimal::BearYUp, "upperarm.L", 0.5},
+                                           BendCase{test::BendAnimal::CowZUp, "thigh.L", 0.9},
+                                           BendCase{test::BendAnimal::CowZUp, "upperarm.L", 0.9}),
                          [](const ::testing::TestParamInfo<BendCase>& p) {
                            return std::string(p.param.animal == test::BendAnimal::BearYUp ? "BearYUp" : "CowZUp") +
                                   (std::string(p.param.joint) == "thigh.L" ? "Knee" : "Elbow");
